@@ -1,0 +1,240 @@
+"""AutoIR programs: parse from YAML/JSON, validate against the catalog, dump back.
+
+A program is a tuple of one or more :class:`Action`. Parsing is all-or-nothing: every problem
+of every action is collected and reported together, and a program with one bad action is
+rejected whole, so nothing of it can be applied (``../shared/spec/autoir.md``).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any, Literal
+
+import yaml
+
+from flexsim import catalog
+from flexsim.catalog import Value
+from flexsim.errors import UserError
+
+Mode = Literal["set", "add"]
+DEFAULT_TIMER_S = 10.0
+MAX_TIMER_S = 3600.0  # an override longer than an hour is a configuration, not an instruction
+FIELDS = ("moduleSelect", "nodeSelect", "paramSelect", "configAction", "configMode", "timer")
+REQUIRED = FIELDS[:4]
+
+
+class AutoIRError(UserError, ValueError):
+    """A program that cannot be accepted; ``problems`` lists every reason, each self-contained."""
+
+    def __init__(self, problems: Sequence[str], source: str = "") -> None:
+        self.problems = tuple(problems)
+        self.source = source
+        where = f"{source}: " if source else ""
+        if len(self.problems) == 1:
+            text = f"{where}invalid AutoIR: {self.problems[0]}"
+        else:
+            text = f"{where}invalid AutoIR ({len(self.problems)} problems, nothing applied):\n" + "\n".join(
+                f"  - {p}" for p in self.problems
+            )
+        super().__init__(text)
+
+
+@dataclass(frozen=True)
+class Action:
+    """Change one parameter of one node of one module, for ``timer`` seconds once activated."""
+
+    moduleSelect: str
+    nodeSelect: str
+    paramSelect: str
+    configAction: Value
+    configMode: Mode = "set"
+    timer: float = DEFAULT_TIMER_S
+
+    @property
+    def param(self) -> catalog.Param:
+        return catalog.BY_NAME[self.paramSelect]
+
+    def target(self, current: Value) -> Value:
+        """The value this action sets, given the parameter's current value.
+
+        ``add`` moves a number by ``configAction`` and clamps to the catalog range: "slow down by
+        10 km/h" at 2 m/s means stop accelerating at 0, not an invalid program.
+        """
+        if self.configMode == "set":
+            return self.configAction
+        p = self.param
+        return min(p.high, max(p.low, float(current) + float(self.configAction)))  # type: ignore[type-var]
+
+    def describe(self) -> str:
+        p = self.param
+        verb = "add" if self.configMode == "add" else "set"
+        return f"{verb} {p.path} = {p.format(self.configAction)} for {self.timer:g} s"
+
+    def to_dict(self, *, yaml_style: bool = False) -> dict[str, Any]:
+        d = asdict(self)
+        if yaml_style and isinstance(self.configAction, bool):
+            d["configAction"] = "TRUE" if self.configAction else "FALSE"
+        return d
+
+
+Program = tuple[Action, ...]
+
+
+# --- parsing ---------------------------------------------------------------------------------
+
+
+def parse_text(text: str, source: str = "<string>") -> Program:
+    """Parse YAML or JSON text (JSON is YAML) into a validated program."""
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        raise AutoIRError([f"not valid YAML or JSON{where}: {getattr(exc, 'problem', exc)}"], source) from None
+    return from_data(data, source)
+
+
+def load(path: str | Path) -> Program:
+    """Read and validate a program file (``.yaml``, ``.yml`` or ``.json``)."""
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise AutoIRError([f"file not found: {p}"], str(p)) from None
+    except (IsADirectoryError, PermissionError, UnicodeDecodeError) as exc:
+        raise AutoIRError([f"cannot read {p}: {exc}"], str(p)) from None
+    return parse_text(text, str(p))
+
+
+def from_data(data: Any, source: str = "<data>") -> Program:
+    """Validate already-decoded data: a mapping (one action) or a list of mappings."""
+    if data is None:
+        raise AutoIRError(["the program is empty: give one action (a mapping) or a list of them"], source)
+    items = [data] if isinstance(data, Mapping) else data
+    if not isinstance(items, list) or not items:
+        raise AutoIRError(
+            [f"a program must be a mapping or a non-empty list of mappings, got {type(data).__name__}"],
+            source,
+        )
+    problems: list[str] = []
+    actions: list[Action] = []
+    for i, item in enumerate(items):
+        label = f"action {i + 1}" if len(items) > 1 else "action"
+        action, errs = _action(item, label)
+        problems += errs
+        if action is not None:
+            actions.append(action)
+    if problems:
+        raise AutoIRError(problems, source)
+    return tuple(actions)
+
+
+def _action(item: Any, label: str) -> tuple[Action | None, list[str]]:
+    if not isinstance(item, Mapping):
+        return None, [f"{label}: must be a mapping of {', '.join(REQUIRED)}, got {type(item).__name__} {item!r}"]
+    errs: list[str] = []
+    for key in item:
+        if key not in FIELDS:
+            errs.append(f"{label}: unknown field {key!r}{catalog.suggest(key, FIELDS)}; fields are {', '.join(FIELDS)}")
+    for key in REQUIRED:
+        if key not in item:
+            errs.append(f"{label}: missing field {key!r}")
+    if errs:
+        return None, errs
+
+    module, node, name = item["moduleSelect"], item["nodeSelect"], item["paramSelect"]
+    param = catalog.BY_NAME.get(name) if isinstance(name, str) else None
+    if module not in catalog.MODULES:
+        errs.append(
+            f"{label}: moduleSelect {module!r} is not a module{catalog.suggest(module, catalog.MODULES)}; "
+            f"modules are {', '.join(catalog.MODULES)}"
+        )
+    elif node not in catalog.MODULES[module]:
+        errs.append(
+            f"{label}: nodeSelect {node!r} is not a node of {module}{catalog.suggest(node, catalog.MODULES[module])}; "
+            f"its nodes are {', '.join(catalog.MODULES[module])}"
+        )
+    if param is None:
+        names = [p.name for p in catalog.params_of(module, node)] or list(catalog.BY_NAME)
+        errs.append(
+            f"{label}: paramSelect {name!r} is not a catalog parameter"
+            f"{catalog.suggest(name, catalog.BY_NAME)}; allowed here: {', '.join(names)}"
+        )
+    elif not errs and (param.module, param.node) != (module, node):
+        errs.append(
+            f"{label}: paramSelect {name!r} belongs to {param.module}/{param.node}, not {module}/{node}"
+        )
+    if errs:
+        return None, errs
+    assert param is not None
+
+    mode = item.get("configMode", "set")
+    if mode not in ("set", "add"):
+        errs.append(f"{label}: configMode {mode!r} is not allowed; use 'set' or 'add'")
+    elif mode == "add" and param.kind != "float":
+        errs.append(f"{label}: configMode 'add' needs a numeric parameter; {name} is {param.kind}, use 'set'")
+
+    value, verr = _value(param, item["configAction"], mode)
+    if verr:
+        errs.append(f"{label}: configAction {item['configAction']!r} for {name}: {verr}")
+
+    timer = item.get("timer", DEFAULT_TIMER_S)
+    if isinstance(timer, bool) or not isinstance(timer, int | float) or not math.isfinite(timer):
+        errs.append(f"{label}: timer {timer!r} must be a number of seconds")
+    elif not 0 < timer <= MAX_TIMER_S:
+        errs.append(f"{label}: timer {timer!r} must be more than 0 and at most {MAX_TIMER_S:g} s")
+    if errs:
+        return None, errs
+    return Action(module, node, name, value, mode, float(timer)), []
+
+
+_TRUE = {"true", "yes", "on"}
+_FALSE = {"false", "no", "off"}
+
+
+def _value(param: catalog.Param, raw: Any, mode: str) -> tuple[Value, str]:
+    """The value in its catalog type, or an explanation of why it cannot be."""
+    if param.kind == "bool":
+        if isinstance(raw, bool):
+            return raw, ""
+        if isinstance(raw, str) and raw.strip().lower() in _TRUE | _FALSE:
+            return raw.strip().lower() in _TRUE, ""
+        return raw, f"must be {param.allowed()}"
+    if param.kind == "enum":
+        if isinstance(raw, str) and raw.strip().upper() in param.choices:
+            return raw.strip().upper(), ""
+        return raw, f"must be {param.allowed()}"
+    if isinstance(raw, bool) or not isinstance(raw, int | float) or not math.isfinite(raw):
+        return raw, f"must be {param.allowed()}"
+    value = float(raw)
+    if mode == "add":
+        span = param.high - param.low  # type: ignore[operator]
+        if abs(value) > span:
+            return raw, f"a change of {value:g} {param.unit} exceeds the whole range ({param.allowed()})"
+        return value, ""
+    if not param.in_range(value):
+        return raw, f"out of range: must be {param.allowed()}"
+    return value, ""
+
+
+# --- dumping ---------------------------------------------------------------------------------
+
+
+def dump_yaml(program: Program) -> str:
+    """Canonical YAML: a mapping for one action, a list for several; booleans as TRUE/FALSE."""
+    items = [a.to_dict() for a in program]
+    text = yaml.safe_dump(items[0] if len(items) == 1 else items, sort_keys=False)
+    # YAML 1.1 reads TRUE/FALSE as booleans; the paper writes them upper case.
+    return text.replace(": true\n", ": TRUE\n").replace(": false\n", ": FALSE\n")
+
+
+def dump_json(program: Program) -> str:
+    return json.dumps([a.to_dict() for a in program])
+
+
+def to_jsonable(program: Program) -> list[dict[str, Any]]:
+    return [a.to_dict() for a in program]

@@ -1,0 +1,152 @@
+"""The ``flexsim`` command line: a thin layer that parses arguments and calls the library.
+
+Exit codes, for CI: 0 ok, 1 a check failed (an expectation, a rule check, a target), 2 bad usage
+or bad input (a clear one-line message, never a traceback for a user's mistake).
+
+Each command is a pair ``_<name>_args(parser)`` / ``_<name>(args) -> int``; heavy imports happen
+inside the command so that ``flexsim --help`` stays instant.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Callable, Sequence
+
+from flexsim.errors import UserError
+
+EXIT_OK, EXIT_FAILED, EXIT_USAGE = 0, 1, 2
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> None:  # argparse exits 2 too; keep its message, one line
+        self.print_usage(sys.stderr)
+        self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
+
+
+# --- commands --------------------------------------------------------------------------------
+
+
+def _scenarios_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--json", action="store_true", help="print the list as JSON")
+
+
+def _scenarios(args: argparse.Namespace) -> int:
+    from flexsim.sim import commands
+
+    return commands.scenarios(args)
+
+
+def _run_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("scenario", help="scenario name (see `flexsim scenarios`)")
+    p.add_argument("--case", help="case of the scenario (default: its first case)")
+    p.add_argument("--autoir", metavar="FILE", action="append", default=[],
+                   help="AutoIR program (YAML/JSON) to submit; repeatable, each with its own --at")
+    p.add_argument("--at", metavar="SECONDS", type=float, action="append", default=[],
+                   help="simulation time at which the matching --autoir is submitted (default 0)")
+    p.add_argument("--duration", metavar="SECONDS", type=float, help="simulated time to run")
+    p.add_argument("--seed", type=int, help="SUMO random seed (default: the scenario's)")
+    p.add_argument("--summary", metavar="FILE.json", help="write the run summary as JSON")
+    p.add_argument("--rrd", metavar="FILE.rrd", help="record the run for the Rerun viewer")
+    p.add_argument("--fcd", metavar="FILE.xml", help="SUMO floating car data (vehicles and persons)")
+    p.add_argument("--collisions", metavar="FILE.xml", help="SUMO collision output")
+    p.add_argument("--quiet", action="store_true", help="print only the verdict line")
+
+
+def _run(args: argparse.Namespace) -> int:
+    from flexsim.sim import commands
+
+    return commands.run(args)
+
+
+def _regress_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--junit", metavar="FILE.xml", help="write a JUnit XML report")
+    p.add_argument("--json", metavar="FILE.json", help="write every run summary as one JSON file")
+    p.add_argument("--scenario", action="append", default=[], help="only these scenarios (repeatable)")
+
+
+def _regress(args: argparse.Namespace) -> int:
+    from flexsim.sim import commands
+
+    return commands.regress(args)
+
+
+def _catalog_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--markdown", action="store_true", help="print as a Markdown table")
+
+
+def _catalog(args: argparse.Namespace) -> int:
+    from rich.console import Console
+    from rich.table import Table
+
+    from flexsim import catalog
+
+    if args.markdown:
+        print(catalog.markdown_table())
+        return EXIT_OK
+    t = Table(title="flexsim parameter catalog")
+    for col in ("module", "node", "param", "type", "default", "unit", "range"):
+        t.add_column(col)
+    for p in catalog.PARAMS:
+        kind = "enum " + "|".join(p.choices) if p.kind == "enum" else p.kind
+        rng = f"{p.low:g} .. {p.high:g}" if p.kind == "float" else "-"
+        t.add_row(p.module, p.node, p.name, kind, p.format(p.default), p.unit, rng)
+    Console().print(t)
+    return EXIT_OK
+
+
+def _check_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("files", nargs="+", metavar="FILE", help="AutoIR program files to validate")
+
+
+def _check(args: argparse.Namespace) -> int:
+    from flexsim import autoir
+
+    for f in args.files:
+        program = autoir.load(f)  # AutoIRError is a UserError: exit 2 with the reasons
+        for a in program:
+            print(f"{f}: ok: {a.describe()}")
+    return EXIT_OK
+
+
+COMMANDS: dict[str, tuple[str, Callable[[argparse.ArgumentParser], None], Callable[[argparse.Namespace], int]]] = {
+    "scenarios": ("list the scenarios and their cases", _scenarios_args, _scenarios),
+    "run": ("run one scenario case headless in SUMO", _run_args, _run),
+    "regress": ("run every scenario case and check its expectations", _regress_args, _regress),
+    "catalog": ("print the Autoware-named parameter catalog", _catalog_args, _catalog),
+    "check": ("validate AutoIR program files against the catalog", _check_args, _check),
+}
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(
+        prog="flexsim",
+        description="Human-instructed, dynamically reconfigurable autonomous driving on SUMO: "
+        "translate what a passenger says into AutoIR, validate it against a rule base, apply it "
+        "to a running ego planner and roll it back when its timer ends.",
+        epilog="Exit codes: 0 ok, 1 a check failed, 2 bad usage or input.",
+    )
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    for name, (help_text, add_args, _) in COMMANDS.items():
+        add_args(sub.add_parser(name, help=help_text, description=help_text[0].upper() + help_text[1:] + "."))
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not args.command:
+        parser.print_help()
+        return EXIT_USAGE
+    try:
+        return COMMANDS[args.command][2](args)
+    except UserError as exc:
+        print(f"flexsim {args.command}: error: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    except KeyboardInterrupt:
+        print("flexsim: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

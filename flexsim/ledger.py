@@ -1,0 +1,95 @@
+"""The override ledger: back up, apply, and roll back parameter overrides on simulation time.
+
+Pure and immutable: every operation returns a new ledger and the events it caused, so the step
+loop decides what to do with them (log, record, summarise). Semantics, documented in the README:
+
+- applying an action backs up the parameter's value *from before its first override* and makes
+  the new value effective at once; its timer starts then;
+- a newer override of an already overridden parameter supersedes the older one (new value, new
+  timer), and its rollback still returns to the value from before the first override;
+- :meth:`expire` rolls back every override whose timer has ended; :meth:`restore_all` rolls back
+  everything (end of run, also after an error).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from types import MappingProxyType
+from typing import Mapping
+
+from flexsim import catalog
+from flexsim.autoir import Action
+from flexsim.catalog import ParameterSet, Value
+from flexsim.events import Event
+
+
+@dataclass(frozen=True)
+class Override:
+    action: Action
+    value: Value  # the value in effect (``add`` already resolved)
+    backup: Value  # the value from before the first override of this parameter
+    since_s: float
+    until_s: float
+
+
+@dataclass(frozen=True)
+class Ledger:
+    baseline: ParameterSet = field(default_factory=ParameterSet)
+    active: Mapping[str, Override] = field(default_factory=lambda: MappingProxyType({}))
+
+    @property
+    def effective(self) -> ParameterSet:
+        """The baseline with every active override on top: what the planner obeys."""
+        if not self.active:
+            return self.baseline
+        return self.baseline.with_({name: o.value for name, o in self.active.items()})
+
+    def apply(self, action: Action, now_s: float) -> tuple[Ledger, list[Event]]:
+        name = action.paramSelect
+        param = catalog.get(name)
+        current = self.effective[name]
+        new = action.target(current)
+        previous = self.active.get(name)
+        backup = previous.backup if previous else current
+        override = Override(action, new, backup, now_s, now_s + action.timer)
+        events: list[Event] = []
+        if previous:
+            events.append(
+                Event(now_s, "superseded", name,
+                      f"{name}: override {param.format(previous.value)} (until t={previous.until_s:g}s) "
+                      f"replaced by a newer one",
+                      {"old_until_s": previous.until_s})
+            )
+        events.append(
+            Event(now_s, "applied", name,
+                  f"{name}: {param.format(current)} -> {param.format(new)} for {action.timer:g} s "
+                  f"(until t={override.until_s:g}s; backup {param.format(backup)})",
+                  {"old": current, "new": new, "backup": backup, "until_s": override.until_s})
+        )
+        return self._with({**self.active, name: override}), events
+
+    def expire(self, now_s: float) -> tuple[Ledger, list[Event]]:
+        """Roll back every override whose timer has ended by ``now_s``."""
+        done = [n for n, o in self.active.items() if now_s >= o.until_s - 1e-9]
+        if not done:
+            return self, []
+        return self._rollback(done, now_s, "timer ended")
+
+    def restore_all(self, now_s: float, why: str = "end of run") -> tuple[Ledger, list[Event]]:
+        return self._rollback(list(self.active), now_s, why)
+
+    def _rollback(self, names: list[str], now_s: float, why: str) -> tuple[Ledger, list[Event]]:
+        events = []
+        for n in names:
+            o = self.active[n]
+            p = catalog.get(n)
+            events.append(
+                Event(now_s, "rolled_back", n,
+                      f"{n}: {p.format(o.value)} -> {p.format(o.backup)} ({why})",
+                      {"old": o.value, "new": o.backup, "why": why})
+            )
+        rest = {n: o for n, o in self.active.items() if n not in names}
+        return self._with(rest), events
+
+    def _with(self, active: dict[str, Override]) -> Ledger:
+        return Ledger(self.baseline, MappingProxyType(active))
