@@ -1,0 +1,60 @@
+"""Trace: what a run leaves behind, step by step, as columns.
+
+The step loop appends one row per step; the recorder (``flexsim.record``) sends these columns to
+Rerun in one go and the outcome metrics read them. Nothing here touches SUMO or Rerun.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from flexsim.catalog import ParameterSet
+from flexsim.events import Event
+from flexsim.status import VehicleStatus
+
+
+@dataclass(frozen=True)
+class Lane:
+    id: str
+    shape: tuple[tuple[float, float], ...]  # polyline in network coordinates (m)
+    width_m: float
+    kind: str = "road"  # "road", "internal" (inside a junction), "crossing", "walkingarea"
+
+
+@dataclass(frozen=True)
+class Actor:
+    """Any road user but the ego at one step: a vehicle, a person, or a static obstacle."""
+
+    id: str
+    kind: str  # "vehicle", "person", "obstacle"
+    x: float
+    y: float
+    angle_deg: float  # SUMO heading: 0 = north, clockwise
+    length_m: float
+    width_m: float
+    speed_mps: float
+
+
+@dataclass
+class Trace:
+    scenario: str
+    case: str
+    ego_id: str
+    lanes: tuple[Lane, ...] = ()
+    # one entry per step, all the same length
+    time_s: list[float] = field(default_factory=list)
+    ego_x: list[float] = field(default_factory=list)
+    ego_y: list[float] = field(default_factory=list)
+    ego_angle_deg: list[float] = field(default_factory=list)
+    ego_speed_mps: list[float] = field(default_factory=list)
+    ego_lane: list[str] = field(default_factory=list)
+    status: list[VehicleStatus] = field(default_factory=list)
+    params: list[ParameterSet] = field(default_factory=list)  # effective values
+    actors: list[tuple[Actor, ...]] = field(default_factory=list)
+    lights: list[dict[str, str]] = field(default_factory=list)  # tls id -> SUMO state string
+    events: list[Event] = field(default_factory=list)  # in time order
+    ego_length_m: float = 4.5
+    ego_width_m: float = 1.8
+
+    def __len__(self) -> int:
+        return len(self.time_s)
