@@ -109,12 +109,33 @@ def _check(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _replay_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("file", metavar="FILE.rrd", help="a recording made with `flexsim run --rrd`")
+    p.add_argument("--check", action="store_true",
+                   help="no viewer: verify the file (rerun rrd verify) and print a short summary")
+
+
+def _replay(args: argparse.Namespace) -> int:
+    from flexsim import record
+
+    if not args.check:
+        return record.open_viewer(args.file)
+    ok, message = record.verify(args.file)
+    print(f"verify: {'ok' if ok else 'FAILED'}: {message}")
+    if not ok:
+        return EXIT_FAILED
+    for line in record.summarize(args.file).lines():
+        print(line)
+    return EXIT_OK
+
+
 COMMANDS: dict[str, tuple[str, Callable[[argparse.ArgumentParser], None], Callable[[argparse.Namespace], int]]] = {
     "scenarios": ("list the scenarios and their cases", _scenarios_args, _scenarios),
     "run": ("run one scenario case headless in SUMO", _run_args, _run),
     "regress": ("run every scenario case and check its expectations", _regress_args, _regress),
     "catalog": ("print the Autoware-named parameter catalog", _catalog_args, _catalog),
     "check": ("validate AutoIR program files against the catalog", _check_args, _check),
+    "replay": ("open a recording in the Rerun viewer, or --check it headless", _replay_args, _replay),
 }
 
 

@@ -1,0 +1,668 @@
+"""Rerun recording of a run: the only module that calls ``rerun``.
+
+:func:`save_rrd` turns a finished :class:`~flexsim.sim.trace.Trace` into an ``.rrd`` file in one
+go, column by column (one ``send_columns`` per entity, never one ``log`` per step), with a default
+layout (blueprint) stored in the file. ``rerun`` is imported inside the functions, so a run without
+rerun-sdk installed still runs; only recording then fails, with a clear message.
+
+What a recording holds (timeline ``sim_time``, a duration in seconds; no wall-clock timeline):
+
+==================================  ===================================================  ========
+entity path                         what                                                 rows
+==================================  ===================================================  ========
+``world/map/<kind>``                lanes by kind (road, internal, crossing,             static
+                                    walkingarea) as strips as wide as the lane
+``world/ego``                       the ego's footprint, a pentagon pointing where it    every step
+                                    heads (LineStrips2D)
+``world/actors/<id>``               vehicles (blue pentagons), obstacles (red            while present,
+                                    rectangles), persons (orange points)                 then one empty row
+``traffic_lights/<tls>``            the SUMO state string (``rrGG``) as a state lane     on change
+``ads/ego/speed_mps``               ego speed (Scalars)                                  every step
+``ads/params/<name>``               effective value of every catalog parameter: floats   every step /
+                                    as Scalars, bools (TRUE/FALSE) and enums (LEFT, ...)  on change
+                                    as state lanes (StateChange)
+``perception/motion``               driving / stopped                                    on change
+``perception/stop_reason``          why the ego is stopped (no row value while driving)  on change
+``perception/traffic_light``        state of the next light (``red (stuck)``)            on change
+``perception/lane_index``           ego lane, 0 = rightmost (Scalars)                    every step
+``perception/distance/<what>_m``    traffic_light, obstacle, pedestrian, lead_gap,       every step
+                                    oncoming_gap (Scalars; an empty row = not perceived,
+                                    which the plot shows as a gap; an infinite oncoming
+                                    gap is "nobody coming" and also a gap)
+``validator/events``                every event as a text log line, WARN for refused,    per event
+                                    blocked and expired
+==================================  ===================================================  ========
+
+Choices: bool and enum parameters are state lanes rather than 0/1 or index plots, because a lane
+labelled ``LEFT`` reads better than "1" and the viewer shows exactly when it switched; their rows
+are logged at the first step and at every change (a state holds until the next one). Floats are
+logged every step so the plot is a true step function. An actor that leaves gets one empty row at
+the first step it is missing, which makes it vanish in the viewer; one that comes back starts
+again. Positions are SUMO's: for vehicles (the ego included) and obstacles, ``x, y`` is the middle
+of the front bumper and the footprint is drawn behind it along the heading; for persons it is the
+centre. SUMO's y axis points north; the map view is flipped (a static transform on ``world``) so
+north is up, while the logged coordinates stay SUMO's own.
+"""
+
+from __future__ import annotations
+
+import math
+import uuid
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from flexsim import catalog
+from flexsim.errors import UserError
+
+if TYPE_CHECKING:
+    from flexsim.sim.trace import Trace
+
+TIMELINE = "sim_time"
+
+# Entity paths (also read by the tests and the README).
+MAP = "world/map"
+EGO = "world/ego"
+ACTORS = "world/actors"
+LIGHTS = "traffic_lights"
+SPEED = "ads/ego/speed_mps"
+PARAMS = "ads/params"
+PERCEPTION = "perception"
+DISTANCES = "perception/distance"
+EVENTS = "validator/events"
+
+# Vehicle positions are SUMO's front-bumper positions (traci.vehicle.getPosition).
+POSITION_IS_FRONT_BUMPER = True
+
+COLORS = {
+    "ego": (0, 200, 83),
+    "vehicle": (66, 133, 244),
+    "obstacle": (229, 57, 53),
+    "person": (255, 152, 0),
+}
+MAP_COLORS = {
+    "road": (70, 70, 70),
+    "internal": (90, 90, 90),
+    "crossing": (200, 200, 200),
+    "walkingarea": (120, 110, 100),
+}
+STATE_COLORS = {  # light states, as perception names them and as SUMO letters
+    "red": (229, 57, 53),
+    "yellow": (251, 192, 45),
+    "green": (67, 160, 71),
+    "off": (120, 120, 120),
+}
+WARN_KINDS = frozenset({"refused", "blocked", "expired"})
+DISTANCE_FIELDS = ("traffic_light_m", "obstacle_m", "pedestrian_m", "lead_gap_m", "oncoming_gap_m")
+
+
+class RecordingError(UserError):
+    """The recording cannot be written (rerun-sdk missing, an unwritable path)."""
+
+
+def _rerun() -> Any:
+    try:
+        import rerun as rr
+    except ImportError as exc:  # pragma: no cover - the pinned install has it
+        raise RecordingError(
+            "recording needs rerun-sdk 0.41.0 (pip install 'rerun-sdk==0.41.0'); "
+            "run without --rrd to skip recording"
+        ) from exc
+    return rr
+
+
+# --- pure geometry and column building (no rerun) --------------------------------------------
+
+
+def footprints(
+    x: np.ndarray,
+    y: np.ndarray,
+    angle_deg: np.ndarray,
+    length_m: np.ndarray,
+    width_m: np.ndarray,
+    *,
+    nose: bool = True,
+    front_bumper: bool = POSITION_IS_FRONT_BUMPER,
+) -> np.ndarray:
+    """Closed outlines, shape (n, 6, 2): rear-left, front-left, nose, front-right, rear-right, rear-left.
+
+    ``angle_deg`` is SUMO's heading (0 = north, clockwise). Without ``nose`` the third point is the
+    middle of the front edge, so the outline is a plain rectangle.
+    """
+    a = np.radians(np.asarray(angle_deg, dtype=np.float64))
+    fx, fy = np.sin(a), np.cos(a)  # forward unit vector
+    lx, ly = -fy, fx  # left of forward
+    length = np.asarray(length_m, dtype=np.float64)
+    half_w = np.asarray(width_m, dtype=np.float64) / 2.0
+    x = np.asarray(x, dtype=np.float64)
+    y = np.asarray(y, dtype=np.float64)
+    if front_bumper:
+        front, rear = 0.0, -length
+    else:
+        front, rear = length / 2.0, -length / 2.0
+    body_front = front - (np.minimum(0.25 * length, half_w) if nose else 0.0)
+    # (along, across) of each corner, broadcast over n
+    along = np.stack(np.broadcast_arrays(rear, body_front, front, body_front, rear, rear), axis=1)
+    zero = np.zeros_like(half_w)
+    across = np.stack(np.broadcast_arrays(half_w, half_w, zero, -half_w, -half_w, half_w), axis=1)
+    px = x[:, None] + along * fx[:, None] + across * lx[:, None]
+    py = y[:, None] + along * fy[:, None] + across * ly[:, None]
+    return np.stack([px, py], axis=2)
+
+
+def to_ns(seconds: Sequence[float] | np.ndarray) -> np.ndarray:
+    """Seconds as nanosecond durations, rounded (rerun truncates floats: 4.1 s would be 4.0999...)."""
+    ns = np.rint(np.asarray(seconds, dtype=np.float64) * 1e9).astype(np.int64)
+    return ns.astype("timedelta64[ns]")
+
+
+def change_points(values: Sequence[Any]) -> list[int]:
+    """Indices where a value differs from the previous one (index 0 always included)."""
+    out = []
+    prev: Any = object()
+    for i, v in enumerate(values):
+        if i == 0 or v != prev:
+            out.append(i)
+        prev = v
+    return out
+
+
+@dataclass
+class _ActorTrack:
+    """One actor's rows: the steps it is present, its state at each, and the steps it vanishes."""
+
+    id: str
+    kind: str
+    steps: list[int] = field(default_factory=list)
+    kinds: list[str] = field(default_factory=list)
+    rows: list[tuple[float, float, float, float, float]] = field(default_factory=list)
+
+    def index_and_lengths(self, n_steps: int) -> tuple[np.ndarray, np.ndarray]:
+        """Row step indices (presence plus one empty row after each stretch) and instance counts."""
+        present = np.asarray(self.steps, dtype=np.int64)
+        after = present + 1
+        gone = np.setdiff1d(after, present)
+        gone = gone[gone < n_steps]
+        idx = np.concatenate([present, gone])
+        lengths = np.concatenate([np.ones(len(present), np.int64), np.zeros(len(gone), np.int64)])
+        order = np.argsort(idx, kind="stable")
+        return idx[order], lengths[order]
+
+
+def actor_tracks(actors_per_step: Sequence[Sequence[Any]]) -> dict[str, _ActorTrack]:
+    """Regroup per-step actor tuples by actor id (first-seen order)."""
+    tracks: dict[str, _ActorTrack] = {}
+    for i, step in enumerate(actors_per_step):
+        for a in step:
+            t = tracks.get(a.id)
+            if t is None:
+                t = tracks[a.id] = _ActorTrack(a.id, a.kind)
+            t.steps.append(i)
+            t.kinds.append(a.kind)
+            t.rows.append((a.x, a.y, a.angle_deg, a.length_m, a.width_m))
+    return tracks
+
+
+def _finite_or_none(v: float | None) -> float | None:
+    return v if v is not None and math.isfinite(v) else None
+
+
+def perception_columns(status: Sequence[Any]) -> dict[str, list[float | None]]:
+    """Distances per step from VehicleStatus snapshots; None = not perceived (or no one coming)."""
+    cols: dict[str, list[float | None]] = {k: [] for k in DISTANCE_FIELDS}
+    for s in status:
+        tl, ob, pe, le = s.traffic_light, s.obstacle, s.pedestrian, s.lead_vehicle
+        cols["traffic_light_m"].append(tl.distance_m if tl else None)
+        cols["obstacle_m"].append(ob.distance_m if ob else None)
+        cols["pedestrian_m"].append(pe.distance_m if pe else None)
+        cols["lead_gap_m"].append(le.gap_m if le else None)
+        cols["oncoming_gap_m"].append(_finite_or_none(s.oncoming_gap_m))
+    return cols
+
+
+def _light_label(tl: Any) -> str | None:
+    if tl is None:
+        return None
+    return f"{tl.state.value} (stuck)" if tl.stuck else tl.state.value
+
+
+def _sumo_state_color(state: str) -> tuple[int, int, int]:
+    """A colour for a whole SUMO state string: green if any link may go, else yellow, else red."""
+    s = state.lower()
+    if "g" in s:
+        return STATE_COLORS["green"]
+    if "y" in s or "u" in s:
+        return STATE_COLORS["yellow"]
+    if "r" in s or "s" in s:
+        return STATE_COLORS["red"]
+    return STATE_COLORS["off"]
+
+
+def _param_label(p: catalog.Param, value: Any) -> str:
+    return p.format(value)
+
+
+# --- the recorder ----------------------------------------------------------------------------
+
+
+def blueprint() -> Any:
+    """The default layout stored in every recording."""
+    import rerun.blueprint as rrb
+
+    return rrb.Blueprint(
+        rrb.Horizontal(
+            rrb.Spatial2DView(name="Map", origin="world", background=(30, 30, 30)),
+            rrb.Vertical(
+                rrb.TimeSeriesView(
+                    name="Ego speed and max_vel",
+                    contents=[SPEED, f"{PARAMS}/max_vel"],
+                ),
+                rrb.TimeSeriesView(name="Numeric parameters", origin=PARAMS),
+                rrb.StateTimelineView(
+                    name="Lights, perception, discrete parameters",
+                    contents=[f"{LIGHTS}/**", f"{PERCEPTION}/**", f"{PARAMS}/**"],
+                ),
+                rrb.TimeSeriesView(
+                    name="Perceived distances",
+                    contents=[f"{DISTANCES}/**", f"{PERCEPTION}/lane_index"],
+                ),
+                rrb.TextLogView(name="Events", origin=EVENTS),
+                row_shares=[2, 2, 3, 2, 2],
+            ),
+            column_shares=[3, 2],
+        ),
+        collapse_panels=False,
+    )
+
+
+class _Recorder:
+    """Writes one trace into one RecordingStream; every rr call of flexsim goes through here."""
+
+    def __init__(self, rr: Any, trace: Trace, path: Path, application_id: str) -> None:
+        self.rr = rr
+        self.trace = trace
+        self.n = len(trace)
+        self.times = np.asarray(trace.time_s, dtype=np.float64)
+        self.rec = rr.RecordingStream(application_id, recording_id=uuid.uuid4())
+        self.rec.set_log_time_enabled(False)  # content must not depend on the wall clock
+        self.rec.set_log_tick_enabled(False)
+        self.rec.save(path, default_blueprint=blueprint())
+        self.rec.send_recording_name(f"{trace.scenario}/{trace.case}")
+        self.rec.send_property(
+            "flexsim",
+            rr.AnyValues(
+                scenario=trace.scenario, case=trace.case, ego_id=trace.ego_id, steps=self.n
+            ),
+        )
+
+    # helpers
+
+    def _time(self, idx: np.ndarray | None = None) -> Any:
+        t = self.times if idx is None else self.times[idx]
+        return self.rr.TimeColumn(TIMELINE, duration=to_ns(t))
+
+    def _send(self, path: str, idx: np.ndarray | None, columns: Any) -> None:
+        self.rec.send_columns(path, indexes=[self._time(idx)], columns=columns)
+
+    def _scalars(self, path: str, values: Sequence[float | None], name: str) -> None:
+        """A scalar series with gaps: a None becomes an empty row."""
+        rr = self.rr
+        lengths = np.fromiter((v is not None for v in values), dtype=np.int64, count=len(values))
+        data = np.asarray([v for v in values if v is not None], dtype=np.float64)
+        self.rec.log(path, rr.SeriesLines(names=[name]), static=True)
+        self._send(path, None, rr.Scalars.columns(scalars=data).partition(lengths))
+
+    def _states(
+        self,
+        path: str,
+        labels: Sequence[str | None],
+        palette: dict[str, tuple[int, int, int]] | None = None,
+    ) -> None:
+        """A state lane: rows at the first step and at every change; None = no state (a gap)."""
+        rr = self.rr
+        idx = np.asarray(change_points(labels), dtype=np.int64)
+        if len(idx) == 0:
+            return
+        at = [labels[i] for i in idx]
+        lengths = np.asarray([s is not None for s in at], dtype=np.int64)
+        if palette:
+            values = list(palette)
+            self.rec.log(
+                path,
+                rr.StateConfiguration(values=values, colors=[palette[v] for v in values]),
+                static=True,
+            )
+        self._send(
+            path, idx, rr.StateChange.columns(state=[s for s in at if s is not None]).partition(lengths)
+        )
+
+    # the parts of a recording
+
+    def map(self) -> None:
+        rr = self.rr
+        by_kind: dict[str, list[Any]] = {}
+        for lane in self.trace.lanes:
+            if len(lane.shape) >= 2:
+                by_kind.setdefault(lane.kind, []).append(lane)
+        # SUMO's y points north, the 2D view's down: flip the view, not the data.
+        self.rec.log("world", rr.Transform3D(scale=[1.0, -1.0, 1.0]), static=True)
+        for order, kind in enumerate(("walkingarea", "road", "internal", "crossing")):
+            lanes = by_kind.pop(kind, [])
+            if lanes:
+                self._map_layer(kind, lanes, float(order))
+        for kind, lanes in by_kind.items():  # any kind added later
+            self._map_layer(kind, lanes, 4.0)
+
+    def _map_layer(self, kind: str, lanes: list[Any], order: float) -> None:
+        rr = self.rr
+        self.rec.log(
+            f"{MAP}/{rr.escape_entity_path_part(kind)}",
+            rr.LineStrips2D(
+                [np.asarray(lane.shape, dtype=np.float64) for lane in lanes],
+                # a little narrower than the lane, so lane boundaries show as dark lines
+                radii=[0.45 * lane.width_m for lane in lanes],
+                colors=MAP_COLORS.get(kind, (100, 100, 100)),
+                labels=[lane.id for lane in lanes],
+                show_labels=False,
+                draw_order=order,
+            ),
+            static=True,
+        )
+
+    def ego(self) -> None:
+        rr, t = self.rr, self.trace
+        n = self.n
+        strips = footprints(
+            np.asarray(t.ego_x), np.asarray(t.ego_y), np.asarray(t.ego_angle_deg),
+            np.full(n, t.ego_length_m), np.full(n, t.ego_width_m),
+        )
+        self._send(
+            EGO,
+            None,
+            rr.LineStrips2D.columns(
+                strips=strips,
+                radii=np.full(n, 0.15),
+                colors=np.tile(np.asarray(COLORS["ego"], np.uint8), (n, 1)),
+                labels=[t.ego_id] * n,
+                draw_order=np.full(n, 40.0),
+            ),
+        )
+        self._scalars(SPEED, t.ego_speed_mps, "ego speed [m/s]")
+
+    def actors(self) -> int:
+        rr = self.rr
+        tracks = actor_tracks(self.trace.actors)
+        for tr in tracks.values():
+            idx, lengths = tr.index_and_lengths(self.n)
+            rows = np.asarray(tr.rows, dtype=np.float64).reshape(-1, 5)
+            k = len(rows)
+            colors = np.asarray([COLORS.get(kind, COLORS["vehicle"]) for kind in tr.kinds], np.uint8)
+            labels = [tr.id] * k
+            path = f"{ACTORS}/{rr.escape_entity_path_part(tr.id)}"
+            if tr.kind == "person":
+                cols = rr.Points2D.columns(
+                    positions=rows[:, :2],
+                    radii=np.maximum(rows[:, 4] / 2.0, 0.3),
+                    colors=colors,
+                    labels=labels,
+                    draw_order=np.full(k, 35.0),
+                )
+            else:
+                strips = footprints(
+                    rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 3], rows[:, 4],
+                    nose=tr.kind != "obstacle",
+                )
+                cols = rr.LineStrips2D.columns(
+                    strips=strips,
+                    radii=np.full(k, 0.12),
+                    colors=colors,
+                    labels=labels,
+                    draw_order=np.full(k, 30.0),
+                )
+            self._send(path, idx, cols.partition(lengths))
+        return len(tracks)
+
+    def lights(self) -> None:
+        tls_ids = sorted({tls for step in self.trace.lights for tls in step})
+        for tls in tls_ids:
+            states = [step.get(tls) for step in self.trace.lights]
+            palette = {s: _sumo_state_color(s) for s in dict.fromkeys(s for s in states if s)}
+            self._states(f"{LIGHTS}/{self.rr.escape_entity_path_part(tls)}", states, palette)
+
+    def params(self) -> None:
+        sets = self.trace.params
+        for p in catalog.PARAMS:
+            path = f"{PARAMS}/{self.rr.escape_entity_path_part(p.name)}"
+            values = [s[p.name] for s in sets]
+            if p.kind == "float":
+                unit = "" if p.unit == "-" else f" [{p.unit}]"
+                self._scalars(path, [float(v) for v in values], f"{p.name}{unit}")
+            else:
+                choices = ("TRUE", "FALSE") if p.kind == "bool" else p.choices
+                palette = dict(zip(choices, _PALETTE, strict=False))
+                self._states(path, [_param_label(p, v) for v in values], palette)
+
+    def perception(self) -> None:
+        status = self.trace.status
+        self._states(
+            f"{PERCEPTION}/motion",
+            [s.motion.value for s in status],
+            {"driving": STATE_COLORS["green"], "stopped": STATE_COLORS["red"]},
+        )
+        self._states(
+            f"{PERCEPTION}/stop_reason",
+            [s.stop_reason.value if s.stop_reason is not None else None for s in status],
+        )
+        light_palette = {}
+        for st, color in STATE_COLORS.items():
+            light_palette[st] = color
+            light_palette[f"{st} (stuck)"] = color
+        self._states(
+            f"{PERCEPTION}/traffic_light", [_light_label(s.traffic_light) for s in status], light_palette
+        )
+        self._scalars(f"{PERCEPTION}/lane_index", [float(s.lane_index) for s in status], "lane index")
+        for name, values in perception_columns(status).items():
+            self._scalars(f"{DISTANCES}/{name}", values, name)
+
+    def events(self) -> None:
+        rr = self.rr
+        evs = self.trace.events
+        if not evs:
+            return
+        self.rec.send_columns(
+            EVENTS,
+            indexes=[rr.TimeColumn(TIMELINE, duration=to_ns([e.time_s for e in evs]))],
+            columns=rr.TextLog.columns(
+                text=[event_text(e) for e in evs],
+                level=["WARN" if e.kind in WARN_KINDS else "INFO" for e in evs],
+            ),
+        )
+
+    def close(self) -> None:
+        self.rec.flush()
+        self.rec.disconnect()
+
+
+# Distinct colours for the choices of bool and enum parameters (TRUE first, then FALSE; NONE first).
+_PALETTE = (
+    (67, 160, 71),
+    (229, 57, 53),
+    (66, 133, 244),
+    (251, 192, 45),
+    (142, 36, 170),
+)
+
+
+def event_text(e: Any) -> str:
+    """The text log line of one event: ``applied: max_vel: 13.89 m/s -> 8 m/s ...``."""
+    if e.text:
+        return f"{e.kind}: {e.text}"
+    return f"{e.kind}: {e.param}" if e.param else e.kind
+
+
+def _check_trace(trace: Trace) -> None:
+    n = len(trace)
+    lengths = {
+        "ego_x": len(trace.ego_x),
+        "ego_y": len(trace.ego_y),
+        "ego_angle_deg": len(trace.ego_angle_deg),
+        "ego_speed_mps": len(trace.ego_speed_mps),
+        "status": len(trace.status),
+        "params": len(trace.params),
+        "actors": len(trace.actors),
+        "lights": len(trace.lights),
+    }
+    bad = {k: v for k, v in lengths.items() if v != n}
+    if bad:  # a bug in the step loop, not user input
+        raise ValueError(f"trace columns must all have {n} rows (time_s), got {bad}")
+
+
+def save_rrd(trace: Trace, path: str | Path, *, application_id: str = "flexsim") -> Path:
+    """Record ``trace`` into the ``.rrd`` file ``path`` (overwritten) and return the path.
+
+    Everything goes out as columns at the end of the run, one ``send_columns`` per entity; the
+    default layout (:func:`blueprint`) is stored in the file.
+    """
+    rr = _rerun()
+    _check_trace(trace)
+    path = Path(path)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise RecordingError(f"cannot create the folder of {str(path)!r}: {exc}") from exc
+    rec = _Recorder(rr, trace, path, application_id)
+    try:
+        rec.map()
+        if len(trace):
+            rec.ego()
+            rec.actors()
+            rec.lights()
+            rec.params()
+            rec.perception()
+        rec.events()
+    finally:
+        rec.close()
+    return path
+
+
+# --- reading back (for `flexsim replay --check` and the tests) -------------------------------
+
+
+@dataclass(frozen=True)
+class RrdSummary:
+    path: Path
+    application_id: str
+    recording_id: str
+    entities: tuple[str, ...]  # entity paths of the recording (properties excluded)
+    static_entities: tuple[str, ...]
+    chunks: int
+    time_range_s: tuple[float, float] | None  # on sim_time
+    time_points: int  # distinct sim_time values
+    has_blueprint: bool
+
+    def lines(self) -> list[str]:
+        t = (
+            f"{self.time_range_s[0]:.2f} .. {self.time_range_s[1]:.2f} s"
+            if self.time_range_s
+            else "none"
+        )
+        actors = sum(1 for e in self.entities if e.startswith(f"/{ACTORS}/"))
+        params = sum(1 for e in self.entities if e.startswith(f"/{PARAMS}/"))
+        return [
+            f"{self.path}: application {self.application_id}, recording {self.recording_id}",
+            f"  entities: {len(self.entities)} ({actors} actors, {params} parameters, "
+            f"{len(self.static_entities)} static)",
+            f"  {TIMELINE}: {t}, {self.time_points} time points",
+            f"  chunks: {self.chunks}; default layout stored: {'yes' if self.has_blueprint else 'no'}",
+        ]
+
+
+def read_chunks(path: str | Path) -> list[Any]:
+    """Every chunk of the (first) recording store of an ``.rrd`` file."""
+    _rerun()
+    from rerun.chunk import RrdReader
+
+    return list(RrdReader(str(path)).stream().to_chunks())
+
+
+def summarize(path: str | Path) -> RrdSummary:
+    """Entities, sim_time range, chunk count of an ``.rrd`` file (pyarrow only, no viewer)."""
+    _rerun()
+    from rerun.chunk import RrdReader
+
+    reader = RrdReader(str(path))
+    recs = reader.recordings()
+    if not recs:
+        raise RecordingError(f"{path}: no recording in this file")
+    chunks = list(reader.stream(store=recs[0]).to_chunks())
+    entities: dict[str, None] = {}
+    static: dict[str, None] = {}
+    times: set[int] = set()
+    for ch in chunks:
+        if ch.entity_path.startswith("/__"):
+            continue
+        entities[ch.entity_path] = None
+        if ch.is_static:
+            static[ch.entity_path] = None
+        if TIMELINE in ch.timeline_names:
+            col = ch.to_record_batch().column(TIMELINE)
+            times.update(col.cast("int64").to_pylist())
+    rng = (min(times) / 1e9, max(times) / 1e9) if times else None
+    return RrdSummary(
+        path=Path(path),
+        application_id=recs[0].application_id,
+        recording_id=recs[0].recording_id,
+        entities=tuple(sorted(entities)),
+        static_entities=tuple(sorted(static)),
+        chunks=len(chunks),
+        time_range_s=rng,
+        time_points=len(times),
+        has_blueprint=bool(reader.blueprints()),
+    )
+
+
+def rerun_executable() -> str:
+    """The ``rerun`` CLI of this environment (next to the Python running us, else on PATH)."""
+    import shutil
+    import sys
+
+    beside = Path(sys.executable).parent / "rerun"
+    if beside.exists():
+        return str(beside)
+    found = shutil.which("rerun")
+    if not found:
+        raise RecordingError("the `rerun` command is not installed (pip install 'rerun-sdk==0.41.0')")
+    return found
+
+
+def _existing(path: str | Path) -> Path:
+    p = Path(path)
+    if not p.is_file():
+        raise RecordingError(f"no such recording: {str(p)!r} (record one with `flexsim run ... --rrd FILE.rrd`)")
+    return p
+
+
+def verify(path: str | Path) -> tuple[bool, str]:
+    """``rerun rrd verify FILE``: (ok, the tool's last message line)."""
+    import subprocess
+
+    p = _existing(path)
+    proc = subprocess.run(
+        [rerun_executable(), "rrd", "verify", str(p)],
+        capture_output=True, text=True, timeout=120, check=False,
+    )
+    text = (proc.stdout + "\n" + proc.stderr).strip().splitlines()
+    # skip the first-run analytics banner; keep the verdict or the error
+    useful = [ln.strip() for ln in text if "verified" in ln or "rror" in ln]
+    return proc.returncode == 0, (useful[-1] if useful else (text[-1].strip() if text else ""))
+
+
+def open_viewer(path: str | Path) -> int:
+    """Open the native Rerun viewer on a recording; returns when the viewer is closed."""
+    import subprocess
+
+    p = _existing(path)
+    return subprocess.call([rerun_executable(), str(p)])
