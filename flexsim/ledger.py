@@ -75,6 +75,12 @@ class Ledger:
             return self, []
         return self._rollback(done, now_s, "timer ended")
 
+    def release(self, name: str, now_s: float, why: str) -> tuple[Ledger, list[Event]]:
+        """Roll back one override early (a one-shot request that has been carried out)."""
+        if name not in self.active:
+            return self, []
+        return self._rollback([name], now_s, why)
+
     def restore_all(self, now_s: float, why: str = "end of run") -> tuple[Ledger, list[Event]]:
         return self._rollback(list(self.active), now_s, why)
 

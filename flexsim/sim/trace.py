@@ -53,6 +53,8 @@ class Trace:
     actors: list[tuple[Actor, ...]] = field(default_factory=list)
     lights: list[dict[str, str]] = field(default_factory=list)  # tls id -> SUMO state string
     events: list[Event] = field(default_factory=list)  # in time order
+    ego_on_opposite: list[bool] = field(default_factory=list)  # overtaking on the opposite lane
+    constraints: list[str] = field(default_factory=list)  # what limited the ego's speed
     ego_length_m: float = 4.5
     ego_width_m: float = 1.8
 

@@ -1,0 +1,26 @@
+"""Actuation: hand the planner's command to SUMO (the only libsumo writes of the step loop)."""
+
+from __future__ import annotations
+
+from types import ModuleType
+
+from flexsim.sim.perception import Percept
+from flexsim.sim.planner import Command
+
+LANE_REQUEST_S = 1.0  # renewed every step while wanted, so it lapses within a second once not
+
+
+def actuate(traci: ModuleType, ego: str, cmd: Command, prev: Command | None, p: Percept) -> None:
+    v = traci.vehicle
+    if prev is None or cmd.speed_mode != prev.speed_mode:
+        v.setSpeedMode(ego, cmd.speed_mode)
+    if prev is None or cmd.lane_change_mode != prev.lane_change_mode:
+        v.setLaneChangeMode(ego, cmd.lane_change_mode)
+    if prev is None or cmd.allow_opposite != prev.allow_opposite:
+        # SUMO's own overtaking through the opposite lane checks the oncoming gap once more
+        v.setParameter(ego, "laneChangeModel.lcOpposite", "1" if cmd.allow_opposite else "0")
+    v.setSpeed(ego, cmd.speed_mps)
+    if cmd.target_rank is not None and cmd.target_rank < len(p.rank_to_index):
+        target = p.rank_to_index[cmd.target_rank]
+        if target != p.sumo_lane_index:
+            v.changeLane(ego, target, LANE_REQUEST_S)

@@ -1,0 +1,235 @@
+"""The step loop: one run of one scenario case, from SUMO start to a typed end.
+
+Each step, in this fixed order (../shared/design/architecture.md):
+
+1. perceive: read SUMO into a VehicleStatus (and a Percept for the planner);
+2. submit: programs due at this time become pending (or, unvalidated, are applied at once);
+3. validate: pending actions are matched against their rules and activated when safe;
+4. expire: overrides whose timer has ended are rolled back;
+5. plan: the planner acts on the *effective* parameters;
+6. actuate and advance SUMO by one step;
+7. record: append the step to the trace.
+
+Simulation time is the only clock. Whatever happens (an error included), every parameter is
+restored to its pre-run value at the end, and the result says so.
+"""
+
+from __future__ import annotations
+
+import time
+import traceback
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from enum import Enum
+from pathlib import Path
+from typing import Any
+
+from flexsim.catalog import ParameterSet, Value
+from flexsim.events import Event
+from flexsim.ledger import Ledger
+from flexsim.sim import perception
+from flexsim.sim.actuate import actuate
+from flexsim.sim.planner import Command, Memory, plan
+from flexsim.sim.scenario import Case, Scenario, Submission
+from flexsim.sim.session import STEP_S, Session
+from flexsim.sim.trace import Trace
+from flexsim.status import VehicleStatus
+
+
+class Termination(str, Enum):
+    COMPLETED = "COMPLETED"  # the ego reached the end of its route
+    TIME_LIMIT = "TIME_LIMIT"  # the duration ran out
+    COLLISION = "COLLISION"  # the ego collided
+    TELEPORTED = "TELEPORTED"  # SUMO teleported a vehicle (a jam it could not resolve)
+    ERROR = "ERROR"  # the run failed; parameters were restored all the same
+
+
+# Called every step after perception; returns programs to submit now (the interactive mode and
+# tests use it). It may raise: the run then ends with ERROR and still restores every parameter.
+StepHook = Callable[[VehicleStatus], Sequence[Submission]]
+
+
+@dataclass
+class RunResult:
+    scenario: str
+    case: str
+    seed: int
+    net_file: Path
+    ego: str
+    termination: Termination = Termination.TIME_LIMIT
+    steps: int = 0
+    wall_s: float = 0.0  # the step loop alone
+    trace: Trace | None = None
+    events: list[Event] = field(default_factory=list)
+    collisions: list[dict[str, Any]] = field(default_factory=list)
+    teleports: list[dict[str, Any]] = field(default_factory=list)
+    red_light_runs: list[dict[str, Any]] = field(default_factory=list)
+    params_start: dict[str, Value] = field(default_factory=dict)
+    params_end: dict[str, Value] = field(default_factory=dict)
+    error: str | None = None
+
+    @property
+    def params_restored(self) -> bool:
+        return self.params_start == self.params_end
+
+
+def run(
+    scenario: Scenario,
+    case: Case,
+    *,
+    submissions: Sequence[Submission] = (),
+    duration_s: float | None = None,
+    seed: int | None = None,
+    params: dict[str, Value] | None = None,
+    validator: Any = None,
+    on_step: StepHook | None = None,
+    fcd: Path | None = None,
+    collision_file: Path | None = None,
+) -> RunResult:
+    """Run ``case`` of ``scenario`` headless and return everything it produced.
+
+    ``submissions`` come on top of the case's own. ``validator`` (a
+    :class:`flexsim.validate.Validator`) gates every program; ``None`` applies programs at their
+    submission time without validation (the rule-base sweeps need exactly that).
+    """
+    seed = scenario.seed if seed is None else seed
+    duration = duration_s or case.duration_s or scenario.duration_s
+    net = scenario.net(case.variant)
+    baseline = ParameterSet({**case.params, **(params or {})})
+    result = RunResult(scenario.name, case.name, seed, net, scenario.ego, params_start=baseline.as_dict())
+    trace = Trace(scenario.name, case.name, scenario.ego)
+    result.trace = trace
+    pending = sorted([*case.submissions, *submissions], key=lambda s: s.at_s)
+    ledger = Ledger(baseline)
+    extra: list[str] = []
+    if fcd:
+        extra += ["--fcd-output", str(fcd), "--fcd-output.geo", "false"]
+    if collision_file:
+        extra += ["--collision-output", str(collision_file)]
+    now = 0.0
+
+    def emit(events: Sequence[Event]) -> None:
+        trace.events.extend(events)
+
+    t0 = time.perf_counter()
+    try:
+        with Session(net, scenario.routes, seed=seed, extra=extra) as traci:
+            road = perception.read_road(traci, net)
+            trace.lanes = road.lanes
+            ego = scenario.ego
+            for _ in range(50):  # the ego enters the network during the first step(s)
+                traci.simulationStep()
+                if ego in traci.vehicle.getIDList():
+                    break
+            else:
+                raise RuntimeError(f"the ego {ego!r} never entered the network")
+            trace.ego_length_m = traci.vehicle.getLength(ego)
+            trace.ego_width_m = traci.vehicle.getWidth(ego)
+            prev: Command | None = None
+            mem = Memory()
+            stopped_since: float | None = None
+            last_light: tuple[str, int, str, float] | None = None
+            last_edge = ""
+            end_time = duration
+            while True:
+                now = traci.simulation.getTime()
+                if now >= end_time - 1e-9:
+                    result.termination = Termination.TIME_LIMIT
+                    break
+                if ego not in traci.vehicle.getIDList():
+                    result.termination = Termination.COMPLETED
+                    break
+                # 1. perceive
+                percept, actors = perception.perceive(traci, ego, road, now, stopped_since)
+                status = percept.status
+                if status.speed_mps < perception.STOPPED_BELOW_MPS:
+                    stopped_since = now if stopped_since is None else stopped_since
+                else:
+                    stopped_since = None
+                # 2. submit what is due
+                due = [s for s in pending if s.at_s <= now + 1e-9]
+                pending = [s for s in pending if s.at_s > now + 1e-9]
+                if on_step is not None:
+                    due += list(on_step(status))
+                for sub in due:
+                    emit([Event(now, "received", None, f"{sub.source}: " + "; ".join(a.describe() for a in sub.program),
+                                {"source": sub.source})])
+                    if validator is None:
+                        for action in sub.program:
+                            ledger, evs = ledger.apply(action, now)
+                            emit(evs)
+                    else:
+                        validator, evs = validator.submit(sub.program, now, source=sub.source)
+                        emit(evs)
+                # 3. validate
+                if validator is not None:
+                    validator, ledger, evs = validator.step(status, ledger)
+                    emit(evs)
+                # 4. expire
+                ledger, evs = ledger.expire(now)
+                emit(evs)
+                # 5. plan
+                params = ledger.effective
+                cmd, mem = plan(percept, params, mem)
+                if cmd.request_done:
+                    ledger, evs = ledger.release("lane_change.request", now, "lane change done")
+                    emit(evs)
+                # 6. actuate, step
+                actuate(traci, ego, cmd, prev, percept)
+                prev = cmd
+                # red-light runs: SUMO does not report them; read the link state as the ego
+                # enters the junction (../shared/notes/sumo.md)
+                tls = status.traffic_light
+                if tls is not None and percept.edge and not percept.edge.startswith(":"):
+                    last_light = (percept.edge, 0, tls.state.value, tls.distance_m)
+                if percept.edge.startswith(":") and not last_edge.startswith(":") and last_light:
+                    if last_light[0] == last_edge and last_light[2] == "red" and last_light[3] < 15:
+                        result.red_light_runs.append({"time_s": now, "from_edge": last_edge})
+                last_edge = percept.edge
+                # 7. record (before stepping: the row shows what the planner saw and did)
+                x, y = traci.vehicle.getPosition(ego)
+                trace.time_s.append(now)
+                trace.ego_x.append(x)
+                trace.ego_y.append(y)
+                trace.ego_angle_deg.append(traci.vehicle.getAngle(ego))
+                trace.ego_speed_mps.append(status.speed_mps)
+                trace.ego_lane.append(traci.vehicle.getLaneID(ego))
+                trace.status.append(status)
+                trace.params.append(params)
+                trace.actors.append(actors)
+                trace.lights.append({t: traci.trafficlight.getRedYellowGreenState(t) for t in traci.trafficlight.getIDList()})
+                trace.constraints.append(cmd.constraint)
+                trace.ego_on_opposite.append(percept.on_opposite)
+                traci.simulationStep()
+                result.steps += 1
+                for c in traci.simulation.getCollisions():
+                    result.collisions.append({
+                        "time_s": traci.simulation.getTime(), "collider": c.collider, "victim": c.victim,
+                        "type": c.type, "lane": c.lane, "pos": c.pos,
+                        "speed_collider": c.colliderSpeed, "speed_victim": c.victimSpeed,
+                    })
+                for vid in traci.simulation.getStartingTeleportIDList():
+                    result.teleports.append({"time_s": traci.simulation.getTime(), "vehicle": vid})
+                if any(ego in (c["collider"], c["victim"]) for c in result.collisions):
+                    result.termination = Termination.COLLISION
+                    break
+                if result.teleports:
+                    result.termination = Termination.TELEPORTED
+                    break
+    except Exception as exc:  # a bug or a SUMO failure: keep the reason, restore, report
+        result.termination = Termination.ERROR
+        result.error = f"{type(exc).__name__}: {exc}"
+        result.events.append(Event(now, "restored", None, "run failed: " + result.error,
+                                   {"traceback": traceback.format_exc()}))
+    finally:
+        ledger, evs = ledger.restore_all(now)
+        emit(evs)
+        result.params_end = ledger.effective.as_dict()
+        ok = result.params_end == result.params_start
+        emit([Event(now, "restored", None,
+                    "every parameter is back to its pre-run value" if ok else "PARAMETERS NOT RESTORED",
+                    {"restored": ok})])
+        result.wall_s = time.perf_counter() - t0
+        result.events = sorted([*trace.events, *result.events], key=lambda e: e.time_s)
+        trace.events = list(result.events)
+    return result

@@ -1,0 +1,299 @@
+"""Outcome metrics of a run, and the expectations of a case checked against them.
+
+A metric is a pure function of the finished run (its trace, events, collisions) returning a
+:class:`Measure`: a value, its unit and, where it has one, the simulation time it refers to.
+Expectations in a manifest name a metric and a comparison; every check reports expected value,
+actual value and unit. The rule-base sweeps read the same metrics.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+from flexsim.catalog import suggest
+from flexsim.errors import UserError
+from flexsim.sim.scenario import Expectation
+from flexsim.status import Motion
+
+
+@dataclass(frozen=True)
+class Measure:
+    value: Any
+    unit: str = "-"
+    time_s: float | None = None
+
+
+@dataclass(frozen=True)
+class Check:
+    metric: str
+    expected: str
+    actual: Any
+    unit: str
+    time_s: float | None
+    passed: bool
+    why: str = ""
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"metric": self.metric, "expected": self.expected, "actual": self.actual, "unit": self.unit,
+                "time_s": self.time_s, "passed": self.passed, "why": self.why}
+
+
+Metric = Callable[..., Measure]
+METRICS: dict[str, Metric] = {}
+
+
+def metric(fn: Metric) -> Metric:
+    METRICS[fn.__name__] = fn
+    return fn
+
+
+def _steps(result):
+    t = result.trace
+    return zip(t.time_s, t.status, t.ego_lane, t.params, strict=True)
+
+
+@metric
+def collisions(result) -> Measure:
+    """Collisions SUMO detected that involve the ego (or any, with ``any: true``)."""
+    ego = result.ego
+    n = [c for c in result.collisions if ego in (c["collider"], c["victim"])]
+    return Measure(len(n), "count", n[0]["time_s"] if n else None)
+
+
+@metric
+def teleports(result) -> Measure:
+    return Measure(len(result.teleports), "count")
+
+
+@metric
+def red_light_runs(result) -> Measure:
+    runs = result.red_light_runs
+    return Measure(len(runs), "count", runs[0]["time_s"] if runs else None)
+
+
+@metric
+def reached_edge(result, edge: str) -> Measure:
+    """Whether the ego was ever on ``edge`` (or left the network after it, route completed)."""
+    for t, lane in zip(result.trace.time_s, result.trace.ego_lane, strict=True):
+        if lane.rsplit("_", 1)[0] == edge:
+            return Measure(True, "bool", t)
+    return Measure(False, "bool")
+
+
+@metric
+def stop_gap_m(result, to: str) -> Measure:
+    """The ego's gap to ``to`` (pedestrian, obstacle, light) when it first came to a stop for it."""
+    for t, s, _lane, _p in _steps(result):
+        if s.motion is not Motion.STOPPED:
+            continue
+        if to == "pedestrian" and s.pedestrian is not None:
+            return Measure(round(s.pedestrian.distance_m, 3), "m", t)
+        if to == "obstacle" and s.obstacle is not None:
+            return Measure(round(s.obstacle.distance_m, 3), "m", t)
+        if to == "light" and s.traffic_light is not None:
+            return Measure(round(s.traffic_light.distance_m, 3), "m", t)
+    return Measure(None, "m")
+
+
+@metric
+def min_gap_m(result, to: str) -> Measure:
+    """The smallest gap to ``to`` (pedestrian, obstacle, lead) over the run."""
+    best, when = math.inf, None
+    for t, s, _lane, _p in _steps(result):
+        obj = {"pedestrian": s.pedestrian, "obstacle": s.obstacle, "lead": s.lead_vehicle}[to]
+        if obj is None:
+            continue
+        gap = obj.gap_m if to == "lead" else obj.distance_m
+        if gap < best:
+            best, when = gap, t
+    return Measure(None if when is None else round(best, 3), "m", when)
+
+
+@metric
+def stopped_at_end(result) -> Measure:
+    s = result.trace.status[-1]
+    return Measure(s.motion is Motion.STOPPED, "bool", s.time_s)
+
+
+@metric
+def max_speed_mps(result, after_s: float = 0.0, until_s: float = math.inf) -> Measure:
+    best, when = 0.0, None
+    for t, v in zip(result.trace.time_s, result.trace.ego_speed_mps, strict=True):
+        if after_s <= t <= until_s and v > best:
+            best, when = v, t
+    return Measure(round(best, 3), "m/s", when)
+
+
+@metric
+def hardest_decel_mps2(result) -> Measure:
+    """The largest speed drop per second between two steps (positive)."""
+    t, v = result.trace.time_s, result.trace.ego_speed_mps
+    best, when = 0.0, None
+    for i in range(1, len(v)):
+        d = (v[i - 1] - v[i]) / (t[i] - t[i - 1])
+        if d > best:
+            best, when = d, t[i]
+    return Measure(round(best, 3), "m/s^2", when)
+
+
+@metric
+def lane_changes(result) -> Measure:
+    """How often the ego's lane rank changed on its own road (not counting the opposite lane)."""
+    n, prev, first = 0, None, None
+    for t, s, lane, _p in _steps(result):
+        if lane.startswith(":"):
+            continue
+        if prev is not None and s.lane_index != prev:
+            n += 1
+            first = first or t
+        prev = s.lane_index
+    return Measure(n, "count", first)
+
+
+def _window(result, param: str | None) -> tuple[float, float]:
+    """From the first activation of ``param`` to its rollback (the whole run without one)."""
+    start, end = 0.0, result.trace.time_s[-1]
+    if param is None:
+        return start, end
+    applied = [e for e in result.events if e.kind == "applied" and e.param == param]
+    if not applied:
+        return math.inf, math.inf
+    start = applied[0].time_s
+    rolled = [e for e in result.events if e.kind == "rolled_back" and e.param == param and e.time_s >= start]
+    return start, (rolled[-1].time_s if rolled else end)
+
+
+def _lane_is(s, lane: str) -> bool:
+    return (s.is_leftmost if lane == "leftmost" else s.is_rightmost) if lane in ("leftmost", "rightmost") else False
+
+
+@metric
+def reached_lane_after_s(result, lane: str, param: str | None = None) -> Measure:
+    """Seconds from the activation of ``param`` until the ego is in the ``lane`` (leftmost/rightmost)."""
+    start, end = _window(result, param)
+    for t, s, ln, _p in _steps(result):
+        if start <= t <= end and not ln.startswith(":") and _lane_is(s, lane):
+            return Measure(round(t - start, 2), "s", t)
+    return Measure(None, "s")
+
+
+@metric
+def lane_fraction(result, lane: str, param: str | None = None) -> Measure:
+    """Share of the time in ``lane``, from first reaching it until the override of ``param`` ends."""
+    start, end = _window(result, param)
+    inside = total = 0
+    reached = False
+    for t, s, ln, _p in _steps(result):
+        if not start <= t <= end or ln.startswith(":"):
+            continue
+        reached = reached or _lane_is(s, lane)
+        if reached:
+            total += 1
+            inside += _lane_is(s, lane)
+    return Measure(round(inside / total, 4) if total else None, "fraction", start if total else None)
+
+
+@metric
+def passed_obstacle(result) -> Measure:
+    """Whether the ego got past the static obstacle it had perceived (bypass done and back)."""
+    seen = bypassed = False
+    for t, s, opposite in zip(result.trace.time_s, result.trace.status, result.trace.ego_on_opposite, strict=True):
+        seen = seen or s.obstacle is not None
+        bypassed = bypassed or (seen and opposite)
+        if bypassed and not opposite:
+            return Measure(True, "bool", t)
+    return Measure(False, "bool")
+
+
+@metric
+def wait_before_bypass_s(result) -> Measure:
+    """How long the ego stood behind the obstacle before it left its lane to pass it."""
+    t_list, status = result.trace.time_s, result.trace.status
+    for i in range(1, len(status)):
+        if status[i - 1].obstacle is not None and status[i].obstacle is None:
+            return Measure(round(status[i - 1].stopped_for_s, 2), "s", t_list[i])
+    return Measure(None, "s")
+
+
+@metric
+def min_oncoming_gap_m(result, after_s: float = 0.0) -> Measure:
+    best, when = math.inf, None
+    for t, s, _ln, _p in _steps(result):
+        if t >= after_s and s.oncoming_gap_m is not None and s.oncoming_gap_m < best:
+            best, when = s.oncoming_gap_m, t
+    return Measure(None if when is None else round(best, 2), "m", when)
+
+
+@metric
+def event_time_s(result, kind: str, param: str | None = None) -> Measure:
+    """Simulation time of the first event of ``kind`` (for ``param``)."""
+    for e in result.events:
+        if e.kind == kind and (param is None or e.param == param):
+            return Measure(round(e.time_s, 2), "s", e.time_s)
+    return Measure(None, "s")
+
+
+@metric
+def event_count(result, kind: str, param: str | None = None) -> Measure:
+    n = [e for e in result.events if e.kind == kind and (param is None or e.param == param)]
+    return Measure(len(n), "count", n[0].time_s if n else None)
+
+
+@metric
+def param_at_end(result, param: str) -> Measure:
+    return Measure(result.params_end.get(param), "-", result.trace.time_s[-1] if result.trace.time_s else None)
+
+
+@metric
+def params_restored(result) -> Measure:
+    return Measure(result.params_restored, "bool")
+
+
+@metric
+def follow_gap_m(result, at_s: float) -> Measure:
+    """Gap to the lead vehicle at time ``at_s``."""
+    for t, s, _ln, _p in _steps(result):
+        if t >= at_s and s.lead_vehicle is not None:
+            return Measure(round(s.lead_vehicle.gap_m, 2), "m", t)
+    return Measure(None, "m")
+
+
+def measure(result, name: str, args: dict[str, Any]) -> Measure:
+    if name not in METRICS:
+        raise UserError(f"unknown metric {name!r}{suggest(name, METRICS)}; metrics: {', '.join(sorted(METRICS))}")
+    try:
+        return METRICS[name](result, **args)
+    except TypeError as exc:
+        raise UserError(f"metric {name!r}: bad arguments {args!r}: {exc}") from None
+
+
+def check(result, e: Expectation) -> Check:
+    m = measure(result, e.metric, e.args)
+    v = m.value
+    label = e.metric + ("(" + ", ".join(f"{k}={a}" for k, a in e.args.items()) + ")" if e.args else "")
+    if not result.trace.time_s:
+        return Check(label, "a run with steps", None, m.unit, None, False, e.why)
+    if e.equals is not None:
+        return Check(label, f"= {e.equals}", v, m.unit, m.time_s, v == e.equals, e.why)
+    if v is None:
+        return Check(label, _bounds(e), None, m.unit, m.time_s, False, e.why)
+    if e.approx is not None:
+        tol = e.tol if e.tol is not None else 0.0
+        return Check(label, f"{e.approx:g} ± {tol:g}", v, m.unit, m.time_s, abs(v - e.approx) <= tol + 1e-9, e.why)
+    ok = (e.min is None or v >= e.min - 1e-9) and (e.max is None or v <= e.max + 1e-9)
+    return Check(label, _bounds(e), v, m.unit, m.time_s, ok, e.why)
+
+
+def _bounds(e: Expectation) -> str:
+    if e.approx is not None:
+        return f"{e.approx:g} ± {(e.tol or 0):g}"
+    if e.min is not None and e.max is not None:
+        return f"{e.min:g} .. {e.max:g}"
+    if e.min is not None:
+        return f">= {e.min:g}"
+    if e.max is not None:
+        return f"<= {e.max:g}"
+    return "a value"

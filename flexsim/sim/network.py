@@ -1,0 +1,78 @@
+"""Build SUMO networks with netconvert from the plain XML kept in each scenario folder.
+
+The ``.net.xml`` is a build product: it is never committed, it lives in a cache keyed by a hash
+of its sources, the netconvert options and the SUMO version, and it is rebuilt when any of them
+changes. Writes are atomic (temp file + rename) so that parallel sweep workers can share the
+cache without reading a half-written network.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import subprocess
+import tempfile
+from collections.abc import Sequence
+from pathlib import Path
+
+from flexsim.errors import UserError
+
+# What each plain-XML file is for netconvert, by its suffix in the scenario folder.
+SOURCE_OPTIONS = {
+    ".nod.xml": "--node-files",
+    ".edg.xml": "--edge-files",
+    ".con.xml": "--connection-files",
+    ".tll.xml": "--tllogic-files",
+    ".typ.xml": "--type-files",
+}
+BASE_OPTIONS = ("--no-turnarounds", "true", "--offset.disable-normalization", "true")
+
+
+def sumo_home() -> Path:
+    import sumo  # the eclipse-sumo wheel carries the binaries and data
+
+    return Path(sumo.SUMO_HOME)
+
+
+def sumo_version() -> str:
+    from importlib.metadata import version
+
+    return version("eclipse-sumo")
+
+
+def cache_dir() -> Path:
+    root = os.environ.get("FLEXSIM_CACHE")
+    base = Path(root) if root else Path(__file__).resolve().parents[2] / ".cache"
+    return base / "nets"
+
+
+def build(sources: Sequence[Path], options: Sequence[str] = (), name: str = "net") -> Path:
+    """The path of a ``.net.xml`` built from ``sources``; built only when not cached."""
+    args: list[str] = []
+    digest = hashlib.sha256(sumo_version().encode())
+    for src in sorted(sources):
+        flag = next((f for s, f in SOURCE_OPTIONS.items() if src.name.endswith(s)), None)
+        if flag is None:
+            raise UserError(
+                f"{src}: not a netconvert source; network files end in {', '.join(SOURCE_OPTIONS)}"
+            )
+        if not src.is_file():
+            raise UserError(f"{src}: network source file not found")
+        args += [flag, str(src)]
+        digest.update(src.name.encode() + b"\0" + src.read_bytes())
+    for opt in (*BASE_OPTIONS, *options):
+        digest.update(opt.encode() + b"\0")
+    out = cache_dir() / f"{name}-{digest.hexdigest()[:16]}.net.xml"
+    if out.is_file():
+        return out
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=out.stem, suffix=".net.xml", dir=out.parent)
+    os.close(fd)
+    env = {**os.environ, "SUMO_HOME": str(sumo_home())}
+    cmd = [str(sumo_home() / "bin" / "netconvert"), *args, *BASE_OPTIONS, *options, "-o", tmp]
+    proc = subprocess.run(cmd, capture_output=True, text=True, env=env)
+    if proc.returncode != 0:
+        Path(tmp).unlink(missing_ok=True)
+        raise UserError(f"netconvert failed for {name}:\n{proc.stderr.strip()}")
+    os.replace(tmp, out)
+    return out

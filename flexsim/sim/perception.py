@@ -1,0 +1,239 @@
+"""Perception: read libsumo once per step and build the ego's immutable view of the world.
+
+Two products: the :class:`~flexsim.status.VehicleStatus` that the rule base reads (the paper's
+motion state, speed and perceptions) and a :class:`Percept` that adds what the planner needs to
+act (lane ranks, SUMO lane indices, the lane's speed limit). Only this module and
+``actuate.py`` call libsumo in the step loop.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from types import ModuleType
+
+from flexsim.sim.trace import Actor, Lane
+from flexsim.status import (
+    LeadVehicle,
+    LightState,
+    Motion,
+    Obstacle,
+    Pedestrian,
+    StopReason,
+    TrafficLight,
+    VehicleStatus,
+)
+
+OBSTACLE_TYPE_PREFIX = "obstacle"  # vTypes whose id starts so are static obstacles (a cone)
+STOPPED_BELOW_MPS = 0.1
+LOOKAHEAD_M = 120.0
+STUCK_AFTER_S = 300.0  # a light that will not switch for this long is malfunctioning
+PERSON_RADIUS_M = 0.25  # gaps to a person are measured to the edge of their body
+PEDESTRIAN_APPROACH_M = 8.0  # lateral distance within which a person walking towards the path counts
+LIGHT_STATES = {"r": LightState.RED, "R": LightState.RED, "u": LightState.RED,
+                "y": LightState.YELLOW, "Y": LightState.YELLOW,
+                "g": LightState.GREEN, "G": LightState.GREEN, "s": LightState.GREEN,
+                "o": LightState.OFF, "O": LightState.OFF}
+
+
+@dataclass(frozen=True)
+class Road:
+    """Static facts about the network, read once per run."""
+
+    lanes: tuple[Lane, ...]
+    # edge id -> SUMO lane indices ordered from the rightmost to the leftmost lane relative to
+    # the travel direction (index 0 is the outermost lane: rightmost in right-hand networks,
+    # leftmost in left-hand ones, so ranks come from the geometry, never from numLanes - 1)
+    ranks: dict[str, tuple[int, ...]]
+    opposite: dict[str, str]  # edge id -> the edge running the other way beside it
+    lane_width: dict[str, float]  # lane id -> width
+
+
+@dataclass(frozen=True)
+class Percept:
+    status: VehicleStatus
+    edge: str
+    sumo_lane_index: int
+    rank_to_index: tuple[int, ...]
+    speed_limit_mps: float
+    on_opposite: bool  # driving on the opposite-direction lane (overtaking)
+    lateral_offset_m: float  # from the ego's own lane centre (SUMO sublane-free: ~0)
+
+
+def read_road(traci: ModuleType, net_file: Path) -> Road:
+    import sumolib
+
+    net = sumolib.net.readNet(str(net_file), withInternal=True, withPedestrianConnections=True)
+    lanes: list[Lane] = []
+    ranks: dict[str, tuple[int, ...]] = {}
+    opposite: dict[str, str] = {}
+    widths: dict[str, float] = {}
+    for edge in net.getEdges(withInternal=True):
+        func = edge.getFunction()
+        kind = {"internal": "internal", "crossing": "crossing", "walkingarea": "walkingarea"}.get(func, "road")
+        for lane in edge.getLanes():
+            if kind == "road" and lane.allows("pedestrian") and not lane.allows("passenger"):
+                lane_kind = "sidewalk"
+            else:
+                lane_kind = kind
+            lanes.append(Lane(lane.getID(), tuple(lane.getShape()), lane.getWidth(), lane_kind))
+            widths[lane.getID()] = lane.getWidth()
+            opp = lane.getOpposite() if hasattr(lane, "getOpposite") else None
+            if opp is not None:
+                opposite[edge.getID()] = opp.getEdge().getID()
+        if func == "":
+            drivable = [ln for ln in edge.getLanes() if ln.allows("passenger")]
+            if drivable:
+                ranks[edge.getID()] = _rank_lanes(drivable)
+    return Road(tuple(lanes), ranks, opposite, widths)
+
+
+def _rank_lanes(lanes: list) -> tuple[int, ...]:
+    """SUMO indices from the rightmost to the leftmost lane, by lateral offset from the lane shapes."""
+    (x0, y0), (x1, y1) = lanes[0].getShape()[0], lanes[0].getShape()[1]
+    dx, dy = x1 - x0, y1 - y0
+    norm = math.hypot(dx, dy) or 1.0
+
+    def left_offset(lane) -> float:  # > 0: to the left of the travel direction (y points up)
+        px, py = lane.getShape()[0]
+        return (dx * (py - y0) - dy * (px - x0)) / norm
+
+    return tuple(ln.getIndex() for ln in sorted(lanes, key=left_offset))
+
+
+def _heading(angle_deg: float) -> tuple[float, float]:
+    a = math.radians(angle_deg)  # SUMO: 0 = north, clockwise
+    return math.sin(a), math.cos(a)
+
+
+def perceive(traci: ModuleType, ego: str, road: Road, now_s: float, stopped_since: float | None) -> tuple[Percept, tuple[Actor, ...]]:
+    """One snapshot of the ego's state and surroundings, and every other road user."""
+    v = traci.vehicle
+    speed = v.getSpeed(ego)
+    x, y = v.getPosition(ego)
+    angle = v.getAngle(ego)
+    hx, hy = _heading(angle)
+    lane_id = v.getLaneID(ego)
+    edge = v.getRoadID(ego)
+    sumo_idx = v.getLaneIndex(ego)
+    ego_width = v.getWidth(ego)
+
+    own_edge = edge
+    on_opposite = False
+    ranks = road.ranks.get(edge)
+    if ranks is None and edge.startswith(":"):
+        ranks = (sumo_idx,)
+    if ranks is not None and sumo_idx not in ranks:
+        on_opposite = True
+    ranks = ranks or (sumo_idx,)
+    lane_rank = ranks.index(sumo_idx) if sumo_idx in ranks else len(ranks) - 1
+
+    # traffic light
+    light = None
+    tls = v.getNextTLS(ego)
+    if tls:
+        tls_id, _link, dist, state = tls[0]
+        if dist <= LOOKAHEAD_M:
+            stuck = traci.trafficlight.getNextSwitch(tls_id) - now_s > STUCK_AFTER_S
+            light = TrafficLight(LIGHT_STATES.get(state, LightState.OFF), max(0.0, dist), stuck)
+
+    # leader in the ego lane: a static obstacle or a lead vehicle. getLeader measures from the
+    # ego's front plus its minGap, so add minGap back for the bumper-to-bumper gap.
+    obstacle = lead = None
+    leader = v.getLeader(ego, LOOKAHEAD_M)
+    if leader and leader[0]:
+        lid, dist = leader
+        gap = dist + v.getMinGap(ego)
+        if v.getTypeID(lid).startswith(OBSTACLE_TYPE_PREFIX):
+            obstacle = Obstacle(lid, gap)
+        else:
+            lead = LeadVehicle(lid, gap, v.getSpeed(lid))
+
+    actors: list[Actor] = []
+    oncoming_gap: float | None = math.inf if road.opposite.get(own_edge) or on_opposite else None
+    for vid in v.getIDList():
+        if vid == ego:
+            continue
+        ox, oy = v.getPosition(vid)
+        oa = v.getAngle(vid)
+        kind = "obstacle" if v.getTypeID(vid).startswith(OBSTACLE_TYPE_PREFIX) else "vehicle"
+        ospeed = v.getSpeed(vid)
+        actors.append(Actor(vid, kind, ox, oy, oa, v.getLength(vid), v.getWidth(vid), ospeed))
+        if oncoming_gap is not None and kind == "vehicle":
+            rx, ry = ox - x, oy - y
+            along = rx * hx + ry * hy
+            lateral = hx * ry - hy * rx  # > 0: left of the ego
+            opposite_dir = abs(((oa - angle + 180.0) % 360.0) - 180.0) > 150.0
+            if opposite_dir and along > -2.0 and -1.0 < lateral < 6.0:
+                oncoming_gap = min(oncoming_gap, max(0.0, along))
+
+    # pedestrians: getLeader never returns persons, so project every person into the ego frame
+    pedestrian = None
+    half_w = ego_width / 2 + 0.5
+    for pid in traci.person.getIDList():
+        px, py = traci.person.getPosition(pid)
+        pa = traci.person.getAngle(pid)
+        pspeed = traci.person.getSpeed(pid)
+        actors.append(Actor(pid, "person", px, py, pa, 0.5, 0.5, pspeed))
+        rx, ry = px - x, py - y
+        along = rx * hx + ry * hy
+        if not 0.0 < along < LOOKAHEAD_M:
+            continue
+        lateral = hx * ry - hy * rx
+        phx, phy = _heading(pa)
+        lat_vel = (hx * phy - hy * phx) * pspeed
+        in_path = abs(lateral) < half_w
+        walking_in = (
+            abs(lateral) < PEDESTRIAN_APPROACH_M
+            and lateral * lat_vel < 0
+            and traci.person.getLaneID(pid).startswith(":")  # on a crossing or walking area
+        )
+        if in_path or walking_in:
+            gap = max(0.0, along - PERSON_RADIUS_M)
+            if pedestrian is None or gap < pedestrian.distance_m:
+                pedestrian = Pedestrian(pid, gap, in_path)
+
+    motion = Motion.STOPPED if speed < STOPPED_BELOW_MPS else Motion.DRIVING
+    reason = None
+    if motion is Motion.STOPPED:
+        reason = _stop_reason(light, obstacle, pedestrian, lead)
+    status = VehicleStatus(
+        time_s=now_s,
+        motion=motion,
+        speed_mps=speed,
+        stop_reason=reason,
+        stopped_for_s=0.0 if stopped_since is None or motion is Motion.DRIVING else now_s - stopped_since,
+        lane_index=lane_rank,
+        lane_count=len(ranks),
+        traffic_light=light,
+        obstacle=obstacle,
+        pedestrian=pedestrian,
+        lead_vehicle=lead,
+        oncoming_gap_m=oncoming_gap,
+        in_junction=edge.startswith(":"),
+    )
+    percept = Percept(
+        status=status,
+        edge=edge,
+        sumo_lane_index=sumo_idx,
+        rank_to_index=ranks,
+        speed_limit_mps=traci.lane.getMaxSpeed(lane_id),
+        on_opposite=on_opposite,
+        lateral_offset_m=0.0,
+    )
+    return percept, tuple(actors)
+
+
+def _stop_reason(light, obstacle, pedestrian, lead) -> StopReason:
+    """The nearest cause that explains standing still."""
+    causes = []
+    if light is not None and light.state in (LightState.RED, LightState.YELLOW) and light.distance_m < 10:
+        causes.append((light.distance_m, StopReason.RED_LIGHT))
+    if obstacle is not None and obstacle.distance_m < 15:
+        causes.append((obstacle.distance_m, StopReason.OBSTACLE))
+    if pedestrian is not None and pedestrian.distance_m < 15:
+        causes.append((pedestrian.distance_m, StopReason.PEDESTRIAN))
+    if lead is not None and lead.gap_m < 15:
+        causes.append((lead.gap_m, StopReason.LEAD_VEHICLE))
+    return min(causes, key=lambda c: c[0])[1] if causes else StopReason.OTHER

@@ -1,0 +1,139 @@
+"""The ego planner: pure code from (percept, effective parameters, planner memory) to a command.
+
+Every catalog parameter acts here and nowhere else:
+
+- speed: capped by ``max_vel`` and the lane limit; raised by at most ``normal.max_acc``, lowered
+  by at most ``normal.min_acc`` unless a stop needs harder braking (safety before comfort);
+- following: target gap = ``common.safe_distance_margin`` + speed x ``common.idling_time``;
+- stops: ``stop_margin`` before a pedestrian in (or walking into) the path or a static obstacle,
+  at the stop line of a red light while ``use_flag`` is TRUE (FALSE: the light is ignored, SUMO
+  still yields to vehicles and pedestrians with right of way);
+- bypass: with ``use_opposite_lane`` TRUE, after ``stop_duration`` s stopped behind an obstacle,
+  and only while the oncoming gap is safe;
+- lanes: ``lane_prefer`` LEFT/RIGHT/KEEP/NONE and ``lane_change.request`` (one change, then done).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+from flexsim.catalog import ParameterSet
+from flexsim.sim.perception import Percept
+from flexsim.sim.session import STEP_S
+
+SPEED_MODE_ALL = 31  # safe speed, accel/decel limits, right of way, brake for red
+SPEED_MODE_NO_RED = 15  # the same without bit 16: passes a red, still yields (notes/sumo.md)
+LC_MODE_FREE = 1621  # SUMO's default: strategic, cooperative, speed gain, keep right
+LC_MODE_NONE = 512  # no discretionary changes; TraCI requests still checked for safety
+EMERGENCY_DECEL = 4.5  # m/s^2: the hardest the planner brakes for a stop it did not see coming
+STOP_LINE_GAP_M = 1.0  # where the ego front stops before a red light's stop line
+BYPASS_ONCOMING_GAP_M = 80.0  # oncoming vehicle at least this far: ~5.8 s at 50 km/h
+STOP_TOLERANCE_M = 0.05
+
+
+@dataclass(frozen=True)
+class Memory:
+    """What the planner remembers between steps."""
+
+    request_target: int | None = None  # lane rank a lane_change.request is heading for
+    bypassing: bool = False  # left its lane to pass an obstacle and not yet back
+
+
+@dataclass(frozen=True)
+class Command:
+    speed_mps: float
+    speed_mode: int
+    lane_change_mode: int
+    target_rank: int | None  # lane (rank from the right) to move to; None: no request
+    allow_opposite: bool  # SUMO may overtake through the opposite lane now
+    request_done: bool = False  # lane_change.request fulfilled: the param goes back to NONE
+    constraint: str = "cruise"  # what limits the speed (for the recording and debugging)
+
+
+def plan(p: Percept, params: ParameterSet, mem: Memory) -> tuple[Command, Memory]:
+    s = p.status
+    v = s.speed_mps
+    comfort_decel = -float(params["normal.min_acc"])  # positive
+    margin = float(params["stop_margin"])
+
+    targets: list[tuple[float, str]] = [(min(float(params["max_vel"]), p.speed_limit_mps), "max_vel")]
+    stops: list[tuple[float, str]] = []  # distances to stop points
+
+    if s.traffic_light and params["use_flag"] and s.traffic_light.state.value in ("red", "yellow"):
+        d = s.traffic_light.distance_m - STOP_LINE_GAP_M
+        # a yellow we cannot stop for comfortably is passed, as a driver would
+        if s.traffic_light.state.value == "red" or v * v / (2 * comfort_decel) < d:
+            stops.append((d, "red light"))
+    if s.pedestrian is not None:
+        stops.append((s.pedestrian.distance_m - margin, f"pedestrian {s.pedestrian.id}"))
+    if s.obstacle is not None and not p.on_opposite:
+        stops.append((s.obstacle.distance_m - margin, f"obstacle {s.obstacle.id}"))
+    if s.lead_vehicle is not None:
+        lv = s.lead_vehicle
+        sdm = float(params["common.safe_distance_margin"])
+        headway = float(params["common.idling_time"])
+        follow = (lv.gap_m - sdm) / headway
+        safe = math.sqrt(max(0.0, lv.speed_mps**2 + 2 * comfort_decel * max(0.0, lv.gap_m - sdm)))
+        targets.append((max(0.0, min(follow, safe)), f"following {lv.id}"))
+
+    for d, why in stops:
+        if d <= STOP_TOLERANCE_M:
+            targets.append((0.0, f"stop: {why}"))
+        else:
+            # the speed from which a comfortable stop ends exactly at d, and never overshoots it
+            targets.append((min(math.sqrt(2 * comfort_decel * d), d / STEP_S), f"stop: {why}"))
+
+    target, constraint = min(targets, key=lambda t: t[0])
+    accel = float(params["normal.max_acc"])
+    if target >= v:
+        speed = min(target, v + accel * STEP_S)
+    elif constraint.startswith(("stop", "following")):
+        # a stop point or a leader: brake as hard as needed, up to the emergency limit
+        speed = max(target, v - max(comfort_decel, EMERGENCY_DECEL) * STEP_S)
+    else:
+        speed = max(target, v - comfort_decel * STEP_S)
+
+    # lanes
+    rank, count = s.lane_index, s.lane_count
+    prefer = str(params["lane_prefer"])
+    request = str(params["lane_change.request"])
+    lc_mode = LC_MODE_FREE if prefer == "NONE" else LC_MODE_NONE
+    target_rank: int | None = None
+    request_done = False
+    if request in ("LEFT", "RIGHT") and not p.on_opposite and not s.in_junction:
+        goal = mem.request_target
+        if goal is None:
+            goal = rank + (1 if request == "LEFT" else -1)
+            goal = min(max(goal, 0), count - 1)
+        if rank == goal:
+            request_done, goal = True, None
+        else:
+            target_rank = goal
+            lc_mode = LC_MODE_NONE
+        mem = replace(mem, request_target=goal)
+    elif request == "NONE" and mem.request_target is not None:
+        mem = replace(mem, request_target=None)
+    if target_rank is None and not s.in_junction and not p.on_opposite:
+        if prefer == "LEFT" and rank != count - 1:
+            target_rank = count - 1
+        elif prefer == "RIGHT" and rank != 0:
+            target_rank = 0
+
+    # bypass through the opposite lane
+    allow_opposite = False
+    if p.on_opposite:
+        allow_opposite, mem = True, replace(mem, bypassing=True)  # finish what was started
+    elif mem.bypassing:
+        mem = replace(mem, bypassing=False)  # back in its own lane
+    elif (
+        params["use_opposite_lane"]
+        and s.obstacle is not None
+        and s.stopped_for_s >= float(params["stop_duration"])
+        and s.oncoming_gap_m is not None
+        and s.oncoming_gap_m >= BYPASS_ONCOMING_GAP_M
+    ):
+        allow_opposite = True
+
+    speed_mode = SPEED_MODE_ALL if params["use_flag"] else SPEED_MODE_NO_RED
+    return Command(max(0.0, speed), speed_mode, lc_mode, target_rank, allow_opposite, request_done, constraint), mem

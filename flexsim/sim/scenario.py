@@ -1,0 +1,191 @@
+"""Scenario manifests: ``scenarios/<name>/scenario.yaml`` plus the plain SUMO XML beside it.
+
+Scenarios are data, found by reading manifests, never by importing code. A manifest names the
+network sources, the routes, the ego, a seed and a duration, and its cases; a case is optional
+instructions (an AutoIR file and a submission time) plus expectations checked on the run.
+Misspelt keys are errors, not silently ignored settings.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from flexsim import autoir, catalog
+from flexsim.autoir import Program
+from flexsim.catalog import Value
+from flexsim.errors import UserError
+
+
+def scenarios_dir() -> Path:
+    env = os.environ.get("FLEXSIM_SCENARIOS")
+    return Path(env) if env else Path(__file__).resolve().parents[2] / "scenarios"
+
+
+@dataclass(frozen=True)
+class Submission:
+    """A program submitted at a simulation time (from a case, the CLI or a person)."""
+
+    at_s: float
+    program: Program
+    source: str
+
+
+@dataclass(frozen=True)
+class Expectation:
+    metric: str
+    args: dict[str, Any]
+    equals: Any = None
+    min: float | None = None
+    max: float | None = None
+    approx: float | None = None
+    tol: float | None = None
+    why: str = ""
+
+
+@dataclass(frozen=True)
+class Case:
+    name: str
+    description: str
+    submissions: tuple[Submission, ...] = ()
+    expect: tuple[Expectation, ...] = ()
+    duration_s: float | None = None
+    variant: str | None = None  # network variant (e.g. left-hand traffic)
+    params: dict[str, Value] = field(default_factory=dict)  # the ADS configured so from the start
+    validate: bool = True  # False: overrides bypass the rule base (sweeps, planner tests)
+    data: dict[str, Any] = field(default_factory=dict)  # other keys later issues add
+
+
+@dataclass(frozen=True)
+class Scenario:
+    name: str
+    folder: Path
+    description: str
+    sources: tuple[Path, ...]
+    variants: dict[str, tuple[str, ...]]
+    routes: tuple[Path, ...]
+    ego: str
+    seed: int
+    duration_s: float
+    cases: dict[str, Case]
+    data: dict[str, Any] = field(default_factory=dict)
+
+    def case(self, name: str | None) -> Case:
+        if name is None:
+            return next(iter(self.cases.values()))
+        if name not in self.cases:
+            raise UserError(
+                f"scenario {self.name!r} has no case {name!r}{catalog.suggest(name, self.cases)}; "
+                f"its cases are {', '.join(self.cases)}"
+            )
+        return self.cases[name]
+
+    def net(self, variant: str | None = None) -> Path:
+        from flexsim.sim import network
+
+        if variant is not None and variant not in self.variants:
+            raise UserError(
+                f"scenario {self.name!r} has no network variant {variant!r}; "
+                f"variants: {', '.join(self.variants) or 'none'}"
+            )
+        opts = self.variants.get(variant, ()) if variant else ()
+        return network.build(self.sources, opts, name=f"{self.name}-{variant}" if variant else self.name)
+
+
+SCENARIO_KEYS = {"name", "description", "network", "routes", "ego", "seed", "duration_s", "cases", "sweep"}
+CASE_KEYS = {"description", "instructions", "expect", "duration_s", "network", "params", "validate", "say"}
+EXPECT_KEYS = {"metric", "equals", "min", "max", "approx", "tol", "why"}
+
+
+def _check_keys(where: str, data: dict, allowed: set[str]) -> None:
+    for key in data:
+        if key not in allowed:
+            raise UserError(f"{where}: unknown key {key!r}{catalog.suggest(key, allowed)}; allowed: {', '.join(sorted(allowed))}")
+
+
+def load(folder: Path) -> Scenario:
+    path = folder / "scenario.yaml"
+    try:
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except (OSError, yaml.YAMLError) as exc:
+        raise UserError(f"{path}: cannot read the manifest: {exc}") from None
+    if not isinstance(data, dict):
+        raise UserError(f"{path}: a manifest is a mapping")
+    _check_keys(str(path), data, SCENARIO_KEYS)
+    name = data.get("name", folder.name)
+    net = data.get("network") or {}
+    sources = tuple(folder / s for s in net.get("sources", []))
+    variants = {k: tuple(str(x) for x in v) for k, v in (net.get("variants") or {}).items()}
+    cases = {}
+    for cname, cdata in (data.get("cases") or {}).items():
+        where = f"{path}: case {cname}"
+        cdata = cdata or {}
+        _check_keys(where, cdata, CASE_KEYS)
+        subs = []
+        for i, ins in enumerate(cdata.get("instructions") or []):
+            if "autoir" not in ins:
+                raise UserError(f"{where}: instruction {i + 1} needs an 'autoir' file")
+            program = autoir.load(folder / ins["autoir"])
+            subs.append(Submission(float(ins.get("at", 0.0)), program, f"{cname}: {ins['autoir']}"))
+        expects = []
+        for i, e in enumerate(cdata.get("expect") or []):
+            _check_keys(f"{where}: expectation {i + 1}", e, EXPECT_KEYS | {"args"})
+            e = dict(e)
+            metric = e.pop("metric", None)
+            if metric is None:
+                raise UserError(f"{where}: expectation {i + 1} needs a 'metric'")
+            args = e.pop("args", {}) or {}
+            expects.append(Expectation(metric, args, **e))
+        params = cdata.get("params") or {}
+        for pname, value in params.items():
+            program = autoir.from_data(
+                {"moduleSelect": catalog.get(pname).module, "nodeSelect": catalog.get(pname).node,
+                 "paramSelect": pname, "configAction": value}, f"{where}: params")
+            params[pname] = program[0].configAction
+        cases[cname] = Case(
+            name=cname,
+            description=cdata.get("description", ""),
+            submissions=tuple(subs),
+            expect=tuple(expects),
+            duration_s=cdata.get("duration_s"),
+            variant=cdata.get("network"),
+            params=params,
+            validate=bool(cdata.get("validate", True)),
+            data={k: v for k, v in cdata.items() if k == "say"},
+        )
+    if not cases:
+        raise UserError(f"{path}: a scenario needs at least one case")
+    return Scenario(
+        name=name,
+        folder=folder,
+        description=data.get("description", ""),
+        sources=sources,
+        variants=variants,
+        routes=tuple(folder / r for r in data.get("routes", [])),
+        ego=data.get("ego", "ego"),
+        seed=int(data.get("seed", 42)),
+        duration_s=float(data.get("duration_s", 60.0)),
+        cases=cases,
+        data={k: v for k, v in data.items() if k == "sweep"},
+    )
+
+
+def discover(root: Path | None = None) -> dict[str, Scenario]:
+    """Every scenario under ``root`` (default ``scenarios/``), by name, in name order."""
+    root = root or scenarios_dir()
+    found = {}
+    for manifest in sorted(root.glob("*/scenario.yaml")):
+        s = load(manifest.parent)
+        found[s.name] = s
+    return found
+
+
+def get(name: str, root: Path | None = None) -> Scenario:
+    all_ = discover(root)
+    if name not in all_:
+        raise UserError(f"no scenario {name!r}{catalog.suggest(name, all_)}; scenarios: {', '.join(all_)}")
+    return all_[name]

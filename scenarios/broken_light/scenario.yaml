@@ -1,0 +1,29 @@
+name: broken_light
+description: >
+  A signalised junction whose light is stuck red for the ego's approach (green for the cross
+  streams, 400 veh/h each way). The native ADS waits at the stop line for ever; told to ignore
+  the light, it crosses on red while still yielding to the cross traffic.
+network:
+  sources: [net.nod.xml, net.edg.xml, net.con.xml, net.tll.xml]
+routes: [routes.rou.xml]
+ego: ego
+seed: 42
+duration_s: 90
+cases:
+  native:
+    description: no instruction; the ego stops at the stuck red and waits until the end
+    expect:
+      - {metric: reached_edge, args: {edge: JE}, equals: false, why: never crosses the junction}
+      - {metric: stop_gap_m, args: {to: light}, approx: 1.0, tol: 0.5, why: stops at the stop line}
+      - {metric: stopped_at_end, equals: true}
+      - {metric: collisions, max: 0}
+  ignore_light:
+    description: use_flag FALSE once the ego waits at the light; it crosses on red, yielding to cross traffic
+    instructions:
+      - {autoir: ignore_light.yaml, at: 35}
+    expect:
+      - {metric: reached_edge, args: {edge: JE}, equals: true, why: crosses the junction}
+      - {metric: red_light_runs, min: 1, why: it does pass the stuck red}
+      - {metric: collisions, max: 0, why: still yields to the cross traffic}
+      - {metric: event_time_s, args: {kind: applied, param: use_flag}, approx: 35, tol: 1}
+      - {metric: param_at_end, args: {param: use_flag}, equals: true, why: rolled back after its timer}
