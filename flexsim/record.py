@@ -10,7 +10,7 @@ What a recording holds (timeline ``sim_time``, a duration in seconds; no wall-cl
 ==================================  ===================================================  ========
 entity path                         what                                                 rows
 ==================================  ===================================================  ========
-``world/map/<kind>``                lanes by kind (road, internal, crossing,             static
+``world/map/<kind>``                lanes by kind (road, internal, crossing, sidewalk,   static
                                     walkingarea) as strips as wide as the lane
 ``world/ego``                       the ego's footprint, a pentagon pointing where it    every step
                                     heads (LineStrips2D)
@@ -48,6 +48,7 @@ from __future__ import annotations
 
 import math
 import uuid
+from operator import attrgetter
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -88,6 +89,7 @@ MAP_COLORS = {
     "internal": (90, 90, 90),
     "crossing": (200, 200, 200),
     "walkingarea": (120, 110, 100),
+    "sidewalk": (110, 100, 90),
 }
 STATE_COLORS = {  # light states, as perception names them and as SUMO letters
     "red": (229, 57, 53),
@@ -175,16 +177,16 @@ class _ActorTrack:
     """One actor's rows: the steps it is present, its state at each, and the steps it vanishes."""
 
     id: str
-    kind: str
-    steps: list[int] = field(default_factory=list)
-    kinds: list[str] = field(default_factory=list)
-    rows: list[tuple[float, float, float, float, float]] = field(default_factory=list)
+    kind: str  # at first appearance (decides points or outline)
+    steps: np.ndarray  # step indices where present, increasing
+    kinds: list[str]  # per present step
+    rows: np.ndarray  # (len(steps), 5): x, y, angle_deg, length_m, width_m
 
     def index_and_lengths(self, n_steps: int) -> tuple[np.ndarray, np.ndarray]:
         """Row step indices (presence plus one empty row after each stretch) and instance counts."""
-        present = np.asarray(self.steps, dtype=np.int64)
-        after = present + 1
-        gone = np.setdiff1d(after, present)
+        present = self.steps
+        ends = present[:-1][np.diff(present) > 1]  # last step of each stretch but the final one
+        gone = np.append(ends, present[-1]) + 1
         gone = gone[gone < n_steps]
         idx = np.concatenate([present, gone])
         lengths = np.concatenate([np.ones(len(present), np.int64), np.zeros(len(gone), np.int64)])
@@ -192,18 +194,39 @@ class _ActorTrack:
         return idx[order], lengths[order]
 
 
+_ACTOR_NUMBERS = attrgetter("x", "y", "angle_deg", "length_m", "width_m")
+_ACTOR_DTYPE = np.dtype([(n, np.float64) for n in ("x", "y", "a", "l", "w")])
+
+
 def actor_tracks(actors_per_step: Sequence[Sequence[Any]]) -> dict[str, _ActorTrack]:
-    """Regroup per-step actor tuples by actor id (first-seen order)."""
+    """Regroup per-step actor tuples by actor id (first-seen order), vectorised."""
+    flat = [a for step in actors_per_step for a in step]
+    if not flat:
+        return {}
+    step = np.repeat(np.arange(len(actors_per_step)), [len(s) for s in actors_per_step])
+    ids = list(map(attrgetter("id"), flat))
+    kinds = list(map(attrgetter("kind"), flat))
+    nums = np.fromiter(map(_ACTOR_NUMBERS, flat), dtype=_ACTOR_DTYPE, count=len(flat))
+    nums = nums.view(np.float64).reshape(len(flat), 5)
+    first: dict[str, int] = {}
+    code = np.fromiter((first.setdefault(i, len(first)) for i in ids), np.int64, count=len(ids))
+    perm = np.argsort(code, kind="stable")  # by actor, steps stay in order
+    bounds = np.searchsorted(code[perm], np.arange(len(first) + 1))
     tracks: dict[str, _ActorTrack] = {}
-    for i, step in enumerate(actors_per_step):
-        for a in step:
-            t = tracks.get(a.id)
-            if t is None:
-                t = tracks[a.id] = _ActorTrack(a.id, a.kind)
-            t.steps.append(i)
-            t.kinds.append(a.kind)
-            t.rows.append((a.x, a.y, a.angle_deg, a.length_m, a.width_m))
+    for aid, c in first.items():
+        sel = perm[bounds[c] : bounds[c + 1]]
+        k = [kinds[j] for j in sel]
+        tracks[aid] = _ActorTrack(aid, k[0], step[sel], k, nums[sel])
     return tracks
+
+
+def _kind_colors(kinds: list[str]) -> np.ndarray:
+    """(n, 3) uint8 colours of actor kinds (an id can switch, e.g. a vehicle parked as obstacle)."""
+    distinct = set(kinds)
+    if len(distinct) == 1:
+        color = COLORS.get(kinds[0], COLORS["vehicle"])
+        return np.tile(np.asarray(color, np.uint8), (len(kinds), 1))
+    return np.asarray([COLORS.get(k, COLORS["vehicle"]) for k in kinds], np.uint8)
 
 
 def _finite_or_none(v: float | None) -> float | None:
@@ -349,12 +372,12 @@ class _Recorder:
                 by_kind.setdefault(lane.kind, []).append(lane)
         # SUMO's y points north, the 2D view's down: flip the view, not the data.
         self.rec.log("world", rr.Transform3D(scale=[1.0, -1.0, 1.0]), static=True)
-        for order, kind in enumerate(("walkingarea", "road", "internal", "crossing")):
+        for order, kind in enumerate(("walkingarea", "sidewalk", "road", "internal", "crossing")):
             lanes = by_kind.pop(kind, [])
             if lanes:
                 self._map_layer(kind, lanes, float(order))
         for kind, lanes in by_kind.items():  # any kind added later
-            self._map_layer(kind, lanes, 4.0)
+            self._map_layer(kind, lanes, 5.0)
 
     def _map_layer(self, kind: str, lanes: list[Any], order: float) -> None:
         rr = self.rr
@@ -397,9 +420,9 @@ class _Recorder:
         tracks = actor_tracks(self.trace.actors)
         for tr in tracks.values():
             idx, lengths = tr.index_and_lengths(self.n)
-            rows = np.asarray(tr.rows, dtype=np.float64).reshape(-1, 5)
+            rows = tr.rows
             k = len(rows)
-            colors = np.asarray([COLORS.get(kind, COLORS["vehicle"]) for kind in tr.kinds], np.uint8)
+            colors = _kind_colors(tr.kinds)
             labels = [tr.id] * k
             path = f"{ACTORS}/{rr.escape_entity_path_part(tr.id)}"
             if tr.kind == "person":
@@ -545,6 +568,56 @@ def save_rrd(trace: Trace, path: str | Path, *, application_id: str = "flexsim")
         rec.events()
     finally:
         rec.close()
+    return path
+
+
+def save_rrd_rows(trace: Trace, path: str | Path, *, application_id: str = "flexsim") -> Path:
+    """Reference only: the per-step part of :func:`save_rrd` logged row by row (``rr.log`` per step).
+
+    Not used by runs. It exists so that the benchmark can measure what columns save, and so that
+    a test can check the columnar rows equal the obvious row-by-row ones. It writes the ego,
+    its speed, the actors and the float parameters to the same entity paths.
+    """
+    rr = _rerun()
+    _check_trace(trace)
+    path = Path(path)
+    rec = rr.RecordingStream(application_id, recording_id=uuid.uuid4())
+    rec.set_log_time_enabled(False)
+    rec.set_log_tick_enabled(False)
+    rec.save(path)
+    floats = [p for p in catalog.PARAMS if p.kind == "float"]
+    present: set[str] = set()
+    for i in range(len(trace)):
+        rec.set_time(TIMELINE, duration=to_ns([trace.time_s[i]])[0])
+        ego = footprints(
+            np.asarray([trace.ego_x[i]]), np.asarray([trace.ego_y[i]]),
+            np.asarray([trace.ego_angle_deg[i]]), np.asarray([trace.ego_length_m]),
+            np.asarray([trace.ego_width_m]),
+        )
+        rec.log(EGO, rr.LineStrips2D(ego, radii=0.15, colors=COLORS["ego"], labels=[trace.ego_id],
+                                     draw_order=40.0))
+        rec.log(SPEED, rr.Scalars(trace.ego_speed_mps[i]))
+        now: set[str] = set()
+        for a in trace.actors[i]:
+            ap = f"{ACTORS}/{rr.escape_entity_path_part(a.id)}"
+            now.add(ap)
+            color = COLORS.get(a.kind, COLORS["vehicle"])
+            if a.kind == "person":
+                rec.log(ap, rr.Points2D([[a.x, a.y]], radii=max(a.width_m / 2.0, 0.3), colors=color,
+                                        labels=[a.id], draw_order=35.0))
+            else:
+                strip = footprints(np.asarray([a.x]), np.asarray([a.y]), np.asarray([a.angle_deg]),
+                                   np.asarray([a.length_m]), np.asarray([a.width_m]),
+                                   nose=a.kind != "obstacle")
+                rec.log(ap, rr.LineStrips2D(strip, radii=0.12, colors=color, labels=[a.id],
+                                            draw_order=30.0))
+        for gone in sorted(present - now):
+            rec.log(gone, rr.Clear(recursive=False))
+        present = now
+        for p in floats:
+            rec.log(f"{PARAMS}/{p.name}", rr.Scalars(float(trace.params[i][p.name])))
+    rec.flush()
+    rec.disconnect()
     return path
 
 

@@ -117,6 +117,8 @@ class Recording:
             if ch.is_static:
                 continue
             rb = ch.to_record_batch()
+            if component not in rb.schema.names:  # e.g. a Clear
+                continue
             times = rb.column(record.TIMELINE).cast("int64").to_pylist()
             for t, v in zip(times, rb.column(component).to_pylist(), strict=True):
                 out.append((round(t / 1e9, 6), v))
@@ -344,3 +346,23 @@ def test_replay_check_truncated_file_fails(rrd, tmp_path, capsys):
 def test_replay_missing_file_is_usage_error(tmp_path, capsys):
     assert main(["replay", str(tmp_path / "nope.rrd"), "--check"]) == 2
     assert "no such recording" in capsys.readouterr().err
+
+
+def test_columns_equal_row_by_row_logging(rec, trace, tmp_path):
+    rows = Recording(record.save_rrd_rows(trace, tmp_path / "rows.rrd"))
+    for entity, comp in [("world/ego", "LineStrips2D:strips"), ("ads/ego/speed_mps", "Scalars:scalars"),
+                         ("ads/params/max_vel", "Scalars:scalars"), ("world/actors/veh_a", "LineStrips2D:strips"),
+                         ("world/actors/ped_1", "Points2D:positions"), ("world/actors/ped_1", "Points2D:labels")]:
+        a = [(t, v) for t, v in rec.rows(entity, comp) if v]  # columns: empty row when an actor leaves
+        b = rows.rows(entity, comp)  # rows: a Clear instead
+        assert [t for t, _ in a] == [t for t, _ in b], entity
+        for (_, va), (_, vb) in zip(a, b, strict=True):
+            assert va == vb if comp.endswith("labels") else np.allclose(va, vb), entity
+
+
+def test_actor_that_changes_kind_changes_colour(tmp_path):
+    tr = synthetic_trace(4)
+    tr.actors = [(Actor("v", "vehicle" if i < 2 else "obstacle", 0.0, 0.0, 0.0, 4.0, 2.0, 0.0),) for i in range(4)]
+    r = Recording(record.save_rrd(tr, tmp_path / "k.rrd"))
+    colours = [tuple(v) for _, v in r.rows("world/actors/v", "LineStrips2D:colors")]
+    assert colours[0] == colours[1] != colours[2] == colours[3]
