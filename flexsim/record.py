@@ -18,6 +18,8 @@ entity path                         what                                        
                                     rectangles), persons (orange points)                 then one empty row
 ``traffic_lights/<tls>``            the SUMO state string (``rrGG``) as a state lane     on change
 ``ads/ego/speed_mps``               ego speed (Scalars)                                  every step
+``ads/ego/constraint``              what limits the ego's speed (planner), state lane    on change
+``ads/ego/on_opposite``             own lane / opposite lane (bypassing), state lane     on change
 ``ads/params/<name>``               effective value of every catalog parameter: floats   every step /
                                     as Scalars, bools (TRUE/FALSE) and enums (LEFT, ...)  on change
                                     as state lanes (StateChange)
@@ -70,6 +72,8 @@ EGO = "world/ego"
 ACTORS = "world/actors"
 LIGHTS = "traffic_lights"
 SPEED = "ads/ego/speed_mps"
+CONSTRAINT = "ads/ego/constraint"
+ON_OPPOSITE = "ads/ego/on_opposite"
 PARAMS = "ads/params"
 PERCEPTION = "perception"
 DISTANCES = "perception/distance"
@@ -153,6 +157,11 @@ def footprints(
     px = x[:, None] + along * fx[:, None] + across * lx[:, None]
     py = y[:, None] + along * fy[:, None] + across * ly[:, None]
     return np.stack([px, py], axis=2)
+
+
+def actor_path(actor_id: str) -> str:
+    """``world/actors/<id>``, the id escaped as Rerun needs (SUMO ids may hold ``#``, ``/``, spaces)."""
+    return f"{ACTORS}/{_rerun().escape_entity_path_part(actor_id)}"
 
 
 def to_ns(seconds: Sequence[float] | np.ndarray) -> np.ndarray:
@@ -285,8 +294,9 @@ def blueprint() -> Any:
                 ),
                 rrb.TimeSeriesView(name="Numeric parameters", origin=PARAMS),
                 rrb.StateTimelineView(
-                    name="Lights, perception, discrete parameters",
-                    contents=[f"{LIGHTS}/**", f"{PERCEPTION}/**", f"{PARAMS}/**"],
+                    name="Lights, perception, planner, discrete parameters",
+                    contents=[f"{LIGHTS}/**", f"{PERCEPTION}/**", CONSTRAINT, ON_OPPOSITE,
+                              f"{PARAMS}/**"],
                 ),
                 rrb.TimeSeriesView(
                     name="Perceived distances",
@@ -414,6 +424,14 @@ class _Recorder:
             ),
         )
         self._scalars(SPEED, t.ego_speed_mps, "ego speed [m/s]")
+        if len(t.constraints) == n:
+            self._states(CONSTRAINT, t.constraints)
+        if len(t.ego_on_opposite) == n:
+            self._states(
+                ON_OPPOSITE,
+                ["opposite lane" if o else "own lane" for o in t.ego_on_opposite],
+                {"own lane": STATE_COLORS["green"], "opposite lane": STATE_COLORS["yellow"]},
+            )
 
     def actors(self) -> int:
         rr = self.rr
@@ -424,7 +442,7 @@ class _Recorder:
             k = len(rows)
             colors = _kind_colors(tr.kinds)
             labels = [tr.id] * k
-            path = f"{ACTORS}/{rr.escape_entity_path_part(tr.id)}"
+            path = actor_path(tr.id)
             if tr.kind == "person":
                 cols = rr.Points2D.columns(
                     positions=rows[:, :2],
@@ -538,6 +556,9 @@ def _check_trace(trace: Trace) -> None:
         "actors": len(trace.actors),
         "lights": len(trace.lights),
     }
+    for optional in ("constraints", "ego_on_opposite"):  # filled by the loop, not by every test
+        if len(getattr(trace, optional)):
+            lengths[optional] = len(getattr(trace, optional))
     bad = {k: v for k, v in lengths.items() if v != n}
     if bad:  # a bug in the step loop, not user input
         raise ValueError(f"trace columns must all have {n} rows (time_s), got {bad}")
@@ -599,7 +620,7 @@ def save_rrd_rows(trace: Trace, path: str | Path, *, application_id: str = "flex
         rec.log(SPEED, rr.Scalars(trace.ego_speed_mps[i]))
         now: set[str] = set()
         for a in trace.actors[i]:
-            ap = f"{ACTORS}/{rr.escape_entity_path_part(a.id)}"
+            ap = actor_path(a.id)
             now.add(ap)
             color = COLORS.get(a.kind, COLORS["vehicle"])
             if a.kind == "person":

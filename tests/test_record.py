@@ -366,3 +366,43 @@ def test_actor_that_changes_kind_changes_colour(tmp_path):
     r = Recording(record.save_rrd(tr, tmp_path / "k.rrd"))
     colours = [tuple(v) for _, v in r.rows("world/actors/v", "LineStrips2D:colors")]
     assert colours[0] == colours[1] != colours[2] == colours[3]
+
+
+def test_planner_constraint_and_opposite_lane(tmp_path):
+    tr = synthetic_trace(10)
+    tr.constraints = ["cruise"] * 5 + ["stop: red light"] * 5
+    tr.ego_on_opposite = [False] * 8 + [True] * 2
+    r = Recording(record.save_rrd(tr, tmp_path / "c.rrd"))
+    assert r.rows("ads/ego/constraint", "StateChange:state") == [(0.0, ["cruise"]), (t_of(5), ["stop: red light"])]
+    assert r.rows("ads/ego/on_opposite", "StateChange:state") == [(0.0, ["own lane"]), (t_of(8), ["opposite lane"])]
+
+
+# --- a real run -------------------------------------------------------------------------------
+
+
+def test_real_run_recorded_and_read_back(tmp_path):
+    from flexsim.sim import loop, scenario
+
+    s = scenario.get("broken_light")
+    result = loop.run(s, s.case("ignore_light"), duration_s=45)
+    tr = result.trace
+    path = record.save_rrd(tr, tmp_path / "broken_light.rrd")
+    r = Recording(path)
+    ents = r.entities()
+    assert {"/world/ego", "/world/map/road", "/ads/ego/speed_mps", "/validator/events",
+            "/perception/traffic_light", "/ads/params/use_flag"} <= ents
+    assert {f"/traffic_lights/{t}" for t in tr.lights[0]} <= ents
+    actor_ids = {a.id for step in tr.actors for a in step}
+    assert actor_ids and {"/" + record.actor_path(a) for a in actor_ids} <= ents
+    assert len(r.rows("world/ego", "LineStrips2D:strips")) == len(tr) == result.steps
+    road = [ln for ln in tr.lanes if ln.kind == "road"]
+    assert len(r.static("world/map/road", "LineStrips2D:strips")) == len(road)
+    # use_flag FALSE from the case's instruction at 35 s, at the step the trace has it
+    first_false = next(t for t, p in zip(tr.time_s, tr.params, strict=True) if not p["use_flag"])
+    assert first_false == pytest.approx(35.0, abs=0.15)
+    states = r.rows("ads/params/use_flag", "StateChange:state")
+    assert states[:2] == [(round(tr.time_s[0], 6), ["TRUE"]), (round(first_false, 6), ["FALSE"])]
+    texts = [v[0] for _, v in r.rows("validator/events", "TextLog:text")]
+    assert any(t.startswith("applied: use_flag") for t in texts)
+    ok, msg = record.verify(path)
+    assert ok, msg
