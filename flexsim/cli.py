@@ -129,12 +129,34 @@ def _replay(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _rules_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--check", action="store_true",
+                   help="validate every rule file against the catalog and report coverage "
+                   "(exit 2 naming the file and rule at fault, 1 when a parameter has no rule)")
+    p.add_argument("--dir", metavar="DIR", help="rule directory (default: the repository's rules/)")
+
+
+def _rules(args: argparse.Namespace) -> int:
+    from flexsim import rules
+
+    rb = rules.load(args.dir)  # RuleError is a UserError: exit 2 with every problem
+    if not args.check:
+        print(rb.tree_text())
+        return EXIT_OK
+    missing = rb.uncovered()
+    print(f"{rb.directory}: {len(rb.rules)} rules in {len(rb.files)} files, all valid")
+    for m in missing:
+        print(f"not covered (actions on it are refused): {m}", file=sys.stderr)
+    return EXIT_FAILED if missing else EXIT_OK
+
+
 COMMANDS: dict[str, tuple[str, Callable[[argparse.ArgumentParser], None], Callable[[argparse.Namespace], int]]] = {
     "scenarios": ("list the scenarios and their cases", _scenarios_args, _scenarios),
     "run": ("run one scenario case headless in SUMO", _run_args, _run),
     "regress": ("run every scenario case and check its expectations", _regress_args, _regress),
     "catalog": ("print the Autoware-named parameter catalog", _catalog_args, _catalog),
     "check": ("validate AutoIR program files against the catalog", _check_args, _check),
+    "rules": ("print the rule base as a tree, or --check it", _rules_args, _rules),
     "replay": ("open a recording in the Rerun viewer, or --check it headless", _replay_args, _replay),
 }
 
