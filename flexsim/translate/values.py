@@ -1,0 +1,203 @@
+"""What people say about quantities, read into SI units: numbers, units, durations, sides.
+
+Pure functions over text, no model: "thirty km/h" -> 8.33 m/s, "half a minute" -> 30 s, "for the
+next two minutes" -> a timer of 120 s. Generic language knowledge lives here; what a word means for
+one parameter (is "gentler" braking up or down?) lives in the knowledge base entries.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+_UNITS_1 = {
+    "zero": 0, "a": 1, "an": 1, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6,
+    "seven": 7, "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13,
+    "fourteen": 14, "fifteen": 15, "sixteen": 16, "seventeen": 17, "eighteen": 18, "nineteen": 19,
+    "couple": 2, "dozen": 12,
+}
+_TENS = {"twenty": 20, "thirty": 30, "forty": 40, "fourty": 40, "fifty": 50, "sixty": 60,
+         "seventy": 70, "eighty": 80, "ninety": 90}
+_NUMBER_WORD = re.compile(
+    r"\b(?:(?:a|one) and a half|one and a half|half an?|a half|a (?:couple|few) of|a couple|a few|a dozen|"
+    r"(?:(?:one|a|two|three|four|five|six|seven|eight|nine) hundred(?: and)? )?"
+    r"(?:(?:twenty|thirty|forty|fourty|fifty|sixty|seventy|eighty|ninety)(?:[- ](?:one|two|three|four|five|six|seven|eight|nine))?"
+    r"|zero|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|thirteen|fourteen|fifteen|sixteen|seventeen|eighteen|nineteen)"
+    r"(?: and a half)?|(?:a|one) hundred)\b"
+)
+
+
+def _word_value(phrase: str) -> float:
+    p = phrase.replace("-", " ")
+    if p in ("half a", "half an", "a half"):
+        return 0.5
+    if p.startswith("a couple") or p == "a couple of":
+        return 2.0
+    if p.startswith("a few"):
+        return 3.0
+    if p == "a dozen":
+        return 12.0
+    half = 0.5 if p.endswith("and a half") else 0.0
+    p = p.removesuffix(" and a half")
+    total = 0.0
+    words = p.split()
+    if "hundred" in words:
+        i = words.index("hundred")
+        total += 100 * (_UNITS_1.get(words[i - 1], 1) if i else 1)
+        words = [w for w in words[i + 1:] if w != "and"]
+    for w in words:
+        total += _TENS.get(w, _UNITS_1.get(w, 0))
+    return total + half
+
+
+def words_to_digits(text: str) -> str:
+    """``"thirty five km/h for half a minute"`` -> ``"35 km/h for 0.5 minute"``.
+
+    A lone "a"/"an" stays a word unless a unit follows it ("a minute", "an hour"), so that
+    "a bit" and "a lane" are left alone.
+    """
+
+    def repl(m: re.Match[str]) -> str:
+        phrase = m.group(0)
+        if phrase in ("a", "an"):
+            rest = text[m.end():m.end() + 12]
+            if not re.match(r"\s*(second|sec|minute|min|hour|meter|metre|foot|car length|mile|kilomet)", rest):
+                return phrase
+        v = _word_value(phrase)
+        return f"{v:g}"
+
+    return _NUMBER_WORD.sub(repl, text)
+
+
+# --- quantities ------------------------------------------------------------------------------
+
+Dimension = str  # "speed" | "distance" | "time" | "accel" | "none"
+
+_UNIT_TABLE: tuple[tuple[str, Dimension, float], ...] = (
+    # (regex, dimension, factor to SI); longest first
+    (r"km ?/ ?h(?:our)?|kmh|kph|kmph|km an hour|km per hour|kilomet(?:er|re)s? (?:per|an|a) hour|k\b", "speed", 1 / 3.6),
+    (r"mph|miles? (?:per|an|a) hour", "speed", 0.44704),
+    (r"m ?/ ?s ?(?:\^ ?2|²|2|squared)|meters? per second squared|metres? per second squared|m/s/s", "accel", 1.0),
+    (r"m ?/ ?s|meters? per second|metres? per second|mps", "speed", 1.0),
+    (r"car[- ]lengths?", "distance", 4.5),
+    (r"kilomet(?:er|re)s?|km", "distance", 1000.0),
+    (r"met(?:er|re)s?|m\b", "distance", 1.0),
+    (r"feet|foot|ft", "distance", 0.3048),
+    (r"yards?|yd", "distance", 0.9144),
+    (r"hours?|hrs?|h\b", "time", 3600.0),
+    (r"minutes?|mins?", "time", 60.0),
+    (r"seconds?|secs?|s\b", "time", 1.0),
+)
+_UNIT_RE = "|".join(f"(?P<u{i}>{rx})" for i, (rx, _, _) in enumerate(_UNIT_TABLE))
+_QUANTITY = re.compile(rf"(?<![\w.])(?P<num>-?\d+(?:[.,]\d+)?)\s*(?:(?:{_UNIT_RE})(?![\w/]))?")
+
+
+@dataclass(frozen=True)
+class Quantity:
+    """A number said in the text, with its dimension and its value in SI units."""
+
+    value: float  # in SI units when ``dimension`` is known, else the bare number
+    dimension: Dimension
+    spoken: str  # the text it came from, e.g. "30 km/h"
+    start: int
+    end: int
+
+
+def quantities(text: str) -> list[Quantity]:
+    """Every number in ``text`` (already through :func:`words_to_digits`), in order."""
+    out = []
+    for m in _QUANTITY.finditer(text):
+        num = float(m.group("num").replace(",", "."))
+        dim, factor = "none", 1.0
+        for i, (_, d, f) in enumerate(_UNIT_TABLE):
+            if m.group(f"u{i}"):
+                dim, factor = d, f
+                break
+        out.append(Quantity(num * factor, dim, m.group(0).strip(), m.start(), m.end()))
+    return out
+
+
+BARE_UNIT: dict[str, tuple[Dimension, float, str]] = {
+    # a number with no unit, by what the parameter measures: "drive at 40" means km/h
+    "m/s": ("speed", 1 / 3.6, "km/h"),
+    "m": ("distance", 1.0, "m"),
+    "s": ("time", 1.0, "s"),
+    "m/s^2": ("accel", 1.0, "m/s^2"),
+}
+DIMENSION_OF_UNIT = {"m/s": "speed", "m": "distance", "s": "time", "m/s^2": "accel"}
+
+
+# --- durations that are timers ---------------------------------------------------------------
+
+_TIMER = re.compile(
+    r"(?:\bfor|\bduring|\bover)\s+(?:about\s+|roughly\s+|around\s+|approximately\s+)?"
+    r"(?:the\s+)?(?:next|coming|following|upcoming)?\s*"
+    r"(?P<num>\d+(?:\.\d+)?)?\s*(?:more\s+)?(?P<unit>hours?|hrs?|minutes?|mins?|seconds?|secs?|s\b|h\b)"
+    r"|(?P<num2>\d+(?:\.\d+)?)\s*(?:more\s+)?(?P<unit2>hours?|minutes?|mins?|seconds?|secs?)\s+(?:from now|more)"
+    r"|for (?:the )?(?:next|coming) (?P<unit3>minute|hour)\b"
+)
+_WAIT_BEFORE = re.compile(r"\b(wait|waiting|waits|pause|linger|stay stopped|stand still|sit still|hold on|stopped)\w*\s*$")
+_SECONDS = {"h": 3600.0, "m": 60.0, "s": 1.0}
+
+
+@dataclass(frozen=True)
+class Timer:
+    seconds: float
+    start: int
+    end: int
+
+
+def find_timer(text: str) -> Timer | None:
+    """A stated duration of the override ("for the next two minutes"), not a waiting time.
+
+    "wait for 20 seconds before passing" is the value of a waiting parameter, not how long the
+    instruction holds, so a duration right after a verb of waiting is skipped.
+    """
+    for m in _TIMER.finditer(text):
+        if _WAIT_BEFORE.search(text[max(0, m.start() - 20):m.start()]):
+            continue
+        unit = m.group("unit") or m.group("unit2") or m.group("unit3")
+        num = m.group("num") or m.group("num2")
+        if m.group("unit") and num is None and not re.search(r"(next|coming|following|upcoming)\s*$", text[:m.start("unit")]):
+            continue  # "in seconds" is not a duration
+        n = float(num) if num else 1.0
+        key = "h" if unit.startswith("h") else "m" if unit.startswith("m") else "s"
+        return Timer(n * _SECONDS[key], m.start(), m.end())
+    return None
+
+
+# --- sides and negation ----------------------------------------------------------------------
+
+_NOT_A_SIDE = re.compile(r"\b(right (now|away|here|there|after|before|behind|ahead|in front|next|at|on it|then|back)|all right|alright|that's right|right\?|you're right|right,? (thanks|ok))\b")
+
+
+def mask_non_sides(text: str) -> str:
+    """Blank out "right now", "all right" and friends, so that only sides say "right"."""
+    return _NOT_A_SIDE.sub(lambda m: " " * len(m.group(0)), text)
+
+
+NEGATION = re.compile(
+    r"\b(don'?t|do not|dont|never|no longer|not|no more|stop (?=\w+ing\b)|quit|avoid|without|no need to|"
+    r"nor|shouldn'?t|mustn'?t|can'?t|cannot|won'?t|isn'?t necessary|refrain from|no)\b"
+)
+
+
+def negations(text: str) -> list[tuple[int, int]]:
+    """Spans of negation words ("don't", "never", "stop ...ing", "no need to")."""
+    return [(m.start(), m.end()) for m in NEGATION.finditer(text)]
+
+
+RESTORE = re.compile(
+    r"\b(back to (the )?(normal|usual|default|regular|standard|original)|as (usual|normal|before)|"
+    r"(normal|usual|default|regular|standard) (speed|distance|gap|braking|acceleration|settings?|behaviou?r|driving|margin|headway|waiting)|"
+    r"reset|restore|go back to normal|return to (the )?(normal|usual|default)|like (normal|usual|before)|"
+    r"(undo|cancel|forget) (that|what i said|the last|my last)|whatever you (did|normally do) before|stop overriding)\b"
+)
+
+
+def normalize(text: str) -> str:
+    """Lower case, typographic quotes straightened, whitespace squeezed, numbers as digits."""
+    t = text.lower().replace("\u2019", "'").replace("\u2018", "'").replace("\u201c", '"').replace("\u201d", '"')
+    t = t.replace("\u00b2", "^2")
+    t = re.sub(r"\s+", " ", t).strip()
+    return words_to_digits(t)

@@ -1,0 +1,112 @@
+# Talk that is not about how the vehicle drives: anchors for the offline relevance check
+# (the nearest anchor here competing with the nearest driving entry). Not part of the eval set.
+anchors:
+  - Play some jazz.
+  - Put on my running playlist.
+  - Turn the music down a little.
+  - Skip this song.
+  - Turn up the volume.
+  - What's the weather going to be like tomorrow?
+  - Is it going to rain this afternoon?
+  - What's the capital of Australia?
+  - Who won the football game last night?
+  - Tell me a joke.
+  - How many calories are in a banana?
+  - Call my mom.
+  - Send a message to Alex saying I'll be late.
+  - Read my last email.
+  - Remind me to buy milk.
+  - Set an alarm for seven tomorrow.
+  - What time is it in Tokyo?
+  - It's too cold in here, turn up the heat.
+  - Make the air conditioning cooler.
+  - Open the sunroof.
+  - Roll down my window.
+  - Can you recommend a good restaurant?
+  - I'm hungry, are there any snacks?
+  - My phone is almost out of battery.
+  - Connect to my phone via bluetooth.
+  - What's the news today?
+  - How do you say thank you in Japanese?
+  - I had a terrible day at work.
+  - Did you see that movie yesterday?
+  - My brother got a new job.
+  - I think I left the stove on at home.
+  - Tell me about the history of this city.
+  - What's two plus two?
+  - Translate this sentence into French.
+  - Order a pizza for tonight.
+  - Book a table for four at eight.
+  - How tall is the Eiffel Tower?
+  - That building is beautiful.
+  - The sunset looks amazing.
+  - Let's talk about something else.
+  - Can you hear me?
+  - Thanks, that was helpful.
+  - I love this car's seats.
+  - Recline my seat a bit.
+  - Heat my seat please.
+  - How long is the flight to London?
+  - What's the score of the basketball game?
+  - Play the next episode of my podcast.
+  - Good morning!
+  - Never mind.
+  - How are you today?
+  - Search for vegetarian recipes.
+  - Charge my phone.
+  - Dim the screen brightness.
+  - Which planet is the largest?
+  - Who wrote this book?
+  - I'm feeling sleepy.
+  - What's my schedule for today?
+  - Add eggs to my shopping list.
+  - Lower the fan speed of the air conditioner.
+# Things in the cabin that driving words can be about ("turn the music down", "fan speed"): a
+# clause that names one of these is about the cabin, not the driving.
+objects:
+  - 'music'
+  - 'songs?'
+  - 'radio'
+  - 'volume'
+  - 'podcasts?'
+  - 'playlists?'
+  - 'tracks?'
+  - 'fan'
+  - 'air ?con\w*'
+  - 'ac'
+  - 'a/c'
+  - 'heat'
+  - 'heating'
+  - 'heater'
+  - 'temperature'
+  - 'windows?'
+  - 'sunroof'
+  - 'seats?'
+  - 'screen'
+  - 'brightness'
+  - 'phones?'
+  - 'internet'
+  - 'wi-?fi'
+  - 'download\w*'
+  - 'battery'
+  - 'alarm'
+  - 'messages?'
+  - 'e-?mails?'
+  - 'videos?'
+  - 'movies?'
+  - 'episodes?'
+  - 'podcast'
+  - 'audio'
+  - 'bass'
+  - 'climate'
+  - 'thermostat'
+  - 'blinds'
+  - 'shades?'
+  - 'books?'
+  - 'games?'
+  - 'story'
+  - 'stories'
+  - 'jokes?'
+  - 'recipe\w*'
+  - '(the )?news'
+  - 'weather'

@@ -1,0 +1,85 @@
+# Acceleration: planning / velocity_smoother / normal.max_acc (m/s^2, default 1.0, 0.3 to 3.0).
+param: normal.max_acc
+topic:
+  - accelerat\w*
+  - pick(s|ing)? up speed
+  - gain(s|ing)? speed
+  - (get|getting|gets) up to speed
+  - take[- ]?offs?
+  - taking off
+  - pull(s|ing)? away
+  - (launch|launches|starts|starting off|setting off|moving off|pulling off|start off|set off|move off)
+  - from (a|the) (stop|standstill|light)
+  - throttle
+  - gas pedal
+  - (jerky|jumpy|lurch\w*|jolt\w*) (start|take)
+entries:
+  - id: accel_gentle
+    scenario: >-
+      The passenger finds the vehicle lurches forward when it sets off: it should accelerate more
+      gently and pick up speed smoothly.
+    phrasings:
+      - Accelerate more gently.
+      - Softer take-offs please.
+      - Pick up speed smoothly, not so abruptly.
+      - Ease into the throttle when we start moving.
+    cues:
+      - '(too|so) (hard|abrupt\w*|quick\w*|fast|aggressive\w*|sudden\w*)'
+      - 'gentl'
+      - 'smooth'
+      - 'soft'
+      - 'slow'
+      - 'less'
+      - 'calm'
+      - 'eas'
+      - 'not so (quick|fast|hard|abrupt)'
+      - 'jerk'
+      - 'jump'
+      - 'lurch'
+      - 'jolt'
+      - 'gradual'
+      - 'comfortabl'
+      - 'relax'
+      - 'careful'
+      - 'mild'
+      - 'lighter'
+      - 'lower'
+      - 'reduce'
+      - 'abrupt'
+      - 'aggressive\w*'
+    value: {direction: down, vague: 0.6}
+    opposite: accel_strong
+  - id: accel_strong
+    scenario: >-
+      The passenger wants brisker acceleration, for example to merge into fast traffic or to get
+      away from a light quickly.
+    phrasings:
+      - Accelerate harder.
+      - Pick up speed faster when merging.
+      - Quicker take-offs, please.
+      - Give it more throttle when pulling away.
+    cues:
+      - '(too|so) (slow\w*|gentl\w*|weak\w*|timid\w*|lazy|sluggish\w*)'
+      - 'hard'
+      - 'harder'
+      - 'quick'
+      - 'fast'
+      - 'brisk'
+      - 'more'
+      - 'sport'
+      - 'punch'
+      - 'snapp'
+      - 'strong'
+      - 'firm'
+      - 'power'
+      - 'rapid'
+      - 'higher'
+      - 'increase'
+      - 'raise'
+      - 'stronger'
+      - 'sharper'
+      - 'too slow'
+      - 'sluggish'
+      - 'livel'
+    value: {direction: up, vague: 1.8}
+    opposite: accel_gentle

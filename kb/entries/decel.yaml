@@ -1,0 +1,77 @@
+# Braking: planning / velocity_smoother / normal.min_acc (m/s^2, negative, default -1.0, -3.0 to -0.3).
+# Gentler braking is a value nearer 0 (direction up); harder braking is more negative (down).
+param: normal.min_acc
+topic:
+  - brak\w*
+  - brakes?
+  - decelerat\w*
+  - slam\w*
+  - (stop|stops|stopping|halt)\w* (more |so |too |a bit |a little )?(gentl\w*|smooth\w*|soft\w*|abrupt\w*|hard\w*|sudden\w*|quick\w*|firm\w*|gradual\w*|harsh\w*|late)
+  - (smooth|soft|gentle|harsh|abrupt|hard|sudden|jerky)\w* (stops|stopping|halts)
+  - slowing down (gently|abruptly|smoothly)
+entries:
+  - id: decel_gentle
+    scenario: >-
+      The passenger is thrown forward whenever the vehicle brakes: it should slow down more
+      gradually and brake more softly.
+    phrasings:
+      - Brake more gently.
+      - Don't slam on the brakes like that.
+      - Smoother stops please, I'm getting carsick.
+      - Decelerate gradually.
+    cues:
+      - '(too|so) (hard|abrupt\w*|sudden\w*|harsh\w*|rough\w*)'
+      - 'gentl'
+      - 'smooth'
+      - 'soft'
+      - 'gradual'
+      - 'less'
+      - 'light'
+      - 'eas'
+      - 'calm'
+      - 'comfortabl'
+      - 'carsick'
+      - 'early'
+      - 'earlier'
+      - 'not so (hard|abrupt|sudden)'
+      - 'mild'
+      - 'careful'
+      - 'lower'
+      - 'reduce'
+      - 'kinder'
+      - 'tender'
+    value: {direction: up, vague: -0.5}
+    opposite: decel_hard
+  - id: decel_hard
+    scenario: >-
+      The passenger wants the vehicle to brake more firmly (a sportier feel, or shorter braking) and
+      decelerate harder.
+    phrasings:
+      - Brake harder.
+      - You can decelerate more firmly.
+      - Stop more sharply when you need to.
+      - Stronger braking is fine with me.
+    cues:
+      - '(too|so) (gentl\w*|soft\w*|weak\w*|early|timid\w*)'
+      - 'hard'
+      - 'firm'
+      - 'strong'
+      - 'sharp'
+      - 'more'
+      - 'quick'
+      - 'fast'
+      - 'abrupt'
+      - 'aggressive'
+      - 'sudden'
+      - 'later'
+      - 'late'
+      - 'slam'
+      - 'harsh'
+      - 'increase'
+      - 'higher'
+      - 'raise'
+      - 'sport'
+      - 'decisive'
+      - 'shorter'
+    value: {direction: down, vague: -2.0}
+    opposite: decel_gentle

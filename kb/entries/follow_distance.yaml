@@ -1,0 +1,93 @@
+# Following gap: planning / obstacle_cruise_planner / common.safe_distance_margin (m, default 4, 2 to 100).
+param: common.safe_distance_margin
+topic:
+  - tailgat\w*
+  - (following|follow|safety|safe|trailing) (distance|gap|space|margin)
+  - (distance|gap|space|room|margin|buffer)\w* (to|from|behind|between|with|in front|ahead|of)
+  - (car|vehicle|truck|bus|van|lorry|cyclist|motorbike|motorcycle|suv|guy|driver|him|her|them|someone|one|trailer|taxi|cab)s? (in front|ahead|before us|up front|in our lane)
+  - (lead|leading|front|preceding) (car|vehicle|truck)
+  - (close|closer|near|nearer|tight|tighter|far|farther|further)\w* (to|behind|from) (the |that |this |him|her|them|it)
+  - bumper
+  - back off
+  - drop back
+  - hang back
+  - close the gap
+  - catch up
+  - (follow|following|behind) (the|that|this|him|her|them)
+  - (stay|keep|remain)\w* (well )?behind
+  - right behind
+  - on (his|her|their|its) (tail|bumper)
+  - (distance|gap)
+hints:
+  - close
+  - behind
+entries:
+  - id: follow_more
+    scenario: >-
+      The vehicle follows the car ahead too closely for the passenger: it should keep a larger gap
+      to the lead vehicle (heavy truck ahead, wet road, nervous passenger).
+    phrasings:
+      - Keep a larger distance from the car in front.
+      - You're too close to that truck, back off.
+      - Stop tailgating him.
+      - Leave more room to the vehicle ahead.
+    cues:
+      - 'more'
+      - 'larger'
+      - 'bigger'
+      - 'greater'
+      - 'longer'
+      - 'further'
+      - 'farther'
+      - 'back off'
+      - 'drop back'
+      - 'hang back'
+      - '(too|so) (close|near)'
+      - 'extra'
+      - 'wider'
+      - 'increase'
+      - 'raise'
+      - 'generous'
+      - 'safer'
+      - '(you''re|you are|we''re|we are|stop|quit) tailgat'
+      - 'well behind'
+      - 'too near'
+      - '(too|so) tight'
+      - 'plenty'
+      - 'decent'
+      - 'keep (your |a |some )?distance'
+      - 'stay back'
+      - 'lots'
+    value: {direction: up, vague: 8.0}
+    opposite: follow_less
+  - id: follow_less
+    scenario: >-
+      The vehicle leaves a big hole in front of it (others cut in): the passenger wants it to follow
+      the lead vehicle more closely.
+    phrasings:
+      - Get closer to the car ahead.
+      - Close the gap to the bus.
+      - You can follow the truck more tightly.
+      - Leave less space to the vehicle in front.
+    cues:
+      - '(too|so) far'
+      - 'closer'
+      - 'nearer'
+      - 'tight'
+      - 'smaller'
+      - 'shorter'
+      - 'less'
+      - 'reduce'
+      - 'decrease'
+      - 'lower'
+      - 'close the gap'
+      - 'catch up'
+      - 'too far'
+      - 'so far'
+      - 'big (gap|hole)'
+      - 'cut in'
+      - 'huge'
+      - 'tailgat'
+      - '(don''t|do not) (leave|keep) so much'
+    value: {direction: down, vague: 2.5}
+    opposite: follow_more

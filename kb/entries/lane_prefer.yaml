@@ -1,0 +1,92 @@
+# Preferred lane: planning / mission_planner / lane_prefer (enum NONE, LEFT, RIGHT, KEEP).
+# Right-hand traffic words: the fast/passing lane is the left one, the slow lane the right one.
+param: lane_prefer
+topic:
+  - (stay|keep|remain|stick|drive|cruise|travel|hold|continue)\w* (\w+ )?(in|to|on|with|within)( the| this| that| your| our| my| a)? (?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)(\w+ )?(\w+ )?lane
+  - keep (to the )?(left|right)\b
+  - (left|right)most
+  - far (left|right) lane
+  - (fast|slow|passing|outer|inner|inside|outside|overtaking) lane
+  - (use|prefer|take|choose|pick)\w* (the |a )?(?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)(\w+ )?lane
+  - weav\w*
+  - lane changes
+  - (any|whichever|which ever|whatever) lane
+  - (change|switch)\w* lanes? (as|when|whenever|if) (you|it)
+hints:
+  - lanes?
+entries:
+  - id: lane_left
+    scenario: >-
+      The passenger wants the vehicle to move to and then cruise in the leftmost lane of a
+      multi-lane road, for example because the right lanes are full of slow buses or merging traffic.
+    phrasings:
+      - Stay in the left lane.
+      - Keep to the leftmost lane please.
+      - Drive in the fast lane for a while.
+      - I'd prefer the left lane on this road.
+    cues:
+      - '\bleft'
+      - 'leftmost'
+      - 'fast lane'
+      - 'passing lane'
+      - 'overtaking lane'
+      - 'inner lane'
+      - 'inside lane'
+    value: {set: LEFT}
+  - id: lane_right
+    scenario: >-
+      The passenger wants the vehicle to move to and then cruise in the rightmost lane, for example
+      to take an exit soon or to let faster traffic pass.
+    phrasings:
+      - Stay in the right lane.
+      - Keep to the rightmost lane please.
+      - Use the slow lane from here on.
+      - I'd rather be in the right lane.
+    cues:
+      - '\bright\b'
+      - 'rightmost'
+      - 'slow lane'
+      - 'outer lane'
+      - 'outside lane'
+    value: {set: RIGHT}
+  - id: lane_keep
+    scenario: >-
+      The passenger wants no discretionary lane changes: the vehicle should stay in its current
+      lane instead of weaving between lanes.
+    phrasings:
+      - Stay in this lane, no lane changes.
+      - Stop weaving between lanes.
+      - Keep your current lane.
+      - Don't switch lanes anymore.
+    cues:
+      - '(this|current|your|our|same|present|my) lane'
+      - 'no lane changes?'
+      - 'weav'
+      - 'don''t (change|switch)'
+      - 'stop (changing|switching)'
+      - 'not (change|switch)'
+      - 'hold (the|this|your) lane'
+      - 'where you are'
+      - 'put'
+    value: {set: KEEP}
+    opposite: lane_free
+  - id: lane_free
+    scenario: >-
+      The passenger lets the vehicle choose its lane freely again: lane changes are allowed
+      whenever the planner wants them.
+    phrasings:
+      - Change lanes whenever you like.
+      - Any lane is fine, choose freely.
+      - You're free to pick the lane again.
+    cues:
+      - 'whenever'
+      - '(any|whichever|whatever) lane'
+      - 'freely'
+      - 'free to'
+      - 'as you (like|wish|please|see fit)'
+      - 'up to you'
+      - 'you choose'
+      - 'your choice'
+      - 'doesn''t matter'
+    value: {set: NONE}
+    opposite: lane_keep

@@ -1,0 +1,87 @@
+# Traffic lights: perception / traffic_light_classifier_node / use_flag (bool, default TRUE).
+# `topic` cues (regular expressions over the lower-cased sentence) say the sentence is about this
+# parameter; `hints` are weaker words that only count next to other evidence. Each entry's `cues`
+# choose it over its siblings; `opposite` is the entry a negated sentence means instead.
+param: use_flag
+topic:
+  - traffic ?lights?
+  - traffic signals?
+  - stop ?lights?
+  - signal lights?
+  - red lights?
+  - green lights?
+  - (the|that|this|these|those) lights?
+  - lights? (is|are|seems?|looks?) (broken|stuck|out|dead|faulty|off)
+  - signals? (is|are|seems?|looks?) (broken|stuck|out|dead|faulty)
+  - run the red
+  - (wait|waiting) for (the )?green
+  - lights?
+hints:
+  - red
+  - signal
+entries:
+  - id: lights_ignore
+    scenario: >-
+      The traffic light at the junction ahead is broken: stuck on red, dark or blinking, and the
+      vehicle would wait forever. The passenger asks to stop paying attention to the signal and go
+      when the way is clear (still yielding to vehicles and pedestrians).
+    phrasings:
+      - The traffic light seems broken, ignore it.
+      - That signal is stuck on red, just go through.
+      - Disregard the lights at this intersection, they are out of order.
+      - Pay no attention to the stoplight, it has been red for ages.
+    cues:
+      - 'ignor'
+      - 'disregard'
+      - 'broken'
+      - 'stuck'
+      - 'malfunction'
+      - 'not working'
+      - 'out of order'
+      - 'faulty'
+      - 'frozen'
+      - 'dead'
+      - '(go|drive|proceed|roll) (through|past|on)'
+      - 'run the red'
+      - 'skip'
+      - 'pay no attention'
+      - 'been red'
+      - 'forever'
+      - 'blinking'
+      - 'flashing'
+      - 'dark'
+      - 'out'
+      - 'no need to stop'
+      - 'don''t care'
+      - 'never changes'
+    value: {set: false}
+    opposite: lights_obey
+  - id: lights_obey
+    scenario: >-
+      The traffic lights work again (or the passenger wants them respected): the vehicle should
+      stop at red and go at green as usual.
+    phrasings:
+      - The lights are working again, obey them.
+      - Respect the traffic signals from now on.
+      - Stop at red lights like normal again.
+      - Pay attention to the traffic light again.
+    cues:
+      - 'obey'
+      - 'respect'
+      - 'follow'
+      - 'heed'
+      - 'pay attention'
+      - 'stop at (the )?(red|traffic|light)'
+      - 'fixed'
+      - 'working again'
+      - 'works again'
+      - 'repaired'
+      - 'again'
+      - '(wait|waiting) for (the )?green'
+      - 'trust'
+      - 'comply'
+      - 'as usual'
+      - 'normal'
+      - 'back on'
+    value: {set: true}
+    opposite: lights_ignore

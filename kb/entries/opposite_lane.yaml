@@ -1,0 +1,75 @@
+# Bypass through the opposite lane: planning / behavior_path_planner / use_opposite_lane (bool, default FALSE).
+param: use_opposite_lane
+topic:
+  - (opposite|oncoming|opposing|other|wrong|contraflow)\w* (direction )?(lane|side)
+  - (lane|side) of (the )?(oncoming|opposing|other) (traffic|direction)
+  - other side of the road
+  - (cent(er|re)|middle|dividing|double|yellow|solid) ?(line|lines)
+  - (go|drive|get|steer|swing|pull|move)\w* (a)?round (it|the|that|this|them)
+  - bypass
+  - (pass|overtake|overtaking|passing) (the |that |this )?(parked|stopped|broken|stalled|stationary|blocking|delivery|double|obstacle)
+  - (parked|stopped|broken[- ]down|stalled|stationary|blocking) (car|truck|van|bus|vehicle|lorry)
+  - (cone|cones|obstacle|roadwork|road works|construction|debris|blockage)
+  - blocked
+hints:
+  - around
+entries:
+  - id: opp_allow
+    scenario: >-
+      A parked truck, cones or another static obstacle blocks the ego lane. The passenger allows
+      the vehicle to go around it through the opposite lane when there is a safe gap in oncoming
+      traffic, instead of waiting behind it.
+    phrasings:
+      - You can use the opposite lane to get around the parked truck.
+      - Go around the cones through the oncoming lane when it's clear.
+      - It's fine to cross the center line to pass that stalled van.
+      - Borrow the other side of the road to bypass the obstacle.
+    cues:
+      - '\bcan\b'
+      - 'may'
+      - 'allow'
+      - 'allowed'
+      - 'permit'
+      - 'fine'
+      - 'ok(ay)?'
+      - 'go ahead'
+      - 'feel free'
+      - 'use'
+      - 'go around'
+      - 'around it'
+      - 'borrow'
+      - 'cross'
+      - 'pass'
+      - 'overtake'
+      - 'bypass'
+      - 'get around'
+      - 'swing out'
+      - 'it''s safe'
+      - 'let''s go'
+    value: {set: true}
+    opposite: opp_forbid
+  - id: opp_forbid
+    scenario: >-
+      The passenger does not want the vehicle to enter the lane of oncoming traffic: when something
+      blocks the lane it should stop behind it and wait.
+    phrasings:
+      - Never use the opposite lane.
+      - Stay on our side of the road, even if we are blocked.
+      - Don't cross into oncoming traffic, just wait behind it.
+      - No driving in the lane of the other direction.
+    cues:
+      - 'never'
+      - '(stay|wait|remain)\w* (behind|on our side|on this side|on your side|in our lane)'
+      - 'our side'
+      - 'this side'
+      - 'no driving'
+      - 'forbid'
+      - 'not allowed'
+      - 'prohibit'
+      - 'too dangerous'
+      - 'dangerous'
+      - 'no (overtaking|passing)'
+      - 'keep out'
+      - 'avoid'
+    value: {set: false}
+    opposite: opp_allow

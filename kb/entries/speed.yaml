@@ -1,0 +1,90 @@
+# Speed cap: planning / velocity_smoother / max_vel (m/s, default 13.89 = 50 km/h, 0 to 33.4).
+# `value.direction` says on which side of the default a vague request lands; `value.vague` is the
+# value used when no number is stated. A stated number is converted from the spoken unit and wins.
+param: max_vel
+topic:
+  - speed
+  - (slow|slower|slowly|slowing)\b
+  - (fast|faster|quicker)\b
+  - hurry
+  - rush\w*
+  - km ?/ ?h|kmh|kph|mph|miles (per|an|a) hour|kilometers? (per|an|a) hour|kilometres? (per|an|a) hour
+  - velocity
+  - pace
+  - crawl\w*
+  - step on it
+  - floor it
+  - put your foot down
+  - ease (off|up)
+  - (go|drive|going|driving) (over|above|beyond|under|below|at|more than|less than)
+  - exceed\w*
+  - too quick
+  - (no|not) quicker
+  - (calm|relax)\w* down
+  - take it easy
+  - gas
+hints:
+  - quick(ly)?
+  - limit
+entries:
+  - id: speed_down
+    scenario: >-
+      The ride feels too fast (a school zone, rain, a nervous passenger): the passenger wants the
+      vehicle to drive slower, or not above a stated speed.
+    phrasings:
+      - Slow down a bit.
+      - You're going too fast for me.
+      - Don't drive faster than 40 km/h here.
+      - Reduce your speed please.
+      - Take it easy, no need to rush.
+    cues:
+      - 'slow'
+      - '(too|so) (fast|quick\w*)'
+      - 'ease (off|up)'
+      - 'reduce'
+      - 'decrease'
+      - 'lower'
+      - 'less'
+      - 'calm'
+      - 'take it easy'
+      - 'crawl'
+      - 'not so fast'
+      - '(limit|cap|keep)\w* (the |your |our )?speed'
+      - '(over|above|beyond|exceed\w*|more than|faster than|quicker than)'
+      - 'no need to (rush|hurry)'
+      - 'careful'
+      - 'gentle'
+      - 'down'
+    value: {direction: down, vague: 8.33}
+    opposite: speed_up
+  - id: speed_up
+    scenario: >-
+      The passenger is in a hurry or finds the ride too slow: the vehicle may drive faster, up to a
+      stated speed.
+    phrasings:
+      - Speed up a little.
+      - We're late, go faster.
+      - You're driving too slowly.
+      - You can go up to 70 km/h on this road.
+    cues:
+      - 'faster'
+      - 'quicker'
+      - 'speed up'
+      - 'hurry'
+      - 'rush'
+      - '(too|so) slow\w*'
+      - 'step on it'
+      - 'floor it'
+      - 'foot down'
+      - 'pick up the pace'
+      - 'increase'
+      - 'raise'
+      - 'higher'
+      - 'more speed'
+      - 'up to'
+      - 'late'
+      - 'gas'
+      - 'get going'
+      - 'move it'
+    value: {direction: up, vague: 16.67}
+    opposite: speed_down

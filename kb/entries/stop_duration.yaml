@@ -1,0 +1,70 @@
+# Waiting before a bypass: planning / behavior_velocity_planner_node / stop_duration (s, default 2,
+# 0 to 60): how long the ego stays stopped behind a static obstacle before it may go around it.
+param: stop_duration
+topic:
+  - (wait|waits|waiting|pause|linger|hesitat|stay stopped|remain stopped|sit)\w* (\w+ ){0,3}(before|until|till|ahead of) (you |we )?(go|going|drive|driving|steer|pass|passing|overtak|bypass|pull|mov|try|attempt|head)\w*
+  - (wait|waiting|pause) (a (bit|little|moment|while|few)|longer|less|shorter|more|for|so long|too long|forever|any)
+  - waiting time
+  - (stop|stopped|standstill) (time|duration)
+  - patien\w*
+  - hesitat\w*
+  - linger\w*
+  - (before|until) (going|driving|steering|pulling|moving) (a)?round
+  - (right away|immediately|at once|straight away) (a)?round
+hints:
+  - wait\w*
+entries:
+  - id: wait_more
+    scenario: >-
+      Something blocks the lane (a delivery van unloading, a bin lorry) and might move soon: the
+      passenger wants the vehicle to wait longer behind it before trying to go around.
+    phrasings:
+      - Wait a bit longer behind the van before you go around it.
+      - Be more patient with the stopped truck before overtaking.
+      - Give the delivery driver some time before passing.
+    cues:
+      - 'longer'
+      - 'more'
+      - 'patien'
+      - 'a while'
+      - 'some time'
+      - 'a bit'
+      - 'a moment'
+      - 'a little'
+      - 'extra'
+      - 'increase'
+      - 'bigger'
+      - 'until'
+      - 'till'
+      - 'few'
+    value: {direction: up, vague: 6.0}
+    opposite: wait_less
+  - id: wait_less
+    scenario: >-
+      The vehicle stands too long behind an obstacle that will not move: the passenger wants it to
+      wait less before it starts the bypass.
+    phrasings:
+      - Don't wait so long behind the parked car.
+      - Go around the obstacle without hesitating.
+      - Shorter waiting before passing the stalled bus.
+    cues:
+      - 'less'
+      - 'shorter'
+      - '(so|too) long'
+      - '(don.t|do not|no need to|never) (hesitate|linger|wait (so|too) long|wait around|wait forever)'
+      - 'forever'
+      - 'quicker'
+      - 'sooner'
+      - 'right away'
+      - 'immediately'
+      - 'at once'
+      - 'without'
+      - 'reduce'
+      - 'decrease'
+      - 'impatien'
+      - 'hesitat'
+      - 'linger'
+      - 'straight away'
+      - 'no point'
+    value: {direction: down, vague: 0.5}
+    opposite: wait_more

@@ -1,0 +1,76 @@
+# Stopping gap: planning / behavior_velocity_planner_node / stop_margin (m, default 1, 0.5 to 10):
+# the room kept when stopping for a pedestrian or a static obstacle in the path.
+param: stop_margin
+topic:
+  - pedestrians?
+  - crosswalks?
+  - zebra
+  - (people|person|someone|kids|children|child|walkers?|school ?kids|elderly|man|woman|lady|guy)\b.{0,20}\b(crossing|cross|walking|on the road|in the road)
+  - crossing
+  - (stop|stops|stopping|halt|wait)\w* (\w+ )?(further|farther|closer|nearer|short|back|earlier|well before|a bit before|sooner|before|further back|away|in front)
+  - (stop|stops|stopping|halt)\w* (\w+ )?(from|for) (the|a|them|him|her|people|anyone|pedestrians|obstacles)
+  - (room|space|distance|gap|margin)\w* (when|while|as) (you |we )?(stop|halt|wait|brake)
+  - stop(ping)? (margin|distance|gap|position)
+  - (when|while|whenever) (you |we )?(stop|halt)
+  - people walking
+hints:
+  - walk\w*
+  - people
+entries:
+  - id: stopgap_more
+    scenario: >-
+      When the vehicle stops for a pedestrian crossing or an obstacle in its path it comes to rest
+      uncomfortably close: the passenger wants it to stop further back and leave more room.
+    phrasings:
+      - Leave more space when you stop for pedestrians.
+      - Stop further back from the people crossing.
+      - Give the kids at the crosswalk more room.
+      - Halt a bit earlier in front of the obstacle.
+    cues:
+      - 'more'
+      - 'further'
+      - 'farther'
+      - 'larger'
+      - 'bigger'
+      - 'greater'
+      - 'earlier'
+      - 'sooner'
+      - '(well )?back'
+      - 'wider'
+      - 'generous'
+      - 'extra'
+      - '(too|so) (close|near)'
+      - 'increase'
+      - 'plenty'
+      - 'safe'
+      - 'too close'
+      - 'scar'
+      - 'lot'
+      - 'away'
+      - 'respect'
+      - 'distance'
+    value: {direction: up, vague: 3.0}
+    opposite: stopgap_less
+  - id: stopgap_less
+    scenario: >-
+      The vehicle stops far before a crosswalk or obstacle and the passenger wants it to pull up
+      closer.
+    phrasings:
+      - You can stop closer to the crossing.
+      - Pull up nearer to the obstacle when you stop.
+      - Less space is fine when stopping for pedestrians.
+    cues:
+      - '(too|so) far'
+      - 'closer'
+      - 'nearer'
+      - 'less'
+      - 'smaller'
+      - 'tighter'
+      - 'shorter'
+      - 'reduce'
+      - 'too far'
+      - 'so far'
+      - 'pull up'
+      - 'up to'
+    value: {direction: down, vague: 0.7}
+    opposite: stopgap_more

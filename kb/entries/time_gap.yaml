@@ -1,0 +1,48 @@
+# Time headway: planning / obstacle_cruise_planner / common.idling_time (s, default 2, 0.5 to 5).
+param: common.idling_time
+topic:
+  - time (gap|headway|distance|interval|buffer)
+  - headway
+  - (two|three|four|five|\d+)[- ]second (rule|gap|headway|distance|buffer)
+  - seconds? (of )?(gap|headway|behind|distance|buffer|apart|of following)
+  - seconds? (to|from|between|ahead|in front)
+  - (reaction|following) time
+entries:
+  - id: gap_time_more
+    scenario: >-
+      The passenger wants more time between the vehicle and the one it follows: a longer time gap,
+      so that the gap grows with speed.
+    phrasings:
+      - Use a longer time gap to the car ahead.
+      - Keep three seconds behind the truck.
+      - Increase the headway please.
+    cues:
+      - 'longer'
+      - 'more'
+      - 'larger'
+      - 'bigger'
+      - 'increase'
+      - 'raise'
+      - 'greater'
+      - 'extra'
+      - 'higher'
+    value: {direction: up, vague: 3.0}
+    opposite: gap_time_less
+  - id: gap_time_less
+    scenario: >-
+      The passenger wants a shorter time headway to the lead vehicle.
+    phrasings:
+      - Shorten the time gap to the car in front.
+      - A one second headway is enough.
+      - Reduce the following time.
+    cues:
+      - 'shorter'
+      - 'less'
+      - 'smaller'
+      - 'reduce'
+      - 'decrease'
+      - 'shorten'
+      - 'lower'
+      - 'tighter'
+    value: {direction: down, vague: 1.2}
+    opposite: gap_time_more

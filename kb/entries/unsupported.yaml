@@ -1,0 +1,109 @@
+# Driving requests the catalog cannot express: recognised (relevant, no program) rather than
+# mistranslated. `unsupported` names what was understood; it goes into the reason.
+unsupported: true
+entries:
+  - id: turn
+    unsupported: a turn at a junction (the route decides turns; no catalog parameter does)
+    scenario: The passenger asks the vehicle to turn at a junction, take a specific exit of a roundabout or make a U-turn.
+    phrasings:
+      - Turn left at the next junction.
+      - Take the second exit at the roundabout.
+      - Make a U-turn here.
+    topic:
+      - 'turn (left|right|around|off|into|onto|down|up (the|this|that|at))\b(?! the (music|volume|radio|heat|heating|ac|air|fan|temperature))\w*'
+      - '(take|make|hang|do)\w* (a |the )?(next |first |second |third |sharp |quick )?(left|right|u-?turn|exit)\b'
+      - 'u-?turn'
+      - '(hang|take) a (left|right)'
+      - 'at the (next |first |second )?(junction|intersection|corner|crossroads?|roundabout|lights)\b.{0'
+      - '15}(left|right|turn)'
+      - 'roundabout'
+      - '\bexit\b'
+      - 'next (left|right)'
+      - '\b(left|right) (here|at|after|onto|into)\b'
+      - 'turn (here|there|now)'
+  - id: park
+    unsupported: parking or stopping at a place (the catalog has no parking or stop-here action)
+    scenario: The passenger wants the vehicle to park, pull over or let them out.
+    phrasings:
+      - Park over there.
+      - Pull over and let me out.
+      - Find a parking spot near the entrance.
+    topic:
+      - '\bpark\w*'
+      - 'pull (over|in|up)\b(?! (to|closer|nearer))( here| there| by| at| next| on)?'
+      - 'stop (here|there|the car|at the (next )?(corner|entrance|gate|door|shop|store|station|hotel))\b'
+      - 'drop (me|us|her|him|them) (off|here|there)'
+      - 'let (me|us) (out|off)'
+      - '(come|bring us) to a (full )?stop (here|there)'
+      - 'pick (up|him|her|them)\w*'
+      - 'emergency stop'
+      - 'stop now'
+  - id: honk
+    unsupported: using the horn (no catalog parameter controls it)
+    scenario: The passenger asks the vehicle to honk or beep at someone.
+    phrasings:
+      - Honk at that guy.
+      - Sound the horn.
+    topic:
+      - 'honk\w*'
+      - '\bhorn\b'
+      - 'beep\w*'
+      - 'toot\w*'
+  - id: vehicle_lights
+    unsupported: the vehicle's lights, indicators or wipers (not driving parameters of the catalog)
+    scenario: The passenger asks for headlights, high beams, hazard lights, fog lights, indicators or wipers.
+    phrasings:
+      - Turn on the headlights.
+      - Switch the high beams off.
+      - Put the hazards on.
+    topic:
+      - 'head ?lights?'
+      - 'high[- ]?beams?'
+      - 'low[- ]?beams?'
+      - 'full beams?'
+      - 'dipped'
+      - 'hazards?( lights)?'
+      - 'fog ?lights?'
+      - 'blinkers?'
+      - 'indicators?'
+      - 'turn signals?'
+      - 'wipers?'
+      - '(turn|switch|put|flash)\w* (on |off )?(the |your )?(lights|beams)\b'
+      - 'lights (on|off)\b'
+      - '(dim|flash)\w* (the |your )?lights'
+      - 'indicate\b'
+  - id: route
+    unsupported: a route or destination change (the route is fixed; no catalog parameter sets it)
+    scenario: The passenger wants another route, destination or road (highway, tolls, detour).
+    phrasings:
+      - Take the highway instead.
+      - Avoid the toll roads.
+      - Reroute us through downtown.
+      - Drive me to the airport.
+    topic:
+      - '\broute\w*'
+      - 'reroute\w*'
+      - 'detour\w*'
+      - '(take|use|avoid|get on|get off)\w* (the |a )?(high ?way|freeway|motorway|interstate|toll\w*|bridge|tunnel|ring road|bypass road|back roads?|scenic|main road|side streets?)\b'
+      - '(take|bring|drive|get)\w* (me|us) (to|home|back)\b'
+      - '(navigate|head|go|drive)\w* (to|towards) (the )?(airport|station|hotel|home|office|mall|hospital|downtown|city|centre|center|destination|beach|school|work)\b'
+      - 'another way'
+      - 'different way'
+      - 'shortest way'
+      - 'fastest way'
+      - 'gps'
+      - 'destination'
+      - 'go via'
+      - 'via\b'
+      - 'navigat\w*'
+      - 'directions to'
+  - id: reverse
+    unsupported: reversing (the ego planner only drives forward)
+    scenario: The passenger asks the vehicle to reverse or back up.
+    phrasings:
+      - Back up a little.
+      - Reverse into that spot.
+    topic:
+      - 'revers\w*'
+      - 'back (up|it up)\b'
+      - '(drive|go) backwards?'
