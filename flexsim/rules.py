@@ -35,7 +35,7 @@ from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import MappingProxyType
-from typing import Any
+from typing import Any, NamedTuple
 
 import yaml
 
@@ -139,9 +139,12 @@ class Rule:
         return f"{v}{rng}"
 
 
-@dataclass(frozen=True)
-class MatchResult:
-    """The outcome of matching one action against the status: allowed or not, and why not."""
+class MatchResult(NamedTuple):
+    """The outcome of matching one action against the status: allowed or not, and why not.
+
+    An immutable tuple rather than a frozen dataclass: it is built on every match of every step,
+    and a tuple is four times cheaper to build. Failure texts are formatted only when read.
+    """
 
     ok: bool
     action: Action
@@ -149,7 +152,10 @@ class MatchResult:
     target: Value | None  # the value the action would set now
     rule: Rule | None  # the rule that held (ok), else the first alternative tried (or None)
     tried: tuple[tuple[Rule, tuple[Probe, ...]], ...] = ()  # every alternative and its failures
-    status: VehicleStatus | None = field(default=None, repr=False)
+    status: VehicleStatus | None = None
+
+    def __bool__(self) -> bool:  # a non-empty tuple is always true; a result is true when it holds
+        return self.ok
 
     @property
     def found(self) -> bool:

@@ -282,6 +282,11 @@ def test_no_rule_means_not_found():
     assert "LEFT" in rb.describe_index(a)
 
 
+def test_result_truthiness_is_the_verdict():
+    assert RB.match(CRUISE, act("lane_prefer", "LEFT"))
+    assert not RB.match(FAST, act("lane_prefer", "LEFT"))
+
+
 def test_matching_is_pure():
     before = dataclasses.asdict(CRUISE)
     for _ in range(3):
