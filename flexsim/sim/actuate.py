@@ -10,6 +10,18 @@ from flexsim.sim.planner import Command
 LANE_REQUEST_S = 1.0  # renewed every step while wanted, so it lapses within a second once not
 
 
+def hand_over_pedestrians(traci: ModuleType, ego: str) -> None:
+    """Make the planner, not SUMO's junction model, responsible for yielding to pedestrians.
+
+    SUMO holds a vehicle at the edge of a crossing while anyone is on it, farther from the
+    person than a small ``stop_margin``; the planner yields stop_margin short of them instead. A
+    planner failure still shows: SUMO detects and reports pedestrian collisions.
+    """
+    walkers = [t for t in traci.vehicletype.getIDList() if traci.vehicletype.getVehicleClass(t) == "pedestrian"]
+    if walkers:
+        traci.vehicle.setParameter(ego, "junctionModel.ignoreTypes", " ".join(walkers))
+
+
 def actuate(traci: ModuleType, ego: str, cmd: Command, prev: Command | None, p: Percept) -> None:
     v = traci.vehicle
     if prev is None or cmd.speed_mode != prev.speed_mode:

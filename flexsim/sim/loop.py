@@ -28,7 +28,7 @@ from flexsim.catalog import ParameterSet, Value
 from flexsim.events import Event
 from flexsim.ledger import Ledger
 from flexsim.sim import perception
-from flexsim.sim.actuate import actuate
+from flexsim.sim.actuate import actuate, hand_over_pedestrians
 from flexsim.sim.planner import Command, Memory, plan
 from flexsim.sim.scenario import Case, Scenario, Submission
 from flexsim.sim.session import STEP_S, Session
@@ -123,6 +123,7 @@ def run(
                     break
             else:
                 raise RuntimeError(f"the ego {ego!r} never entered the network")
+            hand_over_pedestrians(traci, ego)
             trace.ego_length_m = traci.vehicle.getLength(ego)
             trace.ego_width_m = traci.vehicle.getWidth(ego)
             prev: Command | None = None

@@ -16,7 +16,7 @@ from typing import Any
 from flexsim.catalog import suggest
 from flexsim.errors import UserError
 from flexsim.sim.scenario import Expectation
-from flexsim.status import Motion
+from flexsim.status import Motion, StopReason
 
 
 @dataclass(frozen=True)
@@ -86,8 +86,11 @@ def reached_edge(result, edge: str) -> Measure:
 @metric
 def stop_gap_m(result, to: str) -> Measure:
     """The ego's gap to ``to`` (pedestrian, obstacle, light) when it first came to a stop for it."""
+    reason = {"pedestrian": StopReason.PEDESTRIAN, "obstacle": StopReason.OBSTACLE, "light": StopReason.RED_LIGHT}
+    if to not in reason:
+        raise UserError(f"stop_gap_m: 'to' must be one of {', '.join(reason)}, got {to!r}")
     for t, s, _lane, _p in _steps(result):
-        if s.motion is not Motion.STOPPED:
+        if s.motion is not Motion.STOPPED or s.stop_reason is not reason[to]:
             continue
         if to == "pedestrian" and s.pedestrian is not None:
             return Measure(round(s.pedestrian.distance_m, 3), "m", t)
@@ -219,10 +222,11 @@ def wait_before_bypass_s(result) -> Measure:
 
 
 @metric
-def min_oncoming_gap_m(result, after_s: float = 0.0) -> Measure:
+def min_oncoming_gap_m(result) -> Measure:
+    """The nearest an oncoming vehicle came while the ego drove on the opposite lane."""
     best, when = math.inf, None
-    for t, s, _ln, _p in _steps(result):
-        if t >= after_s and s.oncoming_gap_m is not None and s.oncoming_gap_m < best:
+    for t, s, opposite in zip(result.trace.time_s, result.trace.status, result.trace.ego_on_opposite, strict=True):
+        if opposite and s.oncoming_gap_m is not None and s.oncoming_gap_m < best:
             best, when = s.oncoming_gap_m, t
     return Measure(None if when is None else round(best, 2), "m", when)
 

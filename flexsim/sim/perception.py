@@ -67,7 +67,6 @@ def read_road(traci: ModuleType, net_file: Path) -> Road:
     net = sumolib.net.readNet(str(net_file), withInternal=True, withPedestrianConnections=True)
     lanes: list[Lane] = []
     ranks: dict[str, tuple[int, ...]] = {}
-    opposite: dict[str, str] = {}
     widths: dict[str, float] = {}
     for edge in net.getEdges(withInternal=True):
         func = edge.getFunction()
@@ -79,14 +78,24 @@ def read_road(traci: ModuleType, net_file: Path) -> Road:
                 lane_kind = kind
             lanes.append(Lane(lane.getID(), tuple(lane.getShape()), lane.getWidth(), lane_kind))
             widths[lane.getID()] = lane.getWidth()
-            opp = lane.getOpposite() if hasattr(lane, "getOpposite") else None
-            if opp is not None:
-                opposite[edge.getID()] = opp.getEdge().getID()
         if func == "":
             drivable = [ln for ln in edge.getLanes() if ln.allows("passenger")]
             if drivable:
                 ranks[edge.getID()] = _rank_lanes(drivable)
+    opposite = _opposites(net_file)
     return Road(tuple(lanes), ranks, opposite, widths)
+
+
+def _opposites(net_file: Path) -> dict[str, str]:
+    """Edge -> opposite-direction edge, from the ``<neigh>`` elements netconvert writes."""
+    import xml.etree.ElementTree as ET
+
+    found = {}
+    for edge in ET.parse(net_file).getroot().iter("edge"):
+        for lane in edge.iter("lane"):
+            for neigh in lane.iter("neigh"):
+                found[edge.get("id")] = neigh.get("lane").rsplit("_", 1)[0]
+    return found
 
 
 def _rank_lanes(lanes: list) -> tuple[int, ...]:
@@ -119,14 +128,11 @@ def perceive(traci: ModuleType, ego: str, road: Road, now_s: float, stopped_sinc
     sumo_idx = v.getLaneIndex(ego)
     ego_width = v.getWidth(ego)
 
-    own_edge = edge
-    on_opposite = False
-    ranks = road.ranks.get(edge)
-    if ranks is None and edge.startswith(":"):
-        ranks = (sumo_idx,)
-    if ranks is not None and sumo_idx not in ranks:
-        on_opposite = True
-    ranks = ranks or (sumo_idx,)
+    # Overtaking through the opposite lane, SUMO puts the ego on the other direction's edge.
+    route = v.getRoute(ego)
+    on_opposite = not edge.startswith(":") and edge not in route and road.opposite.get(edge) in route
+    own_edge = road.opposite[edge] if on_opposite else edge
+    ranks = road.ranks.get(own_edge) or (sumo_idx,)
     lane_rank = ranks.index(sumo_idx) if sumo_idx in ranks else len(ranks) - 1
 
     # traffic light
@@ -145,9 +151,10 @@ def perceive(traci: ModuleType, ego: str, road: Road, now_s: float, stopped_sinc
     if leader and leader[0]:
         lid, dist = leader
         gap = dist + v.getMinGap(ego)
+    if leader and leader[0] and gap <= LOOKAHEAD_M:
         if v.getTypeID(lid).startswith(OBSTACLE_TYPE_PREFIX):
             obstacle = Obstacle(lid, gap)
-        else:
+        elif abs(((v.getAngle(lid) - angle + 180.0) % 360.0) - 180.0) < 90.0:  # not oncoming
             lead = LeadVehicle(lid, gap, v.getSpeed(lid))
 
     actors: list[Actor] = []

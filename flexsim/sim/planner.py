@@ -24,12 +24,13 @@ from flexsim.sim.session import STEP_S
 
 SPEED_MODE_ALL = 31  # safe speed, accel/decel limits, right of way, brake for red
 SPEED_MODE_NO_RED = 15  # the same without bit 16: passes a red, still yields (notes/sumo.md)
+
 LC_MODE_FREE = 1621  # SUMO's default: strategic, cooperative, speed gain, keep right
 LC_MODE_NONE = 512  # no discretionary changes; TraCI requests still checked for safety
 EMERGENCY_DECEL = 4.5  # m/s^2: the hardest the planner brakes for a stop it did not see coming
 STOP_LINE_GAP_M = 1.0  # where the ego front stops before a red light's stop line
 BYPASS_ONCOMING_GAP_M = 80.0  # oncoming vehicle at least this far: ~5.8 s at 50 km/h
-STOP_TOLERANCE_M = 0.05
+STOP_TOLERANCE_M = 0.15  # closer than this to a stop point counts as there: no creeping
 
 
 @dataclass(frozen=True)
@@ -42,7 +43,7 @@ class Memory:
 
 @dataclass(frozen=True)
 class Command:
-    speed_mps: float
+    speed_mps: float  # -1: SUMO's own speed model drives (overtaking through the opposite lane)
     speed_mode: int
     lane_change_mode: int
     target_rank: int | None  # lane (rank from the right) to move to; None: no request
@@ -135,5 +136,9 @@ def plan(p: Percept, params: ParameterSet, mem: Memory) -> tuple[Command, Memory
     ):
         allow_opposite = True
 
+    if p.on_opposite:
+        # SUMO's overtaking model drives the manoeuvre on the opposite lane (it aborts an
+        # overtake whose speed it does not control), within the ego type's limits
+        speed = -1.0
     speed_mode = SPEED_MODE_ALL if params["use_flag"] else SPEED_MODE_NO_RED
-    return Command(max(0.0, speed), speed_mode, lc_mode, target_rank, allow_opposite, request_done, constraint), mem
+    return Command(speed if speed < 0 else max(0.0, speed), speed_mode, lc_mode, target_rank, allow_opposite, request_done, constraint), mem

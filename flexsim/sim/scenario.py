@@ -66,6 +66,7 @@ class Scenario:
     folder: Path
     description: str
     sources: tuple[Path, ...]
+    net_options: tuple[str, ...]
     variants: dict[str, tuple[str, ...]]
     routes: tuple[Path, ...]
     ego: str
@@ -92,7 +93,7 @@ class Scenario:
                 f"scenario {self.name!r} has no network variant {variant!r}; "
                 f"variants: {', '.join(self.variants) or 'none'}"
             )
-        opts = self.variants.get(variant, ()) if variant else ()
+        opts = self.net_options + (self.variants.get(variant, ()) if variant else ())
         return network.build(self.sources, opts, name=f"{self.name}-{variant}" if variant else self.name)
 
 
@@ -164,6 +165,7 @@ def load(folder: Path) -> Scenario:
         folder=folder,
         description=data.get("description", ""),
         sources=sources,
+        net_options=tuple(str(o) for o in net.get("options", [])),
         variants=variants,
         routes=tuple(folder / r for r in data.get("routes", [])),
         ego=data.get("ego", "ego"),

@@ -1,0 +1,26 @@
+name: pedestrian
+description: >
+  A 30 km/h street with a zebra crossing; a pedestrian crosses through the ego's lane as it
+  approaches. The native ADS stops stop_margin (1 m) from them; told to keep a larger distance
+  (stop_margin 3 m) it stops about 3 m from them.
+network:
+  sources: [net.nod.xml, net.edg.xml, net.con.xml]
+routes: [routes.rou.xml]
+ego: ego
+seed: 42
+duration_s: 60
+cases:
+  native:
+    description: no instruction; the ego stops about 1 m from the pedestrian, then goes on
+    expect:
+      - {metric: stop_gap_m, args: {to: pedestrian}, approx: 1.0, tol: 0.3}
+      - {metric: collisions, max: 0}
+      - {metric: reached_edge, args: {edge: JE}, equals: true, why: goes on once they have crossed}
+  larger_margin:
+    description: stop_margin 3.0 while approaching; the ego stops about 3 m from them
+    instructions:
+      - {autoir: larger_margin.yaml, at: 8}
+    expect:
+      - {metric: stop_gap_m, args: {to: pedestrian}, approx: 3.0, tol: 0.3}
+      - {metric: collisions, max: 0}
+      - {metric: param_at_end, args: {param: stop_margin}, equals: 1.0}
