@@ -134,6 +134,7 @@ def _rules_args(p: argparse.ArgumentParser) -> None:
                    help="validate every rule file against the catalog and report coverage "
                    "(exit 2 naming the file and rule at fault, 1 when a parameter has no rule)")
     p.add_argument("--dir", metavar="DIR", help="rule directory (default: the repository's rules/)")
+    p.add_argument("--markdown", action="store_true", help="print the rules as a Markdown table")
 
 
 def _rules(args: argparse.Namespace) -> int:
@@ -141,7 +142,7 @@ def _rules(args: argparse.Namespace) -> int:
 
     rb = rules.load(args.dir)  # RuleError is a UserError: exit 2 with every problem
     if not args.check:
-        print(rb.tree_text())
+        print(rb.markdown_table() if args.markdown else rb.tree_text())
         return EXIT_OK
     missing = rb.uncovered()
     print(f"{rb.directory}: {len(rb.rules)} rules in {len(rb.files)} files, all valid")

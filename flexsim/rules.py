@@ -316,6 +316,20 @@ class RuleBase:
                         missing.append(f"{p.path} {k[1]} to values above {p.format(reach)}")
         return missing
 
+    def markdown_table(self) -> str:
+        """The rules as a Markdown table (README, ``flexsim rules --markdown``)."""
+        rows = ["| action | rule | loosens | conditions (all must hold) | max timer | why |",
+                "|---|---|---|---|---|---|"]
+        for r in self.rules:
+            groups: dict[str, list[str]] = {}
+            for pr in r.probes:
+                groups.setdefault(pr.name.split(".", 1)[0], []).append(pr.expected)
+            conds = "; ".join(f"{c}: {', '.join(e)}" for c, e in groups.items()) or "none"
+            why = " ".join(r.why.split()).replace("|", "/")
+            rows.append(f"| `{r.param}` {r.index_text} | `{r.id}` | {'yes' if r.loosens else 'no'} | "
+                        f"{conds} | {r.max_timer_s:g} s | {why} |")
+        return "\n".join(rows)
+
     def tree_text(self) -> str:
         """The tree as indented text (``flexsim rules``)."""
         out = []
@@ -694,6 +708,8 @@ def _perception(cname: str, f: dict, why: str, label: str) -> list[Probe]:
         return actual
 
     dist_text = none_or(lambda o: f"{getattr(o, dist_attr):.2f} m away")
+    # the other fields constrain a perceived one; say "none, or" only when absence is allowed
+    opt = "" if f.get("present") is True else "none, or "
     if "present" in f:
         want = _want_bool(label, "present", f["present"])
         if want:
@@ -711,26 +727,26 @@ def _perception(cname: str, f: dict, why: str, label: str) -> list[Probe]:
             raise _SpecError(f"{label}: field 'state': {f['state']!r} must be a list of {', '.join(allowed)}{hint}")
         states = frozenset(LightState(x) for x in raw)
         probes.append(Probe(f"{cname}.state", lambda s: s.traffic_light is None or s.traffic_light.state in states,
-                            "none, or a light that is " + " or ".join(sorted(x.value for x in states)),
+                            opt + "a light that is " + " or ".join(sorted(x.value for x in states)),
                             none_or(lambda o: o.state.value), why))
     for flag in ("stuck", "in_path"):
         if flag in f:
             want = _want_bool(label, flag, f[flag])
             probes.append(Probe(f"{cname}.{flag}",
                                 (lambda s, w=want, fl=flag: getattr(s, attr) is None or getattr(getattr(s, attr), fl) is w),
-                                f"none, or {flag} = {'TRUE' if want else 'FALSE'}",
+                                f"{opt}{flag} = {'TRUE' if want else 'FALSE'}",
                                 none_or(lambda o, fl=flag: f"{fl} = {'TRUE' if getattr(o, fl) else 'FALSE'}"), why))
     lo_k, hi_k = f"min_{dist_key}", f"max_{dist_key}"
     if lo_k in f:
         lo = _want_bound(label, lo_k, f[lo_k])
         probes.append(Probe(f"{cname}.{lo_k}",
                             lambda s: getattr(s, attr) is None or getattr(getattr(s, attr), dist_attr) >= lo,
-                            f"none, or at least {lo:g} m away", dist_text, why))
+                            f"{opt}at least {lo:g} m away", dist_text, why))
     if hi_k in f:
         hi = _want_bound(label, hi_k, f[hi_k])
         probes.append(Probe(f"{cname}.{hi_k}",
                             lambda s: getattr(s, attr) is None or getattr(getattr(s, attr), dist_attr) <= hi,
-                            f"none, or at most {hi:g} m away", dist_text, why))
+                            f"{opt}at most {hi:g} m away", dist_text, why))
     return probes
 
 
