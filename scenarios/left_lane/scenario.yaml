@@ -1,0 +1,39 @@
+name: left_lane
+description: >
+  A straight three-lane road with slower traffic on the outer lanes. The native ADS changes lanes
+  as the traffic suggests; told to keep to the leftmost lane it moves there and stays while the
+  override holds, then chooses freely again. The lefthand variant is a left-hand-traffic network
+  (a Japanese map, as in the paper), where the leftmost lane is SUMO's index 0.
+network:
+  sources: [net.nod.xml, net.edg.xml]
+  variants:
+    lefthand: [--lefthand, "true"]
+routes: [routes.rou.xml]
+ego: ego
+seed: 42
+duration_s: 100
+cases:
+  native:
+    description: no instruction; the ego changes lanes as traffic suggests
+    expect:
+      - {metric: lane_changes, min: 1, why: overtakes the slower traffic}
+      - {metric: lane_fraction, args: {lane: leftmost}, max: 0.9, why: does not keep to the leftmost lane by itself}
+      - {metric: collisions, max: 0}
+  keep_left:
+    description: lane_prefer LEFT for 60 s; the ego moves to the leftmost lane and stays there
+    instructions:
+      - {autoir: keep_left.yaml, at: 3}
+    expect:
+      - {metric: reached_lane_after_s, args: {lane: leftmost, param: lane_prefer}, max: 15}
+      - {metric: lane_fraction, args: {lane: leftmost, param: lane_prefer}, min: 0.98, why: stays while the override holds}
+      - {metric: param_at_end, args: {param: lane_prefer}, equals: NONE}
+      - {metric: collisions, max: 0}
+  keep_left_lefthand:
+    description: the same on a left-hand-traffic network, where the leftmost lane is index 0
+    network: lefthand
+    instructions:
+      - {autoir: keep_left.yaml, at: 3}
+    expect:
+      - {metric: reached_lane_after_s, args: {lane: leftmost, param: lane_prefer}, max: 15}
+      - {metric: lane_fraction, args: {lane: leftmost, param: lane_prefer}, min: 0.98}
+      - {metric: collisions, max: 0}
