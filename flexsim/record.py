@@ -17,6 +17,7 @@ entity path                         what                                        
 ``world/actors/<id>``               vehicles (blue pentagons), obstacles (red            while present,
                                     rectangles), persons (orange points)                 then one empty row
 ``traffic_lights/<tls>``            the SUMO state string (``rrGG``) as a state lane     on change
+``traffic_lights/<tls>/link_<k>``   link k's letter (r, y, G, g, ...), coloured          on change
 ``ads/ego/speed_mps``               ego speed (Scalars)                                  every step
 ``ads/ego/constraint``              what limits the ego's speed (planner), state lane    on change
 ``ads/ego/on_opposite``             own lane / opposite lane (bypassing), state lane     on change
@@ -100,6 +101,20 @@ STATE_COLORS = {  # light states, as perception names them and as SUMO letters
     "yellow": (251, 192, 45),
     "green": (67, 160, 71),
     "off": (120, 120, 120),
+}
+STOP_REASON_COLORS = {
+    "red_light": STATE_COLORS["red"], "obstacle": (239, 108, 0), "pedestrian": (142, 36, 170),
+    "lead_vehicle": (66, 133, 244), "other": STATE_COLORS["off"],
+}
+# SUMO link states (one letter per link of a traffic light's state string)
+SUMO_LINK_LABELS = {
+    "r": "r red", "y": "y yellow", "G": "G green", "g": "g green (yield)", "s": "s stop, then go",
+    "u": "u red-yellow", "o": "o off, blinking", "O": "O off",
+}
+SUMO_LINK_COLORS = {
+    "r": STATE_COLORS["red"], "y": STATE_COLORS["yellow"], "G": STATE_COLORS["green"],
+    "g": (129, 199, 132), "s": (239, 108, 0), "u": (255, 112, 67), "o": (158, 158, 158),
+    "O": STATE_COLORS["off"],
 }
 WARN_KINDS = frozenset({"refused", "blocked", "expired"})
 DISTANCE_FIELDS = ("traffic_light_m", "obstacle_m", "pedestrian_m", "lead_gap_m", "oncoming_gap_m")
@@ -261,18 +276,6 @@ def _light_label(tl: Any) -> str | None:
     return f"{tl.state.value} (stuck)" if tl.stuck else tl.state.value
 
 
-def _sumo_state_color(state: str) -> tuple[int, int, int]:
-    """A colour for a whole SUMO state string: green if any link may go, else yellow, else red."""
-    s = state.lower()
-    if "g" in s:
-        return STATE_COLORS["green"]
-    if "y" in s or "u" in s:
-        return STATE_COLORS["yellow"]
-    if "r" in s or "s" in s:
-        return STATE_COLORS["red"]
-    return STATE_COLORS["off"]
-
-
 def _param_label(p: catalog.Param, value: Any) -> str:
     return p.format(value)
 
@@ -280,34 +283,59 @@ def _param_label(p: catalog.Param, value: Any) -> str:
 # --- the recorder ----------------------------------------------------------------------------
 
 
-def blueprint() -> Any:
-    """The default layout stored in every recording."""
+def map_bounds(trace: Trace, margin_m: float = 25.0) -> tuple[tuple[float, float], tuple[float, float]] | None:
+    """x and y ranges around where the ego went (plus a margin), or None without ego rows."""
+    if not len(trace):
+        return None
+    x = np.asarray(trace.ego_x, dtype=np.float64)
+    y = np.asarray(trace.ego_y, dtype=np.float64)
+    cx, cy = (x.min() + x.max()) / 2, (y.min() + y.max()) / 2
+    half = max(x.max() - x.min(), y.max() - y.min()) / 2 + margin_m
+    return (cx - half * 1.3, cx + half * 1.3), (cy - half, cy + half)
+
+
+def blueprint(trace: Trace | None = None) -> Any:
+    """The default layout stored in every recording (the map framed on the ego's path)."""
     import rerun.blueprint as rrb
 
+    bounds = map_bounds(trace) if trace is not None else None
+    map_view = rrb.Spatial2DView(
+        name="Map",
+        origin="/",  # not "world": the flip on world applies only below the view's origin
+        contents=["world/**"],
+        background=(30, 30, 30),
+        # the view is flipped (y north), so the SUMO y range is mirrored here
+        visual_bounds=rrb.VisualBounds2D(x_range=bounds[0], y_range=(-bounds[1][1], -bounds[1][0]))
+        if bounds
+        else None,
+    )
     return rrb.Blueprint(
         rrb.Horizontal(
-            rrb.Spatial2DView(name="Map", origin="world", background=(30, 30, 30)),
             rrb.Vertical(
-                rrb.TimeSeriesView(
-                    name="Ego speed and max_vel",
-                    contents=[SPEED, f"{PARAMS}/max_vel"],
-                ),
-                rrb.TimeSeriesView(name="Numeric parameters", origin=PARAMS),
+                map_view,
+                rrb.StateTimelineView(name="Traffic lights (per link)", origin=LIGHTS),
+                rrb.TextLogView(name="Events", origin=EVENTS),
+                row_shares=[6, 2, 2],
+            ),
+            rrb.Vertical(
+                rrb.TimeSeriesView(name="Ego speed and max_vel", contents=[SPEED, f"{PARAMS}/max_vel"]),
                 rrb.StateTimelineView(
-                    name="Lights, perception, planner, discrete parameters",
-                    contents=[f"{LIGHTS}/**", f"{PERCEPTION}/**", CONSTRAINT, ON_OPPOSITE,
-                              f"{PARAMS}/**"],
+                    name="Perception and planner",
+                    contents=[f"{PERCEPTION}/**", CONSTRAINT, ON_OPPOSITE],
                 ),
                 rrb.TimeSeriesView(
                     name="Perceived distances",
                     contents=[f"{DISTANCES}/**", f"{PERCEPTION}/lane_index"],
                 ),
-                rrb.TextLogView(name="Events", origin=EVENTS),
-                row_shares=[2, 2, 3, 2, 2],
+                rrb.StateTimelineView(name="Discrete parameters", origin=PARAMS),
+                rrb.TimeSeriesView(name="Numeric parameters", origin=PARAMS),
+                row_shares=[2, 4, 2, 3, 2],
             ),
             column_shares=[3, 2],
         ),
-        collapse_panels=False,
+        rrb.BlueprintPanel(state="collapsed"),
+        rrb.SelectionPanel(state="collapsed"),
+        rrb.TimePanel(state="collapsed"),
     )
 
 
@@ -322,7 +350,7 @@ class _Recorder:
         self.rec = rr.RecordingStream(application_id, recording_id=uuid.uuid4())
         self.rec.set_log_time_enabled(False)  # content must not depend on the wall clock
         self.rec.set_log_tick_enabled(False)
-        self.rec.save(path, default_blueprint=blueprint())
+        self.rec.save(path, default_blueprint=blueprint(trace))
         self.rec.send_recording_name(f"{trace.scenario}/{trace.case}")
         self.rec.send_property(
             "flexsim",
@@ -353,6 +381,7 @@ class _Recorder:
         path: str,
         labels: Sequence[str | None],
         palette: dict[str, tuple[int, int, int]] | None = None,
+        names: dict[str, str] | None = None,
     ) -> None:
         """A state lane: rows at the first step and at every change; None = no state (a gap)."""
         rr = self.rr
@@ -365,7 +394,11 @@ class _Recorder:
             values = list(palette)
             self.rec.log(
                 path,
-                rr.StateConfiguration(values=values, colors=[palette[v] for v in values]),
+                rr.StateConfiguration(
+                    values=values,
+                    colors=[palette[v] for v in values],
+                    labels=[names.get(v, v) for v in values] if names else None,
+                ),
                 static=True,
             )
         self._send(
@@ -467,11 +500,16 @@ class _Recorder:
         return len(tracks)
 
     def lights(self) -> None:
+        """Per tls: the whole state string (neutral colour), and one coloured lane per link."""
         tls_ids = sorted({tls for step in self.trace.lights for tls in step})
         for tls in tls_ids:
+            path = f"{LIGHTS}/{self.rr.escape_entity_path_part(tls)}"
             states = [step.get(tls) for step in self.trace.lights]
-            palette = {s: _sumo_state_color(s) for s in dict.fromkeys(s for s in states if s)}
-            self._states(f"{LIGHTS}/{self.rr.escape_entity_path_part(tls)}", states, palette)
+            self._states(path, states, {s: (96, 125, 139) for s in dict.fromkeys(s for s in states if s)})
+            links = max((len(s) for s in states if s), default=0)
+            for k in range(links):
+                letters = [s[k] if s and k < len(s) else None for s in states]
+                self._states(f"{path}/link_{k:02d}", letters, SUMO_LINK_COLORS, SUMO_LINK_LABELS)
 
     def params(self) -> None:
         sets = self.trace.params
@@ -496,6 +534,7 @@ class _Recorder:
         self._states(
             f"{PERCEPTION}/stop_reason",
             [s.stop_reason.value if s.stop_reason is not None else None for s in status],
+            STOP_REASON_COLORS,
         )
         light_palette = {}
         for st, color in STATE_COLORS.items():

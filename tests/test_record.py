@@ -406,3 +406,14 @@ def test_real_run_recorded_and_read_back(tmp_path):
     assert any(t.startswith("applied: use_flag") for t in texts)
     ok, msg = record.verify(path)
     assert ok, msg
+
+
+def test_default_layout_names_its_views(rrd):
+    from rerun.chunk import RrdReader
+
+    reader = RrdReader(str(rrd))
+    chunks = reader.stream(store=reader.blueprints()[0]).to_chunks()
+    text = " ".join(ch.format(width=100_000) for ch in chunks)
+    for view in ("Map", "Ego speed and max_vel", "Perception and planner", "Traffic lights (per link)",
+                 "Discrete parameters", "Numeric parameters", "Perceived distances", "Events"):
+        assert view in text, view
