@@ -109,6 +109,29 @@ def _check(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _autoware_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("program", metavar="PROGRAM", help="AutoIR program file (YAML/JSON)")
+    p.add_argument("--format", choices=("text", "json", "sh"), default="text",
+                   help="text (default), json, or sh: a bash script that applies, holds for the "
+                   "timer and restores (also on Ctrl-C or an error)")
+    p.add_argument("--autoware-version", choices=("0.39", "head"), default="0.39",
+                   help="Autoware.Universe release whose node and parameter names to use")
+    p.add_argument("--current", metavar="PARAM=VALUE", action="append", default=[],
+                   help="live value (catalog units) to resolve an `add` action against; without "
+                   "it the export reads the value on the vehicle (repeatable)")
+
+
+def _autoware(args: argparse.Namespace) -> int:
+    from flexsim import autoir, autoware
+
+    current = autoware.parse_current(args.current)
+    program = autoir.load(args.program)  # AutoIRError is a UserError: exit 2 with the reasons
+    ex = autoware.export(program, args.autoware_version, current, source=args.program)
+    render = {"text": autoware.render_text, "json": autoware.render_json, "sh": autoware.render_sh}
+    print(render[args.format](ex), end="" if args.format == "sh" else "\n")
+    return EXIT_OK
+
+
 def _replay_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("file", metavar="FILE.rrd", help="a recording made with `flexsim run --rrd`")
     p.add_argument("--check", action="store_true",
@@ -157,6 +180,8 @@ COMMANDS: dict[str, tuple[str, Callable[[argparse.ArgumentParser], None], Callab
     "regress": ("run every scenario case and check its expectations", _regress_args, _regress),
     "catalog": ("print the Autoware-named parameter catalog", _catalog_args, _catalog),
     "check": ("validate AutoIR program files against the catalog", _check_args, _check),
+    "autoware": ("print what applying a program to a real Autoware takes, and how to restore it",
+                 _autoware_args, _autoware),
     "rules": ("print the rule base as a tree, or --check it", _rules_args, _rules),
     "replay": ("open a recording in the Rerun viewer, or --check it headless", _replay_args, _replay),
 }
