@@ -25,8 +25,11 @@ from flexsim.status import LightState, Motion, StopReason, TrafficLight, Vehicle
 
 def make_trace(steps: int, actors: int, dt: float = 0.1) -> Trace:
     """A straight two-lane road; actor k is present in steps [k*7 % steps, ...) for 80% of the run."""
-    lanes = tuple(Lane(f"E{e}_{j}", ((e * 100.0, j * 3.2), (e * 100.0 + 100.0, j * 3.2)), 3.2)
-                  for e in range(10) for j in range(2))
+    lanes = tuple(
+        Lane(f"E{e}_{j}", ((e * 100.0, j * 3.2), (e * 100.0 + 100.0, j * 3.2)), 3.2)
+        for e in range(10)
+        for j in range(2)
+    )
     tr = Trace(scenario="bench", case=f"{steps}x{actors}", ego_id="ego", lanes=lanes)
     base = ParameterSet()
     slow = base.with_({"max_vel": 8.0, "use_flag": False})
@@ -41,18 +44,33 @@ def make_trace(steps: int, actors: int, dt: float = 0.1) -> Trace:
         tr.ego_speed_mps.append(5.0)
         tr.ego_lane.append("E0_0")
         stopped = (i // 100) % 4 == 3
-        tr.status.append(VehicleStatus(
-            time_s=t, motion=Motion.STOPPED if stopped else Motion.DRIVING, speed_mps=5.0,
-            stop_reason=StopReason.RED_LIGHT if stopped else None,
-            traffic_light=TrafficLight(LightState.RED if stopped else LightState.GREEN, 50.0),
-            oncoming_gap_m=math.inf,
-        ))
+        tr.status.append(
+            VehicleStatus(
+                time_s=t,
+                motion=Motion.STOPPED if stopped else Motion.DRIVING,
+                speed_mps=5.0,
+                stop_reason=StopReason.RED_LIGHT if stopped else None,
+                traffic_light=TrafficLight(LightState.RED if stopped else LightState.GREEN, 50.0),
+                oncoming_gap_m=math.inf,
+            )
+        )
         tr.params.append(slow if (i // 200) % 2 else base)
-        tr.actors.append(tuple(
-            Actor(f"veh_{k}", "person" if k % 10 == 9 else "vehicle", 10.0 + k + i * 0.3,
-                  3.2 * (k % 2), 90.0, 4.5, 1.8, 3.0)
-            for k in range(actors) if 0 <= (i - starts[k]) % steps < span
-        ))
+        tr.actors.append(
+            tuple(
+                Actor(
+                    f"veh_{k}",
+                    "person" if k % 10 == 9 else "vehicle",
+                    10.0 + k + i * 0.3,
+                    3.2 * (k % 2),
+                    90.0,
+                    4.5,
+                    1.8,
+                    3.0,
+                )
+                for k in range(actors)
+                if 0 <= (i - starts[k]) % steps < span
+            )
+        )
         tr.lights.append({"J0": "rrGG" if (i // 300) % 2 else "GGrr"})
         if i % 100 == 0:
             tr.events.append(Event(t, "applied", "max_vel", f"step {i}"))
@@ -80,14 +98,18 @@ def main() -> None:
         for n in args.steps:
             for m in args.actors:
                 tr = make_trace(n, m)
-                s = best(lambda: record.save_rrd(tr, out), args.repeat)
-                print(f"{n:>6} {m:>6} {s:>11.3f} {1e6 * s / n:>8.1f} {out.stat().st_size / 1e6:>6.2f}")
+                s = best(lambda tr=tr: record.save_rrd(tr, out), args.repeat)
+                print(
+                    f"{n:>6} {m:>6} {s:>11.3f} {1e6 * s / n:>8.1f} {out.stat().st_size / 1e6:>6.2f}"
+                )
         n, m = min(args.steps), min(args.actors)
         tr = make_trace(n, m)
         cols = best(lambda: record.save_rrd(tr, out), args.repeat)
         rows = best(lambda: record.save_rrd_rows(tr, out), 1)
-        print(f"row by row ({n} steps x {m} actors, per-step part only): {rows:.3f} s; "
-              f"columns (everything): {cols:.3f} s; ratio {rows / cols:.1f}x")
+        print(
+            f"row by row ({n} steps x {m} actors, per-step part only): {rows:.3f} s; "
+            f"columns (everything): {cols:.3f} s; ratio {rows / cols:.1f}x"
+        )
 
 
 if __name__ == "__main__":

@@ -51,9 +51,9 @@ from __future__ import annotations
 
 import math
 import uuid
-from operator import attrgetter
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
+from operator import attrgetter
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -103,17 +103,31 @@ STATE_COLORS = {  # light states, as perception names them and as SUMO letters
     "off": (120, 120, 120),
 }
 STOP_REASON_COLORS = {
-    "red_light": STATE_COLORS["red"], "obstacle": (239, 108, 0), "pedestrian": (142, 36, 170),
-    "lead_vehicle": (66, 133, 244), "other": STATE_COLORS["off"],
+    "red_light": STATE_COLORS["red"],
+    "obstacle": (239, 108, 0),
+    "pedestrian": (142, 36, 170),
+    "lead_vehicle": (66, 133, 244),
+    "other": STATE_COLORS["off"],
 }
 # SUMO link states (one letter per link of a traffic light's state string)
 SUMO_LINK_LABELS = {
-    "r": "r red", "y": "y yellow", "G": "G green", "g": "g green (yield)", "s": "s stop, then go",
-    "u": "u red-yellow", "o": "o off, blinking", "O": "O off",
+    "r": "r red",
+    "y": "y yellow",
+    "G": "G green",
+    "g": "g green (yield)",
+    "s": "s stop, then go",
+    "u": "u red-yellow",
+    "o": "o off, blinking",
+    "O": "O off",
 }
 SUMO_LINK_COLORS = {
-    "r": STATE_COLORS["red"], "y": STATE_COLORS["yellow"], "G": STATE_COLORS["green"],
-    "g": (129, 199, 132), "s": (239, 108, 0), "u": (255, 112, 67), "o": (158, 158, 158),
+    "r": STATE_COLORS["red"],
+    "y": STATE_COLORS["yellow"],
+    "G": STATE_COLORS["green"],
+    "g": (129, 199, 132),
+    "s": (239, 108, 0),
+    "u": (255, 112, 67),
+    "o": (158, 158, 158),
     "O": STATE_COLORS["off"],
 }
 WARN_KINDS = frozenset({"refused", "blocked", "expired"})
@@ -283,7 +297,9 @@ def _param_label(p: catalog.Param, value: Any) -> str:
 # --- the recorder ----------------------------------------------------------------------------
 
 
-def map_bounds(trace: Trace, margin_m: float = 25.0) -> tuple[tuple[float, float], tuple[float, float]] | None:
+def map_bounds(
+    trace: Trace, margin_m: float = 25.0
+) -> tuple[tuple[float, float], tuple[float, float]] | None:
     """x and y ranges around where the ego went (plus a margin), or None without ego rows."""
     if not len(trace):
         return None
@@ -318,7 +334,9 @@ def blueprint(trace: Trace | None = None) -> Any:
                 row_shares=[6, 2, 2],
             ),
             rrb.Vertical(
-                rrb.TimeSeriesView(name="Ego speed and max_vel", contents=[SPEED, f"{PARAMS}/max_vel"]),
+                rrb.TimeSeriesView(
+                    name="Ego speed and max_vel", contents=[SPEED, f"{PARAMS}/max_vel"]
+                ),
                 rrb.StateTimelineView(
                     name="Perception and planner",
                     contents=[f"{PERCEPTION}/**", CONSTRAINT, ON_OPPOSITE],
@@ -402,7 +420,9 @@ class _Recorder:
                 static=True,
             )
         self._send(
-            path, idx, rr.StateChange.columns(state=[s for s in at if s is not None]).partition(lengths)
+            path,
+            idx,
+            rr.StateChange.columns(state=[s for s in at if s is not None]).partition(lengths),
         )
 
     # the parts of a recording
@@ -442,8 +462,11 @@ class _Recorder:
         rr, t = self.rr, self.trace
         n = self.n
         strips = footprints(
-            np.asarray(t.ego_x), np.asarray(t.ego_y), np.asarray(t.ego_angle_deg),
-            np.full(n, t.ego_length_m), np.full(n, t.ego_width_m),
+            np.asarray(t.ego_x),
+            np.asarray(t.ego_y),
+            np.asarray(t.ego_angle_deg),
+            np.full(n, t.ego_length_m),
+            np.full(n, t.ego_width_m),
         )
         self._send(
             EGO,
@@ -486,7 +509,11 @@ class _Recorder:
                 )
             else:
                 strips = footprints(
-                    rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 3], rows[:, 4],
+                    rows[:, 0],
+                    rows[:, 1],
+                    rows[:, 2],
+                    rows[:, 3],
+                    rows[:, 4],
                     nose=tr.kind != "obstacle",
                 )
                 cols = rr.LineStrips2D.columns(
@@ -505,7 +532,9 @@ class _Recorder:
         for tls in tls_ids:
             path = f"{LIGHTS}/{self.rr.escape_entity_path_part(tls)}"
             states = [step.get(tls) for step in self.trace.lights]
-            self._states(path, states, {s: (96, 125, 139) for s in dict.fromkeys(s for s in states if s)})
+            self._states(
+                path, states, {s: (96, 125, 139) for s in dict.fromkeys(s for s in states if s)}
+            )
             links = max((len(s) for s in states if s), default=0)
             for k in range(links):
                 letters = [s[k] if s and k < len(s) else None for s in states]
@@ -541,9 +570,13 @@ class _Recorder:
             light_palette[st] = color
             light_palette[f"{st} (stuck)"] = color
         self._states(
-            f"{PERCEPTION}/traffic_light", [_light_label(s.traffic_light) for s in status], light_palette
+            f"{PERCEPTION}/traffic_light",
+            [_light_label(s.traffic_light) for s in status],
+            light_palette,
         )
-        self._scalars(f"{PERCEPTION}/lane_index", [float(s.lane_index) for s in status], "lane index")
+        self._scalars(
+            f"{PERCEPTION}/lane_index", [float(s.lane_index) for s in status], "lane index"
+        )
         for name, values in perception_columns(status).items():
             self._scalars(f"{DISTANCES}/{name}", values, name)
 
@@ -650,12 +683,18 @@ def save_rrd_rows(trace: Trace, path: str | Path, *, application_id: str = "flex
     for i in range(len(trace)):
         rec.set_time(TIMELINE, duration=to_ns([trace.time_s[i]])[0])
         ego = footprints(
-            np.asarray([trace.ego_x[i]]), np.asarray([trace.ego_y[i]]),
-            np.asarray([trace.ego_angle_deg[i]]), np.asarray([trace.ego_length_m]),
+            np.asarray([trace.ego_x[i]]),
+            np.asarray([trace.ego_y[i]]),
+            np.asarray([trace.ego_angle_deg[i]]),
+            np.asarray([trace.ego_length_m]),
             np.asarray([trace.ego_width_m]),
         )
-        rec.log(EGO, rr.LineStrips2D(ego, radii=0.15, colors=COLORS["ego"], labels=[trace.ego_id],
-                                     draw_order=40.0))
+        rec.log(
+            EGO,
+            rr.LineStrips2D(
+                ego, radii=0.15, colors=COLORS["ego"], labels=[trace.ego_id], draw_order=40.0
+            ),
+        )
         rec.log(SPEED, rr.Scalars(trace.ego_speed_mps[i]))
         now: set[str] = set()
         for a in trace.actors[i]:
@@ -663,14 +702,31 @@ def save_rrd_rows(trace: Trace, path: str | Path, *, application_id: str = "flex
             now.add(ap)
             color = COLORS.get(a.kind, COLORS["vehicle"])
             if a.kind == "person":
-                rec.log(ap, rr.Points2D([[a.x, a.y]], radii=max(a.width_m / 2.0, 0.3), colors=color,
-                                        labels=[a.id], draw_order=35.0))
+                rec.log(
+                    ap,
+                    rr.Points2D(
+                        [[a.x, a.y]],
+                        radii=max(a.width_m / 2.0, 0.3),
+                        colors=color,
+                        labels=[a.id],
+                        draw_order=35.0,
+                    ),
+                )
             else:
-                strip = footprints(np.asarray([a.x]), np.asarray([a.y]), np.asarray([a.angle_deg]),
-                                   np.asarray([a.length_m]), np.asarray([a.width_m]),
-                                   nose=a.kind != "obstacle")
-                rec.log(ap, rr.LineStrips2D(strip, radii=0.12, colors=color, labels=[a.id],
-                                            draw_order=30.0))
+                strip = footprints(
+                    np.asarray([a.x]),
+                    np.asarray([a.y]),
+                    np.asarray([a.angle_deg]),
+                    np.asarray([a.length_m]),
+                    np.asarray([a.width_m]),
+                    nose=a.kind != "obstacle",
+                )
+                rec.log(
+                    ap,
+                    rr.LineStrips2D(
+                        strip, radii=0.12, colors=color, labels=[a.id], draw_order=30.0
+                    ),
+                )
         for gone in sorted(present - now):
             rec.log(gone, rr.Clear(recursive=False))
         present = now
@@ -706,8 +762,10 @@ class RrdSummary:
         params = sum(1 for e in self.entities if e.startswith(f"/{PARAMS}/"))
         return [
             f"{self.path}: application {self.application_id}, recording {self.recording_id}",
-            f"  entities: {len(self.entities)} ({actors} actors, {params} parameters, "
-            f"{len(self.static_entities)} static)",
+            (
+                f"  entities: {len(self.entities)} ({actors} actors, {params} parameters, "
+                f"{len(self.static_entities)} static)"
+            ),
             f"  {TIMELINE}: {t}, {self.time_points} time points",
             f"  chunks: {self.chunks}; default layout stored: {'yes' if self.has_blueprint else 'no'}",
         ]
@@ -767,14 +825,18 @@ def rerun_executable() -> str:
         return str(beside)
     found = shutil.which("rerun")
     if not found:
-        raise RecordingError("the `rerun` command is not installed (pip install 'rerun-sdk==0.41.0')")
+        raise RecordingError(
+            "the `rerun` command is not installed (pip install 'rerun-sdk==0.41.0')"
+        )
     return found
 
 
 def _existing(path: str | Path) -> Path:
     p = Path(path)
     if not p.is_file():
-        raise RecordingError(f"no such recording: {str(p)!r} (record one with `flexsim run ... --rrd FILE.rrd`)")
+        raise RecordingError(
+            f"no such recording: {str(p)!r} (record one with `flexsim run ... --rrd FILE.rrd`)"
+        )
     return p
 
 
@@ -785,7 +847,10 @@ def verify(path: str | Path) -> tuple[bool, str]:
     p = _existing(path)
     proc = subprocess.run(
         [rerun_executable(), "rrd", "verify", str(p)],
-        capture_output=True, text=True, timeout=120, check=False,
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
     )
     text = (proc.stdout + "\n" + proc.stderr).strip().splitlines()
     # skip the first-run analytics banner; keep the verdict or the error

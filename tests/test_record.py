@@ -65,8 +65,11 @@ def synthetic_trace(steps: int = STEPS) -> Trace:
                 speed_mps=speed,
                 stop_reason=StopReason.RED_LIGHT if stopped else None,
                 lane_count=2,
-                traffic_light=TrafficLight(LightState.RED if i < 200 else LightState.GREEN,
-                                           max(100.0 - i * 0.5, 0.0), stuck=i < 100),
+                traffic_light=TrafficLight(
+                    LightState.RED if i < 200 else LightState.GREEN,
+                    max(100.0 - i * 0.5, 0.0),
+                    stuck=i < 100,
+                ),
                 pedestrian=Pedestrian("ped_1", 20.0, True) if 50 <= i < 150 else None,
                 oncoming_gap_m=math.inf if i < 100 else (None if i >= 250 else 40.0),
             )
@@ -79,20 +82,28 @@ def synthetic_trace(steps: int = STEPS) -> Trace:
         if i >= 80:
             changes["lane_prefer"] = "LEFT"
         tr.params.append(base.with_(changes) if changes else base)
-        actors = [Actor("veh_a", "vehicle", 50.0 + i * 0.4, 1.6, 90.0, 5.0, 1.8, 4.0),
-                  Actor("cone_1", "obstacle", 150.0, -1.6, 90.0, 0.5, 0.5, 0.0)]
+        actors = [
+            Actor("veh_a", "vehicle", 50.0 + i * 0.4, 1.6, 90.0, 5.0, 1.8, 4.0),
+            Actor("cone_1", "obstacle", 150.0, -1.6, 90.0, 0.5, 0.5, 0.0),
+        ]
         if 50 <= i < 150:
-            actors.append(Actor("ped_1", "person", 102.0, -5.0 + (i - 50) * 0.05, 0.0, 0.5, 0.6, 1.0))
+            actors.append(
+                Actor("ped_1", "person", 102.0, -5.0 + (i - 50) * 0.05, 0.0, 0.5, 0.6, 1.0)
+            )
         if 100 <= i < 200 or 250 <= i < 280:  # leaves, then comes back
-            actors.append(Actor(ODD_ID, "vehicle", 200.0 - (i - 100) * 0.8, 1.6, 270.0, 4.5, 1.8, 8.0))
+            actors.append(
+                Actor(ODD_ID, "vehicle", 200.0 - (i - 100) * 0.8, 1.6, 270.0, 4.5, 1.8, 8.0)
+            )
         tr.actors.append(tuple(actors))
         tr.lights.append({"J1": "rrGG" if i < 100 else ("GGrr" if i < 200 else "yyrr")})
-    tr.events.extend([
-        Event(0.0, "received", "max_vel", "program from test.yaml"),
-        Event(5.0, "blocked", "use_flag", "light not stuck yet"),
-        Event(12.0, "applied", "max_vel", "max_vel: 13.89 m/s -> 8 m/s for 10 s"),
-        Event(22.0, "rolled_back", "max_vel", "max_vel: 8 m/s -> 13.89 m/s (timer ended)"),
-    ])
+    tr.events.extend(
+        [
+            Event(0.0, "received", "max_vel", "program from test.yaml"),
+            Event(5.0, "blocked", "use_flag", "light not stuck yet"),
+            Event(12.0, "applied", "max_vel", "max_vel: 13.89 m/s -> 8 m/s for 10 s"),
+            Event(22.0, "rolled_back", "max_vel", "max_vel: 8 m/s -> 13.89 m/s (timer ended)"),
+        ]
+    )
     return tr
 
 
@@ -153,12 +164,21 @@ def rec(rrd) -> Recording:
 
 def test_entity_paths(rec):
     want = {
-        "/world/map/road", "/world/map/internal", "/world/map/crossing",
-        "/world/ego", "/world/actors/veh_a", "/world/actors/cone_1", "/world/actors/ped_1",
+        "/world/map/road",
+        "/world/map/internal",
+        "/world/map/crossing",
+        "/world/ego",
+        "/world/actors/veh_a",
+        "/world/actors/cone_1",
+        "/world/actors/ped_1",
         "/world/actors/flow.3\\#1",
-        "/traffic_lights/J1", "/ads/ego/speed_mps",
-        "/perception/motion", "/perception/stop_reason", "/perception/traffic_light",
-        "/perception/lane_index", "/validator/events",
+        "/traffic_lights/J1",
+        "/ads/ego/speed_mps",
+        "/perception/motion",
+        "/perception/stop_reason",
+        "/perception/traffic_light",
+        "/perception/lane_index",
+        "/validator/events",
     }
     want |= {f"/perception/distance/{f}" for f in record.DISTANCE_FIELDS}
     want |= {f"/ads/params/{p.name}" for p in catalog.PARAMS}
@@ -166,11 +186,16 @@ def test_entity_paths(rec):
 
 
 def test_one_time_point_per_step(rec, trace):
-    for entity, comp in [("world/ego", "LineStrips2D:strips"), ("ads/ego/speed_mps", "Scalars:scalars"),
-                         ("ads/params/max_vel", "Scalars:scalars")]:
+    for entity, comp in [
+        ("world/ego", "LineStrips2D:strips"),
+        ("ads/ego/speed_mps", "Scalars:scalars"),
+        ("ads/params/max_vel", "Scalars:scalars"),
+    ]:
         rows = rec.rows(entity, comp)
         assert [t for t, _ in rows] == pytest.approx(trace.time_s), entity
-    assert [v[0] for _, v in rec.rows("ads/ego/speed_mps", "Scalars:scalars")] == trace.ego_speed_mps
+    assert [
+        v[0] for _, v in rec.rows("ads/ego/speed_mps", "Scalars:scalars")
+    ] == trace.ego_speed_mps
 
 
 def test_map_is_static_once(rec, trace):
@@ -179,8 +204,12 @@ def test_map_is_static_once(rec, trace):
         assert len(chunks) == 1 and chunks[0].is_static and not chunks[0].timeline_names
         strips = rec.static(f"world/map/{kind}", "LineStrips2D:strips")
         assert len(strips) == n
-    assert rec.static("world/map/road", "LineStrips2D:strips")[0] == [[0.0, -1.6], [200.0, -1.6]] or \
-        np.allclose(rec.static("world/map/road", "LineStrips2D:strips")[0], [[0.0, -1.6], [200.0, -1.6]])
+    assert rec.static("world/map/road", "LineStrips2D:strips")[0] == [
+        [0.0, -1.6],
+        [200.0, -1.6],
+    ] or np.allclose(
+        rec.static("world/map/road", "LineStrips2D:strips")[0], [[0.0, -1.6], [200.0, -1.6]]
+    )
     assert rec.static("world/map/road", "LineStrips2D:labels") == ["E0_0", "E0_1"]
 
 
@@ -196,11 +225,21 @@ def test_float_parameter_changes_at_the_right_time(rec):
 
 
 def test_bool_and_enum_parameters_are_state_lanes(rec):
-    assert rec.rows("ads/params/use_flag", "StateChange:state") == [(0.0, ["TRUE"]), (t_of(60), ["FALSE"])]
-    assert rec.rows("ads/params/lane_prefer", "StateChange:state") == [(0.0, ["NONE"]), (t_of(80), ["LEFT"])]
+    assert rec.rows("ads/params/use_flag", "StateChange:state") == [
+        (0.0, ["TRUE"]),
+        (t_of(60), ["FALSE"]),
+    ]
+    assert rec.rows("ads/params/lane_prefer", "StateChange:state") == [
+        (0.0, ["NONE"]),
+        (t_of(80), ["LEFT"]),
+    ]
     assert rec.rows("ads/params/lane_change.request", "StateChange:state") == [(0.0, ["NONE"])]
     assert set(rec.static("ads/params/lane_prefer", "StateConfiguration:values")) == {
-        "NONE", "LEFT", "RIGHT", "KEEP"}
+        "NONE",
+        "LEFT",
+        "RIGHT",
+        "KEEP",
+    }
 
 
 def test_actor_present_in_some_steps_appears_and_vanishes(rec):
@@ -221,10 +260,12 @@ def test_kinds_have_distinct_colours(rec):
     def colour(entity, comp):
         return rec.rows(entity, comp)[0][1][0]
 
-    c = {colour("world/actors/veh_a", "LineStrips2D:colors"),
-         colour("world/actors/cone_1", "LineStrips2D:colors"),
-         colour("world/actors/ped_1", "Points2D:colors"),
-         colour("world/ego", "LineStrips2D:colors")}
+    c = {
+        colour("world/actors/veh_a", "LineStrips2D:colors"),
+        colour("world/actors/cone_1", "LineStrips2D:colors"),
+        colour("world/actors/ped_1", "Points2D:colors"),
+        colour("world/ego", "LineStrips2D:colors"),
+    }
     assert len(c) == 4
 
 
@@ -238,27 +279,47 @@ def test_ego_footprint_points_along_the_heading(rec, trace):
 
 
 def test_footprints_geometry():
-    s = record.footprints(np.array([10.0]), np.array([0.0]), np.array([0.0]), np.array([4.0]),
-                          np.array([2.0]))[0]
+    s = record.footprints(
+        np.array([10.0]), np.array([0.0]), np.array([0.0]), np.array([4.0]), np.array([2.0])
+    )[0]
     assert np.allclose(s[2], [10.0, 0.0])  # heading north: nose at the position
     assert np.allclose(s[0], [9.0, -4.0]) and np.allclose(s[4], [11.0, -4.0])  # rear left/right
-    r = record.footprints(np.array([0.0]), np.array([0.0]), np.array([180.0]), np.array([2.0]),
-                          np.array([2.0]), nose=False, front_bumper=False)[0]
+    r = record.footprints(
+        np.array([0.0]),
+        np.array([0.0]),
+        np.array([180.0]),
+        np.array([2.0]),
+        np.array([2.0]),
+        nose=False,
+        front_bumper=False,
+    )[0]
     assert np.allclose(r[2], [0.0, -1.0])  # centre position, heading south
 
 
 def test_traffic_light_states_on_change(rec):
     assert rec.rows("traffic_lights/J1", "StateChange:state") == [
-        (0.0, ["rrGG"]), (t_of(100), ["GGrr"]), (t_of(200), ["yyrr"])]
+        (0.0, ["rrGG"]),
+        (t_of(100), ["GGrr"]),
+        (t_of(200), ["yyrr"]),
+    ]
 
 
 def test_perception(rec):
     assert rec.rows("perception/motion", "StateChange:state") == [
-        (0.0, ["driving"]), (t_of(150), ["stopped"]), (t_of(180), ["driving"])]
+        (0.0, ["driving"]),
+        (t_of(150), ["stopped"]),
+        (t_of(180), ["driving"]),
+    ]
     assert rec.rows("perception/stop_reason", "StateChange:state") == [
-        (0.0, []), (t_of(150), ["red_light"]), (t_of(180), [])]
+        (0.0, []),
+        (t_of(150), ["red_light"]),
+        (t_of(180), []),
+    ]
     assert rec.rows("perception/traffic_light", "StateChange:state") == [
-        (0.0, ["red (stuck)"]), (t_of(100), ["red"]), (t_of(200), ["green"])]
+        (0.0, ["red (stuck)"]),
+        (t_of(100), ["red"]),
+        (t_of(200), ["green"]),
+    ]
     ped = dict(rec.rows("perception/distance/pedestrian_m", "Scalars:scalars"))
     assert len(ped) == STEPS
     assert ped[t_of(49)] == [] and ped[t_of(50)] == [20.0] and ped[t_of(150)] == []
@@ -350,10 +411,17 @@ def test_replay_missing_file_is_usage_error(tmp_path, capsys):
 
 def test_columns_equal_row_by_row_logging(rec, trace, tmp_path):
     rows = Recording(record.save_rrd_rows(trace, tmp_path / "rows.rrd"))
-    for entity, comp in [("world/ego", "LineStrips2D:strips"), ("ads/ego/speed_mps", "Scalars:scalars"),
-                         ("ads/params/max_vel", "Scalars:scalars"), ("world/actors/veh_a", "LineStrips2D:strips"),
-                         ("world/actors/ped_1", "Points2D:positions"), ("world/actors/ped_1", "Points2D:labels")]:
-        a = [(t, v) for t, v in rec.rows(entity, comp) if v]  # columns: empty row when an actor leaves
+    for entity, comp in [
+        ("world/ego", "LineStrips2D:strips"),
+        ("ads/ego/speed_mps", "Scalars:scalars"),
+        ("ads/params/max_vel", "Scalars:scalars"),
+        ("world/actors/veh_a", "LineStrips2D:strips"),
+        ("world/actors/ped_1", "Points2D:positions"),
+        ("world/actors/ped_1", "Points2D:labels"),
+    ]:
+        a = [
+            (t, v) for t, v in rec.rows(entity, comp) if v
+        ]  # columns: empty row when an actor leaves
         b = rows.rows(entity, comp)  # rows: a Clear instead
         assert [t for t, _ in a] == [t for t, _ in b], entity
         for (_, va), (_, vb) in zip(a, b, strict=True):
@@ -362,7 +430,10 @@ def test_columns_equal_row_by_row_logging(rec, trace, tmp_path):
 
 def test_actor_that_changes_kind_changes_colour(tmp_path):
     tr = synthetic_trace(4)
-    tr.actors = [(Actor("v", "vehicle" if i < 2 else "obstacle", 0.0, 0.0, 0.0, 4.0, 2.0, 0.0),) for i in range(4)]
+    tr.actors = [
+        (Actor("v", "vehicle" if i < 2 else "obstacle", 0.0, 0.0, 0.0, 4.0, 2.0, 0.0),)
+        for i in range(4)
+    ]
     r = Recording(record.save_rrd(tr, tmp_path / "k.rrd"))
     colours = [tuple(v) for _, v in r.rows("world/actors/v", "LineStrips2D:colors")]
     assert colours[0] == colours[1] != colours[2] == colours[3]
@@ -373,8 +444,14 @@ def test_planner_constraint_and_opposite_lane(tmp_path):
     tr.constraints = ["cruise"] * 5 + ["stop: red light"] * 5
     tr.ego_on_opposite = [False] * 8 + [True] * 2
     r = Recording(record.save_rrd(tr, tmp_path / "c.rrd"))
-    assert r.rows("ads/ego/constraint", "StateChange:state") == [(0.0, ["cruise"]), (t_of(5), ["stop: red light"])]
-    assert r.rows("ads/ego/on_opposite", "StateChange:state") == [(0.0, ["own lane"]), (t_of(8), ["opposite lane"])]
+    assert r.rows("ads/ego/constraint", "StateChange:state") == [
+        (0.0, ["cruise"]),
+        (t_of(5), ["stop: red light"]),
+    ]
+    assert r.rows("ads/ego/on_opposite", "StateChange:state") == [
+        (0.0, ["own lane"]),
+        (t_of(8), ["opposite lane"]),
+    ]
 
 
 # --- a real run -------------------------------------------------------------------------------
@@ -389,8 +466,14 @@ def test_real_run_recorded_and_read_back(tmp_path):
     path = record.save_rrd(tr, tmp_path / "broken_light.rrd")
     r = Recording(path)
     ents = r.entities()
-    assert {"/world/ego", "/world/map/road", "/ads/ego/speed_mps", "/validator/events",
-            "/perception/traffic_light", "/ads/params/use_flag"} <= ents
+    assert {
+        "/world/ego",
+        "/world/map/road",
+        "/ads/ego/speed_mps",
+        "/validator/events",
+        "/perception/traffic_light",
+        "/ads/params/use_flag",
+    } <= ents
     assert {f"/traffic_lights/{t}" for t in tr.lights[0]} <= ents
     actor_ids = {a.id for step in tr.actors for a in step}
     assert actor_ids and {"/" + record.actor_path(a) for a in actor_ids} <= ents
@@ -414,6 +497,14 @@ def test_default_layout_names_its_views(rrd):
     reader = RrdReader(str(rrd))
     chunks = reader.stream(store=reader.blueprints()[0]).to_chunks()
     text = " ".join(ch.format(width=100_000) for ch in chunks)
-    for view in ("Map", "Ego speed and max_vel", "Perception and planner", "Traffic lights (per link)",
-                 "Discrete parameters", "Numeric parameters", "Perceived distances", "Events"):
+    for view in (
+        "Map",
+        "Ego speed and max_vel",
+        "Perception and planner",
+        "Traffic lights (per link)",
+        "Discrete parameters",
+        "Numeric parameters",
+        "Perceived distances",
+        "Events",
+    ):
         assert view in text, view

@@ -34,14 +34,28 @@ def main() -> None:
         from flexsim.sim import loop, scenario
 
         s = scenario.get("broken_light")
-        rrd = str(record.save_rrd(loop.run(s, s.case("ignore_light"), duration_s=45).trace,
-                                  Path(tmp.name) / "broken_light.rrd"))
+        rrd = str(
+            record.save_rrd(
+                loop.run(s, s.case("ignore_light"), duration_s=45).trace,
+                Path(tmp.name) / "broken_light.rrd",
+            )
+        )
     from rerun.experimental import ViewerClient
 
     viewer = subprocess.Popen(
-        [record.rerun_executable(), "--headless", "--bind", "127.0.0.1", "--port", str(args.port),
-         "--window-size", args.size, rrd],
-        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+        [
+            record.rerun_executable(),
+            "--headless",
+            "--bind",
+            "127.0.0.1",
+            "--port",
+            str(args.port),
+            "--window-size",
+            args.size,
+            rrd,
+        ],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
         start_new_session=True,  # `rerun` is a wrapper around the viewer binary: stop both
     )
     try:
@@ -50,7 +64,7 @@ def main() -> None:
             try:
                 client = ViewerClient.connect(f"rerun+http://127.0.0.1:{args.port}/proxy")
                 break
-            except Exception:  # not up yet
+            except Exception:  # noqa: BLE001 - whatever the client raises while the viewer starts
                 time.sleep(0.5)
         if client is None:
             raise SystemExit("the headless viewer did not come up")
