@@ -17,7 +17,15 @@ import time
 from flexsim import catalog, rules
 from flexsim.autoir import Action
 from flexsim.ledger import Ledger
-from flexsim.status import LightState, Motion, Obstacle, Pedestrian, StopReason, TrafficLight, VehicleStatus
+from flexsim.status import (
+    LightState,
+    Motion,
+    Obstacle,
+    Pedestrian,
+    StopReason,
+    TrafficLight,
+    VehicleStatus,
+)
 from flexsim.validate import Validator
 
 PAPER_MS = 0.77
@@ -51,7 +59,7 @@ CASES = [
 
 def percentile(xs: list[float], q: float) -> float:
     xs = sorted(xs)
-    return xs[min(len(xs) - 1, int(round(q * (len(xs) - 1))))]
+    return xs[min(len(xs) - 1, round(q * (len(xs) - 1)))]
 
 
 def time_calls(fn, n: int) -> list[float]:
@@ -76,7 +84,7 @@ def main() -> None:
     print(f"{'one match':<46} {'median us':>10} {'p99 us':>10}")
     worst_p99 = 0.0
     for label, action, status in CASES:
-        xs = time_calls(lambda: rb.match(status, action, None), args.n)
+        xs = time_calls(lambda s=status, a=action: rb.match(s, a, None), args.n)
         p99 = percentile(xs, 0.99)
         worst_p99 = max(worst_p99, p99)
         print(f"{label:<46} {statistics.median(xs):>10.2f} {p99:>10.2f}")

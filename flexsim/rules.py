@@ -439,7 +439,7 @@ def _cross_checks(rules: list[Rule]) -> list[str]:
 def parse_file(text: str, source: str) -> tuple[list[Rule], list[str]]:
     """Parse one rule file's text: (rules, problems). Nothing is kept from a file with problems."""
     try:
-        data = yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader subclass
+        data = yaml.load(text, Loader=_UniqueKeyLoader)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
@@ -613,8 +613,8 @@ def _is_number(v: Any) -> bool:
 
 def _condition(cname: Any, spec: Any, label: str) -> tuple[list[Probe], list[str]]:
     if cname not in CONDITION_FIELDS:
-        return [], [f"{label}: unknown condition{catalog.suggest(cname, CONDITION_FIELDS)}; conditions are "
-                    f"{', '.join(CONDITION_FIELDS)}"]
+        return [], [(f"{label}: unknown condition{catalog.suggest(cname, CONDITION_FIELDS)}; conditions are "
+                    f"{', '.join(CONDITION_FIELDS)}")]
     allowed = CONDITION_FIELDS[cname]
     if not isinstance(spec, Mapping):
         return [], [f"{label}: must be a mapping of {', '.join(allowed)} plus 'why', got {spec!r}"]

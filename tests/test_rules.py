@@ -12,7 +12,14 @@ import pytest
 from flexsim import catalog, cli, rules
 from flexsim.autoir import Action
 from flexsim.status import (
-    LeadVehicle, LightState, Motion, Obstacle, Pedestrian, StopReason, TrafficLight, VehicleStatus,
+    LeadVehicle,
+    LightState,
+    Motion,
+    Obstacle,
+    Pedestrian,
+    StopReason,
+    TrafficLight,
+    VehicleStatus,
 )
 
 RB = rules.load()
@@ -24,7 +31,7 @@ def act(name: str, value, mode: str = "set", timer: float = 10.0) -> Action:
 
 
 def st(**kw) -> VehicleStatus:
-    base = dict(time_s=0.0, motion=Motion.DRIVING, speed_mps=10.0, lane_index=1, lane_count=3)
+    base = {"time_s": 0.0, "motion": Motion.DRIVING, "speed_mps": 10.0, "lane_index": 1, "lane_count": 3}
     base.update(kw)
     return VehicleStatus(**base)
 
@@ -431,3 +438,8 @@ def test_cli_prints_the_tree(capsys):
     assert lines[0] == "perception"
     assert "    use_flag" in lines
     assert any("[lane_prefer.left]" in ln for ln in lines)
+
+
+def test_readme_table_is_the_generated_one():
+    readme = (Path(__file__).resolve().parent.parent / "README.md").read_text()
+    assert RB.markdown_table() in readme, "README rules table is stale: paste `flexsim rules --markdown`"

@@ -11,7 +11,13 @@ from flexsim import catalog, rules
 from flexsim.autoir import Action
 from flexsim.ledger import Ledger
 from flexsim.status import (
-    LightState, Motion, Obstacle, Pedestrian, StopReason, TrafficLight, VehicleStatus,
+    LightState,
+    Motion,
+    Obstacle,
+    Pedestrian,
+    StopReason,
+    TrafficLight,
+    VehicleStatus,
 )
 from flexsim.validate import Validator
 
@@ -139,7 +145,7 @@ def test_no_direction_rule_at_match_time_blocks_with_that_reason():
     rb = rules.build([r for r in RB.rules if r.id != "max_vel.decrease"])
     v, evs = Validator(rb).submit(act("max_vel", 8.0), 0.0)
     assert kinds(evs) == ["received"]  # an increase from a lower value would have a rule
-    v, ledger, evs = v.step(cruise(0.1), Ledger())
+    v, _ledger, evs = v.step(cruise(0.1), Ledger())
     assert kinds(evs) == ["blocked"]
     assert evs[0].data["failures"][0]["condition"] == "rule"
 
@@ -254,6 +260,6 @@ def test_use_opposite_lane_with_no_obstacle_is_held_back():
     free = cruise(0.1, 10.0, oncoming_gap_m=math.inf)
     behind = VehicleStatus(time_s=4.0, motion=Motion.STOPPED, speed_mps=0.0, stop_reason=StopReason.OBSTACLE,
                            obstacle=Obstacle("cone", 1.0), oncoming_gap_m=80.0)
-    v, ledger, evs = run(v, Ledger(), [free, behind])
+    v, _ledger, evs = run(v, Ledger(), [free, behind])
     assert kinds(evs) == ["blocked", "applied"]
     assert {f["condition"] for f in evs[0].data["failures"]} == {"obstacle.present", "speed_mps.max"}
