@@ -46,6 +46,8 @@ def _run_args(p: argparse.ArgumentParser) -> None:
                    help="simulation time at which the matching --autoir is submitted (default 0)")
     p.add_argument("--duration", metavar="SECONDS", type=float, help="simulated time to run")
     p.add_argument("--seed", type=int, help="SUMO random seed (default: the scenario's)")
+    p.add_argument("--param", metavar="NAME=VALUE", action="append", default=[],
+                   help="start the ADS with this parameter value (repeatable), e.g. stop_margin=2.5")
     p.add_argument("--summary", metavar="FILE.json", help="write the run summary as JSON")
     p.add_argument("--rrd", metavar="FILE.rrd", help="record the run for the Rerun viewer")
     p.add_argument("--fcd", metavar="FILE.xml", help="SUMO floating car data (vehicles and persons)")

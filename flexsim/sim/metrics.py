@@ -143,11 +143,11 @@ def hardest_decel_mps2(result) -> Measure:
 
 
 @metric
-def lane_changes(result) -> Measure:
+def lane_changes(result, after_s: float = 0.0) -> Measure:
     """How often the ego's lane rank changed on its own road (not counting the opposite lane)."""
     n, prev, first = 0, None, None
     for t, s, lane, _p in _steps(result):
-        if lane.startswith(":"):
+        if lane.startswith(":") or t < after_s:
             continue
         if prev is not None and s.lane_index != prev:
             n += 1

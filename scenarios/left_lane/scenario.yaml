@@ -27,6 +27,7 @@ cases:
       - {metric: reached_lane_after_s, args: {lane: leftmost, param: lane_prefer}, max: 15}
       - {metric: lane_fraction, args: {lane: leftmost, param: lane_prefer}, min: 0.98, why: stays while the override holds}
       - {metric: param_at_end, args: {param: lane_prefer}, equals: NONE}
+      - {metric: lane_changes, args: {after_s: 63}, min: 1, why: "free again after the timer: keeps right"}
       - {metric: collisions, max: 0}
   keep_left_lefthand:
     description: the same on a left-hand-traffic network, where the leftmost lane is index 0

@@ -1,0 +1,188 @@
+"""The simulation commands of the CLI: ``scenarios``, ``run`` and ``regress``."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+from typing import Any
+
+from rich.console import Console
+from rich.live import Live
+from rich.table import Table
+
+from flexsim import autoir, catalog
+from flexsim.errors import UserError
+from flexsim.sim import metrics, scenario, summary
+from flexsim.sim.loop import RunResult, run as run_case
+from flexsim.sim.scenario import Case, Scenario, Submission
+
+console = Console()
+err = Console(stderr=True)
+
+
+def scenarios(args: argparse.Namespace) -> int:
+    found = scenario.discover()
+    if args.json:
+        print(json.dumps({n: {"description": s.description.strip(), "cases": {c.name: c.description for c in s.cases.values()}}
+                          for n, s in found.items()}, indent=2))
+        return 0
+    t = Table(title="flexsim scenarios")
+    for col in ("scenario", "case", "instructions", "expectations", "description"):
+        t.add_column(col)
+    for s in found.values():
+        for c in s.cases.values():
+            ins = ", ".join(f"{sub.source.split(': ', 1)[-1]}@{sub.at_s:g}s" for sub in c.submissions) or "-"
+            t.add_row(s.name, c.name, ins, str(len(c.expect)), c.description)
+    console.print(t)
+    return 0
+
+
+def parse_params(items: list[str]) -> dict[str, catalog.Value]:
+    """``NAME=VALUE`` pairs, each checked against the catalog like an AutoIR action."""
+    out: dict[str, catalog.Value] = {}
+    for item in items:
+        name, sep, raw = item.partition("=")
+        if not sep:
+            raise UserError(f"--param {item!r}: write NAME=VALUE, for example stop_margin=2.5")
+        try:
+            p = catalog.get(name)
+        except KeyError as exc:
+            raise UserError(f"--param {item!r}: {exc.args[0]}") from None
+        value = autoir.parse_text(
+            json.dumps({"moduleSelect": p.module, "nodeSelect": p.node, "paramSelect": name,
+                        "configAction": _scalar(raw)}), f"--param {name}")[0].configAction
+        out[name] = value
+    return out
+
+
+def _scalar(raw: str) -> Any:
+    try:
+        return float(raw)
+    except ValueError:
+        return raw
+
+
+def submissions_from(args: argparse.Namespace) -> list[Submission]:
+    files, times = args.autoir, args.at
+    if len(times) > len(files):
+        raise UserError(f"--at given {len(times)} times for {len(files)} --autoir file(s): each --at belongs to one --autoir")
+    subs = []
+    for i, f in enumerate(files):
+        at = times[i] if i < len(times) else 0.0
+        if at < 0:
+            raise UserError(f"--at {at:g}: a submission time is a simulation time, 0 or more seconds")
+        subs.append(Submission(at, autoir.load(f), f"--autoir {f}"))
+    return subs
+
+
+def execute(sc: Scenario, case: Case, args: argparse.Namespace, subs: list[Submission]) -> tuple[RunResult, list[metrics.Check]]:
+    duration = getattr(args, "duration", None)
+    if duration is not None and duration <= 0:
+        raise UserError(f"--duration {duration:g}: must be more than 0 seconds")
+    result = run_case(
+        sc, case, submissions=subs, duration_s=duration, seed=getattr(args, "seed", None),
+        params=parse_params(getattr(args, "param", []) or []),
+        validator=make_validator(args, case),
+        fcd=_out(getattr(args, "fcd", None)), collision_file=_out(getattr(args, "collisions", None)),
+    )
+    # A case's expectations describe the case as written; with extra programs or other parameter
+    # values the user is exploring, so the outcomes are shown instead of judged.
+    exploring = bool(subs or getattr(args, "param", None))
+    checks = [] if exploring else [metrics.check(result, e) for e in case.expect]
+    return result, checks
+
+
+def make_validator(args: argparse.Namespace, case: Case):
+    """The rule-base validator for this run, or None when programs go straight to the planner."""
+    return None
+
+
+def _out(path: str | None) -> Path | None:
+    if path is None:
+        return None
+    p = Path(path)
+    p.parent.mkdir(parents=True, exist_ok=True)
+    return p
+
+
+def run(args: argparse.Namespace) -> int:
+    sc = scenario.get(args.scenario)
+    case = sc.case(args.case)
+    subs = submissions_from(args)
+    result, checks = execute(sc, case, args, subs)
+    data = summary.summarize(result, checks)
+    if args.summary:
+        _out(args.summary).write_text(json.dumps(data, indent=2) + "\n")
+    if args.rrd:
+        from flexsim import record
+
+        record.save_rrd(result.trace, _out(args.rrd))
+    if not args.quiet:
+        _print_run(result, checks, data)
+    ok = data["passed"]
+    verdict = "PASS" if ok else "FAIL"
+    what = f"{len(checks) - sum(not c.passed for c in checks)}/{len(checks)} expectations" if checks else "no expectations checked"
+    console.print(f"[bold {'green' if ok else 'red'}]{verdict}[/] {sc.name}/{case.name}: {what}, "
+                  f"{result.termination.value}, {result.steps} steps in {result.wall_s:.2f} s"
+                  + (f"; error: {result.error}" if result.error else ""))
+    return 0 if ok else 1
+
+
+def _print_run(result: RunResult, checks: list[metrics.Check], data: dict) -> None:
+    ev = Table(title=f"events: {result.scenario}/{result.case}", show_lines=False)
+    ev.add_column("t [s]", justify="right")
+    ev.add_column("event")
+    ev.add_column("what")
+    for e in result.events:
+        ev.add_row(f"{e.time_s:.1f}", e.kind, e.text)
+    console.print(ev)
+    if checks:
+        t = Table(title="expectations")
+        for col in ("", "metric", "expected", "actual", "unit", "t [s]", "why"):
+            t.add_column(col)
+        for c in checks:
+            t.add_row("[green]ok[/]" if c.passed else "[red]FAIL[/]", c.metric, c.expected, str(c.actual),
+                      c.unit, "" if c.time_s is None else f"{c.time_s:.1f}", c.why)
+        console.print(t)
+    else:
+        t = Table(title="outcomes")
+        t.add_column("metric")
+        t.add_column("value")
+        for k, v in data["outcomes"].items():
+            t.add_row(k, str(v))
+        console.print(t)
+
+
+def regress(args: argparse.Namespace) -> int:
+    found = scenario.discover()
+    if args.scenario:
+        missing = [n for n in args.scenario if n not in found]
+        if missing:
+            raise UserError(f"no scenario {missing[0]!r}{catalog.suggest(missing[0], found)}; scenarios: {', '.join(found)}")
+        found = {n: s for n, s in found.items() if n in args.scenario}
+    table = Table(title="flexsim regress")
+    for col in ("scenario", "case", "result", "checks", "end", "steps", "wall [s]", "failed expectations"):
+        table.add_column(col)
+    summaries = []
+    with Live(table, console=console, refresh_per_second=4, transient=False):
+        for sc in found.values():
+            for case in sc.cases.values():
+                result, checks = execute(sc, case, argparse.Namespace(), [])
+                data = summary.summarize(result, checks)
+                summaries.append(data)
+                bad = [f"{c.metric}: {c.expected} {c.unit}, got {c.actual}" for c in checks if not c.passed]
+                if result.error:
+                    bad.insert(0, result.error)
+                table.add_row(sc.name, case.name, "[green]PASS[/]" if data["passed"] else "[red]FAIL[/]",
+                              f"{sum(c.passed for c in checks)}/{len(checks)}", result.termination.value,
+                              str(result.steps), f"{result.wall_s:.2f}", "; ".join(bad))
+    n_fail = sum(not s["passed"] for s in summaries)
+    if args.junit:
+        _out(args.junit).write_text(summary.junit(summaries))
+    if args.json:
+        _out(args.json).write_text(json.dumps(summaries, indent=2) + "\n")
+    wall = sum(s["wall_time_s"] for s in summaries)
+    console.print()
+    console.print(f"{len(summaries) - n_fail} passed, {n_fail} failed ({len(summaries)} cases, step loops {wall:.1f} s)")
+    return 1 if n_fail else 0
