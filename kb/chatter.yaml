@@ -97,6 +97,8 @@ objects:
   - 'episodes?'
   - 'podcast'
   - 'audio'
+  - 'audiobooks?'
+  - 'playback'
   - 'bass'
   - 'climate'
   - 'thermostat'

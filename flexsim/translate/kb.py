@@ -41,6 +41,9 @@ class Cue:
     text: str
 
 
+_GENERIC = {"more", "less", "higher", "lower", "increase", "decrease", "reduce", "raise", "up", "down"}
+
+
 def _cues(raw: Any, weight: float, where: str) -> tuple[Cue, ...]:
     if raw is None:
         return ()
@@ -54,7 +57,8 @@ def _cues(raw: Any, weight: float, where: str) -> tuple[Cue, ...]:
             rx = re.compile((r"\b" if re.match(r"\w", text) else "") + f"(?:{text})")
         except re.error as exc:
             raise KBError(f"{where}: cue {c!r} is not a valid regular expression: {exc}") from None
-        out.append(Cue(rx, weight, text))
+        # bare intensifiers say little on their own: "more closely" is closer, not more distance
+        out.append(Cue(rx, weight * (0.5 if text in _GENERIC else 1.0), text))
     return tuple(out)
 
 
@@ -90,6 +94,7 @@ class Family:
     topic: tuple[Cue, ...]
     entries: tuple[Entry, ...]
     unsupported: str | None = None
+    base: str | None = None  # the entry a bare mention means when no entry cue speaks (before negation)
 
 
 @dataclass(frozen=True)
@@ -188,9 +193,13 @@ def _load_family(path: Path) -> list[Family]:
     name = data.get("param")
     if name not in catalog.BY_NAME:
         raise KBError(f"{path}: param {name!r} is not a catalog parameter{catalog.suggest(name, catalog.BY_NAME)}")
-    topic = _cues(data.get("topic"), 2.0, f"{path} topic") + _cues(data.get("hints"), 0.5, f"{path} hints")
+    topic = (_cues(data.get("strong"), 3.0, f"{path} strong") + _cues(data.get("topic"), 2.0, f"{path} topic")
+             + _cues(data.get("context"), 1.0, f"{path} context") + _cues(data.get("hints"), 0.5, f"{path} hints"))
     entries = tuple(_entry(raw, name, f"{path}: entry {i + 1}") for i, raw in enumerate(data["entries"]))
-    return [Family(name, topic, entries)]
+    base = data.get("base")
+    if base is not None and base not in {e.id for e in entries}:
+        raise KBError(f"{path}: base {base!r} is not one of its entries ({', '.join(e.id for e in entries)})")
+    return [Family(name, topic, entries, base=base)]
 
 
 def _entry(raw: Any, family: str, where: str) -> Entry:

@@ -38,6 +38,14 @@ _FILLER = re.compile(r"\b(please|pls|could you|can you|would you|will you|kindly
 _SPLIT = re.compile(r"\s*(?:;|\.\s+|!\s*|\?\s+|,?\s+\b(?:and then|and also|and|then|but|also|plus|as well as|after that|afterwards)\b\s*|,\s+)")
 _GENERIC_UP = re.compile(r"\b(more|larger|bigger|greater|longer|further|farther|higher|increase\w*|raise|extra|wider|up)\b")
 _GENERIC_DOWN = re.compile(r"\b(less|smaller|shorter|closer|nearer|lower|decrease\w*|reduce\w*|tighter|down|fewer)\b")
+# A clause that describes ("that bus is slow", "I'm not in a hurry") rather than asks: it gives its
+# words to the clause that asks, and only makes an action of its own when nothing else asks.
+_DESCRIPTIVE = re.compile(
+    r"^(i'?m|i am|we'?re|we are|he'?s|she'?s|it'?s(?! (fine|ok|okay|alright|safe|allowed|good) to)|they'?re|that'?s|"
+    r"(that|this|the|these|those) \w+( \w+)? (is|are|was|were|has|have|keeps?|seems?|looks?)|there'?s|there (is|are)|"
+    r"people|someone|somebody|i think|my|he|she|they|because|since|as)\b")
+_CONDITION = re.compile(r"^(when|whenever|while|if|once|as soon as|each time|every time|in case)\b")
+_QUESTION = re.compile(r"^(what|when|where|who|whom|why|how|which|is|are|does|do|did|was|were|has|have)\b")
 _BY = re.compile(r"\b(by|another|an extra|extra)\s*$")
 _AFTER_BY = re.compile(r"^\s*(more|less|faster|slower|quicker|extra|further|closer|longer|shorter|up|down|lower|higher)\b")
 
@@ -68,7 +76,7 @@ class OfflineTranslator:
         raw = text.strip()
         if not raw:
             return Result(text, False, (), "empty input: nothing to translate", timings_ms={"total": 0.0})
-        norm = V.mask_non_sides(V.normalize(raw))
+        norm = V.normalize(raw)
         timer = V.find_timer(norm)
         body = norm if timer is None else norm[:timer.start] + " " * (timer.end - timer.start) + norm[timer.end:]
         query = re.sub(r"\s+", " ", _FILLER.sub(" ", body)).strip(" ,.!?") or body.strip()
@@ -114,7 +122,8 @@ class OfflineTranslator:
         margin = (hits[0].score if hits else 0.0) - chat
         if cue >= 2.0:
             return True, f"relevant: driving cue {', '.join(m for c in clauses for m in c.matched)!r} (margin {margin:+.3f})"
-        if cue > 0 and margin > MARGIN_WEAK_CUE:
+        question = any(_QUESTION.match(c.text.strip()) for c in clauses[:1])
+        if cue > 0 and margin > MARGIN_WEAK_CUE and not question:
             return True, f"relevant: weak cue {', '.join(m for c in clauses for m in c.matched)!r} and margin {margin:+.3f}"
         if margin > MARGIN_NO_CUE and not any(self._cabin(c.text) for c in clauses):
             return True, f"relevant: nearest knowledge-base text beats the nearest chit-chat by {margin:+.3f}"
@@ -135,10 +144,23 @@ class OfflineTranslator:
         if pos < len(body):
             pieces.append(_Clause(body[pos:], pos))
         pieces = [c for c in pieces if c.text.strip()] or [_Clause(body, 0)]
+        joined: list[_Clause] = []
+        for c in pieces:  # "when we stop for pedestrians, leave a bigger gap": one request
+            if joined and _CONDITION.match(joined[-1].text.strip()) and joined[-1].text.count(" , ") == 0:
+                joined[-1] = _Clause(joined[-1].text + " , " + c.text, joined[-1].start)
+            else:
+                joined.append(c)
+        pieces = joined
         for c in pieces:
             if self._cabin(c.text):
                 continue  # "turn the music down": about the cabin, not the driving
             c.family, c.score, c.matched = self._family_of(c.text)
+        asking = [c for c in pieces if c.family and not _DESCRIPTIVE.match(c.text.strip())]
+        keep = [c for c in asking if c.score >= 2.0] or asking
+        if keep:
+            for c in pieces:
+                if c.family and c not in keep:
+                    c.family, c.score, c.matched = None, 0.0, ()
         # a clause with no family belongs to its neighbour ("when you stop for people, leave more room")
         merged: list[_Clause] = []
         for c in pieces:
@@ -231,6 +253,9 @@ class OfflineTranslator:
             best = max(score, key=lambda k: (score[k], entry_sim.get(k, 0.0)))
             entry = self.kb.entries[best]
             how = f"cues {[t for _, _, t in spans[best]]}"
+        elif fam.base is not None:
+            entry = self.kb.entries[fam.base]
+            how = "the family's bare meaning"
         else:
             entry = self._by_generic_direction(fam, text)
             if entry is not None:
@@ -239,8 +264,10 @@ class OfflineTranslator:
                 ranked = sorted(fam.entries, key=lambda e: -entry_sim.get(e.id, -1.0))
                 entry = ranked[0]
                 how = f"retrieval (score {entry_sim.get(entry.id, float('nan')):.3f})"
+        own = spans.get(entry.id, [])
         neg = [n for n in V.negations(text)
-               if not any(s <= n[0] < e_ for s, e_, _ in spans.get(entry.id, []))]
+               if not any(s <= n[0] < e_ for s, e_, _ in own)
+               and (not own or any(n[0] < s and " , " not in text[n[1]:s] for s, _, _ in own))]
         immune = any(t.startswith(("too ", "so ")) for _, _, t in spans.get(entry.id, []))
         if neg and entry.opposite and not immune:
             entry = self.kb.entries[entry.opposite]

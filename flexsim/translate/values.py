@@ -23,7 +23,7 @@ _NUMBER_WORD = re.compile(
     r"(?:(?:one|a|two|three|four|five|six|seven|eight|nine) hundred(?: and)? )?"
     r"(?:(?:twenty|thirty|forty|fourty|fifty|sixty|seventy|eighty|ninety)(?:[- ](?:one|two|three|four|five|six|seven|eight|nine))?"
     r"|zero|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|thirteen|fourteen|fifteen|sixteen|seventeen|eighteen|nineteen)"
-    r"(?: and a half)?|(?:a|one) hundred)\b"
+    r"(?: and a half)?|(?:a|one) hundred|an?)\b"
 )
 
 
@@ -60,6 +60,8 @@ def words_to_digits(text: str) -> str:
     def repl(m: re.Match[str]) -> str:
         phrase = m.group(0)
         if phrase in ("a", "an"):
+            if re.search(r"(per|kilomet\w+|miles?|km|met(?:er|re)s?)\s*$", text[max(0, m.start() - 12):m.start()]):
+                return phrase  # "kilometres an hour"
             rest = text[m.end():m.end() + 12]
             if not re.match(r"\s*(second|sec|minute|min|hour|meter|metre|foot|car length|mile|kilomet)", rest):
                 return phrase
@@ -154,8 +156,9 @@ def find_timer(text: str) -> Timer | None:
     instruction holds, so a duration right after a verb of waiting is skipped.
     """
     for m in _TIMER.finditer(text):
-        if _WAIT_BEFORE.search(text[max(0, m.start() - 20):m.start()]):
-            continue
+        before = text[max(0, m.start() - 30):m.start()]
+        if _WAIT_BEFORE.search(before) or re.search(r"\b(been|was|were|had)\b", before):
+            continue  # a waiting time, or something that already lasted ("red for 5 minutes")
         unit = m.group("unit") or m.group("unit2") or m.group("unit3")
         num = m.group("num") or m.group("num2")
         if m.group("unit") and num is None and not re.search(r"(next|coming|following|upcoming)\s*$", text[:m.start("unit")]):
@@ -190,7 +193,7 @@ def negations(text: str) -> list[tuple[int, int]]:
 RESTORE = re.compile(
     r"\b(back to (the )?(normal|usual|default|regular|standard|original)|as (usual|normal|before)|"
     r"(normal|usual|default|regular|standard) (speed|distance|gap|braking|acceleration|settings?|behaviou?r|driving|margin|headway|waiting)|"
-    r"reset|restore|go back to normal|return to (the )?(normal|usual|default)|like (normal|usual|before)|"
+    r"reset|restore|go back to normal|normally|return to (the )?(normal|usual|default)|like (normal|usual|before)|"
     r"(undo|cancel|forget) (that|what i said|the last|my last)|whatever you (did|normally do) before|stop overriding)\b"
 )
 
@@ -200,4 +203,9 @@ def normalize(text: str) -> str:
     t = text.lower().replace("\u2019", "'").replace("\u2018", "'").replace("\u201c", '"').replace("\u201d", '"')
     t = t.replace("\u00b2", "^2")
     t = re.sub(r"\s+", " ", t).strip()
-    return words_to_digits(t)
+    t = re.sub(r"\bhalf (minute|hour|second)s?\b", r"0.5 \1", t)
+    t = re.sub(r"\b(a|an|one) (minute|hour|second) and a half\b", r"1.5 \2", t)
+    t = words_to_digits(t)
+    # "two minutes and a half" -> "2.5 minutes"
+    return re.sub(r"\b(\d+(?:\.\d+)?) (minutes?|hours?|seconds?) and 0\.5\b",
+                  lambda m: f"{float(m.group(1)) + 0.5:g} {m.group(2)}", t)

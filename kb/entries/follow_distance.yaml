@@ -4,20 +4,22 @@ topic:
   - tailgat\w*
   - (following|follow|safety|safe|trailing) (distance|gap|space|margin)
   - (distance|gap|space|room|margin|buffer)\w* (to|from|behind|between|with|in front|ahead|of)
-  - (car|vehicle|truck|bus|van|lorry|cyclist|motorbike|motorcycle|suv|guy|driver|him|her|them|someone|one|trailer|taxi|cab)s? (in front|ahead|before us|up front|in our lane)
-  - (lead|leading|front|preceding) (car|vehicle|truck)
-  - (close|closer|near|nearer|tight|tighter|far|farther|further)\w* (to|behind|from) (the |that |this |him|her|them|it)
   - bumper
+  - (keep|stay|remain|leave|hold)\w* (at least |about |around |a |roughly )?\d+(\.\d+)? (m|meters?|metres?|feet|foot|ft|yards?|car lengths?) (from|behind|to|between|of|back)
   - back off
   - drop back
   - hang back
-  - close the gap
+  - close (up )?the gap
   - catch up
-  - (follow|following|behind) (the|that|this|him|her|them)
-  - (stay|keep|remain)\w* (well )?behind
-  - right behind
+  - (stay|keep|remain|hang|sit)\w* (\d+(\.\d+)? \w+ |well |further |farther |a bit |more )?behind
   - on (his|her|their|its) (tail|bumper)
   - (distance|gap)
+context:
+  - (car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|one|guy|driver|lead car|lead vehicle|tractor|coach|pickup)s? (in front|ahead|before us|up front|in our lane)
+  - (lead|leading|front|preceding) (car|vehicle|truck)
+  - (close|closer|closely|near|nearer|tight|tighter|far|farther|further)\w* (to|behind|from) (the |that |this )?(car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|one|guy|driver|lead car|lead vehicle|tractor|coach|pickup)
+  - (follow|following|behind) (the|that|this) (car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|one|guy|driver|lead car|lead vehicle|tractor|coach|pickup)
+  - right behind
 hints:
   - close
   - behind
@@ -72,6 +74,8 @@ entries:
     cues:
       - '(too|so) far'
       - 'closer'
+      - 'closely'
+      - 'close up'
       - 'nearer'
       - 'tight'
       - 'smaller'

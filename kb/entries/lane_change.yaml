@@ -4,11 +4,11 @@ topic:
   - (change|switch|swap)\w* (\w+ )?lanes?
   - lane change
   - move (over|across)
-  - (move|shift|merge|get|pull|go|cut|slide|hop|switch|change|swap)\w* (\w+ )?(into|to|over to|onto|in) (the |a )?(\w+ )?lane
-  - (move|shift|merge|pull|go|get|slide|hop)\w* (over )?(one|a) lane
+  - (move|shift|merge|get|pull|go|cut|slide|hop|switch|change|swap)\w* (\w+ )?(into|to|over to|onto|in) (the |a )?(?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)(\w+ )?lane
+  - (move|shift|merge|pull|go|get|slide|hop)\w* (over )?(one|a|1) lane
   - merge\w* (left|right|to the (left|right)|over)
   - shift (over )?(left|right|to the)
-  - one lane (to the )?(left|right)
+  - (one|1) lane (to the )?(left|right)
 entries:
   - id: lc_left
     scenario: >-
@@ -33,6 +33,6 @@ entries:
       - Switch into the right lane when it's clear.
       - Merge right please.
     cues:
-      - '\bright\b'
+      - '(?<!all )\bright\b(?! (now|away|here|there|after|before|behind|ahead|in front|next to|then|back|on it|thing))'
     value: {set: RIGHT}
     opposite: lane_keep

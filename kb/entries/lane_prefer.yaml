@@ -4,6 +4,7 @@ param: lane_prefer
 topic:
   - (stay|keep|remain|stick|drive|cruise|travel|hold|continue)\w* (\w+ )?(in|to|on|with|within)( the| this| that| your| our| my| a)? (?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)(\w+ )?(\w+ )?lane
   - keep (to the )?(left|right)\b
+  - (keep|hold|stay in|maintain|stick with)\w* (your|this|our|the current|my|the same|current) lane
   - (left|right)most
   - far (left|right) lane
   - (fast|slow|passing|outer|inner|inside|outside|overtaking) lane
@@ -43,7 +44,7 @@ entries:
       - Use the slow lane from here on.
       - I'd rather be in the right lane.
     cues:
-      - '\bright\b'
+      - '(?<!all )\bright\b(?! (now|away|here|there|after|before|behind|ahead|in front|next to|then|back|on it|thing))'
       - 'rightmost'
       - 'slow lane'
       - 'outer lane'
@@ -62,6 +63,7 @@ entries:
       - '(this|current|your|our|same|present|my) lane'
       - 'no lane changes?'
       - 'weav'
+      - '(stop|quit|no|don''t|do not|no more|avoid|without) (\w+ )?(weav\w*|switching|changing|swapping|lane changes?|changing lanes|switching lanes)'
       - 'don''t (change|switch)'
       - 'stop (changing|switching)'
       - 'not (change|switch)'

@@ -10,7 +10,7 @@ topic:
   - signal lights?
   - red lights?
   - green lights?
-  - (the|that|this|these|those) lights?
+  - (the|that|this|these|those) (traffic )?(lights?|signals?)
   - lights? (is|are|seems?|looks?) (broken|stuck|out|dead|faulty|off)
   - signals? (is|are|seems?|looks?) (broken|stuck|out|dead|faulty)
   - run the red
@@ -67,6 +67,7 @@ entries:
       - Pay attention to the traffic light again.
     cues:
       - 'obey'
+      - '(wait|waiting|stop|stopping) (for|at) (the |every |each |all )?(traffic )?(signals?|lights?|green|red)'
       - 'respect'
       - 'follow'
       - 'heed'

@@ -1,17 +1,21 @@
 # Bypass through the opposite lane: planning / behavior_path_planner / use_opposite_lane (bool, default FALSE).
 param: use_opposite_lane
+base: opp_allow   # the bare request ("use the oncoming lane"), before negation
 topic:
   - (opposite|oncoming|opposing|other|wrong|contraflow)\w* (direction )?(lane|side)
   - (lane|side) of (the )?(oncoming|opposing|other) (traffic|direction)
+  - (into|in|through|across) (the )?(oncoming|opposing) (traffic|cars)
+  - oncoming traffic
   - other side of the road
   - (cent(er|re)|middle|dividing|double|yellow|solid) ?(line|lines)
-  - (go|drive|get|steer|swing|pull|move)\w* (a)?round (it|the|that|this|them)
-  - bypass
+context:
+  - (go|drive|get|steer|swing|pull|move|going|driving|getting|steering)\w* (a)?round (it|the|that|this|them|those)
+  - bypass\w*
   - (pass|overtake|overtaking|passing) (the |that |this )?(parked|stopped|broken|stalled|stationary|blocking|delivery|double|obstacle)
-  - (parked|stopped|broken[- ]down|stalled|stationary|blocking) (car|truck|van|bus|vehicle|lorry)
-  - (cone|cones|obstacle|roadwork|road works|construction|debris|blockage)
-  - blocked
 hints:
+  - (parked|stopped|broken[- ]down|stalled|stationary|blocking) (car|truck|van|bus|vehicle|lorry)
+  - (cones?|obstacles?|roadworks?|road works|construction|debris|blockage)
+  - blocked
   - around
 entries:
   - id: opp_allow

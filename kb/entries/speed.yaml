@@ -47,7 +47,6 @@ entries:
       - 'less'
       - 'calm'
       - 'take it easy'
-      - 'crawl'
       - 'not so fast'
       - '(limit|cap|keep)\w* (the |your |our )?speed'
       - '(over|above|beyond|exceed\w*|more than|faster than|quicker than)'
@@ -68,6 +67,7 @@ entries:
       - You can go up to 70 km/h on this road.
     cues:
       - 'faster'
+      - '(we''re|we are|you''re|you are|it''s|like|just) crawl\w*'
       - 'quicker'
       - 'speed up'
       - 'hurry'

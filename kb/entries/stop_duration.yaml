@@ -1,16 +1,20 @@
 # Waiting before a bypass: planning / behavior_velocity_planner_node / stop_duration (s, default 2,
 # 0 to 60): how long the ego stays stopped behind a static obstacle before it may go around it.
 param: stop_duration
+strong:
+  - (wait|waits|waiting|pause|linger|hesitat|stay stopped|remain stopped|sit|hang around|be patient|patient)\w* (\w+ ){0,5}(before|until|till|ahead of) (you |we )?(go|going|drive|driving|steer|pass|passing|overtak|bypass|pull|mov|try|trying|attempt|head)\w*
+  - (\d+(\.\d+)?) (seconds?|minutes?|s|secs?) (\w+ ){0,2}(before|until) (you |we )?(go|going|drive|driving|steer|pass|passing|overtak|bypass|pull|mov|try|attempt|head)\w*
+  - (go|drive|pass|overtake|steer)\w* (a)?round (\w+ ){0,4}(right away|immediately|at once|straight away|without (waiting|hesitat\w*|delay|stopping))
+  - (waiting|hesitat\w*|linger\w*) (so|too) long
 topic:
-  - (wait|waits|waiting|pause|linger|hesitat|stay stopped|remain stopped|sit)\w* (\w+ ){0,3}(before|until|till|ahead of) (you |we )?(go|going|drive|driving|steer|pass|passing|overtak|bypass|pull|mov|try|attempt|head)\w*
-  - (wait|waiting|pause) (a (bit|little|moment|while|few)|longer|less|shorter|more|for|so long|too long|forever|any)
+  - (wait|waiting|pause) (a (bit|little|moment|while|few)|longer|less|shorter|more|so long|too long|forever|any)
+  - wait for (\d+|a|the) (seconds?|minutes?|moment|while|bit)
   - waiting time
   - (stop|stopped|standstill) (time|duration)
   - patien\w*
   - hesitat\w*
   - linger\w*
   - (before|until) (going|driving|steering|pulling|moving) (a)?round
-  - (right away|immediately|at once|straight away) (a)?round
 hints:
   - wait\w*
 entries:

@@ -5,10 +5,12 @@ topic:
   - pedestrians?
   - crosswalks?
   - zebra
-  - (people|person|someone|kids|children|child|walkers?|school ?kids|elderly|man|woman|lady|guy)\b.{0,20}\b(crossing|cross|walking|on the road|in the road)
-  - crossing
-  - (stop|stops|stopping|halt|wait)\w* (\w+ )?(further|farther|closer|nearer|short|back|earlier|well before|a bit before|sooner|before|further back|away|in front)
-  - (stop|stops|stopping|halt)\w* (\w+ )?(from|for) (the|a|them|him|her|people|anyone|pedestrians|obstacles)
+  - (pedestrian|zebra|school|foot) crossings?
+  - crossing the (street|road)
+  - (people|person|someone|kids|children|child|walkers?|school ?kids|elderly|man|woman|lady|guy|anyone)\b.{0,25}\b(crossing|cross|walking|on the road|in the road)
+  - (stop|stops|stopping|halt|halts)\b (\w+ )?(further|farther|closer|nearer|short|back|earlier|well before|a bit before|sooner|further back|away)
+  - (stop|stops|stopping|halt)\b (\w+ )?(\d+(\.\d+)? (m|meters?|metres?|feet|foot|ft|yards?|car lengths?) )(before|from|in front|short|away|back|behind)
+  - (stop|stops|stopping|halt)\b (\w+ )?(from|for) (the|a|them|him|her|people|anyone|pedestrians|obstacles)
   - (room|space|distance|gap|margin)\w* (when|while|as) (you |we )?(stop|halt|wait|brake)
   - stop(ping)? (margin|distance|gap|position)
   - (when|while|whenever) (you |we )?(stop|halt)
@@ -16,6 +18,7 @@ topic:
 hints:
   - walk\w*
   - people
+  - crossing
 entries:
   - id: stopgap_more
     scenario: >-

@@ -1,12 +1,14 @@
 # Time headway: planning / obstacle_cruise_planner / common.idling_time (s, default 2, 0.5 to 5).
 param: common.idling_time
 topic:
-  - time (gap|headway|distance|interval|buffer)
   - headway
-  - (two|three|four|five|\d+)[- ]second (rule|gap|headway|distance|buffer)
-  - seconds? (of )?(gap|headway|behind|distance|buffer|apart|of following)
-  - seconds? (to|from|between|ahead|in front)
+  - (\d+(\.\d+)?)[- ]second (rule|gap|headway|distance|buffer|cushion)
+  - seconds? (of )?(gap|headway|distance|buffer|apart|of following|cushion)
   - (reaction|following) time
+strong:
+  - time (gap|headway|distance|interval|buffer|cushion)
+context:
+  - seconds? (behind|to|from|between|ahead|in front)
 entries:
   - id: gap_time_more
     scenario: >-

@@ -35,7 +35,7 @@ entries:
       - 'drop (me|us|her|him|them) (off|here|there)'
       - 'let (me|us) (out|off)'
       - '(come|bring us) to a (full )?stop (here|there)'
-      - 'pick (up|him|her|them)\w*'
+      - 'pick (him|her|them|me|us) up, pick up (my|our|the|a) (friend|kids|wife|husband|son|daughter|package|parcel|order|passenger)'
       - 'emergency stop'
       - 'stop now'
   - id: honk
@@ -72,6 +72,7 @@ entries:
       - 'lights (on|off)\b'
       - '(dim|flash)\w* (the |your )?lights'
       - 'indicate\b'
+      - '(signal|indicate) (left|right|a turn|before)'
   - id: route
     unsupported: a route or destination change (the route is fixed; no catalog parameter sets it)
     scenario: The passenger wants another route, destination or road (highway, tolls, detour).
