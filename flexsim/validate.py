@@ -127,11 +127,12 @@ class Validator:
         changed = False
         for p in self.pending:
             name = p.param
-            if now > p.deadline_s + _EPS:
-                events.append(self._expired(p, now))
+            result = self.rulebase.match(status, p.action, effective[name])
+            if now > p.deadline_s + _EPS:  # the window is over, whatever the state says now
+                reason = result.reason if not result.ok else "its rule only held after the window"
+                events.append(self._expired(dataclasses.replace(p, reason=f"at t={now:g}s: {reason}"), now))
                 changed = True
                 continue
-            result = self.rulebase.match(status, p.action, effective[name])
             if result.ok:
                 ledger, evs = self._activate(p, result, ledger, now)
                 events += evs

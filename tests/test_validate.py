@@ -112,6 +112,7 @@ def test_expires_unactivated_when_the_window_ends():
     exp = evs[1]
     assert exp.time_s == pytest.approx(15.5)  # the first step after 5 + 10 s
     assert "never activated" in exp.text and "speed_mps.max" in exp.data["last_reason"]
+    assert exp.data["last_reason"].startswith("at t=15.5s: rule lane_prefer.left")
     assert v.pending == () and ledger.active == {}
 
 
@@ -120,7 +121,8 @@ def test_window_is_closed_a_match_at_its_last_instant_still_activates():
     _, ledger, evs = v.step(cruise(15.0), Ledger())
     assert kinds(evs) == ["applied"]
     _, ledger, evs = v.step(cruise(15.000001), Ledger())
-    assert kinds(evs) == ["expired"] and ledger.active == {}  # expiry is checked before matching
+    assert kinds(evs) == ["expired"] and ledger.active == {}  # expiry wins over a late match
+    assert "its rule only held after the window" in evs[0].data["last_reason"]
 
 
 def test_window_is_configurable():
