@@ -12,6 +12,8 @@ entity path                         what                                        
 ==================================  ===================================================  ========
 ``world/map/<kind>``                lanes by kind (road, internal, crossing, sidewalk,   static
                                     walkingarea) as strips as wide as the lane
+``world/views/...``                 frames the map views look from: north up, and        static /
+                                    following the ego (Transform3D)                       every step
 ``world/ego``                       the ego's footprint, a pentagon pointing where it    every step
                                     heads (LineStrips2D)
 ``world/actors/<id>``               vehicles (blue pentagons), obstacles (red            while present,
@@ -43,8 +45,9 @@ logged every step so the plot is a true step function. An actor that leaves gets
 the first step it is missing, which makes it vanish in the viewer; one that comes back starts
 again. Positions are SUMO's: for vehicles (the ego included) and obstacles, ``x, y`` is the middle
 of the front bumper and the footprint is drawn behind it along the heading; for persons it is the
-centre. SUMO's y axis points north; the map view is flipped (a static transform on ``world``) so
-north is up, while the logged coordinates stay SUMO's own.
+centre. SUMO's y axis points north, a 2D view's points down: the two map views look from frames
+that flip y (``world/views/north_up``, and ``world/views/follow/north_up`` below a frame that
+follows the ego), so north is up while the logged coordinates stay SUMO's own.
 """
 
 from __future__ import annotations
@@ -72,6 +75,10 @@ MAP = "world/map"
 EGO = "world/ego"
 ACTORS = "world/actors"
 LIGHTS = "traffic_lights"
+VIEW_NORTH_UP = "world/views/north_up"  # frames the map views look from (transforms only)
+VIEW_FOLLOW = "world/views/follow"
+VIEW_FOLLOW_NORTH_UP = "world/views/follow/north_up"
+FOLLOW_HALF_WIDTH_M = 45.0
 SPEED = "ads/ego/speed_mps"
 CONSTRAINT = "ads/ego/constraint"
 ON_OPPOSITE = "ads/ego/on_opposite"
@@ -315,24 +322,38 @@ def blueprint(trace: Trace | None = None) -> Any:
     import rerun.blueprint as rrb
 
     bounds = map_bounds(trace) if trace is not None else None
-    map_view = rrb.Spatial2DView(
-        name="Map",
-        origin="/",  # not "world": the flip on world applies only below the view's origin
+    # Each map view's origin is a frame that flips y (SUMO's y points north, a 2D view's down);
+    # the data stay in SUMO coordinates. Views show contents in their origin's frame.
+    whole = rrb.Spatial2DView(
+        name="Whole run",
+        origin=VIEW_NORTH_UP,
         contents=["world/**"],
         background=(30, 30, 30),
-        # the view is flipped (y north), so the SUMO y range is mirrored here
         visual_bounds=rrb.VisualBounds2D(x_range=bounds[0], y_range=(-bounds[1][1], -bounds[1][0]))
         if bounds
         else None,
     )
+    follow = rrb.Spatial2DView(
+        name="Around the ego",
+        origin=VIEW_FOLLOW_NORTH_UP,
+        contents=["world/**"],
+        background=(30, 30, 30),
+        visual_bounds=rrb.VisualBounds2D(
+            x_range=(-FOLLOW_HALF_WIDTH_M, FOLLOW_HALF_WIDTH_M),
+            y_range=(-FOLLOW_HALF_WIDTH_M * 0.7, FOLLOW_HALF_WIDTH_M * 0.7),
+        ),
+    )
+    map_view = rrb.Horizontal(follow, whole, column_shares=[3, 2])
+    events = rrb.TextLogView(name="Events", origin=EVENTS)
+    has_lights = trace is None or any(trace.lights)
+    if has_lights:
+        lights = rrb.StateTimelineView(name="Traffic lights (per link)", origin=LIGHTS)
+        left, shares = [map_view, lights, events], [6, 2, 2]
+    else:  # no empty view
+        left, shares = [map_view, events], [7, 2]
     return rrb.Blueprint(
         rrb.Horizontal(
-            rrb.Vertical(
-                map_view,
-                rrb.StateTimelineView(name="Traffic lights (per link)", origin=LIGHTS),
-                rrb.TextLogView(name="Events", origin=EVENTS),
-                row_shares=[6, 2, 2],
-            ),
+            rrb.Vertical(*left, row_shares=shares),
             rrb.Vertical(
                 rrb.TimeSeriesView(
                     name="Ego speed and max_vel", contents=[SPEED, f"{PARAMS}/max_vel"]
@@ -433,8 +454,10 @@ class _Recorder:
         for lane in self.trace.lanes:
             if len(lane.shape) >= 2:
                 by_kind.setdefault(lane.kind, []).append(lane)
-        # SUMO's y points north, the 2D view's down: flip the view, not the data.
-        self.rec.log("world", rr.Transform3D(scale=[1.0, -1.0, 1.0]), static=True)
+        # SUMO's y points north, a 2D view's down: the views look from frames that flip y.
+        flip = rr.Transform3D(scale=[1.0, -1.0, 1.0])
+        self.rec.log(VIEW_NORTH_UP, flip, static=True)
+        self.rec.log(VIEW_FOLLOW_NORTH_UP, flip, static=True)
         for order, kind in enumerate(("walkingarea", "sidewalk", "road", "internal", "crossing")):
             lanes = by_kind.pop(kind, [])
             if lanes:
@@ -479,6 +502,10 @@ class _Recorder:
                 draw_order=np.full(n, 40.0),
             ),
         )
+        # the frame that follows the ego (translation only: north stays up)
+        xyz = np.zeros((n, 3))
+        xyz[:, 0], xyz[:, 1] = t.ego_x, t.ego_y
+        self._send(VIEW_FOLLOW, None, rr.Transform3D.columns(translation=xyz))
         self._scalars(SPEED, t.ego_speed_mps, "ego speed [m/s]")
         if len(t.constraints) == n:
             self._states(CONSTRAINT, t.constraints)
@@ -502,7 +529,7 @@ class _Recorder:
             if tr.kind == "person":
                 cols = rr.Points2D.columns(
                     positions=rows[:, :2],
-                    radii=np.maximum(rows[:, 4] / 2.0, 0.3),
+                    radii=np.maximum(rows[:, 4] / 2.0, 0.5),
                     colors=colors,
                     labels=labels,
                     draw_order=np.full(k, 35.0),
@@ -706,7 +733,7 @@ def save_rrd_rows(trace: Trace, path: str | Path, *, application_id: str = "flex
                     ap,
                     rr.Points2D(
                         [[a.x, a.y]],
-                        radii=max(a.width_m / 2.0, 0.3),
+                        radii=max(a.width_m / 2.0, 0.5),
                         colors=color,
                         labels=[a.id],
                         draw_order=35.0,
@@ -746,10 +773,12 @@ class RrdSummary:
     application_id: str
     recording_id: str
     entities: tuple[str, ...]  # entity paths of the recording (properties excluded)
-    static_entities: tuple[str, ...]
+    static_entities: tuple[str, ...]  # entities with static data only (the map)
     chunks: int
     time_range_s: tuple[float, float] | None  # on sim_time
-    time_points: int  # distinct sim_time values
+    time_points: int  # distinct sim_time values (steps, plus events after the last step)
+    ego_rows: int  # rows of world/ego: the number of steps recorded
+    events: int  # rows of validator/events
     has_blueprint: bool
 
     def lines(self) -> list[str]:
@@ -766,7 +795,10 @@ class RrdSummary:
                 f"  entities: {len(self.entities)} ({actors} actors, {params} parameters, "
                 f"{len(self.static_entities)} static)"
             ),
-            f"  {TIMELINE}: {t}, {self.time_points} time points",
+            (
+                f"  {TIMELINE}: {t}, {self.time_points} time points, {self.ego_rows} steps, "
+                f"{self.events} events"
+            ),
             f"  chunks: {self.chunks}; default layout stored: {'yes' if self.has_blueprint else 'no'}",
         ]
 
@@ -790,14 +822,17 @@ def summarize(path: str | Path) -> RrdSummary:
         raise RecordingError(f"{path}: no recording in this file")
     chunks = list(reader.stream(store=recs[0]).to_chunks())
     entities: dict[str, None] = {}
-    static: dict[str, None] = {}
+    temporal: set[str] = set()
     times: set[int] = set()
+    rows = {f"/{EGO}": 0, f"/{EVENTS}": 0}
     for ch in chunks:
         if ch.entity_path.startswith("/__"):
             continue
         entities[ch.entity_path] = None
-        if ch.is_static:
-            static[ch.entity_path] = None
+        if not ch.is_static:
+            temporal.add(ch.entity_path)
+            if ch.entity_path in rows:
+                rows[ch.entity_path] += ch.num_rows
         if TIMELINE in ch.timeline_names:
             col = ch.to_record_batch().column(TIMELINE)
             times.update(col.cast("int64").to_pylist())
@@ -807,10 +842,12 @@ def summarize(path: str | Path) -> RrdSummary:
         application_id=recs[0].application_id,
         recording_id=recs[0].recording_id,
         entities=tuple(sorted(entities)),
-        static_entities=tuple(sorted(static)),
+        static_entities=tuple(sorted(e for e in entities if e not in temporal)),
         chunks=len(chunks),
         time_range_s=rng,
         time_points=len(times),
+        ego_rows=rows[f"/{EGO}"],
+        events=rows[f"/{EVENTS}"],
         has_blueprint=bool(reader.blueprints()),
     )
 

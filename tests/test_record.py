@@ -278,6 +278,14 @@ def test_ego_footprint_points_along_the_heading(rec, trace):
     assert np.allclose(strip[0], strip[-1])  # closed
 
 
+def test_map_views_look_from_north_up_frames(rec, trace):
+    for frame in ("world/views/north_up", "world/views/follow/north_up"):
+        assert rec.static(frame, "Transform3D:scale") == [pytest.approx([1.0, -1.0, 1.0])]
+    follow = rec.rows("world/views/follow", "Transform3D:translation")
+    assert len(follow) == STEPS
+    assert follow[10][1] == [pytest.approx([trace.ego_x[10], trace.ego_y[10], 0.0])]
+
+
 def test_footprints_geometry():
     s = record.footprints(
         np.array([10.0]), np.array([0.0]), np.array([0.0]), np.array([4.0]), np.array([2.0])
@@ -355,7 +363,14 @@ def test_blueprint_stored_and_file_verifies(rrd):
 
 def test_summary(rrd):
     s = record.summarize(rrd)
-    assert s.time_points == STEPS
+    assert s.time_points == STEPS and s.ego_rows == STEPS and s.events == 4
+    assert set(s.static_entities) == {
+        "/world/views/north_up",
+        "/world/views/follow/north_up",
+        "/world/map/road",
+        "/world/map/internal",
+        "/world/map/crossing",
+    }
     assert s.time_range_s == pytest.approx((0.0, t_of(STEPS - 1)))
     assert "/world/ego" in s.entities and "/world/map/road" in s.static_entities
     assert s.has_blueprint and s.chunks >= len(s.entities)
@@ -393,7 +408,9 @@ def test_importing_record_does_not_import_rerun():
 def test_replay_check(rrd, capsys):
     assert main(["replay", str(rrd), "--check"]) == 0
     out = capsys.readouterr().out
-    assert "verify: ok" in out and f"{STEPS} time points" in out and "4 actors" in out
+    assert (
+        "verify: ok" in out and f"{STEPS} steps" in out and "4 actors" in out and "4 events" in out
+    )
 
 
 def test_replay_check_truncated_file_fails(rrd, tmp_path, capsys):
@@ -498,7 +515,8 @@ def test_default_layout_names_its_views(rrd):
     chunks = reader.stream(store=reader.blueprints()[0]).to_chunks()
     text = " ".join(ch.format(width=100_000) for ch in chunks)
     for view in (
-        "Map",
+        "Around the ego",
+        "Whole run",
         "Ego speed and max_vel",
         "Perception and planner",
         "Traffic lights (per link)",
