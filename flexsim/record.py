@@ -607,18 +607,22 @@ class _Recorder:
         for name, values in perception_columns(status).items():
             self._scalars(f"{DISTANCES}/{name}", values, name)
 
-    def events(self) -> None:
+    def events(self, note: str | None = None) -> None:
         rr = self.rr
         evs = self.trace.events
-        if not evs:
+        times = [e.time_s for e in evs]
+        texts = [event_text(e) for e in evs]
+        levels = ["WARN" if e.kind in WARN_KINDS else "INFO" for e in evs]
+        if note:  # at the last recorded step
+            times.append(self.trace.time_s[-1] if len(self.trace) else 0.0)
+            texts.append(note)
+            levels.append("WARN")
+        if not times:
             return
         self.rec.send_columns(
             EVENTS,
-            indexes=[rr.TimeColumn(TIMELINE, duration=to_ns([e.time_s for e in evs]))],
-            columns=rr.TextLog.columns(
-                text=[event_text(e) for e in evs],
-                level=["WARN" if e.kind in WARN_KINDS else "INFO" for e in evs],
-            ),
+            indexes=[rr.TimeColumn(TIMELINE, duration=to_ns(times))],
+            columns=rr.TextLog.columns(text=texts, level=levels),
         )
 
     def close(self) -> None:
@@ -643,24 +647,37 @@ def event_text(e: Any) -> str:
     return f"{e.kind}: {e.param}" if e.param else e.kind
 
 
-def _check_trace(trace: Trace) -> None:
-    n = len(trace)
-    lengths = {
-        "ego_x": len(trace.ego_x),
-        "ego_y": len(trace.ego_y),
-        "ego_angle_deg": len(trace.ego_angle_deg),
-        "ego_speed_mps": len(trace.ego_speed_mps),
-        "status": len(trace.status),
-        "params": len(trace.params),
-        "actors": len(trace.actors),
-        "lights": len(trace.lights),
-    }
-    for optional in ("constraints", "ego_on_opposite"):  # filled by the loop, not by every test
-        if len(getattr(trace, optional)):
-            lengths[optional] = len(getattr(trace, optional))
-    bad = {k: v for k, v in lengths.items() if v != n}
-    if bad:  # a bug in the step loop, not user input
-        raise ValueError(f"trace columns must all have {n} rows (time_s), got {bad}")
+_STEP_COLUMNS = (
+    "time_s",
+    "ego_x",
+    "ego_y",
+    "ego_angle_deg",
+    "ego_speed_mps",
+    "status",
+    "params",
+    "actors",
+    "lights",
+)
+_OPTIONAL_STEP_COLUMNS = ("ego_lane", "constraints", "ego_on_opposite")  # may be left empty
+
+
+def aligned(trace: Trace) -> tuple[Trace, str | None]:
+    """``trace`` with every per-step column cut to the shortest one, and a note when it had to be.
+
+    The loop appends a step's columns one after the other; a run that fails in the middle of that
+    leaves them ragged. Its recording matters most, so the recorder keeps the complete steps and
+    says so in the event log rather than refusing.
+    """
+    import dataclasses
+
+    names = [*_STEP_COLUMNS, *(c for c in _OPTIONAL_STEP_COLUMNS if len(getattr(trace, c)))]
+    lengths = {c: len(getattr(trace, c)) for c in names}
+    n = min(lengths.values())
+    if all(v == n for v in lengths.values()):
+        return trace, None
+    longer = {c: v for c, v in lengths.items() if v != n}
+    cut = dataclasses.replace(trace, **{c: list(getattr(trace, c))[:n] for c in names})
+    return cut, f"recorder: trace columns were ragged, recorded the {n} complete steps ({longer})"
 
 
 def save_rrd(trace: Trace, path: str | Path, *, application_id: str = "flexsim") -> Path:
@@ -670,7 +687,7 @@ def save_rrd(trace: Trace, path: str | Path, *, application_id: str = "flexsim")
     default layout (:func:`blueprint`) is stored in the file.
     """
     rr = _rerun()
-    _check_trace(trace)
+    trace, note = aligned(trace)
     path = Path(path)
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
@@ -685,7 +702,7 @@ def save_rrd(trace: Trace, path: str | Path, *, application_id: str = "flexsim")
             rec.lights()
             rec.params()
             rec.perception()
-        rec.events()
+        rec.events(note)
     finally:
         rec.close()
     return path
@@ -699,7 +716,7 @@ def save_rrd_rows(trace: Trace, path: str | Path, *, application_id: str = "flex
     its speed, the actors and the float parameters to the same entity paths.
     """
     rr = _rerun()
-    _check_trace(trace)
+    trace, _ = aligned(trace)
     path = Path(path)
     rec = rr.RecordingStream(application_id, recording_id=uuid.uuid4())
     rec.set_log_time_enabled(False)

@@ -390,11 +390,14 @@ def test_empty_trace_records_the_map_only(tmp_path):
     assert "/world/map/road" in r.entities() and "/world/ego" not in r.entities()
 
 
-def test_ragged_trace_is_a_bug_not_a_recording(tmp_path):
+def test_ragged_trace_records_the_complete_steps_and_says_so(tmp_path):
     tr = synthetic_trace(5)
-    tr.ego_x.pop()
-    with pytest.raises(ValueError, match="ego_x"):
-        record.save_rrd(tr, tmp_path / "bad.rrd")
+    tr.lights.pop()  # a run that failed half way through appending its last step
+    tr.actors.pop()
+    r = Recording(record.save_rrd(tr, tmp_path / "ragged.rrd"))
+    assert len(r.rows("world/ego", "LineStrips2D:strips")) == 4
+    notes = [v[0] for _, v in r.rows("validator/events", "TextLog:text") if "ragged" in v[0]]
+    assert notes and "4 complete steps" in notes[0] and "'time_s': 5" in notes[0]
 
 
 def test_importing_record_does_not_import_rerun():
