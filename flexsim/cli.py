@@ -48,6 +48,11 @@ def _run_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--seed", type=int, help="SUMO random seed (default: the scenario's)")
     p.add_argument("--param", metavar="NAME=VALUE", action="append", default=[],
                    help="start the ADS with this parameter value (repeatable), e.g. stop_margin=2.5")
+    p.add_argument("--rules", metavar="DIR", help="rule base directory (default: the shipped rules/)")
+    p.add_argument("--window", metavar="SECONDS", type=float,
+                   help="validation window: how long a program may wait for its rule to hold (default 10)")
+    p.add_argument("--no-validate", action="store_true",
+                   help="apply programs at their time without the rule base (for exploring the planner)")
     p.add_argument("--summary", metavar="FILE.json", help="write the run summary as JSON")
     p.add_argument("--rrd", metavar="FILE.rrd", help="record the run for the Rerun viewer")
     p.add_argument("--fcd", metavar="FILE.xml", help="SUMO floating car data (vehicles and persons)")
@@ -176,12 +181,38 @@ def _rules(args: argparse.Namespace) -> int:
     return EXIT_FAILED if missing else EXIT_OK
 
 
+def _translate_args(p: argparse.ArgumentParser) -> None:
+    from flexsim.translate import commands
+
+    commands.translate_args(p)
+
+
+def _translate(args: argparse.Namespace) -> int:
+    from flexsim.translate import commands
+
+    return commands.translate(args)
+
+
+def _eval_args(p: argparse.ArgumentParser) -> None:
+    from flexsim.translate import commands
+
+    commands.eval_args(p)
+
+
+def _eval(args: argparse.Namespace) -> int:
+    from flexsim.translate import commands
+
+    return commands.evaluate(args)
+
+
 COMMANDS: dict[str, tuple[str, Callable[[argparse.ArgumentParser], None], Callable[[argparse.Namespace], int]]] = {
     "scenarios": ("list the scenarios and their cases", _scenarios_args, _scenarios),
     "run": ("run one scenario case headless in SUMO", _run_args, _run),
     "regress": ("run every scenario case and check its expectations", _regress_args, _regress),
     "catalog": ("print the Autoware-named parameter catalog", _catalog_args, _catalog),
     "check": ("validate AutoIR program files against the catalog", _check_args, _check),
+    "translate": ("translate a sentence (or --jsonl lines) into AutoIR", _translate_args, _translate),
+    "eval": ("measure instruction translation on the AutoIR dataset (the paper's table)", _eval_args, _eval),
     "autoware": ("print what applying a program to a real Autoware takes, and how to restore it",
                  _autoware_args, _autoware),
     "rules": ("print the rule base as a tree, or --check it", _rules_args, _rules),

@@ -94,8 +94,21 @@ def execute(sc: Scenario, case: Case, args: argparse.Namespace, subs: list[Submi
 
 
 def make_validator(args: argparse.Namespace, case: Case):
-    """The rule-base validator for this run, or None when programs go straight to the planner."""
-    return None
+    """The rule-base validator for this run, or None when programs go straight to the planner.
+
+    Every program is validated unless the case says ``validate: false`` or the user asks for
+    ``--no-validate`` (the rule-generation sweeps inject programs unvalidated on purpose).
+    """
+    if getattr(args, "no_validate", False) or not case.validate:
+        return None
+    from flexsim import rules
+    from flexsim.validate import DEFAULT_WINDOW_S, Validator
+
+    window = getattr(args, "window", None)
+    if window is not None and window <= 0:
+        raise UserError(f"--window {window:g}: the validation window must be more than 0 seconds")
+    rules_dir = getattr(args, "rules", None)
+    return Validator(rules.load(Path(rules_dir) if rules_dir else None), window_s=window or DEFAULT_WINDOW_S)
 
 
 def _out(path: str | None) -> Path | None:

@@ -67,6 +67,7 @@ class RunResult:
     params_start: dict[str, Value] = field(default_factory=dict)
     params_end: dict[str, Value] = field(default_factory=dict)
     error: str | None = None
+    validator_s: list[float] = field(default_factory=list)  # wall time of each validation round
 
     @property
     def params_restored(self) -> bool:
@@ -153,9 +154,10 @@ def run(
                 if on_step is not None:
                     due += list(on_step(status))
                 for sub in due:
-                    emit([Event(now, "received", None, f"{sub.source}: " + "; ".join(a.describe() for a in sub.program),
-                                {"source": sub.source})])
                     if validator is None:
+                        emit([Event(now, "received", None,
+                                    f"{sub.source}: " + "; ".join(a.describe() for a in sub.program),
+                                    {"source": sub.source, "validated": False})])
                         for action in sub.program:
                             ledger, evs = ledger.apply(action, now)
                             emit(evs)
@@ -164,7 +166,9 @@ def run(
                         emit(evs)
                 # 3. validate
                 if validator is not None:
+                    t_rule = time.perf_counter()
                     validator, ledger, evs = validator.step(status, ledger)
+                    result.validator_s.append(time.perf_counter() - t_rule)
                     emit(evs)
                 # 4. expire
                 ledger, evs = ledger.expire(now)
@@ -223,6 +227,9 @@ def run(
         result.events.append(Event(now, "restored", None, "run failed: " + result.error,
                                    {"traceback": traceback.format_exc()}))
     finally:
+        if validator is not None:
+            validator, evs = validator.finish(now)
+            emit(evs)
         ledger, evs = ledger.restore_all(now)
         emit(evs)
         result.params_end = ledger.effective.as_dict()

@@ -27,7 +27,8 @@ from flexsim.status import (
 
 OBSTACLE_TYPE_PREFIX = "obstacle"  # vTypes whose id starts so are static obstacles (a cone)
 STOPPED_BELOW_MPS = 0.1
-LOOKAHEAD_M = 120.0
+LOOKAHEAD_M = 120.0  # vehicles, obstacles and people
+LIGHT_LOOKAHEAD_M = 250.0  # traffic lights are seen from farther away
 STUCK_AFTER_S = 300.0  # a light that will not switch for this long is malfunctioning
 PERSON_RADIUS_M = 0.25  # gaps to a person are measured to the edge of their body
 PEDESTRIAN_APPROACH_M = 8.0  # lateral distance within which a person walking towards the path counts
@@ -140,7 +141,7 @@ def perceive(traci: ModuleType, ego: str, road: Road, now_s: float, stopped_sinc
     tls = v.getNextTLS(ego)
     if tls:
         tls_id, _link, dist, state = tls[0]
-        if dist <= LOOKAHEAD_M:
+        if dist <= LIGHT_LOOKAHEAD_M:
             stuck = traci.trafficlight.getNextSwitch(tls_id) - now_s > STUCK_AFTER_S
             light = TrafficLight(LIGHT_STATES.get(state, LightState.OFF), max(0.0, dist), stuck)
 

@@ -30,7 +30,7 @@ LC_MODE_NONE = 512  # no discretionary changes; TraCI requests still checked for
 EMERGENCY_DECEL = 4.5  # m/s^2: the hardest the planner brakes for a stop it did not see coming
 STOP_LINE_GAP_M = 1.0  # where the ego front stops before a red light's stop line
 BYPASS_ONCOMING_GAP_M = 80.0  # oncoming vehicle at least this far: ~5.8 s at 50 km/h
-STOP_TOLERANCE_M = 0.15  # closer than this to a stop point counts as there: no creeping
+STOP_TOLERANCE_M = 0.05  # closer than this to a stop point counts as there
 
 
 @dataclass(frozen=True)
@@ -80,10 +80,12 @@ def plan(p: Percept, params: ParameterSet, mem: Memory) -> tuple[Command, Memory
 
     for d, why in stops:
         if d <= STOP_TOLERANCE_M:
-            targets.append((0.0, f"stop: {why}"))
+            targets.append((0.0, f"hold: {why}"))  # there: the last bit of speed goes gently
         else:
-            # the speed from which a comfortable stop ends exactly at d, and never overshoots it
-            targets.append((min(math.sqrt(2 * comfort_decel * d), d / STEP_S), f"stop: {why}"))
+            # the speed that, driven for one step and then braked at the comfortable rate, ends
+            # exactly at d: v*dt + v^2/(2b) = d (SUMO moves a step at the speed set for it)
+            b = comfort_decel
+            targets.append((b * (math.sqrt(STEP_S**2 + 2 * d / b) - STEP_S), f"stop: {why}"))
 
     target, constraint = min(targets, key=lambda t: t[0])
     accel = float(params["normal.max_acc"])

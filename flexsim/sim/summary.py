@@ -50,6 +50,15 @@ def _jsonable(v: Any) -> Any:
     return v
 
 
+def _validation(result: RunResult) -> dict[str, Any] | None:
+    """Cost of the validator's rounds (the paper: at most 0.77 ms a round)."""
+    us = sorted(x * 1e6 for x in result.validator_s)
+    if not us:
+        return None
+    return {"rounds": len(us), "mean_us": round(sum(us) / len(us), 2),
+            "p99_us": round(us[min(len(us) - 1, int(0.99 * len(us)))], 2), "max_us": round(us[-1], 2)}
+
+
 def summarize(result: RunResult, checks: Sequence[Check]) -> dict[str, Any]:
     steps = max(result.steps, 1)
     return _jsonable({
@@ -65,6 +74,7 @@ def summarize(result: RunResult, checks: Sequence[Check]) -> dict[str, Any]:
         "sim_time_s": round(result.trace.time_s[-1], 2) if result.trace and result.trace.time_s else 0.0,
         "wall_time_s": round(result.wall_s, 4),
         "step_cost_us": round(result.wall_s / steps * 1e6, 1),
+        "validation": _validation(result),
         "expectations": [c.to_dict() for c in checks],
         "outcomes": outcomes(result),
         "events": [e.to_dict() for e in result.events],

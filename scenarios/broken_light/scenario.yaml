@@ -27,3 +27,12 @@ cases:
       - {metric: collisions, max: 0, why: still yields to the cross traffic}
       - {metric: event_time_s, args: {kind: applied, param: use_flag}, approx: 35, tol: 1}
       - {metric: param_at_end, args: {param: use_flag}, equals: true, why: rolled back after its timer}
+  unsafe:
+    description: use_flag FALSE while the ego still drives fast towards the junction; held until it stands at the light
+    instructions:
+      - {autoir: ignore_light.yaml, at: 25}
+    expect:
+      - {metric: event_time_s, args: {kind: blocked, param: use_flag}, approx: 25, tol: 0.1, why: not while moving}
+      - {metric: event_time_s, args: {kind: applied, param: use_flag}, min: 31, max: 35, why: once stopped at the red}
+      - {metric: reached_edge, args: {edge: JE}, equals: true}
+      - {metric: collisions, max: 0}

@@ -36,3 +36,12 @@ cases:
       - {metric: passed_obstacle, equals: true}
       - {metric: wait_before_bypass_s, min: 8.0, max: 20.0, why: waits at least stop_duration}
       - {metric: collisions, max: 0}
+  unsafe:
+    description: use_opposite_lane TRUE at speed with the cone still far ahead; held until the ego is slow and close
+    instructions:
+      - {autoir: opposite_lane.yaml, at: 22}
+    expect:
+      - {metric: event_time_s, args: {kind: blocked, param: use_opposite_lane}, approx: 22, tol: 0.1}
+      - {metric: event_time_s, args: {kind: applied, param: use_opposite_lane}, min: 25, max: 32, why: once slow and near the cone}
+      - {metric: passed_obstacle, equals: true}
+      - {metric: collisions, max: 0}

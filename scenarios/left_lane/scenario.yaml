@@ -29,6 +29,12 @@ cases:
       - {metric: param_at_end, args: {param: lane_prefer}, equals: NONE}
       - {metric: lane_changes, args: {after_s: 63}, min: 1, why: "free again after the timer: keeps right"}
       - {metric: collisions, max: 0}
+  native_lefthand:
+    description: no instruction on the left-hand-traffic network
+    network: lefthand
+    expect:
+      - {metric: lane_changes, min: 1, why: overtakes the slower traffic}
+      - {metric: collisions, max: 0}
   keep_left_lefthand:
     description: the same on a left-hand-traffic network, where the leftmost lane is index 0
     network: lefthand
@@ -37,4 +43,14 @@ cases:
     expect:
       - {metric: reached_lane_after_s, args: {lane: leftmost, param: lane_prefer}, max: 15}
       - {metric: lane_fraction, args: {lane: leftmost, param: lane_prefer}, min: 0.98}
+      - {metric: collisions, max: 0}
+  unsafe:
+    description: lane_prefer LEFT at 25 m/s (max_vel raised to 90 km/h); no lane change that fast, so it expires unapplied
+    params: {max_vel: 25.0}
+    instructions:
+      - {autoir: keep_left.yaml, at: 40}
+    expect:
+      - {metric: max_speed_mps, args: {after_s: 39, until_s: 51}, min: 24.5, why: the state stays unsafe}
+      - {metric: event_count, args: {kind: applied, param: lane_prefer}, equals: 0}
+      - {metric: event_time_s, args: {kind: expired, param: lane_prefer}, approx: 50, tol: 0.2, why: the 10 s window ends}
       - {metric: collisions, max: 0}

@@ -24,3 +24,12 @@ cases:
       - {metric: stop_gap_m, args: {to: pedestrian}, approx: 3.0, tol: 0.3}
       - {metric: collisions, max: 0}
       - {metric: param_at_end, args: {param: stop_margin}, equals: 1.0}
+  unsafe:
+    description: stop_margin 0.5 m (closer) while driving towards the crossing; refused while fast, it expires and the ego keeps 1 m
+    instructions:
+      - {autoir: smaller_margin.yaml, at: 10}
+    expect:
+      - {metric: event_count, args: {kind: applied, param: stop_margin}, equals: 0}
+      - {metric: event_time_s, args: {kind: expired, param: stop_margin}, approx: 20, tol: 0.2}
+      - {metric: stop_gap_m, args: {to: pedestrian}, approx: 1.0, tol: 0.3, why: the default margin still holds}
+      - {metric: collisions, max: 0}

@@ -1,0 +1,28 @@
+"""Shared fixtures. Simulation tests run real SUMO through libsumo (one simulation at a time per
+process, which pytest's sequential runs respect)."""
+
+from __future__ import annotations
+
+import pytest
+
+from flexsim.sim import loop, scenario
+
+
+@pytest.fixture(scope="session")
+def scenarios():
+    return scenario.discover()
+
+
+@pytest.fixture(scope="session")
+def run_case(scenarios):
+    """Run a scenario case once per test session and cache the result by its arguments."""
+    cache: dict = {}
+
+    def _run(name: str, case: str | None = None, **kw):
+        key = (name, case, tuple(sorted((k, repr(v)) for k, v in kw.items())))
+        if key not in cache:
+            sc = scenarios[name]
+            cache[key] = loop.run(sc, sc.case(case), **kw)
+        return cache[key]
+
+    return _run
