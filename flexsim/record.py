@@ -103,7 +103,7 @@ MAP_COLORS = {
     "walkingarea": (120, 110, 100),
     "sidewalk": (110, 100, 90),
 }
-STATE_COLORS = {  # light states, as perception names them and as SUMO letters
+STATE_COLORS = {  # light states, as perception names them
     "red": (229, 57, 53),
     "yellow": (251, 192, 45),
     "green": (67, 160, 71),
