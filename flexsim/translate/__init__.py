@@ -42,13 +42,15 @@ def build(backend: str = "offline", kb: str = "ours", llm: Any = None, chat_mode
         raise UserError(f"unknown backend {backend!r}{catalog.suggest(backend, BACKENDS)}; use one of {', '.join(BACKENDS)}")
     knowledge = kbmod.load(kb)
     retriever = Retriever(knowledge)
+    # relevance is judged the same way whatever the knowledge base (the paper kept its prompt)
+    relevance = retriever if kb == "ours" else Retriever(kbmod.load("ours"), embeddings=retriever.embeddings)
     if backend == "offline":
         from flexsim.translate.offline import OfflineTranslator
 
-        return OfflineTranslator(knowledge, retriever)
+        return OfflineTranslator(knowledge, retriever, relevance)
     from flexsim.translate.llm import LLMTranslator
 
-    return LLMTranslator(knowledge, retriever, config=llm, chat_model=chat_model, relevance_prompt=relevance_prompt)
+    return LLMTranslator(knowledge, retriever, relevance, config=llm, chat_model=chat_model, relevance_prompt=relevance_prompt)
 
 
 __all__ = ["BACKENDS", "Result", "Translator", "build"]

@@ -229,12 +229,10 @@ def _entry(raw: Any, family: str, where: str) -> Entry:
 
 
 def _manual_docs(files: Sequence[Path]) -> list[Doc]:
-    docs = []
-    for f in files:
-        text = f.read_text(encoding="utf-8")
-        for i, chunk in enumerate(chunk_text(text, CHUNK_TOKENS)):
-            docs.append(Doc(f"{f.stem}#{i}", chunk, {"file": f.name, "chunk": i}))
-    return docs
+    """The whole manual cut into ~700-token chunks, across page boundaries, as a splitter over
+    the concatenated documentation does."""
+    text = "\n\n".join(f.read_text(encoding="utf-8") for f in files)
+    return [Doc(f"manual#{i}", chunk, {"chunk": i}) for i, chunk in enumerate(chunk_text(text, CHUNK_TOKENS))]
 
 
 def approx_tokens(text: str) -> int:

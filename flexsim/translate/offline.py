@@ -64,10 +64,15 @@ class OfflineTranslator:
 
     name = "offline"
 
-    def __init__(self, kb: KnowledgeBase, retriever: Retriever) -> None:
+    def __init__(self, kb: KnowledgeBase, retriever: Retriever, relevance: Retriever | None = None) -> None:
+        """``relevance``: the retriever over our knowledge base that the relevance step uses. The
+        paper kept its relevance prompt fixed across knowledge bases; so does this: with the manual
+        baseline, relevance still comes from our cues and anchors, generation from the manual."""
         self.kb = kb
         self.retriever = retriever
-        self._families = {f.name: f for f in kb.families}
+        self.relevance = relevance or retriever
+        self.rkb = self.relevance.kb
+        self._families = {f.name: f for f in self.rkb.families}
 
     # --- the pipeline --------------------------------------------------------------------------
 
@@ -83,9 +88,10 @@ class OfflineTranslator:
         t1 = time.perf_counter()
         vec = self.retriever.embed(query)
         hits = self.retriever.search(vec, TOP_K)
+        rhits = hits if self.relevance is self.retriever else self.relevance.search(vec, TOP_K)
         t2 = time.perf_counter()
         clauses = self._clauses(body)
-        relevant, rel_why = self._relevant(clauses, hits, self.retriever.chatter_score(vec))
+        relevant, rel_why = self._relevant(clauses, rhits, self.relevance.chatter_score(vec))
         t3 = time.perf_counter()
         why = [f"normalised: {query!r}" + (f"; timer {timer.seconds:g} s from the text" if timer else "")]
         why += [f"retrieved: {h.doc_id} (score {h.score:.3f})" for h in hits[:3]]
@@ -130,7 +136,7 @@ class OfflineTranslator:
         return False, f"no driving cue; nearest driving text {hits[0].score if hits else 0:.3f} vs chit-chat {chat:.3f}"
 
     def _cabin(self, text: str) -> bool:
-        return bool(self.kb.objects and self.kb.objects.search(text))
+        return bool(self.rkb.objects and self.rkb.objects.search(text))
 
     # --- clauses and families ------------------------------------------------------------------
 
@@ -176,7 +182,7 @@ class OfflineTranslator:
 
     def _family_of(self, text: str) -> tuple[str | None, float, tuple[str, ...]]:
         matches = []  # (start, end, weight, family, cue text)
-        for fam in self.kb.families:
+        for fam in self.rkb.families:
             for cue in fam.topic:
                 for m in cue.pattern.finditer(text):
                     if m.end() > m.start():
