@@ -180,7 +180,7 @@ def mask_non_sides(text: str) -> str:
 
 
 NEGATION = re.compile(
-    r"\b(don'?t|do not|dont|never|no longer|not|no more|stop (?=\w+ing\b)|quit|avoid|without|no need to|"
+    r"\b(don'?t|do not|dont|never|stay off|keep off|stay out of|keep out of|no longer|not|no more|stop (?=\w+ing\b)|quit|avoid|without|no need to|"
     r"nor|shouldn'?t|mustn'?t|can'?t|cannot|won'?t|isn'?t necessary|refrain from|no)\b"
 )
 

@@ -1,5 +1,7 @@
 # Acceleration: planning / velocity_smoother / normal.max_acc (m/s^2, default 1.0, 0.3 to 3.0).
 param: normal.max_acc
+strong:
+  - (speed up|speeding up|pick up speed|get going|go faster|get up to speed)\w* (\w+ )?(gradually|gently|smoothly|slowly|softly|progressively|less abruptly|more smoothly|more gently|more gradually)
 topic:
   - accelerat\w*
   - pick(s|ing)? up speed
@@ -61,6 +63,7 @@ entries:
     cues:
       - '(too|so) (slow\w*|gentl\w*|weak\w*|timid\w*|lazy|sluggish\w*)'
       - 'hard'
+      - 'sudden\w*'
       - 'harder'
       - 'quick'
       - 'fast'
