@@ -14,6 +14,7 @@ loop decides what to do with them (log, record, summarise). Semantics, documente
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 from types import MappingProxyType
 from typing import Mapping
 
@@ -37,7 +38,7 @@ class Ledger:
     baseline: ParameterSet = field(default_factory=ParameterSet)
     active: Mapping[str, Override] = field(default_factory=lambda: MappingProxyType({}))
 
-    @property
+    @cached_property  # a ledger is immutable: derive once, read every step
     def effective(self) -> ParameterSet:
         """The baseline with every active override on top: what the planner obeys."""
         if not self.active:

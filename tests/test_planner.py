@@ -81,7 +81,8 @@ def test_lane_prefer_right_is_relative_to_the_travel_direction(run_case, case, r
 
 def test_lane_change_request_changes_once_then_returns_to_none(run_case):
     r = run_case("left_lane", "native", params={"lane_prefer": "KEEP"},
-                 submissions=[Submission(20.0, program("lane_change.request", "LEFT", timer=30), "test")])
+                 submissions=[Submission(20.0, program("lane_change.request", "LEFT", timer=30), "test")],
+                 validator=None)
     before = next(s.lane_index for s in r.trace.status if s.time_s >= 19.9)
     done = next(e for e in r.events if e.kind == "rolled_back" and e.param == "lane_change.request")
     assert done.data["why"] == "lane change done" and done.time_s < 30

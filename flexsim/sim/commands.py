@@ -101,13 +101,14 @@ def make_validator(args: argparse.Namespace, case: Case):
     """
     if getattr(args, "no_validate", False) or not case.validate:
         return None
+    window, rules_dir = getattr(args, "window", None), getattr(args, "rules", None)
+    if window is None and rules_dir is None:
+        return "auto"
     from flexsim import rules
     from flexsim.validate import DEFAULT_WINDOW_S, Validator
 
-    window = getattr(args, "window", None)
     if window is not None and window <= 0:
         raise UserError(f"--window {window:g}: the validation window must be more than 0 seconds")
-    rules_dir = getattr(args, "rules", None)
     return Validator(rules.load(Path(rules_dir) if rules_dir else None), window_s=window or DEFAULT_WINDOW_S)
 
 

@@ -82,7 +82,7 @@ def run(
     duration_s: float | None = None,
     seed: int | None = None,
     params: dict[str, Value] | None = None,
-    validator: Any = None,
+    validator: Any = "auto",
     on_step: StepHook | None = None,
     fcd: Path | None = None,
     collision_file: Path | None = None,
@@ -90,9 +90,14 @@ def run(
     """Run ``case`` of ``scenario`` headless and return everything it produced.
 
     ``submissions`` come on top of the case's own. ``validator`` (a
-    :class:`flexsim.validate.Validator`) gates every program; ``None`` applies programs at their
-    submission time without validation (the rule-base sweeps need exactly that).
+    :class:`flexsim.validate.Validator`) gates every program; ``"auto"`` is the shipped rule base
+    unless the case says ``validate: false``; ``None`` applies programs at their submission time
+    without validation (the rule-base sweeps and the planner's own tests need exactly that).
     """
+    if validator == "auto":
+        from flexsim.validate import Validator
+
+        validator = Validator.default() if case.validate else None
     seed = scenario.seed if seed is None else seed
     duration = duration_s or case.duration_s or scenario.duration_s
     net = scenario.net(case.variant)
@@ -125,6 +130,7 @@ def run(
             else:
                 raise RuntimeError(f"the ego {ego!r} never entered the network")
             hand_over_pedestrians(traci, ego)
+            sensors = perception.Sensors(traci, ego, road)
             trace.ego_length_m = traci.vehicle.getLength(ego)
             trace.ego_width_m = traci.vehicle.getWidth(ego)
             prev: Command | None = None
@@ -142,7 +148,7 @@ def run(
                     result.termination = Termination.COMPLETED
                     break
                 # 1. perceive
-                percept, actors = perception.perceive(traci, ego, road, now, stopped_since)
+                percept, actors = perception.perceive(sensors, now, stopped_since)
                 status = percept.status
                 if status.speed_mps < perception.STOPPED_BELOW_MPS:
                     stopped_since = now if stopped_since is None else stopped_since
@@ -192,13 +198,12 @@ def run(
                         result.red_light_runs.append({"time_s": now, "from_edge": last_edge})
                 last_edge = percept.edge
                 # 7. record (before stepping: the row shows what the planner saw and did)
-                x, y = traci.vehicle.getPosition(ego)
                 trace.time_s.append(now)
-                trace.ego_x.append(x)
-                trace.ego_y.append(y)
-                trace.ego_angle_deg.append(traci.vehicle.getAngle(ego))
+                trace.ego_x.append(percept.x)
+                trace.ego_y.append(percept.y)
+                trace.ego_angle_deg.append(percept.angle_deg)
                 trace.ego_speed_mps.append(status.speed_mps)
-                trace.ego_lane.append(traci.vehicle.getLaneID(ego))
+                trace.ego_lane.append(percept.lane_id)
                 trace.status.append(status)
                 trace.params.append(params)
                 trace.actors.append(actors)

@@ -301,3 +301,73 @@ def _bounds(e: Expectation) -> str:
     if e.max is not None:
         return f"<= {e.max:g}"
     return "a value"
+
+
+# --- time to collision -------------------------------------------------------------------------
+# Computed from the trace rather than SUMO's SSM device: one method for vehicles *and* persons
+# (SSM only pairs vehicles), a pure function of the run (testable without SUMO, no extra output
+# file per run), the same in every sweep worker. Each road user is a row of disks along its
+# length (SUMO positions vehicles by their front bumper, persons by their centre) moving at
+# constant velocity; TTC is the first time any ego disk would touch any disk of the other.
+
+
+def _disks(x: float, y: float, angle_deg: float, length: float, width: float, front: bool):
+    import numpy as np
+
+    n = max(1, math.ceil(length / max(width, 0.1)))
+    seg = length / n
+    r = math.hypot(seg / 2, width / 2)  # covers the corners of each segment
+    hx, hy = math.sin(math.radians(angle_deg)), math.cos(math.radians(angle_deg))
+    back = (np.arange(n) + 0.5) * seg if front else (np.arange(n) + 0.5) * seg - length / 2
+    return np.stack([x - hx * back, y - hy * back], axis=1), r, (hx, hy)
+
+
+def ttc_series(result, kind: str) -> list[tuple[float, float]]:
+    """(time, TTC) per step to the nearest-in-time road user of ``kind`` (vehicle or person);
+    ``math.inf`` when nothing is on a collision course. Static obstacles are left out: a planned
+    stop at one is judged by its gap and deceleration, not by TTC."""
+    import numpy as np
+
+    t = result.trace
+    out = []
+    for i, actors in enumerate(t.actors):
+        others = [a for a in actors if a.kind == kind and a.speed_mps >= 0]
+        if not others:
+            out.append((t.time_s[i], math.inf))
+            continue
+        ec, er, (ehx, ehy) = _disks(t.ego_x[i], t.ego_y[i], t.ego_angle_deg[i], t.ego_length_m, t.ego_width_m, True)
+        ev = np.array([ehx, ehy]) * t.ego_speed_mps[i]
+        best = math.inf
+        for a in others:
+            ac, ar, (ahx, ahy) = _disks(a.x, a.y, a.angle_deg, a.length_m, a.width_m, a.kind != "person")
+            av = np.array([ahx, ahy]) * a.speed_mps
+            d = (ec[:, None, :] - ac[None, :, :]).reshape(-1, 2)  # every ego disk x actor disk
+            w = ev - av
+            rr = (er + ar) ** 2
+            dd = (d * d).sum(axis=1)
+            if (dd <= rr).any():
+                best = 0.0
+                break
+            dw = d @ w
+            ww = float(w @ w)
+            if ww < 1e-12:
+                continue
+            disc = dw * dw - ww * (dd - rr)
+            ok = (dw < 0) & (disc >= 0)
+            if ok.any():
+                best = min(best, float(((-dw[ok] - np.sqrt(disc[ok])) / ww).min()))
+        out.append((t.time_s[i], best))
+    return out
+
+
+@metric
+def min_ttc_s(result, to: str = "vehicle", after_s: float = 0.0) -> Measure:
+    """The smallest time to collision with a ``vehicle`` or a ``person`` from ``after_s`` on
+    (constant velocities; None when nothing was ever on a collision course)."""
+    if to not in ("vehicle", "person"):
+        raise UserError(f"min_ttc_s: 'to' must be vehicle or person, got {to!r}")
+    best, when = math.inf, None
+    for t, ttc in ttc_series(result, to):
+        if t >= after_s - 1e-9 and ttc < best:
+            best, when = ttc, t
+    return Measure(None if when is None else round(best, 3), "s", when)

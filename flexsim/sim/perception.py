@@ -59,7 +59,10 @@ class Percept:
     rank_to_index: tuple[int, ...]
     speed_limit_mps: float
     on_opposite: bool  # driving on the opposite-direction lane (overtaking)
-    lateral_offset_m: float  # from the ego's own lane centre (SUMO sublane-free: ~0)
+    x: float  # ego front bumper, network coordinates (m)
+    y: float
+    angle_deg: float
+    lane_id: str
 
 
 def read_road(traci: ModuleType, net_file: Path) -> Road:
@@ -117,17 +120,66 @@ def _heading(angle_deg: float) -> tuple[float, float]:
     return math.sin(a), math.cos(a)
 
 
-def perceive(traci: ModuleType, ego: str, road: Road, now_s: float, stopped_since: float | None) -> tuple[Percept, tuple[Actor, ...]]:
+class Sensors:
+    """The ego's sensors: what perception reads from libsumo, the edge of the pure core.
+
+    Every road user is subscribed to once (position, angle, speed), so a step costs one call for
+    all of them; what never changes (type, size) is read once per road user.
+    """
+
+    def __init__(self, traci: ModuleType, ego: str, road: Road) -> None:
+        from libsumo import constants as tc
+
+        self.traci, self.ego, self.road = traci, ego, road
+        self._vars = (tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED)
+        self._ego_vars = (*self._vars, tc.VAR_LANE_ID, tc.VAR_ROAD_ID, tc.VAR_LANE_INDEX)
+        self._pvars = (*self._vars, tc.VAR_LANE_ID)
+        self._static: dict[str, tuple[str, float, float]] = {}
+        v = traci.vehicle
+        self.ego_width = v.getWidth(ego)
+        self.ego_min_gap = v.getMinGap(ego)
+        v.subscribe(ego, self._ego_vars)
+        for vid in v.getIDList():
+            if vid != ego:
+                v.subscribe(vid, self._vars)
+        for pid in traci.person.getIDList():
+            traci.person.subscribe(pid, self._pvars)
+
+    def _kind(self, vid: str) -> tuple[str, float, float]:
+        known = self._static.get(vid)
+        if known is None:
+            v = self.traci.vehicle
+            kind = "obstacle" if v.getTypeID(vid).startswith(OBSTACLE_TYPE_PREFIX) else "vehicle"
+            known = self._static[vid] = (kind, v.getLength(vid), v.getWidth(vid))
+        return known
+
+    def read(self) -> tuple[dict, dict]:
+        """Subscribe whoever entered in the last step, then every road user's values."""
+        t = self.traci
+        for vid in t.simulation.getDepartedIDList():
+            if vid != self.ego:
+                t.vehicle.subscribe(vid, self._vars)
+        for pid in t.simulation.getDepartedPersonIDList():
+            t.person.subscribe(pid, self._pvars)
+        return t.vehicle.getAllSubscriptionResults(), t.person.getAllSubscriptionResults()
+
+
+def perceive(sensors: Sensors, now_s: float, stopped_since: float | None) -> tuple[Percept, tuple[Actor, ...]]:
     """One snapshot of the ego's state and surroundings, and every other road user."""
+    from libsumo import constants as tc
+
+    traci, ego, road = sensors.traci, sensors.ego, sensors.road
     v = traci.vehicle
-    speed = v.getSpeed(ego)
-    x, y = v.getPosition(ego)
-    angle = v.getAngle(ego)
+    vehicles, persons = sensors.read()
+    me = vehicles[ego]
+    speed = me[tc.VAR_SPEED]
+    x, y = me[tc.VAR_POSITION]
+    angle = me[tc.VAR_ANGLE]
     hx, hy = _heading(angle)
-    lane_id = v.getLaneID(ego)
-    edge = v.getRoadID(ego)
-    sumo_idx = v.getLaneIndex(ego)
-    ego_width = v.getWidth(ego)
+    lane_id = me[tc.VAR_LANE_ID]
+    edge = me[tc.VAR_ROAD_ID]
+    sumo_idx = me[tc.VAR_LANE_INDEX]
+    ego_width = sensors.ego_width
 
     # Overtaking through the opposite lane, SUMO puts the ego on the other direction's edge.
     route = v.getRoute(ego)
@@ -149,25 +201,25 @@ def perceive(traci: ModuleType, ego: str, road: Road, now_s: float, stopped_sinc
     # ego's front plus its minGap, so add minGap back for the bumper-to-bumper gap.
     obstacle = lead = None
     leader = v.getLeader(ego, LOOKAHEAD_M)
-    if leader and leader[0]:
+    if leader and leader[0] and leader[0] in vehicles:
         lid, dist = leader
-        gap = dist + v.getMinGap(ego)
-    if leader and leader[0] and gap <= LOOKAHEAD_M:
-        if v.getTypeID(lid).startswith(OBSTACLE_TYPE_PREFIX):
-            obstacle = Obstacle(lid, gap)
-        elif abs(((v.getAngle(lid) - angle + 180.0) % 360.0) - 180.0) < 90.0:  # not oncoming
-            lead = LeadVehicle(lid, gap, v.getSpeed(lid))
+        gap = dist + sensors.ego_min_gap
+        if gap <= LOOKAHEAD_M:
+            other = vehicles[lid]
+            if sensors._kind(lid)[0] == "obstacle":
+                obstacle = Obstacle(lid, gap)
+            elif abs(((other[tc.VAR_ANGLE] - angle + 180.0) % 360.0) - 180.0) < 90.0:  # not oncoming
+                lead = LeadVehicle(lid, gap, other[tc.VAR_SPEED])
 
     actors: list[Actor] = []
     oncoming_gap: float | None = math.inf if road.opposite.get(own_edge) or on_opposite else None
-    for vid in v.getIDList():
+    for vid, vals in vehicles.items():
         if vid == ego:
             continue
-        ox, oy = v.getPosition(vid)
-        oa = v.getAngle(vid)
-        kind = "obstacle" if v.getTypeID(vid).startswith(OBSTACLE_TYPE_PREFIX) else "vehicle"
-        ospeed = v.getSpeed(vid)
-        actors.append(Actor(vid, kind, ox, oy, oa, v.getLength(vid), v.getWidth(vid), ospeed))
+        ox, oy = vals[tc.VAR_POSITION]
+        oa = vals[tc.VAR_ANGLE]
+        kind, length, width = sensors._kind(vid)
+        actors.append(Actor(vid, kind, ox, oy, oa, length, width, vals[tc.VAR_SPEED]))
         if oncoming_gap is not None and kind == "vehicle":
             rx, ry = ox - x, oy - y
             along = rx * hx + ry * hy
@@ -179,10 +231,10 @@ def perceive(traci: ModuleType, ego: str, road: Road, now_s: float, stopped_sinc
     # pedestrians: getLeader never returns persons, so project every person into the ego frame
     pedestrian = None
     half_w = ego_width / 2 + 0.5
-    for pid in traci.person.getIDList():
-        px, py = traci.person.getPosition(pid)
-        pa = traci.person.getAngle(pid)
-        pspeed = traci.person.getSpeed(pid)
+    for pid, vals in persons.items():
+        px, py = vals[tc.VAR_POSITION]
+        pa = vals[tc.VAR_ANGLE]
+        pspeed = vals[tc.VAR_SPEED]
         actors.append(Actor(pid, "person", px, py, pa, 0.5, 0.5, pspeed))
         rx, ry = px - x, py - y
         along = rx * hx + ry * hy
@@ -195,7 +247,7 @@ def perceive(traci: ModuleType, ego: str, road: Road, now_s: float, stopped_sinc
         walking_in = (
             abs(lateral) < PEDESTRIAN_APPROACH_M
             and lateral * lat_vel < 0
-            and traci.person.getLaneID(pid).startswith(":")  # on a crossing or walking area
+            and vals[tc.VAR_LANE_ID].startswith(":")  # on a crossing or walking area
         )
         if in_path or walking_in:
             gap = max(0.0, along - PERSON_RADIUS_M)
@@ -228,7 +280,10 @@ def perceive(traci: ModuleType, ego: str, road: Road, now_s: float, stopped_sinc
         rank_to_index=ranks,
         speed_limit_mps=traci.lane.getMaxSpeed(lane_id),
         on_opposite=on_opposite,
-        lateral_offset_m=0.0,
+        x=x,
+        y=y,
+        angle_deg=angle,
+        lane_id=lane_id,
     )
     return percept, tuple(actors)
 

@@ -7,6 +7,7 @@ Rerun in one go and the outcome metrics read them. Nothing here touches SUMO or 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 from flexsim.catalog import ParameterSet
 from flexsim.events import Event
@@ -21,9 +22,11 @@ class Lane:
     kind: str = "road"  # "road", "internal" (inside a junction), "crossing", "walkingarea"
 
 
-@dataclass(frozen=True)
-class Actor:
-    """Any road user but the ego at one step: a vehicle, a person, or a static obstacle."""
+class Actor(NamedTuple):
+    """Any road user but the ego at one step: a vehicle, a person, or a static obstacle.
+
+    A NamedTuple rather than a frozen dataclass: the loop makes one per road user per step, and
+    a tuple is built several times faster."""
 
     id: str
     kind: str  # "vehicle", "person", "obstacle"
