@@ -46,6 +46,11 @@ def _build(args: argparse.Namespace):  # noqa: ANN202
     return build(args.backend, args.kb, llm=llm, relevance_prompt=args.relevance_prompt)
 
 
+def build_translator(args: argparse.Namespace):  # noqa: ANN201
+    """The translator the backend flags ask for (``flexsim run --say`` and ``drive`` share it)."""
+    return _build(args)
+
+
 # --- translate -------------------------------------------------------------------------------
 
 

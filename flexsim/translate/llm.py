@@ -199,7 +199,7 @@ class LLMTranslator:
                 program = autoir.from_data(data, "LLM answer")
                 return self._done(text, True, program, None, why, t0, t1, t2, time.perf_counter())
             except (ValueError, autoir.AutoIRError) as exc:
-                error = str(exc)
+                error = "; ".join(exc.problems) if isinstance(exc, autoir.AutoIRError) else str(exc)
                 why.append(f"attempt {attempt}: invalid answer: {error}")
                 messages += [AIMessage(answer), HumanMessage(self.retry_template.format(error=error))]
         return self._done(text, True, (), f"refused: the LLM gave no valid program after a retry ({error})",

@@ -1,7 +1,7 @@
 # One lane change: planning / behavior_path_planner / lane_change.request (enum NONE, LEFT, RIGHT).
 param: lane_change.request
 topic:
-  - (change|switch|swap)\w* (\w+ )?lanes?
+  - (change|switch|swap)\w* (\w+ ){0,2}lanes?
   - lane change
   - move (over|across)
   - (move|shift|merge|get|pull|go|cut|slide|hop|switch|change|swap)\w* (\w+ )?(into|to|over to|onto|in) (the |a )?(?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)(\w+ )?lane

@@ -64,7 +64,7 @@ entries:
     cues:
       - 'never'
       - '(stay|wait|remain)\w* (behind|on our side|on this side|on your side|in our lane)'
-      - 'our side'
+      - '(our|my|your) (own )?side'
       - 'this side'
       - 'no driving'
       - 'forbid'

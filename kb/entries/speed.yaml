@@ -67,6 +67,8 @@ entries:
       - You can go up to 70 km/h on this road.
     cues:
       - 'faster'
+      - '(is|are|so|too|painfully|really|very|terribly|ridiculously) slow\b'
+      - 'get (a move on|moving)'
       - '(we''re|we are|you''re|you are|it''s|like|just) crawl\w*'
       - 'quicker'
       - 'speed up'

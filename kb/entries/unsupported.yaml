@@ -95,7 +95,7 @@ entries:
       - 'gps'
       - 'destination'
       - 'go via'
-      - 'via\b'
+      - 'via (the )?(\w+ )?(road|street|avenue|highway|motorway|bridge|coast|downtown|centre|center|city|tunnel|route)\b'
       - 'navigat\w*'
       - 'directions to'
   - id: reverse
