@@ -37,13 +37,31 @@ def _scenarios(args: argparse.Namespace) -> int:
     return commands.scenarios(args)
 
 
+class _Instruction(argparse.Action):
+    """--say / --autoir append an instruction; --at sets the time of the one before it."""
+
+    def __call__(self, parser, namespace, value, option_string=None):  # noqa: ANN001
+        items = getattr(namespace, "instructions", None) or []
+        if self.dest == "at":
+            if not items or items[-1]["at"] is not None:
+                parser.error(f"--at {value:g} must follow the --say or --autoir it times")
+            items[-1]["at"] = value
+        else:
+            items.append({"kind": self.dest, "value": value, "at": None})
+        namespace.instructions = items
+
+
 def _run_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("scenario", help="scenario name (see `flexsim scenarios`)")
     p.add_argument("--case", help="case of the scenario (default: its first case)")
-    p.add_argument("--autoir", metavar="FILE", action="append", default=[],
+    p.set_defaults(instructions=[])
+    p.add_argument("--say", metavar="TEXT", dest="say", action=_Instruction,
+                   help='a sentence the passenger says, e.g. "Keep a larger distance from him"; '
+                   "translated, validated and executed like any program; repeatable, each with its own --at")
+    p.add_argument("--autoir", metavar="FILE", dest="autoir", action=_Instruction,
                    help="AutoIR program (YAML/JSON) to submit; repeatable, each with its own --at")
-    p.add_argument("--at", metavar="SECONDS", type=float, action="append", default=[],
-                   help="simulation time at which the matching --autoir is submitted (default 0)")
+    p.add_argument("--at", metavar="SECONDS", dest="at", type=float, action=_Instruction,
+                   help="simulation time of the --say or --autoir just before it (default 0)")
     p.add_argument("--duration", metavar="SECONDS", type=float, help="simulated time to run")
     p.add_argument("--seed", type=int, help="SUMO random seed (default: the scenario's)")
     p.add_argument("--param", metavar="NAME=VALUE", action="append", default=[],
@@ -58,12 +76,36 @@ def _run_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--fcd", metavar="FILE.xml", help="SUMO floating car data (vehicles and persons)")
     p.add_argument("--collisions", metavar="FILE.xml", help="SUMO collision output")
     p.add_argument("--quiet", action="store_true", help="print only the verdict line")
+    from flexsim.translate.commands import add_backend_args
+
+    add_backend_args(p)  # how --say sentences are translated
 
 
 def _run(args: argparse.Namespace) -> int:
     from flexsim.sim import commands
 
     return commands.run(args)
+
+
+def _drive_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("scenario", help="scenario name (see `flexsim scenarios`)")
+    p.add_argument("--case", help="case of the scenario (default: its first case)")
+    p.add_argument("--speed", type=float, default=1.0,
+                   help="simulated seconds per wall-clock second: 1 real time (default), 10 faster, 0 as fast as possible")
+    p.add_argument("--duration", metavar="SECONDS", type=float, help="simulated time to run")
+    p.add_argument("--rules", metavar="DIR", help="rule base directory (default: the shipped rules/)")
+    p.add_argument("--window", metavar="SECONDS", type=float, help="validation window (default 10)")
+    p.add_argument("--summary", metavar="FILE.json", help="write the run summary as JSON")
+    p.add_argument("--rrd", metavar="FILE.rrd", help="record the session for the Rerun viewer")
+    from flexsim.translate.commands import add_backend_args
+
+    add_backend_args(p)
+
+
+def _drive(args: argparse.Namespace) -> int:
+    from flexsim.sim import drive
+
+    return drive.drive(args)
 
 
 def _regress_args(p: argparse.ArgumentParser) -> None:
@@ -209,6 +251,7 @@ COMMANDS: dict[str, tuple[str, Callable[[argparse.ArgumentParser], None], Callab
     "scenarios": ("list the scenarios and their cases", _scenarios_args, _scenarios),
     "run": ("run one scenario case headless in SUMO", _run_args, _run),
     "regress": ("run every scenario case and check its expectations", _regress_args, _regress),
+    "drive": ("talk to the car: type instructions while a scenario runs", _drive_args, _drive),
     "catalog": ("print the Autoware-named parameter catalog", _catalog_args, _catalog),
     "check": ("validate AutoIR program files against the catalog", _check_args, _check),
     "translate": ("translate a sentence (or --jsonl lines) into AutoIR", _translate_args, _translate),

@@ -13,6 +13,7 @@ from rich.table import Table
 
 from flexsim import autoir, catalog
 from flexsim.errors import UserError
+from flexsim.instruct import Speech, default_speech, said, said_all
 from flexsim.sim import metrics, scenario, summary
 from flexsim.sim.loop import RunResult, run as run_case
 from flexsim.sim.scenario import Case, Scenario, Submission
@@ -63,28 +64,44 @@ def _scalar(raw: str) -> Any:
         return raw
 
 
+def speech_from(args: argparse.Namespace) -> Speech:
+    """Sentences are translated with the backend the user chose (default: offline)."""
+    if not hasattr(args, "backend"):
+        return default_speech()
+    from flexsim.translate.commands import build_translator
+
+    return Speech(lambda: build_translator(args))
+
+
 def submissions_from(args: argparse.Namespace) -> list[Submission]:
-    files, times = args.autoir, args.at
-    if len(times) > len(files):
-        raise UserError(f"--at given {len(times)} times for {len(files)} --autoir file(s): each --at belongs to one --autoir")
+    """The --autoir files and --say sentences of the command line, in their order, with their times."""
     subs = []
-    for i, f in enumerate(files):
-        at = times[i] if i < len(times) else 0.0
+    for item in getattr(args, "instructions", []):
+        at = 0.0 if item["at"] is None else item["at"]
         if at < 0:
             raise UserError(f"--at {at:g}: a submission time is a simulation time, 0 or more seconds")
-        subs.append(Submission(at, autoir.load(f), f"--autoir {f}"))
+        if item["kind"] == "autoir":
+            subs.append(Submission(at, autoir.load(item["value"]), f"--autoir {item['value']}"))
+        else:
+            if not item["value"].strip():
+                raise UserError("--say needs a sentence, e.g. --say \"keep a larger distance from him\"")
+            subs.append(said(at, item["value"], "--say"))
     return subs
 
 
-def execute(sc: Scenario, case: Case, args: argparse.Namespace, subs: list[Submission]) -> tuple[RunResult, list[metrics.Check]]:
+def execute(sc: Scenario, case: Case, args: argparse.Namespace, subs: list[Submission],
+            speech: Speech | None = None) -> tuple[RunResult, list[metrics.Check]]:
+    """Run a case as the CLI does: its spoken lines translated, validation on, expectations checked."""
     duration = getattr(args, "duration", None)
+    spoken = said_all(case.spoken, f"{case.name}: said")
     if duration is not None and duration <= 0:
         raise UserError(f"--duration {duration:g}: must be more than 0 seconds")
     result = run_case(
-        sc, case, submissions=subs, duration_s=duration, seed=getattr(args, "seed", None),
+        sc, case, submissions=[*spoken, *subs], duration_s=duration, seed=getattr(args, "seed", None),
         params=parse_params(getattr(args, "param", []) or []),
         validator=make_validator(args, case),
         fcd=_out(getattr(args, "fcd", None)), collision_file=_out(getattr(args, "collisions", None)),
+        speech=speech,
     )
     # A case's expectations describe the case as written; with extra programs or other parameter
     # values the user is exploring, so the outcomes are shown instead of judged.
@@ -123,8 +140,9 @@ def _out(path: str | None) -> Path | None:
 def run(args: argparse.Namespace) -> int:
     sc = scenario.get(args.scenario)
     case = sc.case(args.case)
+    speech = speech_from(args)
     subs = submissions_from(args)
-    result, checks = execute(sc, case, args, subs)
+    result, checks = execute(sc, case, args, subs, speech)
     data = summary.summarize(result, checks)
     if args.summary:
         _out(args.summary).write_text(json.dumps(data, indent=2) + "\n")
@@ -179,10 +197,11 @@ def regress(args: argparse.Namespace) -> int:
     for col in ("scenario", "case", "result", "checks", "end", "steps", "wall [s]", "failed expectations"):
         table.add_column(col)
     summaries = []
+    speech = default_speech()  # one translator for every spoken case, built on first use
     with Live(table, console=console, refresh_per_second=4, transient=False):
         for sc in found.values():
             for case in sc.cases.values():
-                result, checks = execute(sc, case, argparse.Namespace(), [])
+                result, checks = execute(sc, case, argparse.Namespace(), [], speech)
                 data = summary.summarize(result, checks)
                 summaries.append(data)
                 bad = [f"{c.metric}: {c.expected} {c.unit}, got {c.actual}" for c in checks if not c.passed]

@@ -68,6 +68,7 @@ class RunResult:
     params_end: dict[str, Value] = field(default_factory=dict)
     error: str | None = None
     validator_s: list[float] = field(default_factory=list)  # wall time of each validation round
+    translation_s: list[float] = field(default_factory=list)  # wall time of each sentence translated
 
     @property
     def params_restored(self) -> bool:
@@ -84,6 +85,8 @@ def run(
     params: dict[str, Value] | None = None,
     validator: Any = "auto",
     on_step: StepHook | None = None,
+    speech: Any = None,
+    on_event: Callable[[Event], None] | None = None,
     fcd: Path | None = None,
     collision_file: Path | None = None,
 ) -> RunResult:
@@ -116,8 +119,17 @@ def run(
 
     def emit(events: Sequence[Event]) -> None:
         trace.events.extend(events)
+        if on_event is not None:
+            for e in events:
+                on_event(e)
 
-    t0 = time.perf_counter()
+    if any(s.said is not None and s.translation is None for s in pending):
+        if speech is None:
+            from flexsim.instruct import default_speech
+
+            speech = default_speech()
+        speech.translator  # load the translator (its index) before the clock starts
+    t0 = time.perf_counter()  # reset below once SUMO is up: wall_s is the step loop alone
     try:
         with Session(net, scenario.routes, seed=seed, extra=extra) as traci:
             road = perception.read_road(traci, net)
@@ -139,6 +151,7 @@ def run(
             last_light: tuple[str, int, str, float] | None = None
             last_edge = ""
             end_time = duration
+            t0 = time.perf_counter()
             while True:
                 now = traci.simulation.getTime()
                 if now >= end_time - 1e-9:
@@ -160,6 +173,18 @@ def run(
                 if on_step is not None:
                     due += list(on_step(status))
                 for sub in due:
+                    if sub.said is not None and sub.translation is None:
+                        if speech is None:
+                            from flexsim.instruct import default_speech
+
+                            speech = default_speech()
+                        t_said = time.perf_counter()
+                        sub = speech.translate(sub, status)
+                        result.translation_s.append(time.perf_counter() - t_said)
+                    if sub.said is not None:
+                        emit([_translated(now, sub)])
+                        if not sub.program:
+                            continue
                     if validator is None:
                         emit([Event(now, "received", None,
                                     f"{sub.source}: " + "; ".join(a.describe() for a in sub.program),
@@ -246,3 +271,19 @@ def run(
         result.events = sorted([*trace.events, *result.events], key=lambda e: e.time_s)
         trace.events = list(result.events)
     return result
+
+
+def _translated(now: float, sub: Submission) -> Event:
+    """What the translator made of a sentence, as the event that opens its story in the log."""
+    r = sub.translation
+    ms = r.timings_ms.get("total") if r is not None else None
+    if sub.program:
+        what = "; ".join(a.describe() for a in sub.program)
+    elif r is not None and not r.relevant:
+        what = f"not a driving instruction, nothing changes ({r.reason})" if r.reason else "not a driving instruction, nothing changes"
+    else:
+        what = f"understood, but not something this vehicle can be told: {r.reason if r else 'no program'}"
+    data = {"said": sub.said, "source": sub.source, "relevant": getattr(r, "relevant", None),
+            "reason": getattr(r, "reason", None), "latency_ms": ms,
+            "program": [a.to_dict() for a in sub.program]}
+    return Event(now, "translated", None, f'"{sub.said}" -> {what}', data)

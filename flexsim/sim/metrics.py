@@ -311,6 +311,9 @@ def _bounds(e: Expectation) -> str:
 # constant velocity; TTC is the first time any ego disk would touch any disk of the other.
 
 
+TTC_HORIZON_S = 10.0  # longer times to collision are no conflict (reported as none)
+
+
 def _disks(x: float, y: float, angle_deg: float, length: float, width: float, front: bool):
     import numpy as np
 
@@ -322,41 +325,49 @@ def _disks(x: float, y: float, angle_deg: float, length: float, width: float, fr
     return np.stack([x - hx * back, y - hy * back], axis=1), r, (hx, hy)
 
 
-def ttc_series(result, kind: str) -> list[tuple[float, float]]:
-    """(time, TTC) per step to the nearest-in-time road user of ``kind`` (vehicle or person);
-    ``math.inf`` when nothing is on a collision course. Static obstacles are left out: a planned
-    stop at one is judged by its gap and deceleration, not by TTC."""
+def ttc_series(result, kind: str, after_s: float = 0.0) -> list[tuple[float, float]]:
+    """(time, TTC) per step to the road users of ``kind`` (vehicle or person): the first time
+    one would touch the ego at constant velocities, ``math.inf`` when none is on a collision course
+    within ``TTC_HORIZON_S``. Static obstacles are left out: a planned stop at one is judged by its
+    gap and deceleration, not by TTC."""
     import numpy as np
 
     t = result.trace
     out = []
     for i, actors in enumerate(t.actors):
-        others = [a for a in actors if a.kind == kind and a.speed_mps >= 0]
-        if not others:
+        if t.time_s[i] < after_s - 1e-9:
+            continue
+        ex, ey, es = t.ego_x[i], t.ego_y[i], t.ego_speed_mps[i]
+        centres, radii, vels = [], [], []
+        for a in actors:
+            if a.kind != kind:
+                continue
+            # nothing further than the horizon at both speeds can collide within it
+            reach = TTC_HORIZON_S * (es + a.speed_mps) + t.ego_length_m + a.length_m + 2 * (t.ego_width_m + a.width_m)
+            if abs(a.x - ex) > reach or abs(a.y - ey) > reach:
+                continue
+            ac, ar, (ahx, ahy) = _disks(a.x, a.y, a.angle_deg, a.length_m, a.width_m, a.kind != "person")
+            centres.append(ac)
+            radii.append(np.full(len(ac), ar))
+            vels.append(np.tile([ahx * a.speed_mps, ahy * a.speed_mps], (len(ac), 1)))
+        if not centres:
             out.append((t.time_s[i], math.inf))
             continue
-        ec, er, (ehx, ehy) = _disks(t.ego_x[i], t.ego_y[i], t.ego_angle_deg[i], t.ego_length_m, t.ego_width_m, True)
-        ev = np.array([ehx, ehy]) * t.ego_speed_mps[i]
-        best = math.inf
-        for a in others:
-            ac, ar, (ahx, ahy) = _disks(a.x, a.y, a.angle_deg, a.length_m, a.width_m, a.kind != "person")
-            av = np.array([ahx, ahy]) * a.speed_mps
-            d = (ec[:, None, :] - ac[None, :, :]).reshape(-1, 2)  # every ego disk x actor disk
-            w = ev - av
-            rr = (er + ar) ** 2
-            dd = (d * d).sum(axis=1)
-            if (dd <= rr).any():
-                best = 0.0
-                break
-            dw = d @ w
-            ww = float(w @ w)
-            if ww < 1e-12:
-                continue
-            disc = dw * dw - ww * (dd - rr)
-            ok = (dw < 0) & (disc >= 0)
-            if ok.any():
-                best = min(best, float(((-dw[ok] - np.sqrt(disc[ok])) / ww).min()))
-        out.append((t.time_s[i], best))
+        ec, er, (ehx, ehy) = _disks(ex, ey, t.ego_angle_deg[i], t.ego_length_m, t.ego_width_m, True)
+        ac, ar, av = np.concatenate(centres), np.concatenate(radii), np.concatenate(vels)
+        d = ec[:, None, :] - ac[None, :, :]  # ego disk x actor disk
+        w = np.array([ehx * es, ehy * es])[None, None, :] - av[None, :, :]
+        rr = (er + ar)[None, :] ** 2
+        dd = (d * d).sum(axis=2)
+        if (dd <= rr).any():
+            out.append((t.time_s[i], 0.0))
+            continue
+        dw = (d * w).sum(axis=2)
+        ww = np.broadcast_to((w * w).sum(axis=2), dd.shape)
+        disc = dw * dw - ww * (dd - rr)
+        ok = (dw < 0) & (disc >= 0) & (ww > 1e-12)
+        best = float(((-dw[ok] - np.sqrt(disc[ok])) / ww[ok]).min()) if ok.any() else math.inf
+        out.append((t.time_s[i], best if best <= TTC_HORIZON_S else math.inf))
     return out
 
 
@@ -367,7 +378,27 @@ def min_ttc_s(result, to: str = "vehicle", after_s: float = 0.0) -> Measure:
     if to not in ("vehicle", "person"):
         raise UserError(f"min_ttc_s: 'to' must be vehicle or person, got {to!r}")
     best, when = math.inf, None
-    for t, ttc in ttc_series(result, to):
-        if t >= after_s - 1e-9 and ttc < best:
+    for t, ttc in ttc_series(result, to, after_s):
+        if ttc < best:
             best, when = ttc, t
     return Measure(None if when is None else round(best, 3), "s", when)
+
+
+@metric
+def peak_decel_mps2(result, window_s: float = 0.5, after_s: float = 0.0) -> Measure:
+    """The hardest deceleration sustained over ``window_s`` (speed lost / window), from ``after_s``
+    on: the comfort measure, where :func:`hardest_decel_mps2` also counts one 0.1 s step."""
+    t, v = result.trace.time_s, result.trace.ego_speed_mps
+    best, when, j = 0.0, None, 0
+    for i in range(len(v)):
+        if t[i] < after_s - 1e-9:
+            continue
+        while j < i and t[i] - t[j] > window_s + 1e-9:
+            j += 1
+        j = max(j, 0)
+        span = t[i] - t[j]
+        if span >= window_s - 1e-9 and t[j] >= after_s - 1e-9:
+            d = (v[j] - v[i]) / span
+            if d > best:
+                best, when = d, t[i]
+    return Measure(round(best, 3), "m/s^2", when)

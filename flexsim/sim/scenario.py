@@ -28,11 +28,26 @@ def scenarios_dir() -> Path:
 
 @dataclass(frozen=True)
 class Submission:
-    """A program submitted at a simulation time (from a case, the CLI or a person)."""
+    """A program submitted at a simulation time (from a case, the CLI or a person).
+
+    A spoken instruction carries what was said and what the translator made of it
+    (``translation``, a :class:`flexsim.translate.Result`); its program may be empty (irrelevant
+    talk, or a request the catalog cannot express), and then nothing is submitted.
+    """
 
     at_s: float
     program: Program
     source: str
+    said: str | None = None
+    translation: Any = None
+
+
+@dataclass(frozen=True)
+class Spoken:
+    """A sentence a case says at a simulation time; translated when the run starts."""
+
+    at_s: float
+    text: str
 
 
 @dataclass(frozen=True)
@@ -52,6 +67,7 @@ class Case:
     name: str
     description: str
     submissions: tuple[Submission, ...] = ()
+    spoken: tuple[Spoken, ...] = ()
     expect: tuple[Expectation, ...] = ()
     duration_s: float | None = None
     variant: str | None = None  # network variant (e.g. left-hand traffic)
@@ -98,7 +114,7 @@ class Scenario:
 
 
 SCENARIO_KEYS = {"name", "description", "network", "routes", "ego", "seed", "duration_s", "cases", "sweep"}
-CASE_KEYS = {"description", "instructions", "expect", "duration_s", "network", "params", "validate", "say"}
+CASE_KEYS = {"description", "instructions", "expect", "duration_s", "network", "params", "validate"}
 EXPECT_KEYS = {"metric", "equals", "min", "max", "approx", "tol", "why"}
 
 
@@ -126,12 +142,19 @@ def load(folder: Path) -> Scenario:
         where = f"{path}: case {cname}"
         cdata = cdata or {}
         _check_keys(where, cdata, CASE_KEYS)
-        subs = []
+        subs, spoken = [], []
         for i, ins in enumerate(cdata.get("instructions") or []):
-            if "autoir" not in ins:
-                raise UserError(f"{where}: instruction {i + 1} needs an 'autoir' file")
+            if not isinstance(ins, dict) or ("autoir" in ins) == ("say" in ins):
+                raise UserError(f"{where}: instruction {i + 1} needs either an 'autoir' file or a 'say' sentence")
+            _check_keys(f"{where}: instruction {i + 1}", ins, {"autoir", "say", "at"})
+            at = ins.get("at", 0.0)
+            if isinstance(at, bool) or not isinstance(at, int | float) or at < 0:
+                raise UserError(f"{where}: instruction {i + 1}: 'at' {at!r} must be a simulation time, 0 or more seconds")
+            if "say" in ins:
+                spoken.append(Spoken(float(at), str(ins["say"])))
+                continue
             program = autoir.load(folder / ins["autoir"])
-            subs.append(Submission(float(ins.get("at", 0.0)), program, f"{cname}: {ins['autoir']}"))
+            subs.append(Submission(float(at), program, f"{cname}: {ins['autoir']}"))
         expects = []
         for i, e in enumerate(cdata.get("expect") or []):
             _check_keys(f"{where}: expectation {i + 1}", e, EXPECT_KEYS | {"args"})
@@ -151,12 +174,12 @@ def load(folder: Path) -> Scenario:
             name=cname,
             description=cdata.get("description", ""),
             submissions=tuple(subs),
+            spoken=tuple(spoken),
             expect=tuple(expects),
             duration_s=cdata.get("duration_s"),
             variant=cdata.get("network"),
             params=params,
             validate=bool(cdata.get("validate", True)),
-            data={k: v for k, v in cdata.items() if k == "say"},
         )
     if not cases:
         raise UserError(f"{path}: a scenario needs at least one case")

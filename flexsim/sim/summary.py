@@ -73,7 +73,9 @@ def summarize(result: RunResult, checks: Sequence[Check]) -> dict[str, Any]:
         "steps": result.steps,
         "sim_time_s": round(result.trace.time_s[-1], 2) if result.trace and result.trace.time_s else 0.0,
         "wall_time_s": round(result.wall_s, 4),
-        "step_cost_us": round(result.wall_s / steps * 1e6, 1),
+        # translation is wall-clock work inside the loop but not part of a step's cost
+        "step_cost_us": round((result.wall_s - sum(result.translation_s)) / steps * 1e6, 1),
+        "translation_ms": [round(x * 1e3, 2) for x in result.translation_s],
         "validation": _validation(result),
         "expectations": [c.to_dict() for c in checks],
         "outcomes": outcomes(result),
