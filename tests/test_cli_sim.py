@@ -50,7 +50,6 @@ def test_run_with_a_user_program_and_sumo_outputs(tmp_path):
         (["run", "cone", "--autoir", "/no/such.yaml"], "file not found: /no/such.yaml"),
         (["run", "cone", "--param", "stop_margin=99"], "out of range: must be a number from 0.5 to 10 m"),
         (["run", "cone", "--param", "stop_margin"], "write NAME=VALUE"),
-        (["run", "cone", "--at", "3"], "--at given 1 times for 0 --autoir"),
         (["run", "cone", "--duration", "-1"], "--duration -1: must be more than 0"),
         (["run", "cone", "--window", "0"], "the validation window must be more than 0"),
         (["regress", "--scenario", "coen"], "no scenario 'coen' (did you mean 'cone'?)"),
@@ -77,6 +76,9 @@ def test_argparse_usage_errors_exit_2(capsys):
     with pytest.raises(SystemExit) as exc:
         main(["run", "cone", "--at", "soon"])
     assert exc.value.code == 2
+    with pytest.raises(SystemExit) as exc:
+        main(["run", "cone", "--at", "3"])
+    assert exc.value.code == 2 and "--at 3 must follow the --say or --autoir it times" in capsys.readouterr().err
 
 
 def test_regress_writes_junit_and_json_and_exits_0(tmp_path, capsys):
