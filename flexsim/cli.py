@@ -108,6 +108,20 @@ def _drive(args: argparse.Namespace) -> int:
     return drive.drive(args)
 
 
+def _paper_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--json", metavar="FILE.json", help="write the tables as JSON")
+    p.add_argument("--experiments", metavar="FILE.yaml", help="experiment file (default: experiments/paper.yaml)")
+    from flexsim.translate.commands import add_backend_args
+
+    add_backend_args(p)
+
+
+def _paper(args: argparse.Namespace) -> int:
+    from flexsim import paper
+
+    return paper.main(args)
+
+
 def _regress_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--junit", metavar="FILE.xml", help="write a JUnit XML report")
     p.add_argument("--json", metavar="FILE.json", help="write every run summary as one JSON file")
@@ -181,6 +195,18 @@ def _autoware(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _sweep_args(p: argparse.ArgumentParser) -> None:
+    from flexsim.sweep import commands
+
+    commands.add_args(p)
+
+
+def _sweep(args: argparse.Namespace) -> int:
+    from flexsim.sweep import commands
+
+    return commands.run(args)
+
+
 def _replay_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("file", metavar="FILE.rrd", help="a recording made with `flexsim run --rrd`")
     p.add_argument("--check", action="store_true",
@@ -251,6 +277,7 @@ COMMANDS: dict[str, tuple[str, Callable[[argparse.ArgumentParser], None], Callab
     "scenarios": ("list the scenarios and their cases", _scenarios_args, _scenarios),
     "run": ("run one scenario case headless in SUMO", _run_args, _run),
     "regress": ("run every scenario case and check its expectations", _regress_args, _regress),
+    "paper": ("reproduce the paper's experiment tables on SUMO, beside the paper's claims", _paper_args, _paper),
     "drive": ("talk to the car: type instructions while a scenario runs", _drive_args, _drive),
     "catalog": ("print the Autoware-named parameter catalog", _catalog_args, _catalog),
     "check": ("validate AutoIR program files against the catalog", _check_args, _check),
@@ -260,6 +287,8 @@ COMMANDS: dict[str, tuple[str, Callable[[argparse.ArgumentParser], None], Callab
                  _autoware_args, _autoware),
     "rules": ("print the rule base as a tree, or --check it", _rules_args, _rules),
     "replay": ("open a recording in the Rerun viewer, or --check it headless", _replay_args, _replay),
+    "sweep": ("run a rule-base generation sweep: grid -> runs -> outcomes -> derived rule and plot",
+              _sweep_args, _sweep),
 }
 
 

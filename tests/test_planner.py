@@ -90,14 +90,23 @@ def test_lane_change_request_changes_once_then_returns_to_none(run_case):
     assert set(after) == {before + 1}  # exactly one change, and KEEP holds it there
 
 
-def test_use_flag_false_passes_the_red_but_still_yields_to_cross_traffic(run_case):
-    r = run_case("broken_light", "ignore_light")
-    applied = next(e.time_s for e in r.events if e.kind == "applied")
-    entered = next(t for t, lane in zip(r.trace.time_s, r.trace.ego_lane) if lane.startswith(":J"))
-    # it waited at the line for a gap in the 2 x 400 veh/h cross traffic, then went
-    assert entered - applied > 2.0 and r.red_light_runs and r.collisions == []
-    waiting = [s for s in r.trace.status if applied <= s.time_s < entered and s.speed_mps < 0.1]
-    assert len(waiting) * 0.1 > 2.0
+def test_use_flag_false_passes_the_red_but_still_yields_to_dense_cross_traffic(tmp_path):
+    # the same junction with 900 veh/h each way: passing the red, the ego must wait for a gap
+    import shutil
+
+    from flexsim.sim import loop, scenario
+
+    folder = tmp_path / "broken_light"
+    shutil.copytree(scenario.scenarios_dir() / "broken_light", folder)
+    routes = folder / "routes.rou.xml"
+    routes.write_text(routes.read_text().replace('vehsPerHour="250"', 'vehsPerHour="900"'))
+    sc = scenario.load(folder)
+    r = loop.run(sc, sc.case("native"), params={"use_flag": False}, validator=None)
+    stopped_at_line = [s for s in r.trace.status
+                       if s.speed_mps < 0.1 and s.traffic_light is not None and s.traffic_light.distance_m < 2.0]
+    assert len(stopped_at_line) * 0.1 > 2.0, "never waited for the cross traffic"
+    assert r.red_light_runs and r.collisions == []
+    assert metrics.measure(r, "reached_edge", {"edge": "JE"}).value is True
 
 
 @pytest.mark.parametrize("duration", [0.0, 6.0])

@@ -184,11 +184,15 @@ def reached_lane_after_s(result, lane: str, param: str | None = None) -> Measure
 
 
 @metric
-def lane_fraction(result, lane: str, param: str | None = None) -> Measure:
-    """Share of the time in ``lane``, from first reaching it until the override of ``param`` ends."""
+def lane_fraction(result, lane: str, param: str | None = None, after_s: float | None = None,
+                  until_s: float | None = None, strict: bool = False) -> Measure:
+    """Share of the time in ``lane``, from first reaching it until the override of ``param`` ends
+    (or within ``after_s`` .. ``until_s``); ``strict``: of the whole window, reached or not."""
     start, end = _window(result, param)
+    start = start if after_s is None else max(start, after_s)
+    end = end if until_s is None else min(end, until_s)
     inside = total = 0
-    reached = False
+    reached = strict
     for t, s, ln, _p in _steps(result):
         if not start <= t <= end or ln.startswith(":"):
             continue

@@ -9,6 +9,6 @@
     <route id="south_north" edges="SJ JN"/>
     <vehicle id="ego" type="ego_type" route="ego_route" depart="0" departSpeed="0" departPos="0"/>
     <!-- Cross traffic with gaps the ego has to wait for once it may pass the red. -->
-    <flow id="cross_ns" type="car" route="north_south" begin="0" end="3600" vehsPerHour="400" departSpeed="max"/>
-    <flow id="cross_sn" type="car" route="south_north" begin="0" end="3600" vehsPerHour="400" departSpeed="max"/>
+    <flow id="cross_ns" type="car" route="north_south" begin="0" end="3600" vehsPerHour="250" departSpeed="max"/>
+    <flow id="cross_sn" type="car" route="south_north" begin="0" end="3600" vehsPerHour="250" departSpeed="max"/>
 </routes>

@@ -1,7 +1,7 @@
 name: broken_light
 description: >
   A signalised junction whose light is stuck red for the ego's approach (green for the cross
-  streams, 400 veh/h each way). The native ADS waits at the stop line for ever; told to ignore
+  streams, 250 veh/h each way). The native ADS waits at the stop line for ever; told to ignore
   the light, it crosses on red while still yielding to the cross traffic.
 network:
   sources: [net.nod.xml, net.edg.xml, net.con.xml, net.tll.xml]
@@ -36,3 +36,16 @@ cases:
       - {metric: event_time_s, args: {kind: applied, param: use_flag}, min: 31, max: 35, why: once stopped at the red}
       - {metric: reached_edge, args: {edge: JE}, equals: true}
       - {metric: collisions, max: 0}
+# What a rule-base sweep (sweeps/*.yaml) may vary in this scenario, besides the built-in at_s,
+# value and seed (flexsim/sweep/spec.py).
+sweep:
+  knobs:
+    cross_vph:
+      route: {element: flow, id: [cross_ns, cross_sn], attr: vehsPerHour}
+      unit: veh/h
+      min: 0
+      max: 3600
+      description: cross traffic, each way
+    max_vel:
+      param: max_vel
+      description: the ego's speed cap from the start (its approach speed, up to the 13.89 m/s limit)
