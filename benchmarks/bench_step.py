@@ -41,7 +41,7 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=3)
     args = ap.parse_args(argv)
-    table = Table(title="flexsim step cost (median of %d runs)" % args.repeat)
+    table = Table(title=f"flexsim step cost (median of {args.repeat} runs)")
     for col in ("scenario/case", "steps", "bare us/step", "loop us/step", "loop+rrd us/step", "loop / bare", "loop+rrd / bare"):
         table.add_column(col, justify="right")
     rb = rules.load()

@@ -31,6 +31,11 @@ class Speech:
             self._translator = self._factory()
         return self._translator
 
+    def load(self) -> Speech:
+        """Build the translator now (its index load is start-up work, not a sentence's latency)."""
+        _ = self.translator
+        return self
+
     def translate(self, sub: Submission, status: object = None) -> Submission:
         """The submission of a sentence said now, with its program (empty: nothing to do)."""
         t = self.translator

@@ -42,10 +42,9 @@ def test_a_run_that_fails_half_way_restores_every_parameter(scenarios):
 
 def test_only_one_libsumo_simulation_per_process(scenarios):
     sc = scenarios["cone"]
-    with session.Session(sc.net(), sc.routes, seed=1):
-        with pytest.raises(RuntimeError, match="already running"):
-            with session.Session(sc.net(), sc.routes, seed=1):
-                pass
+    first, second = session.Session(sc.net(), sc.routes, seed=1), session.Session(sc.net(), sc.routes, seed=1)
+    with first, pytest.raises(RuntimeError, match="already running"), second:
+        pass
 
 
 def test_network_is_cached_and_rebuilt_when_a_source_changes(tmp_path, monkeypatch):

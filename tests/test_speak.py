@@ -10,7 +10,7 @@ import yaml
 
 from flexsim.cli import main
 from flexsim.instruct import said
-from flexsim.sim import metrics, scenario
+from flexsim.sim import scenario
 
 
 def test_say_changes_the_run_and_the_events_tell_the_story(tmp_path, capsys):
@@ -53,10 +53,11 @@ def test_a_manifest_case_may_say_its_instruction(tmp_path):
     manifest.write_text(yaml.safe_dump(data, sort_keys=False))
     sc = scenario.load(folder)
     assert sc.case("said_ignore").spoken[0].text == "Do not follow the traffic light."
-    from flexsim.sim.commands import execute
     import argparse
 
-    result, checks = execute(sc, sc.case("said_ignore"), argparse.Namespace(), [])
+    from flexsim.sim.commands import execute
+
+    _, checks = execute(sc, sc.case("said_ignore"), argparse.Namespace(), [])
     assert checks and all(c.passed for c in checks), checks
 
 

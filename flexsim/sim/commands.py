@@ -15,7 +15,8 @@ from flexsim import autoir, catalog
 from flexsim.errors import UserError
 from flexsim.instruct import Speech, default_speech, said, said_all
 from flexsim.sim import metrics, scenario, summary
-from flexsim.sim.loop import RunResult, run as run_case
+from flexsim.sim.loop import RunResult
+from flexsim.sim.loop import run as run_case
 from flexsim.sim.scenario import Case, Scenario, Submission
 
 console = Console()

@@ -99,7 +99,7 @@ def drive(args: argparse.Namespace, stdin: TextIO | None = None) -> int:
     console = Console(highlight=False)
     stdin = stdin or sys.stdin
     speech = speech_from(args)
-    speech.translator  # load before the clock starts
+    speech.load()  # before the clock starts
     if stdin.isatty():
         console.print(f"[bold]flexsim drive[/] {sc.name}/{case.name} at {args.speed:g}x. Type what you would say to the "
                       "car and press Enter (@SECONDS TEXT to say it later, Ctrl-D to stop typing, Ctrl-C to stop).")

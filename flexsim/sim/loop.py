@@ -31,9 +31,9 @@ from flexsim.sim import perception
 from flexsim.sim.actuate import actuate, hand_over_pedestrians
 from flexsim.sim.planner import Command, Memory, plan
 from flexsim.sim.scenario import Case, Scenario, Submission
-from flexsim.sim.session import STEP_S, Session
+from flexsim.sim.session import Session
 from flexsim.sim.trace import Trace
-from flexsim.status import VehicleStatus
+from flexsim.status import LightState, TrafficLight, VehicleStatus
 
 
 class Termination(str, Enum):
@@ -128,7 +128,7 @@ def run(
             from flexsim.instruct import default_speech
 
             speech = default_speech()
-        speech.translator  # load the translator (its index) before the clock starts
+        speech.load()  # the translator's index, before the clock starts
     t0 = time.perf_counter()  # reset below once SUMO is up: wall_s is the step loop alone
     try:
         with Session(net, scenario.routes, seed=seed, extra=extra) as traci:
@@ -148,7 +148,7 @@ def run(
             prev: Command | None = None
             mem = Memory()
             stopped_since: float | None = None
-            last_light: tuple[str, int, str, float] | None = None
+            last_light: tuple[str, TrafficLight] | None = None  # edge it was seen from, the light
             last_edge = ""
             end_time = duration
             t0 = time.perf_counter()
@@ -213,14 +213,12 @@ def run(
                 # 6. actuate, step
                 actuate(traci, ego, cmd, prev, percept)
                 prev = cmd
-                # red-light runs: SUMO does not report them; read the link state as the ego
-                # enters the junction (../shared/notes/sumo.md)
-                tls = status.traffic_light
-                if tls is not None and percept.edge and not percept.edge.startswith(":"):
-                    last_light = (percept.edge, 0, tls.state.value, tls.distance_m)
-                if percept.edge.startswith(":") and not last_edge.startswith(":") and last_light:
-                    if last_light[0] == last_edge and last_light[2] == "red" and last_light[3] < 15:
-                        result.red_light_runs.append({"time_s": now, "from_edge": last_edge})
+                # red-light runs: SUMO does not report them; read the light as the ego enters
+                # the junction (../shared/notes/sumo.md)
+                if status.traffic_light is not None and not percept.edge.startswith(":"):
+                    last_light = (percept.edge, status.traffic_light)
+                if _ran_red(last_light, last_edge, percept.edge):
+                    result.red_light_runs.append({"time_s": now, "from_edge": last_edge})
                 last_edge = percept.edge
                 # 7. record (before stepping: the row shows what the planner saw and did)
                 trace.time_s.append(now)
@@ -251,7 +249,7 @@ def run(
                 if result.teleports:
                     result.termination = Termination.TELEPORTED
                     break
-    except Exception as exc:  # a bug or a SUMO failure: keep the reason, restore, report
+    except Exception as exc:  # noqa: BLE001 - any failure: keep the reason, restore, report
         result.termination = Termination.ERROR
         result.error = f"{type(exc).__name__}: {exc}"
         result.events.append(Event(now, "restored", None, "run failed: " + result.error,
@@ -271,6 +269,14 @@ def run(
         result.events = sorted([*trace.events, *result.events], key=lambda e: e.time_s)
         trace.events = list(result.events)
     return result
+
+
+def _ran_red(last_light: tuple[str, TrafficLight] | None, last_edge: str, edge: str) -> bool:
+    """Entering a junction from the edge where the light ahead, close by, showed red."""
+    if last_light is None or not edge.startswith(":") or last_edge.startswith(":"):
+        return False
+    seen_from, light = last_light
+    return seen_from == last_edge and light.state is LightState.RED and light.distance_m < 15.0
 
 
 def _translated(now: float, sub: Submission) -> Event:

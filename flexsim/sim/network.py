@@ -70,7 +70,7 @@ def build(sources: Sequence[Path], options: Sequence[str] = (), name: str = "net
     os.close(fd)
     env = {**os.environ, "SUMO_HOME": str(sumo_home())}
     cmd = [str(sumo_home() / "bin" / "netconvert"), *args, *BASE_OPTIONS, *options, "-o", tmp]
-    proc = subprocess.run(cmd, capture_output=True, text=True, env=env)
+    proc = subprocess.run(cmd, capture_output=True, text=True, env=env, check=False)
     if proc.returncode != 0:
         Path(tmp).unlink(missing_ok=True)
         raise UserError(f"netconvert failed for {name}:\n{proc.stderr.strip()}")
