@@ -85,3 +85,16 @@ def test_drive_paces_against_the_wall_clock(capsys):
     t0 = time.monotonic()
     assert drive.drive(args, stdin=io.StringIO("")) == 0
     assert time.monotonic() - t0 >= 20 / 20 * 0.9  # 20 simulated seconds at 20x: about a second
+
+
+def test_drive_as_a_process_reading_its_real_standard_input():
+    import subprocess
+    import sys
+
+    proc = subprocess.run(
+        [sys.executable, "-m", "flexsim.cli", "drive", "cone", "--speed", "0", "--duration", "60"],
+        input="@37 Use the opposite lane to get around the cone.\n", capture_output=True, text=True, timeout=120,
+    )
+    assert proc.returncode == 0, proc.stderr
+    assert "translated" in proc.stdout and "use_opposite_lane" in proc.stdout
+    assert "Traceback" not in proc.stderr
