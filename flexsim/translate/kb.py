@@ -95,6 +95,7 @@ class Family:
     entries: tuple[Entry, ...]
     unsupported: str | None = None
     base: str | None = None  # the entry a bare mention means when no entry cue speaks (before negation)
+    ignore: tuple[Cue, ...] = ()  # spans that look like this family but are not ("a slow truck ahead")
 
 
 @dataclass(frozen=True)
@@ -199,7 +200,7 @@ def _load_family(path: Path) -> list[Family]:
     base = data.get("base")
     if base is not None and base not in {e.id for e in entries}:
         raise KBError(f"{path}: base {base!r} is not one of its entries ({', '.join(e.id for e in entries)})")
-    return [Family(name, topic, entries, base=base)]
+    return [Family(name, topic, entries, base=base, ignore=_cues(data.get("ignore"), 0.0, f"{path} ignore"))]
 
 
 def _entry(raw: Any, family: str, where: str) -> Entry:

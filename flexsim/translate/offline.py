@@ -46,6 +46,10 @@ _DESCRIPTIVE = re.compile(
     r"(that|this|the|these|those) \w+( \w+)? (is|are|was|were|has|have|keeps?|seems?|looks?)|there'?s|there (is|are)|"
     r"people|someone|somebody|i think|my|he|she|they|because|since|as)\b")
 _CONDITION = re.compile(r"^(when|whenever|while|if|once|as soon as|each time|every time|in case)\b")
+# "how fast can a cheetah run?" asks; "why are you so close to him?" complains, "how about slowing down?" asks for
+_WH_QUESTION = re.compile(r"^(what|what's|whats|when|where|who|whom|which|how(?! about)|why(?! not| don't| dont))\b")
+_WH_AUX = re.compile(r"^(what|when|where|who|which|how|why)('s)?\s+(is|are|was|were|do|does|did|can|could|will|would|much|many|fast|far|long|tall|old|big|high)\b")
+_COMPLAINT = re.compile(r"\b(so|too) (fast|quick\w*|slow\w*|close|near|hard|abrupt\w*|late|early|long|far|aggressive\w*)\b|\bwhy (are|is|do|does) (you|we|it)\b")
 _QUESTION = re.compile(r"^(what|when|where|who|whom|why|how|which|is|are|does|do|did|was|were|has|have)\b")
 _BY = re.compile(r"\b(by|another|an extra|extra)\s*$")
 _AFTER_BY = re.compile(r"^\s*(more|less|faster|slower|quicker|extra|further|closer|longer|shorter|up|down|lower|higher)\b")
@@ -92,7 +96,8 @@ class OfflineTranslator:
         rhits = hits if self.relevance is self.retriever else self.relevance.search(vec, TOP_K)
         t2 = time.perf_counter()
         clauses = self._clauses(body)
-        relevant, rel_why = self._relevant(clauses, rhits, self.relevance.chatter_score(vec))
+        question = bool(_WH_QUESTION.match(norm) and (raw.endswith("?") or _WH_AUX.match(norm)))
+        relevant, rel_why = self._relevant(clauses, rhits, self.relevance.chatter_score(vec), question)
         t3 = time.perf_counter()
         why = [f"normalised: {query!r}" + (f"; timer {timer.seconds:g} s from the text" if timer else "")]
         why += [f"retrieved: {h.doc_id} (score {h.score:.3f})" for h in hits[:3]]
@@ -124,9 +129,12 @@ class OfflineTranslator:
 
     # --- relevance -----------------------------------------------------------------------------
 
-    def _relevant(self, clauses: list[_Clause], hits: list[Hit], chat: float) -> tuple[bool, str]:
+    def _relevant(self, clauses: list[_Clause], hits: list[Hit], chat: float, question: bool) -> tuple[bool, str]:
         cue = max((c.score for c in clauses if c.family), default=0.0)
         margin = (hits[0].score if hits else 0.0) - chat
+        first = clauses[0].text.strip() if clauses else ""
+        if question and not _COMPLAINT.search(first):
+            return False, f"a question, not an instruction (margin {margin:+.3f})"
         if cue >= 2.0:
             return True, f"relevant: driving cue {', '.join(m for c in clauses for m in c.matched)!r} (margin {margin:+.3f})"
         question = any(_QUESTION.match(c.text.strip()) for c in clauses[:1])
@@ -162,8 +170,12 @@ class OfflineTranslator:
             if self._cabin(c.text):
                 continue  # "turn the music down": about the cabin, not the driving
             c.family, c.score, c.matched = self._family_of(c.text)
-        asking = [c for c in pieces if c.family and not _DESCRIPTIVE.match(c.text.strip())]
-        keep = [c for c in asking if c.score >= 2.0] or asking
+        # clauses that ask with a real topic cue make the actions; failing those, clauses that
+        # describe with one ("that light is stuck"), then weak cues
+        tiers = [[c for c in pieces if c.family and c.score >= 2.0 and not _DESCRIPTIVE.match(c.text.strip())],
+                 [c for c in pieces if c.family and c.score >= 2.0],
+                 [c for c in pieces if c.family and not _DESCRIPTIVE.match(c.text.strip())]]
+        keep = next((t for t in tiers if t), [])
         if keep:
             for c in pieces:
                 if c.family and c not in keep:
@@ -184,9 +196,10 @@ class OfflineTranslator:
     def _family_of(self, text: str) -> tuple[str | None, float, tuple[str, ...]]:
         matches = []  # (start, end, weight, family, cue text)
         for fam in self.rkb.families:
+            masked = [(m.start(), m.end()) for cue in fam.ignore for m in cue.pattern.finditer(text)]
             for cue in fam.topic:
                 for m in cue.pattern.finditer(text):
-                    if m.end() > m.start():
+                    if m.end() > m.start() and not any(s <= m.start() < e for s, e in masked):
                         matches.append((m.start(), m.end(), cue.weight, fam.name, m.group(0)))
         chosen = _non_overlapping(matches)
         score: dict[str, float] = defaultdict(float)
@@ -275,7 +288,8 @@ class OfflineTranslator:
         neg = [n for n in V.negations(text)
                if not any(s <= n[0] < e_ for s, e_, _ in own)
                and (not own or any(n[0] < s and " , " not in text[n[1]:s] for s, _, _ in own))]
-        immune = any(t.startswith(("too ", "so ")) for _, _, t in spans.get(entry.id, []))
+        # "don't wait so long", "don't sit there for ages": the complaint already says the direction
+        immune = any(t.startswith(("too ", "so ", "way too ", "for ages", "forever")) for _, _, t in own)
         if neg and entry.opposite and not immune:
             entry = self.kb.entries[entry.opposite]
             how += f", negated ({text[neg[0][0]:neg[0][1]]!r}) -> {entry.id}"

@@ -26,6 +26,7 @@ entries:
       - Pick up speed smoothly, not so abruptly.
       - Ease into the throttle when we start moving.
     cues:
+      - '(acceleration|accelerating|take-?offs?|starts|launch\w*) (\w+ ){0,3}(harsh|abrupt|hard|sudden|jerky|rough|violent|aggressive)\w*'
       - '(too|so) (hard|abrupt\w*|quick\w*|fast|aggressive\w*|sudden\w*)'
       - 'gentl'
       - 'smooth'

@@ -1,11 +1,11 @@
 # One lane change: planning / behavior_path_planner / lane_change.request (enum NONE, LEFT, RIGHT).
 param: lane_change.request
 topic:
-  - (change|switch|swap)\w* (\w+ ){0,2}lanes?
+  - (chang|switch|swap)\w* (\w+ ){0,2}lanes?
   - lane change
   - move (over|across)
-  - (move|shift|merge|get|pull|go|cut|slide|hop|switch|change|swap)\w* (\w+ )?(into|to|over to|onto|in) (the |a )?(?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)(\w+ )?lane
-  - (move|shift|merge|pull|go|get|slide|hop)\w* (over )?(one|a|1) lane
+  - (mov|shift|merg|get|pull|go|cut|slid|hop|switch|chang|swap)\w* (\w+ )?(into|to|over to|onto|in) (the |a )?(?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)(\w+ )?lane
+  - (mov|shift|merg|pull|go|get|slid|hop)\w* (over )?(one|a|1) lane
   - merge\w* (left|right|to the (left|right)|over)
   - shift (over )?(left|right|to the)
   - (one|1) lane (to the )?(left|right)

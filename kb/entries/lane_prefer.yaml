@@ -2,17 +2,17 @@
 # Right-hand traffic words: the fast/passing lane is the left one, the slow lane the right one.
 param: lane_prefer
 topic:
-  - (stay|keep|remain|stick|drive|cruise|travel|hold|continue)\w* (\w+ )?(in|to|on|with|within)( the| this| that| your| our| my| a)? (?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)(\w+ )?(\w+ )?lane
+  - (stay|keep|remain|stick|driv|cruis|travel|hold|continu)\w* (\w+ )?(in|to|on|with|within)( the| this| that| your| our| my| a)? (?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)(\w+ )?(\w+ )?lane
   - keep (to the )?(left|right)\b
   - (keep|hold|stay in|maintain|stick with)\w* (your|this|our|the current|my|the same|current) lane
   - (left|right)most
   - far (left|right) lane
   - (fast|slow|passing|outer|inner|inside|outside|overtaking) lane
-  - (use|prefer|take|choose|pick)\w* (the |a )?(?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)(\w+ )?lane
+  - (us(?:e|ing)|prefer|tak|choos|pick)\w* (the |a )?(?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)(\w+ )?lane
   - weav\w*
   - lane changes
   - (any|whichever|which ever|whatever) lane
-  - (change|switch)\w* lanes? (as|when|whenever|if) (you|it)
+  - (chang|switch)\w* lanes? (as|when|whenever|if) (you|it)
 hints:
   - lanes?
 entries:

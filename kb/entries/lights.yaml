@@ -32,6 +32,10 @@ entries:
       - Pay no attention to the stoplight, it has been red for ages.
     cues:
       - 'ignor'
+      - 'glitch\w*'
+      - '(don''t|do not|no need to|never) (bother )?(wait|stop)\w* (for|at) (it|them|the)'
+      - 'gone out'
+      - 'carry on'
       - 'disregard'
       - 'broken'
       - 'stuck'

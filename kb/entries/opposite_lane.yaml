@@ -9,9 +9,9 @@ topic:
   - other side of the road
   - (cent(er|re)|middle|dividing|double|yellow|solid) ?(line|lines)
 context:
-  - (go|drive|get|steer|swing|pull|move|going|driving|getting|steering)\w* (a)?round (it|the|that|this|them|those)
+  - (go|driv|get|steer|swing|pull|mov|going|driving|getting|steering)\w* (a)?round (it|the|that|this|them|those)
   - bypass\w*
-  - (pass|overtake|overtaking|passing) (the |that |this )?(parked|stopped|broken|stalled|stationary|blocking|delivery|double|obstacle)
+  - (pass|overtak|overtaking|passing) (the |that |this )?(parked|stopped|broken|stalled|stationary|blocking|delivery|double|obstacle)
 hints:
   - (parked|stopped|broken[- ]down|stalled|stationary|blocking) (car|truck|van|bus|vehicle|lorry)
   - (cones?|obstacles?|roadworks?|road works|construction|debris|blockage)

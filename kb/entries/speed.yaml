@@ -22,7 +22,13 @@ topic:
   - (no|not) quicker
   - (calm|relax)\w* down
   - take it easy
-  - gas
+  - (easy|easier|gentle|light|go easy) on the (gas|accelerator|throttle|pedal|speed)
+  - (step on|hit) the gas
+  - \b(max|maximum|top speed|top)\s*(speed\s*)?(of\s*)?\d+
+  - pick (it|the pace|things) up
+  - (not|no) (racing|a race|rush|hurry)
+ignore:  # a slow vehicle ahead is a description, not a request about our speed
+  - (slow|slower|slow-moving|fast|speeding) (car|cars|truck|tractor|bus|van|vehicle|driver|lorry|cyclist|traffic|lane)
 hints:
   - quick(ly)?
   - limit
@@ -52,6 +58,11 @@ entries:
       - '(over|above|beyond|exceed\w*|more than|faster than|quicker than)'
       - 'no need to (rush|hurry)'
       - 'careful'
+      - '(easy|easier|gentle|light|go easy) on the (gas|accelerator|throttle|pedal|speed)'
+      - '(not|no) (racing|a race)'
+      - '(we''re|we are|i''m|i am) not in a (hurry|rush)'
+      - 'no (rush|hurry)'
+      - 'max(imum)?'
       - 'gentle'
       - 'down'
     value: {direction: down, vague: 8.33}
@@ -85,7 +96,8 @@ entries:
       - 'more speed'
       - 'up to'
       - 'late'
-      - 'gas'
+      - '(step on|hit) the gas'
+      - 'pick (it|the pace|things) up'
       - 'get going'
       - 'move it'
     value: {direction: up, vague: 16.67}

@@ -88,6 +88,7 @@ entries:
       - '(take|use|avoid|get on|get off)\w* (the |a )?(high ?way|freeway|motorway|interstate|toll\w*|bridge|tunnel|ring road|bypass road|back roads?|scenic|main road|side streets?)\b'
       - '(take|bring|drive|get)\w* (me|us) (to|home|back)\b'
       - '(navigate|head|go|drive)\w* (to|towards) (the )?(airport|station|hotel|home|office|mall|hospital|downtown|city|centre|center|destination|beach|school|work)\b'
+      - '(a |the )?(faster|quicker|shorter|better|different|another|alternative|fastest|quickest|shortest|best) (way|route|road)\b'
       - 'another way'
       - 'different way'
       - 'shortest way'
