@@ -45,3 +45,19 @@ cases:
       - {metric: event_time_s, args: {kind: applied, param: use_opposite_lane}, min: 25, max: 32, why: once slow and near the cone}
       - {metric: passed_obstacle, equals: true}
       - {metric: collisions, max: 0}
+# What a rule-base sweep (sweeps/*.yaml) may vary in this scenario, besides the built-in at_s,
+# value and seed (flexsim/sweep/spec.py).
+sweep:
+  knobs:
+    oncoming_vph:
+      route: {element: flow, id: oncoming, attr: vehsPerHour}
+      unit: veh/h
+      min: 0
+      max: 3600
+      description: oncoming traffic on the lane the bypass uses
+    max_vel:
+      param: max_vel
+      description: the ego's speed cap from the start (its cruise speed, up to the 13.89 m/s limit)
+    stop_duration:
+      param: stop_duration
+      description: how long the ego waits behind the cone before a bypass

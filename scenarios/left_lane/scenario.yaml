@@ -54,3 +54,22 @@ cases:
       - {metric: event_count, args: {kind: applied, param: lane_prefer}, equals: 0}
       - {metric: event_time_s, args: {kind: expired, param: lane_prefer}, approx: 50, tol: 0.2, why: the 10 s window ends}
       - {metric: collisions, max: 0}
+# What a rule-base sweep (sweeps/*.yaml) may vary in this scenario, besides the built-in at_s,
+# value and seed (flexsim/sweep/spec.py).
+sweep:
+  knobs:
+    car_vph:
+      route: {element: flow, id: car_flow, attr: vehsPerHour}
+      unit: veh/h
+      min: 0
+      max: 3600
+      description: faster traffic (22 m/s cars) joining behind the ego
+    slow_vph:
+      route: {element: flow, id: slow_flow, attr: vehsPerHour}
+      unit: veh/h
+      min: 0
+      max: 3600
+      description: slow traffic (9 m/s) on every lane
+    max_vel:
+      param: max_vel
+      description: the ego's speed cap from the start (its cruise speed; the limit is 27.78 m/s)

@@ -33,3 +33,22 @@ cases:
       - {metric: event_time_s, args: {kind: expired, param: stop_margin}, approx: 20, tol: 0.2}
       - {metric: stop_gap_m, args: {to: pedestrian}, approx: 1.0, tol: 0.3, why: the default margin still holds}
       - {metric: collisions, max: 0}
+# What a rule-base sweep (sweeps/*.yaml) may vary in this scenario, besides the built-in at_s,
+# value and seed (flexsim/sweep/spec.py).
+sweep:
+  knobs:
+    ped_depart_s:
+      route: {element: person, id: ped, attr: depart}
+      unit: s
+      min: 0
+      max: 60
+      description: when the pedestrian sets off towards the crossing
+    westbound_vph:
+      route: {element: flow, id: westbound, attr: vehsPerHour}
+      unit: veh/h
+      min: 0
+      max: 3600
+      description: traffic the other way
+    max_vel:
+      param: max_vel
+      description: the ego's speed cap from the start (up to the 8.33 m/s limit)

@@ -1,0 +1,172 @@
+"""Running a sweep's points: a local process pool or Ray, with results kept as they arrive.
+
+libsumo is one simulation per process, so parallel points are parallel processes: a pool of
+``spawn``-ed workers (a clean interpreter each, no inherited simulator or threads), or Ray tasks,
+each in a Ray worker process that runs one task at a time. Every finished point is appended to
+``points.jsonl`` in the output folder at once (one JSON line, flushed), so an interrupted sweep
+loses at most the points that were running; ``resume`` reads the file back and runs only the
+points it lacks. A file written by a different sweep definition is refused rather than mixed in.
+"""
+
+from __future__ import annotations
+
+import json
+import multiprocessing
+import os
+import time
+from collections.abc import Callable, Iterable
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from flexsim.errors import UserError
+from flexsim.sweep.point import run_point
+from flexsim.sweep.spec import Sweep
+
+EXECUTORS = ("local", "ray")
+POINTS_FILE = "points.jsonl"
+
+Progress = Callable[[int, int, dict[str, Any]], None]  # (done, total, row)
+
+
+@dataclass
+class Execution:
+    rows: list[dict[str, Any]]  # every point's row, in grid order (those run and those resumed)
+    ran: int  # points run by this call
+    resumed: int  # points read back from an earlier, interrupted run
+    wall_s: float
+    complete: bool  # every grid point has a row
+
+
+def _read_points(path: Path, sweep: Sweep) -> dict[int, dict[str, Any]]:
+    rows: dict[int, dict[str, Any]] = {}
+    with path.open(encoding="utf-8") as f:
+        lines = f.read().splitlines()
+    if not lines:
+        return rows
+    try:
+        header = json.loads(lines[0])
+    except json.JSONDecodeError:
+        header = {}
+    if header.get("fingerprint") != sweep.fingerprint():
+        raise UserError(
+            f"{path}: written by another sweep definition (fingerprint {header.get('fingerprint')!r}, "
+            f"this sweep {sweep.fingerprint()!r}); run without --resume to start afresh, or use another --out")
+    for line in lines[1:]:
+        try:
+            row = json.loads(line)
+        except json.JSONDecodeError:  # the last line of a run killed while writing it
+            continue
+        rows[int(row["index"])] = row
+    return rows
+
+
+def _local(sweep: Sweep, todo: list[tuple[int, dict]], workers: int, root: str | None) -> Iterable[dict]:
+    ctx = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
+        # keep a bounded number of points in flight so that stopping early wastes little
+        queue = list(todo)
+        running = set()
+        try:
+            while queue or running:
+                while queue and len(running) < 2 * workers:
+                    i, p = queue.pop(0)
+                    running.add(pool.submit(run_point, sweep, i, p, root))
+                done, running = wait(running, return_when=FIRST_COMPLETED)
+                for f in done:
+                    yield f.result()
+        finally:
+            for f in running:
+                f.cancel()
+
+
+def _ray(sweep: Sweep, todo: list[tuple[int, dict]], workers: int, root: str | None,
+         address: str | None) -> Iterable[dict]:
+    try:
+        import ray
+    except ImportError:
+        raise UserError("--executor ray needs Ray: pip install 'flexsim[ray]' (or pip install ray)") from None
+    started = False
+    if not ray.is_initialized():
+        kwargs: dict[str, Any] = {"ignore_reinit_error": True, "log_to_driver": False}
+        if address:
+            kwargs["address"] = address
+        else:
+            kwargs.update(num_cpus=workers, include_dashboard=False)
+        # the workers import flexsim from this checkout (a cluster needs flexsim installed on
+        # every node, and the scenario files at the same path or on a shared file system)
+        src = str(Path(__file__).resolve().parents[2])
+        kwargs["runtime_env"] = {"env_vars": {"PYTHONPATH": os.pathsep.join(
+            [src, *([os.environ["PYTHONPATH"]] if os.environ.get("PYTHONPATH") else [])])}}
+        try:
+            ray.init(**kwargs)
+        except Exception as exc:  # noqa: BLE001 (a wrong address: the user's input)
+            raise UserError(f"--ray-address {address!r}: cannot connect to Ray: {exc}") from None
+        started = True
+    remote = ray.remote(num_cpus=1, max_retries=1)(run_point)
+    sweep_ref = ray.put(sweep)
+    queue = list(todo)
+    running: list[Any] = []
+    limit = max(2 * workers, 4)
+    try:
+        while queue or running:
+            while queue and len(running) < limit:
+                i, p = queue.pop(0)
+                running.append(remote.remote(sweep_ref, i, p, root))
+            done, running = ray.wait(running, num_returns=1)
+            for ref in done:
+                yield ray.get(ref)
+    finally:
+        for ref in running:
+            ray.cancel(ref)
+        if started:
+            ray.shutdown()
+
+
+def execute(sweep: Sweep, out: Path, *, workers: int = 1, executor: str = "local", ray_address: str | None = None,
+            resume: bool = False, max_points: int | None = None, progress: Progress | None = None,
+            scenarios_root: Path | None = None) -> Execution:
+    """Run the sweep's missing points and return every row (grid order)."""
+    if executor not in EXECUTORS:
+        raise UserError(f"executor {executor!r} is not allowed; use one of {', '.join(EXECUTORS)}")
+    if workers < 1:
+        raise UserError(f"--workers {workers}: must be at least 1")
+    from flexsim.sim import scenario as sc
+
+    s = sc.get(sweep.scenario, scenarios_root)  # build the networks once, before the workers race to
+    for v in (None, *s.variants):
+        s.net(v)
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / POINTS_FILE
+    rows: dict[int, dict[str, Any]] = {}
+    if resume and path.exists():
+        rows = _read_points(path, sweep)
+    elif path.exists():
+        path.unlink()
+    resumed = len(rows)
+    points = sweep.points()
+    todo = [(i, p) for i, p in enumerate(points) if i not in rows]
+    if max_points is not None:
+        todo = todo[:max_points]
+    root = str(scenarios_root) if scenarios_root else None
+    t0 = time.perf_counter()
+    ran = 0
+    new_file = not path.exists()
+    with path.open("a", encoding="utf-8") as f:
+        if new_file:
+            f.write(json.dumps({"sweep": sweep.name, "file": str(sweep.path), "fingerprint": sweep.fingerprint(),
+                                "grid": sweep.grid_text()}) + "\n")
+            f.flush()
+        if todo:
+            source = (_local(sweep, todo, workers, root) if executor == "local"
+                      else _ray(sweep, todo, workers, root, ray_address))
+            for row in source:
+                rows[int(row["index"])] = row
+                f.write(json.dumps(row) + "\n")
+                f.flush()
+                ran += 1
+                if progress is not None:
+                    progress(len(rows), len(points), row)
+    ordered = [rows[i] for i in sorted(rows)]
+    return Execution(ordered, ran, resumed, time.perf_counter() - t0, len(rows) == len(points))

@@ -1,0 +1,72 @@
+"""Plots of a sweep's outcomes and its derived safe region (matplotlib, headless Agg backend)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+COLOURS = {"safe": "#3a9d5d", "no_goal": "#a8d5b5", "unsafe": "#d1453b", "error": "#555555", "missing": "#ffffff"}
+LABELS = {"safe": "safe", "no_goal": "safe, goal missed", "unsafe": "unsafe", "error": "error", "missing": "not run"}
+
+
+def plot(sweep, rows: list[dict[str, Any]], region, out: Path, annotate: str | None = None) -> Path:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import ListedColormap
+    from matplotlib.patches import Patch, Rectangle
+
+    classes = list(COLOURS)
+    axes = sweep.axes
+    by_index = {tuple(r["_idx"]): r for r in rows}
+    if len(axes) == 1:
+        nx, ny = len(axes[0].values), 1
+    else:
+        nx, ny = len(axes[0].values), len(axes[1].values)
+    # axes beyond the second are shown at the region's lower corner (or index 0)
+    rest = tuple(region.lo[2:]) if region is not None else (0,) * max(0, len(axes) - 2)
+    grid = [[classes.index("missing")] * nx for _ in range(ny)]
+    text = [[""] * nx for _ in range(ny)]
+    for i in range(nx):
+        for j in range(ny):
+            idx = (i,) if len(axes) == 1 else (i, j, *rest)
+            r = by_index.get(idx)
+            if r is None:
+                continue
+            grid[j][i] = classes.index(r["outcome"])
+            if annotate and r.get(annotate) is not None:
+                v = r[annotate]
+                text[j][i] = f"{v:.1f}" if isinstance(v, float) and v != float("inf") else ("inf" if v == float("inf") else str(v))
+    fig, ax = plt.subplots(figsize=(max(5.0, 0.55 * nx + 2.5), max(2.4, 0.5 * ny + 1.8)))
+    ax.imshow(grid, origin="lower", cmap=ListedColormap([COLOURS[c] for c in classes]), vmin=-0.5,
+              vmax=len(classes) - 0.5, aspect="auto")
+    for i in range(nx):
+        for j in range(ny):
+            if text[j][i]:
+                ax.text(i, j, text[j][i], ha="center", va="center", fontsize=7, color="black")
+    ax.set_xticks(range(nx), [f"{v:g}" for v in axes[0].values], fontsize=8, rotation=45 if nx > 12 else 0)
+    ax.set_xlabel(axes[0].label)
+    if len(axes) > 1:
+        ax.set_yticks(range(ny), [f"{v:g}" for v in axes[1].values], fontsize=8)
+        ax.set_ylabel(axes[1].label)
+    else:
+        ax.set_yticks([])
+    if region is not None:
+        x0, x1 = region.lo[0], region.hi[0]
+        y0, y1 = (region.lo[1], region.hi[1]) if len(axes) > 1 else (0, 0)
+        ax.add_patch(Rectangle((x0 - 0.5, y0 - 0.5), x1 - x0 + 1, y1 - y0 + 1, fill=False, lw=2.5,
+                               edgecolor="black", label="derived safe region"))
+    title = f"{sweep.name}: {sweep.scenario}, " + "; ".join(
+        f"{a['moduleSelect'] if False else a['paramSelect']} = {a['configAction']}" for a in sweep.program)
+    ax.set_title(title + (f"\n(cells: {annotate})" if annotate else ""), fontsize=9)
+    present = sorted({c for row in grid for c in row})
+    handles = [Patch(color=COLOURS[classes[c]], label=LABELS[classes[c]]) for c in present]
+    if region is not None:
+        handles.append(Patch(fill=False, edgecolor="black", lw=2, label="derived safe region"))
+    ax.legend(handles=handles, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    fig.tight_layout()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out
