@@ -305,7 +305,10 @@ class OfflineTranslator:
     def _value(self, entry: Entry, text: str, how: str) -> tuple[dict | None, str]:
         p = entry.param
         assert p is not None
-        if V.RESTORE.search(text) and not ("set" in entry.value and p.kind == "bool" and "cues" in how):
+        restore = V.RESTORE.search(text)
+        if restore and re.search(r"\b(twice|double|triple|half|more than|less than|above|below|\d+ times)\s+(the\s+)?$", text[:restore.start()]):
+            restore = None  # "twice the usual distance" is a change, not a return to the default
+        if restore and not ("set" in entry.value and p.kind == "bool" and "cues" in how):
             return _action(p, p.default), f"restore the default {p.format(p.default)}"
         if "set" in entry.value:
             return _action(p, entry.value["set"]), f"value {p.format(entry.value['set'])} from the entry"

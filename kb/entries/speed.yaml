@@ -16,7 +16,8 @@ topic:
   - floor it
   - put your foot down
   - ease (off|up)
-  - (go|drive|going|driving) (over|above|beyond|under|below|at|more than|less than)
+  - (go|drive|going|driving|do|doing|cruise|cruising|travel\w*) (over |above |beyond |under |below |at |more than |less than )?(about |around |roughly |exactly )?\d+(\.\d+)?\b(?! ?(m\b|meters?|metres?|feet|ft|yards?|seconds?|s\b|secs?|minutes?|mins?|hours?|%|car|times))
+  - (go|drive|going|driving) (over|above|beyond|under|below|more than|less than|faster than|slower than) (the )?(limit|speed)
   - exceed\w*
   - too quick
   - (no|not) quicker
@@ -56,7 +57,8 @@ entries:
       - 'not so fast'
       - '(limit|cap|keep)\w* (the |your |our )?speed'
       - '(over|above|beyond|exceed\w*|more than|faster than|quicker than)'
-      - 'no need to (rush|hurry)'
+      - 'no need to (rush|hurry|speed|go fast|race)'
+      - '(plenty|loads|lots|heaps) of time'
       - 'careful'
       - '(easy|easier|gentle|light|go easy) on the (gas|accelerator|throttle|pedal|speed)'
       - '(not|no) (racing|a race)'

@@ -13,6 +13,8 @@ entries:
       - 'turn (left|right|around|off|into|onto|down|up (the|this|that|at))\b(?! the (music|volume|radio|heat|heating|ac|air|fan|temperature))\w*'
       - '(take|make|hang|do)\w* (a |the )?(next |first |second |third |sharp |quick )?(left|right|u-?turn|exit)\b'
       - 'u-?turn'
+      - '(3|three)[- ]point turn'
+      - 'k-?turn'
       - '(hang|take) a (left|right)'
       - 'at the (next |first |second )?(junction|intersection|corner|crossroads?|roundabout|lights)\b.{0'
       - '15}(left|right|turn)'
