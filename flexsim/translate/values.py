@@ -169,15 +169,7 @@ def find_timer(text: str) -> Timer | None:
     return None
 
 
-# --- sides and negation ----------------------------------------------------------------------
-
-_NOT_A_SIDE = re.compile(r"\b(right (now|away|here|there|after|before|behind|ahead|in front|next|at|on it|then|back)|all right|alright|that's right|right\?|you're right|right,? (thanks|ok))\b")
-
-
-def mask_non_sides(text: str) -> str:
-    """Blank out "right now", "all right" and friends, so that only sides say "right"."""
-    return _NOT_A_SIDE.sub(lambda m: " " * len(m.group(0)), text)
-
+# --- negation and restoration ----------------------------------------------------------------------
 
 NEGATION = re.compile(
     r"\b(don'?t|do not|dont|never|stay off|keep off|stay out of|keep out of|no longer|not|no more|stop (?=\w+ing\b)|quit|avoid|without|no need to|"

@@ -2,7 +2,7 @@
 # Right-hand traffic words: the fast/passing lane is the left one, the slow lane the right one.
 param: lane_prefer
 topic:
-  - (stay|keep|remain|stick|driv|cruis|travel|hold|continu)\w* (\w+ )?(in|to|on|with|within)( the| this| that| your| our| my| a)? (?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)(\w+ )?(\w+ )?lane
+  - (stay|keep|remain|stick|driv|cruis|travel|hold|continu)\w* (\w+ )?(in|to|on|with|within)( the| this| that| your| our| my| a)? (?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)([\w-]+ )?([\w-]+ )?lane
   - keep (to the )?(left|right)\b
   - (keep|hold|stay in|maintain|stick with)\w* (your|this|our|the current|my|the same|current) lane
   - (left|right)most

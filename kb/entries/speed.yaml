@@ -23,6 +23,7 @@ topic:
   - (no|not) quicker
   - (calm|relax)\w* down
   - take it easy
+  - (drive|go|driving|going)\w* (more |a bit more |a little more )?(carefully|cautiously|safely|slowly)
   - (easy|easier|gentle|light|go easy) on the (gas|accelerator|throttle|pedal|speed)
   - (step on|hit) the gas
   - \b(max|maximum|top speed|top)\s*(speed\s*)?(of\s*)?\d+
@@ -60,6 +61,8 @@ entries:
       - 'no need to (rush|hurry|speed|go fast|race)'
       - '(plenty|loads|lots|heaps) of time'
       - 'careful'
+      - 'cautious\w*'
+      - 'safely'
       - '(easy|easier|gentle|light|go easy) on the (gas|accelerator|throttle|pedal|speed)'
       - '(not|no) (racing|a race)'
       - '(we''re|we are|i''m|i am) not in a (hurry|rush)'

@@ -6,6 +6,7 @@ strong:
   - (\d+(\.\d+)?) (seconds?|minutes?|s|secs?) (\w+ ){0,2}(before|until) (you |we )?(go|going|driv|driving|steer|pass|passing|overtak|bypass|pull|mov|try|attempt|head)\w*
   - (go|driv|pass|overtak|steer)\w* (a)?round (\w+ ){0,4}(right away|immediately|at once|straight away|without (waiting|hesitat\w*|delay|stopping))
   - (waiting|hesitat\w*|linger\w*) (so|too) long
+  - (stop|stopped|stay stopped|standing|stand|sit|sitting|wait\w*|idl\w*) (\w+ ){0,2}(so|too) long
 topic:
   - (wait|waiting|pause) (a (bit|little|moment|while|few)|longer|less|shorter|more|so long|too long|forever|any)
   - wait for (\d+|a|the) (seconds?|minutes?|moment|while|bit)

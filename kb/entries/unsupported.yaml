@@ -16,10 +16,9 @@ entries:
       - '(3|three)[- ]point turn'
       - 'k-?turn'
       - '(hang|take) a (left|right)'
-      - 'at the (next |first |second )?(junction|intersection|corner|crossroads?|roundabout|lights)\b.{0'
-      - '15}(left|right|turn)'
+      - 'at the (next |first |second )?(junction|intersection|corner|crossroads?|roundabout|lights)\b.{0,15}(left|right|turn)'
       - 'roundabout'
-      - '\bexit\b'
+      - '(take|use|get off at|leave at|go out at|come off at|turn off at|pull off at)\w* (the |this |that |next |our |an )?(\w+ )?exit\b'
       - 'next (left|right)'
       - '\b(left|right) (here|at|after|onto|into)\b'
       - 'turn (here|there|now)'
@@ -39,6 +38,7 @@ entries:
       - '(come|bring us) to a (full )?stop (here|there)'
       - 'pick (him|her|them|me|us) up, pick up (my|our|the|a) (friend|kids|wife|husband|son|daughter|package|parcel|order|passenger)'
       - 'emergency stop'
+      - '^\s*(stop|halt|pull over)( the car| the vehicle| now| right now| here)?\s*[.!]*\s*$'
       - 'stop now'
   - id: honk
     unsupported: using the horn (no catalog parameter controls it)
@@ -92,6 +92,7 @@ entries:
       - '(navigate|head|go|drive)\w* (to|towards) (the )?(airport|station|hotel|home|office|mall|hospital|downtown|city|centre|center|destination|beach|school|work)\b'
       - '(a |the )?(faster|quicker|shorter|better|different|another|alternative|fastest|quickest|shortest|best) (way|route|road)\b'
       - 'another way'
+      - '(get|take|bring|put)\w* (us|me) (on|onto|off|to) (the )?(high ?way|freeway|motorway|interstate|ring road|expressway)'
       - 'different way'
       - 'shortest way'
       - 'fastest way'
@@ -111,3 +112,15 @@ entries:
       - 'revers\w*'
       - 'back (up|it up)\b'
       - '(drive|go) backwards?'
+  - id: reset_all
+    unsupported: a return of every parameter to its default (each override already ends when its timer expires; name what to restore, e.g. "normal speed again")
+    scenario: The passenger wants everything back to normal without naming a parameter.
+    phrasings:
+      - Put everything back the way it was.
+      - Restore all the settings.
+      - Forget what I told you earlier.
+    topic:
+      - '(go|going|get|getting|switch|switching|come|coming|put|set|turn)\w* (it |everything |all |things )?back to (normal|default|defaults|the defaults|usual|the usual|standard)( settings| behaviou?r| driving| mode)?\s*[.!]*\s*$'
+      - '(reset|revert|restore)\w* (it |everything |all |things |all settings |the settings )?(to )?(normal|default|defaults|the defaults|usual|standard)?( settings| behaviou?r| driving| mode)?\s*[.!]*\s*$'
+      - '(undo|cancel|forget)\w* (that|it|all that|everything|the last (one|instruction)|my last (one|instruction)|what i said)\s*[.!]*\s*$'
+      - '^\s*(back to normal|as you were|as before)\s*[.!]*\s*$'
