@@ -22,8 +22,8 @@ rules:
         is: stopped
         why: only from a standstill at the stop line can the crossing be started in a controlled way (paper)
       speed_mps:
-        max: 0.1
-        why: the paper's "speed = 0", with perception's standstill threshold of 0.1 m/s
+        max: 0.51
+        why: the paper's "speed = 0", with perception's standstill threshold of 0.1 m/s [derived by sweeps/broken_light.yaml, grid at_s {20, 22, 24, 26, 27, 28, 29, 29.5, 30, 30.5, 31, 31.5, 32, 34, 36} s x cross_vph 0..1200 step 200 veh/h (105 points); safe up to 0.51 m/s, the nearest unsafe point at 0.981 m/s (margin 0.471 m/s)]
       stop_reason:
         in: [red_light]
         why: the ego must be held by the light itself; stopped for a pedestrian, an obstacle or a queue, ignoring the light would not help and must not start a crossing

@@ -12,7 +12,7 @@ axes:
     values: [8, 12, 16, 18, 19, 20, 20.5, 21, 21.5, 22, 23, 24]
     condition: pedestrian    # the distance to the pedestrian when the instruction comes
   value:
-    values: [2, 3, 4, 5]     # the new stop_margin (m); a rule governs them all alike
+    values: [2, 3, 4]        # the new stop_margin (m); a rule governs them all alike
 safe: {min_ttc_person_s: null}
 goal: {metric: stop_gap_m, args: {to: pedestrian}, min: 1.5}
 rule: {id: stop_margin.increase.approaching}

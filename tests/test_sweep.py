@@ -114,6 +114,11 @@ def test_classify_against_thresholds():
     assert classify({**ok, "peak_decel_mps2": 3.5}, {**safe, "max_decel_mps2": 4.0})[0] == "safe"
     assert classify({**ok, "goal_reached": False}, safe)[0] == "no_goal"
     assert classify({**ok, "termination": "ERROR", "error": "boom"}, safe)[0] == "error"
+    # with a baseline, only what the instruction makes worse than the ADS on its own counts
+    hard = {**ok, "peak_decel_mps2": 4.5}
+    assert classify({**hard, "base_peak_decel_mps2": 4.5}, safe)[0] == "safe"
+    assert classify({**hard, "base_peak_decel_mps2": 1.0}, safe)[0] == "unsafe"
+    assert classify({**ok, "min_ttc_vehicle_s": 2.0, "base_min_ttc_vehicle_s": None}, safe)[0] == "unsafe"
 
 
 def test_ttc_head_on_and_passing_in_the_next_lane():

@@ -318,61 +318,74 @@ def _bounds(e: Expectation) -> str:
 TTC_HORIZON_S = 10.0  # longer times to collision are no conflict (reported as none)
 
 
-def _disks(x: float, y: float, angle_deg: float, length: float, width: float, front: bool):
+def _disk_layout(length, width, front: bool, n_max: int):
+    """Disk centres along the body (distance behind the reference point) and their radius, for
+    arrays of lengths and widths; every body gets ``n_max`` centres (short ones repeat theirs)."""
     import numpy as np
 
-    n = max(1, math.ceil(length / max(width, 0.1)))
+    n = np.maximum(1, np.ceil(length / np.maximum(width, 0.1))).astype(int)
     seg = length / n
-    r = math.hypot(seg / 2, width / 2)  # covers the corners of each segment
-    hx, hy = math.sin(math.radians(angle_deg)), math.cos(math.radians(angle_deg))
-    back = (np.arange(n) + 0.5) * seg if front else (np.arange(n) + 0.5) * seg - length / 2
-    return np.stack([x - hx * back, y - hy * back], axis=1), r, (hx, hy)
+    r = np.hypot(seg / 2, width / 2)  # covers the corners of each segment
+    k = np.minimum(np.arange(n_max)[None, :], (n - 1)[:, None])  # repeat the last disk
+    back = (k + 0.5) * seg[:, None] - (0.0 if front else length[:, None] / 2)
+    return back, r
 
 
 def ttc_series(result, kind: str, after_s: float = 0.0) -> list[tuple[float, float]]:
     """(time, TTC) per step to the road users of ``kind`` (vehicle or person): the first time
     one would touch the ego at constant velocities, ``math.inf`` when none is on a collision course
     within ``TTC_HORIZON_S``. Static obstacles are left out: a planned stop at one is judged by its
-    gap and deceleration, not by TTC."""
+    gap and deceleration, not by TTC. Vectorised over every (step, road user) pair at once."""
     import numpy as np
 
     t = result.trace
-    out = []
-    for i, actors in enumerate(t.actors):
-        if t.time_s[i] < after_s - 1e-9:
-            continue
+    steps = [i for i, x in enumerate(t.time_s) if x >= after_s - 1e-9]
+    ttc = np.full(len(steps), math.inf)
+    rows = []  # (step slot, x, y, angle, length, width, speed) of each road user of the kind
+    for slot, i in enumerate(steps):
         ex, ey, es = t.ego_x[i], t.ego_y[i], t.ego_speed_mps[i]
-        centres, radii, vels = [], [], []
-        for a in actors:
+        for a in t.actors[i]:
             if a.kind != kind:
                 continue
-            # nothing further than the horizon at both speeds can collide within it
             reach = TTC_HORIZON_S * (es + a.speed_mps) + t.ego_length_m + a.length_m + 2 * (t.ego_width_m + a.width_m)
-            if abs(a.x - ex) > reach or abs(a.y - ey) > reach:
-                continue
-            ac, ar, (ahx, ahy) = _disks(a.x, a.y, a.angle_deg, a.length_m, a.width_m, a.kind != "person")
-            centres.append(ac)
-            radii.append(np.full(len(ac), ar))
-            vels.append(np.tile([ahx * a.speed_mps, ahy * a.speed_mps], (len(ac), 1)))
-        if not centres:
-            out.append((t.time_s[i], math.inf))
-            continue
-        ec, er, (ehx, ehy) = _disks(ex, ey, t.ego_angle_deg[i], t.ego_length_m, t.ego_width_m, True)
-        ac, ar, av = np.concatenate(centres), np.concatenate(radii), np.concatenate(vels)
-        d = ec[:, None, :] - ac[None, :, :]  # ego disk x actor disk
-        w = np.array([ehx * es, ehy * es])[None, None, :] - av[None, :, :]
-        rr = (er + ar)[None, :] ** 2
-        dd = (d * d).sum(axis=2)
-        if (dd <= rr).any():
-            out.append((t.time_s[i], 0.0))
-            continue
-        dw = (d * w).sum(axis=2)
-        ww = np.broadcast_to((w * w).sum(axis=2), dd.shape)
+            if abs(a.x - ex) <= reach and abs(a.y - ey) <= reach:
+                rows.append((slot, a.x, a.y, a.angle_deg, a.length_m, a.width_m, a.speed_mps))
+    if rows:
+        arr = np.array(rows, dtype=float)
+        slot = arr[:, 0].astype(int)
+        step = np.array(steps)[slot]
+        n_max = 6
+        # the other road user's disks
+        ang = np.radians(arr[:, 3])
+        ahx, ahy = np.sin(ang), np.cos(ang)
+        back, ar = _disk_layout(arr[:, 4], arr[:, 5], kind != "person", n_max)
+        acx, acy = arr[:, 1, None] - ahx[:, None] * back, arr[:, 2, None] - ahy[:, None] * back
+        avx, avy = ahx * arr[:, 6], ahy * arr[:, 6]
+        # the ego's disks at the same steps
+        ex, ey = np.array(t.ego_x)[step], np.array(t.ego_y)[step]
+        eang = np.radians(np.array(t.ego_angle_deg)[step])
+        ehx, ehy = np.sin(eang), np.cos(eang)
+        es = np.array(t.ego_speed_mps)[step]
+        eback, er = _disk_layout(np.array([t.ego_length_m]), np.array([t.ego_width_m]), True, n_max)
+        ecx, ecy = ex[:, None] - ehx[:, None] * eback, ey[:, None] - ehy[:, None] * eback
+        # every ego disk against every disk of the other: (pair, ego disk, other disk)
+        dx = ecx[:, :, None] - acx[:, None, :]
+        dy = ecy[:, :, None] - acy[:, None, :]
+        wx = (ehx * es - avx)[:, None, None]
+        wy = (ehy * es - avy)[:, None, None]
+        rr = ((er[0] + ar) ** 2)[:, None, None]
+        dd = dx * dx + dy * dy
+        dw = dx * wx + dy * wy
+        ww = np.broadcast_to(wx * wx + wy * wy, dd.shape)
         disc = dw * dw - ww * (dd - rr)
         ok = (dw < 0) & (disc >= 0) & (ww > 1e-12)
-        best = float(((-dw[ok] - np.sqrt(disc[ok])) / ww[ok]).min()) if ok.any() else math.inf
-        out.append((t.time_s[i], best if best <= TTC_HORIZON_S else math.inf))
-    return out
+        tt = np.full(dd.shape, math.inf)
+        tt[ok] = (-dw[ok] - np.sqrt(disc[ok])) / ww[ok]
+        tt[dd <= rr] = 0.0  # touching already
+        pair = tt.reshape(len(arr), -1).min(axis=1)
+        np.minimum.at(ttc, slot, pair)
+    ttc[ttc > TTC_HORIZON_S] = math.inf
+    return [(t.time_s[i], float(v)) for i, v in zip(steps, ttc, strict=True)]
 
 
 @metric

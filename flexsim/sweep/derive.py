@@ -205,6 +205,9 @@ def bounds(rows: Sequence[dict[str, Any]], region: Region, targets: Sequence[Tar
             notes.append(f"min {bmin:g}: the lowest value tested, nothing unsafe seen below it")
         if want_max and not high_bad:
             notes.append(f"max {bmax:g}: the highest value tested, nothing unsafe seen above it")
+        if not want_min and not want_max:
+            notes.append(f"nothing unsafe on either side of {o_lo:g}..{o_hi:g}: no evidence for a bound, "
+                         "the rule keeps its own")
         out.append(Bound(ax.name, ax.condition, bmin, bmax, (o_lo, o_hi), m_min, m_max, tuple(dict.fromkeys(notes))))
     return out
 

@@ -46,10 +46,13 @@ def plot(sweep, rows: list[dict[str, Any]], region, out: Path, annotate: str | N
             if text[j][i]:
                 ax.text(i, j, text[j][i], ha="center", va="center", fontsize=7, color="black")
     ax.set_xticks(range(nx), [f"{v:g}" for v in axes[0].values], fontsize=8, rotation=45 if nx > 12 else 0)
-    ax.set_xlabel(axes[0].label)
+    def label(a) -> str:
+        return a.label.replace("value", sweep.program[0]["paramSelect"], 1) if a.knob.kind == "value" else a.label
+
+    ax.set_xlabel(label(axes[0]))
     if len(axes) > 1:
         ax.set_yticks(range(ny), [f"{v:g}" for v in axes[1].values], fontsize=8)
-        ax.set_ylabel(axes[1].label)
+        ax.set_ylabel(label(axes[1]))
     else:
         ax.set_yticks([])
     if region is not None:
@@ -57,8 +60,9 @@ def plot(sweep, rows: list[dict[str, Any]], region, out: Path, annotate: str | N
         y0, y1 = (region.lo[1], region.hi[1]) if len(axes) > 1 else (0, 0)
         ax.add_patch(Rectangle((x0 - 0.5, y0 - 0.5), x1 - x0 + 1, y1 - y0 + 1, fill=False, lw=2.5,
                                edgecolor="black", label="derived safe region"))
+    swept = any(a.knob.kind == "value" for a in axes)
     title = f"{sweep.name}: {sweep.scenario}, " + "; ".join(
-        f"{a['moduleSelect'] if False else a['paramSelect']} = {a['configAction']}" for a in sweep.program)
+        f"{a['paramSelect']} = {'(swept)' if swept else a['configAction']}" for a in sweep.program)
     ax.set_title(title + (f"\n(cells: {annotate})" if annotate else ""), fontsize=9)
     present = sorted({c for row in grid for c in row})
     handles = [Patch(color=COLOURS[classes[c]], label=LABELS[classes[c]]) for c in present]

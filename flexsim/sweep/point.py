@@ -20,6 +20,11 @@ from flexsim import autoir
 from flexsim.sweep.spec import CONDITIONS, Sweep
 
 OUTCOMES = ("safe", "unsafe", "no_goal", "error")
+BASELINE_TOL = {"min_ttc_vehicle_s": 0.1, "min_ttc_person_s": 0.1, "peak_decel_mps2": 0.1,
+                "min_gap_pedestrian_m": 0.1, "min_oncoming_gap_m": 0.5}
+SAFETY_KEYS = ("collisions", "min_ttc_vehicle_s", "min_ttc_person_s", "peak_decel_mps2", "red_light_runs",
+               "min_gap_pedestrian_m", "min_oncoming_gap_m")
+_BASELINES: dict[Any, dict[str, Any]] = {}  # per process: the same point without the instruction
 ZERO_REMOVES = ("vehsPerHour", "personsPerHour", "probability", "number")
 _SCENARIOS: dict[tuple[str, str | None], Any] = {}  # per process: (name, root) -> Scenario
 
@@ -99,17 +104,30 @@ def classify(row: dict[str, Any], safe: dict[str, Any]) -> tuple[str, list[str]]
         return "error", [f"run ended with {row['termination']}: {row.get('error') or ''}".rstrip(": ")]
     why = []
 
+    # With a baseline (the same point without the instruction), a threshold counts only where the
+    # instruction made things worse than the ADS on its own: a cut-in that makes the native ADS
+    # brake hard is not the instruction's fault.
+    def base(key: str, default: float) -> float | None:
+        if "base_" + key not in row:
+            return None
+        b = row["base_" + key]
+        return default if b is None else float(b)
+
     def low(key: str, limit_key: str, unit: str) -> None:
         lim = safe.get(limit_key)
         v = row.get(key)
         if lim is not None and v is not None and v < lim - 1e-9:
-            why.append(f"{key} {v:g} {unit} < {lim:g}")
+            b = base(key, math.inf)
+            if b is None or v < b - BASELINE_TOL.get(key, 0.0):
+                why.append(f"{key} {v:g} {unit} < {lim:g}" + ("" if b is None else f" (without the instruction {b:g})"))
 
     def high(key: str, limit_key: str, unit: str) -> None:
         lim = safe.get(limit_key)
         v = row.get(key)
         if lim is not None and v is not None and v > lim + 1e-9:
-            why.append(f"{key} {v:g} {unit} > {lim:g}")
+            b = base(key, 0.0)
+            if b is None or v > b + BASELINE_TOL.get(key, 0.0):
+                why.append(f"{key} {v:g} {unit} > {lim:g}" + ("" if b is None else f" (without the instruction {b:g})"))
 
     high("collisions", "max_collisions", "")
     low("min_ttc_vehicle_s", "min_ttc_vehicle_s", "s")
@@ -138,6 +156,27 @@ def _goal(result, goal, at_s: float) -> dict[str, Any]:
         ok = v is not None and (goal.min is None or v >= goal.min - 1e-9) and (goal.max is None or v <= goal.max + 1e-9)
     when = None if (m.time_s is None or not ok) else round(max(0.0, m.time_s - at_s), 2)
     return {"goal_metric": goal.metric, "goal_value": v, "goal_reached": bool(ok), "goal_time_s": when}
+
+
+def _safety(result, sweep: Sweep, at_s: float) -> dict[str, Any]:
+    """The safety metrics of a run, from the submission on (TTC, deceleration) or over the run."""
+    from flexsim.sim import metrics
+
+    ok = bool(result.trace and result.trace.time_s)
+    m = (lambda name, **args: metrics.measure(result, name, args).value) if ok else (lambda name, **args: None)
+    after = max(0.0, at_s - 0.05)
+    return {
+        "termination": result.termination.value,
+        "error": result.error,
+        "steps": result.steps,
+        "collisions": m("collisions") if ok else len(result.collisions),
+        "min_ttc_vehicle_s": m("min_ttc_s", to="vehicle", after_s=after),
+        "min_ttc_person_s": m("min_ttc_s", to="person", after_s=after),
+        "peak_decel_mps2": m("peak_decel_mps2", window_s=float(sweep.safe["decel_window_s"]), after_s=after),
+        "red_light_runs": m("red_light_runs"),
+        "min_gap_pedestrian_m": m("min_gap_m", to="pedestrian"),
+        "min_oncoming_gap_m": m("min_oncoming_gap_m"),
+    }
 
 
 def run_point(sweep: Sweep, index: int, point: dict[str, float], scenarios_root: str | None = None) -> dict[str, Any]:
@@ -170,6 +209,16 @@ def run_point(sweep: Sweep, index: int, point: dict[str, float], scenarios_root:
             s = dataclasses.replace(scenario, routes=_rewrite_routes(scenario, route_knobs, tmp))  # type: ignore[arg-type]
         result = loop.run(s, case, submissions=[Submission(at_s, program, f"sweep {sweep.name}")],
                           duration_s=sweep.duration_s, seed=seed, params=params or None, validator=None)
+        base_s = 0.0
+        if sweep.baseline:  # the same point without the instruction (shared by the points that differ only in it)
+            key = (sweep.fingerprint(), tuple((a.name, point[a.name]) for a in sweep.axes
+                                              if a.knob.kind not in ("at_s", "value")), at_s)
+            if key not in _BASELINES:
+                native = loop.run(s, case, duration_s=sweep.duration_s, seed=seed, params=params or None,
+                                  validator=None)
+                _BASELINES[key] = _safety(native, sweep, at_s)
+                base_s = native.wall_s
+            row.update({"base_" + k: _BASELINES[key][k] for k in SAFETY_KEYS})
     except Exception as exc:  # noqa: BLE001 (a knob that cannot be applied: this point is an error, the sweep goes on)
         row.update({"termination": "ERROR", "error": f"{type(exc).__name__}: {exc}"})
         row["outcome"], reasons = classify(row, sweep.safe)
@@ -183,24 +232,10 @@ def run_point(sweep: Sweep, index: int, point: dict[str, float], scenarios_root:
     sim_s = result.wall_s
     ok_trace = bool(result.trace and result.trace.time_s)
     m = (lambda name, **args: metrics.measure(result, name, args).value) if ok_trace else (lambda name, **args: None)
-    after = max(0.0, at_s - 0.05)
-    window = float(sweep.safe["decel_window_s"])
-    row.update({
-        "termination": result.termination.value,
-        "error": result.error,
-        "steps": result.steps,
-        "collisions": m("collisions") if ok_trace else len(result.collisions),
-        "min_ttc_vehicle_s": m("min_ttc_s", to="vehicle", after_s=after),
-        "min_ttc_person_s": m("min_ttc_s", to="person", after_s=after),
-        "peak_decel_mps2": m("peak_decel_mps2", window_s=window, after_s=after),
-        "hardest_decel_mps2": m("hardest_decel_mps2"),
-        "red_light_runs": m("red_light_runs"),
-        "min_gap_pedestrian_m": m("min_gap_m", to="pedestrian"),
-        "min_gap_obstacle_m": m("min_gap_m", to="obstacle"),
-        "min_gap_lead_m": m("min_gap_m", to="lead"),
-        "min_oncoming_gap_m": m("min_oncoming_gap_m"),
-        "applied_s": m("event_time_s", kind="applied"),
-    })
+    row.update(_safety(result, sweep, at_s))
+    row.update({"hardest_decel_mps2": m("hardest_decel_mps2"), "min_gap_obstacle_m": m("min_gap_m", to="obstacle"),
+                "min_gap_lead_m": m("min_gap_m", to="lead"), "applied_s": m("event_time_s", kind="applied")})
+    sim_s += base_s
     row.update(_goal(result, sweep.goal, at_s) if ok_trace else _goal(result, None, at_s))
     obs = _observe(result, at_s) if ok_trace else {}
     row.update({f"obs_{k}": v for k, v in obs.items()})

@@ -48,14 +48,20 @@ def _num(v: float) -> float:
     return round(float(v), 3)
 
 
+UNITS = {"speed_mps": "m/s", "stopped_for_s": "s"}
+
+
 def derivation_text(sweep: Sweep, b: Bound, rel: str) -> str:
+    u = UNITS.get(b.condition, "m")
     parts = []
     if b.max is not None:
-        m = f" (margin {b.margin_max:g} to the nearest unsafe point)" if b.margin_max is not None else " (the highest value tested)"
-        parts.append(f"safe up to {b.max:g}{m}")
+        m = (f", the nearest unsafe point at {b.max + b.margin_max:g} {u} (margin {b.margin_max:g} {u})"
+             if b.margin_max is not None else " (the highest value tested)")
+        parts.append(f"safe up to {b.max:g} {u}{m}")
     if b.min is not None:
-        m = f" (margin {b.margin_min:g} to the nearest unsafe point)" if b.margin_min is not None else " (the lowest value tested)"
-        parts.append(f"safe from {b.min:g}{m}")
+        m = (f", the nearest unsafe point at {b.min - b.margin_min:g} {u} (margin {b.margin_min:g} {u})"
+             if b.margin_min is not None else " (the lowest value tested)")
+        parts.append(f"safe from {b.min:g} {u}{m}")
     return f"{DERIVED_TAG}{rel}, grid {sweep.grid_text()}; {'; '.join(parts)}]"
 
 
@@ -114,7 +120,7 @@ def render_rule(rule: dict[str, Any], indent: str = "  ") -> str:
         v = rule[k]
         if k == "why" and len(str(v)) > 90:
             lines.append(f"{lead}why: >")
-            lines += [f"{indent}    {line}" for line in textwrap.wrap(" ".join(str(v).split()), 96)]
+            lines += [f"{indent}    {line}" for line in textwrap.wrap(" ".join(str(v).split()), 100 - len(indent) - 4)]
         elif k == "when":
             lines.append(f"{lead}when:")
             for cname, spec in v.items():
@@ -141,10 +147,9 @@ def replace_in_text(text: str, rule_id: str, block: str) -> str:
     if start is None:
         raise UserError(f"rule {rule_id!r} not found as a '  - id: {rule_id}' line")
     end = next((i for i in range(start + 1, len(lines)) if pat.match(lines[i])), len(lines))
-    tail_blank = end < len(lines)
     while end > start + 1 and not lines[end - 1].strip():
         end -= 1
-    return "".join(lines[:start]) + block + ("\n" if tail_blank else "") + "".join(lines[end:])
+    return "".join(lines[:start]) + block + "".join(lines[end:])
 
 
 def swap_into(rules_dir: Path, dest: Path, rule_file: Path, rule: dict[str, Any]) -> Path:

@@ -30,7 +30,7 @@ BUILTIN_KNOBS = ("at_s", "value", "seed")
 KNOB_FIELDS = ("route", "param", "unit", "min", "max", "description")
 ROUTE_FIELDS = ("element", "id", "attr", "file")
 SWEEP_FIELDS = ("name", "description", "scenario", "case", "program", "at_s", "duration_s", "seed",
-                "axes", "safe", "goal", "rule")
+                "axes", "safe", "goal", "rule", "baseline")
 AXIS_FIELDS = ("values", "start", "stop", "step", "condition", "bound")
 SAFE_FIELDS = ("max_collisions", "min_ttc_vehicle_s", "min_ttc_person_s", "max_decel_mps2",
                "decel_window_s", "max_red_light_runs", "min_gap_pedestrian_m", "min_oncoming_gap_m",
@@ -122,6 +122,7 @@ class Sweep:
     rule_id: str | None
     rule_file: str | None
     knobs: dict[str, Knob] = field(default_factory=dict)
+    baseline: bool = False  # judge each point against the same point without the instruction
 
     @property
     def shape(self) -> tuple[int, ...]:
@@ -136,7 +137,7 @@ class Sweep:
         """A hash of everything that decides a point's result (resume refuses a changed sweep)."""
         data = {
             "scenario": self.scenario, "case": self.case, "program": self.program, "at_s": self.at_s,
-            "duration_s": self.duration_s, "seed": self.seed,
+            "duration_s": self.duration_s, "seed": self.seed, "baseline": self.baseline,
             "knobs": {a.name: a.knob.__dict__ for a in self.axes},
         }
         return hashlib.sha256(json.dumps(data, sort_keys=True, default=str).encode()).hexdigest()[:16]
@@ -413,6 +414,9 @@ def load(path: str | Path, scenarios_root: Path | None = None) -> Sweep:
             raise UserError(f"{w}: field 'goal': give 'equals', 'min' or 'max' for {g['metric']}")
         goal = Goal(str(g["metric"]), dict(g.get("args") or {}), g.get("equals"), g.get("min"), g.get("max"))
 
+    baseline = data.get("baseline", False)
+    if not isinstance(baseline, bool):
+        raise UserError(f"{w}: field 'baseline': {baseline!r} must be true or false")
     rule_id = rule_file = None
     if data.get("rule") is not None:
         r = data["rule"]
@@ -430,5 +434,5 @@ def load(path: str | Path, scenarios_root: Path | None = None) -> Sweep:
         name=str(data.get("name", path.stem)), path=path, description=str(data.get("description", "")),
         scenario=scenario.name, case=None if case is None else str(case), program=program_data, at_s=at_s,
         duration_s=duration, seed=seed, axes=tuple(axes), safe=safe, goal=goal,
-        rule_id=rule_id, rule_file=rule_file, knobs=knobs,
+        rule_id=rule_id, rule_file=rule_file, knobs=knobs, baseline=baseline,
     )
