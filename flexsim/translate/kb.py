@@ -39,6 +39,7 @@ class Cue:
     pattern: re.Pattern[str]
     weight: float
     text: str
+    immune: bool = False  # "!cue": a complaint that already says the remedy; a negation does not flip it
 
 
 _GENERIC = {"more", "less", "higher", "lower", "increase", "decrease", "reduce", "raise", "up", "down"}
@@ -52,13 +53,15 @@ def _cues(raw: Any, weight: float, where: str) -> tuple[Cue, ...]:
     out = []
     for c in raw:
         text = str(c).lower()
+        immune = text.startswith("!")
+        text = text.removeprefix("!")
         try:
             # a cue starting with a word character must start at a word boundary ("less" not in "unless")
             rx = re.compile((r"\b" if re.match(r"\w", text) else "") + f"(?:{text})")
         except re.error as exc:
             raise KBError(f"{where}: cue {c!r} is not a valid regular expression: {exc}") from None
         # bare intensifiers say little on their own: "more closely" is closer, not more distance
-        out.append(Cue(rx, weight * (0.5 if text in _GENERIC else 1.0), text))
+        out.append(Cue(rx, weight * (0.5 if text in _GENERIC else 1.0), text, immune))
     return tuple(out)
 
 

@@ -52,7 +52,7 @@ _WH_QUESTION = re.compile(r"^(what|what's|whats|when|where|who|whom|which|how(?!
 _WH_AUX = re.compile(r"^(what|when|where|who|which|how|why)('s)?\s+(is|are|was|were|do|does|did|can|could|will|would|much|many|fast|far|long|tall|old|big|high)\b")
 _COMPLAINT = re.compile(r"\b(so|too) (fast|quick\w*|slow\w*|close|near|hard|abrupt\w*|late|early|long|far|aggressive\w*)\b|\bwhy (are|is|do|does) (you|we|it)\b")
 _QUESTION = re.compile(r"^(what|when|where|who|whom|why|how|which|is|are|does|do|did|was|were|has|have)\b")
-_BY = re.compile(r"\b(by|another|an extra|extra)\s*$")
+_BY = re.compile(r"\b(by|another|an extra|extra)\s*(about|around|roughly|approximately|some|a further|a)?\s*$")
 _AFTER_BY = re.compile(r"^\s*(more|less|faster|slower|quicker|extra|further|closer|longer|shorter|up|down|lower|higher)\b")
 
 
@@ -269,16 +269,17 @@ class OfflineTranslator:
             for cue in e.cues:
                 for m in cue.pattern.finditer(text):
                     if m.end() > m.start():
-                        matches.append((m.start(), m.end(), cue.weight, e.id, m.group(0)))
+                        matches.append((m.start(), m.end(), cue.weight, e.id, m.group(0), cue.immune))
         chosen = _non_overlapping(matches)
         negs = V.negations(text)
         score: dict[str, float] = defaultdict(float)
         said: dict[str, list[str]] = defaultdict(list)
-        for s, e_, w, eid, t in chosen:
+        for s, e_, w, eid, t, immune in chosen:
             target = eid
             gov = next((n for n in negs if n[1] <= s and _governs(text, n, s)
                         and not any(cs <= n[0] < ce for cs, ce, *_ in chosen)), None)
-            if gov is not None and not t.startswith(_COMPLAINT_CUE) and self.kb.entries[eid].opposite:
+            complaint = immune or bool(_COMPLAINT_WORDS.search(t))
+            if gov is not None and not complaint and self.kb.entries[eid].opposite:
                 target = self.kb.entries[eid].opposite
                 t = f"{text[gov[0]:gov[1]]} {t} -> {target}"
             score[target] += w
@@ -386,7 +387,7 @@ class OfflineTranslator:
         return ([action] if action else []), ([] if action else [note]), False
 
 
-_COMPLAINT_CUE = ("too ", "so ", "(too|so)", "(so|too)", "way too ", "for ages", "forever")
+_COMPLAINT_WORDS = re.compile(r"\b(too|so|for ages|forever)\b")
 NEGATION_REACH_WORDS = 5
 
 

@@ -1,6 +1,7 @@
 # Acceleration: planning / velocity_smoother / normal.max_acc (m/s^2, default 1.0, 0.3 to 3.0).
 param: normal.max_acc
 strong:
+  - (get|getting|pull|pulling|come|coming) (off|away from) the (line|lights?|stop)
   - (speed up|speeding up|pick up speed|get going|go faster|get up to speed)\w* (\w+ )?(gradually|gently|smoothly|slowly|softly|progressively|less abruptly|more smoothly|more gently|more gradually)
 topic:
   - accelerat\w*
@@ -26,7 +27,8 @@ entries:
       - Pick up speed smoothly, not so abruptly.
       - Ease into the throttle when we start moving.
     cues:
-      - '(acceleration|accelerating|take-?offs?|starts|launch\w*) (\w+ ){0,3}(harsh|abrupt|hard|sudden|jerky|rough|violent|aggressive)\w*'
+      - 'progressive\w*'
+      - '!(acceleration|accelerating|take-?offs?|starts|launch\w*) (\w+ ){0,3}(harsh|abrupt|hard|sudden|jerky|rough|violent|aggressive)\w*'
       - '(too|so) (hard|abrupt\w*|quick\w*|fast|aggressive\w*|sudden\w*)'
       - 'gentl'
       - 'smooth'

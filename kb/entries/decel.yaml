@@ -21,7 +21,8 @@ entries:
       - Smoother stops please, I'm getting carsick.
       - Decelerate gradually.
     cues:
-      - '(stops|stopping|braking|brakes|halts|deceleration) (\w+ ){0,3}(harsh|abrupt|hard|sudden|jerky|rough|violent|aggressive)\w*'
+      - 'progressive\w*'
+      - '!(stops|stopping|braking|brakes|halts|deceleration) (\w+ ){0,3}(harsh|abrupt|hard|sudden|jerky|rough|violent|aggressive)\w*'
       - '(too|so) (hard|abrupt\w*|sudden\w*|harsh\w*|rough\w*)'
       - 'gentl'
       - 'smooth'

@@ -4,7 +4,7 @@ topic:
   - (chang|switch|swap)\w* (\w+ ){0,2}lanes?
   - lane change
   - move (over|across)
-  - (mov|shift|merg|get|pull|go|cut|slid|hop|switch|chang|swap)\w* (\w+ )?(into|to|over to|onto|in) (the |a )?(?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)(\w+ )?lane
+  - (mov|shift|merg|get|pull|go|cut|slid|hop|switch|chang|swap)\w* (\w+ )?(into|to|over to|onto|in) (the |a )?(?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)([\w-]+ )?lane
   - (mov|shift|merg|pull|go|get|slid|hop)\w* (over )?(one|a|1) lane
   - (mov|shift|merg|pull|go|get|slid|hop|switch|chang)\w* (over |across )?(left|right) (by )?(one|a|1) lane
   - merge\w* (left|right|to the (left|right)|over)

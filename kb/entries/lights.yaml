@@ -16,6 +16,8 @@ topic:
   - run the red
   - (wait|waiting) for (the )?green
   - lights?
+ignore:  # "when the light turns green" says when, not what to do with the lights
+  - (when|once|as soon as|after) the (traffic )?lights? (turns?|goes|changes?|is) (green|red)
 hints:
   - red
   - signal
