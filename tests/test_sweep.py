@@ -278,3 +278,9 @@ def test_flexsim_sweep_help_runs_without_importing_libsumo():
     r = subprocess.run([sys.executable, "-c", "import sys; from flexsim import cli; cli.main(['sweep', '--help'])"],
                        capture_output=True, text=True, check=True)
     assert "--executor" in r.stdout and "--resume" in r.stdout
+
+
+def test_an_unreachable_ray_address_is_a_usage_error(tmp_path, capsys):
+    pytest.importorskip("ray", reason="Ray is the optional extra 'ray' (pip install 'flexsim[ray]')")
+    rc, _ = _run(tmp_path, "--executor", "ray", "--ray-address", "127.0.0.1:1")
+    assert rc == 2 and "nothing answers at 127.0.0.1:1" in capsys.readouterr().err

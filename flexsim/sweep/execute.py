@@ -81,6 +81,23 @@ def _local(sweep: Sweep, todo: list[tuple[int, dict]], workers: int, root: str |
                 f.cancel()
 
 
+def _reachable(address: str, timeout_s: float = 5.0) -> None:
+    """Fail fast on an address nobody listens at (Ray itself retries for minutes)."""
+    import socket
+
+    if address in ("auto", "local"):
+        return
+    hostport = address.split("://", 1)[-1].rsplit("/", 1)[0]
+    host, _, port = hostport.rpartition(":")
+    if not host or not port.isdigit():
+        raise UserError(f"--ray-address {address!r}: expected HOST:PORT, ray://HOST:PORT or auto")
+    try:
+        socket.create_connection((host, int(port)), timeout=timeout_s).close()
+    except OSError as exc:
+        raise UserError(f"--ray-address {address!r}: nothing answers at {host}:{port} ({exc}); "
+                        "start the cluster (ray start --head) or leave --ray-address out for a local Ray") from None
+
+
 def _ray(sweep: Sweep, todo: list[tuple[int, dict]], workers: int, root: str | None,
          address: str | None) -> Iterable[dict]:
     try:
@@ -91,6 +108,7 @@ def _ray(sweep: Sweep, todo: list[tuple[int, dict]], workers: int, root: str | N
     if not ray.is_initialized():
         kwargs: dict[str, Any] = {"ignore_reinit_error": True, "log_to_driver": False}
         if address:
+            _reachable(address)
             kwargs["address"] = address
         else:
             kwargs.update(num_cpus=workers, include_dashboard=False)

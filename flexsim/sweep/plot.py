@@ -24,20 +24,24 @@ def plot(sweep, rows: list[dict[str, Any]], region, out: Path, annotate: str | N
         nx, ny = len(axes[0].values), 1
     else:
         nx, ny = len(axes[0].values), len(axes[1].values)
-    # axes beyond the second are shown at the region's lower corner (or index 0)
-    rest = tuple(region.lo[2:]) if region is not None else (0,) * max(0, len(axes) - 2)
+    # axes beyond the second are folded in: a cell shows the worst outcome over them and how many
+    # of its points are not safe
+    worst = ("safe", "no_goal", "unsafe", "error")
+    cells: dict[tuple[int, int], list[dict[str, Any]]] = {}
+    for idx, r in by_index.items():
+        cells.setdefault((idx[0], idx[1] if len(axes) > 1 else 0), []).append(r)
     grid = [[classes.index("missing")] * nx for _ in range(ny)]
     text = [[""] * nx for _ in range(ny)]
-    for i in range(nx):
-        for j in range(ny):
-            idx = (i,) if len(axes) == 1 else (i, j, *rest)
-            r = by_index.get(idx)
-            if r is None:
-                continue
-            grid[j][i] = classes.index(r["outcome"])
-            if annotate and r.get(annotate) is not None:
-                v = r[annotate]
-                text[j][i] = f"{v:.1f}" if isinstance(v, float) and v != float("inf") else ("inf" if v == float("inf") else str(v))
+    for (i, j), rs in cells.items():
+        grid[j][i] = classes.index(max((r["outcome"] for r in rs), key=worst.index))
+        if len(axes) > 2:
+            bad = sum(r["outcome"] in ("unsafe", "error") for r in rs)
+            text[j][i] = f"{bad}/{len(rs)}" if bad else ""
+        elif annotate and rs[0].get(annotate) is not None:
+            v = rs[0][annotate]
+            text[j][i] = f"{v:.1f}" if isinstance(v, float) and v != float("inf") else ("inf" if v == float("inf") else str(v))
+    if len(axes) > 2:
+        annotate = "unsafe points over " + ", ".join(a.name for a in axes[2:])
     fig, ax = plt.subplots(figsize=(max(5.0, 0.55 * nx + 2.5), max(2.4, 0.5 * ny + 1.8)))
     ax.imshow(grid, origin="lower", cmap=ListedColormap([COLOURS[c] for c in classes]), vmin=-0.5,
               vmax=len(classes) - 0.5, aspect="auto")
