@@ -24,11 +24,16 @@ BACKENDS = ("offline", "llm")
 class Translator(Protocol):
     name: str
 
-    def translate(self, text: str) -> Result: ...
+    def translate(self, text: str, context: object | None = None) -> Result: ...
 
 
-def build(backend: str = "offline", kb: str = "ours", llm: Any = None, chat_model: Any = None,
-          relevance_prompt: str = "cot") -> Translator:
+def build(
+    backend: str = "offline",
+    kb: str = "ours",
+    llm: Any = None,
+    chat_model: Any = None,
+    relevance_prompt: str = "cot",
+) -> Translator:
     """A translator over knowledge base ``kb`` (``ours`` or ``manual``).
 
     ``llm`` is an :class:`flexsim.translate.llm.LLMConfig`; ``chat_model`` a ready LangChain chat
@@ -39,18 +44,31 @@ def build(backend: str = "offline", kb: str = "ours", llm: Any = None, chat_mode
     from flexsim.translate.retrieval import Retriever
 
     if backend not in BACKENDS:
-        raise UserError(f"unknown backend {backend!r}{catalog.suggest(backend, BACKENDS)}; use one of {', '.join(BACKENDS)}")
+        raise UserError(
+            f"unknown backend {backend!r}{catalog.suggest(backend, BACKENDS)}; use one of {', '.join(BACKENDS)}"
+        )
     knowledge = kbmod.load(kb)
     retriever = Retriever(knowledge)
     # relevance is judged the same way whatever the knowledge base (the paper kept its prompt)
-    relevance = retriever if kb == "ours" else Retriever(kbmod.load("ours"), embeddings=retriever.embeddings)
+    relevance = (
+        retriever
+        if kb == "ours"
+        else Retriever(kbmod.load("ours"), embeddings=retriever.embeddings)
+    )
     if backend == "offline":
         from flexsim.translate.offline import OfflineTranslator
 
         return OfflineTranslator(knowledge, retriever, relevance)
     from flexsim.translate.llm import LLMTranslator
 
-    return LLMTranslator(knowledge, retriever, relevance, config=llm, chat_model=chat_model, relevance_prompt=relevance_prompt)
+    return LLMTranslator(
+        knowledge,
+        retriever,
+        relevance,
+        config=llm,
+        chat_model=chat_model,
+        relevance_prompt=relevance_prompt,
+    )
 
 
 __all__ = ["BACKENDS", "Result", "Translator", "build"]

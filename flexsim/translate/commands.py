@@ -18,35 +18,71 @@ EXIT_OK, EXIT_FAILED = 0, 1
 
 def add_backend_args(p: argparse.ArgumentParser) -> None:
     """Backend selection, shared by ``translate`` and ``eval`` (flags win over environment)."""
-    p.add_argument("--backend", choices=("offline", "llm"), default=os.environ.get("FLEXSIM_BACKEND", "offline"),
-                   help="offline (default: no network, no model download) or llm (LangChain chat model)")
-    p.add_argument("--kb", choices=KB_KINDS, default="ours",
-                   help="knowledge base: ours (scenario entries) or manual (Autoware-manual prose, the baseline)")
+    p.add_argument(
+        "--backend",
+        choices=("offline", "llm"),
+        default=os.environ.get("FLEXSIM_BACKEND", "offline"),
+        help="offline (default: no network, no model download) or llm (LangChain chat model)",
+    )
+    p.add_argument(
+        "--kb",
+        choices=KB_KINDS,
+        default="ours",
+        help="knowledge base: ours (scenario entries) or manual (Autoware-manual prose, the baseline)",
+    )
     g = p.add_argument_group("LLM backend (also from FLEXSIM_LLM_* environment variables)")
-    g.add_argument("--llm-provider", choices=("openai", "ollama"), help="openai: any OpenAI-compatible server "
-                   "(vLLM, llama.cpp, DashScope); ollama: an Ollama server [FLEXSIM_LLM_PROVIDER, default openai]")
-    g.add_argument("--llm-base-url", metavar="URL", help="server URL, e.g. http://localhost:8000/v1 [FLEXSIM_LLM_BASE_URL]")
-    g.add_argument("--llm-model", metavar="NAME", help="model name, e.g. qwen-max [FLEXSIM_LLM_MODEL]")
-    g.add_argument("--llm-api-key-env", metavar="VAR", help="environment variable holding the API key "
-                   "[FLEXSIM_LLM_API_KEY_ENV, default FLEXSIM_LLM_API_KEY]")
-    g.add_argument("--llm-timeout", metavar="SECONDS", type=float, help="per request [FLEXSIM_LLM_TIMEOUT, default 30]")
-    g.add_argument("--relevance-prompt", choices=("cot", "simple"), default="cot",
-                   help="relevance prompt of the LLM backend: the paper's CoT few-shot (default) or the plain baseline")
+    g.add_argument(
+        "--llm-provider",
+        choices=("openai", "ollama"),
+        help="openai: any OpenAI-compatible server "
+        "(vLLM, llama.cpp, DashScope); ollama: an Ollama server [FLEXSIM_LLM_PROVIDER, default openai]",
+    )
+    g.add_argument(
+        "--llm-base-url",
+        metavar="URL",
+        help="server URL, e.g. http://localhost:8000/v1 [FLEXSIM_LLM_BASE_URL]",
+    )
+    g.add_argument(
+        "--llm-model", metavar="NAME", help="model name, e.g. qwen-max [FLEXSIM_LLM_MODEL]"
+    )
+    g.add_argument(
+        "--llm-api-key-env",
+        metavar="VAR",
+        help="environment variable holding the API key "
+        "[FLEXSIM_LLM_API_KEY_ENV, default FLEXSIM_LLM_API_KEY]",
+    )
+    g.add_argument(
+        "--llm-timeout",
+        metavar="SECONDS",
+        type=float,
+        help="per request [FLEXSIM_LLM_TIMEOUT, default 30]",
+    )
+    g.add_argument(
+        "--relevance-prompt",
+        choices=("cot", "simple"),
+        default="cot",
+        help="relevance prompt of the LLM backend: the paper's CoT few-shot (default) or the plain baseline",
+    )
 
 
-def _build(args: argparse.Namespace):  # noqa: ANN202
+def _build(args: argparse.Namespace):
     from flexsim.translate import build
 
     llm = None
     if args.backend == "llm":
         from flexsim.translate.llm import LLMConfig
 
-        llm = LLMConfig.from_env(provider=args.llm_provider, base_url=args.llm_base_url, model=args.llm_model,
-                                 api_key_env=args.llm_api_key_env, timeout_s=args.llm_timeout)
+        llm = LLMConfig.from_env(
+            provider=args.llm_provider,
+            base_url=args.llm_base_url,
+            model=args.llm_model,
+            api_key_env=args.llm_api_key_env,
+            timeout_s=args.llm_timeout,
+        )
     return build(args.backend, args.kb, llm=llm, relevance_prompt=args.relevance_prompt)
 
 
-def build_translator(args: argparse.Namespace):  # noqa: ANN201
+def build_translator(args: argparse.Namespace):
     """The translator the backend flags ask for (``flexsim run --say`` and ``drive`` share it)."""
     return _build(args)
 
@@ -56,9 +92,14 @@ def build_translator(args: argparse.Namespace):  # noqa: ANN201
 
 def translate_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("text", nargs="?", help="the sentence to translate (omit with --jsonl)")
-    p.add_argument("--jsonl", action="store_true",
-                   help="batch: one instruction per stdin line -> one JSON object per stdout line, nothing else")
-    p.add_argument("--json", action="store_true", help="print the single result as the batch JSON object")
+    p.add_argument(
+        "--jsonl",
+        action="store_true",
+        help="batch: one instruction per stdin line -> one JSON object per stdout line, nothing else",
+    )
+    p.add_argument(
+        "--json", action="store_true", help="print the single result as the batch JSON object"
+    )
     add_backend_args(p)
 
 
@@ -66,7 +107,9 @@ def translate(args: argparse.Namespace) -> int:
     if args.jsonl and args.text:
         raise UserError("give either TEXT or --jsonl (instructions on standard input), not both")
     if not args.jsonl and not args.text:
-        raise UserError('give the sentence to translate, e.g. flexsim translate "slow down to 30 km/h", or --jsonl')
+        raise UserError(
+            'give the sentence to translate, e.g. flexsim translate "slow down to 30 km/h", or --jsonl'
+        )
     t = _build(args)
     if args.jsonl:
         out = sys.stdout
@@ -97,10 +140,22 @@ def translate(args: argparse.Namespace) -> int:
 
 
 def eval_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--dataset", metavar="FILE.jsonl", default=str(REPO / "kb" / "dataset.jsonl"),
-                   help="gold dataset (default kb/dataset.jsonl)")
-    p.add_argument("--json", metavar="FILE.json", help="also write the scores and the failures as JSON")
-    p.add_argument("--failures", type=int, default=10, metavar="N", help="print the first N failures (default 10)")
+    p.add_argument(
+        "--dataset",
+        metavar="FILE.jsonl",
+        default=str(REPO / "kb" / "dataset.jsonl"),
+        help="gold dataset (default kb/dataset.jsonl)",
+    )
+    p.add_argument(
+        "--json", metavar="FILE.json", help="also write the scores and the failures as JSON"
+    )
+    p.add_argument(
+        "--failures",
+        type=int,
+        default=10,
+        metavar="N",
+        help="print the first N failures (default 10)",
+    )
     p.add_argument("--no-targets", action="store_true", help="exit 0 even when a target is missed")
     add_backend_args(p)
 
@@ -119,22 +174,43 @@ def evaluate(args: argparse.Namespace) -> int:
     startup = time.perf_counter() - t0
     index_s = getattr(getattr(t, "retriever", None), "startup_s", float("nan"))
     built = getattr(getattr(t, "retriever", None), "built", False)
-    with Progress(TextColumn("translating"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-                  console=err, transient=True) as bar:
+    with Progress(
+        TextColumn("translating"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+        console=err,
+        transient=True,
+    ) as bar:
         task = bar.add_task("eval", total=len(items))
         scores = ev.evaluate(items, t.translate, progress=lambda: bar.advance(task))
     scores.startup_s = startup
     con = Console(width=max(Console().width, 110))
-    table = Table(title=f"instruction translation: backend {t.name}, kb {args.kb}, {scores.n_program} items with a program")
-    for col in ("method", "moduleSelect", "nodeSelect", "paramSelect", "configAction", "overall", "timer"):
+    table = Table(
+        title=f"instruction translation: backend {t.name}, kb {args.kb}, {scores.n_program} items with a program"
+    )
+    for col in (
+        "method",
+        "moduleSelect",
+        "nodeSelect",
+        "paramSelect",
+        "configAction",
+        "overall",
+        "timer",
+    ):
         table.add_column(col, justify="right")
-    table.add_row(f"{args.kb} ({t.name})", *(f"{100 * scores.rate(k):.1f}%" for k in ev.FIELDS + ("overall", "timer")))
+    table.add_row(
+        f"{args.kb} ({t.name})",
+        *(f"{100 * scores.rate(k):.1f}%" for k in ev.FIELDS + ("overall", "timer")),
+    )
     table.add_row("paper: our KB", "95.5%", "95.5%", "93.5%", "87%", "87%", "-", style="dim")
     table.add_row("paper: manual", "81%", "64.5%", "50%", "32%", "32%", "-", style="dim")
     con.print(table)
-    con.print(f"relevance accuracy {100 * scores.relevance:.1f}% ({scores.relevance_right}/{scores.n_items}); "
-              f"unsupported refused {scores.unsupported_right}/{scores.n_unsupported}; irrelevant refused "
-              f"{scores.irrelevant_right}/{scores.n_irrelevant}; invalid programs emitted {scores.invalid_programs}")
+    con.print(
+        f"relevance accuracy {100 * scores.relevance:.1f}% ({scores.relevance_right}/{scores.n_items}); "
+        f"unsupported refused {scores.unsupported_right}/{scores.n_unsupported}; irrelevant refused "
+        f"{scores.irrelevant_right}/{scores.n_irrelevant}; invalid programs emitted {scores.invalid_programs}"
+    )
     lat = Table(title="latency per instruction after start-up (ms)")
     for col in ("stage", "mean", "p95", "max"):
         lat.add_column(col, justify="right")
@@ -142,14 +218,21 @@ def evaluate(args: argparse.Namespace) -> int:
         if stage in scores.latencies:
             lat.add_row(stage, *(f"{x:.1f}" for x in scores.latency(stage)))
     con.print(lat)
-    con.print(f"start-up {startup:.2f} s (index {'built' if built else 'loaded'} in {index_s:.2f} s)")
+    con.print(
+        f"start-up {startup:.2f} s (index {'built' if built else 'loaded'} in {index_s:.2f} s)"
+    )
     for f in scores.failures[: args.failures]:
         got = f["got"]
-        con.print(f"[red]miss[/red] line {f['line']} ({f['kind']}): {f['text']!r}\n"
-                  f"     gold {json.dumps(f['gold'])}\n     got  relevant={got['relevant']} "
-                  f"{json.dumps(got['program'])} {got['reason'] or ''}", highlight=False)
+        con.print(
+            f"[red]miss[/red] line {f['line']} ({f['kind']}): {f['text']!r}\n"
+            f"     gold {json.dumps(f['gold'])}\n     got  relevant={got['relevant']} "
+            f"{json.dumps(got['program'])} {got['reason'] or ''}",
+            highlight=False,
+        )
     if args.json:
-        Path(args.json).write_text(json.dumps({"backend": t.name, "kb": args.kb, **scores.to_json()}, indent=1))
+        Path(args.json).write_text(
+            json.dumps({"backend": t.name, "kb": args.kb, **scores.to_json()}, indent=1)
+        )
     if args.kb == "ours" and not args.no_targets:
         missed = scores.missed_targets()
         if t.name == "offline":

@@ -64,10 +64,14 @@ def load_dataset(path: str | Path) -> list[Item]:
         prog = d.get("program", [])
         program = autoir.from_data(prog, where) if prog else ()
         if (kind == "instruction") != bool(program):
-            raise UserError(f"{where}: an 'instruction' needs a non-empty program, other kinds an empty one")
+            raise UserError(
+                f"{where}: an 'instruction' needs a non-empty program, other kinds an empty one"
+            )
         vague = tuple(bool(v) for v in d.get("vague", [False] * len(program)))
         if len(vague) != len(program):
-            raise UserError(f"{where}: 'vague' must have one flag per action ({len(program)}), got {len(vague)}")
+            raise UserError(
+                f"{where}: 'vague' must have one flag per action ({len(program)}), got {len(vague)}"
+            )
         items.append(Item(d["text"], kind, kind != "irrelevant", program, vague, n))
     if not items:
         raise UserError(f"dataset {p} is empty")
@@ -92,12 +96,13 @@ def align(gold: autoir.Program, pred: autoir.Program) -> list[tuple[int, autoir.
     left = list(pred)
     out: list[tuple[int, autoir.Action | None]] = []
     for i, g in enumerate(gold):
-        pick = None
-        for key in (lambda a: a.paramSelect == g.paramSelect, lambda a: a.nodeSelect == g.nodeSelect,
-                    lambda a: a.moduleSelect == g.moduleSelect, lambda a: True):
-            pick = next((a for a in left if key(a)), None)
-            if pick is not None:
-                break
+        keys = (g.paramSelect, g.nodeSelect, g.moduleSelect)
+        pick = (
+            next((a for a in left if a.paramSelect == keys[0]), None)
+            or next((a for a in left if a.nodeSelect == keys[1]), None)
+            or next((a for a in left if a.moduleSelect == keys[2]), None)
+            or (left[0] if left else None)
+        )
         if pick is not None:
             left.remove(pick)
         out.append((i, pick))
@@ -108,7 +113,9 @@ def align(gold: autoir.Program, pred: autoir.Program) -> list[tuple[int, autoir.
 class Scores:
     n_items: int = 0
     n_program: int = 0
-    field_right: dict[str, int] = field(default_factory=lambda: dict.fromkeys(FIELDS + ("overall", "timer"), 0))
+    field_right: dict[str, int] = field(
+        default_factory=lambda: dict.fromkeys(FIELDS + ("overall", "timer"), 0)
+    )
     relevance_right: int = 0
     unsupported_right: int = 0
     n_unsupported: int = 0
@@ -140,25 +147,33 @@ class Scores:
         if self.invalid_programs:
             missed.append(f"{self.invalid_programs} invalid program(s) emitted")
         if self.unsupported_given_program:
-            missed.append(f"{self.unsupported_given_program} unsupported request(s) given a program")
+            missed.append(
+                f"{self.unsupported_given_program} unsupported request(s) given a program"
+            )
         return missed
 
     def to_json(self) -> dict[str, Any]:
         return {
-            "items": self.n_items, "with_program": self.n_program,
+            "items": self.n_items,
+            "with_program": self.n_program,
             "accuracy": {k: self.rate(k) for k in self.field_right},
             "relevance": self.relevance,
             "unsupported_refused": [self.unsupported_right, self.n_unsupported],
             "irrelevant_refused": [self.irrelevant_right, self.n_irrelevant],
             "invalid_programs": self.invalid_programs,
-            "latency_ms": {s: dict(zip(("mean", "p95", "max"), self.latency(s))) for s in self.latencies},
+            "latency_ms": {
+                s: dict(zip(("mean", "p95", "max"), self.latency(s))) for s in self.latencies
+            },
             "startup_s": self.startup_s,
             "failures": self.failures,
         }
 
 
-def evaluate(items: Iterable[Item], translate: Callable[[str], Result],
-             progress: Callable[[], None] | None = None) -> Scores:
+def evaluate(
+    items: Iterable[Item],
+    translate: Callable[[str], Result],
+    progress: Callable[[], None] | None = None,
+) -> Scores:
     s = Scores()
     for item in items:
         t0 = time.perf_counter()
@@ -200,14 +215,27 @@ def _score(s: Scores, item: Item, res: Result) -> None:
         same_len = len(res.program) == len(item.program)
         oks = {}
         for f in FIELDS[:3]:
-            oks[f] = same_len and all(p is not None and getattr(p, f) == getattr(item.program[i], f) for i, p in pairs)
-        oks["configAction"] = same_len and all(p is not None and value_ok(item.program[i], p, item.vague[i]) for i, p in pairs)
+            oks[f] = same_len and all(
+                p is not None and getattr(p, f) == getattr(item.program[i], f) for i, p in pairs
+            )
+        oks["configAction"] = same_len and all(
+            p is not None and value_ok(item.program[i], p, item.vague[i]) for i, p in pairs
+        )
         oks["overall"] = all(oks[f] for f in FIELDS)
-        oks["timer"] = same_len and all(p is not None and math.isclose(p.timer, item.program[i].timer, rel_tol=TOLERANCE)
-                                        for i, p in pairs)
+        oks["timer"] = same_len and all(
+            p is not None and math.isclose(p.timer, item.program[i].timer, rel_tol=TOLERANCE)
+            for i, p in pairs
+        )
         for k, v in oks.items():
             s.field_right[k] += v
         fail = not (oks["overall"] and oks["timer"])
     if fail:
-        s.failures.append({"line": item.line, "text": item.text, "kind": item.kind,
-                           "gold": autoir.to_jsonable(item.program), "got": res.to_json()})
+        s.failures.append(
+            {
+                "line": item.line,
+                "text": item.text,
+                "kind": item.kind,
+                "gold": autoir.to_jsonable(item.program),
+                "got": res.to_json(),
+            }
+        )

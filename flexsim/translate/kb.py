@@ -39,10 +39,23 @@ class Cue:
     pattern: re.Pattern[str]
     weight: float
     text: str
-    immune: bool = False  # "!cue": a complaint that already says the remedy; a negation does not flip it
+    immune: bool = (
+        False  # "!cue": a complaint that already says the remedy; a negation does not flip it
+    )
 
 
-_GENERIC = {"more", "less", "higher", "lower", "increase", "decrease", "reduce", "raise", "up", "down"}
+_GENERIC = {
+    "more",
+    "less",
+    "higher",
+    "lower",
+    "increase",
+    "decrease",
+    "reduce",
+    "raise",
+    "up",
+    "down",
+}
 
 
 def _cues(raw: Any, weight: float, where: str) -> tuple[Cue, ...]:
@@ -74,7 +87,9 @@ class Entry:
     scenario: str
     phrasings: tuple[str, ...]
     cues: tuple[Cue, ...] = ()
-    value: dict[str, Any] = field(default_factory=dict)  # {set: X} or {direction: up|down, vague: X}
+    value: dict[str, Any] = field(
+        default_factory=dict
+    )  # {set: X} or {direction: up|down, vague: X}
     opposite: str | None = None
     unsupported: str | None = None  # what the request is, when the catalog cannot express it
 
@@ -88,7 +103,12 @@ class Entry:
         if p is None:
             return None
         value = self.value["set"] if "set" in self.value else self.value["vague"]
-        return {"moduleSelect": p.module, "nodeSelect": p.node, "paramSelect": p.name, "configAction": value}
+        return {
+            "moduleSelect": p.module,
+            "nodeSelect": p.node,
+            "paramSelect": p.name,
+            "configAction": value,
+        }
 
 
 @dataclass(frozen=True)
@@ -97,8 +117,12 @@ class Family:
     topic: tuple[Cue, ...]
     entries: tuple[Entry, ...]
     unsupported: str | None = None
-    base: str | None = None  # the entry a bare mention means when no entry cue speaks (before negation)
-    ignore: tuple[Cue, ...] = ()  # spans that look like this family but are not ("a slow truck ahead")
+    base: str | None = (
+        None  # the entry a bare mention means when no entry cue speaks (before negation)
+    )
+    ignore: tuple[
+        Cue, ...
+    ] = ()  # spans that look like this family but are not ("a slow truck ahead")
 
 
 @dataclass(frozen=True)
@@ -125,17 +149,23 @@ class KnowledgeBase:
 def load(kind: str = "ours", root: Path | None = None) -> KnowledgeBase:
     """Read a knowledge base from its files; :class:`KBError` names the file and the problem."""
     if kind not in KB_KINDS:
-        raise KBError(f"unknown knowledge base {kind!r}{catalog.suggest(kind, KB_KINDS)}; use one of {', '.join(KB_KINDS)}")
+        raise KBError(
+            f"unknown knowledge base {kind!r}{catalog.suggest(kind, KB_KINDS)}; use one of {', '.join(KB_KINDS)}"
+        )
     root = Path(root) if root else kb_dir()
     if not root.is_dir():
-        raise KBError(f"knowledge base directory not found: {root} (set FLEXSIM_KB or run from the repository)")
+        raise KBError(
+            f"knowledge base directory not found: {root} (set FLEXSIM_KB or run from the repository)"
+        )
     chatter, objects = _load_chatter(root / "chatter.yaml")
     if kind == "manual":
         files = tuple(sorted((root / "manual").glob("*.md")))
         if not files:
             raise KBError(f"no manual pages (*.md) in {root / 'manual'}")
         docs = tuple(_manual_docs(files))
-        return KnowledgeBase(kind, root, files + (root / "chatter.yaml",), docs, chatter=chatter, objects=objects)
+        return KnowledgeBase(
+            kind, root, files + (root / "chatter.yaml",), docs, chatter=chatter, objects=objects
+        )
     files = tuple(sorted((root / "entries").glob("*.yaml")))
     if not files:
         raise KBError(f"no knowledge base entries (*.yaml) in {root / 'entries'}")
@@ -150,16 +180,29 @@ def load(kind: str = "ours", root: Path | None = None) -> KnowledgeBase:
                 entries[e.id] = e
     for e in entries.values():
         if e.opposite and e.opposite not in entries:
-            raise KBError(f"entry {e.id!r}: opposite {e.opposite!r} is not an entry{catalog.suggest(e.opposite, entries)}")
+            raise KBError(
+                f"entry {e.id!r}: opposite {e.opposite!r} is not an entry{catalog.suggest(e.opposite, entries)}"
+            )
     missing = [p.name for p in catalog.PARAMS if p.name not in {f.name for f in families}]
     if missing:
-        raise KBError(f"knowledge base {root}: no entries for catalog parameter(s) {', '.join(missing)}")
+        raise KBError(
+            f"knowledge base {root}: no entries for catalog parameter(s) {', '.join(missing)}"
+        )
     docs = []
     for e in entries.values():
         meta = {"entry": e.id, "family": e.family}
         docs.append(Doc(f"{e.id}#scenario", e.scenario, meta))
         docs += [Doc(f"{e.id}#{i}", t, meta) for i, t in enumerate(e.phrasings)]
-    return KnowledgeBase(kind, root, files + (root / "chatter.yaml",), tuple(docs), tuple(families), entries, chatter, objects)
+    return KnowledgeBase(
+        kind,
+        root,
+        files + (root / "chatter.yaml",),
+        tuple(docs),
+        tuple(families),
+        entries,
+        chatter,
+        objects,
+    )
 
 
 def _read_yaml(path: Path) -> Any:
@@ -191,19 +234,42 @@ def _load_family(path: Path) -> list[Family]:
             where = f"{path}: entry {i + 1}"
             e = _entry(raw, "unsupported", where)
             if not e.unsupported:
-                raise KBError(f"{where}: an unsupported entry needs 'unsupported' (what the request is)")
-            fams.append(Family(f"unsupported:{e.id}", _cues(raw.get("topic"), 3.0, where + " topic"), (e,), e.unsupported))
+                raise KBError(
+                    f"{where}: an unsupported entry needs 'unsupported' (what the request is)"
+                )
+            fams.append(
+                Family(
+                    f"unsupported:{e.id}",
+                    _cues(raw.get("topic"), 3.0, where + " topic"),
+                    (e,),
+                    e.unsupported,
+                )
+            )
         return fams
     name = data.get("param")
     if name not in catalog.BY_NAME:
-        raise KBError(f"{path}: param {name!r} is not a catalog parameter{catalog.suggest(name, catalog.BY_NAME)}")
-    topic = (_cues(data.get("strong"), 3.0, f"{path} strong") + _cues(data.get("topic"), 2.0, f"{path} topic")
-             + _cues(data.get("context"), 1.0, f"{path} context") + _cues(data.get("hints"), 0.5, f"{path} hints"))
-    entries = tuple(_entry(raw, name, f"{path}: entry {i + 1}") for i, raw in enumerate(data["entries"]))
+        raise KBError(
+            f"{path}: param {name!r} is not a catalog parameter{catalog.suggest(name, catalog.BY_NAME)}"
+        )
+    topic = (
+        _cues(data.get("strong"), 3.0, f"{path} strong")
+        + _cues(data.get("topic"), 2.0, f"{path} topic")
+        + _cues(data.get("context"), 1.0, f"{path} context")
+        + _cues(data.get("hints"), 0.5, f"{path} hints")
+    )
+    entries = tuple(
+        _entry(raw, name, f"{path}: entry {i + 1}") for i, raw in enumerate(data["entries"])
+    )
     base = data.get("base")
     if base is not None and base not in {e.id for e in entries}:
-        raise KBError(f"{path}: base {base!r} is not one of its entries ({', '.join(e.id for e in entries)})")
-    return [Family(name, topic, entries, base=base, ignore=_cues(data.get("ignore"), 0.0, f"{path} ignore"))]
+        raise KBError(
+            f"{path}: base {base!r} is not one of its entries ({', '.join(e.id for e in entries)})"
+        )
+    return [
+        Family(
+            name, topic, entries, base=base, ignore=_cues(data.get("ignore"), 0.0, f"{path} ignore")
+        )
+    ]
 
 
 def _entry(raw: Any, family: str, where: str) -> Entry:
@@ -213,9 +279,14 @@ def _entry(raw: Any, family: str, where: str) -> Entry:
         if key not in raw:
             raise KBError(f"{where}: missing field {key!r}")
     e = Entry(
-        id=str(raw["id"]), family=family, scenario=" ".join(str(raw["scenario"]).split()),
-        phrasings=tuple(str(p) for p in raw["phrasings"]), cues=_cues(raw.get("cues"), 1.0, f"{where} cues"),
-        value=dict(raw.get("value") or {}), opposite=raw.get("opposite"), unsupported=raw.get("unsupported"),
+        id=str(raw["id"]),
+        family=family,
+        scenario=" ".join(str(raw["scenario"]).split()),
+        phrasings=tuple(str(p) for p in raw["phrasings"]),
+        cues=_cues(raw.get("cues"), 1.0, f"{where} cues"),
+        value=dict(raw.get("value") or {}),
+        opposite=raw.get("opposite"),
+        unsupported=raw.get("unsupported"),
     )
     if e.param is not None:
         from flexsim import autoir
@@ -224,7 +295,9 @@ def _entry(raw: Any, family: str, where: str) -> Entry:
         if data is None:
             raise KBError(f"{where} ({e.id}): value needs 'set' or 'direction' and 'vague'")
         if "direction" in e.value and e.value["direction"] not in ("up", "down"):
-            raise KBError(f"{where} ({e.id}): value.direction {e.value['direction']!r} must be 'up' or 'down'")
+            raise KBError(
+                f"{where} ({e.id}): value.direction {e.value['direction']!r} must be 'up' or 'down'"
+            )
         autoir.from_data(data, f"{where} ({e.id})")  # an entry's program is a valid program
     return e
 
@@ -236,7 +309,10 @@ def _manual_docs(files: Sequence[Path]) -> list[Doc]:
     """The whole manual cut into ~700-token chunks, across page boundaries, as a splitter over
     the concatenated documentation does."""
     text = "\n\n".join(f.read_text(encoding="utf-8") for f in files)
-    return [Doc(f"manual#{i}", chunk, {"chunk": i}) for i, chunk in enumerate(chunk_text(text, CHUNK_TOKENS))]
+    return [
+        Doc(f"manual#{i}", chunk, {"chunk": i})
+        for i, chunk in enumerate(chunk_text(text, CHUNK_TOKENS))
+    ]
 
 
 def approx_tokens(text: str) -> int:
@@ -255,7 +331,7 @@ def chunk_text(text: str, max_tokens: int) -> list[str]:
         if n > max_tokens:
             words = p.split()
             step = int(max_tokens / 1.3)
-            pieces = [" ".join(words[i:i + step]) for i in range(0, len(words), step)]
+            pieces = [" ".join(words[i : i + step]) for i in range(0, len(words), step)]
         else:
             pieces = [p]
         for piece in pieces:

@@ -57,7 +57,9 @@ class LLMConfig:
             provider=flags.get("provider") or env.get("FLEXSIM_LLM_PROVIDER") or "openai",
             base_url=flags.get("base_url") or env.get("FLEXSIM_LLM_BASE_URL"),
             model=flags.get("model") or env.get("FLEXSIM_LLM_MODEL"),
-            api_key_env=flags.get("api_key_env") or env.get("FLEXSIM_LLM_API_KEY_ENV") or "FLEXSIM_LLM_API_KEY",
+            api_key_env=flags.get("api_key_env")
+            or env.get("FLEXSIM_LLM_API_KEY_ENV")
+            or "FLEXSIM_LLM_API_KEY",
             timeout_s=timeout,
         )
         cfg.check()
@@ -65,15 +67,21 @@ class LLMConfig:
 
     def check(self) -> None:
         if self.provider not in PROVIDERS:
-            raise LLMError(f"LLM provider {self.provider!r} is not supported{catalog.suggest(self.provider, PROVIDERS)}; "
-                           f"use one of {', '.join(PROVIDERS)}")
+            raise LLMError(
+                f"LLM provider {self.provider!r} is not supported{catalog.suggest(self.provider, PROVIDERS)}; "
+                f"use one of {', '.join(PROVIDERS)}"
+            )
         if not self.model:
-            raise LLMError("the LLM backend needs a model: pass --llm-model NAME or set FLEXSIM_LLM_MODEL "
-                           "(e.g. qwen-max on DashScope, llama3.1 on Ollama)")
+            raise LLMError(
+                "the LLM backend needs a model: pass --llm-model NAME or set FLEXSIM_LLM_MODEL "
+                "(e.g. qwen-max on DashScope, llama3.1 on Ollama)"
+            )
         if self.provider == "openai" and not self.base_url:
-            raise LLMError("the openai provider needs a server: pass --llm-base-url URL or set FLEXSIM_LLM_BASE_URL "
-                           "(e.g. http://localhost:8000/v1 for vLLM, "
-                           "https://dashscope.aliyuncs.com/compatible-mode/v1 for Qwen)")
+            raise LLMError(
+                "the openai provider needs a server: pass --llm-base-url URL or set FLEXSIM_LLM_BASE_URL "
+                "(e.g. http://localhost:8000/v1 for vLLM, "
+                "https://dashscope.aliyuncs.com/compatible-mode/v1 for Qwen)"
+            )
         if not self.timeout_s > 0:
             raise LLMError(f"LLM timeout {self.timeout_s!r} must be more than 0 seconds")
 
@@ -82,12 +90,23 @@ class LLMConfig:
             from langchain_ollama import ChatOllama
 
             kw = {"base_url": self.base_url} if self.base_url else {}
-            return ChatOllama(model=self.model, temperature=self.temperature, client_kwargs={"timeout": self.timeout_s}, **kw)
+            return ChatOllama(
+                model=self.model,
+                temperature=self.temperature,
+                client_kwargs={"timeout": self.timeout_s},
+                **kw,
+            )
         from langchain_openai import ChatOpenAI
 
         key = os.environ.get(self.api_key_env) or os.environ.get("OPENAI_API_KEY") or "not-needed"
-        return ChatOpenAI(model=self.model, base_url=self.base_url, api_key=key, temperature=self.temperature,
-                          timeout=self.timeout_s, max_retries=0)
+        return ChatOpenAI(
+            model=self.model,
+            base_url=self.base_url,
+            api_key=key,
+            temperature=self.temperature,
+            timeout=self.timeout_s,
+            max_retries=0,
+        )
 
 
 def load_prompt(name: str) -> str:
@@ -99,11 +118,13 @@ def catalog_text() -> str:
     for p in catalog.PARAMS:
         rng = f", range {p.low:g} to {p.high:g}" if p.kind == "float" else ""
         kind = "enum " + "|".join(p.choices) if p.kind == "enum" else p.kind
-        lines.append(f"- {p.module} / {p.node} / {p.name}: {kind}, default {p.format(p.default)}, unit {p.unit}{rng}. {p.effect}")
+        lines.append(
+            f"- {p.module} / {p.node} / {p.name}: {kind}, default {p.format(p.default)}, unit {p.unit}{rng}. {p.effect}"
+        )
     return "\n".join(lines)
 
 
-_ANSWER = re.compile(r"answer\s*:\s*(yes|no)\b", re.I)
+_ANSWER = re.compile(r"answer\s*:\s*(yes|no)\b", re.IGNORECASE)
 
 
 def parse_relevance(text: str) -> bool | None:
@@ -119,17 +140,17 @@ def parse_relevance(text: str) -> bool | None:
 
 def parse_program(text: str) -> tuple[Any, str | None]:
     """The JSON object of a reply (fenced or bare): ``(program data, reason)``; ValueError if none."""
-    m = re.search(r"```(?:json)?\s*(.*?)```", text, re.S)
+    m = re.search(r"```(?:json)?\s*(.*?)```", text, re.DOTALL)
     body = m.group(1) if m else text
     start, end = body.find("{"), body.rfind("}")
     lstart = body.find("[")
     if start < 0 or (0 <= lstart < start and body.rfind("]") > end):
         if lstart >= 0:
-            return json.loads(body[lstart:body.rfind("]") + 1]), None
+            return json.loads(body[lstart : body.rfind("]") + 1]), None
         raise ValueError("no JSON object in the answer")
-    data = json.loads(body[start:end + 1])
+    data = json.loads(body[start : end + 1])
     if not isinstance(data, dict):
-        raise ValueError("the answer must be a JSON object")
+        raise ValueError("the answer must be a JSON object")  # noqa: TRY004 - callers catch ValueError
     if "program" not in data and "moduleSelect" in data:
         return [data], None
     return data.get("program", []), data.get("reason")
@@ -138,13 +159,24 @@ def parse_program(text: str) -> tuple[Any, str | None]:
 class LLMTranslator:
     name = "llm"
 
-    def __init__(self, kb: KnowledgeBase, retriever: Retriever, relevance: Retriever | None = None,
-                 config: LLMConfig | None = None, chat_model: Any = None, relevance_prompt: str = "cot") -> None:
+    def __init__(
+        self,
+        kb: KnowledgeBase,
+        retriever: Retriever,
+        relevance: Retriever | None = None,
+        config: LLMConfig | None = None,
+        chat_model: Any = None,
+        relevance_prompt: str = "cot",
+    ) -> None:
         if relevance_prompt not in RELEVANCE_PROMPTS:
-            raise UserError(f"relevance prompt {relevance_prompt!r} is not known; use one of {', '.join(RELEVANCE_PROMPTS)}")
+            raise UserError(
+                f"relevance prompt {relevance_prompt!r} is not known; use one of {', '.join(RELEVANCE_PROMPTS)}"
+            )
         if chat_model is None:
             if config is None:
-                raise LLMError("the LLM backend needs a configuration (--llm-model, --llm-base-url) or a chat model")
+                raise LLMError(
+                    "the LLM backend needs a configuration (--llm-model, --llm-base-url) or a chat model"
+                )
             config.check()
             chat_model = config.chat_model()
         self.kb = kb
@@ -166,12 +198,14 @@ class LLMTranslator:
             content = "".join(c.get("text", "") if isinstance(c, dict) else str(c) for c in content)
         return str(content)
 
-    def translate(self, text: str) -> Result:
+    def translate(self, text: str, context: object | None = None) -> Result:
         from langchain_core.messages import AIMessage, HumanMessage
 
         t0 = time.perf_counter()
         if not text.strip():
-            return Result(text, False, (), "empty input: nothing to translate", timings_ms={"total": 0.0})
+            return Result(
+                text, False, (), "empty input: nothing to translate", timings_ms={"total": 0.0}
+            )
         reply = self._ask([HumanMessage(self.relevance_template.format(instruction=text.strip()))])
         t1 = time.perf_counter()
         relevant = parse_relevance(reply)
@@ -180,35 +214,81 @@ class LLMTranslator:
             relevant = False
             why.append("no 'Answer: yes/no' in the reply: treated as not relevant")
         if not relevant:
-            return self._done(text, False, (), "not a driving instruction (LLM relevance step)", why, t0, t1, t1, t1)
+            return self._done(
+                text,
+                False,
+                (),
+                "not a driving instruction (LLM relevance step)",
+                why,
+                t0,
+                t1,
+                t1,
+                t1,
+            )
         vec = self.retriever.embed(text)
         hits = self.retriever.search(vec, 4)
         t2 = time.perf_counter()
         context = "\n".join(_context(self.kb, h) for h in hits)
         why += [f"retrieved: {h.doc_id} (score {h.score:.3f})" for h in hits]
-        messages: list[Any] = [HumanMessage(self.generate_template.format(
-            catalog=self._catalog, context=context, instruction=text.strip()))]
+        messages: list[Any] = [
+            HumanMessage(
+                self.generate_template.format(
+                    catalog=self._catalog, context=context, instruction=text.strip()
+                )
+            )
+        ]
         error = ""
         for attempt in (1, 2):
             answer = self._ask(messages)
             try:
                 data, reason = parse_program(answer)
                 if not data:
-                    return self._done(text, True, (), reason or "a driving request no catalog parameter expresses",
-                                      why, t0, t1, t2, time.perf_counter())
+                    return self._done(
+                        text,
+                        True,
+                        (),
+                        reason or "a driving request no catalog parameter expresses",
+                        why,
+                        t0,
+                        t1,
+                        t2,
+                        time.perf_counter(),
+                    )
                 program = autoir.from_data(data, "LLM answer")
                 return self._done(text, True, program, None, why, t0, t1, t2, time.perf_counter())
             except (ValueError, autoir.AutoIRError) as exc:
                 error = "; ".join(exc.problems) if isinstance(exc, autoir.AutoIRError) else str(exc)
                 why.append(f"attempt {attempt}: invalid answer: {error}")
-                messages += [AIMessage(answer), HumanMessage(self.retry_template.format(error=error))]
-        return self._done(text, True, (), f"refused: the LLM gave no valid program after a retry ({error})",
-                          why, t0, t1, t2, time.perf_counter())
+                messages += [
+                    AIMessage(answer),
+                    HumanMessage(self.retry_template.format(error=error)),
+                ]
+        return self._done(
+            text,
+            True,
+            (),
+            f"refused: the LLM gave no valid program after a retry ({error})",
+            why,
+            t0,
+            t1,
+            t2,
+            time.perf_counter(),
+        )
 
-    def _done(self, text, relevant, program, reason, why, t0, t1, t2, t3) -> Result:  # noqa: ANN001
-        return Result(text, relevant, tuple(program), reason, tuple(why),
-                      {"relevance": (t1 - t0) * 1e3, "retrieval": (t2 - t1) * 1e3,
-                       "generation": (t3 - t2) * 1e3, "total": (t3 - t0) * 1e3})
+    def _done(self, text, relevant, program, reason, why, t0, t1, t2, t3) -> Result:
+        return Result(
+            text,
+            relevant,
+            tuple(program),
+            reason,
+            tuple(why),
+            {
+                "relevance": (t1 - t0) * 1e3,
+                "retrieval": (t2 - t1) * 1e3,
+                "generation": (t3 - t2) * 1e3,
+                "total": (t3 - t0) * 1e3,
+            },
+        )
 
 
 def _context(kb: KnowledgeBase, hit: Any) -> str:
@@ -218,7 +298,11 @@ def _context(kb: KnowledgeBase, hit: Any) -> str:
     if entry.unsupported:
         return f"- scenario: {entry.scenario}\n  program: [] (not expressible: {entry.unsupported})"
     data = entry.program_data()
-    kind = f"vague request, {entry.value['direction']} from the default" if "direction" in entry.value else "fixed value"
+    kind = (
+        f"vague request, {entry.value['direction']} from the default"
+        if "direction" in entry.value
+        else "fixed value"
+    )
     return f"- scenario: {entry.scenario}\n  example: {hit.text}\n  program: {json.dumps([data])} ({kind})"
 
 
@@ -227,7 +311,11 @@ def _describe(exc: Exception, config: LLMConfig | None) -> str:
     name = type(exc).__name__
     text = str(exc).splitlines()[0][:300] if str(exc) else name
     if "timeout" in name.lower() or "timed out" in text.lower():
-        hint = f"timed out after {config.timeout_s:g} s; raise --llm-timeout or check the server" if config else "timed out"
+        hint = (
+            f"timed out after {config.timeout_s:g} s; raise --llm-timeout or check the server"
+            if config
+            else "timed out"
+        )
         return f"LLM server{where} {hint}"
     if "connect" in name.lower() or "connection" in text.lower():
         return f"cannot reach the LLM server{where}: {text}; check --llm-base-url and that the server runs"

@@ -26,5 +26,9 @@ class Result:
 
     def to_json(self) -> dict[str, Any]:
         """The batch interface's object (../shared/spec/autoir.md)."""
-        return {"text": self.text, "relevant": self.relevant, "program": autoir.to_jsonable(self.program),
-                "reason": self.reason}
+        return {
+            "text": self.text,
+            "relevant": self.relevant,
+            "program": autoir.to_jsonable(self.program),
+            "reason": self.reason,
+        }

@@ -86,7 +86,9 @@ class Hit:
 class Retriever:
     """One knowledge base behind a LangChain FAISS vector store (inner product = cosine)."""
 
-    def __init__(self, kb: KnowledgeBase, embeddings: E5Embeddings | None = None, cache: Path | None = None) -> None:
+    def __init__(
+        self, kb: KnowledgeBase, embeddings: E5Embeddings | None = None, cache: Path | None = None
+    ) -> None:
         import faiss
 
         faiss.omp_set_num_threads(1)
@@ -103,7 +105,9 @@ class Retriever:
         self.index, docs = loaded
         self.startup_s = time.perf_counter() - t0
         self.store = _vector_store(self.embeddings, self.index, docs)
-        chatter = self.embeddings.embed_array(list(kb.chatter)) if kb.chatter and self.built else None
+        chatter = (
+            self.embeddings.embed_array(list(kb.chatter)) if kb.chatter and self.built else None
+        )
         self._chatter = chatter if chatter is not None else self._load_chatter()
 
     # --- cache ---------------------------------------------------------------------------------
@@ -120,7 +124,11 @@ class Retriever:
         except (ValueError, RuntimeError, OSError):
             return None  # a damaged cache is rebuilt, never trusted
         docs = meta.get("docs")
-        if meta.get("fingerprint") != self.fingerprint or not isinstance(docs, list) or index.ntotal != len(docs):
+        if (
+            meta.get("fingerprint") != self.fingerprint
+            or not isinstance(docs, list)
+            or index.ntotal != len(docs)
+        ):
             return None
         if (self.path / "chatter.npy").exists() is False and self.kb.chatter:
             return None
@@ -147,8 +155,17 @@ class Retriever:
             faiss.write_index(index, str(tmp / "index.faiss"))
             np.save(tmp / "chatter.npy", chatter, allow_pickle=False)
             (tmp / "docstore.json").write_text(
-                json.dumps({"fingerprint": self.fingerprint, "model": self.embeddings.model_id,
-                            "kb": self.kb.kind, "docs": docs}, indent=1), encoding="utf-8")
+                json.dumps(
+                    {
+                        "fingerprint": self.fingerprint,
+                        "model": self.embeddings.model_id,
+                        "kb": self.kb.kind,
+                        "docs": docs,
+                    },
+                    indent=1,
+                ),
+                encoding="utf-8",
+            )
             if self.path.exists():
                 shutil.rmtree(self.path)
             os.replace(tmp, self.path)  # atomic: a concurrent reader sees the old or the new
@@ -184,9 +201,13 @@ def _vector_store(embeddings: Embeddings, index: Any, docs: list[dict[str, Any]]
         from langchain_community.vectorstores import FAISS
         from langchain_community.vectorstores.utils import DistanceStrategy
 
-    store = InMemoryDocstore({d["id"]: Document(id=d["id"], page_content=d["text"], metadata=d["meta"]) for d in docs})
+    store = InMemoryDocstore(
+        {d["id"]: Document(id=d["id"], page_content=d["text"], metadata=d["meta"]) for d in docs}
+    )
     return FAISS(
-        embedding_function=embeddings, index=index, docstore=store,
+        embedding_function=embeddings,
+        index=index,
+        docstore=store,
         index_to_docstore_id={i: d["id"] for i, d in enumerate(docs)},
         distance_strategy=DistanceStrategy.MAX_INNER_PRODUCT,
         relevance_score_fn=lambda score: score,  # the default would report 1 - cosine

@@ -11,13 +11,42 @@ import re
 from dataclasses import dataclass
 
 _UNITS_1 = {
-    "zero": 0, "a": 1, "an": 1, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6,
-    "seven": 7, "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13,
-    "fourteen": 14, "fifteen": 15, "sixteen": 16, "seventeen": 17, "eighteen": 18, "nineteen": 19,
-    "couple": 2, "dozen": 12,
+    "zero": 0,
+    "a": 1,
+    "an": 1,
+    "one": 1,
+    "two": 2,
+    "three": 3,
+    "four": 4,
+    "five": 5,
+    "six": 6,
+    "seven": 7,
+    "eight": 8,
+    "nine": 9,
+    "ten": 10,
+    "eleven": 11,
+    "twelve": 12,
+    "thirteen": 13,
+    "fourteen": 14,
+    "fifteen": 15,
+    "sixteen": 16,
+    "seventeen": 17,
+    "eighteen": 18,
+    "nineteen": 19,
+    "couple": 2,
+    "dozen": 12,
 }
-_TENS = {"twenty": 20, "thirty": 30, "forty": 40, "fourty": 40, "fifty": 50, "sixty": 60,
-         "seventy": 70, "eighty": 80, "ninety": 90}
+_TENS = {
+    "twenty": 20,
+    "thirty": 30,
+    "forty": 40,
+    "fourty": 40,
+    "fifty": 50,
+    "sixty": 60,
+    "seventy": 70,
+    "eighty": 80,
+    "ninety": 90,
+}
 _NUMBER_WORD = re.compile(
     r"\b(?:(?:a|one) and a half|one and a half|half an?|a half|a (?:couple|few) of|a couple|a few|a dozen|"
     r"(?:(?:one|a|two|three|four|five|six|seven|eight|nine) hundred(?: and)? )?"
@@ -44,7 +73,7 @@ def _word_value(phrase: str) -> float:
     if "hundred" in words:
         i = words.index("hundred")
         total += 100 * (_UNITS_1.get(words[i - 1], 1) if i else 1)
-        words = [w for w in words[i + 1:] if w != "and"]
+        words = [w for w in words[i + 1 :] if w != "and"]
     for w in words:
         total += _TENS.get(w, _UNITS_1.get(w, 0))
     return total + half
@@ -60,10 +89,15 @@ def words_to_digits(text: str) -> str:
     def repl(m: re.Match[str]) -> str:
         phrase = m.group(0)
         if phrase in ("a", "an"):
-            if re.search(r"(per|kilomet\w+|miles?|km|met(?:er|re)s?)\s*$", text[max(0, m.start() - 12):m.start()]):
+            if re.search(
+                r"(per|kilomet\w+|miles?|km|met(?:er|re)s?)\s*$",
+                text[max(0, m.start() - 12) : m.start()],
+            ):
                 return phrase  # "kilometres an hour"
-            rest = text[m.end():m.end() + 12]
-            if not re.match(r"\s*(second|sec|minute|min|hour|meter|metre|foot|car length|mile|kilomet)", rest):
+            rest = text[m.end() : m.end() + 12]
+            if not re.match(
+                r"\s*(second|sec|minute|min|hour|meter|metre|foot|car length|mile|kilomet)", rest
+            ):
                 return phrase
         v = _word_value(phrase)
         return f"{v:g}"
@@ -77,9 +111,17 @@ Dimension = str  # "speed" | "distance" | "time" | "accel" | "none"
 
 _UNIT_TABLE: tuple[tuple[str, Dimension, float], ...] = (
     # (regex, dimension, factor to SI); longest first
-    (r"km ?/ ?h(?:our)?|kmh|kph|kmph|km an hour|km per hour|kilomet(?:er|re)s? (?:per|an|a) hour|k\b", "speed", 1 / 3.6),
+    (
+        r"km ?/ ?h(?:our)?|kmh|kph|kmph|km an hour|km per hour|kilomet(?:er|re)s? (?:per|an|a) hour|k\b",
+        "speed",
+        1 / 3.6,
+    ),
     (r"mph|miles? (?:per|an|a) hour", "speed", 0.44704),
-    (r"m ?/ ?s ?(?:\^ ?2|²|2|squared)|meters? per second squared|metres? per second squared|m/s/s", "accel", 1.0),
+    (
+        r"m ?/ ?s ?(?:\^ ?2|²|2|squared)|meters? per second squared|metres? per second squared|m/s/s",
+        "accel",
+        1.0,
+    ),
     (r"m ?/ ?s|meters? per second|metres? per second|mps", "speed", 1.0),
     (r"car[- ]lengths?", "distance", 4.5),
     (r"kilomet(?:er|re)s?|km", "distance", 1000.0),
@@ -138,7 +180,9 @@ _TIMER = re.compile(
     r"|(?P<num2>\d+(?:\.\d+)?)\s*(?:more\s+)?(?P<unit2>hours?|minutes?|mins?|seconds?|secs?)\s+(?:from now|more)"
     r"|for (?:the )?(?:next|coming) (?P<unit3>minute|hour)\b"
 )
-_WAIT_BEFORE = re.compile(r"\b(wait|waiting|waits|pause|linger|stay stopped|stand still|sit still|hold on|stopped)\w*\s*$")
+_WAIT_BEFORE = re.compile(
+    r"\b(wait|waiting|waits|pause|linger|stay stopped|stand still|sit still|hold on|stopped)\w*\s*$"
+)
 _SECONDS = {"h": 3600.0, "m": 60.0, "s": 1.0}
 
 
@@ -156,12 +200,16 @@ def find_timer(text: str) -> Timer | None:
     instruction holds, so a duration right after a verb of waiting is skipped.
     """
     for m in _TIMER.finditer(text):
-        before = text[max(0, m.start() - 30):m.start()]
+        before = text[max(0, m.start() - 30) : m.start()]
         if _WAIT_BEFORE.search(before) or re.search(r"\b(been|was|were|had)\b", before):
             continue  # a waiting time, or something that already lasted ("red for 5 minutes")
         unit = m.group("unit") or m.group("unit2") or m.group("unit3")
         num = m.group("num") or m.group("num2")
-        if m.group("unit") and num is None and not re.search(r"(next|coming|following|upcoming)\s*$", text[:m.start("unit")]):
+        if (
+            m.group("unit")
+            and num is None
+            and not re.search(r"(next|coming|following|upcoming)\s*$", text[: m.start("unit")])
+        ):
             continue  # "in seconds" is not a duration
         n = float(num) if num else 1.0
         key = "h" if unit.startswith("h") else "m" if unit.startswith("m") else "s"
@@ -192,12 +240,21 @@ RESTORE = re.compile(
 
 def normalize(text: str) -> str:
     """Lower case, typographic quotes straightened, whitespace squeezed, numbers as digits."""
-    t = text.lower().replace("\u2019", "'").replace("\u2018", "'").replace("\u201c", '"').replace("\u201d", '"')
+    t = (
+        text.lower()
+        .replace("\u2019", "'")
+        .replace("\u2018", "'")
+        .replace("\u201c", '"')
+        .replace("\u201d", '"')
+    )
     t = t.replace("\u00b2", "^2")
     t = re.sub(r"\s+", " ", t).strip()
     t = re.sub(r"\bhalf (minute|hour|second)s?\b", r"0.5 \1", t)
     t = re.sub(r"\b(a|an|one) (minute|hour|second) and a half\b", r"1.5 \2", t)
     t = words_to_digits(t)
     # "two minutes and a half" -> "2.5 minutes"
-    return re.sub(r"\b(\d+(?:\.\d+)?) (minutes?|hours?|seconds?) and 0\.5\b",
-                  lambda m: f"{float(m.group(1)) + 0.5:g} {m.group(2)}", t)
+    return re.sub(
+        r"\b(\d+(?:\.\d+)?) (minutes?|hours?|seconds?) and 0\.5\b",
+        lambda m: f"{float(m.group(1)) + 0.5:g} {m.group(2)}",
+        t,
+    )
