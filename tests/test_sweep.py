@@ -284,3 +284,17 @@ def test_an_unreachable_ray_address_is_a_usage_error(tmp_path, capsys):
     pytest.importorskip("ray", reason="Ray is the optional extra 'ray' (pip install 'flexsim[ray]')")
     rc, _ = _run(tmp_path, "--executor", "ray", "--ray-address", "127.0.0.1:1")
     assert rc == 2 and "nothing answers at 127.0.0.1:1" in capsys.readouterr().err
+
+
+def test_the_plot_folds_a_third_axis_into_the_worst_outcome(tmp_path):
+    from flexsim.sweep import plot, report
+
+    p = _sweep_file(tmp_path, axes={"at_s": {"values": [24, 33], "condition": "speed_mps"},
+                                    "cross_vph": {"values": [0, 400]}, "seed": {"values": [1, 2]}})
+    sw = spec.load(p)
+    rows = [{"index": i, **pt, "outcome": "unsafe" if (pt["at_s"], pt["seed"]) == (24, 2) else "safe",
+             "obs_speed_mps": 7.0 if pt["at_s"] == 24 else 0.0} for i, pt in enumerate(sw.points())]
+    an = report.analyse(sw, rows)
+    assert (an.region.lo, an.region.hi) == ((1, 0, 0), (1, 1, 1))  # at 33 s, every density and seed
+    out = plot.plot(sw, rows, an.region, tmp_path / "p.png")
+    assert out.read_bytes()[:4] == b"\x89PNG"
