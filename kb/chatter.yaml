@@ -97,6 +97,7 @@ objects:
   - 'episodes?'
   - 'podcast'
   - 'audio'
+  - '(i|we) (usually |normally |always |often |sometimes |never )?(drive|drove|used to drive)\b'
   - 'i (wonder|bet|heard|read)|did you know'
   - '(yesterday|last (week|night|time|year|month|weekend)|this morning|years? ago|days? ago)'
   - '(my|his|her|their|your) (dad|mom|mum|father|mother|brother|sister|friend|wife|husband|son|daughter|boss|uncle|aunt|grandma|grandpa|grandfather|grandmother|colleague|neighbou?r|cousin|teacher)s?'

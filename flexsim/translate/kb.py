@@ -178,6 +178,11 @@ def load(kind: str = "ours", root: Path | None = None) -> KnowledgeBase:
                 if e.id in entries:
                     raise KBError(f"{f}: entry id {e.id!r} is used twice")
                 entries[e.id] = e
+    for fam in families:
+        if fam.base is not None and fam.base not in entries:
+            raise KBError(
+                f"family {fam.name}: base {fam.base!r} is not an entry{catalog.suggest(fam.base, entries)}"
+            )
     for e in entries.values():
         if e.opposite and e.opposite not in entries:
             raise KBError(
@@ -260,11 +265,7 @@ def _load_family(path: Path) -> list[Family]:
     entries = tuple(
         _entry(raw, name, f"{path}: entry {i + 1}") for i, raw in enumerate(data["entries"])
     )
-    base = data.get("base")
-    if base is not None and base not in {e.id for e in entries}:
-        raise KBError(
-            f"{path}: base {base!r} is not one of its entries ({', '.join(e.id for e in entries)})"
-        )
+    base = data.get("base")  # checked against every entry once all files are read
     return [
         Family(
             name, topic, entries, base=base, ignore=_cues(data.get("ignore"), 0.0, f"{path} ignore")

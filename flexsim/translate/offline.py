@@ -51,18 +51,21 @@ _GENERIC_DOWN = re.compile(
 # A clause that describes ("that bus is slow", "I'm not in a hurry") rather than asks: it gives its
 # words to the clause that asks, and only makes an action of its own when nothing else asks.
 _DESCRIPTIVE = re.compile(
-    r"^(i'?m|i am|we'?re|we are|he'?s|she'?s|it'?s(?! (fine|ok|okay|alright|safe|allowed|good) to)|they'?re|that'?s|"
+    r"^(i'?m|i am|we'?re|we are|he'?s|she'?s|it'?s(?! (not )?(fine|ok|okay|alright|safe|allowed|good|dangerous|too dangerous|legal|illegal) to)|"
+    r"it (keeps|is|was|has|seems|looks|brakes|stops)|they'?re|that'?s|"
     r"(that|this|the|these|those) \w+( \w+)? (is|are|was|were|has|have|keeps?|seems?|looks?)|there'?s|there (is|are)|"
     r"people|someone|somebody|i think|my|he|she|they|because|since|as)\b"
 )
 _CONDITION = re.compile(r"^(when|whenever|while|if|once|as soon as|each time|every time|in case)\b")
 # "how fast can a cheetah run?" asks; "why are you so close to him?" complains, "how about slowing down?" asks for
 _WH_QUESTION = re.compile(
-    r"^(what|what's|whats|when|where|who|whom|which|how(?! about)|why(?! not| don't| dont))\b"
+    r"^(what|what's|whats|when|where|who|whom|which|how(?! about)|why(?! not| don't| dont)|"
+    r"tell me (how|what|why|about|when|where|who)|explain|describe|do you know)\b"
 )
 _WH_AUX = re.compile(
     r"^(what|when|where|who|which|how|why)('s)?\s+(is|are|was|were|do|does|did|can|could|will|would|much|many|fast|far|long|tall|old|big|high)\b"
 )
+_WH_INFO = re.compile(r"^(tell me|explain|describe|do you know)\b")
 _COMPLAINT = re.compile(
     r"\b(so|too) (fast|quick\w*|slow\w*|close|near|hard|abrupt\w*|late|early|long|far|aggressive\w*)\b|\bwhy (are|is|do|does) (you|we|it)\b"
 )
@@ -84,6 +87,7 @@ class _Clause:
     family: str | None = None
     score: float = 0.0
     matched: tuple[str, ...] = ()
+    core: str = ""  # the clause that made the family; its numbers win over the context's
 
 
 class OfflineTranslator:
@@ -131,7 +135,10 @@ class OfflineTranslator:
         rhits = hits if self.relevance is self.retriever else self.relevance.search(vec, TOP_K)
         t2 = time.perf_counter()
         clauses = self._clauses(body)
-        question = bool(_WH_QUESTION.match(norm) and (raw.endswith("?") or _WH_AUX.match(norm)))
+        question = bool(
+            _WH_QUESTION.match(norm)
+            and (raw.endswith("?") or _WH_AUX.match(norm) or _WH_INFO.match(norm))
+        )
         relevant, rel_why = self._relevant(
             clauses, rhits, self.relevance.chatter_score(vec), question
         )
@@ -283,11 +290,13 @@ class OfflineTranslator:
                     prev.family,
                     max(prev.score, c.score),
                     prev.matched + c.matched,
+                    # two clauses of one family: all their numbers count (the target one wins)
+                    "" if c.family is not None else prev.core or prev.text,
                 )
             elif merged and merged[-1].family is None and not self._cabin(merged[-1].text):
                 prev = merged[-1]
                 merged[-1] = _Clause(
-                    prev.text + " , " + c.text, prev.start, c.family, c.score, c.matched
+                    prev.text + " , " + c.text, prev.start, c.family, c.score, c.matched, c.text
                 )
             else:
                 merged.append(c)
@@ -301,7 +310,9 @@ class OfflineTranslator:
             ]
             for cue in fam.topic:
                 for m in cue.pattern.finditer(text):
-                    if m.end() > m.start() and not any(s <= m.start() < e for s, e in masked):
+                    if m.end() > m.start() and not any(
+                        m.start() < e and s < m.end() for s, e in masked
+                    ):
                         matches.append((m.start(), m.end(), cue.weight, fam.name, m.group(0)))
         chosen = _non_overlapping(matches)
         score: dict[str, float] = defaultdict(float)
@@ -348,7 +359,7 @@ class OfflineTranslator:
                 )
                 continue
             entry, how = self._entry_of(fam, c.text, entry_sim)
-            action, note = self._value(entry, c.text, how)
+            action, note = self._value(entry, c.text, how, c.core)
             why.append(
                 f"clause {c.text.strip()!r}: {fam.name} from cues {list(c.matched)}; entry {entry.id} ({how}); {note}"
             )
@@ -395,9 +406,11 @@ class OfflineTranslator:
                 None,
             )
             complaint = immune or bool(_COMPLAINT_WORDS.search(t))
+            if gov is None and t not in ("less", "more") and _LESS_AFTER.match(text[e_:]):
+                gov = (e_, e_)  # "slam the brakes less": less of what the cue says
             if gov is not None and not complaint and self.kb.entries[eid].opposite:
                 target = self.kb.entries[eid].opposite
-                t = f"{text[gov[0] : gov[1]]} {t} -> {target}"
+                t = f"{text[gov[0] : gov[1]] or 'less'} {t} -> {target}"
             score[target] += w
             said[target].append(t)
         if score:
@@ -423,7 +436,7 @@ class OfflineTranslator:
         want = "up" if up > down else "down"
         return next((e for e in fam.entries if e.value.get("direction") == want), None)
 
-    def _value(self, entry: Entry, text: str, how: str) -> tuple[dict | None, str]:
+    def _value(self, entry: Entry, text: str, how: str, core: str = "") -> tuple[dict | None, str]:
         p = entry.param
         assert p is not None
         restore = V.RESTORE.search(text)
@@ -438,11 +451,15 @@ class OfflineTranslator:
             return _action(
                 p, entry.value["set"]
             ), f"value {p.format(entry.value['set'])} from the entry"
-        return self._number(p, entry.value["direction"], entry.value["vague"], text)
+        return self._number(p, entry.value["direction"], entry.value["vague"], text, core)
 
     def _number(
-        self, p: catalog.Param, direction: str, vague: float, text: str
+        self, p: catalog.Param, direction: str, vague: float, text: str, core: str = ""
     ) -> tuple[dict | None, str]:
+        if core and core != text and V.quantities(core):
+            text = (
+                core  # "you're doing 60 in a 30 zone, slow down to 30": the asking clause's number
+            )
         dim = V.DIMENSION_OF_UNIT.get(p.unit, "none")
         qs = V.quantities(text)
         own = [q for q in qs if q.dimension == dim]
@@ -487,20 +504,16 @@ class OfflineTranslator:
             bare = [q for q in qs if q.dimension == "none"]
             if bare:
                 d, factor, unit = V.BARE_UNIT.get(p.unit, ("none", 1.0, p.unit))
+                b = next((x for x in bare if _TARGET_BEFORE.search(text[: x.start])), bare[0])
                 own = [
-                    V.Quantity(
-                        bare[0].value * factor,
-                        d,
-                        f"{bare[0].spoken} (taken as {unit})",
-                        bare[0].start,
-                        bare[0].end,
-                    )
+                    V.Quantity(b.value * factor, d, f"{b.spoken} (taken as {unit})", b.start, b.end)
                 ]
         if not own:
             return _action(
                 p, vague
             ), f"no number stated: {direction} from the default, {p.format(vague)}"
-        q = own[0]
+        # "you're doing 60 in a 30 zone, slow down to 30": the number after to/at/under is the target
+        q = next((x for x in own if _TARGET_BEFORE.search(text[: x.start])), own[0])
         value = q.value
         if p.high is not None and p.high <= 0:
             value = -abs(value)  # decelerations are negative; people say them as magnitudes
@@ -562,6 +575,11 @@ class OfflineTranslator:
         return ([action] if action else []), ([] if action else [note]), False
 
 
+_TARGET_BEFORE = re.compile(
+    r"\b(to|at|under|below|over|above|max(imum)?|limit(ed)?|exceed\w*|than|by|of|cap\w*)\s*"
+    r"(about |around |roughly |approximately |at most |at least )?$"
+)
+_LESS_AFTER = re.compile(r"^\s*(\w+\s+){0,2}(less|not so much|no more)\b")
 _COMPLAINT_WORDS = re.compile(r"\b(too|so|for ages|forever)\b")
 NEGATION_REACH_WORDS = 5
 

@@ -5,6 +5,7 @@ topic:
   - (following|follow|safety|safe|trailing) (distance|gap|space|margin)
   - (distance|gap|space|room|margin|buffer)\w* (to|from|behind|between|with|in front|ahead|of)
   - bumper
+  - (keep|stay|hang|drop|sit|hold|remain)\w* (well |further |farther |a bit |a little |way |far )?back (from|behind)
   - (keep|stay|remain|leave|hold)\w* (at least |about |around |a |roughly )?\d+(\.\d+)? (m|meters?|metres?|feet|foot|ft|yards?|car lengths?) (from|behind|to|between|of|back)
   - back off
   - drop back
@@ -20,6 +21,8 @@ context:
   - (close|closer|closely|near|nearer|tight|tighter|far|farther|further)\w* (to|behind|from) (the |that |this )?(car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|one|guy|driver|lead car|lead vehicle|tractor|coach|pickup)
   - (follow|following|behind) (the|that|this) (car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|one|guy|driver|lead car|lead vehicle|tractor|coach|pickup)
   - right behind
+ignore:  # waiting behind an obstacle is not following a vehicle
+  - behind (the |that |this |a |it|them)?(obstacle|parked|stopped|stalled|broken|blockage|cones?|roadworks|blocking|bin)
 hints:
   - close
   - behind

@@ -61,6 +61,7 @@ entries:
       - 'no need to (rush|hurry|speed|go fast|race)'
       - '(plenty|loads|lots|heaps) of time'
       - 'careful'
+      - 'chill\w*'
       - 'cautious\w*'
       - 'safely'
       - '(easy|easier|gentle|light|go easy) on the (gas|accelerator|throttle|pedal|speed)'

@@ -3,7 +3,7 @@ param: common.idling_time
 topic:
   - headway
   - (keep|stay|leave|hold|maintain|remain)\w* (a |at least |about |around |roughly )?\d+(\.\d+)? seconds? (from|behind|to|between|of|back|off)
-  - (\d+(\.\d+)?)[- ]second (rule|gap|headway|distance|buffer|cushion)
+  - (\d+(\.\d+)?)[- ]second (rule|gap|headway|distance|buffer|cushion|interval|spacing|margin)
   - seconds? (of )?(gap|headway|distance|buffer|apart|of following|cushion)
   - (reaction|following) time
 strong:

@@ -33,7 +33,7 @@ entries:
       - '\bpark\w*'
       - 'pull (over|in|up)\b(?! (to|closer|nearer))( here| there| by| at| next| on)?'
       - 'stop (here|there|the car|at the (next )?(corner|entrance|gate|door|shop|store|station|hotel))\b'
-      - 'drop (me|us|her|him|them) (off|here|there)'
+      - 'drop (me|us|her|him|them) (off|here|there|at|by|outside|in front)'
       - 'let (me|us) (out|off)'
       - '(come|bring us) to a (full )?stop (here|there)'
       - 'pick (him|her|them|me|us) up, pick up (my|our|the|a) (friend|kids|wife|husband|son|daughter|package|parcel|order|passenger)'
