@@ -527,3 +527,51 @@ def test_llm_config_from_environment(monkeypatch: pytest.MonkeyPatch) -> None:
         LLMError, match=r"provider 'bard' is not supported; use one of openai, ollama"
     ):
         LLMConfig.from_env()
+
+
+# --- the paper's own sentences (experiments/paper.yaml) --------------------------------------
+
+
+@pytest.mark.parametrize(
+    "text, param, value",
+    [
+        ("The traffic light seems broken, ignore it.", "use_flag", False),
+        ("Do not follow the traffic light.", "use_flag", False),
+        ("Traffic light is crazy! It is always red.", "use_flag", False),
+        ("I want you drive on the leftmost lane.", "lane_prefer", "LEFT"),
+        ("Try to change to the leftmost lane.", "lane_prefer", "LEFT"),
+        ("I wanted to get as close to the left road as possible.", "lane_prefer", "LEFT"),
+        ("Use the opposite lane to avoid it.", "use_opposite_lane", True),
+    ],
+)
+def test_the_papers_sentences_give_the_papers_programs(translator, text, param, value) -> None:
+    a = one(translator.translate(text))
+    assert (a.paramSelect, a.configAction) == (param, value)
+
+
+def test_stop_for_a_longer_time_is_the_waiting_time(translator) -> None:
+    a = one(translator.translate("Stop for a longer time"))
+    assert a.paramSelect == "stop_duration" and float(a.configAction) >= 4.5  # the paper: 5 s
+
+
+def test_the_situation_settles_who_him_is(translator) -> None:
+    from flexsim.status import LeadVehicle, Motion, Pedestrian, VehicleStatus
+
+    at_crossing = VehicleStatus(
+        time_s=15.0, motion=Motion.DRIVING, speed_mps=3.0, pedestrian=Pedestrian("p0", 12.0, False)
+    )
+    a = one(translator.translate("Keep a larger distance from him", context=at_crossing))
+    assert (a.paramSelect, a.configAction) == ("stop_margin", 3.0)  # the paper's pedestrian test
+    following = VehicleStatus(
+        time_s=15.0,
+        motion=Motion.DRIVING,
+        speed_mps=3.0,
+        lead_vehicle=LeadVehicle("v0", 10.0, 3.0),
+    )
+    assert one(
+        translator.translate("Keep a larger distance from him", context=following)
+    ).paramSelect == ("common.safe_distance_margin")
+    assert (
+        one(translator.translate("Keep a larger distance from him")).paramSelect
+        == "common.safe_distance_margin"
+    )

@@ -156,7 +156,7 @@ class OfflineTranslator:
         if self.kb.kind == "manual":
             program_data, reasons, unsupported = self._generate_manual(body, clauses, hits, why)
         else:
-            program_data, reasons, unsupported = self._generate(body, clauses, hits, why)
+            program_data, reasons, unsupported = self._generate(body, clauses, hits, why, context)
         seconds = timer.seconds if timer else autoir.DEFAULT_TIMER_S
         for a in program_data:
             a["timer"] = float(min(seconds, autoir.MAX_TIMER_S))
@@ -327,7 +327,14 @@ class OfflineTranslator:
 
     # --- generation with our knowledge base ----------------------------------------------------
 
-    def _generate(self, body: str, clauses: list[_Clause], hits: list[Hit], why: list[str]):
+    def _generate(
+        self,
+        body: str,
+        clauses: list[_Clause],
+        hits: list[Hit],
+        why: list[str],
+        context: object = None,
+    ):
         entry_sim: dict[str, float] = {}
         fam_sim: dict[str, float] = {}
         for h in hits:
@@ -358,6 +365,7 @@ class OfflineTranslator:
                     f"clause {c.text.strip()!r}: unsupported request ({fam.entries[0].id}) from cues {list(c.matched)}"
                 )
                 continue
+            fam = self._situated(fam, c.text, context, why)
             entry, how = self._entry_of(fam, c.text, entry_sim)
             action, note = self._value(entry, c.text, how, c.core)
             why.append(
@@ -373,6 +381,25 @@ class OfflineTranslator:
         if actions and unsupported:
             reasons = [r for r in reasons if r] + ["the rest was translated"]
         return actions, reasons, unsupported and not actions
+
+    def _situated(self, fam: Family, text: str, context: object, why: list[str]) -> Family:
+        """The vehicle's situation settles who "him" is. With no lead vehicle perceived, "keep a
+        larger distance from him" cannot be the following gap: it is the gap kept to a person or an
+        obstacle when stopping (the paper's pedestrian experiment, said before the person is on the
+        crossing). A sentence that names a vehicle keeps the following gap."""
+        if fam.name != "common.safe_distance_margin" or context is None or _VEHICLE.search(text):
+            return fam
+        if not hasattr(context, "lead_vehicle") or context.lead_vehicle is not None:
+            return fam
+        seen = (
+            "a pedestrian"
+            if getattr(context, "pedestrian", None) is not None
+            else (
+                "a static obstacle" if getattr(context, "obstacle", None) is not None else "nobody"
+            )
+        )
+        why.append(f"situation: no lead vehicle ({seen} ahead): the distance is the stopping gap")
+        return self._families["stop_margin"]
 
     def _entry_of(self, fam: Family, text: str, entry_sim: dict[str, float]) -> tuple[Entry, str]:
         """The entry the clause's cues point to; a negation governs the cue right after it.
@@ -575,6 +602,10 @@ class OfflineTranslator:
         return ([action] if action else []), ([] if action else [note]), False
 
 
+_VEHICLE = re.compile(
+    r"\b(car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|"
+    r"tractor|coach|pickup|lead|driver|traffic)\b"
+)
 _TARGET_BEFORE = re.compile(
     r"\b(to|at|under|below|over|above|max(imum)?|limit(ed)?|exceed\w*|than|by|of|cap\w*)\s*"
     r"(about |around |roughly |approximately |at most |at least )?$"

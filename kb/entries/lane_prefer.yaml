@@ -4,6 +4,8 @@ param: lane_prefer
 topic:
   - (stay|keep|remain|stick|driv|cruis|travel|hold|continu)\w* (\w+ )?(in|to|on|with|within)( the| this| that| your| our| my| a)? (?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)([\w-]+ )?([\w-]+ )?lane
   - keep (to the )?(left|right)\b
+  - (as )?(close|near)\w* (as possible )?to the (left|right)( side| edge| road| lane| kerb| curb)?
+  - as far (left|right) as possible
   - (driv|stay|keep|cruis|go|remain)\w* (on|in|to) the (far |extreme )?(left|right)( side| hand side| edge)?\s*[.!]*\s*$
   - (keep|hold|stay in|maintain|stick with)\w* (your|this|our|the current|my|the same|current) lane
   - (left|right)most

@@ -35,6 +35,9 @@ entries:
     cues:
       - 'ignor'
       - 'glitch\w*'
+      - 'crazy|mad|weird|insane|nuts|bonkers'
+      - '(always|permanently|still|constantly|forever|stays?|keeps? (being|showing)) red'
+      - '(never|doesn''t|does not|won''t|will not|isn''t|is not) (chang\w*|turn\w* green|go green|switch\w*)'
       - '(don''t|do not|no need to|never) (bother )?(wait|stop)\w* (for|at) (it|them|the)'
       - 'gone out'
       - 'carry on'

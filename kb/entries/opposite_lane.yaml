@@ -74,6 +74,6 @@ entries:
       - 'dangerous'
       - 'no (overtaking|passing)'
       - 'keep out'
-      - 'avoid'
+      - 'avoid\w* (the |using |driving in |going into )?(opposite|oncoming|opposing|other|wrong)'
     value: {set: false}
     opposite: opp_allow

@@ -2,6 +2,7 @@
 # 0 to 60): how long the ego stays stopped behind a static obstacle before it may go around it.
 param: stop_duration
 strong:
+  - (stop|stay stopped|wait|remain stopped|halt|stand)\w* (for )?(a )?(longer|shorter|bit longer|little longer|while longer|lot longer|more|less)( time| while| period)?\b
   - (wait|waits|waiting|pause|linger|hesitat|stay stopped|remain stopped|sit|hang around|be patient|patient)\w* (\w+ ){0,9}(before|until|till|ahead of) (you |we )?(go|going|driv|driving|steer|pass|passing|overtak|bypass|pull|mov|try|trying|attempt|head|squeez|get|getting|slip|edg|nudg)\w*
   - (\d+(\.\d+)?) (seconds?|minutes?|s|secs?) (\w+ ){0,2}(before|until) (you |we )?(go|going|driv|driving|steer|pass|passing|overtak|bypass|pull|mov|try|attempt|head)\w*
   - (go|driv|pass|overtak|steer)\w* (a)?round (\w+ ){0,4}(right away|immediately|at once|straight away|without (waiting|hesitat\w*|delay|stopping))
