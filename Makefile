@@ -22,7 +22,7 @@ $(VENV)/.installed-test: pyproject.toml | $(BIN)/python
 install: $(VENV)/.installed
 
 demo: $(VENV)/.installed
-	$(BIN)/flexsim run pedestrian --say "Keep a larger distance from him" --at 15 --summary out/demo.json --rrd out/demo.rrd
+	$(BIN)/flexsim run pedestrian --say "Keep a larger distance from him" --at 19 --summary out/demo.json --rrd out/demo.rrd
 
 test: $(VENV)/.installed-test
 	$(BIN)/python -m pytest

@@ -43,7 +43,7 @@ real_vehicle:
   - experiment: Pedestrian
     scenario: pedestrian
     case: native
-    at: 15            # the pedestrian is stepping onto the crossing ahead
+    at: 19            # the pedestrian is on the crossing ahead, about 30 m away
     goal:
       - {metric: stop_gap_m, args: {to: pedestrian}, min: 2.0, why: "stops clearly farther than the native 1 m (paper: about 3 m)"}
       - {metric: collisions, max: 0}
