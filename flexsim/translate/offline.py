@@ -53,7 +53,7 @@ _GENERIC_DOWN = re.compile(
 _DESCRIPTIVE = re.compile(
     r"^(i'?m|i am|we'?re|we are|he'?s|she'?s|it'?s(?! (not )?(fine|ok|okay|alright|safe|allowed|good|dangerous|too dangerous|legal|illegal) to)|"
     r"it (keeps|is|was|has|seems|looks|brakes|stops)|they'?re|that'?s|"
-    r"(that|this|the|these|those) \w+( \w+)? (is|are|was|were|has|have|keeps?|seems?|looks?)|there'?s|there (is|are)|"
+    r"(that|this|the|these|those) \w+( \w+){0,2} (is|are|was|were|has|have|keeps?|seems?|looks?)|there'?s|there (is|are)|"
     r"people|someone|somebody|i think|my|he|she|they|because|since|as)\b"
 )
 _CONDITION = re.compile(r"^(when|whenever|while|if|once|as soon as|each time|every time|in case)\b")
@@ -544,6 +544,11 @@ class OfflineTranslator:
         value = q.value
         if p.high is not None and p.high <= 0:
             value = -abs(value)  # decelerations are negative; people say them as magnitudes
+        if _ADD.search(text[: q.start]) or _SUBTRACT.search(text[: q.start]):
+            delta = abs(value) if _ADD.search(text[: q.start]) else -abs(value)  # "add 10 km/h"
+            return _action(
+                p, round(delta, 4), "add"
+            ), f"change by {q.spoken} = {delta:+.3f} {p.unit}"
         if _BY.search(text[: q.start]) or _AFTER_BY.match(text[q.end :]):
             delta = abs(value) if direction == "up" else -abs(value)
             return _action(
@@ -609,6 +614,10 @@ _VEHICLE = re.compile(
 _TARGET_BEFORE = re.compile(
     r"\b(to|at|under|below|over|above|max(imum)?|limit(ed)?|exceed\w*|than|by|of|cap\w*)\s*"
     r"(about |around |roughly |approximately |at most |at least )?$"
+)
+_ADD = re.compile(r"\b(add|plus|put on)\s*(another |an extra |a further |about |around )?$")
+_SUBTRACT = re.compile(
+    r"\b(subtract|minus|take off|knock off|shave off)\s*(another |about |around )?$"
 )
 _LESS_AFTER = re.compile(r"^\s*(\w+\s+){0,2}(less|not so much|no more)\b")
 _COMPLAINT_WORDS = re.compile(r"\b(too|so|for ages|forever)\b")

@@ -2,7 +2,7 @@
 param: normal.max_acc
 strong:
   - (get|getting|pull|pulling|come|coming) (off|away from) the (line|lights?|stop)
-  - (speed up|speeding up|pick up speed|get going|go faster|get up to speed)\w* (\w+ )?(gradually|gently|smoothly|slowly|softly|progressively|less abruptly|more smoothly|more gently|more gradually)
+  - (speed up|speeding up|pick up speed|get going|go faster|get up to speed)\w* ([\w-]+ )?(gradually|gently|smoothly|slowly|softly|progressively|less abruptly|more smoothly|more gently|more gradually)
 topic:
   - accelerat\w*
   - pick(s|ing)? up speed
@@ -28,7 +28,7 @@ entries:
       - Ease into the throttle when we start moving.
     cues:
       - 'progressive\w*'
-      - '!(acceleration|accelerating|take-?offs?|starts|launch\w*) (\w+ ){0,3}(harsh|abrupt|hard|sudden|jerky|rough|violent|aggressive)\w*'
+      - '!(acceleration|accelerating|take-?offs?|starts|launch\w*) ([\w-]+ ){0,3}(harsh|abrupt|hard|sudden|jerky|rough|violent|aggressive)\w*'
       - '(too|so) (hard|abrupt\w*|quick\w*|fast|aggressive\w*|sudden\w*)'
       - 'gentl'
       - 'smooth'

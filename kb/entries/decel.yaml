@@ -9,7 +9,7 @@ topic:
   - (stop|stops|stopping|halt)\w* (more |so |too |a bit |a little )?(gentl\w*|smooth\w*|soft\w*|abrupt\w*|hard\w*|sudden\w*|quick\w*|firm\w*|gradual\w*|harsh\w*|late)
   - (smooth|soft|gentle|harsh|abrupt|hard|sudden|jerky)\w* (stops|stopping|halts)
   - slowing down (gently|abruptly|smoothly)
-  - (stops|stopping|braking|brakes|halts) (\w+ ){0,3}(harsh|abrupt|hard|sudden|jerky|rough|violent|aggressive|soft|gentle|smooth)\w*
+  - (stops|stopping|braking|brakes|halts) ([\w-]+ ){0,3}(harsh|abrupt|hard|sudden|jerky|rough|violent|aggressive|soft|gentle|smooth)\w*
 entries:
   - id: decel_gentle
     scenario: >-
@@ -22,7 +22,7 @@ entries:
       - Decelerate gradually.
     cues:
       - 'progressive\w*'
-      - '!(stops|stopping|braking|brakes|halts|deceleration) (\w+ ){0,3}(harsh|abrupt|hard|sudden|jerky|rough|violent|aggressive)\w*'
+      - '!(stops|stopping|braking|brakes|halts|deceleration) ([\w-]+ ){0,3}(harsh|abrupt|hard|sudden|jerky|rough|violent|aggressive)\w*'
       - '(too|so) (hard|abrupt\w*|sudden\w*|harsh\w*|rough\w*)'
       - 'gentl'
       - 'smooth'

@@ -5,6 +5,7 @@ topic:
   - (following|follow|safety|safe|trailing) (distance|gap|space|margin)
   - (distance|gap|space|room|margin|buffer)\w* (to|from|behind|between|with|in front|ahead|of)
   - bumper
+  - (give|leave|allow)\w* (it|the car|the truck|the bus|the van|the vehicle) (a bit |a little |some |much |a lot )?(more|extra|less|some|enough|plenty of) (room|space|distance|gap)
   - (keep|stay|hang|drop|sit|hold|remain)\w* (well |further |farther |a bit |a little |way |far )?back (from|behind)
   - (keep|stay|remain|leave|hold)\w* (at least |about |around |a |roughly )?\d+(\.\d+)? (m|meters?|metres?|feet|foot|ft|yards?|car lengths?) (from|behind|to|between|of|back)
   - back off

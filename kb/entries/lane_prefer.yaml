@@ -2,7 +2,7 @@
 # Right-hand traffic words: the fast/passing lane is the left one, the slow lane the right one.
 param: lane_prefer
 topic:
-  - (stay|keep|remain|stick|driv|cruis|travel|hold|continu)\w* (\w+ )?(in|to|on|with|within)( the| this| that| your| our| my| a)? (?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)([\w-]+ )?([\w-]+ )?lane
+  - (stay|keep|remain|stick|driv|cruis|travel|hold|continu)\w* ([\w-]+ )?(in|to|on|with|within)( the| this| that| your| our| my| a)? (?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)([\w-]+ )?([\w-]+ )?lane
   - keep (to the )?(left|right)\b
   - (as )?(close|near)\w* (as possible )?to the (left|right)( side| edge| road| lane| kerb| curb)?
   - as far (left|right) as possible
@@ -11,7 +11,7 @@ topic:
   - (left|right)most
   - far (left|right) lane
   - (fast|slow|passing|outer|inner|inside|outside|overtaking) lane
-  - (us(?:e|ing)|prefer|tak|choos|pick)\w* (the |a )?(?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)(\w+ )?lane
+  - (us(?:e|ing)|prefer|tak|choos|pick)\w* (the |a )?(?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)([\w-]+ )?lane
   - weav\w*
   - lane changes
   - (any|whichever|which ever|whatever) lane
@@ -66,7 +66,7 @@ entries:
       - '(this|current|your|our|same|present|my) lane'
       - 'no lane changes?'
       - 'weav'
-      - '(stop|quit|no|don''t|do not|no more|avoid|without) (\w+ )?(weav\w*|switching|changing|swapping|lane changes?|changing lanes|switching lanes)'
+      - '(stop|quit|no|don''t|do not|no more|avoid|without) ([\w-]+ )?(weav\w*|switching|changing|swapping|lane changes?|changing lanes|switching lanes)'
       - 'don''t (change|switch)'
       - 'stop (changing|switching)'
       - 'not (change|switch)'

@@ -10,7 +10,7 @@ topic:
   - signal lights?
   - red lights?
   - green lights?
-  - (the|that|this|these|those) (?!(?:turn|fog|hazard|head|high|low|brake|interior|reading|dome|cabin|inside|dashboard|rear|tail|side|parking|indicator|warning|christmas|street)\b)(\w+ )?(traffic )?(lights?|signals?)
+  - (the|that|this|these|those) (?!(?:turn|fog|hazard|head|high|low|brake|interior|reading|dome|cabin|inside|dashboard|rear|tail|side|parking|indicator|warning|christmas|street)\b)([\w-]+ )?(traffic )?(lights?|signals?)
   - lights? (is|are|seems?|looks?) (broken|stuck|out|dead|faulty|off)
   - signals? (is|are|seems?|looks?) (broken|stuck|out|dead|faulty)
   - run the red
