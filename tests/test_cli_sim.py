@@ -103,3 +103,24 @@ def test_a_failing_expectation_makes_regress_exit_1(tmp_path, monkeypatch, capsy
     assert main(["regress", "--junit", str(junit)]) == 1
     failure = ET.parse(junit).getroot().find(".//testcase[@name='larger_margin']/failure")
     assert failure is not None and "expected 6 ± 0.3 m" in failure.get("message")
+
+
+def test_run_refuses_a_program_that_no_rule_governs(tmp_path):
+    import shutil
+
+    from flexsim import rules
+
+    rules_dir = tmp_path / "rules"
+    rules_dir.mkdir()
+    shutil.copy(rules.DEFAULT_DIR / "traffic_light.yaml", rules_dir)
+    prog = tmp_path / "margin.yaml"
+    prog.write_text("moduleSelect: planning\nnodeSelect: behavior_velocity_planner_node\n"
+                    "paramSelect: stop_margin\nconfigAction: 3.0\n")
+    out = tmp_path / "s.json"
+    assert main(["run", "pedestrian", "--rules", str(rules_dir), "--autoir", str(prog), "--at", "5",
+                 "--summary", str(out), "--quiet"]) == 0
+    s = json.loads(out.read_text())
+    refused = [e for e in s["events"] if e["kind"] == "refused"]
+    assert refused and refused[0]["param"] == "stop_margin" and "rule" in refused[0]["text"]
+    assert not any(e["kind"] == "applied" for e in s["events"])
+    assert s["outcomes"]["min_gap_pedestrian_m"] < 1.5  # the default margin stayed
