@@ -432,8 +432,16 @@ class OfflineTranslator:
                 ),
                 None,
             )
-            complaint = immune or bool(_COMPLAINT_WORDS.search(t))
-            if gov is None and t not in ("less", "more") and _LESS_AFTER.match(text[e_:]):
+            complaint = (
+                immune
+                or bool(_COMPLAINT_WORDS.search(t))
+                or bool(re.search(r"\b(so|too|such|such an?)\s+$", text[:s]))
+            )
+            if (
+                gov is None
+                and t not in ("less", "more")
+                and (_LESS_AFTER.match(text[e_:]) or _LESS_BEFORE.search(text[:s]))
+            ):
                 gov = (e_, e_)  # "slam the brakes less": less of what the cue says
             if gov is not None and not complaint and self.kb.entries[eid].opposite:
                 target = self.kb.entries[eid].opposite
@@ -544,7 +552,8 @@ class OfflineTranslator:
         value = q.value
         if p.high is not None and p.high <= 0:
             value = -abs(value)  # decelerations are negative; people say them as magnitudes
-        if _ADD.search(text[: q.start]) or _SUBTRACT.search(text[: q.start]):
+        knock_off = bool(_KNOCK.search(text[: q.start]) and re.match(r"^\s*off\b", text[q.end :]))
+        if _ADD.search(text[: q.start]) or _SUBTRACT.search(text[: q.start]) or knock_off:
             delta = abs(value) if _ADD.search(text[: q.start]) else -abs(value)  # "add 10 km/h"
             return _action(
                 p, round(delta, 4), "add"
@@ -619,8 +628,10 @@ _ADD = re.compile(r"\b(add|plus|put on)\s*(another |an extra |a further |about |
 _SUBTRACT = re.compile(
     r"\b(subtract|minus|take off|knock off|shave off)\s*(another |about |around )?$"
 )
+_KNOCK = re.compile(r"\b(knock|take|shave|drop|cut)\s*$")  # "knock 5 km/h off"
+_LESS_BEFORE = re.compile(r"\b(less|not as|not so)\s+$")  # "brake less harshly": less of the cue
 _LESS_AFTER = re.compile(r"^\s*(\w+\s+){0,2}(less|not so much|no more)\b")
-_COMPLAINT_WORDS = re.compile(r"\b(too|so|for ages|forever)\b")
+_COMPLAINT_WORDS = re.compile(r"\b(too|so|such|for ages|forever)\b")
 NEGATION_REACH_WORDS = 5
 
 

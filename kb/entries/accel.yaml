@@ -38,10 +38,10 @@ entries:
       - 'calm'
       - 'eas'
       - 'not so (quick|fast|hard|abrupt)'
-      - 'jerk'
-      - 'jump'
-      - 'lurch'
-      - 'jolt'
+      - '!jerk'
+      - '!jump'
+      - '!lurch'
+      - '!jolt'
       - 'gradual'
       - 'comfortabl'
       - 'relax'
@@ -50,8 +50,8 @@ entries:
       - 'lighter'
       - 'lower'
       - 'reduce'
-      - 'abrupt'
-      - 'aggressive\w*'
+      - '!abrupt'
+      - '!aggressive\w*'
     value: {direction: down, vague: 0.6}
     opposite: accel_strong
   - id: accel_strong

@@ -92,7 +92,7 @@ entries:
       - 'catch up'
       - 'too far'
       - 'so far'
-      - 'big (gap|hole)'
+      - '(big|huge|large|such a big|massive) (gap|hole|space)'
       - 'cut in'
       - 'huge'
       - 'tailgat'

@@ -6,7 +6,7 @@ topic:
   - lane change
   - move (over|across)
   - (mov|shift|merg|get|pull|go|cut|slid|hop|switch|chang|swap)\w* ([\w-]+ )?(into|to|over to|onto|in) (the |a )?(?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)(?![\w-]*most\b)([\w-]+ )?lane
-  - (mov|shift|merg|pull|go|get|slid|hop)\w* (over )?(one|a|1) lane
+  - (mov|shift|merg|pull|go|get|slid|hop)\w* (us |me |over |across )?(over )?(one|a|1) lane
   - (mov|shift|merg|pull|go|get|slid|hop|switch|chang)\w* (over |across )?(left|right) (by )?(one|a|1) lane
   - merge\w* (left|right|to the (left|right)|over)
   - shift (over )?(left|right|to the)

@@ -61,6 +61,7 @@ entries:
       - 'no need to (rush|hurry|speed|go fast|race)'
       - '(plenty|loads|lots|heaps) of time'
       - 'careful'
+      - 'crawl (along|slowly|forward)|at a crawl|walking pace|snail''?s pace'
       - 'chill\w*'
       - 'cautious\w*'
       - 'safely'

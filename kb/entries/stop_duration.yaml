@@ -2,6 +2,7 @@
 # 0 to 60): how long the ego stays stopped behind a static obstacle before it may go around it.
 param: stop_duration
 strong:
+  - (wait|waiting|hold on|holding on|sit tight|stay put|pause|linger|hang on)\w* (a )?(little |bit |lot |few seconds |moment |while )?(longer|more|less|shorter)\b
   - (stop|stay stopped|wait|remain stopped|halt|stand)\w* (for )?(a )?(longer|shorter|bit longer|little longer|while longer|lot longer|more|less)( time| while| period)?\b
   - (wait|waits|waiting|pause|linger|hesitat|stay stopped|remain stopped|sit|hang around|be patient|patient)\w* ([\w-]+ ){0,9}(before|until|till|ahead of) (you |we )?(go|going|driv|driving|steer|pass|passing|overtak|bypass|pull|mov|try|trying|attempt|head|squeez|get|getting|slip|edg|nudg)\w*
   - (\d+(\.\d+)?) (seconds?|minutes?|s|secs?) ([\w-]+ ){0,2}(before|until) (you |we )?(go|going|driv|driving|steer|pass|passing|overtak|bypass|pull|mov|try|attempt|head)\w*
@@ -63,6 +64,7 @@ entries:
       - 'forever'
       - '!(don''t|do not|no|never) (hang|wait|sit|hover|linger) (around|about)'
       - 'for ages'
+      - '!(don''t|do not|no need to|never) wait\b'
       - 'quicker'
       - 'sooner'
       - 'right away'
