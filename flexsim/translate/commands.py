@@ -114,7 +114,7 @@ def translate(args: argparse.Namespace) -> int:
     if args.jsonl:
         out = sys.stdout
         for line in sys.stdin:
-            text = line.rstrip("\n")
+            text = line.rstrip("\r\n")
             res = t.translate(text)
             out.write(json.dumps(res.to_json()) + "\n")
             out.flush()
