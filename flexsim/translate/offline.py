@@ -497,6 +497,15 @@ class OfflineTranslator:
             )
         dim = V.DIMENSION_OF_UNIT.get(p.unit, "none")
         qs = V.quantities(text)
+        pct = next((q for q in qs if q.dimension == "percent"), None)
+        if pct is not None and p.kind == "float":
+            # "20 percent slower": a share of the default, on the side the request asks for
+            sign = 1.0 if direction == "up" else -1.0
+            value = float(p.default) * (1.0 + sign * abs(pct.value))
+            value = min(float(p.high), max(float(p.low), value))  # type: ignore[arg-type]
+            return _action(
+                p, round(value, 4)
+            ), f"{pct.spoken} of the default {p.format(p.default)} = {p.format(value)}"
         own = [q for q in qs if q.dimension == dim]
         if not own:
             other = [q for q in qs if q.dimension not in ("none", dim)]

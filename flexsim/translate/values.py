@@ -128,6 +128,7 @@ _UNIT_TABLE: tuple[tuple[str, Dimension, float], ...] = (
     (r"met(?:er|re)s?|m\b", "distance", 1.0),
     (r"feet|foot|ft", "distance", 0.3048),
     (r"yards?|yd", "distance", 0.9144),
+    (r"%|percent|per cent", "percent", 0.01),
     (r"hours?|hrs?|h\b", "time", 3600.0),
     (r"minutes?|mins?", "time", 60.0),
     (r"seconds?|secs?|s\b", "time", 1.0),

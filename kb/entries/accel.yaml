@@ -1,6 +1,7 @@
 # Acceleration: planning / velocity_smoother / normal.max_acc (m/s^2, default 1.0, 0.3 to 3.0).
 param: normal.max_acc
 strong:
+  - (floor it|stomp on it|gun it|put your foot down|floor the (gas|pedal|throttle))\w* ([\w-]+ ){0,3}(when|at|from|off|as|once) (the )?(lights?|green|junction|stop|standstill)
   - (get|getting|pull|pulling|come|coming) (off|away from) the (line|lights?|stop)
   - (speed up|speeding up|pick up speed|get going|go faster|get up to speed)\w* ([\w-]+ )?(gradually|gently|smoothly|slowly|softly|progressively|less abruptly|more smoothly|more gently|more gradually)
 topic:

@@ -55,6 +55,7 @@ entries:
       - 'raise'
       - 'generous'
       - 'safer'
+      - '(a |at a |keep a )?safe (distance|gap)'
       - '(you''re|you are|we''re|we are|stop|quit) tailgat'
       - 'well behind'
       - 'too near'

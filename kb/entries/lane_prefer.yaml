@@ -66,6 +66,7 @@ entries:
       - '(this|current|your|our|same|present|my) lane'
       - 'no lane changes?'
       - 'weav'
+      - '!(don''t|do not|never|no) (leave|exit|drift out of|change out of|switch out of|move out of) (this|your|the current|our|my|the) lane'
       - '(stop|quit|no|don''t|do not|no more|avoid|without) ([\w-]+ )?(weav\w*|switching|changing|swapping|lane changes?|changing lanes|switching lanes)'
       - 'don''t (change|switch)'
       - 'stop (changing|switching)'

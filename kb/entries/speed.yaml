@@ -23,6 +23,7 @@ topic:
   - (no|not) quicker
   - (calm|relax)\w* down
   - take it easy
+  - (go|take it) easy(?! on)\b
   - (drive|go|driving|going)\w* (more |a bit more |a little more )?(carefully|cautiously|safely|slowly)
   - (easy|easier|gentle|light|go easy) on the (gas|accelerator|throttle|pedal|speed)
   - (step on|hit) the gas
@@ -61,6 +62,7 @@ entries:
       - 'no need to (rush|hurry|speed|go fast|race)'
       - '(plenty|loads|lots|heaps) of time'
       - 'careful'
+      - '(go|take it) easy(?! on)'
       - 'crawl (along|slowly|forward)|at a crawl|walking pace|snail''?s pace'
       - 'chill\w*'
       - 'cautious\w*'
