@@ -221,6 +221,26 @@ def _value(param: catalog.Param, raw: Any, mode: str) -> tuple[Value, str]:
     return value, ""
 
 
+def parse_start_value(name: str, raw: Any, source: str) -> Value:
+    """A parameter's value for the ADS's start configuration (``--param``, a case's ``params``),
+    checked like an AutoIR action's; a one-shot request has no start value."""
+    try:
+        p = catalog.get(name)
+    except KeyError as exc:
+        raise AutoIRError([exc.args[0]], source) from None
+    if p.one_shot:
+        raise AutoIRError([f"{name} is a one-shot request (one change, then back to {p.default}); "
+                           "submit it as an instruction, it has no start value"], source)
+    value = raw
+    if p.kind == "float" and isinstance(raw, str):
+        try:
+            value = float(raw)
+        except ValueError:
+            pass
+    return from_data({"moduleSelect": p.module, "nodeSelect": p.node, "paramSelect": name,
+                      "configAction": value}, source)[0].configAction
+
+
 # --- dumping ---------------------------------------------------------------------------------
 
 

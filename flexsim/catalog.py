@@ -31,6 +31,7 @@ class Param:
     high: float | None = None
     choices: tuple[str, ...] = ()  # enum values, upper case
     effect: str = ""  # what the ego planner does with it (shown in docs and errors)
+    one_shot: bool = False  # a request carried out once, then back to its default: no start value
 
     @property
     def path(self) -> str:
@@ -79,6 +80,7 @@ PARAMS: tuple[Param, ...] = (
         "planning", "behavior_path_planner", "lane_change.request", "enum", "NONE",
         choices=("NONE", "LEFT", "RIGHT"),
         effect="one lane change to that side when safe, then back to NONE",
+        one_shot=True,
     ),
     Param(
         "planning", "behavior_velocity_planner_node", "stop_margin", "float", 1.0, "m", 0.5, 10.0,

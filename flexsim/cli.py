@@ -19,9 +19,8 @@ EXIT_OK, EXIT_FAILED, EXIT_USAGE = 0, 1, 2
 
 
 class _Parser(argparse.ArgumentParser):
-    def error(self, message: str) -> None:  # argparse exits 2 too; keep its message, one line
-        self.print_usage(sys.stderr)
-        self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
+    def error(self, message: str) -> None:  # argparse exits 2 too; one line, and where to look
+        self.exit(EXIT_USAGE, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
 # --- commands --------------------------------------------------------------------------------
@@ -40,7 +39,7 @@ def _scenarios(args: argparse.Namespace) -> int:
 class _Instruction(argparse.Action):
     """--say / --autoir append an instruction; --at sets the time of the one before it."""
 
-    def __call__(self, parser, namespace, value, option_string=None):  # noqa: ANN001
+    def __call__(self, parser, namespace, value, option_string=None):
         items = getattr(namespace, "instructions", None) or []
         if self.dest == "at":
             if not items or items[-1]["at"] is not None:

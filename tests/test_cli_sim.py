@@ -124,3 +124,48 @@ def test_run_refuses_a_program_that_no_rule_governs(tmp_path):
     assert refused and refused[0]["param"] == "stop_margin" and "rule" in refused[0]["text"]
     assert not any(e["kind"] == "applied" for e in s["events"])
     assert s["outcomes"]["min_gap_pedestrian_m"] < 1.5  # the default margin stayed
+
+
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["run", "cone", "--no-validate", "--window", "3"], "drop --rules/--window, or --no-validate"),
+        (["run", "cone", "--summary", "/"], "is a folder; give a file name"),
+        (["run", "cone", "--param", "lane_change.request=LEFT"], "is a one-shot request"),
+        (["drive", "cone", "--duration", "0"], "--duration 0: must be more than 0 seconds"),
+    ],
+)
+def test_contradictions_and_bad_outputs_are_refused_before_the_run(capsys, argv, message):
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err
+
+
+@pytest.mark.parametrize(
+    "case_yaml, message",
+    [
+        ("params: {stop_margn: 2}", "unknown parameter 'stop_margn' (did you mean 'stop_margin'"),
+        ("params: {stop_margin: 20}", "out of range"),
+        ("expect: [{metric: stop_gap, args: {to: obstacle}, approx: 1}]", "unknown metric 'stop_gap' (did you mean 'stop_gap_m'"),
+        ("expect: [{metric: stop_gap_m, args: {too: obstacle}, approx: 1}]", "metric stop_gap_m has no argument 'too'"),
+        ("expect: [{metric: stop_gap_m, approx: 1}]", "metric stop_gap_m needs args: to"),
+        ("expect: [{metric: collisions, max: zero}]", "max 'zero' must be a number"),
+        ("duration_s: abc", "duration_s 'abc' must be a number"),
+        ("validate: 'no'", "validate 'no' must be true or false"),
+        ("instructions: [{say: hi, autoir: x.yaml}]", "needs either an 'autoir' file or a 'say' sentence"),
+    ],
+)
+def test_a_bad_manifest_is_refused_at_load_naming_the_case(tmp_path, monkeypatch, capsys, case_yaml, message):
+    import shutil
+
+    from flexsim.sim import scenario
+
+    root = tmp_path / "scenarios"
+    shutil.copytree(scenario.scenarios_dir() / "cone", root / "cone")
+    manifest = root / "cone" / "scenario.yaml"
+    text = manifest.read_text()
+    manifest.write_text(text.replace("cases:\n", f"cases:\n  broken:\n    {case_yaml}\n", 1))
+    monkeypatch.setenv("FLEXSIM_SCENARIOS", str(root))
+    assert main(["scenarios"]) == 2
+    err = capsys.readouterr().err
+    assert message in err and "case broken" in err and "Traceback" not in err

@@ -82,3 +82,19 @@ def test_events_are_in_time_order_and_the_trace_columns_align(run_case):
     assert n == r.steps and all(len(col) == n for col in (
         r.trace.ego_x, r.trace.ego_y, r.trace.status, r.trace.params, r.trace.actors, r.trace.lights,
         r.trace.ego_lane, r.trace.constraints, r.trace.ego_on_opposite))
+
+
+def test_a_submission_after_the_end_is_reported_as_never_submitted(scenarios):
+    sc = scenarios["pedestrian"]
+    r = loop.run(sc, sc.case("native"), submissions=[Submission(500.0, program("stop_margin", 3.0), "late")])
+    late = [e for e in r.events if e.kind == "expired" and e.data.get("source") == "late"]
+    assert late and "never submitted: the run ended" in late[0].text
+
+
+def test_lane_change_request_with_no_lane_on_that_side_waits_and_is_not_done(scenarios):
+    sc = scenarios["cone"]  # one lane each way
+    r = loop.run(sc, sc.case("native"), duration_s=30, validator=None,
+                 submissions=[Submission(5.0, program("lane_change.request", "LEFT", timer=10), "test")])
+    ends = [e for e in r.events if e.kind == "rolled_back" and e.param == "lane_change.request"]
+    assert [e.data["why"] for e in ends] == ["timer ended"] and ends[0].time_s == pytest.approx(15.0)
+    assert not any(r.trace.ego_on_opposite)

@@ -47,22 +47,8 @@ def parse_params(items: list[str]) -> dict[str, catalog.Value]:
         name, sep, raw = item.partition("=")
         if not sep:
             raise UserError(f"--param {item!r}: write NAME=VALUE, for example stop_margin=2.5")
-        try:
-            p = catalog.get(name)
-        except KeyError as exc:
-            raise UserError(f"--param {item!r}: {exc.args[0]}") from None
-        value = autoir.parse_text(
-            json.dumps({"moduleSelect": p.module, "nodeSelect": p.node, "paramSelect": name,
-                        "configAction": _scalar(raw)}), f"--param {name}")[0].configAction
-        out[name] = value
+        out[name] = autoir.parse_start_value(name, raw, f"--param {item}")
     return out
-
-
-def _scalar(raw: str) -> Any:
-    try:
-        return float(raw)
-    except ValueError:
-        return raw
 
 
 def speech_from(args: argparse.Namespace) -> Speech:
@@ -117,9 +103,13 @@ def make_validator(args: argparse.Namespace, case: Case):
     Every program is validated unless the case says ``validate: false`` or the user asks for
     ``--no-validate`` (the rule-generation sweeps inject programs unvalidated on purpose).
     """
-    if getattr(args, "no_validate", False) or not case.validate:
-        return None
     window, rules_dir = getattr(args, "window", None), getattr(args, "rules", None)
+    if getattr(args, "no_validate", False):
+        if window is not None or rules_dir is not None:
+            raise UserError("--no-validate applies programs without the rule base: drop --rules/--window, or --no-validate")
+        return None
+    if not case.validate:
+        return None
     if window is None and rules_dir is None:
         return "auto"
     from flexsim import rules
@@ -131,16 +121,29 @@ def make_validator(args: argparse.Namespace, case: Case):
 
 
 def _out(path: str | None) -> Path | None:
+    """An output file's path, its folder created; an existing folder in its place is an error."""
     if path is None:
         return None
     p = Path(path)
-    p.parent.mkdir(parents=True, exist_ok=True)
+    if p.is_dir():
+        raise UserError(f"{path}: is a folder; give a file name, e.g. {p / 'run.json'}")
+    try:
+        p.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise UserError(f"{path}: cannot create its folder: {exc}") from None
     return p
+
+
+def check_outputs(args: argparse.Namespace) -> None:
+    """Refuse bad output paths before a run starts, not after it has run."""
+    for flag in ("summary", "rrd", "fcd", "collisions", "json", "junit"):
+        _out(getattr(args, flag, None))
 
 
 def run(args: argparse.Namespace) -> int:
     sc = scenario.get(args.scenario)
     case = sc.case(args.case)
+    check_outputs(args)
     speech = speech_from(args)
     subs = submissions_from(args)
     result, checks = execute(sc, case, args, subs, speech)
@@ -194,6 +197,7 @@ def regress(args: argparse.Namespace) -> int:
         if missing:
             raise UserError(f"no scenario {missing[0]!r}{catalog.suggest(missing[0], found)}; scenarios: {', '.join(found)}")
         found = {n: s for n, s in found.items() if n in args.scenario}
+    check_outputs(args)
     table = Table(title="flexsim regress")
     for col in ("scenario", "case", "result", "checks", "end", "steps", "wall [s]", "failed expectations"):
         table.add_column(col)

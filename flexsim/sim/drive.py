@@ -21,9 +21,9 @@ from rich.console import Console
 
 from flexsim.errors import UserError
 from flexsim.events import Event
-from flexsim.instruct import said
+from flexsim.instruct import said, said_all
 from flexsim.sim import scenario, summary
-from flexsim.sim.commands import _out, make_validator, speech_from
+from flexsim.sim.commands import _out, check_outputs, make_validator, speech_from
 from flexsim.sim.loop import run as run_case
 from flexsim.sim.scenario import Submission
 from flexsim.status import VehicleStatus
@@ -94,8 +94,11 @@ class Session:
 def drive(args: argparse.Namespace, stdin: TextIO | None = None) -> int:
     if args.speed < 0:
         raise UserError(f"--speed {args.speed:g}: 1 is real time, 10 ten times faster, 0 as fast as possible")
+    if args.duration is not None and args.duration <= 0:
+        raise UserError(f"--duration {args.duration:g}: must be more than 0 seconds")
     sc = scenario.get(args.scenario)
     case = sc.case(args.case)
+    check_outputs(args)
     console = Console(highlight=False)
     stdin = stdin or sys.stdin
     speech = speech_from(args)
@@ -104,7 +107,8 @@ def drive(args: argparse.Namespace, stdin: TextIO | None = None) -> int:
         console.print(f"[bold]flexsim drive[/] {sc.name}/{case.name} at {args.speed:g}x. Type what you would say to the "
                       "car and press Enter (@SECONDS TEXT to say it later, Ctrl-D to stop typing, Ctrl-C to stop).")
     session = Session(Typist(stdin), args.speed, console)
-    result = run_case(sc, case, duration_s=args.duration, on_step=session, speech=speech, on_event=session.show,
+    result = run_case(sc, case, submissions=said_all(case.spoken, f"{case.name}: said"), duration_s=args.duration,
+                      on_step=session, speech=speech, on_event=session.show,
                       validator=make_validator(args, case))
     data = summary.summarize(result, [])
     if args.summary:

@@ -72,7 +72,8 @@ class RunResult:
 
     @property
     def params_restored(self) -> bool:
-        return self.params_start == self.params_end
+        """Every parameter ended the run at its pre-run value, no override left active."""
+        return self.params_start == self.params_end and bool(self.events) and self.events[-1].data.get("restored", False)
 
 
 def run(
@@ -258,10 +259,12 @@ def run(
         if validator is not None:
             validator, evs = validator.finish(now)
             emit(evs)
+        emit([Event(now, "expired", None, f"{s.source}: due at t={s.at_s:g}s, never submitted: the run ended at t={now:g}s",
+                    {"source": s.source, "at_s": s.at_s}) for s in pending])
         ledger, evs = ledger.restore_all(now)
         emit(evs)
         result.params_end = ledger.effective.as_dict()
-        ok = result.params_end == result.params_start
+        ok = not ledger.active and result.params_end == result.params_start
         emit([Event(now, "restored", None,
                     "every parameter is back to its pre-run value" if ok else "PARAMETERS NOT RESTORED",
                     {"restored": ok})])

@@ -57,7 +57,7 @@ def _steps(result):
 
 @metric
 def collisions(result) -> Measure:
-    """Collisions SUMO detected that involve the ego (or any, with ``any: true``)."""
+    """Collisions SUMO detected that involve the ego."""
     ego = result.ego
     n = [c for c in result.collisions if ego in (c["collider"], c["victim"])]
     return Measure(len(n), "count", n[0]["time_s"] if n else None)
@@ -104,6 +104,8 @@ def stop_gap_m(result, to: str) -> Measure:
 @metric
 def min_gap_m(result, to: str) -> Measure:
     """The smallest gap to ``to`` (pedestrian, obstacle, lead) over the run."""
+    if to not in ("pedestrian", "obstacle", "lead"):
+        raise UserError(f"min_gap_m: 'to' must be one of pedestrian, obstacle, lead, got {to!r}")
     best, when = math.inf, None
     for t, s, _lane, _p in _steps(result):
         obj = {"pedestrian": s.pedestrian, "obstacle": s.obstacle, "lead": s.lead_vehicle}[to]
@@ -217,11 +219,16 @@ def passed_obstacle(result) -> Measure:
 
 @metric
 def wait_before_bypass_s(result) -> Measure:
-    """How long the ego stood behind the obstacle before it left its lane to pass it."""
-    t_list, status = result.trace.time_s, result.trace.status
-    for i in range(1, len(status)):
-        if status[i - 1].obstacle is not None and status[i].obstacle is None:
-            return Measure(round(status[i - 1].stopped_for_s, 2), "s", t_list[i])
+    """How long the ego stood behind the obstacle: from its first stop for it until it first
+    drives on the opposite lane to pass it."""
+    stopped_at = None
+    seen = False
+    for t, s, opposite in zip(result.trace.time_s, result.trace.status, result.trace.ego_on_opposite, strict=True):
+        seen = seen or s.obstacle is not None
+        if stopped_at is None and s.motion is Motion.STOPPED and s.stop_reason is StopReason.OBSTACLE:
+            stopped_at = t
+        if seen and opposite:  # went round it; without ever standing still the wait was 0
+            return Measure(round(t - stopped_at, 2) if stopped_at is not None else 0.0, "s", t)
     return Measure(None, "s")
 
 
@@ -269,6 +276,22 @@ def follow_gap_m(result, at_s: float) -> Measure:
     return Measure(None, "m")
 
 
+def validate(e: Expectation, where: str) -> None:
+    """Refuse, at load time, an expectation whose metric or arguments do not exist."""
+    import inspect
+
+    if e.metric not in METRICS:
+        raise UserError(f"{where}: unknown metric {e.metric!r}{suggest(e.metric, METRICS)}; metrics: {', '.join(sorted(METRICS))}")
+    params = inspect.signature(METRICS[e.metric]).parameters
+    for key in e.args:
+        if key not in params or key == "result":
+            allowed = ", ".join(p for p in params if p != "result") or "none"
+            raise UserError(f"{where}: metric {e.metric} has no argument {key!r}{suggest(key, params)}; its arguments: {allowed}")
+    missing = [p.name for p in list(params.values())[1:] if p.default is inspect.Parameter.empty and p.name not in e.args]
+    if missing:
+        raise UserError(f"{where}: metric {e.metric} needs args: {', '.join(missing)}")
+
+
 def measure(result, name: str, args: dict[str, Any]) -> Measure:
     if name not in METRICS:
         raise UserError(f"unknown metric {name!r}{suggest(name, METRICS)}; metrics: {', '.join(sorted(METRICS))}")
@@ -279,11 +302,11 @@ def measure(result, name: str, args: dict[str, Any]) -> Measure:
 
 
 def check(result, e: Expectation) -> Check:
+    label = e.metric + ("(" + ", ".join(f"{k}={a}" for k, a in e.args.items()) + ")" if e.args else "")
+    if not result.trace or not result.trace.time_s:
+        return Check(label, "a run with steps", None, "-", None, False, e.why)
     m = measure(result, e.metric, e.args)
     v = m.value
-    label = e.metric + ("(" + ", ".join(f"{k}={a}" for k, a in e.args.items()) + ")" if e.args else "")
-    if not result.trace.time_s:
-        return Check(label, "a run with steps", None, m.unit, None, False, e.why)
     if e.equals is not None:
         return Check(label, f"= {e.equals}", v, m.unit, m.time_s, v == e.equals, e.why)
     if v is None:

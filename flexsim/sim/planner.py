@@ -108,12 +108,12 @@ def plan(p: Percept, params: ParameterSet, mem: Memory) -> tuple[Command, Memory
         goal = mem.request_target
         if goal is None:
             goal = rank + (1 if request == "LEFT" else -1)
-            goal = min(max(goal, 0), count - 1)
         if rank == goal:
-            request_done, goal = True, None
-        else:
+            request_done, goal = True, None  # the one change is done
+        elif 0 <= goal < count:
             target_rank = goal
             lc_mode = LC_MODE_NONE
+        # no lane on that side: the request waits (a road may widen) until its timer ends
         mem = replace(mem, request_target=goal)
     elif request == "NONE" and mem.request_target is not None:
         mem = replace(mem, request_target=None)

@@ -163,23 +163,32 @@ def load(folder: Path) -> Scenario:
             if metric is None:
                 raise UserError(f"{where}: expectation {i + 1} needs a 'metric'")
             args = e.pop("args", {}) or {}
-            expects.append(Expectation(metric, args, **e))
-        params = cdata.get("params") or {}
-        for pname, value in params.items():
-            program = autoir.from_data(
-                {"moduleSelect": catalog.get(pname).module, "nodeSelect": catalog.get(pname).node,
-                 "paramSelect": pname, "configAction": value}, f"{where}: params")
-            params[pname] = program[0].configAction
+            for key in ("min", "max", "approx", "tol"):
+                if key in e and (isinstance(e[key], bool) or not isinstance(e[key], int | float)):
+                    raise UserError(f"{where}: expectation {i + 1}: {key} {e[key]!r} must be a number")
+            expectation = Expectation(metric, args, **e)
+            from flexsim.sim import metrics  # metrics reads Expectation from here
+
+            metrics.validate(expectation, f"{where}: expectation {i + 1}")
+            expects.append(expectation)
+        params = {pname: autoir.parse_start_value(pname, value, f"{where}: params")
+                  for pname, value in (cdata.get("params") or {}).items()}
+        duration = cdata.get("duration_s")
+        if duration is not None and (isinstance(duration, bool) or not isinstance(duration, int | float) or duration <= 0):
+            raise UserError(f"{where}: duration_s {duration!r} must be a number of seconds, more than 0")
+        validate = cdata.get("validate", True)
+        if not isinstance(validate, bool):
+            raise UserError(f"{where}: validate {validate!r} must be true or false")
         cases[cname] = Case(
             name=cname,
             description=cdata.get("description", ""),
             submissions=tuple(subs),
             spoken=tuple(spoken),
             expect=tuple(expects),
-            duration_s=cdata.get("duration_s"),
+            duration_s=duration,
             variant=cdata.get("network"),
             params=params,
-            validate=bool(cdata.get("validate", True)),
+            validate=validate,
         )
     if not cases:
         raise UserError(f"{path}: a scenario needs at least one case")
@@ -192,11 +201,18 @@ def load(folder: Path) -> Scenario:
         variants=variants,
         routes=tuple(folder / r for r in data.get("routes", [])),
         ego=data.get("ego", "ego"),
-        seed=int(data.get("seed", 42)),
-        duration_s=float(data.get("duration_s", 60.0)),
+        seed=_number(data, "seed", 42, int, path),
+        duration_s=_number(data, "duration_s", 60.0, float, path),
         cases=cases,
         data={k: v for k, v in data.items() if k == "sweep"},
     )
+
+
+def _number(data: dict, key: str, default, kind, path: Path):
+    value = data.get(key, default)
+    if isinstance(value, bool) or not isinstance(value, int | float) or value < 0:
+        raise UserError(f"{path}: {key} {value!r} must be a number, 0 or more")
+    return kind(value)
 
 
 def discover(root: Path | None = None) -> dict[str, Scenario]:
