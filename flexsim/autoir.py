@@ -229,8 +229,8 @@ def parse_start_value(name: str, raw: Any, source: str) -> Value:
     except KeyError as exc:
         raise AutoIRError([exc.args[0]], source) from None
     if p.one_shot:
-        raise AutoIRError([f"{name} is a one-shot request (one change, then back to {p.default}); "
-                           "submit it as an instruction, it has no start value"], source)
+        why = f"{name} is a one-shot request (one change, then back to {p.default}); submit it as an instruction"
+        raise AutoIRError([why + ", it has no start value"], source)
     value = raw
     if p.kind == "float" and isinstance(raw, str):
         try:
