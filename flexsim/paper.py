@@ -66,18 +66,51 @@ def load(path: Path = EXPERIMENTS) -> list[Experiment]:
         data = yaml.safe_load(path.read_text(encoding="utf-8"))
     except (OSError, yaml.YAMLError) as exc:
         raise UserError(f"{path}: cannot read the experiments: {exc}") from None
+    if not isinstance(data, dict) or set(data) - set(TABLES) or not any(data.get(t) for t in TABLES):
+        raise UserError(f"{path}: an experiments file is a mapping with the tables {', '.join(TABLES)}")
     out = []
-    for table in ("simulation", "real_vehicle"):
+    for table in TABLES:
         for i, e in enumerate(data.get(table) or []):
-            where = f"{path}: {table} experiment {i + 1}"
-            try:
-                goal = tuple(Expectation(g["metric"], g.get("args", {}), **{k: v for k, v in g.items() if k not in ("metric", "args")})
-                             for g in e["goal"])
-                out.append(Experiment(table, e["experiment"], e["scenario"], e["case"], float(e["at"]), goal,
-                                      e["paper"], tuple(e["sentences"]), e.get("duration_s"), e.get("params") or {}))
-            except (KeyError, TypeError) as exc:
-                raise UserError(f"{where}: missing or bad field {exc}") from None
+            out.append(_experiment(table, e, f"{path}: {table} experiment {i + 1}"))
     return out
+
+
+TABLES = ("simulation", "real_vehicle")
+KEYS = {"experiment", "scenario", "case", "at", "goal", "paper", "sentences", "duration_s", "params"}
+PAPER_KEYS = {"simulation": {"autoir", "rule", "flexsim", "native"}, "real_vehicle": {"autoir", "rule", "executed"}}
+
+
+def _experiment(table: str, e: Any, where: str) -> Experiment:
+    if not isinstance(e, dict):
+        raise UserError(f"{where}: must be a mapping")
+    unknown, missing = set(e) - KEYS, (KEYS - {"duration_s", "params"}) - set(e)
+    if unknown or missing:
+        raise UserError(f"{where}: unknown keys {sorted(unknown)}, missing keys {sorted(missing)}; keys: {', '.join(sorted(KEYS))}")
+    at = e["at"]
+    if isinstance(at, bool) or not isinstance(at, int | float) or at < 0:
+        raise UserError(f"{where}: at {at!r} must be a simulation time, 0 or more seconds")
+    paper = e["paper"]
+    if not isinstance(paper, dict) or set(paper) != PAPER_KEYS[table]:
+        raise UserError(f"{where}: paper must give {', '.join(sorted(PAPER_KEYS[table]))}")
+    autoir.from_data(paper["autoir"], f"{where}: paper.autoir")
+    sentences = e["sentences"]
+    if not isinstance(sentences, list) or not sentences or not all(isinstance(s, str) and s.strip() for s in sentences):
+        raise UserError(f"{where}: sentences must be a non-empty list of sentences")
+    goal = []
+    for j, g in enumerate(e["goal"] or []):
+        if not isinstance(g, dict) or "metric" not in g:
+            raise UserError(f"{where}: goal {j + 1} needs a metric")
+        g = dict(g)
+        expectation = Expectation(g.pop("metric"), g.pop("args", {}) or {}, **g)
+        metrics.validate(expectation, f"{where}: goal {j + 1}")
+        goal.append(expectation)
+    if not goal:
+        raise UserError(f"{where}: an experiment needs a goal")
+    sc = scenario.get(e["scenario"])
+    sc.case(e["case"])
+    params = {n: autoir.parse_start_value(n, v, f"{where}: params") for n, v in (e.get("params") or {}).items()}
+    return Experiment(table, str(e["experiment"]), sc.name, e["case"], float(at), tuple(goal), paper,
+                      tuple(sentences), e.get("duration_s"), params)
 
 
 def _matches_paper(program: autoir.Program, paper_autoir: dict[str, Any]) -> bool:

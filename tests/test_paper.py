@@ -23,3 +23,19 @@ def test_paper_tables_match_the_papers_yes_no_columns(tmp_path, capsys):
     rm = data["rule_matching_ms"]
     assert rm["rounds"] > 1000 and rm["max"] is not None
     assert "MATCHES THE PAPER" in capsys.readouterr().out
+
+
+def test_a_bad_experiments_file_exits_2_naming_what_is_wrong(tmp_path, capsys):
+    import yaml
+
+    from flexsim.paper import EXPERIMENTS
+
+    data = yaml.safe_load(EXPERIMENTS.read_text())
+    data["simulation"][0]["at"] = "soon"
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump(data))
+    assert main(["paper", "--experiments", str(bad)]) == 2
+    assert "simulation experiment 1: at 'soon' must be a simulation time" in capsys.readouterr().err
+    bad.write_text("foo: 1\n")
+    assert main(["paper", "--experiments", str(bad)]) == 2
+    assert "a mapping with the tables simulation, real_vehicle" in capsys.readouterr().err
