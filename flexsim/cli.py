@@ -221,7 +221,12 @@ def _replay(args: argparse.Namespace) -> int:
     print(f"verify: {'ok' if ok else 'FAILED'}: {message}")
     if not ok:
         return EXIT_FAILED
-    for line in record.summarize(args.file).lines():
+    try:
+        lines = record.summarize(args.file).lines()
+    except Exception as exc:  # noqa: BLE001 - a file rerun accepts but we cannot read: say so
+        print(f"flexsim replay: error: {args.file}: not a flexsim recording: {exc}", file=sys.stderr)
+        return EXIT_FAILED
+    for line in lines:
         print(line)
     return EXIT_OK
 

@@ -909,7 +909,9 @@ def verify(path: str | Path) -> tuple[bool, str]:
     text = (proc.stdout + "\n" + proc.stderr).strip().splitlines()
     # skip the first-run analytics banner; keep the verdict or the error
     useful = [ln.strip() for ln in text if "verified" in ln or "rror" in ln]
-    return proc.returncode == 0, (useful[-1] if useful else (text[-1].strip() if text else ""))
+    message = useful[-1] if useful else (text[-1].strip() if text else "")
+    # a file that is no recording at all "verifies" as zero files: that is a failure too
+    return proc.returncode == 0 and " 0 files verified" not in f" {message}", message
 
 
 def open_viewer(path: str | Path) -> int:

@@ -529,3 +529,13 @@ def test_default_layout_names_its_views(rrd):
         "Events",
     ):
         assert view in text, view
+
+
+def test_replay_check_fails_on_a_file_that_is_no_recording(tmp_path, capsys):
+    from flexsim.cli import main
+
+    junk = tmp_path / "junk.rrd"
+    junk.write_text("not a recording\n")
+    assert main(["replay", str(junk), "--check"]) == 1
+    out = capsys.readouterr()
+    assert "FAILED" in out.out and "Traceback" not in out.err
