@@ -17,7 +17,8 @@ def add_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--ray-address", metavar="ADDR",
                    help="Ray cluster to connect to (ray.init(address=ADDR)); default: start a local Ray")
     p.add_argument("--out", metavar="DIR", help="output folder (default: out/sweeps/<name>)")
-    p.add_argument("--plot", metavar="FILE.png", help="where to write the plot (default: viz/sweeps/<name>.png)")
+    p.add_argument("--plot", metavar="FILE.png",
+                   help="where to write the plot (default: DIR/plot.png; the shipped figures are viz/sweeps/<name>.png)")
     p.add_argument("--resume", action="store_true",
                    help="keep the points an interrupted run of this sweep already wrote to DIR and run the rest")
     p.add_argument("--max-points", type=int, metavar="N",
@@ -52,7 +53,8 @@ def run(args: argparse.Namespace) -> int:
     sweep = spec.load(args.file)
     root = Path(__file__).resolve().parents[2]
     out = Path(args.out) if args.out else root / "out" / "sweeps" / sweep.name
-    plot_path = Path(args.plot) if args.plot else root / "viz" / "sweeps" / f"{sweep.name}.png"
+    # the committed figures under viz/ change only when asked to (--plot viz/sweeps/<name>.png)
+    plot_path = Path(args.plot) if args.plot else out / "plot.png"
     rules_dir = Path(args.rules) if args.rules else None
     if args.max_points is not None and args.max_points < 0:
         raise UserError(f"--max-points {args.max_points}: must be 0 or more")

@@ -3,7 +3,7 @@
 ``out/`` gets ``results.csv`` and ``results.parquet`` (one row per point), ``derived.yaml`` (the
 derived rule in the ``rules/`` format), ``rules/`` (the shipped rule base with the derived rule
 swapped in, loadable with ``flexsim rules --check --dir``) and ``summary.json``; the plot goes to
-``viz/sweeps/<name>.png`` unless told otherwise.
+``<out>/plot.png`` unless told otherwise.
 """
 
 from __future__ import annotations
