@@ -486,6 +486,7 @@ def test_llm_unsupported_request_returns_the_reason(translator) -> None:
 
 
 def test_llm_server_errors_become_a_clear_user_error(translator) -> None:
+    pytest.importorskip("langchain_openai")  # the [llm] extra
     cfg = LLMConfig(
         provider="openai", base_url="http://127.0.0.1:9/v1", model="qwen-max", timeout_s=2.0
     )
@@ -500,8 +501,8 @@ def test_llm_server_errors_become_a_clear_user_error(translator) -> None:
 
 
 def test_llm_timeouts_name_the_timeout(translator) -> None:
+    openai = pytest.importorskip("openai")  # the [llm] extra
     import httpx
-    import openai
 
     class Slow(FakeListChatModel):
         def _call(self, *a, **k):
