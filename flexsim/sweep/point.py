@@ -148,14 +148,9 @@ def _goal(result, goal, at_s: float) -> dict[str, Any]:
 
     if goal is None:
         return {"goal_metric": None, "goal_value": None, "goal_reached": None, "goal_time_s": None}
-    m = metrics.measure(result, goal.metric, goal.args)
-    v = m.value
-    if goal.equals is not None:
-        ok = v == goal.equals
-    else:
-        ok = v is not None and (goal.min is None or v >= goal.min - 1e-9) and (goal.max is None or v <= goal.max + 1e-9)
-    when = None if (m.time_s is None or not ok) else round(max(0.0, m.time_s - at_s), 2)
-    return {"goal_metric": goal.metric, "goal_value": v, "goal_reached": bool(ok), "goal_time_s": when}
+    c = metrics.check(result, goal)
+    when = None if (c.time_s is None or not c.passed) else round(max(0.0, c.time_s - at_s), 2)
+    return {"goal_metric": goal.metric, "goal_value": c.actual, "goal_reached": c.passed, "goal_time_s": when}
 
 
 def _safety(result, sweep: Sweep, at_s: float) -> dict[str, Any]:

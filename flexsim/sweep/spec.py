@@ -24,6 +24,7 @@ import yaml
 
 from flexsim import autoir, catalog
 from flexsim.errors import UserError
+from flexsim.sim.scenario import Expectation
 
 MAX_POINTS = 20_000
 BUILTIN_KNOBS = ("at_s", "value", "seed")
@@ -96,13 +97,8 @@ class Axis:
         return f"{self.name} ({self.knob.unit})" if self.knob.unit not in ("", "-") else self.name
 
 
-@dataclass(frozen=True)
-class Goal:
-    metric: str
-    args: dict[str, Any]
-    equals: Any = None
-    min: float | None = None
-    max: float | None = None
+# A sweep's goal is a scenario expectation: the same metrics, the same comparison.
+Goal = Expectation
 
 
 @dataclass(frozen=True)
@@ -413,6 +409,7 @@ def load(path: str | Path, scenarios_root: Path | None = None) -> Sweep:
         if not any(k in g for k in ("equals", "min", "max")):
             raise UserError(f"{w}: field 'goal': give 'equals', 'min' or 'max' for {g['metric']}")
         goal = Goal(str(g["metric"]), dict(g.get("args") or {}), g.get("equals"), g.get("min"), g.get("max"))
+        metrics.validate(goal, f"{w}: field 'goal'")
 
     baseline = data.get("baseline", False)
     if not isinstance(baseline, bool):
