@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import json
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any, Literal
@@ -18,7 +18,7 @@ import yaml
 
 from flexsim import catalog
 from flexsim.catalog import Value
-from flexsim.errors import UserError
+from flexsim.errors import ProblemsError
 
 Mode = Literal["set", "add"]
 DEFAULT_TIMER_S = 10.0
@@ -27,20 +27,11 @@ FIELDS = ("moduleSelect", "nodeSelect", "paramSelect", "configAction", "configMo
 REQUIRED = FIELDS[:4]
 
 
-class AutoIRError(UserError, ValueError):
+class AutoIRError(ProblemsError, ValueError):
     """A program that cannot be accepted; ``problems`` lists every reason, each self-contained."""
 
-    def __init__(self, problems: Sequence[str], source: str = "") -> None:
-        self.problems = tuple(problems)
-        self.source = source
-        where = f"{source}: " if source else ""
-        if len(self.problems) == 1:
-            text = f"{where}invalid AutoIR: {self.problems[0]}"
-        else:
-            text = f"{where}invalid AutoIR ({len(self.problems)} problems, nothing applied):\n" + "\n".join(
-                f"  - {p}" for p in self.problems
-            )
-        super().__init__(text)
+    what = "AutoIR"
+    note = ", nothing applied"
 
 
 @dataclass(frozen=True)

@@ -7,3 +7,25 @@ and what is allowed. Anything else that escapes is a bug and keeps its traceback
 
 class UserError(Exception):
     pass
+
+
+class ProblemsError(UserError):
+    """Input rejected for one or more reasons, every one listed (nothing of it is used).
+
+    ``what`` names the input ("AutoIR", "rule base"); ``source`` where it came from.
+    """
+
+    what = "input"
+    note = ""  # added to the heading when there are several problems
+
+    def __init__(self, problems, source: str = "") -> None:
+        self.problems = tuple(problems)
+        self.source = source
+        where = f"{source}: " if source else ""
+        if len(self.problems) == 1:
+            text = f"{where}invalid {self.what}: {self.problems[0]}"
+        else:
+            text = f"{where}invalid {self.what} ({len(self.problems)} problems{self.note}):\n" + "\n".join(
+                f"  - {p}" for p in self.problems
+            )
+        super().__init__(text)

@@ -42,7 +42,7 @@ import yaml
 from flexsim import catalog
 from flexsim.autoir import MAX_TIMER_S, Action
 from flexsim.catalog import Value
-from flexsim.errors import UserError
+from flexsim.errors import ProblemsError
 from flexsim.status import LightState, Motion, StopReason, VehicleStatus
 
 DEFAULT_DIR = Path(__file__).resolve().parent.parent / "rules"
@@ -53,18 +53,10 @@ RULE_FIELDS = ("id", "module", "node", "param", "value", "direction", "values", 
 FILE_FIELDS = ("family", "description", "rules")
 
 
-class RuleError(UserError, ValueError):
+class RuleError(ProblemsError, ValueError):
     """A rule file (or directory) that cannot be used; ``problems`` lists every reason."""
 
-    def __init__(self, problems: Iterable[str]) -> None:
-        self.problems = tuple(problems)
-        if len(self.problems) == 1:
-            text = f"invalid rule base: {self.problems[0]}"
-        else:
-            text = f"invalid rule base ({len(self.problems)} problems):\n" + "\n".join(
-                f"  - {p}" for p in self.problems
-            )
-        super().__init__(text)
+    what = "rule base"
 
 
 # --- compiled conditions -----------------------------------------------------------------------
