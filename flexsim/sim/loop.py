@@ -124,11 +124,11 @@ def run(
             for e in events:
                 on_event(e)
 
-    if any(s.said is not None and s.translation is None for s in pending):
-        if speech is None:
-            from flexsim.instruct import default_speech
+    if speech is None:
+        from flexsim.instruct import default_speech
 
-            speech = default_speech()
+        speech = default_speech()  # built on first use: a run that says nothing loads no model
+    if any(s.said is not None and s.translation is None for s in pending):
         speech.load()  # the translator's index, before the clock starts
     t0 = time.perf_counter()  # reset below once SUMO is up: wall_s is the step loop alone
     try:
@@ -175,10 +175,6 @@ def run(
                     due += list(on_step(status))
                 for sub in due:
                     if sub.said is not None and sub.translation is None:
-                        if speech is None:
-                            from flexsim.instruct import default_speech
-
-                            speech = default_speech()
                         t_said = time.perf_counter()
                         sub = speech.translate(sub, status)
                         result.translation_s.append(time.perf_counter() - t_said)
