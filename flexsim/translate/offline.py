@@ -378,9 +378,24 @@ class OfflineTranslator:
                 continue
             seen.add(action["paramSelect"])
             actions.append(action)
+        actions = self._stay_there(body, actions, why)
         if actions and unsupported:
             reasons = [r for r in reasons if r] + ["the rest was translated"]
         return actions, reasons, unsupported and not actions
+
+    def _stay_there(self, body: str, actions: list[dict], why: list[str]) -> list[dict]:
+        """ "Get in the left lane and stay there" is a lane preference, not one lane change."""
+        if not _STAY_THERE.search(body):
+            return actions
+        pref = catalog.BY_NAME["lane_prefer"]
+        out = []
+        for a in actions:
+            if a["paramSelect"] == "lane_change.request" and a["configAction"] in pref.choices:
+                why.append(f"'stay there': lane change {a['configAction']} becomes lane preference")
+                a = _action(pref, a["configAction"])
+            if all(b["paramSelect"] != a["paramSelect"] for b in out):
+                out.append(a)
+        return out
 
     def _situated(self, fam: Family, text: str, context: object, why: list[str]) -> Family:
         """The vehicle's situation settles who "him" is. With no lead vehicle perceived, "keep a
@@ -628,6 +643,9 @@ class OfflineTranslator:
 _VEHICLE = re.compile(
     r"\b(car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|"
     r"tractor|coach|pickup|lead|driver|traffic)\b"
+)
+_STAY_THERE = re.compile(
+    r"\b(stay|remain|keep|stick)\w* (there|in it|in that lane|in that one|put)\b"
 )
 _TARGET_BEFORE = re.compile(
     r"\b(to|at|under|below|over|above|max(imum)?|limit(ed)?|exceed\w*|than|by|of|cap\w*)\s*"
