@@ -20,8 +20,6 @@ anchors:
   - What time is it in Tokyo?
   - It's too cold in here, turn up the heat.
   - Make the air conditioning cooler.
-  - Open the sunroof.
-  - Roll down my window.
   - Can you recommend a good restaurant?
   - I'm hungry, are there any snacks?
   - My phone is almost out of battery.
@@ -79,8 +77,6 @@ objects:
   - 'heating'
   - 'heater'
   - 'temperature'
-  - 'windows?'
-  - 'sunroof'
   - 'seats?'
   - 'screen'
   - 'brightness'

@@ -51,10 +51,13 @@ _GENERIC_DOWN = re.compile(
 # A clause that describes ("that bus is slow", "I'm not in a hurry") rather than asks: it gives its
 # words to the clause that asks, and only makes an action of its own when nothing else asks.
 _DESCRIPTIVE = re.compile(
-    r"^(i'?m|i am|we'?re|we are|he'?s|she'?s|it'?s(?! (not )?(fine|ok|okay|alright|safe|allowed|good|dangerous|too dangerous|legal|illegal) to)|"
+    r"^(i'?m|i am|we'?re|we are|you'?re|you are|you were|your|he'?s|she'?s|(this|that) (one|1|\w+)'s|i (really )?(like|love|enjoy|hate)|it'?s(?! (not )?(fine|ok|okay|alright|safe|allowed|good|dangerous|too dangerous|legal|illegal) to)|"
     r"it (keeps|is|was|has|seems|looks|brakes|stops)|they'?re|that'?s|"
     r"(that|this|the|these|those) \w+( \w+){0,2} (is|are|was|were|has|have|keeps?|seems?|looks?)|there'?s|there (is|are)|"
     r"people|someone|somebody|i think|my|he|she|they|because|since|as)\b"
+)
+_PRONOUN_ASK = re.compile(
+    r"^(\w+)( \w+)? (it|that|them)( (down|up|off|back|a bit|a little|a touch|already))?( (will|would|can|could) you)?[\s.!?,]*$"
 )
 _CONDITION = re.compile(r"^(when|whenever|while|if|once|as soon as|each time|every time|in case)\b")
 # "how fast can a cheetah run?" asks; "why are you so close to him?" complains, "how about slowing down?" asks for
@@ -259,6 +262,16 @@ class OfflineTranslator:
             if self._cabin(c.text):
                 continue  # "turn the music down": about the cabin, not the driving
             c.family, c.score, c.matched = self._family_of(c.text)
+        for prev, c in zip(pieces, pieces[1:]):
+            # "your braking is so abrupt. ease off it": a short request about "it" is about what
+            # the clause before named, not what its own verb would name alone
+            if (
+                prev.family
+                and prev.score >= 2.0
+                and c.family != prev.family
+                and _PRONOUN_ASK.match(c.text.strip())
+            ):
+                c.family, c.score, c.matched = prev.family, prev.score, prev.matched
         # clauses that ask with a real topic cue make the actions; failing those, clauses that
         # describe with one ("that light is stuck"), then weak cues
         tiers = [
@@ -495,6 +508,8 @@ class OfflineTranslator:
             text[: restore.start()],
         ):
             restore = None  # "twice the usual distance" is a change, not a return to the default
+        if restore and re.search(r"\bthan\s+(you|we|it|i)?\s*(\w+\s+)?$", text[: restore.start()]):
+            restore = None  # "3 seconds longer than you normally do": a change from the usual
         if restore and not ("set" in entry.value and p.kind == "bool" and "cues" in how):
             return _action(p, p.default), f"restore the default {p.format(p.default)}"
         if "set" in entry.value:

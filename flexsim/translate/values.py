@@ -184,6 +184,9 @@ _TIMER = re.compile(
 _WAIT_BEFORE = re.compile(
     r"\b(wait|waiting|waits|pause|linger|stay stopped|stand still|sit still|hold on|stopped)\w*\s*$"
 )
+_COMPARED_AFTER = re.compile(
+    r"^\s*(longer|shorter|extra|first|beforehand|before (you|we|going|passing|overtaking|driving|moving|trying))\b"
+)
 _SECONDS = {"h": 3600.0, "m": 60.0, "s": 1.0}
 
 
@@ -204,6 +207,8 @@ def find_timer(text: str) -> Timer | None:
         before = text[max(0, m.start() - 30) : m.start()]
         if _WAIT_BEFORE.search(before) or re.search(r"\b(been|was|were|had)\b", before):
             continue  # a waiting time, or something that already lasted ("red for 5 minutes")
+        if _COMPARED_AFTER.match(text[m.end() :]):
+            continue  # "for three seconds longer (than usual)": a change of a time, not how long
         unit = m.group("unit") or m.group("unit2") or m.group("unit3")
         num = m.group("num") or m.group("num2")
         if (

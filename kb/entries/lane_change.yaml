@@ -9,6 +9,7 @@ topic:
   - (mov|shift|merg|pull|go|get|slid|hop)\w* (us |me |over |across )?(over )?(one|a|1) lane
   - (mov|shift|merg|pull|go|get|slid|hop|switch|chang)\w* (over |across )?(left|right) (by )?(one|a|1) lane
   - merge\w* (left|right|to the (left|right)|over)
+  - (cancel|abort|call\w* off|scrap|undo|scratch|never ?mind|forget( about)?|revoke|withdraw)\w* (the |that |this |my |our |your )?(last |previous )?(lane ?change|merge|lane switch|switch)\b
   - shift (over )?(left|right|to the)
   - (one|1) lane (to the )?(left|right)
 entries:
@@ -38,3 +39,14 @@ entries:
       - '(?<!all )\bright\b(?! (now|away|here|there|after|before|behind|ahead|in front|next to|then|back|on it|thing))'
     value: {set: RIGHT}
     opposite: lane_keep
+  - id: lc_cancel
+    scenario: >-
+      A lane change was asked for or has begun, and the passenger calls it off: the pending
+      request goes back to none and the vehicle stays where it is.
+    phrasings:
+      - Abort the lane change.
+      - Never mind switching lanes, stay put.
+      - Call off that merge.
+    cues:
+      - '(cancel|abort|call\w* off|scrap|undo|scratch|never ?mind|forget about|forget|drop|belay|revoke|withdraw)\w*'
+    value: {set: NONE}

@@ -8,14 +8,16 @@ topic:
   - (pedestrian|zebra|school|foot) crossings?
   - crossing the (street|road)
   - (people|person|someone|kids|children|child|walkers?|school ?kids|elderly|man|woman|lady|guy|anyone)\b.{0,25}\b(crossing|cross|walking|on the road|in the road)
-  - (stop|stops|stopping|halt|halts)\b ([\w-]+ )?(further|farther|closer|nearer|short|back|earlier|well before|a bit before|sooner|further back|away)
-  - (stop|stops|stopping|halt)\b ([\w-]+ )?(\d+(\.\d+)? (m|meters?|metres?|feet|foot|ft|yards?|car lengths?) )(before|from|in front|short|away|back|behind)
+  - (stop|stops|stopping|halt|halts)\b ([\w-]+ ){0,2}(further|farther|closer|nearer|short|back|earlier|well before|a bit before|sooner|further back|away)
+  - (stop|stops|stopping|halt)\b ([\w-]+ ){0,2}(\d+(\.\d+)? (m|meters?|metres?|feet|foot|ft|yards?|car lengths?) )(before|from|in front|short|away|back|behind)
   - (stop|stops|stopping|halt)\b ([\w-]+ )?(from|for) (the|a|an|any|people|someone|anyone|pedestrians|obstacles)\b
   - (room|space|distance|gap|margin)\w* ([\w-]+ ){0,3}(when|while|as|whenever) (you |we )?(stop|halt|wait|brake)
   - stop(ping)? (margin|distance|gap|position)
   - (stop|halt|pull up)\w* (with|leaving|and leave|and keep) ([\w-]+ )?(more |less |extra |a bigger |a smaller |some )?(space|room|gap|distance|margin)
   - (when|while|whenever) (you |we )?(stop|halt)
   - people walking
+  - (closer|nearer|further|farther)( back| away)? (to it |to them )?(before|when|as|once) (you |we )?(stop|halt|brake)
+  - (stop|stopping|stopped|halt)\w* ([\w-]+ ){0,2}(far|close|near) (from|to) (obstacles?|people|pedestrians|cones?|things|stuff|the (car|obstacle|cone|barrier|person)s?)
 hints:
   - walk\w*
   - people

@@ -31,7 +31,7 @@ entries:
       - Find a parking spot near the entrance.
     topic:
       - '\bpark\w*'
-      - 'pull (over|in|up)\b(?! (to|closer|nearer))( here| there| by| at| next| on)?'
+      - 'pull (over|in|up)\b(?! (to|closer|nearer|(a )?(little|bit|touch|tad) (closer|nearer|further)))( here| there| by| at| next| on)?'
       - 'stop (here|there|the car|at the (next )?(corner|entrance|gate|door|shop|store|station|hotel))\b'
       - 'drop (me|us|her|him|them) (off|here|there|at|by|outside|in front)'
       - 'let (me|us) (out|off)'
@@ -40,6 +40,7 @@ entries:
       - 'emergency stop'
       - '^\s*(stop|halt|pull over)( the car| the vehicle| now| right now| here)?\s*[.!]*\s*$'
       - 'stop now'
+      - 'stop\w* (at|by|outside|in front of|near|next to) (the|that|this|a|an|my|our) (next |nearest |first |closest )?([\w-]+ ){0,2}(corner|entrance|gate|door|shop|store|station|hotel|cafe|café|coffee shop|restaurant|diner|pharmacy|bank|atm|house|building|office|mall|supermarket|market|bakery|garage|gym|hospital|airport|kiosk|petrol|gas|drive-?through|bar|pub)\b'
   - id: honk
     unsupported: using the horn (no catalog parameter controls it)
     scenario: The passenger asks the vehicle to honk or beep at someone.
@@ -124,3 +125,49 @@ entries:
       - '(reset|revert|restore)\w* (it |everything |all |things |all settings |the settings )?(to )?(normal|default|defaults|the defaults|usual|standard)?( settings| behaviou?r| driving| mode)?\s*[.!]*\s*$'
       - '(undo|cancel|forget)\w* (that|it|all that|everything|the last (one|instruction)|my last (one|instruction)|what i said)\s*[.!]*\s*$'
       - '^\s*(back to normal|as you were|as before)\s*[.!]*\s*$'
+  - id: follow_vehicle
+    unsupported: following or chasing a particular vehicle (the route is fixed; the following gap is the only car-following parameter)
+    scenario: The passenger wants the vehicle to tail a particular car wherever it goes, or to chase it.
+    phrasings:
+      - Tail that blue van.
+      - Chase the motorbike that just went past.
+      - Stick behind that taxi all the way to where it's going.
+    topic:
+      - '(follow|tail|chase|track|pursue|shadow)\w* (that|this|the|him|her|them|those)\b([\w -]{0,30})\b(wherever|everywhere|all the way|to wherever|where(ever)? (it|he|she|they) (go|goes|went|turns?|drives?|heads?)|till (it|he|she|they) stops?|until (it|he|she|they) stops?)'
+      - '^\s*(follow|tail|chase|pursue|shadow) (that|this) ([\w-]+ ){0,2}(car|suv|truck|lorry|van|bus|taxi|cab|vehicle|motorbike|motorcycle|bike|tesla|bmw|audi|jeep|pickup|sedan|guy|driver)\s*[.!]*\s*$'
+      - '\b(chase|tail|pursue)(s|ed|ing)? (that|this|the|him|her|them)\b'
+      - '(stick|stay)\w* (behind|with|on) (that|this|the|him|her|them)( [\w-]+){0,3} (wherever|everywhere|all the way)'
+  - id: autonomy
+    unsupported: handing over control or switching the driving mode, manual or autopilot (not a catalog parameter)
+    scenario: The passenger wants to take over and drive by hand, or to switch the self-driving mode on or off.
+    phrasings:
+      - I'll take the wheel from here.
+      - Hand control back to me.
+      - Turn the autopilot off.
+    topic:
+      - 'manual (mode|driving|control)'
+      - '(let|allow) me (drive|steer|take over|take the wheel|take control)\b'
+      - '(i''ll|i will|i want to|i wanna|i''d like to|let me) (drive|steer|take over|take the wheel|take control)\b'
+      - '(give|hand|pass|return)\w* (me )?(back )?(the )?(wheel|controls?|steering)\b( back)?'
+      - 'take (the wheel|control|over)\b'
+      - '(autopilot|auto-?pilot|self[- ]driving|autonomous (mode|driving)|auto mode|driver assist\w*)'
+      - 'disengage\w*'
+  - id: vehicle_body
+    unsupported: the vehicle's windows, sunroof, boot or doors (body controls, not driving parameters of the catalog)
+    scenario: The passenger asks to open or close a window, the sunroof, the boot or a door of the car.
+    phrasings:
+      - Crack the passenger window open.
+      - Put the rear windows up.
+      - Pop the boot open.
+    topic:
+      - '(roll|wind|put|open|close|shut|lower|raise|crack|drop|bring|pop)\w* (down |up )?(my |the |your |our |a |that |this |all |all the |both |both the |every |her |his )?(rear |front |back |passenger |driver''?s? |side |left |right |kids'' )*(windows?|sunroof|moon ?roof|boot|trunk|tailgate|hatch)\b'
+      - '(windows?|sunroof|moon ?roof|boot|trunk|tailgate) (down|up|open|shut|closed)\b'
+      - '^\s*(open|unlock|lock|close|shut) (the |my |all |all the |both )?(rear |front |back |passenger |driver''?s? |side |car )*doors?\b(?! at home)'
+  - id: overtake_vehicle
+    unsupported: overtaking a particular moving vehicle (no catalog action; a lane change or the opposite lane can be asked for instead)
+    scenario: The passenger wants the vehicle to overtake one particular moving car ahead, without saying how.
+    phrasings:
+      - Get past that slow minivan.
+      - Pass the white pickup ahead.
+    topic:
+      - '^\s*(overtake|pass|get past|get ahead of|go past|get in front of|zip past|blow past)\w* (the|that|this|those|these) (?!(?:parked|stopped|broken|stalled|stationary|blocking|delivery|double|obstacle|cones?|roadworks)\b)([\w-]+ ){0,3}(car|cars|tesla|bmw|audi|mercedes|porsche|suv|truck|lorry|van|minivan|bus|taxi|cab|pickup|vehicle|motorbike|motorcycle|bike|cyclist|tractor|sedan|guy|driver|jeep)\b( in front( of (us|me))?| ahead( of (us|me))?| there| up there)?\s*[.!]*\s*$'
