@@ -9,7 +9,7 @@ topic:
   - (mov|shift|merg|pull|go|get|slid|hop)\w* (us |me |over |across )?(over )?(one|a|1) lane
   - (mov|shift|merg|pull|go|get|slid|hop|switch|chang)\w* (over |across )?(left|right) (by )?(one|a|1) lane
   - merge\w* (left|right|to the (left|right)|over)
-  - (cancel|abort|call\w* off|scrap|undo|scratch|never ?mind|forget( about)?|revoke|withdraw)\w* (the |that |this |my |our |your )?(last |previous )?(lane ?change|merge|lane switch|switch)\b
+  - (cancel|abort|call\w* off|scrap|undo|scratch|never ?mind|forget( about)?|revoke|withdraw|hold\w* off( on)?|skip|no need for)\w* (the |that |this |my |our |your )?(last |previous )?(lane ?change|merge|lane switch|switch)\b
   - shift (over )?(left|right|to the)
   - (one|1) lane (to the )?(left|right)
 entries:
@@ -48,5 +48,5 @@ entries:
       - Never mind switching lanes, stay put.
       - Call off that merge.
     cues:
-      - '(cancel|abort|call\w* off|scrap|undo|scratch|never ?mind|forget about|forget|drop|belay|revoke|withdraw)\w*'
+      - '(cancel|abort|call\w* off|scrap|undo|scratch|never ?mind|forget about|forget|drop|belay|revoke|withdraw|hold\w* off( on)?|skip|no need for)\w*'
     value: {set: NONE}

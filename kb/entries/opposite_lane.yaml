@@ -12,6 +12,10 @@ context:
   - (go|driv|get|steer|swing|pull|mov|going|driving|getting|steering)\w* (a)?round (it|the|that|this|them|those)
   - bypass\w*
   - (pass|overtak|overtaking|passing) (the |that |this )?(parked|stopped|broken|stalled|stationary|blocking|delivery|double|obstacle)
+ignore:  # "there are kids around": people about, not a way round an obstacle
+  - (kids|children|people|pedestrians|cyclists|walkers|someone|somebody|anyone|students|dogs|animals|folks|everyone|police|cops) ([\w-]+ ){0,2}around\b
+  - around (here|this (area|school|neighbou?rhood|town|city|block|corner|part)|the (school|area|neighbou?rhood|block|town|city))\b
+  - around (\d+|noon|midnight|lunch)\b
 hints:
   - (parked|stopped|broken[- ]down|stalled|stationary|blocking) (car|truck|van|bus|vehicle|lorry)
   - (cones?|obstacles?|roadworks?|road works|construction|debris|blockage)

@@ -76,7 +76,7 @@ entries:
       - 'reduce'
       - 'decrease'
       - 'impatien'
-      - 'hesitat'
+      - '!hesitat'
       - 'linger'
       - 'straight away'
       - 'no point'

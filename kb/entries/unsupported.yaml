@@ -134,7 +134,7 @@ entries:
       - Stick behind that taxi all the way to where it's going.
     topic:
       - '(follow|tail|chase|track|pursue|shadow)\w* (that|this|the|him|her|them|those)\b([\w -]{0,30})\b(wherever|everywhere|all the way|to wherever|where(ever)? (it|he|she|they) (go|goes|went|turns?|drives?|heads?)|till (it|he|she|they) stops?|until (it|he|she|they) stops?)'
-      - '^\s*(follow|tail|chase|pursue|shadow) (that|this) ([\w-]+ ){0,2}(car|suv|truck|lorry|van|bus|taxi|cab|vehicle|motorbike|motorcycle|bike|tesla|bmw|audi|jeep|pickup|sedan|guy|driver)\s*[.!]*\s*$'
+      - '^\s*(follow|tail|chase|pursue|shadow) (that|this|the) ([\w-]+ ){0,2}(car|suv|truck|lorry|van|bus|taxi|cab|vehicle|motorbike|motorcycle|bike|tesla|bmw|audi|jeep|pickup|sedan|guy|driver)( in front( of (us|me))?| ahead( of (us|me))?| there| up there)?\s*[.!]*\s*$'
       - '\b(chase|tail|pursue)(s|ed|ing)? (that|this|the|him|her|them)\b'
       - '(stick|stay)\w* (behind|with|on) (that|this|the|him|her|them)( [\w-]+){0,3} (wherever|everywhere|all the way)'
   - id: autonomy
