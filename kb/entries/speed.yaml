@@ -32,6 +32,7 @@ topic:
   - pick (it|the pace|things) up
   - (not|no) (racing|a race|rush|hurry)
 ignore:  # a slow vehicle ahead is a description, not a request about our speed
+  - (cyclists?|guy|cars?|trucks?|bus|buses|drivers?|bikes?|bikers?|motorbikes?|vans?|taxis?|lorry|lorries|tractors?|person|man|woman|everyone|everybody|people|others|he|she|they|locals|tourists) ([\w-]+ ){0,2}(is |are |was |were |'s |'re )?(riding|driving|going|moving|speeding|cycling|walking|running|racing|drives|rides|goes|go|drive|ride|move|moves|race|races)( \w+)? (really |so |too |very |pretty |quite |super |way |incredibly |insanely )?(fast|slow|slowly|quick|quickly)\b
   - (slow|slower|slow-moving|fast|speeding) (car|cars|truck|tractor|bus|van|vehicle|driver|lorry|cyclist|traffic|lane)
 hints:
   - quick(ly)?

@@ -40,6 +40,7 @@ entries:
       - 'emergency stop'
       - '^\s*(stop|halt|pull over)( the car| the vehicle| now| right now| here)?\s*[.!]*\s*$'
       - 'stop now'
+      - '^\s*wait (here|there|outside|for me)\b'
       - 'stop\w* (at|by|outside|in front of|near|next to) (the|that|this|a|an|my|our) (next |nearest |first |closest )?([\w-]+ ){0,2}(corner|entrance|gate|door|shop|store|station|hotel|cafe|café|coffee shop|restaurant|diner|pharmacy|bank|atm|house|building|office|mall|supermarket|market|bakery|garage|gym|hospital|airport|kiosk|petrol|gas|drive-?through|bar|pub)\b'
   - id: honk
     unsupported: using the horn (no catalog parameter controls it)
@@ -90,7 +91,7 @@ entries:
       - 'detour\w*'
       - '(take|use|avoid|get on|get off)\w* (the |a )?(high ?way|freeway|motorway|interstate|toll\w*|bridge|tunnel|ring road|bypass road|back roads?|scenic|main road|side streets?)\b'
       - '(take|bring|drive|get)\w* (me|us) (to|home|back)\b'
-      - '(navigate|head|go|drive)\w* (to|towards) (the )?([\w-]+ )?(airport|station|hotel|home|office|mall|hospital|downtown|city|centre|center|destination|beach|school|work)\b'
+      - '(navigate|head|go|drive)\w* (to|towards) (the )?([\w-]+ ){0,2}(airport|station|hotel|home|office|mall|hospital|downtown|city|centre|center|destination|beach|school|work|supermarket|pharmacy|restaurant|garage|car park|parking)\b'
       - '(a |the )?(faster|quicker|shorter|better|different|another|alternative|fastest|quickest|shortest|best) (way|route|road)\b'
       - 'another way'
       - '(get|take|bring|put)\w* (us|me) (on|onto|off|to) (the )?(high ?way|freeway|motorway|interstate|ring road|expressway)'
@@ -152,6 +153,8 @@ entries:
       - 'take (the wheel|control|over)\b'
       - '(autopilot|auto-?pilot|self[- ]driving|autonomous (mode|driving)|auto mode|driver assist\w*)'
       - 'disengage\w*'
+      - 'cruise control'
+      - '(start|turn on|turn off|switch off|switch on|kill|cut|shut off|shut down)\w* (the )?(engine|motor|ignition)\b'
   - id: vehicle_body
     unsupported: the vehicle's windows, sunroof, boot or doors (body controls, not driving parameters of the catalog)
     scenario: The passenger asks to open or close a window, the sunroof, the boot or a door of the car.
