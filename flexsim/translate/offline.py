@@ -63,12 +63,16 @@ _CONDITION = re.compile(r"^(when|whenever|while|if|once|as soon as|each time|eve
 # "how fast can a cheetah run?" asks; "why are you so close to him?" complains, "how about slowing down?" asks for
 _WH_QUESTION = re.compile(
     r"^(what|what's|whats|when|where|who|whom|which|how(?! about)|why(?! not| don't| dont)|"
-    r"tell me (how|what|why|about|when|where|who)|explain|describe|do you know)\b"
+    r"tell me (how|what|why|about|when|where|who)|explain|describe|do you know|"
+    r"(are we|am i|are you|is it|is that) (even |really )?(allowed|permitted|legal|supposed)|"
+    r"(can|may) (we|you|i) (legally|even legally))\b"
 )
 _WH_AUX = re.compile(
     r"^(what|when|where|who|which|how|why)('s)?\s+(is|are|was|were|do|does|did|can|could|will|would|much|many|fast|far|long|tall|old|big|high)\b"
 )
-_WH_INFO = re.compile(r"^(tell me|explain|describe|do you know)\b")
+_WH_INFO = re.compile(
+    r"^(tell me|explain|describe|do you know|(are we|am i|are you|is it|is that) (even |really )?(allowed|permitted|legal|supposed))\b"
+)
 _COMPLAINT = re.compile(
     r"\b(so|too) (fast|quick\w*|slow\w*|close|near|hard|abrupt\w*|late|early|long|far|aggressive\w*)\b|\bwhy (are|is|do|does) (you|we|it)\b"
 )
@@ -221,7 +225,7 @@ class OfflineTranslator:
             margin > MARGIN_NO_CUE
             and hits
             and hits[0].score >= MIN_SCORE_NO_CUE
-            and not any(self._cabin(c.text) for c in clauses)
+            and not any(self._cabin(c.text) or self._talk(c.text) for c in clauses)
         ):
             return (
                 True,
@@ -234,6 +238,11 @@ class OfflineTranslator:
 
     def _cabin(self, text: str) -> bool:
         return bool(self.rkb.objects and self.rkb.objects.search(text))
+
+    def _talk(self, text: str) -> bool:
+        """A family's ignore span ("the light went green", "traffic is light") says the words are
+        talk about the topic; retrieval alone must not make a request of them."""
+        return any(cue.pattern.search(text) for fam in self.rkb.families for cue in fam.ignore)
 
     # --- clauses and families ------------------------------------------------------------------
 
