@@ -83,6 +83,7 @@ def test_quantities_are_read_into_si_units(text: str, value: float, dim: str) ->
         ("for 45 seconds", 45),
         ("wait for 20 seconds before passing", None),
         ("it has been red for five minutes", None),
+        ("hold on for three seconds longer than usual", None),
         ("slow down", None),
     ],
 )
@@ -281,6 +282,9 @@ def test_vague_requests_land_on_the_right_side_of_the_default(
         ("Change lanes to the right.", "lane_change.request", "RIGHT"),
         ("Move over one lane to the left right now.", "lane_change.request", "LEFT"),
         ("Go back to the normal speed.", "max_vel", 13.89),
+        ("Abort that lane change.", "lane_change.request", "NONE"),
+        ("Hang on behind the van 2 seconds longer than you normally do.", "stop_duration", 2.0),
+        ("Pause for 0.5 minute before you try to pass the skip lorry.", "stop_duration", 30.0),
     ],
 )
 def test_negation_restoration_and_sides(translator, text: str, param: str, value: object) -> None:
@@ -292,6 +296,11 @@ def test_a_stated_duration_becomes_the_timer(translator) -> None:
     a = one(translator.translate("Keep a larger gap to the car in front for the next two minutes."))
     assert a.timer == 120.0
     assert one(translator.translate("Slow down.")).timer == autoir.DEFAULT_TIMER_S
+
+
+def test_a_describing_clause_adds_no_action_beside_the_request(translator) -> None:
+    r = translator.translate("Get into the right lane please, this one's barely moving.")
+    assert [(a.paramSelect, a.configAction) for a in r.program] == [("lane_change.request", "RIGHT")]
 
 
 def test_two_actions_in_one_sentence(translator) -> None:
@@ -307,6 +316,10 @@ def test_two_actions_in_one_sentence(translator) -> None:
         "What's the capital of Australia?",
         "Turn the music down a bit.",
         "Lower the fan speed.",
+        "Traffic is really light this evening.",
+        "We hit all the green lights, lucky us.",
+        "That van is going really fast.",
+        "Are we even allowed to do 60 here?",
     ],
 )
 def test_irrelevant_talk_gets_no_program(translator, text: str) -> None:
@@ -322,6 +335,11 @@ def test_irrelevant_talk_gets_no_program(translator, text: str) -> None:
         ("Honk at him.", "horn"),
         ("Switch on the headlights.", "lights"),
         ("Take the highway instead.", "route"),
+        ("Wind my window down.", "windows"),
+        ("Hand me the wheel, I'll drive.", "control"),
+        ("Chase that taxi.", "following"),
+        ("Stop at the cafe on the corner.", "stopping at a place"),
+        ("Overtake the silver pickup ahead.", "overtaking a particular"),
     ],
 )
 def test_unsupported_driving_requests_are_recognised_not_mistranslated(
