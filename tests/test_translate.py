@@ -318,6 +318,7 @@ def test_two_actions_in_one_sentence(translator) -> None:
         "Lower the fan speed.",
         "Traffic is really light this evening.",
         "We hit all the green lights, lucky us.",
+        "We made all the green lights on the way in.",
         "That van is going really fast.",
         "Are we even allowed to do 60 here?",
     ],

@@ -73,7 +73,7 @@ entries:
       - 'turn signals?'
       - 'wipers?'
       - '(turn|switch|put|flash)\w* (on |off )?(the |your )?(lights|beams)\b'
-      - 'lights (on|off)\b'
+      - 'lights (on|off)\b(?! (the|this|that|a|an|our|my|at|in|along|every|each|all|both)\b)'
       - '(dim|flash)\w* (the |your )?lights'
       - 'indicate\b'
       - '(signal|indicate) (left|right|a turn|before)'
