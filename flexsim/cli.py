@@ -50,9 +50,23 @@ class _Instruction(argparse.Action):
         namespace.instructions = items
 
 
-def _run_args(p: argparse.ArgumentParser) -> None:
+def _scenario_args(p: argparse.ArgumentParser) -> None:
+    """What every command that runs one scenario shares (run, drive)."""
     p.add_argument("scenario", help="scenario name (see `flexsim scenarios`)")
     p.add_argument("--case", help="case of the scenario (default: its first case)")
+    p.add_argument("--duration", metavar="SECONDS", type=float, help="simulated time to run")
+    p.add_argument("--rules", metavar="DIR", help="rule base directory (default: the shipped rules/)")
+    p.add_argument("--window", metavar="SECONDS", type=float,
+                   help="validation window: how long a program may wait for its rule to hold (default 10)")
+    p.add_argument("--summary", metavar="FILE.json", help="write the run summary as JSON")
+    p.add_argument("--rrd", metavar="FILE.rrd", help="record the run for the Rerun viewer")
+    from flexsim.translate.commands import add_backend_args
+
+    add_backend_args(p)  # how spoken sentences are translated
+
+
+def _run_args(p: argparse.ArgumentParser) -> None:
+    _scenario_args(p)
     p.set_defaults(instructions=[])
     p.add_argument("--say", metavar="TEXT", dest="say", action=_Instruction,
                    help='a sentence the passenger says, e.g. "Keep a larger distance from him"; '
@@ -61,23 +75,14 @@ def _run_args(p: argparse.ArgumentParser) -> None:
                    help="AutoIR program (YAML/JSON) to submit; repeatable, each with its own --at")
     p.add_argument("--at", metavar="SECONDS", dest="at", type=float, action=_Instruction,
                    help="simulation time of the --say or --autoir just before it (default 0)")
-    p.add_argument("--duration", metavar="SECONDS", type=float, help="simulated time to run")
     p.add_argument("--seed", type=int, help="SUMO random seed (default: the scenario's)")
     p.add_argument("--param", metavar="NAME=VALUE", action="append", default=[],
                    help="start the ADS with this parameter value (repeatable), e.g. stop_margin=2.5")
-    p.add_argument("--rules", metavar="DIR", help="rule base directory (default: the shipped rules/)")
-    p.add_argument("--window", metavar="SECONDS", type=float,
-                   help="validation window: how long a program may wait for its rule to hold (default 10)")
     p.add_argument("--no-validate", action="store_true",
                    help="apply programs at their time without the rule base (for exploring the planner)")
-    p.add_argument("--summary", metavar="FILE.json", help="write the run summary as JSON")
-    p.add_argument("--rrd", metavar="FILE.rrd", help="record the run for the Rerun viewer")
     p.add_argument("--fcd", metavar="FILE.xml", help="SUMO floating car data (vehicles and persons)")
     p.add_argument("--collisions", metavar="FILE.xml", help="SUMO collision output")
     p.add_argument("--quiet", action="store_true", help="print only the verdict line")
-    from flexsim.translate.commands import add_backend_args
-
-    add_backend_args(p)  # how --say sentences are translated
 
 
 def _run(args: argparse.Namespace) -> int:
@@ -87,18 +92,9 @@ def _run(args: argparse.Namespace) -> int:
 
 
 def _drive_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("scenario", help="scenario name (see `flexsim scenarios`)")
-    p.add_argument("--case", help="case of the scenario (default: its first case)")
+    _scenario_args(p)
     p.add_argument("--speed", type=float, default=1.0,
                    help="simulated seconds per wall-clock second: 1 real time (default), 10 faster, 0 as fast as possible")
-    p.add_argument("--duration", metavar="SECONDS", type=float, help="simulated time to run")
-    p.add_argument("--rules", metavar="DIR", help="rule base directory (default: the shipped rules/)")
-    p.add_argument("--window", metavar="SECONDS", type=float, help="validation window (default 10)")
-    p.add_argument("--summary", metavar="FILE.json", help="write the run summary as JSON")
-    p.add_argument("--rrd", metavar="FILE.rrd", help="record the session for the Rerun viewer")
-    from flexsim.translate.commands import add_backend_args
-
-    add_backend_args(p)
 
 
 def _drive(args: argparse.Namespace) -> int:
