@@ -14,7 +14,7 @@ import argparse
 import statistics
 import time
 
-from flexsim import catalog, rules
+from flexsim import autoir, rules
 from flexsim.autoir import Action
 from flexsim.ledger import Ledger
 from flexsim.status import (
@@ -33,8 +33,7 @@ TARGET_P99_US = 20.0
 
 
 def act(name: str, value) -> Action:
-    p = catalog.get(name)
-    return Action(p.module, p.node, name, value)
+    return autoir.action(name, value)
 
 
 AT_RED = VehicleStatus(0.0, Motion.STOPPED, 0.0, StopReason.RED_LIGHT, 5.0,

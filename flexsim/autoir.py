@@ -212,13 +212,23 @@ def _value(param: catalog.Param, raw: Any, mode: str) -> tuple[Value, str]:
     return value, ""
 
 
-def parse_start_value(name: str, raw: Any, source: str) -> Value:
-    """A parameter's value for the ADS's start configuration (``--param``, a case's ``params``),
-    checked like an AutoIR action's; a one-shot request has no start value."""
+def action(name: str, value: Any, *, mode: Mode = "set", timer: float = DEFAULT_TIMER_S,
+           source: str = "<action>") -> Action:
+    """The validated action on catalog parameter ``name`` (its module and node filled in)."""
     try:
         p = catalog.get(name)
     except KeyError as exc:
         raise AutoIRError([exc.args[0]], source) from None
+    return from_data({"moduleSelect": p.module, "nodeSelect": p.node, "paramSelect": name,
+                      "configAction": value, "configMode": mode, "timer": timer}, source)[0]
+
+
+def parse_start_value(name: str, raw: Any, source: str) -> Value:
+    """A parameter's value for the ADS's start configuration (``--param``, a case's ``params``),
+    checked like an AutoIR action's; a one-shot request has no start value."""
+    p = catalog.BY_NAME.get(name)
+    if p is None:
+        return action(name, raw, source=source).configAction  # raises, naming the nearest names
     if p.one_shot:
         why = f"{name} is a one-shot request (one change, then back to {p.default}); submit it as an instruction"
         raise AutoIRError([why + ", it has no start value"], source)
@@ -228,8 +238,7 @@ def parse_start_value(name: str, raw: Any, source: str) -> Value:
             value = float(raw)
         except ValueError:
             pass
-    return from_data({"moduleSelect": p.module, "nodeSelect": p.node, "paramSelect": name,
-                      "configAction": value}, source)[0].configAction
+    return action(name, value, source=source).configAction
 
 
 # --- dumping ---------------------------------------------------------------------------------

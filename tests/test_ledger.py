@@ -8,11 +8,7 @@ from flexsim.ledger import Ledger
 
 
 def action(param, value, timer=10.0, mode="set"):
-    from flexsim import catalog
-
-    p = catalog.get(param)
-    return autoir.from_data({"moduleSelect": p.module, "nodeSelect": p.node, "paramSelect": param,
-                             "configAction": value, "configMode": mode, "timer": timer})[0]
+    return autoir.action(param, value, mode=mode, timer=timer)
 
 
 def test_apply_backs_up_and_rolls_back_when_the_timer_ends():

@@ -7,16 +7,14 @@ import shutil
 
 import pytest
 
-from flexsim import autoir, catalog, rules
+from flexsim import autoir, rules
 from flexsim.sim import loop, network, scenario, session
 from flexsim.sim.scenario import Submission
 from flexsim.validate import Validator
 
 
 def program(param, value, timer=60.0):
-    p = catalog.get(param)
-    return autoir.from_data({"moduleSelect": p.module, "nodeSelect": p.node, "paramSelect": param,
-                             "configAction": value, "timer": timer})
+    return (autoir.action(param, value, timer=timer),)
 
 
 def test_a_run_that_fails_half_way_restores_every_parameter(scenarios):

@@ -7,15 +7,13 @@ import statistics
 
 import pytest
 
-from flexsim import autoir, catalog
+from flexsim import autoir
 from flexsim.sim import metrics
 from flexsim.sim.scenario import Submission
 
 
 def program(param, value, timer=60.0):
-    p = catalog.get(param)
-    return autoir.from_data({"moduleSelect": p.module, "nodeSelect": p.node, "paramSelect": param,
-                             "configAction": value, "timer": timer})
+    return (autoir.action(param, value, timer=timer),)
 
 
 @pytest.mark.parametrize("margin", [2.0, 5.0])

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from flexsim import catalog, cli, rules
+from flexsim import autoir, catalog, cli, rules
 from flexsim.autoir import Action
 from flexsim.status import (
     LeadVehicle,
@@ -26,8 +26,7 @@ RB = rules.load()
 
 
 def act(name: str, value, mode: str = "set", timer: float = 10.0) -> Action:
-    p = catalog.get(name)
-    return Action(p.module, p.node, name, value, mode, timer)
+    return autoir.action(name, value, mode=mode, timer=timer)
 
 
 def st(**kw) -> VehicleStatus:

@@ -93,7 +93,7 @@ def test_drive_as_a_process_reading_its_real_standard_input():
 
     proc = subprocess.run(
         [sys.executable, "-m", "flexsim.cli", "drive", "cone", "--speed", "0", "--duration", "60"],
-        input="@37 Use the opposite lane to get around the cone.\n", capture_output=True, text=True, timeout=120,
+        input="@37 Use the opposite lane to get around the cone.\n", capture_output=True, text=True, timeout=120, check=False,
     )
     assert proc.returncode == 0, proc.stderr
     assert "translated" in proc.stdout and "use_opposite_lane" in proc.stdout

@@ -7,7 +7,7 @@ import math
 
 import pytest
 
-from flexsim import catalog, rules
+from flexsim import autoir, catalog, rules
 from flexsim.autoir import Action
 from flexsim.ledger import Ledger
 from flexsim.status import (
@@ -25,8 +25,7 @@ RB = rules.load()
 
 
 def act(name: str, value, mode: str = "set", timer: float = 10.0) -> Action:
-    p = catalog.get(name)
-    return Action(p.module, p.node, name, value, mode, timer)
+    return autoir.action(name, value, mode=mode, timer=timer)
 
 
 def cruise(t: float, speed: float = 12.0, **kw) -> VehicleStatus:
