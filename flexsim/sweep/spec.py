@@ -403,13 +403,10 @@ def load(path: str | Path, scenarios_root: Path | None = None) -> Sweep:
         for k in g:
             if k not in GOAL_FIELDS:
                 raise UserError(f"{w}: field 'goal': unknown field {k!r}; allowed: {', '.join(GOAL_FIELDS)}")
-        if g["metric"] not in metrics.METRICS:
-            raise UserError(f"{w}: field 'goal.metric': {g['metric']!r} is not a metric"
-                            f"{catalog.suggest(str(g['metric']), metrics.METRICS)}; metrics: {', '.join(sorted(metrics.METRICS))}")
+        goal = Goal(str(g["metric"]), dict(g.get("args") or {}), g.get("equals"), g.get("min"), g.get("max"))
+        metrics.validate(goal, f"{w}: field 'goal'")  # the metric exists and takes these args
         if not any(k in g for k in ("equals", "min", "max")):
             raise UserError(f"{w}: field 'goal': give 'equals', 'min' or 'max' for {g['metric']}")
-        goal = Goal(str(g["metric"]), dict(g.get("args") or {}), g.get("equals"), g.get("min"), g.get("max"))
-        metrics.validate(goal, f"{w}: field 'goal'")
 
     baseline = data.get("baseline", False)
     if not isinstance(baseline, bool):
