@@ -17,6 +17,7 @@ KINDS = (
     "superseded",  # a newer override of the same parameter replaced an active one
     "rolled_back",  # the timer ended: the backed-up value is back
     "expired",  # the validation window ended before the action could be activated
+    "failed",  # the run stopped on an error (the reason); the rollback follows
     "restored",  # end of run: every parameter is back to its pre-run value
     "translated",  # a sentence became a program (or no program, with the reason)
 )

@@ -137,7 +137,7 @@ SUMO_LINK_COLORS = {
     "o": (158, 158, 158),
     "O": STATE_COLORS["off"],
 }
-WARN_KINDS = frozenset({"refused", "blocked", "expired"})
+WARN_KINDS = frozenset({"refused", "blocked", "expired", "failed"})
 DISTANCE_FIELDS = ("traffic_light_m", "obstacle_m", "pedestrian_m", "lead_gap_m", "oncoming_gap_m")
 
 

@@ -96,3 +96,16 @@ def test_lane_change_request_with_no_lane_on_that_side_waits_and_is_not_done(sce
     ends = [e for e in r.events if e.kind == "rolled_back" and e.param == "lane_change.request"]
     assert [e.data["why"] for e in ends] == ["timer ended"] and ends[0].time_s == pytest.approx(15.0)
     assert not any(r.trace.ego_on_opposite)
+
+
+def test_a_failed_run_says_so_then_restores_last(scenarios):
+    sc = scenarios["cone"]
+
+    def explode(status):
+        if status.time_s >= 3.0:
+            raise RuntimeError("sensor feed lost")
+        return []
+
+    r = loop.run(sc, sc.case("native"), on_step=explode)
+    kinds = [e.kind for e in r.events]
+    assert kinds[-2:] == ["failed", "restored"] and r.params_restored

@@ -249,8 +249,7 @@ def run(
     except Exception as exc:  # noqa: BLE001 - any failure: keep the reason, restore, report
         result.termination = Termination.ERROR
         result.error = f"{type(exc).__name__}: {exc}"
-        result.events.append(Event(now, "restored", None, "run failed: " + result.error,
-                                   {"traceback": traceback.format_exc()}))
+        emit([Event(now, "failed", None, "run failed: " + result.error, {"traceback": traceback.format_exc()})])
     finally:
         if validator is not None:
             validator, evs = validator.finish(now)
@@ -265,8 +264,7 @@ def run(
                     "every parameter is back to its pre-run value" if ok else "PARAMETERS NOT RESTORED",
                     {"restored": ok})])
         result.wall_s = time.perf_counter() - t0
-        result.events = sorted([*trace.events, *result.events], key=lambda e: e.time_s)
-        trace.events = list(result.events)
+        result.events = list(trace.events)  # emitted in time order
     return result
 
 
