@@ -48,7 +48,6 @@ class Road:
     # leftmost in left-hand ones, so ranks come from the geometry, never from numLanes - 1)
     ranks: dict[str, tuple[int, ...]]
     opposite: dict[str, str]  # edge id -> the edge running the other way beside it
-    lane_width: dict[str, float]  # lane id -> width
 
 
 @dataclass(frozen=True)
@@ -71,7 +70,6 @@ def read_road(traci: ModuleType, net_file: Path) -> Road:
     net = sumolib.net.readNet(str(net_file), withInternal=True, withPedestrianConnections=True)
     lanes: list[Lane] = []
     ranks: dict[str, tuple[int, ...]] = {}
-    widths: dict[str, float] = {}
     for edge in net.getEdges(withInternal=True):
         func = edge.getFunction()
         kind = {"internal": "internal", "crossing": "crossing", "walkingarea": "walkingarea"}.get(func, "road")
@@ -81,13 +79,12 @@ def read_road(traci: ModuleType, net_file: Path) -> Road:
             else:
                 lane_kind = kind
             lanes.append(Lane(lane.getID(), tuple(lane.getShape()), lane.getWidth(), lane_kind))
-            widths[lane.getID()] = lane.getWidth()
         if func == "":
             drivable = [ln for ln in edge.getLanes() if ln.allows("passenger")]
             if drivable:
                 ranks[edge.getID()] = _rank_lanes(drivable)
     opposite = _opposites(net_file)
-    return Road(tuple(lanes), ranks, opposite, widths)
+    return Road(tuple(lanes), ranks, opposite)
 
 
 def _opposites(net_file: Path) -> dict[str, str]:

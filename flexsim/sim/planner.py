@@ -38,7 +38,6 @@ class Memory:
     """What the planner remembers between steps."""
 
     request_target: int | None = None  # lane rank a lane_change.request is heading for
-    bypassing: bool = False  # left its lane to pass an obstacle and not yet back
 
 
 @dataclass(frozen=True)
@@ -126,9 +125,7 @@ def plan(p: Percept, params: ParameterSet, mem: Memory) -> tuple[Command, Memory
     # bypass through the opposite lane
     allow_opposite = False
     if p.on_opposite:
-        allow_opposite, mem = True, replace(mem, bypassing=True)  # finish what was started
-    elif mem.bypassing:
-        mem = replace(mem, bypassing=False)  # back in its own lane
+        allow_opposite = True  # finish what was started; back in its lane it is off again
     elif (
         params["use_opposite_lane"]
         and s.obstacle is not None
