@@ -36,6 +36,7 @@ step loop in its apply/expire phase; the validator only activates.
 from __future__ import annotations
 
 import dataclasses
+import functools
 from collections.abc import Iterable
 from dataclasses import dataclass
 
@@ -48,6 +49,11 @@ from flexsim.status import VehicleStatus
 
 DEFAULT_WINDOW_S = 10.0  # the paper's instruction lifetime
 _EPS = 1e-9
+
+
+@functools.cache
+def _shipped_rules() -> RuleBase:
+    return rules_mod.load()
 
 
 @dataclass(frozen=True)
@@ -80,8 +86,9 @@ class Validator:
 
     @classmethod
     def default(cls, window_s: float = DEFAULT_WINDOW_S) -> Validator:
-        """A validator over the repository's rules/."""
-        return cls(rules_mod.load(), window_s)
+        """A validator over the repository's rules/ (read once per process: every run of a
+        regression or of ``flexsim paper`` would otherwise parse the same files again, ~25 ms)."""
+        return cls(_shipped_rules(), window_s)
 
     # --- submission ----------------------------------------------------------------------
 
