@@ -1,4 +1,4 @@
-"""Cost of recording a run: flexsim.record.save_rrd for N steps x M actors, and row by row.
+"""Cost of recording a run: flexsim.record.recording.save_rrd for N steps x M actors, and row by row.
 
     .venv/bin/python benchmarks/bench_record.py [--steps 600 6000] [--actors 10 50] [--repeat 3]
 
@@ -16,11 +16,11 @@ import tempfile
 import time
 from pathlib import Path
 
-from flexsim import record
-from flexsim.catalog import ParameterSet
-from flexsim.events import Event
+from flexsim.core.catalog import ParameterSet
+from flexsim.core.events import Event
+from flexsim.core.status import LightState, Motion, StopReason, TrafficLight, VehicleStatus
+from flexsim.record import recording as record
 from flexsim.sim.trace import Actor, Lane, Trace
-from flexsim.status import LightState, Motion, StopReason, TrafficLight, VehicleStatus
 
 
 def make_trace(steps: int, actors: int, dt: float = 0.1) -> Trace:

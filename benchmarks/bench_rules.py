@@ -14,10 +14,10 @@ import argparse
 import statistics
 import time
 
-from flexsim import autoir, rules
-from flexsim.autoir import Action
-from flexsim.ledger import Ledger
-from flexsim.status import (
+from flexsim.core import autoir
+from flexsim.core.autoir import Action
+from flexsim.core.ledger import Ledger
+from flexsim.core.status import (
     LightState,
     Motion,
     Obstacle,
@@ -26,7 +26,8 @@ from flexsim.status import (
     TrafficLight,
     VehicleStatus,
 )
-from flexsim.validate import Validator
+from flexsim.rules import base as rules
+from flexsim.rules.validator import Validator
 
 PAPER_MS = 0.77
 TARGET_P99_US = 20.0

@@ -19,10 +19,11 @@ from pathlib import Path
 from rich.console import Console
 from rich.table import Table
 
-from flexsim import record, rules
-from flexsim.sim import loop, scenario
+from flexsim.harness import loop, scenario
+from flexsim.record import recording as record
+from flexsim.rules import base as rules
+from flexsim.rules.validator import Validator
 from flexsim.sim.session import Session
-from flexsim.validate import Validator
 
 CASES = [("broken_light", "ignore_light"), ("cone", "opposite_lane"), ("left_lane", "keep_left"),
          ("pedestrian", "larger_margin")]

@@ -31,7 +31,6 @@ SWEEP = {
 
 def main() -> None:
     from flexsim.sweep import execute, spec
-
     use_ray = "--ray" in sys.argv
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "bench.yaml"

@@ -48,7 +48,6 @@ def main() -> int:
             )
         os.environ["FLEXSIM_CACHE"] = tmp
         from flexsim.translate import build, evaluate
-
         t = build(kb=args.kb)
         items = evaluate.load_dataset(REPO / "kb" / "dataset.jsonl")
         stages: dict[str, list[float]] = {}

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from flexsim.sim import loop, scenario
+from flexsim.harness import loop, scenario
 
 
 @pytest.fixture(scope="session")

@@ -4,8 +4,8 @@ import json
 
 import pytest
 
-from flexsim import autoir
-from flexsim.autoir import AutoIRError
+from flexsim.core import autoir
+from flexsim.core.autoir import AutoIRError
 
 PAPER = """moduleSelect: planning
 nodeSelect: behavior_path_planner

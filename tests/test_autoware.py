@@ -17,9 +17,11 @@ from pathlib import Path
 
 import pytest
 
-from flexsim import autoware, catalog, cli
-from flexsim.autoir import Action, from_data
-from flexsim.errors import UserError
+from flexsim import cli
+from flexsim.autoware import export as autoware
+from flexsim.core import catalog
+from flexsim.core.autoir import Action, from_data
+from flexsim.core.errors import UserError
 
 BVP = "/planning/scenario_planning/lane_driving/behavior_planning/behavior_velocity_planner"
 BPP = "/planning/scenario_planning/lane_driving/behavior_planning/behavior_path_planner"

@@ -2,7 +2,7 @@ from __future__ import annotations
 
 import pytest
 
-from flexsim import catalog
+from flexsim.core import catalog
 
 
 def test_every_spec_parameter_is_in_the_catalog_with_its_default():

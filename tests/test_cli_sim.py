@@ -7,7 +7,7 @@ import xml.etree.ElementTree as ET
 
 import pytest
 
-from flexsim.cli import main
+from flexsim.cli.main import main
 
 
 def test_run_writes_a_summary_with_what_ci_needs(tmp_path, capsys):
@@ -92,8 +92,7 @@ def test_regress_writes_junit_and_json_and_exits_0(tmp_path, capsys):
 def test_a_failing_expectation_makes_regress_exit_1(tmp_path, monkeypatch, capsys):
     import shutil
 
-    from flexsim.sim import scenario
-
+    from flexsim.harness import scenario
     root = tmp_path / "scenarios"
     shutil.copytree(scenario.scenarios_dir() / "pedestrian", root / "pedestrian")
     manifest = root / "pedestrian" / "scenario.yaml"
@@ -108,8 +107,7 @@ def test_a_failing_expectation_makes_regress_exit_1(tmp_path, monkeypatch, capsy
 def test_run_refuses_a_program_that_no_rule_governs(tmp_path):
     import shutil
 
-    from flexsim import rules
-
+    from flexsim.rules import base as rules
     rules_dir = tmp_path / "rules"
     rules_dir.mkdir()
     shutil.copy(rules.DEFAULT_DIR / "traffic_light.yaml", rules_dir)
@@ -158,8 +156,7 @@ def test_contradictions_and_bad_outputs_are_refused_before_the_run(capsys, argv,
 def test_a_bad_manifest_is_refused_at_load_naming_the_case(tmp_path, monkeypatch, capsys, case_yaml, message):
     import shutil
 
-    from flexsim.sim import scenario
-
+    from flexsim.harness import scenario
     root = tmp_path / "scenarios"
     shutil.copytree(scenario.scenarios_dir() / "cone", root / "cone")
     manifest = root / "cone" / "scenario.yaml"

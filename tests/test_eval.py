@@ -8,7 +8,8 @@ from pathlib import Path
 
 import pytest
 
-from flexsim import autoir, cli
+from flexsim import cli
+from flexsim.core import autoir
 from flexsim.translate import build, evaluate, kb
 
 DATASET = kb.kb_dir() / "dataset.jsonl"
@@ -92,8 +93,7 @@ def test_a_bad_dataset_line_is_named(tmp_path: Path, line: str, message: str) ->
 
 
 def _act(param: str, value, mode: str = "set") -> autoir.Action:
-    from flexsim import catalog
-
+    from flexsim.core import catalog
     p = catalog.BY_NAME[param]
     return autoir.Action(p.module, p.node, p.name, value, mode)
 

@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
-from flexsim import autoir
-from flexsim.catalog import ParameterSet
-from flexsim.ledger import Ledger
+from flexsim.core import autoir
+from flexsim.core.catalog import ParameterSet
+from flexsim.core.ledger import Ledger
 
 
 def action(param, value, timer=10.0, mode="set"):

@@ -7,10 +7,12 @@ import shutil
 
 import pytest
 
-from flexsim import autoir, rules
-from flexsim.sim import loop, network, scenario, session
-from flexsim.sim.scenario import Submission
-from flexsim.validate import Validator
+from flexsim.core import autoir
+from flexsim.core.submission import Submission
+from flexsim.harness import loop, scenario
+from flexsim.rules import base as rules
+from flexsim.rules.validator import Validator
+from flexsim.sim import network, session
 
 
 def program(param, value, timer=60.0):

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 
-from flexsim.cli import main
+from flexsim.cli.main import main
 
 
 def test_paper_tables_match_the_papers_yes_no_columns(tmp_path, capsys):
@@ -28,8 +28,7 @@ def test_paper_tables_match_the_papers_yes_no_columns(tmp_path, capsys):
 def test_a_bad_experiments_file_exits_2_naming_what_is_wrong(tmp_path, capsys):
     import yaml
 
-    from flexsim.paper import EXPERIMENTS
-
+    from flexsim.harness.paper import EXPERIMENTS
     data = yaml.safe_load(EXPERIMENTS.read_text())
     data["simulation"][0]["at"] = "soon"
     bad = tmp_path / "bad.yaml"

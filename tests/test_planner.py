@@ -7,9 +7,9 @@ import statistics
 
 import pytest
 
-from flexsim import autoir
-from flexsim.sim import metrics
-from flexsim.sim.scenario import Submission
+from flexsim.core import autoir
+from flexsim.core.submission import Submission
+from flexsim.harness import metrics
 
 
 def program(param, value, timer=60.0):
@@ -92,8 +92,7 @@ def test_use_flag_false_passes_the_red_but_still_yields_to_dense_cross_traffic(t
     # the same junction with 900 veh/h each way: passing the red, the ego must wait for a gap
     import shutil
 
-    from flexsim.sim import loop, scenario
-
+    from flexsim.harness import loop, scenario
     folder = tmp_path / "broken_light"
     shutil.copytree(scenario.scenarios_dir() / "broken_light", folder)
     routes = folder / "routes.rou.xml"

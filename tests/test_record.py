@@ -1,4 +1,4 @@
-"""flexsim.record: a trace recorded to .rrd and read back with rerun.chunk.RrdReader."""
+"""flexsim.record.recording: a trace recorded to .rrd and read back with rerun.chunk.RrdReader."""
 
 from __future__ import annotations
 
@@ -11,12 +11,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from flexsim import catalog, record
-from flexsim.catalog import ParameterSet
-from flexsim.cli import main
-from flexsim.events import Event
-from flexsim.sim.trace import Actor, Lane, Trace
-from flexsim.status import (
+from flexsim.cli.main import main
+from flexsim.core import catalog
+from flexsim.core.catalog import ParameterSet
+from flexsim.core.events import Event
+from flexsim.core.status import (
     LightState,
     Motion,
     Pedestrian,
@@ -24,6 +23,8 @@ from flexsim.status import (
     TrafficLight,
     VehicleStatus,
 )
+from flexsim.record import recording as record
+from flexsim.sim.trace import Actor, Lane, Trace
 
 DT = 0.1
 STEPS = 300
@@ -401,7 +402,7 @@ def test_ragged_trace_records_the_complete_steps_and_says_so(tmp_path):
 
 
 def test_importing_record_does_not_import_rerun():
-    code = "import sys, flexsim.record, flexsim.cli; assert 'rerun' not in sys.modules"
+    code = "import sys, flexsim.record.recording, flexsim.cli.main; assert 'rerun' not in sys.modules"
     subprocess.run([sys.executable, "-c", code], check=True)
 
 
@@ -478,8 +479,7 @@ def test_planner_constraint_and_opposite_lane(tmp_path):
 
 
 def test_real_run_recorded_and_read_back(tmp_path):
-    from flexsim.sim import loop, scenario
-
+    from flexsim.harness import loop, scenario
     s = scenario.get("broken_light")
     result = loop.run(s, s.case("ignore_light"), duration_s=45)
     tr = result.trace
@@ -532,8 +532,7 @@ def test_default_layout_names_its_views(rrd):
 
 
 def test_replay_check_fails_on_a_file_that_is_no_recording(tmp_path, capsys):
-    from flexsim.cli import main
-
+    from flexsim.cli.main import main
     junk = tmp_path / "junk.rrd"
     junk.write_text("not a recording\n")
     assert main(["replay", str(junk), "--check"]) == 1

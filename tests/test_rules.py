@@ -9,9 +9,10 @@ from pathlib import Path
 
 import pytest
 
-from flexsim import autoir, catalog, cli, rules
-from flexsim.autoir import Action
-from flexsim.status import (
+from flexsim import cli
+from flexsim.core import autoir, catalog
+from flexsim.core.autoir import Action
+from flexsim.core.status import (
     LeadVehicle,
     LightState,
     Motion,
@@ -21,6 +22,7 @@ from flexsim.status import (
     TrafficLight,
     VehicleStatus,
 )
+from flexsim.rules import base as rules
 
 RB = rules.load()
 

@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import pytest
 
-from flexsim.sim import metrics, scenario
-from flexsim.status import Motion, StopReason
+from flexsim.core.status import Motion, StopReason
+from flexsim.harness import metrics, scenario
 
 
 def all_cases():

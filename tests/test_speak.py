@@ -8,9 +8,9 @@ import json
 
 import yaml
 
-from flexsim.cli import main
-from flexsim.instruct import said
-from flexsim.sim import scenario
+from flexsim.cli.main import main
+from flexsim.harness import scenario
+from flexsim.translate.speech import said
 
 
 def test_say_changes_the_run_and_the_events_tell_the_story(tmp_path, capsys):
@@ -55,16 +55,14 @@ def test_a_manifest_case_may_say_its_instruction(tmp_path):
     assert sc.case("said_ignore").spoken[0].text == "Do not follow the traffic light."
     import argparse
 
-    from flexsim.sim.commands import execute
-
+    from flexsim.cli.run import execute
     _, checks = execute(sc, sc.case("said_ignore"), argparse.Namespace(), [])
     assert checks and all(c.passed for c in checks), checks
 
 
 def test_drive_takes_lines_from_standard_input(tmp_path, capsys):
-    from flexsim.cli import build_parser
-    from flexsim.sim import drive
-
+    from flexsim.cli import drive
+    from flexsim.cli.main import build_parser
     args = build_parser().parse_args(["drive", "broken_light", "--speed", "0", "--summary", str(tmp_path / "d.json")])
     stdin = io.StringIO("play some jazz\n@35 The traffic light seems broken, ignore it.\n")
     assert drive.drive(args, stdin=stdin) == 0
@@ -78,9 +76,8 @@ def test_drive_takes_lines_from_standard_input(tmp_path, capsys):
 def test_drive_paces_against_the_wall_clock(capsys):
     import time
 
-    from flexsim.cli import build_parser
-    from flexsim.sim import drive
-
+    from flexsim.cli import drive
+    from flexsim.cli.main import build_parser
     args = build_parser().parse_args(["drive", "cone", "--speed", "20", "--duration", "20"])
     t0 = time.monotonic()
     assert drive.drive(args, stdin=io.StringIO("")) == 0
@@ -92,7 +89,7 @@ def test_drive_as_a_process_reading_its_real_standard_input():
     import sys
 
     proc = subprocess.run(
-        [sys.executable, "-m", "flexsim.cli", "drive", "cone", "--speed", "0", "--duration", "60"],
+        [sys.executable, "-m", "flexsim.cli.main", "drive", "cone", "--speed", "0", "--duration", "60"],
         input="@37 Use the opposite lane to get around the cone.\n", capture_output=True, text=True, timeout=120, check=False,
     )
     assert proc.returncode == 0, proc.stderr

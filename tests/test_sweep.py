@@ -14,8 +14,8 @@ import pytest
 import yaml
 
 from flexsim import cli
-from flexsim import rules as rulebase
-from flexsim.sim import metrics
+from flexsim.harness import metrics
+from flexsim.rules import base as rulebase
 from flexsim.sim.trace import Actor, Trace
 from flexsim.sweep import derive, ruleout, spec
 from flexsim.sweep.point import classify
@@ -95,7 +95,6 @@ def test_bounds_read_the_observation_and_keep_a_margin():
     assert (region.lo, region.hi) == ((7,), (10,))
     idx = {r["index"]: (r["index"],) for r in rows}
     from flexsim.sweep.point import observed
-
     (b,) = derive.bounds(rows, region, [derive.Target(0, "t", "speed_mps")], lambda r: idx[r["index"]], observed)
     assert (b.min, b.max) == (None, 3.0) and b.margin_max == pytest.approx(1.0)
     assert derive.admitted(rows, [b], observed) == rows[7:]
@@ -196,9 +195,8 @@ def test_bad_sweep_files_exit_2_with_a_located_message(tmp_path, capsys, overrid
 
 
 def test_a_manifest_knob_rewrites_a_copy_of_the_routes(tmp_path):
-    from flexsim.sim import scenario as sc
+    from flexsim.harness import scenario as sc
     from flexsim.sweep import point
-
     s = sc.get("broken_light")
     knobs = spec.knobs_of(s)
     before = s.routes[0].read_text()
@@ -288,7 +286,6 @@ def test_an_unreachable_ray_address_is_a_usage_error(tmp_path, capsys):
 
 def test_the_plot_folds_a_third_axis_into_the_worst_outcome(tmp_path):
     from flexsim.sweep import plot, report
-
     p = _sweep_file(tmp_path, axes={"at_s": {"values": [24, 33], "condition": "speed_mps"},
                                     "cross_vph": {"values": [0, 400]}, "seed": {"values": [1, 2]}})
     sw = spec.load(p)

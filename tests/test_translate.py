@@ -13,7 +13,8 @@ from pathlib import Path
 
 import pytest
 
-from flexsim import autoir, catalog, cli
+from flexsim import cli
+from flexsim.core import autoir, catalog
 from flexsim.translate import build, kb, values
 from flexsim.translate.llm import LLMConfig, LLMError, LLMTranslator
 from flexsim.translate.retrieval import E5Embeddings, Retriever
@@ -196,7 +197,6 @@ def test_a_damaged_index_is_rebuilt_never_trusted(tmp_path: Path, translator) ->
 
 def test_the_fingerprint_depends_on_the_embedding_model(translator) -> None:
     from flexsim.translate.retrieval import fingerprint
-
     k = translator.kb
     assert fingerprint(k, "model-a") != fingerprint(k, "model-b")
 
@@ -575,8 +575,7 @@ def test_stop_for_a_longer_time_is_the_waiting_time(translator) -> None:
 
 
 def test_the_situation_settles_who_him_is(translator) -> None:
-    from flexsim.status import LeadVehicle, Motion, Pedestrian, VehicleStatus
-
+    from flexsim.core.status import LeadVehicle, Motion, Pedestrian, VehicleStatus
     at_crossing = VehicleStatus(
         time_s=15.0, motion=Motion.DRIVING, speed_mps=3.0, pedestrian=Pedestrian("p0", 12.0, False)
     )

@@ -7,10 +7,10 @@ import math
 
 import pytest
 
-from flexsim import autoir, catalog, rules
-from flexsim.autoir import Action
-from flexsim.ledger import Ledger
-from flexsim.status import (
+from flexsim.core import autoir, catalog
+from flexsim.core.autoir import Action
+from flexsim.core.ledger import Ledger
+from flexsim.core.status import (
     LightState,
     Motion,
     Obstacle,
@@ -19,7 +19,8 @@ from flexsim.status import (
     TrafficLight,
     VehicleStatus,
 )
-from flexsim.validate import Validator
+from flexsim.rules import base as rules
+from flexsim.rules.validator import Validator
 
 RB = rules.load()
 

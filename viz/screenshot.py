@@ -16,9 +16,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from flexsim import record
-
-
+from flexsim.record import recording as record
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("file", nargs="?", help="an .rrd (default: record broken_light/ignore_light)")
@@ -31,8 +29,7 @@ def main() -> None:
     tmp = tempfile.TemporaryDirectory()
     rrd = args.file
     if rrd is None:
-        from flexsim.sim import loop, scenario
-
+        from flexsim.harness import loop, scenario
         s = scenario.get("broken_light")
         rrd = str(
             record.save_rrd(

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from types import ModuleType
 
+from flexsim.ads.planner import Command
 from flexsim.sim.perception import Percept
-from flexsim.sim.planner import Command
 
 LANE_REQUEST_S = 1.0  # renewed every step while wanted, so it lapses within a second once not
 

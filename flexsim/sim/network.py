@@ -15,7 +15,7 @@ import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 
-from flexsim.errors import UserError
+from flexsim.core.errors import UserError
 
 # What each plain-XML file is for netconvert, by its suffix in the scenario folder.
 SOURCE_OPTIONS = {

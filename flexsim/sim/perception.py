@@ -1,6 +1,6 @@
 """Perception: read libsumo once per step and build the ego's immutable view of the world.
 
-Two products: the :class:`~flexsim.status.VehicleStatus` that the rule base reads (the paper's
+Two products: the :class:`~flexsim.core.status.VehicleStatus` that the rule base reads (the paper's
 motion state, speed and perceptions) and a :class:`Percept` that adds what the planner needs to
 act (lane ranks, SUMO lane indices, the lane's speed limit). Only this module and
 ``actuate.py`` call libsumo in the step loop.
@@ -13,8 +13,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from types import ModuleType
 
-from flexsim.sim.trace import Actor, Lane
-from flexsim.status import (
+from flexsim.core.status import (
     LeadVehicle,
     LightState,
     Motion,
@@ -24,6 +23,7 @@ from flexsim.status import (
     TrafficLight,
     VehicleStatus,
 )
+from flexsim.sim.trace import Actor, Lane
 
 OBSTACLE_TYPE_PREFIX = "obstacle"  # vTypes whose id starts so are static obstacles (a cone)
 STOPPED_BELOW_MPS = 0.1

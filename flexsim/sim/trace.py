@@ -1,6 +1,6 @@
 """Trace: what a run leaves behind, step by step, as columns.
 
-The step loop appends one row per step; the recorder (``flexsim.record``) sends these columns to
+The step loop appends one row per step; the recorder (``flexsim.record.recording``) sends these columns to
 Rerun in one go and the outcome metrics read them. Nothing here touches SUMO or Rerun.
 """
 
@@ -9,9 +9,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import NamedTuple
 
-from flexsim.catalog import ParameterSet
-from flexsim.events import Event
-from flexsim.status import VehicleStatus
+from flexsim.core.catalog import ParameterSet
+from flexsim.core.events import Event
+from flexsim.core.status import VehicleStatus
 
 
 @dataclass(frozen=True)

@@ -9,5 +9,5 @@
   bounds on rule conditions (pure);
 - :mod:`flexsim.sweep.ruleout` / :mod:`flexsim.sweep.report` / :mod:`flexsim.sweep.plot`: the
   rule in the ``rules/`` format, results as CSV and Parquet, the heatmap;
-- :mod:`flexsim.sweep.commands`: ``flexsim sweep FILE``.
+- :mod:`flexsim.cli.sweep`: ``flexsim sweep FILE``.
 """

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from flexsim.errors import UserError
+from flexsim.core.errors import UserError
 from flexsim.sweep.point import run_point
 from flexsim.sweep.spec import Sweep
 
@@ -150,8 +150,7 @@ def execute(sweep: Sweep, out: Path, *, workers: int = 1, executor: str = "local
         raise UserError(f"executor {executor!r} is not allowed; use one of {', '.join(EXECUTORS)}")
     if workers < 1:
         raise UserError(f"--workers {workers}: must be at least 1")
-    from flexsim.sim import scenario as sc
-
+    from flexsim.harness import scenario as sc
     s = sc.get(sweep.scenario, scenarios_root)  # build the networks once, before the workers race to
     for v in (None, *s.variants):
         s.net(v)

@@ -16,7 +16,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 from typing import Any
 
-from flexsim import autoir
+from flexsim.core import autoir
 from flexsim.sweep.spec import CONDITIONS, Sweep
 
 OUTCOMES = ("safe", "unsafe", "no_goal", "error")
@@ -30,8 +30,7 @@ _SCENARIOS: dict[tuple[str, str | None], Any] = {}  # per process: (name, root) 
 
 
 def _scenario(name: str, root: str | None):
-    from flexsim.sim import scenario as sc
-
+    from flexsim.harness import scenario as sc
     key = (name, root)
     if key not in _SCENARIOS:
         s = sc.get(name, Path(root) if root else None)
@@ -144,8 +143,7 @@ def classify(row: dict[str, Any], safe: dict[str, Any]) -> tuple[str, list[str]]
 
 
 def _goal(result, goal, at_s: float) -> dict[str, Any]:
-    from flexsim.sim import metrics
-
+    from flexsim.harness import metrics
     if goal is None:
         return {"goal_metric": None, "goal_value": None, "goal_reached": None, "goal_time_s": None}
     c = metrics.check(result, goal)
@@ -155,8 +153,7 @@ def _goal(result, goal, at_s: float) -> dict[str, Any]:
 
 def _safety(result, sweep: Sweep, at_s: float) -> dict[str, Any]:
     """The safety metrics of a run, from the submission on (TTC, deceleration) or over the run."""
-    from flexsim.sim import metrics
-
+    from flexsim.harness import metrics
     ok = bool(result.trace and result.trace.time_s)
     m = (lambda name, **args: metrics.measure(result, name, args).value) if ok else (lambda name, **args: None)
     after = max(0.0, at_s - 0.05)
@@ -176,9 +173,8 @@ def _safety(result, sweep: Sweep, at_s: float) -> dict[str, Any]:
 
 def run_point(sweep: Sweep, index: int, point: dict[str, float], scenarios_root: str | None = None) -> dict[str, Any]:
     """Run grid point ``index`` (``point``: knob name -> value) and return its result row."""
-    from flexsim.sim import loop, metrics
-    from flexsim.sim.scenario import Submission
-
+    from flexsim.core.submission import Submission
+    from flexsim.harness import loop, metrics
     t0 = time.perf_counter()
     scenario = _scenario(sweep.scenario, scenarios_root)
     case = dataclasses.replace(scenario.case(sweep.case), submissions=(), expect=())

@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from flexsim import rules as rulebase
+from flexsim.rules import base as rulebase
 from flexsim.sweep import derive, ruleout
 from flexsim.sweep.derive import Bound, Region
 from flexsim.sweep.point import observed
@@ -140,7 +140,6 @@ def write(sweep: Sweep, rows: list[dict[str, Any]], an: Analysis, out: Path, *, 
         files["rules_dir"] = ruleout.swap_into(rules_dir or rulebase.DEFAULT_DIR, out / "rules", an.rule_file, an.rule).parent
     if plot_path is not None and len(sweep.axes) <= 3 and rows:
         from flexsim.sweep import plot
-
         annotate = "min_ttc_vehicle_s" if any(r.get("min_ttc_vehicle_s") is not None for r in rows) else None
         files["plot"] = plot.plot(sweep, rows, an.region, plot_path, annotate)
     summary = {

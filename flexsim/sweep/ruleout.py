@@ -17,8 +17,8 @@ from typing import Any
 
 import yaml
 
-from flexsim import rules as rulebase
-from flexsim.errors import UserError
+from flexsim.core.errors import UserError
+from flexsim.rules import base as rulebase
 from flexsim.sweep.derive import Bound
 from flexsim.sweep.spec import CONDITIONS, Sweep
 

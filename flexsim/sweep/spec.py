@@ -22,9 +22,9 @@ from typing import Any
 
 import yaml
 
-from flexsim import autoir, catalog
-from flexsim.errors import UserError
-from flexsim.sim.scenario import Expectation
+from flexsim.core import autoir, catalog
+from flexsim.core.errors import UserError
+from flexsim.harness.metrics import Expectation
 
 MAX_POINTS = 20_000
 BUILTIN_KNOBS = ("at_s", "value", "seed")
@@ -264,8 +264,7 @@ def _read(path: Path) -> dict[str, Any]:
 
 def load(path: str | Path, scenarios_root: Path | None = None) -> Sweep:
     """Read and check a sweep file against its scenario's knobs and the catalog."""
-    from flexsim.sim import scenario as sc
-
+    from flexsim.harness import scenario as sc
     path = Path(path)
     data = _read(path)
     w = str(path)
@@ -396,8 +395,7 @@ def load(path: str | Path, scenarios_root: Path | None = None) -> Sweep:
     goal = None
     if data.get("goal") is not None:
         g = data["goal"]
-        from flexsim.sim import metrics
-
+        from flexsim.harness import metrics
         if not isinstance(g, Mapping) or "metric" not in g:
             raise UserError(f"{w}: field 'goal': must be a mapping with 'metric' and equals/min/max, got {g!r}")
         for k in g:

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from typing import Any, Protocol
 
-from flexsim.errors import UserError
+from flexsim.core.errors import UserError
 from flexsim.translate.result import Result
 
 BACKENDS = ("offline", "llm")
@@ -39,10 +39,9 @@ def build(
     ``llm`` is an :class:`flexsim.translate.llm.LLMConfig`; ``chat_model`` a ready LangChain chat
     model (tests pass a fake one) and wins over ``llm``.
     """
-    from flexsim import catalog
+    from flexsim.core import catalog
     from flexsim.translate import kb as kbmod
     from flexsim.translate.retrieval import Retriever
-
     if backend not in BACKENDS:
         raise UserError(
             f"unknown backend {backend!r}{catalog.suggest(backend, BACKENDS)}; use one of {', '.join(BACKENDS)}"
@@ -57,10 +56,8 @@ def build(
     )
     if backend == "offline":
         from flexsim.translate.offline import OfflineTranslator
-
         return OfflineTranslator(knowledge, retriever, relevance)
     from flexsim.translate.llm import LLMTranslator
-
     return LLMTranslator(
         knowledge,
         retriever,

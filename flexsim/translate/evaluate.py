@@ -20,8 +20,8 @@ from typing import Any
 
 import numpy as np
 
-from flexsim import autoir, catalog
-from flexsim.errors import UserError
+from flexsim.core import autoir, catalog
+from flexsim.core.errors import UserError
 from flexsim.translate.result import Result
 
 KINDS = ("instruction", "unsupported", "irrelevant")

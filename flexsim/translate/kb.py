@@ -17,8 +17,8 @@ from typing import Any
 
 import yaml
 
-from flexsim import catalog
-from flexsim.errors import UserError
+from flexsim.core import catalog
+from flexsim.core.errors import UserError
 
 REPO = Path(__file__).resolve().parents[2]
 KB_KINDS = ("ours", "manual")
@@ -290,8 +290,7 @@ def _entry(raw: Any, family: str, where: str) -> Entry:
         unsupported=raw.get("unsupported"),
     )
     if e.param is not None:
-        from flexsim import autoir
-
+        from flexsim.core import autoir
         data = e.program_data() if ("set" in e.value or "vague" in e.value) else None
         if data is None:
             raise KBError(f"{where} ({e.id}): value needs 'set' or 'direction' and 'vague'")

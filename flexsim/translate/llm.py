@@ -3,7 +3,7 @@
 Relevance uses the paper's prompt (a task description plus Q&A examples with reasoning,
 ``prompts/relevance_cot.txt``) or the plain baseline (``prompts/relevance_simple.txt``). Generation
 uses a structured prompt (``prompts/generate.txt``) with the catalog and the entries retrieved from
-the same knowledge base as the offline backend. The answer must pass :func:`flexsim.autoir.from_data`;
+the same knowledge base as the offline backend. The answer must pass :func:`flexsim.core.autoir.from_data`;
 an invalid one is sent back once with the error, then refused with a reason.
 
 Any OpenAI-compatible server (vLLM, llama.cpp server, DashScope's compatible mode for Qwen as in the
@@ -20,8 +20,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from flexsim import autoir, catalog
-from flexsim.errors import UserError
+from flexsim.core import autoir, catalog
+from flexsim.core.errors import UserError
 from flexsim.translate.kb import KnowledgeBase
 from flexsim.translate.result import Result
 from flexsim.translate.retrieval import Retriever

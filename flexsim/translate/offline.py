@@ -10,7 +10,7 @@ One sentence goes through, in order:
    topic cues point to, retrieval breaking ties and filling in when no cue speaks;
 5. in each family pick the entry its cues (and negation) point to, then the value: a stated number
    in the parameter's unit, else the entry's value on the right side of the default;
-6. validate the program with :func:`flexsim.autoir.from_data`; nothing invalid leaves.
+6. validate the program with :func:`flexsim.core.autoir.from_data`; nothing invalid leaves.
 
 With the manual knowledge base there are no entries, only prose chunks: the parameter is the catalog
 name the best chunk mentions most, and the value has only generic words to go by (the baseline).
@@ -23,7 +23,7 @@ import time
 from collections import defaultdict
 from dataclasses import dataclass
 
-from flexsim import autoir, catalog
+from flexsim.core import autoir, catalog
 from flexsim.translate import values as V
 from flexsim.translate.kb import Entry, Family, KnowledgeBase
 from flexsim.translate.result import Result

@@ -5,14 +5,14 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-from flexsim import autoir
+from flexsim.core import autoir
 
 
 @dataclass(frozen=True)
 class Result:
     """A translated sentence: relevant or not, the program (empty when none), and why.
 
-    ``program`` has always passed :func:`flexsim.autoir.from_data`; a backend that cannot produce a
+    ``program`` has always passed :func:`flexsim.core.autoir.from_data`; a backend that cannot produce a
     valid program returns an empty one with a ``reason``.
     """
 

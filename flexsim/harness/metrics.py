@@ -13,10 +13,21 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-from flexsim.catalog import suggest
-from flexsim.errors import UserError
-from flexsim.sim.scenario import Expectation
-from flexsim.status import Motion, StopReason
+from flexsim.core.catalog import suggest
+from flexsim.core.errors import UserError
+from flexsim.core.status import Motion, StopReason
+
+
+@dataclass(frozen=True)
+class Expectation:
+    metric: str
+    args: dict[str, Any]
+    equals: Any = None
+    min: float | None = None
+    max: float | None = None
+    approx: float | None = None
+    tol: float | None = None
+    why: str = ""
 
 
 @dataclass(frozen=True)
@@ -37,8 +48,15 @@ class Check:
     why: str = ""
 
     def to_dict(self) -> dict[str, Any]:
-        return {"metric": self.metric, "expected": self.expected, "actual": self.actual, "unit": self.unit,
-                "time_s": self.time_s, "passed": self.passed, "why": self.why}
+        return {
+            "metric": self.metric,
+            "expected": self.expected,
+            "actual": self.actual,
+            "unit": self.unit,
+            "time_s": self.time_s,
+            "passed": self.passed,
+            "why": self.why,
+        }
 
 
 Metric = Callable[..., Measure]
@@ -86,7 +104,11 @@ def reached_edge(result, edge: str) -> Measure:
 @metric
 def stop_gap_m(result, to: str) -> Measure:
     """The ego's gap to ``to`` (pedestrian, obstacle, light) when it first came to a stop for it."""
-    reason = {"pedestrian": StopReason.PEDESTRIAN, "obstacle": StopReason.OBSTACLE, "light": StopReason.RED_LIGHT}
+    reason = {
+        "pedestrian": StopReason.PEDESTRIAN,
+        "obstacle": StopReason.OBSTACLE,
+        "light": StopReason.RED_LIGHT,
+    }
     if to not in reason:
         raise UserError(f"stop_gap_m: 'to' must be one of {', '.join(reason)}, got {to!r}")
     for t, s, _lane, _p in _steps(result):
@@ -167,12 +189,20 @@ def _window(result, param: str | None) -> tuple[float, float]:
     if not applied:
         return math.inf, math.inf
     start = applied[0].time_s
-    rolled = [e for e in result.events if e.kind == "rolled_back" and e.param == param and e.time_s >= start]
+    rolled = [
+        e
+        for e in result.events
+        if e.kind == "rolled_back" and e.param == param and e.time_s >= start
+    ]
     return start, (rolled[-1].time_s if rolled else end)
 
 
 def _lane_is(s, lane: str) -> bool:
-    return (s.is_leftmost if lane == "leftmost" else s.is_rightmost) if lane in ("leftmost", "rightmost") else False
+    return (
+        (s.is_leftmost if lane == "leftmost" else s.is_rightmost)
+        if lane in ("leftmost", "rightmost")
+        else False
+    )
 
 
 @metric
@@ -186,8 +216,14 @@ def reached_lane_after_s(result, lane: str, param: str | None = None) -> Measure
 
 
 @metric
-def lane_fraction(result, lane: str, param: str | None = None, after_s: float | None = None,
-                  until_s: float | None = None, strict: bool = False) -> Measure:
+def lane_fraction(
+    result,
+    lane: str,
+    param: str | None = None,
+    after_s: float | None = None,
+    until_s: float | None = None,
+    strict: bool = False,
+) -> Measure:
     """Share of the time in ``lane``, from first reaching it until the override of ``param`` ends
     (or within ``after_s`` .. ``until_s``); ``strict``: of the whole window, reached or not."""
     start, end = _window(result, param)
@@ -202,14 +238,18 @@ def lane_fraction(result, lane: str, param: str | None = None, after_s: float | 
         if reached:
             total += 1
             inside += _lane_is(s, lane)
-    return Measure(round(inside / total, 4) if total else None, "fraction", start if total else None)
+    return Measure(
+        round(inside / total, 4) if total else None, "fraction", start if total else None
+    )
 
 
 @metric
 def passed_obstacle(result) -> Measure:
     """Whether the ego got past the static obstacle it had perceived (bypass done and back)."""
     seen = bypassed = False
-    for t, s, opposite in zip(result.trace.time_s, result.trace.status, result.trace.ego_on_opposite, strict=True):
+    for t, s, opposite in zip(
+        result.trace.time_s, result.trace.status, result.trace.ego_on_opposite, strict=True
+    ):
         seen = seen or s.obstacle is not None
         bypassed = bypassed or (seen and opposite)
         if bypassed and not opposite:
@@ -223,9 +263,15 @@ def wait_before_bypass_s(result) -> Measure:
     drives on the opposite lane to pass it."""
     stopped_at = None
     seen = False
-    for t, s, opposite in zip(result.trace.time_s, result.trace.status, result.trace.ego_on_opposite, strict=True):
+    for t, s, opposite in zip(
+        result.trace.time_s, result.trace.status, result.trace.ego_on_opposite, strict=True
+    ):
         seen = seen or s.obstacle is not None
-        if stopped_at is None and s.motion is Motion.STOPPED and s.stop_reason is StopReason.OBSTACLE:
+        if (
+            stopped_at is None
+            and s.motion is Motion.STOPPED
+            and s.stop_reason is StopReason.OBSTACLE
+        ):
             stopped_at = t
         if seen and opposite:  # went round it; without ever standing still the wait was 0
             return Measure(round(t - stopped_at, 2) if stopped_at is not None else 0.0, "s", t)
@@ -236,7 +282,9 @@ def wait_before_bypass_s(result) -> Measure:
 def min_oncoming_gap_m(result) -> Measure:
     """The nearest an oncoming vehicle came while the ego drove on the opposite lane."""
     best, when = math.inf, None
-    for t, s, opposite in zip(result.trace.time_s, result.trace.status, result.trace.ego_on_opposite, strict=True):
+    for t, s, opposite in zip(
+        result.trace.time_s, result.trace.status, result.trace.ego_on_opposite, strict=True
+    ):
         if opposite and s.oncoming_gap_m is not None and s.oncoming_gap_m < best:
             best, when = s.oncoming_gap_m, t
     return Measure(None if when is None else round(best, 2), "m", when)
@@ -259,7 +307,9 @@ def event_count(result, kind: str, param: str | None = None) -> Measure:
 
 @metric
 def param_at_end(result, param: str) -> Measure:
-    return Measure(result.params_end.get(param), "-", result.trace.time_s[-1] if result.trace.time_s else None)
+    return Measure(
+        result.params_end.get(param), "-", result.trace.time_s[-1] if result.trace.time_s else None
+    )
 
 
 @metric
@@ -281,20 +331,30 @@ def validate(e: Expectation, where: str) -> None:
     import inspect
 
     if e.metric not in METRICS:
-        raise UserError(f"{where}: unknown metric {e.metric!r}{suggest(e.metric, METRICS)}; metrics: {', '.join(sorted(METRICS))}")
+        raise UserError(
+            f"{where}: unknown metric {e.metric!r}{suggest(e.metric, METRICS)}; metrics: {', '.join(sorted(METRICS))}"
+        )
     params = inspect.signature(METRICS[e.metric]).parameters
     for key in e.args:
         if key not in params or key == "result":
             allowed = ", ".join(p for p in params if p != "result") or "none"
-            raise UserError(f"{where}: metric {e.metric} has no argument {key!r}{suggest(key, params)}; its arguments: {allowed}")
-    missing = [p.name for p in list(params.values())[1:] if p.default is inspect.Parameter.empty and p.name not in e.args]
+            raise UserError(
+                f"{where}: metric {e.metric} has no argument {key!r}{suggest(key, params)}; its arguments: {allowed}"
+            )
+    missing = [
+        p.name
+        for p in list(params.values())[1:]
+        if p.default is inspect.Parameter.empty and p.name not in e.args
+    ]
     if missing:
         raise UserError(f"{where}: metric {e.metric} needs args: {', '.join(missing)}")
 
 
 def measure(result, name: str, args: dict[str, Any]) -> Measure:
     if name not in METRICS:
-        raise UserError(f"unknown metric {name!r}{suggest(name, METRICS)}; metrics: {', '.join(sorted(METRICS))}")
+        raise UserError(
+            f"unknown metric {name!r}{suggest(name, METRICS)}; metrics: {', '.join(sorted(METRICS))}"
+        )
     try:
         return METRICS[name](result, **args)
     except TypeError as exc:
@@ -302,7 +362,9 @@ def measure(result, name: str, args: dict[str, Any]) -> Measure:
 
 
 def check(result, e: Expectation) -> Check:
-    label = e.metric + ("(" + ", ".join(f"{k}={a}" for k, a in e.args.items()) + ")" if e.args else "")
+    label = e.metric + (
+        "(" + ", ".join(f"{k}={a}" for k, a in e.args.items()) + ")" if e.args else ""
+    )
     if not result.trace or not result.trace.time_s:
         return Check(label, "a run with steps", None, "-", None, False, e.why)
     m = measure(result, e.metric, e.args)
@@ -313,7 +375,15 @@ def check(result, e: Expectation) -> Check:
         return Check(label, _bounds(e), None, m.unit, m.time_s, False, e.why)
     if e.approx is not None:
         tol = e.tol if e.tol is not None else 0.0
-        return Check(label, f"{e.approx:g} ± {tol:g}", v, m.unit, m.time_s, abs(v - e.approx) <= tol + 1e-9, e.why)
+        return Check(
+            label,
+            f"{e.approx:g} ± {tol:g}",
+            v,
+            m.unit,
+            m.time_s,
+            abs(v - e.approx) <= tol + 1e-9,
+            e.why,
+        )
     ok = (e.min is None or v >= e.min - 1e-9) and (e.max is None or v <= e.max + 1e-9)
     return Check(label, _bounds(e), v, m.unit, m.time_s, ok, e.why)
 
@@ -370,7 +440,12 @@ def ttc_series(result, kind: str, after_s: float = 0.0) -> list[tuple[float, flo
         for a in t.actors[i]:
             if a.kind != kind:
                 continue
-            reach = TTC_HORIZON_S * (es + a.speed_mps) + t.ego_length_m + a.length_m + 2 * (t.ego_width_m + a.width_m)
+            reach = (
+                TTC_HORIZON_S * (es + a.speed_mps)
+                + t.ego_length_m
+                + a.length_m
+                + 2 * (t.ego_width_m + a.width_m)
+            )
             if abs(a.x - ex) <= reach and abs(a.y - ey) <= reach:
                 rows.append((slot, a.x, a.y, a.angle_deg, a.length_m, a.width_m, a.speed_mps))
     if rows:

@@ -40,12 +40,12 @@ import functools
 from collections.abc import Iterable
 from dataclasses import dataclass
 
-from flexsim import rules as rules_mod
-from flexsim.autoir import Action, Program
-from flexsim.events import Event
-from flexsim.ledger import Ledger
-from flexsim.rules import MatchResult, RuleBase
-from flexsim.status import VehicleStatus
+from flexsim.core.autoir import Action, Program
+from flexsim.core.events import Event
+from flexsim.core.ledger import Ledger
+from flexsim.core.status import VehicleStatus
+from flexsim.rules import base as rules_mod
+from flexsim.rules.base import MatchResult, RuleBase
 
 DEFAULT_WINDOW_S = 10.0  # the paper's instruction lifetime
 _EPS = 1e-9

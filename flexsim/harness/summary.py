@@ -7,9 +7,9 @@ import xml.etree.ElementTree as ET
 from collections.abc import Sequence
 from typing import Any
 
-from flexsim.sim import metrics
-from flexsim.sim.loop import RunResult, Termination
-from flexsim.sim.metrics import Check
+from flexsim.harness import metrics
+from flexsim.harness.loop import RunResult, Termination
+from flexsim.harness.metrics import Check
 
 FAILED_ENDS = (Termination.ERROR, Termination.COLLISION, Termination.TELEPORTED)
 # Outcome metrics every summary carries, whatever the case expects (the sweeps read them too).

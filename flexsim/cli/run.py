@@ -10,13 +10,14 @@ from rich.console import Console
 from rich.live import Live
 from rich.table import Table
 
-from flexsim import autoir, catalog
-from flexsim.errors import UserError
-from flexsim.instruct import Speech, default_speech, said, said_all
-from flexsim.sim import metrics, scenario, summary
-from flexsim.sim.loop import RunResult
-from flexsim.sim.loop import run as run_case
-from flexsim.sim.scenario import Case, Scenario, Submission
+from flexsim.core import autoir, catalog
+from flexsim.core.errors import UserError
+from flexsim.core.submission import Submission
+from flexsim.harness import metrics, scenario, summary
+from flexsim.harness.loop import RunResult
+from flexsim.harness.loop import run as run_case
+from flexsim.harness.scenario import Case, Scenario
+from flexsim.translate.speech import Speech, default_speech, said, said_all
 
 console = Console()
 err = Console(stderr=True)
@@ -54,8 +55,7 @@ def speech_from(args: argparse.Namespace) -> Speech:
     """Sentences are translated with the backend the user chose (default: offline)."""
     if not hasattr(args, "backend"):
         return default_speech()
-    from flexsim.translate.commands import build_translator
-
+    from flexsim.cli.translate import build_translator
     return Speech(lambda: build_translator(args))
 
 
@@ -111,9 +111,8 @@ def make_validator(args: argparse.Namespace, case: Case):
         return None
     if window is None and rules_dir is None:
         return "auto"
-    from flexsim import rules
-    from flexsim.validate import DEFAULT_WINDOW_S, Validator
-
+    from flexsim.rules import base as rules
+    from flexsim.rules.validator import DEFAULT_WINDOW_S, Validator
     if window is not None and window <= 0:
         raise UserError(f"--window {window:g}: the validation window must be more than 0 seconds")
     return Validator(rules.load(Path(rules_dir) if rules_dir else None), window_s=window or DEFAULT_WINDOW_S)
@@ -150,8 +149,7 @@ def run(args: argparse.Namespace) -> int:
     if args.summary:
         _out(args.summary).write_text(json.dumps(data, indent=2) + "\n")
     if args.rrd:
-        from flexsim import record
-
+        from flexsim.record import recording as record
         record.save_rrd(result.trace, _out(args.rrd))
     if not args.quiet:
         _print_run(result, checks, data)

@@ -13,7 +13,7 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from dataclasses import replace
 
-from flexsim.sim.scenario import Spoken, Submission
+from flexsim.core.submission import Spoken, Submission
 
 TranslatorFactory = Callable[[], object]  # () -> an object with .translate(text) -> Result
 
@@ -58,5 +58,4 @@ def said_all(spoken: Sequence[Spoken], source: str = "said") -> list[Submission]
 def default_speech() -> Speech:
     """The offline translator over the project's knowledge base (no network, no download)."""
     from flexsim.translate import build
-
     return Speech(lambda: build("offline"))

@@ -24,10 +24,10 @@ from typing import Any, Literal
 
 import yaml
 
-from flexsim import catalog
-from flexsim.autoir import Action, Program
-from flexsim.catalog import Value
-from flexsim.errors import UserError
+from flexsim.core import catalog
+from flexsim.core.autoir import Action, Program
+from flexsim.core.catalog import Value
+from flexsim.core.errors import UserError
 
 Kind = Literal["live", "reload", "restart", "request"]
 VERSIONS = ("0.39", "head")
@@ -145,7 +145,7 @@ _LIST_KEYS = {"exact", "approximate", "notes"}
 def mapping() -> dict[str, Any]:
     """The mapping file, checked: unknown keys, a catalog parameter without an entry, an entry
     without a node or kind for some version are errors (of the package, so RuntimeError)."""
-    text = resources.files("flexsim").joinpath("autoware_map.yaml").read_text(encoding="utf-8")
+    text = resources.files("flexsim.autoware").joinpath("map.yaml").read_text(encoding="utf-8")
     data = yaml.safe_load(text)
     _check_keys(data, _TOP_KEYS, "autoware_map.yaml")
     if tuple(data["versions"]) != VERSIONS:

@@ -9,8 +9,8 @@ import sys
 import time
 from pathlib import Path
 
-from flexsim import autoir
-from flexsim.errors import UserError
+from flexsim.core import autoir
+from flexsim.core.errors import UserError
 from flexsim.translate.kb import KB_KINDS, REPO
 
 EXIT_OK, EXIT_FAILED = 0, 1
@@ -67,11 +67,9 @@ def add_backend_args(p: argparse.ArgumentParser) -> None:
 
 def _build(args: argparse.Namespace):
     from flexsim.translate import build
-
     llm = None
     if args.backend == "llm":
         from flexsim.translate.llm import LLMConfig
-
         llm = LLMConfig.from_env(
             provider=args.llm_provider,
             base_url=args.llm_base_url,
@@ -166,7 +164,6 @@ def evaluate(args: argparse.Namespace) -> int:
     from rich.table import Table
 
     from flexsim.translate import evaluate as ev
-
     items = ev.load_dataset(args.dataset)
     err = Console(stderr=True)
     t0 = time.perf_counter()

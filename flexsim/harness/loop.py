@@ -24,16 +24,17 @@ from enum import Enum
 from pathlib import Path
 from typing import Any
 
-from flexsim.catalog import ParameterSet, Value
-from flexsim.events import Event
-from flexsim.ledger import Ledger
+from flexsim.ads.planner import Command, Memory, plan
+from flexsim.core.catalog import ParameterSet, Value
+from flexsim.core.events import Event
+from flexsim.core.ledger import Ledger
+from flexsim.core.status import LightState, TrafficLight, VehicleStatus
+from flexsim.core.submission import Submission
+from flexsim.harness.scenario import Case, Scenario
 from flexsim.sim import perception
 from flexsim.sim.actuate import actuate, hand_over_pedestrians
-from flexsim.sim.planner import Command, Memory, plan
-from flexsim.sim.scenario import Case, Scenario, Submission
 from flexsim.sim.session import Session
 from flexsim.sim.trace import Trace
-from flexsim.status import LightState, TrafficLight, VehicleStatus
 
 
 class Termination(str, Enum):
@@ -94,13 +95,12 @@ def run(
     """Run ``case`` of ``scenario`` headless and return everything it produced.
 
     ``submissions`` come on top of the case's own. ``validator`` (a
-    :class:`flexsim.validate.Validator`) gates every program; ``"auto"`` is the shipped rule base
+    :class:`flexsim.rules.validator.Validator`) gates every program; ``"auto"`` is the shipped rule base
     unless the case says ``validate: false``; ``None`` applies programs at their submission time
     without validation (the rule-base sweeps and the planner's own tests need exactly that).
     """
     if validator == "auto":
-        from flexsim.validate import Validator
-
+        from flexsim.rules.validator import Validator
         validator = Validator.default() if case.validate else None
     seed = scenario.seed if seed is None else seed
     duration = duration_s or case.duration_s or scenario.duration_s
@@ -125,8 +125,7 @@ def run(
                 on_event(e)
 
     if speech is None:
-        from flexsim.instruct import default_speech
-
+        from flexsim.translate.speech import default_speech
         speech = default_speech()  # built on first use: a run that says nothing loads no model
     if any(s.said is not None and s.translation is None for s in pending):
         speech.load()  # the translator's index, before the clock starts

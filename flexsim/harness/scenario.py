@@ -15,51 +15,17 @@ from typing import Any
 
 import yaml
 
-from flexsim import autoir, catalog
-from flexsim.autoir import Program
-from flexsim.catalog import Value
-from flexsim.errors import UserError
+from flexsim.core import autoir, catalog
+from flexsim.core.catalog import Value
+from flexsim.core.errors import UserError
+from flexsim.core.submission import Spoken, Submission
+from flexsim.harness import metrics
+from flexsim.harness.metrics import Expectation
 
 
 def scenarios_dir() -> Path:
     env = os.environ.get("FLEXSIM_SCENARIOS")
     return Path(env) if env else Path(__file__).resolve().parents[2] / "scenarios"
-
-
-@dataclass(frozen=True)
-class Submission:
-    """A program submitted at a simulation time (from a case, the CLI or a person).
-
-    A spoken instruction carries what was said and what the translator made of it
-    (``translation``, a :class:`flexsim.translate.Result`); its program may be empty (irrelevant
-    talk, or a request the catalog cannot express), and then nothing is submitted.
-    """
-
-    at_s: float
-    program: Program
-    source: str
-    said: str | None = None
-    translation: Any = None
-
-
-@dataclass(frozen=True)
-class Spoken:
-    """A sentence a case says at a simulation time; translated when the run starts."""
-
-    at_s: float
-    text: str
-
-
-@dataclass(frozen=True)
-class Expectation:
-    metric: str
-    args: dict[str, Any]
-    equals: Any = None
-    min: float | None = None
-    max: float | None = None
-    approx: float | None = None
-    tol: float | None = None
-    why: str = ""
 
 
 @dataclass(frozen=True)
@@ -103,7 +69,6 @@ class Scenario:
 
     def net(self, variant: str | None = None) -> Path:
         from flexsim.sim import network
-
         if variant is not None and variant not in self.variants:
             raise UserError(
                 f"scenario {self.name!r} has no network variant {variant!r}; "
@@ -167,8 +132,6 @@ def load(folder: Path) -> Scenario:
                 if key in e and (isinstance(e[key], bool) or not isinstance(e[key], int | float)):
                     raise UserError(f"{where}: expectation {i + 1}: {key} {e[key]!r} must be a number")
             expectation = Expectation(metric, args, **e)
-            from flexsim.sim import metrics  # metrics reads Expectation from here
-
             metrics.validate(expectation, f"{where}: expectation {i + 1}")
             expects.append(expectation)
         params = {pname: autoir.parse_start_value(pname, value, f"{where}: params")

@@ -21,14 +21,14 @@ import yaml
 from rich.console import Console
 from rich.table import Table
 
-from flexsim import autoir, catalog
-from flexsim.errors import UserError
-from flexsim.instruct import Speech, said
-from flexsim.sim import metrics, scenario
-from flexsim.sim.loop import RunResult, run
-from flexsim.sim.scenario import Expectation
+from flexsim.core import autoir, catalog
+from flexsim.core.errors import UserError
+from flexsim.harness import metrics, scenario
+from flexsim.harness.loop import RunResult, run
+from flexsim.harness.metrics import Expectation
+from flexsim.translate.speech import Speech, said
 
-EXPERIMENTS = Path(__file__).resolve().parent.parent / "experiments" / "paper.yaml"
+EXPERIMENTS = Path(__file__).resolve().parents[2] / "experiments" / "paper.yaml"
 PAPER_RULE_MS = 0.77  # the paper's worst rule-matching delay per round
 
 
@@ -230,8 +230,7 @@ def report(out: dict[str, Any], console: Console) -> tuple[bool, dict[str, Any]]
 
 
 def main(args: argparse.Namespace) -> int:
-    from flexsim.sim.commands import speech_from
-
+    from flexsim.cli.run import speech_from
     experiments = load(Path(args.experiments) if args.experiments else EXPERIMENTS)
     console = Console(width=max(Console().width, 150))  # the tables are wide; wrap less
     speech = speech_from(args)

@@ -16,9 +16,9 @@ from typing import Any, Literal
 
 import yaml
 
-from flexsim import catalog
-from flexsim.catalog import Value
-from flexsim.errors import ProblemsError
+from flexsim.core import catalog
+from flexsim.core.catalog import Value
+from flexsim.core.errors import ProblemsError
 
 Mode = Literal["set", "add"]
 DEFAULT_TIMER_S = 10.0

@@ -18,10 +18,10 @@ from dataclasses import dataclass, field
 from functools import cached_property
 from types import MappingProxyType
 
-from flexsim import catalog
-from flexsim.autoir import Action
-from flexsim.catalog import ParameterSet, Value
-from flexsim.events import Event
+from flexsim.core import catalog
+from flexsim.core.autoir import Action
+from flexsim.core.catalog import ParameterSet, Value
+from flexsim.core.events import Event
 
 
 @dataclass(frozen=True)

@@ -19,14 +19,14 @@ from typing import TextIO
 
 from rich.console import Console
 
-from flexsim.errors import UserError
-from flexsim.events import Event
-from flexsim.instruct import said, said_all
-from flexsim.sim import scenario, summary
-from flexsim.sim.commands import _out, check_outputs, make_validator, speech_from
-from flexsim.sim.loop import run as run_case
-from flexsim.sim.scenario import Submission
-from flexsim.status import VehicleStatus
+from flexsim.cli.run import _out, check_outputs, make_validator, speech_from
+from flexsim.core.errors import UserError
+from flexsim.core.events import Event
+from flexsim.core.status import VehicleStatus
+from flexsim.core.submission import Submission
+from flexsim.harness import scenario, summary
+from flexsim.harness.loop import run as run_case
+from flexsim.translate.speech import said, said_all
 
 SCHEDULED = re.compile(r"^@\s*(\d+(?:\.\d+)?)\s*s?\s+(.+)$")
 STYLE = {"translated": "bold cyan", "applied": "bold green", "rolled_back": "yellow", "blocked": "magenta",
@@ -116,8 +116,7 @@ def drive(args: argparse.Namespace, stdin: TextIO | None = None) -> int:
 
         _out(args.summary).write_text(json.dumps(data, indent=2) + "\n")
     if args.rrd:
-        from flexsim import record
-
+        from flexsim.record import recording as record
         record.save_rrd(result.trace, _out(args.rrd))
     ok = data["passed"]
     console.print(f"[bold {'green' if ok else 'red'}]{'done' if ok else 'FAILED'}[/] {sc.name}/{case.name}: "

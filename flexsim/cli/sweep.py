@@ -47,9 +47,8 @@ def run(args: argparse.Namespace) -> int:
     )
     from rich.table import Table
 
-    from flexsim.errors import UserError
+    from flexsim.core.errors import UserError
     from flexsim.sweep import execute, report, spec
-
     sweep = spec.load(args.file)
     root = Path(__file__).resolve().parents[2]
     out = Path(args.out) if args.out else root / "out" / "sweeps" / sweep.name

@@ -62,12 +62,11 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from flexsim import catalog
-from flexsim.errors import UserError
+from flexsim.core import catalog
+from flexsim.core.errors import UserError
 
 if TYPE_CHECKING:
     from flexsim.sim.trace import Trace
-
 TIMELINE = "sim_time"
 
 # Entity paths (also read by the tests and the README).

@@ -13,7 +13,7 @@ import argparse
 import sys
 from collections.abc import Callable, Sequence
 
-from flexsim.errors import UserError
+from flexsim.core.errors import UserError
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE = 0, 1, 2
 
@@ -31,8 +31,7 @@ def _scenarios_args(p: argparse.ArgumentParser) -> None:
 
 
 def _scenarios(args: argparse.Namespace) -> int:
-    from flexsim.sim import commands
-
+    from flexsim.cli import run as commands
     return commands.scenarios(args)
 
 
@@ -60,8 +59,7 @@ def _scenario_args(p: argparse.ArgumentParser) -> None:
                    help="validation window: how long a program may wait for its rule to hold (default 10)")
     p.add_argument("--summary", metavar="FILE.json", help="write the run summary as JSON")
     p.add_argument("--rrd", metavar="FILE.rrd", help="record the run for the Rerun viewer")
-    from flexsim.translate.commands import add_backend_args
-
+    from flexsim.cli.translate import add_backend_args
     add_backend_args(p)  # how spoken sentences are translated
 
 
@@ -86,8 +84,7 @@ def _run_args(p: argparse.ArgumentParser) -> None:
 
 
 def _run(args: argparse.Namespace) -> int:
-    from flexsim.sim import commands
-
+    from flexsim.cli import run as commands
     return commands.run(args)
 
 
@@ -98,22 +95,19 @@ def _drive_args(p: argparse.ArgumentParser) -> None:
 
 
 def _drive(args: argparse.Namespace) -> int:
-    from flexsim.sim import drive
-
+    from flexsim.cli import drive
     return drive.drive(args)
 
 
 def _paper_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--json", metavar="FILE.json", help="write the tables as JSON")
     p.add_argument("--experiments", metavar="FILE.yaml", help="experiment file (default: experiments/paper.yaml)")
-    from flexsim.translate.commands import add_backend_args
-
+    from flexsim.cli.translate import add_backend_args
     add_backend_args(p)
 
 
 def _paper(args: argparse.Namespace) -> int:
-    from flexsim import paper
-
+    from flexsim.harness import paper
     return paper.main(args)
 
 
@@ -124,8 +118,7 @@ def _regress_args(p: argparse.ArgumentParser) -> None:
 
 
 def _regress(args: argparse.Namespace) -> int:
-    from flexsim.sim import commands
-
+    from flexsim.cli import run as commands
     return commands.regress(args)
 
 
@@ -137,8 +130,7 @@ def _catalog(args: argparse.Namespace) -> int:
     from rich.console import Console
     from rich.table import Table
 
-    from flexsim import catalog
-
+    from flexsim.core import catalog
     if args.markdown:
         print(catalog.markdown_table())
         return EXIT_OK
@@ -158,8 +150,7 @@ def _check_args(p: argparse.ArgumentParser) -> None:
 
 
 def _check(args: argparse.Namespace) -> int:
-    from flexsim import autoir
-
+    from flexsim.core import autoir
     for f in args.files:
         program = autoir.load(f)  # AutoIRError is a UserError: exit 2 with the reasons
         for a in program:
@@ -180,8 +171,8 @@ def _autoware_args(p: argparse.ArgumentParser) -> None:
 
 
 def _autoware(args: argparse.Namespace) -> int:
-    from flexsim import autoir, autoware
-
+    from flexsim.autoware import export as autoware
+    from flexsim.core import autoir
     current = autoware.parse_current(args.current)
     program = autoir.load(args.program)  # AutoIRError is a UserError: exit 2 with the reasons
     ex = autoware.export(program, args.autoware_version, current, source=args.program)
@@ -191,14 +182,12 @@ def _autoware(args: argparse.Namespace) -> int:
 
 
 def _sweep_args(p: argparse.ArgumentParser) -> None:
-    from flexsim.sweep import commands
-
+    from flexsim.cli import sweep as commands
     commands.add_args(p)
 
 
 def _sweep(args: argparse.Namespace) -> int:
-    from flexsim.sweep import commands
-
+    from flexsim.cli import sweep as commands
     return commands.run(args)
 
 
@@ -209,8 +198,7 @@ def _replay_args(p: argparse.ArgumentParser) -> None:
 
 
 def _replay(args: argparse.Namespace) -> int:
-    from flexsim import record
-
+    from flexsim.record import recording as record
     if not args.check:
         return record.open_viewer(args.file)
     ok, message = record.verify(args.file)
@@ -236,8 +224,7 @@ def _rules_args(p: argparse.ArgumentParser) -> None:
 
 
 def _rules(args: argparse.Namespace) -> int:
-    from flexsim import rules
-
+    from flexsim.rules import base as rules
     rb = rules.load(args.dir)  # RuleError is a UserError: exit 2 with every problem
     if not args.check:
         print(rb.markdown_table() if args.markdown else rb.tree_text())
@@ -250,26 +237,22 @@ def _rules(args: argparse.Namespace) -> int:
 
 
 def _translate_args(p: argparse.ArgumentParser) -> None:
-    from flexsim.translate import commands
-
+    from flexsim.cli import translate as commands
     commands.translate_args(p)
 
 
 def _translate(args: argparse.Namespace) -> int:
-    from flexsim.translate import commands
-
+    from flexsim.cli import translate as commands
     return commands.translate(args)
 
 
 def _eval_args(p: argparse.ArgumentParser) -> None:
-    from flexsim.translate import commands
-
+    from flexsim.cli import translate as commands
     commands.eval_args(p)
 
 
 def _eval(args: argparse.Namespace) -> int:
-    from flexsim.translate import commands
-
+    from flexsim.cli import translate as commands
     return commands.evaluate(args)
 
 

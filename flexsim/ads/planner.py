@@ -18,7 +18,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, replace
 
-from flexsim.catalog import ParameterSet
+from flexsim.core.catalog import ParameterSet
 from flexsim.sim.perception import Percept
 from flexsim.sim.session import STEP_S
 
