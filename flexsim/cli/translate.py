@@ -231,13 +231,9 @@ def evaluate(args: argparse.Namespace) -> int:
             json.dumps({"backend": t.name, "kb": args.kb, **scores.to_json()}, indent=1)
         )
     if args.kb == "ours" and not args.no_targets:
+        # Accuracy only: latency on a shared machine is a benchmark figure
+        # (benchmarks/bench_translate.py), never a pass/fail check that load can flip.
         missed = scores.missed_targets()
-        if t.name == "offline":
-            p95 = scores.latency("total")[1]
-            if p95 > 50:
-                missed.append(f"p95 latency {p95:.1f} ms > 50 ms")
-            if not built and index_s > 3:
-                missed.append(f"index load {index_s:.2f} s > 3 s")
         if missed:
             con.print("[red]targets missed:[/red] " + "; ".join(missed))
             return EXIT_FAILED
