@@ -18,15 +18,9 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, replace
 
+from flexsim.ads.percept import Percept
 from flexsim.core.catalog import ParameterSet
-from flexsim.sim.perception import Percept
-from flexsim.sim.session import STEP_S
 
-SPEED_MODE_ALL = 31  # safe speed, accel/decel limits, right of way, brake for red
-SPEED_MODE_NO_RED = 15  # the same without bit 16: passes a red, still yields (notes/sumo.md)
-
-LC_MODE_FREE = 1621  # SUMO's default: strategic, cooperative, speed gain, keep right
-LC_MODE_NONE = 512  # no discretionary changes; TraCI requests still checked for safety
 EMERGENCY_DECEL = 4.5  # m/s^2: the hardest the planner brakes for a stop it did not see coming
 STOP_LINE_GAP_M = 1.0  # where the ego front stops before a red light's stop line
 BYPASS_ONCOMING_GAP_M = 80.0  # oncoming vehicle at least this far: ~5.8 s at 50 km/h
@@ -42,16 +36,21 @@ class Memory:
 
 @dataclass(frozen=True)
 class Command:
-    speed_mps: float  # -1: SUMO's own speed model drives (overtaking through the opposite lane)
-    speed_mode: int
-    lane_change_mode: int
+    """What the ego does next, in driving terms (the simulator edge turns it into its own modes)."""
+
+    # the speed for the next step; None: the simulator's overtaking model drives the manoeuvre
+    # on the opposite lane (within the ego type's limits)
+    speed_mps: float | None
+    obey_lights: bool  # False: red lights are passed (still yielding to road users with priority)
+    free_lane_changes: bool  # False: no discretionary lane changes (requested ones still happen)
     target_rank: int | None  # lane (rank from the right) to move to; None: no request
-    allow_opposite: bool  # SUMO may overtake through the opposite lane now
+    allow_opposite: bool  # an overtake through the opposite lane may start now
     request_done: bool = False  # lane_change.request fulfilled: the param goes back to NONE
     constraint: str = "cruise"  # what limits the speed (for the recording and debugging)
 
 
-def plan(p: Percept, params: ParameterSet, mem: Memory) -> tuple[Command, Memory]:
+def plan(p: Percept, params: ParameterSet, mem: Memory, step_s: float) -> tuple[Command, Memory]:
+    """The command for the next ``step_s`` seconds, and what to remember for the step after."""
     s = p.status
     v = s.speed_mps
     comfort_decel = -float(params["normal.min_acc"])  # positive
@@ -84,23 +83,23 @@ def plan(p: Percept, params: ParameterSet, mem: Memory) -> tuple[Command, Memory
             # the speed that, driven for one step and then braked at the comfortable rate, ends
             # exactly at d: v*dt + v^2/(2b) = d (SUMO moves a step at the speed set for it)
             b = comfort_decel
-            targets.append((b * (math.sqrt(STEP_S**2 + 2 * d / b) - STEP_S), f"stop: {why}"))
+            targets.append((b * (math.sqrt(step_s**2 + 2 * d / b) - step_s), f"stop: {why}"))
 
     target, constraint = min(targets, key=lambda t: t[0])
     accel = float(params["normal.max_acc"])
     if target >= v:
-        speed = min(target, v + accel * STEP_S)
+        speed = min(target, v + accel * step_s)
     elif constraint.startswith(("stop", "following")):
         # a stop point or a leader: brake as hard as needed, up to the emergency limit
-        speed = max(target, v - max(comfort_decel, EMERGENCY_DECEL) * STEP_S)
+        speed = max(target, v - max(comfort_decel, EMERGENCY_DECEL) * step_s)
     else:
-        speed = max(target, v - comfort_decel * STEP_S)
+        speed = max(target, v - comfort_decel * step_s)
 
     # lanes
     rank, count = s.lane_index, s.lane_count
     prefer = str(params["lane_prefer"])
     request = str(params["lane_change.request"])
-    lc_mode = LC_MODE_FREE if prefer == "NONE" else LC_MODE_NONE
+    free_changes = prefer == "NONE"
     target_rank: int | None = None
     request_done = False
     if request in ("LEFT", "RIGHT") and not p.on_opposite and not s.in_junction:
@@ -111,7 +110,7 @@ def plan(p: Percept, params: ParameterSet, mem: Memory) -> tuple[Command, Memory
             request_done, goal = True, None  # the one change is done
         elif 0 <= goal < count:
             target_rank = goal
-            lc_mode = LC_MODE_NONE
+            free_changes = False
         # no lane on that side: the request waits (a road may widen) until its timer ends
         mem = replace(mem, request_target=goal)
     elif request == "NONE" and mem.request_target is not None:
@@ -135,9 +134,9 @@ def plan(p: Percept, params: ParameterSet, mem: Memory) -> tuple[Command, Memory
     ):
         allow_opposite = True
 
-    if p.on_opposite:
-        # SUMO's overtaking model drives the manoeuvre on the opposite lane (it aborts an
-        # overtake whose speed it does not control), within the ego type's limits
-        speed = -1.0
-    speed_mode = SPEED_MODE_ALL if params["use_flag"] else SPEED_MODE_NO_RED
-    return Command(speed if speed < 0 else max(0.0, speed), speed_mode, lc_mode, target_rank, allow_opposite, request_done, constraint), mem
+    # on the opposite lane, the simulator's overtaking model drives the manoeuvre (SUMO aborts an
+    # overtake whose speed it does not control)
+    next_speed = None if p.on_opposite else max(0.0, speed)
+    cmd = Command(next_speed, bool(params["use_flag"]), free_changes, target_rank, allow_opposite,
+                  request_done, constraint)
+    return cmd, mem

@@ -107,7 +107,8 @@ def _paper_args(p: argparse.ArgumentParser) -> None:
 
 
 def _paper(args: argparse.Namespace) -> int:
-    from flexsim.harness import paper
+    from flexsim.cli import paper
+
     return paper.main(args)
 
 

@@ -78,6 +78,7 @@ def submissions_from(args: argparse.Namespace) -> list[Submission]:
 def execute(sc: Scenario, case: Case, args: argparse.Namespace, subs: list[Submission],
             speech: Speech | None = None) -> tuple[RunResult, list[metrics.Check]]:
     """Run a case as the CLI does: its spoken lines translated, validation on, expectations checked."""
+    speech = speech or default_speech()
     duration = getattr(args, "duration", None)
     spoken = said_all(case.spoken, f"{case.name}: said")
     if duration is not None and duration <= 0:

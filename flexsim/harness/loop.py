@@ -32,9 +32,9 @@ from flexsim.core.status import LightState, TrafficLight, VehicleStatus
 from flexsim.core.submission import Submission
 from flexsim.harness.scenario import Case, Scenario
 from flexsim.sim import perception
-from flexsim.sim.actuate import actuate, hand_over_pedestrians
-from flexsim.sim.session import Session
+from flexsim.sim.session import STEP_S, Session
 from flexsim.sim.trace import Trace
+from flexsim.sim.world import World
 
 
 class Termination(str, Enum):
@@ -104,6 +104,7 @@ def run(
         validator = Validator.default() if case.validate else None
     seed = scenario.seed if seed is None else seed
     duration = duration_s or case.duration_s or scenario.duration_s
+    ego = scenario.ego
     net = scenario.net(case.variant)
     baseline = ParameterSet({**case.params, **(params or {})})
     result = RunResult(scenario.name, case.name, seed, net, scenario.ego, params_start=baseline.as_dict())
@@ -124,44 +125,32 @@ def run(
             for e in events:
                 on_event(e)
 
-    if speech is None:
-        from flexsim.translate.speech import default_speech
-        speech = default_speech()  # built on first use: a run that says nothing loads no model
     if any(s.said is not None and s.translation is None for s in pending):
+        if speech is None:
+            raise ValueError("spoken instructions need a translator: pass speech= (the caller picks it)")
         speech.load()  # the translator's index, before the clock starts
     t0 = time.perf_counter()  # reset below once SUMO is up: wall_s is the step loop alone
     try:
         with Session(net, scenario.routes, seed=seed, extra=extra) as traci:
-            road = perception.read_road(traci, net)
-            trace.lanes = road.lanes
-            ego = scenario.ego
-            for _ in range(50):  # the ego enters the network during the first step(s)
-                traci.simulationStep()
-                if ego in traci.vehicle.getIDList():
-                    break
-            else:
-                raise RuntimeError(f"the ego {ego!r} never entered the network")
-            hand_over_pedestrians(traci, ego)
-            sensors = perception.Sensors(traci, ego, road)
-            trace.ego_length_m = traci.vehicle.getLength(ego)
-            trace.ego_width_m = traci.vehicle.getWidth(ego)
+            world = World(traci, scenario.ego, net)
+            trace.lanes = world.road.lanes
+            trace.ego_length_m, trace.ego_width_m = world.ego_length_m, world.ego_width_m
             prev: Command | None = None
             mem = Memory()
             stopped_since: float | None = None
             last_light: tuple[str, TrafficLight] | None = None  # edge it was seen from, the light
             last_edge = ""
-            end_time = duration
             t0 = time.perf_counter()
             while True:
-                now = traci.simulation.getTime()
-                if now >= end_time - 1e-9:
+                now = world.time_s()
+                if now >= duration - 1e-9:
                     result.termination = Termination.TIME_LIMIT
                     break
-                if ego not in traci.vehicle.getIDList():
+                if not world.ego_present():
                     result.termination = Termination.COMPLETED
                     break
                 # 1. perceive
-                percept, actors = perception.perceive(sensors, now, stopped_since)
+                percept, actors = world.perceive(now, stopped_since)
                 status = percept.status
                 if status.speed_mps < perception.STOPPED_BELOW_MPS:
                     stopped_since = now if stopped_since is None else stopped_since
@@ -174,6 +163,8 @@ def run(
                     due += list(on_step(status))
                 for sub in due:
                     if sub.said is not None and sub.translation is None:
+                        if speech is None:
+                            raise ValueError("a spoken instruction needs a translator: pass speech=")
                         t_said = time.perf_counter()
                         sub = speech.translate(sub, status)
                         result.translation_s.append(time.perf_counter() - t_said)
@@ -202,12 +193,12 @@ def run(
                 emit(evs)
                 # 5. plan
                 params = ledger.effective
-                cmd, mem = plan(percept, params, mem)
+                cmd, mem = plan(percept, params, mem, STEP_S)
                 if cmd.request_done:
                     ledger, evs = ledger.release("lane_change.request", now, "lane change done")
                     emit(evs)
-                # 6. actuate, step
-                actuate(traci, ego, cmd, prev, percept)
+                # 6. actuate
+                world.act(cmd, prev, percept)
                 prev = cmd
                 # red-light runs: SUMO does not report them; read the light as the ego enters
                 # the junction (../shared/notes/sumo.md)
@@ -217,28 +208,12 @@ def run(
                     result.red_light_runs.append({"time_s": now, "from_edge": last_edge})
                 last_edge = percept.edge
                 # 7. record (before stepping: the row shows what the planner saw and did)
-                trace.time_s.append(now)
-                trace.ego_x.append(percept.x)
-                trace.ego_y.append(percept.y)
-                trace.ego_angle_deg.append(percept.angle_deg)
-                trace.ego_speed_mps.append(status.speed_mps)
-                trace.ego_lane.append(percept.lane_id)
-                trace.status.append(status)
-                trace.params.append(params)
-                trace.actors.append(actors)
-                trace.lights.append({t: traci.trafficlight.getRedYellowGreenState(t) for t in traci.trafficlight.getIDList()})
-                trace.constraints.append(cmd.constraint)
-                trace.ego_on_opposite.append(percept.on_opposite)
-                traci.simulationStep()
+                trace.append_step(now, percept, params, actors, world.light_states(), cmd.constraint)
+                # 8. advance SUMO
+                step = world.advance()
                 result.steps += 1
-                for c in traci.simulation.getCollisions():
-                    result.collisions.append({
-                        "time_s": traci.simulation.getTime(), "collider": c.collider, "victim": c.victim,
-                        "type": c.type, "lane": c.lane, "pos": c.pos,
-                        "speed_collider": c.colliderSpeed, "speed_victim": c.victimSpeed,
-                    })
-                for vid in traci.simulation.getStartingTeleportIDList():
-                    result.teleports.append({"time_s": traci.simulation.getTime(), "vehicle": vid})
+                result.collisions += step.collisions
+                result.teleports += step.teleports
                 if any(ego in (c["collider"], c["victim"]) for c in result.collisions):
                     result.termination = Termination.COLLISION
                     break

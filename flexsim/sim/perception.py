@@ -2,8 +2,8 @@
 
 Two products: the :class:`~flexsim.core.status.VehicleStatus` that the rule base reads (the paper's
 motion state, speed and perceptions) and a :class:`Percept` that adds what the planner needs to
-act (lane ranks, SUMO lane indices, the lane's speed limit). Only this module and
-``actuate.py`` call libsumo in the step loop.
+act (lane ranks, SUMO lane indices, the lane's speed limit). Only ``flexsim.sim`` calls
+libsumo; in the step loop, this module reads and ``actuate.py`` writes.
 """
 
 from __future__ import annotations
@@ -13,6 +13,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from types import ModuleType
 
+from flexsim.ads.percept import Percept
 from flexsim.core.status import (
     LeadVehicle,
     LightState,
@@ -48,20 +49,6 @@ class Road:
     # leftmost in left-hand ones, so ranks come from the geometry, never from numLanes - 1)
     ranks: dict[str, tuple[int, ...]]
     opposite: dict[str, str]  # edge id -> the edge running the other way beside it
-
-
-@dataclass(frozen=True)
-class Percept:
-    status: VehicleStatus
-    edge: str
-    sumo_lane_index: int
-    rank_to_index: tuple[int, ...]
-    speed_limit_mps: float
-    on_opposite: bool  # driving on the opposite-direction lane (overtaking)
-    x: float  # ego front bumper, network coordinates (m)
-    y: float
-    angle_deg: float
-    lane_id: str
 
 
 def read_road(traci: ModuleType, net_file: Path) -> Road:

@@ -7,7 +7,7 @@ Rerun in one go and the outcome metrics read them. Nothing here touches SUMO or 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 from flexsim.core.catalog import ParameterSet
 from flexsim.core.events import Event
@@ -63,3 +63,20 @@ class Trace:
 
     def __len__(self) -> int:
         return len(self.time_s)
+
+    def append_step(self, time_s: float, percept: Any, params: ParameterSet,
+                    actors: tuple[Actor, ...], lights: dict[str, str], constraint: str) -> None:
+        """One row: what the planner saw (``percept``, a :class:`flexsim.ads.percept.Percept`),
+        the parameters it acted on and what limited its speed."""
+        self.time_s.append(time_s)
+        self.ego_x.append(percept.x)
+        self.ego_y.append(percept.y)
+        self.ego_angle_deg.append(percept.angle_deg)
+        self.ego_speed_mps.append(percept.status.speed_mps)
+        self.ego_lane.append(percept.lane_id)
+        self.status.append(percept.status)
+        self.params.append(params)
+        self.actors.append(actors)
+        self.lights.append(lights)
+        self.constraints.append(constraint)
+        self.ego_on_opposite.append(percept.on_opposite)

@@ -1,0 +1,25 @@
+"""What the planner sees of the world at one step: the status plus what it needs to act.
+
+Built by perception (``flexsim.sim.perception``) from the simulator; read by the planner, which
+never sees the simulator itself.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from flexsim.core.status import VehicleStatus
+
+
+@dataclass(frozen=True)
+class Percept:
+    status: VehicleStatus
+    edge: str
+    sumo_lane_index: int
+    rank_to_index: tuple[int, ...]
+    speed_limit_mps: float
+    on_opposite: bool  # driving on the opposite-direction lane (overtaking)
+    x: float  # ego front bumper, network coordinates (m)
+    y: float
+    angle_deg: float
+    lane_id: str
