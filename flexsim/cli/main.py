@@ -151,10 +151,17 @@ def _check_args(p: argparse.ArgumentParser) -> None:
 
 def _check(args: argparse.Namespace) -> int:
     from flexsim.core import autoir
-    for f in args.files:
-        program = autoir.load(f)  # AutoIRError is a UserError: exit 2 with the reasons
+    problems: list[str] = []
+    for f in args.files:  # every problem of every file, then exit 2 if there was any
+        try:
+            program = autoir.load(f)
+        except autoir.AutoIRError as exc:
+            problems += exc.problems
+            continue
         for a in program:
             print(f"{f}: ok: {a.describe()}")
+    if problems:
+        raise autoir.AutoIRError(problems)
     return EXIT_OK
 
 

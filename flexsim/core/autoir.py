@@ -12,19 +12,22 @@ import math
 from collections.abc import Mapping
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
+
 
 import yaml
+from pydantic import Field, RootModel, ValidationError
 
 from flexsim.core import catalog
+from flexsim.core import load as loading
 from flexsim.core.catalog import Value
 from flexsim.core.errors import ProblemsError
+from flexsim.core.load import Strict
 
 Mode = Literal["set", "add"]
 DEFAULT_TIMER_S = 10.0
 MAX_TIMER_S = 3600.0  # an override longer than an hour is a configuration, not an instruction
-FIELDS = ("moduleSelect", "nodeSelect", "paramSelect", "configAction", "configMode", "timer")
-REQUIRED = FIELDS[:4]
+REQUIRED = ("moduleSelect", "nodeSelect", "paramSelect", "configAction")
 
 
 class AutoIRError(ProblemsError, ValueError):
@@ -78,45 +81,76 @@ Program = tuple[Action, ...]
 # --- parsing ---------------------------------------------------------------------------------
 
 
+class ActionDoc(Strict):
+    """One action as written in a file: the shape (names, types); the catalog checks follow."""
+
+    moduleSelect: str = Field(description="a module name: " + " or ".join(catalog.MODULES))
+    nodeSelect: str = Field(description="a node name of that module")
+    paramSelect: str = Field(description="a catalog parameter name (flexsim catalog)")
+    configAction: bool | str | float = Field(
+        description="TRUE or FALSE, an enum value or a number, in the catalog's unit")
+    configMode: str = Field("set", description="'set' or 'add'")
+    timer: float = Field(DEFAULT_TIMER_S,
+                         description=f"a number of seconds, more than 0 and at most {MAX_TIMER_S:g}")
+
+
+class ProgramDoc(RootModel[ActionDoc | Annotated[list[ActionDoc], Field(min_length=1)]]):
+    """An AutoIR program file: one action (a mapping) or a non-empty list of them."""
+
+
 def parse_text(text: str, source: str = "<string>") -> Program:
-    """Parse YAML or JSON text (JSON is YAML) into a validated program."""
+    """Parse YAML or JSON text into a validated program (JSON when ``source`` ends in .json)."""
     try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        raise AutoIRError([f"not valid YAML or JSON{where}: {getattr(exc, 'problem', exc)}"], source) from None
-    return from_data(data, source)
+        doc = loading.parse(text, source)
+    except loading.LoadError as exc:
+        raise AutoIRError(exc.problems, source) from None
+    return from_document(doc)
 
 
 def load(path: str | Path) -> Program:
     """Read and validate a program file (``.yaml``, ``.yml`` or ``.json``)."""
-    p = Path(path)
     try:
-        text = p.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise AutoIRError([f"file not found: {p}"], str(p)) from None
-    except (IsADirectoryError, PermissionError, UnicodeDecodeError) as exc:
-        raise AutoIRError([f"cannot read {p}: {exc}"], str(p)) from None
-    return parse_text(text, str(p))
+        doc = loading.read(path, "file")
+    except loading.LoadError as exc:
+        raise AutoIRError(exc.problems, str(path)) from None
+    return from_document(doc)
 
 
 def from_data(data: Any, source: str = "<data>") -> Program:
     """Validate already-decoded data: a mapping (one action) or a list of mappings."""
+    return from_document(loading.Document(source, data))
+
+
+def from_document(doc: loading.Document, base: loading.Path_ = ()) -> Program:
+    """Validate the program at ``base`` of ``doc``; every problem positioned and listed."""
+    data = doc.get(base)
+    source = doc.source
     if data is None:
-        raise AutoIRError(["the program is empty: give one action (a mapping) or a list of them"], source)
-    items = [data] if isinstance(data, Mapping) else data
+        raise AutoIRError([f"{doc.where(base)}: the program is empty: give one action (a mapping) "
+                           f"or a list of them"], source)
+    single = isinstance(data, Mapping)
+    items = [data] if single else data
     if not isinstance(items, list) or not items:
         raise AutoIRError(
-            [f"a program must be a mapping or a non-empty list of mappings, got {type(data).__name__}"],
-            source,
-        )
+            [f"{doc.where(base)}: a program must be a mapping or a non-empty list of mappings, "
+             f"got {type(data).__name__} {loading.show(data)}"], source)
     problems: list[str] = []
     actions: list[Action] = []
     for i, item in enumerate(items):
         label = f"action {i + 1}" if len(items) > 1 else "action"
+        at = base if single else (*base, i)
+        if not isinstance(item, Mapping):
+            problems.append(f"{doc.where(at)}: {label}: must be a mapping of {', '.join(REQUIRED)}, "
+                            f"got {type(item).__name__} {loading.show(item)}")
+            continue
+        try:
+            ActionDoc.model_validate(item)
+        except ValidationError as exc:
+            problems += loading.problems_of(exc, doc, ActionDoc, lambda p, lb=label: (f"{lb}: ", str(p[-1]) if p else ""),
+                                         prefix=at)
+            continue
         action, errs = _action(item, label)
-        problems += errs
+        problems += [f"{doc.where((*at, key))}: {text}" for key, text in errs]
         if action is not None:
             actions.append(action)
     if problems:
@@ -124,60 +158,45 @@ def from_data(data: Any, source: str = "<data>") -> Program:
     return tuple(actions)
 
 
-def _action(item: Any, label: str) -> tuple[Action | None, list[str]]:
-    if not isinstance(item, Mapping):
-        return None, [f"{label}: must be a mapping of {', '.join(REQUIRED)}, got {type(item).__name__} {item!r}"]
-    errs: list[str] = []
-    for key in item:
-        if key not in FIELDS:
-            errs.append(f"{label}: unknown field {key!r}{catalog.suggest(key, FIELDS)}; fields are {', '.join(FIELDS)}")
-    for key in REQUIRED:
-        if key not in item:
-            errs.append(f"{label}: missing field {key!r}")
-    if errs:
-        return None, errs
-
+def _action(item: Mapping[str, Any], label: str) -> tuple[Action | None, list[tuple[str, str]]]:
+    """The catalog's checks of one well-shaped action: (action, [(field, problem)])."""
+    errs: list[tuple[str, str]] = []
     module, node, name = item["moduleSelect"], item["nodeSelect"], item["paramSelect"]
-    param = catalog.BY_NAME.get(name) if isinstance(name, str) else None
+    param = catalog.BY_NAME.get(name)
     if module not in catalog.MODULES:
-        errs.append(
+        errs.append(("moduleSelect",
             f"{label}: moduleSelect {module!r} is not a module{catalog.suggest(module, catalog.MODULES)}; "
-            f"modules are {', '.join(catalog.MODULES)}"
-        )
+            f"modules are {', '.join(catalog.MODULES)}"))
     elif node not in catalog.MODULES[module]:
-        errs.append(
+        errs.append(("nodeSelect",
             f"{label}: nodeSelect {node!r} is not a node of {module}{catalog.suggest(node, catalog.MODULES[module])}; "
-            f"its nodes are {', '.join(catalog.MODULES[module])}"
-        )
+            f"its nodes are {', '.join(catalog.MODULES[module])}"))
     if param is None:
         names = [p.name for p in catalog.params_of(module, node)] or list(catalog.BY_NAME)
-        errs.append(
+        errs.append(("paramSelect",
             f"{label}: paramSelect {name!r} is not a catalog parameter"
-            f"{catalog.suggest(name, catalog.BY_NAME)}; allowed here: {', '.join(names)}"
-        )
+            f"{catalog.suggest(name, catalog.BY_NAME)}; allowed here: {', '.join(names)}"))
     elif not errs and (param.module, param.node) != (module, node):
-        errs.append(
-            f"{label}: paramSelect {name!r} belongs to {param.module}/{param.node}, not {module}/{node}"
-        )
+        errs.append(("paramSelect",
+            f"{label}: paramSelect {name!r} belongs to {param.module}/{param.node}, not {module}/{node}"))
     if errs:
         return None, errs
     assert param is not None
 
     mode = item.get("configMode", "set")
     if mode not in ("set", "add"):
-        errs.append(f"{label}: configMode {mode!r} is not allowed; use 'set' or 'add'")
+        errs.append(("configMode", f"{label}: configMode {mode!r} is not allowed; use 'set' or 'add'"))
     elif mode == "add" and param.kind != "float":
-        errs.append(f"{label}: configMode 'add' needs a numeric parameter; {name} is {param.kind}, use 'set'")
+        errs.append(("configMode",
+                     f"{label}: configMode 'add' needs a numeric parameter; {name} is {param.kind}, use 'set'"))
 
     value, verr = _value(param, item["configAction"], mode)
     if verr:
-        errs.append(f"{label}: configAction {item['configAction']!r} for {name}: {verr}")
+        errs.append(("configAction", f"{label}: configAction {loading.show(item['configAction'])} for {name}: {verr}"))
 
     timer = item.get("timer", DEFAULT_TIMER_S)
-    if isinstance(timer, bool) or not isinstance(timer, int | float) or not math.isfinite(timer):
-        errs.append(f"{label}: timer {timer!r} must be a number of seconds")
-    elif not 0 < timer <= MAX_TIMER_S:
-        errs.append(f"{label}: timer {timer!r} must be more than 0 and at most {MAX_TIMER_S:g} s")
+    if not 0 < timer <= MAX_TIMER_S:
+        errs.append(("timer", f"{label}: timer {timer!r} must be more than 0 and at most {MAX_TIMER_S:g} s"))
     if errs:
         return None, errs
     return Action(module, node, name, value, mode, float(timer)), []

@@ -21,7 +21,9 @@ class ProblemsError(UserError):
     def __init__(self, problems, source: str = "") -> None:
         self.problems = tuple(problems)
         self.source = source
-        where = f"{source}: " if source else ""
+        # a located problem already starts with its file: do not say the file twice
+        located = bool(source) and all(p.startswith(source) for p in self.problems)
+        where = f"{source}: " if source and not located else ""
         if len(self.problems) == 1:
             text = f"{where}invalid {self.what}: {self.problems[0]}"
         else:
