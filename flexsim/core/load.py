@@ -531,7 +531,8 @@ def problems_of(exc: ValidationError, doc: Document, model: type[BaseModel],
             else:
                 msg = _wording(err["msg"])
             key = (path, "")
-            line = f"{doc.where(path)}: {ctx}{field} {show(err.get('input'))} {msg}"
+            named = f"{field} " if field else ""
+            line = f"{doc.where(path)}: {ctx}{named}{show(err.get('input'))} {msg}"
         if key in merged:
             if line not in merged[key]:
                 merged[key].append(line)

@@ -9,15 +9,18 @@ Misspelt keys are errors, not silently ignored settings.
 from __future__ import annotations
 
 import os
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any
 
-import yaml
+from pydantic import Field, model_validator
 
-from flexsim.core import autoir, catalog
+from flexsim.core import autoir, catalog, limits
+from flexsim.core import load as loading
 from flexsim.core.catalog import Value
-from flexsim.core.errors import UserError
+from flexsim.core.errors import ProblemsError, UserError
+from flexsim.core.load import Strict
 from flexsim.core.submission import Spoken, Submission
 from flexsim.harness import metrics
 from flexsim.harness.metrics import Expectation
@@ -78,104 +81,219 @@ class Scenario:
         return network.build(self.sources, opts, name=f"{self.name}-{variant}" if variant else self.name)
 
 
-SCENARIO_KEYS = {"name", "description", "network", "routes", "ego", "seed", "duration_s", "cases", "sweep"}
-CASE_KEYS = {"description", "instructions", "expect", "duration_s", "network", "params", "validate"}
-EXPECT_KEYS = {"metric", "equals", "min", "max", "approx", "tol", "why"}
+# --- the manifest's schema -------------------------------------------------------------------
+
+# netconvert options a manifest may pass (flag: what its value must look like). Anything else
+# (--output-file, --configuration-file, --plain-output-prefix, ...) could write or read files
+# outside the scenario folder, so it is refused.
+NETCONVERT_OPTIONS: dict[str, str] = {
+    "--opposites.guess": "bool", "--lefthand": "bool", "--no-turnarounds": "bool",
+    "--no-internal-links": "bool", "--roundabouts.guess": "bool", "--tls.guess": "bool",
+    "--sidewalks.guess": "bool", "--crossings.guess": "bool", "--walkingareas": "bool",
+    "--junctions.join": "bool", "--geometry.remove": "bool", "--ramps.guess": "bool",
+    "--default.speed": "number", "--default.lanewidth": "number", "--default.lanenumber": "number",
+    "--junctions.corner-detail": "number", "--tls.default-type": "word",
+}
+_VALUE = {"bool": re.compile(r"^(true|false)$"), "number": re.compile(r"^[0-9]+(\.[0-9]+)?$"),
+          "word": re.compile(r"^[A-Za-z_]+$")}
+
+Seconds = Annotated[float, Field(gt=0, le=limits.MAX_RUN_S,
+                                 description=f"a number of seconds, more than 0 and at most {limits.MAX_RUN_S:g}")]
+Time = Annotated[float, Field(ge=0, le=limits.MAX_RUN_S,
+                              description=f"a simulation time: 0 to {limits.MAX_RUN_S:g} seconds")]
+Number = Annotated[float, Field(description="a number")]
 
 
-def _check_keys(where: str, data: dict, allowed: set[str]) -> None:
-    for key in data:
-        if key not in allowed:
-            raise UserError(f"{where}: unknown key {key!r}{catalog.suggest(key, allowed)}; allowed: {', '.join(sorted(allowed))}")
+class InstructionDoc(Strict):
+    """An instruction of a case: an AutoIR file (beside the manifest) or a sentence, at a time."""
+
+    autoir: str | None = Field(None, description="an AutoIR file name, inside the scenario folder")
+    say: str | None = Field(None, description="a sentence, as a passenger says it")
+    at: Time = 0.0
+
+    @model_validator(mode="after")
+    def _one_kind(self) -> InstructionDoc:
+        if (self.autoir is None) == (self.say is None):
+            raise ValueError("needs either an 'autoir' file or a 'say' sentence")
+        return self
+
+
+class ExpectDoc(Strict):
+    """An expectation checked on the run: a metric (with args) compared with equals/min/max/approx."""
+
+    metric: str = Field(description="a metric name (flexsim.harness.metrics)")
+    args: dict[str, str | bool | float] = {}
+    equals: bool | float | str | None = None
+    min: Number | None = None
+    max: Number | None = None
+    approx: Number | None = None
+    tol: Number | None = None
+    why: str = ""
+
+
+class CaseDoc(Strict):
+    description: str = ""
+    instructions: list[InstructionDoc] = []
+    expect: list[ExpectDoc] = []
+    duration_s: Seconds | None = None
+    network: str | None = Field(None, description="a network variant of the scenario")
+    params: dict[str, bool | str | float] = {}
+    validate_: bool = Field(True, alias="validate", description="true or false")
+
+
+class NetworkDoc(Strict):
+    sources: list[str] = Field([], description="netconvert source files inside the scenario folder")
+    options: list[str] = []
+    variants: dict[str, list[str]] = {}
+
+
+class ScenarioDoc(Strict):
+    """``scenarios/<name>/scenario.yaml``."""
+
+    name: str | None = None
+    description: str = ""
+    network: NetworkDoc = NetworkDoc()
+    routes: list[str] = Field([], description="SUMO route files inside the scenario folder")
+    ego: str = "ego"
+    seed: int = Field(42, ge=0, le=limits.MAX_SEED, description=f"a whole number from 0 to {limits.MAX_SEED}")
+    duration_s: Seconds = 60.0
+    cases: dict[str, CaseDoc | None] = Field(min_length=1)
+    sweep: dict[str, Any] | None = Field(None, description="knobs a sweep may vary (flexsim.sweep.spec)")
+
+
+class ManifestError(ProblemsError, UserError):
+    what = "scenario manifest"
+
+
+def _label(path: loading.Path_) -> tuple[str, str]:
+    """``case native: expectation 2: `` + the field, as people read a manifest."""
+    if len(path) >= 2 and path[0] == "cases":
+        ctx = f"case {path[1]}: "
+        rest = path[2:]
+        if len(rest) >= 2 and rest[0] in ("instructions", "expect") and isinstance(rest[1], int):
+            noun = "instruction" if rest[0] == "instructions" else "expectation"
+            return f"{ctx}{noun} {rest[1] + 1}: ", loading.dotted(rest[2:])
+        return ctx, loading.dotted(rest)
+    return "", loading.dotted(path)
+
+
+def _inside(folder: Path, name: str, doc: loading.Document, at: loading.Path_, what: str,
+            problems: list[str]) -> Path:
+    """``folder / name``, which must stay inside the scenario folder."""
+    p = folder / name
+    try:
+        p.resolve().relative_to(folder.resolve())
+    except ValueError:
+        problems.append(f"{doc.where(at)}: {what} {name!r} is outside the scenario folder; "
+                        f"give a file name inside {folder}")
+    return p
+
+
+def _options(opts: list[str], doc: loading.Document, at: loading.Path_, problems: list[str]) -> None:
+    i = 0
+    while i < len(opts):
+        flag = opts[i]
+        kind = NETCONVERT_OPTIONS.get(flag)
+        if kind is None:
+            problems.append(f"{doc.where((*at, i))}: netconvert option {loading.show(flag)} is not allowed"
+                            f"{catalog.suggest(flag, NETCONVERT_OPTIONS)}; allowed: {', '.join(NETCONVERT_OPTIONS)}")
+            return
+        value = opts[i + 1] if i + 1 < len(opts) else None
+        if value is None or not _VALUE[kind].match(value):
+            problems.append(f"{doc.where((*at, min(i + 1, len(opts) - 1)))}: netconvert option {flag} "
+                            f"needs a {kind} value after it, got {loading.show(value)}")
+            return
+        i += 2
 
 
 def load(folder: Path) -> Scenario:
+    """Read and check ``folder/scenario.yaml``: every problem listed, positioned; nothing partial."""
     path = folder / "scenario.yaml"
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError) as exc:
-        raise UserError(f"{path}: cannot read the manifest: {exc}") from None
-    if not isinstance(data, dict):
-        raise UserError(f"{path}: a manifest is a mapping")
-    _check_keys(str(path), data, SCENARIO_KEYS)
-    name = data.get("name", folder.name)
-    net = data.get("network") or {}
-    sources = tuple(folder / s for s in net.get("sources", []))
-    variants = {k: tuple(str(x) for x in v) for k, v in (net.get("variants") or {}).items()}
+        doc = loading.read(path, "manifest")
+        m = loading.check(doc, ScenarioDoc, _label)
+    except loading.LoadError as exc:
+        raise ManifestError(exc.problems, str(path)) from None
+    assert isinstance(m, ScenarioDoc)
+    problems: list[str] = []
+    _options(m.network.options, doc, ("network", "options"), problems)
+    for vname, vopts in m.network.variants.items():
+        _options(vopts, doc, ("network", "variants", vname), problems)
+    sources = tuple(_inside(folder, s, doc, ("network", "sources", i), "network source", problems)
+                    for i, s in enumerate(m.network.sources))
+    routes = tuple(_inside(folder, r, doc, ("routes", i), "routes file", problems)
+                   for i, r in enumerate(m.routes))
     cases = {}
-    for cname, cdata in (data.get("cases") or {}).items():
-        where = f"{path}: case {cname}"
-        cdata = cdata or {}
-        _check_keys(where, cdata, CASE_KEYS)
+    for cname, c in m.cases.items():
+        c = c or CaseDoc()
+        where = f"case {cname}"
+        at_case = ("cases", cname)
         subs, spoken = [], []
-        for i, ins in enumerate(cdata.get("instructions") or []):
-            if not isinstance(ins, dict) or ("autoir" in ins) == ("say" in ins):
-                raise UserError(f"{where}: instruction {i + 1} needs either an 'autoir' file or a 'say' sentence")
-            _check_keys(f"{where}: instruction {i + 1}", ins, {"autoir", "say", "at"})
-            at = ins.get("at", 0.0)
-            if isinstance(at, bool) or not isinstance(at, int | float) or at < 0:
-                raise UserError(f"{where}: instruction {i + 1}: 'at' {at!r} must be a simulation time, 0 or more seconds")
-            if "say" in ins:
-                spoken.append(Spoken(float(at), str(ins["say"])))
+        for i, ins in enumerate(c.instructions):
+            at = (*at_case, "instructions", i)
+            if ins.say is not None:
+                spoken.append(Spoken(float(ins.at), ins.say))
                 continue
-            program = autoir.load(folder / ins["autoir"])
-            subs.append(Submission(float(at), program, f"{cname}: {ins['autoir']}"))
+            assert ins.autoir is not None
+            file = _inside(folder, ins.autoir, doc, (*at, "autoir"), "AutoIR file", problems)
+            try:
+                program = autoir.load(file)
+            except autoir.AutoIRError as exc:
+                problems += [f"{doc.where((*at, 'autoir'))}: {where}: instruction {i + 1}: {p}"
+                             if not p.startswith(str(file)) else p for p in exc.problems]
+                continue
+            subs.append(Submission(float(ins.at), program, f"{cname}: {ins.autoir}"))
+        duration = c.duration_s if c.duration_s is not None else m.duration_s
+        problems += [f"{doc.where((*at_case, 'instructions', i, 'at'))}: {where}: {p}"
+                     for i, p in enumerate(limits.late_instructions(
+                         [(ins.at, f"instruction {i + 1}") for i, ins in enumerate(c.instructions)], duration))
+                     if p]
         expects = []
-        for i, e in enumerate(cdata.get("expect") or []):
-            _check_keys(f"{where}: expectation {i + 1}", e, EXPECT_KEYS | {"args"})
-            e = dict(e)
-            metric = e.pop("metric", None)
-            if metric is None:
-                raise UserError(f"{where}: expectation {i + 1} needs a 'metric'")
-            args = e.pop("args", {}) or {}
-            for key in ("min", "max", "approx", "tol"):
-                if key in e and (isinstance(e[key], bool) or not isinstance(e[key], int | float)):
-                    raise UserError(f"{where}: expectation {i + 1}: {key} {e[key]!r} must be a number")
-            expectation = Expectation(metric, args, **e)
-            metrics.validate(expectation, f"{where}: expectation {i + 1}")
+        for i, e in enumerate(c.expect):
+            expectation = Expectation(e.metric, dict(e.args), e.equals, e.min, e.max, e.approx, e.tol, e.why)
+            try:
+                metrics.validate(expectation, f"{where}: expectation {i + 1}")
+            except UserError as exc:
+                problems.append(f"{doc.where((*at_case, 'expect', i, 'metric'))}: {exc}")
+                continue
             expects.append(expectation)
-        params = {pname: autoir.parse_start_value(pname, value, f"{where}: params")
-                  for pname, value in (cdata.get("params") or {}).items()}
-        duration = cdata.get("duration_s")
-        if duration is not None and (isinstance(duration, bool) or not isinstance(duration, int | float) or duration <= 0):
-            raise UserError(f"{where}: duration_s {duration!r} must be a number of seconds, more than 0")
-        validate = cdata.get("validate", True)
-        if not isinstance(validate, bool):
-            raise UserError(f"{where}: validate {validate!r} must be true or false")
+        params = {}
+        for pname, value in c.params.items():
+            try:
+                params[pname] = autoir.parse_start_value(pname, value, f"{where}: params")
+            except UserError as exc:
+                problems.append(f"{doc.where((*at_case, 'params', pname), key=True)}: {exc}")
+        if c.network is not None and c.network not in m.network.variants:
+            problems.append(f"{doc.where((*at_case, 'network'))}: {where}: network variant {c.network!r} "
+                            f"is not one of the manifest's{catalog.suggest(c.network, m.network.variants)}; "
+                            f"variants: {', '.join(m.network.variants) or 'none'}")
         cases[cname] = Case(
             name=cname,
-            description=cdata.get("description", ""),
+            description=c.description,
             submissions=tuple(subs),
             spoken=tuple(spoken),
             expect=tuple(expects),
-            duration_s=duration,
-            variant=cdata.get("network"),
+            duration_s=c.duration_s,
+            variant=c.network,
             params=params,
-            validate=validate,
+            validate=c.validate_,
         )
-    if not cases:
-        raise UserError(f"{path}: a scenario needs at least one case")
+    if problems:
+        raise ManifestError(problems, str(path))
     return Scenario(
-        name=name,
+        name=m.name or folder.name,
         folder=folder,
-        description=data.get("description", ""),
+        description=m.description,
         sources=sources,
-        net_options=tuple(str(o) for o in net.get("options", [])),
-        variants=variants,
-        routes=tuple(folder / r for r in data.get("routes", [])),
-        ego=data.get("ego", "ego"),
-        seed=_number(data, "seed", 42, int, path),
-        duration_s=_number(data, "duration_s", 60.0, float, path),
+        net_options=tuple(m.network.options),
+        variants={k: tuple(v) for k, v in m.network.variants.items()},
+        routes=routes,
+        ego=m.ego,
+        seed=m.seed,
+        duration_s=float(m.duration_s),
         cases=cases,
-        data={k: v for k, v in data.items() if k == "sweep"},
+        data={"sweep": m.sweep} if m.sweep is not None else {},
     )
-
-
-def _number(data: dict, key: str, default, kind, path: Path):
-    value = data.get(key, default)
-    if isinstance(value, bool) or not isinstance(value, int | float) or value < 0:
-        raise UserError(f"{path}: {key} {value!r} must be a number, 0 or more")
-    return kind(value)
 
 
 def discover(root: Path | None = None) -> dict[str, Scenario]:
