@@ -3,6 +3,8 @@ pass, fail and boundary behaviour over plain status snapshots (no SUMO needed)."
 
 from __future__ import annotations
 
+import re
+
 import dataclasses
 import math
 from pathlib import Path
@@ -333,7 +335,7 @@ def test_a_good_file_loads(tmp_path):
 
 @pytest.mark.parametrize("old, new, message", [
     ("param: lane_prefer", "param: lane_prefered",
-     r"bad\.yaml: rule 't\.left': field 'param': 'lane_prefered' is not a catalog parameter \(did you mean 'lane_prefer'"),
+     r"bad\.yaml:6:12: rule 't\.left': field 'param': 'lane_prefered' is not a catalog parameter \(did you mean 'lane_prefer'"),
     ("node: mission_planner", "node: mision_planner",
      r"rule 't\.left': field 'node': 'mision_planner' is not a node of planning \(did you mean 'mission_planner'"),
     ("value: LEFT", "value: UP",
@@ -357,7 +359,7 @@ def test_a_good_file_loads(tmp_path):
      r"contradictory conditions: stopped and speed_mps\.min 3"),
     ("speed_mps: {max: 15, why: slow enough}", "obstacle: {present: FALSE, max_distance_m: 30, why: x}",
      r"contradictory condition 'obstacle': present FALSE together with max_distance_m"),
-    ("speed_mps: {max: 15, why: slow enough}", "traffic_light: {state: [red, off], why: x}",
+    ("speed_mps: {max: 15, why: slow enough}", "traffic_light: {state: [red, FALSE], why: x}",
      r"field 'state': \['red', False\] must be a list of red, yellow, green, off \(quote \"off\""),
     ("speed_mps: {max: 15, why: slow enough}", "speed_mps: {max: 15, why: a}\n      speed_mps: {max: 9, why: b}",
      r"duplicate key 'speed_mps'"),
@@ -370,6 +372,30 @@ def test_broken_files_are_rejected_with_a_located_message(tmp_path, old, new, me
     assert old in GOOD
     with pytest.raises(rules.RuleError, match=message):
         rules.load(write(tmp_path, GOOD.replace(old, new)))
+
+
+def test_a_bare_off_is_the_light_state_not_false(tmp_path):
+    # YAML 1.2 core scalars: `off` is a string (PyYAML's 1.1 default read it as FALSE)
+    rb = rules.load(write(tmp_path, GOOD.replace("speed_mps: {max: 15, why: slow enough}",
+                                                 "traffic_light: {state: [red, off], why: x}")))
+    (probe,) = [p for p in rb.rules[0].probes if p.name == "traffic_light.state"]
+    assert probe.expected.endswith("off or red")
+
+
+@pytest.mark.parametrize("when, message", [
+    ("motion: {is: driving, why: x}\n      speed_mps: {max: 0.05, why: y}",
+     r"bad\.yaml:\d+:\d+: rule 't\.left': contradictory conditions: motion 'driving' and speed_mps\.max 0\.05"),
+    ("stopped_for_s: {min: 5, why: x}\n      speed_mps: {min: 2, why: y}",
+     r"contradictory conditions: stopped_for_s\.min 5 .* and speed_mps\.min 2"),
+    ("stop_reason: {in: [red_light], why: x}\n      traffic_light: {present: FALSE, why: y}",
+     r"contradictory conditions: stop_reason \['red_light'\] and traffic_light\.present FALSE"),
+])
+def test_conditions_that_cannot_hold_together_are_refused(tmp_path, capsys, when, message):
+    write(tmp_path, GOOD.replace("speed_mps: {max: 15, why: slow enough}", when))
+    assert cli.main(["rules", "--check", "--dir", str(tmp_path)]) == 2
+    err = capsys.readouterr().err
+    assert re.search(message, err), err
+    assert "Traceback" not in err
 
 
 def test_number_rules_use_directions_and_ranges(tmp_path):
@@ -388,7 +414,7 @@ def test_number_rules_use_directions_and_ranges(tmp_path):
 def test_duplicate_ids_across_files(tmp_path):
     write(tmp_path, GOOD, "a.yaml")
     write(tmp_path, GOOD, "b.yaml")
-    with pytest.raises(rules.RuleError, match=r"b\.yaml: rule 't\.left': id already used in .*a\.yaml"):
+    with pytest.raises(rules.RuleError, match=r"b\.yaml:\d+:\d+: rule 't\.left': id already used in .*a\.yaml:\d+:\d+"):
         rules.load(tmp_path)
 
 
@@ -400,7 +426,7 @@ def test_every_problem_is_reported_at_once(tmp_path):
 
 
 def test_yaml_syntax_error_names_the_line(tmp_path):
-    with pytest.raises(rules.RuleError, match=r"bad\.yaml: not valid YAML at line \d+"):
+    with pytest.raises(rules.RuleError, match=r"bad\.yaml:\d+:\d+: not valid YAML at line \d+"):
         rules.load(write(tmp_path, "rules: [\n  - id: x\n"))
 
 
@@ -422,7 +448,7 @@ def test_cli_check_broken_file_exits_2_naming_file_and_rule(tmp_path, capsys):
     write(tmp_path, GOOD.replace("value: LEFT", "value: UP"))
     assert cli.main(["rules", "--check", "--dir", str(tmp_path)]) == 2
     err = capsys.readouterr().err
-    assert "bad.yaml: rule 't.left': field 'value': 'UP'" in err
+    assert re.search(r"bad\.yaml:\d+:\d+: rule 't\.left': field 'value': 'UP'", err)
 
 
 def test_cli_check_partial_base_exits_1_listing_gaps(tmp_path, capsys):

@@ -14,7 +14,6 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
-
 import yaml
 from pydantic import Field, RootModel, ValidationError
 
@@ -126,14 +125,14 @@ def from_document(doc: loading.Document, base: loading.Path_ = ()) -> Program:
     data = doc.get(base)
     source = doc.source
     if data is None:
-        raise AutoIRError([f"{doc.where(base)}: the program is empty: give one action (a mapping) "
-                           f"or a list of them"], source)
+        raise AutoIRError([(f"{doc.where(base)}: the program is empty: give one action (a mapping) "
+                           f"or a list of them")], source)
     single = isinstance(data, Mapping)
     items = [data] if single else data
     if not isinstance(items, list) or not items:
         raise AutoIRError(
-            [f"{doc.where(base)}: a program must be a mapping or a non-empty list of mappings, "
-             f"got {type(data).__name__} {loading.show(data)}"], source)
+            [(f"{doc.where(base)}: a program must be a mapping or a non-empty list of mappings, "
+             f"got {type(data).__name__} {loading.show(data)}")], source)
     problems: list[str] = []
     actions: list[Action] = []
     for i, item in enumerate(items):
@@ -165,17 +164,17 @@ def _action(item: Mapping[str, Any], label: str) -> tuple[Action | None, list[tu
     param = catalog.BY_NAME.get(name)
     if module not in catalog.MODULES:
         errs.append(("moduleSelect",
-            f"{label}: moduleSelect {module!r} is not a module{catalog.suggest(module, catalog.MODULES)}; "
-            f"modules are {', '.join(catalog.MODULES)}"))
+            (f"{label}: moduleSelect {module!r} is not a module{catalog.suggest(module, catalog.MODULES)}; "
+            f"modules are {', '.join(catalog.MODULES)}")))
     elif node not in catalog.MODULES[module]:
         errs.append(("nodeSelect",
-            f"{label}: nodeSelect {node!r} is not a node of {module}{catalog.suggest(node, catalog.MODULES[module])}; "
-            f"its nodes are {', '.join(catalog.MODULES[module])}"))
+            (f"{label}: nodeSelect {node!r} is not a node of {module}{catalog.suggest(node, catalog.MODULES[module])}; "
+            f"its nodes are {', '.join(catalog.MODULES[module])}")))
     if param is None:
         names = [p.name for p in catalog.params_of(module, node)] or list(catalog.BY_NAME)
         errs.append(("paramSelect",
-            f"{label}: paramSelect {name!r} is not a catalog parameter"
-            f"{catalog.suggest(name, catalog.BY_NAME)}; allowed here: {', '.join(names)}"))
+            (f"{label}: paramSelect {name!r} is not a catalog parameter"
+            f"{catalog.suggest(name, catalog.BY_NAME)}; allowed here: {', '.join(names)}")))
     elif not errs and (param.module, param.node) != (module, node):
         errs.append(("paramSelect",
             f"{label}: paramSelect {name!r} belongs to {param.module}/{param.node}, not {module}/{node}"))

@@ -33,7 +33,7 @@ import typing
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, ClassVar
 
 import yaml
 from pydantic import BaseModel, ConfigDict, ValidationError
@@ -94,16 +94,16 @@ def _int(loader: yaml.SafeLoader, node: yaml.ScalarNode) -> int:
 class _Core(yaml.SafeLoader):
     """PyYAML with YAML 1.2 core scalars only (no yes/no/on/off, octal 010, 1:30, dates, <<)."""
 
-    yaml_implicit_resolvers: dict = {}
-    yaml_constructors = dict(yaml.SafeLoader.yaml_constructors)
+    yaml_implicit_resolvers: ClassVar[dict] = {}
+    yaml_constructors: ClassVar[dict] = dict(yaml.SafeLoader.yaml_constructors)
 
 
 for _tag, _rx, _first in [
     ("null", r"~|null|Null|NULL|", ["~", "n", "N", ""]),
     ("bool", r"true|True|TRUE|false|False|FALSE", list("tTfF")),
     ("int", r"[-+]?[0-9]+", list("-+0123456789")),
-    ("float", r"[-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?|[-+]?\.(inf|Inf|INF)"
-              r"|\.(nan|NaN|NAN)", list("-+.0123456789")),
+    ("float", (r"[-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?|[-+]?\.(inf|Inf|INF)"
+              r"|\.(nan|NaN|NAN)"), list("-+.0123456789")),
 ]:
     _Core.add_implicit_resolver(f"tag:yaml.org,2002:{_tag}", re.compile(rf"^(?:{_rx})$"), _first)
 _Core.add_constructor("tag:yaml.org,2002:int", _int)
@@ -237,8 +237,8 @@ def _scalar(node: yaml.ScalarNode, at: str, probe: yaml.SafeLoader, json_text: b
     elif node.tag == _INT:
         digits = node.value.lstrip("+-")
         if len(digits) > MAX_INT_DIGITS:
-            return [f"{at}: bad value {show(node.value)}: a whole number of {len(digits)} digits; "
-                    f"at most {MAX_INT_DIGITS}"]
+            return [(f"{at}: bad value {show(node.value)}: a whole number of {len(digits)} digits; "
+                    f"at most {MAX_INT_DIGITS}")]
         if not digits.isdigit() or not digits.isascii():
             return [f"{at}: {show(node.value)} is not a whole number"]
     elif json_text and not node.style and node.value in ("NaN", "Infinity", "-Infinity"):
@@ -319,8 +319,8 @@ def _parse_json(text: str, source: str) -> Document:
         data = json.loads(text, object_pairs_hook=_pairs, parse_int=_json_int, parse_float=_json_float,
                           parse_constant=_json_constant)
     except json.JSONDecodeError as exc:
-        raise LoadError([f"{source}:{exc.lineno}:{exc.colno}: not valid JSON at line {exc.lineno}, "
-                         f"column {exc.colno}: {exc.msg}"]) from None
+        raise LoadError([(f"{source}:{exc.lineno}:{exc.colno}: not valid JSON at line {exc.lineno}, "
+                         f"column {exc.colno}: {exc.msg}")]) from None
     except _JSONRefusal as exc:  # no position from json: find it in the node tree
         try:
             _compose(text.replace("\t", " "), source, "JSON", json_text=True)

@@ -122,7 +122,7 @@ class ExpectDoc(Strict):
     """An expectation checked on the run: a metric (with args) compared with equals/min/max/approx."""
 
     metric: str = Field(description="a metric name (flexsim.harness.metrics)")
-    args: dict[str, str | bool | float] = {}
+    args: dict[str, str | bool | float] = Field(default_factory=dict)
     equals: bool | float | str | None = None
     min: Number | None = None
     max: Number | None = None
@@ -133,18 +133,18 @@ class ExpectDoc(Strict):
 
 class CaseDoc(Strict):
     description: str = ""
-    instructions: list[InstructionDoc] = []
-    expect: list[ExpectDoc] = []
+    instructions: list[InstructionDoc] = Field(default_factory=list)
+    expect: list[ExpectDoc] = Field(default_factory=list)
     duration_s: Seconds | None = None
     network: str | None = Field(None, description="a network variant of the scenario")
-    params: dict[str, bool | str | float] = {}
+    params: dict[str, bool | str | float] = Field(default_factory=dict)
     validate_: bool = Field(True, alias="validate", description="true or false")
 
 
 class NetworkDoc(Strict):
-    sources: list[str] = Field([], description="netconvert source files inside the scenario folder")
-    options: list[str] = []
-    variants: dict[str, list[str]] = {}
+    sources: list[str] = Field(default_factory=list, description="netconvert source files inside the scenario folder")
+    options: list[str] = Field(default_factory=list)
+    variants: dict[str, list[str]] = Field(default_factory=dict)
 
 
 class ScenarioDoc(Strict):
@@ -153,7 +153,7 @@ class ScenarioDoc(Strict):
     name: str | None = None
     description: str = ""
     network: NetworkDoc = NetworkDoc()
-    routes: list[str] = Field([], description="SUMO route files inside the scenario folder")
+    routes: list[str] = Field(default_factory=list, description="SUMO route files inside the scenario folder")
     ego: str = "ego"
     seed: int = Field(42, ge=0, le=limits.MAX_SEED, description=f"a whole number from 0 to {limits.MAX_SEED}")
     duration_s: Seconds = 60.0
@@ -215,7 +215,7 @@ def load(folder: Path) -> Scenario:
     except loading.LoadError as exc:
         raise ManifestError(exc.problems, str(path)) from None
     assert isinstance(m, ScenarioDoc)
-    problems: list[str] = []
+    problems: list[str] = Field(default_factory=list)
     _options(m.network.options, doc, ("network", "options"), problems)
     for vname, vopts in m.network.variants.items():
         _options(vopts, doc, ("network", "variants", vname), problems)
