@@ -56,7 +56,12 @@ class LoadError(ProblemsError, ValueError):
 
 
 class Strict(BaseModel):
-    """The base of every input model: unknown keys, wrong types and NaN/infinity are errors."""
+    """The base of every input model: unknown keys, wrong types and NaN/infinity are errors.
+
+    ``noun``: what the model's keys are called in messages ("unknown threshold 'x'").
+    """
+
+    noun: ClassVar[str] = "field"
 
     model_config = ConfigDict(extra="forbid", strict=True, allow_inf_nan=False, frozen=True,
                               populate_by_name=False)
@@ -512,8 +517,11 @@ def problems_of(exc: ValidationError, doc: Document, model: type[BaseModel],
         if kind == "extra_forbidden":
             name = path[-1] if path else "?"
             allowed = [f.alias or n for n, f in owner.model_fields.items()] if owner else []
-            ctx, _ = label(path[:-1])
-            line = (f"{doc.where(path, key=True)}: {ctx}unknown field {show(name)}"
+            ctx, parent = label(path[:-1])
+            if not ctx and len(path) > 1:
+                ctx = f"{parent}: "
+            noun = getattr(owner, "noun", "field")
+            line = (f"{doc.where(path, key=True)}: {ctx}unknown {noun} {show(name)}"
                     f"{catalog.suggest(str(name), allowed)}; allowed: {', '.join(allowed)}")
             key = (path, line)
         elif kind == "missing":

@@ -215,7 +215,7 @@ def load(folder: Path) -> Scenario:
     except loading.LoadError as exc:
         raise ManifestError(exc.problems, str(path)) from None
     assert isinstance(m, ScenarioDoc)
-    problems: list[str] = Field(default_factory=list)
+    problems: list[str] = []
     _options(m.network.options, doc, ("network", "options"), problems)
     for vname, vopts in m.network.variants.items():
         _options(vopts, doc, ("network", "variants", vname), problems)
@@ -244,10 +244,9 @@ def load(folder: Path) -> Scenario:
                 continue
             subs.append(Submission(float(ins.at), program, f"{cname}: {ins.autoir}"))
         duration = c.duration_s if c.duration_s is not None else m.duration_s
-        problems += [f"{doc.where((*at_case, 'instructions', i, 'at'))}: {where}: {p}"
-                     for i, p in enumerate(limits.late_instructions(
-                         [(ins.at, f"instruction {i + 1}") for i, ins in enumerate(c.instructions)], duration))
-                     if p]
+        for i, ins in enumerate(c.instructions):  # reported, never silently dropped by the loop
+            for p in limits.late_instructions([(ins.at, f"instruction {i + 1}")], duration):
+                problems.append(f"{doc.where((*at_case, 'instructions', i, 'at'))}: {where}: {p}")
         expects = []
         for i, e in enumerate(c.expect):
             expectation = Expectation(e.metric, dict(e.args), e.equals, e.min, e.max, e.approx, e.tol, e.why)

@@ -62,7 +62,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from flexsim.core import catalog
+from flexsim.core import catalog, conditions
 from flexsim.core.errors import UserError
 
 if TYPE_CHECKING:
@@ -137,7 +137,7 @@ SUMO_LINK_COLORS = {
     "O": STATE_COLORS["off"],
 }
 WARN_KINDS = frozenset({"refused", "blocked", "expired", "failed"})
-DISTANCE_FIELDS = ("traffic_light_m", "obstacle_m", "pedestrian_m", "lead_gap_m", "oncoming_gap_m")
+DISTANCE_FIELDS = conditions.DISTANCE_OBSERVATIONS  # the distances rules and sweeps bound
 
 
 class RecordingError(UserError):

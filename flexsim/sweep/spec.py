@@ -18,38 +18,25 @@ import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any, ClassVar
 
-import yaml
+from pydantic import Field
 
-from flexsim.core import autoir, catalog
-from flexsim.core.errors import UserError
+from flexsim.core import autoir, catalog, limits
+from flexsim.core import conditions as vocabulary
+from flexsim.core import load as loading
+from flexsim.core.errors import ProblemsError, UserError
+from flexsim.core.load import Strict
 from flexsim.harness.metrics import Expectation
 
 MAX_POINTS = 20_000
 BUILTIN_KNOBS = ("at_s", "value", "seed")
 KNOB_FIELDS = ("route", "param", "unit", "min", "max", "description")
 ROUTE_FIELDS = ("element", "id", "attr", "file")
-SWEEP_FIELDS = ("name", "description", "scenario", "case", "program", "at_s", "duration_s", "seed",
-                "axes", "safe", "goal", "rule", "baseline")
-AXIS_FIELDS = ("values", "start", "stop", "step", "condition", "bound")
-SAFE_FIELDS = ("max_collisions", "min_ttc_vehicle_s", "min_ttc_person_s", "max_decel_mps2",
-               "decel_window_s", "max_red_light_runs", "min_gap_pedestrian_m", "min_oncoming_gap_m",
-               "require_goal")
-GOAL_FIELDS = ("metric", "args", "equals", "min", "max")
-RULE_OUT_FIELDS = ("id", "file")
 BOUNDS = ("auto", "min", "max", "both")
-# Rule conditions a sweep axis can bound, with the rule-file fields for its lower and upper bound
-# and the observation (taken from the ego's status when the program is submitted) that it bounds.
-CONDITIONS: Mapping[str, tuple[str | None, str | None, str]] = {
-    "speed_mps": ("min", "max", "speed_mps"),
-    "stopped_for_s": ("min", "max", "stopped_for_s"),
-    "obstacle": ("min_distance_m", "max_distance_m", "obstacle_m"),
-    "pedestrian": ("min_distance_m", "max_distance_m", "pedestrian_m"),
-    "traffic_light": ("min_distance_m", "max_distance_m", "traffic_light_m"),
-    "lead_vehicle": ("min_gap_m", "max_gap_m", "lead_gap_m"),
-    "oncoming_gap_m": ("min", None, "oncoming_gap_m"),
-}
+# Rule conditions a sweep axis can bound: (lower-bound field, upper-bound field, observation),
+# from the one condition vocabulary.
+CONDITIONS: Mapping[str, tuple[str | None, str | None, str]] = vocabulary.BOUNDED
 # SUMO's surrogate safety measures give TTC 3 s; 3 m/s^2 is SSM's DRAC threshold and a usual
 # comfort limit, measured over half a second so that a single 0.1 s step of reaction is not a stop.
 SAFE_DEFAULTS: dict[str, Any] = {
@@ -219,211 +206,266 @@ def knobs_of(scenario) -> dict[str, Knob]:
 # --- sweep files ---------------------------------------------------------------------------------
 
 
-def _axis_values(where: str, spec: Mapping[str, Any]) -> tuple[float, ...]:
-    has_values = "values" in spec
-    has_range = any(k in spec for k in ("start", "stop", "step"))
+Number = Annotated[float, Field(description="a finite number")]
+
+
+class AxisDoc(Strict):
+    """One axis: ``values: [..]`` or ``start``/``stop``/``step``; optionally the rule condition it bounds."""
+
+    values: list[Number] | None = None
+    start: Number | None = None
+    stop: Number | None = None
+    step: Number | None = None
+    condition: str | list[str] | None = Field(None, description="a condition a sweep can bound: "
+                                              + ", ".join(vocabulary.BOUNDED))
+    bound: str = Field("auto", description="one of " + ", ".join(BOUNDS))
+
+
+class SafeDoc(Strict):
+    """The thresholds that make a point safe (defaults: ``SAFE_DEFAULTS``)."""
+
+    noun: ClassVar[str] = "threshold"
+
+    max_collisions: Number | None = 0
+    min_ttc_vehicle_s: Number | None = 3.0
+    min_ttc_person_s: Number | None = 3.0
+    max_decel_mps2: Number | None = 3.0
+    decel_window_s: Number | None = 0.5
+    max_red_light_runs: Number | None = None
+    min_gap_pedestrian_m: Number | None = None
+    min_oncoming_gap_m: Number | None = None
+    require_goal: bool = Field(False, description="true or false")
+
+
+class GoalDoc(Strict):
+    metric: str = Field(description="a metric name (flexsim.harness.metrics)")
+    args: dict[str, str | bool | float] = Field(default_factory=dict)
+    equals: bool | float | str | None = None
+    min: Number | None = None
+    max: Number | None = None
+
+
+class RuleOutDoc(Strict):
+    id: str = Field(description="the id of the rule the sweep regenerates")
+    file: str | None = None
+
+
+class SweepDoc(Strict):
+    """``sweeps/<name>.yaml``."""
+
+    name: str | None = None
+    description: str = ""
+    scenario: str = Field(description="a scenario name")
+    case: str | None = None
+    program: str | autoir.ActionDoc | list[autoir.ActionDoc] = Field(
+        description="an AutoIR file (beside the sweep file) or the program itself")
+    at_s: Annotated[float, Field(ge=0, le=limits.MAX_RUN_S,
+                                 description="a simulation time in seconds")] | None = None
+    duration_s: Annotated[float, Field(gt=0, le=limits.MAX_RUN_S,
+                                       description="a number of seconds, at most a day")] | None = None
+    seed: Annotated[int, Field(ge=0, le=limits.MAX_SEED,
+                               description=f"a whole number from 0 to {limits.MAX_SEED}")] | None = None
+    axes: dict[str, AxisDoc] = Field(min_length=1, description="knob name -> its values")
+    safe: SafeDoc | None = None
+    goal: GoalDoc | None = None
+    rule: RuleOutDoc | None = None
+    baseline: bool = Field(False, description="true or false")
+
+
+class SweepError(ProblemsError, UserError):
+    what = "sweep file"
+
+
+def _values(spec: AxisDoc) -> tuple[tuple[float, ...], str, str]:
+    """(values, field, problem): the axis' grid, or the field at fault and why."""
+    has_values = spec.values is not None
+    has_range = any(v is not None for v in (spec.start, spec.stop, spec.step))
     if has_values == has_range:
-        raise UserError(f"{where}: give either 'values: [..]' or 'start', 'stop' and 'step'")
-    if has_values:
-        vals = spec["values"]
-        if not isinstance(vals, list) or not vals:
-            raise UserError(f"{where}: field 'values': {vals!r} must be a non-empty list of numbers")
-        out = tuple(_number(where, "values", v) for v in vals)
+        return (), "", "give either 'values: [..]' or 'start', 'stop' and 'step'"
+    if spec.values is not None:
+        out = tuple(float(v) for v in spec.values)
+        if not out:
+            return (), "values", "field 'values': [] must be a non-empty list of numbers"
         if len(set(out)) != len(out) or list(out) != sorted(out):
-            raise UserError(f"{where}: field 'values': {list(vals)!r} must be strictly increasing")
-        return out
+            return (), "values", f"field 'values': [{', '.join(f'{v:g}' for v in out)}] must be strictly increasing"
+        return out, "", ""
     for k in ("start", "stop", "step"):
-        if k not in spec:
-            raise UserError(f"{where}: missing field {k!r} (a range needs start, stop and step)")
-    start, stop, step = (_number(where, k, spec[k]) for k in ("start", "stop", "step"))
+        if getattr(spec, k) is None:
+            return (), "", f"missing field {k!r} (a range needs start, stop and step)"
+    start, stop, step = float(spec.start), float(spec.stop), float(spec.step)  # type: ignore[arg-type]
     if step <= 0:
-        raise UserError(f"{where}: field 'step': {spec['step']!r} is not allowed; it must be more than 0")
+        return (), "step", f"field 'step': {spec.step:g} is not allowed; it must be more than 0"
     if stop < start:
-        raise UserError(f"{where}: field 'stop': {spec['stop']!r} is below start {spec['start']!r}")
+        return (), "stop", f"field 'stop': {spec.stop:g} is below start {spec.start:g}"
     n = math.floor((stop - start) / step + 1e-9) + 1
     if n > MAX_POINTS:
-        raise UserError(f"{where}: {n} values on one axis; at most {MAX_POINTS}")
-    return tuple(round(start + i * step, 9) for i in range(n))
-
-
-def _read(path: Path) -> dict[str, Any]:
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise UserError(f"{path}: sweep file not found") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise UserError(f"{path}: cannot read the sweep file: {exc}") from None
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        at = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        raise UserError(f"{path}: not valid YAML{at}: {getattr(exc, 'problem', exc)}") from None
-    if not isinstance(data, dict):
-        raise UserError(f"{path}: a sweep file is a mapping (scenario, program, axes, ...), got {type(data).__name__}")
-    return data
+        return (), "", f"{n} values on one axis; at most {MAX_POINTS}"
+    return tuple(round(start + i * step, 9) for i in range(n)), "", ""
 
 
 def load(path: str | Path, scenarios_root: Path | None = None) -> Sweep:
-    """Read and check a sweep file against its scenario's knobs and the catalog."""
+    """Read and check a sweep file against its scenario's knobs and the catalog; every problem
+    is listed, each with its file, line and column."""
+    from flexsim.harness import metrics
     from flexsim.harness import scenario as sc
+
     path = Path(path)
-    data = _read(path)
-    w = str(path)
-    for k in data:
-        if k not in SWEEP_FIELDS:
-            raise UserError(f"{w}: unknown field {k!r}{catalog.suggest(str(k), SWEEP_FIELDS)}; allowed: {', '.join(SWEEP_FIELDS)}")
-    for k in ("scenario", "program", "axes"):
-        if k not in data:
-            raise UserError(f"{w}: missing field {k!r}")
     try:
-        scenario = sc.get(str(data["scenario"]), scenarios_root)
+        doc = loading.read(path, "sweep file")
+        m = loading.check(doc, SweepDoc)
+    except loading.LoadError as exc:
+        raise SweepError(exc.problems, str(path)) from None
+    assert isinstance(m, SweepDoc)
+    problems: list[str] = []
+
+    def bad(at: loading.Path_, msg: str, *, key: bool = False) -> None:
+        problems.append(f"{doc.where(at, key=key)}: {msg}")
+
+    try:
+        scenario = sc.get(m.scenario, scenarios_root)
     except UserError as exc:
-        raise UserError(f"{w}: field 'scenario': {exc}") from None
-    case = data.get("case")
+        bad(("scenario",), f"field 'scenario': {exc}")
+        raise SweepError(problems, str(path)) from None
+    case = m.case
     if case is not None:
         try:
-            scenario.case(str(case))
+            scenario.case(case)
         except UserError as exc:
-            raise UserError(f"{w}: field 'case': {exc}") from None
-    knobs = knobs_of(scenario)
+            bad(("case",), f"field 'case': {exc}")
+    try:
+        knobs = knobs_of(scenario)
+    except UserError as exc:
+        bad(("scenario",), f"field 'scenario': {exc}")
+        raise SweepError(problems, str(path)) from None
 
-    prog = data["program"]
-    if isinstance(prog, str):
-        ppath = (path.parent / prog) if not Path(prog).is_absolute() else Path(prog)
+    program: autoir.Program = ()
+    if isinstance(m.program, str):
+        ppath = Path(m.program) if Path(m.program).is_absolute() else path.parent / m.program
         try:
             program = autoir.load(ppath)
         except UserError as exc:
-            raise UserError(f"{w}: field 'program': {exc}") from None
+            bad(("program",), f"field 'program': {exc}")
     else:
         try:
-            program = autoir.from_data(prog, f"{w}: field 'program'")
-        except UserError as exc:
-            raise UserError(str(exc)) from None
+            program = autoir.from_document(doc, ("program",))
+        except autoir.AutoIRError as exc:
+            problems += [f"{p.split(': ', 1)[0]}: field 'program': {p.split(': ', 1)[1]}" for p in exc.problems]
     program_data = tuple(a.to_dict() for a in program)
 
-    axes_data = data["axes"]
-    if not isinstance(axes_data, Mapping) or not axes_data:
-        raise UserError(f"{w}: field 'axes': must be a mapping of knob name -> values, got {axes_data!r}; "
-                        f"knobs of {scenario.name}: {', '.join(knobs)}")
     axes = []
-    for name, spec in axes_data.items():
-        aw = f"{w}: axis {name!r}"
+    for name, spec in m.axes.items():
+        at = ("axes", name)
+        aw = f"axis {name!r}"
         if name not in knobs:
-            raise UserError(f"{aw}: {name!r} is not a knob of scenario {scenario.name}{catalog.suggest(str(name), knobs)}; "
-                            f"its knobs are {', '.join(knobs)}")
-        if not isinstance(spec, Mapping):
-            raise UserError(f"{aw}: must be a mapping with 'values' or 'start'/'stop'/'step', got {spec!r}")
-        for k in spec:
-            if k not in AXIS_FIELDS:
-                raise UserError(f"{aw}: unknown field {k!r}{catalog.suggest(str(k), AXIS_FIELDS)}; allowed: {', '.join(AXIS_FIELDS)}")
-        values = _axis_values(aw, spec)
+            bad(at, f"{aw}: {name!r} is not a knob of scenario {scenario.name}"
+                    f"{catalog.suggest(str(name), knobs)}; its knobs are {', '.join(knobs)}", key=True)
+            continue
+        values, vfield, why = _values(spec)
+        if why:
+            bad((*at, vfield) if vfield else at, f"{aw}: {why}")
+            continue
         knob = knobs[name]
         if name == "value":
             if len(program) != 1 or program[0].param.kind != "float":
-                raise UserError(f"{aw}: the 'value' knob needs a program of one numeric action, got "
-                                f"{'; '.join(a.describe() for a in program)}")
+                bad(at, f"{aw}: the 'value' knob needs a program of one numeric action, got "
+                        f"{'; '.join(a.describe() for a in program) or 'none'}", key=True)
+                continue
             p = program[0].param
-            bad = [v for v in values if not p.in_range(v)]
-            if bad:
-                raise UserError(f"{aw}: field 'values': {bad[0]:g} is out of range for {p.name}; must be {p.allowed()}")
+            out = [v for v in values if not p.in_range(v)]
+            if out:
+                bad((*at, "values"), f"{aw}: field 'values': {out[0]:g} is out of range for {p.name}; "
+                                      f"must be {p.allowed()}")
+                continue
             knob = Knob("value", "value", p.unit, p.low, p.high, f"the program's {p.name}")
         for v in values:
             if (knob.low is not None and v < knob.low - 1e-9) or (knob.high is not None and v > knob.high + 1e-9):
                 lo = "-inf" if knob.low is None else f"{knob.low:g}"
                 hi = "inf" if knob.high is None else f"{knob.high:g}"
-                raise UserError(f"{aw}: value {v:g} is out of the knob's range; allowed: {lo} .. {hi} {knob.unit}")
-            if knob.kind == "seed" and v != int(v):
-                raise UserError(f"{aw}: seed {v!r} is not allowed; seeds are whole numbers")
-        raw = spec.get("condition")
+                bad(at, f"{aw}: value {v:g} is out of the knob's range; allowed: {lo} .. {hi} {knob.unit}")
+                break
+            if knob.kind == "seed" and (v != int(v) or not 0 <= v <= limits.MAX_SEED):
+                bad(at, f"{aw}: seed {v!r} is not allowed; seeds are whole numbers from 0 to {limits.MAX_SEED}")
+                break
+            if knob.kind == "at_s" and v > limits.MAX_RUN_S:
+                bad(at, f"{aw}: at_s {v:g} is after a day of simulated time")
+                break
+        raw = spec.condition
         conds_ = tuple(raw) if isinstance(raw, list) else (() if raw is None else (raw,))
-        for cond in conds_:
-            if cond not in CONDITIONS:
-                raise UserError(f"{aw}: field 'condition': {cond!r} is not a condition a sweep can bound"
-                                f"{catalog.suggest(str(cond), CONDITIONS)}; allowed: {', '.join(CONDITIONS)}")
-        cond = conds_[0] if conds_ else None
-        bound = spec.get("bound", "auto")
-        if bound not in BOUNDS:
-            raise UserError(f"{aw}: field 'bound': {bound!r} is not allowed; use one of {', '.join(BOUNDS)}")
-        if cond is None and "bound" in spec:
-            raise UserError(f"{aw}: field 'bound' needs a 'condition'")
+        unknown = [c for c in conds_ if c not in CONDITIONS]
+        for cond in unknown:
+            bad((*at, "condition"), f"{aw}: field 'condition': {cond!r} is not a condition a sweep can bound"
+                                     f"{catalog.suggest(str(cond), CONDITIONS)}; allowed: {', '.join(CONDITIONS)}")
+        if spec.bound not in BOUNDS:
+            bad((*at, "bound"), f"{aw}: field 'bound': {spec.bound!r} is not allowed; use one of {', '.join(BOUNDS)}")
+        elif not conds_ and "bound" in spec.model_fields_set:
+            bad((*at, "bound"), f"{aw}: field 'bound' needs a 'condition'")
         for c in conds_:
+            if c in unknown:
+                continue
             lo_f, hi_f, _ = CONDITIONS[c]
-            if (bound == "min" and lo_f is None) or (bound == "max" and hi_f is None):
-                raise UserError(f"{aw}: field 'bound': {c} has no {bound} bound in the rule format")
-        axes.append(Axis(str(name), knob, values, conds_, bound))
+            if (spec.bound == "min" and lo_f is None) or (spec.bound == "max" and hi_f is None):
+                bad((*at, "bound"), f"{aw}: field 'bound': {c} has no {spec.bound} bound in the rule format")
+        axes.append(Axis(str(name), knob, values, conds_, spec.bound))
     npoints = math.prod(len(a.values) for a in axes)
     if npoints > MAX_POINTS:
-        raise UserError(f"{w}: field 'axes': {npoints} points; at most {MAX_POINTS}")
-    names = [a.name for a in axes]
-    conds = [c for a in axes for c in a.conditions]
+        bad(("axes",), f"field 'axes': {npoints} points; at most {MAX_POINTS}")
+    names = list(m.axes)  # as written: an axis with a problem still says what it varies
+    conds = [c for a in m.axes.values() for c in
+             ([a.condition] if isinstance(a.condition, str) else (a.condition or []))]
     if len(set(conds)) != len(conds):
-        raise UserError(f"{w}: field 'axes': two axes bound the same condition ({', '.join(conds)})")
+        bad(("axes",), f"field 'axes': two axes bound the same condition ({', '.join(conds)})")
 
-    at_s = data.get("at_s")
-    if at_s is not None:
-        at_s = _number(w, "at_s", at_s)
-    elif "at_s" not in names:
-        base = scenario.case(case)
-        if base.submissions:
-            at_s = base.submissions[0].at_s
+    try:
+        base_case = scenario.case(case)
+    except UserError:
+        base_case = None
+    at_s = m.at_s
+    if at_s is None and "at_s" not in names and base_case is not None:
+        if base_case.submissions:
+            at_s = base_case.submissions[0].at_s
         else:
-            raise UserError(f"{w}: field 'at_s' is missing: say when the program is submitted "
-                            f"(seconds), or sweep it as an axis 'at_s'")
-    duration = _number(w, "duration_s", data["duration_s"]) if "duration_s" in data else None
-    if duration is not None and duration <= 0:
-        raise UserError(f"{w}: field 'duration_s': {duration:g} must be more than 0")
-    seed = data.get("seed")
-    if seed is not None and (isinstance(seed, bool) or not isinstance(seed, int)):
-        raise UserError(f"{w}: field 'seed': {seed!r} must be a whole number")
+            bad((), "field 'at_s' is missing: say when the program is submitted (seconds), or sweep it "
+                    "as an axis 'at_s'")
+    duration = m.duration_s
+    run_s = duration or (base_case.duration_s if base_case else None) or scenario.duration_s
+    latest = max([at_s or 0.0] + [max(a.values) for a in axes if a.name == "at_s"])
+    if latest >= run_s:  # an instruction after the end would silently never be submitted
+        bad(("at_s",) if m.at_s is not None else ("axes", "at_s"),
+            f"the program is submitted at {latest:g} s, after the run ends at {run_s:g} s; give an "
+            f"earlier time or a longer duration_s")
 
     safe = dict(SAFE_DEFAULTS)
-    sdata = data.get("safe") or {}
-    if not isinstance(sdata, Mapping):
-        raise UserError(f"{w}: field 'safe': must be a mapping of thresholds, got {sdata!r}")
-    for k, v in sdata.items():
-        if k not in SAFE_FIELDS:
-            raise UserError(f"{w}: field 'safe': unknown threshold {k!r}{catalog.suggest(str(k), SAFE_FIELDS)}; "
-                            f"allowed: {', '.join(SAFE_FIELDS)}")
-        if k == "require_goal":
-            if not isinstance(v, bool):
-                raise UserError(f"{w}: field 'safe.require_goal': {v!r} must be true or false")
-        elif v is not None:
-            v = _number(f"{w}: field 'safe'", k, v)
-        safe[k] = v
+    if m.safe is not None:
+        for k in m.safe.model_fields_set:
+            v = getattr(m.safe, k)
+            safe[k] = v if k == "require_goal" or v is None else float(v)
     if safe["decel_window_s"] is None or safe["decel_window_s"] < 0.1:
-        raise UserError(f"{w}: field 'safe.decel_window_s': must be at least one step (0.1 s)")
+        bad(("safe", "decel_window_s"), "field 'safe.decel_window_s': must be at least one step (0.1 s)")
 
     goal = None
-    if data.get("goal") is not None:
-        g = data["goal"]
-        from flexsim.harness import metrics
-        if not isinstance(g, Mapping) or "metric" not in g:
-            raise UserError(f"{w}: field 'goal': must be a mapping with 'metric' and equals/min/max, got {g!r}")
-        for k in g:
-            if k not in GOAL_FIELDS:
-                raise UserError(f"{w}: field 'goal': unknown field {k!r}; allowed: {', '.join(GOAL_FIELDS)}")
-        goal = Goal(str(g["metric"]), dict(g.get("args") or {}), g.get("equals"), g.get("min"), g.get("max"))
-        metrics.validate(goal, f"{w}: field 'goal'")  # the metric exists and takes these args
-        if not any(k in g for k in ("equals", "min", "max")):
-            raise UserError(f"{w}: field 'goal': give 'equals', 'min' or 'max' for {g['metric']}")
+    if m.goal is not None:
+        g = m.goal
+        goal = Goal(g.metric, dict(g.args), g.equals, g.min, g.max)
+        try:
+            metrics.validate(goal, "field 'goal'")  # the metric exists and takes these args
+        except UserError as exc:
+            bad(("goal", "metric"), str(exc))
+        if not ({"equals", "min", "max"} & g.model_fields_set):
+            bad(("goal",), f"field 'goal': give 'equals', 'min' or 'max' for {g.metric}")
 
-    baseline = data.get("baseline", False)
-    if not isinstance(baseline, bool):
-        raise UserError(f"{w}: field 'baseline': {baseline!r} must be true or false")
     rule_id = rule_file = None
-    if data.get("rule") is not None:
-        r = data["rule"]
-        if not isinstance(r, Mapping) or "id" not in r:
-            raise UserError(f"{w}: field 'rule': must be a mapping with 'id' (the rule it regenerates), got {r!r}")
-        for k in r:
-            if k not in RULE_OUT_FIELDS:
-                raise UserError(f"{w}: field 'rule': unknown field {k!r}; allowed: {', '.join(RULE_OUT_FIELDS)}")
-        rule_id, rule_file = str(r["id"]), (str(r["file"]) if r.get("file") else None)
+    if m.rule is not None:
+        rule_id, rule_file = m.rule.id, (m.rule.file or None)
         if not conds:
-            raise UserError(f"{w}: field 'rule': no axis has a 'condition', so there is nothing to derive; "
-                            f"give an axis 'condition: <{'|'.join(CONDITIONS)}>'")
+            bad(("rule",), f"field 'rule': no axis has a 'condition', so there is nothing to derive; "
+                           f"give an axis 'condition: <{'|'.join(CONDITIONS)}>'")
+    if problems:
+        raise SweepError(problems, str(path))
+    seed = m.seed
+    baseline = m.baseline
 
     return Sweep(
-        name=str(data.get("name", path.stem)), path=path, description=str(data.get("description", "")),
+        name=m.name or path.stem, path=path, description=m.description,
         scenario=scenario.name, case=None if case is None else str(case), program=program_data, at_s=at_s,
         duration_s=duration, seed=seed, axes=tuple(axes), safe=safe, goal=goal,
         rule_id=rule_id, rule_file=rule_file, knobs=knobs, baseline=baseline,
