@@ -22,9 +22,8 @@ from functools import cache
 from importlib import resources
 from typing import Any, Literal
 
-import yaml
-
 from flexsim.core import catalog
+from flexsim.core import load as loading
 from flexsim.core.autoir import Action, Program
 from flexsim.core.catalog import Value
 from flexsim.core.errors import UserError
@@ -146,7 +145,10 @@ def mapping() -> dict[str, Any]:
     """The mapping file, checked: unknown keys, a catalog parameter without an entry, an entry
     without a node or kind for some version are errors (of the package, so RuntimeError)."""
     text = resources.files("flexsim.autoware").joinpath("map.yaml").read_text(encoding="utf-8")
-    data = yaml.safe_load(text)
+    try:  # the one reader: duplicate keys and non-finite numbers refused, positioned
+        data = loading.parse(text, "autoware_map.yaml").data
+    except loading.LoadError as exc:
+        raise RuntimeError(str(exc)) from None
     _check_keys(data, _TOP_KEYS, "autoware_map.yaml")
     if tuple(data["versions"]) != VERSIONS:
         raise RuntimeError(

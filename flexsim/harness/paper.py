@@ -15,17 +15,20 @@ import json
 import statistics
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any
 
-import yaml
+from pydantic import Field
 from rich.console import Console
 from rich.table import Table
 
-from flexsim.core import autoir, catalog
-from flexsim.core.errors import UserError
+from flexsim.core import autoir, catalog, limits
+from flexsim.core import load as loading
+from flexsim.core.errors import ProblemsError, UserError
+from flexsim.core.load import Strict
 from flexsim.harness import metrics, scenario
 from flexsim.harness.loop import RunResult, run
 from flexsim.harness.metrics import Expectation
+from flexsim.harness.scenario import ExpectDoc
 from flexsim.translate.speech import Speech, said
 
 EXPERIMENTS = Path(__file__).resolve().parents[2] / "experiments" / "paper.yaml"
@@ -61,56 +64,112 @@ class Row:
     result: RunResult
 
 
+class SimulationPaperDoc(Strict):
+    """What the paper's Table 2 reports for a row."""
+
+    autoir: autoir.ActionDoc | list[autoir.ActionDoc]
+    rule: str
+    flexsim: bool = Field(description="true or false")
+    native: bool = Field(description="true or false")
+
+
+class RealVehiclePaperDoc(Strict):
+    """What the paper's Table 3 reports for a row."""
+
+    autoir: autoir.ActionDoc | list[autoir.ActionDoc]
+    rule: str
+    executed: bool = Field(description="true or false")
+
+
+class _ExperimentDoc(Strict):
+    experiment: str
+    scenario: str = Field(description="a scenario name")
+    case: str = Field(description="a case of that scenario")
+    at: Annotated[float, Field(ge=0, le=limits.MAX_RUN_S, description="a simulation time in seconds")]
+    goal: list[ExpectDoc] = Field(min_length=1, description="the behavioural goals (expectations)")
+    sentences: list[Annotated[str, Field(min_length=1)]] = Field(min_length=1)
+    duration_s: Annotated[float, Field(gt=0, le=limits.MAX_RUN_S,
+                                       description="a number of seconds, at most a day")] | None = None
+    params: dict[str, bool | str | float] = Field(default_factory=dict)
+
+
+class SimulationDoc(_ExperimentDoc):
+    paper: SimulationPaperDoc
+
+
+class RealVehicleDoc(_ExperimentDoc):
+    paper: RealVehiclePaperDoc
+
+
+class ExperimentsDoc(Strict):
+    """``experiments/paper.yaml``: the paper's two tables of experiments."""
+
+    simulation: list[SimulationDoc] = Field(default_factory=list)
+    real_vehicle: list[RealVehicleDoc] = Field(default_factory=list)
+
+
+class ExperimentsError(ProblemsError, UserError):
+    what = "experiments file"
+
+
+def _label(path: tuple) -> tuple[str, str]:
+    if len(path) >= 2 and path[0] in TABLES and isinstance(path[1], int):
+        return f"{path[0]} experiment {path[1] + 1}: ", loading.dotted(path[2:])
+    return "", loading.dotted(path)
+
+
 def load(path: Path = EXPERIMENTS) -> list[Experiment]:
+    """Read and check the experiments; every problem listed with its line and column."""
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError) as exc:
-        raise UserError(f"{path}: cannot read the experiments: {exc}") from None
-    if not isinstance(data, dict) or set(data) - set(TABLES) or not any(data.get(t) for t in TABLES):
-        raise UserError(f"{path}: an experiments file is a mapping with the tables {', '.join(TABLES)}")
-    out = []
+        doc = loading.read(path, "experiments file")
+        m = loading.check(doc, ExperimentsDoc, _label)
+    except loading.LoadError as exc:
+        raise ExperimentsError(exc.problems, str(path)) from None
+    assert isinstance(m, ExperimentsDoc)
+    if not m.simulation and not m.real_vehicle:
+        raise ExperimentsError([(f"{doc.where()}: an experiments file has at least one experiment in "
+                                f"{' or '.join(TABLES)}")], str(path))
+    out, problems = [], []
     for table in TABLES:
-        for i, e in enumerate(data.get(table) or []):
-            out.append(_experiment(table, e, f"{path}: {table} experiment {i + 1}"))
+        for i, e in enumerate(getattr(m, table)):
+            at = (table, i)
+            where = f"{table} experiment {i + 1}"
+            try:
+                out.append(_experiment(table, e, doc, at, where))
+            except UserError as exc:
+                problems += getattr(exc, "problems", None) or [f"{doc.where(at)}: {exc}"]
+    if problems:
+        raise ExperimentsError(problems, str(path))
     return out
 
 
 TABLES = ("simulation", "real_vehicle")
-KEYS = {"experiment", "scenario", "case", "at", "goal", "paper", "sentences", "duration_s", "params"}
-PAPER_KEYS = {"simulation": {"autoir", "rule", "flexsim", "native"}, "real_vehicle": {"autoir", "rule", "executed"}}
 
 
-def _experiment(table: str, e: Any, where: str) -> Experiment:
-    if not isinstance(e, dict):
-        raise UserError(f"{where}: must be a mapping")
-    unknown, missing = set(e) - KEYS, (KEYS - {"duration_s", "params"}) - set(e)
-    if unknown or missing:
-        raise UserError(f"{where}: unknown keys {sorted(unknown)}, missing keys {sorted(missing)}; keys: {', '.join(sorted(KEYS))}")
-    at = e["at"]
-    if isinstance(at, bool) or not isinstance(at, int | float) or at < 0:
-        raise UserError(f"{where}: at {at!r} must be a simulation time, 0 or more seconds")
-    paper = e["paper"]
-    if not isinstance(paper, dict) or set(paper) != PAPER_KEYS[table]:
-        raise UserError(f"{where}: paper must give {', '.join(sorted(PAPER_KEYS[table]))}")
-    autoir.from_data(paper["autoir"], f"{where}: paper.autoir")
-    sentences = e["sentences"]
-    if not isinstance(sentences, list) or not sentences or not all(isinstance(s, str) and s.strip() for s in sentences):
-        raise UserError(f"{where}: sentences must be a non-empty list of sentences")
+def _experiment(table: str, e: _ExperimentDoc, doc: loading.Document, at: tuple, where: str) -> Experiment:
+    autoir.from_document(doc, (*at, "paper", "autoir"))
     goal = []
-    for j, g in enumerate(e["goal"] or []):
-        if not isinstance(g, dict) or "metric" not in g:
-            raise UserError(f"{where}: goal {j + 1} needs a metric")
-        g = dict(g)
-        expectation = Expectation(g.pop("metric"), g.pop("args", {}) or {}, **g)
-        metrics.validate(expectation, f"{where}: goal {j + 1}")
+    for j, g in enumerate(e.goal):
+        expectation = Expectation(g.metric, dict(g.args), g.equals, g.min, g.max, g.approx, g.tol, g.why)
+        try:
+            metrics.validate(expectation, f"{where}: goal {j + 1}")
+        except UserError as exc:
+            raise UserError(f"{doc.where((*at, 'goal', j, 'metric'))}: {exc}") from None
         goal.append(expectation)
-    if not goal:
-        raise UserError(f"{where}: an experiment needs a goal")
-    sc = scenario.get(e["scenario"])
-    sc.case(e["case"])
-    params = {n: autoir.parse_start_value(n, v, f"{where}: params") for n, v in (e.get("params") or {}).items()}
-    return Experiment(table, str(e["experiment"]), sc.name, e["case"], float(at), tuple(goal), paper,
-                      tuple(sentences), e.get("duration_s"), params)
+    try:
+        sc = scenario.get(e.scenario)
+        sc.case(e.case)
+    except UserError as exc:
+        raise UserError(f"{doc.where((*at, 'scenario'))}: {where}: {exc}") from None
+    params = {n: autoir.parse_start_value(n, v, f"{doc.where((*at, 'params', n), key=True)}: {where}: params")
+              for n, v in e.params.items()}
+    run_s = e.duration_s or sc.case(e.case).duration_s or sc.duration_s
+    for p in limits.late_instructions([(e.at, "the sentence")], run_s):
+        raise UserError(f"{doc.where((*at, 'at'))}: {where}: {p}")
+    paper = e.paper.model_dump(mode="python")
+    paper["autoir"] = doc.get((*at, "paper", "autoir"))
+    return Experiment(table, e.experiment, sc.name, e.case, float(e.at), tuple(goal), paper,
+                      tuple(e.sentences), e.duration_s, params)
 
 
 def _matches_paper(program: autoir.Program, paper_autoir: dict[str, Any]) -> bool:
