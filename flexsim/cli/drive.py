@@ -20,6 +20,7 @@ from typing import TextIO
 from rich.console import Console
 
 from flexsim.cli.run import _out, check_outputs, make_validator, speech_from
+from flexsim.core import limits
 from flexsim.core.errors import UserError
 from flexsim.core.events import Event
 from flexsim.core.status import VehicleStatus
@@ -94,8 +95,8 @@ class Session:
 def drive(args: argparse.Namespace, stdin: TextIO | None = None) -> int:
     if args.speed < 0:
         raise UserError(f"--speed {args.speed:g}: 1 is real time, 10 ten times faster, 0 as fast as possible")
-    if args.duration is not None and args.duration <= 0:
-        raise UserError(f"--duration {args.duration:g}: must be more than 0 seconds")
+    if args.duration is not None and limits.duration_problem(args.duration, "--duration"):
+        raise UserError(limits.duration_problem(args.duration, "--duration"))
     sc = scenario.get(args.scenario)
     case = sc.case(args.case)
     check_outputs(args)

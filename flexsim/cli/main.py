@@ -10,9 +10,11 @@ inside the command so that ``flexsim --help`` stays instant.
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from collections.abc import Callable, Sequence
 
+from flexsim.core import limits
 from flexsim.core.errors import UserError
 
 EXIT_OK, EXIT_FAILED, EXIT_USAGE = 0, 1, 2
@@ -35,6 +37,37 @@ def _scenarios(args: argparse.Namespace) -> int:
     return commands.scenarios(args)
 
 
+def _seconds(text: str) -> float:
+    """A finite number of seconds (``nan`` compares false with everything: a run that never ends)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number of seconds") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"{text!r}: must be a finite number of seconds")
+    return value
+
+
+def _time(text: str) -> float:
+    """A simulation time: 0 to a day of seconds."""
+    value = _seconds(text)
+    if limits.time_problem(value):
+        raise argparse.ArgumentTypeError(limits.time_problem(value, "time"))
+    return value
+
+
+def _seed(text: str) -> int:
+    try:
+        value = int(text, 10) if len(text) <= 20 else None
+    except ValueError:
+        value = None
+    if value is None:
+        raise argparse.ArgumentTypeError(f"{text[:40]!r} is not a whole number from 0 to {limits.MAX_SEED}")
+    if limits.seed_problem(value):
+        raise argparse.ArgumentTypeError(limits.seed_problem(value, "seed"))
+    return value
+
+
 class _Instruction(argparse.Action):
     """--say / --autoir append an instruction; --at sets the time of the one before it."""
 
@@ -53,9 +86,9 @@ def _scenario_args(p: argparse.ArgumentParser) -> None:
     """What every command that runs one scenario shares (run, drive)."""
     p.add_argument("scenario", help="scenario name (see `flexsim scenarios`)")
     p.add_argument("--case", help="case of the scenario (default: its first case)")
-    p.add_argument("--duration", metavar="SECONDS", type=float, help="simulated time to run")
+    p.add_argument("--duration", metavar="SECONDS", type=_seconds, help="simulated time to run")
     p.add_argument("--rules", metavar="DIR", help="rule base directory (default: the shipped rules/)")
-    p.add_argument("--window", metavar="SECONDS", type=float,
+    p.add_argument("--window", metavar="SECONDS", type=_seconds,
                    help="validation window: how long a program may wait for its rule to hold (default 10)")
     p.add_argument("--summary", metavar="FILE.json", help="write the run summary as JSON")
     p.add_argument("--rrd", metavar="FILE.rrd", help="record the run for the Rerun viewer")
@@ -71,9 +104,9 @@ def _run_args(p: argparse.ArgumentParser) -> None:
                    "translated, validated and executed like any program; repeatable, each with its own --at")
     p.add_argument("--autoir", metavar="FILE", dest="autoir", action=_Instruction,
                    help="AutoIR program (YAML/JSON) to submit; repeatable, each with its own --at")
-    p.add_argument("--at", metavar="SECONDS", dest="at", type=float, action=_Instruction,
+    p.add_argument("--at", metavar="SECONDS", dest="at", type=_time, action=_Instruction,
                    help="simulation time of the --say or --autoir just before it (default 0)")
-    p.add_argument("--seed", type=int, help="SUMO random seed (default: the scenario's)")
+    p.add_argument("--seed", type=_seed, help="SUMO random seed, 0 to 2147483647 (default: the scenario's)")
     p.add_argument("--param", metavar="NAME=VALUE", action="append", default=[],
                    help="start the ADS with this parameter value (repeatable), e.g. stop_margin=2.5")
     p.add_argument("--no-validate", action="store_true",
@@ -90,7 +123,7 @@ def _run(args: argparse.Namespace) -> int:
 
 def _drive_args(p: argparse.ArgumentParser) -> None:
     _scenario_args(p)
-    p.add_argument("--speed", type=float, default=1.0,
+    p.add_argument("--speed", type=_seconds, default=1.0,
                    help="simulated seconds per wall-clock second: 1 real time (default), 10 faster, 0 as fast as possible")
 
 

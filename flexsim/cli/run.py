@@ -10,7 +10,7 @@ from rich.console import Console
 from rich.live import Live
 from rich.table import Table
 
-from flexsim.core import autoir, catalog
+from flexsim.core import autoir, catalog, limits
 from flexsim.core.errors import UserError
 from flexsim.core.submission import Submission
 from flexsim.harness import metrics, scenario, summary
@@ -80,8 +80,12 @@ def execute(sc: Scenario, case: Case, args: argparse.Namespace, subs: list[Submi
     """Run a case as the CLI does: its spoken lines translated, validation on, expectations checked."""
     duration = getattr(args, "duration", None)
     spoken = said_all(case.spoken, f"{case.name}: said")
-    if duration is not None and duration <= 0:
-        raise UserError(f"--duration {duration:g}: must be more than 0 seconds")
+    if duration is not None and limits.duration_problem(duration, "--duration"):
+        raise UserError(limits.duration_problem(duration, "--duration"))
+    run_s = duration or case.duration_s or sc.duration_s
+    late = limits.late_instructions([(s.at_s, s.source) for s in [*case.submissions, *spoken, *subs]], run_s)
+    if late:  # the loop would never reach them: say so rather than drop them
+        raise UserError("; ".join(late))
     result = run_case(
         sc, case, submissions=[*spoken, *subs], duration_s=duration, seed=getattr(args, "seed", None),
         params=parse_params(getattr(args, "param", []) or []),
