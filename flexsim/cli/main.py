@@ -198,6 +198,25 @@ def _check(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _schemas_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--check", action="store_true",
+                   help="exit 1 when a schema file is missing or stale instead of writing them")
+
+
+def _schemas(args: argparse.Namespace) -> int:
+    from flexsim.cli import schemas
+    if args.check:
+        old = schemas.stale()
+        for name in old:
+            print(f"{schemas.SCHEMA_DIR / name}: stale; run `flexsim schemas` to regenerate", file=sys.stderr)
+        if not old:
+            print(f"{len(schemas.models())} schemas in {schemas.SCHEMA_DIR} are current")
+        return EXIT_FAILED if old else EXIT_OK
+    for path in schemas.write():
+        print(f"wrote {path}")
+    return EXIT_OK
+
+
 def _autoware_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("program", metavar="PROGRAM", help="AutoIR program file (YAML/JSON)")
     p.add_argument("--format", choices=("text", "json", "sh"), default="text",
@@ -304,6 +323,8 @@ COMMANDS: dict[str, tuple[str, Callable[[argparse.ArgumentParser], None], Callab
     "drive": ("talk to the car: type instructions while a scenario runs", _drive_args, _drive),
     "catalog": ("print the Autoware-named parameter catalog", _catalog_args, _catalog),
     "check": ("validate AutoIR program files against the catalog", _check_args, _check),
+    "schemas": ("write the input formats as JSON Schema files (or --check they are current)",
+                _schemas_args, _schemas),
     "translate": ("translate a sentence (or --jsonl lines) into AutoIR", _translate_args, _translate),
     "eval": ("measure instruction translation on the AutoIR dataset (the paper's table)", _eval_args, _eval),
     "autoware": ("print what applying a program to a real Autoware takes, and how to restore it",

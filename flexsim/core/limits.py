@@ -35,5 +35,9 @@ def seed_problem(value: int, what: str = "seed") -> str:
 
 def late_instructions(times: list[tuple[float, str]], duration_s: float) -> list[str]:
     """Instructions timed at or after the end of the run: reported, never silently dropped."""
-    return [f"{label} at {t:g} s comes after the run ends at {duration_s:g} s; give an earlier time "
-            f"or a longer duration" for t, label in times if t >= duration_s]
+    return [
+        f"{label} at {t:g} s comes after the run ends at {duration_s:g} s; give an earlier time "
+        f"or a longer duration"
+        for t, label in times
+        if t >= duration_s
+    ]

@@ -63,8 +63,9 @@ class Strict(BaseModel):
 
     noun: ClassVar[str] = "field"
 
-    model_config = ConfigDict(extra="forbid", strict=True, allow_inf_nan=False, frozen=True,
-                              populate_by_name=False)
+    model_config = ConfigDict(
+        extra="forbid", strict=True, allow_inf_nan=False, frozen=True, populate_by_name=False
+    )
 
 
 # --- shortening what is echoed back ------------------------------------------------------------
@@ -91,8 +92,9 @@ def show(value: Any) -> str:
 def _int(loader: yaml.SafeLoader, node: yaml.ScalarNode) -> int:
     text = node.value.lstrip("+-")
     if not text.isdigit() or not text.isascii():
-        raise yaml.constructor.ConstructorError(None, None, f"{node.value!r} is not a whole number",
-                                                node.start_mark)
+        raise yaml.constructor.ConstructorError(
+            None, None, f"{node.value!r} is not a whole number", node.start_mark
+        )
     return int(node.value, 10)
 
 
@@ -107,8 +109,14 @@ for _tag, _rx, _first in [
     ("null", r"~|null|Null|NULL|", ["~", "n", "N", ""]),
     ("bool", r"true|True|TRUE|false|False|FALSE", list("tTfF")),
     ("int", r"[-+]?[0-9]+", list("-+0123456789")),
-    ("float", (r"[-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?|[-+]?\.(inf|Inf|INF)"
-              r"|\.(nan|NaN|NAN)"), list("-+.0123456789")),
+    (
+        "float",
+        (
+            r"[-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?|[-+]?\.(inf|Inf|INF)"
+            r"|\.(nan|NaN|NAN)"
+        ),
+        list("-+.0123456789"),
+    ),
 ]:
     _Core.add_implicit_resolver(f"tag:yaml.org,2002:{_tag}", re.compile(rf"^(?:{_rx})$"), _first)
 _Core.add_constructor("tag:yaml.org,2002:int", _int)
@@ -123,7 +131,9 @@ if getattr(yaml, "__with_libyaml__", False):  # libyaml: 8x faster, same rules
 else:  # pragma: no cover - PyYAML without libyaml
     _LOADER = _Core
 
-_PLAIN_TAGS = {f"tag:yaml.org,2002:{t}" for t in ("str", "int", "float", "bool", "null", "map", "seq")}
+_PLAIN_TAGS = {
+    f"tag:yaml.org,2002:{t}" for t in ("str", "int", "float", "bool", "null", "map", "seq")
+}
 _FLOAT = "tag:yaml.org,2002:float"
 _INT = "tag:yaml.org,2002:int"
 
@@ -149,8 +159,11 @@ class Document:
                         break
                 else:
                     return found
-            elif isinstance(node, yaml.SequenceNode) and isinstance(part, int) \
-                    and 0 <= part < len(node.value):
+            elif (
+                isinstance(node, yaml.SequenceNode)
+                and isinstance(part, int)
+                and 0 <= part < len(node.value)
+            ):
                 node = found = node.value[part]
             else:
                 return found
@@ -188,7 +201,9 @@ def _walk(root: yaml.Node, source: str, *, json_text: bool = False) -> list[str]
         node, depth = stack.pop()
         at = _mark(source, node.start_mark)
         if id(node) in seen:  # composed once, met twice: an alias (libyaml places it at the anchor)
-            problems.append(f"{at}: anchors and aliases (&name, *name) are not allowed; write the value out")
+            problems.append(
+                f"{at}: anchors and aliases (&name, *name) are not allowed; write the value out"
+            )
             continue
         seen.add(id(node))
         if node.tag not in _PLAIN_TAGS:
@@ -218,8 +233,10 @@ def _walk(root: yaml.Node, source: str, *, json_text: bool = False) -> list[str]
                 value = probe.construct_object(k)
                 try:
                     if value in first:
-                        problems.append(f"{kat}: duplicate key {show(value)} (first at line {first[value]}); "
-                                        f"each key may appear once")
+                        problems.append(
+                            f"{kat}: duplicate key {show(value)} (first at line {first[value]}); "
+                            f"each key may appear once"
+                        )
                         continue
                     first[value] = k.start_mark.line + 1
                 except TypeError:
@@ -238,12 +255,18 @@ def _scalar(node: yaml.ScalarNode, at: str, probe: yaml.SafeLoader, json_text: b
         except (ValueError, yaml.YAMLError):
             return [f"{at}: {show(node.value)} is not a number"]
         if not math.isfinite(v):
-            return [f"{at}: bad value {show(node.value)}; numbers must be finite (no .nan, .inf, 1e400)"]
+            return [
+                f"{at}: bad value {show(node.value)}; numbers must be finite (no .nan, .inf, 1e400)"
+            ]
     elif node.tag == _INT:
         digits = node.value.lstrip("+-")
         if len(digits) > MAX_INT_DIGITS:
-            return [(f"{at}: bad value {show(node.value)}: a whole number of {len(digits)} digits; "
-                    f"at most {MAX_INT_DIGITS}")]
+            return [
+                (
+                    f"{at}: bad value {show(node.value)}: a whole number of {len(digits)} digits; "
+                    f"at most {MAX_INT_DIGITS}"
+                )
+            ]
         if not digits.isdigit() or not digits.isascii():
             return [f"{at}: {show(node.value)} is not a whole number"]
     elif json_text and not node.style and node.value in ("NaN", "Infinity", "-Infinity"):
@@ -261,16 +284,22 @@ def _syntax(exc: yaml.YAMLError, source: str, text: str, kind: str) -> str:
     if mark is None and isinstance(exc, yaml.reader.ReaderError):
         before = text[: exc.position]
         line, col = before.count("\n"), exc.position - (before.rfind("\n") + 1)
-        return (f"{source}:{line + 1}:{col + 1}: not valid {kind} at line {line + 1}, column {col + 1}: "
-                f"character {chr(exc.character) if isinstance(exc.character, int) else exc.character!r} is not allowed (control characters are refused)")
+        return (
+            f"{source}:{line + 1}:{col + 1}: not valid {kind} at line {line + 1}, column {col + 1}: "
+            f"character {chr(exc.character) if isinstance(exc.character, int) else exc.character!r} is not allowed (control characters are refused)"
+        )
     problem = getattr(exc, "problem", None) or str(exc)
     if mark is None:
         return f"{source}: not valid {kind}: {problem}"
-    return (f"{source}:{mark.line + 1}:{mark.column + 1}: not valid {kind} at line {mark.line + 1}, "
-            f"column {mark.column + 1}: {problem}")
+    return (
+        f"{source}:{mark.line + 1}:{mark.column + 1}: not valid {kind} at line {mark.line + 1}, "
+        f"column {mark.column + 1}: {problem}"
+    )
 
 
-def _compose(text: str, source: str, kind: str, *, json_text: bool = False) -> tuple[yaml.Node | None, Any]:
+def _compose(
+    text: str, source: str, kind: str, *, json_text: bool = False
+) -> tuple[yaml.Node | None, Any]:
     loader = _LOADER(text)
     try:
         root = loader.get_single_node()
@@ -284,7 +313,9 @@ def _compose(text: str, source: str, kind: str, *, json_text: bool = False) -> t
         raise LoadError([_syntax(exc, source, text, kind)]) from None
     except RecursionError:  # the pure-Python composer on thousands of nested brackets
         mark = loader.get_mark()
-        raise LoadError([f"{_mark(source, mark)}: nested more than {MAX_DEPTH} levels deep"]) from None
+        raise LoadError(
+            [f"{_mark(source, mark)}: nested more than {MAX_DEPTH} levels deep"]
+        ) from None
     finally:
         loader.dispose()
 
@@ -304,7 +335,9 @@ def _pairs(items: list[tuple[str, Any]]) -> dict[str, Any]:
 
 def _json_int(text: str) -> int:
     if len(text.lstrip("-")) > MAX_INT_DIGITS:
-        raise _JSONRefusal(f"a whole number of {len(text.lstrip('-'))} digits; at most {MAX_INT_DIGITS}")
+        raise _JSONRefusal(
+            f"a whole number of {len(text.lstrip('-'))} digits; at most {MAX_INT_DIGITS}"
+        )
     return int(text)
 
 
@@ -321,11 +354,22 @@ def _json_constant(name: str) -> float:
 
 def _parse_json(text: str, source: str) -> Document:
     try:
-        data = json.loads(text, object_pairs_hook=_pairs, parse_int=_json_int, parse_float=_json_float,
-                          parse_constant=_json_constant)
+        data = json.loads(
+            text,
+            object_pairs_hook=_pairs,
+            parse_int=_json_int,
+            parse_float=_json_float,
+            parse_constant=_json_constant,
+        )
     except json.JSONDecodeError as exc:
-        raise LoadError([(f"{source}:{exc.lineno}:{exc.colno}: not valid JSON at line {exc.lineno}, "
-                         f"column {exc.colno}: {exc.msg}")]) from None
+        raise LoadError(
+            [
+                (
+                    f"{source}:{exc.lineno}:{exc.colno}: not valid JSON at line {exc.lineno}, "
+                    f"column {exc.colno}: {exc.msg}"
+                )
+            ]
+        ) from None
     except _JSONRefusal as exc:  # no position from json: find it in the node tree
         try:
             _compose(text.replace("\t", " "), source, "JSON", json_text=True)
@@ -338,7 +382,10 @@ def _parse_json(text: str, source: str) -> Document:
     try:
         root, _ = _compose(text.replace("\t", " "), source, "JSON", json_text=True)
     except LoadError as located:
-        if any(re.match(r".*?:\d+:\d+: (nested|duplicate|bad value|a whole)", p) for p in located.problems):
+        if any(
+            re.match(r".*?:\d+:\d+: (nested|duplicate|bad value|a whole)", p)
+            for p in located.problems
+        ):
             raise
         root = None  # valid JSON PyYAML cannot scan (raw C1 controls, 1024+ character keys)
     if root is None:
@@ -398,7 +445,7 @@ Labeler = Callable[[Path_], tuple[str, str]]
 
 def plain_label(path: Path_) -> tuple[str, str]:
     """Default wording: no context, the field as a dotted path (``cases.native.expect[1].min``)."""
-    return "", "field " + repr(dotted(path)) if path else "the document"
+    return "", f"field {dotted(path)!r}:" if path else "the document"
 
 
 def dotted(path: Path_) -> str:
@@ -435,7 +482,9 @@ def _field(model: type[BaseModel], name: str) -> tuple[str, Any] | None:
     return None
 
 
-def _follow(model: type[BaseModel], loc: Sequence[str | int]) -> tuple[Path_, type[BaseModel] | None, Any]:
+def _follow(
+    model: type[BaseModel], loc: Sequence[str | int]
+) -> tuple[Path_, type[BaseModel] | None, Any]:
     """The data path of a pydantic ``loc`` (union labels dropped), the model that owns its last
     field and that field's info."""
     t: Any = model
@@ -467,6 +516,7 @@ def _follow(model: type[BaseModel], loc: Sequence[str | int]) -> tuple[Path_, ty
             path.append(part)
             args = typing.get_args(t)
             t = args[0] if args else None
+            info = None  # the field's description is about the list, not one item
             continue
         if origin in (dict, typing.Mapping) or (origin is None and t is dict):
             if part == "[key]":
@@ -479,7 +529,9 @@ def _follow(model: type[BaseModel], loc: Sequence[str | int]) -> tuple[Path_, ty
         if part == "[key]":
             continue
         if t is None or not (_is_model(t) or origin):
-            if isinstance(part, int) or (isinstance(part, str) and not re.match(r"^[a-z_-]+(\[.*\])?$", part)):
+            if isinstance(part, int) or (
+                isinstance(part, str) and not re.match(r"^[a-z_-]+(\[.*\])?$", part)
+            ):
                 path.append(part)  # beyond what we know: keep data-like parts
             continue
     return tuple(path), owner, info
@@ -505,8 +557,13 @@ def _wording(msg: str) -> str:
     return msg
 
 
-def problems_of(exc: ValidationError, doc: Document, model: type[BaseModel],
-                label: Labeler = plain_label, prefix: Path_ = ()) -> list[str]:
+def problems_of(
+    exc: ValidationError,
+    doc: Document,
+    model: type[BaseModel],
+    label: Labeler = plain_label,
+    prefix: Path_ = (),
+) -> list[str]:
     """Each pydantic error of ``exc`` as one positioned line; errors on one value merged."""
     merged: dict[tuple[Path_, str], list[str]] = {}
     order: list[tuple[Path_, str]] = []
@@ -519,10 +576,12 @@ def problems_of(exc: ValidationError, doc: Document, model: type[BaseModel],
             allowed = [f.alias or n for n, f in owner.model_fields.items()] if owner else []
             ctx, parent = label(path[:-1])
             if not ctx and len(path) > 1:
-                ctx = f"{parent}: "
+                ctx = f"{parent.rstrip(':')}: "
             noun = getattr(owner, "noun", "field")
-            line = (f"{doc.where(path, key=True)}: {ctx}unknown {noun} {show(name)}"
-                    f"{catalog.suggest(str(name), allowed)}; allowed: {', '.join(allowed)}")
+            line = (
+                f"{doc.where(path, key=True)}: {ctx}unknown {noun} {show(name)}"
+                f"{catalog.suggest(str(name), allowed)}; allowed: {', '.join(allowed)}"
+            )
             key = (path, line)
         elif kind == "missing":
             ctx, _ = label(path[:-1])
@@ -532,9 +591,17 @@ def problems_of(exc: ValidationError, doc: Document, model: type[BaseModel],
         else:
             ctx, field = label(path)
             desc = getattr(info, "description", None)
-            if kind.endswith("_type") or kind in ("literal_error", "union_tag_invalid", "step_kind",
-                                                  "finite_number", "model_type", "model_attributes_type",
-                                                  "enum", "bool_parsing", "int_from_float"):
+            if kind.endswith("_type") or kind in (
+                "literal_error",
+                "union_tag_invalid",
+                "step_kind",
+                "finite_number",
+                "model_type",
+                "model_attributes_type",
+                "enum",
+                "bool_parsing",
+                "int_from_float",
+            ):
                 msg = f"must be {desc}" if desc else _wording(err["msg"])
             else:
                 msg = _wording(err["msg"])
@@ -575,7 +642,17 @@ def schema(model: type[BaseModel], title: str) -> dict[str, Any]:
     return out
 
 
-def raise_if(problems: Iterable[str], error: type[ProblemsError] = LoadError, source: str = "") -> None:
+_POSITIONED = re.compile(r"^.+?:\d+:\d+: ")
+
+
+def located(problems: Iterable[str], where: str) -> list[str]:
+    """``problems``, each placed at ``where`` unless it already names its file:line:column."""
+    return [p if _POSITIONED.match(p) else f"{where}: {p}" for p in problems]
+
+
+def raise_if(
+    problems: Iterable[str], error: type[ProblemsError] = LoadError, source: str = ""
+) -> None:
     problems = list(problems)
     if problems:
         raise error(problems, source)

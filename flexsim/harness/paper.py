@@ -137,7 +137,7 @@ def load(path: Path = EXPERIMENTS) -> list[Experiment]:
             try:
                 out.append(_experiment(table, e, doc, at, where))
             except UserError as exc:
-                problems += getattr(exc, "problems", None) or [f"{doc.where(at)}: {exc}"]
+                problems += loading.located(getattr(exc, "problems", None) or [str(exc)], doc.where(at))
     if problems:
         raise ExperimentsError(problems, str(path))
     return out

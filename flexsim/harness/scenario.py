@@ -174,7 +174,7 @@ def _label(path: loading.Path_) -> tuple[str, str]:
             noun = "instruction" if rest[0] == "instructions" else "expectation"
             return f"{ctx}{noun} {rest[1] + 1}: ", loading.dotted(rest[2:])
         return ctx, loading.dotted(rest)
-    return "", loading.dotted(path)
+    return loading.plain_label(path)
 
 
 def _inside(folder: Path, name: str, doc: loading.Document, at: loading.Path_, what: str,

@@ -24,7 +24,22 @@ from flexsim.rules.model import (
 )
 
 __all__ = [
-    "CONDITION_FIELDS", "DEFAULT_DIR", "DIRECTIONS", "STOPPED_SPEED_MPS", "Failure", "MatchResult",
-    "Probe", "Rule", "RuleBase", "RuleDoc", "RuleError", "RuleFileDoc", "build", "compile_condition",
-    "contradictions", "load", "parse_document", "parse_file",
+    "CONDITION_FIELDS",
+    "DEFAULT_DIR",
+    "DIRECTIONS",
+    "STOPPED_SPEED_MPS",
+    "Failure",
+    "MatchResult",
+    "Probe",
+    "Rule",
+    "RuleBase",
+    "RuleDoc",
+    "RuleError",
+    "RuleFileDoc",
+    "build",
+    "compile_condition",
+    "contradictions",
+    "load",
+    "parse_document",
+    "parse_file",
 ]

@@ -28,7 +28,9 @@ from flexsim.core import conditions as vocabulary
 from flexsim.core.status import LightState, Motion, StopReason, VehicleStatus
 from flexsim.rules.model import Probe
 
-STOPPED_SPEED_MPS = 0.1  # perception calls the ego stopped below this speed (flexsim.sim.perception)
+STOPPED_SPEED_MPS = (
+    0.1  # perception calls the ego stopped below this speed (flexsim.sim.perception)
+)
 CONDITION_FIELDS = vocabulary.FIELDS
 
 
@@ -52,13 +54,20 @@ def _is_number(v: Any) -> bool:
 
 def compile_condition(cname: Any, spec: Any, label: str) -> tuple[list[Probe], list[str]]:
     if cname not in CONDITION_FIELDS:
-        return [], [(f"{label}: unknown condition{catalog.suggest(cname, CONDITION_FIELDS)}; conditions are "
-                    f"{', '.join(CONDITION_FIELDS)}")]
+        return [], [
+            (
+                f"{label}: unknown condition{catalog.suggest(cname, CONDITION_FIELDS)}; conditions are "
+                f"{', '.join(CONDITION_FIELDS)}"
+            )
+        ]
     allowed = CONDITION_FIELDS[cname]
     if not isinstance(spec, Mapping):
         return [], [f"{label}: must be a mapping of {', '.join(allowed)} plus 'why', got {spec!r}"]
-    errs = [f"{label}: unknown field {k!r}{catalog.suggest(k, allowed)}; allowed: {', '.join(allowed)}, why"
-            for k in spec if k not in allowed and k != "why"]
+    errs = [
+        f"{label}: unknown field {k!r}{catalog.suggest(k, allowed)}; allowed: {', '.join(allowed)}, why"
+        for k in spec
+        if k not in allowed and k != "why"
+    ]
     why = spec.get("why")
     if not isinstance(why, str) or not why.strip():
         errs.append(f"{label}: field 'why': every condition must say why it is there, got {why!r}")
@@ -94,7 +103,9 @@ def _motion(cname: str, f: dict, why: str, label: str) -> list[Probe]:
     allowed = [m.value for m in Motion]
     want = f.get("is")
     if want not in allowed:
-        raise _SpecError(f"{label}: field 'is': {want!r} is not allowed; use {' or '.join(allowed)}")
+        raise _SpecError(
+            f"{label}: field 'is': {want!r} is not allowed; use {' or '.join(allowed)}"
+        )
     m = Motion(want)
     return [Probe("motion", lambda s: s.motion is m, want, lambda s: s.motion.value, why)]
 
@@ -104,7 +115,9 @@ def _stop_reason(cname: str, f: dict, why: str, label: str) -> list[Probe]:
     raw = f.get("in")
     raw = [raw] if isinstance(raw, str) else raw
     if not isinstance(raw, list) or not raw or any(r not in allowed for r in raw):
-        raise _SpecError(f"{label}: field 'in': {f.get('in')!r} must be a list of {', '.join(allowed)}")
+        raise _SpecError(
+            f"{label}: field 'in': {f.get('in')!r} must be a list of {', '.join(allowed)}"
+        )
     reasons = frozenset(StopReason(r) for r in raw)
     stopped = Motion.STOPPED
 
@@ -113,8 +126,15 @@ def _stop_reason(cname: str, f: dict, why: str, label: str) -> list[Probe]:
             return s.motion.value
         return f"stopped for {s.stop_reason.value if s.stop_reason else 'no reason'}"
 
-    return [Probe("stop_reason", lambda s: s.motion is stopped and s.stop_reason in reasons,
-                  "stopped for " + " or ".join(sorted(r.value for r in reasons)), actual, why)]
+    return [
+        Probe(
+            "stop_reason",
+            lambda s: s.motion is stopped and s.stop_reason in reasons,
+            "stopped for " + " or ".join(sorted(r.value for r in reasons)),
+            actual,
+            why,
+        )
+    ]
 
 
 def _range(cname: str, f: dict, why: str, label: str) -> list[Probe]:
@@ -127,11 +147,25 @@ def _range(cname: str, f: dict, why: str, label: str) -> list[Probe]:
         return f"{getattr(s, cname):.2f} {unit}"
 
     if lo is not None:
-        probes.append(Probe(f"{cname}.min", lambda s: getattr(s, cname) >= lo, f"at least {_num(lo, unit)}",
-                            actual, why))
+        probes.append(
+            Probe(
+                f"{cname}.min",
+                lambda s: getattr(s, cname) >= lo,
+                f"at least {_num(lo, unit)}",
+                actual,
+                why,
+            )
+        )
     if hi is not None:
-        probes.append(Probe(f"{cname}.max", lambda s: getattr(s, cname) <= hi, f"at most {_num(hi, unit)}",
-                            actual, why))
+        probes.append(
+            Probe(
+                f"{cname}.max",
+                lambda s: getattr(s, cname) <= hi,
+                f"at most {_num(hi, unit)}",
+                actual,
+                why,
+            )
+        )
     return probes
 
 
@@ -144,6 +178,7 @@ def _perception(cname: str, f: dict, why: str, label: str) -> list[Probe]:
         def actual(s: VehicleStatus) -> str:
             o = getattr(s, attr)
             return "none perceived" if o is None else fmt(o)
+
         return actual
 
     dist_text = none_or(lambda o: f"{getattr(o, dist_attr):.2f} m away")
@@ -152,40 +187,87 @@ def _perception(cname: str, f: dict, why: str, label: str) -> list[Probe]:
     if "present" in f:
         want = _want_bool(label, "present", f["present"])
         if want:
-            probes.append(Probe(f"{cname}.present", lambda s: getattr(s, attr) is not None,
-                                f"{noun} perceived", dist_text, why))
+            probes.append(
+                Probe(
+                    f"{cname}.present",
+                    lambda s: getattr(s, attr) is not None,
+                    f"{noun} perceived",
+                    dist_text,
+                    why,
+                )
+            )
         else:
-            probes.append(Probe(f"{cname}.present", lambda s: getattr(s, attr) is None,
-                                f"no {noun.split(' ', 1)[1]} perceived", dist_text, why))
+            probes.append(
+                Probe(
+                    f"{cname}.present",
+                    lambda s: getattr(s, attr) is None,
+                    f"no {noun.split(' ', 1)[1]} perceived",
+                    dist_text,
+                    why,
+                )
+            )
     if "state" in f:
         allowed = [x.value for x in LightState]
         raw = f["state"]
         raw = [raw] if isinstance(raw, str) else raw
         if not isinstance(raw, list) or not raw or any(x not in allowed for x in raw):
-            hint = " (quote \"off\": YAML reads a bare off as FALSE)" if isinstance(raw, list) and False in raw else ""
-            raise _SpecError(f"{label}: field 'state': {f['state']!r} must be a list of {', '.join(allowed)}{hint}")
+            hint = (
+                ' (quote "off": YAML reads a bare off as FALSE)'
+                if isinstance(raw, list) and False in raw
+                else ""
+            )
+            raise _SpecError(
+                f"{label}: field 'state': {f['state']!r} must be a list of {', '.join(allowed)}{hint}"
+            )
         states = frozenset(LightState(x) for x in raw)
-        probes.append(Probe(f"{cname}.state", lambda s: s.traffic_light is None or s.traffic_light.state in states,
-                            opt + "a light that is " + " or ".join(sorted(x.value for x in states)),
-                            none_or(lambda o: o.state.value), why))
+        probes.append(
+            Probe(
+                f"{cname}.state",
+                lambda s: s.traffic_light is None or s.traffic_light.state in states,
+                opt + "a light that is " + " or ".join(sorted(x.value for x in states)),
+                none_or(lambda o: o.state.value),
+                why,
+            )
+        )
     for flag in ("stuck", "in_path"):
         if flag in f:
             want = _want_bool(label, flag, f[flag])
-            probes.append(Probe(f"{cname}.{flag}",
-                                (lambda s, w=want, fl=flag: getattr(s, attr) is None or getattr(getattr(s, attr), fl) is w),
-                                f"{opt}{flag} = {'TRUE' if want else 'FALSE'}",
-                                none_or(lambda o, fl=flag: f"{fl} = {'TRUE' if getattr(o, fl) else 'FALSE'}"), why))
+            probes.append(
+                Probe(
+                    f"{cname}.{flag}",
+                    (
+                        lambda s, w=want, fl=flag: (
+                            getattr(s, attr) is None or getattr(getattr(s, attr), fl) is w
+                        )
+                    ),
+                    f"{opt}{flag} = {'TRUE' if want else 'FALSE'}",
+                    none_or(lambda o, fl=flag: f"{fl} = {'TRUE' if getattr(o, fl) else 'FALSE'}"),
+                    why,
+                )
+            )
     lo_k, hi_k = f"min_{dist_key}", f"max_{dist_key}"
     if lo_k in f:
         lo = _want_bound(label, lo_k, f[lo_k])
-        probes.append(Probe(f"{cname}.{lo_k}",
-                            lambda s: getattr(s, attr) is None or getattr(getattr(s, attr), dist_attr) >= lo,
-                            f"{opt}at least {lo:g} m away", dist_text, why))
+        probes.append(
+            Probe(
+                f"{cname}.{lo_k}",
+                lambda s: getattr(s, attr) is None or getattr(getattr(s, attr), dist_attr) >= lo,
+                f"{opt}at least {lo:g} m away",
+                dist_text,
+                why,
+            )
+        )
     if hi_k in f:
         hi = _want_bound(label, hi_k, f[hi_k])
-        probes.append(Probe(f"{cname}.{hi_k}",
-                            lambda s: getattr(s, attr) is None or getattr(getattr(s, attr), dist_attr) <= hi,
-                            f"{opt}at most {hi:g} m away", dist_text, why))
+        probes.append(
+            Probe(
+                f"{cname}.{hi_k}",
+                lambda s: getattr(s, attr) is None or getattr(getattr(s, attr), dist_attr) <= hi,
+                f"{opt}at most {hi:g} m away",
+                dist_text,
+                why,
+            )
+        )
     return probes
 
 
@@ -200,19 +282,40 @@ def _oncoming(cname: str, f: dict, why: str, label: str) -> list[Probe]:
 
     if "present" in f:
         want = _want_bool(label, "present", f["present"])
-        probes.append(Probe("oncoming_gap_m.present", lambda s: (s.oncoming_gap_m is not None) is want,
-                            "an opposite-direction lane" if want else "no opposite-direction lane", actual, why))
+        probes.append(
+            Probe(
+                "oncoming_gap_m.present",
+                lambda s: (s.oncoming_gap_m is not None) is want,
+                "an opposite-direction lane" if want else "no opposite-direction lane",
+                actual,
+                why,
+            )
+        )
     if "min" in f:
         lo = _want_bound(label, "min", f["min"])
-        probes.append(Probe("oncoming_gap_m.min", lambda s: s.oncoming_gap_m is not None and s.oncoming_gap_m >= lo,
-                            f"an opposite lane with no oncoming vehicle within {lo:g} m", actual, why))
+        probes.append(
+            Probe(
+                "oncoming_gap_m.min",
+                lambda s: s.oncoming_gap_m is not None and s.oncoming_gap_m >= lo,
+                f"an opposite lane with no oncoming vehicle within {lo:g} m",
+                actual,
+                why,
+            )
+        )
     return probes
 
 
 def _flag(cname: str, f: dict, why: str, label: str) -> list[Probe]:
     want = _want_bool(label, "is", f.get("is"))
-    return [Probe(cname, lambda s: getattr(s, cname) is want, "TRUE" if want else "FALSE",
-                  lambda s: "TRUE" if getattr(s, cname) else "FALSE", why)]
+    return [
+        Probe(
+            cname,
+            lambda s: getattr(s, cname) is want,
+            "TRUE" if want else "FALSE",
+            lambda s: "TRUE" if getattr(s, cname) else "FALSE",
+            why,
+        )
+    ]
 
 
 def _lanes(cname: str, f: dict, why: str, label: str) -> list[Probe]:
@@ -225,31 +328,51 @@ def _lanes(cname: str, f: dict, why: str, label: str) -> list[Probe]:
         n = f["min_count"]
         if isinstance(n, bool) or not isinstance(n, int) or n < 1:
             raise _SpecError(f"{label}: field 'min_count': {n!r} must be a whole number >= 1")
-        probes.append(Probe("lanes.min_count", lambda s: s.lane_count >= n, f"at least {n} lanes", actual, why))
+        probes.append(
+            Probe(
+                "lanes.min_count", lambda s: s.lane_count >= n, f"at least {n} lanes", actual, why
+            )
+        )
     if "left_available" in f:
         want = _want_bool(label, "left_available", f["left_available"])
-        probes.append(Probe("lanes.left_available", lambda s: (s.lane_index < s.lane_count - 1) is want,
-                            "a lane to the left" if want else "no lane to the left", actual, why))
+        probes.append(
+            Probe(
+                "lanes.left_available",
+                lambda s: (s.lane_index < s.lane_count - 1) is want,
+                "a lane to the left" if want else "no lane to the left",
+                actual,
+                why,
+            )
+        )
     if "right_available" in f:
         want = _want_bool(label, "right_available", f["right_available"])
-        probes.append(Probe("lanes.right_available", lambda s: (s.lane_index > 0) is want,
-                            "a lane to the right" if want else "no lane to the right", actual, why))
+        probes.append(
+            Probe(
+                "lanes.right_available",
+                lambda s: (s.lane_index > 0) is want,
+                "a lane to the right" if want else "no lane to the right",
+                actual,
+                why,
+            )
+        )
     return probes
 
 
-_COMPILERS: Mapping[str, Callable[[str, dict, str, str], list[Probe]]] = MappingProxyType({
-    "motion": _motion,
-    "stop_reason": _stop_reason,
-    "speed_mps": _range,
-    "stopped_for_s": _range,
-    "traffic_light": _perception,
-    "obstacle": _perception,
-    "pedestrian": _perception,
-    "lead_vehicle": _perception,
-    "oncoming_gap_m": _oncoming,
-    "in_junction": _flag,
-    "lanes": _lanes,
-})
+_COMPILERS: Mapping[str, Callable[[str, dict, str, str], list[Probe]]] = MappingProxyType(
+    {
+        "motion": _motion,
+        "stop_reason": _stop_reason,
+        "speed_mps": _range,
+        "stopped_for_s": _range,
+        "traffic_light": _perception,
+        "obstacle": _perception,
+        "pedestrian": _perception,
+        "lead_vehicle": _perception,
+        "oncoming_gap_m": _oncoming,
+        "in_junction": _flag,
+        "lanes": _lanes,
+    }
+)
 
 
 def contradictions(when: Mapping[str, Any], label: str) -> list[str]:
@@ -262,67 +385,108 @@ def contradictions(when: Mapping[str, Any], label: str) -> list[str]:
 
     motion = spec("motion").get("is")
     for name, (lo_k, hi_k) in {
-        "speed_mps": ("min", "max"), "stopped_for_s": ("min", "max"),
-        "traffic_light": ("min_distance_m", "max_distance_m"), "obstacle": ("min_distance_m", "max_distance_m"),
-        "pedestrian": ("min_distance_m", "max_distance_m"), "lead_vehicle": ("min_gap_m", "max_gap_m"),
+        "speed_mps": ("min", "max"),
+        "stopped_for_s": ("min", "max"),
+        "traffic_light": ("min_distance_m", "max_distance_m"),
+        "obstacle": ("min_distance_m", "max_distance_m"),
+        "pedestrian": ("min_distance_m", "max_distance_m"),
+        "lead_vehicle": ("min_gap_m", "max_gap_m"),
     }.items():
         s = spec(name)
         lo, hi = s.get(lo_k), s.get(hi_k)
         if _is_number(lo) and _is_number(hi) and lo > hi:
-            errs.append(f"{label}: contradictory condition {name!r}: {lo_k} {lo!r} is above {hi_k} {hi!r}")
+            errs.append(
+                f"{label}: contradictory condition {name!r}: {lo_k} {lo!r} is above {hi_k} {hi!r}"
+            )
     for name in _PERCEPTIONS:
         s = spec(name)
         if s.get("present") is False:
             extra = [k for k in s if k not in ("present", "why")]
             if extra:
-                errs.append(f"{label}: contradictory condition {name!r}: present FALSE together with "
-                            f"{', '.join(extra)} (which constrain a perceived one)")
+                errs.append(
+                    f"{label}: contradictory condition {name!r}: present FALSE together with "
+                    f"{', '.join(extra)} (which constrain a perceived one)"
+                )
     if "stop_reason" in when and motion == Motion.DRIVING.value:
-        errs.append(f"{label}: contradictory conditions: motion 'driving' and stop_reason (only a stopped "
-                    f"vehicle has a stop reason)")
-    if motion == Motion.DRIVING.value and _is_number(spec("stopped_for_s").get("min")) \
-            and spec("stopped_for_s")["min"] > 0:
-        errs.append(f"{label}: contradictory conditions: motion 'driving' and stopped_for_s.min "
-                    f"{spec('stopped_for_s')['min']!r} (a driving vehicle has stood still for 0 s)")
+        errs.append(
+            f"{label}: contradictory conditions: motion 'driving' and stop_reason (only a stopped "
+            f"vehicle has a stop reason)"
+        )
+    if (
+        motion == Motion.DRIVING.value
+        and _is_number(spec("stopped_for_s").get("min"))
+        and spec("stopped_for_s")["min"] > 0
+    ):
+        errs.append(
+            f"{label}: contradictory conditions: motion 'driving' and stopped_for_s.min "
+            f"{spec('stopped_for_s')['min']!r} (a driving vehicle has stood still for 0 s)"
+        )
     # motion comes from the speed (stopped below STOPPED_SPEED_MPS); stood still for a while means
     # stopped now; a stop reason names a perception that must be there
     lo, hi = spec("speed_mps").get("min"), spec("speed_mps").get("max")
     stood = spec("stopped_for_s").get("min")
-    stopped_too = motion == Motion.STOPPED.value or "stop_reason" in when \
-        or (_is_number(stood) and stood > 0)
+    stopped_too = (
+        motion == Motion.STOPPED.value or "stop_reason" in when or (_is_number(stood) and stood > 0)
+    )
     if stopped_too and _is_number(lo) and lo >= STOPPED_SPEED_MPS:
-        why = (f"stopped_for_s.min {stood!r} (a vehicle that has stood still is stopped)"
-               if motion != Motion.STOPPED.value and "stop_reason" not in when else "stopped")
-        errs.append(f"{label}: contradictory conditions: {why} and speed_mps.min {lo!r} (a stopped "
-                    f"vehicle is below {STOPPED_SPEED_MPS:g} m/s)")
+        why = (
+            f"stopped_for_s.min {stood!r} (a vehicle that has stood still is stopped)"
+            if motion != Motion.STOPPED.value and "stop_reason" not in when
+            else "stopped"
+        )
+        errs.append(
+            f"{label}: contradictory conditions: {why} and speed_mps.min {lo!r} (a stopped "
+            f"vehicle is below {STOPPED_SPEED_MPS:g} m/s)"
+        )
     if motion == Motion.DRIVING.value and _is_number(hi) and hi < STOPPED_SPEED_MPS:
-        errs.append(f"{label}: contradictory conditions: motion 'driving' and speed_mps.max {hi!r} (a "
-                    f"driving vehicle is at {STOPPED_SPEED_MPS:g} m/s or faster)")
+        errs.append(
+            f"{label}: contradictory conditions: motion 'driving' and speed_mps.max {hi!r} (a "
+            f"driving vehicle is at {STOPPED_SPEED_MPS:g} m/s or faster)"
+        )
     reasons = spec("stop_reason").get("in")
     reasons = [reasons] if isinstance(reasons, str) else reasons
     if isinstance(reasons, list) and reasons and all(isinstance(r, str) for r in reasons):
-        needs = {"red_light": "traffic_light", "obstacle": "obstacle", "pedestrian": "pedestrian",
-                 "lead_vehicle": "lead_vehicle"}
+        needs = {
+            "red_light": "traffic_light",
+            "obstacle": "obstacle",
+            "pedestrian": "pedestrian",
+            "lead_vehicle": "lead_vehicle",
+        }
         absent = [r for r in reasons if r in needs and spec(needs[r]).get("present") is False]
         if len(absent) == len(reasons):
-            errs.append(f"{label}: contradictory conditions: stop_reason {reasons!r} and "
-                        + ", ".join(f"{needs[r]}.present FALSE" for r in absent)
-                        + " (a stop for it needs it perceived)")
+            errs.append(
+                f"{label}: contradictory conditions: stop_reason {reasons!r} and "
+                + ", ".join(f"{needs[r]}.present FALSE" for r in absent)
+                + " (a stop for it needs it perceived)"
+            )
         states = spec("traffic_light").get("state")
         states = [states] if isinstance(states, str) else states
-        if reasons == ["red_light"] and isinstance(states, list) and states \
-                and not {"red", "yellow"} & set(states):
-            errs.append(f"{label}: contradictory conditions: stop_reason ['red_light'] and "
-                        f"traffic_light.state {states!r} (a stop for a red light sees red or yellow)")
+        if (
+            reasons == ["red_light"]
+            and isinstance(states, list)
+            and states
+            and not {"red", "yellow"} & set(states)
+        ):
+            errs.append(
+                f"{label}: contradictory conditions: stop_reason ['red_light'] and "
+                f"traffic_light.state {states!r} (a stop for a red light sees red or yellow)"
+            )
     lanes = spec("lanes")
     n = lanes.get("min_count")
-    if lanes.get("left_available") is False and lanes.get("right_available") is False \
-            and isinstance(n, int) and n >= 2:
-        errs.append(f"{label}: contradictory condition 'lanes': at least {n} lanes but no lane to either "
-                    f"side")
+    if (
+        lanes.get("left_available") is False
+        and lanes.get("right_available") is False
+        and isinstance(n, int)
+        and n >= 2
+    ):
+        errs.append(
+            f"{label}: contradictory condition 'lanes': at least {n} lanes but no lane to either "
+            f"side"
+        )
     onc = spec("oncoming_gap_m")
     if onc.get("present") is False and "min" in onc:
-        errs.append(f"{label}: contradictory condition 'oncoming_gap_m': present FALSE (no opposite lane) "
-                    f"together with a minimum gap on it")
+        errs.append(
+            f"{label}: contradictory condition 'oncoming_gap_m': present FALSE (no opposite lane) "
+            f"together with a minimum gap on it"
+        )
     return errs
-

@@ -34,10 +34,19 @@ def _when_schema() -> dict[str, Any]:
     for c in vocabulary.CONDITIONS.values():
         fields: dict[str, Any] = {f: {} for f in c.fields}
         fields["why"] = {"type": "string", "description": "why the condition is there"}
-        props[c.name] = {"type": "object", "description": c.help, "properties": fields,
-                         "required": ["why"], "additionalProperties": False}
-    return {"anyOf": [{"type": "object", "properties": props, "additionalProperties": False},
-                      {"type": "null"}]}
+        props[c.name] = {
+            "type": "object",
+            "description": c.help,
+            "properties": fields,
+            "required": ["why"],
+            "additionalProperties": False,
+        }
+    return {
+        "anyOf": [
+            {"type": "object", "properties": props, "additionalProperties": False},
+            {"type": "null"},
+        ]
+    }
 
 
 class RuleDoc(Strict):
@@ -49,12 +58,17 @@ class RuleDoc(Strict):
     param: str = Field(description="a catalog parameter name")
     value: bool | str | None = Field(None, description="booleans and enums: the value it governs")
     direction: str | None = Field(None, description="numbers: increase or decrease")
-    values: dict[str, Any] | None = Field(None, description="numbers: {min, max} of the targets it governs")
+    values: dict[str, Any] | None = Field(
+        None, description="numbers: {min, max} of the targets it governs"
+    )
     loosens: bool = Field(description="TRUE or FALSE")
-    max_timer_s: float = Field(description=f"a number of seconds, more than 0 and at most {MAX_TIMER_S:g}")
+    max_timer_s: float = Field(
+        description=f"a number of seconds, more than 0 and at most {MAX_TIMER_S:g}"
+    )
     why: str = Field(description="a sentence saying why the rule exists")
     when: Annotated[dict[str, Any] | None, WithJsonSchema(_when_schema())] = Field(
-        None, description="condition -> its fields and why; all must hold")
+        None, description="condition -> its fields and why; all must hold"
+    )
 
 
 class RuleFileDoc(Strict):
@@ -101,8 +115,10 @@ def _cross_checks(rules: list[Rule]) -> list[str]:
     seen: dict[str, Rule] = {}
     for r in rules:
         if r.id in seen:
-            problems.append(f"{r.at or r.file}: rule {r.id!r}: id already used in "
-                            f"{seen[r.id].at or seen[r.id].file}; ids must be unique")
+            problems.append(
+                f"{r.at or r.file}: rule {r.id!r}: id already used in "
+                f"{seen[r.id].at or seen[r.id].file}; ids must be unique"
+            )
         else:
             seen[r.id] = r
     return problems
@@ -124,6 +140,7 @@ def _labeler(doc: loading.Document) -> loading.Labeler:
             ctx = f"rule {rid!r}: " if isinstance(rid, str) and rid else f"rule {path[1] + 1}: "
             return ctx, loading.dotted(path[2:])
         return "", loading.dotted(path)
+
     return label
 
 
@@ -135,7 +152,11 @@ def _place(doc: loading.Document, base: loading.Path_, msg: str) -> str:
     """``file:line:col: msg``, at the condition and field the message names when it names one."""
     at = base
     cond = _COND.search(msg)
-    if cond and isinstance(doc.get((*base, "when")), Mapping) and cond.group(1) in doc.get((*base, "when")):
+    if (
+        cond
+        and isinstance(doc.get((*base, "when")), Mapping)
+        and cond.group(1) in doc.get((*base, "when"))
+    ):
         at = (*base, "when", cond.group(1))
     f = _FIELD.search(msg, cond.end() if cond else 0)
     if f and isinstance(doc.get(at), Mapping) and f.group(1) in doc.get(at):
@@ -147,8 +168,12 @@ def parse_document(doc: loading.Document) -> tuple[list[Rule], list[str]]:
     """The rules of one read rule file, and every problem of it, positioned."""
     source, data = doc.source, doc.data
     if not isinstance(data, Mapping):
-        return [], [(f"{doc.where()}: a rule file is a mapping with 'family' and 'rules', "
-                    f"got {type(data).__name__}")]
+        return [], [
+            (
+                f"{doc.where()}: a rule file is a mapping with 'family' and 'rules', "
+                f"got {type(data).__name__}"
+            )
+        ]
     label = _labeler(doc)
     problems: list[str] = []
     try:
@@ -175,7 +200,9 @@ def parse_document(doc: loading.Document) -> tuple[list[Rule], list[str]]:
 
 def _rule(item: Any, source: str, i: int) -> tuple[Rule | None, list[str]]:
     if not isinstance(item, Mapping):
-        return None, [f"{source}: rule {i + 1}: must be a mapping, got {type(item).__name__} {item!r}"]
+        return None, [
+            f"{source}: rule {i + 1}: must be a mapping, got {type(item).__name__} {item!r}"
+        ]
     rid = item.get("id")
     label = f"rule {rid!r}" if isinstance(rid, str) and rid else f"rule {i + 1}"
     errs: list[str] = []  # the shape (fields, types) is RuleDoc's; these are the catalog's checks
@@ -185,15 +212,23 @@ def _rule(item: Any, source: str, i: int) -> tuple[Rule | None, list[str]]:
     module, node, name = item["module"], item["node"], item["param"]
     param = catalog.BY_NAME.get(name) if isinstance(name, str) else None
     if module not in catalog.MODULES:
-        errs.append(f"{label}: field 'module': {module!r} is not a module{catalog.suggest(module, catalog.MODULES)}; "
-                    f"modules are {', '.join(catalog.MODULES)}")
+        errs.append(
+            f"{label}: field 'module': {module!r} is not a module{catalog.suggest(module, catalog.MODULES)}; "
+            f"modules are {', '.join(catalog.MODULES)}"
+        )
     elif node not in catalog.MODULES[module]:
-        errs.append(f"{label}: field 'node': {node!r} is not a node of {module}"
-                    f"{catalog.suggest(node, catalog.MODULES[module])}; its nodes are {', '.join(catalog.MODULES[module])}")
+        errs.append(
+            f"{label}: field 'node': {node!r} is not a node of {module}"
+            f"{catalog.suggest(node, catalog.MODULES[module])}; its nodes are {', '.join(catalog.MODULES[module])}"
+        )
     if param is None:
-        errs.append(f"{label}: field 'param': {name!r} is not a catalog parameter{catalog.suggest(name, catalog.BY_NAME)}")
+        errs.append(
+            f"{label}: field 'param': {name!r} is not a catalog parameter{catalog.suggest(name, catalog.BY_NAME)}"
+        )
     elif not errs and (param.module, param.node) != (module, node):
-        errs.append(f"{label}: field 'param': {name!r} belongs to {param.module}/{param.node}, not {module}/{node}")
+        errs.append(
+            f"{label}: field 'param': {name!r} belongs to {param.module}/{param.node}, not {module}/{node}"
+        )
     if errs:
         return None, errs
     assert param is not None
@@ -202,11 +237,15 @@ def _rule(item: Any, source: str, i: int) -> tuple[Rule | None, list[str]]:
     values: tuple[float, float] | None = None
     if param.kind == "float":
         if "value" in item:
-            errs.append(f"{label}: field 'value': {name} is a number; index it by 'direction' "
-                        f"({' or '.join(DIRECTIONS)}), optionally with 'values: {{min, max}}'")
+            errs.append(
+                f"{label}: field 'value': {name} is a number; index it by 'direction' "
+                f"({' or '.join(DIRECTIONS)}), optionally with 'values: {{min, max}}'"
+            )
         direction = item.get("direction")
         if direction not in DIRECTIONS:
-            errs.append(f"{label}: field 'direction': {direction!r} is not allowed; use {' or '.join(DIRECTIONS)}")
+            errs.append(
+                f"{label}: field 'direction': {direction!r} is not allowed; use {' or '.join(DIRECTIONS)}"
+            )
         else:
             key = ("direction", direction)
         if "values" in item:
@@ -214,15 +253,19 @@ def _rule(item: Any, source: str, i: int) -> tuple[Rule | None, list[str]]:
             errs += verrs
     else:
         if "direction" in item or "values" in item:
-            errs.append(f"{label}: {name} is {param.kind}; index it by 'value' ({param.allowed()}), "
-                        f"not by 'direction'/'values'")
+            errs.append(
+                f"{label}: {name} is {param.kind}; index it by 'value' ({param.allowed()}), "
+                f"not by 'direction'/'values'"
+            )
         if "value" not in item:
             errs.append(f"{label}: missing field 'value' ({param.allowed()})")
         else:
             v, ok = _index_value(param, item["value"])
             if not ok:
-                errs.append(f"{label}: field 'value': {item['value']!r} is not allowed for {name}; "
-                            f"must be {param.allowed()}")
+                errs.append(
+                    f"{label}: field 'value': {item['value']!r} is not allowed for {name}; "
+                    f"must be {param.allowed()}"
+                )
             else:
                 key = ("value", v)
 
@@ -230,10 +273,16 @@ def _rule(item: Any, source: str, i: int) -> tuple[Rule | None, list[str]]:
     if not isinstance(loosens, bool):
         errs.append(f"{label}: field 'loosens': {loosens!r} must be TRUE or FALSE")
     timer = item["max_timer_s"]
-    if isinstance(timer, bool) or not isinstance(timer, int | float) or not math.isfinite(timer) \
-            or not 0 < timer <= MAX_TIMER_S:
-        errs.append(f"{label}: field 'max_timer_s': {timer!r} must be a number of seconds, more than 0 "
-                    f"and at most {MAX_TIMER_S:g}")
+    if (
+        isinstance(timer, bool)
+        or not isinstance(timer, int | float)
+        or not math.isfinite(timer)
+        or not 0 < timer <= MAX_TIMER_S
+    ):
+        errs.append(
+            f"{label}: field 'max_timer_s': {timer!r} must be a number of seconds, more than 0 "
+            f"and at most {MAX_TIMER_S:g}"
+        )
     why = item["why"]
     if not isinstance(why, str) or not why.strip():
         errs.append(f"{label}: field 'why': {why!r} must say why the rule exists")
@@ -244,7 +293,9 @@ def _rule(item: Any, source: str, i: int) -> tuple[Rule | None, list[str]]:
     probes: list[Probe] = []
     conditions: list[tuple[str, dict[str, Any]]] = []
     if not isinstance(when, Mapping):
-        errs.append(f"{label}: field 'when': must be a mapping of condition -> spec, got {type(when).__name__}")
+        errs.append(
+            f"{label}: field 'when': must be a mapping of condition -> spec, got {type(when).__name__}"
+        )
     else:
         for cname, spec in when.items():
             ps, cerrs = compile_condition(cname, spec, f"{label}: condition {cname!r}")
@@ -255,8 +306,20 @@ def _rule(item: Any, source: str, i: int) -> tuple[Rule | None, list[str]]:
         errs += contradictions(when, label)
     if errs:
         return None, errs
-    return Rule(rid, module, node, name, key, loosens, float(timer), why.strip(),  # type: ignore[arg-type]
-                tuple(conditions), tuple(probes), values, source), []
+    return Rule(
+        rid,
+        module,
+        node,
+        name,
+        key,
+        loosens,
+        float(timer),
+        why.strip(),  # type: ignore[arg-type]
+        tuple(conditions),
+        tuple(probes),
+        values,
+        source,
+    ), []
 
 
 def _index_value(param: catalog.Param, raw: Any) -> tuple[Value, bool]:
@@ -271,16 +334,18 @@ def _index_value(param: catalog.Param, raw: Any) -> tuple[Value, bool]:
     return raw, False
 
 
-def _target_range(spec: Any, param: catalog.Param, label: str) -> tuple[tuple[float, float] | None, list[str]]:
+def _target_range(
+    spec: Any, param: catalog.Param, label: str
+) -> tuple[tuple[float, float] | None, list[str]]:
     if not isinstance(spec, Mapping) or not spec or any(k not in ("min", "max") for k in spec):
         return None, [f"{label}: must be a mapping with 'min' and/or 'max', got {spec!r}"]
     errs = []
     lo, hi = spec.get("min", param.low), spec.get("max", param.high)
     for k, v in (("min", lo), ("max", hi)):
         if isinstance(v, bool) or not isinstance(v, int | float) or not param.in_range(float(v)):
-            errs.append(f"{label}.{k}: {v!r} is out of range for {param.name}: must be {param.allowed()}")
+            errs.append(
+                f"{label}.{k}: {v!r} is out of range for {param.name}: must be {param.allowed()}"
+            )
     if not errs and lo > hi:
         errs.append(f"{label}: min {lo!r} is above max {hi!r}: the rule could never govern a value")
     return (None if errs else (float(lo), float(hi))), errs
-
-

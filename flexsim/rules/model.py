@@ -59,8 +59,13 @@ class Failure:
         return f"{self.condition}: expected {self.expected}, actual {self.actual}"
 
     def to_dict(self) -> dict[str, str]:
-        return {"rule": self.rule, "condition": self.condition, "expected": self.expected,
-                "actual": self.actual, "why": self.why}
+        return {
+            "rule": self.rule,
+            "condition": self.condition,
+            "expected": self.expected,
+            "actual": self.actual,
+            "why": self.why,
+        }
 
 
 @dataclass(frozen=True)
@@ -100,7 +105,9 @@ class Rule:
         p = catalog.get(self.param)
         if kind == "value":
             return f"= {p.format(v)}"
-        rng = f" within {p.format(self.values[0])}..{p.format(self.values[1])}" if self.values else ""
+        rng = (
+            f" within {p.format(self.values[0])}..{p.format(self.values[1])}" if self.values else ""
+        )
         return f"{v}{rng}"
 
 
@@ -133,11 +140,21 @@ class MatchResult(NamedTuple):
             return ()
         if not self.found:
             p = self.action.param
-            return (Failure("-", "rule", f"a rule for {p.name} {self._key_text()}", "none",
-                            "an action no rule governs is never executed"),)
+            return (
+                Failure(
+                    "-",
+                    "rule",
+                    f"a rule for {p.name} {self._key_text()}",
+                    "none",
+                    "an action no rule governs is never executed",
+                ),
+            )
         s = self.status
-        return tuple(Failure(r.id, pr.name, pr.expected, pr.actual(s), pr.why)  # type: ignore[arg-type]
-                     for r, probes in self.tried for pr in probes)
+        return tuple(
+            Failure(r.id, pr.name, pr.expected, pr.actual(s), pr.why)  # type: ignore[arg-type]
+            for r, probes in self.tried
+            for pr in probes
+        )
 
     @property
     def signature(self) -> tuple[tuple[str, str], ...]:
@@ -157,8 +174,12 @@ class MatchResult(NamedTuple):
         parts = []
         for r, probes in self.tried:
             s = self.status
-            parts.append(f"rule {r.id}: " + "; ".join(
-                f"{pr.name}: expected {pr.expected}, actual {pr.actual(s)}" for pr in probes))  # type: ignore[arg-type]
+            parts.append(
+                f"rule {r.id}: "
+                + "; ".join(
+                    f"{pr.name}: expected {pr.expected}, actual {pr.actual(s)}" for pr in probes
+                )
+            )  # type: ignore[arg-type]
         return " | or ".join(parts)
 
     def _key_text(self) -> str:
@@ -207,7 +228,9 @@ class RuleBase:
         except KeyError:
             return {}
 
-    def lookup(self, action: Action, current: Value) -> tuple[tuple[str, Value], Value, tuple[Rule, ...]]:
+    def lookup(
+        self, action: Action, current: Value
+    ) -> tuple[tuple[str, Value], Value, tuple[Rule, ...]]:
         """(key, target, rules) governing ``action`` now: a walk down the tree, then the target filter."""
         key, target = self.key_for(action, current)
         rules = self._param_node(action).get(key, ())
@@ -234,9 +257,12 @@ class RuleBase:
         if not node:
             return f"no rule for {action.param.path} at all"
         return f"rules exist for {action.paramSelect}: " + ", ".join(
-            rules[0].index_text for rules in node.values())
+            rules[0].index_text for rules in node.values()
+        )
 
-    def match(self, status: VehicleStatus, action: Action, current: Value | None = None) -> MatchResult:
+    def match(
+        self, status: VehicleStatus, action: Action, current: Value | None = None
+    ) -> MatchResult:
         """Does ``status`` allow ``action`` now? ``current`` is the parameter's effective value
         (default: the catalog default)."""
         if current is None:
@@ -268,7 +294,9 @@ class RuleBase:
             for k in keys:
                 rules = node.get(k, ())
                 if not rules:
-                    missing.append(f"{p.path} {k[1] if k[0] == 'direction' else '= ' + p.format(k[1])}")
+                    missing.append(
+                        f"{p.path} {k[1] if k[0] == 'direction' else '= ' + p.format(k[1])}"
+                    )
                 elif p.kind == "float" and any(r.values for r in rules):
                     lo, hi = (p.low, p.high)
                     spans = sorted(r.values or (lo, hi) for r in rules)
@@ -301,9 +329,15 @@ def build(rules: Iterable[Rule], files: Iterable[str] = (), directory: str = "")
     for r in rules:
         keys = tree.setdefault(r.module, {}).setdefault(r.node, {}).setdefault(r.param, {})
         keys[r.key] = keys.get(r.key, ()) + (r,)
-    frozen = MappingProxyType({
-        m: MappingProxyType({n: MappingProxyType({p: MappingProxyType(k) for p, k in ps.items()})
-                             for n, ps in ns.items()})
-        for m, ns in tree.items()
-    })
+    frozen = MappingProxyType(
+        {
+            m: MappingProxyType(
+                {
+                    n: MappingProxyType({p: MappingProxyType(k) for p, k in ps.items()})
+                    for n, ps in ns.items()
+                }
+            )
+            for m, ns in tree.items()
+        }
+    )
     return RuleBase(tuple(rules), frozen, tuple(files), directory)

@@ -9,17 +9,22 @@ from flexsim.rules.model import Probe, RuleBase
 
 def markdown_table(rb: RuleBase) -> str:
     """The rules as a Markdown table (README, ``flexsim rules --markdown``)."""
-    rows = ["| action | rule | loosens | conditions (all must hold) | max timer | why |",
-            "|---|---|---|---|---|---|"]
+    rows = [
+        "| action | rule | loosens | conditions (all must hold) | max timer | why |",
+        "|---|---|---|---|---|---|",
+    ]
     for r in rb.rules:
         groups: dict[str, list[str]] = {}
         for pr in r.probes:
             groups.setdefault(pr.name.split(".", 1)[0], []).append(pr.expected)
         conds = "; ".join(f"{c}: {', '.join(e)}" for c, e in groups.items()) or "none"
         why = " ".join(r.why.split()).replace("|", "/")
-        rows.append(f"| `{r.param}` {r.index_text} | `{r.id}` | {'yes' if r.loosens else 'no'} | "
-                    f"{conds} | {r.max_timer_s:g} s | {why} |")
+        rows.append(
+            f"| `{r.param}` {r.index_text} | `{r.id}` | {'yes' if r.loosens else 'no'} | "
+            f"{conds} | {r.max_timer_s:g} s | {why} |"
+        )
     return "\n".join(rows)
+
 
 def tree_text(rb: RuleBase) -> str:
     """The tree as indented text (``flexsim rules``)."""
@@ -33,8 +38,10 @@ def tree_text(rb: RuleBase) -> str:
                 for rules in keys.values():
                     for r in rules:
                         flag = "loosens" if r.loosens else "tightens"
-                        out.append(f"      {r.index_text}  [{r.id}]  {flag}, timer <= {r.max_timer_s:g} s"
-                                   f"  ({_short(r.file)})")
+                        out.append(
+                            f"      {r.index_text}  [{r.id}]  {flag}, timer <= {r.max_timer_s:g} s"
+                            f"  ({_short(r.file)})"
+                        )
                         out.append(f"          why: {r.why}")
                         if not r.probes:
                             out.append("          (no conditions)")
@@ -42,7 +49,9 @@ def tree_text(rb: RuleBase) -> str:
                         for pr in r.probes:
                             groups.setdefault(pr.name.split(".", 1)[0], []).append(pr)
                         for cname, prs in groups.items():
-                            out.append(f"          {cname}: " + "; ".join(pr.expected for pr in prs))
+                            out.append(
+                                f"          {cname}: " + "; ".join(pr.expected for pr in prs)
+                            )
                             out.append(f"              ({prs[0].why})")
     return "\n".join(out)
 
