@@ -36,8 +36,11 @@ paper: $(VENV)/.installed
 bench: $(VENV)/.installed-test
 	for b in benchmarks/*.py; do $(BIN)/python $$b || exit 1; done
 
+# What CI checks (.ci/run runs it before the tests): lint findings and formatting, at the
+# line length pyproject.toml sets (100).
 lint: $(VENV)/.installed-test
 	$(BIN)/ruff check flexsim tests benchmarks
+	$(BIN)/ruff format --check flexsim tests benchmarks
 
 clean:
 	rm -rf $(VENV) .cache out

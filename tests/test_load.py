@@ -10,8 +10,8 @@ is never accepted.
 from __future__ import annotations
 
 import copy
-import math
 import json
+import math
 import re
 import shutil
 import tempfile

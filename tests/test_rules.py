@@ -3,10 +3,9 @@ pass, fail and boundary behaviour over plain status snapshots (no SUMO needed)."
 
 from __future__ import annotations
 
-import re
-
 import dataclasses
 import math
+import re
 from pathlib import Path
 
 import pytest
