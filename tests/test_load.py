@@ -328,6 +328,7 @@ SCHEMAS = {
     "rules": (load.parse((rules.DEFAULT_DIR / "lane.yaml").read_text()).data, _load_rules),
     "sweep": (_sweep_base(), _load_sweep),
     "experiments": (load.parse(paper.EXPERIMENTS.read_text()).data, _load_experiments),
+    "autoir-json": (yaml.safe_load(ACTION), _load_autoir),
 }
 
 _scalars = st.one_of(
@@ -382,7 +383,7 @@ _DELETE = object()
 
 
 @st.composite
-def bad_documents(draw, base):
+def bad_documents(draw, base, as_json=False):
     """(text, must_refuse): 1-3 mutations of a valid document, dumped, then 0-2 raw damages."""
     data = copy.deepcopy(base)
     must_refuse = False
@@ -408,6 +409,12 @@ def bad_documents(draw, base):
             _set(data, path, _DELETE)
     # a later mutation may have replaced the non-finite number: judge the final document
     must_refuse = any(isinstance(v, float) and not math.isfinite(v) for v in _leaves(data))
+    if as_json:  # JSON writes NaN/Infinity, which JSON readers commonly accept
+        text = json.dumps(data, indent=draw(st.sampled_from([None, 2, "\t"])))
+        if draw(st.booleans()) and isinstance(data, dict) and data and text.startswith("{"):
+            text = "{" + json.dumps(next(iter(data))) + ": 1, " + text[1:]
+            must_refuse = True
+        return text, must_refuse
     text = yaml.safe_dump(
         data, default_flow_style=draw(st.booleans()), sort_keys=False, width=10**6
     )
@@ -447,7 +454,7 @@ POSITIONED = re.compile(r"^\S+?:\d+:\d+: \S")
 @pytest.mark.parametrize("kind", list(SCHEMAS))
 def test_malformed_documents_are_refused_positioned_never_a_traceback(kind):
     base, loader = SCHEMAS[kind]
-    name = "cone.yaml" if kind == "sweep" else f"{kind}.yaml"
+    name = {"sweep": "cone.yaml", "autoir-json": "autoir.json"}.get(kind, f"{kind}.yaml")
     target = _WORK / name
     counts = {"refused": 0, "accepted": 0}
 
@@ -458,7 +465,7 @@ def test_malformed_documents_are_refused_positioned_never_a_traceback(kind):
         phases=[Phase.explicit, Phase.reuse, Phase.generate],
         database=None,
     )
-    @given(bad_documents(base))
+    @given(bad_documents(base, as_json=kind.endswith("json")))
     def run(case):
         text, must_refuse = case
         target.write_text(text, encoding="utf-8")

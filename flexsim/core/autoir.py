@@ -2,7 +2,8 @@
 
 A program is a tuple of one or more :class:`Action`. Parsing is all-or-nothing: every problem
 of every action is collected and reported together, and a program with one bad action is
-rejected whole, so nothing of it can be applied (``../shared/spec/autoir.md``).
+rejected whole, so nothing of it can be applied. The file shape is :class:`ActionDoc` (published as
+``schemas/autoir.schema.json``); text is read by :mod:`flexsim.core.load`.
 """
 
 from __future__ import annotations

@@ -1,8 +1,8 @@
 """The Autoware-named parameters the ego planner obeys: one source of truth.
 
 The planner, the AutoIR parser, the rule base, the translator and the docs all read this table;
-nothing else defines a parameter name, a default or a range. Names are those of
-``../shared/spec/autoir.md`` (binding) and of real Autoware where it has them.
+nothing else defines a parameter name, a default or a range. Names are the project's binding AutoIR
+names (``flexsim catalog`` prints them) and those of real Autoware where it has them.
 """
 
 from __future__ import annotations

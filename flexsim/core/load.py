@@ -352,6 +352,16 @@ def _json_constant(name: str) -> float:
     raise _JSONRefusal(f"bad value {name}; numbers must be finite")
 
 
+# \uD83D-style escapes (json.dumps writes every character beyond U+FFFF as a surrogate pair)
+# that PyYAML cannot decode; for positions only, each becomes \u0078 ("x"), of the same length
+_SURROGATE = re.compile(r"(?<!\\)((?:\\\\)*)\\u[dD][89a-fA-F][0-9a-fA-F]{2}")
+
+
+def _for_positions(text: str) -> str:
+    # JSON strings cannot hold raw tabs, so replacing them keeps every column where it was
+    return _SURROGATE.sub(lambda m: m.group(1) + "\\u0078", text.replace("\t", " "))
+
+
 def _parse_json(text: str, source: str) -> Document:
     try:
         data = json.loads(
@@ -372,15 +382,14 @@ def _parse_json(text: str, source: str) -> Document:
         ) from None
     except _JSONRefusal as exc:  # no position from json: find it in the node tree
         try:
-            _compose(text.replace("\t", " "), source, "JSON", json_text=True)
+            _compose(_for_positions(text), source, "JSON", json_text=True)
         except LoadError as located:
             raise located from None
         raise LoadError([f"{source}: {exc}"]) from None
     except RecursionError:
         raise LoadError([f"{source}: nested more than {MAX_DEPTH} levels deep"]) from None
-    # JSON strings cannot hold raw tabs, so replacing them keeps every column where it was
     try:
-        root, _ = _compose(text.replace("\t", " "), source, "JSON", json_text=True)
+        root, _ = _compose(_for_positions(text), source, "JSON", json_text=True)
     except LoadError as located:
         if any(
             re.match(r".*?:\d+:\d+: (nested|duplicate|bad value|a whole)", p)

@@ -147,6 +147,30 @@ class NetworkDoc(Strict):
     variants: dict[str, list[str]] = Field(default_factory=dict)
 
 
+class RouteKnobDoc(Strict):
+    """An attribute of a route or flow element, rewritten in a copy of the routes file."""
+
+    element: str = Field(description="the XML element, e.g. flow")
+    id: str | list[str] = Field(description="the element's id, or a list of ids")
+    attr: str = Field(description="the attribute rewritten, e.g. vehsPerHour")
+    file: str | None = Field(None, description="which routes file (default: the first)")
+
+
+class KnobDoc(Strict):
+    """A knob a sweep may vary: an XML attribute (``route``) or an ego parameter (``param``)."""
+
+    route: RouteKnobDoc | None = None
+    param: str | None = Field(None, description="a numeric catalog parameter")
+    unit: str | None = None
+    min: Number | None = None
+    max: Number | None = None
+    description: str = ""
+
+
+class SweepBlockDoc(Strict):
+    knobs: dict[str, KnobDoc] = Field(default_factory=dict)
+
+
 class ScenarioDoc(Strict):
     """``scenarios/<name>/scenario.yaml``."""
 
@@ -158,7 +182,7 @@ class ScenarioDoc(Strict):
     seed: int = Field(42, ge=0, le=limits.MAX_SEED, description=f"a whole number from 0 to {limits.MAX_SEED}")
     duration_s: Seconds = 60.0
     cases: dict[str, CaseDoc | None] = Field(min_length=1)
-    sweep: dict[str, Any] | None = Field(None, description="knobs a sweep may vary (flexsim.sweep.spec)")
+    sweep: SweepBlockDoc | None = Field(None, description="knobs a sweep may vary (flexsim.sweep.spec)")
 
 
 class ManifestError(ProblemsError, UserError):
@@ -291,7 +315,7 @@ def load(folder: Path) -> Scenario:
         seed=m.seed,
         duration_s=float(m.duration_s),
         cases=cases,
-        data={"sweep": m.sweep} if m.sweep is not None else {},
+        data={"sweep": doc.data["sweep"]} if m.sweep is not None else {},
     )
 
 
@@ -299,9 +323,16 @@ def discover(root: Path | None = None) -> dict[str, Scenario]:
     """Every scenario under ``root`` (default ``scenarios/``), by name, in name order."""
     root = root or scenarios_dir()
     found = {}
-    for manifest in sorted(root.glob("*/scenario.yaml")):
-        s = load(manifest.parent)
+    problems: list[str] = []
+    for manifest in sorted(root.glob("*/scenario.yaml")):  # every problem of every manifest
+        try:
+            s = load(manifest.parent)
+        except ManifestError as exc:
+            problems += exc.problems
+            continue
         found[s.name] = s
+    if problems:
+        raise ManifestError(problems)
     return found
 
 
