@@ -271,13 +271,23 @@ def test_a_sweep_file_lists_every_problem_positioned(tmp_path, capsys):
 def test_the_published_schemas_are_current_and_shipped_files_pass_them():
     jsonschema = pytest.importorskip("jsonschema")
     assert schema_files.stale() == [], "run `flexsim schemas` to regenerate"
+    root = scenario.scenarios_dir()
+    shipped = {
+        "autoir": [f for f in root.glob("*/*.yaml") if f.name != "scenario.yaml"],
+        "scenario": list(root.glob("*/scenario.yaml")),
+        "rules": list(rules.DEFAULT_DIR.glob("*.yaml")),
+        "sweep": list(Path("sweeps").glob("*.yaml")),
+        "experiments": [paper.EXPERIMENTS],
+    }
+    for stem, files in shipped.items():
+        schema = json.loads((schema_files.SCHEMA_DIR / f"{stem}.schema.json").read_text())
+        jsonschema.Draft202012Validator.check_schema(schema)
+        assert files
+        for f in files:
+            jsonschema.validate(load.parse(f.read_text(), str(f)).data, schema)
     rules_schema = json.loads((schema_files.SCHEMA_DIR / "rules.schema.json").read_text())
-    jsonschema.Draft202012Validator.check_schema(rules_schema)
-    for f in rules.DEFAULT_DIR.glob("*.yaml"):
-        jsonschema.validate(load.parse(f.read_text(), str(f)).data, rules_schema)
-    assert set(
-        rules_schema["$defs"]["RuleDoc"]["properties"]["when"]["anyOf"][0]["properties"]
-    ) == set(rules.CONDITION_FIELDS)
+    when = rules_schema["$defs"]["RuleDoc"]["properties"]["when"]["anyOf"][0]["properties"]
+    assert set(when) == set(rules.CONDITION_FIELDS)  # the one vocabulary, completed by editors
 
 
 # --- property-based: malformed documents of every schema -----------------------------------

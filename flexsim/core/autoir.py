@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import Annotated, Any, Literal
 
 import yaml
-from pydantic import Field, RootModel, ValidationError
+from pydantic import Discriminator, Field, RootModel, Tag, ValidationError
 
 from flexsim.core import catalog
 from flexsim.core import load as loading
@@ -94,7 +94,33 @@ class ActionDoc(Strict):
                          description=f"a number of seconds, more than 0 and at most {MAX_TIMER_S:g}")
 
 
-class ProgramDoc(RootModel[ActionDoc | Annotated[list[ActionDoc], Field(min_length=1)]]):
+def _shape(v: Any) -> str | None:
+    """Which form a program is written in; the shape, not trial and error, picks the checks."""
+    if isinstance(v, str):
+        return "file"
+    if isinstance(v, Mapping) or hasattr(v, "moduleSelect"):
+        return "action"
+    return "actions" if isinstance(v, list) else None
+
+
+_ACTION = Annotated[ActionDoc, Tag("action")]
+_ACTIONS = Annotated[list[ActionDoc], Field(min_length=1), Tag("actions")]
+# a program written in place: one action or a non-empty list of them
+ProgramSpec = Annotated[
+    _ACTION | _ACTIONS,
+    Discriminator(_shape, custom_error_type="program_shape",
+                  custom_error_message="must be one action (a mapping) or a non-empty list of actions"),
+]
+# a program in place, or the name of its file
+ProgramRef = Annotated[
+    Annotated[str, Tag("file")] | _ACTION | _ACTIONS,
+    Discriminator(_shape, custom_error_type="program_shape",
+                  custom_error_message="must be an AutoIR file name, one action (a mapping) or a "
+                  "non-empty list of actions"),
+]
+
+
+class ProgramDoc(RootModel[ProgramSpec]):
     """An AutoIR program file: one action (a mapping) or a non-empty list of them."""
 
 

@@ -561,6 +561,7 @@ def _wording(msg: str) -> str:
     msg = re.sub(r"^Value error, ", "", msg)
     msg = re.sub(r"^Assertion failed, ", "", msg)
     msg = re.sub(r"^(Input|String|List|Dictionary|Value|Tuple) should (have|be) ", r"must \2 ", msg)
+    msg = re.sub(r" after validation, not \d+$", "", msg)
     for rx, word in _WORDS:
         msg = re.sub(rx, word, msg)
     return msg
@@ -593,7 +594,9 @@ def problems_of(
             )
             key = (path, line)
         elif kind == "missing":
-            ctx, _ = label(path[:-1])
+            ctx, parent = label(path[:-1])
+            if not ctx and len(path) > 1:
+                ctx = f"{parent.rstrip(':')}: "
             name = path[-1] if path else "?"
             line = f"{doc.where(path[:-1])}: {ctx}missing field {show(name)}; it is required"
             key = (path, line)

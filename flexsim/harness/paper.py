@@ -67,7 +67,7 @@ class Row:
 class SimulationPaperDoc(Strict):
     """What the paper's Table 2 reports for a row."""
 
-    autoir: autoir.ActionDoc | list[autoir.ActionDoc]
+    autoir: autoir.ProgramSpec
     rule: str
     flexsim: bool = Field(description="true or false")
     native: bool = Field(description="true or false")
@@ -76,7 +76,7 @@ class SimulationPaperDoc(Strict):
 class RealVehiclePaperDoc(Strict):
     """What the paper's Table 3 reports for a row."""
 
-    autoir: autoir.ActionDoc | list[autoir.ActionDoc]
+    autoir: autoir.ProgramSpec
     rule: str
     executed: bool = Field(description="true or false")
 
@@ -122,13 +122,20 @@ def load(path: Path = EXPERIMENTS) -> list[Experiment]:
     """Read and check the experiments; every problem listed with its line and column."""
     try:
         doc = loading.read(path, "experiments file")
+    except loading.LoadError as exc:
+        raise ExperimentsError(exc.problems, str(path)) from None
+    data = doc.data
+    if not isinstance(data, dict) or set(data) - set(TABLES) or not any(data.get(t) for t in TABLES):
+        other = sorted(map(str, set(data) - set(TABLES))) if isinstance(data, dict) else []
+        where = doc.where((other[0],) if other else (), key=True)
+        raise ExperimentsError([f"{where}: an experiments file is a mapping with the tables "
+                                f"{', '.join(TABLES)}, each a list of experiments"
+                                + (f"; unknown: {', '.join(other)}" if other else "")], str(path))
+    try:
         m = loading.check(doc, ExperimentsDoc, _label)
     except loading.LoadError as exc:
         raise ExperimentsError(exc.problems, str(path)) from None
     assert isinstance(m, ExperimentsDoc)
-    if not m.simulation and not m.real_vehicle:
-        raise ExperimentsError([(f"{doc.where()}: an experiments file has at least one experiment in "
-                                f"{' or '.join(TABLES)}")], str(path))
     out, problems = [], []
     for table in TABLES:
         for i, e in enumerate(getattr(m, table)):

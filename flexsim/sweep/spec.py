@@ -257,7 +257,7 @@ class SweepDoc(Strict):
     description: str = ""
     scenario: str = Field(description="a scenario name")
     case: str | None = None
-    program: str | autoir.ActionDoc | list[autoir.ActionDoc] = Field(
+    program: autoir.ProgramRef = Field(
         description="an AutoIR file (beside the sweep file) or the program itself")
     at_s: Annotated[float, Field(ge=0, le=limits.MAX_RUN_S,
                                  description="a simulation time in seconds")] | None = None
