@@ -245,7 +245,7 @@ def _walk(root: yaml.Node, source: str, *, json_text: bool = False) -> list[str]
                 stack.append((v, depth + 1))
         else:
             stack.extend((v, depth + 1) for v in reversed(node.value))
-    return sorted(problems, key=_position_key)
+    return sorted(dict.fromkeys(problems), key=_position_key)  # one line per anchor, not per use
 
 
 def _scalar(node: yaml.ScalarNode, at: str, probe: yaml.SafeLoader, json_text: bool) -> list[str]:
