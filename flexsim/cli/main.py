@@ -10,8 +10,10 @@ inside the command so that ``flexsim --help`` stays instant.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import sys
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from pathlib import Path
 
 from flexsim.core.errors import UserError
 
@@ -191,6 +193,20 @@ def _sweep(args: argparse.Namespace) -> int:
     return commands.run(args)
 
 
+def _init_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("dir", metavar="DIR", help="folder to copy the shipped scenarios, rules, kb, "
+                   "experiments and sweeps into (created if needed)")
+
+
+def _init(args: argparse.Namespace) -> int:
+    from flexsim.core import resources
+    for target in resources.copy_out(args.dir):
+        n = sum(1 for f in target.rglob("*") if f.is_file())
+        print(f"{target}: {n} file{'' if n == 1 else 's'}")
+    print(f"use them with: export FLEXSIM_DATA={Path(args.dir).resolve()}")
+    return EXIT_OK
+
+
 def _replay_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("file", metavar="FILE.rrd", help="a recording made with `flexsim run --rrd`")
     p.add_argument("--check", action="store_true",
@@ -269,6 +285,8 @@ COMMANDS: dict[str, tuple[str, Callable[[argparse.ArgumentParser], None], Callab
     "autoware": ("print what applying a program to a real Autoware takes, and how to restore it",
                  _autoware_args, _autoware),
     "rules": ("print the rule base as a tree, or --check it", _rules_args, _rules),
+    "init": ("copy the shipped scenarios, rules, knowledge base and sweeps into DIR for editing",
+             _init_args, _init),
     "replay": ("open a recording in the Rerun viewer, or --check it headless", _replay_args, _replay),
     "sweep": ("run a rule-base generation sweep: grid -> runs -> outcomes -> derived rule and plot",
               _sweep_args, _sweep),
@@ -289,7 +307,26 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+@contextlib.contextmanager
+def _announce(what: str) -> Iterator[None]:
+    """First-run builds on stderr: a spinner on a terminal, a start and an end line in a log."""
+    import time
+
+    t0 = time.perf_counter()
+    if sys.stderr.isatty():
+        from rich.console import Console
+        with Console(stderr=True).status(what + " ..."):
+            yield
+    else:
+        print(f"flexsim: {what} ...", file=sys.stderr, flush=True)
+        yield
+    print(f"flexsim: {what.split(' (')[0]}: done in {time.perf_counter() - t0:.1f} s",
+          file=sys.stderr, flush=True)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
+    from flexsim.core import progress
+    progress.set_reporter(_announce)
     parser = build_parser()
     args = parser.parse_args(argv)
     if not args.command:

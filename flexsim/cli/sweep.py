@@ -9,7 +9,8 @@ EXIT_OK, EXIT_FAILED = 0, 1
 
 
 def add_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("file", metavar="FILE", help="sweep file (YAML), e.g. sweeps/broken_light.yaml")
+    p.add_argument("file", metavar="FILE", help="sweep file (YAML), e.g. sweeps/broken_light.yaml, "
+                   "or the name of a shipped sweep (broken_light, cone, left_lane, pedestrian)")
     p.add_argument("--workers", type=int, default=max(1, _cpus()), metavar="N",
                    help="parallel simulations (one libsumo per process; default: the CPU count)")
     p.add_argument("--executor", choices=("local", "ray"), default="local",
@@ -35,6 +36,17 @@ def _cpus() -> int:
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
 
 
+def _sweep_file(name: str) -> Path:
+    """A path as given, or a shipped sweep by name (an installed flexsim has no sweeps/ folder)."""
+    from flexsim.core import resources
+
+    path = Path(name)
+    shipped = resources.data("sweeps", f"{name}.yaml")
+    if not path.exists() and path.name == name and not path.suffix and shipped.is_file():
+        return shipped
+    return path
+
+
 def run(args: argparse.Namespace) -> int:
     from rich.console import Console
     from rich.progress import (
@@ -49,9 +61,9 @@ def run(args: argparse.Namespace) -> int:
 
     from flexsim.core.errors import UserError
     from flexsim.sweep import execute, report, spec
-    sweep = spec.load(args.file)
-    root = Path(__file__).resolve().parents[2]
-    out = Path(args.out) if args.out else root / "out" / "sweeps" / sweep.name
+    sweep = spec.load(_sweep_file(args.file))
+    # outputs belong to the user's working directory, never to the installed package
+    out = Path(args.out) if args.out else Path("out") / "sweeps" / sweep.name
     # the committed figures under viz/ change only when asked to (--plot viz/sweeps/<name>.png)
     plot_path = Path(args.plot) if args.plot else out / "plot.png"
     rules_dir = Path(args.rules) if args.rules else None

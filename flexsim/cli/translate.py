@@ -11,7 +11,7 @@ from pathlib import Path
 
 from flexsim.core import autoir
 from flexsim.core.errors import UserError
-from flexsim.translate.kb import KB_KINDS, REPO
+from flexsim.translate.kb import KB_KINDS, kb_dir
 
 EXIT_OK, EXIT_FAILED = 0, 1
 
@@ -141,7 +141,7 @@ def eval_args(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--dataset",
         metavar="FILE.jsonl",
-        default=str(REPO / "kb" / "dataset.jsonl"),
+        default=None,
         help="gold dataset (default kb/dataset.jsonl)",
     )
     p.add_argument(
@@ -164,7 +164,7 @@ def evaluate(args: argparse.Namespace) -> int:
     from rich.table import Table
 
     from flexsim.translate import evaluate as ev
-    items = ev.load_dataset(args.dataset)
+    items = ev.load_dataset(args.dataset or kb_dir() / "dataset.jsonl")
     err = Console(stderr=True)
     t0 = time.perf_counter()
     t = _build(args)

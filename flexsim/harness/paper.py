@@ -21,14 +21,14 @@ import yaml
 from rich.console import Console
 from rich.table import Table
 
-from flexsim.core import autoir, catalog
+from flexsim.core import autoir, catalog, resources
 from flexsim.core.errors import UserError
 from flexsim.harness import metrics, scenario
 from flexsim.harness.loop import RunResult, run
 from flexsim.harness.metrics import Expectation
 from flexsim.translate.speech import Speech, said
 
-EXPERIMENTS = Path(__file__).resolve().parents[2] / "experiments" / "paper.yaml"
+EXPERIMENTS = resources.data("experiments", "paper.yaml")
 PAPER_RULE_MS = 0.77  # the paper's worst rule-matching delay per round
 
 

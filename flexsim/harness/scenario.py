@@ -15,7 +15,7 @@ from typing import Any
 
 import yaml
 
-from flexsim.core import autoir, catalog
+from flexsim.core import autoir, catalog, resources
 from flexsim.core.catalog import Value
 from flexsim.core.errors import UserError
 from flexsim.core.submission import Spoken, Submission
@@ -25,7 +25,7 @@ from flexsim.harness.metrics import Expectation
 
 def scenarios_dir() -> Path:
     env = os.environ.get("FLEXSIM_SCENARIOS")
-    return Path(env) if env else Path(__file__).resolve().parents[2] / "scenarios"
+    return Path(env) if env else resources.data("scenarios")
 
 
 @dataclass(frozen=True)

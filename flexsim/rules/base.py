@@ -39,13 +39,13 @@ from typing import Any, NamedTuple
 
 import yaml
 
-from flexsim.core import catalog
+from flexsim.core import catalog, resources
 from flexsim.core.autoir import MAX_TIMER_S, Action
 from flexsim.core.catalog import Value
 from flexsim.core.errors import ProblemsError
 from flexsim.core.status import LightState, Motion, StopReason, VehicleStatus
 
-DEFAULT_DIR = Path(__file__).resolve().parents[2] / "rules"
+DEFAULT_DIR = resources.data("rules")
 STOPPED_SPEED_MPS = 0.1  # perception calls the ego stopped below this speed (../shared/notes/sumo.md)
 DIRECTIONS = ("increase", "decrease")
 RULE_FIELDS = ("id", "module", "node", "param", "value", "direction", "values", "loosens",

@@ -15,6 +15,7 @@ import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 
+from flexsim.core import progress, resources
 from flexsim.core.errors import UserError
 
 # What each plain-XML file is for netconvert, by its suffix in the scenario folder.
@@ -41,9 +42,7 @@ def sumo_version() -> str:
 
 
 def cache_dir() -> Path:
-    root = os.environ.get("FLEXSIM_CACHE")
-    base = Path(root) if root else Path(__file__).resolve().parents[2] / ".cache"
-    return base / "nets"
+    return resources.cache_dir() / "nets"
 
 
 def build(sources: Sequence[Path], options: Sequence[str] = (), name: str = "net") -> Path:
@@ -70,7 +69,8 @@ def build(sources: Sequence[Path], options: Sequence[str] = (), name: str = "net
     os.close(fd)
     env = {**os.environ, "SUMO_HOME": str(sumo_home())}
     cmd = [str(sumo_home() / "bin" / "netconvert"), *args, *BASE_OPTIONS, *options, "-o", tmp]
-    proc = subprocess.run(cmd, capture_output=True, text=True, env=env, check=False)
+    with progress.building(f"building the {name} network with netconvert (once; cached in {out.parent})"):
+        proc = subprocess.run(cmd, capture_output=True, text=True, env=env, check=False)
     if proc.returncode != 0:
         Path(tmp).unlink(missing_ok=True)
         raise UserError(f"netconvert failed for {name}:\n{proc.stderr.strip()}")

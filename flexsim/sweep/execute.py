@@ -20,6 +20,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from flexsim.core import resources
 from flexsim.core.errors import UserError
 from flexsim.sweep.point import run_point
 from flexsim.sweep.spec import Sweep
@@ -112,11 +113,13 @@ def _ray(sweep: Sweep, todo: list[tuple[int, dict]], workers: int, root: str | N
             kwargs["address"] = address
         else:
             kwargs.update(num_cpus=workers, include_dashboard=False)
-        # the workers import flexsim from this checkout (a cluster needs flexsim installed on
-        # every node, and the scenario files at the same path or on a shared file system)
-        src = str(Path(__file__).resolve().parents[2])
-        kwargs["runtime_env"] = {"env_vars": {"PYTHONPATH": os.pathsep.join(
-            [src, *([os.environ["PYTHONPATH"]] if os.environ.get("PYTHONPATH") else [])])}}
+        # the workers import flexsim from this checkout, or as installed (a cluster needs flexsim
+        # installed on every node, and the scenario files at the same path or on a shared disk)
+        repo = resources.checkout()
+        paths = [*([str(repo)] if repo else []),
+                 *([os.environ["PYTHONPATH"]] if os.environ.get("PYTHONPATH") else [])]
+        if paths:
+            kwargs["runtime_env"] = {"env_vars": {"PYTHONPATH": os.pathsep.join(paths)}}
         try:
             ray.init(**kwargs)
         except Exception as exc:  # noqa: BLE001 (a wrong address: the user's input)

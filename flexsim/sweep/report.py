@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 
+from flexsim.core import resources
 from flexsim.rules import base as rulebase
 from flexsim.sweep import derive, ruleout
 from flexsim.sweep.derive import Bound, Region
@@ -86,10 +87,7 @@ def analyse(sweep: Sweep, rows: list[dict[str, Any]], rules_dir: Path | None = N
 
 
 def _rel(p: Path) -> str:
-    try:
-        return str(p.resolve().relative_to(Path(__file__).resolve().parents[2]))
-    except ValueError:
-        return str(p)
+    return resources.display(p)
 
 
 def _table_rows(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:

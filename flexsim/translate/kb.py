@@ -17,17 +17,18 @@ from typing import Any
 
 import yaml
 
-from flexsim.core import catalog
+from flexsim.core import catalog, resources
 from flexsim.core.errors import UserError
 
+# the checkout root when run from one; installed, site-packages: look data up via core.resources
 REPO = Path(__file__).resolve().parents[2]
 KB_KINDS = ("ours", "manual")
 CHUNK_TOKENS = 700  # the paper's chunk size
 
 
 def kb_dir() -> Path:
-    """``$FLEXSIM_KB`` or the repository's ``kb/``."""
-    return Path(os.environ.get("FLEXSIM_KB") or REPO / "kb")
+    """``$FLEXSIM_KB`` or the data folder's ``kb/`` (``$FLEXSIM_DATA`` or the shipped one)."""
+    return Path(os.environ.get("FLEXSIM_KB") or resources.data("kb"))
 
 
 class KBError(UserError):

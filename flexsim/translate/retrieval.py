@@ -14,7 +14,6 @@ import os
 import shutil
 import tempfile
 import time
-import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -24,14 +23,15 @@ import numpy as np
 from langchain_core.documents import Document
 from langchain_core.embeddings import Embeddings
 
-from flexsim.translate.kb import REPO, KnowledgeBase
+from flexsim.core import progress, resources
+from flexsim.translate.kb import KnowledgeBase
 
 INDEX_FORMAT = 2  # bump when the docstore layout or the doc texts change meaning
 
 
 def cache_dir() -> Path:
-    """``$FLEXSIM_CACHE`` or the repository's ``.cache/`` (gitignored)."""
-    return Path(os.environ.get("FLEXSIM_CACHE") or REPO / ".cache") / "flexsim-index"
+    """Under flexsim's cache root (``$FLEXSIM_CACHE``, a checkout's ``.cache/``, or the user's)."""
+    return resources.cache_dir() / "flexsim-index"
 
 
 class E5Embeddings(Embeddings):
@@ -100,7 +100,9 @@ class Retriever:
         self.built = False
         loaded = self._load()
         if loaded is None:
-            loaded = self._build()
+            with progress.building(f"building the {kb.kind} knowledge-base index ({len(kb.docs)} "
+                                   f"texts, once; cached in {self.path.parent})"):
+                loaded = self._build()
             self.built = True
         self.index, docs = loaded
         self.startup_s = time.perf_counter() - t0
@@ -195,20 +197,7 @@ class Retriever:
 
 
 def _vector_store(embeddings: Embeddings, index: Any, docs: list[dict[str, Any]]) -> Any:
-    with warnings.catch_warnings():  # langchain-community warns on import that it is being sunset
-        warnings.simplefilter("ignore")
-        from langchain_community.docstore.in_memory import InMemoryDocstore
-        from langchain_community.vectorstores import FAISS
-        from langchain_community.vectorstores.utils import DistanceStrategy
+    from flexsim.translate.vectorstore import FaissStore  # LangChain's interface, FAISS search
 
-    store = InMemoryDocstore(
-        {d["id"]: Document(id=d["id"], page_content=d["text"], metadata=d["meta"]) for d in docs}
-    )
-    return FAISS(
-        embedding_function=embeddings,
-        index=index,
-        docstore=store,
-        index_to_docstore_id={i: d["id"] for i, d in enumerate(docs)},
-        distance_strategy=DistanceStrategy.MAX_INNER_PRODUCT,
-        relevance_score_fn=lambda score: score,  # the default would report 1 - cosine
-    )
+    return FaissStore(embeddings, index, [Document(id=d["id"], page_content=d["text"],
+                                                   metadata=d["meta"]) for d in docs])
