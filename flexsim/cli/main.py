@@ -325,8 +325,9 @@ def _announce(what: str) -> Iterator[None]:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    from flexsim.core import progress
+    from flexsim.core import progress, provenance
     progress.set_reporter(_announce)
+    provenance.set_command(["flexsim", *(sys.argv[1:] if argv is None else argv)])
     parser = build_parser()
     args = parser.parse_args(argv)
     if not args.command:

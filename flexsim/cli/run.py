@@ -8,6 +8,7 @@ from pathlib import Path
 
 from rich.console import Console
 from rich.live import Live
+from rich.markup import escape
 from rich.table import Table
 
 from flexsim.core import autoir, catalog
@@ -145,7 +146,8 @@ def run(args: argparse.Namespace) -> int:
     speech = speech_from(args)
     subs = submissions_from(args)
     result, checks = execute(sc, case, args, subs, speech)
-    data = summary.summarize(result, checks)
+    data = summary.summarize(result, checks, scenario=sc, instructions=len(subs),
+                             params=len(args.param or []))
     if args.summary:
         _out(args.summary).write_text(json.dumps(data, indent=2) + "\n")
     if args.rrd:
@@ -154,11 +156,15 @@ def run(args: argparse.Namespace) -> int:
     if not args.quiet:
         _print_run(result, checks, data)
     ok = data["passed"]
-    verdict = "PASS" if ok else "FAIL"
-    what = f"{len(checks) - sum(not c.passed for c in checks)}/{len(checks)} expectations" if checks else "no expectations checked"
-    console.print(f"[bold {'green' if ok else 'red'}]{verdict}[/] {sc.name}/{case.name}: {what}, "
+    what = f"{len(checks) - sum(not c.passed for c in checks)}/{len(checks)} expectations, " if checks else ""
+    console.print(f"[bold {'green' if ok else 'red'}]{data['verdict']}[/] {escape(data['label'])}: {what}"
                   f"{result.termination.value}, {result.steps} steps in {result.wall_s:.2f} s"
-                  + (f"; error: {result.error}" if result.error else ""))
+                  + (f"; error: {escape(result.error)}" if result.error else ""))
+    if result.termination.value == "INTERRUPTED":
+        return 130  # the shell's code for Ctrl-C; the summary and recording are written all the same
+    if not checks and (subs or args.param) and case.expect and not args.quiet:
+        console.print("[dim]the case's expectations describe it as written; with added instructions "
+                      "or parameters they are not judged (see the outcomes)[/]")
     return 0 if ok else 1
 
 
@@ -168,7 +174,7 @@ def _print_run(result: RunResult, checks: list[metrics.Check], data: dict) -> No
     ev.add_column("event")
     ev.add_column("what")
     for e in result.events:
-        ev.add_row(f"{e.time_s:.1f}", e.kind, e.text)
+        ev.add_row(f"{e.time_s:.1f}", e.kind, escape(e.text))
     console.print(ev)
     if checks:
         t = Table(title="expectations")
@@ -179,12 +185,20 @@ def _print_run(result: RunResult, checks: list[metrics.Check], data: dict) -> No
                       c.unit, "" if c.time_s is None else f"{c.time_s:.1f}", c.why)
         console.print(t)
     else:
-        t = Table(title="outcomes")
-        t.add_column("metric")
-        t.add_column("value")
-        for k, v in data["outcomes"].items():
-            t.add_row(k, str(v))
-        console.print(t)
+        console.print(outcomes_table(data))
+    for note in data["no_effect"]:
+        console.print(f"[yellow]note[/] t={note['time_s']:.1f} s: {escape(note['text'])}")
+
+
+def outcomes_table(data: dict) -> Table:
+    t = Table(title="outcomes")
+    t.add_column("metric")
+    t.add_column("value", justify="right")
+    t.add_column("unit")
+    for k, v in data["outcomes"].items():
+        shown = "-" if v is None else f"{v:.2f}" if isinstance(v, float) else str(v)
+        t.add_row(escape(k), shown, data["outcome_units"].get(k, ""))
+    return t
 
 
 def regress(args: argparse.Namespace) -> int:
@@ -204,7 +218,9 @@ def regress(args: argparse.Namespace) -> int:
         for sc in found.values():
             for case in sc.cases.values():
                 result, checks = execute(sc, case, argparse.Namespace(), [], speech)
-                data = summary.summarize(result, checks)
+                if result.termination.value == "INTERRUPTED":
+                    raise KeyboardInterrupt  # Ctrl-C stops the whole regression, not one case
+                data = summary.summarize(result, checks, scenario=sc)
                 summaries.append(data)
                 bad = [f"{c.metric}: {c.expected} {c.unit}, got {c.actual}" for c in checks if not c.passed]
                 if result.error:

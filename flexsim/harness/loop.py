@@ -43,6 +43,7 @@ class Termination(str, Enum):
     COLLISION = "COLLISION"  # the ego collided
     TELEPORTED = "TELEPORTED"  # SUMO teleported a vehicle (a jam it could not resolve)
     ERROR = "ERROR"  # the run failed; parameters were restored all the same
+    INTERRUPTED = "INTERRUPTED"  # the user stopped it (Ctrl-C); restored, and reported as far as it got
 
 
 # Called every step after perception; returns programs to submit now (the interactive mode and
@@ -245,6 +246,8 @@ def run(
                 if result.teleports:
                     result.termination = Termination.TELEPORTED
                     break
+    except KeyboardInterrupt:  # Ctrl-C: a stop the user asked for, not a failure; still restored
+        result.termination = Termination.INTERRUPTED
     except Exception as exc:  # noqa: BLE001 - any failure: keep the reason, restore, report
         result.termination = Termination.ERROR
         result.error = f"{type(exc).__name__}: {exc}"
