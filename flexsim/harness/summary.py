@@ -49,7 +49,10 @@ def scenario_outcomes(scenario: Any) -> dict[str, tuple[str, dict[str, Any]]]:
 
 
 def verdict(data: dict[str, Any]) -> str:
-    """PASS / FAIL when expectations were judged; DONE (no checks) / FAILED when nothing was."""
+    """PASS / FAIL when expectations were judged; DONE (no checks) / FAILED when nothing was;
+    STOPPED when the user ended the run (Ctrl-C) before it was over."""
+    if data["termination"] == "INTERRUPTED":
+        return "STOPPED"
     if data["expectations"]:
         return "PASS" if data["passed"] else "FAIL"
     return "DONE (no checks)" if data["passed"] else "FAILED"
