@@ -113,3 +113,37 @@ def test_outside_a_checkout_caches_go_to_the_user_cache(monkeypatch, tmp_path):
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
     monkeypatch.setattr(resources, "checkout", lambda: None)
     assert resources.cache_dir() == tmp_path / "flexsim"
+
+
+@pytest.mark.parametrize("argv", [["catalog"], ["scenarios"], ["rules"]])
+def test_listings_fit_80_columns_and_never_cut_a_name(argv, monkeypatch, capsys):
+    from flexsim.core import catalog
+    from flexsim.harness import scenario
+    monkeypatch.setenv("COLUMNS", "80")
+    assert main(argv) == 0
+    out = capsys.readouterr().out
+    assert max(len(line) for line in out.splitlines()) <= 80
+    assert "…" not in out
+    if argv == ["catalog"]:
+        for p in catalog.PARAMS:
+            assert f" {p.name} " in out, p.name
+    if argv == ["scenarios"]:
+        for s in scenario.discover().values():
+            for c in s.cases:
+                assert f" {c} " in out, c
+        assert len(out.splitlines()) < 90  # was ~8 lines per case at 80 columns
+
+
+@pytest.mark.parametrize("argv", [["catalog", "--json"], ["scenarios", "--json"], ["rules", "--json"]])
+def test_every_listing_has_json(argv, capsys):
+    assert main(argv) == 0
+    assert json.loads(capsys.readouterr().out)
+
+
+def test_regress_table_fits_80_columns_with_whole_case_names(monkeypatch, capsys):
+    monkeypatch.setenv("COLUMNS", "80")
+    assert main(["regress", "--scenario", "left_lane", "--scenario", "broken_light"]) == 0
+    out = capsys.readouterr().out
+    assert max(len(line) for line in out.splitlines()) <= 80
+    for name in ("broken_light/ignore_light", "left_lane/keep_left_lefthand", "wall [s]"):
+        assert name in out, name

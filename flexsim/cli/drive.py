@@ -169,7 +169,7 @@ class Board:
         panel = Panel(Group(t, prompt), title=f"[bold]flexsim drive[/] {escape(self.title)}",
                       subtitle="Enter: say it  @S text: say it at S  Ctrl-C: stop", expand=True)
         ev = Table(show_header=True, header_style="bold", expand=True, box=None, pad_edge=False)
-        ev.add_column("t [s]", justify="right", width=6, no_wrap=True)
+        ev.add_column("t \\[s]", justify="right", width=6, no_wrap=True)
         ev.add_column("event", width=11, no_wrap=True)
         ev.add_column("what", ratio=1)
         for e in [e for e in self.events if e.kind != "received"][-EVENT_ROWS:]:

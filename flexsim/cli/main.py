@@ -125,7 +125,9 @@ def _regress(args: argparse.Namespace) -> int:
 
 
 def _catalog_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--markdown", action="store_true", help="print as a Markdown table")
+    out = p.add_mutually_exclusive_group()
+    out.add_argument("--markdown", action="store_true", help="print as a Markdown table")
+    out.add_argument("--json", action="store_true", help="print the catalog as JSON")
 
 
 def _catalog(args: argparse.Namespace) -> int:
@@ -136,13 +138,29 @@ def _catalog(args: argparse.Namespace) -> int:
     if args.markdown:
         print(catalog.markdown_table())
         return EXIT_OK
+    if args.json:
+        import json
+        print(json.dumps([{"module": p.module, "node": p.node, "param": p.name, "type": p.kind,
+                           "default": p.default, "unit": p.unit, "low": p.low, "high": p.high,
+                           "choices": list(p.choices), "effect": p.effect} for p in catalog.PARAMS],
+                         indent=2))
+        return EXIT_OK
+    # Narrow by design (a CI log is 80 columns): the module/node path heads its group, so the
+    # parameter names, which a user types, are never cut.
     t = Table(title="flexsim parameter catalog")
-    for col in ("module", "node", "param", "type", "default", "unit", "range"):
-        t.add_column(col)
+    width = max(len(p.name) for p in catalog.PARAMS) + 2
+    t.add_column("parameter", min_width=width)  # wide enough for every name; a node path wraps
+    t.add_column("type", no_wrap=True)
+    t.add_column("default", no_wrap=True, justify="right")
+    t.add_column("range or choices", min_width=14)
+    node = None
     for p in catalog.PARAMS:
-        kind = "enum " + "|".join(p.choices) if p.kind == "enum" else p.kind
-        rng = f"{p.low:g} .. {p.high:g}" if p.kind == "float" else "-"
-        t.add_row(p.module, p.node, p.name, kind, p.format(p.default), p.unit, rng)
+        if (p.module, p.node) != node:
+            node = (p.module, p.node)
+            t.add_row(f"[bold]{p.module} / {p.node}[/]", "", "", "")
+        rng = (f"{p.low:g} .. {p.high:g} {'' if p.unit == '-' else p.unit}" if p.kind == "float"
+               else " ".join(p.choices) if p.kind == "enum" else "TRUE FALSE")
+        t.add_row(f"  {p.name}", p.kind, p.format(p.default), rng)
     Console().print(t)
     return EXIT_OK
 
@@ -231,19 +249,42 @@ def _replay(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _wrapped(text: str) -> str:
+    """Long tree lines wrapped to the terminal, continuing under their own indentation."""
+    import shutil
+    import textwrap
+
+    width = shutil.get_terminal_size((100, 24)).columns
+    out = []
+    for line in text.splitlines():
+        lead = len(line) - len(line.lstrip())
+        out += textwrap.wrap(line.strip(), width=width, initial_indent=" " * lead,
+                             subsequent_indent=" " * (lead + 4), break_on_hyphens=False) or [""]
+    return "\n".join(out)
+
+
 def _rules_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--check", action="store_true",
                    help="validate every rule file against the catalog and report coverage "
                    "(exit 2 naming the file and rule at fault, 1 when a parameter has no rule)")
     p.add_argument("--dir", metavar="DIR", help="rule directory (default: the repository's rules/)")
     p.add_argument("--markdown", action="store_true", help="print the rules as a Markdown table")
+    p.add_argument("--json", action="store_true", help="print the rules as JSON")
 
 
 def _rules(args: argparse.Namespace) -> int:
     from flexsim.rules import base as rules
     rb = rules.load(args.dir)  # RuleError is a UserError: exit 2 with every problem
+    if args.json and not args.check:
+        import json
+        print(json.dumps([{"id": r.id, "module": r.module, "node": r.node, "param": r.param,
+                           "action": r.index_text, "loosens": r.loosens,
+                           "max_timer_s": r.max_timer_s, "why": " ".join(r.why.split()),
+                           "conditions": [{"probe": pr.name, "expected": pr.expected} for pr in r.probes],
+                           "file": r.file} for r in rb.rules], indent=2, default=str))
+        return EXIT_OK
     if not args.check:
-        print(rb.markdown_table() if args.markdown else rb.tree_text())
+        print(rb.markdown_table() if args.markdown else _wrapped(rb.tree_text()))
         return EXIT_OK
     missing = rb.uncovered()
     print(f"{rb.directory}: {len(rb.rules)} rules in {len(rb.files)} files, all valid")
@@ -341,6 +382,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("flexsim: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # `flexsim rules | head`: the reader left; not an error of ours
+        import os
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return EXIT_OK
 
 
 if __name__ == "__main__":

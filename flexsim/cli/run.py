@@ -27,17 +27,30 @@ err = Console(stderr=True)
 def scenarios(args: argparse.Namespace) -> int:
     found = scenario.discover()
     if args.json:
-        print(json.dumps({n: {"description": s.description.strip(), "cases": {c.name: c.description for c in s.cases.values()}}
+        print(json.dumps({n: {"description": s.description.strip(), "cases": {c.name: c.description for c in s.cases.values()},
+                              "expectations": {c.name: len(c.expect) for c in s.cases.values()}}
                           for n, s in found.items()}, indent=2))
         return 0
-    t = Table(title="flexsim scenarios")
-    for col in ("scenario", "case", "instructions", "expectations", "description"):
-        t.add_column(col)
+    # Narrow by design (80 columns): names never cut, the description takes what is left, the
+    # instructions follow it; one grid per scenario under its own description.
     for s in found.values():
+        head = Table.grid(padding=(0, 2))
+        head.add_column(no_wrap=True)
+        head.add_column(ratio=1)
+        head.add_row(f"[bold]{escape(s.name)}[/]", f"[dim]{escape(' '.join(s.description.split()))}[/]")
+        console.print(head)
+        t = Table.grid(padding=(0, 2))
+        t.add_column(no_wrap=True)
+        t.add_column(no_wrap=True, justify="right")
+        t.add_column(ratio=1)
         for c in s.cases.values():
-            ins = ", ".join(f"{sub.source.split(': ', 1)[-1]}@{sub.at_s:g}s" for sub in c.submissions) or "-"
-            t.add_row(s.name, c.name, ins, str(len(c.expect)), c.description)
-    console.print(t)
+            ins = ", ".join([*(f"{sub.source.split(': ', 1)[-1]} at {sub.at_s:g} s" for sub in c.submissions),
+                             *(f'"{sp.text}" at {sp.at_s:g} s' for sp in c.spoken)])
+            n = len(c.expect)
+            t.add_row(f"  {escape(c.name)}", f"{n} check{'' if n == 1 else 's'}",
+                      escape(c.description) + (f" [cyan]({escape(ins)})[/]" if ins else ""))
+        console.print(t)
+        console.print()
     return 0
 
 
@@ -170,7 +183,7 @@ def run(args: argparse.Namespace) -> int:
 
 def _print_run(result: RunResult, checks: list[metrics.Check], data: dict) -> None:
     ev = Table(title=f"events: {result.scenario}/{result.case}", show_lines=False)
-    ev.add_column("t [s]", justify="right")
+    ev.add_column("t \\[s]", justify="right")
     ev.add_column("event")
     ev.add_column("what")
     for e in result.events:
@@ -178,7 +191,7 @@ def _print_run(result: RunResult, checks: list[metrics.Check], data: dict) -> No
     console.print(ev)
     if checks:
         t = Table(title="expectations")
-        for col in ("", "metric", "expected", "actual", "unit", "t [s]", "why"):
+        for col in ("", "metric", "expected", "actual", "unit", "t \\[s]", "why"):
             t.add_column(col)
         for c in checks:
             t.add_row("[green]ok[/]" if c.passed else "[red]FAIL[/]", c.metric, c.expected, str(c.actual),
@@ -209,9 +222,13 @@ def regress(args: argparse.Namespace) -> int:
             raise UserError(f"no scenario {missing[0]!r}{catalog.suggest(missing[0], found)}; scenarios: {', '.join(found)}")
         found = {n: s for n, s in found.items() if n in args.scenario}
     check_outputs(args)
-    table = Table(title="flexsim regress")
-    for col in ("scenario", "case", "result", "checks", "end", "steps", "wall [s]", "failed expectations"):
-        table.add_column(col)
+    # 80 columns: names are never cut (no_wrap), failures are listed whole under the table
+    from rich import box
+    table = Table(title="flexsim regress", box=box.SIMPLE_HEAD, padding=(0, 1), pad_edge=False)
+    table.add_column("scenario/case", no_wrap=True)
+    for col in ("result", "checks", "end", "steps", "wall \\[s]"):
+        table.add_column(col, no_wrap=True, justify="left" if col in ("result", "end") else "right")
+    failures: list[str] = []
     summaries = []
     speech = default_speech()  # one translator for every spoken case, built on first use
     with Live(table, console=console, refresh_per_second=4, transient=False):
@@ -225,15 +242,18 @@ def regress(args: argparse.Namespace) -> int:
                 bad = [f"{c.metric}: {c.expected} {c.unit}, got {c.actual}" for c in checks if not c.passed]
                 if result.error:
                     bad.insert(0, result.error)
-                table.add_row(sc.name, case.name, "[green]PASS[/]" if data["passed"] else "[red]FAIL[/]",
+                table.add_row(f"{sc.name}/{case.name}", "[green]PASS[/]" if data["passed"] else "[red]FAIL[/]",
                               f"{sum(c.passed for c in checks)}/{len(checks)}", result.termination.value,
-                              str(result.steps), f"{result.wall_s:.2f}", "; ".join(bad))
+                              str(result.steps), f"{result.wall_s:.2f}")
+                failures += [f"{sc.name}/{case.name}: {b}" for b in bad]
     n_fail = sum(not s["passed"] for s in summaries)
     if args.junit:
         _out(args.junit).write_text(summary.junit(summaries))
     if args.json:
         _out(args.json).write_text(json.dumps(summaries, indent=2) + "\n")
     wall = sum(s["wall_time_s"] for s in summaries)
+    for f in failures:
+        console.print(f"[red]FAIL[/] {escape(f)}")
     console.print()
     console.print(f"{len(summaries) - n_fail} passed, {n_fail} failed ({len(summaries)} cases, step loops {wall:.1f} s)")
     return 1 if n_fail else 0

@@ -208,21 +208,23 @@ def report(out: dict[str, Any], console: Console) -> tuple[bool, dict[str, Any]]
 
     rounds = [x * 1e3 for row in rows for x in row.result.validator_s]
     rounds.sort()
+    # every number of a row in the unit of its own unit column, the paper's figure included
     lat = Table(title="Latency")
-    for col in ("what", "mean", "p99 / p95", "max", "paper"):
-        lat.add_column(col)
+    for col in ("what", "unit", "mean", "p99 / p95", "max", "paper"):
+        lat.add_column(col, justify="left" if col in ("what", "unit", "paper") else "right")
     p99 = rounds[min(len(rounds) - 1, int(0.99 * len(rounds)))] if rounds else 0.0
-    lat.add_row("rule matching per round [ms]", f"{statistics.mean(rounds):.4f}" if rounds else "-",
-                f"{p99:.4f}", f"{rounds[-1]:.4f}" if rounds else "-", f"<= {PAPER_RULE_MS} ms")
+    lat.add_row("rule matching per round (p99)", "ms", f"{statistics.mean(rounds):.4f}" if rounds else "-",
+                f"{p99:.4f}", f"{rounds[-1]:.4f}" if rounds else "-", f"<= {PAPER_RULE_MS}")
     tms = sorted(r.translation_ms for r in rows if r.translation_ms is not None)
     if tms:
-        lat.add_row("translation per sentence [ms]", f"{statistics.mean(tms):.1f}",
-                    f"{tms[min(len(tms) - 1, int(0.95 * len(tms)))]:.1f}", f"{tms[-1]:.1f}", "1.5-2.5 s (relevance) + translation")
+        lat.add_row("translation per sentence (p95)", "ms", f"{statistics.mean(tms):.1f}",
+                    f"{tms[min(len(tms) - 1, int(0.95 * len(tms)))]:.1f}", f"{tms[-1]:.1f}",
+                    "1500-2500 (relevance check alone, an LLM)")
     waits = sorted(r.activation_after_s for r in rows if r.activation_after_s is not None)
     if waits:
-        lat.add_row("sentence -> activation, simulated [s]", f"{statistics.mean(waits):.2f}",
+        lat.add_row("sentence -> activation, simulated (p95)", "s", f"{statistics.mean(waits):.2f}",
                     f"{waits[min(len(waits) - 1, int(0.95 * len(waits)))]:.2f}", f"{waits[-1]:.2f}",
-                    "waits until its rule holds")
+                    "- (waits until its rule holds)")
     console.print(lat)
     return ok, {"rows": js_rows, "rule_matching_ms": {"rounds": len(rounds), "max": rounds[-1] if rounds else None,
                                                         "p99": p99, "paper_max": PAPER_RULE_MS},
