@@ -359,7 +359,7 @@ def drive(args: argparse.Namespace, stdin: TextIO | None = None) -> int:
     if args.summary:
         _out(args.summary).write_text(json.dumps(data, indent=2) + "\n")
     if args.rrd:
-        from flexsim.record import recording as record
+        from flexsim.record import write as record
         record.save_rrd(result.trace, _out(args.rrd))
     console.print(outcomes_table(data))
     for note in data["no_effect"]:

@@ -164,7 +164,7 @@ def run(args: argparse.Namespace) -> int:
     if args.summary:
         _out(args.summary).write_text(json.dumps(data, indent=2) + "\n")
     if args.rrd:
-        from flexsim.record import recording as record
+        from flexsim.record import write as record
         record.save_rrd(result.trace, _out(args.rrd))
     if not args.quiet:
         _print_run(result, checks, data)
