@@ -37,7 +37,7 @@ class Terminal:
         env.pop("COLUMNS", None)
         self.proc = subprocess.Popen([sys.executable, "-m", "flexsim", *argv], stdin=self.slave,
                                      stdout=self.slave, stderr=self.slave, env=env, cwd=cwd,
-                                     preexec_fn=_own_terminal)
+                                     preexec_fn=_own_terminal)  # noqa: PLW1509 - no threads yet
         self.out = b""
 
     def read_until(self, pattern: bytes, timeout: float) -> bool:

@@ -524,8 +524,7 @@ def test_default_layout_names_its_views(rrd):
         "Perception and planner",
         "Traffic lights (per link)",
         "Discrete parameters",
-        "Numeric parameters",
-        "Perceived distances",
+        "Perceived distances (m)",
         "Events",
     ):
         assert view in text, view
@@ -538,3 +537,114 @@ def test_replay_check_fails_on_a_file_that_is_no_recording(tmp_path, capsys):
     assert main(["replay", str(junk), "--check"]) == 1
     out = capsys.readouterr()
     assert "FAILED" in out.out and "Traceback" not in out.err
+
+
+def _layout_text(path) -> str:
+    from rerun.chunk import RrdReader
+
+    reader = RrdReader(str(path))
+    chunks = reader.stream(store=reader.blueprints()[0]).to_chunks()
+    return " ".join(ch.format(width=100_000) for ch in chunks)
+
+
+def test_the_changed_parameter_gets_its_own_plot_in_its_unit(tmp_path):
+    """The pedestrian demo changes stop_margin: a plot in metres shows it, nothing in s or m/s^2."""
+    from flexsim.harness import loop, scenario
+    s = scenario.get("pedestrian")
+    result = loop.run(s, s.case("larger_margin"))
+    path = record.save_rrd(result.trace, tmp_path / "p.rrd", net_file=result.net_file)
+    text = _layout_text(path)
+    assert "Parameters changed: stop_margin (m)" in text
+    assert "(s)" not in text.replace("(m/s)", "") and "(m/s^2)" not in text
+    r = Recording(path)
+    lanes = r.rows("perception/lane_index", "StateChange:state")
+    assert lanes[0][1] == ["lane 0 of 1 (rightmost)"]
+    # the pedestrian has a screen-sized marker for the whole-run view, where it is where SUMO put it
+    ped = next(a for step in result.trace.actors for a in step if a.kind == "person")
+    marks = r.rows(f"world/markers/{ped.id}", "Points2D:positions")
+    assert marks and any(v for _, v in marks)
+
+
+def test_light_states_drawn_at_their_stop_lines(tmp_path):
+    from flexsim.harness import loop, scenario
+    s = scenario.get("broken_light")
+    result = loop.run(s, s.case("native"), duration_s=20)
+    path = record.save_rrd(result.trace, tmp_path / "b.rrd", net_file=result.net_file)
+    r = Recording(path)
+    tls = next(iter(result.trace.lights[0]))
+    rows = r.rows(f"world/lights/{tls}", "LineStrips2D:strips")
+    colors = r.rows(f"world/lights/{tls}", "LineStrips2D:colors")
+    assert rows and len(rows) == len(colors)
+    lines = record.stop_lines(result.net_file)[tls]
+    # the ego's approach (link from the west, WJ_0) is stuck red at its stop line, all the run
+    west = next(i for i, (k, _) in enumerate(lines) if k == 2)
+    red = np.asarray(record.SUMO_LINK_COLORS["r"], np.uint8)
+    for (_, strips), (_, cols) in zip(rows, colors, strict=True):
+        assert len(strips) == len(lines)
+        c = np.asarray(cols[west], np.uint32)
+        assert [(int(c) >> sh) & 255 for sh in (24, 16, 8)] == list(red)
+    seg = np.asarray(lines[west][1])
+    ego_y = result.trace.ego_y[0]
+    assert abs(seg[:, 1].mean() - ego_y) < 2.0  # across the ego's lane
+    assert abs(abs(seg[0, 1] - seg[1, 1]) - 3.2) < 0.1  # as wide as the lane
+
+
+def test_long_events_continue_on_the_next_row_whole(tmp_path, trace):
+    import dataclasses
+    long = "x" * 40 + " " + "because the rule use_opposite_lane.true needs speed_mps.max at most 5 m/s " * 3
+    tr = dataclasses.replace(trace, events=[Event(1.0, "blocked", "stop_margin", long)])
+    r = Recording(record.save_rrd(tr, tmp_path / "e.rrd"))
+    rows = r.rows("validator/events", "TextLog:text")
+    assert len(rows) > 1 and all(t == 1.0 for t, _ in rows)
+    assert all(len(v[0]) <= record.EVENT_WRAP for _, v in rows)
+    joined = " ".join(v[0].strip() for _, v in rows)
+    assert joined == f"blocked: {long}".strip()
+
+
+def test_replay_without_a_display_says_what_works_instead(rrd, monkeypatch, capsys):
+    for k in ("DISPLAY", "WAYLAND_DISPLAY", "WAYLAND_SOCKET"):
+        monkeypatch.delenv(k, raising=False)
+    assert main(["replay", str(rrd)]) == 2
+    err = capsys.readouterr().err
+    assert "no display" in err and "--check" in err and "rerun --web-viewer --bind 127.0.0.1" in err
+    assert "winit" not in err and "Traceback" not in err
+
+
+def test_the_viewer_listens_on_this_machine_only(rrd, tmp_path):
+    """Under Xvfb (when installed): the native viewer's server is bound to 127.0.0.1."""
+    import os
+    import shutil
+    import signal
+    import time
+
+    if not shutil.which("Xvfb") or not shutil.which("ss"):
+        pytest.skip("Xvfb or ss not installed (apt-get install xvfb iproute2)")
+    if ":9876" in subprocess.run(["ss", "-ltnH"], capture_output=True, text=True).stdout:
+        pytest.skip("port 9876 is taken by another viewer")
+    display = ":93"
+    xvfb = subprocess.Popen(["Xvfb", display, "-screen", "0", "800x600x24"],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    viewer = None
+    try:
+        time.sleep(1.0)
+        env = {**os.environ, "DISPLAY": display}
+        cmd = [sys.executable, "-c", "import sys; from flexsim.record import viewer; "
+               "sys.exit(viewer.open_viewer(sys.argv[1]))", str(rrd)]
+        viewer = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                                  start_new_session=True)
+        listening = ""
+        for _ in range(40):
+            time.sleep(0.5)
+            listening = subprocess.run(["ss", "-ltnH"], capture_output=True, text=True).stdout
+            if ":9876" in listening:
+                break
+        lines = [ln for ln in listening.splitlines() if ":9876" in ln]
+        if not lines:
+            pytest.skip("the viewer did not start under Xvfb on this machine")
+        assert all("127.0.0.1:9876" in ln for ln in lines), lines
+    finally:
+        if viewer is not None:
+            os.killpg(viewer.pid, signal.SIGTERM)
+            viewer.wait(timeout=10)
+        xvfb.terminate()
+        xvfb.wait(timeout=10)

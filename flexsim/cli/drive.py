@@ -315,7 +315,7 @@ def _ctrl_c(stop: threading.Event) -> Iterator[None]:
         yield
         return
 
-    def handler(signum, frame):  # noqa: ARG001
+    def handler(signum, frame):
         if stop.is_set():
             raise KeyboardInterrupt
         stop.set()
@@ -360,7 +360,7 @@ def drive(args: argparse.Namespace, stdin: TextIO | None = None) -> int:
         _out(args.summary).write_text(json.dumps(data, indent=2) + "\n")
     if args.rrd:
         from flexsim.record import write as record
-        record.save_rrd(result.trace, _out(args.rrd))
+        record.save_rrd(result.trace, _out(args.rrd), net_file=result.net_file)
     console.print(outcomes_table(data))
     for note in data["no_effect"]:
         console.print(f"[yellow]note[/] t={note['time_s']:.1f} s: {escape(note['text'])}")

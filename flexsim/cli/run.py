@@ -165,7 +165,7 @@ def run(args: argparse.Namespace) -> int:
         _out(args.summary).write_text(json.dumps(data, indent=2) + "\n")
     if args.rrd:
         from flexsim.record import write as record
-        record.save_rrd(result.trace, _out(args.rrd))
+        record.save_rrd(result.trace, _out(args.rrd), net_file=result.net_file)
     if not args.quiet:
         _print_run(result, checks, data)
     ok = data["passed"]

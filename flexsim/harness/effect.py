@@ -28,8 +28,9 @@ def _lane_speeds(net_file: str) -> dict[str, float]:
 
 def no_effect(result: Any) -> list[dict[str, Any]]:
     """One note per ``applied`` event whose override changed nothing the planner acts on."""
-    notes = []
+    notes: list[dict[str, Any]] = []
     trace = result.trace
+    speeds: dict[str, float] | None = None
     for e in result.events:
         if e.kind != "applied" or e.param is None or "new" not in e.data:
             continue
@@ -43,10 +44,11 @@ def no_effect(result: Any) -> list[dict[str, Any]]:
         if e.param != "max_vel" or trace is None or not trace.time_s:
             continue
         until = e.data.get("until_s", float("inf"))
-        try:
-            speeds = _lane_speeds(str(Path(result.net_file)))
-        except Exception:  # noqa: BLE001 - no network to read: say nothing rather than guess
-            continue
+        if speeds is None:
+            try:
+                speeds = _lane_speeds(str(Path(result.net_file)))
+            except Exception:  # noqa: BLE001 - no network to read: say nothing rather than guess
+                speeds = {}
         limits = {speeds[lane] for t, lane in zip(trace.time_s, trace.ego_lane, strict=True)
                   if e.time_s - EPS <= t < until and lane in speeds and not lane.startswith(":")}
         if limits and all(abs(min(float(old), lim) - min(float(new), lim)) < EPS for lim in limits):

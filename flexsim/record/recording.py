@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from flexsim.record.read import RrdSummary, read_chunks, summarize  # noqa: F401
 from flexsim.record.viewer import open_viewer, rerun_executable, verify  # noqa: F401
-from flexsim.record.write import *  # noqa: F403
+from flexsim.record.write import *
 from flexsim.record.write import (  # noqa: F401 - private helpers the tests and benchmarks use
     _ACTOR_DTYPE,
     _PALETTE,

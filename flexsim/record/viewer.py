@@ -56,9 +56,39 @@ def verify(path: str | Path) -> tuple[bool, str]:
     return proc.returncode == 0 and " 0 files verified" not in f" {message}", message
 
 
+BIND = "127.0.0.1"  # the viewer's own gRPC server: this machine only (rerun's default is 0.0.0.0)
+
+
+def has_display(env: dict[str, str] | None = None) -> bool:
+    """Whether a native window can open (Linux needs X11 or Wayland; others always can)."""
+    import os
+    import sys
+
+    env = os.environ if env is None else env
+    if not sys.platform.startswith("linux"):
+        return True
+    return any(env.get(k) for k in ("DISPLAY", "WAYLAND_DISPLAY", "WAYLAND_SOCKET"))
+
+
+def no_display_hint(path: str | Path) -> str:
+    return (f"no display to open the viewer on ($DISPLAY and $WAYLAND_DISPLAY are unset). "
+            f"Check the recording headless: flexsim replay {path} --check; or open it in a browser: "
+            f"rerun --web-viewer --bind {BIND} {path} (then open the http://127.0.0.1:9090 address "
+            f"it prints; from another machine forward ports 9090 and 9876 over ssh first)")
+
+
 def open_viewer(path: str | Path) -> int:
-    """Open the native Rerun viewer on a recording; returns when the viewer is closed."""
+    """Open the native Rerun viewer on a recording; returns when the viewer is closed.
+
+    Without a display, a clear error with what works instead (not the viewer's raw winit error)."""
     import subprocess
+    import sys
 
     p = _existing(path)
-    return subprocess.call([rerun_executable(), str(p)])
+    if not has_display():
+        raise RecordingError(no_display_hint(p))
+    code = subprocess.call([rerun_executable(), "--bind", BIND, str(p)])
+    if code != 0:
+        print(f"flexsim replay: the viewer exited with code {code}. If it could not open a "
+              f"window: {no_display_hint(p)}", file=sys.stderr)
+    return code

@@ -85,6 +85,11 @@ PARAMS = "ads/params"
 PERCEPTION = "perception"
 DISTANCES = "perception/distance"
 EVENTS = "validator/events"
+STOP_LINES = "world/lights"  # per traffic light: its links' stop lines, coloured by state
+MARKERS = "world/markers"  # screen-sized marks for the whole-run view (a cone is 0.5 m)
+EVENT_WRAP = 110  # characters per text-log row: the viewer cuts a row, it does not wrap it
+# Float parameters plotted per unit (one axis, one unit); max_vel goes with the ego's speed.
+UNIT_TITLES = {"m": "distances set (m)", "s": "durations set (s)", "m/s^2": "accelerations set (m/s^2)"}
 
 # Vehicle positions are SUMO's front-bumper positions (traci.vehicle.getPosition).
 POSITION_IS_FRONT_BUMPER = True
@@ -306,18 +311,38 @@ def _param_label(p: catalog.Param, value: Any) -> str:
 def map_bounds(
     trace: Trace, margin_m: float = 25.0
 ) -> tuple[tuple[float, float], tuple[float, float]] | None:
-    """x and y ranges around where the ego went (plus a margin), or None without ego rows."""
+    """x and y ranges around where the ego went (plus a margin), or None without ego rows.
+
+    The whole-run view is a wide strip: the y range is only as tall as the path needs (at least
+    1/8 of the x range, the strip's shape), so a 600 m road fills the width instead of being a
+    thin line in a square."""
     if not len(trace):
         return None
     x = np.asarray(trace.ego_x, dtype=np.float64)
     y = np.asarray(trace.ego_y, dtype=np.float64)
     cx, cy = (x.min() + x.max()) / 2, (y.min() + y.max()) / 2
-    half = max(x.max() - x.min(), y.max() - y.min()) / 2 + margin_m
-    return (cx - half * 1.3, cx + half * 1.3), (cy - half, cy + half)
+    half_x = (x.max() - x.min()) / 2 + margin_m
+    half_y = max((y.max() - y.min()) / 2 + margin_m, half_x / 8)
+    return (cx - half_x, cx + half_x), (cy - half_y, cy + half_y)
+
+
+def changed_params(trace: Trace) -> list[catalog.Param]:
+    """Parameters whose effective value changed during the run (the ones worth a plot)."""
+    if not len(trace.params):
+        return []
+    first = trace.params[0]
+    return [p for p in catalog.PARAMS if any(s[p.name] != first[p.name] for s in trace.params)]
 
 
 def blueprint(trace: Trace | None = None) -> Any:
-    """The default layout stored in every recording (the map framed on the ego's path)."""
+    """The default layout stored in every recording (the map framed on the ego's path).
+
+    Top: the whole run as a wide strip (markers keep obstacles and people visible at any zoom;
+    labels off, they would collide). Middle left: around the ego, to scale, labelled; the lights
+    per link. Middle right: speed with max_vel (m/s), perception and planner states, perceived
+    distances (m), one plot per unit for the numeric parameters that changed, the discrete
+    parameters. Bottom, full width: the event log (long events continue on the next row)."""
+    import rerun as rr
     import rerun.blueprint as rrb
 
     bounds = map_bounds(trace) if trace is not None else None
@@ -326,8 +351,10 @@ def blueprint(trace: Trace | None = None) -> Any:
     whole = rrb.Spatial2DView(
         name="Whole run",
         origin=VIEW_NORTH_UP,
-        contents=["world/**"],
+        contents=["world/**", f"- {VIEW_FOLLOW}/**"],
         background=(30, 30, 30),
+        defaults=[rr.LineStrips2D.from_fields(show_labels=False),
+                  rr.Points2D.from_fields(show_labels=False)],
         visual_bounds=rrb.VisualBounds2D(x_range=bounds[0], y_range=(-bounds[1][1], -bounds[1][0]))
         if bounds
         else None,
@@ -335,41 +362,46 @@ def blueprint(trace: Trace | None = None) -> Any:
     follow = rrb.Spatial2DView(
         name="Around the ego",
         origin=VIEW_FOLLOW_NORTH_UP,
-        contents=["world/**"],
+        contents=["world/**", f"- {MARKERS}/**"],
         background=(30, 30, 30),
         visual_bounds=rrb.VisualBounds2D(
             x_range=(-FOLLOW_HALF_WIDTH_M, FOLLOW_HALF_WIDTH_M),
             y_range=(-FOLLOW_HALF_WIDTH_M * 0.7, FOLLOW_HALF_WIDTH_M * 0.7),
         ),
     )
-    map_view = rrb.Horizontal(follow, whole, column_shares=[3, 2])
     events = rrb.TextLogView(name="Events", origin=EVENTS)
     has_lights = trace is None or any(trace.lights)
     if has_lights:
         lights = rrb.StateTimelineView(name="Traffic lights (per link)", origin=LIGHTS)
-        left, shares = [map_view, lights, events], [6, 2, 2]
+        left = rrb.Vertical(follow, lights, row_shares=[4, 1])
     else:  # no empty view
-        left, shares = [map_view, events], [7, 2]
+        left = follow
+    changed = changed_params(trace) if trace is not None else []
+    plots = [
+        rrb.TimeSeriesView(name="Ego speed and max_vel (m/s)", contents=[SPEED, f"{PARAMS}/max_vel"]),
+        rrb.StateTimelineView(
+            name="Perception and planner",
+            contents=[f"{PERCEPTION}/**", f"- {DISTANCES}/**", CONSTRAINT, ON_OPPOSITE],
+        ),
+        rrb.TimeSeriesView(name="Perceived distances (m)", contents=[f"{DISTANCES}/**"]),
+    ]
+    for unit, title in UNIT_TITLES.items():
+        mine = [p for p in changed if p.kind == "float" and p.unit == unit and p.name != "max_vel"]
+        if mine:  # only what changed: a flat line tells nothing, and hides the one that moved
+            plots.append(rrb.TimeSeriesView(
+                name=f"Parameters changed: {', '.join(p.name for p in mine)} ({unit})",
+                contents=[f"{PARAMS}/{rr.escape_entity_path_part(p.name)}" for p in mine]))
+    discrete = [p for p in catalog.PARAMS if p.kind != "float"]
+    plots.append(rrb.StateTimelineView(
+        name="Discrete parameters",
+        contents=[f"{PARAMS}/{rr.escape_entity_path_part(p.name)}" for p in discrete]))
+    shares = [2, 3, 2] + [2] * (len(plots) - 4) + [3]
     return rrb.Blueprint(
-        rrb.Horizontal(
-            rrb.Vertical(*left, row_shares=shares),
-            rrb.Vertical(
-                rrb.TimeSeriesView(
-                    name="Ego speed and max_vel", contents=[SPEED, f"{PARAMS}/max_vel"]
-                ),
-                rrb.StateTimelineView(
-                    name="Perception and planner",
-                    contents=[f"{PERCEPTION}/**", CONSTRAINT, ON_OPPOSITE],
-                ),
-                rrb.TimeSeriesView(
-                    name="Perceived distances",
-                    contents=[f"{DISTANCES}/**", f"{PERCEPTION}/lane_index"],
-                ),
-                rrb.StateTimelineView(name="Discrete parameters", origin=PARAMS),
-                rrb.TimeSeriesView(name="Numeric parameters", origin=PARAMS),
-                row_shares=[2, 4, 2, 3, 2],
-            ),
-            column_shares=[3, 2],
+        rrb.Vertical(
+            whole,
+            rrb.Horizontal(left, rrb.Vertical(*plots, row_shares=shares), column_shares=[3, 2]),
+            events,
+            row_shares=[2, 7, 2],
         ),
         rrb.BlueprintPanel(state="collapsed"),
         rrb.SelectionPanel(state="collapsed"),
@@ -380,9 +412,11 @@ def blueprint(trace: Trace | None = None) -> Any:
 class _Recorder:
     """Writes one trace into one RecordingStream; every rr call of flexsim goes through here."""
 
-    def __init__(self, rr: Any, trace: Trace, path: Path, application_id: str) -> None:
+    def __init__(self, rr: Any, trace: Trace, path: Path, application_id: str,
+                 stop_lines: dict[str, list[tuple[int, np.ndarray]]] | None = None) -> None:
         self.rr = rr
         self.trace = trace
+        self.stop_lines = stop_lines or {}
         self.n = len(trace)
         self.times = np.asarray(trace.time_s, dtype=np.float64)
         self.rec = rr.RecordingStream(application_id, recording_id=uuid.uuid4())
@@ -552,8 +586,32 @@ class _Recorder:
             self._send(path, idx, cols.partition(lengths))
         return len(tracks)
 
+    def markers(self) -> None:
+        """Screen-sized marks (ui points) for the ego, obstacles and persons: the whole-run view
+        shows a 600 m road, where a 0.5 m cone drawn to scale is a pixel."""
+        rr, t = self.rr, self.trace
+        ui = {"ego": -7.0, "obstacle": -6.0, "person": -5.0}
+        self._send(f"{MARKERS}/ego", None, rr.Points2D.columns(
+            positions=np.stack([t.ego_x, t.ego_y], axis=1), radii=np.full(self.n, ui["ego"]),
+            colors=np.tile(np.asarray(COLORS["ego"], np.uint8), (self.n, 1)),
+            draw_order=np.full(self.n, 50.0)))
+        for tr in actor_tracks(self.trace.actors).values():
+            if tr.kind not in ("obstacle", "person"):
+                continue
+            idx, lengths = tr.index_and_lengths(self.n)
+            k = len(tr.rows)
+            # the marker sits in the middle of the body (positions are front bumpers)
+            a = np.radians(tr.rows[:, 2])
+            back = tr.rows[:, 3] / 2.0 if tr.kind == "obstacle" else 0.0
+            pos = np.stack([tr.rows[:, 0] - back * np.sin(a), tr.rows[:, 1] - back * np.cos(a)], axis=1)
+            path = f"{MARKERS}/{rr.escape_entity_path_part(tr.id)}"
+            cols = rr.Points2D.columns(positions=pos, radii=np.full(k, ui[tr.kind]),
+                                       colors=_kind_colors(tr.kinds), draw_order=np.full(k, 45.0))
+            self._send(path, idx, cols.partition(lengths))
+
     def lights(self) -> None:
-        """Per tls: the whole state string (neutral colour), and one coloured lane per link."""
+        """Per tls: the whole state string (neutral colour), and one coloured lane per link;
+        on the map, each link's stop line in the colour of its state (as sumo-gui draws it)."""
         tls_ids = sorted({tls for step in self.trace.lights for tls in step})
         for tls in tls_ids:
             path = f"{LIGHTS}/{self.rr.escape_entity_path_part(tls)}"
@@ -565,6 +623,26 @@ class _Recorder:
             for k in range(links):
                 letters = [s[k] if s and k < len(s) else None for s in states]
                 self._states(f"{path}/link_{k:02d}", letters, SUMO_LINK_COLORS, SUMO_LINK_LABELS)
+            self._stop_lines(tls, states)
+
+    def _stop_lines(self, tls: str, states: list[str | None]) -> None:
+        lines = self.stop_lines.get(tls)
+        if not lines:
+            return
+        rr = self.rr
+        idx = np.asarray([i for i in change_points(states) if states[i]], dtype=np.int64)
+        if not len(idx):
+            return
+        segs = np.stack([seg for _, seg in lines])  # (links, 2, 2)
+        strips = np.concatenate([segs] * len(idx))
+        colors = np.asarray([SUMO_LINK_COLORS.get(states[i][k] if k < len(states[i]) else "O",
+                                                  STATE_COLORS["off"])
+                             for i in idx for k, _ in lines], np.uint8)
+        cols = rr.LineStrips2D.columns(strips=strips, colors=colors,
+                                       radii=np.full(len(strips), 0.5),
+                                       draw_order=np.full(len(strips), 20.0))
+        self._send(f"{STOP_LINES}/{rr.escape_entity_path_part(tls)}", idx,
+                   cols.partition(np.full(len(idx), len(lines), np.int64)))
 
     def params(self) -> None:
         sets = self.trace.params
@@ -600,8 +678,11 @@ class _Recorder:
             [_light_label(s.traffic_light) for s in status],
             light_palette,
         )
-        self._scalars(
-            f"{PERCEPTION}/lane_index", [float(s.lane_index) for s in status], "lane index"
+        # a lane is a place, not a quantity: a state lane, not a line on the metres axis
+        self._states(
+            f"{PERCEPTION}/lane_index",
+            [f"lane {s.lane_index} of {s.lane_count}" + (" (rightmost)" if s.lane_index == 0 else "")
+             for s in status],
         )
         for name, values in perception_columns(status).items():
             self._scalars(f"{DISTANCES}/{name}", values, name)
@@ -616,6 +697,7 @@ class _Recorder:
             times.append(self.trace.time_s[-1] if len(self.trace) else 0.0)
             texts.append(note)
             levels.append("WARN")
+        times, texts, levels = wrap_rows(times, texts, levels)
         if not times:
             return
         self.rec.send_columns(
@@ -637,6 +719,44 @@ _PALETTE = (
     (251, 192, 45),
     (142, 36, 170),
 )
+
+
+def wrap_rows(times: list[float], texts: list[str], levels: list[str], width: int = EVENT_WRAP
+              ) -> tuple[list[float], list[str], list[str]]:
+    """Long texts continued on further rows at the same time (the viewer cuts, never wraps)."""
+    import textwrap
+
+    out_t, out_x, out_l = [], [], []
+    for t, x, lv in zip(times, texts, levels, strict=True):
+        parts = textwrap.wrap(x, width=width, subsequent_indent="    ", break_long_words=True) or [x]
+        out_t += [t] * len(parts)
+        out_x += parts
+        out_l += [lv] * len(parts)
+    return out_t, out_x, out_l
+
+
+def stop_lines(net_file: str | Path) -> dict[str, list[tuple[int, np.ndarray]]]:
+    """Per traffic light: (link index, the stop line as a 2x2 segment) from the network.
+
+    A link's stop line is across the end of its incoming lane, as wide as that lane."""
+    import sumolib
+
+    net = sumolib.net.readNet(str(net_file), withInternal=False)
+    out: dict[str, list[tuple[int, np.ndarray]]] = {}
+    for tls in net.getTrafficLights():
+        lines = []
+        for k, conns in sorted(tls.getLinks().items()):
+            lane = conns[0][0]
+            shape = lane.getShape()
+            if len(shape) < 2:
+                continue
+            (x0, y0), (x1, y1) = shape[-2], shape[-1]
+            d = math.hypot(x1 - x0, y1 - y0) or 1.0
+            nx, ny = -(y1 - y0) / d, (x1 - x0) / d  # left normal
+            h = lane.getWidth() / 2.0
+            lines.append((k, np.asarray([[x1 + nx * h, y1 + ny * h], [x1 - nx * h, y1 - ny * h]])))
+        out[tls.getID()] = lines
+    return out
 
 
 def event_text(e: Any) -> str:
@@ -679,11 +799,13 @@ def aligned(trace: Trace) -> tuple[Trace, str | None]:
     return cut, f"recorder: trace columns were ragged, recorded the {n} complete steps ({longer})"
 
 
-def save_rrd(trace: Trace, path: str | Path, *, application_id: str = "flexsim") -> Path:
+def save_rrd(trace: Trace, path: str | Path, *, application_id: str = "flexsim",
+             net_file: str | Path | None = None) -> Path:
     """Record ``trace`` into the ``.rrd`` file ``path`` (overwritten) and return the path.
 
     Everything goes out as columns at the end of the run, one ``send_columns`` per entity; the
-    default layout (:func:`blueprint`) is stored in the file.
+    default layout (:func:`blueprint`) is stored in the file. With ``net_file`` (the run's
+    ``.net.xml``) the traffic lights' stop lines are drawn on the map in their states' colours.
     """
     rr = _rerun()
     trace, note = aligned(trace)
@@ -692,12 +814,14 @@ def save_rrd(trace: Trace, path: str | Path, *, application_id: str = "flexsim")
         path.parent.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
         raise RecordingError(f"cannot create the folder of {str(path)!r}: {exc}") from exc
-    rec = _Recorder(rr, trace, path, application_id)
+    lines = stop_lines(net_file) if net_file is not None and any(trace.lights) else None
+    rec = _Recorder(rr, trace, path, application_id, lines)
     try:
         rec.map()
         if len(trace):
             rec.ego()
             rec.actors()
+            rec.markers()
             rec.lights()
             rec.params()
             rec.perception()
