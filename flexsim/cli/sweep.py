@@ -42,7 +42,7 @@ def _sweep_file(name: str) -> Path:
 
     path = Path(name)
     shipped = resources.data("sweeps", f"{name}.yaml")
-    if not path.exists() and path.name == name and not path.suffix and shipped.is_file():
+    if not path.is_file() and path.name == name and not path.suffix and shipped.is_file():
         return shipped
     return path
 
@@ -109,8 +109,8 @@ def run(args: argparse.Namespace) -> int:
         t.add_row(k, str(v))
     Console().print(t)
     if an.region is not None:
-        rt = Table(title=f"largest safe region ({an.region.size} points)")
-        for col in ("axis", "from", "to", "margin below", "margin above", "rule condition"):
+        rt = Table(title=f"largest safe region ({an.region.size} points; values in the axis' unit)")
+        for col in ("axis (unit)", "from", "to", "margin below", "margin above", "rule condition"):
             rt.add_column(col)
         for k, a in enumerate(sweep.axes):
             lo, hi = an.region.lo[k], an.region.hi[k]
@@ -120,12 +120,13 @@ def run(args: argparse.Namespace) -> int:
         Console().print(rt)
     if an.bounds:
         bt = Table(title="derived bounds (observed when the program is submitted)")
-        for col in ("condition", "min", "max", "observed in region", "margin min", "margin max"):
+        for col in ("condition (unit)", "min", "max", "observed in region", "margin min", "margin max"):
             bt.add_column(col)
+        from flexsim.sweep.plot import CONDITION_UNITS
         for b in an.bounds:
             f = (lambda v: "-" if v is None else f"{v:g}")
             obs = "-" if b.observed is None else f"{b.observed[0]:g} .. {b.observed[1]:g}"
-            bt.add_row(b.condition, f(b.min), f(b.max), obs, f(b.margin_min), f(b.margin_max))
+            bt.add_row(f"{b.condition} ({CONDITION_UNITS.get(b.condition, '-')})", f(b.min), f(b.max), obs, f(b.margin_min), f(b.margin_max))
         Console().print(bt)
     for n in an.notes:
         print(f"note: {n}")

@@ -139,7 +139,7 @@ def write(sweep: Sweep, rows: list[dict[str, Any]], an: Analysis, out: Path, *, 
     if plot_path is not None and len(sweep.axes) <= 3 and rows:
         from flexsim.sweep import plot
         annotate = "min_ttc_vehicle_s" if any(r.get("min_ttc_vehicle_s") is not None for r in rows) else None
-        files["plot"] = plot.plot(sweep, rows, an.region, plot_path, annotate)
+        files["plot"] = plot.plot(sweep, rows, an.region, plot_path, annotate, an.bounds)
     summary = {
         "sweep": sweep.name, "file": str(sweep.path), "scenario": sweep.scenario, "grid": sweep.grid_text(),
         "points": len(rows), "counts": an.counts,
