@@ -5,7 +5,7 @@ PYTHON ?= python3
 VENV ?= .venv
 BIN := $(VENV)/bin
 
-.PHONY: install demo test regress paper bench lint clean
+.PHONY: install demo test wheel-check figures regress paper bench lint clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -26,6 +26,14 @@ demo: $(VENV)/.installed
 
 test: $(VENV)/.installed-test
 	$(BIN)/python -m pytest
+
+# the wheel as a user installs it: fresh venv, commands run from an empty folder (.ci/wheel-smoke)
+wheel-check:
+	PYTHON=$(PYTHON) bash .ci/wheel-smoke
+
+# every committed figure under viz/ (and the README's screenshots), from one script
+figures: $(VENV)/.installed-test
+	$(BIN)/python viz/make.py
 
 regress: $(VENV)/.installed
 	$(BIN)/flexsim regress --junit out/junit.xml --json out/regress.json

@@ -558,7 +558,7 @@ def test_the_changed_parameter_gets_its_own_plot_in_its_unit(tmp_path):
     assert "(s)" not in text.replace("(m/s)", "") and "(m/s^2)" not in text
     r = Recording(path)
     lanes = r.rows("perception/lane_index", "StateChange:state")
-    assert lanes[0][1] == ["lane 0 of 1 (rightmost)"]
+    assert lanes[0][1] == ["lane index 0 of 1 (rightmost)"]
     # the pedestrian has a screen-sized marker for the whole-run view, where it is where SUMO put it
     ped = next(a for step in result.trace.actors for a in step if a.kind == "person")
     marks = r.rows(f"world/markers/{ped.id}", "Points2D:positions")

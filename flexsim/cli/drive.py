@@ -145,7 +145,7 @@ class Board:
             t.add_row("time", f"{s.time_s:6.1f} s   at {self.speed:g}x" if self.speed else f"{s.time_s:6.1f} s")
             t.add_row("speed", f"{s.speed_mps:5.2f} m/s  ({s.speed_mps * 3.6:3.0f} km/h)")
             t.add_row("motion", self._motion(s))
-            t.add_row("lane", f"{s.lane_index + 1} of {s.lane_count} (1 = rightmost)"
+            t.add_row("lane", f"index {s.lane_index} of {s.lane_count} lanes (0 = rightmost)"
                       + ("  [yellow]in a junction[/]" if s.in_junction else ""))
             ahead = self._ahead(s)
             t.add_row("ahead", ahead[0] if ahead else "[dim]nothing perceived[/]")

@@ -225,6 +225,20 @@ def _init(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+SCHEMAS = {"summary": "run-summary", "regress": "regress"}
+
+
+def _schema_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("which", choices=tuple(SCHEMAS), help="summary: the run summary (run/drive "
+                   "--summary); regress: regress --json")
+
+
+def _schema(args: argparse.Namespace) -> int:
+    from flexsim.core import resources
+    print(resources.shipped("schemas", f"{SCHEMAS[args.which]}.schema.json").read_text(), end="")
+    return EXIT_OK
+
+
 def _replay_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("file", metavar="FILE.rrd", help="a recording made with `flexsim run --rrd`")
     p.add_argument("--check", action="store_true",
@@ -328,6 +342,8 @@ COMMANDS: dict[str, tuple[str, Callable[[argparse.ArgumentParser], None], Callab
     "rules": ("print the rule base as a tree, or --check it", _rules_args, _rules),
     "init": ("copy the shipped scenarios, rules, knowledge base and sweeps into DIR for editing",
              _init_args, _init),
+    "schema": ("print the JSON Schema of the run summary or of the regress report",
+               _schema_args, _schema),
     "replay": ("open a recording in the Rerun viewer, or --check it headless", _replay_args, _replay),
     "sweep": ("run a rule-base generation sweep: grid -> runs -> outcomes -> derived rule and plot",
               _sweep_args, _sweep),

@@ -681,7 +681,7 @@ class _Recorder:
         # a lane is a place, not a quantity: a state lane, not a line on the metres axis
         self._states(
             f"{PERCEPTION}/lane_index",
-            [f"lane {s.lane_index} of {s.lane_count}" + (" (rightmost)" if s.lane_index == 0 else "")
+            [f"lane index {s.lane_index} of {s.lane_count}" + (" (rightmost)" if s.lane_index == 0 else "")
              for s in status],
         )
         for name, values in perception_columns(status).items():

@@ -30,6 +30,8 @@ CONDITION_LABELS = {
 CONDITION_UNITS = {"speed_mps": "m/s", "stopped_for_s": "s", "obstacle": "m", "pedestrian": "m",
                    "traffic_light": "m", "lead_vehicle": "m", "oncoming_gap_m": "m"}
 
+CELL_LABELS = {"min_ttc_vehicle_s": "smallest TTC to a vehicle after the instruction (s)"}
+
 
 def safe_text(sweep) -> str:
     """What 'safe' means in this sweep, from its thresholds."""
@@ -140,7 +142,8 @@ def plot(sweep, rows: list[dict[str, Any]], region, out: Path, annotate: str | N
     if len(axes) > 2:
         cell_note = "cell: unsafe points over " + ", ".join(a.name for a in axes[2:])
     elif annotate:
-        cell_note = f"cell: {annotate.replace('_', ' ')}" + ("  (* below the limit, as without the instruction)" if excused else "")
+        what = CELL_LABELS.get(annotate, annotate)
+        cell_note = f"cell: {what}" + ("\n* below the limit, and as low without the instruction" if excused else "")
     ax.set_title("Outcome per grid point" + (f"\n{cell_note}" if cell_note else ""), fontsize=9)
 
     if two:
@@ -173,7 +176,7 @@ def plot(sweep, rows: list[dict[str, Any]], region, out: Path, annotate: str | N
                     bx.axvline(val, color="black", lw=1.8, ls="--", zorder=2)
                     unit = CONDITION_UNITS.get(a.condition, "")
                     bx.annotate(f"derived rule: {side} {val:g} {unit}", (val, (ny - 1) + 0.35 if other is not None else 0.35),
-                                fontsize=8, ha="left" if side == ">=" else "right", xytext=(3 if side == ">=" else -3, 0),
+                                fontsize=8, ha="left", xytext=(4, 0),
                                 textcoords="offset points")
         bx.set_xlabel(CONDITION_LABELS.get(a.condition, a.condition), fontsize=9)
         if other is not None:
