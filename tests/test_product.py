@@ -147,3 +147,15 @@ def test_regress_table_fits_80_columns_with_whole_case_names(monkeypatch, capsys
     assert max(len(line) for line in out.splitlines()) <= 80
     for name in ("broken_light/ignore_light", "left_lane/keep_left_lefthand", "wall [s]"):
         assert name in out, name
+
+
+def test_no_readme_link_leaves_the_repository():
+    import re
+    from pathlib import Path
+    root = Path(__file__).resolve().parents[1]
+    for doc in (root / "README.md", root / "viz" / "README.md"):
+        for target in re.findall(r"\]\(([^)#]+)\)", doc.read_text()):
+            if target.startswith(("http://", "https://")):
+                continue
+            p = (doc.parent / target).resolve()
+            assert p.is_relative_to(root) and p.exists(), f"{doc.name}: {target}"
