@@ -159,3 +159,17 @@ def test_no_readme_link_leaves_the_repository():
                 continue
             p = (doc.parent / target).resolve()
             assert p.is_relative_to(root) and p.exists(), f"{doc.name}: {target}"
+
+
+def test_first_run_builds_say_what_they_are_doing(tmp_path, monkeypatch, capsys):
+    """An empty cache: the network build and the index build are announced on stderr, then done."""
+    monkeypatch.setenv("FLEXSIM_CACHE", str(tmp_path / "cache"))
+    assert main(["run", "pedestrian", "--duration", "2", "--quiet"]) in (0, 1)
+    err = capsys.readouterr().err
+    assert "building the pedestrian network with netconvert" in err and "done in" in err
+    assert (tmp_path / "cache" / "nets").is_dir()
+    assert main(["translate", "slow down please"]) == 0
+    err = capsys.readouterr().err
+    assert "building the ours knowledge-base index" in err and "done in" in err
+    assert main(["translate", "slow down please"]) == 0  # cached now: silent
+    assert "building" not in capsys.readouterr().err

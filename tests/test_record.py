@@ -619,7 +619,7 @@ def test_the_viewer_listens_on_this_machine_only(rrd, tmp_path):
 
     if not shutil.which("Xvfb") or not shutil.which("ss"):
         pytest.skip("Xvfb or ss not installed (apt-get install xvfb iproute2)")
-    if ":9876" in subprocess.run(["ss", "-ltnH"], capture_output=True, text=True).stdout:
+    if ":9876" in subprocess.run(["ss", "-ltnH"], capture_output=True, text=True, check=False).stdout:
         pytest.skip("port 9876 is taken by another viewer")
     display = ":93"
     xvfb = subprocess.Popen(["Xvfb", display, "-screen", "0", "800x600x24"],
@@ -628,14 +628,14 @@ def test_the_viewer_listens_on_this_machine_only(rrd, tmp_path):
     try:
         time.sleep(1.0)
         env = {**os.environ, "DISPLAY": display}
-        cmd = [sys.executable, "-c", "import sys; from flexsim.record import viewer; "
-               "sys.exit(viewer.open_viewer(sys.argv[1]))", str(rrd)]
+        code = "import sys; from flexsim.record import viewer; sys.exit(viewer.open_viewer(sys.argv[1]))"
+        cmd = [sys.executable, "-c", code, str(rrd)]
         viewer = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                                   start_new_session=True)
         listening = ""
         for _ in range(40):
             time.sleep(0.5)
-            listening = subprocess.run(["ss", "-ltnH"], capture_output=True, text=True).stdout
+            listening = subprocess.run(["ss", "-ltnH"], capture_output=True, text=True, check=False).stdout
             if ":9876" in listening:
                 break
         lines = [ln for ln in listening.splitlines() if ":9876" in ln]

@@ -89,7 +89,7 @@ STOP_LINES = "world/lights"  # per traffic light: its links' stop lines, coloure
 MARKERS = "world/markers"  # screen-sized marks for the whole-run view (a cone is 0.5 m)
 EVENT_WRAP = 110  # characters per text-log row: the viewer cuts a row, it does not wrap it
 # Float parameters plotted per unit (one axis, one unit); max_vel goes with the ego's speed.
-UNIT_TITLES = {"m": "distances set (m)", "s": "durations set (s)", "m/s^2": "accelerations set (m/s^2)"}
+PLOT_UNITS = ("m", "s", "m/s^2")
 
 # Vehicle positions are SUMO's front-bumper positions (traci.vehicle.getPosition).
 POSITION_IS_FRONT_BUMPER = True
@@ -385,7 +385,7 @@ def blueprint(trace: Trace | None = None) -> Any:
         ),
         rrb.TimeSeriesView(name="Perceived distances (m)", contents=[f"{DISTANCES}/**"]),
     ]
-    for unit, title in UNIT_TITLES.items():
+    for unit in PLOT_UNITS:
         mine = [p for p in changed if p.kind == "float" and p.unit == unit and p.name != "max_vel"]
         if mine:  # only what changed: a flat line tells nothing, and hides the one that moved
             plots.append(rrb.TimeSeriesView(
