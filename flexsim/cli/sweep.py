@@ -9,7 +9,8 @@ EXIT_OK, EXIT_FAILED = 0, 1
 
 
 def add_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("file", metavar="FILE", help="sweep file (YAML), e.g. sweeps/broken_light.yaml")
+    p.add_argument("file", metavar="FILE", help="sweep file (YAML), e.g. sweeps/broken_light.yaml, "
+                   "or the name of a shipped sweep (broken_light, cone, left_lane, pedestrian)")
     p.add_argument("--workers", type=int, default=max(1, _cpus()), metavar="N",
                    help="parallel simulations (one libsumo per process; default: the CPU count)")
     p.add_argument("--executor", choices=("local", "ray"), default="local",
@@ -35,6 +36,17 @@ def _cpus() -> int:
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
 
 
+def _sweep_file(name: str) -> Path:
+    """A path as given, or a shipped sweep by name (an installed flexsim has no sweeps/ folder)."""
+    from flexsim.core import resources
+
+    path = Path(name)
+    shipped = resources.data("sweeps", f"{name}.yaml")
+    if not path.is_file() and path.name == name and not path.suffix and shipped.is_file():
+        return shipped
+    return path
+
+
 def run(args: argparse.Namespace) -> int:
     from rich.console import Console
     from rich.progress import (
@@ -49,9 +61,9 @@ def run(args: argparse.Namespace) -> int:
 
     from flexsim.core.errors import UserError
     from flexsim.sweep import execute, report, spec
-    sweep = spec.load(args.file)
-    root = Path(__file__).resolve().parents[2]
-    out = Path(args.out) if args.out else root / "out" / "sweeps" / sweep.name
+    sweep = spec.load(_sweep_file(args.file))
+    # outputs belong to the user's working directory, never to the installed package
+    out = Path(args.out) if args.out else Path("out") / "sweeps" / sweep.name
     # the committed figures under viz/ change only when asked to (--plot viz/sweeps/<name>.png)
     plot_path = Path(args.plot) if args.plot else out / "plot.png"
     rules_dir = Path(args.rules) if args.rules else None
@@ -97,8 +109,8 @@ def run(args: argparse.Namespace) -> int:
         t.add_row(k, str(v))
     Console().print(t)
     if an.region is not None:
-        rt = Table(title=f"largest safe region ({an.region.size} points)")
-        for col in ("axis", "from", "to", "margin below", "margin above", "rule condition"):
+        rt = Table(title=f"largest safe region ({an.region.size} points; values in the axis' unit)")
+        for col in ("axis (unit)", "from", "to", "margin below", "margin above", "rule condition"):
             rt.add_column(col)
         for k, a in enumerate(sweep.axes):
             lo, hi = an.region.lo[k], an.region.hi[k]
@@ -108,12 +120,13 @@ def run(args: argparse.Namespace) -> int:
         Console().print(rt)
     if an.bounds:
         bt = Table(title="derived bounds (observed when the program is submitted)")
-        for col in ("condition", "min", "max", "observed in region", "margin min", "margin max"):
+        for col in ("condition (unit)", "min", "max", "observed in region", "margin min", "margin max"):
             bt.add_column(col)
+        from flexsim.sweep.plot import CONDITION_UNITS
         for b in an.bounds:
             f = (lambda v: "-" if v is None else f"{v:g}")
             obs = "-" if b.observed is None else f"{b.observed[0]:g} .. {b.observed[1]:g}"
-            bt.add_row(b.condition, f(b.min), f(b.max), obs, f(b.margin_min), f(b.margin_max))
+            bt.add_row(f"{b.condition} ({CONDITION_UNITS.get(b.condition, '-')})", f(b.min), f(b.max), obs, f(b.margin_min), f(b.margin_max))
         Console().print(bt)
     for n in an.notes:
         print(f"note: {n}")

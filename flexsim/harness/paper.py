@@ -16,7 +16,7 @@ from typing import Annotated, Any
 
 from pydantic import Field
 
-from flexsim.core import autoir, catalog, limits
+from flexsim.core import autoir, catalog, limits, resources
 from flexsim.core import load as loading
 from flexsim.core.errors import ProblemsError, UserError
 from flexsim.core.load import Strict
@@ -26,7 +26,7 @@ from flexsim.harness.metrics import Expectation
 from flexsim.harness.scenario import ExpectDoc
 from flexsim.translate.speech import Speech, said
 
-EXPERIMENTS = Path(__file__).resolve().parents[2] / "experiments" / "paper.yaml"
+EXPERIMENTS = resources.data("experiments", "paper.yaml")
 PAPER_RULE_MS = 0.77  # the paper's worst rule-matching delay per round
 
 

@@ -16,7 +16,7 @@ from typing import Annotated, Any
 
 from pydantic import Field, model_validator
 
-from flexsim.core import autoir, catalog, limits
+from flexsim.core import autoir, catalog, limits, resources
 from flexsim.core import load as loading
 from flexsim.core.catalog import Value
 from flexsim.core.errors import ProblemsError, UserError
@@ -28,7 +28,7 @@ from flexsim.harness.metrics import Expectation
 
 def scenarios_dir() -> Path:
     env = os.environ.get("FLEXSIM_SCENARIOS")
-    return Path(env) if env else Path(__file__).resolve().parents[2] / "scenarios"
+    return Path(env) if env else resources.data("scenarios")
 
 
 @dataclass(frozen=True)

@@ -16,7 +16,7 @@ from typing import Annotated, Any
 
 from pydantic import Field, ValidationError, WithJsonSchema
 
-from flexsim.core import catalog
+from flexsim.core import catalog, resources
 from flexsim.core import conditions as vocabulary
 from flexsim.core import load as loading
 from flexsim.core.autoir import MAX_TIMER_S
@@ -25,7 +25,7 @@ from flexsim.core.load import Strict
 from flexsim.rules.conditions import compile_condition, contradictions
 from flexsim.rules.model import DIRECTIONS, Probe, Rule, RuleBase, RuleError, build
 
-DEFAULT_DIR = Path(__file__).resolve().parents[2] / "rules"
+DEFAULT_DIR = resources.data("rules")
 
 
 def _when_schema() -> dict[str, Any]:
