@@ -101,6 +101,19 @@ def main() -> None:
           f"{percentile(blocked, 0.99):>10.2f}")
     print(f"{'validator step, nothing pending':<46} {statistics.median(none):>10.2f} "
           f"{percentile(none, 0.99):>10.2f}")
+    # watched overrides (issue 12): a loosening override matched every step while it is active
+    creep = VehicleStatus(0.0, Motion.DRIVING, 3.0)
+    w, _ = Validator(rb).submit((act("stop_margin", 0.5), act("normal.max_acc", 1.5),
+                                 act("common.idling_time", 1.0)), 0.0)
+    wledger = Ledger()
+    w, wledger, _ = w.step(creep, wledger)
+    assert len(w.watching) == 3 and not w.pending, (w.watching, w.pending)
+    watched = time_calls(lambda: w.step(creep, wledger), args.n)
+    print(f"{'validator step, 3 watched overrides, holding':<46} {statistics.median(watched):>10.2f} "
+          f"{percentile(watched, 0.99):>10.2f}")
+    print(f"watching costs {statistics.median(watched) / statistics.median(none):.1f}x an idle step; its p99 "
+          f"{percentile(watched, 0.99):.2f} us is {percentile(watched, 0.99) / TARGET_P99_US:.2f} of the "
+          f"{TARGET_P99_US:g} us budget per match")
     print(f"worst p99 of one match: {worst_p99:.2f} us (target < {TARGET_P99_US:g} us: "
           f"{'met' if worst_p99 < TARGET_P99_US else 'NOT met'}); the paper's worst round: "
           f"{PAPER_MS * 1000:.0f} us, {PAPER_MS * 1000 / worst_p99:.0f}x slower")

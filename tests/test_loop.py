@@ -111,3 +111,15 @@ def test_a_failed_run_says_so_then_restores_last(scenarios):
     r = loop.run(sc, sc.case("native"), on_step=explode)
     kinds = [e.kind for e in r.events]
     assert kinds[-2:] == ["failed", "restored"] and r.params_restored
+
+
+def test_a_smaller_stop_margin_applied_before_the_pedestrian_appears_is_suspended(scenarios):
+    # issue 12: stop_margin 0.5 at 0 s was applied (no one in sight), kept its 60 s cap and the
+    # ego stopped 0.515 m from the pedestrian; the rule is now watched for the whole override
+    sc = scenarios["pedestrian"]
+    r = loop.run(sc, sc.case("native"), submissions=[Submission(0.0, program("stop_margin", 0.5, 30.0), "t")])
+    kinds = [e.kind for e in r.events if e.param == "stop_margin"]
+    assert kinds[:3] == ["received", "applied", "suspended"]
+    from flexsim.harness import metrics
+    assert metrics.min_gap_m(r, "pedestrian").value >= 0.9
+    assert r.params_end == r.params_start

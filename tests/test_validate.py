@@ -265,3 +265,118 @@ def test_use_opposite_lane_with_no_obstacle_is_held_back():
     v, _ledger, evs = run(v, Ledger(), [free, behind])
     assert kinds(evs) == ["blocked", "applied"]
     assert {f["condition"] for f in evs[0].data["failures"]} == {"obstacle.present", "speed_mps.max"}
+
+
+# --- rules watched for the whole override (issue 12) -------------------------------------------
+
+
+def ped_near(t: float, dist: float = 8.0, speed: float = 3.0) -> VehicleStatus:
+    return VehicleStatus(time_s=t, motion=Motion.DRIVING, speed_mps=speed, lane_index=0, lane_count=1,
+                         pedestrian=Pedestrian("p", dist, True))
+
+
+def creeping(t: float, speed: float = 3.0) -> VehicleStatus:
+    return VehicleStatus(time_s=t, motion=Motion.DRIVING, speed_mps=speed, lane_index=0, lane_count=1)
+
+
+def test_a_loosening_override_is_suspended_when_its_rule_stops_holding_and_resumes():
+    v, _ = Validator(RB).submit((act("stop_margin", 0.5, timer=30.0),), 0.0)
+    ledger = Ledger()
+    v, ledger, evs = v.step(creeping(0.1), ledger)
+    assert kinds(evs) == ["applied"] and ledger.effective["stop_margin"] == 0.5
+    v, ledger, evs = v.step(ped_near(5.0), ledger)
+    assert kinds(evs) == ["suspended"]
+    assert ledger.effective["stop_margin"] == 1.0  # the backup is what the planner obeys
+    assert evs[0].data["rule"] == "stop_margin.decrease"
+    assert any(f["condition"] == "pedestrian.present" for f in evs[0].data["failures"])
+    v, ledger, evs = v.step(ped_near(5.1), ledger)
+    assert evs == [] and ledger.effective["stop_margin"] == 1.0  # one event per change
+    v, ledger, evs = v.step(creeping(12.0), ledger)
+    assert kinds(evs) == ["resumed"] and ledger.effective["stop_margin"] == 0.5
+    # the timer kept running while suspended: it ends at 30.1 s as it would have
+    ledger, evs = ledger.expire(30.1)
+    assert kinds(evs) == ["rolled_back"] and ledger.effective["stop_margin"] == 1.0
+
+
+def test_a_suspended_override_that_never_holds_again_is_rolled_back_at_its_timer():
+    v, _ = Validator(RB).submit((act("stop_margin", 0.5, timer=10.0),), 0.0)
+    ledger = Ledger()
+    v, ledger, _ = v.step(creeping(0.1), ledger)
+    v, ledger, evs = v.step(ped_near(1.0), ledger)
+    assert kinds(evs) == ["suspended"]
+    ledger, evs = ledger.expire(10.1)
+    assert kinds(evs) == ["rolled_back"] and evs[0].data["was_suspended"]
+    v, ledger, evs = v.step(creeping(10.2), ledger)
+    assert evs == [] and v.watching == ()
+
+
+def test_tightening_overrides_are_never_watched():
+    v, _ = Validator(RB).submit((act("stop_margin", 3.0, timer=30.0),), 0.0)
+    ledger = Ledger()
+    v, ledger, evs = v.step(creeping(0.1), ledger)
+    assert kinds(evs) == ["applied"] and v.watching == ()
+    # a pedestrian close by, at speed: the rule for a larger margin would not hold now
+    v, ledger, evs = v.step(ped_near(2.0, speed=14.0), ledger)
+    assert evs == [] and ledger.effective["stop_margin"] == 3.0
+
+
+def test_a_tightening_override_ends_the_watch_of_the_loosening_one_it_supersedes():
+    v, _ = Validator(RB).submit((act("stop_margin", 0.5, timer=30.0),), 0.0)
+    ledger = Ledger()
+    v, ledger, _ = v.step(creeping(0.1), ledger)
+    v, _ = v.submit((act("stop_margin", 3.0, timer=30.0),), 1.0)
+    v, ledger, evs = v.step(creeping(1.0), ledger)
+    assert "applied" in kinds(evs) and v.watching == ()
+    v, ledger, evs = v.step(ped_near(2.0), ledger)
+    assert evs == [] and ledger.effective["stop_margin"] == 3.0
+
+
+RULE = """
+family: t
+rules:
+  - id: stop_margin.decrease
+    module: planning
+    node: behavior_velocity_planner_node
+    param: stop_margin
+    direction: decrease
+    loosens: {loosens}
+    max_timer_s: 60
+    why: test
+    when:
+      pedestrian: {{present: FALSE, why: test}}
+      speed_mps: {{max: 5.0, why: test}}
+{watch}
+"""
+
+
+def test_on_fail_roll_back_ends_the_override_for_good():
+    watch = "    watch: {conditions: [pedestrian], on_fail: roll_back, why: test}"
+    rs, problems = rules.parse_file(RULE.format(loosens="TRUE", watch=watch), "t.yaml")
+    assert problems == []
+    v, _ = Validator(rules.build(rs)).submit((act("stop_margin", 0.5, timer=30.0),), 0.0)
+    ledger = Ledger()
+    v, ledger, _ = v.step(creeping(0.1), ledger)
+    v, ledger, evs = v.step(creeping(1.0, speed=8.0), ledger)  # speed is not watched here
+    assert evs == []
+    v, ledger, evs = v.step(ped_near(2.0), ledger)
+    assert kinds(evs) == ["rolled_back"] and not ledger.active and v.watching == ()
+    v, ledger, evs = v.step(creeping(3.0), ledger)
+    assert evs == [] and ledger.effective["stop_margin"] == 1.0
+
+
+@pytest.mark.parametrize("loosens, watch, needle", [
+    ("FALSE", "    watch: {conditions: [], why: x}", "tightening override is never suspended"),
+    ("TRUE", "    watch: {conditions: [lanes], why: x}", "'lanes' is not in the rule's 'when'"),
+    ("TRUE", "    watch: {conditions: [pedestrian], on_fail: ignore, why: x}", "'on_fail' 'ignore'"),
+    ("TRUE", "    watch: {conditions: [pedestrian]}", "'why' must say why"),
+])
+def test_a_bad_watch_field_is_one_clear_problem(loosens, watch, needle):
+    _, problems = rules.parse_file(RULE.format(loosens=loosens, watch=watch), "t.yaml")
+    assert len(problems) == 1 and needle in problems[0] and "t.yaml" in problems[0]
+
+
+def test_every_shipped_loosening_rule_is_watched_or_says_why_not():
+    for r in RB.rules:
+        assert (r.watch is not None) is r.loosens, r.id
+        if r.watch is not None and not r.watch.probes:
+            assert len(r.watch.why) > 40, r.id

@@ -16,6 +16,8 @@ KINDS = (
     "applied",  # the override took effect: old -> new
     "superseded",  # a newer override of the same parameter replaced an active one
     "rolled_back",  # the timer ended: the backed-up value is back
+    "suspended",  # a watched loosening rule stopped holding: the backup is in effect for now
+    "resumed",  # the watched rule holds again within the timer: the override's value is back
     "expired",  # the validation window ended before the action could be activated
     "failed",  # the run stopped on an error (the reason); the rollback follows
     "restored",  # end of run: every parameter is back to its pre-run value

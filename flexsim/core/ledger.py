@@ -8,12 +8,16 @@ loop decides what to do with them (log, record, summarise). Semantics, documente
 - a newer override of an already overridden parameter supersedes the older one (new value, new
   timer), and its rollback still returns to the value from before the first override;
 - :meth:`expire` rolls back every override whose timer has ended; :meth:`restore_all` rolls back
-  everything (end of run, also after an error).
+  everything (end of run, also after an error);
+- :meth:`suspend` puts the backup back in effect while the override stays on the books (its
+  timer keeps running); :meth:`resume` makes its value effective again. The validator decides
+  when (a loosening rule that stops holding, ``rules/watch.py``).
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping
+import dataclasses
 from dataclasses import dataclass, field
 from functools import cached_property
 from types import MappingProxyType
@@ -31,6 +35,11 @@ class Override:
     backup: Value  # the value from before the first override of this parameter
     since_s: float
     until_s: float
+    suspended: bool = False  # the backup is in effect until it resumes (or its timer ends)
+
+    @property
+    def in_effect(self) -> Value:
+        return self.backup if self.suspended else self.value
 
 
 @dataclass(frozen=True)
@@ -43,7 +52,7 @@ class Ledger:
         """The baseline with every active override on top: what the planner obeys."""
         if not self.active:
             return self.baseline
-        return self.baseline.with_({name: o.value for name, o in self.active.items()})
+        return self.baseline.with_({name: o.in_effect for name, o in self.active.items()})
 
     def apply(self, action: Action, now_s: float) -> tuple[Ledger, list[Event]]:
         name = action.paramSelect
@@ -82,6 +91,28 @@ class Ledger:
             return self, []
         return self._rollback([name], now_s, why)
 
+    def suspend(self, name: str, now_s: float, why: str, data: dict | None = None) -> tuple[Ledger, list[Event]]:
+        """The backup in effect again; the override keeps its timer and may resume."""
+        o = self.active.get(name)
+        if o is None or o.suspended:
+            return self, []
+        p = catalog.get(name)
+        ev = Event(now_s, "suspended", name,
+                   f"{name}: {p.format(o.value)} suspended, {p.format(o.backup)} in effect ({why}); "
+                   f"may resume until t={o.until_s:g}s",
+                   {"old": o.value, "new": o.backup, "why": why, "until_s": o.until_s, **(data or {})})
+        return self._with({**self.active, name: dataclasses.replace(o, suspended=True)}), [ev]
+
+    def resume(self, name: str, now_s: float, why: str, data: dict | None = None) -> tuple[Ledger, list[Event]]:
+        o = self.active.get(name)
+        if o is None or not o.suspended or now_s >= o.until_s - 1e-9:
+            return self, []
+        p = catalog.get(name)
+        ev = Event(now_s, "resumed", name,
+                   f"{name}: {p.format(o.backup)} -> {p.format(o.value)} again ({why}; until t={o.until_s:g}s)",
+                   {"old": o.backup, "new": o.value, "why": why, "until_s": o.until_s, **(data or {})})
+        return self._with({**self.active, name: dataclasses.replace(o, suspended=False)}), [ev]
+
     def restore_all(self, now_s: float, why: str = "end of run") -> tuple[Ledger, list[Event]]:
         return self._rollback(list(self.active), now_s, why)
 
@@ -90,10 +121,11 @@ class Ledger:
         for n in names:
             o = self.active[n]
             p = catalog.get(n)
+            note = ", it was suspended" if o.suspended else ""
             events.append(
                 Event(now_s, "rolled_back", n,
-                      f"{n}: {p.format(o.value)} -> {p.format(o.backup)} ({why})",
-                      {"old": o.value, "new": o.backup, "why": why})
+                      f"{n}: {p.format(o.value)} -> {p.format(o.backup)} ({why}{note})",
+                      {"old": o.value, "new": o.backup, "why": why, "was_suspended": o.suspended})
             )
         rest = {n: o for n, o in self.active.items() if n not in names}
         return self._with(rest), events

@@ -44,12 +44,14 @@ from flexsim.core.autoir import MAX_TIMER_S, Action
 from flexsim.core.catalog import Value
 from flexsim.core.errors import ProblemsError
 from flexsim.core.status import LightState, Motion, StopReason, VehicleStatus
+from flexsim.rules import watch as watch_mod
+from flexsim.rules.watch import Watch
 
 DEFAULT_DIR = Path(__file__).resolve().parents[2] / "rules"
 STOPPED_SPEED_MPS = 0.1  # perception calls the ego stopped below this speed (../shared/notes/sumo.md)
 DIRECTIONS = ("increase", "decrease")
 RULE_FIELDS = ("id", "module", "node", "param", "value", "direction", "values", "loosens",
-               "max_timer_s", "why", "when")
+               "max_timer_s", "why", "when", "watch")
 FILE_FIELDS = ("family", "description", "rules")
 
 
@@ -105,6 +107,7 @@ class Rule:
     probes: tuple[Probe, ...] = field(repr=False)
     values: tuple[float, float] | None = None  # numbers only: the targets this rule governs
     file: str = ""
+    watch: Watch | None = None  # loosening rules: what must keep holding while active (watch.py)
 
     def failing(self, status: VehicleStatus) -> tuple[Probe, ...]:
         """The probes that fail on ``status``; empty when the rule holds."""
@@ -539,10 +542,13 @@ def _rule(item: Any, source: str, i: int) -> tuple[Rule | None, list[str]]:
             if isinstance(spec, Mapping):
                 conditions.append((cname, dict(spec)))
         errs += _contradictions(when, label)
+    watch, werrs = watch_mod.parse(item.get("watch"), present="watch" in item, loosens=loosens,
+                                   when=[c for c, _ in conditions], probes=probes, label=label)
+    errs += werrs
     if errs:
         return None, errs
     return Rule(rid, module, node, name, key, loosens, float(timer), why.strip(),  # type: ignore[arg-type]
-                tuple(conditions), tuple(probes), values, source), []
+                tuple(conditions), tuple(probes), values, source, watch), []
 
 
 def _index_value(param: catalog.Param, raw: Any) -> tuple[Value, bool]:

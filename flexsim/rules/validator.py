@@ -29,8 +29,16 @@ Semantics (documented in the README):
 - **Blocked events** are emitted when the set of failing conditions changes (not every step), so a
   log shows each distinct reason once with the values seen at that moment.
 
+- **Watched overrides** (beyond the paper, whose Algorithm 1 stops at activation): an override
+  activated by a loosening rule keeps being matched against its rule's ``watch`` conditions
+  (``rules/watch.py``; default all of them) every step until its timer ends. When they stop
+  holding it is ``suspended`` (the backup is in effect, the timer keeps running) and ``resumed``
+  when they hold again before the timer ends, or rolled back for good (``on_fail: roll_back``).
+  Tightening overrides are never watched. A newer override of the parameter ends the watch of
+  the older one (the newer one's rule decides).
+
 Rolling back overrides whose timers ended is the ledger's job (``Ledger.expire``), called by the
-step loop in its apply/expire phase; the validator only activates.
+step loop in its apply/expire phase; the validator activates, suspends and resumes.
 """
 
 from __future__ import annotations
@@ -45,7 +53,7 @@ from flexsim.core.events import Event
 from flexsim.core.ledger import Ledger
 from flexsim.core.status import VehicleStatus
 from flexsim.rules import base as rules_mod
-from flexsim.rules.base import MatchResult, RuleBase
+from flexsim.rules.base import MatchResult, Rule, RuleBase
 
 DEFAULT_WINDOW_S = 10.0  # the paper's instruction lifetime
 _EPS = 1e-9
@@ -74,11 +82,22 @@ class Pending:
 
 
 @dataclass(frozen=True)
+class Watched:
+    """An active override of a loosening rule, watched until its timer ends."""
+
+    param: str
+    rule: Rule
+    since_s: float  # the override's start: a different one in the ledger means superseded
+    source: str = ""
+
+
+@dataclass(frozen=True)
 class Validator:
     rulebase: RuleBase
     window_s: float = DEFAULT_WINDOW_S
     pending: tuple[Pending, ...] = ()
     next_seq: int = 0
+    watching: tuple[Watched, ...] = ()
 
     def __post_init__(self) -> None:
         if not self.window_s > 0:
@@ -124,14 +143,21 @@ class Validator:
     # --- one step ------------------------------------------------------------------------
 
     def step(self, status: VehicleStatus, ledger: Ledger) -> tuple[Validator, Ledger, list[Event]]:
-        """Validate every pending action against ``status`` (its ``time_s`` is now)."""
-        if not self.pending:
+        """Watch the active loosening overrides, then validate every pending action against
+        ``status`` (its ``time_s`` is now)."""
+        if not self.pending and not self.watching:
             return self, ledger, []
         now = status.time_s
         events: list[Event] = []
+        watching = self.watching
+        if watching:
+            watching, ledger, events = self._watch(status, ledger)
+        if not self.pending:
+            v = self if watching is self.watching else dataclasses.replace(self, watching=watching)
+            return v, ledger, events
         keep: list[Pending] = []
         effective = ledger.effective
-        changed = False
+        changed = watching is not self.watching
         for p in self.pending:
             name = p.param
             result = self.rulebase.match(status, p.action, effective[name])
@@ -144,6 +170,10 @@ class Validator:
                 ledger, evs = self._activate(p, result, ledger, now)
                 events += evs
                 effective = ledger.effective
+                watching = tuple(w for w in watching if w.param != name)
+                rule = result.rule
+                if rule is not None and rule.watch is not None and rule.watch.probes:
+                    watching += (Watched(name, rule, ledger.active[name].since_s, p.source),)
                 changed = True
                 continue
             sig = result.signature
@@ -156,13 +186,45 @@ class Validator:
                 p = dataclasses.replace(p, blocked=sig, reason=reason)
                 changed = True
             keep.append(p)
-        v = dataclasses.replace(self, pending=tuple(keep)) if changed else self
+        v = dataclasses.replace(self, pending=tuple(keep), watching=watching) if changed else self
         return v, ledger, events
+
+    def _watch(self, status: VehicleStatus, ledger: Ledger) -> tuple[tuple[Watched, ...], Ledger, list[Event]]:
+        now = status.time_s
+        keep: list[Watched] = []
+        events: list[Event] = []
+        changed = False
+        for w in self.watching:
+            o = ledger.active.get(w.param)
+            if o is None or o.since_s != w.since_s or now >= o.until_s - 1e-9:
+                changed = True  # rolled back, superseded, or its timer ends now (the ledger expires it)
+                continue
+            watch = w.rule.watch
+            assert watch is not None
+            failing = watch.failing(status) if not watch.holds(status) else ()
+            if failing and not o.suspended:
+                reason = "; ".join(f"{f.name}: expected {f.expected}, actual {f.actual(status)}" for f in failing)
+                data = {"rule": w.rule.id, "source": w.source,
+                        "failures": [{"condition": f.name, "expected": f.expected,
+                                      "actual": f.actual(status), "why": f.why} for f in failing]}
+                if watch.on_fail == "roll_back":
+                    ledger, evs = ledger.release(w.param, now, f"rule {w.rule.id} stopped holding: {reason}")
+                    events += evs
+                    changed = True
+                    continue
+                ledger, evs = ledger.suspend(w.param, now, f"rule {w.rule.id} stopped holding: {reason}", data)
+                events += evs
+            elif not failing and o.suspended:
+                ledger, evs = ledger.resume(w.param, now, f"rule {w.rule.id} holds again",
+                                            {"rule": w.rule.id, "source": w.source})
+                events += evs
+            keep.append(w)
+        return (tuple(keep) if changed else self.watching), ledger, events
 
     def finish(self, now_s: float, why: str = "the run ended") -> tuple[Validator, list[Event]]:
         """Expire every pending action (end of run): each one gets an 'expired' event."""
         events = [self._expired(p, now_s, why) for p in self.pending]
-        return dataclasses.replace(self, pending=()), events
+        return dataclasses.replace(self, pending=(), watching=()), events
 
     # --- helpers ---------------------------------------------------------------------------
 

@@ -15,6 +15,12 @@ rules:
     value: LEFT
     loosens: TRUE
     max_timer_s: 300
+    watch:
+      conditions: [obstacle]
+      why: >
+        An obstacle in the lane suspends the preference (SUMO's own lane choice goes round it);
+        speed, standstill in traffic and junctions come and go on any drive and only matter when
+        the preference starts.
     why: Moving to and cruising in the leftmost lane adds discretionary lane changes the ADS would not make itself.
     when:
       motion:
@@ -37,6 +43,12 @@ rules:
     value: RIGHT
     loosens: TRUE
     max_timer_s: 300
+    watch:
+      conditions: [obstacle]
+      why: >
+        An obstacle in the lane suspends the preference (SUMO's own lane choice goes round it);
+        speed, standstill in traffic and junctions come and go on any drive and only matter when
+        the preference starts.
     why: The mirror image of LEFT; the same risk, the same conditions.
     when:
       motion:
@@ -77,6 +89,11 @@ rules:
     value: LEFT
     loosens: TRUE
     max_timer_s: 30
+    watch:
+      conditions: []
+      why: >
+        A single change, checked by SUMO's gap model while it happens; once made, the lane it asked
+        for is no longer on that side, which must not read as the rule failing.
     why: One lane change to the left, made by the planner when the gap is safe; 30 s to find a gap.
     when:
       motion:
@@ -99,6 +116,11 @@ rules:
     value: RIGHT
     loosens: TRUE
     max_timer_s: 30
+    watch:
+      conditions: []
+      why: >
+        A single change, checked by SUMO's gap model while it happens; once made, the lane it asked
+        for is no longer on that side, which must not read as the rule failing.
     why: One lane change to the right; the mirror image of LEFT.
     when:
       motion:

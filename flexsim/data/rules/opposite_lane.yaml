@@ -13,6 +13,13 @@ rules:
     value: TRUE
     loosens: TRUE
     max_timer_s: 60
+    watch:
+      conditions: [oncoming_gap_m]
+      on_fail: roll_back
+      why: >
+        Speed and the obstacle's distance change by the bypass itself (the ego speeds up and
+        passes the cone), so they are not watched; the planner's own oncoming-gap check guards
+        the manoeuvre and a bypass under way is finished. An opposite lane that ends ends it.
     why: >
       Driving against the traffic direction is only justified by a blocked lane. 60 s covers waiting
       for an oncoming gap and the bypass; after that the ego stops behind obstacles again.

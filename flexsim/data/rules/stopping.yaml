@@ -77,6 +77,11 @@ rules:
     direction: decrease
     loosens: TRUE
     max_timer_s: 60
+    watch:
+      conditions: [pedestrian]
+      why: >
+        The ego leaves its standstill and the obstacle behind when the bypass starts, so those two
+        are not watched; a person appearing near the path suspends the shorter wait.
     why: A shorter wait starts a bypass sooner, with less time to see whether the obstacle moves and to watch oncoming traffic.
     when:
       motion:

@@ -13,6 +13,12 @@ rules:
     value: FALSE
     loosens: TRUE
     max_timer_s: 60
+    watch:
+      conditions: []
+      why: >
+        The rule asks for a standstill at the red, which stops holding the moment the ego sets off
+        to cross; obeying the red again in the middle of the junction would strand it there. SUMO
+        still yields to vehicles and pedestrians with right of way (speed mode 15) while it crosses.
     why: >
       The passenger judges a light broken and takes responsibility for crossing; the ADS still
       yields to vehicles and pedestrians. 60 s is enough to cross one junction, short enough that
