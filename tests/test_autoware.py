@@ -19,6 +19,8 @@ import pytest
 
 from flexsim import cli
 from flexsim.autoware import export as autoware
+from flexsim.autoware import mapping, render
+from flexsim.cli.autoware import parse_current
 from flexsim.core import catalog
 from flexsim.core.autoir import Action, from_data
 from flexsim.core.errors import UserError
@@ -99,14 +101,14 @@ def every_action() -> list[Action]:
 
 
 def test_every_catalog_parameter_has_a_mapping_for_every_version():
-    data = autoware.mapping()
+    data = mapping.mapping()
     assert set(data["params"]) == set(catalog.BY_NAME)
     assert set(PARAM_SET) | {"use_flag", "lane_prefer", "lane_change.request"} == set(
         catalog.BY_NAME
     )
 
 
-@pytest.mark.parametrize("version", autoware.VERSIONS)
+@pytest.mark.parametrize("version", mapping.VERSIONS)
 @pytest.mark.parametrize("name", sorted(PARAM_SET))
 def test_param_set_names_the_real_node_path_and_parameter(name, version):
     node, param, kind = PARAM_SET[name][version]
@@ -142,12 +144,12 @@ def test_service_types_follow_the_version():
 
 
 def test_every_step_says_what_is_exact_and_what_is_approximate():
-    for version in autoware.VERSIONS:
+    for version in mapping.VERSIONS:
         for a in every_action():
             s = autoware.export((a,), version).steps[0]
             assert s.exact, a
             assert s.fidelity == ("approximate" if s.approximate else "exact")
-            assert s.notes[0] == autoware.KIND_MEANING[s.kind]
+            assert s.notes[0] == mapping.KIND_MEANING[s.kind]
     assert step("max_vel", 5.0).fidelity == "exact"
     assert step("use_flag", False).fidelity == "approximate"
     assert any(
@@ -305,7 +307,7 @@ def test_a_parameter_named_twice_is_refused():
 
 
 def test_current_values_are_checked():
-    assert autoware.parse_current(["max_vel=4.17"]) == {"max_vel": 4.17}
+    assert parse_current(["max_vel=4.17"]) == {"max_vel": 4.17}
     for bad, match in (
         ("max_vel", "PARAM=VALUE"),
         ("max_vell=3", "max_vel"),
@@ -313,14 +315,14 @@ def test_current_values_are_checked():
         ("use_flag=1", "numeric"),
     ):
         with pytest.raises(UserError, match=match):
-            autoware.parse_current([bad])
+            parse_current([bad])
 
 
 # --- the shell script ------------------------------------------------------------------------
 
 
 def test_operator_texts_are_safe_inside_double_quotes():
-    for version in autoware.VERSIONS:
+    for version in mapping.VERSIONS:
         for a in every_action():
             s = autoware.export((a,), version).steps[0]
             for c in s.apply + s.restore:
@@ -329,11 +331,11 @@ def test_operator_texts_are_safe_inside_double_quotes():
 
 
 @pytest.mark.skipif(shutil.which("bash") is None, reason="needs bash")
-@pytest.mark.parametrize("version", autoware.VERSIONS)
+@pytest.mark.parametrize("version", mapping.VERSIONS)
 def test_every_generated_script_is_valid_bash(version, tmp_path):
     for a in every_action():
         script = tmp_path / "s.sh"
-        script.write_text(autoware.render_sh(autoware.export((a,), version)))
+        script.write_text(render.render_sh(autoware.export((a,), version)))
         r = subprocess.run(["bash", "-n", str(script)], capture_output=True, text=True, check=False)
         assert r.returncode == 0, (a, r.stderr)
 
@@ -349,6 +351,8 @@ case "$1 $2" in
     esac;;
   "param set")
     [ "$4" = "${FAIL_SET:-}" ] && { echo "Setting parameter failed"; exit 1; }
+    [ "$5" = "${FAIL_VALUE:-}" ] && { echo "Setting parameter failed"; exit 1; }
+    [ "$5" = "${HANG_VALUE:-}" ] && exec sleep 600
     echo "Set parameter successful";;
   "service type")
     case "$3" in
@@ -372,7 +376,7 @@ def run_script(tmp_path: Path, program, env_extra=None, version="0.39"):
     log = tmp_path / "ros2.log"
     log.write_text("")
     script = tmp_path / "apply.sh"
-    script.write_text(autoware.render_sh(autoware.export(program, version)))
+    script.write_text(render.render_sh(autoware.export(program, version)))
     env = {
         **os.environ,
         "PATH": f"{bindir}:{os.environ['PATH']}",
@@ -516,7 +520,7 @@ def test_cli_sh_with_current(tmp_path, capsys):
     )
     out = capsys.readouterr().out
     assert out.startswith("#!/usr/bin/env bash\n")
-    assert f"ros2 param set {VS} max_vel 3.17\n" in out and "sleep 20.0\n" in out
+    assert f"_ros2_bounded param set {VS} max_vel 3.17\n" in out and "sleep 20.0\n" in out
     assert "trap cleanup EXIT" in out
 
 
@@ -553,4 +557,4 @@ def test_cli_missing_file_and_bad_current_exit_2(tmp_path, capsys):
 
 def test_readme_table_is_the_generated_one():
     readme = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
-    assert autoware.markdown_table() in readme
+    assert mapping.markdown_table() in readme

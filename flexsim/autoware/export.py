@@ -1,10 +1,14 @@
 """Export a validated AutoIR program to a real Autoware.Universe: the commands it takes.
 
 Pure: :func:`export` turns a program into :class:`Step` records (check, read, apply, verify,
-restore, each a list of shell lines or operator instructions) from the mapping in
-``autoware_map.yaml``; :func:`render_text`, :func:`render_json` and :func:`render_sh` format them.
-Nothing here talks to ROS. Every shell line is self-contained, so the text output can be copied
-into a shell on the vehicle; ``PREV_<n>`` holds the live value read before step ``n`` applies.
+restore, each a list of shell lines or operator instructions) from the mapping
+(:mod:`flexsim.autoware.mapping`); :mod:`flexsim.autoware.render` formats them. Nothing here
+talks to ROS. Every shell line is self-contained, so the text output can be copied into a shell on
+the vehicle; ``PREV_<n>`` holds the live value read before step ``n`` applies.
+
+Every value that reaches a shell line is either a number formatted here, a catalog enum, or text
+from the mapping; each is passed through :func:`shlex.quote` where it is an argument. The program's
+file name and other free text never reach a command (the renderer keeps them to escaped comments).
 
 Kinds, per step: ``live`` (the node re-reads the parameter at once), ``reload`` (``ros2 param
 set`` is accepted but changes nothing until the module plugin is unloaded and loaded again),
@@ -14,33 +18,18 @@ set`` is accepted but changes nothing until the module plugin is unloaded and lo
 
 from __future__ import annotations
 
-import json
 import math
-from collections.abc import Callable, Mapping, Sequence
+import re
+import shlex
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
-from functools import cache
-from importlib import resources
-from typing import Any, Literal
+from typing import Any
 
-import yaml
-
+from flexsim.autoware.mapping import DEFAULT_VERSION, KIND_MEANING, VERSIONS, Kind, mapping, node_path, resolved
 from flexsim.core import catalog
 from flexsim.core.autoir import Action, Program
 from flexsim.core.catalog import Value
 from flexsim.core.errors import UserError
-
-Kind = Literal["live", "reload", "restart", "request"]
-VERSIONS = ("0.39", "head")
-DEFAULT_VERSION = "0.39"
-
-KIND_MEANING: Mapping[str, str] = {
-    "live": "takes effect at once: the node's parameter callback re-reads it",
-    "reload": "`ros2 param set` alone changes nothing; the module plugin is unloaded and loaded "
-    "again so that it reads the new value",
-    "restart": "read at start-up only: `ros2 param set` says it succeeded and nothing changes; "
-    "an operator edits the parameter file and relaunches",
-    "request": "not a parameter: applied by a service call or an RTC approval",
-}
 
 RTC_STATUS = "/planning/cooperate_status/"
 RTC_COMMANDS = "/planning/cooperate_commands/"
@@ -83,6 +72,7 @@ class Step:
     apply: tuple[Command, ...] = ()
     verify: tuple[Command, ...] = ()
     restore: tuple[Command, ...] = ()
+    manual: tuple[Command, ...] = ()  # what a person runs to restore by hand (default: restore)
     notes: tuple[str, ...] = ()
     real_default: float | None = None
 
@@ -118,84 +108,6 @@ class Export:
     source: str
     steps: tuple[Step, ...]
     warnings: tuple[str, ...] = field(default=())
-
-
-# --- the mapping -----------------------------------------------------------------------------
-
-_TOP_KEYS = {"versions", "nodes", "plugin_services", "rtc_modules", "params"}
-_PARAM_KEYS = {
-    "mechanism",
-    "kind",
-    "node",
-    "param",
-    "type",
-    "plugin",
-    "values",
-    "exact",
-    "approximate",
-    "notes",
-    "real_default",
-    "versions",
-}
-_VALUE_KEYS = {"do", "value", "rtc", "approximate", "notes"}
-_LIST_KEYS = {"exact", "approximate", "notes"}
-
-
-@cache
-def mapping() -> dict[str, Any]:
-    """The mapping file, checked: unknown keys, a catalog parameter without an entry, an entry
-    without a node or kind for some version are errors (of the package, so RuntimeError)."""
-    text = resources.files("flexsim.autoware").joinpath("map.yaml").read_text(encoding="utf-8")
-    data = yaml.safe_load(text)
-    _check_keys(data, _TOP_KEYS, "autoware_map.yaml")
-    if tuple(data["versions"]) != VERSIONS:
-        raise RuntimeError(
-            f"autoware_map.yaml: versions must be {VERSIONS}, got {tuple(data['versions'])}"
-        )
-    missing = set(catalog.BY_NAME) - set(data["params"])
-    extra = set(data["params"]) - set(catalog.BY_NAME)
-    if missing or extra:
-        raise RuntimeError(
-            f"autoware_map.yaml: params missing {sorted(missing)}, unknown {sorted(extra)}"
-        )
-    for name, entry in data["params"].items():
-        _check_keys(entry, _PARAM_KEYS, f"params.{name}")
-        for value, spec in (entry.get("values") or {}).items():
-            _check_keys(spec, _VALUE_KEYS, f"params.{name}.values.{value}")
-        for version in VERSIONS:
-            e = resolved(data, name, version)
-            for key in ("mechanism", "kind"):
-                if key not in e:
-                    raise RuntimeError(
-                        f"autoware_map.yaml: params.{name} has no {key} for {version}"
-                    )
-            if e["mechanism"] in ("param", "plugin") and e.get("node") not in data["nodes"]:
-                raise RuntimeError(
-                    f"autoware_map.yaml: params.{name} names no known node for {version}"
-                )
-    return data
-
-
-def _check_keys(d: Any, allowed: set[str], where: str) -> None:
-    if not isinstance(d, Mapping):
-        raise TypeError(f"{where}: must be a mapping, got {type(d).__name__}")
-    bad = set(d) - allowed - set(VERSIONS)
-    if bad:
-        raise RuntimeError(f"{where}: unknown keys {sorted(bad)}; allowed {sorted(allowed)}")
-
-
-def resolved(data: Mapping[str, Any], name: str, version: str) -> dict[str, Any]:
-    """The entry of ``name`` for ``version``: version keys replace scalars and extend lists."""
-    entry = dict(data["params"][name])
-    over = (entry.pop("versions", None) or {}).get(version, {})
-    _check_keys(over, _PARAM_KEYS - {"versions"}, f"params.{name}.versions.{version}")
-    for key, value in over.items():
-        entry[key] = list(entry.get(key) or []) + list(value) if key in _LIST_KEYS else value
-    return entry
-
-
-def node_path(name: str) -> str:
-    return mapping()["nodes"][name]
 
 
 # --- values as ros2 reads them ---------------------------------------------------------------
@@ -236,8 +148,28 @@ class _Ctx:
         return f"PREV_{self.n}"
 
 
+def _q(text: str) -> str:
+    """One shell word: data never becomes syntax (a no-op for plain paths and names)."""
+    return shlex.quote(str(text))
+
+
+def check_current(name: str, value: Value, what: str = "current value") -> None:
+    """A live value given by the user: a catalog parameter, a number, within the catalog range."""
+    param = catalog.BY_NAME.get(name)
+    if param is None:
+        raise UserError(f"{what} {name!r}: not a catalog parameter{catalog.suggest(name, catalog.BY_NAME)}")
+    if param.kind != "float":
+        raise UserError(f"{what} {name}={value!r}: only numeric parameters take `add`; {name} is {param.kind}")
+    if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
+        raise UserError(f"{what} {name}={value!r}: not a finite number ({param.allowed()})")
+    if not param.low <= value <= param.high:
+        raise UserError(f"{what} {name}={value:g}: outside the catalog range ({param.allowed()})")
+
+
 def _plugin_call(node: str, verb: str, plugin: str, version: str) -> Command:
     srv = _plugin_services(node, version)[verb]
+    if not re.fullmatch(r"[A-Za-z0-9_:]+", plugin) or not re.fullmatch(r"[A-Za-z0-9_/]+", srv):
+        raise RuntimeError(f"autoware_map.yaml: plugin {plugin!r} / service {srv!r} is not a plain name")
     return Command(
         f"ros2 service call {node_path(node)}/service/{verb}_plugin {srv} "
         f"\"{{plugin_name: '{plugin}'}}\""
@@ -267,7 +199,7 @@ def _plugin_check(node: str, version: str) -> tuple[Command, ...]:
 
 def _param_step(c: _Ctx) -> dict[str, Any]:
     e, a, p = c.entry, c.action, c.action.param
-    node, name, type_ = node_path(e["node"]), e["param"], e["type"]
+    node, name, type_ = _q(node_path(e["node"])), _q(e["param"]), e["type"]
     spec = _value_spec(c)
     read = [
         Command(f"{c.prev}=$(ros2 param get {node} {name} | sed -nE 's/^[A-Za-z ]+ value is: //p')")
@@ -289,7 +221,8 @@ def _param_step(c: _Ctx) -> dict[str, Any]:
     else:
         target = a.target(c.current) if a.configMode == "add" else a.configAction
         sent = spec.get("value", target)
-        value = shown = ros_value(sent, type_)
+        shown = ros_value(sent, type_)
+        value = _q(shown)
     set_line = Command(f"ros2 param set {node} {name} {value}")
     back = Command(f'ros2 param set {node} {name} "${c.prev}"')
     apply, restore, check = [set_line], [back], []
@@ -343,8 +276,9 @@ def _plugin_step(c: _Ctx) -> dict[str, Any]:
         load = _plugin_call(node, "load", plugin, c.version).text
         out.update(
             value=f"unload {plugin}",
-            read=[Command(f"{c.prev}=$(ros2 param get {node_path(node)} launch_modules)")],
+            read=[Command(f"{c.prev}=$(ros2 param get {_q(node_path(node))} launch_modules)")],
             apply=[_plugin_call(node, "unload", plugin, c.version)],
+            manual=[_plugin_call(node, "load", plugin, c.version)],
             restore=[
                 Command(
                     f'case "${c.prev}" in *{plugin}*) {load};; '
@@ -393,6 +327,8 @@ def _rtc_step(c: _Ctx) -> dict[str, Any]:
             apply=[_approve_line(c, n, once) for n in names],
             verify=[Command(f"timeout 5 ros2 topic echo --once {RTC_STATUS}{n}") for n in names],
             restore=[Command(f'kill "${{LOOP_{c.n}:-}}" 2>/dev/null || true')],
+            manual=[Command(f"none needed: the approval loop of step {c.n} stops at its timer "
+                            "(or kill it: pgrep -f cooperate_commands)", operator=True)],
         )
     elif do == "manual_mode":
         out.update(
@@ -437,36 +373,6 @@ def _value_spec(c: _Ctx) -> Mapping[str, Any]:
     return values[key]
 
 
-def parse_current(items: Sequence[str]) -> dict[str, float]:
-    """``["max_vel=4.17", ...]`` -> ``{"max_vel": 4.17}``; a UserError naming the bad item."""
-    out: dict[str, float] = {}
-    for item in items:
-        name, sep, raw = item.partition("=")
-        name = name.strip()
-        if not sep:
-            raise UserError(f"--current {item!r}: write PARAM=VALUE, e.g. max_vel=4.17")
-        param = catalog.BY_NAME.get(name)
-        if param is None:
-            raise UserError(
-                f"--current {item!r}: {name!r} is not a catalog parameter"
-                f"{catalog.suggest(name, catalog.BY_NAME)}"
-            )
-        if param.kind != "float":
-            raise UserError(
-                f"--current {item!r}: only numeric parameters take `add`; {name} is {param.kind}"
-            )
-        try:
-            value = float(raw)
-        except ValueError:
-            raise UserError(
-                f"--current {item!r}: {raw!r} is not a number ({param.allowed()})"
-            ) from None
-        if not math.isfinite(value):
-            raise UserError(f"--current {item!r}: {raw!r} is not a finite number")
-        out[name] = value
-    return out
-
-
 def export(
     program: Program,
     version: str = DEFAULT_VERSION,
@@ -483,8 +389,8 @@ def export(
     if version not in VERSIONS:
         raise UserError(f"unknown Autoware version {version!r}; use one of {', '.join(VERSIONS)}")
     current = dict(current or {})
-    for name in current:
-        catalog.get(name)
+    for name, value in current.items():
+        check_current(name, value)
     seen: dict[str, int] = {}
     steps = []
     for n, action in enumerate(program, 1):
@@ -514,6 +420,7 @@ def export(
                 apply=tuple(built.get("apply", ())),
                 verify=tuple(built.get("verify", ())),
                 restore=tuple(built.get("restore", ())),
+                manual=tuple(built.get("manual", built.get("restore", ()))),
                 notes=(KIND_MEANING[entry["kind"]],)
                 + tuple(entry.get("notes") or ())
                 + tuple(spec.get("notes") or ())
@@ -538,173 +445,3 @@ def export(
                 "set; their restore then sets the values read before the run"
             )
     return Export(version, source, tuple(steps), tuple(warnings))
-
-
-# --- rendering -------------------------------------------------------------------------------
-
-
-def _lines(label: str, cmds: Sequence[Command]) -> list[str]:
-    out = []
-    for i, cmd in enumerate(cmds):
-        head = f"    {label:<9}" if i == 0 else " " * 13
-        out.append(head + ("OPERATOR: " if cmd.operator else "") + cmd.text)
-    return out
-
-
-def render_text(ex: Export) -> str:
-    out = [
-        (
-            f"flexsim autoware: {ex.source} -> Autoware.Universe {ex.version} "
-            f"({mapping()['versions'][ex.version]})"
-        ),
-        *(f"note: {w}" for w in ex.warnings),
-        "PREV_<n> holds the live value read before step n; restore uses it.",
-    ]
-    for s in ex.steps:
-        default = (
-            f" (autoware_launch default {ros_value(s.real_default)})"
-            if s.real_default is not None
-            else ""
-        )
-        out += [
-            "",
-            f"[{s.number}] {s.action.describe()}",
-            f"    real:    {s.target}{default}",
-            f"    sends:   {s.value}",
-            f"    kind:    {s.kind}: {KIND_MEANING[s.kind]}",
-            f"    mapping: {s.fidelity}",
-            *(f"      exact:  {x}" for x in s.exact),
-            *(f"      approx: {x}" for x in s.approximate),
-        ]
-        out += _lines("check:", s.check) + _lines("read:", s.read) + _lines("apply:", s.apply)
-        out += _lines("verify:", s.verify)
-        out.append(f"    hold:    sleep {ros_value(s.action.timer)}   # the timer")
-        out += _lines("restore:", s.restore) or ["    restore: nothing"]
-        out += [f"    note:    {x}" for x in s.notes[1:]]
-    return "\n".join(out)
-
-
-def render_json(ex: Export) -> str:
-    return json.dumps(
-        {
-            "autoware_version": ex.version,
-            "autoware": mapping()["versions"][ex.version],
-            "source": ex.source,
-            "warnings": list(ex.warnings),
-            "steps": [s.to_json() for s in ex.steps],
-        },
-        indent=2,
-    )
-
-
-def _sh(cmd: Command) -> str:
-    if cmd.operator:
-        # double quotes keep $PREV_n live; operator texts hold no backquotes (checked in tests)
-        return "operator " + json.dumps(cmd.text)
-    return cmd.text
-
-
-def render_sh(ex: Export) -> str:
-    """A bash script: read every previous value, check, apply, sleep for each timer, restore.
-
-    An exit at any point (error, Ctrl-C) restores whatever was applied, from the values read.
-    """
-    out = [
-        "#!/usr/bin/env bash",
-        f"# flexsim autoware: {ex.source} -> Autoware.Universe {ex.version}",
-        f"# ({mapping()['versions'][ex.version]}). Generated; review before running on a vehicle.",
-        *(f"# note: {w}" for w in ex.warnings),
-        "set -euo pipefail",
-        (
-            'command -v ros2 >/dev/null || { echo "flexsim: ros2 not found: source the Autoware '
-            'workspace first" >&2; exit 2; }'
-        ),
-        (
-            "operator() { printf 'OPERATOR: %s\\n' \"$*\" >&2; read -r -p 'Enter when done "
-            "(Ctrl-C restores and stops) ' _ </dev/tty; }"
-        ),
-        (
-            'require() { [ -n "${!1:-}" ] || { echo "flexsim: could not read $2; is Autoware '
-            f'{ex.version} running?" >&2; exit 1; }}; }}'
-        ),
-    ]
-    for s in ex.steps:
-        out.append(f"pending_{s.number}=0")
-    out.append("")
-    for s in ex.steps:
-        out.append(f"restore_{s.number}() {{  # {s.action.paramSelect}")
-        out += [f"  {_sh(c)}" for c in s.restore] or ["  :"]
-        out.append("}")
-    out.append("cleanup() {")
-    for s in ex.steps:
-        out.append(
-            f'  if [ "$pending_{s.number}" = 1 ]; then pending_{s.number}=0; echo "flexsim: restoring '
-            f'step {s.number} ({s.action.paramSelect})" >&2; restore_{s.number} || echo "flexsim: '
-            f'restoring step {s.number} failed: restore it by hand" >&2; fi'
-        )
-    out += ["}", "trap cleanup EXIT", "trap 'exit 130' INT TERM", ""]
-    out.append("# 1. check and read every previous value before changing anything")
-    for s in ex.steps:
-        out.append(
-            f"# step {s.number}: {s.action.describe()} -> {s.target} [{s.kind}, {s.fidelity}]"
-        )
-        for c in s.check + s.read:
-            out.append(_sh(c))
-            if c.text.startswith(f"PREV_{s.number}="):
-                out.append(f'require PREV_{s.number} "the current value for step {s.number}"')
-    out += ["", "# 2. apply"]
-    for s in ex.steps:
-        out.append(f"# step {s.number}: {s.value}")
-        out.append(f"pending_{s.number}=1")
-        out += [_sh(c) for c in s.apply]
-        out += [
-            f'{c.text} || echo "flexsim: no read-back for step {s.number}" >&2' for c in s.verify
-        ]
-    out += ["", "# 3. hold for each timer, then restore"]
-    elapsed = 0.0
-    for s in sorted(ex.steps, key=lambda s: (s.action.timer, s.number)):
-        wait = s.action.timer - elapsed
-        if wait > 0:
-            out.append(f"sleep {ros_value(wait)}")
-        elapsed = s.action.timer
-        out.append(f"pending_{s.number}=0; restore_{s.number}")
-        out += [f"{c.text} || true" for c in s.verify if not c.operator]
-    out.append('echo "flexsim: done, every step restored" >&2')
-    return "\n".join(out) + "\n"
-
-
-def _real(e: Mapping[str, Any]) -> str:
-    if e["mechanism"] == "param":
-        return f"`{node_path(e['node']).rsplit('/', 1)[-1]}` `{e['param']}`"
-    if e["mechanism"] == "plugin":
-        return f"unload/load `{e['plugin'].rsplit('::', 1)[-1]}` in `{e['node']}`"
-    return "RTC: " + "; ".join(
-        f"{v}: {s['do'].replace('_', ' ')}"
-        + (f" `{'`, `'.join(s['rtc'])}`" if s.get("rtc") else "")
-        for v, s in e["values"].items()
-    )
-
-
-def _approx_parts(e: Mapping[str, Any]) -> list[str]:
-    items = list(e.get("approximate") or [])
-    items += [x for s in (e.get("values") or {}).values() for x in (s.get("approximate") or [])]
-    return list(dict.fromkeys(x.split(":", 1)[0] for x in items))
-
-
-def markdown_table() -> str:
-    """Catalog name -> real node/parameter or mechanism, how it takes effect and what of the
-    mapping is approximate, for 0.39 with head's differences (the README's table)."""
-    rows = [
-        "| catalog | real Autoware 0.39 | head, where different | takes effect | mapping | approximate parts |",
-        "|---|---|---|---|---|---|",
-    ]
-    for p in catalog.PARAMS:
-        old, new = (resolved(mapping(), p.name, v) for v in VERSIONS)
-        real_old, real_new = _real(old), _real(new)
-        kind = old["kind"] if old["kind"] == new["kind"] else f"{old['kind']} (head: {new['kind']})"
-        parts = _approx_parts(old) + [x for x in _approx_parts(new) if x not in _approx_parts(old)]
-        rows.append(
-            f"| `{p.node}/{p.name}` | {real_old} | {real_new if real_new != real_old else '-'} | "
-            f"{kind} | {'approximate' if parts else 'exact'} | {'; '.join(parts) or '-'} |"
-        )
-    return "\n".join(rows)

@@ -160,26 +160,13 @@ def _check(args: argparse.Namespace) -> int:
 
 
 def _autoware_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("program", metavar="PROGRAM", help="AutoIR program file (YAML/JSON)")
-    p.add_argument("--format", choices=("text", "json", "sh"), default="text",
-                   help="text (default), json, or sh: a bash script that applies, holds for the "
-                   "timer and restores (also on Ctrl-C or an error)")
-    p.add_argument("--autoware-version", choices=("0.39", "head"), default="0.39",
-                   help="Autoware.Universe release whose node and parameter names to use")
-    p.add_argument("--current", metavar="PARAM=VALUE", action="append", default=[],
-                   help="live value (catalog units) to resolve an `add` action against; without "
-                   "it the export reads the value on the vehicle (repeatable)")
+    from flexsim.cli import autoware
+    autoware.add_args(p)
 
 
 def _autoware(args: argparse.Namespace) -> int:
-    from flexsim.autoware import export as autoware
-    from flexsim.core import autoir
-    current = autoware.parse_current(args.current)
-    program = autoir.load(args.program)  # AutoIRError is a UserError: exit 2 with the reasons
-    ex = autoware.export(program, args.autoware_version, current, source=args.program)
-    render = {"text": autoware.render_text, "json": autoware.render_json, "sh": autoware.render_sh}
-    print(render[args.format](ex), end="" if args.format == "sh" else "\n")
-    return EXIT_OK
+    from flexsim.cli import autoware
+    return autoware.run(args)
 
 
 def _sweep_args(p: argparse.ArgumentParser) -> None:
