@@ -20,6 +20,7 @@ from typing import TextIO
 from rich.console import Console
 
 from flexsim.cli.run import _out, check_outputs, make_validator, speech_from
+from flexsim.cli.text import plain
 from flexsim.core.errors import UserError
 from flexsim.core.events import Event
 from flexsim.core.status import VehicleStatus
@@ -88,7 +89,7 @@ class Session:
         if e.kind == "received":
             return
         style = STYLE.get(e.kind, "")
-        self.console.print(f"[dim]t={e.time_s:6.1f}s[/] [{style}]{e.kind:<11}[/] {e.text}", highlight=False)
+        self.console.print(f"[dim]t={e.time_s:6.1f}s[/] [{style}]{e.kind:<11}[/] {plain(e.text)}", highlight=False)
 
 
 def drive(args: argparse.Namespace, stdin: TextIO | None = None) -> int:
@@ -119,9 +120,9 @@ def drive(args: argparse.Namespace, stdin: TextIO | None = None) -> int:
         from flexsim.record import recording as record
         record.save_rrd(result.trace, _out(args.rrd))
     ok = data["passed"]
-    console.print(f"[bold {'green' if ok else 'red'}]{'done' if ok else 'FAILED'}[/] {sc.name}/{case.name}: "
+    console.print(f"[bold {'green' if ok else 'red'}]{'done' if ok else 'FAILED'}[/] {plain(sc.name)}/{plain(case.name)}: "
                   f"{result.termination.value} at t={result.trace.time_s[-1] if result.trace.time_s else 0:.1f}s, "
                   f"{len([e for e in result.events if e.kind == 'translated'])} sentences, "
                   f"{len([e for e in result.events if e.kind == 'applied'])} overrides applied"
-                  + (f"; error: {result.error}" if result.error else ""))
+                  + (f"; error: {plain(result.error)}" if result.error else ""))
     return 0 if ok else 1

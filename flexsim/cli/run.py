@@ -16,6 +16,8 @@ from flexsim.core.submission import Submission
 from flexsim.harness import metrics, scenario, summary
 from flexsim.harness.loop import RunResult
 from flexsim.harness.loop import run as run_case
+from flexsim.cli.outputs import writable
+from flexsim.cli.text import plain
 from flexsim.harness.scenario import Case, Scenario
 from flexsim.translate.speech import Speech, default_speech, said, said_all
 
@@ -35,7 +37,7 @@ def scenarios(args: argparse.Namespace) -> int:
     for s in found.values():
         for c in s.cases.values():
             ins = ", ".join(f"{sub.source.split(': ', 1)[-1]}@{sub.at_s:g}s" for sub in c.submissions) or "-"
-            t.add_row(s.name, c.name, ins, str(len(c.expect)), c.description)
+            t.add_row(plain(s.name), plain(c.name), plain(ins), str(len(c.expect)), plain(c.description))
     console.print(t)
     return 0
 
@@ -119,24 +121,15 @@ def make_validator(args: argparse.Namespace, case: Case):
     return Validator(rules.load(Path(rules_dir) if rules_dir else None), window_s=window or DEFAULT_WINDOW_S)
 
 
-def _out(path: str | None) -> Path | None:
-    """An output file's path, its folder created; an existing folder in its place is an error."""
-    if path is None:
-        return None
-    p = Path(path)
-    if p.is_dir():
-        raise UserError(f"{path}: is a folder; give a file name, e.g. {p / 'run.json'}")
-    try:
-        p.parent.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise UserError(f"{path}: cannot create its folder: {exc}") from None
-    return p
+def _out(path: str | None, flag: str = "") -> Path | None:
+    """An output file's path, its folder created and proved writable (cli/outputs.py)."""
+    return writable(path, flag)
 
 
 def check_outputs(args: argparse.Namespace) -> None:
     """Refuse bad output paths before a run starts, not after it has run."""
     for flag in ("summary", "rrd", "fcd", "collisions", "json", "junit"):
-        _out(getattr(args, flag, None))
+        _out(getattr(args, flag, None), "--" + flag)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -157,34 +150,34 @@ def run(args: argparse.Namespace) -> int:
     ok = data["passed"]
     verdict = "PASS" if ok else "FAIL"
     what = f"{len(checks) - sum(not c.passed for c in checks)}/{len(checks)} expectations" if checks else "no expectations checked"
-    console.print(f"[bold {'green' if ok else 'red'}]{verdict}[/] {sc.name}/{case.name}: {what}, "
+    console.print(f"[bold {'green' if ok else 'red'}]{verdict}[/] {plain(sc.name)}/{plain(case.name)}: {what}, "
                   f"{result.termination.value}, {result.steps} steps in {result.wall_s:.2f} s"
-                  + (f"; error: {result.error}" if result.error else ""))
+                  + (f"; error: {plain(result.error)}" if result.error else ""))
     return 0 if ok else 1
 
 
 def _print_run(result: RunResult, checks: list[metrics.Check], data: dict) -> None:
-    ev = Table(title=f"events: {result.scenario}/{result.case}", show_lines=False)
+    ev = Table(title=plain(f"events: {result.scenario}/{result.case}"), show_lines=False)
     ev.add_column("t [s]", justify="right")
     ev.add_column("event")
     ev.add_column("what")
     for e in result.events:
-        ev.add_row(f"{e.time_s:.1f}", e.kind, e.text)
+        ev.add_row(f"{e.time_s:.1f}", e.kind, plain(e.text))
     console.print(ev)
     if checks:
         t = Table(title="expectations")
         for col in ("", "metric", "expected", "actual", "unit", "t [s]", "why"):
             t.add_column(col)
         for c in checks:
-            t.add_row("[green]ok[/]" if c.passed else "[red]FAIL[/]", c.metric, c.expected, str(c.actual),
-                      c.unit, "" if c.time_s is None else f"{c.time_s:.1f}", c.why)
+            t.add_row("[green]ok[/]" if c.passed else "[red]FAIL[/]", plain(c.metric), plain(c.expected),
+                      plain(c.actual), plain(c.unit), "" if c.time_s is None else f"{c.time_s:.1f}", plain(c.why))
         console.print(t)
     else:
         t = Table(title="outcomes")
         t.add_column("metric")
         t.add_column("value")
         for k, v in data["outcomes"].items():
-            t.add_row(k, str(v))
+            t.add_row(plain(k), plain(v))
         console.print(t)
 
 
@@ -210,9 +203,9 @@ def regress(args: argparse.Namespace) -> int:
                 bad = [f"{c.metric}: {c.expected} {c.unit}, got {c.actual}" for c in checks if not c.passed]
                 if result.error:
                     bad.insert(0, result.error)
-                table.add_row(sc.name, case.name, "[green]PASS[/]" if data["passed"] else "[red]FAIL[/]",
+                table.add_row(plain(sc.name), plain(case.name), "[green]PASS[/]" if data["passed"] else "[red]FAIL[/]",
                               f"{sum(c.passed for c in checks)}/{len(checks)}", result.termination.value,
-                              str(result.steps), f"{result.wall_s:.2f}", "; ".join(bad))
+                              str(result.steps), f"{result.wall_s:.2f}", plain("; ".join(bad)))
     n_fail = sum(not s["passed"] for s in summaries)
     if args.junit:
         _out(args.junit).write_text(summary.junit(summaries))

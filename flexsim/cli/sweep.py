@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 from pathlib import Path
 
 EXIT_OK, EXIT_FAILED = 0, 1
@@ -49,9 +50,13 @@ def run(args: argparse.Namespace) -> int:
 
     from flexsim.core.errors import UserError
     from flexsim.sweep import execute, report, spec
+    from flexsim.cli.outputs import writable
     sweep = spec.load(args.file)
     root = Path(__file__).resolve().parents[2]
     out = Path(args.out) if args.out else root / "out" / "sweeps" / sweep.name
+    writable(out, "--out" if args.out else "", folder=True)  # before any point runs
+    if args.plot:
+        writable(args.plot, "--plot")
     # the committed figures under viz/ change only when asked to (--plot viz/sweeps/<name>.png)
     plot_path = Path(args.plot) if args.plot else out / "plot.png"
     rules_dir = Path(args.rules) if args.rules else None
@@ -80,7 +85,8 @@ def run(args: argparse.Namespace) -> int:
         done0 = 0
         if args.resume:
             p = out / execute.POINTS_FILE
-            done0 = max(0, sum(1 for _ in p.open()) - 1) if p.exists() else 0
+            with p.open(encoding="utf-8", errors="replace") if p.exists() else open(os.devnull) as fh:
+                done0 = max(0, sum(1 for line in fh if line.endswith("\n")) - 1)
         bar.update(task, completed=min(done0, total))
         ex = execute.execute(sweep, out, workers=args.workers, executor=args.executor, ray_address=args.ray_address,
                              resume=args.resume, max_points=args.max_points, progress=progress)

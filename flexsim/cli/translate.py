@@ -164,6 +164,9 @@ def evaluate(args: argparse.Namespace) -> int:
     from rich.table import Table
 
     from flexsim.translate import evaluate as ev
+    from flexsim.cli.outputs import writable
+    from flexsim.cli.text import plain
+    writable(args.json, "--json")  # before the evaluation, not after it
     items = ev.load_dataset(args.dataset)
     err = Console(stderr=True)
     t0 = time.perf_counter()
@@ -221,9 +224,9 @@ def evaluate(args: argparse.Namespace) -> int:
     for f in scores.failures[: args.failures]:
         got = f["got"]
         con.print(
-            f"[red]miss[/red] line {f['line']} ({f['kind']}): {f['text']!r}\n"
-            f"     gold {json.dumps(f['gold'])}\n     got  relevant={got['relevant']} "
-            f"{json.dumps(got['program'])} {got['reason'] or ''}",
+            f"[red]miss[/red] line {f['line']} ({plain(f['kind'])}): {plain(repr(f['text']))}\n"
+            f"     gold {plain(json.dumps(f['gold']))}\n     got  relevant={got['relevant']} "
+            f"{plain(json.dumps(got['program']))} {plain(got['reason'] or '')}",
             highlight=False,
         )
     if args.json:

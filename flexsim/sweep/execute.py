@@ -3,9 +3,10 @@
 libsumo is one simulation per process, so parallel points are parallel processes: a pool of
 ``spawn``-ed workers (a clean interpreter each, no inherited simulator or threads), or Ray tasks,
 each in a Ray worker process that runs one task at a time. Every finished point is appended to
-``points.jsonl`` in the output folder at once (one JSON line, flushed), so an interrupted sweep
-loses at most the points that were running; ``resume`` reads the file back and runs only the
-points it lacks. A file written by a different sweep definition is refused rather than mixed in.
+``points.jsonl`` in the output folder at once (one whole JSON line per write, flushed and
+fsync-ed), so an interrupted sweep loses at most the points that were running; ``resume`` cuts a
+partial last line off (a kill while writing), reads the file back and runs only the points it
+lacks; an empty file is a fresh start. A file written by a different sweep definition is refused rather than mixed in.
 """
 
 from __future__ import annotations
@@ -39,27 +40,51 @@ class Execution:
     complete: bool  # every grid point has a row
 
 
+def _recover(path: Path) -> None:
+    """Cut a partial last line (a run killed while writing it) off the file, so that the next
+    row starts on a line of its own instead of being glued to half a row."""
+    data = path.read_bytes()
+    end = data.rfind(b"\n") + 1
+    if end < len(data):
+        with path.open("r+b") as f:
+            f.truncate(end)
+            f.flush()
+            os.fsync(f.fileno())
+
+
 def _read_points(path: Path, sweep: Sweep) -> dict[int, dict[str, Any]]:
+    _recover(path)
     rows: dict[int, dict[str, Any]] = {}
-    with path.open(encoding="utf-8") as f:
+    with path.open(encoding="utf-8", errors="replace") as f:
         lines = f.read().splitlines()
-    if not lines:
+    if not lines:  # empty (or only a partial header): nothing to resume, the header is written anew
         return rows
     try:
         header = json.loads(lines[0])
     except json.JSONDecodeError:
         header = {}
-    if header.get("fingerprint") != sweep.fingerprint():
+    if not isinstance(header, dict) or header.get("fingerprint") != sweep.fingerprint():
+        fp = header.get("fingerprint") if isinstance(header, dict) else None
         raise UserError(
-            f"{path}: written by another sweep definition (fingerprint {header.get('fingerprint')!r}, "
+            f"{path}: written by another sweep definition (fingerprint {fp!r}, "
             f"this sweep {sweep.fingerprint()!r}); run without --resume to start afresh, or use another --out")
+    n = len(sweep.points())
     for line in lines[1:]:
         try:
             row = json.loads(line)
-        except json.JSONDecodeError:  # the last line of a run killed while writing it
+            i = int(row["index"])
+        except (json.JSONDecodeError, KeyError, TypeError, ValueError):  # damaged: run that point again
             continue
-        rows[int(row["index"])] = row
+        if 0 <= i < n:
+            rows[i] = row
     return rows
+
+
+def _append(f: Any, record: dict[str, Any]) -> None:
+    """One whole line per write, on disk before the next point is counted as done."""
+    f.write(json.dumps(record) + "\n")
+    f.flush()
+    os.fsync(f.fileno())
 
 
 def _local(sweep: Sweep, todo: list[tuple[int, dict]], workers: int, root: str | None) -> Iterable[dict]:
@@ -169,19 +194,17 @@ def execute(sweep: Sweep, out: Path, *, workers: int = 1, executor: str = "local
     root = str(scenarios_root) if scenarios_root else None
     t0 = time.perf_counter()
     ran = 0
-    new_file = not path.exists()
+    new_file = not path.exists() or path.stat().st_size == 0
     with path.open("a", encoding="utf-8") as f:
         if new_file:
-            f.write(json.dumps({"sweep": sweep.name, "file": str(sweep.path), "fingerprint": sweep.fingerprint(),
-                                "grid": sweep.grid_text()}) + "\n")
-            f.flush()
+            _append(f, {"sweep": sweep.name, "file": str(sweep.path), "fingerprint": sweep.fingerprint(),
+                        "grid": sweep.grid_text()})
         if todo:
             source = (_local(sweep, todo, workers, root) if executor == "local"
                       else _ray(sweep, todo, workers, root, ray_address))
             for row in source:
                 rows[int(row["index"])] = row
-                f.write(json.dumps(row) + "\n")
-                f.flush()
+                _append(f, row)
                 ran += 1
                 if progress is not None:
                     progress(len(rows), len(points), row)
