@@ -11,6 +11,8 @@ from rich.live import Live
 from rich.markup import escape
 from rich.table import Table
 
+from flexsim.cli.outputs import writable
+from flexsim.cli.text import plain
 from flexsim.core import autoir, catalog, limits
 from flexsim.core.errors import UserError
 from flexsim.core.submission import Submission
@@ -137,24 +139,15 @@ def make_validator(args: argparse.Namespace, case: Case):
     return Validator(rules.load(Path(rules_dir) if rules_dir else None), window_s=window or DEFAULT_WINDOW_S)
 
 
-def _out(path: str | None) -> Path | None:
-    """An output file's path, its folder created; an existing folder in its place is an error."""
-    if path is None:
-        return None
-    p = Path(path)
-    if p.is_dir():
-        raise UserError(f"{path}: is a folder; give a file name, e.g. {p / 'run.json'}")
-    try:
-        p.parent.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise UserError(f"{path}: cannot create its folder: {exc}") from None
-    return p
+def _out(path: str | None, flag: str = "") -> Path | None:
+    """An output file's path, its folder created and proved writable (cli/outputs.py)."""
+    return writable(path, flag)
 
 
 def check_outputs(args: argparse.Namespace) -> None:
     """Refuse bad output paths before a run starts, not after it has run."""
     for flag in ("summary", "rrd", "fcd", "collisions", "json", "junit"):
-        _out(getattr(args, flag, None))
+        _out(getattr(args, flag, None), "--" + flag)
 
 
 def run(args: argparse.Namespace) -> int:
@@ -199,8 +192,8 @@ def _print_run(result: RunResult, checks: list[metrics.Check], data: dict) -> No
         for col in ("", "metric", "expected", "actual", "unit", "t \\[s]", "why"):
             t.add_column(col)
         for c in checks:
-            t.add_row("[green]ok[/]" if c.passed else "[red]FAIL[/]", c.metric, c.expected, str(c.actual),
-                      c.unit, "" if c.time_s is None else f"{c.time_s:.1f}", c.why)
+            t.add_row("[green]ok[/]" if c.passed else "[red]FAIL[/]", plain(c.metric), plain(c.expected),
+                      plain(c.actual), plain(c.unit), "" if c.time_s is None else f"{c.time_s:.1f}", plain(c.why))
         console.print(t)
     else:
         console.print(outcomes_table(data))

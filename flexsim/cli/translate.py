@@ -163,7 +163,11 @@ def evaluate(args: argparse.Namespace) -> int:
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
     from rich.table import Table
 
+    from flexsim.cli.outputs import writable
+    from flexsim.cli.text import plain
     from flexsim.translate import evaluate as ev
+
+    writable(args.json, "--json")  # before the evaluation, not after it
     items = ev.load_dataset(args.dataset or kb_dir() / "dataset.jsonl")
     err = Console(stderr=True)
     t0 = time.perf_counter()
@@ -221,9 +225,9 @@ def evaluate(args: argparse.Namespace) -> int:
     for f in scores.failures[: args.failures]:
         got = f["got"]
         con.print(
-            f"[red]miss[/red] line {f['line']} ({f['kind']}): {f['text']!r}\n"
-            f"     gold {json.dumps(f['gold'])}\n     got  relevant={got['relevant']} "
-            f"{json.dumps(got['program'])} {got['reason'] or ''}",
+            f"[red]miss[/red] line {f['line']} ({plain(f['kind'])}): {plain(repr(f['text']))}\n"
+            f"     gold {plain(json.dumps(f['gold']))}\n     got  relevant={got['relevant']} "
+            f"{plain(json.dumps(got['program']))} {plain(got['reason'] or '')}",
             highlight=False,
         )
     if args.json:

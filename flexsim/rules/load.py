@@ -22,6 +22,7 @@ from flexsim.core import load as loading
 from flexsim.core.autoir import MAX_TIMER_S
 from flexsim.core.catalog import Value
 from flexsim.core.load import Strict
+from flexsim.rules import watch as watch_mod
 from flexsim.rules.conditions import compile_condition, contradictions
 from flexsim.rules.model import DIRECTIONS, Probe, Rule, RuleBase, RuleError, build
 
@@ -68,6 +69,11 @@ class RuleDoc(Strict):
     why: str = Field(description="a sentence saying why the rule exists")
     when: Annotated[dict[str, Any] | None, WithJsonSchema(_when_schema())] = Field(
         None, description="condition -> its fields and why; all must hold"
+    )
+    watch: dict[str, Any] | None = Field(
+        None,
+        description="loosening rules: which conditions must keep holding while the override is "
+        "active (conditions, on_fail: suspend|roll_back, why); see rules/watch.py",
     )
 
 
@@ -304,6 +310,9 @@ def _rule(item: Any, source: str, i: int) -> tuple[Rule | None, list[str]]:
             if isinstance(spec, Mapping):
                 conditions.append((cname, dict(spec)))
         errs += contradictions(when, label)
+    watch, werrs = watch_mod.parse(item.get("watch"), present="watch" in item, loosens=loosens,
+                                   when=[c for c, _ in conditions], probes=probes, label=label)
+    errs += werrs
     if errs:
         return None, errs
     return Rule(
@@ -319,6 +328,7 @@ def _rule(item: Any, source: str, i: int) -> tuple[Rule | None, list[str]]:
         tuple(probes),
         values,
         source,
+        watch=watch,
     ), []
 
 

@@ -24,6 +24,7 @@ from flexsim.core.autoir import Action
 from flexsim.core.catalog import Value
 from flexsim.core.errors import ProblemsError
 from flexsim.core.status import VehicleStatus
+from flexsim.rules.watch import Watch
 
 DIRECTIONS = ("increase", "decrease")
 
@@ -83,6 +84,7 @@ class Rule:
     values: tuple[float, float] | None = None  # numbers only: the targets this rule governs
     file: str = ""
     at: str = field(default="", compare=False)  # file:line:column of the rule, for messages
+    watch: Watch | None = None  # loosening rules: what must keep holding while active (watch.py)
 
     def failing(self, status: VehicleStatus) -> tuple[Probe, ...]:
         """The probes that fail on ``status``; empty when the rule holds."""
