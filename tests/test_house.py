@@ -44,6 +44,8 @@ def _imports(top_level_only: bool = False) -> dict[str, set[str]]:
 
 
 def _room(mod: str) -> str | None:
+    if mod == "flexsim.__main__":  # `python -m flexsim`: the command line's front door
+        return "cli"
     parts = mod.split(".")
     return parts[1] if len(parts) > 2 or (len(parts) == 2 and parts[1] in RANK) else None
 
