@@ -173,3 +173,22 @@ def test_first_run_builds_say_what_they_are_doing(tmp_path, monkeypatch, capsys)
     assert "building the ours knowledge-base index" in err and "done in" in err
     assert main(["translate", "slow down please"]) == 0  # cached now: silent
     assert "building" not in capsys.readouterr().err
+
+
+def test_the_wheel_carries_every_data_file(tmp_path):
+    """What an installed flexsim reads must be inside the wheel (the smoke test installs it)."""
+    import subprocess
+    import sys
+    import zipfile
+    from pathlib import Path
+    root = Path(__file__).resolve().parents[1]
+    subprocess.run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "-w", str(tmp_path), str(root)],
+                   check=True, capture_output=True, timeout=600)
+    (whl,) = tmp_path.glob("flexsim-*.whl")
+    names = set(zipfile.ZipFile(whl).namelist())
+    pkg = root / "flexsim"
+    wanted = [f for f in (pkg / "data").rglob("*") if f.is_file() and "__pycache__" not in f.parts]
+    wanted += [*(pkg / "translate" / "prompts").glob("*.txt"), pkg / "autoware" / "map.yaml"]
+    missing = [str(f.relative_to(root)) for f in wanted if str(f.relative_to(root)) not in names]
+    assert not missing, missing
+    assert any(n.endswith("licenses/LICENSE") for n in names)

@@ -301,7 +301,8 @@ def _rules(args: argparse.Namespace) -> int:
         print(rb.markdown_table() if args.markdown else _wrapped(rb.tree_text()))
         return EXIT_OK
     missing = rb.uncovered()
-    print(f"{rb.directory}: {len(rb.rules)} rules in {len(rb.files)} files, all valid")
+    from flexsim.core import resources
+    print(f"{resources.display(rb.directory)}: {len(rb.rules)} rules in {len(rb.files)} files, all valid")
     for m in missing:
         print(f"not covered (actions on it are refused): {m}", file=sys.stderr)
     return EXIT_FAILED if missing else EXIT_OK
