@@ -237,11 +237,11 @@ class Session:
     """The per-step hook: paces the run, turns lines into submissions, stops on Ctrl-C."""
 
     def __init__(self, typist: Typist, speed: float, console: Console, board: Board,
-                 live: Live | None) -> None:
+                 live: Live | None, stop: threading.Event | None = None) -> None:
         self.typist, self.speed, self.console, self.board, self.live = typist, speed, console, board, live
         self.start = time.monotonic()
         self.later: list[Submission] = []
-        self.stop = threading.Event()
+        self.stop = stop or threading.Event()
         self._drawn = 0.0
 
     def __call__(self, status: VehicleStatus) -> list[Submission]:
@@ -345,10 +345,11 @@ def drive(args: argparse.Namespace, stdin: TextIO | None = None) -> int:
         console.print(f"[bold]flexsim drive[/] {sc.name}/{case.name} at {args.speed:g}x. Type what you would say to the "
                       "car and press Enter (@SECONDS TEXT to say it later, Ctrl-D to stop typing, Ctrl-C to stop).")
     board = Board(f"{sc.name}/{case.name}", args.speed)
-    typist = Typist(stdin, keys=panel)
     live = Live(board.render(), console=console, auto_refresh=False, transient=False) if panel else None
-    session = Session(typist, args.speed, console, board, live)
-    with _keys_mode(stdin, panel), _ctrl_c(session.stop), (live or contextlib.nullcontext()):
+    stop = threading.Event()
+    with _keys_mode(stdin, panel), _ctrl_c(stop), (live or contextlib.nullcontext()):
+        typist = Typist(stdin, keys=panel)  # reads keys only once echo is off
+        session = Session(typist, args.speed, console, board, live, stop)
         result = run_case(sc, case, submissions=said_all(case.spoken, f"{case.name}: said"),
                           duration_s=args.duration, on_step=session, speech=speech,
                           on_event=session.show, validator=make_validator(args, case))
