@@ -192,3 +192,9 @@ def test_the_wheel_carries_every_data_file(tmp_path):
     missing = [str(f.relative_to(root)) for f in wanted if str(f.relative_to(root)) not in names]
     assert not missing, missing
     assert any(n.endswith("licenses/LICENSE") for n in names)
+
+
+def test_an_empty_scenario_folder_is_an_error_not_an_empty_table(tmp_path, monkeypatch, capsys):
+    monkeypatch.setenv("FLEXSIM_DATA", str(tmp_path))
+    assert main(["scenarios"]) == 2
+    assert "no scenarios found" in capsys.readouterr().err

@@ -26,6 +26,9 @@ err = Console(stderr=True)
 
 def scenarios(args: argparse.Namespace) -> int:
     found = scenario.discover()
+    if not found:  # an empty listing with exit 0 would hide a wrong folder
+        raise UserError(f"{scenario.scenarios_dir()}: no scenarios found (a scenario is a folder "
+                        "with a scenario.yaml; `flexsim init DIR` copies the shipped ones)")
     if args.json:
         print(json.dumps({n: {"description": s.description.strip(), "cases": {c.name: c.description for c in s.cases.values()},
                               "expectations": {c.name: len(c.expect) for c in s.cases.values()}}
