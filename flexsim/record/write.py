@@ -18,6 +18,10 @@ entity path                         what                                        
                                     heads (LineStrips2D)
 ``world/actors/<id>``               vehicles (blue pentagons), obstacles (red            while present,
                                     rectangles), persons (orange points)                 then one empty row
+``world/lights/<tls>``              each link's stop line, coloured by its state (needs  on change
+                                    the network: ``save_rrd(..., net_file=...)``)
+``world/markers/<id>``              screen-sized points for the ego, obstacles, persons  as the actor
+                                    (the whole-run view, where a cone is a pixel)
 ``traffic_lights/<tls>``            the SUMO state string (``rrGG``) as a state lane     on change
 ``traffic_lights/<tls>/link_<k>``   link k's letter (r, y, G, g, ...), coloured          on change
 ``ads/ego/speed_mps``               ego speed (Scalars)                                  every step
@@ -29,7 +33,8 @@ entity path                         what                                        
 ``perception/motion``               driving / stopped                                    on change
 ``perception/stop_reason``          why the ego is stopped (no row value while driving)  on change
 ``perception/traffic_light``        state of the next light (``red (stuck)``)            on change
-``perception/lane_index``           ego lane, 0 = rightmost (Scalars)                    every step
+``perception/lane_index``           ego lane (``lane index 1 of 3``, 0 = rightmost),      on change
+                                    a state lane: a place, not a quantity
 ``perception/distance/<what>_m``    traffic_light, obstacle, pedestrian, lead_gap,       every step
                                     oncoming_gap (Scalars; an empty row = not perceived,
                                     which the plot shows as a gap; an infinite oncoming
