@@ -199,8 +199,8 @@ def report(out: dict[str, Any], console: Console) -> tuple[bool, dict[str, Any]]
                         style=None if agree else "red")
             blocks["simulation"].append(_block(
                 f"{e.name} #{n}", agree, row.sentence, row, [
-                    f"flexsim handles it: {_yes(row.handled)} (paper {_yes(e.paper['flexsim'])}); "
-                    f"native ADS: {_yes(native_ok)} (paper {_yes(e.paper['native'])})"]))
+                    (f"flexsim handles it: {_yes(row.handled)} (paper {_yes(e.paper['flexsim'])}); "
+                     f"native ADS: {_yes(native_ok)} (paper {_yes(e.paper['native'])})")]))
         else:
             agree = row.handled == e.paper["executed"]
             real.add_row(e.name, row.sentence, _program_text(row.program), _yes(row.autoir_as_paper), row.rule or "-",
