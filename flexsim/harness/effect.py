@@ -8,22 +8,13 @@ believe the car obeyed. Pure function of a finished run; the lane limits come fr
 
 from __future__ import annotations
 
-import functools
 from pathlib import Path
 from typing import Any
 
 from flexsim.core import catalog
+from flexsim.sim.network import lane_speeds
 
 EPS = 1e-6
-
-
-@functools.lru_cache(maxsize=8)
-def _lane_speeds(net_file: str) -> dict[str, float]:
-    import sumolib
-
-    net = sumolib.net.readNet(net_file, withInternal=True)
-    return {lane.getID(): lane.getSpeed() for edge in net.getEdges(withInternal=True)
-            for lane in edge.getLanes()}
 
 
 def no_effect(result: Any) -> list[dict[str, Any]]:
@@ -46,7 +37,7 @@ def no_effect(result: Any) -> list[dict[str, Any]]:
         until = e.data.get("until_s", float("inf"))
         if speeds is None:
             try:
-                speeds = _lane_speeds(str(Path(result.net_file)))
+                speeds = lane_speeds(str(Path(result.net_file)))
             except Exception:  # noqa: BLE001 - no network to read: say nothing rather than guess
                 speeds = {}
         limits = {speeds[lane] for t, lane in zip(trace.time_s, trace.ego_lane, strict=True)

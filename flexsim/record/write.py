@@ -69,6 +69,7 @@ import numpy as np
 
 from flexsim.core import catalog, conditions
 from flexsim.core.errors import UserError
+from flexsim.sim.network import stop_lines
 
 if TYPE_CHECKING:
     from flexsim.sim.trace import Trace
@@ -738,30 +739,6 @@ def wrap_rows(times: list[float], texts: list[str], levels: list[str], width: in
         out_x += parts
         out_l += [lv] * len(parts)
     return out_t, out_x, out_l
-
-
-def stop_lines(net_file: str | Path) -> dict[str, list[tuple[int, np.ndarray]]]:
-    """Per traffic light: (link index, the stop line as a 2x2 segment) from the network.
-
-    A link's stop line is across the end of its incoming lane, as wide as that lane."""
-    import sumolib
-
-    net = sumolib.net.readNet(str(net_file), withInternal=False)
-    out: dict[str, list[tuple[int, np.ndarray]]] = {}
-    for tls in net.getTrafficLights():
-        lines = []
-        for k, conns in sorted(tls.getLinks().items()):
-            lane = conns[0][0]
-            shape = lane.getShape()
-            if len(shape) < 2:
-                continue
-            (x0, y0), (x1, y1) = shape[-2], shape[-1]
-            d = math.hypot(x1 - x0, y1 - y0) or 1.0
-            nx, ny = -(y1 - y0) / d, (x1 - x0) / d  # left normal
-            h = lane.getWidth() / 2.0
-            lines.append((k, np.asarray([[x1 + nx * h, y1 + ny * h], [x1 - nx * h, y1 - ny * h]])))
-        out[tls.getID()] = lines
-    return out
 
 
 def event_text(e: Any) -> str:

@@ -8,12 +8,16 @@ cache without reading a half-written network.
 
 from __future__ import annotations
 
+import functools
 import hashlib
+import math
 import os
 import subprocess
 import tempfile
 from collections.abc import Sequence
 from pathlib import Path
+
+import numpy as np
 
 from flexsim.core import progress, resources
 from flexsim.core.errors import UserError
@@ -75,4 +79,38 @@ def build(sources: Sequence[Path], options: Sequence[str] = (), name: str = "net
         Path(tmp).unlink(missing_ok=True)
         raise UserError(f"netconvert failed for {name}:\n{proc.stderr.strip()}")
     os.replace(tmp, out)
+    return out
+
+
+@functools.lru_cache(maxsize=8)
+def lane_speeds(net_file: str) -> dict[str, float]:
+    """Every lane's speed limit (m/s), internal lanes included, read from the network file."""
+    import sumolib
+
+    net = sumolib.net.readNet(net_file, withInternal=True)
+    return {lane.getID(): lane.getSpeed() for edge in net.getEdges(withInternal=True)
+            for lane in edge.getLanes()}
+
+
+def stop_lines(net_file: str | Path) -> dict[str, list[tuple[int, np.ndarray]]]:
+    """Per traffic light: (link index, the stop line as a 2x2 segment) from the network.
+
+    A link's stop line is across the end of its incoming lane, as wide as that lane."""
+    import sumolib
+
+    net = sumolib.net.readNet(str(net_file), withInternal=False)
+    out: dict[str, list[tuple[int, np.ndarray]]] = {}
+    for tls in net.getTrafficLights():
+        lines = []
+        for k, conns in sorted(tls.getLinks().items()):
+            lane = conns[0][0]
+            shape = lane.getShape()
+            if len(shape) < 2:
+                continue
+            (x0, y0), (x1, y1) = shape[-2], shape[-1]
+            d = math.hypot(x1 - x0, y1 - y0) or 1.0
+            nx, ny = -(y1 - y0) / d, (x1 - x0) / d  # left normal
+            h = lane.getWidth() / 2.0
+            lines.append((k, np.asarray([[x1 + nx * h, y1 + ny * h], [x1 - nx * h, y1 - ny * h]])))
+        out[tls.getID()] = lines
     return out
