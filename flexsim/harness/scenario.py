@@ -263,8 +263,12 @@ def load(folder: Path) -> Scenario:
             try:
                 program = autoir.load(file)
             except autoir.AutoIRError as exc:
-                problems += [f"{doc.where((*at, 'autoir'))}: {where}: instruction {i + 1}: {p}"
-                             if not p.startswith(str(file)) else p for p in exc.problems]
+                # a problem inside the AutoIR file keeps that file's own position; one about the
+                # file as a whole (missing, unreadable) is placed at the manifest's `autoir` field
+                inside = re.compile(re.escape(str(file)) + r":\d+:\d+: ")
+                problems += [p if inside.match(p)
+                             else f"{doc.where((*at, 'autoir'))}: {where}: instruction {i + 1}: {p}"
+                             for p in exc.problems]
                 continue
             subs.append(Submission(float(ins.at), program, f"{cname}: {ins.autoir}"))
         duration = c.duration_s if c.duration_s is not None else m.duration_s
