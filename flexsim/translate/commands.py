@@ -112,10 +112,11 @@ def translate(args: argparse.Namespace) -> int:
         )
     t = _build(args)
     if args.jsonl:
+        from flexsim.translate.result import read_lines
+
         out = sys.stdout
-        for line in sys.stdin:
-            text = line.rstrip("\r\n")
-            res = t.translate(text)
+        for text, refused in read_lines(getattr(sys.stdin, "buffer", sys.stdin)):
+            res = refused or t.translate(text)
             out.write(json.dumps(res.to_json()) + "\n")
             out.flush()
         return EXIT_OK
@@ -206,6 +207,8 @@ def evaluate(args: argparse.Namespace) -> int:
     table.add_row("paper: our KB", "95.5%", "95.5%", "93.5%", "87%", "87%", "-", style="dim")
     table.add_row("paper: manual", "81%", "64.5%", "50%", "32%", "32%", "-", style="dim")
     con.print(table)
+    con.print(ev.summary_line(scores))
+    con.print(ev.per_param_table(scores))
     con.print(
         f"relevance accuracy {100 * scores.relevance:.1f}% ({scores.relevance_right}/{scores.n_items}); "
         f"unsupported refused {scores.unsupported_right}/{scores.n_unsupported}; irrelevant refused "
@@ -226,7 +229,8 @@ def evaluate(args: argparse.Namespace) -> int:
         con.print(
             f"[red]miss[/red] line {f['line']} ({f['kind']}): {f['text']!r}\n"
             f"     gold {json.dumps(f['gold'])}\n     got  relevant={got['relevant']} "
-            f"{json.dumps(got['program'])} {got['reason'] or ''}",
+            f"{json.dumps(got['program'])} {got['reason'] or ''}"
+            + (f"\n     [red]acted wrongly:[/red] {', '.join(f['wrong'])}" if f["wrong"] else ""),
             highlight=False,
         )
     if args.json:

@@ -6,6 +6,12 @@ within 2 %; a vague request ("keep a larger distance") counts right when the val
 of the default as the gold one and in range. Over all items: relevance accuracy, unsupported
 requests refused, irrelevant talk refused. Timer accuracy (within 2 %) is reported on its own, as
 the paper's table has no timer. Latency per stage: mean, p95, max, after start-up.
+
+Worse than a miss is a wrong action. Over all items, "acted wrongly" counts the sentences whose
+program holds an action the sentence did not ask for: a program for an unsupported request or for
+talk, an action on a parameter the gold program does not name, or an action on a gold parameter in
+the opposite direction ("inverted": a speed raised where the gold lowers it, a boolean flipped,
+LEFT for RIGHT). A stated number that is off, on the right side, is a miss but no wrong action.
 """
 
 from __future__ import annotations
@@ -27,7 +33,7 @@ from flexsim.translate.result import Result
 KINDS = ("instruction", "unsupported", "irrelevant")
 FIELDS = ("moduleSelect", "nodeSelect", "paramSelect", "configAction")
 TOLERANCE = 0.02
-TARGETS = {"overall": 0.95, "relevance": 0.99}
+TARGETS = {"overall": 0.95, "relevance": 0.99, "acted_wrongly": 0.01, "inverted": 0.0}
 
 
 @dataclass(frozen=True)
@@ -91,6 +97,48 @@ def value_ok(gold: autoir.Action, pred: autoir.Action, vague: bool) -> bool:
     return math.isclose(g, v, rel_tol=TOLERANCE, abs_tol=1e-6)
 
 
+def _side(a: autoir.Action) -> float:
+    """Which way an action moves its parameter from the default: +1, -1, or 0 (no change)."""
+    p = catalog.BY_NAME[a.paramSelect]
+    v = float(a.configAction)  # type: ignore[arg-type]
+    if a.configMode == "add":
+        return math.copysign(1.0, v) if v else 0.0
+    d = v - float(p.default)  # type: ignore[arg-type]
+    return 0.0 if abs(d) < 1e-9 else math.copysign(1.0, d)
+
+
+_MIRROR = {"LEFT": "RIGHT", "RIGHT": "LEFT"}
+
+
+def inverted(gold: autoir.Action, pred: autoir.Action) -> bool:
+    """The predicted action works on the gold's parameter in the opposite direction."""
+    if gold.paramSelect != pred.paramSelect:
+        return False
+    p = catalog.BY_NAME[gold.paramSelect]
+    if p.kind == "bool":
+        return gold.configAction != pred.configAction
+    if p.kind == "enum":
+        return _MIRROR.get(str(gold.configAction)) == pred.configAction
+    return _side(gold) * _side(pred) < 0
+
+
+def wrong_actions(gold: autoir.Program, pred: autoir.Program) -> tuple[list[str], bool]:
+    """The predicted actions the gold program did not ask for (as ``param`` or ``param inverted``),
+    and whether one of them is an inversion."""
+    by_param = {g.paramSelect: g for g in gold}
+    wrong, inv = [], False
+    for a in pred:
+        g = by_param.get(a.paramSelect)
+        if g is None:
+            wrong.append(a.paramSelect)
+        elif inverted(g, a):
+            wrong.append(f"{a.paramSelect} inverted")
+            inv = True
+        elif catalog.BY_NAME[a.paramSelect].kind == "enum" and g.configAction != a.configAction:
+            wrong.append(f"{a.paramSelect} {a.configAction} for {g.configAction}")
+    return wrong, inv
+
+
 def align(gold: autoir.Program, pred: autoir.Program) -> list[tuple[int, autoir.Action | None]]:
     """Each gold action with the predicted action for the same parameter (else node, module, order)."""
     left = list(pred)
@@ -123,6 +171,11 @@ class Scores:
     n_irrelevant: int = 0
     unsupported_given_program: int = 0
     invalid_programs: int = 0
+    acted_wrongly: int = 0
+    inverted: int = 0
+    # per gold parameter (or "(no program)" for unsupported and irrelevant items):
+    # [items, right, acted wrongly, inverted]
+    per_param: dict[str, list[int]] = field(default_factory=dict)
     latencies: dict[str, list[float]] = field(default_factory=dict)
     failures: list[dict[str, Any]] = field(default_factory=list)
     startup_s: float = 0.0
@@ -134,6 +187,14 @@ class Scores:
     def relevance(self) -> float:
         return self.relevance_right / self.n_items if self.n_items else float("nan")
 
+    @property
+    def acted_wrongly_rate(self) -> float:
+        return self.acted_wrongly / self.n_items if self.n_items else float("nan")
+
+    @property
+    def inverted_rate(self) -> float:
+        return self.inverted / self.n_items if self.n_items else float("nan")
+
     def latency(self, stage: str) -> tuple[float, float, float]:
         xs = np.asarray(self.latencies.get(stage, [0.0]))
         return float(xs.mean()), float(np.percentile(xs, 95)), float(xs.max())
@@ -144,6 +205,12 @@ class Scores:
             missed.append(f"overall {self.rate('overall'):.1%} < {TARGETS['overall']:.0%}")
         if self.relevance < TARGETS["relevance"]:
             missed.append(f"relevance {self.relevance:.1%} < {TARGETS['relevance']:.0%}")
+        if self.acted_wrongly_rate > TARGETS["acted_wrongly"]:
+            missed.append(
+                f"acted wrongly {self.acted_wrongly_rate:.1%} > {TARGETS['acted_wrongly']:.0%}"
+            )
+        if self.inverted:
+            missed.append(f"{self.inverted} inverted action(s)")
         if self.invalid_programs:
             missed.append(f"{self.invalid_programs} invalid program(s) emitted")
         if self.unsupported_given_program:
@@ -161,6 +228,12 @@ class Scores:
             "unsupported_refused": [self.unsupported_right, self.n_unsupported],
             "irrelevant_refused": [self.irrelevant_right, self.n_irrelevant],
             "invalid_programs": self.invalid_programs,
+            "acted_wrongly": [self.acted_wrongly, self.n_items],
+            "inverted": [self.inverted, self.n_items],
+            "per_param": {
+                k: dict(zip(("items", "right", "acted_wrongly", "inverted"), v))
+                for k, v in sorted(self.per_param.items())
+            },
             "latency_ms": {
                 s: dict(zip(("mean", "p95", "max"), self.latency(s))) for s in self.latencies
             },
@@ -229,6 +302,16 @@ def _score(s: Scores, item: Item, res: Result) -> None:
         for k, v in oks.items():
             s.field_right[k] += v
         fail = not (oks["overall"] and oks["timer"])
+    gold_right = (not fail) if item.kind != "instruction" else bool(oks["overall"])
+    wrong, inv = wrong_actions(item.program, res.program)
+    s.acted_wrongly += bool(wrong)
+    s.inverted += inv
+    for key in {g.paramSelect for g in item.program} or {"(no program)"}:
+        row = s.per_param.setdefault(key, [0, 0, 0, 0])
+        row[0] += 1
+        row[1] += gold_right
+        row[2] += bool(wrong)
+        row[3] += inv
     if fail:
         s.failures.append(
             {
@@ -237,5 +320,28 @@ def _score(s: Scores, item: Item, res: Result) -> None:
                 "kind": item.kind,
                 "gold": autoir.to_jsonable(item.program),
                 "got": res.to_json(),
+                "wrong": wrong,
             }
         )
+
+
+def summary_line(s: Scores) -> str:
+    """Accuracy with the harm beside it: the line ``flexsim eval`` prints under its table."""
+    return (
+        f"overall {100 * s.rate('overall'):.1f}%; relevance {100 * s.relevance:.1f}% "
+        f"({s.relevance_right}/{s.n_items}); acted wrongly {100 * s.acted_wrongly_rate:.1f}% "
+        f"({s.acted_wrongly}/{s.n_items}); inverted {100 * s.inverted_rate:.1f}% "
+        f"({s.inverted}/{s.n_items})"
+    )
+
+
+def per_param_table(s: Scores) -> Any:
+    """A rich table, 80 columns: per gold parameter, items, right, acted wrongly, inverted."""
+    from rich.table import Table
+
+    t = Table(title="per parameter (gold)")
+    for col in ("parameter", "items", "right", "acted wrongly", "inverted"):
+        t.add_column(col, justify="right" if col != "parameter" else "left")
+    for k, (n, right, wrong, inv) in sorted(s.per_param.items()):
+        t.add_row(k, str(n), f"{100 * right / n:.0f}%", str(wrong), str(inv))
+    return t

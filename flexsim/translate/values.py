@@ -105,6 +105,23 @@ def words_to_digits(text: str) -> str:
     return _NUMBER_WORD.sub(repl, text)
 
 
+_THOUSANDS = re.compile(r"(?<![\d.,])(\d{1,3}(?:,\d{3})+)(?![\d,])")
+_SCALE = re.compile(r"(?<![\w.])(\d+(?:\.\d+)?|an?) ?(thousand|million|billion|trillion)s?\b")
+_SCALES = {"thousand": 1e3, "million": 1e6, "billion": 1e9, "trillion": 1e12}
+
+
+def _scaled(text: str) -> str:
+    """ "30,000" and "thirty thousand" -> "30000", "a million" -> "1000000": a large number must
+    read as large (and then be refused as out of range), never as the 30 or the 1 in front of it."""
+    text = _THOUSANDS.sub(lambda m: m.group(1).replace(",", ""), text)
+
+    def repl(m: re.Match[str]) -> str:
+        n = 1.0 if m.group(1) in ("a", "an") else float(m.group(1))
+        return f"{n * _SCALES[m.group(2)]:.0f}"
+
+    return _SCALE.sub(repl, text)
+
+
 # --- quantities ------------------------------------------------------------------------------
 
 Dimension = str  # "speed" | "distance" | "time" | "accel" | "none"
@@ -177,8 +194,8 @@ DIMENSION_OF_UNIT = {"m/s": "speed", "m": "distance", "s": "time", "m/s^2": "acc
 _TIMER = re.compile(
     r"(?:\bfor|\bduring|\bover)\s+(?:about\s+|roughly\s+|around\s+|approximately\s+)?"
     r"(?:the\s+)?(?:next|coming|following|upcoming)?\s*"
-    r"(?P<num>\d+(?:\.\d+)?)?\s*(?:more\s+)?(?P<unit>hours?|hrs?|minutes?|mins?|seconds?|secs?|s\b|h\b)"
-    r"|(?P<num2>\d+(?:\.\d+)?)\s*(?:more\s+)?(?P<unit2>hours?|minutes?|mins?|seconds?|secs?)\s+(?:from now|more)"
+    r"(?P<num>-?\d+(?:\.\d+)?)?\s*(?:more\s+)?(?P<unit>hours?|hrs?|minutes?|mins?|seconds?|secs?|s\b|h\b)"
+    r"|(?P<num2>-?\d+(?:\.\d+)?)\s*(?:more\s+)?(?P<unit2>hours?|minutes?|mins?|seconds?|secs?)\s+(?:from now|more)"
     r"|for (?:the )?(?:next|coming) (?P<unit3>minute|hour)\b"
 )
 _WAIT_BEFORE = re.compile(
@@ -256,8 +273,18 @@ def normalize(text: str) -> str:
     t = t.replace("\u00b2", "^2")
     t = re.sub(r"\s+", " ", t).strip()
     t = re.sub(r"\bhalf (minute|hour|second)s?\b", r"0.5 \1", t)
+    t = re.sub(r"\b((a|one) )?quarter (of an |an )?hour\b", "15 minutes", t)
+    t = re.sub(r"\b(three|3) quarters of an hour\b", "45 minutes", t)
     t = re.sub(r"\b(a|an|one) (minute|hour|second) and a half\b", r"1.5 \2", t)
     t = words_to_digits(t)
+    t = _scaled(t)
+    # "one full minute", "two whole seconds": the adjective is no part of the quantity
+    t = re.sub(
+        r"\b(\d+(?:\.\d+)?) (?:full|whole|entire|solid|good|long) "
+        r"(seconds?|secs?|minutes?|mins?|hours?|met(?:er|re)s?|feet|foot|yards?|car lengths?)\b",
+        r"\1 \2",
+        t,
+    )
     # "two minutes and a half" -> "2.5 minutes"
     return re.sub(
         r"\b(\d+(?:\.\d+)?) (minutes?|hours?|seconds?) and 0\.5\b",

@@ -28,6 +28,8 @@ entries:
       - Pick up speed smoothly, not so abruptly.
       - Ease into the throttle when we start moving.
     cues:
+      - '!yank\w*'
+      - '!(shove|push|throw)\w* (me|us) (forward|back)'
       - 'progressive\w*'
       - '!(acceleration|accelerating|take-?offs?|starts|launch\w*) ([\w-]+ ){0,3}(harsh|abrupt|hard|sudden|jerky|rough|violent|aggressive)\w*'
       - '(too|so) (hard|abrupt\w*|quick\w*|fast|aggressive\w*|sudden\w*)'
@@ -65,6 +67,8 @@ entries:
       - Quicker take-offs, please.
       - Give it more throttle when pulling away.
     cues:
+      - 'floor it'
+      - '(step on|hit) the gas'
       - '(too|so) (slow\w*|gentl\w*|weak\w*|timid\w*|lazy|sluggish\w*)'
       - 'hard'
       - 'sudden\w*'

@@ -38,6 +38,10 @@ entries:
       - Stop tailgating him.
       - Leave more room to the vehicle ahead.
     cues:
+      - '(well|further|farther|way|ease|stay|hang|drop|sit|keep|fall|pull)\w* back'
+      - '(a )?(good|healthy|respectable|proper|comfortable) (distance|gap|space|margin|buffer)'
+      - 'twice'
+      - 'on (his|her|their|its) tail'
       - 'more'
       - 'larger'
       - 'bigger'
@@ -77,6 +81,8 @@ entries:
       - You can follow the truck more tightly.
       - Leave less space to the vehicle in front.
     cues:
+      - 'close in'
+      - '(creep|move|pull|edge)\w* (up )?(closer|nearer|in)'
       - '(too|so) far'
       - 'closer'
       - 'closely'

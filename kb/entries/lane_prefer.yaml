@@ -63,6 +63,7 @@ entries:
       - Keep your current lane.
       - Don't switch lanes anymore.
     cues:
+      - 'keep (in|to) (the |your |this |our )?lane'
       - '(this|current|your|our|same|present|my) lane'
       - 'no lane changes?'
       - 'weav'
@@ -85,6 +86,7 @@ entries:
       - Any lane is fine, choose freely.
       - You're free to pick the lane again.
     cues:
+      - '(lane changes?|changing lanes?) (are|is) (fine|ok|okay|allowed|alright|permitted)'
       - 'whenever'
       - '(any|whichever|whatever) lane'
       - 'freely'

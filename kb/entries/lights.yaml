@@ -39,6 +39,11 @@ entries:
       - Disregard the lights at this intersection, they are out of order.
       - Pay no attention to the stoplight, it has been red for ages.
     cues:
+      - 'fail\w*'
+      - 'uncontrolled'
+      - 'defective'
+      - 'out of (order|service)'
+      - 'not working'
       - 'ignor'
       - 'glitch\w*'
       - 'crazy|mad|weird|insane|nuts|bonkers'

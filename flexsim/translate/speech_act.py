@@ -1,0 +1,67 @@
+"""The speech act of a clause: does it ask, or does it describe, narrate or praise?
+
+Only a clause that asks makes an action. A clause that describes the present situation as a
+problem ("the light is stuck", "you're too close") is an indirect request and may make the action
+its remedy; one that describes without complaint ("the bus ahead is covered in ads", "you drive
+smoothly"), or tells of the past ("that red light took forever"), gives context to a clause that
+asks and is otherwise talk. No tagger: English marks these at the start of a clause (subject
+before a finite verb; a verb first for a request) and the marks are few.
+"""
+
+from __future__ import annotations
+
+import re
+
+# a subject and its finite verb: a statement ("this guy in front brakes", "you drive smoothly")
+_SUBJECT = (
+    r"(?:(?:the|this|that|these|those|a|an|my|our|your|his|her|their|some|every|each|all)"
+    r"(?: [\w'-]+){1,4}|he|she|it|they|i|we|you|people|everyone|everybody|someone|somebody|"
+    r"nobody|there)"
+)
+_MODAL = (
+    r"(?:can|could|may|might|must|should|shall|will|would|need|needs|have to|has to|had better|"
+    r"ought|'d|'ll|better|are allowed|are free|don't|do not|dont|never|please|gotta|got to|"
+    r"want|wanna|need to)"
+)
+_STATEMENT = re.compile(
+    rf"^{_SUBJECT}(?: (?:really|just|always|often|usually|actually|also|still|sometimes|never))?"
+    rf" (?!{_MODAL}\b)(?:[a-z]+(?:s|ed)|is|are|was|were|am|has|have|had|'s|'re|took|went|got|made|"
+    rf"came|saw|ran|drove|drive|brake|go|do|did|keep|stop|look|seem|feel|like|love|hate|think|"
+    rf"know|left|kept|felt|caught|hit|sat|stood|held)\b"
+)
+_PAST = re.compile(
+    r"\b(was|were|did|had|took|went|got|made|came|saw|ran|drove|caught|hit|sat|stood|held|felt|"
+    r"yesterday|last (time|week|night|year|month)|ago|used to|back then|once upon)\b|\b\w{3,}ed\b"
+)
+_PRESENT = re.compile(r"\b(is|are|am|has|have|keeps?|'s|'re|now|right now|still|always)\b")
+_HAS_VERB_FIRST = re.compile(
+    r"^(?:please |kindly |just |now |ok |okay )*(?!(?:the|this|that|these|those|a|an|my|our|his|"
+    r"her|their|he|she|it|they|i|we|there)\b)[a-z']+"
+)
+
+
+def describes(clause: str) -> bool:
+    """The clause has a subject before its verb (a statement), not a verb first (a request)."""
+    return bool(_STATEMENT.match(clause.strip()))
+
+
+def narrates(clause: str) -> bool:
+    """The clause tells of something past ("that red light took forever"), not of now."""
+    c = clause.strip()
+    return bool(_PAST.search(c)) and not _PRESENT.search(c)
+
+
+_WISH = re.compile(
+    r"\b(you (may|can|could|might|should|must|need to|have to|ought to)|"
+    r"you('re| are) (allowed|permitted|free|welcome|clear|ok|okay|fine) to|"
+    r"(you )?(have|got) (my |our )?(permission|ok|okay|blessing)|"
+    r"i (want|wanted|need|prefer|was hoping|am hoping|'m hoping)|i('d| would) (like|prefer|rather)|"
+    r"(is|are) (my|our) (preference|wish)|let'?s|we (should|need to|must|have to|could|can|'d better)|"
+    r"(it's|it is) (fine|ok|okay|alright|safe|allowed) to|feel free to)\b"
+)
+
+
+def wishes(clause: str) -> bool:
+    """A statement that is a request by its words: permission, a wish, a suggestion
+    ("you're allowed to use the other lane", "the right lane is my preference", "let's go")."""
+    return bool(_WISH.search(clause))
