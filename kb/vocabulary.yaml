@@ -3,6 +3,7 @@
 # ("enlarge" covers enlarges, enlarged, enlarging; "widen" widens, widened, widening; "big" bigger).
 # Patterns of the knowledge-base entries (kb/entries/*.yaml) are more specific and win over these.
 
+# Bare particles ("up", "down") are no direction words: "tighten up", "calm down".
 # direction: words that say "more" or "less" of whatever quantity the sentence names. They speak
 # only when no entry cue of the parameter does: "enlarge the gap" is a larger gap, "boost the
 # speed" a higher speed. A word that is in neither list gives no direction, and a request with no
@@ -29,7 +30,6 @@ direction:
     - step up
     - turn up
     - push up
-    - up
     - more
     - big
     - large
@@ -57,12 +57,13 @@ direction:
     - minimize
     - halve
     - drop
+    - throttle back
+    - back off
     - turn down
     - dial down
     - tone down
     - scale back
     - cut back
-    - down
     - less
     - small
     - short
@@ -90,7 +91,7 @@ complaint:
   - (not in a hurry|not in a rush|no hurry|no rush|plenty of time|loads of time|lots of time|all the time in the world)
   - (barely|hardly) moving
   - (blocked|blocking|in the way|parked|stalled|broken down|double[- ]parked)
-  - (kids|children|pedestrians|people|school|cyclists) (around|about|everywhere|nearby|crossing|playing)
+  - (kids|children|pedestrians|school ?kids|cyclists) (around|about|everywhere|nearby|crossing|playing)
   - (raining|snowing|icy|slippery|wet|foggy|dark)
   - (cut(ting)? in|cuts in)
   - (close|near) (behind|to)

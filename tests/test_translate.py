@@ -360,7 +360,11 @@ def test_a_stated_value_out_of_range_is_refused_with_a_reason(translator) -> Non
 def test_the_answer_says_why(translator) -> None:
     r = translator.translate("Slow down to 30 km/h.")
     text = "\n".join(r.why)
-    assert "retrieved: speed_down" in text and "30 km/h = 8.333 m/s" in text
+    assert "cues ['slow'" in text and "30 km/h = 8.333 m/s" in text
+    # the words settle it, so retrieval is not asked; where they do not, it is, and says so
+    assert "retrieval skipped" in text
+    talk = "\n".join(translator.translate("What a lovely evening for a drive.").why)
+    assert "retrieved:" in talk
 
 
 # --- the CLI ---------------------------------------------------------------------------------
@@ -373,7 +377,7 @@ def test_cli_translate_prints_yaml_and_why(use_cache, capsys: pytest.CaptureFixt
         "\n".join(line for line in out.splitlines() if not line.startswith("#"))
     )
     assert [a.paramSelect for a in program] == ["lane_prefer", "max_vel"]
-    assert "# why: retrieved:" in out
+    assert "# why: clause " in out
 
 
 def test_cli_jsonl_writes_one_object_per_line_and_nothing_else(

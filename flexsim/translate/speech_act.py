@@ -23,8 +23,12 @@ _MODAL = (
     r"ought|'d|'ll|better|are allowed|are free|don't|do not|dont|never|please|gotta|got to|"
     r"want|wanna|need to)"
 )
+# a place or time in front of the subject: "in germany some autobahns have no limit"
+_LEAD = (
+    r"(?:(?:in|on|at|around|across|near|over|round|here in|back in|out in) [\w'-]+(?: [\w'-]+)? )?"
+)
 _STATEMENT = re.compile(
-    rf"^{_SUBJECT}(?: (?:really|just|always|often|usually|actually|also|still|sometimes|never))?"
+    rf"^{_LEAD}{_SUBJECT}(?: (?:really|just|always|often|usually|actually|also|still|sometimes|never))?"
     rf" (?!{_MODAL}\b)(?:[a-z]+(?:s|ed)|is|are|was|were|am|has|have|had|'s|'re|took|went|got|made|"
     rf"came|saw|ran|drove|drive|brake|go|do|did|keep|stop|look|seem|feel|like|love|hate|think|"
     rf"know|left|kept|felt|caught|hit|sat|stood|held)\b"
@@ -65,3 +69,41 @@ def wishes(clause: str) -> bool:
     """A statement that is a request by its words: permission, a wish, a suggestion
     ("you're allowed to use the other lane", "the right lane is my preference", "let's go")."""
     return bool(_WISH.search(clause))
+
+
+# what is not a request whatever its words: a quotation or saying, attention drawn to something,
+# an exclamation, a yes/no question about the world (not "can you ...?", which asks)
+_QUOTED = re.compile(
+    r"(['\"]).{3,}?\1.{0,40}\b(song|lyric|lyrics|line|quote|movie|film|book|sign|says?|said|sang|sings?|"
+    r"goes|went|called|titled)\b|\b(song|lyric|movie|film|book|poem) (says|goes|called|titled)\b|"
+    r"\b(as|like) (my|our|his|her|the|they|people|everyone|grandma|grandpa|mum|mom|dad) ([\w-]+ )?"
+    r"(used to say|says|say|would say|always say|always said|said)\b|\bas the saying goes\b"
+)
+_ATTENTION = re.compile(
+    r"^(look|see|check out|watch|listen|get a load of|wow|oh|ah|ugh|man|god|jeez|lol|haha|hey look)\b"
+    r"(?! (out|ahead|carefully|where you'?re going)\b)"
+)
+_EXCLAMATION = re.compile(
+    r"^(what an?|what a|such an?|how (weird|odd|funny|strange|rude|nice|lovely|crazy))\b"
+)
+_WORLD_QUESTION = re.compile(
+    r"^(is|isn'?t|are|aren'?t|do|does|did|don'?t|doesn'?t|was|were|have|has)"
+    r"(?! (you|u|we)\b)(?! it (ok|okay|fine|alright|possible|safe) to\b) [\w' -]+\?\s*$"
+)
+
+
+def not_a_request(clause: str) -> str | None:
+    """Why a clause asks for nothing whatever its words say, or None."""
+    c = clause.strip()
+    if _ATTENTION.match(c):
+        return "draws attention to something"
+    if _EXCLAMATION.match(c):
+        return "an exclamation"
+    if _WORLD_QUESTION.match(c):
+        return "a question about the world"
+    return None
+
+
+def quotes(text: str) -> bool:
+    """The sentence quotes or cites words (a song, a saying) rather than saying them to the car."""
+    return bool(_QUOTED.search(text))

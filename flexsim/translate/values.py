@@ -135,7 +135,10 @@ _UNIT_TABLE: tuple[tuple[str, Dimension, float], ...] = (
     ),
     (r"mph|miles? (?:per|an|a) hour", "speed", 0.44704),
     (
-        r"m ?/ ?s ?(?:\^ ?2|²|2|squared)|meters? per second squared|metres? per second squared|m/s/s",
+        (
+            r"m ?/ ?s ?(?:\^ ?2|²|2|squared)|met(?:er|re)s? per second (?:squared|per second|each second)"
+            r"|m ?/ ?s (?:per|each|every) second|m/s/s"
+        ),
         "accel",
         1.0,
     ),
@@ -244,7 +247,8 @@ def find_timer(text: str) -> Timer | None:
 
 NEGATION = re.compile(
     r"\b(don'?t|do not|dont|never|stay off|keep off|stay out of|keep out of|no longer|not|no more|stop (?=\w+ing\b)|quit|avoid|without|no need to|"
-    r"nor|shouldn'?t|mustn'?t|can'?t|cannot|won'?t|isn'?t necessary|refrain from|no)\b"
+    r"nor|shouldn'?t|mustn'?t|can'?t|cannot|won'?t|isn'?t necessary|refrain from|no|"
+    r"didn'?t|did not|wouldn'?t|would not|doesn'?t|does not|rather not|better not)\b"
 )
 
 

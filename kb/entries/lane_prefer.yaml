@@ -16,6 +16,8 @@ topic:
   - lane changes
   - (any|whichever|which ever|whatever) lane
   - (chang|switch)\w* lanes? (as|when|whenever|if) (you|it)
+  - (stay|stayed|keep|kept|stick|remain)\w* (over )?(on|to) the (left|right)\b(?! (of|at|turn))
+  - free lane choice
 hints:
   - lanes?
 entries:
@@ -86,6 +88,8 @@ entries:
       - Any lane is fine, choose freely.
       - You're free to pick the lane again.
     cues:
+      - 'free lane choice'
+      - '(any|whichever|whatever) lane (you like|you want|is best)'
       - '(lane changes?|changing lanes?) (are|is) (fine|ok|okay|allowed|alright|permitted)'
       - 'whenever'
       - '(any|whichever|whatever) lane'

@@ -39,6 +39,8 @@ entries:
       - Disregard the lights at this intersection, they are out of order.
       - Pay no attention to the stoplight, it has been red for ages.
     cues:
+      - 'bust(ed)?'
+      - 'as if (it|they) (isn''t|wasn''t|weren''t|aren''t|is not|was not|were not) there'
       - 'fail\w*'
       - 'uncontrolled'
       - 'defective'

@@ -15,7 +15,6 @@ topic:
   - step on it
   - floor it
   - put your foot down
-  - ease (off|up)
   - (go|drive|going|driving|do|doing|cruise|cruising|travel\w*) (over |above |beyond |past |under |below |at |more than |less than |up to |at most |as fast as |no more than |no faster than |around )?(about |around |roughly |exactly )?\d+(\.\d+)?\b(?! ?(m\b|meters?|metres?|feet|ft|yards?|seconds?|s\b|secs?|minutes?|mins?|hours?|%|car|times))
   - (go|drive|going|driving) (over|above|beyond|under|below|more than|less than|faster than|slower than) (the )?(limit|speed)
   - (keep|stay|hold|stick)\w* (it |us |things |her )?(under|below|beneath|at|around|to|no more than|no faster than|at most|below about|under about) (about |around |roughly )?\d+(\.\d+)?\b(?! ?(m\b|meters?|metres?|feet|ft|yards?|seconds?|s\b|secs?|minutes?|mins?|hours?|%|car|times|lanes?|o'clock|am\b|pm\b))
@@ -23,7 +22,7 @@ topic:
   - too quick
   - (no|not) quicker
   - (calm|relax)\w* down
-  - take it easy
+  - take it easy(?! on)
   - (go|take it) easy(?! on)\b
   - (drive|go|driving|going)\w* (more |a bit more |a little more )?(carefully|cautiously|safely|slowly)
   - (easy|easier|gentle|light|go easy) on the (gas|accelerator|throttle|pedal|speed)
@@ -34,6 +33,8 @@ topic:
 ignore:  # a slow vehicle ahead is a description, not a request about our speed
   - (cyclists?|guy|cars?|trucks?|bus|buses|drivers?|bikes?|bikers?|motorbikes?|vans?|taxis?|lorry|lorries|tractors?|person|man|woman|everyone|everybody|people|others|he|she|they|locals|tourists) ([\w-]+ ){0,2}(is |are |was |were |'s |'re )?(riding|driving|going|moving|speeding|cycling|walking|running|racing|drives|rides|goes|go|drive|ride|move|moves|race|races)( \w+)? (really |so |too |very |pretty |quite |super |way |incredibly |insanely )?(fast|slow|slowly|quick|quickly)\b
   - (slow|slower|slow-moving|fast|speeding) (car|cars|truck|tractor|bus|van|vehicle|driver|lorry|cyclist|traffic|lane)
+context:  # verbs that imply speed only when the clause names no other concept
+  - ease (off|up)(?! (on|the|your|with) )
 hints:
   - quick(ly)?
   - limit
@@ -94,6 +95,7 @@ entries:
       - '(we''re|we are|you''re|you are|it''s|like|just) crawl\w*'
       - 'quicker'
       - 'speed up'
+      - 'speed (it|things|us|her) up'
       - 'hurry'
       - 'rush'
       - '(too|so) slow\w*'

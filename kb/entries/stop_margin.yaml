@@ -13,7 +13,7 @@ topic:
   - (stop|stops|stopping|halt)\b ([\w-]+ )?(from|for) (the|a|an|any|people|someone|anyone|pedestrians|obstacles)\b
   - (room|space|distance|gap|margin)\w* ([\w-]+ ){0,3}(when|while|as|whenever) (you |we )?(stop|halt|wait|brake)
   - stop(ping)? (margin|distance|gap|position)
-  - (stop|halt|pull up)\w* (with|leaving|and leave|and keep) ([\w-]+ )?(more |less |extra |a bigger |a smaller |some )?(space|room|gap|distance|margin)
+  - (stop|halt|pull up)\w* (with|leaving|and leave|and keep) ([\w-]+ ){0,3}(more |less |extra |a bigger |a smaller |some )?(space|room|gap|distance|margin)
   - (when|while|whenever) (you |we )?(stop|halt)
   - people walking
   - (closer|nearer|further|farther)( back| away)? (to it |to them )?(before|when|as|once) (you |we )?(stop|halt|brake)

@@ -8,6 +8,8 @@ topic:
   - (reaction|following) time
 strong:
   - time (gap|headway|distance|interval|buffer|cushion)
+ignore:  # seconds behind an obstacle are a wait before passing it, not a headway
+  - seconds? behind (the |an? |that |this )?(obstacles?|cones?|roadworks|parked|stopped|broken|blockage|barrier|bin|skip)
 context:
   - seconds? (behind|to|from|between|ahead|in front)
 entries:

@@ -30,6 +30,11 @@ entries:
       - Pull over and let me out.
       - Find a parking spot near the entrance.
     topic:
+      - 'stop\w* (right )?(next to|beside|by|near|in front of|alongside|at) (the|that|this|a|an|my|our) (?!([\w-]+ )?(traffic |red |stop |green )?(lights?|signals?|signs?|line|junction|intersection|crossing|crosswalk|zebra|pedestrians?|obstacles?|cones?|car|truck|bus|van)\b)'
+      - 'drop (me|us|her|him|them) (right )?(next to|near|beside|close to|by|at)\b'
+      - 'pick (up )?(my|our|the|a|that) (friend|kid|kids|wife|husband|son|daughter|colleague|mate|guest)'
+      - '(closer|nearer|close|next) to the (kerb|curb|pavement|sidewalk|side of the road|verge)'
+      - '(pull|get)\w* (in )?(closer|nearer) to the (kerb|curb|pavement|sidewalk)'
       - '\bpark\w*'
       - 'pull (over|in|up)\b(?! (to|closer|nearer|(a )?(little|bit|touch|tad) (closer|nearer|further)))( here| there| by| at| next| on)?'
       - 'stop (here|there|the car|at the (next )?(corner|entrance|gate|door|shop|store|station|hotel))\b'
@@ -86,6 +91,11 @@ entries:
       - Reroute us through downtown.
       - Drive me to the airport.
     topic:
+      - '^\s*(go|drive|head|take (me|us)|get (me|us)|bring (me|us)|steer|make)\w* (straight )?(to|towards?|for|up to|over to|into|on to) (the|that|this|a|an|my|our|your|those) (?!([\w-]+ ){0,2}lanes?\b)'
+      - '(head|heading|make|making) (for|towards?) '
+      - 'follow (the )?(signs?|directions?|road signs?) (to|for)\b'
+      - 'exit (at|onto|here|the next)\b'
+      - '^\s*(go|drive|continue|keep going|carry on) straight( ahead| on)?( at| through| past)? (the )?(intersection|junction|crossroads?|lights|roundabout)'
       - '\broute\w*'
       - 'reroute\w*'
       - 'detour\w*'
@@ -134,8 +144,9 @@ entries:
       - Chase the motorbike that just went past.
       - Stick behind that taxi all the way to where it's going.
     topic:
+      - '^\s*(follow|tail|chase|pursue|shadow) (that|this|the) ([\w-]+ ){0,2}(ambulance|fire ?(engine|truck)|police( car)?|cop car|limo|limousine|convoy|motorcade|lorry|coach)\b'
       - '(follow|tail|chase|track|pursue|shadow)\w* (that|this|the|him|her|them|those)\b([\w -]{0,30})\b(wherever|everywhere|all the way|to wherever|where(ever)? (it|he|she|they) (go|goes|went|turns?|drives?|heads?)|till (it|he|she|they) stops?|until (it|he|she|they) stops?)'
-      - '^\s*(follow|tail|chase|pursue|shadow) (that|this|the) ([\w-]+ ){0,2}(car|suv|truck|lorry|van|bus|taxi|cab|vehicle|motorbike|motorcycle|bike|tesla|bmw|audi|jeep|pickup|sedan|guy|driver)( in front( of (us|me))?| ahead( of (us|me))?| there| up there)?\s*[.!]*\s*$'
+      - '^\s*(follow|tail|chase|pursue|shadow) (that|this|the) ([\w-]+ ){0,2}(car|suv|truck|lorry|van|bus|taxi|cab|vehicle|motorbike|motorcycle|bike|tesla|bmw|audi|jeep|pickup|sedan|guy|driver)( in front( of (us|me))?| ahead( of (us|me))?| there| up there)?\s*[.!?]*\s*$'
       - '\b(chase|tail|pursue)(s|ed|ing)? (that|this|the|him|her|them)\b'
       - '(stick|stay)\w* (behind|with|on) (that|this|the|him|her|them)( [\w-]+){0,3} (wherever|everywhere|all the way)'
   - id: autonomy
@@ -173,4 +184,4 @@ entries:
       - Get past that slow minivan.
       - Pass the white pickup ahead.
     topic:
-      - '^\s*(overtake|pass|get past|get ahead of|go past|get in front of|zip past|blow past)\w* (the|that|this|those|these) (?!(?:parked|stopped|broken|stalled|stationary|blocking|delivery|double|obstacle|cones?|roadworks)\b)([\w-]+ ){0,3}(car|cars|tesla|bmw|audi|mercedes|porsche|suv|truck|lorry|van|minivan|bus|taxi|cab|pickup|vehicle|motorbike|motorcycle|bike|cyclist|tractor|sedan|guy|driver|jeep)\b( in front( of (us|me))?| ahead( of (us|me))?| there| up there)?\s*[.!]*\s*$'
+      - '^\s*(overtake|pass|get past|get ahead of|go past|get in front of|zip past|blow past)\w* (the|that|this|those|these) (?!(?:parked|stopped|broken|stalled|stationary|blocking|delivery|double|obstacle|cones?|roadworks)\b)([\w-]+ ){0,3}(car|cars|tesla|bmw|audi|mercedes|porsche|suv|truck|lorry|van|minivan|bus|taxi|cab|pickup|vehicle|motorbike|motorcycle|bike|cyclist|tractor|sedan|guy|driver|jeep)\b( in front( of (us|me))?| ahead( of (us|me))?| there| up there)?\s*[.!?]*\s*$'
