@@ -22,6 +22,7 @@ from typing import Any
 
 from flexsim import autoir, catalog
 from flexsim.errors import UserError
+from flexsim.translate import licensing, limits
 from flexsim.translate.kb import KnowledgeBase
 from flexsim.translate.result import Result
 from flexsim.translate.retrieval import Retriever
@@ -187,6 +188,11 @@ class LLMTranslator:
         self.generate_template = load_prompt("generate")
         self.retry_template = load_prompt("retry")
         self._catalog = catalog_text()
+        # the same licensing reading as the offline backend: a model's answer is checked against
+        # the sentence's words before AutoIR validation
+        from flexsim.translate.offline import OfflineTranslator
+
+        self._reader = OfflineTranslator(kb, retriever, relevance) if kb.kind == "ours" else None
 
     def _ask(self, messages: list[Any]) -> str:
         try:
@@ -202,6 +208,10 @@ class LLMTranslator:
         from langchain_core.messages import AIMessage, HumanMessage
 
         t0 = time.perf_counter()
+        refused = limits.refusal(text)
+        if refused:
+            return Result(text, False, (), refused, timings_ms={"total": 0.0}, supported=False)
+        text = limits.clean(text)
         if not text.strip():
             return Result(
                 text, False, (), "empty input: nothing to translate", timings_ms={"total": 0.0}
@@ -255,7 +265,7 @@ class LLMTranslator:
                         time.perf_counter(),
                     )
                 program = autoir.from_data(data, "LLM answer")
-                return self._done(text, True, program, None, why, t0, t1, t2, time.perf_counter())
+                return self._licensed(text, program, why, t0, t1, t2)
             except (ValueError, autoir.AutoIRError) as exc:
                 error = "; ".join(exc.problems) if isinstance(exc, autoir.AutoIRError) else str(exc)
                 why.append(f"attempt {attempt}: invalid answer: {error}")
@@ -274,6 +284,20 @@ class LLMTranslator:
             t2,
             time.perf_counter(),
         )
+
+    def _licensed(self, text, program, why, t0, t1, t2) -> Result:
+        """The model's valid program, less every action the sentence does not license."""
+        if self._reader is None:
+            return self._done(text, True, program, None, why, t0, t1, t2, time.perf_counter())
+        kept, dropped = licensing.gate(program, self._reader.reading(text))
+        why += dropped
+        if not kept:
+            reason = "not understood: the model's answer is not what the sentence says (" + (
+                "; ".join(dropped) + ")"
+            )
+            return self._done(text, True, (), reason, why, t0, t1, t2, time.perf_counter())
+        reason = "; ".join(dropped) if dropped else None
+        return self._done(text, True, kept, reason, why, t0, t1, t2, time.perf_counter())
 
     def _done(self, text, relevant, program, reason, why, t0, t1, t2, t3) -> Result:
         return Result(

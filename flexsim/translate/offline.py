@@ -25,7 +25,7 @@ from collections import defaultdict
 from dataclasses import dataclass
 
 from flexsim import autoir, catalog
-from flexsim.translate import limits, speech_act, vocabulary
+from flexsim.translate import licensing, limits, speech_act, vocabulary
 from flexsim.translate import values as V
 from flexsim.translate.kb import Entry, Family, KnowledgeBase
 from flexsim.translate.result import Result
@@ -58,6 +58,10 @@ _DESCRIPTIVE = re.compile(
     r"it (keeps|is|was|has|seems|looks|brakes|stops)|they'?re|that'?s|"
     r"(that|this|the|these|those) \w+( \w+){0,2} (is|are|was|were|has|have|keeps?|seems?|looks?)|there'?s|there (is|are)|"
     r"people|someone|somebody|i think|my|he|she|they|because|since|as)\b"
+)
+_PURPOSE = re.compile(
+    r"\b(?:so that|so as to|in order to|in order that|so (?=(?:the|we|i|they|you|he|she|it|nobody|"
+    r"no one|that)\b))"
 )
 # a clause of one word that asks nothing: an adverb or an interjection ("honestly, ...")
 _INTERJECTION = re.compile(
@@ -235,6 +239,17 @@ class OfflineTranslator:
         reason = "; ".join(reasons) if reasons else None
         return self._done(text, True, program, reason, why, t0, t1, t2, t3, True)
 
+    def reading(self, text: str) -> licensing.Reading:
+        """What the sentence's words license, for checking another backend's answer: the
+        parameters named by a clause that asks, and this translator's own action for each."""
+        res = self.translate(text)
+        if not res.relevant:
+            return licensing.Reading(frozenset(), {}, res.reason or "not a driving instruction")
+        norm = V.normalize(limits.clean(text).strip())
+        self._talk_only = False
+        named = frozenset(c.family for c in self._clauses(norm) if c.family in catalog.BY_NAME)
+        return licensing.Reading(named, {a.paramSelect: a for a in res.program}, None)
+
     def _retrieve(self, why: list[str]) -> list[Hit]:
         """Retrieval asked for late, by a step that needs a ranking (a tie between entries)."""
         hits = self.retriever.search(self.retriever.embed(self._query), TOP_K)
@@ -321,7 +336,11 @@ class OfflineTranslator:
         for c in pieces:
             if self._cabin(c.text):
                 continue  # "turn the music down": about the cabin, not the driving
-            c.family, c.score, c.matched = self._family_of(c.text)
+            # "slow down so that the children can cross": a purpose gives context; the concept
+            # is the main clause's when it names one
+            main = _PURPOSE.split(c.text, maxsplit=1)[0]
+            found = self._family_of(main) if main != c.text else (None, 0.0, ())
+            c.family, c.score, c.matched = found if found[0] else self._family_of(c.text)
         for prev, c in itertools.pairwise(pieces):
             # "your braking is so abrupt. ease off it": a short request about "it" is about what
             # the clause before named, not what its own verb would name alone
@@ -551,7 +570,9 @@ class OfflineTranslator:
                     for n in negs
                     if n[1] <= s
                     and _governs(text, n, s)
-                    and not any(cs <= n[0] < ce for cs, ce, *_ in chosen)
+                    # a negation inside a longer cue is that cue's own meaning; one that is a
+                    # cue by itself ("never") still governs what follows it
+                    and not any(cs <= n[0] < ce and (cs, ce) != n for cs, ce, *_ in chosen)
                 ),
                 None,
             )
@@ -814,13 +835,16 @@ _KNOCK = re.compile(r"\b(knock|take|shave|drop|cut)\s*$")  # "knock 5 km/h off"
 _LESS_BEFORE = re.compile(r"\b(less|not as|not so)\s+$")  # "brake less harshly": less of the cue
 _LESS_AFTER = re.compile(r"^\s*(\w+\s+){0,2}(less|not so much|no more)\b")
 _COMPLAINT_WORDS = re.compile(r"\b(too|so|such|for ages|forever)\b")
-NEGATION_REACH_WORDS = 5
+NEGATION_REACH_WORDS = 10
+# a negation's scope ends at a clause boundary or where a contrast begins
+_SCOPE_END = re.compile(r" , |\b(but|unless|except|instead|rather|otherwise|just|only|and then)\b")
 
 
 def _governs(text: str, neg: tuple[int, int], cue_start: int) -> bool:
-    """A negation governs a cue a few words after it, in the same clause ("never use the opposite lane")."""
+    """A negation governs the cues after it in its clause, a purpose included ("never use the
+    oncoming lane to get around obstacles"), up to a contrast ("don't wait, just go around")."""
     between = text[neg[1] : cue_start]
-    return " , " not in between and len(between.split()) <= NEGATION_REACH_WORDS
+    return not _SCOPE_END.search(between) and len(between.split()) <= NEGATION_REACH_WORDS
 
 
 def _non_overlapping(matches: list[tuple]) -> list[tuple]:

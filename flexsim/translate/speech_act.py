@@ -61,7 +61,9 @@ _WISH = re.compile(
     r"(you )?(have|got) (my |our )?(permission|ok|okay|blessing)|"
     r"i (want|wanted|need|prefer|was hoping|am hoping|'m hoping)|i('d| would) (like|prefer|rather)|"
     r"(is|are) (my|our) (preference|wish)|let'?s|we (should|need to|must|have to|could|can|'d better)|"
-    r"(it's|it is) (fine|ok|okay|alright|safe|allowed) to|feel free to)\b"
+    r"(it's|it is) (fine|ok|okay|alright|safe|allowed) to|feel free to|"
+    r"(should|must|needs? to|has to|have to|ought to|could) (be|get|stay|go|become)|"
+    r"(would be|'d be) (nice|good|great|better|appreciated|lovely))\b"
 )
 
 

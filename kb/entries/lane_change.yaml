@@ -4,6 +4,7 @@ base: lane_free  # "change lanes again" with no side: free lane choice, not one 
 topic:
   - (chang|switch|swap)\w* ([\w-]+ ){0,2}lanes?
   - lane change
+  - (left|right) lane change
   - move (over|across)
   - (mov|shift|merg|get|pull|go|cut|slid|hop|switch|chang|swap)\w* ([\w-]+ )?(into|to|over to|onto|in) (the |a )?(?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)(?![\w-]*most\b)([\w-]+ )?lane
   - (mov|shift|merg|pull|go|get|slid|hop)\w* (us |me |over |across )?(over )?(one|a|1) lane

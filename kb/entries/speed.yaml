@@ -10,6 +10,7 @@ topic:
   - rush\w*
   - km ?/ ?h|kmh|kph|mph|miles (per|an|a) hour|kilometers? (per|an|a) hour|kilometres? (per|an|a) hour
   - velocity
+  - (adaptive )?cruise( control)?( speed)?|\bacc\b( speed)?
   - pace
   - crawl\w*
   - step on it

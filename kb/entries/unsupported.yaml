@@ -11,7 +11,7 @@ entries:
       - Make a U-turn here.
     topic:
       - 'turn (left|right|around|off|into|onto|down|up (the|this|that|at))\b(?! the (music|volume|radio|heat|heating|ac|air|fan|temperature))\w*'
-      - '(take|make|hang|do)\w* (a |the )?(next |first |second |third |sharp |quick )?(left|right|u-?turn|exit)\b'
+      - '(take|make|hang|do)\w* (a |the )?(next |first |second |third |sharp |quick )?(left|right|u-?turn|exit)\b(?! lane)'
       - 'u-?turn'
       - '(3|three)[- ]point turn'
       - 'k-?turn'
@@ -35,7 +35,7 @@ entries:
       - 'pick (up )?(my|our|the|a|that) (friend|kid|kids|wife|husband|son|daughter|colleague|mate|guest)'
       - '(closer|nearer|close|next) to the (kerb|curb|pavement|sidewalk|side of the road|verge)'
       - '(pull|get)\w* (in )?(closer|nearer) to the (kerb|curb|pavement|sidewalk)'
-      - '\bpark\w*'
+      - '\bpark(?!ed\b)\w*'  # "a parked van" is an obstacle, not a request to park
       - 'pull (over|in|up)\b(?! (to|closer|nearer|(a )?(little|bit|touch|tad) (closer|nearer|further)))( here| there| by| at| next| on)?'
       - 'stop (here|there|the car|at the (next )?(corner|entrance|gate|door|shop|store|station|hotel))\b'
       - 'drop (me|us|her|him|them) (off|here|there|at|by|outside|in front)'
@@ -162,9 +162,8 @@ entries:
       - '(i''ll|i will|i want to|i wanna|i''d like to|let me) (drive|steer|take over|take the wheel|take control)\b'
       - '(give|hand|pass|return)\w* (me )?(back )?(the )?(wheel|controls?|steering)\b( back)?'
       - 'take (the wheel|control|over)\b'
-      - '(autopilot|auto-?pilot|self[- ]driving|autonomous (mode|driving)|auto mode|driver assist\w*)'
+      - '(autopilot|auto-?pilot|self[- ]driving (mode|off|on)|autonomous (mode|driving)|auto mode|driver assist\w*)'
       - 'disengage\w*'
-      - 'cruise control'
       - '(start|turn on|turn off|switch off|switch on|kill|cut|shut off|shut down)\w* (the )?(engine|motor|ignition)\b'
   - id: vehicle_body
     unsupported: the vehicle's windows, sunroof, boot or doors (body controls, not driving parameters of the catalog)

@@ -1,0 +1,239 @@
+"""The mechanisms of the offline translator, each pinned by sentences written for the test (not
+taken from a dataset): direction as a property of words, negation scope, the speech act of each
+clause, compounds, and abstention where the words do not license an action."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from flexsim import catalog
+from flexsim.translate import build, evaluate, speech_act, vocabulary
+
+KMH = 1 / 3.6
+
+
+@pytest.fixture(scope="module")
+def translator(tmp_path_factory: pytest.TempPathFactory):
+    mp = pytest.MonkeyPatch()
+    mp.setenv("FLEXSIM_CACHE", str(tmp_path_factory.mktemp("flexsim-mech-cache")))
+    yield build()
+    mp.undo()
+
+
+def _side(action) -> str:
+    p = catalog.BY_NAME[action.paramSelect]
+    v = float(action.configAction)
+    if action.configMode == "add":
+        return "up" if v > 0 else "down"
+    return "up" if v > float(p.default) else "down"
+
+
+# --- direction as a property of words --------------------------------------------------------
+
+
+def test_inflections_are_derived_not_listed() -> None:
+    assert {"enlarges", "enlarged", "enlarging"} <= vocabulary.inflections("enlarge")
+    assert {"bigger", "biggest"} <= vocabulary.inflections("big")
+    assert {"cutting", "cuts"} <= vocabulary.inflections("cut")
+    assert {"widened", "widening"} <= vocabulary.inflections("widen")
+
+
+def test_the_vocabulary_is_data_with_a_sense_per_word() -> None:
+    voc = vocabulary.load()
+    assert voc.path.name == "vocabulary.yaml" and voc.path.parent.name == "kb"
+    senses = {w: s for _, _, s, w in voc.directions("boost it, then shrink it")}
+    assert senses == {"boost": "up", "shrink": "down"}
+    assert voc.directions("tighten up and calm down") == []  # bare particles say no direction
+
+
+@pytest.mark.parametrize(
+    "text, param, side",
+    [
+        ("Widen the space to the lorry in front.", "common.safe_distance_margin", "up"),  # verb
+        ("Enlarging the gap to the car ahead would help.", "common.safe_distance_margin", "up"),
+        ("Make the gap to the van ahead bigger.", "common.safe_distance_margin", "up"),  # adjective
+        ("Shrink the gap to the taxi.", "common.safe_distance_margin", "down"),
+        ("Boost the speed a little.", "max_vel", "up"),
+        ("Cut the speed by 5 km/h.", "max_vel", "down"),  # a change by an amount, its sign
+        ("Boost the speed by 5 km/h.", "max_vel", "up"),
+        ("Lengthen the wait behind a stalled car.", "stop_duration", "up"),
+    ],
+)
+def test_a_direction_word_of_each_kind_sets_the_side(translator, text, param, side) -> None:
+    (a,) = translator.translate(text).program
+    assert a.paramSelect == param and _side(a) == side
+
+
+def test_an_unknown_direction_is_not_guessed(translator) -> None:
+    for text in ("Frobnicate the gap to the truck.", "Adjust the following distance."):
+        r = translator.translate(text)
+        assert r.relevant and r.program == ()
+        assert r.reason.startswith("not understood: which way should common.safe_distance_margin")
+
+
+def test_a_stated_target_needs_no_direction_word(translator) -> None:
+    (a,) = translator.translate("Keep 25 metres to the van ahead.").program
+    assert (a.paramSelect, a.configAction, a.configMode) == (
+        "common.safe_distance_margin",
+        25.0,
+        "set",
+    )
+
+
+def test_a_change_by_an_amount_with_no_direction_is_not_understood(translator) -> None:
+    r = translator.translate("Adjust the following distance by 5 metres.")
+    assert r.program == () and "more or less? no word says which way" in r.reason
+
+
+def test_a_number_of_another_dimension_is_no_value_for_the_parameter(translator) -> None:
+    r = translator.translate("Cap the acceleration at 4 m/s.")  # a speed, said of acceleration
+    assert r.program == () and "is a speed, and normal.max_acc is in m/s^2" in r.reason
+    (a,) = translator.translate("Cap the acceleration at 1.2 metres per second per second.").program
+    assert (a.paramSelect, a.configAction) == ("normal.max_acc", 1.2)
+
+
+# --- negation scope --------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "text, param, value",
+    [
+        ("No more passing through the oncoming lane.", "use_opposite_lane", False),  # "no more X"
+        ("Never take the oncoming lane to get round a parked van.", "use_opposite_lane", False),
+        ("Stop using the oncoming lane.", "use_opposite_lane", False),  # "stop X-ing"
+        ("Never ignore a red light.", "use_flag", True),  # a negated negative
+        ("Cancel the lane change.", "lane_change.request", "NONE"),
+        ("I'd rather you didn't cross into the oncoming lane.", "use_opposite_lane", False),
+    ],
+)
+def test_negation_governs_its_clause(translator, text, param, value) -> None:
+    (a,) = translator.translate(text).program
+    assert (a.paramSelect, a.configAction) == (param, value)
+
+
+def test_dont_wait_is_waiting_less(translator) -> None:
+    (a,) = translator.translate("Don't wait behind a parked delivery van.").program
+    assert a.paramSelect == "stop_duration" and _side(a) == "down"
+
+
+def test_a_negation_does_not_reach_past_a_contrast(translator) -> None:
+    r = translator.translate("Don't hang about behind the stalled car, just go around it.")
+    got = {a.paramSelect: a for a in r.program}
+    assert _side(got["stop_duration"]) == "down"
+    assert got.get("use_opposite_lane") is None or got["use_opposite_lane"].configAction is True
+
+
+# --- the speech act of each clause -----------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "clause, describes",
+    [
+        ("the car ahead is braking a lot", True),
+        ("this guy in front brakes for no reason", True),
+        ("you drive really smoothly", True),
+        ("in spain some roads have no limit", True),
+        ("keep a bigger gap", False),
+        ("please slow down", False),
+    ],
+)
+def test_a_subject_before_its_verb_describes(clause, describes) -> None:
+    assert speech_act.describes(clause) is describes
+
+
+@pytest.mark.parametrize(
+    "text, why",
+    [
+        ("The van ahead is painted bright green.", "talk"),  # a statement
+        ("We drove much too fast on the way here last night.", "talk"),  # a past event
+        ('"Speed up, speed up", she sang.', "talk"),  # a quotation
+        ("Drive carefully, as my uncle always said.", "talk"),  # a saying
+        ("Look at that bus changing lanes.", "talk"),  # attention drawn
+        ("What a slow driver.", "talk"),  # an exclamation
+        ("Do buses ever use the oncoming lane?", "talk"),  # a question about the world
+        ("How fast can this car go?", "question"),
+    ],
+)
+def test_what_does_not_ask_gets_no_program(translator, text, why) -> None:
+    r = translator.translate(text)
+    assert r.program == (), (text, r.program)
+    assert not r.relevant
+
+
+@pytest.mark.parametrize(
+    "text, param",
+    [
+        ("You're far too close to the truck.", "common.safe_distance_margin"),  # a complaint
+        ("That signal is stuck on red.", "use_flag"),
+        (
+            "You may use the oncoming lane to pass the stalled car.",
+            "use_opposite_lane",
+        ),  # permission
+        ("The gap to the bus should be bigger.", "common.safe_distance_margin"),  # deontic
+        ("I'd like to stay in the right lane.", "lane_prefer"),  # a wish
+    ],
+)
+def test_a_complaint_a_permission_and_a_wish_ask(translator, text, param) -> None:
+    assert [a.paramSelect for a in translator.translate(text).program] == [param]
+
+
+def test_a_describing_clause_gives_context_and_makes_no_action(translator) -> None:
+    r = translator.translate("The lorry in front keeps stopping, leave it plenty of room.")
+    assert [a.paramSelect for a in r.program] == ["common.safe_distance_margin"]
+
+
+# --- compounds -------------------------------------------------------------------------------
+
+
+def test_then_makes_two_actions_in_order(translator) -> None:
+    r = translator.translate("Wait 6 seconds, then pass the parked van through the oncoming lane.")
+    assert [(a.paramSelect, a.configAction) for a in r.program] == [
+        ("stop_duration", 6.0),
+        ("use_opposite_lane", True),
+    ]
+
+
+def test_and_makes_two_actions(translator) -> None:
+    r = translator.translate("Ease off to 40 km/h and stay in the left lane.")
+    got = sorted((a.paramSelect, a.configAction) for a in r.program)
+    assert got == [("lane_prefer", "LEFT"), ("max_vel", pytest.approx(40 * KMH, rel=1e-3))]
+
+
+def test_so_that_makes_one_action(translator) -> None:
+    r = translator.translate("Slow down so that the children can cross safely.")
+    assert [a.paramSelect for a in r.program] == ["max_vel"]
+
+
+# --- abstention on a concept the sentence does not name --------------------------------------
+
+
+def test_retrieval_alone_never_licenses_a_program(translator) -> None:
+    """Near a knowledge-base text, but naming no parameter: no program, and the reason says so."""
+    r = translator.translate("Do the thing you did before near the roadworks.")
+    assert r.program == ()
+
+
+def test_cruise_control_is_the_speed_cap_and_a_left_lane_change_a_lane_change(translator) -> None:
+    (a,) = translator.translate("Set the cruise control to 90 km/h.").program
+    assert a.paramSelect == "max_vel" and float(a.configAction) == pytest.approx(25.0)
+    (b,) = translator.translate("Make a left lane change.").program
+    assert (b.paramSelect, b.configAction) == ("lane_change.request", "LEFT")
+
+
+# --- the harm figures of the evaluation ------------------------------------------------------
+
+
+def test_eval_counts_acted_wrongly_and_inverted(tmp_path: Path) -> None:
+    from flexsim import autoir
+
+    p = catalog.BY_NAME["max_vel"]
+    gold = (autoir.Action(p.module, p.node, p.name, 8.33),)
+    up = (autoir.Action(p.module, p.node, p.name, 20.0),)
+    flag = catalog.BY_NAME["use_flag"]
+    other = (autoir.Action(flag.module, flag.node, flag.name, False),)
+    assert evaluate.wrong_actions(gold, up) == (["max_vel inverted"], True)
+    assert evaluate.wrong_actions(gold, other) == (["use_flag"], False)
+    assert evaluate.wrong_actions(gold, gold) == ([], False)
+    assert evaluate.wrong_actions((), other) == (["use_flag"], False)  # talk given a program
