@@ -23,3 +23,6 @@ class Percept:
     y: float
     angle_deg: float
     lane_id: str
+    # lane ranks a preference may choose without leaving the route (lanes that end, turn off or
+    # split away before long are not among them); default: every lane
+    route_ranks: tuple[int, ...] | None = None

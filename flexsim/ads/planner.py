@@ -47,6 +47,7 @@ class Command:
     allow_opposite: bool  # an overtake through the opposite lane may start now
     request_done: bool = False  # lane_change.request fulfilled: the param goes back to NONE
     constraint: str = "cruise"  # what limits the speed (for the recording and debugging)
+    note: str | None = None  # an override giving way to the route, said once when it starts
 
 
 def plan(p: Percept, params: ParameterSet, mem: Memory, step_s: float) -> tuple[Command, Memory]:
@@ -115,11 +116,21 @@ def plan(p: Percept, params: ParameterSet, mem: Memory, step_s: float) -> tuple[
         mem = replace(mem, request_target=goal)
     elif request == "NONE" and mem.request_target is not None:
         mem = replace(mem, request_target=None)
-    if target_rank is None and not s.in_junction and not p.on_opposite:
-        if prefer == "LEFT" and rank != count - 1:
-            target_rank = count - 1
-        elif prefer == "RIGHT" and rank != 0:
-            target_rank = 0
+    # a preference never strands the ego off its route: on a lane that ends, turns off or splits
+    # away ahead, the nearest lane that keeps the route is taken instead, and the command says so
+    usable = p.route_ranks if p.route_ranks else tuple(range(count))
+    note = None
+    if target_rank is None and not s.in_junction and not p.on_opposite and prefer in ("LEFT", "RIGHT"):
+        want = count - 1 if prefer == "LEFT" else 0
+        goal = max(usable) if prefer == "LEFT" else min(usable)
+        if goal != want:
+            note = (f"lane_prefer {prefer} yields to the route: the {prefer.lower()}most lane leaves it "
+                    f"ahead, so lane {goal + 1} of {count} from the right")
+        if rank != goal:
+            target_rank = goal
+    elif target_rank is not None and target_rank not in usable:
+        note = f"lane_change.request {request} waits: that lane leaves the route ahead"
+        target_rank = None
 
     # bypass through the opposite lane
     allow_opposite = False
@@ -138,5 +149,5 @@ def plan(p: Percept, params: ParameterSet, mem: Memory, step_s: float) -> tuple[
     # overtake whose speed it does not control)
     next_speed = None if p.on_opposite else max(0.0, speed)
     cmd = Command(next_speed, bool(params["use_flag"]), free_changes, target_rank, allow_opposite,
-                  request_done, constraint)
+                  request_done, constraint, note)
     return cmd, mem

@@ -49,9 +49,12 @@ class _Instruction(argparse.Action):
         namespace.instructions = items
 
 
-def _scenario_args(p: argparse.ArgumentParser) -> None:
-    """What every command that runs one scenario shares (run, drive)."""
-    p.add_argument("scenario", help="scenario name (see `flexsim scenarios`)")
+def _scenario_args(p: argparse.ArgumentParser, own: bool = False) -> None:
+    """What every command that runs one scenario shares (run, drive); ``own``: or a .sumocfg."""
+    if own:
+        p.add_argument("scenario", nargs="?", help="scenario name (see `flexsim scenarios`); or give --sumocfg")
+    else:
+        p.add_argument("scenario", help="scenario name (see `flexsim scenarios`)")
     p.add_argument("--case", help="case of the scenario (default: its first case)")
     p.add_argument("--duration", metavar="SECONDS", type=float, help="simulated time to run")
     p.add_argument("--rules", metavar="DIR", help="rule base directory (default: the shipped rules/)")
@@ -63,8 +66,24 @@ def _scenario_args(p: argparse.ArgumentParser) -> None:
     add_backend_args(p)  # how spoken sentences are translated
 
 
+def _own_scenario_args(p: argparse.ArgumentParser) -> None:
+    """A SUMO scenario built by others, and its ego."""
+    g = p.add_argument_group("your own SUMO scenario")
+    g.add_argument("--sumocfg", metavar="FILE.sumocfg",
+                   help="run this SUMO configuration (network, routes, additional files) instead of a named scenario")
+    g.add_argument("--ego", metavar="VEHICLE_ID", help="the ego: a vehicle of the scenario's own demand")
+    g.add_argument("--ego-from", metavar="EDGE", help="the ego: a car flexsim adds on this edge ...")
+    g.add_argument("--ego-to", metavar="EDGE", help="... routed by SUMO to this edge")
+    g.add_argument("--ego-depart", metavar="SECONDS", type=float, help="when the added ego departs (default 0)")
+    g.add_argument("--ssm", metavar="FILE.xml", help="SUMO's SSM device for the ego: TTC, DRAC, PET per conflict")
+    g.add_argument("--tripinfo", metavar="FILE.xml", help="SUMO's trip info for the ego")
+    g.add_argument("--gui", action="store_true",
+                   help="watch the run in sumo-gui: the ego tracked and highlighted, each event shown (needs a display)")
+
+
 def _run_args(p: argparse.ArgumentParser) -> None:
-    _scenario_args(p)
+    _scenario_args(p, own=True)
+    _own_scenario_args(p)
     p.set_defaults(instructions=[])
     p.add_argument("--say", metavar="TEXT", dest="say", action=_Instruction,
                    help='a sentence the passenger says, e.g. "Keep a larger distance from him"; '

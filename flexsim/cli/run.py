@@ -88,6 +88,8 @@ def execute(sc: Scenario, case: Case, args: argparse.Namespace, subs: list[Submi
         params=parse_params(getattr(args, "param", []) or []),
         validator=make_validator(args, case),
         fcd=_out(getattr(args, "fcd", None)), collision_file=_out(getattr(args, "collisions", None)),
+        ssm_file=_out(getattr(args, "ssm", None)), tripinfo_file=_out(getattr(args, "tripinfo", None)),
+        record_all=bool(getattr(args, "rrd", None)), gui=_gui(args),
         speech=speech,
     )
     # A case's expectations describe the case as written; with extra programs or other parameter
@@ -95,6 +97,15 @@ def execute(sc: Scenario, case: Case, args: argparse.Namespace, subs: list[Submi
     exploring = bool(subs or getattr(args, "param", None))
     checks = [] if exploring else [metrics.check(result, e) for e in case.expect]
     return result, checks
+
+
+def _gui(args: argparse.Namespace):
+    if not getattr(args, "gui", False):
+        return None
+    from flexsim.sim import gui
+    if not gui.available():
+        raise UserError("--gui needs a display: set DISPLAY (or run under xvfb-run); without --gui the run is headless")
+    return gui.Gui()
 
 
 def make_validator(args: argparse.Namespace, case: Case):
@@ -135,12 +146,29 @@ def _out(path: str | None) -> Path | None:
 
 def check_outputs(args: argparse.Namespace) -> None:
     """Refuse bad output paths before a run starts, not after it has run."""
-    for flag in ("summary", "rrd", "fcd", "collisions", "json", "junit"):
+    for flag in ("summary", "rrd", "fcd", "collisions", "ssm", "tripinfo", "json", "junit"):
         _out(getattr(args, flag, None))
 
 
+def resolve(args: argparse.Namespace) -> Scenario:
+    """The scenario a run names: a shipped one by name, or the user's own .sumocfg; with --ego or
+    --ego-from/--ego-to choosing its ego."""
+    cfg = getattr(args, "sumocfg", None)
+    if cfg and args.scenario:
+        raise UserError(f"give a scenario name or --sumocfg, not both ({args.scenario!r} and --sumocfg {cfg})")
+    if not cfg and not args.scenario:
+        raise UserError("name a scenario (see `flexsim scenarios`) or give --sumocfg FILE.sumocfg")
+    ego = dict(ego=getattr(args, "ego", None), ego_from=getattr(args, "ego_from", None),
+               ego_to=getattr(args, "ego_to", None), ego_depart=getattr(args, "ego_depart", None))
+    if ego["ego_depart"] is not None and ego["ego_depart"] < 0:
+        raise UserError(f"--ego-depart {ego['ego_depart']:g}: a departure time is 0 or more seconds")
+    if cfg:
+        return scenario.from_sumocfg(Path(cfg), **ego)
+    return scenario.with_ego(scenario.get(args.scenario), **ego)
+
+
 def run(args: argparse.Namespace) -> int:
-    sc = scenario.get(args.scenario)
+    sc = resolve(args)
     case = sc.case(args.case)
     check_outputs(args)
     speech = speech_from(args)

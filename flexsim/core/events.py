@@ -20,6 +20,7 @@ KINDS = (
     "failed",  # the run stopped on an error (the reason); the rollback follows
     "restored",  # end of run: every parameter is back to its pre-run value
     "translated",  # a sentence became a program (or no program, with the reason)
+    "yielded",  # an active override gives way to the route (a lane that leaves it ahead)
 )
 
 

@@ -16,6 +16,10 @@ restored to its pre-run value at the end, and the result says so.
 
 from __future__ import annotations
 
+import dataclasses
+import gc
+import os
+import tempfile
 import time
 import traceback
 from collections.abc import Callable, Sequence
@@ -29,9 +33,11 @@ from flexsim.core.catalog import ParameterSet, Value
 from flexsim.core.events import Event
 from flexsim.core.ledger import Ledger
 from flexsim.core.status import LightState, TrafficLight, VehicleStatus
+from flexsim.core.errors import UserError
 from flexsim.core.submission import Submission
+from flexsim.harness import metrics
 from flexsim.harness.scenario import Case, Scenario
-from flexsim.sim import perception
+from flexsim.sim import perception, sumo_outputs
 from flexsim.sim.session import STEP_S, Session
 from flexsim.sim.trace import Trace
 from flexsim.sim.world import World
@@ -70,6 +76,8 @@ class RunResult:
     error: str | None = None
     validator_s: list[float] = field(default_factory=list)  # wall time of each validation round
     translation_s: list[float] = field(default_factory=list)  # wall time of each sentence translated
+    ssm: dict[str, Any] | None = None  # SUMO's SSM device for the ego (flexsim.sim.sumo_outputs)
+    tripinfo: dict[str, Any] | None = None  # SUMO's trip info for the ego
 
     @property
     def params_restored(self) -> bool:
@@ -91,6 +99,10 @@ def run(
     on_event: Callable[[Event], None] | None = None,
     fcd: Path | None = None,
     collision_file: Path | None = None,
+    ssm_file: Path | None = None,
+    tripinfo_file: Path | None = None,
+    record_all: bool = False,
+    gui: Any = None,
 ) -> RunResult:
     """Run ``case`` of ``scenario`` headless and return everything it produced.
 
@@ -98,6 +110,10 @@ def run(
     :class:`flexsim.rules.validator.Validator`) gates every program; ``"auto"`` is the shipped rule base
     unless the case says ``validate: false``; ``None`` applies programs at their submission time
     without validation (the rule-base sweeps and the planner's own tests need exactly that).
+    ``ssm_file``/``tripinfo_file``: SUMO's SSM device (TTC, DRAC, PET) and trip info for the ego.
+    ``record_all``: perceive every road user of the network (for a recording of all of it);
+    otherwise the ego perceives what is around it only, at a cost that does not grow with the
+    network. ``gui``: a :class:`flexsim.sim.gui.Gui` to run in sumo-gui and show the events.
     """
     if validator == "auto":
         from flexsim.rules.validator import Validator
@@ -117,6 +133,19 @@ def run(
         extra += ["--fcd-output", str(fcd), "--fcd-output.geo", "false"]
     if collision_file:
         extra += ["--collision-output", str(collision_file)]
+    tmp_ssm = None
+    if ssm_file is None and any(e.metric in metrics.SSM_METRICS for e in case.expect):
+        # the case judges SUMO's own safety measures: the device is on for it
+        fd, name = tempfile.mkstemp(prefix="flexsim-ssm-", suffix=".xml")
+        os.close(fd)
+        ssm_file = tmp_ssm = Path(name)
+    if ssm_file:
+        extra += sumo_outputs.ssm_options(ego, ssm_file)
+    if tripinfo_file:
+        extra += sumo_outputs.tripinfo_options(ego, tripinfo_file)
+    if gui is not None:
+        extra += gui.options()
+    inputs = scenario.run_inputs()
     now = 0.0
 
     def emit(events: Sequence[Event]) -> None:
@@ -131,8 +160,14 @@ def run(
         speech.load()  # the translator's index, before the clock starts
     t0 = time.perf_counter()  # reset below once SUMO is up: wall_s is the step loop alone
     try:
-        with Session(net, scenario.routes, seed=seed, extra=extra) as traci:
-            world = World(traci, scenario.ego, net)
+        with Session(net, inputs.routes, seed=seed, extra=extra, config=inputs.config,
+                     additional=inputs.additional, gui=gui is not None) as traci:
+            world = World(traci, scenario.ego, net, ego_route=inputs.ego_route,
+                          wait_until_s=duration if scenario.sumo is not None else None, everyone=record_all)
+            if gui is not None:
+                gui.attach(traci, scenario.ego)
+            if world.begin_s:  # a .sumocfg beginning later: instruction times count from its begin
+                pending = [dataclasses.replace(s, at_s=s.at_s + world.begin_s) for s in pending]
             trace.lanes = world.road.lanes
             trace.ego_length_m, trace.ego_width_m = world.ego_length_m, world.ego_width_m
             prev: Command | None = None
@@ -140,10 +175,15 @@ def run(
             stopped_since: float | None = None
             last_light: tuple[str, TrafficLight] | None = None  # edge it was seen from, the light
             last_edge = ""
+            note: str | None = None
+            # the loop makes short-lived objects only; a full collection would walk every
+            # long-lived one (the network, the translator's index) again and again
+            gc.collect()
+            gc.freeze()
             t0 = time.perf_counter()
             while True:
                 now = world.time_s()
-                if now >= duration - 1e-9:
+                if now >= world.begin_s + duration - 1e-9:
                     result.termination = Termination.TIME_LIMIT
                     break
                 if not world.ego_present():
@@ -197,6 +237,10 @@ def run(
                 if cmd.request_done:
                     ledger, evs = ledger.release("lane_change.request", now, "lane change done")
                     emit(evs)
+                if cmd.note != note:
+                    if cmd.note is not None:
+                        emit([Event(now, "yielded", cmd.note.split(" ", 1)[0], cmd.note)])
+                    note = cmd.note
                 # 6. actuate
                 world.act(cmd, prev, percept)
                 prev = cmd
@@ -209,6 +253,8 @@ def run(
                 last_edge = percept.edge
                 # 7. record (before stepping: the row shows what the planner saw and did)
                 trace.append_step(now, percept, params, actors, world.light_states(), cmd.constraint)
+                if gui is not None:
+                    gui.step(now, percept, trace.events)
                 # 8. advance SUMO
                 step = world.advance()
                 result.steps += 1
@@ -220,11 +266,24 @@ def run(
                 if result.teleports:
                     result.termination = Termination.TELEPORTED
                     break
+            if gui is not None:
+                gui.detach()  # its screenshot needs the simulation still open
+    except UserError:
+        raise  # the user's input (an ego id, an edge) is wrong: one line for them, no run to report
     except Exception as exc:  # noqa: BLE001 - any failure: keep the reason, restore, report
         result.termination = Termination.ERROR
         result.error = f"{type(exc).__name__}: {exc}"
         emit([Event(now, "failed", None, "run failed: " + result.error, {"traceback": traceback.format_exc()})])
     finally:
+        gc.unfreeze()
+        if ssm_file and ssm_file.exists():  # written by SUMO when the session closed
+            result.ssm = sumo_outputs.read_ssm(ssm_file, ego)
+            if tmp_ssm is not None:
+                tmp_ssm.unlink(missing_ok=True)
+        if tripinfo_file and tripinfo_file.exists():
+            result.tripinfo = sumo_outputs.read_tripinfo(tripinfo_file, ego)
+        if gui is not None:
+            gui.detach()
         if validator is not None:
             validator, evs = validator.finish(now)
             emit(evs)

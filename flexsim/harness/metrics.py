@@ -280,14 +280,19 @@ def wait_before_bypass_s(result) -> Measure:
 
 @metric
 def min_oncoming_gap_m(result) -> Measure:
-    """The nearest an oncoming vehicle came while the ego drove on the opposite lane."""
-    best, when = math.inf, None
+    """The nearest an oncoming vehicle came while the ego drove on the opposite lane (infinite:
+    none came within perception range; None: the ego never drove there)."""
+    best, when, drove = math.inf, None, None
     for t, s, opposite in zip(
         result.trace.time_s, result.trace.status, result.trace.ego_on_opposite, strict=True
     ):
+        if opposite and drove is None:
+            drove = t
         if opposite and s.oncoming_gap_m is not None and s.oncoming_gap_m < best:
             best, when = s.oncoming_gap_m, t
-    return Measure(None if when is None else round(best, 2), "m", when)
+    if when is None:
+        return Measure(None if drove is None else math.inf, "m", drove)
+    return Measure(round(best, 2), "m", when)
 
 
 @metric
@@ -324,6 +329,38 @@ def follow_gap_m(result, at_s: float) -> Measure:
         if t >= at_s and s.lead_vehicle is not None:
             return Measure(round(s.lead_vehicle.gap_m, 2), "m", t)
     return Measure(None, "m")
+
+
+SSM_METRICS = ("ssm_min_ttc_s", "ssm_max_drac_mps2", "ssm_conflicts")  # these need SUMO's SSM device
+
+
+def _ssm(result, key: str, none_value: float, unit: str) -> Measure:
+    """A figure from SUMO's own SSM device for the ego (None: the device was not on)."""
+    ssm = getattr(result, "ssm", None)
+    if ssm is None:
+        return Measure(None, unit)
+    value = ssm.get(key)
+    at = ssm.get(key + "_at") or {}
+    return Measure(none_value if value is None else value, unit, at.get("time_s"))
+
+
+@metric
+def ssm_min_ttc_s(result) -> Measure:
+    """The ego's smallest time to collision by SUMO's SSM device (infinite: no conflict)."""
+    return _ssm(result, "min_ttc_s", math.inf, "s")
+
+
+@metric
+def ssm_max_drac_mps2(result) -> Measure:
+    """The largest deceleration to avoid a crash SUMO's SSM device found for the ego (0: none)."""
+    return _ssm(result, "max_drac_mps2", 0.0, "m/s^2")
+
+
+@metric
+def ssm_conflicts(result) -> Measure:
+    """How many conflicts SUMO's SSM device recorded for the ego."""
+    ssm = getattr(result, "ssm", None)
+    return Measure(None if ssm is None else ssm["conflicts"], "count")
 
 
 def validate(e: Expectation, where: str) -> None:

@@ -83,6 +83,9 @@ def summarize(result: RunResult, checks: Sequence[Check]) -> dict[str, Any]:
         "collisions": result.collisions,
         "teleports": result.teleports,
         "red_light_runs": result.red_light_runs,
+        # SUMO's own safety measures for the ego (--ssm), and its trip (--tripinfo)
+        "ssm": getattr(result, "ssm", None),
+        "tripinfo": getattr(result, "tripinfo", None),
         "params_start": result.params_start,
         "params_end": result.params_end,
         "params_restored": result.params_restored,

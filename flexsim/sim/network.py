@@ -65,11 +65,35 @@ def build(sources: Sequence[Path], options: Sequence[str] = (), name: str = "net
     out = cache_dir() / f"{name}-{digest.hexdigest()[:16]}.net.xml"
     if out.is_file():
         return out
+    return _netconvert(args, (*BASE_OPTIONS, *options), out, name)
+
+
+def patch(net: Path, patches: Sequence[Path] = (), options: Sequence[str] = (), name: str = "net") -> Path:
+    """A network built by others, with plain-XML patches (``.con.xml``, ``.tll.xml``, ...) and
+    netconvert options applied: cached like any build, keyed by the inputs' contents."""
+    args: list[str] = ["--sumo-net-file", str(net)]
+    digest = hashlib.sha256(sumo_version().encode())
+    digest.update(net.name.encode() + b"\0" + net.read_bytes())
+    for src in patches:
+        flag = next((f for s, f in SOURCE_OPTIONS.items() if src.name.endswith(s)), None)
+        if flag is None or flag in ("--node-files", "--edge-files"):
+            raise UserError(f"{src}: not a network patch; patches end in .con.xml, .tll.xml or .typ.xml")
+        args += [flag, str(src)]
+        digest.update(src.name.encode() + b"\0" + src.read_bytes())
+    for opt in options:
+        digest.update(opt.encode() + b"\0")
+    out = cache_dir() / f"{name}-{digest.hexdigest()[:16]}.net.xml"
+    if out.is_file():
+        return out
+    return _netconvert(args, tuple(options), out, name)
+
+
+def _netconvert(args: Sequence[str], options: Sequence[str], out: Path, name: str) -> Path:
     out.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=out.stem, suffix=".net.xml", dir=out.parent)
     os.close(fd)
     env = {**os.environ, "SUMO_HOME": str(sumo_home())}
-    cmd = [str(sumo_home() / "bin" / "netconvert"), *args, *BASE_OPTIONS, *options, "-o", tmp]
+    cmd = [str(sumo_home() / "bin" / "netconvert"), *args, *options, "-o", tmp]
     proc = subprocess.run(cmd, capture_output=True, text=True, env=env, check=False)
     if proc.returncode != 0:
         Path(tmp).unlink(missing_ok=True)

@@ -76,10 +76,14 @@ def read_road(traci: ModuleType, net_file: Path) -> Road:
 
 def _opposites(net_file: Path) -> dict[str, str]:
     """Edge -> opposite-direction edge, from the ``<neigh>`` elements netconvert writes."""
+    import gzip
     import xml.etree.ElementTree as ET
 
     found = {}
-    for edge in ET.parse(net_file).getroot().iter("edge"):
+    opener = gzip.open if str(net_file).endswith(".gz") else open
+    with opener(net_file, "rb") as f:
+        root = ET.parse(f).getroot()
+    for edge in root.iter("edge"):
         for lane in edge.iter("lane"):
             for neigh in lane.iter("neigh"):
                 found[edge.get("id")] = neigh.get("lane").rsplit("_", 1)[0]
@@ -104,30 +108,49 @@ def _heading(angle_deg: float) -> tuple[float, float]:
     return math.sin(a), math.cos(a)
 
 
+CONTEXT_RADIUS_M = 150.0  # vehicles and people the ego perceives: a circle SUMO filters for us
+ROUTE_KEEP_M = 150.0  # a lane that leaves the route sooner than this is not one to prefer
+
+
 class Sensors:
     """The ego's sensors: what perception reads from libsumo, the edge of the pure core.
 
-    Every road user is subscribed to once (position, angle, speed), so a step costs one call for
-    all of them; what never changes (type, size) is read once per road user.
+    Bounded (the default): one context subscription around the ego, for vehicles and for people,
+    so SUMO itself returns only the road users within :data:`CONTEXT_RADIUS_M` and a step costs
+    the same in a village and in a city (../shared/notes/sumo-real-maps.md, section 3).
+    ``everyone=True`` subscribes every road user of the network instead (a recording of the whole
+    network). What never changes (type, size) is read once per road user; the route, its best
+    lanes and the lanes' limits once per edge.
     """
 
-    def __init__(self, traci: ModuleType, ego: str, road: Road) -> None:
+    def __init__(self, traci: ModuleType, ego: str, road: Road, everyone: bool = False) -> None:
         from libsumo import constants as tc
 
-        self.traci, self.ego, self.road = traci, ego, road
+        self.traci, self.ego, self.road, self.everyone = traci, ego, road, everyone
         self._vars = (tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED)
-        self._ego_vars = (*self._vars, tc.VAR_LANE_ID, tc.VAR_ROAD_ID, tc.VAR_LANE_INDEX)
+        self._ego_vars = (*self._vars, tc.VAR_LANE_ID, tc.VAR_ROAD_ID, tc.VAR_LANE_INDEX, tc.VAR_LANEPOSITION)
+        # VAR_LANE_ID only for people: context results of both domains come back in one dict
         self._pvars = (*self._vars, tc.VAR_LANE_ID)
         self._static: dict[str, tuple[str, float, float]] = {}
+        self._limits: dict[str, float] = {}
+        self._edge = ""
+        self.route: tuple[str, ...] = ()
+        self._usable: dict[int, float] = {}  # SUMO lane index -> metres it keeps the route from its start
         v = traci.vehicle
         self.ego_width = v.getWidth(ego)
         self.ego_min_gap = v.getMinGap(ego)
         v.subscribe(ego, self._ego_vars)
-        for vid in v.getIDList():
-            if vid != ego:
-                v.subscribe(vid, self._vars)
-        for pid in traci.person.getIDList():
-            traci.person.subscribe(pid, self._pvars)
+        if everyone:
+            for vid in v.getIDList():
+                if vid != ego:
+                    v.subscribe(vid, self._vars)
+            for pid in traci.person.getIDList():
+                traci.person.subscribe(pid, self._pvars)
+        else:
+            v.subscribeContext(ego, tc.CMD_GET_VEHICLE_VARIABLE, CONTEXT_RADIUS_M, self._vars)
+            v.subscribeContext(ego, tc.CMD_GET_PERSON_VARIABLE, CONTEXT_RADIUS_M, self._pvars)
+        self._lane_var = tc.VAR_LANE_ID
+        self.light_id: str | None = None  # the light ahead, if any (its state goes in the trace)
 
     def _kind(self, vid: str) -> tuple[str, float, float]:
         known = self._static.get(vid)
@@ -137,25 +160,68 @@ class Sensors:
             known = self._static[vid] = (kind, v.getLength(vid), v.getWidth(vid))
         return known
 
-    def read(self) -> tuple[dict, dict]:
-        """Subscribe whoever entered in the last step, then every road user's values."""
+    def ego_state(self) -> dict:
+        """The ego's own subscribed values; empty once it has left the network."""
+        return self.traci.vehicle.getSubscriptionResults(self.ego)
+
+    def read(self) -> tuple[dict, dict, dict]:
+        """The ego's values, then the vehicles and the people around it (id -> values)."""
         t = self.traci
-        for vid in t.simulation.getDepartedIDList():
-            if vid != self.ego:
-                t.vehicle.subscribe(vid, self._vars)
-        for pid in t.simulation.getDepartedPersonIDList():
-            t.person.subscribe(pid, self._pvars)
-        return t.vehicle.getAllSubscriptionResults(), t.person.getAllSubscriptionResults()
+        if self.everyone:
+            for vid in t.simulation.getDepartedIDList():
+                if vid != self.ego:
+                    t.vehicle.subscribe(vid, self._vars)
+            for pid in t.simulation.getDepartedPersonIDList():
+                t.person.subscribe(pid, self._pvars)
+            vehicles = t.vehicle.getAllSubscriptionResults()
+            return vehicles[self.ego], vehicles, t.person.getAllSubscriptionResults()
+        me = t.vehicle.getSubscriptionResults(self.ego)
+        around = t.vehicle.getContextSubscriptionResults(self.ego)
+        lane = self._lane_var
+        vehicles = {k: x for k, x in around.items() if lane not in x}
+        persons = {k: x for k, x in around.items() if lane in x}
+        return me, vehicles, persons
+
+    def limit(self, lane_id: str) -> float:
+        known = self._limits.get(lane_id)
+        if known is None:
+            known = self._limits[lane_id] = self.traci.lane.getMaxSpeed(lane_id)
+        return known
+
+    def on_edge(self, edge: str) -> None:
+        """Entering an edge: read the route (rerouting may change it) and which lanes keep it."""
+        if edge == self._edge:
+            return
+        self._edge = edge
+        v = self.traci.vehicle
+        self.route = tuple(v.getRoute(self.ego))
+        self._usable = {}
+        if edge.startswith(":"):
+            return
+        for lane_id, length, _occ, _offset, continues, _next in v.getBestLanes(self.ego):
+            if not lane_id.startswith(edge + "_"):
+                continue
+            # metres from the lane's start that it keeps the route without a change
+            self._usable[int(lane_id.rsplit("_", 1)[1])] = math.inf if continues else length
+
+    def route_ranks(self, ranks: tuple[int, ...], lane_pos: float) -> tuple[int, ...]:
+        """Ranks of the lanes a preference may choose without stranding the ego off its route."""
+        if not self._usable:
+            return tuple(range(len(ranks)))
+        ok = tuple(r for r, idx in enumerate(ranks) if self._usable.get(idx, 0.0) - lane_pos >= ROUTE_KEEP_M)
+        if ok:
+            return ok
+        best = max(self._usable.get(idx, 0.0) for idx in ranks)  # none keeps it that long: the best ones
+        return tuple(r for r, idx in enumerate(ranks) if self._usable.get(idx, 0.0) >= best)
 
 
 def perceive(sensors: Sensors, now_s: float, stopped_since: float | None) -> tuple[Percept, tuple[Actor, ...]]:
-    """One snapshot of the ego's state and surroundings, and every other road user."""
+    """One snapshot of the ego's state and surroundings, and the road users around it."""
     from libsumo import constants as tc
 
     traci, ego, road = sensors.traci, sensors.ego, sensors.road
     v = traci.vehicle
-    vehicles, persons = sensors.read()
-    me = vehicles[ego]
+    me, vehicles, persons = sensors.read()
     speed = me[tc.VAR_SPEED]
     x, y = me[tc.VAR_POSITION]
     angle = me[tc.VAR_ANGLE]
@@ -164,36 +230,43 @@ def perceive(sensors: Sensors, now_s: float, stopped_since: float | None) -> tup
     edge = me[tc.VAR_ROAD_ID]
     sumo_idx = me[tc.VAR_LANE_INDEX]
     ego_width = sensors.ego_width
+    sensors.on_edge(edge)
 
     # Overtaking through the opposite lane, SUMO puts the ego on the other direction's edge.
-    route = v.getRoute(ego)
+    route = sensors.route
     on_opposite = not edge.startswith(":") and edge not in route and road.opposite.get(edge) in route
     own_edge = road.opposite[edge] if on_opposite else edge
     ranks = road.ranks.get(own_edge) or (sumo_idx,)
     lane_rank = ranks.index(sumo_idx) if sumo_idx in ranks else len(ranks) - 1
+    keeps_route = sensors.route_ranks(ranks, me[tc.VAR_LANEPOSITION]) if not on_opposite else tuple(range(len(ranks)))
 
-    # traffic light
+    # traffic light: the ego's own link of the next light on its route (SUMO resolves it from
+    # the lane it is on; the index changes with the lane at junctions with many links)
     light = None
+    sensors.light_id = None
     tls = v.getNextTLS(ego)
     if tls:
         tls_id, _link, dist, state = tls[0]
         if dist <= LIGHT_LOOKAHEAD_M:
             stuck = traci.trafficlight.getNextSwitch(tls_id) - now_s > STUCK_AFTER_S
             light = TrafficLight(LIGHT_STATES.get(state, LightState.OFF), max(0.0, dist), stuck)
+            sensors.light_id = tls_id
 
     # leader in the ego lane: a static obstacle or a lead vehicle. getLeader measures from the
     # ego's front plus its minGap, so add minGap back for the bumper-to-bumper gap.
     obstacle = lead = None
     leader = v.getLeader(ego, LOOKAHEAD_M)
-    if leader and leader[0] and leader[0] in vehicles:
+    if leader and leader[0]:
         lid, dist = leader
         gap = dist + sensors.ego_min_gap
         if gap <= LOOKAHEAD_M:
-            other = vehicles[lid]
+            other = vehicles.get(lid)
+            o_angle = other[tc.VAR_ANGLE] if other else v.getAngle(lid)
+            o_speed = other[tc.VAR_SPEED] if other else v.getSpeed(lid)
             if sensors._kind(lid)[0] == "obstacle":
                 obstacle = Obstacle(lid, gap)
-            elif abs(((other[tc.VAR_ANGLE] - angle + 180.0) % 360.0) - 180.0) < 90.0:  # not oncoming
-                lead = LeadVehicle(lid, gap, other[tc.VAR_SPEED])
+            elif abs(((o_angle - angle + 180.0) % 360.0) - 180.0) < 90.0:  # not oncoming
+                lead = LeadVehicle(lid, gap, o_speed)
 
     actors: list[Actor] = []
     oncoming_gap: float | None = math.inf if road.opposite.get(own_edge) or on_opposite else None
@@ -262,12 +335,13 @@ def perceive(sensors: Sensors, now_s: float, stopped_since: float | None) -> tup
         edge=edge,
         sumo_lane_index=sumo_idx,
         rank_to_index=ranks,
-        speed_limit_mps=traci.lane.getMaxSpeed(lane_id),
+        speed_limit_mps=sensors.limit(lane_id),
         on_opposite=on_opposite,
         x=x,
         y=y,
         angle_deg=angle,
         lane_id=lane_id,
+        route_ranks=keeps_route,
     )
     return percept, tuple(actors)
 

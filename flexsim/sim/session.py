@@ -52,9 +52,17 @@ class Session:
         additional: Sequence[Path] = (),
         extra: Sequence[str] = (),
         step_s: float = STEP_S,
+        config: Path | None = None,
+        gui: bool = False,
     ) -> None:
-        self.cmd = [
-            "sumo", "-n", str(net), "-r", ",".join(str(r) for r in routes),
+        # libsumo runs sumo-gui in this process when cmd[0] names it (../shared/notes/sumo-real-maps.md)
+        binary = str(sumo_home() / "bin" / "sumo-gui") if gui else "sumo"
+        # a user's .sumocfg keeps its own options (begin, end, routing...); ours come after it on
+        # the command line and win: step length, seed, no silent teleports, collision checks
+        self.cmd = [binary, *(["-c", str(config)] if config else []), "-n", str(net)]
+        if routes:
+            self.cmd += ["-r", ",".join(str(r) for r in routes)]
+        self.cmd += [
             "--step-length", str(step_s), "--seed", str(seed),
             "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true",
             *SAFETY_OPTIONS, *extra,

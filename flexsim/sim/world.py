@@ -13,11 +13,14 @@ from typing import Any
 
 from flexsim.ads.percept import Percept
 from flexsim.ads.planner import Command
+from flexsim.core.errors import UserError
 from flexsim.sim import perception
 from flexsim.sim.actuate import actuate, hand_over_pedestrians
 from flexsim.sim.trace import Actor
 
 ENTRY_STEPS = 50  # the ego enters the network during the first step(s)
+ENTRY_WAIT_S = 120.0  # an ego flexsim adds may wait this long for a gap to enter (a busy road)
+EGO_ROUTE_ID = "flexsim_ego_route"
 
 
 @dataclass(frozen=True)
@@ -32,34 +35,71 @@ class Advance:
 class World:
     """The running simulation around one ego, reached only through these methods."""
 
-    def __init__(self, traci: ModuleType, ego: str, net_file: Path) -> None:
+    def __init__(self, traci: ModuleType, ego: str, net_file: Path, *, ego_route: Any = None,
+                 wait_until_s: float | None = None, everyone: bool = False) -> None:
+        """``ego_route`` (a :class:`flexsim.harness.scenario.EgoSpec`-like object with
+        ``from_edge``, ``to_edge``, ``depart_s``, ``type``): the ego is added and routed by SUMO;
+        otherwise it is a vehicle of the demand, waited for until ``wait_until_s`` (default: the
+        first few steps). ``everyone``: perceive (and record) every road user of the network."""
         self.traci, self.ego = traci, ego
         self.road = perception.read_road(traci, net_file)
-        for _ in range(ENTRY_STEPS):
+        # times are counted from the simulation's begin (a .sumocfg may begin at 15:00:00)
+        self.begin_s = begin = traci.simulation.getTime()
+        if ego_route is not None:
+            self._add_ego(ego_route, begin)
+            wait_until_s = ego_route.depart_s + ENTRY_WAIT_S
+        limit = begin + (wait_until_s if wait_until_s is not None else ENTRY_STEPS * traci.simulation.getDeltaT())
+        while True:
             traci.simulationStep()
-            if self.ego_present():
+            if ego in traci.simulation.getDepartedIDList():
                 break
-        else:
-            raise RuntimeError(f"the ego {ego!r} never entered the network")
+            if traci.simulation.getTime() >= limit - 1e-9:
+                raise UserError(f"the ego {ego!r} never entered the network (waited until t={limit - begin:g}s): "
+                                + ("the start of its route stayed blocked" if ego_route is not None else
+                                   "no vehicle of the demand has this id, or it departs later; give --ego an id "
+                                   "of the scenario's demand, or --ego-from/--ego-to"))
         hand_over_pedestrians(traci, ego)
-        self.sensors = perception.Sensors(traci, ego, self.road)
+        self.sensors = perception.Sensors(traci, ego, self.road, everyone=everyone)
         self.ego_length_m = traci.vehicle.getLength(ego)
         self.ego_width_m = traci.vehicle.getWidth(ego)
-        self._tls = tuple(traci.trafficlight.getIDList())
+        self.everyone = everyone
+        self._tls = tuple(traci.trafficlight.getIDList()) if everyone else ()
+
+    def _add_ego(self, spec: Any, begin_s: float) -> None:
+        """Route the ego with SUMO's router from edge to edge and insert it at its time."""
+        t = self.traci
+        try:
+            found = t.simulation.findRoute(spec.from_edge, spec.to_edge, vType=spec.type)
+        except t.TraCIException as exc:
+            raise UserError(f"ego route {spec.from_edge} -> {spec.to_edge}: {exc}") from None
+        if not found.edges:
+            raise UserError(f"ego route {spec.from_edge} -> {spec.to_edge}: no route for a {spec.type} "
+                            "between these edges (one-way streets, or lanes that forbid cars)")
+        t.route.add(EGO_ROUTE_ID, found.edges)
+        try:
+            t.vehicle.add(self.ego, EGO_ROUTE_ID, typeID=spec.type, depart=f"{begin_s + spec.depart_s:g}",
+                          departLane="best", departSpeed="max")
+        except t.TraCIException as exc:
+            raise UserError(f"cannot add the ego {self.ego!r}: {exc}") from None
 
     def time_s(self) -> float:
         return self.traci.simulation.getTime()
 
     def ego_present(self) -> bool:
-        return self.ego in self.traci.vehicle.getIDList()
+        # the ego's subscription empties when it leaves (no getIDList of the whole network)
+        return bool(self.sensors.ego_state())
 
     def perceive(self, now_s: float, stopped_since: float | None) -> tuple[Percept, tuple[Actor, ...]]:
         return perception.perceive(self.sensors, now_s, stopped_since)
 
     def light_states(self) -> dict[str, str]:
-        """Every traffic light's SUMO state string, by id (for the recording)."""
+        """Traffic lights' SUMO state strings, by id (for the recording): every light of the
+        network when perceiving everyone, else the light ahead of the ego."""
         get = self.traci.trafficlight.getRedYellowGreenState
-        return {t: get(t) for t in self._tls}
+        if self.everyone:
+            return {t: get(t) for t in self._tls}
+        tls = self.sensors.light_id
+        return {tls: get(tls)} if tls else {}
 
     def act(self, cmd: Command, prev: Command | None, percept: Percept) -> None:
         actuate(self.traci, self.ego, cmd, prev, percept)
