@@ -70,9 +70,8 @@ def test_bad_autoir_file_exits_2_naming_the_field(tmp_path, capsys):
 
 
 def test_argparse_usage_errors_exit_2(capsys):
-    with pytest.raises(SystemExit) as exc:
-        main(["run"])
-    assert exc.value.code == 2
+    assert main(["run"]) == 2  # neither a scenario nor --sumocfg
+    assert "name a scenario" in capsys.readouterr().err
     with pytest.raises(SystemExit) as exc:
         main(["run", "cone", "--at", "soon"])
     assert exc.value.code == 2
