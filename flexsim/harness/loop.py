@@ -237,9 +237,8 @@ def run(
                 if cmd.request_done:
                     ledger, evs = ledger.release("lane_change.request", now, "lane change done")
                     emit(evs)
-                if cmd.note != note:
-                    if cmd.note is not None:
-                        emit([Event(now, "yielded", cmd.note.split(" ", 1)[0], cmd.note)])
+                if cmd.note is not None and cmd.note != note:  # said once, not on every edge again
+                    emit([Event(now, "yielded", cmd.note.split(" ", 1)[0], cmd.note)])
                     note = cmd.note
                 # 6. actuate
                 world.act(cmd, prev, percept)

@@ -103,11 +103,12 @@ def reached_edge(result, edge: str) -> Measure:
 
 @metric
 def stop_gap_m(result, to: str) -> Measure:
-    """The ego's gap to ``to`` (pedestrian, obstacle, light) when it first came to a stop for it."""
+    """The ego's gap to ``to`` (pedestrian, obstacle, light, lead) when it first came to a stop for it."""
     reason = {
         "pedestrian": StopReason.PEDESTRIAN,
         "obstacle": StopReason.OBSTACLE,
         "light": StopReason.RED_LIGHT,
+        "lead": StopReason.LEAD_VEHICLE,
     }
     if to not in reason:
         raise UserError(f"stop_gap_m: 'to' must be one of {', '.join(reason)}, got {to!r}")
@@ -120,6 +121,8 @@ def stop_gap_m(result, to: str) -> Measure:
             return Measure(round(s.obstacle.distance_m, 3), "m", t)
         if to == "light" and s.traffic_light is not None:
             return Measure(round(s.traffic_light.distance_m, 3), "m", t)
+        if to == "lead" and s.lead_vehicle is not None:
+            return Measure(round(s.lead_vehicle.gap_m, 3), "m", t)
     return Measure(None, "m")
 
 

@@ -241,7 +241,7 @@ def get(name: str, root: Path | None = None) -> Scenario:
 # (``ego: {id: ego, from: EDGE, to: EDGE, depart: S}``).
 
 NETWORK_KEYS = {"sources", "options", "variants", "net", "patches"}
-EGO_KEYS = {"id", "from", "to", "depart", "type"}
+EGO_KEYS = {"id", "from", "to", "depart", "type", "lane"}
 
 
 @dataclass(frozen=True)
@@ -253,6 +253,7 @@ class EgoSpec:
     to_edge: str
     depart_s: float = 0.0
     type: str = "DEFAULT_VEHTYPE"
+    depart_lane: str = "best"  # SUMO's departLane: best, free, first, or a lane index
 
 
 @dataclass(frozen=True)
@@ -363,8 +364,11 @@ def _ego_spec(value: Any, where: str) -> EgoSpec | None:
     depart = value.get("depart", 0.0)
     if isinstance(depart, bool) or not isinstance(depart, int | float) or depart < 0:
         raise UserError(f"{where}: depart {depart!r} must be a simulation time, 0 or more seconds")
+    lane = value.get("lane", "best")
+    if isinstance(lane, bool) or not (isinstance(lane, int) and lane >= 0 or lane in ("best", "free", "first", "random")):
+        raise UserError(f"{where}: lane {lane!r} must be a lane index (0 or more) or best, free, first, random")
     return EgoSpec(str(value.get("id", "ego")), value["from"], value["to"], float(depart),
-                   str(value.get("type", "DEFAULT_VEHTYPE")))
+                   str(value.get("type", "DEFAULT_VEHTYPE")), str(lane))
 
 
 def from_sumocfg(cfg: Path, *, ego: str | None = None, ego_from: str | None = None,

@@ -135,7 +135,8 @@ class Sensors:
         self._limits: dict[str, float] = {}
         self._edge = ""
         self.route: tuple[str, ...] = ()
-        self._usable: dict[int, float] = {}  # SUMO lane index -> metres it keeps the route from its start
+        # SUMO lane index -> (on the route's best lanes, metres it keeps the route from its start)
+        self._usable: dict[int, tuple[bool, float]] = {}
         v = traci.vehicle
         self.ego_width = v.getWidth(ego)
         self.ego_min_gap = v.getMinGap(ego)
@@ -198,21 +199,29 @@ class Sensors:
         self._usable = {}
         if edge.startswith(":"):
             return
-        for lane_id, length, _occ, _offset, continues, _next in v.getBestLanes(self.ego):
+        for lane_id, length, _occ, offset, continues, _next in v.getBestLanes(self.ego):
             if not lane_id.startswith(edge + "_"):
                 continue
-            # metres from the lane's start that it keeps the route without a change
-            self._usable[int(lane_id.rsplit("_", 1)[1])] = math.inf if continues else length
+            # a lane SUMO's router counts as on the route (no change needed for it: offset 0), and
+            # how far from the lane's start it keeps the route without a change
+            self._usable[int(lane_id.rsplit("_", 1)[1])] = (offset == 0, math.inf if continues else length)
 
     def route_ranks(self, ranks: tuple[int, ...], lane_pos: float) -> tuple[int, ...]:
         """Ranks of the lanes a preference may choose without stranding the ego off its route."""
         if not self._usable:
             return tuple(range(len(ranks)))
-        ok = tuple(r for r, idx in enumerate(ranks) if self._usable.get(idx, 0.0) - lane_pos >= ROUTE_KEEP_M)
+        # SUMO's strategic lane changes (which a preference never overrides) take the ego back to
+        # the best lanes ahead of a turn; so those lanes, when they keep the route long enough
+        none = (False, 0.0)
+        ok = tuple(r for r, idx in enumerate(ranks)
+                   if self._usable.get(idx, none)[0] and self._usable.get(idx, none)[1] - lane_pos >= ROUTE_KEEP_M)
         if ok:
             return ok
-        best = max(self._usable.get(idx, 0.0) for idx in ranks)  # none keeps it that long: the best ones
-        return tuple(r for r, idx in enumerate(ranks) if self._usable.get(idx, 0.0) >= best)
+        ok = tuple(r for r, idx in enumerate(ranks) if self._usable.get(idx, none)[0])
+        if ok:
+            return ok
+        best = max(self._usable.get(idx, none)[1] for idx in ranks)  # none is best: the longest
+        return tuple(r for r, idx in enumerate(ranks) if self._usable.get(idx, none)[1] >= best)
 
 
 def perceive(sensors: Sensors, now_s: float, stopped_since: float | None) -> tuple[Percept, tuple[Actor, ...]]:

@@ -78,7 +78,7 @@ class World:
         t.route.add(EGO_ROUTE_ID, found.edges)
         try:
             t.vehicle.add(self.ego, EGO_ROUTE_ID, typeID=spec.type, depart=f"{begin_s + spec.depart_s:g}",
-                          departLane="best", departSpeed="max")
+                          departLane=getattr(spec, "depart_lane", "best"), departSpeed="max")
         except t.TraCIException as exc:
             raise UserError(f"cannot add the ego {self.ego!r}: {exc}") from None
 
