@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import os
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Annotated, Any
 
@@ -59,6 +59,7 @@ class Scenario:
     duration_s: float
     cases: dict[str, Case]
     data: dict[str, Any] = field(default_factory=dict)
+    sumo: SumoInputs | None = None  # a network built by others (None: plain XML sources)
 
     def case(self, name: str | None) -> Case:
         if name is None:
@@ -78,7 +79,34 @@ class Scenario:
                 f"variants: {', '.join(self.variants) or 'none'}"
             )
         opts = self.net_options + (self.variants.get(variant, ()) if variant else ())
-        return network.build(self.sources, opts, name=f"{self.name}-{variant}" if variant else self.name)
+        name = f"{self.name}-{variant}" if variant else self.name
+        if self.sumo is not None:
+            return self.sumo.net_path(opts, name)
+        return network.build(self.sources, opts, name=name)
+
+    def run_inputs(self) -> RunInputs:
+        """What SUMO is started with besides the network: routes, additional files, a .sumocfg."""
+        if self.sumo is None:
+            return RunInputs(routes=self.routes)
+        s = self.sumo
+        routes, additional = s.routes, s.additional
+        if s.sumocfg is not None:
+            # the configuration's own files, then the manifest's (given on the command line,
+            # they would replace the configuration's instead of adding to them)
+            found = sumocfg_inputs(s.sumocfg)
+            if routes:
+                routes = (*found.get("route-files", []), *routes)
+            if additional:
+                additional = (*found.get("additional-files", []), *additional)
+        return RunInputs(routes=routes, additional=additional, config=s.sumocfg, ego_route=s.ego)
+
+
+@dataclass(frozen=True)
+class RunInputs:
+    routes: tuple[Path, ...] = ()
+    additional: tuple[Path, ...] = ()
+    config: Path | None = None
+    ego_route: Any = None  # EgoSpec: flexsim adds the ego
 
 
 # --- the manifest's schema -------------------------------------------------------------------
@@ -143,6 +171,9 @@ class CaseDoc(Strict):
 
 class NetworkDoc(Strict):
     sources: list[str] = Field(default_factory=list, description="netconvert source files inside the scenario folder")
+    net: str | None = Field(None, description="a SUMO network built by others: FILE.net.xml[.gz] "
+                            "(inside the folder, or ${SUMO_HOME}/... of the installed SUMO)")
+    patches: list[str] = Field(default_factory=list, description="netconvert patch files (.con.xml, .tll.xml, ...) applied to net")
     options: list[str] = Field(default_factory=list)
     variants: dict[str, list[str]] = Field(default_factory=dict)
 
@@ -171,6 +202,17 @@ class SweepBlockDoc(Strict):
     knobs: dict[str, KnobDoc] = Field(default_factory=dict)
 
 
+class EgoDoc(Strict):
+    """An ego flexsim adds to a network built by others, routed by SUMO."""
+
+    id: str = "ego"
+    from_: str = Field(alias="from", description="the edge it starts on")
+    to: str = Field(description="the edge it drives to")
+    depart: Time = 0.0
+    type: str = "DEFAULT_VEHTYPE"
+    lane: int | str = Field("best", description="a lane index, or best, free, first, random")
+
+
 class ScenarioDoc(Strict):
     """``scenarios/<name>/scenario.yaml``."""
 
@@ -178,7 +220,9 @@ class ScenarioDoc(Strict):
     description: str = ""
     network: NetworkDoc = NetworkDoc()
     routes: list[str] = Field(default_factory=list, description="SUMO route files inside the scenario folder")
-    ego: str = "ego"
+    sumocfg: str | None = Field(None, description="a SUMO configuration (.sumocfg) instead of network sources")
+    additional: list[str] = Field(default_factory=list, description="SUMO additional files (with sumocfg or network.net)")
+    ego: str | EgoDoc = Field("ego", description="a vehicle id of the scenario's own demand, or one flexsim adds")
     seed: int = Field(42, ge=0, le=limits.MAX_SEED, description=f"a whole number from 0 to {limits.MAX_SEED}")
     duration_s: Seconds = 60.0
     cases: dict[str, CaseDoc | None] = Field(min_length=1)
@@ -245,8 +289,17 @@ def load(folder: Path) -> Scenario:
         _options(vopts, doc, ("network", "variants", vname), problems)
     sources = tuple(_inside(folder, s, doc, ("network", "sources", i), "network source", problems)
                     for i, s in enumerate(m.network.sources))
-    routes = tuple(_inside(folder, r, doc, ("routes", i), "routes file", problems)
-                   for i, r in enumerate(m.routes))
+    sumo_inputs = None
+    if m.sumocfg is not None or m.network.net is not None or m.additional:
+        # a scenario as SUMO users keep it: its files are resolved (and ${SUMO_HOME} expanded) here
+        try:
+            sumo_inputs = _sumo_inputs(doc.data, doc.data.get("network") or {}, folder, path)
+        except UserError as exc:
+            problems.append(str(exc))
+        routes: tuple[Path, ...] = ()
+    else:
+        routes = tuple(_inside(folder, r, doc, ("routes", i), "routes file", problems)
+                       for i, r in enumerate(m.routes))
     cases = {}
     for cname, c in m.cases.items():
         c = c or CaseDoc()
@@ -314,12 +367,14 @@ def load(folder: Path) -> Scenario:
         sources=sources,
         net_options=tuple(m.network.options),
         variants={k: tuple(v) for k, v in m.network.variants.items()},
-        routes=routes,
-        ego=m.ego,
+        routes=() if sumo_inputs is not None else routes,
+        ego=_ego_id(doc.data.get("ego", "ego"), f"{path}: ego"),
         seed=m.seed,
         duration_s=float(m.duration_s),
         cases=cases,
         data={"sweep": doc.data["sweep"]} if m.sweep is not None else {},
+        sumo=sumo_inputs if sumo_inputs is None
+        else replace(sumo_inputs, ego=_ego_spec(doc.data.get("ego", "ego"), f"{path}: ego")),
     )
 
 
@@ -345,3 +400,185 @@ def get(name: str, root: Path | None = None) -> Scenario:
     if name not in all_:
         raise UserError(f"no scenario {name!r}{catalog.suggest(name, all_)}; scenarios: {', '.join(all_)}")
     return all_[name]
+
+
+# --- networks and demand built by others ---------------------------------------------------------
+# A manifest may instead name a SUMO scenario as SUMO users keep it: ``sumocfg: FILE.sumocfg``, or
+# ``network: {net: FILE.net.xml[.gz]}`` with ``routes:`` and ``additional:``; ``network:`` may add
+# ``patches:`` (``.con.xml``/``.tll.xml``... applied by netconvert, e.g. a zebra crossing) and
+# ``options:`` (netconvert options, e.g. ``--opposites.guess``): the patched network is then a build
+# product in the cache like any other. Paths are relative to the manifest; ``${SUMO_HOME}``
+# names the installed eclipse-sumo wheel (its OSM-derived example networks). The ego is a vehicle of
+# the scenario's own demand (``ego: ID``) or one flexsim adds, routed by SUMO
+# (``ego: {id: ego, from: EDGE, to: EDGE, depart: S}``).
+
+
+
+@dataclass(frozen=True)
+class EgoSpec:
+    """The ego as a vehicle flexsim adds (routed by SUMO from ``from_edge`` to ``to_edge``)."""
+
+    id: str
+    from_edge: str
+    to_edge: str
+    depart_s: float = 0.0
+    type: str = "DEFAULT_VEHTYPE"
+    depart_lane: str = "best"  # SUMO's departLane: best, free, first, or a lane index
+
+
+@dataclass(frozen=True)
+class SumoInputs:
+    """A scenario as SUMO users keep it: a .sumocfg, or a .net.xml with routes and additional files."""
+
+    sumocfg: Path | None = None
+    net: Path | None = None
+    patches: tuple[Path, ...] = ()
+    routes: tuple[Path, ...] = ()
+    additional: tuple[Path, ...] = ()
+    ego: EgoSpec | None = None  # None: the ego is a vehicle of the demand (Scenario.ego)
+
+    def base_net(self) -> Path:
+        if self.net is not None:
+            return self.net
+        assert self.sumocfg is not None
+        return sumocfg_inputs(self.sumocfg)["net-file"][0]
+
+    def net_path(self, options: tuple[str, ...], name: str) -> Path:
+        from flexsim.sim import network
+        if not options and not self.patches:
+            return self.base_net()
+        return network.patch(self.base_net(), self.patches, options, name=name)
+
+
+def expand(value: str, folder: Path) -> Path:
+    """A manifest path: relative to the manifest's folder, ``${SUMO_HOME}`` the installed wheel."""
+    from flexsim.sim.network import sumo_home
+    raw = str(value)
+    text = raw.replace("${SUMO_HOME}", str(sumo_home())).replace("$SUMO_HOME", str(sumo_home()))
+    out = (folder / text).resolve()
+    if text == raw and not out.is_relative_to(folder.resolve()):
+        # only the installed SUMO's own data may lie outside the scenario folder
+        raise UserError(f"{folder / 'scenario.yaml'}: {raw!r} is outside the scenario folder; "
+                        "keep the files beside the manifest, or name SUMO's own as ${SUMO_HOME}/...")
+    return out
+
+
+def sumocfg_inputs(cfg: Path) -> dict[str, list[Path]]:
+    """The input files a .sumocfg names (net-file, route-files, additional-files), resolved."""
+    import xml.etree.ElementTree as ET
+    try:
+        root = ET.parse(cfg).getroot()
+    except (OSError, ET.ParseError) as exc:
+        raise UserError(f"{cfg}: cannot read the SUMO configuration: {exc}") from None
+    found: dict[str, list[Path]] = {}
+    for key in ("net-file", "route-files", "additional-files"):
+        el = root.find(f"input/{key}")
+        if el is None:
+            el = root.find(f".//{key}")
+        if el is not None and el.get("value"):
+            found[key] = [(cfg.parent / v.strip()).resolve() for v in el.get("value", "").split(",") if v.strip()]
+    if "net-file" not in found:
+        raise UserError(f"{cfg}: no <net-file value=...> in <input>: a run needs the network")
+    for key, paths in found.items():
+        for p in paths:
+            if not p.is_file():
+                raise UserError(f"{cfg}: {key} {p}: file not found")
+    return found
+
+
+def _paths(value: Any, folder: Path, where: str) -> tuple[Path, ...]:
+    items = [value] if isinstance(value, str) else value
+    if not isinstance(items, list) or not all(isinstance(x, str) for x in items):
+        raise UserError(f"{where}: {value!r} must be a file name or a list of file names")
+    out = tuple(expand(x, folder) for x in items)
+    for p in out:
+        if not p.is_file():
+            raise UserError(f"{where}: {p}: file not found")
+    return out
+
+
+def _sumo_inputs(data: dict, net: dict, folder: Path, path: Path) -> SumoInputs | None:
+    cfg, net_file = data.get("sumocfg"), net.get("net")
+    if cfg is None and net_file is None:
+        if "additional" in data:
+            raise UserError(f"{path}: additional: needs sumocfg: or network: {{net: ...}}")
+        return None
+    if cfg is not None and net_file is not None:
+        raise UserError(f"{path}: give sumocfg: or network: {{net: ...}}, not both")
+    if net.get("sources"):
+        raise UserError(f"{path}: network: net and sources exclude each other")
+    if cfg is not None:
+        (cfg_path,) = _paths(cfg, folder, f"{path}: sumocfg")
+        sumocfg_inputs(cfg_path)  # fails early on a configuration without a network
+        extra_routes = _paths(data.get("routes", []), folder, f"{path}: routes")
+        return SumoInputs(sumocfg=cfg_path, routes=extra_routes,
+                          additional=_paths(data.get("additional", []), folder, f"{path}: additional"),
+                          patches=_paths(net.get("patches", []), folder, f"{path}: network: patches"))
+    (net_path,) = _paths(net_file, folder, f"{path}: network: net")
+    if not (net_path.name.endswith(".net.xml") or net_path.name.endswith(".net.xml.gz")):
+        raise UserError(f"{path}: network: net {net_file!r} must be a SUMO network, FILE.net.xml or FILE.net.xml.gz")
+    return SumoInputs(net=net_path, patches=_paths(net.get("patches", []), folder, f"{path}: network: patches"),
+                      routes=_paths(data.get("routes", []), folder, f"{path}: routes"),
+                      additional=_paths(data.get("additional", []), folder, f"{path}: additional"))
+
+
+def _ego_id(value: Any, where: str) -> str:
+    if isinstance(value, str) and value:
+        return value
+    if isinstance(value, dict):
+        return str(value.get("id", "ego"))
+    raise UserError(f"{where}: {value!r} must be a vehicle id or a mapping {{id, from, to, depart}}")
+
+
+def _ego_spec(value: Any, where: str) -> EgoSpec | None:
+    if not isinstance(value, dict):
+        return None
+    for key in ("from", "to"):
+        if not isinstance(value.get(key), str) or not value.get(key):
+            raise UserError(f"{where}: {key} {value.get(key)!r} must be an edge id of the network")
+    depart = value.get("depart", 0.0)
+    if isinstance(depart, bool) or not isinstance(depart, int | float) or depart < 0:
+        raise UserError(f"{where}: depart {depart!r} must be a simulation time, 0 or more seconds")
+    lane = value.get("lane", "best")
+    if isinstance(lane, bool) or not (isinstance(lane, int) and lane >= 0 or lane in ("best", "free", "first", "random")):
+        raise UserError(f"{where}: lane {lane!r} must be a lane index (0 or more) or best, free, first, random")
+    return EgoSpec(str(value.get("id", "ego")), value["from"], value["to"], float(depart),
+                   str(value.get("type", "DEFAULT_VEHTYPE")), str(lane))
+
+
+def from_sumocfg(cfg: Path, *, ego: str | None = None, ego_from: str | None = None,
+                 ego_to: str | None = None, ego_depart: float | None = None,
+                 duration_s: float | None = None) -> Scenario:
+    """A scenario made on the spot from a user's .sumocfg (``flexsim run --sumocfg``): one case, no
+    expectations; the ego is a vehicle of its demand or one routed from an edge to an edge."""
+    cfg = Path(cfg).resolve()
+    if not cfg.is_file():
+        raise UserError(f"--sumocfg {cfg}: file not found")
+    sumocfg_inputs(cfg)
+    inputs = SumoInputs(sumocfg=cfg)
+    sc = Scenario(name=cfg.stem, folder=cfg.parent, description=f"SUMO configuration {cfg}", sources=(),
+                  net_options=(), variants={}, routes=(), ego=ego or "ego", seed=42,
+                  duration_s=duration_s or DEFAULT_OWN_DURATION_S,
+                  cases={"run": Case("run", "the configuration as it is, the ego driving through it")},
+                  sumo=inputs)
+    return with_ego(sc, ego=ego, ego_from=ego_from, ego_to=ego_to, ego_depart=ego_depart)
+
+
+DEFAULT_OWN_DURATION_S = 3600.0  # a user's scenario runs until the ego arrives, at most this long
+
+
+def with_ego(sc: Scenario, *, ego: str | None = None, ego_from: str | None = None, ego_to: str | None = None,
+             ego_depart: float | None = None) -> Scenario:
+    """The scenario with the ego the command line names (``--ego`` or ``--ego-from/--ego-to``)."""
+    if ego_from is None and ego_to is None:
+        if ego_depart is not None:
+            raise UserError("--ego-depart needs --ego-from and --ego-to (an ego flexsim adds)")
+        if ego is None:
+            return sc
+        return replace(sc, ego=ego, sumo=replace(sc.sumo, ego=None) if sc.sumo else None)
+    if ego_from is None or ego_to is None:
+        raise UserError("--ego-from and --ego-to go together: the edge the ego starts on and the edge it drives to")
+    if sc.sumo is None:
+        raise UserError(f"scenario {sc.name!r} has its own ego; --ego-from/--ego-to are for networks built by others")
+    spec = EgoSpec(ego or "ego", ego_from, ego_to, ego_depart or 0.0)
+    return replace(sc, ego=spec.id, sumo=replace(sc.sumo, ego=spec))
