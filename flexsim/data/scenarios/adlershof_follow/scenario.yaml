@@ -5,10 +5,10 @@ description: >
   junction whose light is stuck red (as in adlershof_light), where both stop.
 network:
   net: ${SUMO_HOME}/tools/game/DRT/osm.net.xml
-  patches: [../adlershof/zebra.con.xml]
+  patches: [zebra.con.xml]
   options: [--opposites.guess, "true"]
-routes: [../adlershof/types.rou.xml, ../adlershof/bg.trips.xml, routes.rou.xml]
-additional: [../adlershof_light/stuck_light.add.xml]
+routes: [types.rou.xml, bg.trips.xml, routes.rou.xml]
+additional: [stuck_light.add.xml]
 ego: {id: ego, from: "46039050#0", to: "143308542#0", depart: 8, type: ego_type, lane: 2}
 seed: 42
 duration_s: 90

@@ -5,9 +5,9 @@ description: >
   the eastbound approach, green for the others. The ego drives 46039050#0 -> 143308542#0.
 network:
   net: ${SUMO_HOME}/tools/game/DRT/osm.net.xml
-  patches: [../adlershof/zebra.con.xml]
+  patches: [zebra.con.xml]
   options: [--opposites.guess, "true"]
-routes: [../adlershof/types.rou.xml, ../adlershof/bg.trips.xml]
+routes: [types.rou.xml, bg.trips.xml]
 additional: [stuck_light.add.xml]
 ego: {id: ego, from: "46039050#0", to: "143308542#0", depart: 0, type: ego_type}
 seed: 42
@@ -23,7 +23,7 @@ cases:
   ignore_light:
     description: use_flag FALSE once the ego waits at the light; it crosses on red, yielding to cross traffic
     instructions:
-      - {autoir: ../broken_light/ignore_light.yaml, at: 60}
+      - {autoir: ignore_light.yaml, at: 60}
     expect:
       - {metric: reached_edge, args: {edge: "143308542#0"}, equals: true, why: crosses the junction}
       - {metric: red_light_runs, min: 1}

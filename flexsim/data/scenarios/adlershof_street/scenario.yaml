@@ -5,9 +5,9 @@ description: >
   blocks the ego's lane 120 m in, oncoming cars at 120 veh/h. The ego drives 135777010#3 -> 135777010#5 (to the turning place at its end).
 network:
   net: ${SUMO_HOME}/tools/game/DRT/osm.net.xml
-  patches: [../adlershof/zebra.con.xml]
+  patches: [zebra.con.xml]
   options: [--opposites.guess, "true"]
-routes: [../adlershof/types.rou.xml, routes.rou.xml]
+routes: [types.rou.xml, routes.rou.xml]
 ego: {id: ego, from: "135777010#3", to: "135777010#5", depart: 5, type: ego_type}
 seed: 42
 duration_s: 90
@@ -21,7 +21,7 @@ cases:
   opposite_lane:
     description: use_opposite_lane TRUE once stopped; bypass through the real opposite lane in a safe gap
     instructions:
-      - {autoir: ../cone/opposite_lane.yaml, at: 40}
+      - {autoir: opposite_lane.yaml, at: 40}
     expect:
       - {metric: passed_obstacle, equals: true}
       - {metric: collisions, max: 0}

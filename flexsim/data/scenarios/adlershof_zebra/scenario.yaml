@@ -5,9 +5,9 @@ description: >
   143308542#16 towards it.
 network:
   net: ${SUMO_HOME}/tools/game/DRT/osm.net.xml
-  patches: [../adlershof/zebra.con.xml]
+  patches: [zebra.con.xml]
   options: [--opposites.guess, "true"]
-routes: [../adlershof/types.rou.xml, ../adlershof/bg.trips.xml, routes.rou.xml]
+routes: [types.rou.xml, bg.trips.xml, routes.rou.xml]
 ego: {id: ego, from: "143308542#11", to: "143308542#16", depart: 0, type: ego_type}
 seed: 42
 duration_s: 40
@@ -21,7 +21,7 @@ cases:
   larger_margin:
     description: stop_margin 3.0 while approaching; the ego stops about 3 m from the walker
     instructions:
-      - {autoir: ../pedestrian/larger_margin.yaml, at: 1}
+      - {autoir: larger_margin.yaml, at: 1}
     expect:
       - {metric: stop_gap_m, args: {to: pedestrian}, approx: 3.0, tol: 0.3}
       - {metric: collisions, max: 0}
