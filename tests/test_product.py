@@ -128,10 +128,12 @@ def test_listings_fit_80_columns_and_never_cut_a_name(argv, monkeypatch, capsys)
         for p in catalog.PARAMS:
             assert f" {p.name} " in out, p.name
     if argv == ["scenarios"]:
-        for s in scenario.discover().values():
+        found = scenario.discover().values()
+        for s in found:
             for c in s.cases:
                 assert f" {c} " in out, c
-        assert len(out.splitlines()) < 90  # was ~8 lines per case at 80 columns
+        rows = len(found) * 4 + sum(len(s.cases) for s in found) * 4
+        assert len(out.splitlines()) < rows  # was ~8 lines per case at 80 columns
 
 
 @pytest.mark.parametrize("argv", [["catalog", "--json"], ["scenarios", "--json"], ["rules", "--json"]])

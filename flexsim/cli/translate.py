@@ -8,6 +8,9 @@ import os
 import sys
 import time
 from pathlib import Path
+from typing import Any
+
+from rich.table import Table
 
 from flexsim.core import autoir
 from flexsim.core.errors import UserError
@@ -209,7 +212,7 @@ def evaluate(args: argparse.Namespace) -> int:
     table.add_row("paper: manual", "81%", "64.5%", "50%", "32%", "32%", "-", style="dim")
     con.print(table)
     con.print(ev.summary_line(scores))
-    con.print(ev.per_param_table(scores))
+    con.print(per_param_table(scores))
     con.print(
         f"relevance accuracy {100 * scores.relevance:.1f}% ({scores.relevance_right}/{scores.n_items}); "
         f"unsupported refused {scores.unsupported_right}/{scores.n_unsupported}; irrelevant refused "
@@ -247,3 +250,13 @@ def evaluate(args: argparse.Namespace) -> int:
             return EXIT_FAILED
         con.print("targets met")
     return EXIT_OK
+
+
+def per_param_table(s: Any) -> Table:
+    """A rich table, 80 columns: per gold parameter, items, right, acted wrongly, inverted."""
+    t = Table(title="per parameter (gold)")
+    for col in ("parameter", "items", "right", "acted wrongly", "inverted"):
+        t.add_column(col, justify="right" if col != "parameter" else "left")
+    for k, (n, right, wrong, inv) in sorted(s.per_param.items()):
+        t.add_row(k, str(n), f"{100 * right / n:.0f}%", str(wrong), str(inv))
+    return t

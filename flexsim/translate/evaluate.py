@@ -333,15 +333,3 @@ def summary_line(s: Scores) -> str:
         f"({s.acted_wrongly}/{s.n_items}); inverted {100 * s.inverted_rate:.1f}% "
         f"({s.inverted}/{s.n_items})"
     )
-
-
-def per_param_table(s: Scores) -> Any:
-    """A rich table, 80 columns: per gold parameter, items, right, acted wrongly, inverted."""
-    from rich.table import Table
-
-    t = Table(title="per parameter (gold)")
-    for col in ("parameter", "items", "right", "acted wrongly", "inverted"):
-        t.add_column(col, justify="right" if col != "parameter" else "left")
-    for k, (n, right, wrong, inv) in sorted(s.per_param.items()):
-        t.add_row(k, str(n), f"{100 * right / n:.0f}%", str(wrong), str(inv))
-    return t
