@@ -76,21 +76,32 @@ def plan(p: Percept, params: ParameterSet, mem: Memory, step_s: float) -> tuple[
         safe = math.sqrt(max(0.0, lv.speed_mps**2 + 2 * comfort_decel * max(0.0, lv.gap_m - sdm)))
         targets.append((max(0.0, min(follow, safe)), f"following {lv.id}"))
 
+    need: dict[str, float] = {}  # per stop: the constant deceleration that ends exactly there
     for d, why in stops:
         if d <= STOP_TOLERANCE_M:
-            targets.append((0.0, f"hold: {why}"))  # there: the last bit of speed goes gently
+            # there (the last bit of speed goes gently), or past it: a stop point that moved
+            # closer than the ego can honour (a person stepping nearer) is braked for at once
+            targets.append((0.0, f"hold: {why}"))
+            need[f"hold: {why}"] = comfort_decel if d > -STOP_TOLERANCE_M else EMERGENCY_DECEL
         else:
             # the speed that, driven for one step and then braked at the comfortable rate, ends
             # exactly at d: v*dt + v^2/(2b) = d (SUMO moves a step at the speed set for it)
             b = comfort_decel
             targets.append((b * (math.sqrt(step_s**2 + 2 * d / b) - step_s), f"stop: {why}"))
+            need[f"stop: {why}"] = v * v / (2 * d)
 
     target, constraint = min(targets, key=lambda t: t[0])
     accel = float(params["normal.max_acc"])
     if target >= v:
         speed = min(target, v + accel * step_s)
-    elif constraint.startswith(("stop", "following")):
-        # a stop point or a leader: brake as hard as needed, up to the emergency limit
+    elif constraint in need:
+        # a stop seen too late for the comfortable profile: brake at the constant rate that still
+        # ends there (just above normal.min_acc for a stop seen a little late, not a jump to the
+        # profile in one step), up to the emergency limit for what truly appears late
+        decel = min(max(comfort_decel, need[constraint]), max(comfort_decel, EMERGENCY_DECEL))
+        speed = max(target, v - decel * step_s)
+    elif constraint.startswith("following"):
+        # a leader: brake as hard as needed, up to the emergency limit
         speed = max(target, v - max(comfort_decel, EMERGENCY_DECEL) * step_s)
     else:
         speed = max(target, v - comfort_decel * step_s)

@@ -167,6 +167,23 @@ def hardest_decel_mps2(result) -> Measure:
 
 
 @metric
+def emergency_brakes(result, tolerance: float = 0.1) -> Measure:
+    """How many times the ego braked harder than ``|normal.min_acc|`` (in effect then) plus
+    ``tolerance``: each run of such steps counts once. The planner brakes so only for what it
+    could not see coming in time; the time is the first of them."""
+    t, v, params = result.trace.time_s, result.trace.ego_speed_mps, result.trace.params
+    count, first, inside = 0, None, False
+    for i in range(1, len(v)):
+        comfort = -float(params[i - 1]["normal.min_acc"]) if i - 1 < len(params) else 1.0
+        hard = (v[i - 1] - v[i]) / (t[i] - t[i - 1]) > comfort + tolerance
+        if hard and not inside:
+            count += 1
+            first = t[i] if first is None else first
+        inside = hard
+    return Measure(count, "count", first)
+
+
+@metric
 def lane_changes(result, after_s: float = 0.0) -> Measure:
     """How often the ego's lane rank changed on its own road (not counting the opposite lane)."""
     n, prev, first = 0, None, None

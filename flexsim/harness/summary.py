@@ -17,6 +17,7 @@ OUTCOMES = {
     "collisions": {},
     "red_light_runs": {},
     "hardest_decel_mps2": {},
+    "emergency_brakes": {},  # braking beyond |normal.min_acc| + 0.1: what appeared too late
     "max_speed_mps": {},
     "lane_changes": {},
     "min_gap_pedestrian_m": ("min_gap_m", {"to": "pedestrian"}),

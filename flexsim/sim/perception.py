@@ -49,6 +49,7 @@ class Road:
     # leftmost in left-hand ones, so ranks come from the geometry, never from numLanes - 1)
     ranks: dict[str, tuple[int, ...]]
     opposite: dict[str, str]  # edge id -> the edge running the other way beside it
+    crossings: tuple[Lane, ...] = ()  # zebra crossings, for predicting who is about to cross
 
 
 def read_road(traci: ModuleType, net_file: Path) -> Road:
@@ -71,7 +72,7 @@ def read_road(traci: ModuleType, net_file: Path) -> Road:
             if drivable:
                 ranks[edge.getID()] = _rank_lanes(drivable)
     opposite = _opposites(net_file)
-    return Road(tuple(lanes), ranks, opposite)
+    return Road(tuple(lanes), ranks, opposite, tuple(ln for ln in lanes if ln.kind == "crossing"))
 
 
 def _opposites(net_file: Path) -> dict[str, str]:
@@ -233,10 +234,20 @@ def perceive(sensors: Sensors, now_s: float, stopped_since: float | None) -> tup
             and lateral * lat_vel < 0
             and vals[tc.VAR_LANE_ID].startswith(":")  # on a crossing or walking area
         )
+        # on a crossing the path crosses, or about to walk onto it (predicted): the margin is kept
+        # from the crossing's near edge, the nearest place they may walk
+        crossing = predict_crossing((px, py), (phx * pspeed, phy * pspeed), (x, y), (hx, hy), speed,
+                                    road.crossings, committed=in_path or walking_in)
         if in_path or walking_in:
             gap = max(0.0, along - PERSON_RADIUS_M)
-            if pedestrian is None or gap < pedestrian.distance_m:
-                pedestrian = Pedestrian(pid, gap, in_path)
+            if crossing is not None:
+                gap = min(gap, crossing)
+        elif crossing is not None:
+            gap = crossing
+        else:
+            continue
+        if pedestrian is None or gap < pedestrian.distance_m:
+            pedestrian = Pedestrian(pid, gap, in_path)
 
     motion = Motion.STOPPED if speed < STOPPED_BELOW_MPS else Motion.DRIVING
     reason = None
@@ -270,6 +281,101 @@ def perceive(sensors: Sensors, now_s: float, stopped_since: float | None) -> tup
         lane_id=lane_id,
     )
     return percept, tuple(actors)
+
+
+# --- pedestrian prediction ------------------------------------------------------------------------
+
+PREDICT_ATTENTION_M = 12.0  # a person this close to a crossing's end, walking towards it, may cross
+PREDICT_MIN_SPEED_MPS = 0.3  # slower than this is standing: not predicted to go anywhere
+PREDICT_HEADING_COS = 0.7  # within ~45 degrees of the way onto the crossing (or across it)
+PASS_FIRST_MARGIN_S = 3.0
+WAITING_AT_CURB_M = 2.0  # standing this close to a crossing's end: waiting to cross
+NEAR_END_M = 3.0  # this close to its end, a person turning onto the crossing still counts  # the ego goes first only if clear of the crossing this long before them
+EGO_LENGTH_M = 4.5
+
+
+def predict_crossing(person: tuple[float, float], velocity: tuple[float, float], ego: tuple[float, float],
+                     heading: tuple[float, float], ego_speed: float, crossings: tuple[Lane, ...],
+                     committed: bool = False) -> float | None:
+    """How far ahead of the ego's front the crossing is that this person is on or about to walk
+    onto (its near edge, where the ego's margin is kept from), or None.
+
+    The planner used to see a person only once they were on the crossing, 31 m ahead at 8.33 m/s,
+    where a stop within ``normal.min_acc`` needs 36 m: every pedestrian run braked at the
+    emergency cap. As Autoware predicts crosswalk users (map_based_prediction: a person near a
+    crosswalk and heading for it will cross it) and its crosswalk module yields to them (stopping
+    before the crosswalk, or the preferred distance before the person), a person on a crossing
+    that the ego's path crosses, or within ``PREDICT_ATTENTION_M`` of its end and walking towards
+    it, is predicted to walk into the path; they count, at the crossing's near edge (the nearest
+    place they may walk), unless the ego will be clear of the crossing ``PASS_FIRST_MARGIN_S``
+    before they even reach it. From position and velocity only, never from the simulator's route.
+    ``committed``: perception already counts them (in the path, or walking into it); only where
+    the margin is kept from is asked, so heading and timing are not judged again.
+    """
+    px, py = person
+    vx, vy = velocity
+    walk = math.hypot(vx, vy)
+    standing = walk < PREDICT_MIN_SPEED_MPS  # SUMO's walkers also pause a step between lanes
+    x, y = ego
+    hx, hy = heading
+    best: float | None = None
+    for c in crossings:
+        a, b = c.shape[0], c.shape[-1]
+        hit = _ray_hits_segment(x, y, hx, hy, a, b)
+        if hit is None:
+            continue
+        along, (cx, cy) = hit
+        near_edge = along - c.width_m / 2
+        if not -c.width_m / 2 < near_edge < LOOKAHEAD_M:
+            continue
+        on_it = _distance_to_segment(px, py, a, b) <= c.width_m / 2 + 0.5
+        end = min((a, b), key=lambda e: math.hypot(e[0] - px, e[1] - py))
+        if not on_it and math.hypot(end[0] - px, end[1] - py) > PREDICT_ATTENTION_M:
+            continue
+        if committed or (standing and (on_it or math.hypot(end[0] - px, end[1] - py) <= WAITING_AT_CURB_M)):
+            best = near_edge if best is None else min(best, near_edge)  # on it, or waiting at its end
+            continue
+        if standing:
+            continue
+        if on_it:  # on it (or on the walking area at its end): not walking away from the path
+            tx, ty, reach_s, need = cx - px, cy - py, 0.0, 0.0
+        else:  # near the end they walk towards, not yet on it
+            tx, ty = end[0] - px, end[1] - py
+            reach_s = math.hypot(tx, ty) / walk
+            # far off, heading for it; at its very end, anything but walking away
+            need = PREDICT_HEADING_COS if math.hypot(tx, ty) > NEAR_END_M else 0.0
+        dist = math.hypot(tx, ty)
+        if dist > 1e-6 and (tx * vx + ty * vy) / (dist * walk) < need:
+            continue  # walking away from it, or along past it
+        clear_s = (max(0.0, along) + c.width_m / 2 + EGO_LENGTH_M) / max(ego_speed, 0.1)
+        if clear_s + PASS_FIRST_MARGIN_S < reach_s:
+            continue  # the ego is well past before they reach the crossing: it goes first
+        if best is None or near_edge < best:
+            best = near_edge
+    return None if best is None else max(0.0, best)
+
+
+def _ray_hits_segment(x: float, y: float, hx: float, hy: float, a: tuple[float, float],
+                      b: tuple[float, float]) -> tuple[float, tuple[float, float]] | None:
+    """Where the ray from (x, y) along (hx, hy) crosses segment a-b: (distance, point), or None."""
+    ax, ay = a
+    dx, dy = b[0] - ax, b[1] - ay
+    den = hx * dy - hy * dx
+    if abs(den) < 1e-9:
+        return None
+    t = ((ax - x) * dy - (ay - y) * dx) / den  # along the ray
+    u = ((ax - x) * hy - (ay - y) * hx) / den  # along the segment
+    if t < 0 or not 0.0 <= u <= 1.0:
+        return None
+    return t, (x + t * hx, y + t * hy)
+
+
+def _distance_to_segment(px: float, py: float, a: tuple[float, float], b: tuple[float, float]) -> float:
+    ax, ay = a
+    dx, dy = b[0] - ax, b[1] - ay
+    n = dx * dx + dy * dy
+    u = 0.0 if n == 0 else max(0.0, min(1.0, ((px - ax) * dx + (py - ay) * dy) / n))
+    return math.hypot(px - ax - u * dx, py - ay - u * dy)
 
 
 def _stop_reason(light, obstacle, pedestrian, lead) -> StopReason:
