@@ -18,12 +18,12 @@ from pathlib import Path
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from test_autoware import FAKE_ROS2, VS, act, every_action
 
 from flexsim import cli
 from flexsim.autoware import export as autoware
 from flexsim.autoware import mapping, render
 from flexsim.core import catalog
-from test_autoware import FAKE_ROS2, VS, act, every_action
 
 needs_bash = pytest.mark.skipif(shutil.which("bash") is None or shutil.which("timeout") is None,
                                 reason="needs bash and timeout")
@@ -151,7 +151,7 @@ def test_a_restore_that_fails_once_is_retried_and_succeeds(tmp_path):
     # the fake fails the first restore only (a flaky link): the retry restores, exit 0
     flaky = FAKE_ROS2.replace('[ "$5" = "${FAIL_VALUE:-}" ]',
                               '[ "$5" = "${FAIL_VALUE:-}" ] && [ ! -e "$ROS2_LOG.once" ] && touch "$ROS2_LOG.once"')
-    script, env, log = setup(tmp_path, render.render_sh(autoware.export((act("max_vel", 5.0, timer=0.1),))),
+    script, env, _log = setup(tmp_path, render.render_sh(autoware.export((act("max_vel", 5.0, timer=0.1),))),
                              FAIL_VALUE="4.17")
     (tmp_path / "bin" / "ros2").write_text(flaky)
     r = subprocess.run(["bash", str(script)], capture_output=True, text=True, env=env, timeout=60,

@@ -40,7 +40,7 @@ def drive_to_stop(params: dict, distance_m: float, v0: float = 0.0, person: bool
     x, v, mem, hardest = 0.0, v0, Memory(), 0.0
     for k in range(100_000):
         gap = distance_m - x
-        thing = dict(pedestrian=Pedestrian("p", gap, True)) if person else dict(obstacle=Obstacle("c", gap))
+        thing = {"pedestrian": Pedestrian("p", gap, True)} if person else {"obstacle": Obstacle("c", gap)}
         s = VehicleStatus(time_s=k * DT, motion=Motion.STOPPED if v < 0.1 else Motion.DRIVING, speed_mps=v,
                           lane_index=0, lane_count=1, **thing)
         cmd, mem = plan(Percept(s, "e", 0, (0,), limit, False, 0.0, 0.0, 90.0, "e_0"), ps, mem, DT)

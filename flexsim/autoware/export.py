@@ -25,7 +25,15 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
-from flexsim.autoware.mapping import DEFAULT_VERSION, KIND_MEANING, VERSIONS, Kind, mapping, node_path, resolved
+from flexsim.autoware.mapping import (
+    DEFAULT_VERSION,
+    KIND_MEANING,
+    VERSIONS,
+    Kind,
+    mapping,
+    node_path,
+    resolved,
+)
 from flexsim.core import catalog
 from flexsim.core.autoir import Action, Program
 from flexsim.core.catalog import Value

@@ -97,7 +97,7 @@ def _words(text: str) -> str:
     for m in _VAR.finditer(text):
         if m.start() > pos:
             out.append(shlex.quote(text[pos:m.start()]))
-        out.append('"${%s}"' % next(g for g in m.groups() if g))
+        out.append(f'"${{{next(g for g in m.groups() if g)}}}"')
         pos = m.end()
     if pos < len(text):
         out.append(shlex.quote(text[pos:]))
@@ -116,7 +116,7 @@ def _show(cmd: Command) -> str:
             fmt.append("%s")
             args.append(shlex.quote(cmd.text[pos:m.start()]))
         fmt.append("%q")
-        args.append('"${%s:-}"' % next(g for g in m.groups() if g))
+        args.append(f'"${{{next(g for g in m.groups() if g)}:-}}"')
         pos = m.end()
     if pos < len(cmd.text):
         fmt.append("%s")
@@ -148,16 +148,16 @@ def render_sh(ex: Export) -> str:
         _comment(f"({mapping()['versions'][ex.version]}). Generated; review before running on a vehicle."),
         *(_comment(f"note: {w}") for w in ex.warnings),
         "# exit status: 0 applied, held and restored; 1 a check or a step failed (what was applied",
-        f"# is restored); 130 interrupted (restored); {EXIT_NOT_RESTORED} SOMETHING IS NOT RESTORED: "
-        "the commands to do it by hand are printed.",
+        (f"# is restored); 130 interrupted (restored); {EXIT_NOT_RESTORED} SOMETHING IS NOT RESTORED: "
+        "the commands to do it by hand are printed."),
         "# FLEXSIM_ROS2_TIMEOUT (seconds, default 10) bounds every ros2 call of apply and restore.",
         "set -euo pipefail",
         (
             'command -v ros2 >/dev/null || { echo "flexsim: ros2 not found: source the Autoware '
             'workspace first" >&2; exit 2; }'
         ),
-        "operator() { printf 'OPERATOR: %s\\n' \"$*\" >&2; read -r -p 'Enter when done "
-        "(Ctrl-C restores and stops) ' _ </dev/tty; }",
+        ("operator() { printf 'OPERATOR: %s\\n' \"$*\" >&2; read -r -p 'Enter when done "
+        "(Ctrl-C restores and stops) ' _ </dev/tty; }"),
         (
             'require() { [ -n "${!1:-}" ] || { echo "flexsim: could not read $2; is Autoware '
             f'{ex.version} running?" >&2; exit 1; }}; }}'

@@ -10,14 +10,14 @@ from rich.console import Console
 from rich.live import Live
 from rich.table import Table
 
+from flexsim.cli.outputs import writable
+from flexsim.cli.text import plain
 from flexsim.core import autoir, catalog
 from flexsim.core.errors import UserError
 from flexsim.core.submission import Submission
 from flexsim.harness import metrics, scenario, summary
 from flexsim.harness.loop import RunResult
 from flexsim.harness.loop import run as run_case
-from flexsim.cli.outputs import writable
-from flexsim.cli.text import plain
 from flexsim.harness.scenario import Case, Scenario
 from flexsim.translate.speech import Speech, default_speech, said, said_all
 

@@ -48,9 +48,9 @@ def run(args: argparse.Namespace) -> int:
     )
     from rich.table import Table
 
+    from flexsim.cli.outputs import writable
     from flexsim.core.errors import UserError
     from flexsim.sweep import execute, report, spec
-    from flexsim.cli.outputs import writable
     sweep = spec.load(args.file)
     root = Path(__file__).resolve().parents[2]
     out = Path(args.out) if args.out else root / "out" / "sweeps" / sweep.name

@@ -163,9 +163,9 @@ def evaluate(args: argparse.Namespace) -> int:
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
     from rich.table import Table
 
-    from flexsim.translate import evaluate as ev
     from flexsim.cli.outputs import writable
     from flexsim.cli.text import plain
+    from flexsim.translate import evaluate as ev
     writable(args.json, "--json")  # before the evaluation, not after it
     items = ev.load_dataset(args.dataset)
     err = Console(stderr=True)

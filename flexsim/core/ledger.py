@@ -16,8 +16,8 @@ loop decides what to do with them (log, record, summarise). Semantics, documente
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 import dataclasses
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
 from types import MappingProxyType

@@ -57,8 +57,8 @@ def parse(raw: Any, *, present: bool, loosens: Any, when: Sequence[str],
     label = f"{label}: field 'watch'"
     if loosens is not True:
         if present:
-            return None, [f"{label}: only a loosening rule (loosens: TRUE) is watched; a tightening "
-                          f"override is never suspended"]
+            return None, [(f"{label}: only a loosening rule (loosens: TRUE) is watched; a tightening "
+                          f"override is never suspended")]
         return None, []
     if not present:
         return Watch(tuple(when), "suspend", "every condition of the rule", _select(probes, when)), []
