@@ -25,6 +25,11 @@ from flexsim.autoware import export as autoware
 from flexsim.autoware import mapping, render
 from flexsim.core import catalog
 
+def examples(n: int) -> int:
+    """Examples per property: ``FLEXSIM_FUZZ_SCALE=10`` runs ten times as many (a longer campaign)."""
+    return n * int(os.environ.get("FLEXSIM_FUZZ_SCALE", "1"))
+
+
 needs_bash = pytest.mark.skipif(shutil.which("bash") is None or shutil.which("timeout") is None,
                                 reason="needs bash and timeout")
 needs_shellcheck = pytest.mark.skipif(shutil.which("shellcheck") is None, reason="needs shellcheck")
@@ -103,7 +108,7 @@ NAMES = st.text(alphabet=st.characters(codec="utf-8", exclude_characters="\x00")
 
 
 @needs_bash
-@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=examples(25), deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(name=NAMES, value=st.floats(min_value=0.0, max_value=catalog.BY_NAME["max_vel"].high),
        timer=st.floats(min_value=0.05, max_value=0.3))
 def test_property_any_file_name_and_value_apply_and_restore_exactly(tmp_path, name, value, timer):

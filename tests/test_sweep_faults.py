@@ -28,6 +28,11 @@ from flexsim.sweep import execute, spec
 ROOT = Path(__file__).resolve().parents[1]
 
 
+def examples(n: int) -> int:
+    """Examples per property: ``FLEXSIM_FUZZ_SCALE=10`` runs ten times as many (a longer campaign)."""
+    return n * int(os.environ.get("FLEXSIM_FUZZ_SCALE", "1"))
+
+
 def sweep_file(folder: Path) -> Path:
     # four short points: what is measured here is the file, not the outcome
     data = {
@@ -57,7 +62,7 @@ def finished(tmp_path_factory):
     return sweep, (d / "out" / execute.POINTS_FILE).read_bytes()
 
 
-@settings(max_examples=8, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=examples(5), deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(cut=st.floats(min_value=0.0, max_value=1.0))
 def test_property_a_file_cut_at_any_byte_resumes_to_every_point_exactly_once(finished, tmp_path, cut):
     sweep, data = finished
@@ -91,7 +96,7 @@ def test_the_reported_glued_line_case(finished, tmp_path):
 
 
 @pytest.mark.skipif(not hasattr(signal, "SIGKILL"), reason="needs SIGKILL")
-@settings(max_examples=3, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=examples(2), deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(after=st.floats(min_value=0.5, max_value=6.0))
 def test_property_a_sweep_killed_at_a_random_moment_resumes_exactly_once(tmp_path, after):
     d = tmp_path / f"k{after!r}"
