@@ -103,7 +103,11 @@ def reached_edge(result, edge: str) -> Measure:
 
 @metric
 def stop_gap_m(result, to: str) -> Measure:
-    """The ego's gap to ``to`` (pedestrian, obstacle, light) when it first came to a stop for it."""
+    """The ego's gap to ``to`` (pedestrian, obstacle, light) when it first came to a stop for it.
+
+    For a pedestrian it is the distance perception reports: to the person, or, for someone on or
+    predicted onto a zebra crossing, to the crossing's near edge (where the margin is kept from;
+    the person is farther, inside the crossing)."""
     reason = {
         "pedestrian": StopReason.PEDESTRIAN,
         "obstacle": StopReason.OBSTACLE,
