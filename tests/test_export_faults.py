@@ -18,7 +18,7 @@ from pathlib import Path
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from test_autoware import FAKE_ROS2, VS, act, every_action
+from test_autoware import FAKE_ROS2, PARAM_SET, VS, act, every_action
 
 from flexsim import cli
 from flexsim.autoware import export as autoware
@@ -107,20 +107,41 @@ def test_the_cli_refuses_a_current_value_outside_the_catalog_range(tmp_path, cap
 NAMES = st.text(alphabet=st.characters(codec="utf-8", exclude_characters="\x00"), min_size=1, max_size=40)
 
 
+LIVE = [n for n, v in PARAM_SET.items() if v["0.39"][2] == "live"]  # set and restored by ros2 alone
+
+
 @needs_bash
 @settings(max_examples=examples(25), deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
-@given(name=NAMES, value=st.floats(min_value=0.0, max_value=catalog.BY_NAME["max_vel"].high),
-       timer=st.floats(min_value=0.05, max_value=0.3))
-def test_property_any_file_name_and_value_apply_and_restore_exactly(tmp_path, name, value, timer):
+@given(name=NAMES, data=st.data(), timer=st.floats(min_value=0.05, max_value=0.3))
+def test_property_any_file_name_and_value_apply_and_restore_exactly(tmp_path, name, data, timer):
+    param = data.draw(st.sampled_from(LIVE), label="param")
+    p = catalog.BY_NAME[param]
+    value = data.draw(st.floats(min_value=float(p.low), max_value=float(p.high)), label="value")
     for f in tmp_path.iterdir():
         if f.is_file():
             f.unlink()
-    text = render.render_sh(autoware.export((act("max_vel", value, timer=timer),), source=name))
+    text = render.render_sh(autoware.export((act(param, value, timer=timer),), source=name))
     r, log = run(tmp_path, text)
     assert r.returncode == 0, r.stderr
+    node, real, _ = PARAM_SET[param]["0.39"]
     sets = [line for line in log if line.startswith("param set")]
-    assert sets == [f"param set {VS} max_vel {autoware.ros_value(value)}", f"param set {VS} max_vel 4.17"]
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["apply.sh", "bin", "ros2.log"]  # nothing made
+    assert sets == [f"param set {node} {real} {autoware.ros_value(value)}", f"param set {node} {real} 4.17"]
+    assert sorted(f.name for f in tmp_path.iterdir()) == ["apply.sh", "bin", "ros2.log"]  # nothing made
+
+
+@settings(max_examples=examples(100), deadline=None)
+@given(param=st.sampled_from(sorted(catalog.BY_NAME)), raw=st.one_of(
+    st.floats(allow_nan=True, allow_infinity=True).map(repr), st.text(max_size=30)))
+def test_property_current_values_are_in_range_or_refused_in_one_line(param, raw):
+    from flexsim.cli.autoware import parse_current
+    from flexsim.core.errors import UserError
+    p = catalog.BY_NAME[param]
+    try:
+        got = parse_current([f"{param}={raw}"])
+    except UserError as exc:
+        assert "\n" not in str(exc) and len(str(exc)) < 300
+        return
+    assert p.kind == "float" and float(p.low) <= got[param] <= float(p.high)
 
 
 # --- a restore that fails, hangs or is interrupted ---------------------------------------------
