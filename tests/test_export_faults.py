@@ -25,6 +25,7 @@ from flexsim.autoware import export as autoware
 from flexsim.autoware import mapping, render
 from flexsim.core import catalog
 
+
 def examples(n: int) -> int:
     """Examples per property: ``FLEXSIM_FUZZ_SCALE=10`` runs ten times as many (a longer campaign)."""
     return n * int(os.environ.get("FLEXSIM_FUZZ_SCALE", "1"))
