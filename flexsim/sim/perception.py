@@ -216,6 +216,7 @@ def perceive(sensors: Sensors, now_s: float, stopped_since: float | None) -> tup
     # pedestrians: getLeader never returns persons, so project every person into the ego frame
     pedestrian = None
     half_w = ego_width / 2 + 0.5
+    ahead = crossings_ahead((x, y), (hx, hy), road.crossings) if persons else ()
     for pid, vals in persons.items():
         px, py = vals[tc.VAR_POSITION]
         pa = vals[tc.VAR_ANGLE]
@@ -236,8 +237,8 @@ def perceive(sensors: Sensors, now_s: float, stopped_since: float | None) -> tup
         )
         # on a crossing the path crosses, or about to walk onto it (predicted): the margin is kept
         # from the crossing's near edge, the nearest place they may walk
-        crossing = predict_crossing((px, py), (phx * pspeed, phy * pspeed), (x, y), (hx, hy), speed,
-                                    road.crossings, committed=in_path or walking_in)
+        crossing = predict_crossing((px, py), (phx * pspeed, phy * pspeed), speed, ahead,
+                                    committed=in_path or walking_in)
         if in_path or walking_in:
             gap = max(0.0, along - PERSON_RADIUS_M)
             if crossing is not None:
@@ -294,9 +295,23 @@ NEAR_END_M = 3.0  # this close to its end, a person turning onto the crossing st
 EGO_LENGTH_M = 4.5
 
 
-def predict_crossing(person: tuple[float, float], velocity: tuple[float, float], ego: tuple[float, float],
-                     heading: tuple[float, float], ego_speed: float, crossings: tuple[Lane, ...],
-                     committed: bool = False) -> float | None:
+Ahead = tuple[tuple[Lane, float, tuple[float, float]], ...]  # crossing, distance, where the path meets it
+
+
+def crossings_ahead(ego: tuple[float, float], heading: tuple[float, float], crossings: tuple[Lane, ...]) -> Ahead:
+    """The crossings the ego's path (straight ahead, within the lookahead) goes over: once a step."""
+    x, y = ego
+    hx, hy = heading
+    out = []
+    for c in crossings:
+        hit = _ray_hits_segment(x, y, hx, hy, c.shape[0], c.shape[-1])
+        if hit is not None and -c.width_m / 2 < hit[0] - c.width_m / 2 < LOOKAHEAD_M:
+            out.append((c, hit[0], hit[1]))
+    return tuple(out)
+
+
+def predict_crossing(person: tuple[float, float], velocity: tuple[float, float], ego_speed: float,
+                     ahead: Ahead, committed: bool = False) -> float | None:
     """How far ahead of the ego's front the crossing is that this person is on or about to walk
     onto (its near edge, where the ego's margin is kept from), or None.
 
@@ -316,18 +331,10 @@ def predict_crossing(person: tuple[float, float], velocity: tuple[float, float],
     vx, vy = velocity
     walk = math.hypot(vx, vy)
     standing = walk < PREDICT_MIN_SPEED_MPS  # SUMO's walkers also pause a step between lanes
-    x, y = ego
-    hx, hy = heading
     best: float | None = None
-    for c in crossings:
+    for c, along, (cx, cy) in ahead:
         a, b = c.shape[0], c.shape[-1]
-        hit = _ray_hits_segment(x, y, hx, hy, a, b)
-        if hit is None:
-            continue
-        along, (cx, cy) = hit
         near_edge = along - c.width_m / 2
-        if not -c.width_m / 2 < near_edge < LOOKAHEAD_M:
-            continue
         on_it = _distance_to_segment(px, py, a, b) <= c.width_m / 2 + 0.5
         end = min((a, b), key=lambda e: math.hypot(e[0] - px, e[1] - py))
         if not on_it and math.hypot(end[0] - px, end[1] - py) > PREDICT_ATTENTION_M:
