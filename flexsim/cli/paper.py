@@ -12,6 +12,7 @@ from rich.console import Console
 from rich.table import Table
 
 from flexsim.cli.run import speech_from
+from flexsim.cli.text import plain
 from flexsim.core import autoir
 from flexsim.harness.paper import EXPERIMENTS, PAPER_RULE_MS, load, reproduce
 
@@ -43,13 +44,13 @@ def report(out: dict[str, Any], console: Console) -> tuple[bool, dict[str, Any]]
             native_ok = natives[e.name][0]
             agree = row.handled == e.paper["flexsim"] and native_ok == e.paper["native"]
             n = 1 + sum(1 for r in rows[:i] if r.experiment is e)
-            sim.add_row(e.name, str(n), row.sentence, _program_text(row.program), _yes(row.autoir_as_paper),
+            sim.add_row(plain(e.name), str(n), plain(row.sentence), plain(_program_text(row.program)), _yes(row.autoir_as_paper),
                         row.rule or "-", f"{_yes(row.handled)} ({_yes(e.paper['flexsim'])})",
                         f"{_yes(native_ok)} ({_yes(e.paper['native'])})",
                         style=None if agree else "red")
         else:
             agree = row.handled == e.paper["executed"]
-            real.add_row(e.name, row.sentence, _program_text(row.program), _yes(row.autoir_as_paper), row.rule or "-",
+            real.add_row(plain(e.name), plain(row.sentence), plain(_program_text(row.program)), _yes(row.autoir_as_paper), row.rule or "-",
                          measured, f"{_yes(row.handled)} ({_yes(e.paper['executed'])})", style=None if agree else "red")
         ok &= agree
         js_rows.append({"table": e.table, "experiment": e.name, "sentence": row.sentence,
