@@ -348,6 +348,8 @@ class RuleBase:
                             for cname, prs in groups.items():
                                 out.append(f"          {cname}: " + "; ".join(pr.expected for pr in prs))
                                 out.append(f"              ({prs[0].why})")
+                            if r.watch is not None:
+                                out.append(f"          {r.watch.describe()}")
         return "\n".join(out)
 
 

@@ -41,6 +41,13 @@ class Watch:
     why: str
     probes: tuple[Probe, ...] = field(repr=False, default=())
 
+    def describe(self) -> str:
+        """One line for ``flexsim rules``: what keeps being checked while the override is active."""
+        if not self.conditions:
+            return f"while active: nothing watched ({self.why})"
+        then = "suspended until it holds again" if self.on_fail == "suspend" else "rolled back"
+        return f"while active: {', '.join(self.conditions)} watched; when it fails, {then}"
+
     def failing(self, status: VehicleStatus) -> tuple[Probe, ...]:
         return tuple(p for p in self.probes if not p.test(status))
 
