@@ -103,7 +103,11 @@ def reached_edge(result, edge: str) -> Measure:
 
 @metric
 def stop_gap_m(result, to: str) -> Measure:
-    """The ego's gap to ``to`` (pedestrian, obstacle, light, lead) when it first came to a stop for it."""
+    """The ego's gap to ``to`` (pedestrian, obstacle, light, lead) when it first came to a stop for it.
+
+    For a pedestrian it is the distance perception reports: to the person, or, for someone on or
+    predicted onto a zebra crossing, to the crossing's near edge (where the margin is kept from;
+    the person is farther, inside the crossing)."""
     reason = {
         "pedestrian": StopReason.PEDESTRIAN,
         "obstacle": StopReason.OBSTACLE,
@@ -167,6 +171,23 @@ def hardest_decel_mps2(result) -> Measure:
         if d > best:
             best, when = d, t[i]
     return Measure(round(best, 3), "m/s^2", when)
+
+
+@metric
+def emergency_brakes(result, tolerance: float = 0.1) -> Measure:
+    """How many times the ego braked harder than ``|normal.min_acc|`` (in effect then) plus
+    ``tolerance``: each run of such steps counts once. The planner brakes so only for what it
+    could not see coming in time; the time is the first of them."""
+    t, v, params = result.trace.time_s, result.trace.ego_speed_mps, result.trace.params
+    count, first, inside = 0, None, False
+    for i in range(1, len(v)):
+        comfort = -float(params[i - 1]["normal.min_acc"]) if i - 1 < len(params) else 1.0
+        hard = (v[i - 1] - v[i]) / (t[i] - t[i - 1]) > comfort + tolerance
+        if hard and not inside:
+            count += 1
+            first = t[i] if first is None else first
+        inside = hard
+    return Measure(count, "count", first)
 
 
 @metric

@@ -53,6 +53,8 @@ def tree_text(rb: RuleBase) -> str:
                                 f"          {cname}: " + "; ".join(pr.expected for pr in prs)
                             )
                             out.append(f"              ({prs[0].why})")
+                        if r.watch is not None:
+                            out.append(f"          {r.watch.describe()}")
     return "\n".join(out)
 
 
