@@ -474,6 +474,7 @@ def test_malformed_documents_are_refused_positioned_never_a_traceback(kind):
         suppress_health_check=list(HealthCheck),
         phases=[Phase.explicit, Phase.reuse, Phase.generate],
         database=None,
+        print_blob=True,
     )
     @given(bad_documents(base, as_json=kind.endswith("json")))
     def run(case):

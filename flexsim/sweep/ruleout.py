@@ -17,6 +17,7 @@ from typing import Any
 
 import yaml
 
+from flexsim.core import load as loading
 from flexsim.core.errors import UserError
 from flexsim.rules import base as rulebase
 from flexsim.sweep.derive import Bound
@@ -32,8 +33,8 @@ def find_rule(rules_dir: Path, rule_id: str, file: str | None = None) -> tuple[P
     for f in files:
         if not f.exists():
             raise UserError(f"rule file {f} does not exist")
-        data = yaml.safe_load(f.read_text(encoding="utf-8")) or {}
-        for item in data.get("rules") or []:
+        data = loading.read(f, "rule file").data or {}  # duplicates refused here too
+        for item in (data.get("rules") if isinstance(data, dict) else None) or []:
             if isinstance(item, dict) and item.get("id") == rule_id:
                 return f, item
     raise UserError(f"no rule {rule_id!r} in {rules_dir}; the sweep's 'rule: id' must name a shipped rule")
