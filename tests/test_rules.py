@@ -469,3 +469,10 @@ def test_cli_prints_the_tree(capsys):
 def test_readme_table_is_the_generated_one():
     readme = (Path(__file__).resolve().parent.parent / "README.md").read_text()
     assert RB.markdown_table() in readme, "README rules table is stale: paste `flexsim rules --markdown`"
+
+
+def test_every_condition_of_the_vocabulary_has_a_compiler():
+    from flexsim.core import conditions as vocabulary
+    from flexsim.rules import conditions
+
+    assert set(conditions._COMPILERS) == set(vocabulary.CONDITIONS)

@@ -384,14 +384,10 @@ def contradictions(when: Mapping[str, Any], label: str) -> list[str]:
         return s if isinstance(s, Mapping) else {}
 
     motion = spec("motion").get("is")
-    for name, (lo_k, hi_k) in {
-        "speed_mps": ("min", "max"),
-        "stopped_for_s": ("min", "max"),
-        "traffic_light": ("min_distance_m", "max_distance_m"),
-        "obstacle": ("min_distance_m", "max_distance_m"),
-        "pedestrian": ("min_distance_m", "max_distance_m"),
-        "lead_vehicle": ("min_gap_m", "max_gap_m"),
-    }.items():
+    for name, c in vocabulary.CONDITIONS.items():  # a lower bound above the upper one
+        lo_k, hi_k = c.low, c.high
+        if lo_k is None or hi_k is None:
+            continue
         s = spec(name)
         lo, hi = s.get(lo_k), s.get(hi_k)
         if _is_number(lo) and _is_number(hi) and lo > hi:
