@@ -9,6 +9,7 @@ is never accepted.
 
 from __future__ import annotations
 
+import atexit
 import copy
 import json
 import math
@@ -292,7 +293,8 @@ def test_the_published_schemas_are_current_and_shipped_files_pass_them():
 
 # --- property-based: malformed documents of every schema -----------------------------------
 
-_WORK = Path(tempfile.mkdtemp(prefix="flexsim-load-"))
+_WORK = Path(tempfile.mkdtemp(prefix="flexsim-load-"))  # hypothesis examples share one folder
+atexit.register(shutil.rmtree, _WORK, True)
 _CONE = _WORK / "scenarios" / "cone"
 shutil.copytree(scenario.scenarios_dir() / "cone", _CONE)
 
