@@ -93,9 +93,14 @@ NETCONVERT_OPTIONS: dict[str, str] = {
     "--junctions.join": "bool", "--geometry.remove": "bool", "--ramps.guess": "bool",
     "--default.speed": "number", "--default.lanewidth": "number", "--default.lanenumber": "number",
     "--junctions.corner-detail": "number", "--tls.default-type": "word",
+    # for maps imported from OpenStreetMap
+    "--tls.guess-signals": "bool", "--tls.join": "bool", "--edges.join": "bool",
+    "--osm.sidewalks": "bool", "--osm.crossings": "bool", "--osm.turn-lanes": "bool",
+    "--keep-edges.by-vclass": "words", "--remove-edges.by-vclass": "words",
+    "--remove-edges.isolated": "bool", "--keep-edges.components": "number",
 }
 _VALUE = {"bool": re.compile(r"^(true|false)$"), "number": re.compile(r"^[0-9]+(\.[0-9]+)?$"),
-          "word": re.compile(r"^[A-Za-z_]+$")}
+          "word": re.compile(r"^[A-Za-z_]+$"), "words": re.compile(r"^[A-Za-z_]+(,[A-Za-z_]+)*$")}
 
 Seconds = Annotated[float, Field(gt=0, le=limits.MAX_RUN_S,
                                  description=f"a number of seconds, more than 0 and at most {limits.MAX_RUN_S:g}")]
