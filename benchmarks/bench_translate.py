@@ -50,7 +50,10 @@ def main() -> int:
         from flexsim.translate import build, evaluate
 
         t = build(kb=args.kb)
-        items = evaluate.load_dataset(REPO / "kb" / "dataset.jsonl")
+        # every set of sentences the project has, its own and the held-out ones
+        items = [
+            i for f in sorted((REPO / "kb").glob("*.jsonl")) for i in evaluate.load_dataset(f)
+        ]
         stages: dict[str, list[float]] = {}
         for _ in range(2):  # two passes: the figures of a warm process
             for item in items:
@@ -66,7 +69,23 @@ def main() -> int:
             print(
                 f"  {k:<11} {xs.mean():7.1f} {np.percentile(xs, 50):7.1f} {np.percentile(xs, 95):7.1f} {xs.max():7.1f}"
             )
+        asked = np.asarray(stages["retrieval"]) > 1.0
+        print(
+            f"embedding asked for {asked.mean():.0%} of sentences (only where it can change "
+            "the answer)"
+        )
         emb = t.retriever.embeddings
+        ref = " ".join(["slow"] * 25)
+        emb.embed_one(ref)
+        t0 = time.perf_counter()
+        for _ in range(10):
+            emb.embed_one(ref)
+        one = (time.perf_counter() - t0) * 100
+        p95 = float(np.percentile(np.asarray(stages["total"]), 95))
+        print(
+            f"p95 {p95:.1f} ms = {p95 / one:.2f} x one 25-word embedding ({one:.1f} ms now): "
+            "the ratio holds on a loaded machine, the milliseconds do not"
+        )
         for n in (4, 12, 25):
             s = " ".join(["slow"] * n)
             emb.embed_one(s)

@@ -140,7 +140,9 @@ def test_cli_eval_prints_the_table_and_writes_json(
     lines = DATASET.read_text().splitlines()
     small.write_text("\n".join(lines[:5] + lines[-3:]) + "\n")
     out_json = tmp_path / "scores.json"
-    assert cli.main(["eval", "--dataset", str(small), "--json", str(out_json)]) == 0
+    # --no-targets: this test is about what is printed; a timing target is no test's business
+    args = ["eval", "--dataset", str(small), "--json", str(out_json), "--no-targets"]
+    assert cli.main(args) == 0
     out = capsys.readouterr().out
     for col in (
         "moduleSelect",
@@ -149,11 +151,21 @@ def test_cli_eval_prints_the_table_and_writes_json(
         "configAction",
         "overall",
         "relevance accuracy",
+        "acted wrongly",
+        "inverted",
+        "per parameter",
         "p95",
     ):
         assert col in out
     scores = json.loads(out_json.read_text())
     assert scores["items"] == 8 and scores["accuracy"]["overall"] == 1.0
+    assert scores["acted_wrongly"] == [0, 8] and scores["inverted"] == [0, 8]
+    assert set(scores["per_param"]["(no program)"]) == {
+        "items",
+        "right",
+        "acted_wrongly",
+        "inverted",
+    }
 
 
 def test_cli_eval_exits_1_when_a_target_is_missed(

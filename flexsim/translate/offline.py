@@ -25,7 +25,7 @@ from collections import defaultdict
 from dataclasses import dataclass
 
 from flexsim import autoir, catalog
-from flexsim.translate import licensing, limits, speech_act, vocabulary
+from flexsim.translate import licensing, limits, negation, speech_act, vocabulary
 from flexsim.translate import values as V
 from flexsim.translate.kb import Entry, Family, KnowledgeBase
 from flexsim.translate.result import Result
@@ -559,7 +559,7 @@ class OfflineTranslator:
                             (m.start(), m.end(), cue.weight, e.id, m.group(0), cue.immune)
                         )
         chosen = _non_overlapping(matches)
-        negs = V.negations(text)
+        negs = negation.negations(text)
         score: dict[str, float] = defaultdict(float)
         said: dict[str, list[str]] = defaultdict(list)
         for s, e_, w, eid, t, immune in chosen:
@@ -569,7 +569,7 @@ class OfflineTranslator:
                     n
                     for n in negs
                     if n[1] <= s
-                    and _governs(text, n, s)
+                    and negation.governs(text, n, s)
                     # a negation inside a longer cue is that cue's own meaning; one that is a
                     # cue by itself ("never") still governs what follows it
                     and not any(cs <= n[0] < ce and (cs, ce) != n for cs, ce, *_ in chosen)
@@ -625,7 +625,7 @@ class OfflineTranslator:
     ) -> tuple[Entry, str] | None:
         votes: dict[str, list[str]] = defaultdict(list)
         for s, _e, sense, word in self.vocab.directions(text):
-            gov = next((n for n in negs if n[1] <= s and _governs(text, n, s)), None)
+            gov = next((n for n in negs if n[1] <= s and negation.governs(text, n, s)), None)
             if gov is not None:
                 sense = "down" if sense == "up" else "up"
                 word = f"{text[gov[0] : gov[1]]} {word}"
@@ -789,7 +789,7 @@ class OfflineTranslator:
         why.append(
             f"manual chunk {hits[0].doc_id} (score {hits[0].score:.3f}) names {name} {counts[name]} times"
         )
-        neg = bool(V.negations(body))
+        neg = bool(negation.negations(body))
         if p.kind == "bool":
             value = (not p.default) ^ neg
             return [_action(p, value)], [], False
@@ -835,16 +835,6 @@ _KNOCK = re.compile(r"\b(knock|take|shave|drop|cut)\s*$")  # "knock 5 km/h off"
 _LESS_BEFORE = re.compile(r"\b(less|not as|not so)\s+$")  # "brake less harshly": less of the cue
 _LESS_AFTER = re.compile(r"^\s*(\w+\s+){0,2}(less|not so much|no more)\b")
 _COMPLAINT_WORDS = re.compile(r"\b(too|so|such|for ages|forever)\b")
-NEGATION_REACH_WORDS = 10
-# a negation's scope ends at a clause boundary or where a contrast begins
-_SCOPE_END = re.compile(r" , |\b(but|unless|except|instead|rather|otherwise|just|only|and then)\b")
-
-
-def _governs(text: str, neg: tuple[int, int], cue_start: int) -> bool:
-    """A negation governs the cues after it in its clause, a purpose included ("never use the
-    oncoming lane to get around obstacles"), up to a contrast ("don't wait, just go around")."""
-    between = text[neg[1] : cue_start]
-    return not _SCOPE_END.search(between) and len(between.split()) <= NEGATION_REACH_WORDS
 
 
 def _non_overlapping(matches: list[tuple]) -> list[tuple]:

@@ -243,19 +243,7 @@ def find_timer(text: str) -> Timer | None:
     return None
 
 
-# --- negation and restoration ----------------------------------------------------------------------
-
-NEGATION = re.compile(
-    r"\b(don'?t|do not|dont|never|stay off|keep off|stay out of|keep out of|no longer|not|no more|stop (?=\w+ing\b)|quit|avoid|without|no need to|"
-    r"nor|shouldn'?t|mustn'?t|can'?t|cannot|won'?t|isn'?t necessary|refrain from|no|"
-    r"didn'?t|did not|wouldn'?t|would not|doesn'?t|does not|rather not|better not)\b"
-)
-
-
-def negations(text: str) -> list[tuple[int, int]]:
-    """Spans of negation words ("don't", "never", "stop ...ing", "no need to")."""
-    return [(m.start(), m.end()) for m in NEGATION.finditer(text)]
-
+# --- restoration ---------------------------------------------------------------------------------
 
 RESTORE = re.compile(
     r"\b(back to (the )?(normal|usual|default|regular|standard|original)|as (usual|normal|before)|"

@@ -1,0 +1,34 @@
+"""Negation and its scope: which words negate, and which cues a negation governs.
+
+"don't", "never", "no more", "stop X-ing", "didn't", "rather not" ... negate; a negation governs the
+cues after it in its clause, a purpose included ("never use the oncoming lane to get around
+obstacles"), up to a clause boundary or a contrast ("don't wait, just go around"). What a negated
+cue then means is the knowledge base's: each entry names its ``opposite``.
+"""
+
+from __future__ import annotations
+
+import re
+
+NEGATION = re.compile(
+    r"\b(don'?t|do not|dont|never|stay off|keep off|stay out of|keep out of|no longer|not|no more|stop (?=\w+ing\b)|quit|avoid|without|no need to|"
+    r"nor|shouldn'?t|mustn'?t|can'?t|cannot|won'?t|isn'?t necessary|refrain from|no|"
+    r"didn'?t|did not|wouldn'?t|would not|doesn'?t|does not|rather not|better not)\b"
+)
+
+
+def negations(text: str) -> list[tuple[int, int]]:
+    """Spans of negation words ("don't", "never", "stop ...ing", "no need to")."""
+    return [(m.start(), m.end()) for m in NEGATION.finditer(text)]
+
+
+NEGATION_REACH_WORDS = 10
+# a negation's scope ends at a clause boundary or where a contrast begins
+SCOPE_END = re.compile(r" , |\b(but|unless|except|instead|rather|otherwise|just|only|and then)\b")
+
+
+def governs(text: str, neg: tuple[int, int], cue_start: int) -> bool:
+    """A negation governs the cues after it in its clause, a purpose included ("never use the
+    oncoming lane to get around obstacles"), up to a contrast ("don't wait, just go around")."""
+    between = text[neg[1] : cue_start]
+    return not SCOPE_END.search(between) and len(between.split()) <= NEGATION_REACH_WORDS
