@@ -51,9 +51,7 @@ def main() -> int:
 
         t = build(kb=args.kb)
         # every set of sentences the project has, its own and the held-out ones
-        items = [
-            i for f in sorted((REPO / "kb").glob("*.jsonl")) for i in evaluate.load_dataset(f)
-        ]
+        items = [i for f in sorted((REPO / "kb").glob("*.jsonl")) for i in evaluate.load_dataset(f)]
         stages: dict[str, list[float]] = {}
         for _ in range(2):  # two passes: the figures of a warm process
             for item in items:

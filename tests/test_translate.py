@@ -300,7 +300,9 @@ def test_a_stated_duration_becomes_the_timer(translator) -> None:
 
 def test_a_describing_clause_adds_no_action_beside_the_request(translator) -> None:
     r = translator.translate("Get into the right lane please, this one's barely moving.")
-    assert [(a.paramSelect, a.configAction) for a in r.program] == [("lane_change.request", "RIGHT")]
+    assert [(a.paramSelect, a.configAction) for a in r.program] == [
+        ("lane_change.request", "RIGHT")
+    ]
 
 
 def test_two_actions_in_one_sentence(translator) -> None:
