@@ -1,7 +1,7 @@
 """`flexsim autoware`: AutoIR -> the commands a real Autoware.Universe takes, and their undo.
 
 The expected node paths and parameter names below are written out by hand from
-../shared/notes/autoware.md and the Autoware sources, not read from autoware_map.yaml, so a wrong
+the Autoware sources, not read from autoware_map.yaml, so a wrong
 edit of the mapping fails here. The generated shell script is run against a fake `ros2`.
 """
 

@@ -271,7 +271,7 @@ def test_a_sweep_file_lists_every_problem_positioned(tmp_path, capsys):
 
 def test_the_published_schemas_are_current_and_shipped_files_pass_them():
     jsonschema = pytest.importorskip("jsonschema")
-    assert schema_files.stale() == [], "run `flexsim schemas` to regenerate"
+    assert schema_files.stale() == [], "run `flexsim schema --write` to regenerate"
     root = scenario.scenarios_dir()
     shipped = {
         "autoir": [f for f in root.glob("*/*.yaml") if f.name != "scenario.yaml"],

@@ -1,6 +1,6 @@
 # Where each flexsim catalog parameter lives in a real Autoware.Universe, and how to apply it.
 #
-# Sources: ../shared/notes/autoware.md (autoware_launch 0.39.0 and head 2026-08, autoware.universe
+# Sources: (autoware_launch 0.39.0 and head 2026-08, autoware.universe
 # v0.43.0), checked against the autoware.universe, tier4_autoware_msgs and autoware_internal_msgs
 # sources for node, service and message names. Nothing here was run on a vehicle.
 #

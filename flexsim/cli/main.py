@@ -238,25 +238,6 @@ def _check(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-def _schemas_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--check", action="store_true",
-                   help="exit 1 when a schema file is missing or stale instead of writing them")
-
-
-def _schemas(args: argparse.Namespace) -> int:
-    from flexsim.cli import schemas
-    if args.check:
-        old = schemas.stale()
-        for name in old:
-            print(f"{schemas.SCHEMA_DIR / name}: stale; run `flexsim schemas` to regenerate", file=sys.stderr)
-        if not old:
-            print(f"{len(schemas.models())} schemas in {schemas.SCHEMA_DIR} are current")
-        return EXIT_FAILED if old else EXIT_OK
-    for path in schemas.write():
-        print(f"wrote {path}")
-    return EXIT_OK
-
-
 def _autoware_args(p: argparse.ArgumentParser) -> None:
     from flexsim.cli import autoware
     autoware.add_args(p)
@@ -291,17 +272,44 @@ def _init(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-SCHEMAS = {"summary": "run-summary", "regress": "regress"}
+# outputs, written by hand; the inputs' schemas are generated from their models (cli/schemas.py)
+OUTPUT_SCHEMAS = {"summary": "run-summary", "regress": "regress"}
 
 
 def _schema_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("which", choices=tuple(SCHEMAS), help="summary: the run summary (run/drive "
-                   "--summary); regress: regress --json")
+    p.add_argument("which", nargs="?", metavar="NAME",
+                   help="summary (run/drive --summary), regress (regress --json), or an input format: "
+                   "autoir, scenario, rules, sweep, experiments; none: list them")
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--write", action="store_true",
+                   help="regenerate the input formats' schema files from their models")
+    g.add_argument("--check", action="store_true",
+                   help="exit 1 when an input format's schema file is missing or stale")
 
 
 def _schema(args: argparse.Namespace) -> int:
-    from flexsim.core import resources
-    print(resources.shipped("schemas", f"{SCHEMAS[args.which]}.schema.json").read_text(), end="")
+    from flexsim.cli import schemas
+
+    if args.check:
+        old = schemas.stale()
+        for name in old:
+            print(f"{schemas.SCHEMA_DIR / name}: stale; run `flexsim schema --write` to regenerate",
+                  file=sys.stderr)
+        if not old:
+            print(f"{len(schemas.models())} input schemas in {schemas.SCHEMA_DIR} are current")
+        return EXIT_FAILED if old else EXIT_OK
+    if args.write:
+        for path in schemas.write():
+            print(f"wrote {path}")
+        return EXIT_OK
+    names = {**OUTPUT_SCHEMAS, **{n: n for n in schemas.models()}}
+    if args.which is None:
+        for n, f in names.items():
+            print(f"{n:<12} {schemas.SCHEMA_DIR / (f + '.schema.json')}")
+        return EXIT_OK
+    if args.which not in names:
+        raise UserError(f"no schema {args.which!r}; schemas: {', '.join(names)}")
+    print((schemas.SCHEMA_DIR / f"{names[args.which]}.schema.json").read_text(), end="")
     return EXIT_OK
 
 
@@ -402,8 +410,6 @@ COMMANDS: dict[str, tuple[str, Callable[[argparse.ArgumentParser], None], Callab
     "drive": ("talk to the car: type instructions while a scenario runs", _drive_args, _drive),
     "catalog": ("print the Autoware-named parameter catalog", _catalog_args, _catalog),
     "check": ("validate AutoIR program files against the catalog", _check_args, _check),
-    "schemas": ("write the input formats as JSON Schema files (or --check they are current)",
-                _schemas_args, _schemas),
     "translate": ("translate a sentence (or --jsonl lines) into AutoIR", _translate_args, _translate),
     "eval": ("measure instruction translation on the AutoIR dataset (the paper's table)", _eval_args, _eval),
     "autoware": ("print what applying a program to a real Autoware takes, and how to restore it",
@@ -411,7 +417,7 @@ COMMANDS: dict[str, tuple[str, Callable[[argparse.ArgumentParser], None], Callab
     "rules": ("print the rule base as a tree, or --check it", _rules_args, _rules),
     "init": ("copy the shipped scenarios, rules, knowledge base and sweeps into DIR for editing",
              _init_args, _init),
-    "schema": ("print the JSON Schema of the run summary or of the regress report",
+    "schema": ("print a JSON Schema (the run summary, regress, every input format), or --write/--check them",
                _schema_args, _schema),
     "replay": ("open a recording in the Rerun viewer, or --check it headless", _replay_args, _replay),
     "sweep": ("run a rule-base generation sweep: grid -> runs -> outcomes -> derived rule and plot",

@@ -1,4 +1,4 @@
-"""``flexsim schemas``: the input formats as JSON Schema files, for editors and outside checks.
+"""``flexsim schema --write``: the input formats as JSON Schema files, for editors and outside checks.
 
 The schemas are generated from the pydantic models the loaders validate with, so the two cannot
 drift (``--check``, run by the tests, fails when a file is stale). Editors that speak the YAML

@@ -1,6 +1,6 @@
 """The step loop: one run of one scenario case, from SUMO start to a typed end.
 
-Each step, in this fixed order (../shared/design/architecture.md):
+Each step, in this fixed order:
 
 1. perceive: read SUMO into a VehicleStatus (and a Percept for the planner);
 2. submit: programs due at this time become pending (or, unvalidated, are applied at once);
@@ -245,7 +245,7 @@ def run(
                 world.act(cmd, prev, percept)
                 prev = cmd
                 # red-light runs: SUMO does not report them; read the light as the ego enters
-                # the junction (../shared/notes/sumo.md)
+                # the junction
                 if status.traffic_light is not None and not percept.edge.startswith(":"):
                     last_light = (percept.edge, status.traffic_light)
                 if _ran_red(last_light, last_edge, percept.edge):

@@ -11,7 +11,7 @@ SPEED_MODE_ALL = 31  # safe speed, accel/decel limits, right of way, brake for r
 SPEED_MODE_NO_RED = 15  # the same without bit 16: passes a red, still yields (notes/sumo.md)
 LC_MODE_FREE = 1621  # SUMO's default: strategic, cooperative, speed gain, keep right
 LC_MODE_NONE = 514  # no discretionary changes, but the route's own (512 strands the ego at a lane
-# that ends, ../shared/notes/sumo-real-maps.md); TraCI requests still checked for safety
+# that ends); TraCI requests still checked for safety
 SUMO_DRIVES = -1.0  # setSpeed(-1): SUMO's own speed model takes over again
 LANE_REQUEST_S = 1.0  # renewed every step while wanted, so it lapses within a second once not
 

@@ -118,7 +118,7 @@ class Sensors:
 
     Bounded (the default): one context subscription around the ego, for vehicles and for people,
     so SUMO itself returns only the road users within :data:`CONTEXT_RADIUS_M` and a step costs
-    the same in a village and in a city (../shared/notes/sumo-real-maps.md, section 3).
+    the same in a village and in a city.
     ``everyone=True`` subscribes every road user of the network instead (a recording of the whole
     network). What never changes (type, size) is read once per road user; the route, its best
     lanes and the lanes' limits once per edge.

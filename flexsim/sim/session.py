@@ -17,7 +17,7 @@ from flexsim.sim.network import sumo_home
 
 STEP_S = 0.1
 
-# Options that make failures visible (../shared/notes/sumo.md): no silent teleports of a waiting
+# Options that make failures visible: no silent teleports of a waiting
 # ego, collisions at junctions and with pedestrians detected and reported rather than "resolved".
 SAFETY_OPTIONS = (
     "--time-to-teleport", "-1",
@@ -55,7 +55,7 @@ class Session:
         config: Path | None = None,
         gui: bool = False,
     ) -> None:
-        # libsumo runs sumo-gui in this process when cmd[0] names it (../shared/notes/sumo-real-maps.md)
+        # libsumo runs sumo-gui in this process when cmd[0] names it
         binary = str(sumo_home() / "bin" / "sumo-gui") if gui else "sumo"
         # a user's .sumocfg keeps its own options (begin, end, routing...); ours come after it on
         # the command line and win: step length, seed, no silent teleports, collision checks

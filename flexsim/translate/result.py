@@ -26,7 +26,7 @@ class Result:
     supported: bool = True  # False: a driving request the catalog cannot express
 
     def to_json(self) -> dict[str, Any]:
-        """The batch interface's object (../shared/spec/autoir.md)."""
+        """The batch interface's object (docs/autoir.md)."""
         return {
             "text": self.text,
             "relevant": self.relevant,

@@ -3,7 +3,7 @@
 The index is built from the knowledge base files and stored as ``index.faiss`` (``faiss.write_index``)
 plus ``docstore.json``, in a directory named by a fingerprint of those files and of the embedding
 model: a changed entry or another model means another fingerprint, hence a rebuild. Nothing is ever
-unpickled (LangChain's ``FAISS.save_local``/``load_local`` use pickle; see ../shared/notes/rag.md).
+unpickled (LangChain's ``FAISS.save_local``/``load_local`` use pickle, which would run code from a damaged or hostile cache).
 """
 
 from __future__ import annotations
