@@ -1,16 +1,22 @@
 """Cost of one step of the flexsim loop against bare libsumo stepping of the same network and
-routes, measured in one run per scenario (timings on a shared machine are noisy: read the ratio).
+routes, measured in one run per configuration (timings on a shared machine are noisy: read the
+ratio). Recording off (the loop perceives what is around the ego, as a run without --rrd does).
 
-    .venv/bin/python benchmarks/bench_step.py [--repeat 3]
+    .venv/bin/python benchmarks/bench_step.py [--repeat 3] [--city-vph 12000] [--no-toy] [--no-city]
 
-Prints, per scenario case: bare libsumo us/step, the loop's us/step (perception, validation,
-planning, actuation, trace), the same plus writing the Rerun recording, and the ratios.
+Toy roads: the four shipped scenarios. City: Berlin-Adlershof (OSM, from the eclipse-sumo wheel)
+with random trips at --city-vph, warmed up to --warm-s in SUMO, saved, and both the bare stepping
+and the loop (an ego added at that time) started from that saved state, so both step the same
+several hundred vehicles.
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
+import os
 import statistics
+import subprocess
 import sys
 import tempfile
 import time
@@ -20,48 +26,91 @@ from rich.console import Console
 from rich.table import Table
 
 from flexsim.harness import loop, scenario
-from flexsim.record import recording as record
 from flexsim.rules import base as rules
 from flexsim.rules.validator import Validator
+from flexsim.sim.network import sumo_home
 from flexsim.sim.session import Session
 
 CASES = [("broken_light", "ignore_light"), ("cone", "opposite_lane"), ("left_lane", "keep_left"),
          ("pedestrian", "larger_margin")]
 
 
-def bare(sc, case, steps: int) -> float:
-    """Seconds for ``steps`` plain simulationStep calls on the same net and routes."""
-    with Session(sc.net(case.variant), sc.routes, seed=sc.seed) as traci:
+def bare(sc, case, steps: int, options=()) -> tuple[float, int]:
+    """Seconds for ``steps`` plain simulationStep calls on the same net and routes; vehicles at the end."""
+    inputs = sc.run_inputs()
+    with Session(sc.net(case.variant), inputs.routes, seed=sc.seed, config=inputs.config,
+                 additional=inputs.additional, extra=list(options)) as traci:
         t0 = time.perf_counter()
         for _ in range(steps):
             traci.simulationStep()
-        return time.perf_counter() - t0
+        return time.perf_counter() - t0, traci.vehicle.getIDCount()
+
+
+def city(tmp: Path, vph: float, warm_s: float):
+    """Adlershof with dense random traffic, and a SUMO state saved at ``warm_s``."""
+    sc = scenario.get("adlershof")
+    net = sc.net()
+    trips = tmp / "city.trips.xml"
+    env = {k: v for k, v in os.environ.items() if k != "SUMO_HOME"}  # randomTrips finds proj.db itself
+    subprocess.run([sys.executable, str(sumo_home() / "tools" / "randomTrips.py"), "-n", str(net), "-b", "0",
+                    "-e", str(warm_s + 300), "--insertion-rate", str(vph), "--fringe-factor", "10",
+                    "--min-distance", "300", "--validate", "--vehicle-class", "passenger", "--vclass", "passenger",
+                    "--seed", "42", "--prefix", "c", "-o", str(trips)], check=True, capture_output=True, env=env)
+    types = sc.folder / "types.rou.xml"
+    state = tmp / "state.xml"
+    with Session(net, [types, trips], seed=42) as traci:
+        while traci.simulation.getTime() < warm_s:
+            traci.simulationStep()
+        running = traci.vehicle.getIDCount()
+        traci.simulation.saveState(str(state))
+    spec = dataclasses.replace(sc.sumo.ego, depart_s=0.0)
+    own = dataclasses.replace(sc, sumo=dataclasses.replace(sc.sumo, routes=(types, trips), ego=spec))
+    return own, state, running
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--city-vph", type=float, default=12000.0, help="random trips per hour on the city network")
+    ap.add_argument("--warm-s", type=float, default=420.0, help="simulated seconds before measuring the city")
+    ap.add_argument("--city-steps", type=int, default=300)
+    ap.add_argument("--no-toy", action="store_true")
+    ap.add_argument("--no-city", action="store_true")
     args = ap.parse_args(argv)
-    table = Table(title=f"flexsim step cost (median of {args.repeat} runs)")
-    for col in ("scenario/case", "steps", "bare us/step", "loop us/step", "loop+rrd us/step", "loop / bare", "loop+rrd / bare"):
+    table = Table(title=f"flexsim step cost, recording off (median of {args.repeat} runs)")
+    for col in ("scenario/case", "steps", "vehicles", "bare us/step", "loop us/step", "loop / bare"):
         table.add_column(col, justify="right")
     rb = rules.load()
-    with tempfile.TemporaryDirectory() as tmp:
+    if not args.no_toy:
         for name, cname in CASES:
             sc = scenario.get(name)
             case = sc.case(cname)
             loop.run(sc, case, validator=Validator(rb))  # warm-up: network build, imports
-            b, lp, rec = [], [], []
+            b, lp = [], []
             for _ in range(args.repeat):
                 r = loop.run(sc, case, validator=Validator(rb))
                 lp.append(r.wall_s / r.steps)
-                t0 = time.perf_counter()
-                record.save_rrd(r.trace, Path(tmp) / "run.rrd")
-                rec.append((r.wall_s + time.perf_counter() - t0) / r.steps)
-                b.append(bare(sc, case, r.steps) / r.steps)
-            mb, ml, mr = (statistics.median(x) * 1e6 for x in (b, lp, rec))
-            table.add_row(f"{name}/{cname}", str(r.steps), f"{mb:.1f}", f"{ml:.1f}", f"{mr:.1f}",
-                          f"{ml / mb:.2f}x", f"{mr / mb:.2f}x")
+                secs, n = bare(sc, case, r.steps)
+                b.append(secs / r.steps)
+            mb, ml = (statistics.median(x) * 1e6 for x in (b, lp))
+            table.add_row(f"{name}/{cname}", str(r.steps), str(n), f"{mb:.1f}", f"{ml:.1f}", f"{ml / mb:.2f}x")
+    if not args.no_city:
+        with tempfile.TemporaryDirectory() as tmp:
+            Console(stderr=True).print(f"building the city: {args.city_vph:g} trips/h, warming up to {args.warm_s:g} s ...")
+            sc, state, running = city(Path(tmp), args.city_vph, args.warm_s)
+            case = sc.case("native")
+            opts = ["--load-state", str(state)]
+            b, lp = [], []
+            for _ in range(args.repeat):
+                r = loop.run(sc, case, validator=Validator(rb), duration_s=args.city_steps * 0.1 + 0.05,
+                             sumo_options=opts)
+                assert r.error is None, r.error
+                lp.append(r.wall_s / r.steps)
+                secs, n = bare(sc, case, r.steps, opts)
+                b.append(secs / r.steps)
+            mb, ml = (statistics.median(x) * 1e6 for x in (b, lp))
+            table.add_row(f"adlershof {args.city_vph:g}/h", str(r.steps), f"{running}..{n}", f"{mb:.1f}", f"{ml:.1f}",
+                          f"{ml / mb:.2f}x")
     Console().print(table)
     return 0
 

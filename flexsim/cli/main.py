@@ -79,6 +79,7 @@ def _own_scenario_args(p: argparse.ArgumentParser) -> None:
     g.add_argument("--tripinfo", metavar="FILE.xml", help="SUMO's trip info for the ego")
     g.add_argument("--gui", action="store_true",
                    help="watch the run in sumo-gui: the ego tracked and highlighted, each event shown (needs a display)")
+    g.add_argument("--screenshot", metavar="FILE.png", help="with --gui: save the GUI's view at the end of the run")
 
 
 def _run_args(p: argparse.ArgumentParser) -> None:

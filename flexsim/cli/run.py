@@ -100,12 +100,15 @@ def execute(sc: Scenario, case: Case, args: argparse.Namespace, subs: list[Submi
 
 
 def _gui(args: argparse.Namespace):
+    shot = getattr(args, "screenshot", None)
     if not getattr(args, "gui", False):
+        if shot:
+            raise UserError("--screenshot is the GUI's view: add --gui")
         return None
     from flexsim.sim import gui
     if not gui.available():
         raise UserError("--gui needs a display: set DISPLAY (or run under xvfb-run); without --gui the run is headless")
-    return gui.Gui()
+    return gui.Gui(screenshot=_out(shot))
 
 
 def make_validator(args: argparse.Namespace, case: Case):
@@ -146,7 +149,7 @@ def _out(path: str | None) -> Path | None:
 
 def check_outputs(args: argparse.Namespace) -> None:
     """Refuse bad output paths before a run starts, not after it has run."""
-    for flag in ("summary", "rrd", "fcd", "collisions", "ssm", "tripinfo", "json", "junit"):
+    for flag in ("summary", "rrd", "fcd", "collisions", "ssm", "tripinfo", "screenshot", "json", "junit"):
         _out(getattr(args, flag, None))
 
 

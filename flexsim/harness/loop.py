@@ -103,6 +103,7 @@ def run(
     tripinfo_file: Path | None = None,
     record_all: bool = False,
     gui: Any = None,
+    sumo_options: Sequence[str] = (),
 ) -> RunResult:
     """Run ``case`` of ``scenario`` headless and return everything it produced.
 
@@ -114,6 +115,7 @@ def run(
     ``record_all``: perceive every road user of the network (for a recording of all of it);
     otherwise the ego perceives what is around it only, at a cost that does not grow with the
     network. ``gui``: a :class:`flexsim.sim.gui.Gui` to run in sumo-gui and show the events.
+    ``sumo_options``: more SUMO options (e.g. ``--load-state`` for a benchmark's warm start).
     """
     if validator == "auto":
         from flexsim.rules.validator import Validator
@@ -145,6 +147,7 @@ def run(
         extra += sumo_outputs.tripinfo_options(ego, tripinfo_file)
     if gui is not None:
         extra += gui.options()
+    extra += list(sumo_options)
     inputs = scenario.run_inputs()
     now = 0.0
 

@@ -16,7 +16,6 @@ from typing import Any
 VIEW = "View #0"
 ZOOM = 1200.0
 EVENT_POI = "flexsim_event"
-EVENT_SHOWN_S = 6.0  # an event's text stays this long beside the ego
 # POI types as on-screen text (the event's words), no delay between steps
 VIEW_SETTINGS = """<viewsettings><scheme name="flexsim"><pois poiType_show="1" poiType_size="60.00"
 poiType_color="black" poiType_constantSize="1" poi_exaggeration="3.00"/></scheme><delay value="0"/></viewsettings>
@@ -34,7 +33,7 @@ class Gui:
         self.screenshot, self.window = screenshot, window
         self.traci: ModuleType | None = None
         self._seen = 0
-        self._shown_until = -1.0
+        self._shown = False
         fd, name = tempfile.mkstemp(prefix="flexsim-view-", suffix=".xml")
         os.close(fd)
         self._view = Path(name)
@@ -50,7 +49,7 @@ class Gui:
         traci.vehicle.highlight(ego, (255, 0, 0, 255), 6.0)
 
     def step(self, now: float, percept: Any, events: list) -> None:
-        """Show the newest event's text beside the ego; clear it after a few seconds."""
+        """Show the newest event's text beside the ego, moving with it until the next event."""
         t = self.traci
         if t is None:
             return
@@ -63,13 +62,9 @@ class Gui:
                 t.poi.remove(EVENT_POI)
             t.poi.add(EVENT_POI, percept.x + 6, percept.y + 6, (255, 255, 0, 255), poiType=text,
                       layer=100, width=4, height=4)
-            self._shown_until = now + EVENT_SHOWN_S
-        elif self._shown_until >= 0:
-            if now > self._shown_until:
-                t.poi.remove(EVENT_POI)
-                self._shown_until = -1.0
-            else:
-                t.poi.setPosition(EVENT_POI, percept.x + 6, percept.y + 6)
+            self._shown = True
+        elif self._shown:
+            t.poi.setPosition(EVENT_POI, percept.x + 6, percept.y + 6)
 
     def detach(self) -> None:
         """Take the screenshot (written at the next step, so one more step is made)."""

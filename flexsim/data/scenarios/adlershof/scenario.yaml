@@ -3,7 +3,7 @@ description: >
   Berlin-Adlershof as OpenStreetMap maps it (the network ships in the eclipse-sumo wheel,
   tools/game/DRT/osm.net.xml), with 600 random car trips in 10 minutes and 200 walkers as
   background traffic. The ego drives the east end of Rudower Chaussee (143308549#1 ->
-  40191607#1: 2 car lanes beside a sidewalk, traffic lights, and a left turn onto Adlergestell
+  40191607#1: 2 car lanes beside a sidewalk, traffic lights, and a left turn
   at the end, for which the right lane ends).
 network:
   net: ${SUMO_HOME}/tools/game/DRT/osm.net.xml
@@ -25,7 +25,7 @@ cases:
   keep_left:
     description: >
       lane_prefer LEFT for 200 s; it yields where the left lane turns off the route (and says so),
-      and on the four-lane Adlergestell after the left turn it takes the leftmost lane
+      and on the four-lane road after the left turn it takes the leftmost lane
     instructions:
       - {autoir: keep_left.yaml, at: 10}
     duration_s: 190

@@ -1,0 +1,194 @@
+"""The ego on a real city network built by others (Berlin-Adlershof from OpenStreetMap, shipped
+in the eclipse-sumo wheel): behaviour measured in the simulation with values the shipped cases
+do not use, a user's own .sumocfg through the CLI, SUMO's SSM device, and sumo-gui under Xvfb."""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from flexsim.core import autoir
+from flexsim.core.submission import Submission
+from flexsim.harness import loop, metrics, scenario
+from flexsim.sim import perception
+from flexsim.sim.network import sumo_home
+
+FOKR = sumo_home() / "tools" / "game" / "fokr_bs_demo.sumocfg"
+CLI = [sys.executable, "-c", "import sys; from flexsim.cli.main import main; sys.exit(main(sys.argv[1:]))"]
+
+
+def program(param: str, value, timer: float = 120.0):
+    return (autoir.action(param, value, timer=timer),)
+
+
+def test_zebra_stop_margin_from_the_start_is_kept_to_a_real_walker(run_case):
+    r = run_case("adlershof_zebra", "native", params={"stop_margin": 2.0})
+    gap = metrics.measure(r, "stop_gap_m", {"to": "pedestrian"}).value
+    assert gap == pytest.approx(2.0, abs=0.3)
+    # the walker was on the real crossing (an internal ":..._c" lane) when the ego stopped for them
+    stop = next(s for s in r.trace.status if s.speed_mps < 0.1 and s.pedestrian is not None)
+    assert stop.pedestrian.id == "ped"
+    assert r.collisions == [] or all("ego" not in (c["collider"], c["victim"]) for c in r.collisions)
+    assert metrics.measure(r, "reached_edge", {"edge": "143308542#16"}).value  # then drove on
+
+
+def test_following_a_real_lead_keeps_margin_plus_speed_times_headway(run_case):
+    r = run_case("adlershof_follow", "native", params={"lane_prefer": "KEEP", "common.safe_distance_margin": 5.0,
+                                                       "common.idling_time": 2.5})
+    gap = metrics.measure(r, "follow_gap_m", {"at_s": 45}).value
+    i = next(i for i, t in enumerate(r.trace.time_s) if t >= 45)
+    v = r.trace.status[i].lead_vehicle.speed_mps
+    assert v == pytest.approx(8.0, abs=0.2) and r.trace.status[i].lead_vehicle.id == "lead"
+    assert gap == pytest.approx(5.0 + 2.5 * v, abs=1.5)
+    assert metrics.measure(r, "stop_gap_m", {"to": "lead"}).value == pytest.approx(5.0, abs=0.5)
+
+
+def test_stuck_red_at_a_real_junction_holds_until_use_flag_false_later(run_case):
+    prog = autoir.load(scenario.scenarios_dir() / "broken_light" / "ignore_light.yaml")
+    r = run_case("adlershof_light", "native", submissions=[Submission(75.0, prog, "test")], duration_s=100)
+    applied = next(e for e in r.events if e.kind == "applied")
+    assert applied.time_s == pytest.approx(75.0, abs=0.2)
+    entered = next(t for t, ln in zip(r.trace.time_s, r.trace.ego_lane, strict=True) if ln.startswith(":GS_") or
+                   ln.startswith(":cluster_1560223815"))
+    assert entered > applied.time_s
+    waited = [s for t, s in zip(r.trace.time_s, r.trace.status, strict=True) if 50 < t < 75]
+    assert waited and all(s.speed_mps < 0.1 and s.traffic_light.stuck for s in waited)
+    assert r.red_light_runs and metrics.measure(r, "collisions", {}).value == 0
+
+
+def test_blocked_real_two_way_street_waits_stop_duration_before_the_bypass(run_case):
+    subs = [Submission(30.0, program("stop_duration", 12.0), "wait"),
+            Submission(31.0, program("use_opposite_lane", True, 40.0), "bypass")]
+    r = run_case("adlershof_street", "native", submissions=subs)
+    wait = metrics.measure(r, "wait_before_bypass_s", {}).value
+    assert wait is not None and wait >= 12.0
+    assert metrics.measure(r, "passed_obstacle", {}).value
+    on = [ln for ln, o in zip(r.trace.ego_lane, r.trace.ego_on_opposite, strict=True) if o]
+    assert on and all(ln.startswith("-135777010#5") for ln in on if not ln.startswith(":"))
+
+
+def test_lane_preference_yields_to_the_route_and_takes_the_lane_where_it_can(run_case):
+    r = run_case("adlershof", "keep_left")
+    native = run_case("adlershof", "native")
+    yielded = [e for e in r.events if e.kind == "yielded"]
+    assert yielded and "yields to the route" in yielded[0].text
+    # where the route allows it the ego is in the leftmost lane; SUMO alone keeps right there
+    left = metrics.measure(r, "lane_fraction", {"lane": "leftmost", "after_s": 150}).value
+    alone = metrics.measure(native, "lane_fraction", {"lane": "leftmost", "after_s": 150, "strict": True}).value
+    assert left >= 0.9 and (alone is None or alone < 0.5)
+    assert r.trace.ego_lane[-1].startswith("40191607#1")  # its route's last edge: never stranded
+
+
+def test_speed_follows_the_real_per_edge_limits(run_case):
+    r = run_case("adlershof", "native")
+    assert max(r.trace.ego_speed_mps) <= 13.89 + 0.01
+    # inside junctions the limit is the internal lane's own (lower on turns)
+    turns = [v for ln, v in zip(r.trace.ego_lane, r.trace.ego_speed_mps, strict=True) if ln.startswith(":cluster_101333380")]
+    assert turns and max(turns) < 13.89
+
+
+def test_perception_is_bounded_around_the_ego(run_case):
+    r = run_case("adlershof", "native")
+    worst = 0.0
+    for x, y, actors in zip(r.trace.ego_x, r.trace.ego_y, r.trace.actors, strict=True):
+        for a in actors:
+            worst = max(worst, math.hypot(a.x - x, a.y - y))
+    assert 0 < worst <= perception.CONTEXT_RADIUS_M + 5.0  # positions are read a step apart
+
+
+def test_ssm_from_sumo_is_worse_with_a_tighter_gap(tmp_path):
+    sc = scenario.get("adlershof_follow")
+    figures = {}
+    for margin, headway in ((2.0, 0.8), (8.0, 3.0)):
+        out = tmp_path / f"ssm-{margin}.xml"
+        r = loop.run(sc, sc.case("native"), ssm_file=out, duration_s=75,
+                     params={"lane_prefer": "KEEP", "common.safe_distance_margin": margin, "common.idling_time": headway})
+        assert out.is_file() and r.ssm is not None and r.ssm["conflicts"] >= 1
+        figures[margin] = r.ssm
+    tight, loose = figures[2.0], figures[8.0]
+    assert tight["min_ttc_s"] is not None and tight["min_ttc_s"] > 0
+    assert tight["min_ttc_s"] < (loose["min_ttc_s"] or math.inf)
+    assert metrics.measure(r, "ssm_min_ttc_s", {}).value == (loose["min_ttc_s"] or math.inf)
+
+
+def test_run_a_users_sumocfg_with_a_spoken_instruction(tmp_path):
+    summary, ssm, trip = tmp_path / "s.json", tmp_path / "ssm.xml", tmp_path / "trip.xml"
+    cmd = [*CLI, "run", "--sumocfg", str(FOKR), "--ego-from", "1", "--ego-to", "-3",
+           "--duration", "60", "--say", "keep a larger distance from the car in front", "--at", "10",
+           "--summary", str(summary), "--ssm", str(ssm), "--tripinfo", str(trip), "--quiet"]
+    p = subprocess.run(cmd, capture_output=True, text=True, env=_env(), timeout=600)
+    assert p.returncode == 0, p.stdout + p.stderr
+    d = json.loads(summary.read_text())
+    applied = [e for e in d["events"] if e["kind"] == "applied"]
+    # the configuration begins at 15:00:00; the instruction's time counts from there
+    assert applied and applied[0]["time_s"] == pytest.approx(54010.0, abs=0.2)
+    assert d["ego"] == "ego" and d["tripinfo"]["routeLength"] > 0 and d["params_restored"]
+
+
+@pytest.mark.parametrize("args, words", [
+    (["--ego-from", "nowhere", "--ego-to", "-3"], "Unknown from edge 'nowhere'"),
+    (["--ego", "no_such_vehicle", "--duration", "3"], "never entered the network"),
+    (["--ego-from", "1"], "--ego-from and --ego-to go together"),
+])
+def test_bad_ego_is_one_line_and_exit_2(args, words):
+    cmd = [*CLI, "run", "--sumocfg", str(FOKR), *args, "--quiet"]
+    p = subprocess.run(cmd, capture_output=True, text=True, env=_env(), timeout=600)
+    assert p.returncode == 2 and words in p.stderr and "Traceback" not in p.stderr
+    assert len(p.stderr.strip().splitlines()) == 1
+
+
+def _env() -> dict:
+    root = str(Path(__file__).resolve().parents[1])
+    return {**os.environ, "PYTHONPATH": os.pathsep.join([root, os.environ.get("PYTHONPATH", "")])}
+
+
+def _display():
+    """A virtual display for sumo-gui, or None when Xvfb is not there."""
+    xvfb = shutil.which("Xvfb")
+    if xvfb is None:
+        return None, None
+    for n in range(91, 120):
+        if not Path(f"/tmp/.X11-unix/X{n}").exists() and not Path(f"/tmp/.X{n}-lock").exists():
+            proc = subprocess.Popen([xvfb, f":{n}", "-screen", "0", "1280x1024x24"],
+                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            for _ in range(50):
+                if Path(f"/tmp/.X11-unix/X{n}").exists():
+                    return proc, f":{n}"
+                time.sleep(0.1)
+            proc.terminate()
+    return None, None
+
+
+def test_gui_tracks_and_highlights_the_ego_and_shows_the_events(tmp_path):
+    proc, display = _display()
+    if proc is None:
+        pytest.skip("no Xvfb: no display can be made for sumo-gui")
+    try:
+        shot, summary = tmp_path / "gui.png", tmp_path / "s.json"
+        cmd = [*CLI, "run", "adlershof_zebra", "--case", "larger_margin", "--gui",
+               "--duration", "15", "--screenshot", str(shot), "--summary", str(summary), "--quiet"]
+        p = subprocess.run(cmd, capture_output=True, text=True, env={**_env(), "DISPLAY": display}, timeout=300)
+        assert p.returncode == 0, p.stdout + p.stderr
+    finally:
+        proc.terminate()  # lets Xvfb remove its socket and lock
+        proc.wait(timeout=10)
+    import numpy as np
+    from PIL import Image
+    img = np.asarray(Image.open(shot).convert("RGB")).astype(int)
+    h, w, _ = img.shape
+    centre = img[h // 2 - 60:h // 2 + 60, w // 2 - 60:w // 2 + 60]
+    r, g, b = centre[..., 0], centre[..., 1], centre[..., 2]
+    red = int(((r > 200) & (g < 60) & (b < 60)).sum())  # the ego's highlight ring
+    yellow = int(((r > 200) & (g > 200) & (b < 60)).sum())  # the event marker
+    dark = int((img.max(axis=2) < 40).sum())
+    assert red > 20 and yellow > 20 and dark > 1000  # tracked (centred), highlighted, event shown, a map drawn
+    d = json.loads(summary.read_text())
+    assert d["steps"] > 100 and any(e["kind"] == "applied" for e in d["events"])
