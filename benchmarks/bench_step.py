@@ -5,9 +5,8 @@ ratio). Recording off (the loop perceives what is around the ego, as a run witho
     .venv/bin/python benchmarks/bench_step.py [--repeat 3] [--city-vph 12000] [--no-toy] [--no-city]
 
 Toy roads: the four shipped scenarios. City: Berlin-Adlershof (OSM, from the eclipse-sumo wheel)
-with random trips at --city-vph, warmed up to --warm-s in SUMO, saved, and both the bare stepping
-and the loop (an ego added at that time) started from that saved state, so both step the same
-several hundred vehicles.
+with random trips at --city-vph; both the bare stepping and the loop (an ego added at --warm-s)
+are measured over the same steps after --warm-s, with several hundred vehicles running.
 """
 
 from __future__ import annotations
@@ -35,11 +34,14 @@ CASES = [("broken_light", "ignore_light"), ("cone", "opposite_lane"), ("left_lan
          ("pedestrian", "larger_margin")]
 
 
-def bare(sc, case, steps: int, options=()) -> tuple[float, int]:
-    """Seconds for ``steps`` plain simulationStep calls on the same net and routes; vehicles at the end."""
+def bare(sc, case, steps: int, from_s: float = 0.0) -> tuple[float, int]:
+    """Seconds for ``steps`` plain simulationStep calls on the same net and routes (after stepping
+    to ``from_s`` unmeasured); vehicles at the end."""
     inputs = sc.run_inputs()
     with Session(sc.net(case.variant), inputs.routes, seed=sc.seed, config=inputs.config,
-                 additional=inputs.additional, extra=list(options)) as traci:
+                 additional=inputs.additional) as traci:
+        while traci.simulation.getTime() < from_s - 1e-9:
+            traci.simulationStep()
         t0 = time.perf_counter()
         for _ in range(steps):
             traci.simulationStep()
@@ -47,7 +49,7 @@ def bare(sc, case, steps: int, options=()) -> tuple[float, int]:
 
 
 def city(tmp: Path, vph: float, warm_s: float):
-    """Adlershof with dense random traffic, and a SUMO state saved at ``warm_s``."""
+    """Adlershof with dense random traffic; the ego departs at ``warm_s``."""
     sc = scenario.get("adlershof")
     net = sc.net()
     trips = tmp / "city.trips.xml"
@@ -57,22 +59,15 @@ def city(tmp: Path, vph: float, warm_s: float):
                     "--min-distance", "300", "--validate", "--vehicle-class", "passenger", "--vclass", "passenger",
                     "--seed", "42", "--prefix", "c", "-o", str(trips)], check=True, capture_output=True, env=env)
     types = sc.folder / "types.rou.xml"
-    state = tmp / "state.xml"
-    with Session(net, [types, trips], seed=42) as traci:
-        while traci.simulation.getTime() < warm_s:
-            traci.simulationStep()
-        running = traci.vehicle.getIDCount()
-        traci.simulation.saveState(str(state))
-    spec = dataclasses.replace(sc.sumo.ego, depart_s=0.0)
-    own = dataclasses.replace(sc, sumo=dataclasses.replace(sc.sumo, routes=(types, trips), ego=spec))
-    return own, state, running
+    spec = dataclasses.replace(sc.sumo.ego, depart_s=warm_s)
+    return dataclasses.replace(sc, sumo=dataclasses.replace(sc.sumo, routes=(types, trips), ego=spec))
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--city-vph", type=float, default=12000.0, help="random trips per hour on the city network")
-    ap.add_argument("--warm-s", type=float, default=420.0, help="simulated seconds before measuring the city")
+    ap.add_argument("--warm-s", type=float, default=300.0, help="simulated seconds before measuring the city")
     ap.add_argument("--city-steps", type=int, default=300)
     ap.add_argument("--no-toy", action="store_true")
     ap.add_argument("--no-city", action="store_true")
@@ -97,19 +92,18 @@ def main(argv=None) -> int:
     if not args.no_city:
         with tempfile.TemporaryDirectory() as tmp:
             Console(stderr=True).print(f"building the city: {args.city_vph:g} trips/h, warming up to {args.warm_s:g} s ...")
-            sc, state, running = city(Path(tmp), args.city_vph, args.warm_s)
+            sc = city(Path(tmp), args.city_vph, args.warm_s)
             case = sc.case("native")
-            opts = ["--load-state", str(state)]
             b, lp = [], []
             for _ in range(args.repeat):
-                r = loop.run(sc, case, validator=Validator(rb), duration_s=args.city_steps * 0.1 + 0.05,
-                             sumo_options=opts)
+                # the loop's world steps SUMO bare until the ego departs; wall_s is the loop alone
+                r = loop.run(sc, case, validator=Validator(rb), duration_s=args.warm_s + args.city_steps * 0.1 + 0.15)
                 assert r.error is None, r.error
                 lp.append(r.wall_s / r.steps)
-                secs, n = bare(sc, case, r.steps, opts)
+                secs, n = bare(sc, case, r.steps, from_s=r.trace.time_s[0])
                 b.append(secs / r.steps)
             mb, ml = (statistics.median(x) * 1e6 for x in (b, lp))
-            table.add_row(f"adlershof {args.city_vph:g}/h", str(r.steps), f"{running}..{n}", f"{mb:.1f}", f"{ml:.1f}",
+            table.add_row(f"adlershof {args.city_vph:g}/h", str(r.steps), str(n), f"{mb:.1f}", f"{ml:.1f}",
                           f"{ml / mb:.2f}x")
     Console().print(table)
     return 0

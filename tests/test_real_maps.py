@@ -56,8 +56,7 @@ def test_stuck_red_at_a_real_junction_holds_until_use_flag_false_later(run_case)
     r = run_case("adlershof_light", "native", submissions=[Submission(75.0, prog, "test")], duration_s=100)
     applied = next(e for e in r.events if e.kind == "applied")
     assert applied.time_s == pytest.approx(75.0, abs=0.2)
-    entered = next(t for t, ln in zip(r.trace.time_s, r.trace.ego_lane, strict=True) if ln.startswith(":GS_") or
-                   ln.startswith(":cluster_1560223815"))
+    entered = next(t for t, ln in zip(r.trace.time_s, r.trace.ego_lane, strict=True) if ln.startswith((":GS_", ":cluster_1560223815")))
     assert entered > applied.time_s
     waited = [s for t, s in zip(r.trace.time_s, r.trace.status, strict=True) if 50 < t < 75]
     assert waited and all(s.speed_mps < 0.1 and s.traffic_light.stuck for s in waited)
@@ -124,7 +123,7 @@ def test_run_a_users_sumocfg_with_a_spoken_instruction(tmp_path):
     cmd = [*CLI, "run", "--sumocfg", str(FOKR), "--ego-from", "1", "--ego-to", "-3",
            "--duration", "60", "--say", "keep a larger distance from the car in front", "--at", "10",
            "--summary", str(summary), "--ssm", str(ssm), "--tripinfo", str(trip), "--quiet"]
-    p = subprocess.run(cmd, capture_output=True, text=True, env=_env(), timeout=600)
+    p = subprocess.run(cmd, check=False, capture_output=True, text=True, env=_env(), timeout=600)
     assert p.returncode == 0, p.stdout + p.stderr
     d = json.loads(summary.read_text())
     applied = [e for e in d["events"] if e["kind"] == "applied"]
@@ -140,7 +139,7 @@ def test_run_a_users_sumocfg_with_a_spoken_instruction(tmp_path):
 ])
 def test_bad_ego_is_one_line_and_exit_2(args, words):
     cmd = [*CLI, "run", "--sumocfg", str(FOKR), *args, "--quiet"]
-    p = subprocess.run(cmd, capture_output=True, text=True, env=_env(), timeout=600)
+    p = subprocess.run(cmd, check=False, capture_output=True, text=True, env=_env(), timeout=600)
     assert p.returncode == 2 and words in p.stderr and "Traceback" not in p.stderr
     assert len(p.stderr.strip().splitlines()) == 1
 
@@ -175,7 +174,7 @@ def test_gui_tracks_and_highlights_the_ego_and_shows_the_events(tmp_path):
         shot, summary = tmp_path / "gui.png", tmp_path / "s.json"
         cmd = [*CLI, "run", "adlershof_zebra", "--case", "larger_margin", "--gui",
                "--duration", "15", "--screenshot", str(shot), "--summary", str(summary), "--quiet"]
-        p = subprocess.run(cmd, capture_output=True, text=True, env={**_env(), "DISPLAY": display}, timeout=300)
+        p = subprocess.run(cmd, check=False, capture_output=True, text=True, env={**_env(), "DISPLAY": display}, timeout=300)
         assert p.returncode == 0, p.stdout + p.stderr
     finally:
         proc.terminate()  # lets Xvfb remove its socket and lock

@@ -161,8 +161,8 @@ def resolve(args: argparse.Namespace) -> Scenario:
         raise UserError(f"give a scenario name or --sumocfg, not both ({args.scenario!r} and --sumocfg {cfg})")
     if not cfg and not args.scenario:
         raise UserError("name a scenario (see `flexsim scenarios`) or give --sumocfg FILE.sumocfg")
-    ego = dict(ego=getattr(args, "ego", None), ego_from=getattr(args, "ego_from", None),
-               ego_to=getattr(args, "ego_to", None), ego_depart=getattr(args, "ego_depart", None))
+    ego = {"ego": getattr(args, "ego", None), "ego_from": getattr(args, "ego_from", None),
+           "ego_to": getattr(args, "ego_to", None), "ego_depart": getattr(args, "ego_depart", None)}
     if ego["ego_depart"] is not None and ego["ego_depart"] < 0:
         raise UserError(f"--ego-depart {ego['ego_depart']:g}: a departure time is 0 or more seconds")
     if cfg:

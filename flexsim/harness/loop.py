@@ -30,10 +30,10 @@ from typing import Any
 
 from flexsim.ads.planner import Command, Memory, plan
 from flexsim.core.catalog import ParameterSet, Value
+from flexsim.core.errors import UserError
 from flexsim.core.events import Event
 from flexsim.core.ledger import Ledger
 from flexsim.core.status import LightState, TrafficLight, VehicleStatus
-from flexsim.core.errors import UserError
 from flexsim.core.submission import Submission
 from flexsim.harness import metrics
 from flexsim.harness.scenario import Case, Scenario

@@ -73,7 +73,7 @@ class Gui:
             try:
                 t.gui.screenshot(VIEW, str(self.screenshot))
                 t.simulationStep()
-            except Exception:  # noqa: BLE001 - the run is over; a missing picture is reported by its absence
+            except Exception:  # noqa: BLE001, S110 - the run is over; a missing picture shows by its absence
                 pass
         self.traci = None
         self._view.unlink(missing_ok=True)

@@ -51,7 +51,20 @@ class Road:
     opposite: dict[str, str]  # edge id -> the edge running the other way beside it
 
 
-def read_road(traci: ModuleType, net_file: Path) -> Road:
+_ROADS: dict[tuple[str, int, float], Road] = {}  # per process: a network is read once (a city: seconds)
+
+
+def read_road(traci: ModuleType | None, net_file: Path) -> Road:
+    """The network's static facts; cached per process by the file's path, size and time."""
+    st = Path(net_file).stat()
+    key = (str(net_file), st.st_size, st.st_mtime)
+    if key not in _ROADS:
+        _ROADS.clear()  # one network at a time is what a process works on
+        _ROADS[key] = _read_road(net_file)
+    return _ROADS[key]
+
+
+def _read_road(net_file: Path) -> Road:
     import sumolib
 
     net = sumolib.net.readNet(str(net_file), withInternal=True, withPedestrianConnections=True)

@@ -30,7 +30,7 @@ SAFETY_OPTIONS = (
 _open = False
 
 
-def _import_libsumo() -> ModuleType:
+def import_libsumo() -> ModuleType:
     os.environ.setdefault("SUMO_HOME", str(sumo_home()))
     with warnings.catch_warnings():
         # libsumo warns that its arrow build differs from the installed pyarrow (used by Rerun);
@@ -75,7 +75,7 @@ class Session:
         global _open
         if _open:
             raise RuntimeError("a libsumo simulation is already running in this process")
-        traci = _import_libsumo()
+        traci = import_libsumo()
         traci.start(self.cmd)
         _open = True
         self.traci = traci

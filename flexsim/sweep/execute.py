@@ -21,7 +21,7 @@ from pathlib import Path
 from typing import Any
 
 from flexsim.core.errors import UserError
-from flexsim.sweep.point import run_point
+from flexsim.sweep.point import run_point, warm
 from flexsim.sweep.spec import Sweep
 
 EXECUTORS = ("local", "ray")
@@ -64,7 +64,9 @@ def _read_points(path: Path, sweep: Sweep) -> dict[int, dict[str, Any]]:
 
 def _local(sweep: Sweep, todo: list[tuple[int, dict]], workers: int, root: str | None) -> Iterable[dict]:
     ctx = multiprocessing.get_context("spawn")
-    with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
+    # each worker pays its start-up (imports, the network read) once, in the initializer
+    with ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=warm,
+                             initargs=(sweep.scenario, root)) as pool:
         # keep a bounded number of points in flight so that stopping early wastes little
         queue = list(todo)
         running = set()

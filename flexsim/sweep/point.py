@@ -40,6 +40,16 @@ def _scenario(name: str, root: str | None):
     return _SCENARIOS[key]
 
 
+def warm(name: str, root: str | None) -> None:
+    """A pool worker's start-up, paid once: libsumo imported, the scenario's networks built (or
+    found) and read, before its first point (not during it)."""
+    from flexsim.harness import loop  # noqa: F401 - imports the loop and everything it needs
+    from flexsim.sim import perception, session
+    session.import_libsumo()
+    s = _scenario(name, root)
+    perception.read_road(None, s.net())
+
+
 def _rewrite_routes(scenario, knobs: list[tuple[Any, float]], tmp: Path) -> tuple[Path, ...]:
     """Copies of the routes files with each route knob's attribute set (the originals untouched)."""
     routes = list(scenario.routes)
