@@ -109,7 +109,7 @@ def drive(args: argparse.Namespace, stdin: TextIO | None = None) -> int:
     session = Session(Typist(stdin), args.speed, console)
     result = run_case(sc, case, submissions=said_all(case.spoken, f"{case.name}: said"), duration_s=args.duration,
                       on_step=session, speech=speech, on_event=session.show,
-                      validator=make_validator(args, case))
+                      validator=make_validator(args, case), record_all=bool(args.rrd))
     data = summary.summarize(result, [])
     if args.summary:
         import json
