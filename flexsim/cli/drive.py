@@ -352,7 +352,8 @@ def drive(args: argparse.Namespace, stdin: TextIO | None = None) -> int:
         session = Session(typist, args.speed, console, board, live, stop)
         result = run_case(sc, case, submissions=said_all(case.spoken, f"{case.name}: said"),
                           duration_s=args.duration, on_step=session, speech=speech,
-                          on_event=session.show, validator=make_validator(args, case))
+                          on_event=session.show, validator=make_validator(args, case),
+                          record_all=bool(args.rrd))
         if live is not None:
             live.update(board.render(typist.typing, False), refresh=True)
     typed = sum(1 for e in result.events if e.kind == "translated" and e.data.get("source") == "typed")

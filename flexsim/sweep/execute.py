@@ -23,7 +23,7 @@ from typing import Any
 
 from flexsim.core import resources
 from flexsim.core.errors import UserError
-from flexsim.sweep.point import run_point
+from flexsim.sweep.point import run_point, warm
 from flexsim.sweep.spec import Sweep
 
 EXECUTORS = ("local", "ray")
@@ -90,7 +90,9 @@ def _append(f: Any, record: dict[str, Any]) -> None:
 
 def _local(sweep: Sweep, todo: list[tuple[int, dict]], workers: int, root: str | None) -> Iterable[dict]:
     ctx = multiprocessing.get_context("spawn")
-    with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
+    # each worker pays its start-up (imports, the network read) once, in the initializer
+    with ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=warm,
+                             initargs=(sweep.scenario, root)) as pool:
         # keep a bounded number of points in flight so that stopping early wastes little
         queue = list(todo)
         running = set()
