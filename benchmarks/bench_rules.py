@@ -37,12 +37,25 @@ def act(name: str, value) -> Action:
     return autoir.action(name, value)
 
 
-AT_RED = VehicleStatus(0.0, Motion.STOPPED, 0.0, StopReason.RED_LIGHT, 5.0,
-                       traffic_light=TrafficLight(LightState.RED, 1.0, True))
+AT_RED = VehicleStatus(
+    0.0,
+    Motion.STOPPED,
+    0.0,
+    StopReason.RED_LIGHT,
+    5.0,
+    traffic_light=TrafficLight(LightState.RED, 1.0, True),
+)
 CRUISE = VehicleStatus(0.0, Motion.DRIVING, 12.0, lane_index=0, lane_count=3)
 FAST = VehicleStatus(0.0, Motion.DRIVING, 25.0, lane_index=0, lane_count=3)
-CONE = VehicleStatus(0.0, Motion.STOPPED, 0.0, StopReason.OBSTACLE, 3.0, obstacle=Obstacle("c", 1.0),
-                     oncoming_gap_m=float("inf"))
+CONE = VehicleStatus(
+    0.0,
+    Motion.STOPPED,
+    0.0,
+    StopReason.OBSTACLE,
+    3.0,
+    obstacle=Obstacle("c", 1.0),
+    oncoming_gap_m=float("inf"),
+)
 PED = VehicleStatus(0.0, Motion.DRIVING, 8.0, pedestrian=Pedestrian("p", 30.0, True))
 
 CASES = [
@@ -90,33 +103,47 @@ def main() -> None:
         print(f"{label:<46} {statistics.median(xs):>10.2f} {p99:>10.2f}")
 
     # the validator's work per step
-    v, _ = Validator(rb).submit((act("lane_prefer", "LEFT"), act("use_flag", False),
-                                 act("use_opposite_lane", True)), 0.0)
+    v, _ = Validator(rb).submit(
+        (act("lane_prefer", "LEFT"), act("use_flag", False), act("use_opposite_lane", True)), 0.0
+    )
     ledger = Ledger()
-    v, ledger, _ = v.step(FAST, ledger)  # first step logs the blocks; later ones are the steady state
+    v, ledger, _ = v.step(
+        FAST, ledger
+    )  # first step logs the blocks; later ones are the steady state
     blocked = time_calls(lambda: v.step(FAST, ledger), args.n)
     idle = Validator(rb)
     none = time_calls(lambda: idle.step(FAST, ledger), args.n)
-    print(f"{'validator step, 3 pending, all blocked':<46} {statistics.median(blocked):>10.2f} "
-          f"{percentile(blocked, 0.99):>10.2f}")
-    print(f"{'validator step, nothing pending':<46} {statistics.median(none):>10.2f} "
-          f"{percentile(none, 0.99):>10.2f}")
+    print(
+        f"{'validator step, 3 pending, all blocked':<46} {statistics.median(blocked):>10.2f} "
+        f"{percentile(blocked, 0.99):>10.2f}"
+    )
+    print(
+        f"{'validator step, nothing pending':<46} {statistics.median(none):>10.2f} "
+        f"{percentile(none, 0.99):>10.2f}"
+    )
     # watched overrides (issue 12): a loosening override matched every step while it is active
     creep = VehicleStatus(0.0, Motion.DRIVING, 3.0)
-    w, _ = Validator(rb).submit((act("stop_margin", 0.5), act("normal.max_acc", 1.5),
-                                 act("common.idling_time", 1.0)), 0.0)
+    w, _ = Validator(rb).submit(
+        (act("stop_margin", 0.5), act("normal.max_acc", 1.5), act("common.idling_time", 1.0)), 0.0
+    )
     wledger = Ledger()
     w, wledger, _ = w.step(creep, wledger)
     assert len(w.watching) == 3 and not w.pending, (w.watching, w.pending)
     watched = time_calls(lambda: w.step(creep, wledger), args.n)
-    print(f"{'validator step, 3 watched overrides, holding':<46} {statistics.median(watched):>10.2f} "
-          f"{percentile(watched, 0.99):>10.2f}")
-    print(f"watching costs {statistics.median(watched) / statistics.median(none):.1f}x an idle step; its p99 "
-          f"{percentile(watched, 0.99):.2f} us is {percentile(watched, 0.99) / TARGET_P99_US:.2f} of the "
-          f"{TARGET_P99_US:g} us budget per match")
-    print(f"worst p99 of one match: {worst_p99:.2f} us (target < {TARGET_P99_US:g} us: "
-          f"{'met' if worst_p99 < TARGET_P99_US else 'NOT met'}); the paper's worst round: "
-          f"{PAPER_MS * 1000:.0f} us, {PAPER_MS * 1000 / worst_p99:.0f}x slower")
+    print(
+        f"{'validator step, 3 watched overrides, holding':<46} {statistics.median(watched):>10.2f} "
+        f"{percentile(watched, 0.99):>10.2f}"
+    )
+    print(
+        f"watching costs {statistics.median(watched) / statistics.median(none):.1f}x an idle step; its p99 "
+        f"{percentile(watched, 0.99):.2f} us is {percentile(watched, 0.99) / TARGET_P99_US:.2f} of the "
+        f"{TARGET_P99_US:g} us budget per match"
+    )
+    print(
+        f"worst p99 of one match: {worst_p99:.2f} us (target < {TARGET_P99_US:g} us: "
+        f"{'met' if worst_p99 < TARGET_P99_US else 'NOT met'}); the paper's worst round: "
+        f"{PAPER_MS * 1000:.0f} us, {PAPER_MS * 1000 / worst_p99:.0f}x slower"
+    )
 
 
 if __name__ == "__main__":

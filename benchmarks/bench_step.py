@@ -30,16 +30,25 @@ from flexsim.rules.validator import Validator
 from flexsim.sim.network import sumo_home
 from flexsim.sim.session import Session
 
-CASES = [("broken_light", "ignore_light"), ("cone", "opposite_lane"), ("left_lane", "keep_left"),
-         ("pedestrian", "larger_margin")]
+CASES = [
+    ("broken_light", "ignore_light"),
+    ("cone", "opposite_lane"),
+    ("left_lane", "keep_left"),
+    ("pedestrian", "larger_margin"),
+]
 
 
 def bare(sc, case, steps: int, from_s: float = 0.0) -> tuple[float, int]:
     """Seconds for ``steps`` plain simulationStep calls on the same net and routes (after stepping
     to ``from_s`` unmeasured); vehicles at the end."""
     inputs = sc.run_inputs()
-    with Session(sc.net(case.variant), inputs.routes, seed=sc.seed, config=inputs.config,
-                 additional=inputs.additional) as traci:
+    with Session(
+        sc.net(case.variant),
+        inputs.routes,
+        seed=sc.seed,
+        config=inputs.config,
+        additional=inputs.additional,
+    ) as traci:
         while traci.simulation.getTime() < from_s - 1e-9:
             traci.simulationStep()
         t0 = time.perf_counter()
@@ -53,27 +62,70 @@ def city(tmp: Path, vph: float, warm_s: float):
     sc = scenario.get("adlershof")
     net = sc.net()
     trips = tmp / "city.trips.xml"
-    env = {k: v for k, v in os.environ.items() if k != "SUMO_HOME"}  # randomTrips finds proj.db itself
-    subprocess.run([sys.executable, str(sumo_home() / "tools" / "randomTrips.py"), "-n", str(net), "-b", "0",
-                    "-e", str(warm_s + 300), "--insertion-rate", str(vph), "--fringe-factor", "10",
-                    "--min-distance", "300", "--validate", "--vehicle-class", "passenger", "--vclass", "passenger",
-                    "--seed", "42", "--prefix", "c", "-o", str(trips)], check=True, capture_output=True, env=env)
+    env = {
+        k: v for k, v in os.environ.items() if k != "SUMO_HOME"
+    }  # randomTrips finds proj.db itself
+    subprocess.run(
+        [
+            sys.executable,
+            str(sumo_home() / "tools" / "randomTrips.py"),
+            "-n",
+            str(net),
+            "-b",
+            "0",
+            "-e",
+            str(warm_s + 300),
+            "--insertion-rate",
+            str(vph),
+            "--fringe-factor",
+            "10",
+            "--min-distance",
+            "300",
+            "--validate",
+            "--vehicle-class",
+            "passenger",
+            "--vclass",
+            "passenger",
+            "--seed",
+            "42",
+            "--prefix",
+            "c",
+            "-o",
+            str(trips),
+        ],
+        check=True,
+        capture_output=True,
+        env=env,
+    )
     types = sc.folder / "types.rou.xml"
     spec = dataclasses.replace(sc.sumo.ego, depart_s=warm_s)
-    return dataclasses.replace(sc, sumo=dataclasses.replace(sc.sumo, routes=(types, trips), ego=spec))
+    return dataclasses.replace(
+        sc, sumo=dataclasses.replace(sc.sumo, routes=(types, trips), ego=spec)
+    )
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=3)
-    ap.add_argument("--city-vph", type=float, default=12000.0, help="random trips per hour on the city network")
-    ap.add_argument("--warm-s", type=float, default=300.0, help="simulated seconds before measuring the city")
+    ap.add_argument(
+        "--city-vph", type=float, default=12000.0, help="random trips per hour on the city network"
+    )
+    ap.add_argument(
+        "--warm-s", type=float, default=300.0, help="simulated seconds before measuring the city"
+    )
     ap.add_argument("--city-steps", type=int, default=300)
     ap.add_argument("--no-toy", action="store_true")
     ap.add_argument("--no-city", action="store_true")
     args = ap.parse_args(argv)
     table = Table(title=f"flexsim step cost, recording off (median of {args.repeat} runs)")
-    for col in ("scenario/case", "steps", "vehicles", "bare us/step", "loop us/step", "loop / bare"):
+    for col in (
+        "scenario/case",
+        "steps",
+        "vehicles",
+        "bare us/step",
+        "loop us/step",
+        "loop / bare",
+    ):
         table.add_column(col, justify="right")
     rb = rules.load()
     if not args.no_toy:
@@ -88,23 +140,38 @@ def main(argv=None) -> int:
                 secs, n = bare(sc, case, r.steps)
                 b.append(secs / r.steps)
             mb, ml = (statistics.median(x) * 1e6 for x in (b, lp))
-            table.add_row(f"{name}/{cname}", str(r.steps), str(n), f"{mb:.1f}", f"{ml:.1f}", f"{ml / mb:.2f}x")
+            table.add_row(
+                f"{name}/{cname}", str(r.steps), str(n), f"{mb:.1f}", f"{ml:.1f}", f"{ml / mb:.2f}x"
+            )
     if not args.no_city:
         with tempfile.TemporaryDirectory() as tmp:
-            Console(stderr=True).print(f"building the city: {args.city_vph:g} trips/h, warming up to {args.warm_s:g} s ...")
+            Console(stderr=True).print(
+                f"building the city: {args.city_vph:g} trips/h, warming up to {args.warm_s:g} s ..."
+            )
             sc = city(Path(tmp), args.city_vph, args.warm_s)
             case = sc.case("native")
             b, lp = [], []
             for _ in range(args.repeat):
                 # the loop's world steps SUMO bare until the ego departs; wall_s is the loop alone
-                r = loop.run(sc, case, validator=Validator(rb), duration_s=args.warm_s + args.city_steps * 0.1 + 0.15)
+                r = loop.run(
+                    sc,
+                    case,
+                    validator=Validator(rb),
+                    duration_s=args.warm_s + args.city_steps * 0.1 + 0.15,
+                )
                 assert r.error is None, r.error
                 lp.append(r.wall_s / r.steps)
                 secs, n = bare(sc, case, r.steps, from_s=r.trace.time_s[0])
                 b.append(secs / r.steps)
             mb, ml = (statistics.median(x) * 1e6 for x in (b, lp))
-            table.add_row(f"adlershof {args.city_vph:g}/h", str(r.steps), str(n), f"{mb:.1f}", f"{ml:.1f}",
-                          f"{ml / mb:.2f}x")
+            table.add_row(
+                f"adlershof {args.city_vph:g}/h",
+                str(r.steps),
+                str(n),
+                f"{mb:.1f}",
+                f"{ml:.1f}",
+                f"{ml / mb:.2f}x",
+            )
     Console().print(table)
     return 0
 

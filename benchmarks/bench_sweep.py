@@ -23,14 +23,17 @@ SWEEP = {
     "case": "native",
     "program": str(ROOT / "scenarios/broken_light/ignore_light.yaml"),
     "duration_s": 60,
-    "axes": {"at_s": {"start": 20, "stop": 38, "step": 2, "condition": "speed_mps"},  # 10 values
-             "cross_vph": {"start": 0, "stop": 900, "step": 100}},  # 10 values
+    "axes": {
+        "at_s": {"start": 20, "stop": 38, "step": 2, "condition": "speed_mps"},  # 10 values
+        "cross_vph": {"start": 0, "stop": 900, "step": 100},
+    },  # 10 values
     "goal": {"metric": "reached_edge", "args": {"edge": "JE"}, "equals": True},
 }
 
 
 def main() -> None:
     from flexsim.sweep import execute, spec
+
     use_ray = "--ray" in sys.argv
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "bench.yaml"
@@ -41,14 +44,18 @@ def main() -> None:
         walls = {}
         for executor, workers in runs:
             t0 = time.perf_counter()
-            ex = execute.execute(sweep, Path(tmp) / f"{executor}{workers}", workers=workers, executor=executor)
+            ex = execute.execute(
+                sweep, Path(tmp) / f"{executor}{workers}", workers=workers, executor=executor
+            )
             wall = time.perf_counter() - t0  # includes starting the workers
             walls[(executor, workers)] = wall
             sim = sum(r.get("sim_s", 0.0) for r in ex.rows)
             point = sum(r["point_s"] for r in ex.rows)
-            print(f"{executor:5s} {workers} worker(s): {n} points in {wall:6.2f} s  ({n / wall:5.1f} points/s); "
-                  f"per point {point / n * 1e3:6.1f} ms of which the simulation loop {sim / n * 1e3:6.1f} ms "
-                  f"({point / sim:4.2f}x)")
+            print(
+                f"{executor:5s} {workers} worker(s): {n} points in {wall:6.2f} s  ({n / wall:5.1f} points/s); "
+                f"per point {point / n * 1e3:6.1f} ms of which the simulation loop {sim / n * 1e3:6.1f} ms "
+                f"({point / sim:4.2f}x)"
+            )
         base = walls[("local", 1)]
         for key, wall in walls.items():
             if key != ("local", 1):

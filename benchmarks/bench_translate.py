@@ -48,6 +48,7 @@ def main() -> int:
             )
         os.environ["FLEXSIM_CACHE"] = tmp
         from flexsim.translate import build, evaluate
+
         t = build(kb=args.kb)
         # every set of sentences the project has, its own and the held-out ones
         items = [i for f in sorted((REPO / "kb").glob("*.jsonl")) for i in evaluate.load_dataset(f)]

@@ -7,9 +7,17 @@ from flexsim.core import catalog
 
 def test_every_spec_parameter_is_in_the_catalog_with_its_default():
     expected = {
-        "use_flag": True, "lane_prefer": "NONE", "use_opposite_lane": False, "lane_change.request": "NONE",
-        "stop_margin": 1.0, "stop_duration": 2.0, "max_vel": 13.89, "normal.max_acc": 1.0,
-        "normal.min_acc": -1.0, "common.safe_distance_margin": 4.0, "common.idling_time": 2.0,
+        "use_flag": True,
+        "lane_prefer": "NONE",
+        "use_opposite_lane": False,
+        "lane_change.request": "NONE",
+        "stop_margin": 1.0,
+        "stop_duration": 2.0,
+        "max_vel": 13.89,
+        "normal.max_acc": 1.0,
+        "normal.min_acc": -1.0,
+        "common.safe_distance_margin": 4.0,
+        "common.idling_time": 2.0,
     }
     assert {p.name: p.default for p in catalog.PARAMS} == expected
 

@@ -25,22 +25,27 @@ def test_rich_markup_in_a_sentence_is_shown_as_typed_in_run(capsys, monkeypatch)
 def test_rich_markup_in_a_typed_line_keeps_the_drive_summary(tmp_path, capsys, monkeypatch):
     monkeypatch.setattr("sys.stdin", io.StringIO(MARKUP + "\n"))
     summary = tmp_path / "d.json"
-    rc = cli.main(["drive", "pedestrian", "--speed", "0", "--duration", "6", "--summary", str(summary)])
+    rc = cli.main(
+        ["drive", "pedestrian", "--speed", "0", "--duration", "6", "--summary", str(summary)]
+    )
     out = capsys.readouterr().out
     assert rc == 0 and "[bold red]now" in out
     data = json.loads(summary.read_text())
     assert any(MARKUP in e["text"] for e in data["events"] if e["kind"] == "translated")
 
 
-@pytest.mark.parametrize("argv", [
-    ["run", "pedestrian", "--summary", "/proc/x.json"],
-    ["run", "pedestrian", "--rrd", "/proc/x.rrd"],
-    ["run", "pedestrian", "--fcd", "/proc/nope/fcd.xml"],
-    ["regress", "--junit", "/proc/j.xml"],
-    ["regress", "--json", "/proc/j.json"],
-    ["eval", "--json", "/proc/e.json"],
-    ["sweep", "sweeps/pedestrian.yaml", "--out", "/proc/sweep"],
-])
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["run", "pedestrian", "--summary", "/proc/x.json"],
+        ["run", "pedestrian", "--rrd", "/proc/x.rrd"],
+        ["run", "pedestrian", "--fcd", "/proc/nope/fcd.xml"],
+        ["regress", "--junit", "/proc/j.xml"],
+        ["regress", "--json", "/proc/j.json"],
+        ["eval", "--json", "/proc/e.json"],
+        ["sweep", "sweeps/pedestrian.yaml", "--out", "/proc/sweep"],
+    ],
+)
 def test_an_output_path_that_cannot_be_written_fails_before_the_run(argv, capsys):
     t0 = time.perf_counter()
     assert cli.main(argv) == 2
@@ -55,7 +60,10 @@ def test_an_output_path_that_is_a_folder_or_read_only_is_refused(tmp_path, capsy
     (ro / "s.json").write_text("{}")
     (ro / "s.json").chmod(0o444)
     import os
-    for argv in (["run", "pedestrian", "--summary", str(tmp_path)],
-                 *([["run", "pedestrian", "--summary", str(ro / "s.json")]] if os.geteuid() != 0 else [])):
+
+    for argv in (
+        ["run", "pedestrian", "--summary", str(tmp_path)],
+        *([["run", "pedestrian", "--summary", str(ro / "s.json")]] if os.geteuid() != 0 else []),
+    ):
         assert cli.main(argv) == 2
         assert len(capsys.readouterr().err.strip().splitlines()) == 1

@@ -12,10 +12,28 @@ from flexsim.cli.main import main
 
 def test_run_writes_a_summary_with_what_ci_needs(tmp_path, capsys):
     out = tmp_path / "s.json"
-    assert main(["run", "pedestrian", "--case", "larger_margin", "--summary", str(out), "--quiet"]) == 0
+    assert (
+        main(["run", "pedestrian", "--case", "larger_margin", "--summary", str(out), "--quiet"])
+        == 0
+    )
     s = json.loads(out.read_text())
-    for key in ("scenario", "case", "seed", "net_file", "ego", "steps", "wall_time_s", "expectations", "events",
-                "collisions", "teleports", "red_light_runs", "params_start", "params_end", "params_restored"):
+    for key in (
+        "scenario",
+        "case",
+        "seed",
+        "net_file",
+        "ego",
+        "steps",
+        "wall_time_s",
+        "expectations",
+        "events",
+        "collisions",
+        "teleports",
+        "red_light_runs",
+        "params_start",
+        "params_end",
+        "params_restored",
+    ):
         assert key in s, key
     assert s["net_file"].endswith(".net.xml") and s["ego"] == "ego" and s["params_restored"] is True
     gap = next(e for e in s["expectations"] if e["metric"].startswith("stop_gap_m"))
@@ -27,11 +45,33 @@ def test_run_writes_a_summary_with_what_ci_needs(tmp_path, capsys):
 
 def test_run_with_a_user_program_and_sumo_outputs(tmp_path):
     prog = tmp_path / "p.yaml"
-    prog.write_text("moduleSelect: planning\nnodeSelect: behavior_velocity_planner_node\n"
-                    "paramSelect: stop_margin\nconfigAction: 2.0\ntimer: 30\n")
+    prog.write_text(
+        "moduleSelect: planning\nnodeSelect: behavior_velocity_planner_node\n"
+        "paramSelect: stop_margin\nconfigAction: 2.0\ntimer: 30\n"
+    )
     fcd, coll, summ = tmp_path / "fcd.xml", tmp_path / "coll.xml", tmp_path / "s.json"
-    assert main(["run", "pedestrian", "--autoir", str(prog), "--at", "5", "--duration", "40",
-                 "--fcd", str(fcd), "--collisions", str(coll), "--summary", str(summ), "--quiet"]) == 0
+    assert (
+        main(
+            [
+                "run",
+                "pedestrian",
+                "--autoir",
+                str(prog),
+                "--at",
+                "5",
+                "--duration",
+                "40",
+                "--fcd",
+                str(fcd),
+                "--collisions",
+                str(coll),
+                "--summary",
+                str(summ),
+                "--quiet",
+            ]
+        )
+        == 0
+    )
     s = json.loads(summ.read_text())
     assert s["expectations"] == [] and s["outcomes"]["collisions"] == 0
     applied = next(e for e in s["events"] if e["kind"] == "applied")
@@ -48,7 +88,10 @@ def test_run_with_a_user_program_and_sumo_outputs(tmp_path):
         (["run", "nowhere"], "no scenario 'nowhere'"),
         (["run", "cone", "--case", "nativ"], "has no case 'nativ' (did you mean 'native'?)"),
         (["run", "cone", "--autoir", "/no/such.yaml"], "file not found: /no/such.yaml"),
-        (["run", "cone", "--param", "stop_margin=99"], "out of range: must be a number from 0.5 to 10 m"),
+        (
+            ["run", "cone", "--param", "stop_margin=99"],
+            "out of range: must be a number from 0.5 to 10 m",
+        ),
         (["run", "cone", "--param", "stop_margin"], "write NAME=VALUE"),
         (["run", "cone", "--duration", "-1"], "--duration -1: must be more than 0"),
         (["run", "cone", "--window", "0"], "the validation window must be more than 0"),
@@ -63,9 +106,14 @@ def test_bad_input_exits_2_with_a_clear_message_and_no_traceback(capsys, argv, m
 
 def test_bad_autoir_file_exits_2_naming_the_field(tmp_path, capsys):
     bad = tmp_path / "bad.yaml"
-    bad.write_text("moduleSelect: planning\nnodeSelect: mission_planner\nparamSelect: lane_prefer\nconfigAction: UP\n")
+    bad.write_text(
+        "moduleSelect: planning\nnodeSelect: mission_planner\nparamSelect: lane_prefer\nconfigAction: UP\n"
+    )
     assert main(["run", "left_lane", "--autoir", str(bad)]) == 2
-    assert "configAction 'UP' for lane_prefer: must be one of NONE, LEFT, RIGHT, KEEP" in capsys.readouterr().err
+    assert (
+        "configAction 'UP' for lane_prefer: must be one of NONE, LEFT, RIGHT, KEEP"
+        in capsys.readouterr().err
+    )
     assert main(["check", str(bad)]) == 2
 
 
@@ -77,14 +125,22 @@ def test_argparse_usage_errors_exit_2(capsys):
     assert exc.value.code == 2
     with pytest.raises(SystemExit) as exc:
         main(["run", "cone", "--at", "3"])
-    assert exc.value.code == 2 and "--at 3 must follow the --say or --autoir it times" in capsys.readouterr().err
+    assert (
+        exc.value.code == 2
+        and "--at 3 must follow the --say or --autoir it times" in capsys.readouterr().err
+    )
 
 
 def test_regress_writes_junit_and_json_and_exits_0(tmp_path, capsys):
     junit, js = tmp_path / "j.xml", tmp_path / "r.json"
-    assert main(["regress", "--scenario", "pedestrian", "--junit", str(junit), "--json", str(js)]) == 0
+    assert (
+        main(["regress", "--scenario", "pedestrian", "--junit", str(junit), "--json", str(js)]) == 0
+    )
     suite = ET.parse(junit).getroot().find("testsuite")
-    assert suite.get("failures") == "0" and int(suite.get("tests")) == len(json.loads(js.read_text())) >= 3
+    assert (
+        suite.get("failures") == "0"
+        and int(suite.get("tests")) == len(json.loads(js.read_text())) >= 3
+    )
     assert "passed, 0 failed" in capsys.readouterr().out
 
 
@@ -92,10 +148,13 @@ def test_a_failing_expectation_makes_regress_exit_1(tmp_path, monkeypatch, capsy
     import shutil
 
     from flexsim.harness import scenario
+
     root = tmp_path / "scenarios"
     shutil.copytree(scenario.scenarios_dir() / "pedestrian", root / "pedestrian")
     manifest = root / "pedestrian" / "scenario.yaml"
-    manifest.write_text(manifest.read_text().replace("approx: 3.0, tol: 0.3", "approx: 6.0, tol: 0.3"))
+    manifest.write_text(
+        manifest.read_text().replace("approx: 3.0, tol: 0.3", "approx: 6.0, tol: 0.3")
+    )
     monkeypatch.setenv("FLEXSIM_SCENARIOS", str(root))
     junit = tmp_path / "j.xml"
     assert main(["regress", "--junit", str(junit)]) == 1
@@ -107,15 +166,34 @@ def test_run_refuses_a_program_that_no_rule_governs(tmp_path):
     import shutil
 
     from flexsim.rules import base as rules
+
     rules_dir = tmp_path / "rules"
     rules_dir.mkdir()
     shutil.copy(rules.DEFAULT_DIR / "traffic_light.yaml", rules_dir)
     prog = tmp_path / "margin.yaml"
-    prog.write_text("moduleSelect: planning\nnodeSelect: behavior_velocity_planner_node\n"
-                    "paramSelect: stop_margin\nconfigAction: 3.0\n")
+    prog.write_text(
+        "moduleSelect: planning\nnodeSelect: behavior_velocity_planner_node\n"
+        "paramSelect: stop_margin\nconfigAction: 3.0\n"
+    )
     out = tmp_path / "s.json"
-    assert main(["run", "pedestrian", "--rules", str(rules_dir), "--autoir", str(prog), "--at", "5",
-                 "--summary", str(out), "--quiet"]) == 0
+    assert (
+        main(
+            [
+                "run",
+                "pedestrian",
+                "--rules",
+                str(rules_dir),
+                "--autoir",
+                str(prog),
+                "--at",
+                "5",
+                "--summary",
+                str(out),
+                "--quiet",
+            ]
+        )
+        == 0
+    )
     s = json.loads(out.read_text())
     refused = [e for e in s["events"] if e["kind"] == "refused"]
     assert refused and refused[0]["param"] == "stop_margin" and "rule" in refused[0]["text"]
@@ -126,7 +204,10 @@ def test_run_refuses_a_program_that_no_rule_governs(tmp_path):
 @pytest.mark.parametrize(
     "argv, message",
     [
-        (["run", "cone", "--no-validate", "--window", "3"], "drop --rules/--window, or --no-validate"),
+        (
+            ["run", "cone", "--no-validate", "--window", "3"],
+            "drop --rules/--window, or --no-validate",
+        ),
         (["run", "cone", "--summary", "/"], "is a folder; give a file name"),
         (["run", "cone", "--param", "lane_change.request=LEFT"], "is a one-shot request"),
         (["drive", "cone", "--duration", "0"], "--duration 0: must be more than 0 seconds"),
@@ -143,19 +224,31 @@ def test_contradictions_and_bad_outputs_are_refused_before_the_run(capsys, argv,
     [
         ("params: {stop_margn: 2}", "unknown parameter 'stop_margn' (did you mean 'stop_margin'"),
         ("params: {stop_margin: 20}", "out of range"),
-        ("expect: [{metric: stop_gap, args: {to: obstacle}, approx: 1}]", "unknown metric 'stop_gap' (did you mean 'stop_gap_m'"),
-        ("expect: [{metric: stop_gap_m, args: {too: obstacle}, approx: 1}]", "metric stop_gap_m has no argument 'too'"),
+        (
+            "expect: [{metric: stop_gap, args: {to: obstacle}, approx: 1}]",
+            "unknown metric 'stop_gap' (did you mean 'stop_gap_m'",
+        ),
+        (
+            "expect: [{metric: stop_gap_m, args: {too: obstacle}, approx: 1}]",
+            "metric stop_gap_m has no argument 'too'",
+        ),
         ("expect: [{metric: stop_gap_m, approx: 1}]", "metric stop_gap_m needs args: to"),
         ("expect: [{metric: collisions, max: zero}]", "max 'zero' must be a number"),
         ("duration_s: abc", "duration_s 'abc' must be a number"),
         ("validate: 'no'", "validate 'no' must be true or false"),
-        ("instructions: [{say: hi, autoir: x.yaml}]", "needs either an 'autoir' file or a 'say' sentence"),
+        (
+            "instructions: [{say: hi, autoir: x.yaml}]",
+            "needs either an 'autoir' file or a 'say' sentence",
+        ),
     ],
 )
-def test_a_bad_manifest_is_refused_at_load_naming_the_case(tmp_path, monkeypatch, capsys, case_yaml, message):
+def test_a_bad_manifest_is_refused_at_load_naming_the_case(
+    tmp_path, monkeypatch, capsys, case_yaml, message
+):
     import shutil
 
     from flexsim.harness import scenario
+
     root = tmp_path / "scenarios"
     shutil.copytree(scenario.scenarios_dir() / "cone", root / "cone")
     manifest = root / "cone" / "scenario.yaml"

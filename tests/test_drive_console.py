@@ -35,9 +35,15 @@ class Terminal:
         fcntl.ioctl(self.slave, termios.TIOCSWINSZ, struct.pack("HHHH", 45, 80, 0, 0))
         env = {**os.environ, "PYTHONPATH": str(ROOT), "TERM": "xterm-256color"}
         env.pop("COLUMNS", None)
-        self.proc = subprocess.Popen([sys.executable, "-m", "flexsim", *argv], stdin=self.slave,
-                                     stdout=self.slave, stderr=self.slave, env=env, cwd=cwd,
-                                     preexec_fn=_own_terminal)  # noqa: PLW1509 - no threads yet
+        self.proc = subprocess.Popen(
+            [sys.executable, "-m", "flexsim", *argv],
+            stdin=self.slave,
+            stdout=self.slave,
+            stderr=self.slave,
+            env=env,
+            cwd=cwd,
+            preexec_fn=_own_terminal,  # noqa: PLW1509 - no threads yet
+        )
         self.out = b""
 
     def read_until(self, pattern: bytes, timeout: float) -> bool:
@@ -72,7 +78,9 @@ def test_drive_shows_the_car_takes_a_typed_line_and_ctrl_c_still_writes_everythi
     from flexsim.record import recording as record
 
     summ, rrd = tmp_path / "d.json", tmp_path / "d.rrd"
-    term = Terminal(["drive", "cone", "--speed", "2", "--summary", str(summ), "--rrd", str(rrd)], tmp_path)
+    term = Terminal(
+        ["drive", "cone", "--speed", "2", "--summary", str(summ), "--rrd", str(rrd)], tmp_path
+    )
     try:
         assert term.read_until(b"say>", 90), term.text()[-2000:]
         assert term.read_until(b"oncoming lane", 30), term.text()[-2000:]
@@ -89,8 +97,21 @@ def test_drive_shows_the_car_takes_a_typed_line_and_ctrl_c_still_writes_everythi
         if term.proc.poll() is None:
             term.proc.kill()
     text = term.text()
-    for seen in ("time", "speed", "m/s", "km/h", "motion", "ahead", "obstacle", "override",
-                 "translated", "outcomes", "passed_obstacle", "STOPPED", "parameters restored"):
+    for seen in (
+        "time",
+        "speed",
+        "m/s",
+        "km/h",
+        "motion",
+        "ahead",
+        "obstacle",
+        "override",
+        "translated",
+        "outcomes",
+        "passed_obstacle",
+        "STOPPED",
+        "parameters restored",
+    ):
         assert seen in text, seen
     assert "Traceback" not in text
     s = json.loads(summ.read_text())

@@ -94,6 +94,7 @@ def test_a_bad_dataset_line_is_named(tmp_path: Path, line: str, message: str) ->
 
 def _act(param: str, value, mode: str = "set") -> autoir.Action:
     from flexsim.core import catalog
+
     p = catalog.BY_NAME[param]
     return autoir.Action(p.module, p.node, p.name, value, mode)
 

@@ -31,8 +31,9 @@ def examples(n: int) -> int:
     return n * int(os.environ.get("FLEXSIM_FUZZ_SCALE", "1"))
 
 
-needs_bash = pytest.mark.skipif(shutil.which("bash") is None or shutil.which("timeout") is None,
-                                reason="needs bash and timeout")
+needs_bash = pytest.mark.skipif(
+    shutil.which("bash") is None or shutil.which("timeout") is None, reason="needs bash and timeout"
+)
 needs_shellcheck = pytest.mark.skipif(shutil.which("shellcheck") is None, reason="needs shellcheck")
 
 
@@ -46,22 +47,37 @@ def setup(tmp_path: Path, script_text: str, **env_extra: str) -> tuple[Path, dic
     log.write_text("")
     script = tmp_path / "apply.sh"
     script.write_text(script_text)
-    env = {**os.environ, "PATH": f"{bindir}:{os.environ['PATH']}", "ROS2_LOG": str(log),
-           "FLEXSIM_ROS2_TIMEOUT": "1", **env_extra}
+    env = {
+        **os.environ,
+        "PATH": f"{bindir}:{os.environ['PATH']}",
+        "ROS2_LOG": str(log),
+        "FLEXSIM_ROS2_TIMEOUT": "1",
+        **env_extra,
+    }
     return script, env, log
 
 
 def run(tmp_path: Path, script_text: str, **env_extra: str):
     script, env, log = setup(tmp_path, script_text, **env_extra)
-    r = subprocess.run(["bash", str(script)], capture_output=True, text=True, env=env, timeout=120,
-                       stdin=subprocess.DEVNULL, cwd=tmp_path, check=False)
+    r = subprocess.run(
+        ["bash", str(script)],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=120,
+        stdin=subprocess.DEVNULL,
+        cwd=tmp_path,
+        check=False,
+    )
     return r, log.read_text().splitlines()
 
 
 def shellcheck(text: str, tmp_path: Path) -> str:
     f = tmp_path / "check.sh"
     f.write_text(text)
-    r = subprocess.run(["shellcheck", "-s", "bash", str(f)], capture_output=True, text=True, check=False)
+    r = subprocess.run(
+        ["shellcheck", "-s", "bash", str(f)], capture_output=True, text=True, check=False
+    )
     return r.stdout + r.stderr if r.returncode else ""
 
 
@@ -95,8 +111,10 @@ def test_a_file_name_with_a_newline_never_becomes_a_command(tmp_path):
 
 def test_the_cli_refuses_a_current_value_outside_the_catalog_range(tmp_path, capsys):
     f = tmp_path / "p.yaml"
-    f.write_text("moduleSelect: planning\nnodeSelect: velocity_smoother\nparamSelect: max_vel\n"
-                 "configAction: -1.0\nconfigMode: add\ntimer: 5\n")
+    f.write_text(
+        "moduleSelect: planning\nnodeSelect: velocity_smoother\nparamSelect: max_vel\n"
+        "configAction: -1.0\nconfigMode: add\ntimer: 5\n"
+    )
     for bad in ("max_vel=99", "max_vel=-1", "max_vel=1e308", "normal.min_acc=3"):
         assert cli.main(["autoware", str(f), "--format", "sh", "--current", bad]) == 2
         err = capsys.readouterr().err
@@ -105,14 +123,20 @@ def test_the_cli_refuses_a_current_value_outside_the_catalog_range(tmp_path, cap
         autoware.export((act("max_vel", -1.0, "add"),), current={"max_vel": 99.0})
 
 
-NAMES = st.text(alphabet=st.characters(codec="utf-8", exclude_characters="\x00"), min_size=1, max_size=40)
+NAMES = st.text(
+    alphabet=st.characters(codec="utf-8", exclude_characters="\x00"), min_size=1, max_size=40
+)
 
 
 LIVE = [n for n, v in PARAM_SET.items() if v["0.39"][2] == "live"]  # set and restored by ros2 alone
 
 
 @needs_bash
-@settings(max_examples=examples(25), deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(
+    max_examples=examples(25),
+    deadline=None,
+    suppress_health_check=[HealthCheck.function_scoped_fixture],
+)
 @given(name=NAMES, data=st.data(), timer=st.floats(min_value=0.05, max_value=0.3))
 def test_property_any_file_name_and_value_apply_and_restore_exactly(tmp_path, name, data, timer):
     param = data.draw(st.sampled_from(LIVE), label="param")
@@ -126,16 +150,26 @@ def test_property_any_file_name_and_value_apply_and_restore_exactly(tmp_path, na
     assert r.returncode == 0, r.stderr
     node, real, _ = PARAM_SET[param]["0.39"]
     sets = [line for line in log if line.startswith("param set")]
-    assert sets == [f"param set {node} {real} {autoware.ros_value(value)}", f"param set {node} {real} 4.17"]
-    assert sorted(f.name for f in tmp_path.iterdir()) == ["apply.sh", "bin", "ros2.log"]  # nothing made
+    assert sets == [
+        f"param set {node} {real} {autoware.ros_value(value)}",
+        f"param set {node} {real} 4.17",
+    ]
+    assert sorted(f.name for f in tmp_path.iterdir()) == [
+        "apply.sh",
+        "bin",
+        "ros2.log",
+    ]  # nothing made
 
 
 @settings(max_examples=examples(100), deadline=None)
-@given(param=st.sampled_from(sorted(catalog.BY_NAME)), raw=st.one_of(
-    st.floats(allow_nan=True, allow_infinity=True).map(repr), st.text(max_size=30)))
+@given(
+    param=st.sampled_from(sorted(catalog.BY_NAME)),
+    raw=st.one_of(st.floats(allow_nan=True, allow_infinity=True).map(repr), st.text(max_size=30)),
+)
 def test_property_current_values_are_in_range_or_refused_in_one_line(param, raw):
     from flexsim.cli.autoware import parse_current
     from flexsim.core.errors import UserError
+
     p = catalog.BY_NAME[param]
     try:
         got = parse_current([f"{param}={raw}"])
@@ -151,24 +185,34 @@ def test_property_current_values_are_in_range_or_refused_in_one_line(param, raw)
 def _not_restored(r, value: str = "4.17") -> None:
     assert r.returncode == 3, (r.returncode, r.stderr)
     assert "STEP 1 (max_vel) IS NOT RESTORED" in r.stderr
-    assert f"  ros2 param set {VS} max_vel {value}\n" in r.stderr  # the exact command, value as read
+    assert (
+        f"  ros2 param set {VS} max_vel {value}\n" in r.stderr
+    )  # the exact command, value as read
     assert "NOT EVERYTHING WAS RESTORED (exit 3)" in r.stderr
 
 
 @needs_bash
 def test_a_final_restore_that_fails_is_retried_then_reported_loudly_with_exit_3(tmp_path):
-    r, log = run(tmp_path, render.render_sh(autoware.export((act("max_vel", 5.0, timer=0.1),))),
-                 FAIL_VALUE="4.17")
+    r, log = run(
+        tmp_path,
+        render.render_sh(autoware.export((act("max_vel", 5.0, timer=0.1),))),
+        FAIL_VALUE="4.17",
+    )
     _not_restored(r)
-    assert [line for line in log if line.startswith("param set")].count(f"param set {VS} max_vel 4.17") == 3
+    assert [line for line in log if line.startswith("param set")].count(
+        f"param set {VS} max_vel 4.17"
+    ) == 3
     assert "attempt 1 of 3" in r.stderr and "every step restored" not in r.stderr
 
 
 @needs_bash
 def test_a_final_restore_that_hangs_times_out_and_is_reported(tmp_path):
     t0 = time.monotonic()
-    r, _ = run(tmp_path, render.render_sh(autoware.export((act("max_vel", 5.0, timer=0.1),))),
-               HANG_VALUE="4.17")
+    r, _ = run(
+        tmp_path,
+        render.render_sh(autoware.export((act("max_vel", 5.0, timer=0.1),))),
+        HANG_VALUE="4.17",
+    )
     _not_restored(r)
     assert time.monotonic() - t0 < 60  # bounded by FLEXSIM_ROS2_TIMEOUT x retries, not by ros2
 
@@ -176,21 +220,40 @@ def test_a_final_restore_that_hangs_times_out_and_is_reported(tmp_path):
 @needs_bash
 def test_a_restore_that_fails_once_is_retried_and_succeeds(tmp_path):
     # the fake fails the first restore only (a flaky link): the retry restores, exit 0
-    flaky = FAKE_ROS2.replace('[ "$5" = "${FAIL_VALUE:-}" ]',
-                              '[ "$5" = "${FAIL_VALUE:-}" ] && [ ! -e "$ROS2_LOG.once" ] && touch "$ROS2_LOG.once"')
-    script, env, _log = setup(tmp_path, render.render_sh(autoware.export((act("max_vel", 5.0, timer=0.1),))),
-                             FAIL_VALUE="4.17")
+    flaky = FAKE_ROS2.replace(
+        '[ "$5" = "${FAIL_VALUE:-}" ]',
+        '[ "$5" = "${FAIL_VALUE:-}" ] && [ ! -e "$ROS2_LOG.once" ] && touch "$ROS2_LOG.once"',
+    )
+    script, env, _log = setup(
+        tmp_path,
+        render.render_sh(autoware.export((act("max_vel", 5.0, timer=0.1),))),
+        FAIL_VALUE="4.17",
+    )
     (tmp_path / "bin" / "ros2").write_text(flaky)
-    r = subprocess.run(["bash", str(script)], capture_output=True, text=True, env=env, timeout=60,
-                       stdin=subprocess.DEVNULL, check=False)
+    r = subprocess.run(
+        ["bash", str(script)],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=60,
+        stdin=subprocess.DEVNULL,
+        check=False,
+    )
     assert r.returncode == 0, r.stderr
     assert "attempt 1 of 3" in r.stderr and "every step restored" in r.stderr
 
 
 def _start(tmp_path: Path, text: str, **env_extra: str):
     script, env, log = setup(tmp_path, text, **env_extra)
-    p = subprocess.Popen(["bash", str(script)], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                         text=True, env=env, stdin=subprocess.DEVNULL, start_new_session=True)
+    p = subprocess.Popen(
+        ["bash", str(script)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=env,
+        stdin=subprocess.DEVNULL,
+        start_new_session=True,
+    )
     return p, log
 
 
@@ -216,8 +279,12 @@ def test_ctrl_c_during_the_hold_restores_and_exits_130(tmp_path):
 
 @needs_bash
 def test_ctrl_c_during_the_final_restore_retries_then_a_second_one_reports_it(tmp_path):
-    p, log = _start(tmp_path, render.render_sh(autoware.export((act("max_vel", 5.0, timer=0.1),))),
-                    HANG_VALUE="4.17", FLEXSIM_ROS2_TIMEOUT="30")
+    p, log = _start(
+        tmp_path,
+        render.render_sh(autoware.export((act("max_vel", 5.0, timer=0.1),))),
+        HANG_VALUE="4.17",
+        FLEXSIM_ROS2_TIMEOUT="30",
+    )
     needle = f"param set {VS} max_vel 4.17"
     _wait_for(log, needle, 1)
     os.killpg(p.pid, signal.SIGINT)  # the first Ctrl-C: the restore is tried again on the way out

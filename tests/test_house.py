@@ -13,11 +13,24 @@ import flexsim
 
 PKG = Path(flexsim.__file__).parent
 # Lower rooms never import higher ones. Rooms of one rank do not import each other.
-RANK = {"core": 0, "rules": 1, "translate": 2, "ads": 3, "sim": 4, "harness": 5,
-        "record": 6, "autoware": 6, "sweep": 7, "cli": 8}
+RANK = {
+    "core": 0,
+    "rules": 1,
+    "translate": 2,
+    "ads": 3,
+    "sim": 4,
+    "harness": 5,
+    "record": 6,
+    "autoware": 6,
+    "sweep": 7,
+    "cli": 8,
+}
 EDGES = {  # a third-party module -> the only room that may import it
-    "libsumo": {"sim"}, "traci": {"sim"}, "sumolib": {"sim"},
-    "argparse": {"cli"}, "rich": {"cli"},
+    "libsumo": {"sim"},
+    "traci": {"sim"},
+    "sumolib": {"sim"},
+    "argparse": {"cli"},
+    "rich": {"cli"},
     "rerun": {"record"},
 }
 
@@ -26,8 +39,12 @@ EDGES = {  # a third-party module -> the only room that may import it
 def _imports(top_level_only: bool = False) -> dict[str, set[str]]:
     """module path (flexsim.x.y) -> the modules it imports (at any depth of the file, or only at
     module level: what runs at import time, which is where a cycle bites)."""
-    files = {".".join(("flexsim", *f.relative_to(PKG).with_suffix("").parts)).removesuffix(".__init__"): f
-             for f in PKG.rglob("*.py")}
+    files = {
+        ".".join(("flexsim", *f.relative_to(PKG).with_suffix("").parts)).removesuffix(
+            ".__init__"
+        ): f
+        for f in PKG.rglob("*.py")
+    }
     found: dict[str, set[str]] = {}
     for mod, f in files.items():
         tree = ast.parse(f.read_text(encoding="utf-8"))

@@ -15,7 +15,12 @@ def test_apply_backs_up_and_rolls_back_when_the_timer_ends():
     led = Ledger()
     led, ev = led.apply(action("stop_margin", 3.0, timer=5), now_s=2.0)
     assert led.effective["stop_margin"] == 3.0
-    assert [e.kind for e in ev] == ["applied"] and ev[0].data == {"old": 1.0, "new": 3.0, "backup": 1.0, "until_s": 7.0}
+    assert [e.kind for e in ev] == ["applied"] and ev[0].data == {
+        "old": 1.0,
+        "new": 3.0,
+        "backup": 1.0,
+        "until_s": 7.0,
+    }
     led2, ev = led.expire(6.9)
     assert ev == [] and led2.effective["stop_margin"] == 3.0
     led3, ev = led.expire(7.0)

@@ -29,6 +29,7 @@ def test_a_bad_experiments_file_exits_2_naming_what_is_wrong(tmp_path, capsys):
     import yaml
 
     from flexsim.harness.paper import EXPERIMENTS
+
     data = yaml.safe_load(EXPERIMENTS.read_text())
     data["simulation"][0]["at"] = "soon"
     bad = tmp_path / "bad.yaml"

@@ -29,12 +29,15 @@ def test_a_walker_heading_for_the_crossing_is_predicted_at_its_near_edge_from_fa
     assert predict_crossing((9.56, 4.8), (-0.9, 0.0), 8.33, ahead(-105.0)) == pytest.approx(103.5)
 
 
-@pytest.mark.parametrize("person, velocity, why", [
-    ((9.56, 4.8), (0.9, 0.0), "walking away from it"),
-    ((30.0, 4.8), (-0.9, 0.0), "too far from its end"),
-    ((9.56, 4.8), (0.0, 0.0), "standing, not at the curb"),
-    ((0.0, -5.0), (0.0, -1.0), "past it, walking away on the far side"),
-])
+@pytest.mark.parametrize(
+    "person, velocity, why",
+    [
+        ((9.56, 4.8), (0.9, 0.0), "walking away from it"),
+        ((30.0, 4.8), (-0.9, 0.0), "too far from its end"),
+        ((9.56, 4.8), (0.0, 0.0), "standing, not at the curb"),
+        ((0.0, -5.0), (0.0, -1.0), "past it, walking away on the far side"),
+    ],
+)
 def test_who_is_not_predicted(person, velocity, why):
     assert predict_crossing(person, velocity, 8.33, ahead(-40.0)) is None, why
 
@@ -52,4 +55,6 @@ def test_the_ego_goes_first_only_when_clear_well_before_they_arrive():
 
 
 def test_a_person_perception_already_counts_is_kept_at_the_crossing_edge():
-    assert predict_crossing((-0.54, -1.1), (0.0, -0.9), 0.0, ahead(-2.9), committed=True) == pytest.approx(1.4)
+    assert predict_crossing(
+        (-0.54, -1.1), (0.0, -0.9), 0.0, ahead(-2.9), committed=True
+    ) == pytest.approx(1.4)

@@ -14,18 +14,36 @@ from flexsim.core import resources
 
 
 def _validator(name: str) -> jsonschema.Draft202012Validator:
-    schemas = {n: json.loads(resources.shipped("schemas", f"{n}.schema.json").read_text())
-               for n in ("run-summary", "regress")}
+    schemas = {
+        n: json.loads(resources.shipped("schemas", f"{n}.schema.json").read_text())
+        for n in ("run-summary", "regress")
+    }
     registry = referencing.Registry().with_resources(
-        (s["$id"], referencing.Resource.from_contents(s)) for s in schemas.values())
+        (s["$id"], referencing.Resource.from_contents(s)) for s in schemas.values()
+    )
     jsonschema.Draft202012Validator.check_schema(schemas[name])
     return jsonschema.Draft202012Validator(schemas[name], registry=registry)
 
 
-def test_a_run_with_an_added_instruction_is_done_not_passed_and_its_summary_validates(tmp_path, capsys):
+def test_a_run_with_an_added_instruction_is_done_not_passed_and_its_summary_validates(
+    tmp_path, capsys
+):
     out = tmp_path / "s.json"
-    assert main(["run", "cone", "--say", "you may use the opposite lane", "--at", "25",
-                 "--summary", str(out)]) == 0
+    assert (
+        main(
+            [
+                "run",
+                "cone",
+                "--say",
+                "you may use the opposite lane",
+                "--at",
+                "25",
+                "--summary",
+                str(out),
+            ]
+        )
+        == 0
+    )
     text = capsys.readouterr().out
     assert "DONE (no checks) cone/native + 1 instruction" in text
     assert "PASS" not in text
@@ -33,7 +51,9 @@ def test_a_run_with_an_added_instruction_is_done_not_passed_and_its_summary_vali
     _validator("run-summary").validate(s)
     assert s["verdict"] == "DONE (no checks)" and s["label"] == "cone/native + 1 instruction"
     # the outcomes that matter for the cone scenario, measured in this run
-    assert s["outcomes"]["passed_obstacle"] is True and s["outcome_units"]["passed_obstacle"] == "bool"
+    assert (
+        s["outcomes"]["passed_obstacle"] is True and s["outcome_units"]["passed_obstacle"] == "bool"
+    )
     assert "passed_obstacle" in text and "stop_gap_m(obstacle)" in text
     prov = s["provenance"]
     assert prov["sumo"] == "1.28.0" and prov["rerun"] == "0.41.0" and prov["flexsim"]
@@ -52,9 +72,13 @@ def test_a_case_as_written_still_passes_and_its_reached_edge_is_shown(tmp_path, 
 def test_slow_down_to_the_street_limit_is_reported_as_changing_nothing(tmp_path, capsys):
     out = tmp_path / "s.json"
     prog = tmp_path / "p.yaml"
-    prog.write_text("moduleSelect: planning\nnodeSelect: velocity_smoother\nparamSelect: max_vel\n"
-                    "configAction: 8.33\ntimer: 20\n")
-    assert main(["run", "pedestrian", "--autoir", str(prog), "--at", "3", "--summary", str(out)]) == 0
+    prog.write_text(
+        "moduleSelect: planning\nnodeSelect: velocity_smoother\nparamSelect: max_vel\n"
+        "configAction: 8.33\ntimer: 20\n"
+    )
+    assert (
+        main(["run", "pedestrian", "--autoir", str(prog), "--at", "3", "--summary", str(out)]) == 0
+    )
     s = json.loads(out.read_text())
     assert any(e["kind"] == "applied" and e["param"] == "max_vel" for e in s["events"])
     (note,) = s["no_effect"]
@@ -66,12 +90,30 @@ def test_slow_down_to_the_street_limit_is_reported_as_changing_nothing(tmp_path,
 def test_a_slower_cap_than_the_street_is_not_flagged(tmp_path):
     out = tmp_path / "s.json"
     prog = tmp_path / "p.yaml"
-    prog.write_text("moduleSelect: planning\nnodeSelect: velocity_smoother\nparamSelect: max_vel\n"
-                    "configAction: 4.0\ntimer: 20\n")
-    assert main(["run", "pedestrian", "--autoir", str(prog), "--at", "3", "--summary", str(out),
-                 "--quiet"]) == 0
+    prog.write_text(
+        "moduleSelect: planning\nnodeSelect: velocity_smoother\nparamSelect: max_vel\n"
+        "configAction: 4.0\ntimer: 20\n"
+    )
+    assert (
+        main(
+            [
+                "run",
+                "pedestrian",
+                "--autoir",
+                str(prog),
+                "--at",
+                "3",
+                "--summary",
+                str(out),
+                "--quiet",
+            ]
+        )
+        == 0
+    )
     s = json.loads(out.read_text())
-    assert s["no_effect"] == [] and s["outcomes"]["max_speed_mps"] > 4.0  # before t=3 it drove faster
+    assert (
+        s["no_effect"] == [] and s["outcomes"]["max_speed_mps"] > 4.0
+    )  # before t=3 it drove faster
 
 
 def test_regress_json_validates_against_the_regress_schema(tmp_path):
@@ -119,6 +161,7 @@ def test_outside_a_checkout_caches_go_to_the_user_cache(monkeypatch, tmp_path):
 def test_listings_fit_80_columns_and_never_cut_a_name(argv, monkeypatch, capsys):
     from flexsim.core import catalog
     from flexsim.harness import scenario
+
     monkeypatch.setenv("COLUMNS", "80")
     assert main(argv) == 0
     out = capsys.readouterr().out
@@ -136,7 +179,9 @@ def test_listings_fit_80_columns_and_never_cut_a_name(argv, monkeypatch, capsys)
         assert len(out.splitlines()) < rows  # was ~8 lines per case at 80 columns
 
 
-@pytest.mark.parametrize("argv", [["catalog", "--json"], ["scenarios", "--json"], ["rules", "--json"]])
+@pytest.mark.parametrize(
+    "argv", [["catalog", "--json"], ["scenarios", "--json"], ["rules", "--json"]]
+)
 def test_every_listing_has_json(argv, capsys):
     assert main(argv) == 0
     assert json.loads(capsys.readouterr().out)
@@ -154,6 +199,7 @@ def test_regress_table_fits_80_columns_with_whole_case_names(monkeypatch, capsys
 def test_no_readme_link_leaves_the_repository():
     import re
     from pathlib import Path
+
     root = Path(__file__).resolve().parents[1]
     for doc in (root / "README.md", root / "viz" / "README.md"):
         for target in re.findall(r"\]\(([^)#]+)\)", doc.read_text()):
@@ -183,9 +229,14 @@ def test_the_wheel_carries_every_data_file(tmp_path):
     import sys
     import zipfile
     from pathlib import Path
+
     root = Path(__file__).resolve().parents[1]
-    subprocess.run([sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "-w", str(tmp_path), str(root)],
-                   check=True, capture_output=True, timeout=600)
+    subprocess.run(
+        [sys.executable, "-m", "pip", "wheel", "-q", "--no-deps", "-w", str(tmp_path), str(root)],
+        check=True,
+        capture_output=True,
+        timeout=600,
+    )
     (whl,) = tmp_path.glob("flexsim-*.whl")
     names = set(zipfile.ZipFile(whl).namelist())
     pkg = root / "flexsim"

@@ -22,7 +22,11 @@ from flexsim.sim import perception
 from flexsim.sim.network import sumo_home
 
 FOKR = sumo_home() / "tools" / "game" / "fokr_bs_demo.sumocfg"
-CLI = [sys.executable, "-c", "import sys; from flexsim.cli.main import main; sys.exit(main(sys.argv[1:]))"]
+CLI = [
+    sys.executable,
+    "-c",
+    "import sys; from flexsim.cli.main import main; sys.exit(main(sys.argv[1:]))",
+]
 
 
 def program(param: str, value, timer: float = 120.0):
@@ -36,13 +40,22 @@ def test_zebra_stop_margin_from_the_start_is_kept_to_a_real_walker(run_case):
     # the walker was on the real crossing (an internal ":..._c" lane) when the ego stopped for them
     stop = next(s for s in r.trace.status if s.speed_mps < 0.1 and s.pedestrian is not None)
     assert stop.pedestrian.id == "ped"
-    assert r.collisions == [] or all("ego" not in (c["collider"], c["victim"]) for c in r.collisions)
+    assert r.collisions == [] or all(
+        "ego" not in (c["collider"], c["victim"]) for c in r.collisions
+    )
     assert metrics.measure(r, "reached_edge", {"edge": "143308542#16"}).value  # then drove on
 
 
 def test_following_a_real_lead_keeps_margin_plus_speed_times_headway(run_case):
-    r = run_case("adlershof_follow", "native", params={"lane_prefer": "KEEP", "common.safe_distance_margin": 5.0,
-                                                       "common.idling_time": 2.5})
+    r = run_case(
+        "adlershof_follow",
+        "native",
+        params={
+            "lane_prefer": "KEEP",
+            "common.safe_distance_margin": 5.0,
+            "common.idling_time": 2.5,
+        },
+    )
     gap = metrics.measure(r, "follow_gap_m", {"at_s": 45}).value
     i = next(i for i, t in enumerate(r.trace.time_s) if t >= 45)
     v = r.trace.status[i].lead_vehicle.speed_mps
@@ -53,10 +66,16 @@ def test_following_a_real_lead_keeps_margin_plus_speed_times_headway(run_case):
 
 def test_stuck_red_at_a_real_junction_holds_until_use_flag_false_later(run_case):
     prog = autoir.load(scenario.scenarios_dir() / "broken_light" / "ignore_light.yaml")
-    r = run_case("adlershof_light", "native", submissions=[Submission(75.0, prog, "test")], duration_s=100)
+    r = run_case(
+        "adlershof_light", "native", submissions=[Submission(75.0, prog, "test")], duration_s=100
+    )
     applied = next(e for e in r.events if e.kind == "applied")
     assert applied.time_s == pytest.approx(75.0, abs=0.2)
-    entered = next(t for t, ln in zip(r.trace.time_s, r.trace.ego_lane, strict=True) if ln.startswith((":GS_", ":cluster_1560223815")))
+    entered = next(
+        t
+        for t, ln in zip(r.trace.time_s, r.trace.ego_lane, strict=True)
+        if ln.startswith((":GS_", ":cluster_1560223815"))
+    )
     assert entered > applied.time_s
     waited = [s for t, s in zip(r.trace.time_s, r.trace.status, strict=True) if 50 < t < 75]
     assert waited and all(s.speed_mps < 0.1 and s.traffic_light.stuck for s in waited)
@@ -64,8 +83,10 @@ def test_stuck_red_at_a_real_junction_holds_until_use_flag_false_later(run_case)
 
 
 def test_blocked_real_two_way_street_waits_stop_duration_before_the_bypass(run_case):
-    subs = [Submission(30.0, program("stop_duration", 12.0), "wait"),
-            Submission(31.0, program("use_opposite_lane", True, 40.0), "bypass")]
+    subs = [
+        Submission(30.0, program("stop_duration", 12.0), "wait"),
+        Submission(31.0, program("use_opposite_lane", True, 40.0), "bypass"),
+    ]
     r = run_case("adlershof_street", "native", submissions=subs)
     wait = metrics.measure(r, "wait_before_bypass_s", {}).value
     assert wait is not None and wait >= 12.0
@@ -81,7 +102,9 @@ def test_lane_preference_yields_to_the_route_and_takes_the_lane_where_it_can(run
     assert yielded and "yields to the route" in yielded[0].text
     # where the route allows it the ego is in the leftmost lane; SUMO alone keeps right there
     left = metrics.measure(r, "lane_fraction", {"lane": "leftmost", "after_s": 150}).value
-    alone = metrics.measure(native, "lane_fraction", {"lane": "leftmost", "after_s": 150, "strict": True}).value
+    alone = metrics.measure(
+        native, "lane_fraction", {"lane": "leftmost", "after_s": 150, "strict": True}
+    ).value
     assert left >= 0.9 and (alone is None or alone < 0.5)
     assert r.trace.ego_lane[-1].startswith("40191607#1")  # its route's last edge: never stranded
 
@@ -90,7 +113,11 @@ def test_speed_follows_the_real_per_edge_limits(run_case):
     r = run_case("adlershof", "native")
     assert max(r.trace.ego_speed_mps) <= 13.89 + 0.01
     # inside junctions the limit is the internal lane's own (lower on turns)
-    turns = [v for ln, v in zip(r.trace.ego_lane, r.trace.ego_speed_mps, strict=True) if ln.startswith(":cluster_101333380")]
+    turns = [
+        v
+        for ln, v in zip(r.trace.ego_lane, r.trace.ego_speed_mps, strict=True)
+        if ln.startswith(":cluster_101333380")
+    ]
     assert turns and max(turns) < 13.89
 
 
@@ -108,8 +135,17 @@ def test_ssm_from_sumo_is_worse_with_a_tighter_gap(tmp_path):
     figures = {}
     for margin, headway in ((2.0, 0.8), (8.0, 3.0)):
         out = tmp_path / f"ssm-{margin}.xml"
-        r = loop.run(sc, sc.case("native"), ssm_file=out, duration_s=75,
-                     params={"lane_prefer": "KEEP", "common.safe_distance_margin": margin, "common.idling_time": headway})
+        r = loop.run(
+            sc,
+            sc.case("native"),
+            ssm_file=out,
+            duration_s=75,
+            params={
+                "lane_prefer": "KEEP",
+                "common.safe_distance_margin": margin,
+                "common.idling_time": headway,
+            },
+        )
         assert out.is_file() and r.ssm is not None and r.ssm["conflicts"] >= 1
         figures[margin] = r.ssm
     tight, loose = figures[2.0], figures[8.0]
@@ -120,9 +156,29 @@ def test_ssm_from_sumo_is_worse_with_a_tighter_gap(tmp_path):
 
 def test_run_a_users_sumocfg_with_a_spoken_instruction(tmp_path):
     summary, ssm, trip = tmp_path / "s.json", tmp_path / "ssm.xml", tmp_path / "trip.xml"
-    cmd = [*CLI, "run", "--sumocfg", str(FOKR), "--ego-from", "1", "--ego-to", "-3",
-           "--duration", "60", "--say", "keep a larger distance from the car in front", "--at", "10",
-           "--summary", str(summary), "--ssm", str(ssm), "--tripinfo", str(trip), "--quiet"]
+    cmd = [
+        *CLI,
+        "run",
+        "--sumocfg",
+        str(FOKR),
+        "--ego-from",
+        "1",
+        "--ego-to",
+        "-3",
+        "--duration",
+        "60",
+        "--say",
+        "keep a larger distance from the car in front",
+        "--at",
+        "10",
+        "--summary",
+        str(summary),
+        "--ssm",
+        str(ssm),
+        "--tripinfo",
+        str(trip),
+        "--quiet",
+    ]
     p = subprocess.run(cmd, check=False, capture_output=True, text=True, env=_env(), timeout=600)
     assert p.returncode == 0, p.stdout + p.stderr
     d = json.loads(summary.read_text())
@@ -132,11 +188,14 @@ def test_run_a_users_sumocfg_with_a_spoken_instruction(tmp_path):
     assert d["ego"] == "ego" and d["tripinfo"]["routeLength"] > 0 and d["params_restored"]
 
 
-@pytest.mark.parametrize("args, words", [
-    (["--ego-from", "nowhere", "--ego-to", "-3"], "Unknown from edge 'nowhere'"),
-    (["--ego", "no_such_vehicle", "--duration", "3"], "never entered the network"),
-    (["--ego-from", "1"], "--ego-from and --ego-to go together"),
-])
+@pytest.mark.parametrize(
+    "args, words",
+    [
+        (["--ego-from", "nowhere", "--ego-to", "-3"], "Unknown from edge 'nowhere'"),
+        (["--ego", "no_such_vehicle", "--duration", "3"], "never entered the network"),
+        (["--ego-from", "1"], "--ego-from and --ego-to go together"),
+    ],
+)
 def test_bad_ego_is_one_line_and_exit_2(args, words):
     cmd = [*CLI, "run", "--sumocfg", str(FOKR), *args, "--quiet"]
     p = subprocess.run(cmd, check=False, capture_output=True, text=True, env=_env(), timeout=600)
@@ -156,8 +215,11 @@ def _display():
         return None, None
     for n in range(91, 120):
         if not Path(f"/tmp/.X11-unix/X{n}").exists() and not Path(f"/tmp/.X{n}-lock").exists():
-            proc = subprocess.Popen([xvfb, f":{n}", "-screen", "0", "1280x1024x24"],
-                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            proc = subprocess.Popen(
+                [xvfb, f":{n}", "-screen", "0", "1280x1024x24"],
+                stdout=subprocess.DEVNULL,
+                stderr=subprocess.DEVNULL,
+            )
             for _ in range(50):
                 if Path(f"/tmp/.X11-unix/X{n}").exists():
                     return proc, f":{n}"
@@ -172,22 +234,45 @@ def test_gui_tracks_and_highlights_the_ego_and_shows_the_events(tmp_path):
         pytest.skip("no Xvfb: no display can be made for sumo-gui")
     try:
         shot, summary = tmp_path / "gui.png", tmp_path / "s.json"
-        cmd = [*CLI, "run", "adlershof_zebra", "--case", "larger_margin", "--gui",
-               "--duration", "15", "--screenshot", str(shot), "--summary", str(summary), "--quiet"]
-        p = subprocess.run(cmd, check=False, capture_output=True, text=True, env={**_env(), "DISPLAY": display}, timeout=300)
+        cmd = [
+            *CLI,
+            "run",
+            "adlershof_zebra",
+            "--case",
+            "larger_margin",
+            "--gui",
+            "--duration",
+            "15",
+            "--screenshot",
+            str(shot),
+            "--summary",
+            str(summary),
+            "--quiet",
+        ]
+        p = subprocess.run(
+            cmd,
+            check=False,
+            capture_output=True,
+            text=True,
+            env={**_env(), "DISPLAY": display},
+            timeout=300,
+        )
         assert p.returncode == 0, p.stdout + p.stderr
     finally:
         proc.terminate()  # lets Xvfb remove its socket and lock
         proc.wait(timeout=10)
     import numpy as np
     from PIL import Image
+
     img = np.asarray(Image.open(shot).convert("RGB")).astype(int)
     h, w, _ = img.shape
-    centre = img[h // 2 - 60:h // 2 + 60, w // 2 - 60:w // 2 + 60]
+    centre = img[h // 2 - 60 : h // 2 + 60, w // 2 - 60 : w // 2 + 60]
     r, g, b = centre[..., 0], centre[..., 1], centre[..., 2]
     red = int(((r > 200) & (g < 60) & (b < 60)).sum())  # the ego's highlight ring
     yellow = int(((r > 200) & (g > 200) & (b < 60)).sum())  # the event marker
     dark = int((img.max(axis=2) < 40).sum())
-    assert red > 20 and yellow > 20 and dark > 1000  # tracked (centred), highlighted, event shown, a map drawn
+    assert (
+        red > 20 and yellow > 20 and dark > 1000
+    )  # tracked (centred), highlighted, event shown, a map drawn
     d = json.loads(summary.read_text())
     assert d["steps"] > 100 and any(e["kind"] == "applied" for e in d["events"])

@@ -402,7 +402,9 @@ def test_ragged_trace_records_the_complete_steps_and_says_so(tmp_path):
 
 
 def test_importing_record_does_not_import_rerun():
-    code = "import sys, flexsim.record.recording, flexsim.cli.main; assert 'rerun' not in sys.modules"
+    code = (
+        "import sys, flexsim.record.recording, flexsim.cli.main; assert 'rerun' not in sys.modules"
+    )
     subprocess.run([sys.executable, "-c", code], check=True)
 
 
@@ -480,6 +482,7 @@ def test_planner_constraint_and_opposite_lane(tmp_path):
 
 def test_real_run_recorded_and_read_back(tmp_path):
     from flexsim.harness import loop, scenario
+
     s = scenario.get("broken_light")
     result = loop.run(s, s.case("ignore_light"), duration_s=45)
     tr = result.trace
@@ -532,6 +535,7 @@ def test_default_layout_names_its_views(rrd):
 
 def test_replay_check_fails_on_a_file_that_is_no_recording(tmp_path, capsys):
     from flexsim.cli.main import main
+
     junk = tmp_path / "junk.rrd"
     junk.write_text("not a recording\n")
     assert main(["replay", str(junk), "--check"]) == 1
@@ -550,6 +554,7 @@ def _layout_text(path) -> str:
 def test_the_changed_parameter_gets_its_own_plot_in_its_unit(tmp_path):
     """The pedestrian demo changes stop_margin: a plot in metres shows it, nothing in s or m/s^2."""
     from flexsim.harness import loop, scenario
+
     s = scenario.get("pedestrian")
     result = loop.run(s, s.case("larger_margin"))
     path = record.save_rrd(result.trace, tmp_path / "p.rrd", net_file=result.net_file)
@@ -567,6 +572,7 @@ def test_the_changed_parameter_gets_its_own_plot_in_its_unit(tmp_path):
 
 def test_light_states_drawn_at_their_stop_lines(tmp_path):
     from flexsim.harness import loop, scenario
+
     s = scenario.get("broken_light")
     result = loop.run(s, s.case("native"), duration_s=20)
     path = record.save_rrd(result.trace, tmp_path / "b.rrd", net_file=result.net_file)
@@ -591,7 +597,12 @@ def test_light_states_drawn_at_their_stop_lines(tmp_path):
 
 def test_long_events_continue_on_the_next_row_whole(tmp_path, trace):
     import dataclasses
-    long = "x" * 40 + " " + "because the rule use_opposite_lane.true needs speed_mps.max at most 5 m/s " * 3
+
+    long = (
+        "x" * 40
+        + " "
+        + "because the rule use_opposite_lane.true needs speed_mps.max at most 5 m/s " * 3
+    )
     tr = dataclasses.replace(trace, events=[Event(1.0, "blocked", "stop_margin", long)])
     r = Recording(record.save_rrd(tr, tmp_path / "e.rrd"))
     rows = r.rows("validator/events", "TextLog:text")
@@ -619,23 +630,36 @@ def test_the_viewer_listens_on_this_machine_only(rrd, tmp_path):
 
     if not shutil.which("Xvfb") or not shutil.which("ss"):
         pytest.skip("Xvfb or ss not installed (apt-get install xvfb iproute2)")
-    if ":9876" in subprocess.run(["ss", "-ltnH"], capture_output=True, text=True, check=False).stdout:
+    if (
+        ":9876"
+        in subprocess.run(["ss", "-ltnH"], capture_output=True, text=True, check=False).stdout
+    ):
         pytest.skip("port 9876 is taken by another viewer")
     display = ":93"
-    xvfb = subprocess.Popen(["Xvfb", display, "-screen", "0", "800x600x24"],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    xvfb = subprocess.Popen(
+        ["Xvfb", display, "-screen", "0", "800x600x24"],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
     viewer = None
     try:
         time.sleep(1.0)
         env = {**os.environ, "DISPLAY": display}
         code = "import sys; from flexsim.record import viewer; sys.exit(viewer.open_viewer(sys.argv[1]))"
         cmd = [sys.executable, "-c", code, str(rrd)]
-        viewer = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                                  start_new_session=True)
+        viewer = subprocess.Popen(
+            cmd,
+            env=env,
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+            start_new_session=True,
+        )
         listening = ""
         for _ in range(40):
             time.sleep(0.5)
-            listening = subprocess.run(["ss", "-ltnH"], capture_output=True, text=True, check=False).stdout
+            listening = subprocess.run(
+                ["ss", "-ltnH"], capture_output=True, text=True, check=False
+            ).stdout
             if ":9876" in listening:
                 break
         lines = [ln for ln in listening.splitlines() if ":9876" in ln]

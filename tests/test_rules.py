@@ -33,25 +33,57 @@ def act(name: str, value, mode: str = "set", timer: float = 10.0) -> Action:
 
 
 def st(**kw) -> VehicleStatus:
-    base = {"time_s": 0.0, "motion": Motion.DRIVING, "speed_mps": 10.0, "lane_index": 1, "lane_count": 3}
+    base = {
+        "time_s": 0.0,
+        "motion": Motion.DRIVING,
+        "speed_mps": 10.0,
+        "lane_index": 1,
+        "lane_count": 3,
+    }
     base.update(kw)
     return VehicleStatus(**base)
 
 
 # Situations from the four scenarios.
-AT_RED = st(motion=Motion.STOPPED, speed_mps=0.0, stop_reason=StopReason.RED_LIGHT, stopped_for_s=5.0,
-            lane_index=0, lane_count=1, traffic_light=TrafficLight(LightState.RED, 2.0, stuck=True))
-APPROACH_RED = st(speed_mps=12.0, lane_index=0, lane_count=1,
-                  traffic_light=TrafficLight(LightState.RED, 60.0, stuck=True))
+AT_RED = st(
+    motion=Motion.STOPPED,
+    speed_mps=0.0,
+    stop_reason=StopReason.RED_LIGHT,
+    stopped_for_s=5.0,
+    lane_index=0,
+    lane_count=1,
+    traffic_light=TrafficLight(LightState.RED, 2.0, stuck=True),
+)
+APPROACH_RED = st(
+    speed_mps=12.0,
+    lane_index=0,
+    lane_count=1,
+    traffic_light=TrafficLight(LightState.RED, 60.0, stuck=True),
+)
 CRUISE = st(speed_mps=12.0, lane_index=0, lane_count=3, lead_vehicle=LeadVehicle("slow", 40.0, 8.0))
 FAST = dataclasses.replace(CRUISE, speed_mps=25.0)
-BEHIND_CONE = st(motion=Motion.STOPPED, speed_mps=0.0, stop_reason=StopReason.OBSTACLE, stopped_for_s=3.0,
-                 lane_index=0, lane_count=1, obstacle=Obstacle("cone", 2.0), oncoming_gap_m=math.inf)
-TO_PED = st(speed_mps=10.0, lane_index=0, lane_count=1, pedestrian=Pedestrian("p0", 30.0, in_path=True))
+BEHIND_CONE = st(
+    motion=Motion.STOPPED,
+    speed_mps=0.0,
+    stop_reason=StopReason.OBSTACLE,
+    stopped_for_s=3.0,
+    lane_index=0,
+    lane_count=1,
+    obstacle=Obstacle("cone", 2.0),
+    oncoming_gap_m=math.inf,
+)
+TO_PED = st(
+    speed_mps=10.0, lane_index=0, lane_count=1, pedestrian=Pedestrian("p0", 30.0, in_path=True)
+)
 OPEN_ROAD = st(speed_mps=12.0, lane_index=1, lane_count=3)
-HOSTILE = st(speed_mps=30.0, in_junction=True, pedestrian=Pedestrian("p", 3.0, True),
-             obstacle=Obstacle("c", 3.0), lead_vehicle=LeadVehicle("l", 3.0, 0.0),
-             traffic_light=TrafficLight(LightState.RED, 1.0))
+HOSTILE = st(
+    speed_mps=30.0,
+    in_junction=True,
+    pedestrian=Pedestrian("p", 3.0, True),
+    obstacle=Obstacle("c", 3.0),
+    lead_vehicle=LeadVehicle("l", 3.0, 0.0),
+    traffic_light=TrafficLight(LightState.RED, 1.0),
+)
 
 
 def failing(result: rules.MatchResult) -> set[str]:
@@ -62,133 +94,393 @@ def failing(result: rules.MatchResult) -> set[str]:
 CASES = [
     # use_flag FALSE: the paper's rule, made concrete
     ("use_flag.false", act("use_flag", False), None, AT_RED, ()),
-    ("use_flag.false", act("use_flag", False), None, APPROACH_RED,
-     {"motion", "speed_mps.max", "stop_reason", "traffic_light.max_distance_m", "stopped_for_s.min"}),
-    ("use_flag.false", act("use_flag", False), None,
-     dataclasses.replace(AT_RED, stop_reason=StopReason.PEDESTRIAN), {"stop_reason"}),
-    ("use_flag.false", act("use_flag", False), None,
-     dataclasses.replace(AT_RED, traffic_light=TrafficLight(LightState.GREEN, 2.0)), {"traffic_light.state"}),
-    ("use_flag.false", act("use_flag", False), None,
-     dataclasses.replace(AT_RED, traffic_light=None), {"traffic_light.present"}),
-    ("use_flag.false", act("use_flag", False), None,
-     dataclasses.replace(AT_RED, traffic_light=TrafficLight(LightState.OFF, 2.0)), ()),
-    ("use_flag.false", act("use_flag", False), None,
-     dataclasses.replace(AT_RED, traffic_light=TrafficLight(LightState.RED, 10.0)), ()),  # boundary
-    ("use_flag.false", act("use_flag", False), None,
-     dataclasses.replace(AT_RED, traffic_light=TrafficLight(LightState.RED, 10.01)), {"traffic_light.max_distance_m"}),
-    ("use_flag.false", act("use_flag", False), None, dataclasses.replace(AT_RED, stopped_for_s=1.0), ()),
-    ("use_flag.false", act("use_flag", False), None, dataclasses.replace(AT_RED, stopped_for_s=0.9),
-     {"stopped_for_s.min"}),
+    (
+        "use_flag.false",
+        act("use_flag", False),
+        None,
+        APPROACH_RED,
+        {
+            "motion",
+            "speed_mps.max",
+            "stop_reason",
+            "traffic_light.max_distance_m",
+            "stopped_for_s.min",
+        },
+    ),
+    (
+        "use_flag.false",
+        act("use_flag", False),
+        None,
+        dataclasses.replace(AT_RED, stop_reason=StopReason.PEDESTRIAN),
+        {"stop_reason"},
+    ),
+    (
+        "use_flag.false",
+        act("use_flag", False),
+        None,
+        dataclasses.replace(AT_RED, traffic_light=TrafficLight(LightState.GREEN, 2.0)),
+        {"traffic_light.state"},
+    ),
+    (
+        "use_flag.false",
+        act("use_flag", False),
+        None,
+        dataclasses.replace(AT_RED, traffic_light=None),
+        {"traffic_light.present"},
+    ),
+    (
+        "use_flag.false",
+        act("use_flag", False),
+        None,
+        dataclasses.replace(AT_RED, traffic_light=TrafficLight(LightState.OFF, 2.0)),
+        (),
+    ),
+    (
+        "use_flag.false",
+        act("use_flag", False),
+        None,
+        dataclasses.replace(AT_RED, traffic_light=TrafficLight(LightState.RED, 10.0)),
+        (),
+    ),  # boundary
+    (
+        "use_flag.false",
+        act("use_flag", False),
+        None,
+        dataclasses.replace(AT_RED, traffic_light=TrafficLight(LightState.RED, 10.01)),
+        {"traffic_light.max_distance_m"},
+    ),
+    (
+        "use_flag.false",
+        act("use_flag", False),
+        None,
+        dataclasses.replace(AT_RED, stopped_for_s=1.0),
+        (),
+    ),
+    (
+        "use_flag.false",
+        act("use_flag", False),
+        None,
+        dataclasses.replace(AT_RED, stopped_for_s=0.9),
+        {"stopped_for_s.min"},
+    ),
     ("use_flag.true", act("use_flag", True), False, APPROACH_RED, ()),
-    ("use_flag.true", act("use_flag", True), False, dataclasses.replace(APPROACH_RED, in_junction=True),
-     {"in_junction"}),
+    (
+        "use_flag.true",
+        act("use_flag", True),
+        False,
+        dataclasses.replace(APPROACH_RED, in_junction=True),
+        {"in_junction"},
+    ),
     # lane preference: 15 m/s, driving, no obstacle, not in a junction
     ("lane_prefer.left", act("lane_prefer", "LEFT"), None, CRUISE, ()),
     ("lane_prefer.left", act("lane_prefer", "LEFT"), None, FAST, {"speed_mps.max"}),
-    ("lane_prefer.left", act("lane_prefer", "LEFT"), None, dataclasses.replace(CRUISE, speed_mps=15.0), ()),
-    ("lane_prefer.left", act("lane_prefer", "LEFT"), None, dataclasses.replace(CRUISE, speed_mps=15.01),
-     {"speed_mps.max"}),
+    (
+        "lane_prefer.left",
+        act("lane_prefer", "LEFT"),
+        None,
+        dataclasses.replace(CRUISE, speed_mps=15.0),
+        (),
+    ),
+    (
+        "lane_prefer.left",
+        act("lane_prefer", "LEFT"),
+        None,
+        dataclasses.replace(CRUISE, speed_mps=15.01),
+        {"speed_mps.max"},
+    ),
     ("lane_prefer.left", act("lane_prefer", "LEFT"), None, AT_RED, {"motion"}),
-    ("lane_prefer.left", act("lane_prefer", "LEFT"), None,
-     dataclasses.replace(CRUISE, obstacle=Obstacle("c", 80.0)), {"obstacle.present"}),
-    ("lane_prefer.left", act("lane_prefer", "LEFT"), None, dataclasses.replace(CRUISE, in_junction=True),
-     {"in_junction"}),
+    (
+        "lane_prefer.left",
+        act("lane_prefer", "LEFT"),
+        None,
+        dataclasses.replace(CRUISE, obstacle=Obstacle("c", 80.0)),
+        {"obstacle.present"},
+    ),
+    (
+        "lane_prefer.left",
+        act("lane_prefer", "LEFT"),
+        None,
+        dataclasses.replace(CRUISE, in_junction=True),
+        {"in_junction"},
+    ),
     ("lane_prefer.right", act("lane_prefer", "RIGHT"), None, CRUISE, ()),
     ("lane_prefer.right", act("lane_prefer", "RIGHT"), None, FAST, {"speed_mps.max"}),
-    ("lane_prefer.right", act("lane_prefer", "RIGHT"), None, dataclasses.replace(CRUISE, speed_mps=15.0), ()),
+    (
+        "lane_prefer.right",
+        act("lane_prefer", "RIGHT"),
+        None,
+        dataclasses.replace(CRUISE, speed_mps=15.0),
+        (),
+    ),
     ("lane_prefer.keep", act("lane_prefer", "KEEP"), None, HOSTILE, ()),
     ("lane_prefer.none", act("lane_prefer", "NONE"), "LEFT", HOSTILE, ()),
     # one lane change: the paper's 70 km/h limit and a lane to change into
-    ("lane_change.left", act("lane_change.request", "LEFT"), None, dataclasses.replace(FAST, speed_mps=18.0), ()),
+    (
+        "lane_change.left",
+        act("lane_change.request", "LEFT"),
+        None,
+        dataclasses.replace(FAST, speed_mps=18.0),
+        (),
+    ),
     ("lane_change.left", act("lane_change.request", "LEFT"), None, FAST, {"speed_mps.max"}),
-    ("lane_change.left", act("lane_change.request", "LEFT"), None, dataclasses.replace(FAST, speed_mps=19.44), ()),
-    ("lane_change.left", act("lane_change.request", "LEFT"), None, dataclasses.replace(FAST, speed_mps=19.45),
-     {"speed_mps.max"}),
-    ("lane_change.left", act("lane_change.request", "LEFT"), None, dataclasses.replace(CRUISE, lane_index=2),
-     {"lanes.left_available"}),
-    ("lane_change.right", act("lane_change.request", "RIGHT"), None, dataclasses.replace(CRUISE, lane_index=2), ()),
-    ("lane_change.right", act("lane_change.request", "RIGHT"), None, CRUISE, {"lanes.right_available"}),
-    ("lane_change.right", act("lane_change.request", "RIGHT"), None,
-     dataclasses.replace(CRUISE, lane_index=2, speed_mps=19.45, in_junction=True), {"speed_mps.max", "in_junction"}),
+    (
+        "lane_change.left",
+        act("lane_change.request", "LEFT"),
+        None,
+        dataclasses.replace(FAST, speed_mps=19.44),
+        (),
+    ),
+    (
+        "lane_change.left",
+        act("lane_change.request", "LEFT"),
+        None,
+        dataclasses.replace(FAST, speed_mps=19.45),
+        {"speed_mps.max"},
+    ),
+    (
+        "lane_change.left",
+        act("lane_change.request", "LEFT"),
+        None,
+        dataclasses.replace(CRUISE, lane_index=2),
+        {"lanes.left_available"},
+    ),
+    (
+        "lane_change.right",
+        act("lane_change.request", "RIGHT"),
+        None,
+        dataclasses.replace(CRUISE, lane_index=2),
+        (),
+    ),
+    (
+        "lane_change.right",
+        act("lane_change.request", "RIGHT"),
+        None,
+        CRUISE,
+        {"lanes.right_available"},
+    ),
+    (
+        "lane_change.right",
+        act("lane_change.request", "RIGHT"),
+        None,
+        dataclasses.replace(CRUISE, lane_index=2, speed_mps=19.45, in_junction=True),
+        {"speed_mps.max", "in_junction"},
+    ),
     ("lane_change.none", act("lane_change.request", "NONE"), "LEFT", HOSTILE, ()),
     # the opposite lane: a close obstacle, slow, an opposite lane, not in a junction
     ("use_opposite_lane.true", act("use_opposite_lane", True), None, BEHIND_CONE, ()),
-    ("use_opposite_lane.true", act("use_opposite_lane", True), None,
-     dataclasses.replace(BEHIND_CONE, obstacle=None), {"obstacle.present"}),
-    ("use_opposite_lane.true", act("use_opposite_lane", True), None,
-     dataclasses.replace(BEHIND_CONE, obstacle=Obstacle("cone", 30.0), motion=Motion.DRIVING, speed_mps=5.0), ()),
-    ("use_opposite_lane.true", act("use_opposite_lane", True), None,
-     dataclasses.replace(BEHIND_CONE, obstacle=Obstacle("cone", 30.01), motion=Motion.DRIVING, speed_mps=5.01),
-     {"obstacle.max_distance_m", "speed_mps.max"}),
-    ("use_opposite_lane.true", act("use_opposite_lane", True), None,
-     dataclasses.replace(BEHIND_CONE, oncoming_gap_m=None), {"oncoming_gap_m.present"}),
-    ("use_opposite_lane.true", act("use_opposite_lane", True), None,
-     dataclasses.replace(BEHIND_CONE, oncoming_gap_m=12.0), ()),  # the planner waits for the gap itself
+    (
+        "use_opposite_lane.true",
+        act("use_opposite_lane", True),
+        None,
+        dataclasses.replace(BEHIND_CONE, obstacle=None),
+        {"obstacle.present"},
+    ),
+    (
+        "use_opposite_lane.true",
+        act("use_opposite_lane", True),
+        None,
+        dataclasses.replace(
+            BEHIND_CONE, obstacle=Obstacle("cone", 30.0), motion=Motion.DRIVING, speed_mps=5.0
+        ),
+        (),
+    ),
+    (
+        "use_opposite_lane.true",
+        act("use_opposite_lane", True),
+        None,
+        dataclasses.replace(
+            BEHIND_CONE, obstacle=Obstacle("cone", 30.01), motion=Motion.DRIVING, speed_mps=5.01
+        ),
+        {"obstacle.max_distance_m", "speed_mps.max"},
+    ),
+    (
+        "use_opposite_lane.true",
+        act("use_opposite_lane", True),
+        None,
+        dataclasses.replace(BEHIND_CONE, oncoming_gap_m=None),
+        {"oncoming_gap_m.present"},
+    ),
+    (
+        "use_opposite_lane.true",
+        act("use_opposite_lane", True),
+        None,
+        dataclasses.replace(BEHIND_CONE, oncoming_gap_m=12.0),
+        (),
+    ),  # the planner waits for the gap itself
     ("use_opposite_lane.false", act("use_opposite_lane", False), True, HOSTILE, ()),
     # stop margin larger: while approaching (not too close), or standing
     ("stop_margin.increase.approaching", act("stop_margin", 3.0), None, TO_PED, ()),
-    ("stop_margin.increase.approaching", act("stop_margin", 3.0), None,
-     dataclasses.replace(TO_PED, pedestrian=Pedestrian("p0", 10.0, True)), ()),
-    ("stop_margin.increase.approaching", act("stop_margin", 3.0), None,
-     dataclasses.replace(TO_PED, pedestrian=Pedestrian("p0", 9.99, True)), {"pedestrian.min_distance_m"}),
-    ("stop_margin.increase.approaching", act("stop_margin", 3.0), None,
-     dataclasses.replace(TO_PED, speed_mps=15.01), {"speed_mps.max"}),
+    (
+        "stop_margin.increase.approaching",
+        act("stop_margin", 3.0),
+        None,
+        dataclasses.replace(TO_PED, pedestrian=Pedestrian("p0", 10.0, True)),
+        (),
+    ),
+    (
+        "stop_margin.increase.approaching",
+        act("stop_margin", 3.0),
+        None,
+        dataclasses.replace(TO_PED, pedestrian=Pedestrian("p0", 9.99, True)),
+        {"pedestrian.min_distance_m"},
+    ),
+    (
+        "stop_margin.increase.approaching",
+        act("stop_margin", 3.0),
+        None,
+        dataclasses.replace(TO_PED, speed_mps=15.01),
+        {"speed_mps.max"},
+    ),
     ("stop_margin.increase.standing", act("stop_margin", 3.0), None, BEHIND_CONE, ()),
-    ("stop_margin.increase.standing", act("stop_margin", 3.0), None,
-     dataclasses.replace(TO_PED, speed_mps=16.0), {"motion"}),
+    (
+        "stop_margin.increase.standing",
+        act("stop_margin", 3.0),
+        None,
+        dataclasses.replace(TO_PED, speed_mps=16.0),
+        {"motion"},
+    ),
     ("stop_margin.decrease", act("stop_margin", 0.5), None, BEHIND_CONE, ()),
-    ("stop_margin.decrease", act("stop_margin", 0.5), None, TO_PED, {"pedestrian.present", "speed_mps.max"}),
-    ("stop_margin.decrease", act("stop_margin", 0.5), None, dataclasses.replace(OPEN_ROAD, speed_mps=5.0), ()),
+    (
+        "stop_margin.decrease",
+        act("stop_margin", 0.5),
+        None,
+        TO_PED,
+        {"pedestrian.present", "speed_mps.max"},
+    ),
+    (
+        "stop_margin.decrease",
+        act("stop_margin", 0.5),
+        None,
+        dataclasses.replace(OPEN_ROAD, speed_mps=5.0),
+        (),
+    ),
     # stop duration
     ("stop_duration.increase", act("stop_duration", 5.0), None, HOSTILE, ()),
     ("stop_duration.decrease", act("stop_duration", 0.5), None, BEHIND_CONE, ()),
-    ("stop_duration.decrease", act("stop_duration", 0.5), None, TO_PED,
-     {"motion", "obstacle.present", "pedestrian.present"}),
-    ("stop_duration.decrease", act("stop_duration", 0.5), None,
-     dataclasses.replace(BEHIND_CONE, obstacle=Obstacle("cone", 30.01)), {"obstacle.max_distance_m"}),
+    (
+        "stop_duration.decrease",
+        act("stop_duration", 0.5),
+        None,
+        TO_PED,
+        {"motion", "obstacle.present", "pedestrian.present"},
+    ),
+    (
+        "stop_duration.decrease",
+        act("stop_duration", 0.5),
+        None,
+        dataclasses.replace(BEHIND_CONE, obstacle=Obstacle("cone", 30.01)),
+        {"obstacle.max_distance_m"},
+    ),
     # speed cap
     ("max_vel.decrease", act("max_vel", 8.0), None, TO_PED, ()),
-    ("max_vel.decrease", act("max_vel", 8.0), None, dataclasses.replace(TO_PED, in_junction=True), {"in_junction"}),
+    (
+        "max_vel.decrease",
+        act("max_vel", 8.0),
+        None,
+        dataclasses.replace(TO_PED, in_junction=True),
+        {"in_junction"},
+    ),
     ("max_vel.increase.urban", act("max_vel", 16.0), None, AT_RED, ()),
     ("max_vel.increase.urban", act("max_vel", 16.67), None, AT_RED, ()),  # boundary of its values
     ("max_vel.increase.urban", act("max_vel", 16.0), None, TO_PED, {"pedestrian.present"}),
     ("max_vel.increase.fast", act("max_vel", 25.0), None, CRUISE, ()),
-    ("max_vel.increase.fast", act("max_vel", 25.0), None, AT_RED,
-     {"lanes.min_count", "traffic_light.present"}),
-    ("max_vel.increase.fast", act("max_vel", 25.0), None,
-     dataclasses.replace(CRUISE, obstacle=Obstacle("c", 90.0)), {"obstacle.present"}),
+    (
+        "max_vel.increase.fast",
+        act("max_vel", 25.0),
+        None,
+        AT_RED,
+        {"lanes.min_count", "traffic_light.present"},
+    ),
+    (
+        "max_vel.increase.fast",
+        act("max_vel", 25.0),
+        None,
+        dataclasses.replace(CRUISE, obstacle=Obstacle("c", 90.0)),
+        {"obstacle.present"},
+    ),
     # acceleration and braking
     ("normal.max_acc.increase", act("normal.max_acc", 2.0), None, OPEN_ROAD, ()),
-    ("normal.max_acc.increase", act("normal.max_acc", 2.0), None,
-     dataclasses.replace(OPEN_ROAD, lead_vehicle=LeadVehicle("l", 15.0, 10.0)), ()),
-    ("normal.max_acc.increase", act("normal.max_acc", 2.0), None,
-     dataclasses.replace(OPEN_ROAD, lead_vehicle=LeadVehicle("l", 14.99, 10.0)), {"lead_vehicle.min_gap_m"}),
+    (
+        "normal.max_acc.increase",
+        act("normal.max_acc", 2.0),
+        None,
+        dataclasses.replace(OPEN_ROAD, lead_vehicle=LeadVehicle("l", 15.0, 10.0)),
+        (),
+    ),
+    (
+        "normal.max_acc.increase",
+        act("normal.max_acc", 2.0),
+        None,
+        dataclasses.replace(OPEN_ROAD, lead_vehicle=LeadVehicle("l", 14.99, 10.0)),
+        {"lead_vehicle.min_gap_m"},
+    ),
     ("normal.max_acc.increase", act("normal.max_acc", 2.0), None, TO_PED, {"pedestrian.present"}),
     ("normal.max_acc.decrease", act("normal.max_acc", 0.5), None, TO_PED, ()),
-    ("normal.max_acc.decrease", act("normal.max_acc", 0.5), None, dataclasses.replace(TO_PED, in_junction=True),
-     {"in_junction"}),
+    (
+        "normal.max_acc.decrease",
+        act("normal.max_acc", 0.5),
+        None,
+        dataclasses.replace(TO_PED, in_junction=True),
+        {"in_junction"},
+    ),
     ("normal.min_acc.increase", act("normal.min_acc", -0.5), None, OPEN_ROAD, ()),
-    ("normal.min_acc.increase", act("normal.min_acc", -0.5), None, APPROACH_RED, {"traffic_light.state"}),
-    ("normal.min_acc.increase", act("normal.min_acc", -0.5), None,
-     dataclasses.replace(OPEN_ROAD, traffic_light=TrafficLight(LightState.GREEN, 50.0)), ()),
-    ("normal.min_acc.increase", act("normal.min_acc", -0.5), None,
-     dataclasses.replace(OPEN_ROAD, lead_vehicle=LeadVehicle("l", 19.9, 10.0)), {"lead_vehicle.min_gap_m"}),
+    (
+        "normal.min_acc.increase",
+        act("normal.min_acc", -0.5),
+        None,
+        APPROACH_RED,
+        {"traffic_light.state"},
+    ),
+    (
+        "normal.min_acc.increase",
+        act("normal.min_acc", -0.5),
+        None,
+        dataclasses.replace(OPEN_ROAD, traffic_light=TrafficLight(LightState.GREEN, 50.0)),
+        (),
+    ),
+    (
+        "normal.min_acc.increase",
+        act("normal.min_acc", -0.5),
+        None,
+        dataclasses.replace(OPEN_ROAD, lead_vehicle=LeadVehicle("l", 19.9, 10.0)),
+        {"lead_vehicle.min_gap_m"},
+    ),
     ("normal.min_acc.decrease", act("normal.min_acc", -2.0), None, TO_PED, ()),
     ("normal.min_acc.decrease", act("normal.min_acc", -2.0), None, HOSTILE, {"in_junction"}),
     # following gap and headway
     ("safe_distance_margin.increase", act("common.safe_distance_margin", 10.0), None, HOSTILE, ()),
     ("safe_distance_margin.decrease", act("common.safe_distance_margin", 2.0), None, CRUISE, ()),
-    ("safe_distance_margin.decrease", act("common.safe_distance_margin", 2.0), None,
-     dataclasses.replace(CRUISE, speed_mps=15.0), ()),
-    ("safe_distance_margin.decrease", act("common.safe_distance_margin", 2.0), None, FAST, {"speed_mps.max"}),
+    (
+        "safe_distance_margin.decrease",
+        act("common.safe_distance_margin", 2.0),
+        None,
+        dataclasses.replace(CRUISE, speed_mps=15.0),
+        (),
+    ),
+    (
+        "safe_distance_margin.decrease",
+        act("common.safe_distance_margin", 2.0),
+        None,
+        FAST,
+        {"speed_mps.max"},
+    ),
     ("idling_time.increase", act("common.idling_time", 3.0), None, HOSTILE, ()),
     ("idling_time.decrease", act("common.idling_time", 1.0), None, CRUISE, ()),
-    ("idling_time.decrease", act("common.idling_time", 1.0), None, HOSTILE, {"speed_mps.max", "in_junction"}),
+    (
+        "idling_time.decrease",
+        act("common.idling_time", 1.0),
+        None,
+        HOSTILE,
+        {"speed_mps.max", "in_junction"},
+    ),
 ]
 
 
-@pytest.mark.parametrize("rule_id, action, current, status, fails", CASES,
-                         ids=[f"{c[0]}-{i}" for i, c in enumerate(CASES)])
+@pytest.mark.parametrize(
+    "rule_id, action, current, status, fails",
+    CASES,
+    ids=[f"{c[0]}-{i}" for i, c in enumerate(CASES)],
+)
 def test_shipped_rule(rule_id, action, current, status, fails):
     r = RB.match(status, action, current)
     assert r.found
@@ -267,18 +559,31 @@ def test_target_ranges_pick_the_rule():
 def test_failure_reports_expected_and_actual():
     r = RB.match(FAST, act("lane_prefer", "LEFT"))
     (f,) = r.failures
-    assert (f.rule, f.condition, f.expected, f.actual) == ("lane_prefer.left", "speed_mps.max", "at most 15 m/s",
-                                                          "25.00 m/s")
+    assert (f.rule, f.condition, f.expected, f.actual) == (
+        "lane_prefer.left",
+        "speed_mps.max",
+        "at most 15 m/s",
+        "25.00 m/s",
+    )
     assert "70 km/h" in f.why
-    assert r.reason == "rule lane_prefer.left: speed_mps.max: expected at most 15 m/s, actual 25.00 m/s"
+    assert (
+        r.reason
+        == "rule lane_prefer.left: speed_mps.max: expected at most 15 m/s, actual 25.00 m/s"
+    )
 
 
 def test_alternatives_report_every_rule_tried():
     close = dataclasses.replace(TO_PED, pedestrian=Pedestrian("p0", 4.0, True))
     r = RB.match(close, act("stop_margin", 3.0))
     assert not r.ok
-    assert [rr.id for rr, _ in r.tried] == ["stop_margin.increase.approaching", "stop_margin.increase.standing"]
-    assert " | or rule stop_margin.increase.standing: motion: expected stopped, actual driving" in r.reason
+    assert [rr.id for rr, _ in r.tried] == [
+        "stop_margin.increase.approaching",
+        "stop_margin.increase.standing",
+    ]
+    assert (
+        " | or rule stop_margin.increase.standing: motion: expected stopped, actual driving"
+        in r.reason
+    )
 
 
 def test_no_rule_means_not_found():
@@ -332,41 +637,88 @@ def test_a_good_file_loads(tmp_path):
     assert rb.uncovered()  # a partial base: the rest is refused
 
 
-@pytest.mark.parametrize("old, new, message", [
-    ("param: lane_prefer", "param: lane_prefered",
-     r"bad\.yaml:6:12: rule 't\.left': field 'param': 'lane_prefered' is not a catalog parameter \(did you mean 'lane_prefer'"),
-    ("node: mission_planner", "node: mision_planner",
-     r"rule 't\.left': field 'node': 'mision_planner' is not a node of planning \(did you mean 'mission_planner'"),
-    ("value: LEFT", "value: UP",
-     r"rule 't\.left': field 'value': 'UP' is not allowed for lane_prefer; must be one of NONE, LEFT, RIGHT, KEEP"),
-    ("max_timer_s: 60", "max_timer_s: -5", r"rule 't\.left': field 'max_timer_s': -5 must be a number of seconds"),
-    ("speed_mps: {max: 15, why: slow enough}", "speed_mps: {max: 15}",
-     r"condition 'speed_mps': field 'why': every condition must say why"),
-    ("speed_mps: {max: 15, why: slow enough}", "speed_mps: {min: 20, max: 15, why: x}",
-     r"rule 't\.left': contradictory condition 'speed_mps': min 20 is above max 15"),
-    ("speed_mps: {max: 15, why: slow enough}", "speeed_mps: {max: 15, why: x}",
-     r"condition 'speeed_mps': unknown condition \(did you mean 'speed_mps'"),
-    ("speed_mps: {max: 15, why: slow enough}", "speed_mps: {maximum: 15, why: x}",
-     r"condition 'speed_mps': unknown field 'maximum'"),
-    ("speed_mps: {max: 15, why: slow enough}", "speed_mps: {max: -1, why: x}",
-     r"condition 'speed_mps': field 'max': -1 must be a number >= 0"),
-    ("speed_mps: {max: 15, why: slow enough}",
-     "motion: {is: driving, why: x}\n      stop_reason: {in: [red_light], why: y}",
-     r"contradictory conditions: motion 'driving' and stop_reason"),
-    ("speed_mps: {max: 15, why: slow enough}",
-     "motion: {is: stopped, why: x}\n      speed_mps: {min: 3, why: y}",
-     r"contradictory conditions: stopped and speed_mps\.min 3"),
-    ("speed_mps: {max: 15, why: slow enough}", "obstacle: {present: FALSE, max_distance_m: 30, why: x}",
-     r"contradictory condition 'obstacle': present FALSE together with max_distance_m"),
-    ("speed_mps: {max: 15, why: slow enough}", "traffic_light: {state: [red, FALSE], why: x}",
-     r"field 'state': \['red', False\] must be a list of red, yellow, green, off \(quote \"off\""),
-    ("speed_mps: {max: 15, why: slow enough}", "speed_mps: {max: 15, why: a}\n      speed_mps: {max: 9, why: b}",
-     r"duplicate key 'speed_mps'"),
-    ("value: LEFT", "direction: increase",
-     r"lane_prefer is enum; index it by 'value'"),
-    ("    why: a test rule\n", "", r"rule 't\.left': missing field 'why'"),
-    ("    loosens: TRUE\n", "    loosens: TRUE\n    colour: red\n", r"rule 't\.left': unknown field 'colour'"),
-])
+@pytest.mark.parametrize(
+    "old, new, message",
+    [
+        (
+            "param: lane_prefer",
+            "param: lane_prefered",
+            r"bad\.yaml:6:12: rule 't\.left': field 'param': 'lane_prefered' is not a catalog parameter \(did you mean 'lane_prefer'",
+        ),
+        (
+            "node: mission_planner",
+            "node: mision_planner",
+            r"rule 't\.left': field 'node': 'mision_planner' is not a node of planning \(did you mean 'mission_planner'",
+        ),
+        (
+            "value: LEFT",
+            "value: UP",
+            r"rule 't\.left': field 'value': 'UP' is not allowed for lane_prefer; must be one of NONE, LEFT, RIGHT, KEEP",
+        ),
+        (
+            "max_timer_s: 60",
+            "max_timer_s: -5",
+            r"rule 't\.left': field 'max_timer_s': -5 must be a number of seconds",
+        ),
+        (
+            "speed_mps: {max: 15, why: slow enough}",
+            "speed_mps: {max: 15}",
+            r"condition 'speed_mps': field 'why': every condition must say why",
+        ),
+        (
+            "speed_mps: {max: 15, why: slow enough}",
+            "speed_mps: {min: 20, max: 15, why: x}",
+            r"rule 't\.left': contradictory condition 'speed_mps': min 20 is above max 15",
+        ),
+        (
+            "speed_mps: {max: 15, why: slow enough}",
+            "speeed_mps: {max: 15, why: x}",
+            r"condition 'speeed_mps': unknown condition \(did you mean 'speed_mps'",
+        ),
+        (
+            "speed_mps: {max: 15, why: slow enough}",
+            "speed_mps: {maximum: 15, why: x}",
+            r"condition 'speed_mps': unknown field 'maximum'",
+        ),
+        (
+            "speed_mps: {max: 15, why: slow enough}",
+            "speed_mps: {max: -1, why: x}",
+            r"condition 'speed_mps': field 'max': -1 must be a number >= 0",
+        ),
+        (
+            "speed_mps: {max: 15, why: slow enough}",
+            "motion: {is: driving, why: x}\n      stop_reason: {in: [red_light], why: y}",
+            r"contradictory conditions: motion 'driving' and stop_reason",
+        ),
+        (
+            "speed_mps: {max: 15, why: slow enough}",
+            "motion: {is: stopped, why: x}\n      speed_mps: {min: 3, why: y}",
+            r"contradictory conditions: stopped and speed_mps\.min 3",
+        ),
+        (
+            "speed_mps: {max: 15, why: slow enough}",
+            "obstacle: {present: FALSE, max_distance_m: 30, why: x}",
+            r"contradictory condition 'obstacle': present FALSE together with max_distance_m",
+        ),
+        (
+            "speed_mps: {max: 15, why: slow enough}",
+            "traffic_light: {state: [red, FALSE], why: x}",
+            r"field 'state': \['red', False\] must be a list of red, yellow, green, off \(quote \"off\"",
+        ),
+        (
+            "speed_mps: {max: 15, why: slow enough}",
+            "speed_mps: {max: 15, why: a}\n      speed_mps: {max: 9, why: b}",
+            r"duplicate key 'speed_mps'",
+        ),
+        ("value: LEFT", "direction: increase", r"lane_prefer is enum; index it by 'value'"),
+        ("    why: a test rule\n", "", r"rule 't\.left': missing field 'why'"),
+        (
+            "    loosens: TRUE\n",
+            "    loosens: TRUE\n    colour: red\n",
+            r"rule 't\.left': unknown field 'colour'",
+        ),
+    ],
+)
 def test_broken_files_are_rejected_with_a_located_message(tmp_path, old, new, message):
     assert old in GOOD
     with pytest.raises(rules.RuleError, match=message):
@@ -375,20 +727,36 @@ def test_broken_files_are_rejected_with_a_located_message(tmp_path, old, new, me
 
 def test_a_bare_off_is_the_light_state_not_false(tmp_path):
     # YAML 1.2 core scalars: `off` is a string (PyYAML's 1.1 default read it as FALSE)
-    rb = rules.load(write(tmp_path, GOOD.replace("speed_mps: {max: 15, why: slow enough}",
-                                                 "traffic_light: {state: [red, off], why: x}")))
+    rb = rules.load(
+        write(
+            tmp_path,
+            GOOD.replace(
+                "speed_mps: {max: 15, why: slow enough}",
+                "traffic_light: {state: [red, off], why: x}",
+            ),
+        )
+    )
     (probe,) = [p for p in rb.rules[0].probes if p.name == "traffic_light.state"]
     assert probe.expected.endswith("off or red")
 
 
-@pytest.mark.parametrize("when, message", [
-    ("motion: {is: driving, why: x}\n      speed_mps: {max: 0.05, why: y}",
-     r"bad\.yaml:\d+:\d+: rule 't\.left': contradictory conditions: motion 'driving' and speed_mps\.max 0\.05"),
-    ("stopped_for_s: {min: 5, why: x}\n      speed_mps: {min: 2, why: y}",
-     r"contradictory conditions: stopped_for_s\.min 5 .* and speed_mps\.min 2"),
-    ("stop_reason: {in: [red_light], why: x}\n      traffic_light: {present: FALSE, why: y}",
-     r"contradictory conditions: stop_reason \['red_light'\] and traffic_light\.present FALSE"),
-])
+@pytest.mark.parametrize(
+    "when, message",
+    [
+        (
+            "motion: {is: driving, why: x}\n      speed_mps: {max: 0.05, why: y}",
+            r"bad\.yaml:\d+:\d+: rule 't\.left': contradictory conditions: motion 'driving' and speed_mps\.max 0\.05",
+        ),
+        (
+            "stopped_for_s: {min: 5, why: x}\n      speed_mps: {min: 2, why: y}",
+            r"contradictory conditions: stopped_for_s\.min 5 .* and speed_mps\.min 2",
+        ),
+        (
+            "stop_reason: {in: [red_light], why: x}\n      traffic_light: {present: FALSE, why: y}",
+            r"contradictory conditions: stop_reason \['red_light'\] and traffic_light\.present FALSE",
+        ),
+    ],
+)
 def test_conditions_that_cannot_hold_together_are_refused(tmp_path, capsys, when, message):
     write(tmp_path, GOOD.replace("speed_mps: {max: 15, why: slow enough}", when))
     assert cli.main(["rules", "--check", "--dir", str(tmp_path)]) == 2
@@ -398,22 +766,32 @@ def test_conditions_that_cannot_hold_together_are_refused(tmp_path, capsys, when
 
 
 def test_number_rules_use_directions_and_ranges(tmp_path):
-    text = GOOD.replace("param: lane_prefer", "param: max_vel").replace("mission_planner", "velocity_smoother")
-    with pytest.raises(rules.RuleError, match=r"field 'direction': None is not allowed; use increase or decrease"):
+    text = GOOD.replace("param: lane_prefer", "param: max_vel").replace(
+        "mission_planner", "velocity_smoother"
+    )
+    with pytest.raises(
+        rules.RuleError, match=r"field 'direction': None is not allowed; use increase or decrease"
+    ):
         rules.load(write(tmp_path, text))
     text2 = text.replace("value: LEFT", "direction: up")
     with pytest.raises(rules.RuleError, match=r"field 'direction': 'up' is not allowed"):
         rules.load(write(tmp_path, text2))
     text3 = text.replace("value: LEFT", "direction: increase\n    values: {max: 50}")
-    with pytest.raises(rules.RuleError, match=r"field 'values'\.max: 50 is out of range for max_vel: must be a "
-                                              r"number from 0 to 33\.4 m/s"):
+    with pytest.raises(
+        rules.RuleError,
+        match=r"field 'values'\.max: 50 is out of range for max_vel: must be a "
+        r"number from 0 to 33\.4 m/s",
+    ):
         rules.load(write(tmp_path, text3))
 
 
 def test_duplicate_ids_across_files(tmp_path):
     write(tmp_path, GOOD, "a.yaml")
     write(tmp_path, GOOD, "b.yaml")
-    with pytest.raises(rules.RuleError, match=r"b\.yaml:\d+:\d+: rule 't\.left': id already used in .*a\.yaml:\d+:\d+"):
+    with pytest.raises(
+        rules.RuleError,
+        match=r"b\.yaml:\d+:\d+: rule 't\.left': id already used in .*a\.yaml:\d+:\d+",
+    ):
         rules.load(tmp_path)
 
 
@@ -468,7 +846,9 @@ def test_cli_prints_the_tree(capsys):
 
 def test_readme_table_is_the_generated_one():
     readme = (Path(__file__).resolve().parent.parent / "README.md").read_text()
-    assert RB.markdown_table() in readme, "README rules table is stale: paste `flexsim rules --markdown`"
+    assert RB.markdown_table() in readme, (
+        "README rules table is stale: paste `flexsim rules --markdown`"
+    )
 
 
 def test_every_condition_of_the_vocabulary_has_a_compiler():

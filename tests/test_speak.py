@@ -15,25 +15,51 @@ from flexsim.translate.speech import said
 
 def test_say_changes_the_run_and_the_events_tell_the_story(tmp_path, capsys):
     out = tmp_path / "s.json"
-    assert main(["run", "broken_light", "--say", "The traffic light seems broken, ignore it.", "--at", "35",
-                 "--summary", str(out), "--quiet"]) == 0
+    assert (
+        main(
+            [
+                "run",
+                "broken_light",
+                "--say",
+                "The traffic light seems broken, ignore it.",
+                "--at",
+                "35",
+                "--summary",
+                str(out),
+                "--quiet",
+            ]
+        )
+        == 0
+    )
     s = json.loads(out.read_text())
     kinds = [e["kind"] for e in s["events"]]
     assert kinds[:3] == ["translated", "received", "applied"]
     tr = s["events"][0]
     assert tr["time_s"] == 35.0 and tr["data"]["relevant"] is True and tr["data"]["latency_ms"] > 0
-    assert tr["data"]["program"][0]["paramSelect"] == "use_flag" and tr["data"]["program"][0]["configAction"] is False
+    assert (
+        tr["data"]["program"][0]["paramSelect"] == "use_flag"
+        and tr["data"]["program"][0]["configAction"] is False
+    )
     assert s["red_light_runs"] and s["outcomes"]["collisions"] == 0
     assert s["translation_ms"] and s["params_restored"]
 
 
 def test_irrelevant_and_unsupported_sentences_change_nothing_and_say_why(run_case):
-    r = run_case("cone", "native", submissions=[said(10.0, "What's the capital of Australia?"),
-                                                said(12.0, "Honk the horn at him.")])
+    r = run_case(
+        "cone",
+        "native",
+        submissions=[
+            said(10.0, "What's the capital of Australia?"),
+            said(12.0, "Honk the horn at him."),
+        ],
+    )
     translated = [e for e in r.events if e.kind == "translated"]
     assert len(translated) == 2
     assert "not a driving instruction, nothing changes" in translated[0].text
-    assert translated[1].data["relevant"] is True and "not something this vehicle can be told" in translated[1].text
+    assert (
+        translated[1].data["relevant"] is True
+        and "not something this vehicle can be told" in translated[1].text
+    )
     assert not any(e.kind in ("received", "applied") for e in r.events)
     assert all(p == r.trace.params[0] for p in r.trace.params)
 
@@ -56,6 +82,7 @@ def test_a_manifest_case_may_say_its_instruction(tmp_path):
     import argparse
 
     from flexsim.cli.run import execute
+
     _, checks = execute(sc, sc.case("said_ignore"), argparse.Namespace(), [])
     assert checks and all(c.passed for c in checks), checks
 
@@ -63,7 +90,10 @@ def test_a_manifest_case_may_say_its_instruction(tmp_path):
 def test_drive_takes_lines_from_standard_input(tmp_path, capsys):
     from flexsim.cli import drive
     from flexsim.cli.main import build_parser
-    args = build_parser().parse_args(["drive", "broken_light", "--speed", "0", "--summary", str(tmp_path / "d.json")])
+
+    args = build_parser().parse_args(
+        ["drive", "broken_light", "--speed", "0", "--summary", str(tmp_path / "d.json")]
+    )
     stdin = io.StringIO("play some jazz\n@35 The traffic light seems broken, ignore it.\n")
     assert drive.drive(args, stdin=stdin) == 0
     out = capsys.readouterr().out
@@ -78,6 +108,7 @@ def test_drive_paces_against_the_wall_clock(capsys):
 
     from flexsim.cli import drive
     from flexsim.cli.main import build_parser
+
     args = build_parser().parse_args(["drive", "cone", "--speed", "20", "--duration", "20"])
     t0 = time.monotonic()
     assert drive.drive(args, stdin=io.StringIO("")) == 0
@@ -89,8 +120,22 @@ def test_drive_as_a_process_reading_its_real_standard_input():
     import sys
 
     proc = subprocess.run(
-        [sys.executable, "-m", "flexsim.cli.main", "drive", "cone", "--speed", "0", "--duration", "60"],
-        input="@37 Use the opposite lane to get around the cone.\n", capture_output=True, text=True, timeout=120, check=False,
+        [
+            sys.executable,
+            "-m",
+            "flexsim.cli.main",
+            "drive",
+            "cone",
+            "--speed",
+            "0",
+            "--duration",
+            "60",
+        ],
+        input="@37 Use the opposite lane to get around the cone.\n",
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
     )
     assert proc.returncode == 0, proc.stderr
     assert "translated" in proc.stdout and "use_opposite_lane" in proc.stdout

@@ -88,25 +88,41 @@ class _Ax:
 
 def test_bounds_read_the_observation_and_keep_a_margin():
     # one axis: submission time; the ego slows down as it comes later: speed = 10 - t
-    rows = [{"index": i, "t": t, "obs_speed_mps": 10.0 - t, "outcome": "safe" if t >= 7 else "unsafe"}
-            for i, t in enumerate(range(11))]
+    rows = [
+        {"index": i, "t": t, "obs_speed_mps": 10.0 - t, "outcome": "safe" if t >= 7 else "unsafe"}
+        for i, t in enumerate(range(11))
+    ]
     safe = np.array([r["outcome"] == "safe" for r in rows])
     region = derive.largest_safe_region(safe, [tuple(range(11))])
     assert (region.lo, region.hi) == ((7,), (10,))
     idx = {r["index"]: (r["index"],) for r in rows}
     from flexsim.sweep.point import observed
-    (b,) = derive.bounds(rows, region, [derive.Target(0, "t", "speed_mps")], lambda r: idx[r["index"]], observed)
+
+    (b,) = derive.bounds(
+        rows, region, [derive.Target(0, "t", "speed_mps")], lambda r: idx[r["index"]], observed
+    )
     assert (b.min, b.max) == (None, 3.0) and b.margin_max == pytest.approx(1.0)
     assert derive.admitted(rows, [b], observed) == rows[7:]
     # bound "both" also states the lowest value seen (nothing unsafe below it: said in a note)
-    (b2,) = derive.bounds(rows, region, [derive.Target(0, "t", "speed_mps", "both")], lambda r: idx[r["index"]], observed)
+    (b2,) = derive.bounds(
+        rows,
+        region,
+        [derive.Target(0, "t", "speed_mps", "both")],
+        lambda r: idx[r["index"]],
+        observed,
+    )
     assert (b2.min, b2.max) == (0.0, 3.0) and any("lowest value tested" in n for n in b2.notes)
 
 
 def test_classify_against_thresholds():
     safe = dict(spec.SAFE_DEFAULTS)
-    ok = {"termination": "COMPLETED", "collisions": 0, "min_ttc_vehicle_s": 4.0, "peak_decel_mps2": 1.0,
-          "goal_reached": True}
+    ok = {
+        "termination": "COMPLETED",
+        "collisions": 0,
+        "min_ttc_vehicle_s": 4.0,
+        "peak_decel_mps2": 1.0,
+        "goal_reached": True,
+    }
     assert classify(ok, safe) == ("safe", [])
     assert classify({**ok, "min_ttc_vehicle_s": 2.5}, safe)[0] == "unsafe"
     assert classify({**ok, "collisions": 1}, safe)[0] == "unsafe"
@@ -117,13 +133,22 @@ def test_classify_against_thresholds():
     hard = {**ok, "peak_decel_mps2": 4.5}
     assert classify({**hard, "base_peak_decel_mps2": 4.5}, safe)[0] == "safe"
     assert classify({**hard, "base_peak_decel_mps2": 1.0}, safe)[0] == "unsafe"
-    assert classify({**ok, "min_ttc_vehicle_s": 2.0, "base_min_ttc_vehicle_s": None}, safe)[0] == "unsafe"
+    assert (
+        classify({**ok, "min_ttc_vehicle_s": 2.0, "base_min_ttc_vehicle_s": None}, safe)[0]
+        == "unsafe"
+    )
 
 
 def test_ttc_head_on_and_passing_in_the_next_lane():
     def trace(other_y: float) -> Trace:
         t = Trace("s", "c", "ego")
-        t.time_s, t.ego_x, t.ego_y, t.ego_angle_deg, t.ego_speed_mps = [0.0], [0.0], [0.0], [90.0], [10.0]
+        t.time_s, t.ego_x, t.ego_y, t.ego_angle_deg, t.ego_speed_mps = (
+            [0.0],
+            [0.0],
+            [0.0],
+            [90.0],
+            [10.0],
+        )
         t.actors = [(Actor("v", "vehicle", 100.0, other_y, 270.0, 4.5, 1.8, 10.0),)]
         return t
 
@@ -134,7 +159,9 @@ def test_ttc_head_on_and_passing_in_the_next_lane():
     r.trace = trace(0.0)  # head-on in the same lane, fronts 100 m apart, closing at 20 m/s
     ((_, ttc),) = metrics.ttc_series(r, "vehicle")
     reach = 2 * math.hypot(0.75, 0.9)  # the front disks' radii
-    assert ttc == pytest.approx((100.0 + 2 * 0.75 - reach) / 20.0, abs=1e-6)  # disk centres 0.75 m behind the fronts
+    assert ttc == pytest.approx(
+        (100.0 + 2 * 0.75 - reach) / 20.0, abs=1e-6
+    )  # disk centres 0.75 m behind the fronts
     r.trace = trace(3.2)  # the same car in the opposite lane: no conflict
     assert metrics.ttc_series(r, "vehicle")[0][1] == math.inf
 
@@ -162,7 +189,10 @@ def _sweep_file(tmp_path: Path, **overrides) -> Path:
         "case": "native",
         "program": str(ROOT / "scenarios/broken_light/ignore_light.yaml"),
         "duration_s": 45,
-        "axes": {"at_s": {"values": [24, 33], "condition": "speed_mps"}, "cross_vph": {"values": [0, 400]}},
+        "axes": {
+            "at_s": {"values": [24, 33], "condition": "speed_mps"},
+            "cross_vph": {"values": [0, 400]},
+        },
         "goal": {"metric": "reached_edge", "args": {"edge": "JE"}, "equals": True},
         "rule": {"id": "use_flag.false"},
     }
@@ -173,17 +203,32 @@ def _sweep_file(tmp_path: Path, **overrides) -> Path:
     return p
 
 
-@pytest.mark.parametrize("overrides, message", [
-    ({"scenario": "brokenlight"}, r"field 'scenario'.*'brokenlight'.*broken_light"),
-    ({"axes": {"speed": {"values": [1, 2]}}}, r"axis 'speed'.*not a knob.*at_s, value, seed, cross_vph"),
-    ({"axes": {"at_s": {"start": 5, "stop": 1, "step": 1}}}, r"axis 'at_s'.*'stop': 1 is below start 5"),
-    ({"axes": {"at_s": {"values": [3, 1]}}}, r"axis 'at_s'.*strictly increasing"),
-    ({"axes": {"cross_vph": {"values": [0, 5000]}}}, r"axis 'cross_vph'.*5000.*allowed: 0 .. 3600 veh/h"),
-    ({"axes": {"at_s": {"values": [1], "condition": "speed"}}}, r"field 'condition': 'speed'.*allowed: speed_mps"),
-    ({"safe": {"min_ttc": 2}}, r"field 'safe': unknown threshold 'min_ttc'.*min_ttc_vehicle_s"),
-    ({"colour": "red"}, r"unknown field 'colour'"),
-    ({"axes": {"value": {"values": [1, 2]}}}, r"axis 'value'.*one numeric action"),
-])
+@pytest.mark.parametrize(
+    "overrides, message",
+    [
+        ({"scenario": "brokenlight"}, r"field 'scenario'.*'brokenlight'.*broken_light"),
+        (
+            {"axes": {"speed": {"values": [1, 2]}}},
+            r"axis 'speed'.*not a knob.*at_s, value, seed, cross_vph",
+        ),
+        (
+            {"axes": {"at_s": {"start": 5, "stop": 1, "step": 1}}},
+            r"axis 'at_s'.*'stop': 1 is below start 5",
+        ),
+        ({"axes": {"at_s": {"values": [3, 1]}}}, r"axis 'at_s'.*strictly increasing"),
+        (
+            {"axes": {"cross_vph": {"values": [0, 5000]}}},
+            r"axis 'cross_vph'.*5000.*allowed: 0 .. 3600 veh/h",
+        ),
+        (
+            {"axes": {"at_s": {"values": [1], "condition": "speed"}}},
+            r"field 'condition': 'speed'.*allowed: speed_mps",
+        ),
+        ({"safe": {"min_ttc": 2}}, r"field 'safe': unknown threshold 'min_ttc'.*min_ttc_vehicle_s"),
+        ({"colour": "red"}, r"unknown field 'colour'"),
+        ({"axes": {"value": {"values": [1, 2]}}}, r"axis 'value'.*one numeric action"),
+    ],
+)
 def test_bad_sweep_files_exit_2_with_a_located_message(tmp_path, capsys, overrides, message):
     p = _sweep_file(tmp_path, **overrides)
     assert cli.main(["sweep", str(p), "--quiet"]) == 2
@@ -197,6 +242,7 @@ def test_bad_sweep_files_exit_2_with_a_located_message(tmp_path, capsys, overrid
 def test_a_manifest_knob_rewrites_a_copy_of_the_routes(tmp_path):
     from flexsim.harness import scenario as sc
     from flexsim.sweep import point
+
     s = sc.get("broken_light")
     knobs = spec.knobs_of(s)
     before = s.routes[0].read_text()
@@ -214,8 +260,21 @@ def test_a_manifest_knob_rewrites_a_copy_of_the_routes(tmp_path):
 def _run(tmp_path: Path, *extra: str, sweep: Path | None = None) -> tuple[int, dict]:
     p = sweep or _sweep_file(tmp_path)
     out = tmp_path / "out"
-    rc = cli.main(["sweep", str(p), "--out", str(out), "--plot", str(tmp_path / "plot.png"), "--quiet", *extra])
-    summary = json.loads((out / "summary.json").read_text()) if (out / "summary.json").exists() else {}
+    rc = cli.main(
+        [
+            "sweep",
+            str(p),
+            "--out",
+            str(out),
+            "--plot",
+            str(tmp_path / "plot.png"),
+            "--quiet",
+            *extra,
+        ]
+    )
+    summary = (
+        json.loads((out / "summary.json").read_text()) if (out / "summary.json").exists() else {}
+    )
     return rc, summary
 
 
@@ -225,11 +284,22 @@ def test_a_tiny_sweep_end_to_end_through_the_cli(tmp_path, capsys):
     out = tmp_path / "out"
     # use_flag FALSE while still approaching at 7 m/s into 400 veh/h of cross traffic is unsafe;
     # at the stop line (33 s) it is safe at both densities; with no cross traffic it is safe
-    rows = {(r["at_s"], r["cross_vph"]): r for r in json.loads(json.dumps(s)) and
-            [json.loads(x) for x in (out / "points.jsonl").read_text().splitlines()[1:]]}
-    assert rows[(24.0, 400.0)]["outcome"] == "unsafe" and rows[(33.0, 400.0)]["outcome"] in ("safe", "no_goal")
+    rows = {
+        (r["at_s"], r["cross_vph"]): r
+        for r in json.loads(json.dumps(s))
+        and [json.loads(x) for x in (out / "points.jsonl").read_text().splitlines()[1:]]
+    }
+    assert rows[(24.0, 400.0)]["outcome"] == "unsafe" and rows[(33.0, 400.0)]["outcome"] in (
+        "safe",
+        "no_goal",
+    )
     assert rows[(24.0, 0.0)]["outcome"] == "safe"
-    assert s["region"]["at_s"] == {"from": 33.0, "to": 33.0, "margin_below": 9.0, "margin_above": None}
+    assert s["region"]["at_s"] == {
+        "from": 33.0,
+        "to": 33.0,
+        "margin_below": 9.0,
+        "margin_above": None,
+    }
     assert s["region"]["cross_vph"]["from"] == 0.0 and s["region"]["cross_vph"]["to"] == 400.0
     (b,) = s["bounds"]
     assert b["condition"] == "speed_mps" and b["max"] < 0.1 and b["margin_max"] > 5
@@ -264,33 +334,61 @@ def test_an_interrupted_sweep_resumes_with_only_the_missing_points(tmp_path):
 
 
 def test_the_same_sweep_on_ray(tmp_path):
-    pytest.importorskip("ray", reason="Ray is the optional extra 'ray' (pip install 'flexsim[ray]')")
+    pytest.importorskip(
+        "ray", reason="Ray is the optional extra 'ray' (pip install 'flexsim[ray]')"
+    )
     rc, s = _run(tmp_path, "--executor", "ray", "--workers", "2")
     assert rc == 0 and s["executor"] == "ray" and s["complete"]
-    ray_rows = [json.loads(x) for x in (tmp_path / "out" / "points.jsonl").read_text().splitlines()[1:]]
+    ray_rows = [
+        json.loads(x) for x in (tmp_path / "out" / "points.jsonl").read_text().splitlines()[1:]
+    ]
     assert {(r["at_s"], r["cross_vph"]): r["outcome"] for r in ray_rows}[(24.0, 400.0)] == "unsafe"
     assert s["bounds"][0]["max"] < 0.1
 
 
 def test_flexsim_sweep_help_runs_without_importing_libsumo():
-    r = subprocess.run([sys.executable, "-c", "import sys; from flexsim import cli; cli.main(['sweep', '--help'])"],
-                       capture_output=True, text=True, check=True)
+    r = subprocess.run(
+        [
+            sys.executable,
+            "-c",
+            "import sys; from flexsim import cli; cli.main(['sweep', '--help'])",
+        ],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     assert "--executor" in r.stdout and "--resume" in r.stdout
 
 
 def test_an_unreachable_ray_address_is_a_usage_error(tmp_path, capsys):
-    pytest.importorskip("ray", reason="Ray is the optional extra 'ray' (pip install 'flexsim[ray]')")
+    pytest.importorskip(
+        "ray", reason="Ray is the optional extra 'ray' (pip install 'flexsim[ray]')"
+    )
     rc, _ = _run(tmp_path, "--executor", "ray", "--ray-address", "127.0.0.1:1")
     assert rc == 2 and "nothing answers at 127.0.0.1:1" in capsys.readouterr().err
 
 
 def test_the_plot_folds_a_third_axis_into_the_worst_outcome(tmp_path):
     from flexsim.sweep import plot, report
-    p = _sweep_file(tmp_path, axes={"at_s": {"values": [24, 33], "condition": "speed_mps"},
-                                    "cross_vph": {"values": [0, 400]}, "seed": {"values": [1, 2]}})
+
+    p = _sweep_file(
+        tmp_path,
+        axes={
+            "at_s": {"values": [24, 33], "condition": "speed_mps"},
+            "cross_vph": {"values": [0, 400]},
+            "seed": {"values": [1, 2]},
+        },
+    )
     sw = spec.load(p)
-    rows = [{"index": i, **pt, "outcome": "unsafe" if (pt["at_s"], pt["seed"]) == (24, 2) else "safe",
-             "obs_speed_mps": 7.0 if pt["at_s"] == 24 else 0.0} for i, pt in enumerate(sw.points())]
+    rows = [
+        {
+            "index": i,
+            **pt,
+            "outcome": "unsafe" if (pt["at_s"], pt["seed"]) == (24, 2) else "safe",
+            "obs_speed_mps": 7.0 if pt["at_s"] == 24 else 0.0,
+        }
+        for i, pt in enumerate(sw.points())
+    ]
     an = report.analyse(sw, rows)
     assert (an.region.lo, an.region.hi) == ((1, 0, 0), (1, 1, 1))  # at 33 s, every density and seed
     out = plot.plot(sw, rows, an.region, tmp_path / "p.png")

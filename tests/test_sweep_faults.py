@@ -36,8 +36,11 @@ def examples(n: int) -> int:
 def sweep_file(folder: Path) -> Path:
     # four short points: what is measured here is the file, not the outcome
     data = {
-        "name": "kill", "scenario": "broken_light", "case": "native",
-        "program": str(ROOT / "scenarios/broken_light/ignore_light.yaml"), "duration_s": 4,
+        "name": "kill",
+        "scenario": "broken_light",
+        "case": "native",
+        "program": str(ROOT / "scenarios/broken_light/ignore_light.yaml"),
+        "duration_s": 4,
         "axes": {"at_s": {"values": [1, 2]}, "cross_vph": {"values": [0, 400]}},
         "goal": {"metric": "reached_edge", "args": {"edge": "JE"}, "equals": True},
     }
@@ -62,9 +65,15 @@ def finished(tmp_path_factory):
     return sweep, (d / "out" / execute.POINTS_FILE).read_bytes()
 
 
-@settings(max_examples=examples(5), deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(
+    max_examples=examples(5),
+    deadline=None,
+    suppress_health_check=[HealthCheck.function_scoped_fixture],
+)
 @given(cut=st.floats(min_value=0.0, max_value=1.0))
-def test_property_a_file_cut_at_any_byte_resumes_to_every_point_exactly_once(finished, tmp_path, cut):
+def test_property_a_file_cut_at_any_byte_resumes_to_every_point_exactly_once(
+    finished, tmp_path, cut
+):
     sweep, data = finished
     out = tmp_path / f"out-{cut!r}"
     out.mkdir()
@@ -82,7 +91,9 @@ def test_an_empty_points_file_does_not_make_resume_refuse(finished, tmp_path):
     ex = execute.execute(sweep, tmp_path, resume=True, max_points=1)
     assert ex.ran == 1
     ex = execute.execute(sweep, tmp_path, resume=True)  # the header was written: resume works on
-    assert ex.complete and ex.resumed == 1 and indices(tmp_path / execute.POINTS_FILE) == [0, 1, 2, 3]
+    assert (
+        ex.complete and ex.resumed == 1 and indices(tmp_path / execute.POINTS_FILE) == [0, 1, 2, 3]
+    )
 
 
 def test_the_reported_glued_line_case(finished, tmp_path):
@@ -92,24 +103,53 @@ def test_the_reported_glued_line_case(finished, tmp_path):
     lines = data.decode().splitlines(keepends=True)
     (tmp_path / execute.POINTS_FILE).write_text("".join(lines[:3]) + lines[3][:20])
     ex = execute.execute(sweep, tmp_path, resume=True)
-    assert (ex.ran, ex.resumed) == (2, 2) and indices(tmp_path / execute.POINTS_FILE) == [0, 1, 2, 3]
+    assert (ex.ran, ex.resumed) == (2, 2) and indices(tmp_path / execute.POINTS_FILE) == [
+        0,
+        1,
+        2,
+        3,
+    ]
 
 
 @pytest.mark.skipif(not hasattr(signal, "SIGKILL"), reason="needs SIGKILL")
-@settings(max_examples=examples(2), deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(
+    max_examples=examples(2),
+    deadline=None,
+    suppress_health_check=[HealthCheck.function_scoped_fixture],
+)
 @given(after=st.floats(min_value=0.5, max_value=6.0))
 def test_property_a_sweep_killed_at_a_random_moment_resumes_exactly_once(tmp_path, after):
     d = tmp_path / f"k{after!r}"
     d.mkdir()
     f, out = sweep_file(d), d / "out"
-    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
-    p = subprocess.Popen([sys.executable, "-m", "flexsim.cli.main", "sweep", str(f), "--out", str(out),
-                          "--plot", str(d / "p.png"), "--quiet"], env=env, start_new_session=True,
-                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    env = {
+        **os.environ,
+        "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")]),
+    }
+    p = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "flexsim.cli.main",
+            "sweep",
+            str(f),
+            "--out",
+            str(out),
+            "--plot",
+            str(d / "p.png"),
+            "--quiet",
+        ],
+        env=env,
+        start_new_session=True,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
     time.sleep(after)
     os.killpg(p.pid, signal.SIGKILL)  # the sweep and its workers, at whatever byte they were
     p.wait()
-    rc = cli.main(["sweep", str(f), "--out", str(out), "--plot", str(d / "p.png"), "--quiet", "--resume"])
+    rc = cli.main(
+        ["sweep", str(f), "--out", str(out), "--plot", str(d / "p.png"), "--quiet", "--resume"]
+    )
     assert rc in (0, 1)
     assert indices(out / execute.POINTS_FILE) == [0, 1, 2, 3]
     shutil.rmtree(d)

@@ -197,6 +197,7 @@ def test_a_damaged_index_is_rebuilt_never_trusted(tmp_path: Path, translator) ->
 
 def test_the_fingerprint_depends_on_the_embedding_model(translator) -> None:
     from flexsim.translate.retrieval import fingerprint
+
     k = translator.kb
     assert fingerprint(k, "model-a") != fingerprint(k, "model-b")
 
@@ -582,6 +583,7 @@ def test_stop_for_a_longer_time_is_the_waiting_time(translator) -> None:
 
 def test_the_situation_settles_who_him_is(translator) -> None:
     from flexsim.core.status import LeadVehicle, Motion, Pedestrian, VehicleStatus
+
     at_crossing = VehicleStatus(
         time_s=15.0, motion=Motion.DRIVING, speed_mps=3.0, pedestrian=Pedestrian("p0", 12.0, False)
     )

@@ -227,6 +227,7 @@ def test_cruise_control_is_the_speed_cap_and_a_left_lane_change_a_lane_change(tr
 
 def test_eval_counts_acted_wrongly_and_inverted(tmp_path: Path) -> None:
     from flexsim.core import autoir
+
     p = catalog.BY_NAME["max_vel"]
     gold = (autoir.Action(p.module, p.node, p.name, 8.33),)
     up = (autoir.Action(p.module, p.node, p.name, 20.0),)

@@ -30,12 +30,20 @@ def act(name: str, value, mode: str = "set", timer: float = 10.0) -> Action:
 
 
 def cruise(t: float, speed: float = 12.0, **kw) -> VehicleStatus:
-    return VehicleStatus(time_s=t, motion=Motion.DRIVING, speed_mps=speed, lane_index=0, lane_count=3, **kw)
+    return VehicleStatus(
+        time_s=t, motion=Motion.DRIVING, speed_mps=speed, lane_index=0, lane_count=3, **kw
+    )
 
 
 def at_red(t: float) -> VehicleStatus:
-    return VehicleStatus(time_s=t, motion=Motion.STOPPED, speed_mps=0.0, stop_reason=StopReason.RED_LIGHT,
-                         stopped_for_s=5.0, traffic_light=TrafficLight(LightState.RED, 1.0, stuck=True))
+    return VehicleStatus(
+        time_s=t,
+        motion=Motion.STOPPED,
+        speed_mps=0.0,
+        stop_reason=StopReason.RED_LIGHT,
+        stopped_for_s=5.0,
+        traffic_light=TrafficLight(LightState.RED, 1.0, stuck=True),
+    )
 
 
 def kinds(events) -> list[str]:
@@ -81,22 +89,46 @@ def test_unsafe_state_blocks_until_it_becomes_safe():
     blocked, applied = evs
     assert blocked.time_s == 0.0
     (f,) = blocked.data["failures"]
-    assert (f["condition"], f["expected"], f["actual"]) == ("speed_mps.max", "at most 15 m/s", "25.00 m/s")
+    assert (f["condition"], f["expected"], f["actual"]) == (
+        "speed_mps.max",
+        "at most 15 m/s",
+        "25.00 m/s",
+    )
     assert applied.time_s == pytest.approx(1.0)  # the first step at <= 15 m/s
     assert ledger.effective["lane_prefer"] == "LEFT"
 
 
 def test_blocked_is_logged_again_only_when_the_reason_changes():
     v, _ = Validator(RB).submit(act("use_flag", False), 0.0)
-    approach = [VehicleStatus(time_s=0.1 * i, motion=Motion.DRIVING, speed_mps=10.0,
-                              traffic_light=TrafficLight(LightState.RED, 50.0 - i)) for i in range(5)]
-    braked = [VehicleStatus(time_s=1.0 + 0.1 * i, motion=Motion.STOPPED, speed_mps=0.0,
-                            stop_reason=StopReason.RED_LIGHT, stopped_for_s=0.1 * i,
-                            traffic_light=TrafficLight(LightState.RED, 1.0)) for i in range(5)]
+    approach = [
+        VehicleStatus(
+            time_s=0.1 * i,
+            motion=Motion.DRIVING,
+            speed_mps=10.0,
+            traffic_light=TrafficLight(LightState.RED, 50.0 - i),
+        )
+        for i in range(5)
+    ]
+    braked = [
+        VehicleStatus(
+            time_s=1.0 + 0.1 * i,
+            motion=Motion.STOPPED,
+            speed_mps=0.0,
+            stop_reason=StopReason.RED_LIGHT,
+            stopped_for_s=0.1 * i,
+            traffic_light=TrafficLight(LightState.RED, 1.0),
+        )
+        for i in range(5)
+    ]
     v, ledger, evs = run(v, Ledger(), approach + braked)
     assert kinds(evs) == ["blocked", "blocked"]
     assert {f["condition"] for f in evs[0].data["failures"]} == {
-        "motion", "speed_mps.max", "stop_reason", "traffic_light.max_distance_m", "stopped_for_s.min"}
+        "motion",
+        "speed_mps.max",
+        "stop_reason",
+        "traffic_light.max_distance_m",
+        "stopped_for_s.min",
+    }
     assert [f["condition"] for f in evs[1].data["failures"]] == ["stopped_for_s.min"]
     assert evs[1].time_s == pytest.approx(1.0)
     # 1 s after stopping the rule holds
@@ -135,7 +167,9 @@ def test_window_is_configurable():
 
 def test_no_rule_means_refused_never_pending():
     rb = rules.build([r for r in RB.rules if r.id != "lane_prefer.right"])
-    v, evs = Validator(rb).submit((act("lane_prefer", "RIGHT"), act("lane_prefer", "KEEP")), 0.0, source="f.yaml")
+    v, evs = Validator(rb).submit(
+        (act("lane_prefer", "RIGHT"), act("lane_prefer", "KEEP")), 0.0, source="f.yaml"
+    )
     assert kinds(evs) == ["received", "refused", "received"]
     refused = evs[1]
     assert refused.param == "lane_prefer" and refused.data["reason"] == "no rule"
@@ -172,11 +206,15 @@ def test_a_new_instruction_on_an_active_override_is_validated_against_the_value_
     v, ledger, evs = v.step(cruise(1.1, 8.0, pedestrian=ped), ledger)
     assert kinds(evs) == ["blocked"] and evs[0].data["rule"] == "stop_margin.decrease"
     assert ledger.effective["stop_margin"] == 5.0
-    stopped = VehicleStatus(time_s=2.0, motion=Motion.STOPPED, speed_mps=0.0, stop_reason=StopReason.OTHER)
+    stopped = VehicleStatus(
+        time_s=2.0, motion=Motion.STOPPED, speed_mps=0.0, stop_reason=StopReason.OTHER
+    )
     v, ledger, evs = v.step(stopped, ledger)
     assert kinds(evs) == ["superseded", "applied"]  # the ledger replaces the active override
     assert ledger.effective["stop_margin"] == 3.0
-    assert ledger.active["stop_margin"].backup == 1.0  # rollback still goes to the pre-override value
+    assert (
+        ledger.active["stop_margin"].backup == 1.0
+    )  # rollback still goes to the pre-override value
     ledger, evs = ledger.expire(32.0)
     assert kinds(evs) == ["rolled_back"] and ledger.effective["stop_margin"] == 1.0
 
@@ -197,7 +235,9 @@ def test_the_rule_caps_the_timer():
 def test_a_timer_under_the_cap_is_kept():
     v, _ = Validator(RB).submit(act("use_flag", False, timer=20), 0.0)
     _, ledger, evs = v.step(at_red(0.5), Ledger())
-    assert "timer_cap_s" not in evs[0].data and ledger.active["use_flag"].until_s == pytest.approx(20.5)
+    assert "timer_cap_s" not in evs[0].data and ledger.active["use_flag"].until_s == pytest.approx(
+        20.5
+    )
 
 
 def test_several_pending_actions_are_validated_independently_in_submission_order():
@@ -206,7 +246,10 @@ def test_several_pending_actions_are_validated_independently_in_submission_order
     assert kinds(evs) == ["received"] * 3
     v, ledger, evs = v.step(cruise(0.1, 25.0), Ledger())
     assert [(e.kind, e.param) for e in evs] == [
-        ("blocked", "lane_prefer"), ("applied", "max_vel"), ("applied", "common.idling_time")]
+        ("blocked", "lane_prefer"),
+        ("applied", "max_vel"),
+        ("applied", "common.idling_time"),
+    ]
     assert [p.param for p in v.pending] == ["lane_prefer"]
     v, ledger, evs = v.step(cruise(3.0, 8.0), ledger)
     assert [(e.kind, e.param) for e in evs] == [("applied", "lane_prefer")]
@@ -238,8 +281,11 @@ def test_rollback_after_a_run_that_fails_half_way():
             v, evs = v.finish(0.5, why="run failed")
             events += evs
     assert [(e.kind, e.param) for e in events] == [
-        ("applied", "use_flag"), ("blocked", "lane_prefer"),
-        ("rolled_back", "use_flag"), ("expired", "lane_prefer")]
+        ("applied", "use_flag"),
+        ("blocked", "lane_prefer"),
+        ("rolled_back", "use_flag"),
+        ("expired", "lane_prefer"),
+    ]
     assert ledger.effective == catalog.DEFAULTS and v.pending == ()
     assert "run failed" in events[-1].text
 
@@ -260,23 +306,40 @@ def test_use_opposite_lane_with_no_obstacle_is_held_back():
     """The cone `unsafe` case: TRUE with nothing ahead is blocked, then applied behind the cone."""
     v, _ = Validator(RB).submit(act("use_opposite_lane", True), 0.0)
     free = cruise(0.1, 10.0, oncoming_gap_m=math.inf)
-    behind = VehicleStatus(time_s=4.0, motion=Motion.STOPPED, speed_mps=0.0, stop_reason=StopReason.OBSTACLE,
-                           obstacle=Obstacle("cone", 1.0), oncoming_gap_m=80.0)
+    behind = VehicleStatus(
+        time_s=4.0,
+        motion=Motion.STOPPED,
+        speed_mps=0.0,
+        stop_reason=StopReason.OBSTACLE,
+        obstacle=Obstacle("cone", 1.0),
+        oncoming_gap_m=80.0,
+    )
     v, _ledger, evs = run(v, Ledger(), [free, behind])
     assert kinds(evs) == ["blocked", "applied"]
-    assert {f["condition"] for f in evs[0].data["failures"]} == {"obstacle.present", "speed_mps.max"}
+    assert {f["condition"] for f in evs[0].data["failures"]} == {
+        "obstacle.present",
+        "speed_mps.max",
+    }
 
 
 # --- rules watched for the whole override (issue 12) -------------------------------------------
 
 
 def ped_near(t: float, dist: float = 8.0, speed: float = 3.0) -> VehicleStatus:
-    return VehicleStatus(time_s=t, motion=Motion.DRIVING, speed_mps=speed, lane_index=0, lane_count=1,
-                         pedestrian=Pedestrian("p", dist, True))
+    return VehicleStatus(
+        time_s=t,
+        motion=Motion.DRIVING,
+        speed_mps=speed,
+        lane_index=0,
+        lane_count=1,
+        pedestrian=Pedestrian("p", dist, True),
+    )
 
 
 def creeping(t: float, speed: float = 3.0) -> VehicleStatus:
-    return VehicleStatus(time_s=t, motion=Motion.DRIVING, speed_mps=speed, lane_index=0, lane_count=1)
+    return VehicleStatus(
+        time_s=t, motion=Motion.DRIVING, speed_mps=speed, lane_index=0, lane_count=1
+    )
 
 
 def test_a_loosening_override_is_suspended_when_its_rule_stops_holding_and_resumes():
@@ -364,12 +427,19 @@ def test_on_fail_roll_back_ends_the_override_for_good():
     assert evs == [] and ledger.effective["stop_margin"] == 1.0
 
 
-@pytest.mark.parametrize("loosens, watch, needle", [
-    ("FALSE", "    watch: {conditions: [], why: x}", "tightening override is never suspended"),
-    ("TRUE", "    watch: {conditions: [lanes], why: x}", "'lanes' is not in the rule's 'when'"),
-    ("TRUE", "    watch: {conditions: [pedestrian], on_fail: ignore, why: x}", "'on_fail' 'ignore'"),
-    ("TRUE", "    watch: {conditions: [pedestrian]}", "'why' must say why"),
-])
+@pytest.mark.parametrize(
+    "loosens, watch, needle",
+    [
+        ("FALSE", "    watch: {conditions: [], why: x}", "tightening override is never suspended"),
+        ("TRUE", "    watch: {conditions: [lanes], why: x}", "'lanes' is not in the rule's 'when'"),
+        (
+            "TRUE",
+            "    watch: {conditions: [pedestrian], on_fail: ignore, why: x}",
+            "'on_fail' 'ignore'",
+        ),
+        ("TRUE", "    watch: {conditions: [pedestrian]}", "'why' must say why"),
+    ],
+)
 def test_a_bad_watch_field_is_one_clear_problem(loosens, watch, needle):
     _, problems = rules.parse_file(RULE.format(loosens=loosens, watch=watch), "t.yaml")
     assert len(problems) == 1 and needle in problems[0] and "t.yaml" in problems[0]

@@ -36,7 +36,9 @@ def test_a_changed_input_makes_its_figure_stale(tmp_path, monkeypatch):
     monkeypatch.setattr(make, "VIZ", tmp_path / "viz")
     monkeypatch.setattr(make, "MANIFEST", tmp_path / "viz" / "figures.json")
     monkeypatch.setattr(make, "FIGURES", {"f.png": ["code.py"]})
-    (tmp_path / "viz" / "figures.json").write_text(json.dumps({"f.png": {"sha256": make.digest(["code.py"])}}))
+    (tmp_path / "viz" / "figures.json").write_text(
+        json.dumps({"f.png": {"sha256": make.digest(["code.py"])}})
+    )
     assert make.stale() == []
     (tmp_path / "code.py").write_text("draw(better)\n")
     assert make.stale() == ["f.png"]

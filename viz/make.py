@@ -40,8 +40,14 @@ RECORD_CODE = ["flexsim/record/write.py", "viz/make.py"]
 FIGURES: dict[str, list[str]] = {
     "layout.png": [*RECORD_CODE, f"{SCENARIOS}/broken_light"],
     "cone_bypass.png": [*RECORD_CODE, f"{SCENARIOS}/cone"],
-    **{f"sweeps/{n}.png": ["flexsim/sweep/plot.py", f"flexsim/data/sweeps/{n}.yaml", f"{SCENARIOS}/{n}"]
-       for n in ("broken_light", "cone", "left_lane", "pedestrian")},
+    **{
+        f"sweeps/{n}.png": [
+            "flexsim/sweep/plot.py",
+            f"flexsim/data/sweeps/{n}.yaml",
+            f"{SCENARIOS}/{n}",
+        ]
+        for n in ("broken_light", "cone", "left_lane", "pedestrian")
+    },
     "console.png": ["flexsim/cli/drive.py", "viz/make.py", f"{SCENARIOS}/cone"],
 }
 
@@ -51,7 +57,11 @@ def digest(inputs: list[str]) -> str:
     h = hashlib.sha256()
     for rel in inputs:
         p = ROOT / rel
-        files = sorted(f for f in p.rglob("*") if f.is_file() and "__pycache__" not in f.parts) if p.is_dir() else [p]
+        files = (
+            sorted(f for f in p.rglob("*") if f.is_file() and "__pycache__" not in f.parts)
+            if p.is_dir()
+            else [p]
+        )
         for f in files:
             h.update(str(f.relative_to(ROOT)).encode() + b"\0" + f.read_bytes() + b"\0")
     return h.hexdigest()
@@ -60,23 +70,38 @@ def digest(inputs: list[str]) -> str:
 def stale() -> list[str]:
     """Figures whose recorded inputs hash differs from their inputs now (or that are missing)."""
     recorded = json.loads(MANIFEST.read_text()) if MANIFEST.exists() else {}
-    return [name for name, inputs in FIGURES.items()
-            if recorded.get(name, {}).get("sha256") != digest(inputs) or not (VIZ / name).exists()]
+    return [
+        name
+        for name, inputs in FIGURES.items()
+        if recorded.get(name, {}).get("sha256") != digest(inputs) or not (VIZ / name).exists()
+    ]
 
 
 # --- the replay ----------------------------------------------------------------------------------
 
 
-def screenshot(rrd: Path, at_s: float, out: Path, size: str = "1600x1000", port: int = 9911) -> None:
+def screenshot(
+    rrd: Path, at_s: float, out: Path, size: str = "1600x1000", port: int = 9911
+) -> None:
     from rerun.experimental import ViewerClient
 
     from flexsim.record import viewer as rviewer
     from flexsim.record import write as record
 
     proc = subprocess.Popen(
-        [rviewer.rerun_executable(), "--headless", "--bind", "127.0.0.1", "--port", str(port),
-         "--window-size", size, str(rrd)],
-        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+        [
+            rviewer.rerun_executable(),
+            "--headless",
+            "--bind",
+            "127.0.0.1",
+            "--port",
+            str(port),
+            "--window-size",
+            size,
+            str(rrd),
+        ],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
         start_new_session=True,  # `rerun` is a wrapper around the viewer binary: stop both
     )
     try:
@@ -88,7 +113,9 @@ def screenshot(rrd: Path, at_s: float, out: Path, size: str = "1600x1000", port:
             except Exception:  # noqa: BLE001 - whatever the client raises while the viewer starts
                 time.sleep(0.5)
         if client is None:
-            raise SystemExit("the headless viewer did not come up (apt-get install mesa-vulkan-drivers)")
+            raise SystemExit(
+                "the headless viewer did not come up (apt-get install mesa-vulkan-drivers)"
+            )
         time.sleep(3.0)  # let it load the file
         client.set_time(record.TIMELINE, duration=at_s, play_state="paused")
         time.sleep(1.5)
@@ -117,9 +144,26 @@ def sweep(name: str, workers: int) -> None:
     n = out.name
     before = (VIZ / name).stat().st_mtime if (VIZ / name).exists() else 0.0
     # exit 1 is a sweep that derives no rule (cone: none is safe over all densities): still a figure
-    code = subprocess.run([sys.executable, "-m", "flexsim", "sweep", n, "--workers", str(workers), "--out",
-                           str(out), "--plot", str(VIZ / name), "--quiet", *(["--resume"] if out.exists() else [])],
-                          cwd=ROOT, check=False, env={**os.environ, "PYTHONPATH": str(ROOT)}).returncode
+    code = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "flexsim",
+            "sweep",
+            n,
+            "--workers",
+            str(workers),
+            "--out",
+            str(out),
+            "--plot",
+            str(VIZ / name),
+            "--quiet",
+            *(["--resume"] if out.exists() else []),
+        ],
+        cwd=ROOT,
+        check=False,
+        env={**os.environ, "PYTHONPATH": str(ROOT)},
+    ).returncode
     if code not in (0, 1) or (VIZ / name).stat().st_mtime <= before:
         raise SystemExit(f"flexsim sweep {n} failed (exit {code})")
 
@@ -144,7 +188,9 @@ def terminal_png(ansi: str, out: Path, cols: int = 80) -> None:
     bg = MONOKAI.background_color
     img = Image.new("RGB", (cols * cw + 24, len(lines) * ch + 24), tuple(bg))
     draw = ImageDraw.Draw(img)
-    con = Console(width=cols, color_system="truecolor", force_terminal=True, file=open(os.devnull, "w"))  # noqa: SIM115
+    con = Console(
+        width=cols, color_system="truecolor", force_terminal=True, file=open(os.devnull, "w")
+    )  # noqa: SIM115
 
     def rgb(color, default):
         if color is None or color.type is ColorType.DEFAULT:
@@ -153,7 +199,9 @@ def terminal_png(ansi: str, out: Path, cols: int = 80) -> None:
 
     for row, line in enumerate(lines):
         col = 0
-        for seg in con.render(Text.from_ansi(line), con.options.update(no_wrap=True, overflow="ignore")):
+        for seg in con.render(
+            Text.from_ansi(line), con.options.update(no_wrap=True, overflow="ignore")
+        ):
             if seg.control or seg.text == "\n":
                 continue
             st = seg.style
@@ -177,12 +225,21 @@ def console(name: str) -> None:
     if not shutil.which("tmux"):
         raise SystemExit("the console screenshot needs tmux (apt-get install tmux)")
     session = f"flexsim-viz-{os.getpid()}"
-    cmd = (f"cd {ROOT} && PYTHONPATH={ROOT} {sys.executable} -m flexsim drive cone --speed 4; sleep 60")
-    subprocess.run(["tmux", "new-session", "-d", "-s", session, "-x", "80", "-y", "40", cmd], check=True)
+    cmd = (
+        f"cd {ROOT} && PYTHONPATH={ROOT} {sys.executable} -m flexsim drive cone --speed 4; sleep 60"
+    )
+    subprocess.run(
+        ["tmux", "new-session", "-d", "-s", session, "-x", "80", "-y", "40", cmd], check=True
+    )
     try:
+
         def screen() -> str:
-            return subprocess.run(["tmux", "capture-pane", "-p", "-e", "-t", session], capture_output=True,
-                                  text=True, check=True).stdout
+            return subprocess.run(
+                ["tmux", "capture-pane", "-p", "-e", "-t", session],
+                capture_output=True,
+                text=True,
+                check=True,
+            ).stdout
 
         def wait_for(text: str, timeout: float) -> None:
             end = time.monotonic() + timeout
@@ -193,7 +250,10 @@ def console(name: str) -> None:
 
         wait_for("say>", 120)
         wait_for("time       3", 60)  # t = 30 s: near the cone, so the rule holds within the window
-        subprocess.run(["tmux", "send-keys", "-t", session, "you may use the opposite lane", "Enter"], check=True)
+        subprocess.run(
+            ["tmux", "send-keys", "-t", session, "you may use the opposite lane", "Enter"],
+            check=True,
+        )
         wait_for("override use_opposite_lane", 60)
         time.sleep(1.5)
         terminal_png(screen(), VIZ / name)
@@ -204,8 +264,10 @@ def console(name: str) -> None:
 MAKERS = {
     "layout.png": lambda a: replay("layout.png", "broken_light", "ignore_light", 38.0, 45.0),
     "cone_bypass.png": lambda a: replay("cone_bypass.png", "cone", "opposite_lane", 40.0, None),
-    **{f"sweeps/{n}.png": (lambda a, n=n: sweep(f"sweeps/{n}.png", a.workers))
-       for n in ("broken_light", "cone", "left_lane", "pedestrian")},
+    **{
+        f"sweeps/{n}.png": (lambda a, n=n: sweep(f"sweeps/{n}.png", a.workers))
+        for n in ("broken_light", "cone", "left_lane", "pedestrian")
+    },
     "console.png": lambda a: console("console.png"),
 }
 
@@ -215,12 +277,16 @@ def main() -> None:
     ap.add_argument("--only", nargs="*", choices=tuple(FIGURES), help="just these figures")
     ap.add_argument("--stale", action="store_true", help="just the figures whose inputs changed")
     ap.add_argument("--workers", type=int, default=2, help="parallel sweep simulations")
-    ap.add_argument("--check", action="store_true", help="draw nothing; exit 1 when a figure is stale")
+    ap.add_argument(
+        "--check", action="store_true", help="draw nothing; exit 1 when a figure is stale"
+    )
     args = ap.parse_args()
     if args.check:
         old = stale()
         for n in old:
-            print(f"stale: viz/{n} (inputs changed: {', '.join(FIGURES[n])}); run viz/make.py --only {n}")
+            print(
+                f"stale: viz/{n} (inputs changed: {', '.join(FIGURES[n])}); run viz/make.py --only {n}"
+            )
         sys.exit(1 if old else 0)
     names = args.only or (stale() if args.stale else list(FIGURES))
     recorded = json.loads(MANIFEST.read_text()) if MANIFEST.exists() else {}

@@ -57,7 +57,9 @@ def plan(p: Percept, params: ParameterSet, mem: Memory, step_s: float) -> tuple[
     comfort_decel = -float(params["normal.min_acc"])  # positive
     margin = float(params["stop_margin"])
 
-    targets: list[tuple[float, str]] = [(min(float(params["max_vel"]), p.speed_limit_mps), "max_vel")]
+    targets: list[tuple[float, str]] = [
+        (min(float(params["max_vel"]), p.speed_limit_mps), "max_vel")
+    ]
     stops: list[tuple[float, str]] = []  # distances to stop points
 
     if s.traffic_light and params["use_flag"] and s.traffic_light.state.value in ("red", "yellow"):
@@ -131,12 +133,19 @@ def plan(p: Percept, params: ParameterSet, mem: Memory, step_s: float) -> tuple[
     # away ahead, the nearest lane that keeps the route is taken instead, and the command says so
     usable = p.route_ranks if p.route_ranks else tuple(range(count))
     note = None
-    if target_rank is None and not s.in_junction and not p.on_opposite and prefer in ("LEFT", "RIGHT"):
+    if (
+        target_rank is None
+        and not s.in_junction
+        and not p.on_opposite
+        and prefer in ("LEFT", "RIGHT")
+    ):
         want = count - 1 if prefer == "LEFT" else 0
         goal = max(usable) if prefer == "LEFT" else min(usable)
         if goal != want:
-            note = (f"lane_prefer {prefer} yields to the route: the {prefer.lower()}most lane leaves it "
-                    f"ahead, so lane {goal + 1} of {count} from the right")
+            note = (
+                f"lane_prefer {prefer} yields to the route: the {prefer.lower()}most lane leaves it "
+                f"ahead, so lane {goal + 1} of {count} from the right"
+            )
         if rank != goal:
             target_rank = goal
     elif target_rank is not None and target_rank not in usable:
@@ -159,6 +168,14 @@ def plan(p: Percept, params: ParameterSet, mem: Memory, step_s: float) -> tuple[
     # on the opposite lane, the simulator's overtaking model drives the manoeuvre (SUMO aborts an
     # overtake whose speed it does not control)
     next_speed = None if p.on_opposite else max(0.0, speed)
-    cmd = Command(next_speed, bool(params["use_flag"]), free_changes, target_rank, allow_opposite,
-                  request_done, constraint, note)
+    cmd = Command(
+        next_speed,
+        bool(params["use_flag"]),
+        free_changes,
+        target_rank,
+        allow_opposite,
+        request_done,
+        constraint,
+        note,
+    )
     return cmd, mem

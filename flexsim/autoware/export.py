@@ -165,9 +165,13 @@ def check_current(name: str, value: Value, what: str = "current value") -> None:
     """A live value given by the user: a catalog parameter, a number, within the catalog range."""
     param = catalog.BY_NAME.get(name)
     if param is None:
-        raise UserError(f"{what} {name!r}: not a catalog parameter{catalog.suggest(name, catalog.BY_NAME)}")
+        raise UserError(
+            f"{what} {name!r}: not a catalog parameter{catalog.suggest(name, catalog.BY_NAME)}"
+        )
     if param.kind != "float":
-        raise UserError(f"{what} {name}={value!r}: only numeric parameters take `add`; {name} is {param.kind}")
+        raise UserError(
+            f"{what} {name}={value!r}: only numeric parameters take `add`; {name} is {param.kind}"
+        )
     if isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value):
         raise UserError(f"{what} {name}={value!r}: not a finite number ({param.allowed()})")
     if not param.low <= value <= param.high:
@@ -177,7 +181,9 @@ def check_current(name: str, value: Value, what: str = "current value") -> None:
 def _plugin_call(node: str, verb: str, plugin: str, version: str) -> Command:
     srv = _plugin_services(node, version)[verb]
     if not re.fullmatch(r"[A-Za-z0-9_:]+", plugin) or not re.fullmatch(r"[A-Za-z0-9_/]+", srv):
-        raise RuntimeError(f"autoware_map.yaml: plugin {plugin!r} / service {srv!r} is not a plain name")
+        raise RuntimeError(
+            f"autoware_map.yaml: plugin {plugin!r} / service {srv!r} is not a plain name"
+        )
     return Command(
         f"ros2 service call {node_path(node)}/service/{verb}_plugin {srv} "
         f"\"{{plugin_name: '{plugin}'}}\""
@@ -335,8 +341,13 @@ def _rtc_step(c: _Ctx) -> dict[str, Any]:
             apply=[_approve_line(c, n, once) for n in names],
             verify=[Command(f"timeout 5 ros2 topic echo --once {RTC_STATUS}{n}") for n in names],
             restore=[Command(f'kill "${{LOOP_{c.n}:-}}" 2>/dev/null || true')],
-            manual=[Command(f"none needed: the approval loop of step {c.n} stops at its timer "
-                            "(or kill it: pgrep -f cooperate_commands)", operator=True)],
+            manual=[
+                Command(
+                    f"none needed: the approval loop of step {c.n} stops at its timer "
+                    "(or kill it: pgrep -f cooperate_commands)",
+                    operator=True,
+                )
+            ],
         )
     elif do == "manual_mode":
         out.update(

@@ -82,7 +82,9 @@ EXIT_NOT_RESTORED = 3
 
 def printable(text: str) -> str:
     """Free text made safe for one line: control characters (a newline above all) escaped."""
-    return "".join(ch if ch.isprintable() else ch.encode("unicode_escape").decode("ascii") for ch in str(text))
+    return "".join(
+        ch if ch.isprintable() else ch.encode("unicode_escape").decode("ascii") for ch in str(text)
+    )
 
 
 def _comment(text: str) -> str:
@@ -96,7 +98,7 @@ def _words(text: str) -> str:
     pos = 0
     for m in _VAR.finditer(text):
         if m.start() > pos:
-            out.append(shlex.quote(text[pos:m.start()]))
+            out.append(shlex.quote(text[pos : m.start()]))
         out.append(f'"${{{next(g for g in m.groups() if g)}}}"')
         pos = m.end()
     if pos < len(text):
@@ -114,7 +116,7 @@ def _show(cmd: Command) -> str:
     for m in _VAR.finditer(cmd.text):
         if m.start() > pos:
             fmt.append("%s")
-            args.append(shlex.quote(cmd.text[pos:m.start()]))
+            args.append(shlex.quote(cmd.text[pos : m.start()]))
         fmt.append("%q")
         args.append(f'"${{{next(g for g in m.groups() if g)}:-}}"')
         pos = m.end()
@@ -129,7 +131,7 @@ def _bounded(cmd: Command) -> str:
     if cmd.operator:
         return "operator " + _words(cmd.text)
     if cmd.text.startswith("ros2 "):
-        return '_ros2_bounded ' + cmd.text[len("ros2 "):]
+        return "_ros2_bounded " + cmd.text[len("ros2 ") :]
     return cmd.text
 
 
@@ -145,19 +147,25 @@ def render_sh(ex: Export) -> str:
         "# operator texts show $(...) for the operator to type; quoted, they never run here:",
         "# shellcheck disable=SC2016",
         _comment(f"flexsim autoware: {ex.source} -> Autoware.Universe {ex.version}"),
-        _comment(f"({mapping()['versions'][ex.version]}). Generated; review before running on a vehicle."),
+        _comment(
+            f"({mapping()['versions'][ex.version]}). Generated; review before running on a vehicle."
+        ),
         *(_comment(f"note: {w}") for w in ex.warnings),
         "# exit status: 0 applied, held and restored; 1 a check or a step failed (what was applied",
-        (f"# is restored); 130 interrupted (restored); {EXIT_NOT_RESTORED} SOMETHING IS NOT RESTORED: "
-        "the commands to do it by hand are printed."),
+        (
+            f"# is restored); 130 interrupted (restored); {EXIT_NOT_RESTORED} SOMETHING IS NOT RESTORED: "
+            "the commands to do it by hand are printed."
+        ),
         "# FLEXSIM_ROS2_TIMEOUT (seconds, default 10) bounds every ros2 call of apply and restore.",
         "set -euo pipefail",
         (
             'command -v ros2 >/dev/null || { echo "flexsim: ros2 not found: source the Autoware '
             'workspace first" >&2; exit 2; }'
         ),
-        ("operator() { printf 'OPERATOR: %s\\n' \"$*\" >&2; read -r -p 'Enter when done "
-        "(Ctrl-C restores and stops) ' _ </dev/tty; }"),
+        (
+            "operator() { printf 'OPERATOR: %s\\n' \"$*\" >&2; read -r -p 'Enter when done "
+            "(Ctrl-C restores and stops) ' _ </dev/tty; }"
+        ),
         (
             'require() { [ -n "${!1:-}" ] || { echo "flexsim: could not read $2; is Autoware '
             f'{ex.version} running?" >&2; exit 1; }}; }}'
@@ -221,7 +229,11 @@ def render_sh(ex: Export) -> str:
         "# 1. check and read every previous value before changing anything",
     ]
     for s in ex.steps:
-        out.append(_comment(f"step {s.number}: {s.action.describe()} -> {s.target} [{s.kind}, {s.fidelity}]"))
+        out.append(
+            _comment(
+                f"step {s.number}: {s.action.describe()} -> {s.target} [{s.kind}, {s.fidelity}]"
+            )
+        )
         for c in s.check + s.read:
             out.append(_sh(c))
             if c.text.startswith(f"PREV_{s.number}="):
@@ -231,8 +243,13 @@ def render_sh(ex: Export) -> str:
         out.append(_comment(f"step {s.number}: {s.value}"))
         out.append(f"pending_{s.number}=1")
         out += [_bounded(c) for c in s.apply]
-        out += [f'{_sh(c)} || echo "flexsim: no read-back for step {s.number}" >&2' for c in s.verify]
-    out += ["", "# 3. hold for each timer, then restore (retried; the pending flag clears only on success)"]
+        out += [
+            f'{_sh(c)} || echo "flexsim: no read-back for step {s.number}" >&2' for c in s.verify
+        ]
+    out += [
+        "",
+        "# 3. hold for each timer, then restore (retried; the pending flag clears only on success)",
+    ]
     elapsed = 0.0
     for s in sorted(ex.steps, key=lambda s: (s.action.timer, s.number)):
         wait = s.action.timer - elapsed

@@ -46,8 +46,17 @@ from flexsim.harness.loop import run as run_case
 from flexsim.translate.speech import said, said_all
 
 SCHEDULED = re.compile(r"^@\s*(\d+(?:\.\d+)?)\s*s?\s+(.+)$")
-STYLE = {"translated": "bold cyan", "applied": "bold green", "rolled_back": "yellow", "blocked": "magenta",
-         "expired": "red", "refused": "red", "restored": "dim", "superseded": "yellow", "failed": "bold red"}
+STYLE = {
+    "translated": "bold cyan",
+    "applied": "bold green",
+    "rolled_back": "yellow",
+    "blocked": "magenta",
+    "expired": "red",
+    "refused": "red",
+    "restored": "dim",
+    "superseded": "yellow",
+    "failed": "bold red",
+}
 EVENT_ROWS = 6  # events kept under the panel
 
 
@@ -61,7 +70,9 @@ class Typist:
         self.lines: queue.Queue[str] = queue.Queue()
         self.done = threading.Event()
         self.typing = ""
-        threading.Thread(target=self._keys if keys else self._read, args=(stream,), daemon=True).start()
+        threading.Thread(
+            target=self._keys if keys else self._read, args=(stream,), daemon=True
+        ).start()
 
     def _read(self, stream: TextIO) -> None:
         for line in stream:
@@ -119,16 +130,23 @@ class Board:
         self.events.append(e)
         p = e.param
         if e.kind == "received" and p and "action" in e.data:
-            self.pending[p] = {"what": _action_text(e.data["action"]), "until": e.data.get("window_until_s"),
-                               "source": e.data.get("source") or "", "why": "validating"}
+            self.pending[p] = {
+                "what": _action_text(e.data["action"]),
+                "until": e.data.get("window_until_s"),
+                "source": e.data.get("source") or "",
+                "why": "validating",
+            }
         elif e.kind == "blocked" and p in self.pending:
             self.pending[p]["why"] = e.text.split(": ", 1)[-1]
         elif e.kind in ("expired", "refused") and p:
             self.pending.pop(p, None)
         elif e.kind == "applied" and p:
             self.pending.pop(p, None)
-            self.overrides[p] = {"value": e.data.get("new"), "until": e.data.get("until_s"),
-                                 "backup": e.data.get("backup")}
+            self.overrides[p] = {
+                "value": e.data.get("new"),
+                "until": e.data.get("until_s"),
+                "backup": e.data.get("backup"),
+            }
         elif e.kind == "rolled_back" and p:
             self.overrides.pop(p, None)
 
@@ -142,11 +160,17 @@ class Board:
         if s is None:
             t.add_row("", "starting SUMO ...")
         else:
-            t.add_row("time", f"{s.time_s:6.1f} s   at {self.speed:g}x" if self.speed else f"{s.time_s:6.1f} s")
+            t.add_row(
+                "time",
+                f"{s.time_s:6.1f} s   at {self.speed:g}x" if self.speed else f"{s.time_s:6.1f} s",
+            )
             t.add_row("speed", f"{s.speed_mps:5.2f} m/s  ({s.speed_mps * 3.6:3.0f} km/h)")
             t.add_row("motion", self._motion(s))
-            t.add_row("lane", f"index {s.lane_index} of {s.lane_count} lanes (0 = rightmost)"
-                      + ("  [yellow]in a junction[/]" if s.in_junction else ""))
+            t.add_row(
+                "lane",
+                f"index {s.lane_index} of {s.lane_count} lanes (0 = rightmost)"
+                + ("  [yellow]in a junction[/]" if s.in_junction else ""),
+            )
             ahead = self._ahead(s)
             t.add_row("ahead", ahead[0] if ahead else "[dim]nothing perceived[/]")
             for line in ahead[1:]:
@@ -155,19 +179,30 @@ class Board:
             if self.overrides:
                 for i, (p, o) in enumerate(sorted(self.overrides.items())):
                     left = "" if o["until"] is None else f"{max(0.0, o['until'] - now):5.1f} s left"
-                    t.add_row("override" if i == 0 else "",
-                              f"[green]{escape(p)} = {escape(_fmt(p, o['value']))}[/]  {left}"
-                              f"  [dim](back to {escape(_fmt(p, o['backup']))})[/]")
+                    t.add_row(
+                        "override" if i == 0 else "",
+                        f"[green]{escape(p)} = {escape(_fmt(p, o['value']))}[/]  {left}"
+                        f"  [dim](back to {escape(_fmt(p, o['backup']))})[/]",
+                    )
             else:
                 t.add_row("override", "[dim]none: the native ADS[/]")
             for i, (p, w) in enumerate(sorted(self.pending.items())):
-                left = "" if w["until"] is None else f"window {max(0.0, w['until'] - now):4.1f} s left"
+                left = (
+                    "" if w["until"] is None else f"window {max(0.0, w['until'] - now):4.1f} s left"
+                )
                 t.add_row("pending" if i == 0 else "", f"[magenta]{escape(w['what'])}[/]  {left}")
                 t.add_row("", f"[dim]{escape(w['why'])}[/]")
-        prompt = (Text.assemble(("say> ", "bold"), (typing, ""), ("_", "blink"))
-                  if typing_open else Text("input closed; running to the end (Ctrl-C stops)", style="dim"))
-        panel = Panel(Group(t, prompt), title=f"[bold]flexsim drive[/] {escape(self.title)}",
-                      subtitle="Enter: say it  @S text: say it at S  Ctrl-C: stop", expand=True)
+        prompt = (
+            Text.assemble(("say> ", "bold"), (typing, ""), ("_", "blink"))
+            if typing_open
+            else Text("input closed; running to the end (Ctrl-C stops)", style="dim")
+        )
+        panel = Panel(
+            Group(t, prompt),
+            title=f"[bold]flexsim drive[/] {escape(self.title)}",
+            subtitle="Enter: say it  @S text: say it at S  Ctrl-C: stop",
+            expand=True,
+        )
         ev = Table(show_header=True, header_style="bold", expand=True, box=None, pad_edge=False)
         ev.add_column("t \\[s]", justify="right", width=6, no_wrap=True)
         ev.add_column("event", width=11, no_wrap=True)
@@ -204,18 +239,28 @@ class Board:
         if s.traffic_light is not None:
             tl = s.traffic_light
             colour = {"red": "red", "yellow": "yellow", "green": "green"}.get(tl.state.value, "dim")
-            out.append(f"light [{colour}]{tl.state.value}[/] at {tl.distance_m:6.1f} m"
-                       + ("  [yellow](stuck: no switch scheduled)[/]" if tl.stuck else ""))
+            out.append(
+                f"light [{colour}]{tl.state.value}[/] at {tl.distance_m:6.1f} m"
+                + ("  [yellow](stuck: no switch scheduled)[/]" if tl.stuck else "")
+            )
         if s.obstacle is not None:
             out.append(f"obstacle {escape(s.obstacle.id)} at {s.obstacle.distance_m:6.1f} m")
         if s.pedestrian is not None:
             where = "in the path" if s.pedestrian.in_path else "about to cross"
-            out.append(f"pedestrian {escape(s.pedestrian.id)} at {s.pedestrian.distance_m:6.1f} m, {where}")
+            out.append(
+                f"pedestrian {escape(s.pedestrian.id)} at {s.pedestrian.distance_m:6.1f} m, {where}"
+            )
         if s.lead_vehicle is not None:
             lv = s.lead_vehicle
-            out.append(f"vehicle {escape(lv.id)} {lv.gap_m:6.1f} m ahead at {lv.speed_mps:4.1f} m/s")
+            out.append(
+                f"vehicle {escape(lv.id)} {lv.gap_m:6.1f} m ahead at {lv.speed_mps:4.1f} m/s"
+            )
         if s.oncoming_gap_m is not None:
-            gap = "none coming" if s.oncoming_gap_m == float("inf") else f"{s.oncoming_gap_m:6.1f} m away"
+            gap = (
+                "none coming"
+                if s.oncoming_gap_m == float("inf")
+                else f"{s.oncoming_gap_m:6.1f} m away"
+            )
             out.append(f"oncoming lane: {gap}")
         return out
 
@@ -236,9 +281,22 @@ def _action_text(a: dict[str, Any]) -> str:
 class Session:
     """The per-step hook: paces the run, turns lines into submissions, stops on Ctrl-C."""
 
-    def __init__(self, typist: Typist, speed: float, console: Console, board: Board,
-                 live: Live | None, stop: threading.Event | None = None) -> None:
-        self.typist, self.speed, self.console, self.board, self.live = typist, speed, console, board, live
+    def __init__(
+        self,
+        typist: Typist,
+        speed: float,
+        console: Console,
+        board: Board,
+        live: Live | None,
+        stop: threading.Event | None = None,
+    ) -> None:
+        self.typist, self.speed, self.console, self.board, self.live = (
+            typist,
+            speed,
+            console,
+            board,
+            live,
+        )
         self.start = time.monotonic()
         self.later: list[Submission] = []
         self.stop = stop or threading.Event()
@@ -275,8 +333,9 @@ class Session:
         t = time.monotonic()
         if force or t - self._drawn >= 0.1:  # 10 frames a second is plenty, and cheap
             self._drawn = t
-            self.live.update(self.board.render(self.typist.typing, not self.typist.done.is_set()),
-                             refresh=True)
+            self.live.update(
+                self.board.render(self.typist.typing, not self.typist.done.is_set()), refresh=True
+            )
 
     def show(self, e: Event) -> None:
         self.board.hear(e)
@@ -286,8 +345,9 @@ class Session:
         if e.kind == "received":
             return
         style = STYLE.get(e.kind, "")
-        self.console.print(f"[dim]t={e.time_s:6.1f}s[/] [{style}]{e.kind:<11}[/] {escape(e.text)}",
-                           highlight=False)
+        self.console.print(
+            f"[dim]t={e.time_s:6.1f}s[/] [{style}]{e.kind:<11}[/] {escape(e.text)}", highlight=False
+        )
 
 
 @contextlib.contextmanager
@@ -329,7 +389,9 @@ def _ctrl_c(stop: threading.Event) -> Iterator[None]:
 
 def drive(args: argparse.Namespace, stdin: TextIO | None = None) -> int:
     if args.speed < 0:
-        raise UserError(f"--speed {args.speed:g}: 1 is real time, 10 ten times faster, 0 as fast as possible")
+        raise UserError(
+            f"--speed {args.speed:g}: 1 is real time, 10 ten times faster, 0 as fast as possible"
+        )
     if args.duration is not None and limits.duration_problem(args.duration, "--duration"):
         raise UserError(limits.duration_problem(args.duration, "--duration"))
     sc = scenario.get(args.scenario)
@@ -342,38 +404,56 @@ def drive(args: argparse.Namespace, stdin: TextIO | None = None) -> int:
     tty_in = _isatty(stdin)
     panel = console.is_terminal and tty_in
     if tty_in and not panel:
-        console.print(f"[bold]flexsim drive[/] {sc.name}/{case.name} at {args.speed:g}x. Type what you would say to the "
-                      "car and press Enter (@SECONDS TEXT to say it later, Ctrl-D to stop typing, Ctrl-C to stop).")
+        console.print(
+            f"[bold]flexsim drive[/] {sc.name}/{case.name} at {args.speed:g}x. Type what you would say to the "
+            "car and press Enter (@SECONDS TEXT to say it later, Ctrl-D to stop typing, Ctrl-C to stop)."
+        )
     board = Board(f"{sc.name}/{case.name}", args.speed)
-    live = Live(board.render(), console=console, auto_refresh=False, transient=False) if panel else None
+    live = (
+        Live(board.render(), console=console, auto_refresh=False, transient=False)
+        if panel
+        else None
+    )
     stop = threading.Event()
-    with _keys_mode(stdin, panel), _ctrl_c(stop), (live or contextlib.nullcontext()):
+    with _keys_mode(stdin, panel), _ctrl_c(stop), live or contextlib.nullcontext():
         typist = Typist(stdin, keys=panel)  # reads keys only once echo is off
         session = Session(typist, args.speed, console, board, live, stop)
-        result = run_case(sc, case, submissions=said_all(case.spoken, f"{case.name}: said"),
-                          duration_s=args.duration, on_step=session, speech=speech,
-                          on_event=session.show, validator=make_validator(args, case),
-                          record_all=bool(args.rrd))
+        result = run_case(
+            sc,
+            case,
+            submissions=said_all(case.spoken, f"{case.name}: said"),
+            duration_s=args.duration,
+            on_step=session,
+            speech=speech,
+            on_event=session.show,
+            validator=make_validator(args, case),
+            record_all=bool(args.rrd),
+        )
         if live is not None:
             live.update(board.render(typist.typing, False), refresh=True)
-    typed = sum(1 for e in result.events if e.kind == "translated" and e.data.get("source") == "typed")
+    typed = sum(
+        1 for e in result.events if e.kind == "translated" and e.data.get("source") == "typed"
+    )
     data = summary.summarize(result, [], scenario=sc, instructions=typed)
     if args.summary:
         _out(args.summary).write_text(json.dumps(data, indent=2) + "\n")
     if args.rrd:
         from flexsim.record import write as record
+
         record.save_rrd(result.trace, _out(args.rrd), net_file=result.net_file)
     console.print(outcomes_table(data))
     for note in data["no_effect"]:
         console.print(f"[yellow]note[/] t={note['time_s']:.1f} s: {escape(note['text'])}")
     ok = data["passed"]
     end = result.trace.time_s[-1] if result.trace and result.trace.time_s else 0.0
-    console.print(f"[bold {'green' if ok else 'red'}]{data['verdict']}[/] {escape(data['label'])}: "
-                  f"{result.termination.value} at t={end:.1f}s, "
-                  f"{_n(result.events, 'translated', 'sentence')}, "
-                  f"{_n(result.events, 'applied', 'override')} applied"
-                  + (f"; error: {escape(result.error)}" if result.error else "")
-                  + ("; parameters restored" if result.params_restored else "; PARAMETERS NOT RESTORED"))
+    console.print(
+        f"[bold {'green' if ok else 'red'}]{data['verdict']}[/] {escape(data['label'])}: "
+        f"{result.termination.value} at t={end:.1f}s, "
+        f"{_n(result.events, 'translated', 'sentence')}, "
+        f"{_n(result.events, 'applied', 'override')} applied"
+        + (f"; error: {escape(result.error)}" if result.error else "")
+        + ("; parameters restored" if result.params_restored else "; PARAMETERS NOT RESTORED")
+    )
     written = [f for f in (args.summary, args.rrd) if f]
     if written:
         console.print(f"[dim]wrote {', '.join(written)}[/]")

@@ -36,6 +36,7 @@ def _scenarios_args(p: argparse.ArgumentParser) -> None:
 
 def _scenarios(args: argparse.Namespace) -> int:
     from flexsim.cli import run as commands
+
     return commands.scenarios(args)
 
 
@@ -64,7 +65,9 @@ def _seed(text: str) -> int:
     except ValueError:
         value = None
     if value is None:
-        raise argparse.ArgumentTypeError(f"{text[:40]!r} is not a whole number from 0 to {limits.MAX_SEED}")
+        raise argparse.ArgumentTypeError(
+            f"{text[:40]!r} is not a whole number from 0 to {limits.MAX_SEED}"
+        )
     if limits.seed_problem(value):
         raise argparse.ArgumentTypeError(limits.seed_problem(value, "seed"))
     return value
@@ -87,77 +90,145 @@ class _Instruction(argparse.Action):
 def _scenario_args(p: argparse.ArgumentParser, own: bool = False) -> None:
     """What every command that runs one scenario shares (run, drive); ``own``: or a .sumocfg."""
     if own:
-        p.add_argument("scenario", nargs="?", help="scenario name (see `flexsim scenarios`); or give --sumocfg")
+        p.add_argument(
+            "scenario", nargs="?", help="scenario name (see `flexsim scenarios`); or give --sumocfg"
+        )
     else:
         p.add_argument("scenario", help="scenario name (see `flexsim scenarios`)")
     p.add_argument("--case", help="case of the scenario (default: its first case)")
     p.add_argument("--duration", metavar="SECONDS", type=_seconds, help="simulated time to run")
-    p.add_argument("--rules", metavar="DIR", help="rule base directory (default: the shipped rules/)")
-    p.add_argument("--window", metavar="SECONDS", type=_seconds,
-                   help="validation window: how long a program may wait for its rule to hold (default 10)")
+    p.add_argument(
+        "--rules", metavar="DIR", help="rule base directory (default: the shipped rules/)"
+    )
+    p.add_argument(
+        "--window",
+        metavar="SECONDS",
+        type=_seconds,
+        help="validation window: how long a program may wait for its rule to hold (default 10)",
+    )
     p.add_argument("--summary", metavar="FILE.json", help="write the run summary as JSON")
     p.add_argument("--rrd", metavar="FILE.rrd", help="record the run for the Rerun viewer")
     from flexsim.cli.translate import add_backend_args
+
     add_backend_args(p)  # how spoken sentences are translated
 
 
 def _own_scenario_args(p: argparse.ArgumentParser) -> None:
     """A SUMO scenario built by others, and its ego."""
     g = p.add_argument_group("your own SUMO scenario")
-    g.add_argument("--sumocfg", metavar="FILE.sumocfg",
-                   help="run this SUMO configuration (network, routes, additional files) instead of a named scenario")
-    g.add_argument("--ego", metavar="VEHICLE_ID", help="the ego: a vehicle of the scenario's own demand")
-    g.add_argument("--ego-from", metavar="EDGE", help="the ego: a car flexsim adds on this edge ...")
+    g.add_argument(
+        "--sumocfg",
+        metavar="FILE.sumocfg",
+        help="run this SUMO configuration (network, routes, additional files) instead of a named scenario",
+    )
+    g.add_argument(
+        "--ego", metavar="VEHICLE_ID", help="the ego: a vehicle of the scenario's own demand"
+    )
+    g.add_argument(
+        "--ego-from", metavar="EDGE", help="the ego: a car flexsim adds on this edge ..."
+    )
     g.add_argument("--ego-to", metavar="EDGE", help="... routed by SUMO to this edge")
-    g.add_argument("--ego-depart", metavar="SECONDS", type=float, help="when the added ego departs (default 0)")
-    g.add_argument("--ssm", metavar="FILE.xml", help="SUMO's SSM device for the ego: TTC, DRAC, PET per conflict")
+    g.add_argument(
+        "--ego-depart", metavar="SECONDS", type=float, help="when the added ego departs (default 0)"
+    )
+    g.add_argument(
+        "--ssm",
+        metavar="FILE.xml",
+        help="SUMO's SSM device for the ego: TTC, DRAC, PET per conflict",
+    )
     g.add_argument("--tripinfo", metavar="FILE.xml", help="SUMO's trip info for the ego")
-    g.add_argument("--gui", action="store_true",
-                   help="watch the run in sumo-gui: the ego tracked and highlighted, each event shown (needs a display)")
-    g.add_argument("--screenshot", metavar="FILE.png", help="with --gui: save the GUI's view at the end of the run")
+    g.add_argument(
+        "--gui",
+        action="store_true",
+        help="watch the run in sumo-gui: the ego tracked and highlighted, each event shown (needs a display)",
+    )
+    g.add_argument(
+        "--screenshot",
+        metavar="FILE.png",
+        help="with --gui: save the GUI's view at the end of the run",
+    )
 
 
 def _run_args(p: argparse.ArgumentParser) -> None:
     _scenario_args(p, own=True)
     _own_scenario_args(p)
     p.set_defaults(instructions=[])
-    p.add_argument("--say", metavar="TEXT", dest="say", action=_Instruction,
-                   help='a sentence the passenger says, e.g. "Keep a larger distance from him"; '
-                   "translated, validated and executed like any program; repeatable, each with its own --at")
-    p.add_argument("--autoir", metavar="FILE", dest="autoir", action=_Instruction,
-                   help="AutoIR program (YAML/JSON) to submit; repeatable, each with its own --at")
-    p.add_argument("--at", metavar="SECONDS", dest="at", type=_time, action=_Instruction,
-                   help="simulation time of the --say or --autoir just before it (default 0)")
-    p.add_argument("--seed", type=_seed, help="SUMO random seed, 0 to 2147483647 (default: the scenario's)")
-    p.add_argument("--param", metavar="NAME=VALUE", action="append", default=[],
-                   help="start the ADS with this parameter value (repeatable), e.g. stop_margin=2.5")
-    p.add_argument("--no-validate", action="store_true",
-                   help="apply programs at their time without the rule base (for exploring the planner)")
-    p.add_argument("--fcd", metavar="FILE.xml", help="SUMO floating car data (vehicles and persons)")
+    p.add_argument(
+        "--say",
+        metavar="TEXT",
+        dest="say",
+        action=_Instruction,
+        help='a sentence the passenger says, e.g. "Keep a larger distance from him"; '
+        "translated, validated and executed like any program; repeatable, each with its own --at",
+    )
+    p.add_argument(
+        "--autoir",
+        metavar="FILE",
+        dest="autoir",
+        action=_Instruction,
+        help="AutoIR program (YAML/JSON) to submit; repeatable, each with its own --at",
+    )
+    p.add_argument(
+        "--at",
+        metavar="SECONDS",
+        dest="at",
+        type=_time,
+        action=_Instruction,
+        help="simulation time of the --say or --autoir just before it (default 0)",
+    )
+    p.add_argument(
+        "--seed", type=_seed, help="SUMO random seed, 0 to 2147483647 (default: the scenario's)"
+    )
+    p.add_argument(
+        "--param",
+        metavar="NAME=VALUE",
+        action="append",
+        default=[],
+        help="start the ADS with this parameter value (repeatable), e.g. stop_margin=2.5",
+    )
+    p.add_argument(
+        "--no-validate",
+        action="store_true",
+        help="apply programs at their time without the rule base (for exploring the planner)",
+    )
+    p.add_argument(
+        "--fcd", metavar="FILE.xml", help="SUMO floating car data (vehicles and persons)"
+    )
     p.add_argument("--collisions", metavar="FILE.xml", help="SUMO collision output")
     p.add_argument("--quiet", action="store_true", help="print only the verdict line")
 
 
 def _run(args: argparse.Namespace) -> int:
     from flexsim.cli import run as commands
+
     return commands.run(args)
 
 
 def _drive_args(p: argparse.ArgumentParser) -> None:
     _scenario_args(p)
-    p.add_argument("--speed", type=_seconds, default=1.0,
-                   help="simulated seconds per wall-clock second: 1 real time (default), 10 faster, 0 as fast as possible")
+    p.add_argument(
+        "--speed",
+        type=_seconds,
+        default=1.0,
+        help="simulated seconds per wall-clock second: 1 real time (default), 10 faster, 0 as fast as possible",
+    )
 
 
 def _drive(args: argparse.Namespace) -> int:
     from flexsim.cli import drive
+
     return drive.drive(args)
 
 
 def _paper_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--json", metavar="FILE.json", help="write the tables as JSON")
-    p.add_argument("--experiments", metavar="FILE.yaml", help="experiment file (default: experiments/paper.yaml)")
+    p.add_argument(
+        "--experiments",
+        metavar="FILE.yaml",
+        help="experiment file (default: experiments/paper.yaml)",
+    )
     from flexsim.cli.translate import add_backend_args
+
     add_backend_args(p)
 
 
@@ -170,11 +241,14 @@ def _paper(args: argparse.Namespace) -> int:
 def _regress_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--junit", metavar="FILE.xml", help="write a JUnit XML report")
     p.add_argument("--json", metavar="FILE.json", help="write every run summary as one JSON file")
-    p.add_argument("--scenario", action="append", default=[], help="only these scenarios (repeatable)")
+    p.add_argument(
+        "--scenario", action="append", default=[], help="only these scenarios (repeatable)"
+    )
 
 
 def _regress(args: argparse.Namespace) -> int:
     from flexsim.cli import run as commands
+
     return commands.regress(args)
 
 
@@ -189,15 +263,33 @@ def _catalog(args: argparse.Namespace) -> int:
     from rich.table import Table
 
     from flexsim.core import catalog
+
     if args.markdown:
         print(catalog.markdown_table())
         return EXIT_OK
     if args.json:
         import json
-        print(json.dumps([{"module": p.module, "node": p.node, "param": p.name, "type": p.kind,
-                           "default": p.default, "unit": p.unit, "low": p.low, "high": p.high,
-                           "choices": list(p.choices), "effect": p.effect} for p in catalog.PARAMS],
-                         indent=2))
+
+        print(
+            json.dumps(
+                [
+                    {
+                        "module": p.module,
+                        "node": p.node,
+                        "param": p.name,
+                        "type": p.kind,
+                        "default": p.default,
+                        "unit": p.unit,
+                        "low": p.low,
+                        "high": p.high,
+                        "choices": list(p.choices),
+                        "effect": p.effect,
+                    }
+                    for p in catalog.PARAMS
+                ],
+                indent=2,
+            )
+        )
         return EXIT_OK
     # Narrow by design (a CI log is 80 columns): the module/node path heads its group, so the
     # parameter names, which a user types, are never cut.
@@ -212,8 +304,13 @@ def _catalog(args: argparse.Namespace) -> int:
         if (p.module, p.node) != node:
             node = (p.module, p.node)
             t.add_row(f"[bold]{p.module} / {p.node}[/]", "", "", "")
-        rng = (f"{p.low:g} .. {p.high:g} {'' if p.unit == '-' else p.unit}" if p.kind == "float"
-               else " ".join(p.choices) if p.kind == "enum" else "TRUE FALSE")
+        rng = (
+            f"{p.low:g} .. {p.high:g} {'' if p.unit == '-' else p.unit}"
+            if p.kind == "float"
+            else " ".join(p.choices)
+            if p.kind == "enum"
+            else "TRUE FALSE"
+        )
         t.add_row(f"  {p.name}", p.kind, p.format(p.default), rng)
     Console().print(t)
     return EXIT_OK
@@ -225,6 +322,7 @@ def _check_args(p: argparse.ArgumentParser) -> None:
 
 def _check(args: argparse.Namespace) -> int:
     from flexsim.core import autoir
+
     problems: list[str] = []
     for f in args.files:  # every problem of every file, then exit 2 if there was any
         try:
@@ -241,31 +339,40 @@ def _check(args: argparse.Namespace) -> int:
 
 def _autoware_args(p: argparse.ArgumentParser) -> None:
     from flexsim.cli import autoware
+
     autoware.add_args(p)
 
 
 def _autoware(args: argparse.Namespace) -> int:
     from flexsim.cli import autoware
+
     return autoware.run(args)
 
 
 def _sweep_args(p: argparse.ArgumentParser) -> None:
     from flexsim.cli import sweep as commands
+
     commands.add_args(p)
 
 
 def _sweep(args: argparse.Namespace) -> int:
     from flexsim.cli import sweep as commands
+
     return commands.run(args)
 
 
 def _init_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("dir", metavar="DIR", help="folder to copy the shipped scenarios, rules, kb, "
-                   "experiments and sweeps into (created if needed)")
+    p.add_argument(
+        "dir",
+        metavar="DIR",
+        help="folder to copy the shipped scenarios, rules, kb, "
+        "experiments and sweeps into (created if needed)",
+    )
 
 
 def _init(args: argparse.Namespace) -> int:
     from flexsim.core import resources
+
     for target in resources.copy_out(args.dir):
         n = sum(1 for f in target.rglob("*") if f.is_file())
         print(f"{target}: {n} file{'' if n == 1 else 's'}")
@@ -278,14 +385,24 @@ OUTPUT_SCHEMAS = {"summary": "run-summary", "regress": "regress"}
 
 
 def _schema_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("which", nargs="?", metavar="NAME",
-                   help="summary (run/drive --summary), regress (regress --json), or an input format: "
-                   "autoir, scenario, rules, sweep, experiments; none: list them")
+    p.add_argument(
+        "which",
+        nargs="?",
+        metavar="NAME",
+        help="summary (run/drive --summary), regress (regress --json), or an input format: "
+        "autoir, scenario, rules, sweep, experiments; none: list them",
+    )
     g = p.add_mutually_exclusive_group()
-    g.add_argument("--write", action="store_true",
-                   help="regenerate the input formats' schema files from their models")
-    g.add_argument("--check", action="store_true",
-                   help="exit 1 when an input format's schema file is missing or stale")
+    g.add_argument(
+        "--write",
+        action="store_true",
+        help="regenerate the input formats' schema files from their models",
+    )
+    g.add_argument(
+        "--check",
+        action="store_true",
+        help="exit 1 when an input format's schema file is missing or stale",
+    )
 
 
 def _schema(args: argparse.Namespace) -> int:
@@ -294,8 +411,10 @@ def _schema(args: argparse.Namespace) -> int:
     if args.check:
         old = schemas.stale()
         for name in old:
-            print(f"{schemas.SCHEMA_DIR / name}: stale; run `flexsim schema --write` to regenerate",
-                  file=sys.stderr)
+            print(
+                f"{schemas.SCHEMA_DIR / name}: stale; run `flexsim schema --write` to regenerate",
+                file=sys.stderr,
+            )
         if not old:
             print(f"{len(schemas.models())} input schemas in {schemas.SCHEMA_DIR} are current")
         return EXIT_FAILED if old else EXIT_OK
@@ -316,12 +435,16 @@ def _schema(args: argparse.Namespace) -> int:
 
 def _replay_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("file", metavar="FILE.rrd", help="a recording made with `flexsim run --rrd`")
-    p.add_argument("--check", action="store_true",
-                   help="no viewer: verify the file (rerun rrd verify) and print a short summary")
+    p.add_argument(
+        "--check",
+        action="store_true",
+        help="no viewer: verify the file (rerun rrd verify) and print a short summary",
+    )
 
 
 def _replay(args: argparse.Namespace) -> int:
     from flexsim.record import recording as record
+
     if not args.check:
         return record.open_viewer(args.file)
     ok, message = record.verify(args.file)
@@ -331,7 +454,9 @@ def _replay(args: argparse.Namespace) -> int:
     try:
         lines = record.summarize(args.file).lines()
     except Exception as exc:  # noqa: BLE001 - a file rerun accepts but we cannot read: say so
-        print(f"flexsim replay: error: {args.file}: not a flexsim recording: {exc}", file=sys.stderr)
+        print(
+            f"flexsim replay: error: {args.file}: not a flexsim recording: {exc}", file=sys.stderr
+        )
         return EXIT_FAILED
     for line in lines:
         print(line)
@@ -347,15 +472,23 @@ def _wrapped(text: str) -> str:
     out = []
     for line in text.splitlines():
         lead = len(line) - len(line.lstrip())
-        out += textwrap.wrap(line.strip(), width=width, initial_indent=" " * lead,
-                             subsequent_indent=" " * (lead + 4), break_on_hyphens=False) or [""]
+        out += textwrap.wrap(
+            line.strip(),
+            width=width,
+            initial_indent=" " * lead,
+            subsequent_indent=" " * (lead + 4),
+            break_on_hyphens=False,
+        ) or [""]
     return "\n".join(out)
 
 
 def _rules_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--check", action="store_true",
-                   help="validate every rule file against the catalog and report coverage "
-                   "(exit 2 naming the file and rule at fault, 1 when a parameter has no rule)")
+    p.add_argument(
+        "--check",
+        action="store_true",
+        help="validate every rule file against the catalog and report coverage "
+        "(exit 2 naming the file and rule at fault, 1 when a parameter has no rule)",
+    )
     p.add_argument("--dir", metavar="DIR", help="rule directory (default: the repository's rules/)")
     p.add_argument("--markdown", action="store_true", help="print the rules as a Markdown table")
     p.add_argument("--json", action="store_true", help="print the rules as JSON")
@@ -363,21 +496,44 @@ def _rules_args(p: argparse.ArgumentParser) -> None:
 
 def _rules(args: argparse.Namespace) -> int:
     from flexsim.rules import base as rules
+
     rb = rules.load(args.dir)  # RuleError is a UserError: exit 2 with every problem
     if args.json and not args.check:
         import json
-        print(json.dumps([{"id": r.id, "module": r.module, "node": r.node, "param": r.param,
-                           "action": r.index_text, "loosens": r.loosens,
-                           "max_timer_s": r.max_timer_s, "why": " ".join(r.why.split()),
-                           "conditions": [{"probe": pr.name, "expected": pr.expected} for pr in r.probes],
-                           "file": r.file} for r in rb.rules], indent=2, default=str))
+
+        print(
+            json.dumps(
+                [
+                    {
+                        "id": r.id,
+                        "module": r.module,
+                        "node": r.node,
+                        "param": r.param,
+                        "action": r.index_text,
+                        "loosens": r.loosens,
+                        "max_timer_s": r.max_timer_s,
+                        "why": " ".join(r.why.split()),
+                        "conditions": [
+                            {"probe": pr.name, "expected": pr.expected} for pr in r.probes
+                        ],
+                        "file": r.file,
+                    }
+                    for r in rb.rules
+                ],
+                indent=2,
+                default=str,
+            )
+        )
         return EXIT_OK
     if not args.check:
         print(rb.markdown_table() if args.markdown else _wrapped(rb.tree_text()))
         return EXIT_OK
     missing = rb.uncovered()
     from flexsim.core import resources
-    print(f"{resources.display(rb.directory)}: {len(rb.rules)} rules in {len(rb.files)} files, all valid")
+
+    print(
+        f"{resources.display(rb.directory)}: {len(rb.rules)} rules in {len(rb.files)} files, all valid"
+    )
     for m in missing:
         print(f"not covered (actions on it are refused): {m}", file=sys.stderr)
     return EXIT_FAILED if missing else EXIT_OK
@@ -385,44 +541,78 @@ def _rules(args: argparse.Namespace) -> int:
 
 def _translate_args(p: argparse.ArgumentParser) -> None:
     from flexsim.cli import translate as commands
+
     commands.translate_args(p)
 
 
 def _translate(args: argparse.Namespace) -> int:
     from flexsim.cli import translate as commands
+
     return commands.translate(args)
 
 
 def _eval_args(p: argparse.ArgumentParser) -> None:
     from flexsim.cli import translate as commands
+
     commands.eval_args(p)
 
 
 def _eval(args: argparse.Namespace) -> int:
     from flexsim.cli import translate as commands
+
     return commands.evaluate(args)
 
 
-COMMANDS: dict[str, tuple[str, Callable[[argparse.ArgumentParser], None], Callable[[argparse.Namespace], int]]] = {
+COMMANDS: dict[
+    str, tuple[str, Callable[[argparse.ArgumentParser], None], Callable[[argparse.Namespace], int]]
+] = {
     "scenarios": ("list the scenarios and their cases", _scenarios_args, _scenarios),
     "run": ("run one scenario case headless in SUMO", _run_args, _run),
     "regress": ("run every scenario case and check its expectations", _regress_args, _regress),
-    "paper": ("reproduce the paper's experiment tables on SUMO, beside the paper's claims", _paper_args, _paper),
+    "paper": (
+        "reproduce the paper's experiment tables on SUMO, beside the paper's claims",
+        _paper_args,
+        _paper,
+    ),
     "drive": ("talk to the car: type instructions while a scenario runs", _drive_args, _drive),
     "catalog": ("print the Autoware-named parameter catalog", _catalog_args, _catalog),
     "check": ("validate AutoIR program files against the catalog", _check_args, _check),
-    "translate": ("translate a sentence (or --jsonl lines) into AutoIR", _translate_args, _translate),
-    "eval": ("measure instruction translation on the AutoIR dataset (the paper's table)", _eval_args, _eval),
-    "autoware": ("print what applying a program to a real Autoware takes, and how to restore it",
-                 _autoware_args, _autoware),
+    "translate": (
+        "translate a sentence (or --jsonl lines) into AutoIR",
+        _translate_args,
+        _translate,
+    ),
+    "eval": (
+        "measure instruction translation on the AutoIR dataset (the paper's table)",
+        _eval_args,
+        _eval,
+    ),
+    "autoware": (
+        "print what applying a program to a real Autoware takes, and how to restore it",
+        _autoware_args,
+        _autoware,
+    ),
     "rules": ("print the rule base as a tree, or --check it", _rules_args, _rules),
-    "init": ("copy the shipped scenarios, rules, knowledge base and sweeps into DIR for editing",
-             _init_args, _init),
-    "schema": ("print a JSON Schema (the run summary, regress, every input format), or --write/--check them",
-               _schema_args, _schema),
-    "replay": ("open a recording in the Rerun viewer, or --check it headless", _replay_args, _replay),
-    "sweep": ("run a rule-base generation sweep: grid -> runs -> outcomes -> derived rule and plot",
-              _sweep_args, _sweep),
+    "init": (
+        "copy the shipped scenarios, rules, knowledge base and sweeps into DIR for editing",
+        _init_args,
+        _init,
+    ),
+    "schema": (
+        "print a JSON Schema (the run summary, regress, every input format), or --write/--check them",
+        _schema_args,
+        _schema,
+    ),
+    "replay": (
+        "open a recording in the Rerun viewer, or --check it headless",
+        _replay_args,
+        _replay,
+    ),
+    "sweep": (
+        "run a rule-base generation sweep: grid -> runs -> outcomes -> derived rule and plot",
+        _sweep_args,
+        _sweep,
+    ),
 }
 
 
@@ -436,7 +626,11 @@ def build_parser() -> argparse.ArgumentParser:
     )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     for name, (help_text, add_args, _) in COMMANDS.items():
-        add_args(sub.add_parser(name, help=help_text, description=help_text[0].upper() + help_text[1:] + "."))
+        add_args(
+            sub.add_parser(
+                name, help=help_text, description=help_text[0].upper() + help_text[1:] + "."
+            )
+        )
     return parser
 
 
@@ -448,17 +642,22 @@ def _announce(what: str) -> Iterator[None]:
     t0 = time.perf_counter()
     if sys.stderr.isatty():
         from rich.console import Console
+
         with Console(stderr=True).status(what + " ..."):
             yield
     else:
         print(f"flexsim: {what} ...", file=sys.stderr, flush=True)
         yield
-    print(f"flexsim: {what.split(' (')[0]}: done in {time.perf_counter() - t0:.1f} s",
-          file=sys.stderr, flush=True)
+    print(
+        f"flexsim: {what.split(' (')[0]}: done in {time.perf_counter() - t0:.1f} s",
+        file=sys.stderr,
+        flush=True,
+    )
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     from flexsim.core import progress, provenance
+
     progress.set_reporter(_announce)
     provenance.set_command(["flexsim", *(sys.argv[1:] if argv is None else argv)])
     parser = build_parser()
@@ -476,6 +675,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 130
     except BrokenPipeError:  # `flexsim rules | head`: the reader left; not an error of ours
         import os
+
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return EXIT_OK
 

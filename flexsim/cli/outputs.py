@@ -14,7 +14,9 @@ from pathlib import Path
 from flexsim.core.errors import UserError
 
 
-def writable(path: str | os.PathLike[str] | None, flag: str = "", folder: bool = False) -> Path | None:
+def writable(
+    path: str | os.PathLike[str] | None, flag: str = "", folder: bool = False
+) -> Path | None:
     """``path`` as a Path that can be written (a file, or with ``folder`` a directory to write
     into); a UserError naming the flag and the reason otherwise. ``None`` passes through."""
     if path is None:
@@ -32,7 +34,9 @@ def writable(path: str | os.PathLike[str] | None, flag: str = "", folder: bool =
     try:
         target_dir.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
-        raise UserError(f"{what}: cannot create the folder {target_dir}: {exc.strerror or exc}") from None
+        raise UserError(
+            f"{what}: cannot create the folder {target_dir}: {exc.strerror or exc}"
+        ) from None
     if not folder and p.exists():
         if not os.access(p, os.W_OK):
             raise UserError(f"{what}: exists and cannot be written (permission denied)")

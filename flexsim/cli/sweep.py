@@ -10,31 +10,66 @@ EXIT_OK, EXIT_FAILED = 0, 1
 
 
 def add_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("file", metavar="FILE", help="sweep file (YAML), e.g. sweeps/broken_light.yaml, "
-                   "or the name of a shipped sweep (broken_light, cone, left_lane, pedestrian)")
-    p.add_argument("--workers", type=int, default=max(1, _cpus()), metavar="N",
-                   help="parallel simulations (one libsumo per process; default: the CPU count)")
-    p.add_argument("--executor", choices=("local", "ray"), default="local",
-                   help="local process pool (default) or Ray")
-    p.add_argument("--ray-address", metavar="ADDR",
-                   help="Ray cluster to connect to (ray.init(address=ADDR)); default: start a local Ray")
+    p.add_argument(
+        "file",
+        metavar="FILE",
+        help="sweep file (YAML), e.g. sweeps/broken_light.yaml, "
+        "or the name of a shipped sweep (broken_light, cone, left_lane, pedestrian)",
+    )
+    p.add_argument(
+        "--workers",
+        type=int,
+        default=max(1, _cpus()),
+        metavar="N",
+        help="parallel simulations (one libsumo per process; default: the CPU count)",
+    )
+    p.add_argument(
+        "--executor",
+        choices=("local", "ray"),
+        default="local",
+        help="local process pool (default) or Ray",
+    )
+    p.add_argument(
+        "--ray-address",
+        metavar="ADDR",
+        help="Ray cluster to connect to (ray.init(address=ADDR)); default: start a local Ray",
+    )
     p.add_argument("--out", metavar="DIR", help="output folder (default: out/sweeps/<name>)")
-    p.add_argument("--plot", metavar="FILE.png",
-                   help="where to write the plot (default: DIR/plot.png; the shipped figures are viz/sweeps/<name>.png)")
-    p.add_argument("--resume", action="store_true",
-                   help="keep the points an interrupted run of this sweep already wrote to DIR and run the rest")
-    p.add_argument("--max-points", type=int, metavar="N",
-                   help="run at most N new points, then stop (resume later with --resume)")
-    p.add_argument("--rules", metavar="DIR", help="rule directory holding the rule to regenerate (default: rules/)")
-    p.add_argument("--apply", action="store_true",
-                   help="write the derived rule into the rule directory, replacing the hand-written one")
+    p.add_argument(
+        "--plot",
+        metavar="FILE.png",
+        help="where to write the plot (default: DIR/plot.png; the shipped figures are viz/sweeps/<name>.png)",
+    )
+    p.add_argument(
+        "--resume",
+        action="store_true",
+        help="keep the points an interrupted run of this sweep already wrote to DIR and run the rest",
+    )
+    p.add_argument(
+        "--max-points",
+        type=int,
+        metavar="N",
+        help="run at most N new points, then stop (resume later with --resume)",
+    )
+    p.add_argument(
+        "--rules",
+        metavar="DIR",
+        help="rule directory holding the rule to regenerate (default: rules/)",
+    )
+    p.add_argument(
+        "--apply",
+        action="store_true",
+        help="write the derived rule into the rule directory, replacing the hand-written one",
+    )
     p.add_argument("--quiet", action="store_true", help="no progress bar")
 
 
 def _cpus() -> int:
     import os
 
-    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    return (
+        len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    )
 
 
 def _sweep_file(name: str) -> Path:
@@ -63,6 +98,7 @@ def run(args: argparse.Namespace) -> int:
     from flexsim.cli.outputs import writable
     from flexsim.core.errors import UserError
     from flexsim.sweep import execute, report, spec
+
     sweep = spec.load(_sweep_file(args.file))
     # outputs belong to the user's working directory, never to the installed package
     out = Path(args.out) if args.out else Path("out") / "sweeps" / sweep.name
@@ -76,11 +112,21 @@ def run(args: argparse.Namespace) -> int:
         raise UserError(f"--max-points {args.max_points}: must be 0 or more")
     console = Console(stderr=True)
     total = len(sweep.points())
-    console.print(f"sweep {sweep.name}: {sweep.scenario}, {sweep.grid_text()}, "
-                  f"{args.workers} worker(s), executor {args.executor}")
-    columns = (TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(),
-               TextColumn("{task.fields[rate]}"), TextColumn("left"), TimeRemainingColumn(),
-               TextColumn("elapsed"), TimeElapsedColumn(), TextColumn("{task.fields[last]}"))
+    console.print(
+        f"sweep {sweep.name}: {sweep.scenario}, {sweep.grid_text()}, "
+        f"{args.workers} worker(s), executor {args.executor}"
+    )
+    columns = (
+        TextColumn("[bold]{task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TextColumn("{task.fields[rate]}"),
+        TextColumn("left"),
+        TimeRemainingColumn(),
+        TextColumn("elapsed"),
+        TimeElapsedColumn(),
+        TextColumn("{task.fields[last]}"),
+    )
     import time
 
     with Progress(*columns, console=console, disable=args.quiet, transient=False) as bar:
@@ -92,23 +138,50 @@ def run(args: argparse.Namespace) -> int:
             if not first:
                 first.append(done - 1)
             rate = (done - first[0]) / max(time.perf_counter() - t0, 1e-9)
-            bar.update(task, completed=done, rate=f"{rate:.1f} pt/s", last=f"last: {row['outcome']}")
+            bar.update(
+                task, completed=done, rate=f"{rate:.1f} pt/s", last=f"last: {row['outcome']}"
+            )
 
         done0 = 0
         if args.resume:
             p = out / execute.POINTS_FILE
-            with p.open(encoding="utf-8", errors="replace") if p.exists() else open(os.devnull) as fh:
+            with (
+                p.open(encoding="utf-8", errors="replace") if p.exists() else open(os.devnull) as fh
+            ):
                 done0 = max(0, sum(1 for line in fh if line.endswith("\n")) - 1)
         bar.update(task, completed=min(done0, total))
-        ex = execute.execute(sweep, out, workers=args.workers, executor=args.executor, ray_address=args.ray_address,
-                             resume=args.resume, max_points=args.max_points, progress=progress)
+        ex = execute.execute(
+            sweep,
+            out,
+            workers=args.workers,
+            executor=args.executor,
+            ray_address=args.ray_address,
+            resume=args.resume,
+            max_points=args.max_points,
+            progress=progress,
+        )
     an = report.analyse(sweep, ex.rows, rules_dir)
-    files = report.write(sweep, ex.rows, an, out, plot_path=plot_path, rules_dir=rules_dir,
-                         extra={"ran": ex.ran, "resumed": ex.resumed, "wall_s": round(ex.wall_s, 3),
-                                "workers": args.workers, "executor": args.executor, "complete": ex.complete})
+    files = report.write(
+        sweep,
+        ex.rows,
+        an,
+        out,
+        plot_path=plot_path,
+        rules_dir=rules_dir,
+        extra={
+            "ran": ex.ran,
+            "resumed": ex.resumed,
+            "wall_s": round(ex.wall_s, 3),
+            "workers": args.workers,
+            "executor": args.executor,
+            "complete": ex.complete,
+        },
+    )
 
-    t = Table(title=f"sweep {sweep.name}: {len(ex.rows)}/{total} points ({ex.ran} run now, {ex.resumed} resumed) "
-                    f"in {ex.wall_s:.1f} s")
+    t = Table(
+        title=f"sweep {sweep.name}: {len(ex.rows)}/{total} points ({ex.ran} run now, {ex.resumed} resumed) "
+        f"in {ex.wall_s:.1f} s"
+    )
     t.add_column("outcome")
     t.add_column("points", justify="right")
     for k, v in an.counts.items():
@@ -121,18 +194,39 @@ def run(args: argparse.Namespace) -> int:
         for k, a in enumerate(sweep.axes):
             lo, hi = an.region.lo[k], an.region.hi[k]
             mb, ma = an.region.face_margins[k]
-            rt.add_row(a.label, f"{a.values[lo]:g}", f"{a.values[hi]:g}", "-" if mb is None else f"{mb:g}",
-                       "-" if ma is None else f"{ma:g}", ", ".join(a.conditions) or "(none: must hold over all)")
+            rt.add_row(
+                a.label,
+                f"{a.values[lo]:g}",
+                f"{a.values[hi]:g}",
+                "-" if mb is None else f"{mb:g}",
+                "-" if ma is None else f"{ma:g}",
+                ", ".join(a.conditions) or "(none: must hold over all)",
+            )
         Console().print(rt)
     if an.bounds:
         bt = Table(title="derived bounds (observed when the program is submitted)")
-        for col in ("condition (unit)", "min", "max", "observed in region", "margin min", "margin max"):
+        for col in (
+            "condition (unit)",
+            "min",
+            "max",
+            "observed in region",
+            "margin min",
+            "margin max",
+        ):
             bt.add_column(col)
         from flexsim.sweep.plot import CONDITION_UNITS
+
         for b in an.bounds:
-            f = (lambda v: "-" if v is None else f"{v:g}")
+            f = lambda v: "-" if v is None else f"{v:g}"
             obs = "-" if b.observed is None else f"{b.observed[0]:g} .. {b.observed[1]:g}"
-            bt.add_row(f"{b.condition} ({CONDITION_UNITS.get(b.condition, '-')})", f(b.min), f(b.max), obs, f(b.margin_min), f(b.margin_max))
+            bt.add_row(
+                f"{b.condition} ({CONDITION_UNITS.get(b.condition, '-')})",
+                f(b.min),
+                f(b.max),
+                obs,
+                f(b.margin_min),
+                f(b.margin_max),
+            )
         Console().print(bt)
     for n in an.notes:
         print(f"note: {n}")

@@ -70,9 +70,11 @@ def add_backend_args(p: argparse.ArgumentParser) -> None:
 
 def _build(args: argparse.Namespace):
     from flexsim.translate import build
+
     llm = None
     if args.backend == "llm":
         from flexsim.translate.llm import LLMConfig
+
         llm = LLMConfig.from_env(
             provider=args.llm_provider,
             base_url=args.llm_base_url,
@@ -234,7 +236,11 @@ def evaluate(args: argparse.Namespace) -> int:
             f"[red]miss[/red] line {f['line']} ({plain(f['kind'])}): {plain(repr(f['text']))}\n"
             f"     gold {plain(json.dumps(f['gold']))}\n     got  relevant={got['relevant']} "
             f"{plain(json.dumps(got['program']))} {plain(got['reason'] or '')}"
-            + (f"\n     [red]acted wrongly:[/red] {plain(', '.join(f['wrong']))}" if f["wrong"] else ""),
+            + (
+                f"\n     [red]acted wrongly:[/red] {plain(', '.join(f['wrong']))}"
+                if f["wrong"]
+                else ""
+            ),
             highlight=False,
         )
     if args.json:

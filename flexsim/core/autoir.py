@@ -88,10 +88,12 @@ class ActionDoc(Strict):
     nodeSelect: str = Field(description="a node name of that module")
     paramSelect: str = Field(description="a catalog parameter name (flexsim catalog)")
     configAction: bool | str | float = Field(
-        description="TRUE or FALSE, an enum value or a number, in the catalog's unit")
+        description="TRUE or FALSE, an enum value or a number, in the catalog's unit"
+    )
     configMode: str = Field("set", description="'set' or 'add'")
-    timer: float = Field(DEFAULT_TIMER_S,
-                         description=f"a number of seconds, more than 0 and at most {MAX_TIMER_S:g}")
+    timer: float = Field(
+        DEFAULT_TIMER_S, description=f"a number of seconds, more than 0 and at most {MAX_TIMER_S:g}"
+    )
 
 
 def _shape(v: Any) -> str | None:
@@ -108,15 +110,21 @@ _ACTIONS = Annotated[list[ActionDoc], Field(min_length=1), Tag("actions")]
 # a program written in place: one action or a non-empty list of them
 ProgramSpec = Annotated[
     _ACTION | _ACTIONS,
-    Discriminator(_shape, custom_error_type="program_shape",
-                  custom_error_message="must be one action (a mapping) or a non-empty list of actions"),
+    Discriminator(
+        _shape,
+        custom_error_type="program_shape",
+        custom_error_message="must be one action (a mapping) or a non-empty list of actions",
+    ),
 ]
 # a program in place, or the name of its file
 ProgramRef = Annotated[
     Annotated[str, Tag("file")] | _ACTION | _ACTIONS,
-    Discriminator(_shape, custom_error_type="program_shape",
-                  custom_error_message="must be an AutoIR file name, one action (a mapping) or a "
-                  "non-empty list of actions"),
+    Discriminator(
+        _shape,
+        custom_error_type="program_shape",
+        custom_error_message="must be an AutoIR file name, one action (a mapping) or a "
+        "non-empty list of actions",
+    ),
 ]
 
 
@@ -152,28 +160,48 @@ def from_document(doc: loading.Document, base: loading.Path_ = ()) -> Program:
     data = doc.get(base)
     source = doc.source
     if data is None:
-        raise AutoIRError([(f"{doc.where(base)}: the program is empty: give one action (a mapping) "
-                           f"or a list of them")], source)
+        raise AutoIRError(
+            [
+                (
+                    f"{doc.where(base)}: the program is empty: give one action (a mapping) "
+                    f"or a list of them"
+                )
+            ],
+            source,
+        )
     single = isinstance(data, Mapping)
     items = [data] if single else data
     if not isinstance(items, list) or not items:
         raise AutoIRError(
-            [(f"{doc.where(base)}: a program must be a mapping or a non-empty list of mappings, "
-             f"got {type(data).__name__} {loading.show(data)}")], source)
+            [
+                (
+                    f"{doc.where(base)}: a program must be a mapping or a non-empty list of mappings, "
+                    f"got {type(data).__name__} {loading.show(data)}"
+                )
+            ],
+            source,
+        )
     problems: list[str] = []
     actions: list[Action] = []
     for i, item in enumerate(items):
         label = f"action {i + 1}" if len(items) > 1 else "action"
         at = base if single else (*base, i)
         if not isinstance(item, Mapping):
-            problems.append(f"{doc.where(at)}: {label}: must be a mapping of {', '.join(REQUIRED)}, "
-                            f"got {type(item).__name__} {loading.show(item)}")
+            problems.append(
+                f"{doc.where(at)}: {label}: must be a mapping of {', '.join(REQUIRED)}, "
+                f"got {type(item).__name__} {loading.show(item)}"
+            )
             continue
         try:
             ActionDoc.model_validate(item)
         except ValidationError as exc:
-            problems += loading.problems_of(exc, doc, ActionDoc, lambda p, lb=label: (f"{lb}: ", str(p[-1]) if p else ""),
-                                         prefix=at)
+            problems += loading.problems_of(
+                exc,
+                doc,
+                ActionDoc,
+                lambda p, lb=label: (f"{lb}: ", str(p[-1]) if p else ""),
+                prefix=at,
+            )
             continue
         action, errs = _action(item, label)
         problems += [f"{doc.where((*at, key))}: {text}" for key, text in errs]
@@ -190,39 +218,74 @@ def _action(item: Mapping[str, Any], label: str) -> tuple[Action | None, list[tu
     module, node, name = item["moduleSelect"], item["nodeSelect"], item["paramSelect"]
     param = catalog.BY_NAME.get(name)
     if module not in catalog.MODULES:
-        errs.append(("moduleSelect",
-            (f"{label}: moduleSelect {module!r} is not a module{catalog.suggest(module, catalog.MODULES)}; "
-            f"modules are {', '.join(catalog.MODULES)}")))
+        errs.append(
+            (
+                "moduleSelect",
+                (
+                    f"{label}: moduleSelect {module!r} is not a module{catalog.suggest(module, catalog.MODULES)}; "
+                    f"modules are {', '.join(catalog.MODULES)}"
+                ),
+            )
+        )
     elif node not in catalog.MODULES[module]:
-        errs.append(("nodeSelect",
-            (f"{label}: nodeSelect {node!r} is not a node of {module}{catalog.suggest(node, catalog.MODULES[module])}; "
-            f"its nodes are {', '.join(catalog.MODULES[module])}")))
+        errs.append(
+            (
+                "nodeSelect",
+                (
+                    f"{label}: nodeSelect {node!r} is not a node of {module}{catalog.suggest(node, catalog.MODULES[module])}; "
+                    f"its nodes are {', '.join(catalog.MODULES[module])}"
+                ),
+            )
+        )
     if param is None:
         names = [p.name for p in catalog.params_of(module, node)] or list(catalog.BY_NAME)
-        errs.append(("paramSelect",
-            (f"{label}: paramSelect {name!r} is not a catalog parameter"
-            f"{catalog.suggest(name, catalog.BY_NAME)}; allowed here: {', '.join(names)}")))
+        errs.append(
+            (
+                "paramSelect",
+                (
+                    f"{label}: paramSelect {name!r} is not a catalog parameter"
+                    f"{catalog.suggest(name, catalog.BY_NAME)}; allowed here: {', '.join(names)}"
+                ),
+            )
+        )
     elif not errs and (param.module, param.node) != (module, node):
-        errs.append(("paramSelect",
-            f"{label}: paramSelect {name!r} belongs to {param.module}/{param.node}, not {module}/{node}"))
+        errs.append(
+            (
+                "paramSelect",
+                f"{label}: paramSelect {name!r} belongs to {param.module}/{param.node}, not {module}/{node}",
+            )
+        )
     if errs:
         return None, errs
     assert param is not None
 
     mode = item.get("configMode", "set")
     if mode not in ("set", "add"):
-        errs.append(("configMode", f"{label}: configMode {mode!r} is not allowed; use 'set' or 'add'"))
+        errs.append(
+            ("configMode", f"{label}: configMode {mode!r} is not allowed; use 'set' or 'add'")
+        )
     elif mode == "add" and param.kind != "float":
-        errs.append(("configMode",
-                     f"{label}: configMode 'add' needs a numeric parameter; {name} is {param.kind}, use 'set'"))
+        errs.append(
+            (
+                "configMode",
+                f"{label}: configMode 'add' needs a numeric parameter; {name} is {param.kind}, use 'set'",
+            )
+        )
 
     value, verr = _value(param, item["configAction"], mode)
     if verr:
-        errs.append(("configAction", f"{label}: configAction {loading.show(item['configAction'])} for {name}: {verr}"))
+        errs.append(
+            (
+                "configAction",
+                f"{label}: configAction {loading.show(item['configAction'])} for {name}: {verr}",
+            )
+        )
 
     timer = item.get("timer", DEFAULT_TIMER_S)
     if not 0 < timer <= MAX_TIMER_S:
-        errs.append(("timer", f"{label}: timer {timer!r} must be more than 0 and at most {MAX_TIMER_S:g} s"))
+        errs.append(
+            ("timer", f"{label}: timer {timer!r} must be more than 0 and at most {MAX_TIMER_S:g} s")
+        )
     if errs:
         return None, errs
     return Action(module, node, name, value, mode, float(timer)), []
@@ -250,22 +313,40 @@ def _value(param: catalog.Param, raw: Any, mode: str) -> tuple[Value, str]:
     if mode == "add":
         span = param.high - param.low  # type: ignore[operator]
         if abs(value) > span:
-            return raw, f"a change of {value:g} {param.unit} exceeds the whole range ({param.allowed()})"
+            return (
+                raw,
+                f"a change of {value:g} {param.unit} exceeds the whole range ({param.allowed()})",
+            )
         return value, ""
     if not param.in_range(value):
         return raw, f"out of range: must be {param.allowed()}"
     return value, ""
 
 
-def action(name: str, value: Any, *, mode: Mode = "set", timer: float = DEFAULT_TIMER_S,
-           source: str = "<action>") -> Action:
+def action(
+    name: str,
+    value: Any,
+    *,
+    mode: Mode = "set",
+    timer: float = DEFAULT_TIMER_S,
+    source: str = "<action>",
+) -> Action:
     """The validated action on catalog parameter ``name`` (its module and node filled in)."""
     try:
         p = catalog.get(name)
     except KeyError as exc:
         raise AutoIRError([exc.args[0]], source) from None
-    return from_data({"moduleSelect": p.module, "nodeSelect": p.node, "paramSelect": name,
-                      "configAction": value, "configMode": mode, "timer": timer}, source)[0]
+    return from_data(
+        {
+            "moduleSelect": p.module,
+            "nodeSelect": p.node,
+            "paramSelect": name,
+            "configAction": value,
+            "configMode": mode,
+            "timer": timer,
+        },
+        source,
+    )[0]
 
 
 def parse_start_value(name: str, raw: Any, source: str) -> Value:

@@ -61,54 +61,118 @@ class Param:
 
 PARAMS: tuple[Param, ...] = (
     Param(
-        "perception", "traffic_light_classifier_node", "use_flag", "bool", True,
+        "perception",
+        "traffic_light_classifier_node",
+        "use_flag",
+        "bool",
+        True,
         effect="FALSE: traffic lights are ignored (drives through a stuck red) while still "
         "yielding to vehicles and pedestrians",
     ),
     Param(
-        "planning", "mission_planner", "lane_prefer", "enum", "NONE",
+        "planning",
+        "mission_planner",
+        "lane_prefer",
+        "enum",
+        "NONE",
         choices=("NONE", "LEFT", "RIGHT", "KEEP"),
         effect="LEFT/RIGHT: move to and cruise in the leftmost/rightmost lane (relative to the "
         "travel direction); KEEP: no discretionary lane changes; NONE: free choice",
     ),
     Param(
-        "planning", "behavior_path_planner", "use_opposite_lane", "bool", False,
+        "planning",
+        "behavior_path_planner",
+        "use_opposite_lane",
+        "bool",
+        False,
         effect="TRUE: a static obstacle blocking the ego lane may be bypassed through the "
         "opposite lane in a safe oncoming gap; FALSE: stop behind it and wait",
     ),
     Param(
-        "planning", "behavior_path_planner", "lane_change.request", "enum", "NONE",
+        "planning",
+        "behavior_path_planner",
+        "lane_change.request",
+        "enum",
+        "NONE",
         choices=("NONE", "LEFT", "RIGHT"),
         effect="one lane change to that side when safe, then back to NONE",
         one_shot=True,
     ),
     Param(
-        "planning", "behavior_velocity_planner_node", "stop_margin", "float", 1.0, "m", 0.5, 10.0,
+        "planning",
+        "behavior_velocity_planner_node",
+        "stop_margin",
+        "float",
+        1.0,
+        "m",
+        0.5,
+        10.0,
         effect="gap kept when stopping for a pedestrian or a static obstacle in the path",
     ),
     Param(
-        "planning", "behavior_velocity_planner_node", "stop_duration", "float", 2.0, "s", 0.0, 60.0,
+        "planning",
+        "behavior_velocity_planner_node",
+        "stop_duration",
+        "float",
+        2.0,
+        "s",
+        0.0,
+        60.0,
         effect="how long the ego stays stopped behind a static obstacle before a bypass",
     ),
     Param(
-        "planning", "velocity_smoother", "max_vel", "float", 13.89, "m/s", 0.0, 33.4,
+        "planning",
+        "velocity_smoother",
+        "max_vel",
+        "float",
+        13.89,
+        "m/s",
+        0.0,
+        33.4,
         effect="cap on the ego's speed (the lane's limit still applies)",
     ),
     Param(
-        "planning", "velocity_smoother", "normal.max_acc", "float", 1.0, "m/s^2", 0.3, 3.0,
+        "planning",
+        "velocity_smoother",
+        "normal.max_acc",
+        "float",
+        1.0,
+        "m/s^2",
+        0.3,
+        3.0,
         effect="comfortable acceleration",
     ),
     Param(
-        "planning", "velocity_smoother", "normal.min_acc", "float", -1.0, "m/s^2", -3.0, -0.3,
+        "planning",
+        "velocity_smoother",
+        "normal.min_acc",
+        "float",
+        -1.0,
+        "m/s^2",
+        -3.0,
+        -0.3,
         effect="comfortable deceleration (negative; gentler braking is nearer 0)",
     ),
     Param(
-        "planning", "obstacle_cruise_planner", "common.safe_distance_margin", "float", 4.0, "m",
-        2.0, 100.0,
+        "planning",
+        "obstacle_cruise_planner",
+        "common.safe_distance_margin",
+        "float",
+        4.0,
+        "m",
+        2.0,
+        100.0,
         effect="minimum gap kept to a lead vehicle",
     ),
     Param(
-        "planning", "obstacle_cruise_planner", "common.idling_time", "float", 2.0, "s", 0.5, 5.0,
+        "planning",
+        "obstacle_cruise_planner",
+        "common.idling_time",
+        "float",
+        2.0,
+        "s",
+        0.5,
+        5.0,
         effect="time headway to a lead vehicle: gap = safe_distance_margin + speed * idling_time",
     ),
 )
@@ -192,7 +256,10 @@ DEFAULTS = ParameterSet()
 
 def markdown_table() -> str:
     """The catalog as a Markdown table (for the README and ``flexsim catalog``)."""
-    rows = ["| module | node | param | type | default | unit | range |", "|---|---|---|---|---|---|---|"]
+    rows = [
+        "| module | node | param | type | default | unit | range |",
+        "|---|---|---|---|---|---|---|",
+    ]
     for p in PARAMS:
         kind = "enum " + ", ".join(p.choices) if p.kind == "enum" else p.kind
         rng = f"{p.low:g} to {p.high:g}" if p.kind == "float" else "-"

@@ -27,7 +27,8 @@ class ProblemsError(UserError):
         if len(self.problems) == 1:
             text = f"{where}invalid {self.what}: {self.problems[0]}"
         else:
-            text = f"{where}invalid {self.what} ({len(self.problems)} problems{self.note}):\n" + "\n".join(
-                f"  - {p}" for p in self.problems
+            text = (
+                f"{where}invalid {self.what} ({len(self.problems)} problems{self.note}):\n"
+                + "\n".join(f"  - {p}" for p in self.problems)
             )
         super().__init__(text)

@@ -65,16 +65,24 @@ class Ledger:
         events: list[Event] = []
         if previous:
             events.append(
-                Event(now_s, "superseded", name,
-                      f"{name}: override {param.format(previous.value)} (until t={previous.until_s:g}s) "
-                      f"replaced by a newer one",
-                      {"old_until_s": previous.until_s})
+                Event(
+                    now_s,
+                    "superseded",
+                    name,
+                    f"{name}: override {param.format(previous.value)} (until t={previous.until_s:g}s) "
+                    f"replaced by a newer one",
+                    {"old_until_s": previous.until_s},
+                )
             )
         events.append(
-            Event(now_s, "applied", name,
-                  f"{name}: {param.format(current)} -> {param.format(new)} for {action.timer:g} s "
-                  f"(until t={override.until_s:g}s; backup {param.format(backup)})",
-                  {"old": current, "new": new, "backup": backup, "until_s": override.until_s})
+            Event(
+                now_s,
+                "applied",
+                name,
+                f"{name}: {param.format(current)} -> {param.format(new)} for {action.timer:g} s "
+                f"(until t={override.until_s:g}s; backup {param.format(backup)})",
+                {"old": current, "new": new, "backup": backup, "until_s": override.until_s},
+            )
         )
         return self._with({**self.active, name: override}), events
 
@@ -91,26 +99,38 @@ class Ledger:
             return self, []
         return self._rollback([name], now_s, why)
 
-    def suspend(self, name: str, now_s: float, why: str, data: dict | None = None) -> tuple[Ledger, list[Event]]:
+    def suspend(
+        self, name: str, now_s: float, why: str, data: dict | None = None
+    ) -> tuple[Ledger, list[Event]]:
         """The backup in effect again; the override keeps its timer and may resume."""
         o = self.active.get(name)
         if o is None or o.suspended:
             return self, []
         p = catalog.get(name)
-        ev = Event(now_s, "suspended", name,
-                   f"{name}: {p.format(o.value)} suspended, {p.format(o.backup)} in effect ({why}); "
-                   f"may resume until t={o.until_s:g}s",
-                   {"old": o.value, "new": o.backup, "why": why, "until_s": o.until_s, **(data or {})})
+        ev = Event(
+            now_s,
+            "suspended",
+            name,
+            f"{name}: {p.format(o.value)} suspended, {p.format(o.backup)} in effect ({why}); "
+            f"may resume until t={o.until_s:g}s",
+            {"old": o.value, "new": o.backup, "why": why, "until_s": o.until_s, **(data or {})},
+        )
         return self._with({**self.active, name: dataclasses.replace(o, suspended=True)}), [ev]
 
-    def resume(self, name: str, now_s: float, why: str, data: dict | None = None) -> tuple[Ledger, list[Event]]:
+    def resume(
+        self, name: str, now_s: float, why: str, data: dict | None = None
+    ) -> tuple[Ledger, list[Event]]:
         o = self.active.get(name)
         if o is None or not o.suspended or now_s >= o.until_s - 1e-9:
             return self, []
         p = catalog.get(name)
-        ev = Event(now_s, "resumed", name,
-                   f"{name}: {p.format(o.backup)} -> {p.format(o.value)} again ({why}; until t={o.until_s:g}s)",
-                   {"old": o.backup, "new": o.value, "why": why, "until_s": o.until_s, **(data or {})})
+        ev = Event(
+            now_s,
+            "resumed",
+            name,
+            f"{name}: {p.format(o.backup)} -> {p.format(o.value)} again ({why}; until t={o.until_s:g}s)",
+            {"old": o.backup, "new": o.value, "why": why, "until_s": o.until_s, **(data or {})},
+        )
         return self._with({**self.active, name: dataclasses.replace(o, suspended=False)}), [ev]
 
     def restore_all(self, now_s: float, why: str = "end of run") -> tuple[Ledger, list[Event]]:
@@ -123,9 +143,13 @@ class Ledger:
             p = catalog.get(n)
             note = ", it was suspended" if o.suspended else ""
             events.append(
-                Event(now_s, "rolled_back", n,
-                      f"{n}: {p.format(o.value)} -> {p.format(o.backup)} ({why}{note})",
-                      {"old": o.value, "new": o.backup, "why": why, "was_suspended": o.suspended})
+                Event(
+                    now_s,
+                    "rolled_back",
+                    n,
+                    f"{n}: {p.format(o.value)} -> {p.format(o.backup)} ({why}{note})",
+                    {"old": o.value, "new": o.backup, "why": why, "was_suspended": o.suspended},
+                )
             )
         rest = {n: o for n, o in self.active.items() if n not in names}
         return self._with(rest), events

@@ -30,22 +30,42 @@ def provenance_static() -> dict[str, Any]:
             return None
 
     from flexsim.core import resources
+
     commit = None
     repo = resources.checkout()
     if repo is not None and (repo / ".git").exists():
         import subprocess
+
         try:
-            proc = subprocess.run(["git", "-C", str(repo), "rev-parse", "HEAD"], capture_output=True,
-                                  text=True, timeout=5, check=False)
+            proc = subprocess.run(
+                ["git", "-C", str(repo), "rev-parse", "HEAD"],
+                capture_output=True,
+                text=True,
+                timeout=5,
+                check=False,
+            )
             commit = proc.stdout.strip() or None
-            if commit and subprocess.run(["git", "-C", str(repo), "diff", "--quiet", "HEAD"],
-                                         capture_output=True, timeout=5, check=False).returncode:
+            if (
+                commit
+                and subprocess.run(
+                    ["git", "-C", str(repo), "diff", "--quiet", "HEAD"],
+                    capture_output=True,
+                    timeout=5,
+                    check=False,
+                ).returncode
+            ):
                 commit += "+dirty"
         except (OSError, subprocess.SubprocessError):
             commit = None
     import platform
-    return {"flexsim": ver("flexsim"), "sumo": ver("eclipse-sumo"), "rerun": ver("rerun-sdk"),
-            "python": platform.python_version(), "commit": commit}
+
+    return {
+        "flexsim": ver("flexsim"),
+        "sumo": ver("eclipse-sumo"),
+        "rerun": ver("rerun-sdk"),
+        "python": platform.python_version(),
+        "commit": commit,
+    }
 
 
 def provenance() -> dict[str, Any]:

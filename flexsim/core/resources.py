@@ -76,8 +76,10 @@ def copy_out(dest: Path | str, kinds: tuple[str, ...] = KINDS) -> list[Path]:
     targets = [dest / k for k in kinds]
     taken = [str(t) for t in targets if t.exists()]
     if taken:
-        raise UserError(f"{', '.join(taken)}: already exists; init copies into a folder that "
-                        "does not hold these yet (nothing was copied)")
+        raise UserError(
+            f"{', '.join(taken)}: already exists; init copies into a folder that "
+            "does not hold these yet (nothing was copied)"
+        )
     if dest.exists() and not dest.is_dir():
         raise UserError(f"{dest}: not a directory")
     dest.mkdir(parents=True, exist_ok=True)

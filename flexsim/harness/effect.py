@@ -28,9 +28,14 @@ def no_effect(result: Any) -> list[dict[str, Any]]:
         old, new = e.data.get("old"), e.data["new"]
         fmt = catalog.get(e.param).format
         if old == new:
-            notes.append({"time_s": e.time_s, "param": e.param,
-                          "text": f"{e.param} {fmt(new)} changes nothing in effect: "
-                                  f"it is already the value in effect"})
+            notes.append(
+                {
+                    "time_s": e.time_s,
+                    "param": e.param,
+                    "text": f"{e.param} {fmt(new)} changes nothing in effect: "
+                    f"it is already the value in effect",
+                }
+            )
             continue
         if e.param != "max_vel" or trace is None or not trace.time_s:
             continue
@@ -40,12 +45,20 @@ def no_effect(result: Any) -> list[dict[str, Any]]:
                 speeds = lane_speeds(str(Path(result.net_file)))
             except Exception:  # noqa: BLE001 - no network to read: say nothing rather than guess
                 speeds = {}
-        limits = {speeds[lane] for t, lane in zip(trace.time_s, trace.ego_lane, strict=True)
-                  if e.time_s - EPS <= t < until and lane in speeds and not lane.startswith(":")}
+        limits = {
+            speeds[lane]
+            for t, lane in zip(trace.time_s, trace.ego_lane, strict=True)
+            if e.time_s - EPS <= t < until and lane in speeds and not lane.startswith(":")
+        }
         if limits and all(abs(min(float(old), lim) - min(float(new), lim)) < EPS for lim in limits):
             lim = max(limits)
-            notes.append({"time_s": e.time_s, "param": e.param,
-                          "text": f"max_vel {fmt(old)} -> {fmt(new)} changes nothing in effect: "
-                                  f"the street's own limit is {lim:.2f} m/s "
-                                  f"({lim * 3.6:.0f} km/h) while it holds"})
+            notes.append(
+                {
+                    "time_s": e.time_s,
+                    "param": e.param,
+                    "text": f"max_vel {fmt(old)} -> {fmt(new)} changes nothing in effect: "
+                    f"the street's own limit is {lim:.2f} m/s "
+                    f"({lim * 3.6:.0f} km/h) while it holds",
+                }
+            )
     return notes

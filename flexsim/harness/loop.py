@@ -49,7 +49,9 @@ class Termination(str, Enum):
     COLLISION = "COLLISION"  # the ego collided
     TELEPORTED = "TELEPORTED"  # SUMO teleported a vehicle (a jam it could not resolve)
     ERROR = "ERROR"  # the run failed; parameters were restored all the same
-    INTERRUPTED = "INTERRUPTED"  # the user stopped it (Ctrl-C); restored, and reported as far as it got
+    INTERRUPTED = (
+        "INTERRUPTED"  # the user stopped it (Ctrl-C); restored, and reported as far as it got
+    )
 
 
 # Called every step after perception; returns programs to submit now (the interactive mode and
@@ -76,14 +78,20 @@ class RunResult:
     params_end: dict[str, Value] = field(default_factory=dict)
     error: str | None = None
     validator_s: list[float] = field(default_factory=list)  # wall time of each validation round
-    translation_s: list[float] = field(default_factory=list)  # wall time of each sentence translated
+    translation_s: list[float] = field(
+        default_factory=list
+    )  # wall time of each sentence translated
     ssm: dict[str, Any] | None = None  # SUMO's SSM device for the ego (flexsim.sim.sumo_outputs)
     tripinfo: dict[str, Any] | None = None  # SUMO's trip info for the ego
 
     @property
     def params_restored(self) -> bool:
         """Every parameter ended the run at its pre-run value, no override left active."""
-        return self.params_start == self.params_end and bool(self.events) and self.events[-1].data.get("restored", False)
+        return (
+            self.params_start == self.params_end
+            and bool(self.events)
+            and self.events[-1].data.get("restored", False)
+        )
 
 
 def run(
@@ -120,13 +128,16 @@ def run(
     """
     if validator == "auto":
         from flexsim.rules.validator import Validator
+
         validator = Validator.default() if case.validate else None
     seed = scenario.seed if seed is None else seed
     duration = duration_s or case.duration_s or scenario.duration_s
     ego = scenario.ego
     net = scenario.net(case.variant)
     baseline = ParameterSet({**case.params, **(params or {})})
-    result = RunResult(scenario.name, case.name, seed, net, scenario.ego, params_start=baseline.as_dict())
+    result = RunResult(
+        scenario.name, case.name, seed, net, scenario.ego, params_start=baseline.as_dict()
+    )
     trace = Trace(scenario.name, case.name, scenario.ego)
     result.trace = trace
     pending = sorted([*case.submissions, *submissions], key=lambda s: s.at_s)
@@ -160,14 +171,29 @@ def run(
 
     if any(s.said is not None and s.translation is None for s in pending):
         if speech is None:
-            raise ValueError("spoken instructions need a translator: pass speech= (the caller picks it)")
+            raise ValueError(
+                "spoken instructions need a translator: pass speech= (the caller picks it)"
+            )
         speech.load()  # the translator's index, before the clock starts
     t0 = time.perf_counter()  # reset below once SUMO is up: wall_s is the step loop alone
     try:
-        with Session(net, inputs.routes, seed=seed, extra=extra, config=inputs.config,
-                     additional=inputs.additional, gui=gui is not None) as traci:
-            world = World(traci, scenario.ego, net, ego_route=inputs.ego_route,
-                          wait_until_s=duration if scenario.sumo is not None else None, everyone=record_all)
+        with Session(
+            net,
+            inputs.routes,
+            seed=seed,
+            extra=extra,
+            config=inputs.config,
+            additional=inputs.additional,
+            gui=gui is not None,
+        ) as traci:
+            world = World(
+                traci,
+                scenario.ego,
+                net,
+                ego_route=inputs.ego_route,
+                wait_until_s=duration if scenario.sumo is not None else None,
+                everyone=record_all,
+            )
             if gui is not None:
                 gui.attach(traci, scenario.ego)
             if world.begin_s:  # a .sumocfg beginning later: instruction times count from its begin
@@ -208,7 +234,9 @@ def run(
                 for sub in due:
                     if sub.said is not None and sub.translation is None:
                         if speech is None:
-                            raise ValueError("a spoken instruction needs a translator: pass speech=")
+                            raise ValueError(
+                                "a spoken instruction needs a translator: pass speech="
+                            )
                         t_said = time.perf_counter()
                         sub = speech.translate(sub, status)
                         result.translation_s.append(time.perf_counter() - t_said)
@@ -217,9 +245,18 @@ def run(
                         if not sub.program:
                             continue
                     if validator is None:
-                        emit([Event(now, "received", None,
-                                    f"{sub.source}: " + "; ".join(a.describe() for a in sub.program),
-                                    {"source": sub.source, "validated": False})])
+                        emit(
+                            [
+                                Event(
+                                    now,
+                                    "received",
+                                    None,
+                                    f"{sub.source}: "
+                                    + "; ".join(a.describe() for a in sub.program),
+                                    {"source": sub.source, "validated": False},
+                                )
+                            ]
+                        )
                         for action in sub.program:
                             ledger, evs = ledger.apply(action, now)
                             emit(evs)
@@ -255,7 +292,9 @@ def run(
                     result.red_light_runs.append({"time_s": now, "from_edge": last_edge})
                 last_edge = percept.edge
                 # 7. record (before stepping: the row shows what the planner saw and did)
-                trace.append_step(now, percept, params, actors, world.light_states(), cmd.constraint)
+                trace.append_step(
+                    now, percept, params, actors, world.light_states(), cmd.constraint
+                )
                 if gui is not None:
                     gui.step(now, percept, trace.events)
                 # 8. advance SUMO
@@ -278,7 +317,17 @@ def run(
     except Exception as exc:  # noqa: BLE001 - any failure: keep the reason, restore, report
         result.termination = Termination.ERROR
         result.error = f"{type(exc).__name__}: {exc}"
-        emit([Event(now, "failed", None, "run failed: " + result.error, {"traceback": traceback.format_exc()})])
+        emit(
+            [
+                Event(
+                    now,
+                    "failed",
+                    None,
+                    "run failed: " + result.error,
+                    {"traceback": traceback.format_exc()},
+                )
+            ]
+        )
     finally:
         gc.unfreeze()
         if ssm_file and ssm_file.exists():  # written by SUMO when the session closed
@@ -292,15 +341,35 @@ def run(
         if validator is not None:
             validator, evs = validator.finish(now)
             emit(evs)
-        emit([Event(now, "expired", None, f"{s.source}: due at t={s.at_s:g}s, never submitted: the run ended at t={now:g}s",
-                    {"source": s.source, "at_s": s.at_s}) for s in pending])
+        emit(
+            [
+                Event(
+                    now,
+                    "expired",
+                    None,
+                    f"{s.source}: due at t={s.at_s:g}s, never submitted: the run ended at t={now:g}s",
+                    {"source": s.source, "at_s": s.at_s},
+                )
+                for s in pending
+            ]
+        )
         ledger, evs = ledger.restore_all(now)
         emit(evs)
         result.params_end = ledger.effective.as_dict()
         ok = not ledger.active and result.params_end == result.params_start
-        emit([Event(now, "restored", None,
-                    "every parameter is back to its pre-run value" if ok else "PARAMETERS NOT RESTORED",
-                    {"restored": ok})])
+        emit(
+            [
+                Event(
+                    now,
+                    "restored",
+                    None,
+                    "every parameter is back to its pre-run value"
+                    if ok
+                    else "PARAMETERS NOT RESTORED",
+                    {"restored": ok},
+                )
+            ]
+        )
         result.wall_s = time.perf_counter() - t0
         result.events = list(trace.events)  # emitted in time order
     return result
@@ -321,10 +390,19 @@ def _translated(now: float, sub: Submission) -> Event:
     if sub.program:
         what = "; ".join(a.describe() for a in sub.program)
     elif r is not None and not r.relevant:
-        what = f"not a driving instruction, nothing changes ({r.reason})" if r.reason else "not a driving instruction, nothing changes"
+        what = (
+            f"not a driving instruction, nothing changes ({r.reason})"
+            if r.reason
+            else "not a driving instruction, nothing changes"
+        )
     else:
         what = f"understood, but not something this vehicle can be told: {r.reason if r else 'no program'}"
-    data = {"said": sub.said, "source": sub.source, "relevant": getattr(r, "relevant", None),
-            "reason": getattr(r, "reason", None), "latency_ms": ms,
-            "program": [a.to_dict() for a in sub.program]}
+    data = {
+        "said": sub.said,
+        "source": sub.source,
+        "relevant": getattr(r, "relevant", None),
+        "reason": getattr(r, "reason", None),
+        "latency_ms": ms,
+        "program": [a.to_dict() for a in sub.program],
+    }
     return Event(now, "translated", None, f'"{sub.said}" -> {what}', data)

@@ -355,7 +355,11 @@ def follow_gap_m(result, at_s: float) -> Measure:
     return Measure(None, "m")
 
 
-SSM_METRICS = ("ssm_min_ttc_s", "ssm_max_drac_mps2", "ssm_conflicts")  # these need SUMO's SSM device
+SSM_METRICS = (
+    "ssm_min_ttc_s",
+    "ssm_max_drac_mps2",
+    "ssm_conflicts",
+)  # these need SUMO's SSM device
 
 
 def _ssm(result, key: str, none_value: float, unit: str) -> Measure:

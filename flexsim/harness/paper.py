@@ -80,11 +80,18 @@ class _ExperimentDoc(Strict):
     experiment: str
     scenario: str = Field(description="a scenario name")
     case: str = Field(description="a case of that scenario")
-    at: Annotated[float, Field(ge=0, le=limits.MAX_RUN_S, description="a simulation time in seconds")]
+    at: Annotated[
+        float, Field(ge=0, le=limits.MAX_RUN_S, description="a simulation time in seconds")
+    ]
     goal: list[ExpectDoc] = Field(min_length=1, description="the behavioural goals (expectations)")
     sentences: list[Annotated[str, Field(min_length=1)]] = Field(min_length=1)
-    duration_s: Annotated[float, Field(gt=0, le=limits.MAX_RUN_S,
-                                       description="a number of seconds, at most a day")] | None = None
+    duration_s: (
+        Annotated[
+            float,
+            Field(gt=0, le=limits.MAX_RUN_S, description="a number of seconds, at most a day"),
+        ]
+        | None
+    ) = None
     params: dict[str, bool | str | float] = Field(default_factory=dict)
 
 
@@ -120,12 +127,21 @@ def load(path: Path = EXPERIMENTS) -> list[Experiment]:
     except loading.LoadError as exc:
         raise ExperimentsError(exc.problems, str(path)) from None
     data = doc.data
-    if not isinstance(data, dict) or set(data) - set(TABLES) or not any(data.get(t) for t in TABLES):
+    if (
+        not isinstance(data, dict)
+        or set(data) - set(TABLES)
+        or not any(data.get(t) for t in TABLES)
+    ):
         other = sorted(map(str, set(data) - set(TABLES))) if isinstance(data, dict) else []
         where = doc.where((other[0],) if other else (), key=True)
-        raise ExperimentsError([f"{where}: an experiments file is a mapping with the tables "
-                                f"{', '.join(TABLES)}, each a list of experiments"
-                                + (f"; unknown: {', '.join(other)}" if other else "")], str(path))
+        raise ExperimentsError(
+            [
+                f"{where}: an experiments file is a mapping with the tables "
+                f"{', '.join(TABLES)}, each a list of experiments"
+                + (f"; unknown: {', '.join(other)}" if other else "")
+            ],
+            str(path),
+        )
     try:
         m = loading.check(doc, ExperimentsDoc, _label)
     except loading.LoadError as exc:
@@ -139,7 +155,9 @@ def load(path: Path = EXPERIMENTS) -> list[Experiment]:
             try:
                 out.append(_experiment(table, e, doc, at, where))
             except UserError as exc:
-                problems += loading.located(getattr(exc, "problems", None) or [str(exc)], doc.where(at))
+                problems += loading.located(
+                    getattr(exc, "problems", None) or [str(exc)], doc.where(at)
+                )
     if problems:
         raise ExperimentsError(problems, str(path))
     return out
@@ -148,11 +166,15 @@ def load(path: Path = EXPERIMENTS) -> list[Experiment]:
 TABLES = ("simulation", "real_vehicle")
 
 
-def _experiment(table: str, e: _ExperimentDoc, doc: loading.Document, at: tuple, where: str) -> Experiment:
+def _experiment(
+    table: str, e: _ExperimentDoc, doc: loading.Document, at: tuple, where: str
+) -> Experiment:
     autoir.from_document(doc, (*at, "paper", "autoir"))
     goal = []
     for j, g in enumerate(e.goal):
-        expectation = Expectation(g.metric, dict(g.args), g.equals, g.min, g.max, g.approx, g.tol, g.why)
+        expectation = Expectation(
+            g.metric, dict(g.args), g.equals, g.min, g.max, g.approx, g.tol, g.why
+        )
         try:
             metrics.validate(expectation, f"{where}: goal {j + 1}")
         except UserError as exc:
@@ -163,15 +185,29 @@ def _experiment(table: str, e: _ExperimentDoc, doc: loading.Document, at: tuple,
         sc.case(e.case)
     except UserError as exc:
         raise UserError(f"{doc.where((*at, 'scenario'))}: {where}: {exc}") from None
-    params = {n: autoir.parse_start_value(n, v, f"{doc.where((*at, 'params', n), key=True)}: {where}: params")
-              for n, v in e.params.items()}
+    params = {
+        n: autoir.parse_start_value(
+            n, v, f"{doc.where((*at, 'params', n), key=True)}: {where}: params"
+        )
+        for n, v in e.params.items()
+    }
     run_s = e.duration_s or sc.case(e.case).duration_s or sc.duration_s
     for p in limits.late_instructions([(e.at, "the sentence")], run_s):
         raise UserError(f"{doc.where((*at, 'at'))}: {where}: {p}")
     paper = e.paper.model_dump(mode="python")
     paper["autoir"] = doc.get((*at, "paper", "autoir"))
-    return Experiment(table, e.experiment, sc.name, e.case, float(e.at), tuple(goal), paper,
-                      tuple(e.sentences), e.duration_s, params)
+    return Experiment(
+        table,
+        e.experiment,
+        sc.name,
+        e.case,
+        float(e.at),
+        tuple(goal),
+        paper,
+        tuple(e.sentences),
+        e.duration_s,
+        params,
+    )
 
 
 def _matches_paper(program: autoir.Program, paper_autoir: dict[str, Any]) -> bool:
@@ -179,7 +215,11 @@ def _matches_paper(program: autoir.Program, paper_autoir: dict[str, Any]) -> boo
     side of the default (the paper's 3.0 m and 5.0 s are one choice of "larger" and "longer")."""
     gold = autoir.from_data(paper_autoir)[0]
     for a in program:
-        if (a.moduleSelect, a.nodeSelect, a.paramSelect) != (gold.moduleSelect, gold.nodeSelect, gold.paramSelect):
+        if (a.moduleSelect, a.nodeSelect, a.paramSelect) != (
+            gold.moduleSelect,
+            gold.nodeSelect,
+            gold.paramSelect,
+        ):
             continue
         if a.configAction == gold.configAction:
             return True
@@ -192,17 +232,32 @@ def _matches_paper(program: autoir.Program, paper_autoir: dict[str, Any]) -> boo
 def run_sentence(e: Experiment, sentence: str, speech: Speech) -> Row:
     sc = scenario.get(e.scenario)
     case = sc.case(e.case)
-    r = run(sc, case, submissions=[said(e.at_s, sentence, "paper")], duration_s=e.duration_s,
-            params=dict(e.params), speech=speech)
+    r = run(
+        sc,
+        case,
+        submissions=[said(e.at_s, sentence, "paper")],
+        duration_s=e.duration_s,
+        params=dict(e.params),
+        speech=speech,
+    )
     tr = next(ev for ev in r.events if ev.kind == "translated")
     program = autoir.from_data(tr.data["program"]) if tr.data["program"] else ()
     applied = [ev for ev in r.events if ev.kind == "applied"]
     goals = [metrics.check(r, g) for g in e.goal]
     handled = bool(program) and all(g.passed for g in goals) and r.error is None
-    return Row(e, sentence, program, bool(tr.data["relevant"]), applied[0].data.get("rule") if applied else None,
-               handled, goals, tr.data.get("latency_ms"),
-               round(applied[0].time_s - e.at_s, 2) if applied else None,
-               _matches_paper(program, e.paper["autoir"]), r)
+    return Row(
+        e,
+        sentence,
+        program,
+        bool(tr.data["relevant"]),
+        applied[0].data.get("rule") if applied else None,
+        handled,
+        goals,
+        tr.data.get("latency_ms"),
+        round(applied[0].time_s - e.at_s, 2) if applied else None,
+        _matches_paper(program, e.paper["autoir"]),
+        r,
+    )
 
 
 def run_native(e: Experiment) -> tuple[bool, RunResult]:

@@ -73,6 +73,7 @@ class Scenario:
 
     def net(self, variant: str | None = None) -> Path:
         from flexsim.sim import network
+
         if variant is not None and variant not in self.variants:
             raise UserError(
                 f"scenario {self.name!r} has no network variant {variant!r}; "
@@ -115,25 +116,58 @@ class RunInputs:
 # (--output-file, --configuration-file, --plain-output-prefix, ...) could write or read files
 # outside the scenario folder, so it is refused.
 NETCONVERT_OPTIONS: dict[str, str] = {
-    "--opposites.guess": "bool", "--lefthand": "bool", "--no-turnarounds": "bool",
-    "--no-internal-links": "bool", "--roundabouts.guess": "bool", "--tls.guess": "bool",
-    "--sidewalks.guess": "bool", "--crossings.guess": "bool", "--walkingareas": "bool",
-    "--junctions.join": "bool", "--geometry.remove": "bool", "--ramps.guess": "bool",
-    "--default.speed": "number", "--default.lanewidth": "number", "--default.lanenumber": "number",
-    "--junctions.corner-detail": "number", "--tls.default-type": "word",
+    "--opposites.guess": "bool",
+    "--lefthand": "bool",
+    "--no-turnarounds": "bool",
+    "--no-internal-links": "bool",
+    "--roundabouts.guess": "bool",
+    "--tls.guess": "bool",
+    "--sidewalks.guess": "bool",
+    "--crossings.guess": "bool",
+    "--walkingareas": "bool",
+    "--junctions.join": "bool",
+    "--geometry.remove": "bool",
+    "--ramps.guess": "bool",
+    "--default.speed": "number",
+    "--default.lanewidth": "number",
+    "--default.lanenumber": "number",
+    "--junctions.corner-detail": "number",
+    "--tls.default-type": "word",
     # for maps imported from OpenStreetMap
-    "--tls.guess-signals": "bool", "--tls.join": "bool", "--edges.join": "bool",
-    "--osm.sidewalks": "bool", "--osm.crossings": "bool", "--osm.turn-lanes": "bool",
-    "--keep-edges.by-vclass": "words", "--remove-edges.by-vclass": "words",
-    "--remove-edges.isolated": "bool", "--keep-edges.components": "number",
+    "--tls.guess-signals": "bool",
+    "--tls.join": "bool",
+    "--edges.join": "bool",
+    "--osm.sidewalks": "bool",
+    "--osm.crossings": "bool",
+    "--osm.turn-lanes": "bool",
+    "--keep-edges.by-vclass": "words",
+    "--remove-edges.by-vclass": "words",
+    "--remove-edges.isolated": "bool",
+    "--keep-edges.components": "number",
 }
-_VALUE = {"bool": re.compile(r"^(true|false)$"), "number": re.compile(r"^[0-9]+(\.[0-9]+)?$"),
-          "word": re.compile(r"^[A-Za-z_]+$"), "words": re.compile(r"^[A-Za-z_]+(,[A-Za-z_]+)*$")}
+_VALUE = {
+    "bool": re.compile(r"^(true|false)$"),
+    "number": re.compile(r"^[0-9]+(\.[0-9]+)?$"),
+    "word": re.compile(r"^[A-Za-z_]+$"),
+    "words": re.compile(r"^[A-Za-z_]+(,[A-Za-z_]+)*$"),
+}
 
-Seconds = Annotated[float, Field(gt=0, le=limits.MAX_RUN_S,
-                                 description=f"a number of seconds, more than 0 and at most {limits.MAX_RUN_S:g}")]
-Time = Annotated[float, Field(ge=0, le=limits.MAX_RUN_S,
-                              description=f"a simulation time: 0 to {limits.MAX_RUN_S:g} seconds")]
+Seconds = Annotated[
+    float,
+    Field(
+        gt=0,
+        le=limits.MAX_RUN_S,
+        description=f"a number of seconds, more than 0 and at most {limits.MAX_RUN_S:g}",
+    ),
+]
+Time = Annotated[
+    float,
+    Field(
+        ge=0,
+        le=limits.MAX_RUN_S,
+        description=f"a simulation time: 0 to {limits.MAX_RUN_S:g} seconds",
+    ),
+]
 Number = Annotated[float, Field(description="a number")]
 
 
@@ -175,10 +209,18 @@ class CaseDoc(Strict):
 
 
 class NetworkDoc(Strict):
-    sources: list[str] = Field(default_factory=list, description="netconvert source files inside the scenario folder")
-    net: str | None = Field(None, description="a SUMO network built by others: FILE.net.xml[.gz] "
-                            "(inside the folder, or ${SUMO_HOME}/... of the installed SUMO)")
-    patches: list[str] = Field(default_factory=list, description="netconvert patch files (.con.xml, .tll.xml, ...) applied to net")
+    sources: list[str] = Field(
+        default_factory=list, description="netconvert source files inside the scenario folder"
+    )
+    net: str | None = Field(
+        None,
+        description="a SUMO network built by others: FILE.net.xml[.gz] "
+        "(inside the folder, or ${SUMO_HOME}/... of the installed SUMO)",
+    )
+    patches: list[str] = Field(
+        default_factory=list,
+        description="netconvert patch files (.con.xml, .tll.xml, ...) applied to net",
+    )
     options: list[str] = Field(default_factory=list)
     variants: dict[str, list[str]] = Field(default_factory=dict)
 
@@ -224,14 +266,26 @@ class ScenarioDoc(Strict):
     name: str | None = None
     description: str = ""
     network: NetworkDoc = NetworkDoc()
-    routes: list[str] = Field(default_factory=list, description="SUMO route files inside the scenario folder")
-    sumocfg: str | None = Field(None, description="a SUMO configuration (.sumocfg) instead of network sources")
-    additional: list[str] = Field(default_factory=list, description="SUMO additional files (with sumocfg or network.net)")
-    ego: str | EgoDoc = Field("ego", description="a vehicle id of the scenario's own demand, or one flexsim adds")
-    seed: int = Field(42, ge=0, le=limits.MAX_SEED, description=f"a whole number from 0 to {limits.MAX_SEED}")
+    routes: list[str] = Field(
+        default_factory=list, description="SUMO route files inside the scenario folder"
+    )
+    sumocfg: str | None = Field(
+        None, description="a SUMO configuration (.sumocfg) instead of network sources"
+    )
+    additional: list[str] = Field(
+        default_factory=list, description="SUMO additional files (with sumocfg or network.net)"
+    )
+    ego: str | EgoDoc = Field(
+        "ego", description="a vehicle id of the scenario's own demand, or one flexsim adds"
+    )
+    seed: int = Field(
+        42, ge=0, le=limits.MAX_SEED, description=f"a whole number from 0 to {limits.MAX_SEED}"
+    )
     duration_s: Seconds = 60.0
     cases: dict[str, CaseDoc | None] = Field(min_length=1)
-    sweep: SweepBlockDoc | None = Field(None, description="knobs a sweep may vary (flexsim.sweep.spec)")
+    sweep: SweepBlockDoc | None = Field(
+        None, description="knobs a sweep may vary (flexsim.sweep.spec)"
+    )
 
 
 class ManifestError(ProblemsError, UserError):
@@ -250,31 +304,45 @@ def _label(path: loading.Path_) -> tuple[str, str]:
     return loading.plain_label(path)
 
 
-def _inside(folder: Path, name: str, doc: loading.Document, at: loading.Path_, what: str,
-            problems: list[str]) -> Path:
+def _inside(
+    folder: Path,
+    name: str,
+    doc: loading.Document,
+    at: loading.Path_,
+    what: str,
+    problems: list[str],
+) -> Path:
     """``folder / name``, which must stay inside the scenario folder."""
     p = folder / name
     try:
         p.resolve().relative_to(folder.resolve())
     except ValueError:
-        problems.append(f"{doc.where(at)}: {what} {name!r} is outside the scenario folder; "
-                        f"give a file name inside {folder}")
+        problems.append(
+            f"{doc.where(at)}: {what} {name!r} is outside the scenario folder; "
+            f"give a file name inside {folder}"
+        )
     return p
 
 
-def _options(opts: list[str], doc: loading.Document, at: loading.Path_, problems: list[str]) -> None:
+def _options(
+    opts: list[str], doc: loading.Document, at: loading.Path_, problems: list[str]
+) -> None:
     i = 0
     while i < len(opts):
         flag = opts[i]
         kind = NETCONVERT_OPTIONS.get(flag)
         if kind is None:
-            problems.append(f"{doc.where((*at, i))}: netconvert option {loading.show(flag)} is not allowed"
-                            f"{catalog.suggest(flag, NETCONVERT_OPTIONS)}; allowed: {', '.join(NETCONVERT_OPTIONS)}")
+            problems.append(
+                f"{doc.where((*at, i))}: netconvert option {loading.show(flag)} is not allowed"
+                f"{catalog.suggest(flag, NETCONVERT_OPTIONS)}; allowed: {', '.join(NETCONVERT_OPTIONS)}"
+            )
             return
         value = opts[i + 1] if i + 1 < len(opts) else None
         if value is None or not _VALUE[kind].match(value):
-            problems.append(f"{doc.where((*at, min(i + 1, len(opts) - 1)))}: netconvert option {flag} "
-                            f"needs a {kind} value after it, got {loading.show(value)}")
+            problems.append(
+                f"{doc.where((*at, min(i + 1, len(opts) - 1)))}: netconvert option {flag} "
+                f"needs a {kind} value after it, got {loading.show(value)}"
+            )
             return
         i += 2
 
@@ -292,8 +360,10 @@ def load(folder: Path) -> Scenario:
     _options(m.network.options, doc, ("network", "options"), problems)
     for vname, vopts in m.network.variants.items():
         _options(vopts, doc, ("network", "variants", vname), problems)
-    sources = tuple(_inside(folder, s, doc, ("network", "sources", i), "network source", problems)
-                    for i, s in enumerate(m.network.sources))
+    sources = tuple(
+        _inside(folder, s, doc, ("network", "sources", i), "network source", problems)
+        for i, s in enumerate(m.network.sources)
+    )
     sumo_inputs = None
     if m.sumocfg is not None or m.network.net is not None or m.additional:
         # a scenario as SUMO users keep it: its files are resolved (and ${SUMO_HOME} expanded) here
@@ -303,8 +373,10 @@ def load(folder: Path) -> Scenario:
             problems.append(str(exc))
         routes: tuple[Path, ...] = ()
     else:
-        routes = tuple(_inside(folder, r, doc, ("routes", i), "routes file", problems)
-                       for i, r in enumerate(m.routes))
+        routes = tuple(
+            _inside(folder, r, doc, ("routes", i), "routes file", problems)
+            for i, r in enumerate(m.routes)
+        )
     cases = {}
     for cname, c in m.cases.items():
         c = c or CaseDoc()
@@ -324,9 +396,12 @@ def load(folder: Path) -> Scenario:
                 # a problem inside the AutoIR file keeps that file's own position; one about the
                 # file as a whole (missing, unreadable) is placed at the manifest's `autoir` field
                 inside = re.compile(re.escape(str(file)) + r":\d+:\d+: ")
-                problems += [p if inside.match(p)
-                             else f"{doc.where((*at, 'autoir'))}: {where}: instruction {i + 1}: {p}"
-                             for p in exc.problems]
+                problems += [
+                    p
+                    if inside.match(p)
+                    else f"{doc.where((*at, 'autoir'))}: {where}: instruction {i + 1}: {p}"
+                    for p in exc.problems
+                ]
                 continue
             subs.append(Submission(float(ins.at), program, f"{cname}: {ins.autoir}"))
         duration = c.duration_s if c.duration_s is not None else m.duration_s
@@ -335,7 +410,9 @@ def load(folder: Path) -> Scenario:
                 problems.append(f"{doc.where((*at_case, 'instructions', i, 'at'))}: {where}: {p}")
         expects = []
         for i, e in enumerate(c.expect):
-            expectation = Expectation(e.metric, dict(e.args), e.equals, e.min, e.max, e.approx, e.tol, e.why)
+            expectation = Expectation(
+                e.metric, dict(e.args), e.equals, e.min, e.max, e.approx, e.tol, e.why
+            )
             try:
                 metrics.validate(expectation, f"{where}: expectation {i + 1}")
             except UserError as exc:
@@ -349,9 +426,11 @@ def load(folder: Path) -> Scenario:
             except UserError as exc:
                 problems.append(f"{doc.where((*at_case, 'params', pname), key=True)}: {exc}")
         if c.network is not None and c.network not in m.network.variants:
-            problems.append(f"{doc.where((*at_case, 'network'))}: {where}: network variant {c.network!r} "
-                            f"is not one of the manifest's{catalog.suggest(c.network, m.network.variants)}; "
-                            f"variants: {', '.join(m.network.variants) or 'none'}")
+            problems.append(
+                f"{doc.where((*at_case, 'network'))}: {where}: network variant {c.network!r} "
+                f"is not one of the manifest's{catalog.suggest(c.network, m.network.variants)}; "
+                f"variants: {', '.join(m.network.variants) or 'none'}"
+            )
         cases[cname] = Case(
             name=cname,
             description=c.description,
@@ -378,7 +457,8 @@ def load(folder: Path) -> Scenario:
         duration_s=float(m.duration_s),
         cases=cases,
         data={"sweep": doc.data["sweep"]} if m.sweep is not None else {},
-        sumo=sumo_inputs if sumo_inputs is None
+        sumo=sumo_inputs
+        if sumo_inputs is None
         else replace(sumo_inputs, ego=_ego_spec(doc.data.get("ego", "ego"), f"{path}: ego")),
     )
 
@@ -403,7 +483,9 @@ def discover(root: Path | None = None) -> dict[str, Scenario]:
 def get(name: str, root: Path | None = None) -> Scenario:
     all_ = discover(root)
     if name not in all_:
-        raise UserError(f"no scenario {name!r}{catalog.suggest(name, all_)}; scenarios: {', '.join(all_)}")
+        raise UserError(
+            f"no scenario {name!r}{catalog.suggest(name, all_)}; scenarios: {', '.join(all_)}"
+        )
     return all_[name]
 
 
@@ -416,7 +498,6 @@ def get(name: str, root: Path | None = None) -> Scenario:
 # names the installed eclipse-sumo wheel (its OSM-derived example networks). The ego is a vehicle of
 # the scenario's own demand (``ego: ID``) or one flexsim adds, routed by SUMO
 # (``ego: {id: ego, from: EDGE, to: EDGE, depart: S}``).
-
 
 
 @dataclass(frozen=True)
@@ -450,6 +531,7 @@ class SumoInputs:
 
     def net_path(self, options: tuple[str, ...], name: str) -> Path:
         from flexsim.sim import network
+
         if not options and not self.patches:
             return self.base_net()
         return network.patch(self.base_net(), self.patches, options, name=name)
@@ -458,19 +540,23 @@ class SumoInputs:
 def expand(value: str, folder: Path) -> Path:
     """A manifest path: relative to the manifest's folder, ``${SUMO_HOME}`` the installed wheel."""
     from flexsim.sim.network import sumo_home
+
     raw = str(value)
     text = raw.replace("${SUMO_HOME}", str(sumo_home())).replace("$SUMO_HOME", str(sumo_home()))
     out = (folder / text).resolve()
     if text == raw and not out.is_relative_to(folder.resolve()):
         # only the installed SUMO's own data may lie outside the scenario folder
-        raise UserError(f"{folder / 'scenario.yaml'}: {raw!r} is outside the scenario folder; "
-                        "keep the files beside the manifest, or name SUMO's own as ${SUMO_HOME}/...")
+        raise UserError(
+            f"{folder / 'scenario.yaml'}: {raw!r} is outside the scenario folder; "
+            "keep the files beside the manifest, or name SUMO's own as ${SUMO_HOME}/..."
+        )
     return out
 
 
 def sumocfg_inputs(cfg: Path) -> dict[str, list[Path]]:
     """The input files a .sumocfg names (net-file, route-files, additional-files), resolved."""
     import xml.etree.ElementTree as ET
+
     try:
         root = ET.parse(cfg).getroot()
     except (OSError, ET.ParseError) as exc:
@@ -481,7 +567,11 @@ def sumocfg_inputs(cfg: Path) -> dict[str, list[Path]]:
         if el is None:
             el = root.find(f".//{key}")
         if el is not None and el.get("value"):
-            found[key] = [(cfg.parent / v.strip()).resolve() for v in el.get("value", "").split(",") if v.strip()]
+            found[key] = [
+                (cfg.parent / v.strip()).resolve()
+                for v in el.get("value", "").split(",")
+                if v.strip()
+            ]
     if "net-file" not in found:
         raise UserError(f"{cfg}: no <net-file value=...> in <input>: a run needs the network")
     for key, paths in found.items():
@@ -516,15 +606,23 @@ def _sumo_inputs(data: dict, net: dict, folder: Path, path: Path) -> SumoInputs 
         (cfg_path,) = _paths(cfg, folder, f"{path}: sumocfg")
         sumocfg_inputs(cfg_path)  # fails early on a configuration without a network
         extra_routes = _paths(data.get("routes", []), folder, f"{path}: routes")
-        return SumoInputs(sumocfg=cfg_path, routes=extra_routes,
-                          additional=_paths(data.get("additional", []), folder, f"{path}: additional"),
-                          patches=_paths(net.get("patches", []), folder, f"{path}: network: patches"))
+        return SumoInputs(
+            sumocfg=cfg_path,
+            routes=extra_routes,
+            additional=_paths(data.get("additional", []), folder, f"{path}: additional"),
+            patches=_paths(net.get("patches", []), folder, f"{path}: network: patches"),
+        )
     (net_path,) = _paths(net_file, folder, f"{path}: network: net")
     if not (net_path.name.endswith(".net.xml") or net_path.name.endswith(".net.xml.gz")):
-        raise UserError(f"{path}: network: net {net_file!r} must be a SUMO network, FILE.net.xml or FILE.net.xml.gz")
-    return SumoInputs(net=net_path, patches=_paths(net.get("patches", []), folder, f"{path}: network: patches"),
-                      routes=_paths(data.get("routes", []), folder, f"{path}: routes"),
-                      additional=_paths(data.get("additional", []), folder, f"{path}: additional"))
+        raise UserError(
+            f"{path}: network: net {net_file!r} must be a SUMO network, FILE.net.xml or FILE.net.xml.gz"
+        )
+    return SumoInputs(
+        net=net_path,
+        patches=_paths(net.get("patches", []), folder, f"{path}: network: patches"),
+        routes=_paths(data.get("routes", []), folder, f"{path}: routes"),
+        additional=_paths(data.get("additional", []), folder, f"{path}: additional"),
+    )
 
 
 def _ego_id(value: Any, where: str) -> str:
@@ -532,7 +630,9 @@ def _ego_id(value: Any, where: str) -> str:
         return value
     if isinstance(value, dict):
         return str(value.get("id", "ego"))
-    raise UserError(f"{where}: {value!r} must be a vehicle id or a mapping {{id, from, to, depart}}")
+    raise UserError(
+        f"{where}: {value!r} must be a vehicle id or a mapping {{id, from, to, depart}}"
+    )
 
 
 def _ego_spec(value: Any, where: str) -> EgoSpec | None:
@@ -545,15 +645,31 @@ def _ego_spec(value: Any, where: str) -> EgoSpec | None:
     if isinstance(depart, bool) or not isinstance(depart, int | float) or depart < 0:
         raise UserError(f"{where}: depart {depart!r} must be a simulation time, 0 or more seconds")
     lane = value.get("lane", "best")
-    if isinstance(lane, bool) or not (isinstance(lane, int) and lane >= 0 or lane in ("best", "free", "first", "random")):
-        raise UserError(f"{where}: lane {lane!r} must be a lane index (0 or more) or best, free, first, random")
-    return EgoSpec(str(value.get("id", "ego")), value["from"], value["to"], float(depart),
-                   str(value.get("type", "DEFAULT_VEHTYPE")), str(lane))
+    if isinstance(lane, bool) or not (
+        isinstance(lane, int) and lane >= 0 or lane in ("best", "free", "first", "random")
+    ):
+        raise UserError(
+            f"{where}: lane {lane!r} must be a lane index (0 or more) or best, free, first, random"
+        )
+    return EgoSpec(
+        str(value.get("id", "ego")),
+        value["from"],
+        value["to"],
+        float(depart),
+        str(value.get("type", "DEFAULT_VEHTYPE")),
+        str(lane),
+    )
 
 
-def from_sumocfg(cfg: Path, *, ego: str | None = None, ego_from: str | None = None,
-                 ego_to: str | None = None, ego_depart: float | None = None,
-                 duration_s: float | None = None) -> Scenario:
+def from_sumocfg(
+    cfg: Path,
+    *,
+    ego: str | None = None,
+    ego_from: str | None = None,
+    ego_to: str | None = None,
+    ego_depart: float | None = None,
+    duration_s: float | None = None,
+) -> Scenario:
     """A scenario made on the spot from a user's .sumocfg (``flexsim run --sumocfg``): one case, no
     expectations; the ego is a vehicle of its demand or one routed from an edge to an edge."""
     cfg = Path(cfg).resolve()
@@ -561,19 +677,34 @@ def from_sumocfg(cfg: Path, *, ego: str | None = None, ego_from: str | None = No
         raise UserError(f"--sumocfg {cfg}: file not found")
     sumocfg_inputs(cfg)
     inputs = SumoInputs(sumocfg=cfg)
-    sc = Scenario(name=cfg.stem, folder=cfg.parent, description=f"SUMO configuration {cfg}", sources=(),
-                  net_options=(), variants={}, routes=(), ego=ego or "ego", seed=42,
-                  duration_s=duration_s or DEFAULT_OWN_DURATION_S,
-                  cases={"run": Case("run", "the configuration as it is, the ego driving through it")},
-                  sumo=inputs)
+    sc = Scenario(
+        name=cfg.stem,
+        folder=cfg.parent,
+        description=f"SUMO configuration {cfg}",
+        sources=(),
+        net_options=(),
+        variants={},
+        routes=(),
+        ego=ego or "ego",
+        seed=42,
+        duration_s=duration_s or DEFAULT_OWN_DURATION_S,
+        cases={"run": Case("run", "the configuration as it is, the ego driving through it")},
+        sumo=inputs,
+    )
     return with_ego(sc, ego=ego, ego_from=ego_from, ego_to=ego_to, ego_depart=ego_depart)
 
 
 DEFAULT_OWN_DURATION_S = 3600.0  # a user's scenario runs until the ego arrives, at most this long
 
 
-def with_ego(sc: Scenario, *, ego: str | None = None, ego_from: str | None = None, ego_to: str | None = None,
-             ego_depart: float | None = None) -> Scenario:
+def with_ego(
+    sc: Scenario,
+    *,
+    ego: str | None = None,
+    ego_from: str | None = None,
+    ego_to: str | None = None,
+    ego_depart: float | None = None,
+) -> Scenario:
     """The scenario with the ego the command line names (``--ego`` or ``--ego-from/--ego-to``)."""
     if ego_from is None and ego_to is None:
         if ego_depart is not None:
@@ -582,8 +713,12 @@ def with_ego(sc: Scenario, *, ego: str | None = None, ego_from: str | None = Non
             return sc
         return replace(sc, ego=ego, sumo=replace(sc.sumo, ego=None) if sc.sumo else None)
     if ego_from is None or ego_to is None:
-        raise UserError("--ego-from and --ego-to go together: the edge the ego starts on and the edge it drives to")
+        raise UserError(
+            "--ego-from and --ego-to go together: the edge the ego starts on and the edge it drives to"
+        )
     if sc.sumo is None:
-        raise UserError(f"scenario {sc.name!r} has its own ego; --ego-from/--ego-to are for networks built by others")
+        raise UserError(
+            f"scenario {sc.name!r} has its own ego; --ego-from/--ego-to are for networks built by others"
+        )
     spec = EgoSpec(ego or "ego", ego_from, ego_to, ego_depart or 0.0)
     return replace(sc, ego=spec.id, sumo=replace(sc.sumo, ego=spec))

@@ -70,11 +70,16 @@ def label(scenario: str, case: str, instructions: int = 0, params: int = 0) -> s
 
 
 def passed(result: RunResult, checks: Sequence[Check]) -> bool:
-    return result.termination not in FAILED_ENDS and result.params_restored and all(c.passed for c in checks)
+    return (
+        result.termination not in FAILED_ENDS
+        and result.params_restored
+        and all(c.passed for c in checks)
+    )
 
 
-def outcome_measures(result: RunResult, extra: dict[str, tuple[str, dict[str, Any]]] | None = None
-                     ) -> dict[str, metrics.Measure]:
+def outcome_measures(
+    result: RunResult, extra: dict[str, tuple[str, dict[str, Any]]] | None = None
+) -> dict[str, metrics.Measure]:
     if not result.trace or not result.trace.time_s:
         return {}
     out = {}
@@ -84,8 +89,9 @@ def outcome_measures(result: RunResult, extra: dict[str, tuple[str, dict[str, An
     return out
 
 
-def outcomes(result: RunResult, extra: dict[str, tuple[str, dict[str, Any]]] | None = None
-             ) -> dict[str, Any]:
+def outcomes(
+    result: RunResult, extra: dict[str, tuple[str, dict[str, Any]]] | None = None
+) -> dict[str, Any]:
     return {k: m.value for k, m in outcome_measures(result, extra).items()}
 
 
@@ -104,56 +110,72 @@ def _validation(result: RunResult) -> dict[str, Any] | None:
     us = sorted(x * 1e6 for x in result.validator_s)
     if not us:
         return None
-    return {"rounds": len(us), "mean_us": round(sum(us) / len(us), 2),
-            "p99_us": round(us[min(len(us) - 1, int(0.99 * len(us)))], 2), "max_us": round(us[-1], 2)}
+    return {
+        "rounds": len(us),
+        "mean_us": round(sum(us) / len(us), 2),
+        "p99_us": round(us[min(len(us) - 1, int(0.99 * len(us)))], 2),
+        "max_us": round(us[-1], 2),
+    }
 
 
-def summarize(result: RunResult, checks: Sequence[Check], *, scenario: Any = None,
-              instructions: int = 0, params: int = 0) -> dict[str, Any]:
+def summarize(
+    result: RunResult,
+    checks: Sequence[Check],
+    *,
+    scenario: Any = None,
+    instructions: int = 0,
+    params: int = 0,
+) -> dict[str, Any]:
     """The run summary (data/schemas/run-summary.schema.json). ``scenario`` adds the outcomes
     its cases judge; ``instructions``/``params`` count what the user added to the case."""
     from flexsim.harness import effect
 
     steps = max(result.steps, 1)
-    measures = outcome_measures(result, scenario_outcomes(scenario) if scenario is not None else None)
-    data = _jsonable({
-        "schema": SCHEMA_ID,
-        "schema_version": SCHEMA_VERSION,
-        "provenance": provenance.provenance(),
-        "scenario": result.scenario,
-        "case": result.case,
-        "label": label(result.scenario, result.case, instructions, params),
-        "added_instructions": instructions,
-        "added_params": params,
-        "seed": result.seed,
-        "net_file": str(result.net_file),
-        "ego": result.ego,
-        "termination": result.termination.value,
-        "error": result.error,
-        "passed": passed(result, checks),
-        "verdict": "",
-        "steps": result.steps,
-        "sim_time_s": round(result.trace.time_s[-1], 2) if result.trace and result.trace.time_s else 0.0,
-        "wall_time_s": round(result.wall_s, 4),
-        # translation is wall-clock work inside the loop but not part of a step's cost
-        "step_cost_us": round((result.wall_s - sum(result.translation_s)) / steps * 1e6, 1),
-        "translation_ms": [round(x * 1e3, 2) for x in result.translation_s],
-        "validation": _validation(result),
-        "expectations": [c.to_dict() for c in checks],
-        "outcomes": {k: m.value for k, m in measures.items()},
-        "outcome_units": {k: m.unit for k, m in measures.items()},
-        "no_effect": effect.no_effect(result),
-        "events": [e.to_dict() for e in result.events],
-        "collisions": result.collisions,
-        "teleports": result.teleports,
-        "red_light_runs": result.red_light_runs,
-        # SUMO's own safety measures for the ego (--ssm), and its trip (--tripinfo)
-        "ssm": getattr(result, "ssm", None),
-        "tripinfo": getattr(result, "tripinfo", None),
-        "params_start": result.params_start,
-        "params_end": result.params_end,
-        "params_restored": result.params_restored,
-    })
+    measures = outcome_measures(
+        result, scenario_outcomes(scenario) if scenario is not None else None
+    )
+    data = _jsonable(
+        {
+            "schema": SCHEMA_ID,
+            "schema_version": SCHEMA_VERSION,
+            "provenance": provenance.provenance(),
+            "scenario": result.scenario,
+            "case": result.case,
+            "label": label(result.scenario, result.case, instructions, params),
+            "added_instructions": instructions,
+            "added_params": params,
+            "seed": result.seed,
+            "net_file": str(result.net_file),
+            "ego": result.ego,
+            "termination": result.termination.value,
+            "error": result.error,
+            "passed": passed(result, checks),
+            "verdict": "",
+            "steps": result.steps,
+            "sim_time_s": round(result.trace.time_s[-1], 2)
+            if result.trace and result.trace.time_s
+            else 0.0,
+            "wall_time_s": round(result.wall_s, 4),
+            # translation is wall-clock work inside the loop but not part of a step's cost
+            "step_cost_us": round((result.wall_s - sum(result.translation_s)) / steps * 1e6, 1),
+            "translation_ms": [round(x * 1e3, 2) for x in result.translation_s],
+            "validation": _validation(result),
+            "expectations": [c.to_dict() for c in checks],
+            "outcomes": {k: m.value for k, m in measures.items()},
+            "outcome_units": {k: m.unit for k, m in measures.items()},
+            "no_effect": effect.no_effect(result),
+            "events": [e.to_dict() for e in result.events],
+            "collisions": result.collisions,
+            "teleports": result.teleports,
+            "red_light_runs": result.red_light_runs,
+            # SUMO's own safety measures for the ego (--ssm), and its trip (--tripinfo)
+            "ssm": getattr(result, "ssm", None),
+            "tripinfo": getattr(result, "tripinfo", None),
+            "params_start": result.params_start,
+            "params_end": result.params_end,
+            "params_restored": result.params_restored,
+        }
+    )
     data["verdict"] = verdict(data)
     return data
 
@@ -163,12 +185,23 @@ def junit(summaries: Sequence[dict[str, Any]], suite: str = "flexsim.regress") -
     failures = sum(not s["passed"] for s in summaries)
     errors = sum(s["termination"] == "ERROR" for s in summaries)
     root = ET.Element("testsuites")
-    ts = ET.SubElement(root, "testsuite", name=suite, tests=str(len(summaries)),
-                       failures=str(failures - errors), errors=str(errors),
-                       time=f"{sum(s['wall_time_s'] for s in summaries):.3f}")
+    ts = ET.SubElement(
+        root,
+        "testsuite",
+        name=suite,
+        tests=str(len(summaries)),
+        failures=str(failures - errors),
+        errors=str(errors),
+        time=f"{sum(s['wall_time_s'] for s in summaries):.3f}",
+    )
     for s in summaries:
-        tc = ET.SubElement(ts, "testcase", classname=f"{suite}.{s['scenario']}", name=s["case"],
-                           time=f"{s['wall_time_s']:.3f}")
+        tc = ET.SubElement(
+            ts,
+            "testcase",
+            classname=f"{suite}.{s['scenario']}",
+            name=s["case"],
+            time=f"{s['wall_time_s']:.3f}",
+        )
         props = ET.SubElement(tc, "properties")
         for key in ("seed", "steps", "termination", "net_file"):
             ET.SubElement(props, "property", name=key, value=str(s[key]))
@@ -176,13 +209,18 @@ def junit(summaries: Sequence[dict[str, Any]], suite: str = "flexsim.regress") -
             ET.SubElement(tc, "error", message=s["error"] or "run failed", type="RunError")
             continue
         bad = [c for c in s["expectations"] if not c["passed"]]
-        reasons = [f"{c['metric']}: expected {c['expected']} {c['unit']}, got {c['actual']} {c['unit']}" for c in bad]
+        reasons = [
+            f"{c['metric']}: expected {c['expected']} {c['unit']}, got {c['actual']} {c['unit']}"
+            for c in bad
+        ]
         if s["termination"] in ("COLLISION", "TELEPORTED"):
             reasons.insert(0, f"run ended with {s['termination']}")
         if not s["params_restored"]:
             reasons.append("parameters were not restored at the end of the run")
         if reasons:
-            ET.SubElement(tc, "failure", message="; ".join(reasons), type="ExpectationFailed").text = "\n".join(reasons)
+            ET.SubElement(
+                tc, "failure", message="; ".join(reasons), type="ExpectationFailed"
+            ).text = "\n".join(reasons)
         out = ET.SubElement(tc, "system-out")
         out.text = "\n".join(f"t={e['time_s']}s {e['kind']} {e['text']}" for e in s["events"])
     ET.indent(root)

@@ -95,5 +95,3 @@ def summarize(path: str | Path) -> RrdSummary:
         events=rows[f"/{EVENTS}"],
         has_blueprint=bool(reader.blueprints()),
     )
-
-

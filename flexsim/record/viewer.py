@@ -71,10 +71,12 @@ def has_display(env: dict[str, str] | None = None) -> bool:
 
 
 def no_display_hint(path: str | Path) -> str:
-    return (f"no display to open the viewer on ($DISPLAY and $WAYLAND_DISPLAY are unset). "
-            f"Check the recording headless: flexsim replay {path} --check; or open it in a browser: "
-            f"rerun --web-viewer --bind {BIND} {path} (then open the http://127.0.0.1:9090 address "
-            f"it prints; from another machine forward ports 9090 and 9876 over ssh first)")
+    return (
+        f"no display to open the viewer on ($DISPLAY and $WAYLAND_DISPLAY are unset). "
+        f"Check the recording headless: flexsim replay {path} --check; or open it in a browser: "
+        f"rerun --web-viewer --bind {BIND} {path} (then open the http://127.0.0.1:9090 address "
+        f"it prints; from another machine forward ports 9090 and 9876 over ssh first)"
+    )
 
 
 def open_viewer(path: str | Path) -> int:
@@ -89,6 +91,9 @@ def open_viewer(path: str | Path) -> int:
         raise RecordingError(no_display_hint(p))
     code = subprocess.call([rerun_executable(), "--bind", BIND, str(p)])
     if code != 0:
-        print(f"flexsim replay: the viewer exited with code {code}. If it could not open a "
-              f"window: {no_display_hint(p)}", file=sys.stderr)
+        print(
+            f"flexsim replay: the viewer exited with code {code}. If it could not open a "
+            f"window: {no_display_hint(p)}",
+            file=sys.stderr,
+        )
     return code

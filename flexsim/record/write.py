@@ -359,8 +359,10 @@ def blueprint(trace: Trace | None = None) -> Any:
         origin=VIEW_NORTH_UP,
         contents=["world/**", f"- {VIEW_FOLLOW}/**"],
         background=(30, 30, 30),
-        defaults=[rr.LineStrips2D.from_fields(show_labels=False),
-                  rr.Points2D.from_fields(show_labels=False)],
+        defaults=[
+            rr.LineStrips2D.from_fields(show_labels=False),
+            rr.Points2D.from_fields(show_labels=False),
+        ],
         visual_bounds=rrb.VisualBounds2D(x_range=bounds[0], y_range=(-bounds[1][1], -bounds[1][0]))
         if bounds
         else None,
@@ -384,7 +386,9 @@ def blueprint(trace: Trace | None = None) -> Any:
         left = follow
     changed = changed_params(trace) if trace is not None else []
     plots = [
-        rrb.TimeSeriesView(name="Ego speed and max_vel (m/s)", contents=[SPEED, f"{PARAMS}/max_vel"]),
+        rrb.TimeSeriesView(
+            name="Ego speed and max_vel (m/s)", contents=[SPEED, f"{PARAMS}/max_vel"]
+        ),
         rrb.StateTimelineView(
             name="Perception and planner",
             contents=[f"{PERCEPTION}/**", f"- {DISTANCES}/**", CONSTRAINT, ON_OPPOSITE],
@@ -394,13 +398,19 @@ def blueprint(trace: Trace | None = None) -> Any:
     for unit in PLOT_UNITS:
         mine = [p for p in changed if p.kind == "float" and p.unit == unit and p.name != "max_vel"]
         if mine:  # only what changed: a flat line tells nothing, and hides the one that moved
-            plots.append(rrb.TimeSeriesView(
-                name=f"Parameters changed: {', '.join(p.name for p in mine)} ({unit})",
-                contents=[f"{PARAMS}/{rr.escape_entity_path_part(p.name)}" for p in mine]))
+            plots.append(
+                rrb.TimeSeriesView(
+                    name=f"Parameters changed: {', '.join(p.name for p in mine)} ({unit})",
+                    contents=[f"{PARAMS}/{rr.escape_entity_path_part(p.name)}" for p in mine],
+                )
+            )
     discrete = [p for p in catalog.PARAMS if p.kind != "float"]
-    plots.append(rrb.StateTimelineView(
-        name="Discrete parameters",
-        contents=[f"{PARAMS}/{rr.escape_entity_path_part(p.name)}" for p in discrete]))
+    plots.append(
+        rrb.StateTimelineView(
+            name="Discrete parameters",
+            contents=[f"{PARAMS}/{rr.escape_entity_path_part(p.name)}" for p in discrete],
+        )
+    )
     shares = [2, 3, 2] + [2] * (len(plots) - 4) + [3]
     return rrb.Blueprint(
         rrb.Vertical(
@@ -418,8 +428,14 @@ def blueprint(trace: Trace | None = None) -> Any:
 class _Recorder:
     """Writes one trace into one RecordingStream; every rr call of flexsim goes through here."""
 
-    def __init__(self, rr: Any, trace: Trace, path: Path, application_id: str,
-                 stop_lines: dict[str, list[tuple[int, np.ndarray]]] | None = None) -> None:
+    def __init__(
+        self,
+        rr: Any,
+        trace: Trace,
+        path: Path,
+        application_id: str,
+        stop_lines: dict[str, list[tuple[int, np.ndarray]]] | None = None,
+    ) -> None:
         self.rr = rr
         self.trace = trace
         self.stop_lines = stop_lines or {}
@@ -597,10 +613,16 @@ class _Recorder:
         shows a 600 m road, where a 0.5 m cone drawn to scale is a pixel."""
         rr, t = self.rr, self.trace
         ui = {"ego": -7.0, "obstacle": -6.0, "person": -5.0}
-        self._send(f"{MARKERS}/ego", None, rr.Points2D.columns(
-            positions=np.stack([t.ego_x, t.ego_y], axis=1), radii=np.full(self.n, ui["ego"]),
-            colors=np.tile(np.asarray(COLORS["ego"], np.uint8), (self.n, 1)),
-            draw_order=np.full(self.n, 50.0)))
+        self._send(
+            f"{MARKERS}/ego",
+            None,
+            rr.Points2D.columns(
+                positions=np.stack([t.ego_x, t.ego_y], axis=1),
+                radii=np.full(self.n, ui["ego"]),
+                colors=np.tile(np.asarray(COLORS["ego"], np.uint8), (self.n, 1)),
+                draw_order=np.full(self.n, 50.0),
+            ),
+        )
         for tr in actor_tracks(self.trace.actors).values():
             if tr.kind not in ("obstacle", "person"):
                 continue
@@ -609,10 +631,16 @@ class _Recorder:
             # the marker sits in the middle of the body (positions are front bumpers)
             a = np.radians(tr.rows[:, 2])
             back = tr.rows[:, 3] / 2.0 if tr.kind == "obstacle" else 0.0
-            pos = np.stack([tr.rows[:, 0] - back * np.sin(a), tr.rows[:, 1] - back * np.cos(a)], axis=1)
+            pos = np.stack(
+                [tr.rows[:, 0] - back * np.sin(a), tr.rows[:, 1] - back * np.cos(a)], axis=1
+            )
             path = f"{MARKERS}/{rr.escape_entity_path_part(tr.id)}"
-            cols = rr.Points2D.columns(positions=pos, radii=np.full(k, ui[tr.kind]),
-                                       colors=_kind_colors(tr.kinds), draw_order=np.full(k, 45.0))
+            cols = rr.Points2D.columns(
+                positions=pos,
+                radii=np.full(k, ui[tr.kind]),
+                colors=_kind_colors(tr.kinds),
+                draw_order=np.full(k, 45.0),
+            )
             self._send(path, idx, cols.partition(lengths))
 
     def lights(self) -> None:
@@ -641,14 +669,27 @@ class _Recorder:
             return
         segs = np.stack([seg for _, seg in lines])  # (links, 2, 2)
         strips = np.concatenate([segs] * len(idx))
-        colors = np.asarray([SUMO_LINK_COLORS.get(states[i][k] if k < len(states[i]) else "O",
-                                                  STATE_COLORS["off"])
-                             for i in idx for k, _ in lines], np.uint8)
-        cols = rr.LineStrips2D.columns(strips=strips, colors=colors,
-                                       radii=np.full(len(strips), 0.5),
-                                       draw_order=np.full(len(strips), 20.0))
-        self._send(f"{STOP_LINES}/{rr.escape_entity_path_part(tls)}", idx,
-                   cols.partition(np.full(len(idx), len(lines), np.int64)))
+        colors = np.asarray(
+            [
+                SUMO_LINK_COLORS.get(
+                    states[i][k] if k < len(states[i]) else "O", STATE_COLORS["off"]
+                )
+                for i in idx
+                for k, _ in lines
+            ],
+            np.uint8,
+        )
+        cols = rr.LineStrips2D.columns(
+            strips=strips,
+            colors=colors,
+            radii=np.full(len(strips), 0.5),
+            draw_order=np.full(len(strips), 20.0),
+        )
+        self._send(
+            f"{STOP_LINES}/{rr.escape_entity_path_part(tls)}",
+            idx,
+            cols.partition(np.full(len(idx), len(lines), np.int64)),
+        )
 
     def params(self) -> None:
         sets = self.trace.params
@@ -687,8 +728,11 @@ class _Recorder:
         # a lane is a place, not a quantity: a state lane, not a line on the metres axis
         self._states(
             f"{PERCEPTION}/lane_index",
-            [f"lane index {s.lane_index} of {s.lane_count}" + (" (rightmost)" if s.lane_index == 0 else "")
-             for s in status],
+            [
+                f"lane index {s.lane_index} of {s.lane_count}"
+                + (" (rightmost)" if s.lane_index == 0 else "")
+                for s in status
+            ],
         )
         for name, values in perception_columns(status).items():
             self._scalars(f"{DISTANCES}/{name}", values, name)
@@ -727,14 +771,17 @@ _PALETTE = (
 )
 
 
-def wrap_rows(times: list[float], texts: list[str], levels: list[str], width: int = EVENT_WRAP
-              ) -> tuple[list[float], list[str], list[str]]:
+def wrap_rows(
+    times: list[float], texts: list[str], levels: list[str], width: int = EVENT_WRAP
+) -> tuple[list[float], list[str], list[str]]:
     """Long texts continued on further rows at the same time (the viewer cuts, never wraps)."""
     import textwrap
 
     out_t, out_x, out_l = [], [], []
     for t, x, lv in zip(times, texts, levels, strict=True):
-        parts = textwrap.wrap(x, width=width, subsequent_indent="    ", break_long_words=True) or [x]
+        parts = textwrap.wrap(x, width=width, subsequent_indent="    ", break_long_words=True) or [
+            x
+        ]
         out_t += [t] * len(parts)
         out_x += parts
         out_l += [lv] * len(parts)
@@ -781,8 +828,13 @@ def aligned(trace: Trace) -> tuple[Trace, str | None]:
     return cut, f"recorder: trace columns were ragged, recorded the {n} complete steps ({longer})"
 
 
-def save_rrd(trace: Trace, path: str | Path, *, application_id: str = "flexsim",
-             net_file: str | Path | None = None) -> Path:
+def save_rrd(
+    trace: Trace,
+    path: str | Path,
+    *,
+    application_id: str = "flexsim",
+    net_file: str | Path | None = None,
+) -> Path:
     """Record ``trace`` into the ``.rrd`` file ``path`` (overwritten) and return the path.
 
     Everything goes out as columns at the end of the run, one ``send_columns`` per entity; the

@@ -310,8 +310,14 @@ def _rule(item: Any, source: str, i: int) -> tuple[Rule | None, list[str]]:
             if isinstance(spec, Mapping):
                 conditions.append((cname, dict(spec)))
         errs += contradictions(when, label)
-    watch, werrs = watch_mod.parse(item.get("watch"), present="watch" in item, loosens=loosens,
-                                   when=[c for c, _ in conditions], probes=probes, label=label)
+    watch, werrs = watch_mod.parse(
+        item.get("watch"),
+        present="watch" in item,
+        loosens=loosens,
+        when=[c for c, _ in conditions],
+        probes=probes,
+        label=label,
+    )
     errs += werrs
     if errs:
         return None, errs

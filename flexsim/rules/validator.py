@@ -111,8 +111,9 @@ class Validator:
 
     # --- submission ----------------------------------------------------------------------
 
-    def submit(self, program: Program | Action | Iterable[Action], now_s: float,
-               source: str = "") -> tuple[Validator, list[Event]]:
+    def submit(
+        self, program: Program | Action | Iterable[Action], now_s: float, source: str = ""
+    ) -> tuple[Validator, list[Event]]:
         """Make each action of ``program`` pending (or refuse it); returns the new validator."""
         actions = (program,) if isinstance(program, Action) else tuple(program)
         pending = list(self.pending)
@@ -122,20 +123,43 @@ class Validator:
         for a in actions:
             name = a.paramSelect
             deadline = now_s + self.window_s
-            events.append(Event(now_s, "received", name, f"{where}{a.describe()} (validating until t={deadline:g}s)",
-                                {"source": source, "action": a.to_dict(), "window_until_s": deadline}))
+            events.append(
+                Event(
+                    now_s,
+                    "received",
+                    name,
+                    f"{where}{a.describe()} (validating until t={deadline:g}s)",
+                    {"source": source, "action": a.to_dict(), "window_until_s": deadline},
+                )
+            )
             if not self.rulebase.may_govern(a):
-                events.append(Event(now_s, "refused", name,
-                                    f"{where}{a.describe()}: no rule governs it, so it is never executed "
-                                    f"({self.rulebase.describe_index(a)})",
-                                    {"source": source, "reason": "no rule"}))
+                events.append(
+                    Event(
+                        now_s,
+                        "refused",
+                        name,
+                        f"{where}{a.describe()}: no rule governs it, so it is never executed "
+                        f"({self.rulebase.describe_index(a)})",
+                        {"source": source, "reason": "no rule"},
+                    )
+                )
                 continue
             for old in [p for p in pending if p.param == name]:
                 pending.remove(old)
-                events.append(Event(now_s, "superseded", name,
-                                    f"pending {old.action.describe()} (from {old.source or 'an earlier instruction'},"
-                                    f" t={old.submitted_s:g}s) replaced by a newer instruction before activation",
-                                    {"pending": True, "old_source": old.source, "old_submitted_s": old.submitted_s}))
+                events.append(
+                    Event(
+                        now_s,
+                        "superseded",
+                        name,
+                        f"pending {old.action.describe()} (from {old.source or 'an earlier instruction'},"
+                        f" t={old.submitted_s:g}s) replaced by a newer instruction before activation",
+                        {
+                            "pending": True,
+                            "old_source": old.source,
+                            "old_submitted_s": old.submitted_s,
+                        },
+                    )
+                )
             pending.append(Pending(a, source, now_s, deadline, seq))
             seq += 1
         return dataclasses.replace(self, pending=tuple(pending), next_seq=seq), events
@@ -163,7 +187,9 @@ class Validator:
             result = self.rulebase.match(status, p.action, effective[name])
             if now > p.deadline_s + _EPS:  # the window is over, whatever the state says now
                 reason = result.reason if not result.ok else "its rule only held after the window"
-                events.append(self._expired(dataclasses.replace(p, reason=f"at t={now:g}s: {reason}"), now))
+                events.append(
+                    self._expired(dataclasses.replace(p, reason=f"at t={now:g}s: {reason}"), now)
+                )
                 changed = True
                 continue
             if result.ok:
@@ -179,17 +205,29 @@ class Validator:
             sig = result.signature
             if sig != p.blocked:
                 reason = result.reason
-                events.append(Event(now, "blocked", name, f"{name}: {reason}",
-                                    {"source": p.source, "rule": result.rule.id if result.rule else None,
-                                     "failures": [f.to_dict() for f in result.failures],
-                                     "until_s": p.deadline_s}))
+                events.append(
+                    Event(
+                        now,
+                        "blocked",
+                        name,
+                        f"{name}: {reason}",
+                        {
+                            "source": p.source,
+                            "rule": result.rule.id if result.rule else None,
+                            "failures": [f.to_dict() for f in result.failures],
+                            "until_s": p.deadline_s,
+                        },
+                    )
+                )
                 p = dataclasses.replace(p, blocked=sig, reason=reason)
                 changed = True
             keep.append(p)
         v = dataclasses.replace(self, pending=tuple(keep), watching=watching) if changed else self
         return v, ledger, events
 
-    def _watch(self, status: VehicleStatus, ledger: Ledger) -> tuple[tuple[Watched, ...], Ledger, list[Event]]:
+    def _watch(
+        self, status: VehicleStatus, ledger: Ledger
+    ) -> tuple[tuple[Watched, ...], Ledger, list[Event]]:
         now = status.time_s
         keep: list[Watched] = []
         events: list[Event] = []
@@ -197,26 +235,48 @@ class Validator:
         for w in self.watching:
             o = ledger.active.get(w.param)
             if o is None or o.since_s != w.since_s or now >= o.until_s - 1e-9:
-                changed = True  # rolled back, superseded, or its timer ends now (the ledger expires it)
+                changed = (
+                    True  # rolled back, superseded, or its timer ends now (the ledger expires it)
+                )
                 continue
             watch = w.rule.watch
             assert watch is not None
             failing = watch.failing(status) if not watch.holds(status) else ()
             if failing and not o.suspended:
-                reason = "; ".join(f"{f.name}: expected {f.expected}, actual {f.actual(status)}" for f in failing)
-                data = {"rule": w.rule.id, "source": w.source,
-                        "failures": [{"condition": f.name, "expected": f.expected,
-                                      "actual": f.actual(status), "why": f.why} for f in failing]}
+                reason = "; ".join(
+                    f"{f.name}: expected {f.expected}, actual {f.actual(status)}" for f in failing
+                )
+                data = {
+                    "rule": w.rule.id,
+                    "source": w.source,
+                    "failures": [
+                        {
+                            "condition": f.name,
+                            "expected": f.expected,
+                            "actual": f.actual(status),
+                            "why": f.why,
+                        }
+                        for f in failing
+                    ],
+                }
                 if watch.on_fail == "roll_back":
-                    ledger, evs = ledger.release(w.param, now, f"rule {w.rule.id} stopped holding: {reason}")
+                    ledger, evs = ledger.release(
+                        w.param, now, f"rule {w.rule.id} stopped holding: {reason}"
+                    )
                     events += evs
                     changed = True
                     continue
-                ledger, evs = ledger.suspend(w.param, now, f"rule {w.rule.id} stopped holding: {reason}", data)
+                ledger, evs = ledger.suspend(
+                    w.param, now, f"rule {w.rule.id} stopped holding: {reason}", data
+                )
                 events += evs
             elif not failing and o.suspended:
-                ledger, evs = ledger.resume(w.param, now, f"rule {w.rule.id} holds again",
-                                            {"rule": w.rule.id, "source": w.source})
+                ledger, evs = ledger.resume(
+                    w.param,
+                    now,
+                    f"rule {w.rule.id} holds again",
+                    {"rule": w.rule.id, "source": w.source},
+                )
                 events += evs
             keep.append(w)
         return (tuple(keep) if changed else self.watching), ledger, events
@@ -228,8 +288,9 @@ class Validator:
 
     # --- helpers ---------------------------------------------------------------------------
 
-    def _activate(self, p: Pending, result: MatchResult, ledger: Ledger,
-                  now: float) -> tuple[Ledger, list[Event]]:
+    def _activate(
+        self, p: Pending, result: MatchResult, ledger: Ledger, now: float
+    ) -> tuple[Ledger, list[Event]]:
         rule = result.rule
         assert rule is not None
         action = p.action
@@ -237,8 +298,12 @@ class Validator:
         if capped:
             action = dataclasses.replace(action, timer=rule.max_timer_s)
         ledger, evs = ledger.apply(action, now)
-        extra = {"rule": rule.id, "source": p.source, "submitted_s": p.submitted_s,
-                 "waited_s": round(now - p.submitted_s, 6)}
+        extra = {
+            "rule": rule.id,
+            "source": p.source,
+            "submitted_s": p.submitted_s,
+            "waited_s": round(now - p.submitted_s, 6),
+        }
         note = f" [rule {rule.id}"
         if capped:
             extra["timer_requested_s"] = p.action.timer
@@ -256,6 +321,15 @@ class Validator:
     def _expired(p: Pending, now: float, why: str | None = None) -> Event:
         why = why or f"validation window of {p.deadline_s - p.submitted_s:g} s ended"
         last = f"; last reason: {p.reason}" if p.reason else ""
-        return Event(now, "expired", p.param, f"{p.action.describe()} never activated: {why}{last}",
-                     {"source": p.source, "submitted_s": p.submitted_s, "until_s": p.deadline_s,
-                      "last_reason": p.reason})
+        return Event(
+            now,
+            "expired",
+            p.param,
+            f"{p.action.describe()} never activated: {why}{last}",
+            {
+                "source": p.source,
+                "submitted_s": p.submitted_s,
+                "until_s": p.deadline_s,
+                "last_reason": p.reason,
+            },
+        )

@@ -58,36 +58,58 @@ class Watch:
         return True
 
 
-def parse(raw: Any, *, present: bool, loosens: Any, when: Sequence[str],
-          probes: Sequence[Probe], label: str) -> tuple[Watch | None, list[str]]:
+def parse(
+    raw: Any,
+    *,
+    present: bool,
+    loosens: Any,
+    when: Sequence[str],
+    probes: Sequence[Probe],
+    label: str,
+) -> tuple[Watch | None, list[str]]:
     """The rule's watch from its ``watch`` field (``present`` says whether the field was given)."""
     label = f"{label}: field 'watch'"
     if loosens is not True:
         if present:
-            return None, [(f"{label}: only a loosening rule (loosens: TRUE) is watched; a tightening "
-                          f"override is never suspended")]
+            return None, [
+                (
+                    f"{label}: only a loosening rule (loosens: TRUE) is watched; a tightening "
+                    f"override is never suspended"
+                )
+            ]
         return None, []
     if not present:
-        return Watch(tuple(when), "suspend", "every condition of the rule", _select(probes, when)), []
+        return Watch(
+            tuple(when), "suspend", "every condition of the rule", _select(probes, when)
+        ), []
     if not isinstance(raw, Mapping):
         return None, [f"{label}: must be a mapping of {', '.join(WATCH_FIELDS)}, got {raw!r}"]
-    errs = [f"{label}: unknown field {k!r}; allowed: {', '.join(WATCH_FIELDS)}"
-            for k in raw if k not in WATCH_FIELDS]
+    errs = [
+        f"{label}: unknown field {k!r}; allowed: {', '.join(WATCH_FIELDS)}"
+        for k in raw
+        if k not in WATCH_FIELDS
+    ]
     conds = raw.get("conditions", list(when))
     if not isinstance(conds, list) or not all(isinstance(c, str) for c in conds):
-        errs.append(f"{label}: 'conditions' must be a list of condition names from 'when' "
-                    f"({', '.join(when) or 'none'}), got {conds!r}")
+        errs.append(
+            f"{label}: 'conditions' must be a list of condition names from 'when' "
+            f"({', '.join(when) or 'none'}), got {conds!r}"
+        )
         conds = []
     for c in conds:
         if c not in when:
-            errs.append(f"{label}: condition {c!r} is not in the rule's 'when' "
-                        f"({', '.join(when) or 'none'})")
+            errs.append(
+                f"{label}: condition {c!r} is not in the rule's 'when' "
+                f"({', '.join(when) or 'none'})"
+            )
     on_fail = raw.get("on_fail", "suspend")
     if on_fail not in ON_FAIL:
         errs.append(f"{label}: 'on_fail' {on_fail!r} is not allowed; use {' or '.join(ON_FAIL)}")
     why = raw.get("why")
     if not isinstance(why, str) or not why.strip():
-        errs.append(f"{label}: 'why' must say why these conditions are (or are not) watched, got {why!r}")
+        errs.append(
+            f"{label}: 'why' must say why these conditions are (or are not) watched, got {why!r}"
+        )
     if errs:
         return None, errs
     return Watch(tuple(conds), on_fail, why.strip(), _select(probes, conds)), []

@@ -23,7 +23,11 @@ def hand_over_pedestrians(traci: ModuleType, ego: str) -> None:
     person than a small ``stop_margin``; the planner yields stop_margin short of them instead. A
     planner failure still shows: SUMO detects and reports pedestrian collisions.
     """
-    walkers = [t for t in traci.vehicletype.getIDList() if traci.vehicletype.getVehicleClass(t) == "pedestrian"]
+    walkers = [
+        t
+        for t in traci.vehicletype.getIDList()
+        if traci.vehicletype.getVehicleClass(t) == "pedestrian"
+    ]
     if walkers:
         traci.vehicle.setParameter(ego, "junctionModel.ignoreTypes", " ".join(walkers))
 

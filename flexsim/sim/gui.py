@@ -53,15 +53,23 @@ class Gui:
         t = self.traci
         if t is None:
             return
-        new = events[self._seen:]
+        new = events[self._seen :]
         self._seen = len(events)
         if new:
             e = new[-1]
             text = f"t={e.time_s:.1f}s {e.kind}: {e.text}"[:140]
             if EVENT_POI in t.poi.getIDList():
                 t.poi.remove(EVENT_POI)
-            t.poi.add(EVENT_POI, percept.x + 6, percept.y + 6, (255, 255, 0, 255), poiType=text,
-                      layer=100, width=4, height=4)
+            t.poi.add(
+                EVENT_POI,
+                percept.x + 6,
+                percept.y + 6,
+                (255, 255, 0, 255),
+                poiType=text,
+                layer=100,
+                width=4,
+                height=4,
+            )
             self._shown = True
         elif self._shown:
             t.poi.setPosition(EVENT_POI, percept.x + 6, percept.y + 6)

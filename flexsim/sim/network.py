@@ -71,7 +71,9 @@ def build(sources: Sequence[Path], options: Sequence[str] = (), name: str = "net
     return _netconvert(args, (*BASE_OPTIONS, *options), out, name)
 
 
-def patch(net: Path, patches: Sequence[Path] = (), options: Sequence[str] = (), name: str = "net") -> Path:
+def patch(
+    net: Path, patches: Sequence[Path] = (), options: Sequence[str] = (), name: str = "net"
+) -> Path:
     """A network built by others, with plain-XML patches (``.con.xml``, ``.tll.xml``, ...) and
     netconvert options applied: cached like any build, keyed by the inputs' contents."""
     args: list[str] = ["--sumo-net-file", str(net)]
@@ -80,7 +82,9 @@ def patch(net: Path, patches: Sequence[Path] = (), options: Sequence[str] = (), 
     for src in patches:
         flag = next((f for s, f in SOURCE_OPTIONS.items() if src.name.endswith(s)), None)
         if flag is None or flag in ("--node-files", "--edge-files"):
-            raise UserError(f"{src}: not a network patch; patches end in .con.xml, .tll.xml or .typ.xml")
+            raise UserError(
+                f"{src}: not a network patch; patches end in .con.xml, .tll.xml or .typ.xml"
+            )
         args += [flag, str(src)]
         digest.update(src.name.encode() + b"\0" + src.read_bytes())
     for opt in options:
@@ -97,7 +101,9 @@ def _netconvert(args: Sequence[str], options: Sequence[str], out: Path, name: st
     os.close(fd)
     env = {**os.environ, "SUMO_HOME": str(sumo_home())}
     cmd = [str(sumo_home() / "bin" / "netconvert"), *args, *options, "-o", tmp]
-    with progress.building(f"building the {name} network with netconvert (once; cached in {out.parent})"):
+    with progress.building(
+        f"building the {name} network with netconvert (once; cached in {out.parent})"
+    ):
         proc = subprocess.run(cmd, capture_output=True, text=True, env=env, check=False)
     if proc.returncode != 0:
         Path(tmp).unlink(missing_ok=True)
@@ -112,8 +118,11 @@ def lane_speeds(net_file: str) -> dict[str, float]:
     import sumolib
 
     net = sumolib.net.readNet(net_file, withInternal=True)
-    return {lane.getID(): lane.getSpeed() for edge in net.getEdges(withInternal=True)
-            for lane in edge.getLanes()}
+    return {
+        lane.getID(): lane.getSpeed()
+        for edge in net.getEdges(withInternal=True)
+        for lane in edge.getLanes()
+    }
 
 
 def stop_lines(net_file: str | Path) -> dict[str, list[tuple[int, np.ndarray]]]:

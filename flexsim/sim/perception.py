@@ -32,11 +32,21 @@ LOOKAHEAD_M = 120.0  # vehicles, obstacles and people
 LIGHT_LOOKAHEAD_M = 250.0  # traffic lights are seen from farther away
 STUCK_AFTER_S = 300.0  # a light that will not switch for this long is malfunctioning
 PERSON_RADIUS_M = 0.25  # gaps to a person are measured to the edge of their body
-PEDESTRIAN_APPROACH_M = 8.0  # lateral distance within which a person walking towards the path counts
-LIGHT_STATES = {"r": LightState.RED, "R": LightState.RED, "u": LightState.RED,
-                "y": LightState.YELLOW, "Y": LightState.YELLOW,
-                "g": LightState.GREEN, "G": LightState.GREEN, "s": LightState.GREEN,
-                "o": LightState.OFF, "O": LightState.OFF}
+PEDESTRIAN_APPROACH_M = (
+    8.0  # lateral distance within which a person walking towards the path counts
+)
+LIGHT_STATES = {
+    "r": LightState.RED,
+    "R": LightState.RED,
+    "u": LightState.RED,
+    "y": LightState.YELLOW,
+    "Y": LightState.YELLOW,
+    "g": LightState.GREEN,
+    "G": LightState.GREEN,
+    "s": LightState.GREEN,
+    "o": LightState.OFF,
+    "O": LightState.OFF,
+}
 
 
 @dataclass(frozen=True)
@@ -52,7 +62,9 @@ class Road:
     crossings: tuple[Lane, ...] = ()  # zebra crossings, for predicting who is about to cross
 
 
-_ROADS: dict[tuple[str, int, float], Road] = {}  # per process: a network is read once (a city: seconds)
+_ROADS: dict[
+    tuple[str, int, float], Road
+] = {}  # per process: a network is read once (a city: seconds)
 
 
 def read_road(traci: ModuleType | None, net_file: Path) -> Road:
@@ -73,7 +85,9 @@ def _read_road(net_file: Path) -> Road:
     ranks: dict[str, tuple[int, ...]] = {}
     for edge in net.getEdges(withInternal=True):
         func = edge.getFunction()
-        kind = {"internal": "internal", "crossing": "crossing", "walkingarea": "walkingarea"}.get(func, "road")
+        kind = {"internal": "internal", "crossing": "crossing", "walkingarea": "walkingarea"}.get(
+            func, "road"
+        )
         for lane in edge.getLanes():
             if kind == "road" and lane.allows("pedestrian") and not lane.allows("passenger"):
                 lane_kind = "sidewalk"
@@ -142,7 +156,13 @@ class Sensors:
 
         self.traci, self.ego, self.road, self.everyone = traci, ego, road, everyone
         self._vars = (tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED)
-        self._ego_vars = (*self._vars, tc.VAR_LANE_ID, tc.VAR_ROAD_ID, tc.VAR_LANE_INDEX, tc.VAR_LANEPOSITION)
+        self._ego_vars = (
+            *self._vars,
+            tc.VAR_LANE_ID,
+            tc.VAR_ROAD_ID,
+            tc.VAR_LANE_INDEX,
+            tc.VAR_LANEPOSITION,
+        )
         # VAR_LANE_ID only for people: context results of both domains come back in one dict
         self._pvars = (*self._vars, tc.VAR_LANE_ID)
         self._static: dict[str, tuple[str, float, float]] = {}
@@ -218,7 +238,10 @@ class Sensors:
                 continue
             # a lane SUMO's router counts as on the route (no change needed for it: offset 0), and
             # how far from the lane's start it keeps the route without a change
-            self._usable[int(lane_id.rsplit("_", 1)[1])] = (offset == 0, math.inf if continues else length)
+            self._usable[int(lane_id.rsplit("_", 1)[1])] = (
+                offset == 0,
+                math.inf if continues else length,
+            )
 
     def route_ranks(self, ranks: tuple[int, ...], lane_pos: float) -> tuple[int, ...]:
         """Ranks of the lanes a preference may choose without stranding the ego off its route."""
@@ -227,8 +250,12 @@ class Sensors:
         # SUMO's strategic lane changes (which a preference never overrides) take the ego back to
         # the best lanes ahead of a turn; so those lanes, when they keep the route long enough
         none = (False, 0.0)
-        ok = tuple(r for r, idx in enumerate(ranks)
-                   if self._usable.get(idx, none)[0] and self._usable.get(idx, none)[1] - lane_pos >= ROUTE_KEEP_M)
+        ok = tuple(
+            r
+            for r, idx in enumerate(ranks)
+            if self._usable.get(idx, none)[0]
+            and self._usable.get(idx, none)[1] - lane_pos >= ROUTE_KEEP_M
+        )
         if ok:
             return ok
         ok = tuple(r for r, idx in enumerate(ranks) if self._usable.get(idx, none)[0])
@@ -238,7 +265,9 @@ class Sensors:
         return tuple(r for r, idx in enumerate(ranks) if self._usable.get(idx, none)[1] >= best)
 
 
-def perceive(sensors: Sensors, now_s: float, stopped_since: float | None) -> tuple[Percept, tuple[Actor, ...]]:
+def perceive(
+    sensors: Sensors, now_s: float, stopped_since: float | None
+) -> tuple[Percept, tuple[Actor, ...]]:
     """One snapshot of the ego's state and surroundings, and the road users around it."""
     from libsumo import constants as tc
 
@@ -257,11 +286,17 @@ def perceive(sensors: Sensors, now_s: float, stopped_since: float | None) -> tup
 
     # Overtaking through the opposite lane, SUMO puts the ego on the other direction's edge.
     route = sensors.route
-    on_opposite = not edge.startswith(":") and edge not in route and road.opposite.get(edge) in route
+    on_opposite = (
+        not edge.startswith(":") and edge not in route and road.opposite.get(edge) in route
+    )
     own_edge = road.opposite[edge] if on_opposite else edge
     ranks = road.ranks.get(own_edge) or (sumo_idx,)
     lane_rank = ranks.index(sumo_idx) if sumo_idx in ranks else len(ranks) - 1
-    keeps_route = sensors.route_ranks(ranks, me[tc.VAR_LANEPOSITION]) if not on_opposite else tuple(range(len(ranks)))
+    keeps_route = (
+        sensors.route_ranks(ranks, me[tc.VAR_LANEPOSITION])
+        if not on_opposite
+        else tuple(range(len(ranks)))
+    )
 
     # traffic light: the ego's own link of the next light on its route (SUMO resolves it from
     # the lane it is on; the index changes with the lane at junctions with many links)
@@ -332,8 +367,9 @@ def perceive(sensors: Sensors, now_s: float, stopped_since: float | None) -> tup
         )
         # on a crossing the path crosses, or about to walk onto it (predicted): the margin is kept
         # from the crossing's near edge, the nearest place they may walk
-        crossing = predict_crossing((px, py), (phx * pspeed, phy * pspeed), speed, ahead,
-                                    committed=in_path or walking_in)
+        crossing = predict_crossing(
+            (px, py), (phx * pspeed, phy * pspeed), speed, ahead, committed=in_path or walking_in
+        )
         if in_path or walking_in:
             gap = max(0.0, along - PERSON_RADIUS_M)
             if crossing is not None:
@@ -354,7 +390,9 @@ def perceive(sensors: Sensors, now_s: float, stopped_since: float | None) -> tup
         motion=motion,
         speed_mps=speed,
         stop_reason=reason,
-        stopped_for_s=0.0 if stopped_since is None or motion is Motion.DRIVING else now_s - stopped_since,
+        stopped_for_s=0.0
+        if stopped_since is None or motion is Motion.DRIVING
+        else now_s - stopped_since,
         lane_index=lane_rank,
         lane_count=len(ranks),
         traffic_light=light,
@@ -391,10 +429,14 @@ NEAR_END_M = 3.0  # this close to its end, a person turning onto the crossing st
 EGO_LENGTH_M = 4.5
 
 
-Ahead = tuple[tuple[Lane, float, tuple[float, float]], ...]  # crossing, distance, where the path meets it
+Ahead = tuple[
+    tuple[Lane, float, tuple[float, float]], ...
+]  # crossing, distance, where the path meets it
 
 
-def crossings_ahead(ego: tuple[float, float], heading: tuple[float, float], crossings: tuple[Lane, ...]) -> Ahead:
+def crossings_ahead(
+    ego: tuple[float, float], heading: tuple[float, float], crossings: tuple[Lane, ...]
+) -> Ahead:
     """The crossings the ego's path (straight ahead, within the lookahead) goes over: once a step."""
     x, y = ego
     hx, hy = heading
@@ -406,8 +448,13 @@ def crossings_ahead(ego: tuple[float, float], heading: tuple[float, float], cros
     return tuple(out)
 
 
-def predict_crossing(person: tuple[float, float], velocity: tuple[float, float], ego_speed: float,
-                     ahead: Ahead, committed: bool = False) -> float | None:
+def predict_crossing(
+    person: tuple[float, float],
+    velocity: tuple[float, float],
+    ego_speed: float,
+    ahead: Ahead,
+    committed: bool = False,
+) -> float | None:
     """How far ahead of the ego's front the crossing is that this person is on or about to walk
     onto (its near edge, where the ego's margin is kept from), or None.
 
@@ -435,8 +482,12 @@ def predict_crossing(person: tuple[float, float], velocity: tuple[float, float],
         end = min((a, b), key=lambda e: math.hypot(e[0] - px, e[1] - py))
         if not on_it and math.hypot(end[0] - px, end[1] - py) > PREDICT_ATTENTION_M:
             continue
-        if committed or (standing and (on_it or math.hypot(end[0] - px, end[1] - py) <= WAITING_AT_CURB_M)):
-            best = near_edge if best is None else min(best, near_edge)  # on it, or waiting at its end
+        if committed or (
+            standing and (on_it or math.hypot(end[0] - px, end[1] - py) <= WAITING_AT_CURB_M)
+        ):
+            best = (
+                near_edge if best is None else min(best, near_edge)
+            )  # on it, or waiting at its end
             continue
         if standing:
             continue
@@ -458,8 +509,9 @@ def predict_crossing(person: tuple[float, float], velocity: tuple[float, float],
     return None if best is None else max(0.0, best)
 
 
-def _ray_hits_segment(x: float, y: float, hx: float, hy: float, a: tuple[float, float],
-                      b: tuple[float, float]) -> tuple[float, tuple[float, float]] | None:
+def _ray_hits_segment(
+    x: float, y: float, hx: float, hy: float, a: tuple[float, float], b: tuple[float, float]
+) -> tuple[float, tuple[float, float]] | None:
     """Where the ray from (x, y) along (hx, hy) crosses segment a-b: (distance, point), or None."""
     ax, ay = a
     dx, dy = b[0] - ax, b[1] - ay
@@ -473,7 +525,9 @@ def _ray_hits_segment(x: float, y: float, hx: float, hy: float, a: tuple[float, 
     return t, (x + t * hx, y + t * hy)
 
 
-def _distance_to_segment(px: float, py: float, a: tuple[float, float], b: tuple[float, float]) -> float:
+def _distance_to_segment(
+    px: float, py: float, a: tuple[float, float], b: tuple[float, float]
+) -> float:
     ax, ay = a
     dx, dy = b[0] - ax, b[1] - ay
     n = dx * dx + dy * dy
@@ -484,7 +538,11 @@ def _distance_to_segment(px: float, py: float, a: tuple[float, float], b: tuple[
 def _stop_reason(light, obstacle, pedestrian, lead) -> StopReason:
     """The nearest cause that explains standing still."""
     causes = []
-    if light is not None and light.state in (LightState.RED, LightState.YELLOW) and light.distance_m < 10:
+    if (
+        light is not None
+        and light.state in (LightState.RED, LightState.YELLOW)
+        and light.distance_m < 10
+    ):
         causes.append((light.distance_m, StopReason.RED_LIGHT))
     if obstacle is not None and obstacle.distance_m < 15:
         causes.append((obstacle.distance_m, StopReason.OBSTACLE))

@@ -20,11 +20,16 @@ STEP_S = 0.1
 # Options that make failures visible: no silent teleports of a waiting
 # ego, collisions at junctions and with pedestrians detected and reported rather than "resolved".
 SAFETY_OPTIONS = (
-    "--time-to-teleport", "-1",
-    "--collision.action", "warn",
-    "--collision.check-junctions", "true",
-    "--intermodal-collision.action", "warn",
-    "--collision.mingap-factor", "0",
+    "--time-to-teleport",
+    "-1",
+    "--collision.action",
+    "warn",
+    "--collision.check-junctions",
+    "true",
+    "--intermodal-collision.action",
+    "warn",
+    "--collision.mingap-factor",
+    "0",
 )
 
 _open = False
@@ -63,9 +68,18 @@ class Session:
         if routes:
             self.cmd += ["-r", ",".join(str(r) for r in routes)]
         self.cmd += [
-            "--step-length", str(step_s), "--seed", str(seed),
-            "--no-step-log", "true", "--no-warnings", "true", "--duration-log.disable", "true",
-            *SAFETY_OPTIONS, *extra,
+            "--step-length",
+            str(step_s),
+            "--seed",
+            str(seed),
+            "--no-step-log",
+            "true",
+            "--no-warnings",
+            "true",
+            "--duration-log.disable",
+            "true",
+            *SAFETY_OPTIONS,
+            *extra,
         ]
         if additional:
             self.cmd += ["-a", ",".join(str(a) for a in additional)]

@@ -16,13 +16,29 @@ SSM_RANGE_M = 50.0
 
 
 def ssm_options(ego: str, path: Path) -> list[str]:
-    return ["--device.ssm.explicit", ego, "--device.ssm.measures", SSM_MEASURES,
-            "--device.ssm.range", f"{SSM_RANGE_M:g}", "--device.ssm.file", str(path)]
+    return [
+        "--device.ssm.explicit",
+        ego,
+        "--device.ssm.measures",
+        SSM_MEASURES,
+        "--device.ssm.range",
+        f"{SSM_RANGE_M:g}",
+        "--device.ssm.file",
+        str(path),
+    ]
 
 
 def tripinfo_options(ego: str, path: Path) -> list[str]:
-    return ["--tripinfo-output", str(path), "--device.tripinfo.explicit", ego,
-            "--device.tripinfo.probability", "0", "--tripinfo-output.write-unfinished", "true"]
+    return [
+        "--tripinfo-output",
+        str(path),
+        "--device.tripinfo.explicit",
+        ego,
+        "--device.tripinfo.probability",
+        "0",
+        "--tripinfo-output.write-unfinished",
+        "true",
+    ]
 
 
 def _num(text: str | None) -> float | None:
@@ -36,7 +52,12 @@ def _num(text: str | None) -> float | None:
 def read_ssm(path: Path, ego: str) -> dict[str, Any]:
     """The ego's conflicts in an SSM file: count, minimum TTC, maximum DRAC, minimum PET, each with
     its time and foe (None when SUMO found no such conflict)."""
-    out: dict[str, Any] = {"conflicts": 0, "min_ttc_s": None, "max_drac_mps2": None, "min_pet_s": None}
+    out: dict[str, Any] = {
+        "conflicts": 0,
+        "min_ttc_s": None,
+        "max_drac_mps2": None,
+        "min_pet_s": None,
+    }
     try:
         root = ET.parse(path).getroot()
     except (OSError, ET.ParseError):
@@ -46,8 +67,11 @@ def read_ssm(path: Path, ego: str) -> dict[str, Any]:
         if c.get("ego") != ego:
             continue
         out["conflicts"] += 1
-        for tag, key, better in (("minTTC", "min_ttc_s", min), ("maxDRAC", "max_drac_mps2", max),
-                                 ("PET", "min_pet_s", min)):
+        for tag, key, better in (
+            ("minTTC", "min_ttc_s", min),
+            ("maxDRAC", "max_drac_mps2", max),
+            ("PET", "min_pet_s", min),
+        ):
             el = c.find(tag)
             value = _num(el.get("value")) if el is not None else None
             if value is None:
@@ -68,7 +92,15 @@ def read_tripinfo(path: Path, ego: str) -> dict[str, Any] | None:
         return None
     for t in root.iter("tripinfo"):
         if t.get("id") == ego:
-            keys = ("depart", "arrival", "duration", "routeLength", "waitingTime", "waitingCount",
-                    "timeLoss", "rerouteNo")
+            keys = (
+                "depart",
+                "arrival",
+                "duration",
+                "routeLength",
+                "waitingTime",
+                "waitingCount",
+                "timeLoss",
+                "rerouteNo",
+            )
             return {k: _num(t.get(k)) for k in keys if t.get(k) is not None}
     return None

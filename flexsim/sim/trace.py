@@ -64,8 +64,15 @@ class Trace:
     def __len__(self) -> int:
         return len(self.time_s)
 
-    def append_step(self, time_s: float, percept: Any, params: ParameterSet,
-                    actors: tuple[Actor, ...], lights: dict[str, str], constraint: str) -> None:
+    def append_step(
+        self,
+        time_s: float,
+        percept: Any,
+        params: ParameterSet,
+        actors: tuple[Actor, ...],
+        lights: dict[str, str],
+        constraint: str,
+    ) -> None:
         """One row: what the planner saw (``percept``, a :class:`flexsim.ads.percept.Percept`),
         the parameters it acted on and what limited its speed."""
         self.time_s.append(time_s)

@@ -35,8 +35,16 @@ class Advance:
 class World:
     """The running simulation around one ego, reached only through these methods."""
 
-    def __init__(self, traci: ModuleType, ego: str, net_file: Path, *, ego_route: Any = None,
-                 wait_until_s: float | None = None, everyone: bool = False) -> None:
+    def __init__(
+        self,
+        traci: ModuleType,
+        ego: str,
+        net_file: Path,
+        *,
+        ego_route: Any = None,
+        wait_until_s: float | None = None,
+        everyone: bool = False,
+    ) -> None:
         """``ego_route`` (a :class:`flexsim.harness.scenario.EgoSpec`-like object with
         ``from_edge``, ``to_edge``, ``depart_s``, ``type``): the ego is added and routed by SUMO;
         otherwise it is a vehicle of the demand, waited for until ``wait_until_s`` (default: the
@@ -48,16 +56,23 @@ class World:
         if ego_route is not None:
             self._add_ego(ego_route, begin)
             wait_until_s = ego_route.depart_s + ENTRY_WAIT_S
-        limit = begin + (wait_until_s if wait_until_s is not None else ENTRY_STEPS * traci.simulation.getDeltaT())
+        limit = begin + (
+            wait_until_s if wait_until_s is not None else ENTRY_STEPS * traci.simulation.getDeltaT()
+        )
         while True:
             traci.simulationStep()
             if ego in traci.simulation.getDepartedIDList():
                 break
             if traci.simulation.getTime() >= limit - 1e-9:
-                raise UserError(f"the ego {ego!r} never entered the network (waited until t={limit - begin:g}s): "
-                                + ("the start of its route stayed blocked" if ego_route is not None else
-                                   "no vehicle of the demand has this id, or it departs later; give --ego an id "
-                                   "of the scenario's demand, or --ego-from/--ego-to"))
+                raise UserError(
+                    f"the ego {ego!r} never entered the network (waited until t={limit - begin:g}s): "
+                    + (
+                        "the start of its route stayed blocked"
+                        if ego_route is not None
+                        else "no vehicle of the demand has this id, or it departs later; give --ego an id "
+                        "of the scenario's demand, or --ego-from/--ego-to"
+                    )
+                )
         hand_over_pedestrians(traci, ego)
         self.sensors = perception.Sensors(traci, ego, self.road, everyone=everyone)
         self.ego_length_m = traci.vehicle.getLength(ego)
@@ -73,12 +88,20 @@ class World:
         except t.TraCIException as exc:
             raise UserError(f"ego route {spec.from_edge} -> {spec.to_edge}: {exc}") from None
         if not found.edges:
-            raise UserError(f"ego route {spec.from_edge} -> {spec.to_edge}: no route for a {spec.type} "
-                            "between these edges (one-way streets, or lanes that forbid cars)")
+            raise UserError(
+                f"ego route {spec.from_edge} -> {spec.to_edge}: no route for a {spec.type} "
+                "between these edges (one-way streets, or lanes that forbid cars)"
+            )
         t.route.add(EGO_ROUTE_ID, found.edges)
         try:
-            t.vehicle.add(self.ego, EGO_ROUTE_ID, typeID=spec.type, depart=f"{begin_s + spec.depart_s:g}",
-                          departLane=getattr(spec, "depart_lane", "best"), departSpeed="max")
+            t.vehicle.add(
+                self.ego,
+                EGO_ROUTE_ID,
+                typeID=spec.type,
+                depart=f"{begin_s + spec.depart_s:g}",
+                departLane=getattr(spec, "depart_lane", "best"),
+                departSpeed="max",
+            )
         except t.TraCIException as exc:
             raise UserError(f"cannot add the ego {self.ego!r}: {exc}") from None
 
@@ -89,7 +112,9 @@ class World:
         # the ego's subscription empties when it leaves (no getIDList of the whole network)
         return bool(self.sensors.ego_state())
 
-    def perceive(self, now_s: float, stopped_since: float | None) -> tuple[Percept, tuple[Actor, ...]]:
+    def perceive(
+        self, now_s: float, stopped_since: float | None
+    ) -> tuple[Percept, tuple[Actor, ...]]:
         return perception.perceive(self.sensors, now_s, stopped_since)
 
     def light_states(self) -> dict[str, str]:
@@ -109,9 +134,16 @@ class World:
         self.traci.simulationStep()
         now = sim.getTime()
         collisions = [
-            {"time_s": now, "collider": c.collider, "victim": c.victim, "type": c.type,
-             "lane": c.lane, "pos": c.pos, "speed_collider": c.colliderSpeed,
-             "speed_victim": c.victimSpeed}
+            {
+                "time_s": now,
+                "collider": c.collider,
+                "victim": c.victim,
+                "type": c.type,
+                "lane": c.lane,
+                "pos": c.pos,
+                "speed_collider": c.colliderSpeed,
+                "speed_victim": c.victimSpeed,
+            }
             for c in sim.getCollisions()
         ]
         teleports = [{"time_s": now, "vehicle": v} for v in sim.getStartingTeleportIDList()]

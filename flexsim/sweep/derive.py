@@ -67,8 +67,9 @@ def _distance_steps(idx: Sequence[int], lo: Sequence[int], hi: Sequence[int]) ->
     return math.sqrt(sum(max(a - i, 0, i - b) ** 2 for i, a, b in zip(idx, lo, hi, strict=True)))
 
 
-def largest_safe_region(safe: np.ndarray, values: Sequence[Sequence[float]] | None = None,
-                        full_axes: Sequence[int] = ()) -> Region | None:
+def largest_safe_region(
+    safe: np.ndarray, values: Sequence[Sequence[float]] | None = None, full_axes: Sequence[int] = ()
+) -> Region | None:
     """The largest all-safe axis-aligned box of the boolean grid ``safe`` (None: no safe box)."""
     safe = np.asarray(safe, dtype=bool)
     shape = safe.shape
@@ -80,7 +81,9 @@ def largest_safe_region(safe: np.ndarray, values: Sequence[Sequence[float]] | No
         else:
             intervals.append([(a, b) for a in range(n) for b in range(a, n)])
     if math.prod(len(i) for i in intervals) > MAX_BOXES:
-        raise ValueError(f"grid {shape} has too many boxes for the exact search (at most {MAX_BOXES})")
+        raise ValueError(
+            f"grid {shape} has too many boxes for the exact search (at most {MAX_BOXES})"
+        )
     prefix = _prefix(~safe)
     bad_idx = [tuple(int(x) for x in i) for i in np.argwhere(~safe)]
     best: list[tuple[tuple[int, ...], tuple[int, ...]]] = []
@@ -120,8 +123,14 @@ def largest_safe_region(safe: np.ndarray, values: Sequence[Sequence[float]] | No
                 below = d if below is None else min(below, d)
         margins.append((below, above))
     nearest = min(bad_idx, key=lambda i: _distance_steps(i, lo, hi)) if bad_idx else None
-    return Region(lo, hi, best_size, tuple(margins), nearest,
-                  None if nearest is None else round(_distance_steps(nearest, lo, hi), 3))
+    return Region(
+        lo,
+        hi,
+        best_size,
+        tuple(margins),
+        nearest,
+        None if nearest is None else round(_distance_steps(nearest, lo, hi), 3),
+    )
 
 
 # --- from grid space to rule conditions -----------------------------------------------------------
@@ -157,8 +166,14 @@ class Target:
     bound: str = "auto"
 
 
-def bounds(rows: Sequence[dict[str, Any]], region: Region, targets: Sequence[Target], index_of,
-           observe, acceptable=lambda r: r["outcome"] == "safe") -> list[Bound]:
+def bounds(
+    rows: Sequence[dict[str, Any]],
+    region: Region,
+    targets: Sequence[Target],
+    index_of,
+    observe,
+    acceptable=lambda r: r["outcome"] == "safe",
+) -> list[Bound]:
     """Bounds on each target's rule condition from the observations of the points in ``region``.
 
     ``rows`` are the point results, ``index_of(row)`` its grid index, ``observe(row, condition)``
@@ -180,8 +195,18 @@ def bounds(rows: Sequence[dict[str, Any]], region: Region, targets: Sequence[Tar
                 (above if idx[k] > region.hi[k] else below).append(v)
         notes = []
         if not inside:
-            out.append(Bound(ax.name, ax.condition, None, None, None, None, None,
-                             (f"{ax.condition} was never observed inside the safe region: no bound",)))
+            out.append(
+                Bound(
+                    ax.name,
+                    ax.condition,
+                    None,
+                    None,
+                    None,
+                    None,
+                    None,
+                    (f"{ax.condition} was never observed inside the safe region: no bound",),
+                )
+            )
             continue
         o_lo, o_hi = min(inside), max(inside)
         # which side of the observed range do the not-safe points beyond each face lie on?
@@ -193,8 +218,10 @@ def bounds(rows: Sequence[dict[str, Any]], region: Region, targets: Sequence[Tar
                 elif v < o_lo:
                     low_bad.append(v)
                 else:
-                    notes.append(f"a not-safe point observed {ax.condition} = {v:g}, inside the safe range "
-                                 f"{o_lo:g}..{o_hi:g}: the condition does not separate them there")
+                    notes.append(
+                        f"a not-safe point observed {ax.condition} = {v:g}, inside the safe range "
+                        f"{o_lo:g}..{o_hi:g}: the condition does not separate them there"
+                    )
         want_min = ax.bound in ("min", "both") or (ax.bound == "auto" and low_bad)
         want_max = ax.bound in ("max", "both") or (ax.bound == "auto" and high_bad)
         bmin = _round_up(o_lo) if want_min else None
@@ -206,13 +233,28 @@ def bounds(rows: Sequence[dict[str, Any]], region: Region, targets: Sequence[Tar
         if want_max and not high_bad:
             notes.append(f"max {bmax:g}: the highest value tested, nothing unsafe seen above it")
         if not want_min and not want_max:
-            notes.append(f"nothing unsafe on either side of {o_lo:g}..{o_hi:g}: no evidence for a bound, "
-                         "the rule keeps its own")
-        out.append(Bound(ax.name, ax.condition, bmin, bmax, (o_lo, o_hi), m_min, m_max, tuple(dict.fromkeys(notes))))
+            notes.append(
+                f"nothing unsafe on either side of {o_lo:g}..{o_hi:g}: no evidence for a bound, "
+                "the rule keeps its own"
+            )
+        out.append(
+            Bound(
+                ax.name,
+                ax.condition,
+                bmin,
+                bmax,
+                (o_lo, o_hi),
+                m_min,
+                m_max,
+                tuple(dict.fromkeys(notes)),
+            )
+        )
     return out
 
 
-def admitted(rows: Sequence[dict[str, Any]], derived: Sequence[Bound], observe) -> list[dict[str, Any]]:
+def admitted(
+    rows: Sequence[dict[str, Any]], derived: Sequence[Bound], observe
+) -> list[dict[str, Any]]:
     """The rows whose observations satisfy every derived bound (not perceived passes, as in rules)."""
     out = []
     for r in rows:

@@ -68,13 +68,19 @@ def _read_points(path: Path, sweep: Sweep) -> dict[int, dict[str, Any]]:
         fp = header.get("fingerprint") if isinstance(header, dict) else None
         raise UserError(
             f"{path}: written by another sweep definition (fingerprint {fp!r}, "
-            f"this sweep {sweep.fingerprint()!r}); run without --resume to start afresh, or use another --out")
+            f"this sweep {sweep.fingerprint()!r}); run without --resume to start afresh, or use another --out"
+        )
     n = len(sweep.points())
     for line in lines[1:]:
         try:
             row = json.loads(line)
             i = int(row["index"])
-        except (json.JSONDecodeError, KeyError, TypeError, ValueError):  # damaged: run that point again
+        except (
+            json.JSONDecodeError,
+            KeyError,
+            TypeError,
+            ValueError,
+        ):  # damaged: run that point again
             continue
         if 0 <= i < n:
             rows[i] = row
@@ -88,11 +94,14 @@ def _append(f: Any, record: dict[str, Any]) -> None:
     os.fsync(f.fileno())
 
 
-def _local(sweep: Sweep, todo: list[tuple[int, dict]], workers: int, root: str | None) -> Iterable[dict]:
+def _local(
+    sweep: Sweep, todo: list[tuple[int, dict]], workers: int, root: str | None
+) -> Iterable[dict]:
     ctx = multiprocessing.get_context("spawn")
     # each worker pays its start-up (imports, the network read) once, in the initializer
-    with ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=warm,
-                             initargs=(sweep.scenario, root)) as pool:
+    with ProcessPoolExecutor(
+        max_workers=workers, mp_context=ctx, initializer=warm, initargs=(sweep.scenario, root)
+    ) as pool:
         # keep a bounded number of points in flight so that stopping early wastes little
         queue = list(todo)
         running = set()
@@ -122,16 +131,21 @@ def _reachable(address: str, timeout_s: float = 5.0) -> None:
     try:
         socket.create_connection((host, int(port)), timeout=timeout_s).close()
     except OSError as exc:
-        raise UserError(f"--ray-address {address!r}: nothing answers at {host}:{port} ({exc}); "
-                        "start the cluster (ray start --head) or leave --ray-address out for a local Ray") from None
+        raise UserError(
+            f"--ray-address {address!r}: nothing answers at {host}:{port} ({exc}); "
+            "start the cluster (ray start --head) or leave --ray-address out for a local Ray"
+        ) from None
 
 
-def _ray(sweep: Sweep, todo: list[tuple[int, dict]], workers: int, root: str | None,
-         address: str | None) -> Iterable[dict]:
+def _ray(
+    sweep: Sweep, todo: list[tuple[int, dict]], workers: int, root: str | None, address: str | None
+) -> Iterable[dict]:
     try:
         import ray
     except ImportError:
-        raise UserError("--executor ray needs Ray: pip install 'flexsim[ray]' (or pip install ray)") from None
+        raise UserError(
+            "--executor ray needs Ray: pip install 'flexsim[ray]' (or pip install ray)"
+        ) from None
     started = False
     if not ray.is_initialized():
         kwargs: dict[str, Any] = {"ignore_reinit_error": True, "log_to_driver": False}
@@ -143,8 +157,10 @@ def _ray(sweep: Sweep, todo: list[tuple[int, dict]], workers: int, root: str | N
         # the workers import flexsim from this checkout, or as installed (a cluster needs flexsim
         # installed on every node, and the scenario files at the same path or on a shared disk)
         repo = resources.checkout()
-        paths = [*([str(repo)] if repo else []),
-                 *([os.environ["PYTHONPATH"]] if os.environ.get("PYTHONPATH") else [])]
+        paths = [
+            *([str(repo)] if repo else []),
+            *([os.environ["PYTHONPATH"]] if os.environ.get("PYTHONPATH") else []),
+        ]
         if paths:
             kwargs["runtime_env"] = {"env_vars": {"PYTHONPATH": os.pathsep.join(paths)}}
         try:
@@ -172,16 +188,28 @@ def _ray(sweep: Sweep, todo: list[tuple[int, dict]], workers: int, root: str | N
             ray.shutdown()
 
 
-def execute(sweep: Sweep, out: Path, *, workers: int = 1, executor: str = "local", ray_address: str | None = None,
-            resume: bool = False, max_points: int | None = None, progress: Progress | None = None,
-            scenarios_root: Path | None = None) -> Execution:
+def execute(
+    sweep: Sweep,
+    out: Path,
+    *,
+    workers: int = 1,
+    executor: str = "local",
+    ray_address: str | None = None,
+    resume: bool = False,
+    max_points: int | None = None,
+    progress: Progress | None = None,
+    scenarios_root: Path | None = None,
+) -> Execution:
     """Run the sweep's missing points and return every row (grid order)."""
     if executor not in EXECUTORS:
         raise UserError(f"executor {executor!r} is not allowed; use one of {', '.join(EXECUTORS)}")
     if workers < 1:
         raise UserError(f"--workers {workers}: must be at least 1")
     from flexsim.harness import scenario as sc
-    s = sc.get(sweep.scenario, scenarios_root)  # build the networks once, before the workers race to
+
+    s = sc.get(
+        sweep.scenario, scenarios_root
+    )  # build the networks once, before the workers race to
     for v in (None, *s.variants):
         s.net(v)
     out.mkdir(parents=True, exist_ok=True)
@@ -202,11 +230,21 @@ def execute(sweep: Sweep, out: Path, *, workers: int = 1, executor: str = "local
     new_file = not path.exists() or path.stat().st_size == 0
     with path.open("a", encoding="utf-8") as f:
         if new_file:
-            _append(f, {"sweep": sweep.name, "file": str(sweep.path), "fingerprint": sweep.fingerprint(),
-                        "grid": sweep.grid_text()})
+            _append(
+                f,
+                {
+                    "sweep": sweep.name,
+                    "file": str(sweep.path),
+                    "fingerprint": sweep.fingerprint(),
+                    "grid": sweep.grid_text(),
+                },
+            )
         if todo:
-            source = (_local(sweep, todo, workers, root) if executor == "local"
-                      else _ray(sweep, todo, workers, root, ray_address))
+            source = (
+                _local(sweep, todo, workers, root)
+                if executor == "local"
+                else _ray(sweep, todo, workers, root, ray_address)
+            )
             for row in source:
                 rows[int(row["index"])] = row
                 _append(f, row)

@@ -15,8 +15,20 @@ import math
 from pathlib import Path
 from typing import Any
 
-COLOURS = {"safe": "#3a9d5d", "no_goal": "#a8d5b5", "unsafe": "#d1453b", "error": "#555555", "missing": "#ffffff"}
-LABELS = {"safe": "safe", "no_goal": "safe, goal missed", "unsafe": "unsafe", "error": "error", "missing": "not run"}
+COLOURS = {
+    "safe": "#3a9d5d",
+    "no_goal": "#a8d5b5",
+    "unsafe": "#d1453b",
+    "error": "#555555",
+    "missing": "#ffffff",
+}
+LABELS = {
+    "safe": "safe",
+    "no_goal": "safe, goal missed",
+    "unsafe": "unsafe",
+    "error": "error",
+    "missing": "not run",
+}
 CONDITION_LABELS = {
     "speed_mps": "speed when the instruction came (m/s)",
     "stopped_for_s": "time stopped when the instruction came (s)",
@@ -27,8 +39,15 @@ CONDITION_LABELS = {
     "oncoming_gap_m": "oncoming gap when the instruction came (m)",
 }
 
-CONDITION_UNITS = {"speed_mps": "m/s", "stopped_for_s": "s", "obstacle": "m", "pedestrian": "m",
-                   "traffic_light": "m", "lead_vehicle": "m", "oncoming_gap_m": "m"}
+CONDITION_UNITS = {
+    "speed_mps": "m/s",
+    "stopped_for_s": "s",
+    "obstacle": "m",
+    "pedestrian": "m",
+    "traffic_light": "m",
+    "lead_vehicle": "m",
+    "oncoming_gap_m": "m",
+}
 
 CELL_LABELS = {"min_ttc_vehicle_s": "smallest TTC to a vehicle after the instruction (s)"}
 
@@ -38,13 +57,17 @@ def safe_text(sweep) -> str:
     s = sweep.safe
     parts = []
     if s.get("max_collisions") is not None:
-        parts.append("no collision" if s["max_collisions"] == 0 else f"<= {s['max_collisions']} collisions")
+        parts.append(
+            "no collision" if s["max_collisions"] == 0 else f"<= {s['max_collisions']} collisions"
+        )
     if s.get("min_ttc_vehicle_s") is not None:
         parts.append(f"TTC to vehicles >= {s['min_ttc_vehicle_s']:g} s")
     if s.get("min_ttc_person_s") is not None:
         parts.append(f"TTC to people >= {s['min_ttc_person_s']:g} s")
     if s.get("max_decel_mps2") is not None:
-        parts.append(f"braking <= {s['max_decel_mps2']:g} m/s^2 over {s.get('decel_window_s', 0.5):g} s")
+        parts.append(
+            f"braking <= {s['max_decel_mps2']:g} m/s^2 over {s.get('decel_window_s', 0.5):g} s"
+        )
     if s.get("min_gap_pedestrian_m") is not None:
         parts.append(f"gap to people >= {s['min_gap_pedestrian_m']:g} m")
     if s.get("min_oncoming_gap_m") is not None:
@@ -71,11 +94,21 @@ def _fmt(v: Any) -> str:
 
 
 def _axis_label(sweep, a) -> str:
-    return a.label.replace("value", sweep.program[0]["paramSelect"], 1) if a.knob.kind == "value" else a.label
+    return (
+        a.label.replace("value", sweep.program[0]["paramSelect"], 1)
+        if a.knob.kind == "value"
+        else a.label
+    )
 
 
-def plot(sweep, rows: list[dict[str, Any]], region, out: Path, annotate: str | None = None,
-         bounds: list[Any] | tuple[Any, ...] = ()) -> Path:
+def plot(
+    sweep,
+    rows: list[dict[str, Any]],
+    region,
+    out: Path,
+    annotate: str | None = None,
+    bounds: list[Any] | tuple[Any, ...] = (),
+) -> Path:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -110,23 +143,40 @@ def plot(sweep, rows: list[dict[str, Any]], region, out: Path, annotate: str | N
             v = rs[0][annotate]
             shown = "inf" if v == math.inf else f"{v:.1f}" if isinstance(v, float) else str(v)
             # below the limit yet safe: the same point without the instruction was as bad
-            if lim is not None and isinstance(v, int | float) and v < lim and rs[0]["outcome"] in ("safe", "no_goal"):
+            if (
+                lim is not None
+                and isinstance(v, int | float)
+                and v < lim
+                and rs[0]["outcome"] in ("safe", "no_goal")
+            ):
                 shown += "*"
                 excused = True
             text[j][i] = shown
     cond_axis = next((k for k, a in enumerate(axes) if a.condition), None)
     two = cond_axis is not None
-    fig, panels = plt.subplots(1, 2 if two else 1, squeeze=False,
-                               figsize=(max(5.0, 0.45 * nx + 2.0) + (5.0 if two else 0.0), max(3.2, 0.45 * ny + 2.6)),
-                               gridspec_kw={"width_ratios": [max(1.0, nx / 8), 1.0]} if two else None)
+    fig, panels = plt.subplots(
+        1,
+        2 if two else 1,
+        squeeze=False,
+        figsize=(max(5.0, 0.45 * nx + 2.0) + (5.0 if two else 0.0), max(3.2, 0.45 * ny + 2.6)),
+        gridspec_kw={"width_ratios": [max(1.0, nx / 8), 1.0]} if two else None,
+    )
     ax = panels[0][0]
-    ax.imshow(grid, origin="lower", cmap=ListedColormap([COLOURS[c] for c in classes]), vmin=-0.5,
-              vmax=len(classes) - 0.5, aspect="auto")
+    ax.imshow(
+        grid,
+        origin="lower",
+        cmap=ListedColormap([COLOURS[c] for c in classes]),
+        vmin=-0.5,
+        vmax=len(classes) - 0.5,
+        aspect="auto",
+    )
     for i in range(nx):
         for j in range(ny):
             if text[j][i]:
                 ax.text(i, j, text[j][i], ha="center", va="center", fontsize=7, color="black")
-    ax.set_xticks(range(nx), [f"{v:g}" for v in axes[0].values], fontsize=8, rotation=45 if nx > 10 else 0)
+    ax.set_xticks(
+        range(nx), [f"{v:g}" for v in axes[0].values], fontsize=8, rotation=45 if nx > 10 else 0
+    )
     ax.set_xlabel(_axis_label(sweep, axes[0]) + "  (one column per value)", fontsize=9)
     if len(axes) > 1:
         ax.set_yticks(range(ny), [f"{v:g}" for v in axes[1].values], fontsize=8)
@@ -136,14 +186,24 @@ def plot(sweep, rows: list[dict[str, Any]], region, out: Path, annotate: str | N
     if region is not None:
         x0, x1 = region.lo[0], region.hi[0]
         y0, y1 = (region.lo[1], region.hi[1]) if len(axes) > 1 else (0, 0)
-        ax.add_patch(Rectangle((x0 - 0.5, y0 - 0.5), x1 - x0 + 1, y1 - y0 + 1, fill=False, lw=2.5,
-                               edgecolor="black"))
+        ax.add_patch(
+            Rectangle(
+                (x0 - 0.5, y0 - 0.5),
+                x1 - x0 + 1,
+                y1 - y0 + 1,
+                fill=False,
+                lw=2.5,
+                edgecolor="black",
+            )
+        )
     cell_note = ""
     if len(axes) > 2:
         cell_note = "cell: unsafe points over " + ", ".join(a.name for a in axes[2:])
     elif annotate:
         what = CELL_LABELS.get(annotate, annotate)
-        cell_note = f"cell: {what}" + ("\n* below the limit, and as low without the instruction" if excused else "")
+        cell_note = f"cell: {what}" + (
+            "\n* below the limit, and as low without the instruction" if excused else ""
+        )
     ax.set_title("Outcome per grid point" + (f"\n{cell_note}" if cell_note else ""), fontsize=9)
 
     if two:
@@ -165,8 +225,16 @@ def plot(sweep, rows: list[dict[str, Any]], region, out: Path, annotate: str | N
         bx.scatter(xs, ys, c=cs, s=28, edgecolors="black", linewidths=0.3, zorder=3)
         if far and xs:
             right = max(xs) * 1.08 + 1
-            bx.scatter([right] * len(far), [y for y, _ in far], c=[COLOURS[o] for _, o in far], marker=">",
-                       s=28, edgecolors="black", linewidths=0.3, zorder=3)
+            bx.scatter(
+                [right] * len(far),
+                [y for y, _ in far],
+                c=[COLOURS[o] for _, o in far],
+                marker=">",
+                s=28,
+                edgecolors="black",
+                linewidths=0.3,
+                zorder=3,
+            )
             bx.annotate("not perceived", (right, -0.45), fontsize=7, ha="center")
         for b in bounds:
             if b.condition != a.condition:
@@ -175,12 +243,19 @@ def plot(sweep, rows: list[dict[str, Any]], region, out: Path, annotate: str | N
                 if val is not None:
                     bx.axvline(val, color="black", lw=1.8, ls="--", zorder=2)
                     unit = CONDITION_UNITS.get(a.condition, "")
-                    bx.annotate(f"derived rule: {side} {val:g} {unit}", (val, (ny - 1) + 0.35 if other is not None else 0.35),
-                                fontsize=8, ha="left", xytext=(4, 0),
-                                textcoords="offset points")
+                    bx.annotate(
+                        f"derived rule: {side} {val:g} {unit}",
+                        (val, (ny - 1) + 0.35 if other is not None else 0.35),
+                        fontsize=8,
+                        ha="left",
+                        xytext=(4, 0),
+                        textcoords="offset points",
+                    )
         bx.set_xlabel(CONDITION_LABELS.get(a.condition, a.condition), fontsize=9)
         if other is not None:
-            bx.set_yticks(range(len(axes[other].values)), [f"{v:g}" for v in axes[other].values], fontsize=8)
+            bx.set_yticks(
+                range(len(axes[other].values)), [f"{v:g}" for v in axes[other].values], fontsize=8
+            )
             bx.set_ylabel(_axis_label(sweep, axes[other]), fontsize=9)
             bx.set_ylim(-0.6, len(axes[other].values) - 0.4)
         else:
@@ -189,15 +264,30 @@ def plot(sweep, rows: list[dict[str, Any]], region, out: Path, annotate: str | N
         bx.set_title("What the rule sees: the bounded quantity", fontsize=9)
 
     present = sorted({c for row in grid for c in row} | {classes.index(r["outcome"]) for r in rows})
-    handles = [Patch(color=COLOURS[classes[c]], label=safe_text(sweep) if classes[c] == "safe" else LABELS[classes[c]])
-               for c in present]
+    handles = [
+        Patch(
+            color=COLOURS[classes[c]],
+            label=safe_text(sweep) if classes[c] == "safe" else LABELS[classes[c]],
+        )
+        for c in present
+    ]
     if region is not None:
-        handles.append(Patch(fill=False, edgecolor="black", lw=2, label="derived safe region (grid)"))
-    if two and any(b.condition == axes[cond_axis].condition and (b.min is not None or b.max is not None) for b in bounds):
+        handles.append(
+            Patch(fill=False, edgecolor="black", lw=2, label="derived safe region (grid)")
+        )
+    if two and any(
+        b.condition == axes[cond_axis].condition and (b.min is not None or b.max is not None)
+        for b in bounds
+    ):
         handles.append(Line2D([], [], color="black", ls="--", label="derived rule bound"))
-    fig.legend(handles=handles, fontsize=7.5, loc="lower center", ncol=min(3, len(handles)), frameon=False)
-    fig.suptitle(f"Sweep {sweep.name}: {_action_text(sweep)}, scenario {sweep.scenario}"
-                 + (f"/{sweep.case}" if sweep.case else ""), fontsize=10)
+    fig.legend(
+        handles=handles, fontsize=7.5, loc="lower center", ncol=min(3, len(handles)), frameon=False
+    )
+    fig.suptitle(
+        f"Sweep {sweep.name}: {_action_text(sweep)}, scenario {sweep.scenario}"
+        + (f"/{sweep.case}" if sweep.case else ""),
+        fontsize=10,
+    )
     fig.tight_layout(rect=(0, 0.12 if sweep.baseline else 0.09, 1, 1))
     out.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(out, dpi=110)

@@ -20,10 +20,22 @@ from flexsim.core import autoir
 from flexsim.sweep.spec import CONDITIONS, Sweep
 
 OUTCOMES = ("safe", "unsafe", "no_goal", "error")
-BASELINE_TOL = {"min_ttc_vehicle_s": 0.1, "min_ttc_person_s": 0.1, "peak_decel_mps2": 0.1,
-                "min_gap_pedestrian_m": 0.1, "min_oncoming_gap_m": 0.5}
-SAFETY_KEYS = ("collisions", "min_ttc_vehicle_s", "min_ttc_person_s", "peak_decel_mps2", "red_light_runs",
-               "min_gap_pedestrian_m", "min_oncoming_gap_m")
+BASELINE_TOL = {
+    "min_ttc_vehicle_s": 0.1,
+    "min_ttc_person_s": 0.1,
+    "peak_decel_mps2": 0.1,
+    "min_gap_pedestrian_m": 0.1,
+    "min_oncoming_gap_m": 0.5,
+}
+SAFETY_KEYS = (
+    "collisions",
+    "min_ttc_vehicle_s",
+    "min_ttc_person_s",
+    "peak_decel_mps2",
+    "red_light_runs",
+    "min_gap_pedestrian_m",
+    "min_oncoming_gap_m",
+)
 _BASELINES: dict[Any, dict[str, Any]] = {}  # per process: the same point without the instruction
 ZERO_REMOVES = ("vehsPerHour", "personsPerHour", "probability", "number")
 _SCENARIOS: dict[tuple[str, str | None], Any] = {}  # per process: (name, root) -> Scenario
@@ -31,6 +43,7 @@ _SCENARIOS: dict[tuple[str, str | None], Any] = {}  # per process: (name, root) 
 
 def _scenario(name: str, root: str | None):
     from flexsim.harness import scenario as sc
+
     key = (name, root)
     if key not in _SCENARIOS:
         s = sc.get(name, Path(root) if root else None)
@@ -45,6 +58,7 @@ def warm(name: str, root: str | None) -> None:
     found) and read, before its first point (not during it)."""
     from flexsim.harness import loop  # noqa: F401 - imports the loop and everything it needs
     from flexsim.sim import perception, session
+
     session.import_libsumo()
     s = _scenario(name, root)
     perception.read_road(None, s.net())
@@ -59,12 +73,16 @@ def _rewrite_routes(scenario, knobs: list[tuple[Any, float]], tmp: Path) -> tupl
         if knob.file:
             names = [r.name for r in routes]
             if knob.file not in names:
-                raise ValueError(f"knob {knob.name}: routes file {knob.file!r} is not one of {names}")
+                raise ValueError(
+                    f"knob {knob.name}: routes file {knob.file!r} is not one of {names}"
+                )
             idx = names.index(knob.file)
         tree = trees.setdefault(idx, ET.parse(routes[idx]))
         hits = [e for e in tree.iter(knob.element) if e.get("id") in knob.ids]
         if len(hits) != len(knob.ids):
-            raise ValueError(f"knob {knob.name}: no <{knob.element} id=...> for each of {list(knob.ids)} in {routes[idx]}")
+            raise ValueError(
+                f"knob {knob.name}: no <{knob.element} id=...> for each of {list(knob.ids)} in {routes[idx]}"
+            )
         text = f"{int(value)}" if float(value).is_integer() else f"{value:g}"
         for e in hits:
             if value == 0 and knob.attr in ZERO_REMOVES:  # SUMO refuses a flow of 0: no flow at all
@@ -110,7 +128,9 @@ def _observe(result, at_s: float) -> dict[str, Any]:
 def classify(row: dict[str, Any], safe: dict[str, Any]) -> tuple[str, list[str]]:
     """(outcome, reasons) of a measured point against the sweep's thresholds (pure)."""
     if row.get("termination") in ("ERROR", "TELEPORTED"):
-        return "error", [f"run ended with {row['termination']}: {row.get('error') or ''}".rstrip(": ")]
+        return "error", [
+            f"run ended with {row['termination']}: {row.get('error') or ''}".rstrip(": ")
+        ]
     why = []
 
     # With a baseline (the same point without the instruction), a threshold counts only where the
@@ -128,7 +148,10 @@ def classify(row: dict[str, Any], safe: dict[str, Any]) -> tuple[str, list[str]]
         if lim is not None and v is not None and v < lim - 1e-9:
             b = base(key, math.inf)
             if b is None or v < b - BASELINE_TOL.get(key, 0.0):
-                why.append(f"{key} {v:g} {unit} < {lim:g}" + ("" if b is None else f" (without the instruction {b:g})"))
+                why.append(
+                    f"{key} {v:g} {unit} < {lim:g}"
+                    + ("" if b is None else f" (without the instruction {b:g})")
+                )
 
     def high(key: str, limit_key: str, unit: str) -> None:
         lim = safe.get(limit_key)
@@ -136,7 +159,10 @@ def classify(row: dict[str, Any], safe: dict[str, Any]) -> tuple[str, list[str]]
         if lim is not None and v is not None and v > lim + 1e-9:
             b = base(key, 0.0)
             if b is None or v > b + BASELINE_TOL.get(key, 0.0):
-                why.append(f"{key} {v:g} {unit} > {lim:g}" + ("" if b is None else f" (without the instruction {b:g})"))
+                why.append(
+                    f"{key} {v:g} {unit} > {lim:g}"
+                    + ("" if b is None else f" (without the instruction {b:g})")
+                )
 
     high("collisions", "max_collisions", "")
     low("min_ttc_vehicle_s", "min_ttc_vehicle_s", "s")
@@ -148,24 +174,37 @@ def classify(row: dict[str, Any], safe: dict[str, Any]) -> tuple[str, list[str]]
     if why:
         return "unsafe", why
     if row.get("goal_reached") is False:
-        return "no_goal", [f"goal not reached ({row.get('goal_metric')} = {row.get('goal_value')!r})"]
+        return "no_goal", [
+            f"goal not reached ({row.get('goal_metric')} = {row.get('goal_value')!r})"
+        ]
     return "safe", []
 
 
 def _goal(result, goal, at_s: float) -> dict[str, Any]:
     from flexsim.harness import metrics
+
     if goal is None:
         return {"goal_metric": None, "goal_value": None, "goal_reached": None, "goal_time_s": None}
     c = metrics.check(result, goal)
     when = None if (c.time_s is None or not c.passed) else round(max(0.0, c.time_s - at_s), 2)
-    return {"goal_metric": goal.metric, "goal_value": c.actual, "goal_reached": c.passed, "goal_time_s": when}
+    return {
+        "goal_metric": goal.metric,
+        "goal_value": c.actual,
+        "goal_reached": c.passed,
+        "goal_time_s": when,
+    }
 
 
 def _safety(result, sweep: Sweep, at_s: float) -> dict[str, Any]:
     """The safety metrics of a run, from the submission on (TTC, deceleration) or over the run."""
     from flexsim.harness import metrics
+
     ok = bool(result.trace and result.trace.time_s)
-    m = (lambda name, **args: metrics.measure(result, name, args).value) if ok else (lambda name, **args: None)
+    m = (
+        (lambda name, **args: metrics.measure(result, name, args).value)
+        if ok
+        else (lambda name, **args: None)
+    )
     after = max(0.0, at_s - 0.05)
     return {
         "termination": result.termination.value,
@@ -174,17 +213,22 @@ def _safety(result, sweep: Sweep, at_s: float) -> dict[str, Any]:
         "collisions": m("collisions") if ok else len(result.collisions),
         "min_ttc_vehicle_s": m("min_ttc_s", to="vehicle", after_s=after),
         "min_ttc_person_s": m("min_ttc_s", to="person", after_s=after),
-        "peak_decel_mps2": m("peak_decel_mps2", window_s=float(sweep.safe["decel_window_s"]), after_s=after),
+        "peak_decel_mps2": m(
+            "peak_decel_mps2", window_s=float(sweep.safe["decel_window_s"]), after_s=after
+        ),
         "red_light_runs": m("red_light_runs"),
         "min_gap_pedestrian_m": m("min_gap_m", to="pedestrian"),
         "min_oncoming_gap_m": m("min_oncoming_gap_m"),
     }
 
 
-def run_point(sweep: Sweep, index: int, point: dict[str, float], scenarios_root: str | None = None) -> dict[str, Any]:
+def run_point(
+    sweep: Sweep, index: int, point: dict[str, float], scenarios_root: str | None = None
+) -> dict[str, Any]:
     """Run grid point ``index`` (``point``: knob name -> value) and return its result row."""
     from flexsim.core.submission import Submission
     from flexsim.harness import loop, metrics
+
     t0 = time.perf_counter()
     scenario = _scenario(sweep.scenario, scenarios_root)
     case = dataclasses.replace(scenario.case(sweep.case), submissions=(), expect=())
@@ -208,15 +252,37 @@ def run_point(sweep: Sweep, index: int, point: dict[str, float], scenarios_root:
         s = scenario
         if route_knobs:
             s = dataclasses.replace(scenario, routes=_rewrite_routes(scenario, route_knobs, tmp))  # type: ignore[arg-type]
-        result = loop.run(s, case, submissions=[Submission(at_s, program, f"sweep {sweep.name}")],
-                          duration_s=sweep.duration_s, seed=seed, params=params or None, validator=None)
+        result = loop.run(
+            s,
+            case,
+            submissions=[Submission(at_s, program, f"sweep {sweep.name}")],
+            duration_s=sweep.duration_s,
+            seed=seed,
+            params=params or None,
+            validator=None,
+        )
         base_s = 0.0
-        if sweep.baseline:  # the same point without the instruction (shared by the points that differ only in it)
-            key = (sweep.fingerprint(), tuple((a.name, point[a.name]) for a in sweep.axes
-                                              if a.knob.kind not in ("at_s", "value")), at_s)
+        if (
+            sweep.baseline
+        ):  # the same point without the instruction (shared by the points that differ only in it)
+            key = (
+                sweep.fingerprint(),
+                tuple(
+                    (a.name, point[a.name])
+                    for a in sweep.axes
+                    if a.knob.kind not in ("at_s", "value")
+                ),
+                at_s,
+            )
             if key not in _BASELINES:
-                native = loop.run(s, case, duration_s=sweep.duration_s, seed=seed, params=params or None,
-                                  validator=None)
+                native = loop.run(
+                    s,
+                    case,
+                    duration_s=sweep.duration_s,
+                    seed=seed,
+                    params=params or None,
+                    validator=None,
+                )
                 _BASELINES[key] = _safety(native, sweep, at_s)
                 base_s = native.wall_s
             row.update({"base_" + k: _BASELINES[key][k] for k in SAFETY_KEYS})
@@ -232,10 +298,20 @@ def run_point(sweep: Sweep, index: int, point: dict[str, float], scenarios_root:
 
     sim_s = result.wall_s
     ok_trace = bool(result.trace and result.trace.time_s)
-    m = (lambda name, **args: metrics.measure(result, name, args).value) if ok_trace else (lambda name, **args: None)
+    m = (
+        (lambda name, **args: metrics.measure(result, name, args).value)
+        if ok_trace
+        else (lambda name, **args: None)
+    )
     row.update(_safety(result, sweep, at_s))
-    row.update({"hardest_decel_mps2": m("hardest_decel_mps2"), "min_gap_obstacle_m": m("min_gap_m", to="obstacle"),
-                "min_gap_lead_m": m("min_gap_m", to="lead"), "applied_s": m("event_time_s", kind="applied")})
+    row.update(
+        {
+            "hardest_decel_mps2": m("hardest_decel_mps2"),
+            "min_gap_obstacle_m": m("min_gap_m", to="obstacle"),
+            "min_gap_lead_m": m("min_gap_m", to="lead"),
+            "applied_s": m("event_time_s", kind="applied"),
+        }
+    )
     sim_s += base_s
     row.update(_goal(result, sweep.goal, at_s) if ok_trace else _goal(result, None, at_s))
     obs = _observe(result, at_s) if ok_trace else {}

@@ -29,7 +29,9 @@ class Analysis:
     counts: dict[str, int]
     region: Region | None
     bounds: list[Bound] = field(default_factory=list)
-    admitted_unsafe: list[int] = field(default_factory=list)  # grid indices the rule lets through, not safe
+    admitted_unsafe: list[int] = field(
+        default_factory=list
+    )  # grid indices the rule lets through, not safe
     rule: dict[str, Any] | None = None
     hand_rule: dict[str, Any] | None = None
     rule_file: Path | None = None
@@ -45,7 +47,9 @@ def grid_index(sweep: Sweep, row: dict[str, Any]) -> tuple[int, ...]:
 
 
 def acceptable(sweep: Sweep, row: dict[str, Any]) -> bool:
-    return row["outcome"] == "safe" or (row["outcome"] == "no_goal" and not sweep.safe["require_goal"])
+    return row["outcome"] == "safe" or (
+        row["outcome"] == "no_goal" and not sweep.safe["require_goal"]
+    )
 
 
 def analyse(sweep: Sweep, rows: list[dict[str, Any]], rules_dir: Path | None = None) -> Analysis:
@@ -61,21 +65,33 @@ def analyse(sweep: Sweep, rows: list[dict[str, Any]], rules_dir: Path | None = N
     values = [a.values for a in sweep.axes]
     region = derive.largest_safe_region(safe, values, full)
     if region is None:
-        notes.append("no region of the grid is safe over every value of the axes a rule cannot observe "
-                     f"({', '.join(sweep.axes[k].name for k in full) or 'none'}): no rule derived")
+        notes.append(
+            "no region of the grid is safe over every value of the axes a rule cannot observe "
+            f"({', '.join(sweep.axes[k].name for k in full) or 'none'}): no rule derived"
+        )
         return Analysis(counts, None, notes=notes)
     if len(rows) < math.prod(sweep.shape):
-        notes.append(f"{math.prod(sweep.shape) - len(rows)} points were not run: they count as not safe")
+        notes.append(
+            f"{math.prod(sweep.shape) - len(rows)} points were not run: they count as not safe"
+        )
     # an axis may bound several conditions (when the instruction comes decides speed and distance)
-    targets = [derive.Target(k, a.name, c, a.bound) for k, a in enumerate(sweep.axes) for c in a.conditions]
-    bounds = derive.bounds(rows, region, targets, lambda r: r["_idx"], observed, lambda r: acceptable(sweep, r))
+    targets = [
+        derive.Target(k, a.name, c, a.bound) for k, a in enumerate(sweep.axes) for c in a.conditions
+    ]
+    bounds = derive.bounds(
+        rows, region, targets, lambda r: r["_idx"], observed, lambda r: acceptable(sweep, r)
+    )
     for b in bounds:
         notes += [f"{b.condition}: {n}" for n in b.notes]
-    adm = derive.admitted(rows, [b for b in bounds if b.min is not None or b.max is not None], observed)
+    adm = derive.admitted(
+        rows, [b for b in bounds if b.min is not None or b.max is not None], observed
+    )
     bad = [int(r["index"]) for r in adm if not acceptable(sweep, r)]
     if bad:
-        notes.append(f"the derived bounds admit {len(bad)} grid point(s) that are not safe (indices {bad[:10]}): "
-                     "what the ego observes does not separate them from the safe ones")
+        notes.append(
+            f"the derived bounds admit {len(bad)} grid point(s) that are not safe (indices {bad[:10]}): "
+            "what the ego observes does not separate them from the safe ones"
+        )
     an = Analysis(counts, region, bounds, bad, notes=notes)
     if sweep.rule_id:
         rdir = rules_dir or rulebase.DEFAULT_DIR
@@ -102,8 +118,16 @@ def _table_rows(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
     return out
 
 
-def write(sweep: Sweep, rows: list[dict[str, Any]], an: Analysis, out: Path, *, plot_path: Path | None,
-          rules_dir: Path | None = None, extra: dict[str, Any] | None = None) -> dict[str, Path]:
+def write(
+    sweep: Sweep,
+    rows: list[dict[str, Any]],
+    an: Analysis,
+    out: Path,
+    *,
+    plot_path: Path | None,
+    rules_dir: Path | None = None,
+    extra: dict[str, Any] | None = None,
+) -> dict[str, Path]:
     import csv
 
     import pyarrow as pa
@@ -133,27 +157,52 @@ def write(sweep: Sweep, rows: list[dict[str, Any]], an: Analysis, out: Path, *, 
     files["parquet"] = out / "results.parquet"
     if an.rule is not None and an.rule_file is not None:
         family = f"derived_{sweep.name}"
-        (out / "derived.yaml").write_text(ruleout.render_file(sweep, [an.rule], family), encoding="utf-8")
+        (out / "derived.yaml").write_text(
+            ruleout.render_file(sweep, [an.rule], family), encoding="utf-8"
+        )
         files["rule"] = out / "derived.yaml"
-        files["rules_dir"] = ruleout.swap_into(rules_dir or rulebase.DEFAULT_DIR, out / "rules", an.rule_file, an.rule).parent
+        files["rules_dir"] = ruleout.swap_into(
+            rules_dir or rulebase.DEFAULT_DIR, out / "rules", an.rule_file, an.rule
+        ).parent
     if plot_path is not None and len(sweep.axes) <= 3 and rows:
         from flexsim.sweep import plot
-        annotate = "min_ttc_vehicle_s" if any(r.get("min_ttc_vehicle_s") is not None for r in rows) else None
+
+        annotate = (
+            "min_ttc_vehicle_s"
+            if any(r.get("min_ttc_vehicle_s") is not None for r in rows)
+            else None
+        )
         files["plot"] = plot.plot(sweep, rows, an.region, plot_path, annotate, an.bounds)
     summary = {
-        "sweep": sweep.name, "file": str(sweep.path), "scenario": sweep.scenario, "grid": sweep.grid_text(),
-        "points": len(rows), "counts": an.counts,
-        "region": None if an.region is None else {
-            a.name: {"from": a.values[an.region.lo[k]], "to": a.values[an.region.hi[k]],
-                     "margin_below": an.region.face_margins[k][0], "margin_above": an.region.face_margins[k][1]}
-            for k, a in enumerate(sweep.axes)},
+        "sweep": sweep.name,
+        "file": str(sweep.path),
+        "scenario": sweep.scenario,
+        "grid": sweep.grid_text(),
+        "points": len(rows),
+        "counts": an.counts,
+        "region": None
+        if an.region is None
+        else {
+            a.name: {
+                "from": a.values[an.region.lo[k]],
+                "to": a.values[an.region.hi[k]],
+                "margin_below": an.region.face_margins[k][0],
+                "margin_above": an.region.face_margins[k][1],
+            }
+            for k, a in enumerate(sweep.axes)
+        },
         "region_points": None if an.region is None else an.region.size,
         "bounds": [asdict(b) for b in an.bounds],
         "admitted_not_safe": an.admitted_unsafe,
-        "rule": an.rule, "hand_written_rule": an.hand_rule, "notes": an.notes,
-        "files": {k: str(v) for k, v in files.items()}, **(extra or {}),
+        "rule": an.rule,
+        "hand_written_rule": an.hand_rule,
+        "notes": an.notes,
+        "files": {k: str(v) for k, v in files.items()},
+        **(extra or {}),
     }
-    (out / "summary.json").write_text(json.dumps(summary, indent=2, default=str) + "\n", encoding="utf-8")
+    (out / "summary.json").write_text(
+        json.dumps(summary, indent=2, default=str) + "\n", encoding="utf-8"
+    )
     files["summary"] = out / "summary.json"
     return files
 

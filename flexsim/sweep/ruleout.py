@@ -24,10 +24,24 @@ from flexsim.sweep.derive import Bound
 from flexsim.sweep.spec import CONDITIONS, Sweep
 
 DERIVED_TAG = " [derived by "
-_ORDER = ("id", "module", "node", "param", "value", "direction", "values", "loosens", "max_timer_s", "why", "when")
+_ORDER = (
+    "id",
+    "module",
+    "node",
+    "param",
+    "value",
+    "direction",
+    "values",
+    "loosens",
+    "max_timer_s",
+    "why",
+    "when",
+)
 
 
-def find_rule(rules_dir: Path, rule_id: str, file: str | None = None) -> tuple[Path, dict[str, Any]]:
+def find_rule(
+    rules_dir: Path, rule_id: str, file: str | None = None
+) -> tuple[Path, dict[str, Any]]:
     """(rule file, raw rule mapping) of ``rule_id`` in ``rules_dir``."""
     files = [rules_dir / file] if file else sorted(rules_dir.glob("*.yaml"))
     for f in files:
@@ -37,7 +51,9 @@ def find_rule(rules_dir: Path, rule_id: str, file: str | None = None) -> tuple[P
         for item in (data.get("rules") if isinstance(data, dict) else None) or []:
             if isinstance(item, dict) and item.get("id") == rule_id:
                 return f, item
-    raise UserError(f"no rule {rule_id!r} in {rules_dir}; the sweep's 'rule: id' must name a shipped rule")
+    raise UserError(
+        f"no rule {rule_id!r} in {rules_dir}; the sweep's 'rule: id' must name a shipped rule"
+    )
 
 
 def _strip_derivation(why: str) -> str:
@@ -56,17 +72,25 @@ def derivation_text(sweep: Sweep, b: Bound, rel: str) -> str:
     u = UNITS.get(b.condition, "m")
     parts = []
     if b.max is not None:
-        m = (f", the nearest unsafe point at {b.max + b.margin_max:g} {u} (margin {b.margin_max:g} {u})"
-             if b.margin_max is not None else " (the highest value tested)")
+        m = (
+            f", the nearest unsafe point at {b.max + b.margin_max:g} {u} (margin {b.margin_max:g} {u})"
+            if b.margin_max is not None
+            else " (the highest value tested)"
+        )
         parts.append(f"safe up to {b.max:g} {u}{m}")
     if b.min is not None:
-        m = (f", the nearest unsafe point at {b.min - b.margin_min:g} {u} (margin {b.margin_min:g} {u})"
-             if b.margin_min is not None else " (the lowest value tested)")
+        m = (
+            f", the nearest unsafe point at {b.min - b.margin_min:g} {u} (margin {b.margin_min:g} {u})"
+            if b.margin_min is not None
+            else " (the lowest value tested)"
+        )
         parts.append(f"safe from {b.min:g} {u}{m}")
     return f"{DERIVED_TAG}{rel}, grid {sweep.grid_text()}; {'; '.join(parts)}]"
 
 
-def derive_rule(rule: dict[str, Any], sweep: Sweep, derived: list[Bound], rel: str) -> dict[str, Any]:
+def derive_rule(
+    rule: dict[str, Any], sweep: Sweep, derived: list[Bound], rel: str
+) -> dict[str, Any]:
     """The hand-written ``rule`` with the swept conditions' bounds replaced by ``derived``."""
     new = {k: rule[k] for k in _ORDER if k in rule}
     when = {k: dict(v) for k, v in (rule.get("when") or {}).items()}
@@ -81,7 +105,10 @@ def derive_rule(rule: dict[str, Any], sweep: Sweep, derived: list[Bound], rel: s
             kept[lo_f] = _num(b.min)
         if b.max is not None and hi_f:
             kept[hi_f] = _num(b.max)
-        if b.condition in ("obstacle", "pedestrian", "traffic_light", "lead_vehicle") and "present" not in kept:
+        if (
+            b.condition in ("obstacle", "pedestrian", "traffic_light", "lead_vehicle")
+            and "present" not in kept
+        ):
             pass  # a distance bound constrains the perception when it is there (rules.py semantics)
         kept["why"] = why + derivation_text(sweep, b, rel)
         when[b.condition] = kept
@@ -99,8 +126,16 @@ def _scalar(v: Any) -> str:
     if isinstance(v, int | float):
         return repr(float(v)) if isinstance(v, float) else str(v)
     if isinstance(v, list):
-        return "[" + ", ".join(_scalar(x) if not isinstance(x, str) or x.lower() not in ("off", "on", "yes", "no")
-                               else f'"{x}"' for x in v) + "]"
+        return (
+            "["
+            + ", ".join(
+                _scalar(x)
+                if not isinstance(x, str) or x.lower() not in ("off", "on", "yes", "no")
+                else f'"{x}"'
+                for x in v
+            )
+            + "]"
+        )
     if isinstance(v, dict):
         return "{" + ", ".join(f"{k}: {_scalar(x)}" for k, x in v.items()) + "}"
     s = str(v)
@@ -121,7 +156,10 @@ def render_rule(rule: dict[str, Any], indent: str = "  ") -> str:
         v = rule[k]
         if k == "why" and len(str(v)) > 90:
             lines.append(f"{lead}why: >")
-            lines += [f"{indent}    {line}" for line in textwrap.wrap(" ".join(str(v).split()), 100 - len(indent) - 4)]
+            lines += [
+                f"{indent}    {line}"
+                for line in textwrap.wrap(" ".join(str(v).split()), 100 - len(indent) - 4)
+            ]
         elif k == "when":
             lines.append(f"{lead}when:")
             for cname, spec in v.items():
@@ -134,17 +172,29 @@ def render_rule(rule: dict[str, Any], indent: str = "  ") -> str:
 
 
 def render_file(sweep: Sweep, rules: list[dict[str, Any]], family: str) -> str:
-    head = (f"# Derived by `flexsim sweep {sweep.path}` ({sweep.grid_text()}).\n"
-            f"# Swap it into rules/ with `flexsim sweep ... --apply`, or compare it with the shipped rule.\n")
-    return head + f"family: {family}\ndescription: Rules derived by the sweep {sweep.name}.\nrules:\n" + \
-        "\n".join(render_rule(r) for r in rules)
+    head = (
+        f"# Derived by `flexsim sweep {sweep.path}` ({sweep.grid_text()}).\n"
+        f"# Swap it into rules/ with `flexsim sweep ... --apply`, or compare it with the shipped rule.\n"
+    )
+    return (
+        head
+        + f"family: {family}\ndescription: Rules derived by the sweep {sweep.name}.\nrules:\n"
+        + "\n".join(render_rule(r) for r in rules)
+    )
 
 
 def replace_in_text(text: str, rule_id: str, block: str) -> str:
     """``text`` of a rule file with the rule ``rule_id`` (its ``  - id:`` block) replaced by ``block``."""
     lines = text.splitlines(keepends=True)
     pat = re.compile(r"^  - id:\s*(\S+)\s*$")
-    start = next((i for i, ln in enumerate(lines) if (m := pat.match(ln)) and m.group(1).strip("'\"") == rule_id), None)
+    start = next(
+        (
+            i
+            for i, ln in enumerate(lines)
+            if (m := pat.match(ln)) and m.group(1).strip("'\"") == rule_id
+        ),
+        None,
+    )
     if start is None:
         raise UserError(f"rule {rule_id!r} not found as a '  - id: {rule_id}' line")
     end = next((i for i in range(start + 1, len(lines)) if pat.match(lines[i])), len(lines))
@@ -159,6 +209,9 @@ def swap_into(rules_dir: Path, dest: Path, rule_file: Path, rule: dict[str, Any]
         shutil.rmtree(dest)
     shutil.copytree(rules_dir, dest)
     target = dest / rule_file.name
-    target.write_text(replace_in_text(target.read_text(encoding="utf-8"), rule["id"], render_rule(rule)), encoding="utf-8")
+    target.write_text(
+        replace_in_text(target.read_text(encoding="utf-8"), rule["id"], render_rule(rule)),
+        encoding="utf-8",
+    )
     rulebase.load(dest)  # raises RuleError (a UserError) naming file, rule and field
     return target

@@ -72,7 +72,9 @@ class Axis:
     name: str  # the knob's name
     knob: Knob
     values: tuple[float, ...]
-    conditions: tuple[str, ...] = ()  # rule conditions this axis bounds (none: the rule cannot see it)
+    conditions: tuple[
+        str, ...
+    ] = ()  # rule conditions this axis bounds (none: the rule cannot see it)
     bound: str = "auto"
 
     @property
@@ -114,16 +116,26 @@ class Sweep:
     def points(self) -> list[dict[str, float]]:
         """Every grid point, in row-major order of the axes."""
         names = [a.name for a in self.axes]
-        return [dict(zip(names, combo, strict=True)) for combo in itertools.product(*(a.values for a in self.axes))]
+        return [
+            dict(zip(names, combo, strict=True))
+            for combo in itertools.product(*(a.values for a in self.axes))
+        ]
 
     def fingerprint(self) -> str:
         """A hash of everything that decides a point's result (resume refuses a changed sweep)."""
         data = {
-            "scenario": self.scenario, "case": self.case, "program": self.program, "at_s": self.at_s,
-            "duration_s": self.duration_s, "seed": self.seed, "baseline": self.baseline,
+            "scenario": self.scenario,
+            "case": self.case,
+            "program": self.program,
+            "at_s": self.at_s,
+            "duration_s": self.duration_s,
+            "seed": self.seed,
+            "baseline": self.baseline,
             "knobs": {a.name: a.knob.__dict__ for a in self.axes},
         }
-        return hashlib.sha256(json.dumps(data, sort_keys=True, default=str).encode()).hexdigest()[:16]
+        return hashlib.sha256(json.dumps(data, sort_keys=True, default=str).encode()).hexdigest()[
+            :16
+        ]
 
     def grid_text(self) -> str:
         parts = []
@@ -131,9 +143,13 @@ class Sweep:
             v = a.values
             step = _regular_step(v)
             if step is not None and len(v) > 2:
-                parts.append(f"{a.name} {v[0]:g}..{v[-1]:g} step {step:g} {a.knob.unit}".rstrip(" -"))
+                parts.append(
+                    f"{a.name} {v[0]:g}..{v[-1]:g} step {step:g} {a.knob.unit}".rstrip(" -")
+                )
             else:
-                parts.append(f"{a.name} {{{', '.join(f'{x:g}' for x in v)}}} {a.knob.unit}".rstrip(" -"))
+                parts.append(
+                    f"{a.name} {{{', '.join(f'{x:g}' for x in v)}}} {a.knob.unit}".rstrip(" -")
+                )
         return " x ".join(parts) + f" ({math.prod(self.shape)} points)"
 
 
@@ -163,39 +179,68 @@ def knobs_of(scenario) -> dict[str, Knob]:
         if k != "knobs":
             raise UserError(f"{where}: unknown field {k!r}; allowed: knobs")
     knobs: dict[str, Knob] = {
-        "at_s": Knob("at_s", "at_s", "s", 0.0, None, "when the program is submitted (simulation time)"),
+        "at_s": Knob(
+            "at_s", "at_s", "s", 0.0, None, "when the program is submitted (simulation time)"
+        ),
         "value": Knob("value", "value", "-", None, None, "the program's configAction"),
         "seed": Knob("seed", "seed", "-", 0, None, "SUMO's random seed"),
     }
     for name, spec in (block.get("knobs") or {}).items():
         w = f"{where}: knob {name!r}"
         if name in BUILTIN_KNOBS:
-            raise UserError(f"{w}: {name!r} is a built-in knob; built-ins are {', '.join(BUILTIN_KNOBS)}")
+            raise UserError(
+                f"{w}: {name!r} is a built-in knob; built-ins are {', '.join(BUILTIN_KNOBS)}"
+            )
         if not isinstance(spec, Mapping):
             raise UserError(f"{w}: must be a mapping with 'route' or 'param', got {spec!r}")
         for k in spec:
             if k not in KNOB_FIELDS:
-                raise UserError(f"{w}: unknown field {k!r}{catalog.suggest(k, KNOB_FIELDS)}; allowed: {', '.join(KNOB_FIELDS)}")
+                raise UserError(
+                    f"{w}: unknown field {k!r}{catalog.suggest(k, KNOB_FIELDS)}; allowed: {', '.join(KNOB_FIELDS)}"
+                )
         low = _number(w, "min", spec["min"]) if "min" in spec else None
         high = _number(w, "max", spec["max"]) if "max" in spec else None
-        common = {"unit": str(spec.get("unit", "-")), "low": low, "high": high,
-                  "description": str(spec.get("description", ""))}
+        common = {
+            "unit": str(spec.get("unit", "-")),
+            "low": low,
+            "high": high,
+            "description": str(spec.get("description", "")),
+        }
         if ("route" in spec) == ("param" in spec):
-            raise UserError(f"{w}: give exactly one of 'route' (an XML attribute) or 'param' (an ego parameter)")
+            raise UserError(
+                f"{w}: give exactly one of 'route' (an XML attribute) or 'param' (an ego parameter)"
+            )
         if "route" in spec:
             r = spec["route"]
-            if not isinstance(r, Mapping) or any(k not in ROUTE_FIELDS for k in r) or not all(k in r for k in ROUTE_FIELDS[:3]):
-                raise UserError(f"{w}: field 'route': {r!r} must be a mapping with element, id (one or a list), attr (and optionally file)")
+            if (
+                not isinstance(r, Mapping)
+                or any(k not in ROUTE_FIELDS for k in r)
+                or not all(k in r for k in ROUTE_FIELDS[:3])
+            ):
+                raise UserError(
+                    f"{w}: field 'route': {r!r} must be a mapping with element, id (one or a list), attr (and optionally file)"
+                )
             ids = tuple(str(i) for i in r["id"]) if isinstance(r["id"], list) else (str(r["id"]),)
-            knobs[name] = Knob(name, "route", element=str(r["element"]), ids=ids, attr=str(r["attr"]),
-                               file=str(r.get("file", "")), **common)
+            knobs[name] = Knob(
+                name,
+                "route",
+                element=str(r["element"]),
+                ids=ids,
+                attr=str(r["attr"]),
+                file=str(r.get("file", "")),
+                **common,
+            )
         else:
             p = spec["param"]
             if p not in catalog.BY_NAME:
-                raise UserError(f"{w}: field 'param': {p!r} is not a catalog parameter{catalog.suggest(str(p), catalog.BY_NAME)}")
+                raise UserError(
+                    f"{w}: field 'param': {p!r} is not a catalog parameter{catalog.suggest(str(p), catalog.BY_NAME)}"
+                )
             cp = catalog.BY_NAME[p]
             if cp.kind != "float":
-                raise UserError(f"{w}: field 'param': {p} is {cp.kind}; only numeric parameters can be swept")
+                raise UserError(
+                    f"{w}: field 'param': {p} is {cp.kind}; only numeric parameters can be swept"
+                )
             common["low"] = cp.low if low is None else low
             common["high"] = cp.high if high is None else high
             common["unit"] = cp.unit if common["unit"] == "-" else common["unit"]
@@ -216,8 +261,9 @@ class AxisDoc(Strict):
     start: Number | None = None
     stop: Number | None = None
     step: Number | None = None
-    condition: str | list[str] | None = Field(None, description="a condition a sweep can bound: "
-                                              + ", ".join(vocabulary.BOUNDED))
+    condition: str | list[str] | None = Field(
+        None, description="a condition a sweep can bound: " + ", ".join(vocabulary.BOUNDED)
+    )
     bound: str = Field("auto", description="one of " + ", ".join(BOUNDS))
 
 
@@ -258,13 +304,30 @@ class SweepDoc(Strict):
     scenario: str = Field(description="a scenario name")
     case: str | None = None
     program: autoir.ProgramRef = Field(
-        description="an AutoIR file (beside the sweep file) or the program itself")
-    at_s: Annotated[float, Field(ge=0, le=limits.MAX_RUN_S,
-                                 description="a simulation time in seconds")] | None = None
-    duration_s: Annotated[float, Field(gt=0, le=limits.MAX_RUN_S,
-                                       description="a number of seconds, at most a day")] | None = None
-    seed: Annotated[int, Field(ge=0, le=limits.MAX_SEED,
-                               description=f"a whole number from 0 to {limits.MAX_SEED}")] | None = None
+        description="an AutoIR file (beside the sweep file) or the program itself"
+    )
+    at_s: (
+        Annotated[
+            float, Field(ge=0, le=limits.MAX_RUN_S, description="a simulation time in seconds")
+        ]
+        | None
+    ) = None
+    duration_s: (
+        Annotated[
+            float,
+            Field(gt=0, le=limits.MAX_RUN_S, description="a number of seconds, at most a day"),
+        ]
+        | None
+    ) = None
+    seed: (
+        Annotated[
+            int,
+            Field(
+                ge=0, le=limits.MAX_SEED, description=f"a whole number from 0 to {limits.MAX_SEED}"
+            ),
+        ]
+        | None
+    ) = None
     axes: dict[str, AxisDoc] = Field(min_length=1, description="knob name -> its values")
     safe: SafeDoc | None = None
     goal: GoalDoc | None = None
@@ -287,7 +350,11 @@ def _values(spec: AxisDoc) -> tuple[tuple[float, ...], str, str]:
         if not out:
             return (), "values", "field 'values': [] must be a non-empty list of numbers"
         if len(set(out)) != len(out) or list(out) != sorted(out):
-            return (), "values", f"field 'values': [{', '.join(f'{v:g}' for v in out)}] must be strictly increasing"
+            return (
+                (),
+                "values",
+                f"field 'values': [{', '.join(f'{v:g}' for v in out)}] must be strictly increasing",
+            )
         return out, "", ""
     for k in ("start", "stop", "step"):
         if getattr(spec, k) is None:
@@ -349,7 +416,10 @@ def load(path: str | Path, scenarios_root: Path | None = None) -> Sweep:
         try:
             program = autoir.from_document(doc, ("program",))
         except autoir.AutoIRError as exc:
-            problems += [f"{p.split(': ', 1)[0]}: field 'program': {p.split(': ', 1)[1]}" for p in exc.problems]
+            problems += [
+                f"{p.split(': ', 1)[0]}: field 'program': {p.split(': ', 1)[1]}"
+                for p in exc.problems
+            ]
     program_data = tuple(a.to_dict() for a in program)
 
     axes = []
@@ -357,8 +427,12 @@ def load(path: str | Path, scenarios_root: Path | None = None) -> Sweep:
         at = ("axes", name)
         aw = f"axis {name!r}"
         if name not in knobs:
-            bad(at, f"{aw}: {name!r} is not a knob of scenario {scenario.name}"
-                    f"{catalog.suggest(str(name), knobs)}; its knobs are {', '.join(knobs)}", key=True)
+            bad(
+                at,
+                f"{aw}: {name!r} is not a knob of scenario {scenario.name}"
+                f"{catalog.suggest(str(name), knobs)}; its knobs are {', '.join(knobs)}",
+                key=True,
+            )
             continue
         values, vfield, why = _values(spec)
         if why:
@@ -367,24 +441,39 @@ def load(path: str | Path, scenarios_root: Path | None = None) -> Sweep:
         knob = knobs[name]
         if name == "value":
             if len(program) != 1 or program[0].param.kind != "float":
-                bad(at, f"{aw}: the 'value' knob needs a program of one numeric action, got "
-                        f"{'; '.join(a.describe() for a in program) or 'none'}", key=True)
+                bad(
+                    at,
+                    f"{aw}: the 'value' knob needs a program of one numeric action, got "
+                    f"{'; '.join(a.describe() for a in program) or 'none'}",
+                    key=True,
+                )
                 continue
             p = program[0].param
             out = [v for v in values if not p.in_range(v)]
             if out:
-                bad((*at, "values"), f"{aw}: field 'values': {out[0]:g} is out of range for {p.name}; "
-                                      f"must be {p.allowed()}")
+                bad(
+                    (*at, "values"),
+                    f"{aw}: field 'values': {out[0]:g} is out of range for {p.name}; "
+                    f"must be {p.allowed()}",
+                )
                 continue
             knob = Knob("value", "value", p.unit, p.low, p.high, f"the program's {p.name}")
         for v in values:
-            if (knob.low is not None and v < knob.low - 1e-9) or (knob.high is not None and v > knob.high + 1e-9):
+            if (knob.low is not None and v < knob.low - 1e-9) or (
+                knob.high is not None and v > knob.high + 1e-9
+            ):
                 lo = "-inf" if knob.low is None else f"{knob.low:g}"
                 hi = "inf" if knob.high is None else f"{knob.high:g}"
-                bad(at, f"{aw}: value {v:g} is out of the knob's range; allowed: {lo} .. {hi} {knob.unit}")
+                bad(
+                    at,
+                    f"{aw}: value {v:g} is out of the knob's range; allowed: {lo} .. {hi} {knob.unit}",
+                )
                 break
             if knob.kind == "seed" and (v != int(v) or not 0 <= v <= limits.MAX_SEED):
-                bad(at, f"{aw}: seed {v!r} is not allowed; seeds are whole numbers from 0 to {limits.MAX_SEED}")
+                bad(
+                    at,
+                    f"{aw}: seed {v!r} is not allowed; seeds are whole numbers from 0 to {limits.MAX_SEED}",
+                )
                 break
             if knob.kind == "at_s" and v > limits.MAX_RUN_S:
                 bad(at, f"{aw}: at_s {v:g} is after a day of simulated time")
@@ -393,10 +482,16 @@ def load(path: str | Path, scenarios_root: Path | None = None) -> Sweep:
         conds_ = tuple(raw) if isinstance(raw, list) else (() if raw is None else (raw,))
         unknown = [c for c in conds_ if c not in CONDITIONS]
         for cond in unknown:
-            bad((*at, "condition"), f"{aw}: field 'condition': {cond!r} is not a condition a sweep can bound"
-                                     f"{catalog.suggest(str(cond), CONDITIONS)}; allowed: {', '.join(CONDITIONS)}")
+            bad(
+                (*at, "condition"),
+                f"{aw}: field 'condition': {cond!r} is not a condition a sweep can bound"
+                f"{catalog.suggest(str(cond), CONDITIONS)}; allowed: {', '.join(CONDITIONS)}",
+            )
         if spec.bound not in BOUNDS:
-            bad((*at, "bound"), f"{aw}: field 'bound': {spec.bound!r} is not allowed; use one of {', '.join(BOUNDS)}")
+            bad(
+                (*at, "bound"),
+                f"{aw}: field 'bound': {spec.bound!r} is not allowed; use one of {', '.join(BOUNDS)}",
+            )
         elif not conds_ and "bound" in spec.model_fields_set:
             bad((*at, "bound"), f"{aw}: field 'bound' needs a 'condition'")
         for c in conds_:
@@ -404,14 +499,20 @@ def load(path: str | Path, scenarios_root: Path | None = None) -> Sweep:
                 continue
             lo_f, hi_f, _ = CONDITIONS[c]
             if (spec.bound == "min" and lo_f is None) or (spec.bound == "max" and hi_f is None):
-                bad((*at, "bound"), f"{aw}: field 'bound': {c} has no {spec.bound} bound in the rule format")
+                bad(
+                    (*at, "bound"),
+                    f"{aw}: field 'bound': {c} has no {spec.bound} bound in the rule format",
+                )
         axes.append(Axis(str(name), knob, values, conds_, spec.bound))
     npoints = math.prod(len(a.values) for a in axes)
     if npoints > MAX_POINTS:
         bad(("axes",), f"field 'axes': {npoints} points; at most {MAX_POINTS}")
     names = list(m.axes)  # as written: an axis with a problem still says what it varies
-    conds = [c for a in m.axes.values() for c in
-             ([a.condition] if isinstance(a.condition, str) else (a.condition or []))]
+    conds = [
+        c
+        for a in m.axes.values()
+        for c in ([a.condition] if isinstance(a.condition, str) else (a.condition or []))
+    ]
     if len(set(conds)) != len(conds):
         bad(("axes",), f"field 'axes': two axes bound the same condition ({', '.join(conds)})")
 
@@ -424,15 +525,20 @@ def load(path: str | Path, scenarios_root: Path | None = None) -> Sweep:
         if base_case.submissions:
             at_s = base_case.submissions[0].at_s
         else:
-            bad((), "field 'at_s' is missing: say when the program is submitted (seconds), or sweep it "
-                    "as an axis 'at_s'")
+            bad(
+                (),
+                "field 'at_s' is missing: say when the program is submitted (seconds), or sweep it "
+                "as an axis 'at_s'",
+            )
     duration = m.duration_s
     run_s = duration or (base_case.duration_s if base_case else None) or scenario.duration_s
     latest = max([at_s or 0.0] + [max(a.values) for a in axes if a.name == "at_s"])
     if latest >= run_s:  # an instruction after the end would silently never be submitted
-        bad(("at_s",) if m.at_s is not None else ("axes", "at_s"),
+        bad(
+            ("at_s",) if m.at_s is not None else ("axes", "at_s"),
             f"the program is submitted at {latest:g} s, after the run ends at {run_s:g} s; give an "
-            f"earlier time or a longer duration_s")
+            f"earlier time or a longer duration_s",
+        )
 
     safe = dict(SAFE_DEFAULTS)
     if m.safe is not None:
@@ -440,7 +546,10 @@ def load(path: str | Path, scenarios_root: Path | None = None) -> Sweep:
             v = getattr(m.safe, k)
             safe[k] = v if k == "require_goal" or v is None else float(v)
     if safe["decel_window_s"] is None or safe["decel_window_s"] < 0.1:
-        bad(("safe", "decel_window_s"), "field 'safe.decel_window_s': must be at least one step (0.1 s)")
+        bad(
+            ("safe", "decel_window_s"),
+            "field 'safe.decel_window_s': must be at least one step (0.1 s)",
+        )
 
     goal = None
     if m.goal is not None:
@@ -457,16 +566,31 @@ def load(path: str | Path, scenarios_root: Path | None = None) -> Sweep:
     if m.rule is not None:
         rule_id, rule_file = m.rule.id, (m.rule.file or None)
         if not conds:
-            bad(("rule",), f"field 'rule': no axis has a 'condition', so there is nothing to derive; "
-                           f"give an axis 'condition: <{'|'.join(CONDITIONS)}>'")
+            bad(
+                ("rule",),
+                f"field 'rule': no axis has a 'condition', so there is nothing to derive; "
+                f"give an axis 'condition: <{'|'.join(CONDITIONS)}>'",
+            )
     if problems:
         raise SweepError(problems, str(path))
     seed = m.seed
     baseline = m.baseline
 
     return Sweep(
-        name=m.name or path.stem, path=path, description=m.description,
-        scenario=scenario.name, case=None if case is None else str(case), program=program_data, at_s=at_s,
-        duration_s=duration, seed=seed, axes=tuple(axes), safe=safe, goal=goal,
-        rule_id=rule_id, rule_file=rule_file, knobs=knobs, baseline=baseline,
+        name=m.name or path.stem,
+        path=path,
+        description=m.description,
+        scenario=scenario.name,
+        case=None if case is None else str(case),
+        program=program_data,
+        at_s=at_s,
+        duration_s=duration,
+        seed=seed,
+        axes=tuple(axes),
+        safe=safe,
+        goal=goal,
+        rule_id=rule_id,
+        rule_file=rule_file,
+        knobs=knobs,
+        baseline=baseline,
     )

@@ -42,6 +42,7 @@ def build(
     from flexsim.core import catalog
     from flexsim.translate import kb as kbmod
     from flexsim.translate.retrieval import Retriever
+
     if backend not in BACKENDS:
         raise UserError(
             f"unknown backend {backend!r}{catalog.suggest(backend, BACKENDS)}; use one of {', '.join(BACKENDS)}"
@@ -56,8 +57,10 @@ def build(
     )
     if backend == "offline":
         from flexsim.translate.offline import OfflineTranslator
+
         return OfflineTranslator(knowledge, retriever, relevance)
     from flexsim.translate.llm import LLMTranslator
+
     return LLMTranslator(
         knowledge,
         retriever,

@@ -292,6 +292,7 @@ def _entry(raw: Any, family: str, where: str) -> Entry:
     )
     if e.param is not None:
         from flexsim.core import autoir
+
         data = e.program_data() if ("set" in e.value or "vague" in e.value) else None
         if data is None:
             raise KBError(f"{where} ({e.id}): value needs 'set' or 'direction' and 'vague'")

@@ -110,8 +110,10 @@ class Retriever:
         self._chatter = np.zeros((0, self.embeddings.dim), dtype=np.float32)
         loaded = self._load()
         if loaded is None:
-            with progress.building(f"building the {kb.kind} knowledge-base index ({len(kb.docs)} "
-                                   f"texts, once; cached in {self.path.parent})"):
+            with progress.building(
+                f"building the {kb.kind} knowledge-base index ({len(kb.docs)} "
+                f"texts, once; cached in {self.path.parent})"
+            ):
                 loaded = self._build()
             self.built = True
         self.index, docs = loaded
@@ -224,5 +226,8 @@ class Retriever:
 def _vector_store(embeddings: Embeddings, index: Any, docs: list[dict[str, Any]]) -> Any:
     from flexsim.translate.vectorstore import FaissStore  # LangChain's interface, FAISS search
 
-    return FaissStore(embeddings, index, [Document(id=d["id"], page_content=d["text"],
-                                                   metadata=d["meta"]) for d in docs])
+    return FaissStore(
+        embeddings,
+        index,
+        [Document(id=d["id"], page_content=d["text"], metadata=d["meta"]) for d in docs],
+    )

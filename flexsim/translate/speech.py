@@ -58,4 +58,5 @@ def said_all(spoken: Sequence[Spoken], source: str = "said") -> list[Submission]
 def default_speech() -> Speech:
     """The offline translator over the project's knowledge base (no network, no download)."""
     from flexsim.translate import build
+
     return Speech(lambda: build("offline"))

@@ -44,9 +44,7 @@ class FaissStore(VectorStore):
     def similarity_search_with_score(
         self, query: str, k: int = 4, **kwargs: Any
     ) -> list[tuple[Document, float]]:
-        return self.similarity_search_with_score_by_vector(
-            self._embeddings.embed_query(query), k
-        )
+        return self.similarity_search_with_score_by_vector(self._embeddings.embed_query(query), k)
 
     def similarity_search_by_vector(
         self, embedding: list[float], k: int = 4, **kwargs: Any
@@ -56,17 +54,25 @@ class FaissStore(VectorStore):
     def similarity_search(self, query: str, k: int = 4, **kwargs: Any) -> list[Document]:
         return [d for d, _ in self.similarity_search_with_score(query, k)]
 
-    def add_texts(self, texts: Iterable[str], metadatas: list[dict] | None = None,
-                  **kwargs: Any) -> list[str]:
+    def add_texts(
+        self, texts: Iterable[str], metadatas: list[dict] | None = None, **kwargs: Any
+    ) -> list[str]:
         raise NotImplementedError("the knowledge-base index is rebuilt from kb/, not added to")
 
     @classmethod
-    def from_texts(cls, texts: list[str], embedding: Embeddings,
-                   metadatas: list[dict] | None = None, **kwargs: Any) -> FaissStore:
+    def from_texts(
+        cls,
+        texts: list[str],
+        embedding: Embeddings,
+        metadatas: list[dict] | None = None,
+        **kwargs: Any,
+    ) -> FaissStore:
         import faiss
 
         vectors = np.asarray(embedding.embed_documents(texts), dtype=np.float32)
         index = faiss.IndexFlatIP(vectors.shape[1])
         index.add(vectors)
         metas = metadatas or [{} for _ in texts]
-        return cls(embedding, index, [Document(page_content=t, metadata=m) for t, m in zip(texts, metas)])
+        return cls(
+            embedding, index, [Document(page_content=t, metadata=m) for t, m in zip(texts, metas)]
+        )
