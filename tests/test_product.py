@@ -165,7 +165,8 @@ def test_listings_fit_80_columns_and_never_cut_a_name(argv, monkeypatch, capsys)
     monkeypatch.setenv("COLUMNS", "80")
     assert main(argv) == 0
     out = capsys.readouterr().out
-    assert max(len(line) for line in out.splitlines()) <= 80
+    wide = [line for line in out.splitlines() if len(line) > 80]
+    assert not wide, wide[:3]
     assert "…" not in out
     if argv == ["catalog"]:
         for p in catalog.PARAMS:

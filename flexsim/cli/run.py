@@ -22,8 +22,11 @@ from flexsim.harness.loop import run as run_case
 from flexsim.harness.scenario import Case, Scenario
 from flexsim.translate.speech import Speech, default_speech, said, said_all
 
-console = Console()
-err = Console(stderr=True)
+
+def console() -> Console:
+    """A console made at each use: its width follows $COLUMNS and the terminal as they are now
+    (one made at import kept the width of whoever imported this module first)."""
+    return Console()
 
 
 def scenarios(args: argparse.Namespace) -> int:
@@ -57,7 +60,7 @@ def scenarios(args: argparse.Namespace) -> int:
         head.add_row(
             f"[bold]{escape(s.name)}[/]", f"[dim]{escape(' '.join(s.description.split()))}[/]"
         )
-        console.print(head)
+        console().print(head)
         t = Table.grid(padding=(0, 2))
         t.add_column(no_wrap=True)
         t.add_column(no_wrap=True, justify="right")
@@ -78,8 +81,8 @@ def scenarios(args: argparse.Namespace) -> int:
                 f"{n} check{'' if n == 1 else 's'}",
                 escape(c.description) + (f" [cyan]({escape(ins)})[/]" if ins else ""),
             )
-        console.print(t)
-        console.print()
+        console().print(t)
+        console().print()
     return 0
 
 
@@ -277,7 +280,7 @@ def run(args: argparse.Namespace) -> int:
         if checks
         else ""
     )
-    console.print(
+    console().print(
         f"[bold {'green' if ok else 'red'}]{data['verdict']}[/] {escape(data['label'])}: {what}"
         f"{result.termination.value}, {result.steps} steps in {result.wall_s:.2f} s"
         + (f"; error: {escape(result.error)}" if result.error else "")
@@ -287,7 +290,7 @@ def run(args: argparse.Namespace) -> int:
             130  # the shell's code for Ctrl-C; the summary and recording are written all the same
         )
     if not checks and (subs or args.param) and case.expect and not args.quiet:
-        console.print(
+        console().print(
             "[dim]the case's expectations describe it as written; with added instructions "
             "or parameters they are not judged (see the outcomes)[/]"
         )
@@ -301,7 +304,7 @@ def _print_run(result: RunResult, checks: list[metrics.Check], data: dict) -> No
     ev.add_column("what")
     for e in result.events:
         ev.add_row(f"{e.time_s:.1f}", e.kind, escape(e.text))
-    console.print(ev)
+    console().print(ev)
     if checks:
         t = Table(title="expectations")
         for col in ("", "metric", "expected", "actual", "unit", "t \\[s]", "why"):
@@ -316,11 +319,11 @@ def _print_run(result: RunResult, checks: list[metrics.Check], data: dict) -> No
                 "" if c.time_s is None else f"{c.time_s:.1f}",
                 plain(c.why),
             )
-        console.print(t)
+        console().print(t)
     else:
-        console.print(outcomes_table(data))
+        console().print(outcomes_table(data))
     for note in data["no_effect"]:
-        console.print(f"[yellow]note[/] t={note['time_s']:.1f} s: {escape(note['text'])}")
+        console().print(f"[yellow]note[/] t={note['time_s']:.1f} s: {escape(note['text'])}")
 
 
 def outcomes_table(data: dict) -> Table:
@@ -354,7 +357,7 @@ def regress(args: argparse.Namespace) -> int:
     failures: list[str] = []
     summaries = []
     speech = default_speech()  # one translator for every spoken case, built on first use
-    with Live(table, console=console, refresh_per_second=4, transient=False):
+    with Live(table, console=console(), refresh_per_second=4, transient=False):
         for sc in found.values():
             for case in sc.cases.values():
                 result, checks = execute(sc, case, argparse.Namespace(), [], speech)
@@ -385,9 +388,9 @@ def regress(args: argparse.Namespace) -> int:
         _out(args.json).write_text(json.dumps(summaries, indent=2) + "\n")
     wall = sum(s["wall_time_s"] for s in summaries)
     for f in failures:
-        console.print(f"[red]FAIL[/] {escape(f)}")
-    console.print()
-    console.print(
+        console().print(f"[red]FAIL[/] {escape(f)}")
+    console().print()
+    console().print(
         f"{len(summaries) - n_fail} passed, {n_fail} failed ({len(summaries)} cases, step loops {wall:.1f} s)"
     )
     return 1 if n_fail else 0
