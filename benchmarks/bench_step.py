@@ -92,6 +92,8 @@ def city(tmp: Path, vph: float, warm_s: float):
             "c",
             "-o",
             str(trips),
+            "-r",  # --validate writes routes too: into the temporary folder, not the working one
+            str(tmp / "city.rou.xml"),
         ],
         check=True,
         capture_output=True,
