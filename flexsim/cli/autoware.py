@@ -6,6 +6,7 @@ import argparse
 import math
 from collections.abc import Sequence
 
+from flexsim.autoware.mapping import DEFAULT_VERSION, VERSIONS
 from flexsim.core import catalog
 from flexsim.core.errors import UserError
 
@@ -24,8 +25,8 @@ def add_args(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument(
         "--autoware-version",
-        choices=("0.39", "head"),
-        default="0.39",
+        choices=VERSIONS,
+        default=DEFAULT_VERSION,
         help="Autoware.Universe release whose node and parameter names to use",
     )
     p.add_argument(
