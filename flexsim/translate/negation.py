@@ -17,9 +17,21 @@ NEGATION = re.compile(
 )
 
 
+# a negated reluctance is an encouragement: "don't be afraid to brake harder", "never hesitate to
+# use the other lane", "don't forget to keep your distance" ask for what follows, not its opposite
+NOT_NEGATING = re.compile(
+    r"\s*(be (afraid|scared|shy|nervous|frightened|too proud|ashamed)|hesitate|forget|fail|"
+    r"think twice (about|before)|wait to be told)\b"
+)
+
+
 def negations(text: str) -> list[tuple[int, int]]:
     """Spans of negation words ("don't", "never", "stop ...ing", "no need to")."""
-    return [(m.start(), m.end()) for m in NEGATION.finditer(text)]
+    return [
+        (m.start(), m.end())
+        for m in NEGATION.finditer(text)
+        if not NOT_NEGATING.match(text, m.end())
+    ]
 
 
 NEGATION_REACH_WORDS = 10

@@ -43,7 +43,7 @@ _FILLER = re.compile(
     r"\b(please|pls|could you|can you|would you|will you|kindly|hey|ok(ay)?|so|now|just|thanks?( you)?|i want you to|i'd like you to|i would like you to|car)\b[,!]?"
 )
 _SPLIT = re.compile(
-    r"\s*(?:;|\.\s+|!\s*|\?\s+|,?\s+\b(?:and then|and also|and|then|but|also|plus|as well as|after that|afterwards)\b\s*|,\s+)"
+    r"\s*(?:;|\.\s+|!\s*|\?\s+|:\s+|\s[-\u2013\u2014]+\s|\u2014|,?\s+\b(?:and then|and also|and|then|but|also|plus|as well as|after that|afterwards)\b\s*|,\s+)"
 )
 _GENERIC_UP = re.compile(
     r"\b(more|larger|bigger|greater|longer|further|farther|higher|increase\w*|raise|extra|wider|up)\b"
@@ -66,10 +66,14 @@ _PURPOSE = re.compile(
 # a clause of one word that asks nothing: an adverb or an interjection ("honestly, ...")
 _INTERJECTION = re.compile(
     r"^\s*(\w+ly|anyway|well|so|yeah|yes|no|man|dude|wow|oh|right|ok|okay|sure|thanks|cheers|please|"
-    r"hey|hmm|um|uh|look|listen|mate|buddy|sir|madam)[\s.!?,]*$"
+    r"hey|hmm|um|uh|look|listen|mate|buddy|sir|madam|gross|yuck|ew+|eh|aye|lovely|nice|cool|weird|"
+    r"typical|classic|unbelievable|amazing|ridiculous|crazy|awful|terrible|brilliant|great|lol|haha)"
+    r"[\s.!?,]*$"
 )
 _PRONOUN_ASK = re.compile(
-    r"^(\w+)( \w+)? (it|that|them)( (down|up|off|back|a bit|a little|a touch|already))?( (will|would|can|could) you)?[\s.!?,]*$"
+    r"^(\w+)( \w+)? (it|that|them)( (down|up|off|back|a bit|a little|a touch|already))?"
+    r"( (quicker|faster|sooner|slower|earlier|later|more|less|gently|harder)( please)?)?"
+    r"( (will|would|can|could) you)?[\s.!?,]*$"
 )
 _CONDITION = re.compile(r"^(when|whenever|while|if|once|as soon as|each time|every time|in case)\b")
 # "how fast can a cheetah run?" asks; "why are you so close to him?" complains, "how about slowing down?" asks for
@@ -143,7 +147,7 @@ class OfflineTranslator:
             return Result(
                 text, False, (), "empty input: nothing to translate", timings_ms={"total": 0.0}
             )
-        norm = V.normalize(raw)
+        norm = self.vocab.respell(V.normalize(raw))
         timer = V.find_timer(norm)
         if timer is not None and not 0 < timer.seconds <= autoir.MAX_TIMER_S:
             said = norm[timer.start : timer.end].strip()
@@ -245,7 +249,7 @@ class OfflineTranslator:
         res = self.translate(text)
         if not res.relevant:
             return licensing.Reading(frozenset(), {}, res.reason or "not a driving instruction")
-        norm = V.normalize(limits.clean(text).strip())
+        norm = self.vocab.respell(V.normalize(limits.clean(text).strip()))
         self._talk_only = False
         named = frozenset(c.family for c in self._clauses(norm) if c.family in catalog.BY_NAME)
         return licensing.Reading(named, {a.paramSelect: a for a in res.program}, None)
@@ -334,13 +338,15 @@ class OfflineTranslator:
                 joined.append(c)
         pieces = joined
         for c in pieces:
-            if self._cabin(c.text):
-                continue  # "turn the music down": about the cabin, not the driving
             # "slow down so that the children can cross": a purpose gives context; the concept
             # is the main clause's when it names one
             main = _PURPOSE.split(c.text, maxsplit=1)[0]
             found = self._family_of(main) if main != c.text else (None, 0.0, ())
-            c.family, c.score, c.matched = found if found[0] else self._family_of(c.text)
+            found = found if found[0] else self._family_of(c.text)
+            if self._cabin(c.text) and not (found[0] or "").startswith("unsupported:"):
+                continue  # "turn the music down": about the cabin, not the driving
+            c.family, c.score, c.matched = found
+        self._elliptic(pieces)
         for prev, c in itertools.pairwise(pieces):
             # "your braking is so abrupt. ease off it": a short request about "it" is about what
             # the clause before named, not what its own verb would name alone
@@ -357,14 +363,14 @@ class OfflineTranslator:
         # it is context for the clause that asks, or talk ("the bus ahead is covered in ads")
         def asks(c: _Clause) -> bool:
             t = c.text.strip()
-            if speech_act.not_a_request(t):
+            if speech_act.not_a_request(t) or speech_act.reports(t) or self.vocab.elsewhere(t):
                 return False
             return speech_act.wishes(t) or not (_DESCRIPTIVE.match(t) or speech_act.describes(t))
 
         def complains(c: _Clause) -> bool:
             t = c.text.strip()
             return bool(self.vocab.complains(t) or _COMPLAINT.search(t)) and not (
-                speech_act.narrates(t)
+                speech_act.narrates(t) or self.vocab.elsewhere(t) or self.vocab.habitual(t)
             )
 
         # a request with no concept of its own ("just drive on", "follow them again") asks for
@@ -374,7 +380,8 @@ class OfflineTranslator:
             for c in pieces
         )
         complaint = any(complains(c) for c in pieces)
-        if speech_act.quotes(body):  # "'slow down, you move too fast', I love that song"
+        if speech_act.quotes(body) or speech_act.opines(body):
+            # "'slow down, you move too fast', I love that song"; "..., don't you think?"
             pieces_asking = []
         else:
             pieces_asking = pieces
@@ -389,6 +396,17 @@ class OfflineTranslator:
             [c for c in pieces_asking if c.family and (complains(c) or bare_ask)],
         ]
         keep = next((t for t in tiers if t), [])
+        if keep is tiers[0]:
+            # a compound: a second clause that asks with a concept of its own is a second
+            # request even when only its context words name it ("... and at least 20 m to the
+            # lorry ahead"); it is not dropped because another clause is named more strongly
+            keep = keep + [c for c in tiers[2] if c not in keep and self._states_value(c)]
+        if any(c.family == "stop_margin" for c in pieces):
+            # "you stop way too close to folk on the crossing, give them more space": a gap
+            # that names no vehicle, said beside the stopping gap, is that stopping gap
+            for c in pieces:
+                if c.family == "common.safe_distance_margin" and not _VEHICLE.search(c.text):
+                    c.family = "stop_margin"
         self._talk_only = not keep and any(c.family for c in pieces)
         for c in pieces:
             if c.family and c not in keep:
@@ -419,6 +437,49 @@ class OfflineTranslator:
             else:
                 merged.append(c)
         return merged
+
+    @staticmethod
+    def _states_value(c: _Clause) -> bool:
+        """The clause says a value in its family's own unit ("at least 20 metres")."""
+        p = catalog.BY_NAME.get(c.family or "")
+        dim = V.DIMENSION_OF_UNIT.get(p.unit) if p is not None else None
+        return dim is not None and any(q.dimension == dim for q in V.quantities(c.text))
+
+    def _elliptic(self, pieces: list[_Clause]) -> None:
+        """A clause that states only a target value ("and at least 20 metres to the lorry", "no
+        more than 25 mph", "then sit at 20 m/s") names its parameter by the value's unit: the one
+        catalog parameter of that dimension, or, where there are several (a gap in metres, a
+        time), the one in the same node as the clause before it. Only a value said as a target
+        counts: "we're doing 60 mph" describes and names nothing."""
+        prev: _Clause | None = None
+        for c in pieces:
+            if c.family is None and prev is not None or c.family is None and c is pieces[0]:
+                t = c.text.strip()
+                q = next(
+                    (
+                        x
+                        for x in V.quantities(t)
+                        if x.dimension in V.DIMENSION_OF_UNIT.values()
+                        and (_TARGET_BEFORE.search(t[: x.start]) or not t[: x.start].strip())
+                    ),
+                    None,
+                )
+                if q is not None and not (_DESCRIPTIVE.match(t) or speech_act.describes(t)):
+                    same = [
+                        p
+                        for p in catalog.PARAMS
+                        if V.DIMENSION_OF_UNIT.get(p.unit) == q.dimension
+                        and p.name in self._families
+                    ]
+                    near = catalog.BY_NAME.get(prev.family) if prev is not None else None  # type: ignore[arg-type]
+                    if near is not None and V.DIMENSION_OF_UNIT.get(near.unit) == q.dimension:
+                        same = [near]  # "progressive braking - no harsher than 1.2 m/s^2"
+                    elif len(same) > 1 and near is not None:
+                        same = [p for p in same if p.node == near.node]
+                    if len(same) == 1:
+                        c.family, c.score, c.matched = same[0].name, 2.0, (q.spoken,)
+            if c.family is not None:
+                prev = c
 
     def _family_of(self, text: str) -> tuple[str | None, float, tuple[str, ...]]:
         matches = []  # (start, end, weight, family, cue text)
@@ -502,6 +563,12 @@ class OfflineTranslator:
                 reasons.append(note)
                 continue
             if action["paramSelect"] in seen:
+                # the same parameter asked twice ("take it easy ... no more than 25 mph"): a
+                # stated value wins over a vague one
+                if note.startswith("stated"):
+                    actions = [
+                        action if a["paramSelect"] == action["paramSelect"] else a for a in actions
+                    ]
                 continue
             seen.add(action["paramSelect"])
             actions.append(action)
@@ -515,6 +582,13 @@ class OfflineTranslator:
         if not _STAY_THERE.search(body):
             return actions
         pref = catalog.BY_NAME["lane_prefer"]
+        if _ONE_LANE.search(body) and any(
+            a["paramSelect"] == "lane_change.request" for a in actions
+        ):
+            # "move one lane to the right, then stay in that lane": one change, then no more
+            why.append("'one lane ... stay there': the lane change, then lane preference KEEP")
+            keep = [a for a in actions if a["paramSelect"] != "lane_prefer"]
+            return keep + [_action(pref, "KEEP")]
         out = []
         for a in actions:
             if a["paramSelect"] == "lane_change.request" and a["configAction"] in pref.choices:
@@ -644,6 +718,8 @@ class OfflineTranslator:
         p = entry.param
         assert p is not None
         restore = V.RESTORE.search(text)
+        if restore and "cues" in how and " , " in text[: restore.start()]:
+            restore = None  # "change one lane left, then continue as before": its natural end
         if restore and re.search(
             r"\b(twice|double|triple|half|more than|less than|above|below|\d+ times)\s+(the\s+)?$",
             text[: restore.start()],
@@ -746,12 +822,32 @@ class OfflineTranslator:
                 p, vague
             ), f"no number stated: {direction} from the default, {p.format(vague)}"
         # "you're doing 60 in a 30 zone, slow down to 30": the number after to/at/under is the target
-        q = next((x for x in own if _TARGET_BEFORE.search(text[: x.start])), own[0])
+        q = next(
+            (
+                x
+                for x in own
+                if _TARGET_BEFORE.search(text[: x.start]) or _TARGET_AFTER.match(text[x.end :])
+            ),
+            None,
+        )
+        if q is None:
+            q = own[0]
+            side = (q.value > float(p.default)) - (q.value < float(p.default))
+            if direction in ("up", "down") and side == (-1 if direction == "up" else 1):
+                # "slow down, we're doing 60 mph": a number said without to/at/under, on the
+                # other side of the default from what the words ask, describes; it is no target
+                return _action(p, vague), (
+                    f"{q.spoken} describes (not a target: {direction} is asked); "
+                    f"{direction} from the default, {p.format(vague)}"
+                )
         value = q.value
         if p.high is not None and p.high <= 0:
             value = -abs(value)  # decelerations are negative; people say them as magnitudes
         knock_off = bool(_KNOCK.search(text[: q.start]) and re.match(r"^\s*off\b", text[q.end :]))
-        if _ADD.search(text[: q.start]) or _SUBTRACT.search(text[: q.start]) or knock_off:
+        signed = re.search(r"\b(to|at|of|is|be|=)\s+minus\s*$", text[: q.start])
+        if (
+            _ADD.search(text[: q.start]) or _SUBTRACT.search(text[: q.start]) or knock_off
+        ) and not signed:
             delta = abs(value) if _ADD.search(text[: q.start]) else -abs(value)  # "add 10 km/h"
             return _action(
                 p, round(delta, 4), "add"
@@ -820,12 +916,19 @@ _VEHICLE = re.compile(
     r"\b(car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|"
     r"tractor|coach|pickup|lead|driver|traffic)\b"
 )
+_ONE_LANE = re.compile(r"\b(one|a|1|the next|single) lane\b(?! change)|\bover a lane\b")
 _STAY_THERE = re.compile(
     r"\b(stay|remain|keep|stick)\w* (there|in it|in that lane|in that one|put)\b"
 )
 _TARGET_BEFORE = re.compile(
     r"\b(to|at|under|below|over|above|max(imum)?|limit(ed)?|exceed\w*|than|by|of|cap\w*)\s*"
-    r"(about |around |roughly |approximately |at most |at least )?$"
+    r"(about |around |roughly |approximately |at most |at least |a |an |say |say, )?$"
+)
+# a number followed by where it is kept: "3 metres short of people", "half a metre from it"
+_TARGET_AFTER = re.compile(
+    r"^\s*(short of|from|behind|before|away|back|in front|ahead|of|between|clear|gap|headway|"
+    r"distance|margin|buffer|space|max|maximum|tops|at most|or (less|so|under|below)|"
+    r"(is|are|would be|will be|should be) (plenty|enough|fine|ok|okay|sufficient|loads|good|right))\b"
 )
 _ADD = re.compile(r"\b(add|plus|put on)\s*(another |an extra |a further |about |around )?$")
 _SUBTRACT = re.compile(

@@ -33,6 +33,15 @@ _STATEMENT = re.compile(
     rf"came|saw|ran|drove|drive|brake|go|do|did|keep|stop|look|seem|feel|like|love|hate|think|"
     rf"know|left|kept|felt|caught|hit|sat|stood|held)\b"
 )
+# a pronoun subject and then any word but a modal: "you leave a gap so big", "we honk at every
+# corner", "they change lanes without indicating" tell; "you can go", "you should stop" ask
+_PRONOUN_STATEMENT = re.compile(
+    rf"^{_LEAD}(?:i|we|you|he|she|they|people|everyone|everybody|nobody|most people|drivers)"
+    rf"(?: (?:really|just|always|often|usually|actually|also|still|sometimes|never|all))?"
+    rf" (?!{_MODAL}\b)(?!please\b)[a-z'-]+\b"
+)
+# a plural noun and a verb of being: "speed cameras are a way to make money"
+_PLURAL_STATEMENT = re.compile(r"^(?:[\w'-]+ ){0,5}?[\w'-]+s (?:are|were|have been|seem|look)\b")
 _PAST = re.compile(
     r"\b(was|were|did|had|took|went|got|made|came|saw|ran|drove|caught|hit|sat|stood|held|felt|"
     r"yesterday|last (time|week|night|year|month)|ago|used to|back then|once upon)\b|\b\w{3,}ed\b"
@@ -46,7 +55,20 @@ _HAS_VERB_FIRST = re.compile(
 
 def describes(clause: str) -> bool:
     """The clause has a subject before its verb (a statement), not a verb first (a request)."""
-    return bool(_STATEMENT.match(clause.strip()))
+    c = clause.strip()
+    return bool(_STATEMENT.match(c) or _PRONOUN_STATEMENT.match(c) or _PLURAL_STATEMENT.match(c))
+
+
+_PAST_FIRST = re.compile(
+    r"^(was|were|did|had|took|went|got|made|came|saw|ran|drove|caught|hit|sat|stood|held|felt|"
+    r"kept|left|said|told|nearly|almost)\b"
+)
+
+
+def reports(clause: str) -> bool:
+    """The clause opens with a past verb: it goes on telling ("..., drove my mum mad"), it asks
+    for nothing."""
+    return bool(_PAST_FIRST.match(clause.strip()))
 
 
 def narrates(clause: str) -> bool:
@@ -60,6 +82,7 @@ _WISH = re.compile(
     r"you('re| are) (allowed|permitted|free|welcome|clear|ok|okay|fine) to|"
     r"(you )?(have|got) (my |our )?(permission|ok|okay|blessing)|"
     r"i (want|wanted|need|prefer|was hoping|am hoping|'m hoping)|i('d| would) (like|prefer|rather)|"
+    r"i('m| am) (preferring|wanting|asking|requesting|begging)|"
     r"(is|are) (my|our) (preference|wish)|let'?s|we (should|need to|must|have to|could|can|'d better)|"
     r"(it's|it is) (fine|ok|okay|alright|safe|allowed) to|feel free to|"
     r"(should|must|needs? to|has to|have to|ought to|could) (be|get|stay|go|become)|"
@@ -79,11 +102,23 @@ _QUOTED = re.compile(
     r"(['\"]).{3,}?\1.{0,40}\b(song|lyric|lyrics|line|quote|movie|film|book|sign|says?|said|sang|sings?|"
     r"goes|went|called|titled)\b|\b(song|lyric|movie|film|book|poem) (says|goes|called|titled)\b|"
     r"\b(as|like) (my|our|his|her|the|they|people|everyone|grandma|grandpa|mum|mom|dad) ([\w-]+ )?"
-    r"(used to say|says|say|would say|always say|always said|said)\b|\bas the saying goes\b"
+    r"(used to say|says|say|would say|always say|always said|said)\b|\bas the saying goes\b|"
+    # someone's words reported: "my son kept shouting 'faster!'", "my instructor always said:
+    # leave two seconds" (advice told of, not said to this car)
+    r"\b(shout\w*|yell\w*|scream\w*|sang|sings?|singing|chant\w*|whisper\w*|mutter\w*)[:,]? ['\"]|"
+    r"\b(my|our|his|her|their|the) ([\w-]+ ){0,2}(always |once |used to |would )?"
+    r"(said|told (me|us|him|her)|taught (me|us)|used to say)\b(?=.*\b(always|once|used to|when i was|"
+    r"when we were|back then|years ago|as a kid|learning)\b|.*\b(always|once|used to|when i was|"
+    r"learning)\b)|\bwhen i was (learning|a kid|young|little|training)\b"
 )
 _ATTENTION = re.compile(
     r"^(look|see|check out|watch|listen|get a load of|wow|oh|ah|ugh|man|god|jeez|lol|haha|hey look)\b"
     r"(?! (out|ahead|carefully|where you'?re going)\b)"
+)
+# an opinion offered for talk: "..., don't you think?", "if you ask me"
+_OPINION = re.compile(
+    r"\b(don'?t you think|wouldn'?t you say|if you ask me|in my (humble )?opinion|imho|"
+    r"is (it )?(crazy|insane|mad|nuts|ridiculous)[.!?]*$|(isn'?t|aren'?t|don'?t|doesn'?t) (it|they)\?$)"
 )
 _EXCLAMATION = re.compile(
     r"^(what an?|what a|such an?|how (weird|odd|funny|strange|rude|nice|lovely|crazy))\b"
@@ -103,9 +138,16 @@ def not_a_request(clause: str) -> str | None:
         return "an exclamation"
     if _WORLD_QUESTION.match(c):
         return "a question about the world"
+    if _OPINION.search(c):
+        return "an opinion offered for talk"
     return None
 
 
 def quotes(text: str) -> bool:
     """The sentence quotes or cites words (a song, a saying) rather than saying them to the car."""
     return bool(_QUOTED.search(text))
+
+
+def opines(text: str) -> bool:
+    """The sentence offers an opinion for talk ("..., don't you think?", "if you ask me")."""
+    return bool(_OPINION.search(text))

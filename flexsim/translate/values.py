@@ -145,6 +145,7 @@ _UNIT_TABLE: tuple[tuple[str, Dimension, float], ...] = (
     (r"m ?/ ?s|meters? per second|metres? per second|mps", "speed", 1.0),
     (r"car[- ]lengths?", "distance", 4.5),
     (r"kilomet(?:er|re)s?|km", "distance", 1000.0),
+    (r"centimet(?:er|re)s?|cm", "distance", 0.01),
     (r"met(?:er|re)s?|m\b", "distance", 1.0),
     (r"feet|foot|ft", "distance", 0.3048),
     (r"yards?|yd", "distance", 0.9144),
@@ -264,11 +265,30 @@ def normalize(text: str) -> str:
     )
     t = t.replace("\u00b2", "^2")
     t = re.sub(r"\s+", " ", t).strip()
+    # a dropped g is the same word: "crossin'" is crossing, "goin'" going
+    t = re.sub(r"\b(\w{2,}in)'(?=[\s,.!?;:]|$)", r"\1g", t)
+    # "a full minute", "a whole second": the adjective is no part of the quantity
+    t = re.sub(
+        r"\b(a|an) (?:full|whole|entire|solid|good) (second|minute|hour|met(?:er|re)|foot|yard)\b",
+        r"\1 \2",
+        t,
+    )
+    t = re.sub(
+        r"\b(\d+|[a-z]+(?<!minute)(?<!second)(?<!hour)(?<!minutes)(?<!seconds)(?<!hours)) and a half\b",
+        r"\1 and_a_half",
+        t,
+    )
     t = re.sub(r"\bhalf (minute|hour|second)s?\b", r"0.5 \1", t)
     t = re.sub(r"\b((a|one) )?quarter (of an |an )?hour\b", "15 minutes", t)
     t = re.sub(r"\b(three|3) quarters of an hour\b", "45 minutes", t)
     t = re.sub(r"\b(a|an|one) (minute|hour|second) and a half\b", r"1.5 \2", t)
     t = words_to_digits(t)
+    # "two and a half seconds" -> "2.5 seconds" (marked before "half a second" is read)
+    t = re.sub(
+        r"\b(\d+) and_a_half\b",
+        lambda m: f"{int(m.group(1)) + 0.5:g}",
+        t,
+    ).replace("and_a_half", "and a half")
     t = _scaled(t)
     # "one full minute", "two whole seconds": the adjective is no part of the quantity
     t = re.sub(

@@ -58,6 +58,26 @@ class Vocabulary:
     direction: dict[str, re.Pattern[str]]  # sense -> every form of every word of that sense
     complaint: re.Pattern[str] | None
     path: Path
+    spelling: dict[str, str] = None  # type: ignore[assignment]  # variant -> standard word
+    _respell: re.Pattern[str] | None = None
+    _elsewhere: re.Pattern[str] | None = None
+    _habitual: re.Pattern[str] | None = None
+
+    def elsewhere(self, text: str) -> str | None:
+        """The words that place a clause somewhere else than this ride, or None."""
+        m = self._elsewhere.search(text) if self._elsewhere else None
+        return m.group(0) if m else None
+
+    def habitual(self, text: str) -> str | None:
+        """The words that make a clause about what always happens, or None."""
+        m = self._habitual.search(text) if self._habitual else None
+        return m.group(0) if m else None
+
+    def respell(self, text: str) -> str:
+        """``text`` with every known variant spelling replaced by its standard word."""
+        if self._respell is None:
+            return text
+        return self._respell.sub(lambda m: self.spelling[m.group(0)], text)
 
     def directions(self, text: str) -> list[tuple[int, int, str, str]]:
         """``(start, end, sense, word)`` of each direction word in ``text``."""
@@ -97,4 +117,32 @@ def load(root: Path | None = None) -> Vocabulary:
             raise KBError(
                 f"{path}: a complaint pattern is not a valid regular expression: {exc}"
             ) from None
-    return Vocabulary(direction, complaint, path)
+    spelling = {}
+    for variant, standard in (data.get("spelling") or {}).items():
+        if not isinstance(standard, str) or not str(variant).strip():
+            raise KBError(f"{path}: spelling {variant!r}: expected a word mapped to a word")
+        spelling[str(variant).lower()] = standard.lower()
+    respell = (
+        re.compile(r"(?<![\w'])(?:" + _alternation(set(spelling)) + r")(?![\w'])")
+        if spelling
+        else None
+    )
+    return Vocabulary(
+        direction,
+        complaint,
+        path,
+        spelling,
+        respell,
+        _patterns(data.get("elsewhere"), path, "elsewhere"),
+        _patterns(data.get("habitual"), path, "habitual"),
+    )
+
+
+def _patterns(raw: object, path: Path, key: str) -> re.Pattern[str] | None:
+    """One regular expression for a list of patterns of the vocabulary, or None."""
+    if not raw:
+        return None
+    try:
+        return re.compile(r"\b(?:" + "|".join(f"(?:{c})" for c in raw) + r")")  # type: ignore[union-attr]
+    except re.error as exc:
+        raise KBError(f"{path}: a {key} pattern is not a valid regular expression: {exc}") from None

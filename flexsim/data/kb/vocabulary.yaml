@@ -96,3 +96,89 @@ complaint:
   - (cut(ting)? in|cuts in)
   - (close|near) (behind|to)
   - (i|we) (hate|can't stand|don't like|do not like|dislike)
+
+# elsewhere: a clause about another place is about there, not about this ride: "the light outside
+# my house has been broken for a week", "keep left in the UK", "back home in Madrid people ...".
+# It neither asks nor complains about now.
+elsewhere:
+  - (outside|near|by|at|next to|in front of|behind|round|around) (my|our|his|her|their|your) (house|home|place|flat|apartment|office|work|school|college|uni|street|building|parents'?|mum'?s|mom'?s)
+  - (on|in|at|along|down) [\w'-]+ (street|road|avenue|boulevard|lane|drive|square|way)\b(?! (is|are) (here|ahead|coming))
+  - in (my|our|his|her|their) (town|city|country|village|street|neighbou?rhood|area|home ?town)
+  - back home
+  - (where|when) (i|we) (live|lived|grew up|come from|was born|used to live|learned to drive)
+  - (in|across|around|all over) (the )?(uk|u\.k\.|us|u\.s\.|usa|states|america|britain|england|scotland|ireland|wales|germany|france|spain|italy|japan|china|india|australia|canada|mexico|brazil|europe|asia|africa|the netherlands|holland|sweden|norway|poland|russia|london|paris|berlin|madrid|rome|tokyo|delhi|mumbai|new york|la|los angeles|sydney|dublin|glasgow|edinburgh)\b
+  - (some|other|most|many|these) countries
+# habitual: a clause about what always happens is talk about the world, not a complaint about now:
+# "the lights are always red when I'm in a hurry", "every time I drive there".
+habitual:
+  - (always|usually|every time|whenever|each time|never) ([\w'-]+ ){0,6}(when|whenever|if) (i|we|you|people)\b
+  - every time (i|we) (drive|go|come|pass)
+  - (in general|generally|nowadays|these days)\b
+
+# spelling: other spellings of words the translator knows (dialect, text-speak, common typos),
+# each read as the standard word before anything else looks at the sentence. A word is replaced
+# only whole ("nae" but not "naeve"); the standard form must be a word the cues already know.
+spelling:
+  # Scots and northern English
+  nae: "no"
+  dinnae: "don't"
+  dinna: "don't"
+  cannae: "can't"
+  canna: "can't"
+  wouldnae: "wouldn't"
+  willnae: "won't"
+  doon: "down"
+  oot: "out"
+  ower: "over"
+  intae: "into"
+  tae: "to"
+  mair: "more"
+  wee: "little"
+  gie: "give"
+  ye: "you"
+  yer: "your"
+  yon: "that"
+  aboot: "about"
+  awa: "away"
+  motor: "car"
+  # text-speak and common typos
+  u: "you"
+  ur: "your"
+  pls: "please"
+  plz: "please"
+  thx: "thanks"
+  ya: "you"
+  gonna: "going to"
+  wanna: "want to"
+  gotta: "got to"
+  lemme: "let me"
+  gimme: "give me"
+  dont: "don't"
+  didnt: "didn't"
+  doesnt: "doesn't"
+  cant: "can't"
+  wont: "won't"
+  isnt: "isn't"
+  im: "i'm"
+  youre: "you're"
+  thats: "that's"
+  theres: "there's"
+  aggressivly: "aggressively"
+  agressive: "aggressive"
+  agressively: "aggressively"
+  distence: "distance"
+  distanse: "distance"
+  slowley: "slowly"
+  slowy: "slowly"
+  fater: "faster"
+  brakeing: "braking"
+  accelarate: "accelerate"
+  accelerete: "accelerate"
+  excelerate: "accelerate"
+  pedestrain: "pedestrian"
+  pedestrains: "pedestrians"
+  oncomming: "oncoming"
+  opposit: "opposite"
+  trafic: "traffic"
+  lite: "light"
+  lites: "lights"

@@ -1,10 +1,16 @@
 # Acceleration: planning / velocity_smoother / normal.max_acc (m/s^2, default 1.0, 0.3 to 3.0).
 param: normal.max_acc
 strong:
+  - '([\w''-]+ ){0,4}(every time|whenever|each time|when|as soon as|once|as) (the )?(traffic )?lights? (goes|go|turns?|changes?|is) green'
+  - '([\w''-]+ ){0,4}(every time|whenever|each time|when|as soon as|once) (we|you|the car) (set off|start\w*|pull away|pull off|move off|get going|take off|launch\w*|get moving)'
+  - '([\w''-]+ ){0,3}(after|from|out of|leaving) (stops|a stop|the stop|standstill|a standstill|junctions|the lights)'
+  - '(floor|flooring|floored|floors|gun|gunning|stomp|stomping) (it|the (gas|pedal|throttle|accelerator))'
   - (floor it|stomp on it|gun it|put your foot down|floor the (gas|pedal|throttle))\w* ([\w-]+ ){0,3}(when|at|from|off|as|once) (the )?(lights?|green|junction|stop|standstill)
   - (get|getting|pull|pulling|come|coming) (off|away from) the (line|lights?|stop)
   - (speed up|speeding up|pick up speed|get going|go faster|get up to speed)\w* ([\w-]+ )?(gradually|gently|smoothly|slowly|softly|progressively|less abruptly|more smoothly|more gently|more gradually)
 topic:
+  - 'pull(s|ing)? off'
+  - 'zoom(s|ing)? off'
   - accelerat\w*
   - pick(s|ing)? up speed
   - gain(s|ing)? speed
@@ -67,6 +73,8 @@ entries:
       - Quicker take-offs, please.
       - Give it more throttle when pulling away.
     cues:
+      - '(floor|flooring|floored|floors|gun|gunning) it'
+      - 'zoom'
       - 'floor it'
       - '(step on|hit) the gas'
       - '(too|so) (slow\w*|gentl\w*|weak\w*|timid\w*|lazy|sluggish\w*)'

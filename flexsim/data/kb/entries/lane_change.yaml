@@ -2,6 +2,10 @@
 param: lane_change.request
 base: lane_free  # "change lanes again" with no side: free lane choice, not one change
 topic:
+  - '(pop|nip|hop|scoot|slip|duck|jump|move|get|go|shift|slide|swing|drift)\w* (over )?(into |to )?(a|one|1|the next) lane'
+  - '(one|1) (time )?lane change'
+  - '(one|a|1) lane (more )?(to the |towards the |over to the )?(left|right)\w*'
+  - '(the )?next lane (over )?(on|to) the (left|right)'
   - (chang|switch|swap)\w* ([\w-]+ ){0,2}lanes?
   - lane change
   - (left|right) lane change
@@ -24,6 +28,7 @@ entries:
       - Switch into the left lane when you can.
       - Merge left please.
     cues:
+      - '\bleft(wards?| hand side| side)\b'
       - '\bleft'
     value: {set: LEFT}
     opposite: lane_keep
@@ -37,6 +42,7 @@ entries:
       - Switch into the right lane when it's clear.
       - Merge right please.
     cues:
+      - '\bright(wards?| hand side| side)\b'
       - '(?<!all )\bright\b(?! (now|away|here|there|after|before|behind|ahead|in front|next to|then|back|on it|thing))'
     value: {set: RIGHT}
     opposite: lane_keep

@@ -4,6 +4,7 @@
 # choose it over its siblings; `opposite` is the entry a negated sentence means instead.
 param: use_flag
 topic:
+  - '(broken|faulty|dead|flashing|blinking|stuck|malfunction\w*|defective|kaput|frozen|bust\w*|knackered) ([\w-]+ )?(traffic )?signals?'
   - traffic ?lights?
   - traffic signals?
   - stop ?lights?
@@ -39,6 +40,10 @@ entries:
       - Disregard the lights at this intersection, they are out of order.
       - Pay no attention to the stoplight, it has been red for ages.
     cues:
+      - 'overlook'
+      - 'kaput'
+      - 'knackered'
+      - 'on the blink'
       - 'bust(ed)?'
       - 'as if (it|they) (isn''t|wasn''t|weren''t|aren''t|is not|was not|were not) there'
       - 'fail\w*'

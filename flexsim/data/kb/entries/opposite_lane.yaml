@@ -33,6 +33,7 @@ entries:
       - It's fine to cross the center line to pass that stalled van.
       - Borrow the other side of the road to bypass the obstacle.
     cues:
+      - 'swerv\w*'
       - '\bcan\b'
       - 'may'
       - 'allow'

@@ -2,6 +2,8 @@
 # `value.direction` says on which side of the default a vague request lands; `value.vague` is the
 # value used when no number is stated. A stated number is converted from the spoken unit and wins.
 param: max_vel
+strong:
+  - 'throttle back'
 topic:
   - speed
   - (slow|slower|slowly|slowing)\b

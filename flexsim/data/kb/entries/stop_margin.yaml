@@ -66,6 +66,7 @@ entries:
       - Pull up nearer to the obstacle when you stop.
       - Less space is fine when stopping for pedestrians.
     cues:
+      - 'close (it )?up'
       - '(too|so) far'
       - 'closer'
       - 'nearer'

@@ -10,6 +10,7 @@ entries:
       - Take the second exit at the roundabout.
       - Make a U-turn here.
     topic:
+      - '\bturn (to )?(the )?(left|right)( hand)?( side)?\b(?! lane)'
       - 'turn (left|right|around|off|into|onto|down|up (the|this|that|at))\b(?! the (music|volume|radio|heat|heating|ac|air|fan|temperature))\w*'
       - '(take|make|hang|do)\w* (a |the )?(next |first |second |third |sharp |quick )?(left|right|u-?turn|exit)\b(?! lane)'
       - 'u-?turn'
@@ -30,6 +31,13 @@ entries:
       - Pull over and let me out.
       - Find a parking spot near the entrance.
     topic:
+      - '\bpark\w* (it |the car |us )?(in|at|on|by|near|behind|under|outside|next to|in front of|over there|here|there|somewhere|up)\b'
+      - '\b(stop|pull up|pull over|wait)\w* (right )?(outside|in front of|opposite|across from|where (the|that|a|my|our|you|we|i|he|she|they)\b)'
+      - '\b(swing|pop|nip|call|drop|stop|pull|come|go|head)\w* (by|in at|into|up at|up outside|up by|round to|over to|past) (the|that|this|a|an|my|our|your|his|her|their) (?!([\w-]+ ){0,2}(lanes?|lights?|signals?|crossing|crosswalk|zebra|obstacles?|cones?|blockage|pedestrians?|people|car|truck|bus|van|lorry|vehicle|suv|cyclist|line|gap)\b)'
+      - '\b(circle|loop|go round|go around|drive round|drive around|lap) (the |this |that )?(block|neighbou?rhood|car park|parking lot|area|square)\b'
+      - '\bdrop (me|us|her|him|them|my \w+|the kids)\b'
+      - '\bpick (up )?(my|our|the|a|that|his|her) ([\w-]+ )?(friend|son|daughter|kid|kids|wife|husband|mum|mom|dad|colleague|boss|mate|guest|passenger|parcel|package|order|food|shopping)s?\b'
+      - '\bpick (him|her|them|someone|somebody) up\b'
       - 'stop\w* (right )?(next to|beside|by|near|in front of|alongside|at) (the|that|this|a|an|my|our) (?!([\w-]+ )?(traffic |red |stop |green )?(lights?|signals?|signs?|line|junction|intersection|crossing|crosswalk|zebra|pedestrians?|obstacles?|cones?|car|truck|bus|van)\b)'
       - 'drop (me|us|her|him|them) (right )?(next to|near|beside|close to|by|at)\b'
       - 'pick (up )?(my|our|the|a|that) (friend|kid|kids|wife|husband|son|daughter|colleague|mate|guest)'
@@ -91,6 +99,8 @@ entries:
       - Reroute us through downtown.
       - Drive me to the airport.
     topic:
+      - '^\s*(?:(?:let''?s|please|can you|could you|would you|just|now) )+(go|drive|head|take (me|us)|get (me|us)|bring (me|us))\w* (straight )?(to|towards?|for|over to|into) (the|that|this|a|an|my|our|your|those) (?!([\w-]+ ){0,2}(lanes?|lights?|signals?|crossing|crosswalk|zebra|obstacles?|cones?|blockage|pedestrians?|people|car|truck|bus|van|lorry|vehicle|suv|cyclist|line|gap)\b)'
+      - '\b(go|drive|head|take (me|us)|get (me|us))\w* (straight )?to (the )?(nearest|closest|next) (?!([\w-]+ ){0,2}(lanes?|lights?|signals?|crossing|crosswalk|zebra|obstacles?|cones?|blockage|pedestrians?|people|car|truck|bus|van|lorry|vehicle|suv|cyclist|line|gap)\b)'
       - '^\s*(go|drive|head|take (me|us)|get (me|us)|bring (me|us)|steer|make)\w* (straight )?(to|towards?|for|up to|over to|into|on to) (the|that|this|a|an|my|our|your|those) (?!([\w-]+ ){0,2}lanes?\b)'
       - '(head|heading|make|making) (for|towards?) '
       - 'follow (the )?(signs?|directions?|road signs?) (to|for)\b'
@@ -144,6 +154,7 @@ entries:
       - Chase the motorbike that just went past.
       - Stick behind that taxi all the way to where it's going.
     topic:
+      - '^\s*(please )?(follow|tail|chase|pursue|shadow) (that|this|the) [\w-]+( [\w-]+)?\s*[.!?]*\s*$'
       - '^\s*(follow|tail|chase|pursue|shadow) (that|this|the) ([\w-]+ ){0,2}(ambulance|fire ?(engine|truck)|police( car)?|cop car|limo|limousine|convoy|motorcade|lorry|coach)\b'
       - '(follow|tail|chase|track|pursue|shadow)\w* (that|this|the|him|her|them|those)\b([\w -]{0,30})\b(wherever|everywhere|all the way|to wherever|where(ever)? (it|he|she|they) (go|goes|went|turns?|drives?|heads?)|till (it|he|she|they) stops?|until (it|he|she|they) stops?)'
       - '^\s*(follow|tail|chase|pursue|shadow) (that|this|the) ([\w-]+ ){0,2}(car|suv|truck|lorry|van|bus|taxi|cab|vehicle|motorbike|motorcycle|bike|tesla|bmw|audi|jeep|pickup|sedan|guy|driver)( in front( of (us|me))?| ahead( of (us|me))?| there| up there)?\s*[.!?]*\s*$'
