@@ -45,7 +45,9 @@ def test_the_vocabulary_is_data_with_a_sense_per_word() -> None:
     assert voc.path.name == "vocabulary.yaml" and voc.path.parent.name == "kb"
     senses = {w: s for _, _, s, w in voc.directions("boost it, then shrink it")}
     assert senses == {"boost": "up", "shrink": "down"}
-    assert voc.directions("tighten up and calm down") == []  # bare particles say no direction
+    assert voc.directions("calm down and look up") == []  # bare particles say no direction
+    # a phrase with a particle has its own sense ("tighten up" the gap: smaller)
+    assert [s for _, _, s, _ in voc.directions("tighten up the gap")] == ["down"]
 
 
 @pytest.mark.parametrize(

@@ -71,7 +71,11 @@ def _cues(raw: Any, weight: float, where: str) -> tuple[Cue, ...]:
         text = text.removeprefix("!")
         try:
             # a cue starting with a word character must start at a word boundary ("less" not in "unless")
-            rx = re.compile((r"\b" if re.match(r"\w", text) else "") + f"(?:{text})")
+            # and so must one that starts with a group of words ("(too )?fast" not in "breakfast")
+            start = r"\b" if re.match(r"\w", text) else ""
+            if text.startswith("(") and not text.startswith("(?"):
+                start = r"(?<!\w)"
+            rx = re.compile(start + f"(?:{text})")
         except re.error as exc:
             raise KBError(f"{where}: cue {c!r} is not a valid regular expression: {exc}") from None
         # bare intensifiers say little on their own: "more closely" is closer, not more distance

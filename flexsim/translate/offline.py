@@ -71,7 +71,7 @@ _INTERJECTION = re.compile(
     r"[\s.!?,]*$"
 )
 _PRONOUN_ASK = re.compile(
-    r"^(\w+)( \w+)? (it|that|them)( (down|up|off|back|a bit|a little|a touch|already))?"
+    r"^(\w+)( \w+){0,2} (it|that|them)( (down|up|off|back|a bit|a little|a touch|already))?"
     r"( (quicker|faster|sooner|slower|earlier|later|more|less|gently|harder)( please)?)?"
     r"( (will|would|can|could) you)?[\s.!?,]*$"
 )
@@ -370,7 +370,11 @@ class OfflineTranslator:
         def complains(c: _Clause) -> bool:
             t = c.text.strip()
             return bool(self.vocab.complains(t) or _COMPLAINT.search(t)) and not (
-                speech_act.narrates(t) or self.vocab.elsewhere(t) or self.vocab.habitual(t)
+                speech_act.narrates(t)
+                or speech_act.not_a_request(t)
+                or self.vocab.elsewhere(t)
+                or self.vocab.habitual(t)
+                or _THIRD_PARTY.match(t)
             )
 
         # a request with no concept of its own ("just drive on", "follow them again") asks for
@@ -405,7 +409,13 @@ class OfflineTranslator:
             # "you stop way too close to folk on the crossing, give them more space": a gap
             # that names no vehicle, said beside the stopping gap, is that stopping gap
             for c in pieces:
-                if c.family == "common.safe_distance_margin" and not _VEHICLE.search(c.text):
+                if (
+                    c.family == "common.safe_distance_margin"
+                    and not _VEHICLE.search(c.text)
+                    and (
+                        _ANAPHOR.search(c.text) or not asks(c) or c.text.lstrip().startswith("no ")
+                    )
+                ):
                     c.family = "stop_margin"
         self._talk_only = not keep and any(c.family for c in pieces)
         for c in pieces:
@@ -761,6 +771,11 @@ class OfflineTranslator:
             )
         dim = V.DIMENSION_OF_UNIT.get(p.unit, "none")
         qs = V.quantities(text)
+        named = [q for q in qs if _RULE_NAME.match(text[q.end :])]
+        if named and len(named) < len(qs):
+            # "breaks the two-second rule - give the car ahead three seconds": the number of a
+            # rule's name is no value when another number is said
+            qs = [q for q in qs if q not in named]
         pct = next((q for q in qs if q.dimension == "percent"), None)
         if pct is not None and p.kind == "float" and direction is None:
             return None, f"not understood: {pct.spoken} more or less? no word says which way"
@@ -916,6 +931,14 @@ _VEHICLE = re.compile(
     r"\b(car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|"
     r"tractor|coach|pickup|lead|driver|traffic)\b"
 )
+# a clause about someone else's doing ("my brother parks so close to the kerb") is about them
+_THIRD_PARTY = re.compile(
+    r"^(my|his|her|their|our) (\w+ )?(brother|sister|dad|da|father|mum|mom|mother|wife|husband|son|"
+    r"daughter|friend|mate|boss|uncle|aunt|cousin|neighbou?r|colleague|grandma|grandpa|gran|granny|"
+    r"grandad|instructor|teacher|boyfriend|girlfriend|partner|kids?)\b"
+)
+_RULE_NAME = re.compile(r"^\s*-?\s*(second|s|metre|meter|car[- ]length)?s?[- ]?rule\b")
+_ANAPHOR = re.compile(r"\b(them|him|her|those|these|folk|people|the person)\b")
 _ONE_LANE = re.compile(r"\b(one|a|1|the next|single) lane\b(?! change)|\bover a lane\b")
 _STAY_THERE = re.compile(
     r"\b(stay|remain|keep|stick)\w* (there|in it|in that lane|in that one|put)\b"

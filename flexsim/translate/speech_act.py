@@ -15,7 +15,7 @@ import re
 # a subject and its finite verb: a statement ("this guy in front brakes", "you drive smoothly")
 _SUBJECT = (
     r"(?:(?:the|this|that|these|those|a|an|my|our|your|his|her|their|some|every|each|all)"
-    r"(?: [\w'-]+){1,4}|he|she|it|they|i|we|you|people|everyone|everybody|someone|somebody|"
+    r"(?: [\w'-]+){1,6}?|he|she|it|they|i|we|you|people|everyone|everybody|someone|somebody|"
     r"nobody|there)"
 )
 _MODAL = (
@@ -42,6 +42,10 @@ _PRONOUN_STATEMENT = re.compile(
 )
 # a plural noun and a verb of being: "speed cameras are a way to make money"
 _PLURAL_STATEMENT = re.compile(r"^(?:[\w'-]+ ){0,5}?[\w'-]+s (?:are|were|have been|seem|look)\b")
+# people described by what they do: "people who never indicate drive me mad"
+_WHO_STATEMENT = re.compile(
+    r"^(people|drivers|those|anyone|anybody|folk|everyone|someone|somebody|cyclists|guys) (who|that)\b"
+)
 _PAST = re.compile(
     r"\b(was|were|did|had|took|went|got|made|came|saw|ran|drove|caught|hit|sat|stood|held|felt|"
     r"yesterday|last (time|week|night|year|month)|ago|used to|back then|once upon)\b|\b\w{3,}ed\b"
@@ -56,7 +60,12 @@ _HAS_VERB_FIRST = re.compile(
 def describes(clause: str) -> bool:
     """The clause has a subject before its verb (a statement), not a verb first (a request)."""
     c = clause.strip()
-    return bool(_STATEMENT.match(c) or _PRONOUN_STATEMENT.match(c) or _PLURAL_STATEMENT.match(c))
+    return bool(
+        _STATEMENT.match(c)
+        or _PRONOUN_STATEMENT.match(c)
+        or _PLURAL_STATEMENT.match(c)
+        or _WHO_STATEMENT.match(c)
+    )
 
 
 _PAST_FIRST = re.compile(
@@ -106,10 +115,10 @@ _QUOTED = re.compile(
     # someone's words reported: "my son kept shouting 'faster!'", "my instructor always said:
     # leave two seconds" (advice told of, not said to this car)
     r"\b(shout\w*|yell\w*|scream\w*|sang|sings?|singing|chant\w*|whisper\w*|mutter\w*)[:,]? ['\"]|"
-    r"\b(my|our|his|her|their|the) ([\w-]+ ){0,2}(always |once |used to |would )?"
-    r"(said|told (me|us|him|her)|taught (me|us)|used to say)\b(?=.*\b(always|once|used to|when i was|"
-    r"when we were|back then|years ago|as a kid|learning)\b|.*\b(always|once|used to|when i was|"
-    r"learning)\b)|\bwhen i was (learning|a kid|young|little|training)\b"
+    r"\b(my|our|his|her|their|the) ([\w-]+ ){0,2}(always|once|used to|would) (said|say|told|taught)\b|"
+    r"\b(my|our|his|her|their|the) ([\w-]+ ){0,2}(said|told (me|us|him|her)|taught (me|us)|used to say)"
+    r"\b(?=.*\b(always|once|used to|when i was|when we were|back then|years ago|as a kid|learning)\b)|"
+    r"\bwhen i was (learning|a kid|young|little|training)\b"
 )
 _ATTENTION = re.compile(
     r"^(look|see|check out|watch|listen|get a load of|wow|oh|ah|ugh|man|god|jeez|lol|haha|hey look)\b"

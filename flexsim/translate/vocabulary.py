@@ -123,7 +123,7 @@ def load(root: Path | None = None) -> Vocabulary:
             raise KBError(f"{path}: spelling {variant!r}: expected a word mapped to a word")
         spelling[str(variant).lower()] = standard.lower()
     respell = (
-        re.compile(r"(?<![\w'])(?:" + _alternation(set(spelling)) + r")(?![\w'])")
+        re.compile(r"(?<![\w'-])(?:" + _alternation(set(spelling)) + r")(?![\w'-])")
         if spelling
         else None
     )

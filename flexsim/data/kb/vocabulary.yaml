@@ -58,6 +58,11 @@ direction:
     - halve
     - drop
     - throttle back
+    - mellow out
+    - ease up
+    - ease off
+    - go easy
+    - soften
     - back off
     - turn down
     - dial down
@@ -69,6 +74,7 @@ direction:
     - short
     - few
     - tight
+    - tighten
     - low
 
 # complaint: in a clause that only describes ("the light is broken", "you're too close"), these say
@@ -102,7 +108,7 @@ complaint:
 # It neither asks nor complains about now.
 elsewhere:
   - (outside|near|by|at|next to|in front of|behind|round|around) (my|our|his|her|their|your) (house|home|place|flat|apartment|office|work|school|college|uni|street|building|parents'?|mum'?s|mom'?s)
-  - (on|in|at|along|down) [\w'-]+ (street|road|avenue|boulevard|lane|drive|square|way)\b(?! (is|are) (here|ahead|coming))
+  - (on|in|at|along|down) (?!(this|that|the|our|your|my|a|an|its|their|his|her|these|those|which|each|every)\b)[\w'-]+ (street|road|avenue|boulevard|square)\b
   - in (my|our|his|her|their) (town|city|country|village|street|neighbou?rhood|area|home ?town)
   - back home
   - (where|when) (i|we) (live|lived|grew up|come from|was born|used to live|learned to drive)
@@ -114,6 +120,7 @@ habitual:
   - (always|usually|every time|whenever|each time|never) ([\w'-]+ ){0,6}(when|whenever|if) (i|we|you|people)\b
   - every time (i|we) (drive|go|come|pass)
   - (in general|generally|nowadays|these days)\b
+  - (lights|signals|drivers|roads|people|cars) in (this|the) (city|town|country|area|region)
 
 # spelling: other spellings of words the translator knows (dialect, text-speak, common typos),
 # each read as the standard word before anything else looks at the sentence. A word is replaced
@@ -154,6 +161,9 @@ spelling:
   lemme: "let me"
   gimme: "give me"
   dont: "don't"
+  prefering: "preferring"
+  most right: "rightmost"
+  most left: "leftmost"
   didnt: "didn't"
   doesnt: "doesn't"
   cant: "can't"

@@ -40,6 +40,9 @@ entries:
       - Disregard the lights at this intersection, they are out of order.
       - Pay no attention to the stoplight, it has been red for ages.
     cues:
+      - '(switch|turn|shut)\w* (it |them |the \w+ )?off'
+      - 'disabl'
+      - 'deactivat'
       - 'overlook'
       - 'kaput'
       - 'knackered'
@@ -93,6 +96,9 @@ entries:
       - Stop at red lights like normal again.
       - Pay attention to the traffic light again.
     cues:
+      - '(switch|turn)\w* (it |them |the \w+ )?(back )?on\b'
+      - 'enabl'
+      - 'reactivat'
       - 'obey'
       - '(wait|waiting|stop|stopping) (for|at) (the |every |each |all )?(traffic )?(signals?|lights?|green|red)'
       - 'respect'

@@ -2,6 +2,7 @@
 param: use_opposite_lane
 base: opp_allow   # the bare request ("use the oncoming lane"), before negation
 topic:
+  - '(our|my|your|this|the right|the correct) (own )?side of the road'
   - (opposite|oncoming|opposing|other|wrong|contraflow)\w* (direction )?(lane|side)
   - (lane|side) of (the )?(oncoming|opposing|other) (traffic|direction)
   - (into|in|through|across) (the )?(oncoming|opposing) (traffic|cars)

@@ -31,6 +31,8 @@ entries:
       - Pull over and let me out.
       - Find a parking spot near the entrance.
     topic:
+      - '\blet (the |that |an? )?([\w-]+ )?(ambulance|fire engine|fire truck|police( car)?|emergency vehicle|cops)s? (through|pass|by|past|go)\b'
+      - '\bmove aside\b'
       - '\bpark\w* (it |the car |us )?(in|at|on|by|near|behind|under|outside|next to|in front of|over there|here|there|somewhere|up)\b'
       - '\b(stop|pull up|pull over|wait)\w* (right )?(outside|in front of|opposite|across from|where (the|that|a|my|our|you|we|i|he|she|they)\b)'
       - '\b(swing|pop|nip|call|drop|stop|pull|come|go|head)\w* (by|in at|into|up at|up outside|up by|round to|over to|past) (the|that|this|a|an|my|our|your|his|her|their) (?!([\w-]+ ){0,2}(lanes?|lights?|signals?|crossing|crosswalk|zebra|obstacles?|cones?|blockage|pedestrians?|people|car|truck|bus|van|lorry|vehicle|suv|cyclist|line|gap)\b)'
