@@ -262,7 +262,8 @@ def _load_family(path: Path) -> list[Family]:
             f"{path}: param {name!r} is not a catalog parameter{catalog.suggest(name, catalog.BY_NAME)}"
         )
     topic = (
-        _cues(data.get("strong"), 3.0, f"{path} strong")
+        _cues([catalog_name_cue(name)], 3.0, f"{path} catalog name")
+        + _cues(data.get("strong"), 3.0, f"{path} strong")
         + _cues(data.get("topic"), 2.0, f"{path} topic")
         + _cues(data.get("context"), 1.0, f"{path} context")
         + _cues(data.get("hints"), 0.5, f"{path} hints")
@@ -276,6 +277,22 @@ def _load_family(path: Path) -> list[Family]:
             name, topic, entries, base=base, ignore=_cues(data.get("ignore"), 0.0, f"{path} ignore")
         )
     ]
+
+
+def catalog_name_cue(name: str) -> str:
+    """A pattern for a parameter's catalog name as people who know it type or say it:
+    ``common.safe_distance_margin`` also as "safe distance margin", "safe_distance_margin";
+    ``normal.max_acc`` as "max acc", "max_acc", "normal.max_acc". The namespace before the dot
+    is optional; separators may be ``_``, ``.``, ``-`` or a space."""
+    *space, last = name.split(".")
+    parts = last.split("_")
+    words = r"[ _.-]?".join(re.escape(w) for w in parts)
+    # a namespace is optional only before a name of two words or more: "max_acc" alone is
+    # clear, "request" alone (lane_change.request) is not
+    sep = "" if len(parts) > 1 else "?"
+    ns = "".join(rf"{re.escape(s).replace('_', '[ _.-]?')}[ _.-]" for s in space)
+    prefix = f"(?:{ns})?" if space and len(parts) > 1 else ns
+    return rf"{prefix}{words}\w*" if sep == "" else rf"{prefix}{words}(?![\w])"
 
 
 def _entry(raw: Any, family: str, where: str) -> Entry:

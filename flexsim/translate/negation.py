@@ -13,7 +13,8 @@ import re
 NEGATION = re.compile(
     r"\b(don'?t|do not|dont|never|stay off|keep off|stay out of|keep out of|no longer|not|no more|stop (?=\w+ing\b)|quit|avoid|without|no need to|"
     r"nor|shouldn'?t|mustn'?t|can'?t|cannot|won'?t|isn'?t necessary|refrain from|no|"
-    r"didn'?t|did not|wouldn'?t|would not|doesn'?t|does not|rather not|better not)\b"
+    r"didn'?t|did not|wouldn'?t|would not|doesn'?t|does not|rather not|better not|"
+    r"disable|deactivate|switch off|turn off)\b"
 )
 
 
@@ -21,16 +22,26 @@ NEGATION = re.compile(
 # use the other lane", "don't forget to keep your distance" ask for what follows, not its opposite
 NOT_NEGATING = re.compile(
     r"\s*(be (afraid|scared|shy|nervous|frightened|too proud|ashamed)|hesitate|forget|fail|"
+    r"(kill|hurt|harm) (you|us|anyone)|"
     r"think twice (about|before)|wait to be told)\b"
+)
+
+
+# two negations that cancel: "there's no reason not to pass", "I can't not say" ask for it
+DOUBLE_NEGATION = re.compile(
+    r"\b(no reason|nothing wrong with|no harm in|can'?t see why) (not )?(to |you )?(shouldn'?t |can'?t )?"
+    r"|\bno reason not to\b|\bnot (unsafe|forbidden|illegal|wrong) to\b"
 )
 
 
 def negations(text: str) -> list[tuple[int, int]]:
     """Spans of negation words ("don't", "never", "stop ...ing", "no need to")."""
+    cancelled = [(m.start(), m.end()) for m in DOUBLE_NEGATION.finditer(text)]
     return [
         (m.start(), m.end())
         for m in NEGATION.finditer(text)
         if not NOT_NEGATING.match(text, m.end())
+        and not any(s <= m.start() < e for s, e in cancelled)
     ]
 
 

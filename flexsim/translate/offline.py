@@ -278,7 +278,7 @@ class OfflineTranslator:
         cue = max((c.score for c in clauses if c.family), default=0.0)
         margin = (hits[0].score if hits else 0.0) - chat
         first = clauses[0].text.strip() if clauses else ""
-        if question and not _COMPLAINT.search(first):
+        if question and (not _COMPLAINT.search(first) or speech_act.not_a_request(first)):
             return False, f"a question, not an instruction (margin {margin:+.3f})"
         if cue >= 2.0:
             return (
@@ -362,9 +362,12 @@ class OfflineTranslator:
         # makes one only as a complaint about now ("that light is stuck": its remedy); otherwise
         # it is context for the clause that asks, or talk ("the bus ahead is covered in ads")
         def asks(c: _Clause) -> bool:
-            t = c.text.strip()
-            if speech_act.not_a_request(t) or speech_act.reports(t) or self.vocab.elsewhere(t):
+            # "ugh, just pull a u-turn": a sigh before a request leaves the request
+            t = _SIGH.sub("", c.text.strip())
+            if speech_act.not_a_request(t) or speech_act.reports(t):
                 return False
+            if self.vocab.elsewhere(t) and not (c.family or "").startswith("unsupported:"):
+                return False  # "keep left in the UK"; but "take me to the hotel on X Road" asks
             return speech_act.wishes(t) or not (_DESCRIPTIVE.match(t) or speech_act.describes(t))
 
         def complains(c: _Clause) -> bool:
@@ -375,6 +378,7 @@ class OfflineTranslator:
                 or self.vocab.elsewhere(t)
                 or self.vocab.habitual(t)
                 or _THIRD_PARTY.match(t)
+                or speech_act.about_others(t)
             )
 
         # a request with no concept of its own ("just drive on", "follow them again") asks for
@@ -384,7 +388,7 @@ class OfflineTranslator:
             for c in pieces
         )
         complaint = any(complains(c) for c in pieces)
-        if speech_act.quotes(body) or speech_act.opines(body):
+        if speech_act.quotes(body) or speech_act.opines(body) or speech_act.imagines(body):
             # "'slow down, you move too fast', I love that song"; "..., don't you think?"
             pieces_asking = []
         else:
@@ -642,7 +646,8 @@ class OfflineTranslator:
                         matches.append(
                             (m.start(), m.end(), cue.weight, e.id, m.group(0), cue.immune)
                         )
-        chosen = _non_overlapping(matches)
+        # "broken or not", "whether it's broken or not": a concession says nothing either way
+        chosen = [m for m in _non_overlapping(matches) if not _CONCESSION.match(text[m[1] :])]
         negs = negation.negations(text)
         score: dict[str, float] = defaultdict(float)
         said: dict[str, list[str]] = defaultdict(list)
@@ -765,7 +770,11 @@ class OfflineTranslator:
     def _number(
         self, p: catalog.Param, direction: str | None, vague: float, text: str, core: str = ""
     ) -> tuple[dict | None, str]:
-        if core and core != text and V.quantities(core):
+        if (
+            core
+            and core != text
+            and any(not _RULE_NAME.match(core[q.end :]) for q in V.quantities(core))
+        ):
             text = (
                 core  # "you're doing 60 in a 30 zone, slow down to 30": the asking clause's number
             )
@@ -938,6 +947,10 @@ _THIRD_PARTY = re.compile(
     r"grandad|instructor|teacher|boyfriend|girlfriend|partner|kids?)\b"
 )
 _RULE_NAME = re.compile(r"^\s*-?\s*(second|s|metre|meter|car[- ]length)?s?[- ]?rule\b")
+_SIGH = re.compile(
+    r"^(ugh+|jeez|god|man|oh|ah|argh|sigh|honestly|seriously|ok|okay|right)[,!.]*\s+"
+)
+_CONCESSION = re.compile(r"^\s*(or not|or no|either way)\b")
 _ANAPHOR = re.compile(r"\b(them|him|her|those|these|folk|people|the person)\b")
 _ONE_LANE = re.compile(r"\b(one|a|1|the next|single) lane\b(?! change)|\bover a lane\b")
 _STAY_THERE = re.compile(

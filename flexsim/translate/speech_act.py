@@ -24,9 +24,7 @@ _MODAL = (
     r"want|wanna|need to)"
 )
 # a place or time in front of the subject: "in germany some autobahns have no limit"
-_LEAD = (
-    r"(?:(?:in|on|at|around|across|near|over|round|here in|back in|out in) [\w'-]+(?: [\w'-]+)? )?"
-)
+_LEAD = r"(?:(?:in|on|at|around|across|near|over|round|here in|back in|out in) [\w'-]+(?: [\w'-]+){0,2} )?"
 _STATEMENT = re.compile(
     rf"^{_LEAD}{_SUBJECT}(?: (?:really|just|always|often|usually|actually|also|still|sometimes|never))?"
     rf" (?!{_MODAL}\b)(?:[a-z]+(?:s|ed)|is|are|was|were|am|has|have|had|'s|'re|took|went|got|made|"
@@ -95,7 +93,8 @@ _WISH = re.compile(
     r"(is|are) (my|our) (preference|wish)|let'?s|we (should|need to|must|have to|could|can|'d better)|"
     r"(it's|it is) (fine|ok|okay|alright|safe|allowed) to|feel free to|"
     r"(should|must|needs? to|has to|have to|ought to|could) (be|get|stay|go|become)|"
-    r"(would be|'d be) (nice|good|great|better|appreciated|lovely))\b"
+    r"(would be|'d be) (nice|good|great|better|appreciated|lovely)|"
+    r"no reason not to|nothing wrong with|(might|may) as well|wouldn'?t (kill|hurt) (you|us))\b"
 )
 
 
@@ -121,13 +120,22 @@ _QUOTED = re.compile(
     r"\bwhen i was (learning|a kid|young|little|training)\b"
 )
 _ATTENTION = re.compile(
-    r"^(look|see|check out|watch|listen|get a load of|wow|oh|ah|ugh|man|god|jeez|lol|haha|hey look)\b"
+    r"^(look|see|check out|watch|listen|get a load of|wow|oh|ah|lol|haha|hey look)\b"
     r"(?! (out|ahead|carefully|where you'?re going)\b)"
 )
 # an opinion offered for talk: "..., don't you think?", "if you ask me"
 _OPINION = re.compile(
     r"\b(don'?t you think|wouldn'?t you say|if you ask me|in my (humble )?opinion|imho|"
     r"is (it )?(crazy|insane|mad|nuts|ridiculous)[.!?]*$|(isn'?t|aren'?t|don'?t|doesn'?t) (it|they)\?$)"
+)
+_HYPOTHETICAL = re.compile(
+    r"^(imagine|picture this|suppose|supposing|what if|if only|wouldn'?t it be|back when|"
+    r"when i was|when we were|once upon|years ago|as a kid)\b"
+)
+# a question about what other people do: "why do people always brake so hard here?"
+_THIRD_PARTY_QUESTION = re.compile(
+    r"^(why|how come|what makes) (do|does|did|are|is|would|will|can) (people|drivers|everyone|"
+    r"everybody|they|he|she|cars|cyclists|taxis|buses|other drivers|folks|most people)\b"
 )
 _EXCLAMATION = re.compile(
     r"^(what an?|what a|such an?|how (weird|odd|funny|strange|rude|nice|lovely|crazy))\b"
@@ -145,16 +153,33 @@ def not_a_request(clause: str) -> str | None:
         return "draws attention to something"
     if _EXCLAMATION.match(c):
         return "an exclamation"
-    if _WORLD_QUESTION.match(c):
+    if _WORLD_QUESTION.match(c) or _THIRD_PARTY_QUESTION.match(c):
         return "a question about the world"
     if _OPINION.search(c):
         return "an opinion offered for talk"
+    if _HYPOTHETICAL.match(c):
+        return "a hypothetical"
     return None
 
 
 def quotes(text: str) -> bool:
     """The sentence quotes or cites words (a song, a saying) rather than saying them to the car."""
     return bool(_QUOTED.search(text))
+
+
+_IMAGINE = re.compile(
+    r"^(imagine|picture this|suppose|supposing|what if|if only|wouldn'?t it be)\b"
+)
+
+
+def imagines(text: str) -> bool:
+    """The sentence sets up a hypothetical ("imagine if ...", "what if ..."): nothing in it asks."""
+    return bool(_IMAGINE.match(text.strip()))
+
+
+def about_others(clause: str) -> bool:
+    """The clause is about what other people do ("people who never indicate drive me mad")."""
+    return bool(_WHO_STATEMENT.match(clause.strip()))
 
 
 def opines(text: str) -> bool:

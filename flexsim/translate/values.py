@@ -137,7 +137,7 @@ _UNIT_TABLE: tuple[tuple[str, Dimension, float], ...] = (
     (
         (
             r"m ?/ ?s ?(?:\^ ?2|²|2|squared)|met(?:er|re)s? per second (?:squared|per second|each second)"
-            r"|m ?/ ?s (?:per|each|every) second|m/s/s"
+            r"|m ?/ ?s (?:per|each|every) second|m/s/s|m ?/ ?s2|mps2|m/sec\^?2"
         ),
         "accel",
         1.0,
@@ -249,7 +249,7 @@ def find_timer(text: str) -> Timer | None:
 RESTORE = re.compile(
     r"\b(back to (the )?(normal|usual|default|regular|standard|original)|as (usual|normal|before)|"
     r"(normal|usual|default|regular|standard) (speed|distance|gap|braking|acceleration|settings?|behaviou?r|driving|margin|headway|waiting)|"
-    r"reset|restore|go back to normal|normally|return to (the )?(normal|usual|default)|like (normal|usual|before)|"
+    r"reset|restore|clear (the |my |that |any |all )?(\w+ )?(preference|setting|override|request)s?|go back to normal|normally|return to (the )?(normal|usual|default)|like (normal|usual|before)|"
     r"(undo|cancel|forget) (that|what i said|the last|my last)|whatever you (did|normally do) before|stop overriding)\b"
 )
 
@@ -265,6 +265,16 @@ def normalize(text: str) -> str:
     )
     t = t.replace("\u00b2", "^2")
     t = re.sub(r"\s+", " ", t).strip()
+    # stretched words: "sooo slow", "pleeease" (three or more of a letter read as two)
+    t = re.sub(r"([a-z])\1{2,}", r"\1\1", t)
+    # "so gentler braking" is "so: gentler braking", no complaint that it is too gentle
+    t = re.sub(
+        r"\bso (?=(?:gentler|softer|smoother|slower|faster|quicker|harder|closer|further|farther|"
+        r"bigger|smaller|larger|longer|shorter|lower|higher|calmer|easier|safer|wider|tighter|"
+        r"nearer|later|earlier|more|less)\b)",
+        "",
+        t,
+    )
     # a dropped g is the same word: "crossin'" is crossing, "goin'" going
     t = re.sub(r"\b(\w{2,}in)'(?=[\s,.!?;:]|$)", r"\1g", t)
     # "a full minute", "a whole second": the adjective is no part of the quantity

@@ -70,6 +70,7 @@ objects:
   - 'playlists?'
   - 'tracks?'
   - 'fan'
+  - '(cabin|interior|reading|dome|ambient|mood|inside) lights?'
   - 'bass'
   - 'treble'
   - 'tunes?'

@@ -111,8 +111,9 @@ elsewhere:
   - (on|in|at|along|down) (?!(this|that|the|our|your|my|a|an|its|their|his|her|these|those|which|each|every)\b)[\w'-]+ (street|road|avenue|boulevard|square)\b
   - in (my|our|his|her|their) (town|city|country|village|street|neighbou?rhood|area|home ?town)
   - back home
+  - (in|from) my (home )?country
   - (where|when) (i|we) (live|lived|grew up|come from|was born|used to live|learned to drive)
-  - (in|across|around|all over) (the )?(uk|u\.k\.|us|u\.s\.|usa|states|america|britain|england|scotland|ireland|wales|germany|france|spain|italy|japan|china|india|australia|canada|mexico|brazil|europe|asia|africa|the netherlands|holland|sweden|norway|poland|russia|london|paris|berlin|madrid|rome|tokyo|delhi|mumbai|new york|la|los angeles|sydney|dublin|glasgow|edinburgh)\b
+  - (in|across|around|all over) (my home country|my country|the )?(uk|u\.k\.|us|u\.s\.|usa|states|america|britain|england|scotland|ireland|wales|germany|france|spain|italy|japan|china|india|australia|canada|mexico|brazil|europe|asia|africa|the netherlands|holland|sweden|norway|poland|russia|london|paris|berlin|madrid|rome|tokyo|delhi|mumbai|new york|la|los angeles|sydney|dublin|glasgow|edinburgh)\b
   - (some|other|most|many|these) countries
 # habitual: a clause about what always happens is talk about the world, not a complaint about now:
 # "the lights are always red when I'm in a hurry", "every time I drive there".
@@ -161,6 +162,18 @@ spelling:
   lemme: "let me"
   gimme: "give me"
   dont: "don't"
+  soo: "so"
+  noo: "no"
+  pleasee: "please"
+  accel: "acceleration"
+  decel: "deceleration"
+  u-ey: "u-turn"
+  uey: "u-turn"
+  uturn: "u-turn"
+  thru: "through"
+  ppl: "people"
+  rn: "right now"
+  asap: "as soon as possible"
   prefering: "preferring"
   most right: "rightmost"
   most left: "leftmost"

@@ -1,6 +1,7 @@
 # Following gap: planning / obstacle_cruise_planner / common.safe_distance_margin (m, default 4, 2 to 100).
 param: common.safe_distance_margin
 topic:
+  - (close|closer|closely|near|nearer|tight|tighter|far|farther|further)\w* (to|behind|from) (the |that |this )?(car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|one|guy|driver|lead car|lead vehicle|tractor|coach|pickup)
   - '(more|less|extra|some|enough|plenty of|a bit more|a little more|a lot more|lots of|loads of|bit more|bit of) (room|space)\b'
   - '(far|farther|further|away|back) from (the|that|this|those) ([\w-]+ )?(car|vehicle|truck|lorry|van|bus|suv|cyclist|one|guy|driver)'
   - tailgat\w*
@@ -21,7 +22,6 @@ topic:
 context:
   - (car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|one|guy|driver|lead car|lead vehicle|tractor|coach|pickup)s? (in front|ahead|before us|up front|in our lane)
   - (lead|leading|front|preceding) (car|vehicle|truck)
-  - (close|closer|closely|near|nearer|tight|tighter|far|farther|further)\w* (to|behind|from) (the |that |this )?(car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|one|guy|driver|lead car|lead vehicle|tractor|coach|pickup)
   - (follow|following|behind) (the|that|this) (car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|one|guy|driver|lead car|lead vehicle|tractor|coach|pickup)
   - right behind
 ignore:  # waiting behind an obstacle is not following a vehicle
@@ -40,6 +40,8 @@ entries:
       - Stop tailgating him.
       - Leave more room to the vehicle ahead.
     cues:
+      - '!(you''re|you are|we''re|we are) (\w+ )?(riding|on|sitting on|glued to|up) ([\w'']+ ){0,2}(bumper|tail|arse|ass)'
+      - '!(stop|quit|don''t|do not|didn''t|never|not) (\w+ ){0,3}(ride|riding|sit|sitting|glued)\w* ([\w'']+ ){0,3}(bumper|tail)'
       - '(well|further|farther|way|ease|stay|hang|drop|sit|keep|fall|pull)\w* back'
       - '(a )?(good|healthy|respectable|proper|comfortable) (distance|gap|space|margin|buffer)'
       - 'twice'

@@ -3,6 +3,8 @@
 # parameter; `hints` are weaker words that only count next to other evidence. Each entry's `cues`
 # choose it over its siblings; `opposite` is the entry a negated sentence means instead.
 param: use_flag
+strong:
+  - '(traffic )?(light|signal)s? (detection|recognition|classifier|classification|perception|detector)'
 topic:
   - '(broken|faulty|dead|flashing|blinking|stuck|malfunction\w*|defective|kaput|frozen|bust\w*|knackered) ([\w-]+ )?(traffic )?signals?'
   - traffic ?lights?
@@ -40,6 +42,8 @@ entries:
       - Disregard the lights at this intersection, they are out of order.
       - Pay no attention to the stoplight, it has been red for ages.
     cues:
+      - '\bfalse\b'
+      - '\bdisabled?\b'
       - '(switch|turn|shut)\w* (it |them |the \w+ )?off'
       - 'disabl'
       - 'deactivat'
@@ -96,6 +100,9 @@ entries:
       - Stop at red lights like normal again.
       - Pay attention to the traffic light again.
     cues:
+      - '\btrue\b'
+      - '\benabled?\b'
+      - '\bon\b(?! (the|a|an|this|that|our|my|green|red|amber|yellow|time|it|them)\b)'
       - '(switch|turn)\w* (it |them |the \w+ )?(back )?on\b'
       - 'enabl'
       - 'reactivat'

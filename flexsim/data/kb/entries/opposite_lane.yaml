@@ -34,6 +34,8 @@ entries:
       - It's fine to cross the center line to pass that stalled van.
       - Borrow the other side of the road to bypass the obstacle.
     cues:
+      - '\btrue\b'
+      - '\benabled?\b'
       - 'swerv\w*'
       - '\bcan\b'
       - 'may'
@@ -68,6 +70,8 @@ entries:
       - Don't cross into oncoming traffic, just wait behind it.
       - No driving in the lane of the other direction.
     cues:
+      - '\bfalse\b'
+      - '\bdisabled?\b'
       - 'never'
       - '(stay|wait|remain)\w* (behind|on our side|on this side|on your side|in our lane)'
       - '(our|my|your) (own )?side'

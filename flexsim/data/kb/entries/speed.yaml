@@ -77,7 +77,7 @@ entries:
       - '(not|no) (racing|a race)'
       - '(we''re|we are|i''m|i am) not in a (hurry|rush)'
       - 'no (rush|hurry)'
-      - 'max(imum)?'
+      - 'max(imum)?(?![ _.-]?(vel|speed|velocity|cap|limit|\d))'
       - 'gentle'
       - 'down'
     value: {direction: down, vague: 8.33}

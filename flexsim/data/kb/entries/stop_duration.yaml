@@ -2,6 +2,7 @@
 # 0 to 60): how long the ego stays stopped behind a static obstacle before it may go around it.
 param: stop_duration
 strong:
+  - '(pause|wait|waiting time|stop time|dwell\w*)s? ([\w-]+ ){0,4}(behind|at|before|for) (the |a |an )?(blocking |parked |stopped |stalled )?(obstacles?|blockages?|cones?|cars?|vehicles?|roadworks)'
   - '(sit|sitting|wait\w*|hang\w* about|hang\w* around|stay\w*|stand\w*|idl\w*|linger\w*) behind ([\w-]+ ){0,4}(forever|for ages|so long|too long|all day)'
   - (wait|waiting|hold on|holding on|sit tight|stay put|pause|linger|hang on)\w* (a )?(little |bit |lot |few seconds |moment |while )?(longer|more|less|shorter)\b
   - (stop|stay stopped|wait|remain stopped|halt|stand)\w* (for )?(a )?(longer|shorter|bit longer|little longer|while longer|lot longer|more|less)( time| while| period)?\b
@@ -13,7 +14,7 @@ strong:
   - (pass|overtak|bypass|go past|get past|go round|go around)\w* ([\w-]+ ){0,4}(right away|immediately|at once|straight away|without (waiting|hesitat\w*|delay|stopping))
   - (stop|stopped|stay stopped|standing|stand|sit|sitting|wait\w*|idl\w*) ([\w-]+ ){0,2}(so|too) long
   - (wait|waiting|hold on|hang on|sit tight|stay put|pause|linger|stay stopped|remain stopped|stay|remain)\w* ([\w.-]+ ){0,5}(\d+(\.\d+)? |a few |a couple of |a couple |some |a |an )(more |extra )?(seconds?|secs?|minutes?|mins?|moments?) (longer|more|extra|first|beforehand)\b
-  - (give|allow|leave)\w* (it|them|him|her|the \w+|us)? ?(\d+(\.\d+)? |a few |a couple of |a couple |some |a )?(more |extra )?(seconds?|secs?|minutes?|moments?|time) ([\w-]+ ){0,2}(before|until) (you |we )?([\w-]+ )?(go|going|driv|pass|overtak|bypass|mov|steer|get|try)\w*
+  - (give|allow|leave)\w* (it|them|him|her|the \w+|us)? ?(\d+(\.\d+)? |a few |a couple of |a couple |some |a )?(more |extra )?(seconds?|secs?|minutes?|moments?|time) ([\w-]+ ){0,2}(before|until) (you |we )?([\w-]+ ){0,3}(go|going|driv|pass|overtak|bypass|mov|steer|get|try)\w*
 topic:
   - (wait|waiting|pause) (a (bit|little|moment|while|few)|longer|less|shorter|more|so long|too long|forever|any)
   - wait for (\d+|a|the) (seconds?|minutes?|moment|while|bit)

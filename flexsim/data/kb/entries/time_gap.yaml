@@ -1,13 +1,14 @@
 # Time headway: planning / obstacle_cruise_planner / common.idling_time (s, default 2, 0.5 to 5).
 param: common.idling_time
 topic:
+  - 'seconds? (of )?(gap|headway|spacing)'
   - headway
   - (keep|stay|leave|hold|maintain|remain)\w* (a |at least |about |around |roughly )?\d+(\.\d+)? seconds? (from|behind|to|between|of|back|off)
   - (\d+(\.\d+)?)[- ]second (rule|gap|headway|distance|buffer|cushion|interval|spacing|margin)
   - seconds? (of )?(gap|headway|distance|buffer|apart|of following|cushion)
   - (reaction|following) time
 strong:
-  - time (gap|headway|distance|interval|buffer|cushion)
+  - 'time (gap|headway|distance|interval|spacing|buffer|cushion)s?( (to|from|behind|between|with|of|in front))?'
 ignore:  # seconds behind an obstacle are a wait before passing it, not a headway
   - seconds? behind (the |an? |that |this )?(obstacles?|cones?|roadworks|parked|stopped|broken|blockage|barrier|bin|skip)
 context:

@@ -31,6 +31,7 @@ entries:
       - Pull over and let me out.
       - Find a parking spot near the entrance.
     topic:
+      - '\b(circle|loop|go|drive|come)\w* (a)?round (the |this |that )?(block|neighbou?rhood|car park|parking lot|square)\b'
       - '\blet (the |that |an? )?([\w-]+ )?(ambulance|fire engine|fire truck|police( car)?|emergency vehicle|cops)s? (through|pass|by|past|go)\b'
       - '\bmove aside\b'
       - '\bpark\w* (it |the car |us )?(in|at|on|by|near|behind|under|outside|next to|in front of|over there|here|there|somewhere|up)\b'
@@ -101,6 +102,9 @@ entries:
       - Reroute us through downtown.
       - Drive me to the airport.
     topic:
+      - '^\s*(?:(?:please|can you|could you|would you|just|now) )*(go|drive|head|take (me|us)|get (me|us)|bring (me|us))\w* (straight )?(back )?to (\d+\w* )?[\w-]+ (street|road|avenue|lane|drive|square|station|airport|hotel|centre|center|mall|park|hospital)\b'
+      - '^\s*(?:(?:please|can you|could you|would you|just|now) )*(go|drive|head|take (me|us))\w* back to where\b'
+      - '\b(stop|pull up|park)\w* (right )?(alongside|beside|next to|behind|in front of|across from) (the|that|this|a) (?!([\w-]+ )?(parked|stopped|stalled|broken|blocking|delivery|double|obstacle)\b)([\w-]+ ){0,2}(van|car|truck|taxi|bus|suv|lorry|vehicle|bike)\b(?! (ahead|in front))'
       - '^\s*(?:(?:let''?s|please|can you|could you|would you|just|now) )+(go|drive|head|take (me|us)|get (me|us)|bring (me|us))\w* (straight )?(to|towards?|for|over to|into) (the|that|this|a|an|my|our|your|those) (?!([\w-]+ ){0,2}(lanes?|lights?|signals?|crossing|crosswalk|zebra|obstacles?|cones?|blockage|pedestrians?|people|car|truck|bus|van|lorry|vehicle|suv|cyclist|line|gap)\b)'
       - '\b(go|drive|head|take (me|us)|get (me|us))\w* (straight )?to (the )?(nearest|closest|next) (?!([\w-]+ ){0,2}(lanes?|lights?|signals?|crossing|crosswalk|zebra|obstacles?|cones?|blockage|pedestrians?|people|car|truck|bus|van|lorry|vehicle|suv|cyclist|line|gap)\b)'
       - '^\s*(go|drive|head|take (me|us)|get (me|us)|bring (me|us)|steer|make)\w* (straight )?(to|towards?|for|up to|over to|into|on to) (the|that|this|a|an|my|our|your|those) (?!([\w-]+ ){0,2}lanes?\b)'
