@@ -4,6 +4,8 @@ published schema, an override that changes nothing reported as such, data found 
 from __future__ import annotations
 
 import json
+import subprocess
+import sys
 
 import jsonschema
 import pytest
@@ -155,6 +157,28 @@ def test_outside_a_checkout_caches_go_to_the_user_cache(monkeypatch, tmp_path):
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
     monkeypatch.setattr(resources, "checkout", lambda: None)
     assert resources.cache_dir() == tmp_path / "flexsim"
+
+
+HEAVY = ("libsumo", "traci", "faiss", "rerun", "langchain_core", "matplotlib")
+
+
+@pytest.mark.parametrize("argv", [["--help"], ["run", "--help"], ["translate", "--help"]])
+def test_help_imports_no_simulator_index_or_viewer(argv):
+    """The command table resolves a command's modules only when it runs: help stays instant."""
+    code = (
+        "import sys\n"
+        "from flexsim.cli.main import main\n"
+        "try:\n"
+        "    main(sys.argv[1:])\n"
+        "except SystemExit as exc:\n"
+        "    assert exc.code == 0, exc.code\n"
+        f"print(sorted({{m.split('.')[0] for m in sys.modules}} & {set(HEAVY)!r}))\n"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", code, *argv], capture_output=True, text=True, check=True
+    )
+    assert "usage: flexsim" in done.stdout
+    assert done.stdout.splitlines()[-1] == "[]", done.stdout.splitlines()[-1]
 
 
 @pytest.mark.parametrize("argv", [["catalog"], ["scenarios"], ["rules"]])

@@ -3,18 +3,21 @@
 Exit codes, for CI: 0 ok, 1 a check failed (an expectation, a rule check, a target), 2 bad usage
 or bad input (a clear one-line message, never a traceback for a user's mistake).
 
-Each command is a pair ``_<name>_args(parser)`` / ``_<name>(args) -> int``; heavy imports happen
-inside the command so that ``flexsim --help`` stays instant.
+Each command is a row of ``COMMANDS``: its help line, the function adding its arguments and the
+function running it (``args -> int``), named as ``module:function`` and imported only when used,
+so that ``flexsim --help`` stays instant.
 """
 
 from __future__ import annotations
 
 import argparse
 import contextlib
+import importlib
 import math
 import sys
 from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
+from typing import NamedTuple
 
 from flexsim.core import limits
 from flexsim.core.errors import UserError
@@ -32,12 +35,6 @@ class _Parser(argparse.ArgumentParser):
 
 def _scenarios_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--json", action="store_true", help="print the list as JSON")
-
-
-def _scenarios(args: argparse.Namespace) -> int:
-    from flexsim.cli import run as commands
-
-    return commands.scenarios(args)
 
 
 def _seconds(text: str) -> float:
@@ -198,12 +195,6 @@ def _run_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--quiet", action="store_true", help="print only the verdict line")
 
 
-def _run(args: argparse.Namespace) -> int:
-    from flexsim.cli import run as commands
-
-    return commands.run(args)
-
-
 def _drive_args(p: argparse.ArgumentParser) -> None:
     _scenario_args(p)
     p.add_argument(
@@ -212,12 +203,6 @@ def _drive_args(p: argparse.ArgumentParser) -> None:
         default=1.0,
         help="simulated seconds per wall-clock second: 1 real time (default), 10 faster, 0 as fast as possible",
     )
-
-
-def _drive(args: argparse.Namespace) -> int:
-    from flexsim.cli import drive
-
-    return drive.drive(args)
 
 
 def _paper_args(p: argparse.ArgumentParser) -> None:
@@ -232,24 +217,12 @@ def _paper_args(p: argparse.ArgumentParser) -> None:
     add_backend_args(p)
 
 
-def _paper(args: argparse.Namespace) -> int:
-    from flexsim.cli import paper
-
-    return paper.main(args)
-
-
 def _regress_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--junit", metavar="FILE.xml", help="write a JUnit XML report")
     p.add_argument("--json", metavar="FILE.json", help="write every run summary as one JSON file")
     p.add_argument(
         "--scenario", action="append", default=[], help="only these scenarios (repeatable)"
     )
-
-
-def _regress(args: argparse.Namespace) -> int:
-    from flexsim.cli import run as commands
-
-    return commands.regress(args)
 
 
 def _catalog_args(p: argparse.ArgumentParser) -> None:
@@ -335,30 +308,6 @@ def _check(args: argparse.Namespace) -> int:
     if problems:
         raise autoir.AutoIRError(problems)
     return EXIT_OK
-
-
-def _autoware_args(p: argparse.ArgumentParser) -> None:
-    from flexsim.cli import autoware
-
-    autoware.add_args(p)
-
-
-def _autoware(args: argparse.Namespace) -> int:
-    from flexsim.cli import autoware
-
-    return autoware.run(args)
-
-
-def _sweep_args(p: argparse.ArgumentParser) -> None:
-    from flexsim.cli import sweep as commands
-
-    commands.add_args(p)
-
-
-def _sweep(args: argparse.Namespace) -> int:
-    from flexsim.cli import sweep as commands
-
-    return commands.run(args)
 
 
 def _init_args(p: argparse.ArgumentParser) -> None:
@@ -539,81 +488,102 @@ def _rules(args: argparse.Namespace) -> int:
     return EXIT_FAILED if missing else EXIT_OK
 
 
-def _translate_args(p: argparse.ArgumentParser) -> None:
-    from flexsim.cli import translate as commands
-
-    commands.translate_args(p)
+# --- the table ---------------------------------------------------------------------------------
 
 
-def _translate(args: argparse.Namespace) -> int:
-    from flexsim.cli import translate as commands
+class Command(NamedTuple):
+    """One command: its help line and where its two functions live, as ``module:function``.
 
-    return commands.translate(args)
+    Resolved with importlib only when used, so that the modules of a command not run (the
+    simulator behind ``run``, FAISS behind ``translate``, Rerun behind ``replay``) are never
+    imported: ``flexsim --help`` loads only what the argument functions need. The argument
+    functions of the simulation commands stay in this module for that reason.
+    """
 
-
-def _eval_args(p: argparse.ArgumentParser) -> None:
-    from flexsim.cli import translate as commands
-
-    commands.eval_args(p)
-
-
-def _eval(args: argparse.Namespace) -> int:
-    from flexsim.cli import translate as commands
-
-    return commands.evaluate(args)
+    help: str
+    args: str  # adds the command's arguments to its parser
+    run: str  # runs it: parsed arguments -> exit code
 
 
-COMMANDS: dict[
-    str, tuple[str, Callable[[argparse.ArgumentParser], None], Callable[[argparse.Namespace], int]]
-] = {
-    "scenarios": ("list the scenarios and their cases", _scenarios_args, _scenarios),
-    "run": ("run one scenario case headless in SUMO", _run_args, _run),
-    "regress": ("run every scenario case and check its expectations", _regress_args, _regress),
-    "paper": (
+_HERE = __name__  # this module's own functions (``__main__`` under ``python -m``)
+
+COMMANDS: dict[str, Command] = {
+    "scenarios": Command(
+        "list the scenarios and their cases",
+        f"{_HERE}:_scenarios_args",
+        "flexsim.cli.run:scenarios",
+    ),
+    "run": Command(
+        "run one scenario case headless in SUMO", f"{_HERE}:_run_args", "flexsim.cli.run:run"
+    ),
+    "regress": Command(
+        "run every scenario case and check its expectations",
+        f"{_HERE}:_regress_args",
+        "flexsim.cli.run:regress",
+    ),
+    "paper": Command(
         "reproduce the paper's experiment tables on SUMO, beside the paper's claims",
-        _paper_args,
-        _paper,
+        f"{_HERE}:_paper_args",
+        "flexsim.cli.paper:main",
     ),
-    "drive": ("talk to the car: type instructions while a scenario runs", _drive_args, _drive),
-    "catalog": ("print the Autoware-named parameter catalog", _catalog_args, _catalog),
-    "check": ("validate AutoIR program files against the catalog", _check_args, _check),
-    "translate": (
+    "drive": Command(
+        "talk to the car: type instructions while a scenario runs",
+        f"{_HERE}:_drive_args",
+        "flexsim.cli.drive:drive",
+    ),
+    "catalog": Command(
+        "print the Autoware-named parameter catalog", f"{_HERE}:_catalog_args", f"{_HERE}:_catalog"
+    ),
+    "check": Command(
+        "validate AutoIR program files against the catalog",
+        f"{_HERE}:_check_args",
+        f"{_HERE}:_check",
+    ),
+    "translate": Command(
         "translate a sentence (or --jsonl lines) into AutoIR",
-        _translate_args,
-        _translate,
+        "flexsim.cli.translate:translate_args",
+        "flexsim.cli.translate:translate",
     ),
-    "eval": (
+    "eval": Command(
         "measure instruction translation on the AutoIR dataset (the paper's table)",
-        _eval_args,
-        _eval,
+        "flexsim.cli.translate:eval_args",
+        "flexsim.cli.translate:evaluate",
     ),
-    "autoware": (
+    "autoware": Command(
         "print what applying a program to a real Autoware takes, and how to restore it",
-        _autoware_args,
-        _autoware,
+        "flexsim.cli.autoware:add_args",
+        "flexsim.cli.autoware:run",
     ),
-    "rules": ("print the rule base as a tree, or --check it", _rules_args, _rules),
-    "init": (
+    "rules": Command(
+        "print the rule base as a tree, or --check it", f"{_HERE}:_rules_args", f"{_HERE}:_rules"
+    ),
+    "init": Command(
         "copy the shipped scenarios, rules, knowledge base and sweeps into DIR for editing",
-        _init_args,
-        _init,
+        f"{_HERE}:_init_args",
+        f"{_HERE}:_init",
     ),
-    "schema": (
+    "schema": Command(
         "print a JSON Schema (the run summary, regress, every input format), or --write/--check them",
-        _schema_args,
-        _schema,
+        f"{_HERE}:_schema_args",
+        f"{_HERE}:_schema",
     ),
-    "replay": (
+    "replay": Command(
         "open a recording in the Rerun viewer, or --check it headless",
-        _replay_args,
-        _replay,
+        f"{_HERE}:_replay_args",
+        f"{_HERE}:_replay",
     ),
-    "sweep": (
+    "sweep": Command(
         "run a rule-base generation sweep: grid -> runs -> outcomes -> derived rule and plot",
-        _sweep_args,
-        _sweep,
+        "flexsim.cli.sweep:add_args",
+        "flexsim.cli.sweep:run",
     ),
 }
+
+
+def _resolve(ref: str) -> Callable:
+    """``module:function`` -> the function, importing its module now (and only now)."""
+    module, _, name = ref.partition(":")
+    return getattr(importlib.import_module(module), name)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -625,10 +595,12 @@ def build_parser() -> argparse.ArgumentParser:
         epilog="Exit codes: 0 ok, 1 a check failed, 2 bad usage or input.",
     )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
-    for name, (help_text, add_args, _) in COMMANDS.items():
-        add_args(
+    for name, command in COMMANDS.items():
+        _resolve(command.args)(
             sub.add_parser(
-                name, help=help_text, description=help_text[0].upper() + help_text[1:] + "."
+                name,
+                help=command.help,
+                description=command.help[0].upper() + command.help[1:] + ".",
             )
         )
     return parser
@@ -666,7 +638,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.print_help()
         return EXIT_USAGE
     try:
-        return COMMANDS[args.command][2](args)
+        return _resolve(COMMANDS[args.command].run)(args)
     except UserError as exc:
         print(f"flexsim {args.command}: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
