@@ -3,6 +3,10 @@ process, which pytest's sequential runs respect)."""
 
 from __future__ import annotations
 
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
 import pytest
 
 from flexsim.harness import loop, scenario
@@ -34,3 +38,69 @@ def run_case(scenarios, speech):
         return cache[key]
 
     return _run
+
+
+# A stand-in for the `ros2` command line, first on PATH, for the generated Autoware scripts (not
+# for any part the tests claim: the script is what is tested). It logs every call to $ROS2_LOG,
+# answers `param get` with 4.17, and fails or hangs where the test asks (FAIL_GET, FAIL_SET,
+# FAIL_VALUE, HANG_VALUE).
+FAKE_ROS2 = r"""#!/usr/bin/env bash
+echo "$*" >> "$ROS2_LOG"
+case "$1 $2" in
+  "param get")
+    [ -n "${FAIL_GET:-}" ] && { echo "Parameter not set."; exit 0; }
+    case "$4" in
+      launch_modules) echo "String values are: ['autoware::behavior_velocity_planner::TrafficLightModulePlugin']";;
+      *) echo "Double value is: 4.17";;
+    esac;;
+  "param set")
+    [ "$4" = "${FAIL_SET:-}" ] && { echo "Setting parameter failed"; exit 1; }
+    [ "$5" = "${FAIL_VALUE:-}" ] && { echo "Setting parameter failed"; exit 1; }
+    [ "$5" = "${HANG_VALUE:-}" ] && exec sleep 600
+    echo "Set parameter successful";;
+  "service type")
+    case "$3" in
+      */unload_plugin) echo "autoware_behavior_velocity_planner/srv/UnloadPlugin";;
+      */load_plugin) echo "autoware_behavior_velocity_planner/srv/LoadPlugin";;
+    esac;;
+  "service call") echo "response: ok";;
+  "topic echo")
+    printf 'statuses:\n- uuid:\n    uuid:\n'; for i in $(seq 1 16); do echo "    - $i"; done
+    printf '  safe: true\n---\n';;
+esac
+"""
+
+
+@dataclass(frozen=True)
+class FakeRos2:
+    bindir: Path
+    log: Path
+    script: str = FAKE_ROS2  # the fake's text, for a test that installs a variant of it
+
+    def install(self, text: str = FAKE_ROS2) -> None:
+        self.bindir.mkdir(exist_ok=True)
+        fake = self.bindir / "ros2"
+        fake.write_text(text)
+        fake.chmod(0o755)
+
+    def prepare(self, **env_extra: str) -> dict[str, str]:
+        """An empty call log, and the environment that runs the fake in place of `ros2`."""
+        self.log.write_text("")
+        return {
+            **os.environ,
+            "PATH": f"{self.bindir}:{os.environ['PATH']}",
+            "ROS2_LOG": str(self.log),
+            **env_extra,
+        }
+
+    def calls(self) -> list[str]:
+        """The argument lines of every call, in order."""
+        return self.log.read_text().splitlines()
+
+
+@pytest.fixture
+def fake_ros2(tmp_path: Path) -> FakeRos2:
+    """A fake `ros2` in tmp_path/bin logging to tmp_path/ros2.log (see FAKE_ROS2)."""
+    fake = FakeRos2(tmp_path / "bin", tmp_path / "ros2.log")
+    fake.install()
+    return fake

@@ -8,7 +8,6 @@ edit of the mapping fails here. The generated shell script is run against a fake
 from __future__ import annotations
 
 import json
-import os
 import re
 import shutil
 import subprocess
@@ -340,59 +339,19 @@ def test_every_generated_script_is_valid_bash(version, tmp_path):
         assert r.returncode == 0, (a, r.stderr)
 
 
-FAKE_ROS2 = r"""#!/usr/bin/env bash
-echo "$*" >> "$ROS2_LOG"
-case "$1 $2" in
-  "param get")
-    [ -n "${FAIL_GET:-}" ] && { echo "Parameter not set."; exit 0; }
-    case "$4" in
-      launch_modules) echo "String values are: ['autoware::behavior_velocity_planner::TrafficLightModulePlugin']";;
-      *) echo "Double value is: 4.17";;
-    esac;;
-  "param set")
-    [ "$4" = "${FAIL_SET:-}" ] && { echo "Setting parameter failed"; exit 1; }
-    [ "$5" = "${FAIL_VALUE:-}" ] && { echo "Setting parameter failed"; exit 1; }
-    [ "$5" = "${HANG_VALUE:-}" ] && exec sleep 600
-    echo "Set parameter successful";;
-  "service type")
-    case "$3" in
-      */unload_plugin) echo "autoware_behavior_velocity_planner/srv/UnloadPlugin";;
-      */load_plugin) echo "autoware_behavior_velocity_planner/srv/LoadPlugin";;
-    esac;;
-  "service call") echo "response: ok";;
-  "topic echo")
-    printf 'statuses:\n- uuid:\n    uuid:\n'; for i in $(seq 1 16); do echo "    - $i"; done
-    printf '  safe: true\n---\n';;
-esac
-"""
-
-
-def run_script(tmp_path: Path, program, env_extra=None, version="0.39"):
-    bindir = tmp_path / "bin"
-    bindir.mkdir(exist_ok=True)
-    fake = bindir / "ros2"
-    fake.write_text(FAKE_ROS2)
-    fake.chmod(0o755)
-    log = tmp_path / "ros2.log"
-    log.write_text("")
+def run_script(fake_ros2, tmp_path: Path, program, env_extra=None, version="0.39"):
     script = tmp_path / "apply.sh"
     script.write_text(render.render_sh(autoware.export(program, version)))
-    env = {
-        **os.environ,
-        "PATH": f"{bindir}:{os.environ['PATH']}",
-        "ROS2_LOG": str(log),
-        **(env_extra or {}),
-    }
     r = subprocess.run(
         ["bash", str(script)],
         capture_output=True,
         text=True,
-        env=env,
+        env=fake_ros2.prepare(**(env_extra or {})),
         timeout=60,
         stdin=subprocess.DEVNULL,
         check=False,
     )
-    return r, log.read_text().splitlines()
+    return r, fake_ros2.calls()
 
 
 CROSSWALK = "crosswalk.stop_position.stop_distance_from_object_preferred"
@@ -401,14 +360,14 @@ CROSSWALK = "crosswalk.stop_position.stop_distance_from_object_preferred"
 @pytest.mark.skipif(
     shutil.which("bash") is None or shutil.which("timeout") is None, reason="needs bash"
 )
-def test_script_applies_holds_and_restores_the_live_values(tmp_path):
+def test_script_applies_holds_and_restores_the_live_values(fake_ros2, tmp_path):
     program = (
         act("max_vel", -2.5, "add", timer=0.3),
         act("use_flag", False, timer=0.2),
         act("stop_margin", 3.0, timer=0.2),
         act("lane_change.request", "LEFT", timer=1.0),
     )
-    r, log = run_script(tmp_path, program)
+    r, log = run_script(fake_ros2, tmp_path, program)
     assert r.returncode == 0, r.stderr
     assert "every step restored" in r.stderr
     sets = [line for line in log if line.startswith("param set")]
@@ -443,13 +402,13 @@ def test_script_applies_holds_and_restores_the_live_values(tmp_path):
 
 
 @pytest.mark.skipif(shutil.which("bash") is None, reason="needs bash")
-def test_script_restores_what_was_applied_when_a_later_step_fails(tmp_path):
+def test_script_restores_what_was_applied_when_a_later_step_fails(fake_ros2, tmp_path):
     program = (
         act("max_vel", 5.0, timer=5),
         act("use_flag", False, timer=5),
         act("stop_margin", 3.0, timer=5),
     )
-    r, log = run_script(tmp_path, program, {"FAIL_SET": CROSSWALK})
+    r, log = run_script(fake_ros2, tmp_path, program, {"FAIL_SET": CROSSWALK})
     assert r.returncode != 0
     assert log.index(f"param set {VS} max_vel 5.0") < log.index(f"param set {VS} max_vel 4.17")
     assert any(line.startswith(f"service call {BVP}/service/load_plugin") for line in log)
@@ -457,16 +416,16 @@ def test_script_restores_what_was_applied_when_a_later_step_fails(tmp_path):
 
 
 @pytest.mark.skipif(shutil.which("bash") is None, reason="needs bash")
-def test_script_changes_nothing_when_a_previous_value_cannot_be_read(tmp_path):
-    r, log = run_script(tmp_path, (act("max_vel", 5.0, timer=0.1),), {"FAIL_GET": "1"})
+def test_script_changes_nothing_when_a_previous_value_cannot_be_read(fake_ros2, tmp_path):
+    r, log = run_script(fake_ros2, tmp_path, (act("max_vel", 5.0, timer=0.1),), {"FAIL_GET": "1"})
     assert r.returncode == 1
     assert "could not read" in r.stderr
     assert not [line for line in log if line.startswith("param set")]
 
 
 @pytest.mark.skipif(shutil.which("bash") is None, reason="needs bash")
-def test_script_stops_before_changing_anything_on_another_autoware(tmp_path):
-    r, log = run_script(tmp_path, (act("stop_margin", 3.0, timer=0.1),), version="head")
+def test_script_stops_before_changing_anything_on_another_autoware(fake_ros2, tmp_path):
+    r, log = run_script(fake_ros2, tmp_path, (act("stop_margin", 3.0, timer=0.1),), version="head")
     assert r.returncode != 0
     assert "this Autoware is not head" in r.stderr
     assert not [line for line in log if line.startswith(("param set", "service call"))]

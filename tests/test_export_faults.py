@@ -18,7 +18,7 @@ from pathlib import Path
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from test_autoware import FAKE_ROS2, PARAM_SET, VS, act, every_action
+from test_autoware import PARAM_SET, VS, act, every_action
 
 from flexsim import cli
 from flexsim.autoware import export as autoware
@@ -37,28 +37,14 @@ needs_bash = pytest.mark.skipif(
 needs_shellcheck = pytest.mark.skipif(shutil.which("shellcheck") is None, reason="needs shellcheck")
 
 
-def setup(tmp_path: Path, script_text: str, **env_extra: str) -> tuple[Path, dict, Path]:
-    bindir = tmp_path / "bin"
-    bindir.mkdir(exist_ok=True)
-    fake = bindir / "ros2"
-    fake.write_text(FAKE_ROS2)
-    fake.chmod(0o755)
-    log = tmp_path / "ros2.log"
-    log.write_text("")
+def setup(fake_ros2, tmp_path: Path, script_text: str, **env_extra: str) -> tuple[Path, dict, Path]:
     script = tmp_path / "apply.sh"
     script.write_text(script_text)
-    env = {
-        **os.environ,
-        "PATH": f"{bindir}:{os.environ['PATH']}",
-        "ROS2_LOG": str(log),
-        "FLEXSIM_ROS2_TIMEOUT": "1",
-        **env_extra,
-    }
-    return script, env, log
+    return script, fake_ros2.prepare(**{"FLEXSIM_ROS2_TIMEOUT": "1", **env_extra}), fake_ros2.log
 
 
-def run(tmp_path: Path, script_text: str, **env_extra: str):
-    script, env, log = setup(tmp_path, script_text, **env_extra)
+def run(fake_ros2, tmp_path: Path, script_text: str, **env_extra: str):
+    script, env, _ = setup(fake_ros2, tmp_path, script_text, **env_extra)
     r = subprocess.run(
         ["bash", str(script)],
         capture_output=True,
@@ -69,7 +55,7 @@ def run(tmp_path: Path, script_text: str, **env_extra: str):
         cwd=tmp_path,
         check=False,
     )
-    return r, log.read_text().splitlines()
+    return r, fake_ros2.calls()
 
 
 def shellcheck(text: str, tmp_path: Path) -> str:
@@ -99,12 +85,12 @@ def test_every_generated_script_is_shellcheck_clean(version, tmp_path):
 
 
 @needs_bash
-def test_a_file_name_with_a_newline_never_becomes_a_command(tmp_path):
+def test_a_file_name_with_a_newline_never_becomes_a_command(fake_ros2, tmp_path):
     # the reported case: 'prog\ntouch INJECTED\n#.yaml' created the file when the script ran
     name = "prog\ntouch INJECTED\n#.yaml"
     text = render.render_sh(autoware.export((act("max_vel", 5.0, timer=0.1),), source=name))
     assert "\ntouch INJECTED" not in text and "prog\\ntouch INJECTED\\n#.yaml" in text
-    r, _ = run(tmp_path, text)
+    r, _ = run(fake_ros2, tmp_path, text)
     assert r.returncode == 0, r.stderr
     assert not (tmp_path / "INJECTED").exists()
 
@@ -138,7 +124,9 @@ LIVE = [n for n, v in PARAM_SET.items() if v["0.39"][2] == "live"]  # set and re
     suppress_health_check=[HealthCheck.function_scoped_fixture],
 )
 @given(name=NAMES, data=st.data(), timer=st.floats(min_value=0.05, max_value=0.3))
-def test_property_any_file_name_and_value_apply_and_restore_exactly(tmp_path, name, data, timer):
+def test_property_any_file_name_and_value_apply_and_restore_exactly(
+    fake_ros2, tmp_path, name, data, timer
+):
     param = data.draw(st.sampled_from(LIVE), label="param")
     p = catalog.BY_NAME[param]
     value = data.draw(st.floats(min_value=float(p.low), max_value=float(p.high)), label="value")
@@ -146,7 +134,7 @@ def test_property_any_file_name_and_value_apply_and_restore_exactly(tmp_path, na
         if f.is_file():
             f.unlink()
     text = render.render_sh(autoware.export((act(param, value, timer=timer),), source=name))
-    r, log = run(tmp_path, text)
+    r, log = run(fake_ros2, tmp_path, text)
     assert r.returncode == 0, r.stderr
     node, real, _ = PARAM_SET[param]["0.39"]
     sets = [line for line in log if line.startswith("param set")]
@@ -192,8 +180,11 @@ def _not_restored(r, value: str = "4.17") -> None:
 
 
 @needs_bash
-def test_a_final_restore_that_fails_is_retried_then_reported_loudly_with_exit_3(tmp_path):
+def test_a_final_restore_that_fails_is_retried_then_reported_loudly_with_exit_3(
+    fake_ros2, tmp_path
+):
     r, log = run(
+        fake_ros2,
         tmp_path,
         render.render_sh(autoware.export((act("max_vel", 5.0, timer=0.1),))),
         FAIL_VALUE="4.17",
@@ -206,9 +197,10 @@ def test_a_final_restore_that_fails_is_retried_then_reported_loudly_with_exit_3(
 
 
 @needs_bash
-def test_a_final_restore_that_hangs_times_out_and_is_reported(tmp_path):
+def test_a_final_restore_that_hangs_times_out_and_is_reported(fake_ros2, tmp_path):
     t0 = time.monotonic()
     r, _ = run(
+        fake_ros2,
         tmp_path,
         render.render_sh(autoware.export((act("max_vel", 5.0, timer=0.1),))),
         HANG_VALUE="4.17",
@@ -218,18 +210,19 @@ def test_a_final_restore_that_hangs_times_out_and_is_reported(tmp_path):
 
 
 @needs_bash
-def test_a_restore_that_fails_once_is_retried_and_succeeds(tmp_path):
+def test_a_restore_that_fails_once_is_retried_and_succeeds(fake_ros2, tmp_path):
     # the fake fails the first restore only (a flaky link): the retry restores, exit 0
-    flaky = FAKE_ROS2.replace(
+    flaky = fake_ros2.script.replace(
         '[ "$5" = "${FAIL_VALUE:-}" ]',
         '[ "$5" = "${FAIL_VALUE:-}" ] && [ ! -e "$ROS2_LOG.once" ] && touch "$ROS2_LOG.once"',
     )
     script, env, _log = setup(
+        fake_ros2,
         tmp_path,
         render.render_sh(autoware.export((act("max_vel", 5.0, timer=0.1),))),
         FAIL_VALUE="4.17",
     )
-    (tmp_path / "bin" / "ros2").write_text(flaky)
+    fake_ros2.install(flaky)
     r = subprocess.run(
         ["bash", str(script)],
         capture_output=True,
@@ -243,8 +236,8 @@ def test_a_restore_that_fails_once_is_retried_and_succeeds(tmp_path):
     assert "attempt 1 of 3" in r.stderr and "every step restored" in r.stderr
 
 
-def _start(tmp_path: Path, text: str, **env_extra: str):
-    script, env, log = setup(tmp_path, text, **env_extra)
+def _start(fake_ros2, tmp_path: Path, text: str, **env_extra: str):
+    script, env, log = setup(fake_ros2, tmp_path, text, **env_extra)
     p = subprocess.Popen(
         ["bash", str(script)],
         stdout=subprocess.PIPE,
@@ -268,8 +261,10 @@ def _wait_for(log: Path, needle: str, count: int = 1, timeout: float = 30.0) -> 
 
 
 @needs_bash
-def test_ctrl_c_during_the_hold_restores_and_exits_130(tmp_path):
-    p, log = _start(tmp_path, render.render_sh(autoware.export((act("max_vel", 5.0, timer=30),))))
+def test_ctrl_c_during_the_hold_restores_and_exits_130(fake_ros2, tmp_path):
+    p, log = _start(
+        fake_ros2, tmp_path, render.render_sh(autoware.export((act("max_vel", 5.0, timer=30),)))
+    )
     _wait_for(log, f"param get {VS} max_vel", 2)  # applied and read back: now holding
     os.killpg(p.pid, signal.SIGINT)  # what a terminal's Ctrl-C does: the whole foreground group
     _, err = p.communicate(timeout=60)
@@ -278,8 +273,9 @@ def test_ctrl_c_during_the_hold_restores_and_exits_130(tmp_path):
 
 
 @needs_bash
-def test_ctrl_c_during_the_final_restore_retries_then_a_second_one_reports_it(tmp_path):
+def test_ctrl_c_during_the_final_restore_retries_then_a_second_one_reports_it(fake_ros2, tmp_path):
     p, log = _start(
+        fake_ros2,
         tmp_path,
         render.render_sh(autoware.export((act("max_vel", 5.0, timer=0.1),))),
         HANG_VALUE="4.17",
