@@ -15,7 +15,7 @@ import pytest
 
 from flexsim import cli
 from flexsim.core import autoir, catalog
-from flexsim.translate import build, kb, values
+from flexsim.translate import build, kb, values, vocabulary
 from flexsim.translate.llm import LLMConfig, LLMError, LLMTranslator
 from flexsim.translate.retrieval import E5Embeddings, Retriever
 
@@ -121,7 +121,7 @@ def _copy_kb(tmp_path: Path) -> Path:
 def test_a_broken_knowledge_base_file_is_named_in_the_error(tmp_path: Path) -> None:
     root = _copy_kb(tmp_path)
     (root / "entries" / "speed.yaml").write_text("param: max_vel\nentries: [oops\n")
-    with pytest.raises(kb.KBError, match=r"speed\.yaml: not valid YAML"):
+    with pytest.raises(kb.KBError, match=r"speed\.yaml:3:1: not valid YAML"):
         kb.load(root=root)
 
 
@@ -140,9 +140,38 @@ def test_a_bad_cue_pattern_is_reported_with_its_file(tmp_path: Path) -> None:
     f = root / "entries" / "time_gap.yaml"
     f.write_text(f.read_text().replace("  - headway\n", "  - head(way\n"))
     with pytest.raises(
-        kb.KBError, match=r"time_gap\.yaml topic: cue 'head\(way' is not a valid regular expression"
+        kb.KBError,
+        match=r"time_gap\.yaml:\d+:5: topic: cue 'head\(way' is not a valid regular expression",
     ):
         kb.load(root=root)
+
+
+def test_a_misspelt_entry_field_is_one_line_with_position_entry_and_what_is_allowed(
+    tmp_path: Path,
+) -> None:
+    root = _copy_kb(tmp_path)
+    f = root / "entries" / "speed.yaml"
+    text = f.read_text()
+    f.write_text(text.replace("    opposite: speed_up\n", "    oposite: speed_up\n", 1))
+    line = text[: text.index("    opposite: speed_up\n")].count("\n") + 1
+    with pytest.raises(kb.KBError) as exc:
+        kb.load(root=root)
+    (problem,) = exc.value.problems
+    allowed = "id, scenario, phrasings, cues, value, opposite, unsupported, topic"
+    assert problem.startswith(f"{f}:{line}:5: entry 1 ('speed_down'): unknown field 'oposite'")
+    assert "(did you mean 'opposite'" in problem and problem.endswith("allowed: " + allowed)
+
+
+def test_a_bad_vocabulary_sense_is_refused_with_its_position(tmp_path: Path) -> None:
+    root = _copy_kb(tmp_path)
+    text = (kb.kb_dir() / "vocabulary.yaml").read_text().replace("  down:\n", "  downward:\n")
+    (root / "vocabulary.yaml").write_text(text)
+    with pytest.raises(
+        kb.KBError,
+        match=r"vocabulary\.yaml:\d+:3: direction: unknown sense "
+        r"'downward' \(did you mean 'down'\?\); allowed: up, down$",
+    ):
+        vocabulary.load(root)
 
 
 def test_unknown_knowledge_base_kind() -> None:

@@ -4,21 +4,28 @@
 sentence is about the parameter, and entries pairing a scenario and its phrasings with a program.
 ``kb/manual/*.md`` is prose in the style of the Autoware manual, cut into ~700-token chunks as the
 paper did. Both become :class:`Doc` lists for the retriever; nothing here embeds or searches.
+
+The YAML files are read by :mod:`flexsim.core.load` and checked against :class:`EntriesFileDoc`
+and :class:`ChatterDoc` (unknown keys refused), so a mistake in a file is one line naming its
+file, line and column, the entry, the field, the bad value and what is allowed.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
-import yaml
+from pydantic import Field
 
 from flexsim.core import catalog, resources
-from flexsim.core.errors import UserError
+from flexsim.core import load as loading
+from flexsim.core.errors import ProblemsError, UserError
+from flexsim.core.load import Strict
 
 # the checkout root when run from one; installed, site-packages: look data up via core.resources
 REPO = Path(__file__).resolve().parents[2]
@@ -33,6 +40,119 @@ def kb_dir() -> Path:
 
 class KBError(UserError):
     pass
+
+
+class KBFileError(ProblemsError, KBError):
+    """A knowledge-base file with problems, each one line starting ``file:line:column:``."""
+
+    what = "knowledge base"
+
+
+def _bad(problem: str) -> KBFileError:
+    return KBFileError([problem])
+
+
+# --- the files' shapes (published as JSON Schema by `flexsim schema --write`) -----------------
+# A description says what is allowed: it ends a refusal ("value.vague 'x' must be a number ...").
+
+
+def _cues(what: str) -> Any:
+    return Field(None, description=f"a list of regular expressions {what}")
+
+
+class ValueDoc(Strict):
+    """What an entry of a parameter's family sets: ``set``, or ``direction`` and ``vague``."""
+
+    set: catalog.Value | None = Field(
+        None, description="TRUE or FALSE, an enum choice, or a number: the value the entry sets"
+    )
+    direction: Literal["up", "down"] | None = Field(
+        None, description="up or down: the side of the default a vague request lands on"
+    )
+    vague: float | None = Field(
+        None, description="a number: the value used when the sentence states none"
+    )
+
+
+class EntryDoc(Strict):
+    """One scenario of the knowledge base, its phrasings and the program (or refusal) it means.
+
+    Cues are matched lower-cased, from a word boundary when they start with a word character; a
+    leading ``!`` marks a complaint that already says its remedy (a negation does not flip it).
+    """
+
+    id: str = Field(description="a text id unique in the knowledge base, e.g. speed_down")
+    scenario: str = Field(description="a text: the situation, in prose (retrieved)")
+    phrasings: list[str] = Field(
+        description="a list of sentences a passenger says in the scenario (retrieved)"
+    )
+    cues: list[str] | None = _cues("that pick this entry within its family")
+    value: ValueDoc | None = Field(
+        None, description="a mapping of set, or direction and vague (a parameter's entries)"
+    )
+    opposite: str | None = Field(
+        None, description="an entry id: the entry the negation of this one means"
+    )
+    unsupported: str | None = Field(
+        None, description="a text: what the request is (the entries of an unsupported file)"
+    )
+    topic: list[str] | None = _cues("that name this request (the entries of an unsupported file)")
+
+
+class EntriesFileDoc(Strict):
+    """``kb/entries/<family>.yaml``: a catalog parameter's cues and entries, or, with
+    ``unsupported: true``, the driving requests the catalog cannot express."""
+
+    param: str | None = Field(None, description="a catalog parameter name")
+    unsupported: bool = Field(
+        False, description="TRUE or FALSE: TRUE when every entry is a request the catalog lacks"
+    )
+    strong: list[str] | None = _cues("that name the parameter outright (weight 3)")
+    topic: list[str] | None = _cues("that say a sentence is about the parameter (weight 2)")
+    context: list[str] | None = _cues("that imply it when the clause names nothing else (weight 1)")
+    hints: list[str] | None = _cues("that hint at it (weight 0.5)")
+    ignore: list[str] | None = _cues("of spans that look like the family but are not")
+    base: str | None = Field(
+        None, description="an entry id: what a bare mention means when no entry cue speaks"
+    )
+    entries: list[EntryDoc] = Field(description="a list of entries")
+
+
+class ChatterDoc(Strict):
+    """``kb/chatter.yaml``: talk that is not about driving, and the things of the cabin."""
+
+    anchors: list[str] = Field(
+        default_factory=list,
+        description="a list of sentences of small talk (the anchors of the relevance check)",
+    )
+    objects: list[str] | None = _cues("naming things in the cabin (a clause about one is no drive)")
+
+
+def read(path: Path, model: type[Strict], what: str = "knowledge base file") -> loading.Document:
+    """``path`` read by the project's one reader and checked against ``model``: every problem of
+    the file positioned, raised together as a :class:`KBFileError`."""
+    try:
+        doc = loading.read(path, what)
+        if doc.data is None:  # an empty file: no anchors, no words, and no entries (refused)
+            doc = dataclasses.replace(doc, data={})
+        loading.check(doc, model, _labeler(doc))
+    except loading.LoadError as exc:
+        raise KBFileError(exc.problems) from None
+    return doc
+
+
+def _entry_label(doc: loading.Document, i: int) -> str:
+    eid = doc.get(("entries", i, "id"))
+    return f"entry {i + 1} ({eid!r})" if isinstance(eid, str) and eid else f"entry {i + 1}"
+
+
+def _labeler(doc: loading.Document) -> loading.Labeler:
+    def label(path: loading.Path_) -> tuple[str, str]:
+        if len(path) >= 2 and path[0] == "entries" and isinstance(path[1], int):
+            return f"{_entry_label(doc, path[1])}: ", loading.dotted(path[2:])
+        return "", loading.dotted(path)
+
+    return label
 
 
 @dataclass(frozen=True)
@@ -59,13 +179,12 @@ _GENERIC = {
 }
 
 
-def _cues(raw: Any, weight: float, where: str) -> tuple[Cue, ...]:
+def _cues(doc: loading.Document, at: loading.Path_, weight: float) -> tuple[Cue, ...]:
+    raw = doc.get(at)
     if raw is None:
         return ()
-    if not isinstance(raw, list):
-        raise KBError(f"{where}: must be a list of cue patterns, got {type(raw).__name__}")
     out = []
-    for c in raw:
+    for j, c in enumerate(raw):
         text = str(c).lower()
         immune = text.startswith("!")
         text = text.removeprefix("!")
@@ -73,7 +192,11 @@ def _cues(raw: Any, weight: float, where: str) -> tuple[Cue, ...]:
             # a cue starting with a word character must start at a word boundary ("less" not in "unless")
             rx = re.compile((r"\b" if re.match(r"\w", text) else "") + f"(?:{text})")
         except re.error as exc:
-            raise KBError(f"{where}: cue {c!r} is not a valid regular expression: {exc}") from None
+            ctx = f"{_entry_label(doc, at[1])}: " if at[0] == "entries" else ""
+            raise _bad(
+                f"{doc.where((*at, j))}: {ctx}{at[-1]}: cue {c!r} is not a valid regular "
+                f"expression: {exc}"
+            ) from None
         # bare intensifiers say little on their own: "more closely" is closer, not more distance
         out.append(Cue(rx, weight * (0.5 if text in _GENERIC else 1.0), text, immune))
     return tuple(out)
@@ -93,6 +216,7 @@ class Entry:
     )  # {set: X} or {direction: up|down, vague: X}
     opposite: str | None = None
     unsupported: str | None = None  # what the request is, when the catalog cannot express it
+    at: str = field(default="", compare=False)  # file:line:column, for messages
 
     @property
     def param(self) -> catalog.Param | None:
@@ -124,6 +248,7 @@ class Family:
     ignore: tuple[
         Cue, ...
     ] = ()  # spans that look like this family but are not ("a slow truck ahead")
+    at: str = field(default="", compare=False)  # file:line:column of `base`, for messages
 
 
 @dataclass(frozen=True)
@@ -177,17 +302,21 @@ def load(kind: str = "ours", root: Path | None = None) -> KnowledgeBase:
             families.append(fam)
             for e in fam.entries:
                 if e.id in entries:
-                    raise KBError(f"{f}: entry id {e.id!r} is used twice")
+                    raise _bad(
+                        f"{e.at}: entry id {e.id!r} is used twice (first at {entries[e.id].at})"
+                    )
                 entries[e.id] = e
     for fam in families:
         if fam.base is not None and fam.base not in entries:
-            raise KBError(
-                f"family {fam.name}: base {fam.base!r} is not an entry{catalog.suggest(fam.base, entries)}"
+            raise _bad(
+                f"{fam.at}: family {fam.name}: base {fam.base!r} is not an entry"
+                f"{catalog.suggest(fam.base, entries)}"
             )
     for e in entries.values():
         if e.opposite and e.opposite not in entries:
-            raise KBError(
-                f"entry {e.id!r}: opposite {e.opposite!r} is not an entry{catalog.suggest(e.opposite, entries)}"
+            raise _bad(
+                f"{e.at}: entry {e.id!r}: opposite {e.opposite!r} is not an entry"
+                f"{catalog.suggest(e.opposite, entries)}"
             )
     missing = [p.name for p in catalog.PARAMS if p.name not in {f.name for f in families}]
     if missing:
@@ -211,19 +340,10 @@ def load(kind: str = "ours", root: Path | None = None) -> KnowledgeBase:
     )
 
 
-def _read_yaml(path: Path) -> Any:
-    try:
-        return yaml.safe_load(path.read_text(encoding="utf-8"))
-    except yaml.YAMLError as exc:
-        raise KBError(f"{path}: not valid YAML: {exc}") from None
-    except OSError as exc:
-        raise KBError(f"{path}: cannot read: {exc}") from None
-
-
 def _load_chatter(path: Path) -> tuple[tuple[str, ...], re.Pattern[str] | None]:
     if not path.exists():
         return (), None
-    data = _read_yaml(path) or {}
+    data = read(path, ChatterDoc).data
     anchors = tuple(str(a) for a in data.get("anchors", []))
     objs = data.get("objects") or []
     rx = re.compile(r"\b(?:" + "|".join(str(o).lower() for o in objs) + r")\b") if objs else None
@@ -231,22 +351,21 @@ def _load_chatter(path: Path) -> tuple[tuple[str, ...], re.Pattern[str] | None]:
 
 
 def _load_family(path: Path) -> list[Family]:
-    data = _read_yaml(path)
-    if not isinstance(data, dict) or not isinstance(data.get("entries"), list):
-        raise KBError(f"{path}: must be a mapping with a list of 'entries'")
+    doc = read(path, EntriesFileDoc)
+    data = doc.data
     if data.get("unsupported"):
         fams = []
         for i, raw in enumerate(data["entries"]):
-            where = f"{path}: entry {i + 1}"
-            e = _entry(raw, "unsupported", where)
+            e = _entry(doc, i, "unsupported")
             if not e.unsupported:
-                raise KBError(
-                    f"{where}: an unsupported entry needs 'unsupported' (what the request is)"
+                raise _bad(
+                    f"{e.at}: {_entry_label(doc, i)}: an unsupported entry needs "
+                    f"'unsupported' (what the request is)"
                 )
             fams.append(
                 Family(
                     f"unsupported:{e.id}",
-                    _cues(raw.get("topic"), 3.0, where + " topic"),
+                    _cues(doc, ("entries", i, "topic"), 3.0),
                     (e,),
                     e.unsupported,
                 )
@@ -254,53 +373,55 @@ def _load_family(path: Path) -> list[Family]:
         return fams
     name = data.get("param")
     if name not in catalog.BY_NAME:
-        raise KBError(
-            f"{path}: param {name!r} is not a catalog parameter{catalog.suggest(name, catalog.BY_NAME)}"
+        raise _bad(
+            f"{doc.where(('param',))}: param {name!r} is not a catalog parameter"
+            f"{catalog.suggest(name, catalog.BY_NAME)}"
         )
     topic = (
-        _cues(data.get("strong"), 3.0, f"{path} strong")
-        + _cues(data.get("topic"), 2.0, f"{path} topic")
-        + _cues(data.get("context"), 1.0, f"{path} context")
-        + _cues(data.get("hints"), 0.5, f"{path} hints")
+        _cues(doc, ("strong",), 3.0)
+        + _cues(doc, ("topic",), 2.0)
+        + _cues(doc, ("context",), 1.0)
+        + _cues(doc, ("hints",), 0.5)
     )
-    entries = tuple(
-        _entry(raw, name, f"{path}: entry {i + 1}") for i, raw in enumerate(data["entries"])
-    )
+    entries = tuple(_entry(doc, i, name) for i in range(len(data["entries"])))
     base = data.get("base")  # checked against every entry once all files are read
     return [
         Family(
-            name, topic, entries, base=base, ignore=_cues(data.get("ignore"), 0.0, f"{path} ignore")
+            name,
+            topic,
+            entries,
+            base=base,
+            ignore=_cues(doc, ("ignore",), 0.0),
+            at=doc.where(("base",)),
         )
     ]
 
 
-def _entry(raw: Any, family: str, where: str) -> Entry:
-    if not isinstance(raw, dict):
-        raise KBError(f"{where}: must be a mapping, got {type(raw).__name__}")
-    for key in ("id", "scenario", "phrasings"):
-        if key not in raw:
-            raise KBError(f"{where}: missing field {key!r}")
+def _entry(doc: loading.Document, i: int, family: str) -> Entry:
+    raw = doc.data["entries"][i]  # the shape is checked (EntryDoc): what is left is meaning
+    at = doc.where(("entries", i))
     e = Entry(
         id=str(raw["id"]),
         family=family,
         scenario=" ".join(str(raw["scenario"]).split()),
         phrasings=tuple(str(p) for p in raw["phrasings"]),
-        cues=_cues(raw.get("cues"), 1.0, f"{where} cues"),
+        cues=_cues(doc, ("entries", i, "cues"), 1.0),
         value=dict(raw.get("value") or {}),
         opposite=raw.get("opposite"),
         unsupported=raw.get("unsupported"),
+        at=at,
     )
     if e.param is not None:
         from flexsim.core import autoir
 
+        where = f"{doc.where(('entries', i, 'value'))}: {_entry_label(doc, i)}: value"
         data = e.program_data() if ("set" in e.value or "vague" in e.value) else None
         if data is None:
-            raise KBError(f"{where} ({e.id}): value needs 'set' or 'direction' and 'vague'")
-        if "direction" in e.value and e.value["direction"] not in ("up", "down"):
-            raise KBError(
-                f"{where} ({e.id}): value.direction {e.value['direction']!r} must be 'up' or 'down'"
-            )
-        autoir.from_data(data, f"{where} ({e.id})")  # an entry's program is a valid program
+            raise _bad(f"{where} needs 'set' or 'direction' and 'vague'")
+        try:  # an entry's program is a valid program
+            autoir.from_data(data, where)
+        except autoir.AutoIRError as exc:
+            raise KBFileError(exc.problems) from None
     return e
 
 

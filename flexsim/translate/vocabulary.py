@@ -1,7 +1,8 @@
 """The translator's word knowledge, read from ``kb/vocabulary.yaml``: direction words and the
 marks of a complaint, each word with its sense, inflections derived rather than listed.
 
-Pure data and pure functions: :func:`load` reads and compiles once; :class:`Vocabulary` answers.
+Pure data and pure functions: :func:`load` reads (through :mod:`flexsim.core.load`, checked
+against :class:`VocabularyDoc`) and compiles once; :class:`Vocabulary` answers.
 """
 
 from __future__ import annotations
@@ -10,12 +11,37 @@ import re
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
+from typing import ClassVar
 
-import yaml
+from pydantic import Field
 
-from flexsim.translate.kb import KBError, kb_dir
+from flexsim.core.load import Strict
+from flexsim.translate.kb import KBFileError, kb_dir, read
 
-SENSES = ("up", "down")
+
+class DirectionDoc(Strict):
+    """Direction words by sense, each a lemma (its inflections are derived)."""
+
+    noun: ClassVar[str] = "sense"
+
+    up: list[str] | None = Field(
+        None, description="a list of words that say more of the quantity named"
+    )
+    down: list[str] | None = Field(None, description="a list of words that say less of it")
+
+
+SENSES = tuple(DirectionDoc.model_fields)  # ("up", "down")
+
+
+class VocabularyDoc(Strict):
+    """``kb/vocabulary.yaml``: the translator's direction words and the marks of a complaint."""
+
+    direction: DirectionDoc | None = None
+    complaint: list[str] | None = Field(
+        None, description="a list of regular expressions that make a describing clause a complaint"
+    )
+
+
 _VOWELS = "aeiou"
 
 
@@ -72,19 +98,23 @@ class Vocabulary:
         return m.group(0) if m else None
 
 
+def _error(pattern: str) -> re.error | None:
+    try:
+        re.compile(pattern)
+    except re.error as exc:
+        return exc
+    return None
+
+
 @lru_cache(maxsize=4)
 def load(root: Path | None = None) -> Vocabulary:
     path = (root or kb_dir()) / "vocabulary.yaml"
     if not path.exists():  # a knowledge base of entries only shares the project's vocabulary
         path = kb_dir() / "vocabulary.yaml"
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
-    except (OSError, yaml.YAMLError) as exc:
-        raise KBError(f"{path}: cannot read the vocabulary: {exc}") from None
+    doc = read(path, VocabularyDoc, "vocabulary")
+    data = doc.data
     direction = {}
-    for sense, words in (data.get("direction") or {}).items():
-        if sense not in SENSES:
-            raise KBError(f"{path}: direction sense {sense!r} is not one of {', '.join(SENSES)}")
+    for sense, words in (data.get("direction") or {}).items():  # one of SENSES: checked
         forms = set().union(*(inflections(str(w).lower()) for w in words or []))
         direction[sense] = re.compile(rf"\b(?:{_alternation(forms)})\b")
     complaint = None
@@ -93,8 +123,13 @@ def load(root: Path | None = None) -> Vocabulary:
             complaint = re.compile(
                 r"\b(?:" + "|".join(f"(?:{c})" for c in data["complaint"]) + r")\b"
             )
-        except re.error as exc:
-            raise KBError(
-                f"{path}: a complaint pattern is not a valid regular expression: {exc}"
+        except re.error as exc:  # name the pattern at fault, with its own error
+            bad = [(j, e) for j, c in enumerate(data["complaint"]) if (e := _error(c))]
+            at, why, what = ("complaint",), exc, "a complaint pattern"
+            if bad:
+                at, why = ("complaint", bad[0][0]), bad[0][1]
+                what = f"complaint pattern {data['complaint'][bad[0][0]]!r}"
+            raise KBFileError(
+                [f"{doc.where(at)}: {what} is not a valid regular expression: {why}"]
             ) from None
     return Vocabulary(direction, complaint, path)
