@@ -30,6 +30,7 @@ from flexsim.core.errors import UserError
 from flexsim.harness import paper, scenario
 from flexsim.rules import base as rules
 from flexsim.sweep import spec
+from flexsim.translate import kb, vocabulary
 
 ACTION = (
     "moduleSelect: planning\nnodeSelect: velocity_smoother\nparamSelect: max_vel\n"
@@ -279,6 +280,9 @@ def test_the_published_schemas_are_current_and_shipped_files_pass_them():
         "rules": list(rules.DEFAULT_DIR.glob("*.yaml")),
         "sweep": list(Path("sweeps").glob("*.yaml")),
         "experiments": [paper.EXPERIMENTS],
+        "kb-entries": list((kb.kb_dir() / "entries").glob("*.yaml")),
+        "kb-chatter": [kb.kb_dir() / "chatter.yaml"],
+        "vocabulary": [kb.kb_dir() / "vocabulary.yaml"],
     }
     for stem, files in shipped.items():
         schema = json.loads((schema_files.SCHEMA_DIR / f"{stem}.schema.json").read_text())
@@ -297,6 +301,8 @@ _WORK = Path(tempfile.mkdtemp(prefix="flexsim-load-"))  # hypothesis examples sh
 atexit.register(shutil.rmtree, _WORK, True)
 _CONE = _WORK / "scenarios" / "cone"
 shutil.copytree(scenario.scenarios_dir() / "cone", _CONE)
+_KB = _WORK / "kb"  # a whole knowledge base: load() checks across files too
+shutil.copytree(kb.kb_dir(), _KB, ignore=shutil.ignore_patterns("*.jsonl", "manual"))
 
 
 def _sweep_base() -> dict:
@@ -331,6 +337,20 @@ def _load_experiments(path: Path) -> None:
     paper.load(path)
 
 
+def _into_kb(name: str):
+    def loader(path: Path) -> None:
+        (_KB / name).write_text(path.read_text(encoding="utf-8", errors="replace"))
+        try:
+            if name == "vocabulary.yaml":
+                vocabulary.load.__wrapped__(_KB)  # not the cached one: each example is new
+            else:
+                kb.load(root=_KB)
+        finally:
+            shutil.copy(kb.kb_dir() / name, _KB / name)
+
+    return loader
+
+
 SCHEMAS = {
     "autoir": (yaml.safe_load(ACTION), _load_autoir),
     "scenario": (
@@ -340,6 +360,12 @@ SCHEMAS = {
     "rules": (load.parse((rules.DEFAULT_DIR / "lane.yaml").read_text()).data, _load_rules),
     "sweep": (_sweep_base(), _load_sweep),
     "experiments": (load.parse(paper.EXPERIMENTS.read_text()).data, _load_experiments),
+    "kb-entries": (
+        load.read(kb.kb_dir() / "entries" / "speed.yaml").data,
+        _into_kb("entries/speed.yaml"),
+    ),
+    "kb-chatter": (load.read(kb.kb_dir() / "chatter.yaml").data, _into_kb("chatter.yaml")),
+    "vocabulary": (load.read(kb.kb_dir() / "vocabulary.yaml").data, _into_kb("vocabulary.yaml")),
     "autoir-json": (yaml.safe_load(ACTION), _load_autoir),
 }
 

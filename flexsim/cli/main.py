@@ -339,7 +339,8 @@ def _schema_args(p: argparse.ArgumentParser) -> None:
         nargs="?",
         metavar="NAME",
         help="summary (run/drive --summary), regress (regress --json), or an input format: "
-        "autoir, scenario, rules, sweep, experiments; none: list them",
+        "autoir, scenario, rules, sweep, experiments, kb-entries, kb-chatter, vocabulary; "
+        "none: list them",
     )
     g = p.add_mutually_exclusive_group()
     g.add_argument(

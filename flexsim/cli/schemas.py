@@ -23,6 +23,8 @@ def models() -> dict[str, tuple[Any, str]]:
     from flexsim.harness.scenario import ScenarioDoc
     from flexsim.rules.load import RuleFileDoc
     from flexsim.sweep.spec import SweepDoc
+    from flexsim.translate.kb import ChatterDoc, EntriesFileDoc
+    from flexsim.translate.vocabulary import VocabularyDoc
 
     return {
         "autoir": (ProgramDoc, "flexsim AutoIR program"),
@@ -30,6 +32,9 @@ def models() -> dict[str, tuple[Any, str]]:
         "rules": (RuleFileDoc, "flexsim rule file (rules/<family>.yaml)"),
         "sweep": (SweepDoc, "flexsim sweep file (sweeps/<name>.yaml)"),
         "experiments": (ExperimentsDoc, "flexsim paper experiments (experiments/paper.yaml)"),
+        "kb-entries": (EntriesFileDoc, "flexsim knowledge-base entries (kb/entries/<family>.yaml)"),
+        "kb-chatter": (ChatterDoc, "flexsim knowledge-base small talk (kb/chatter.yaml)"),
+        "vocabulary": (VocabularyDoc, "flexsim translator vocabulary (kb/vocabulary.yaml)"),
     }
 
 
