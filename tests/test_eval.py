@@ -133,10 +133,15 @@ def test_the_manual_baseline_is_much_worse(cache: Path, items, ours, monkeypatch
     assert manual.invalid_programs == 0  # worse, but never invalid
 
 
+def _wide(out: str) -> list[str]:
+    return [line for line in out.splitlines() if len(line) > 80]
+
+
 def test_cli_eval_prints_the_table_and_writes_json(
     cache: Path, monkeypatch, capsys, tmp_path: Path
 ) -> None:
     monkeypatch.setenv("FLEXSIM_CACHE", str(cache))
+    monkeypatch.setenv("COLUMNS", "80")  # a CI log: every table and line fits
     small = tmp_path / "small.jsonl"
     lines = DATASET.read_text().splitlines()
     small.write_text("\n".join(lines[:5] + lines[-3:]) + "\n")
@@ -158,6 +163,9 @@ def test_cli_eval_prints_the_table_and_writes_json(
         "p95",
     ):
         assert col in out
+    assert not _wide(out), _wide(out)
+    for name, ours, paper, manual in (("paramSelect", "100.0%", "93.5%", "50%"),):
+        assert re.search(rf"│ {name} +│ +{ours} │ +{paper} │ +{manual} │", out), out
     scores = json.loads(out_json.read_text())
     assert scores["items"] == 8 and scores["accuracy"]["overall"] == 1.0
     assert scores["acted_wrongly"] == [0, 8] and scores["inverted"] == [0, 8]
@@ -173,6 +181,7 @@ def test_cli_eval_exits_1_when_a_target_is_missed(
     cache: Path, monkeypatch, capsys, tmp_path: Path
 ) -> None:
     monkeypatch.setenv("FLEXSIM_CACHE", str(cache))
+    monkeypatch.setenv("COLUMNS", "80")
     wrong = tmp_path / "wrong.jsonl"  # gold that says the opposite of what the sentence asks
     wrong.write_text(
         json.dumps(
@@ -193,4 +202,7 @@ def test_cli_eval_exits_1_when_a_target_is_missed(
         + "\n"
     )
     assert cli.main(["eval", "--dataset", str(wrong)]) == 1
-    assert "targets missed: overall 0.0% < 95%" in capsys.readouterr().out
+    out = capsys.readouterr().out
+    assert "targets missed: overall 0.0% < 95%" in out
+    assert "miss line 1 (instruction):" in out and '     gold [{"moduleSelect"' in out
+    assert not _wide(out), _wide(out)  # the miss, its sentence and programs wrapped too

@@ -167,7 +167,7 @@ def eval_args(p: argparse.ArgumentParser) -> None:
 def evaluate(args: argparse.Namespace) -> int:
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
-    from rich.table import Table
+    from rich.text import Text
 
     from flexsim.cli.outputs import writable
     from flexsim.cli.text import plain
@@ -192,27 +192,8 @@ def evaluate(args: argparse.Namespace) -> int:
         task = bar.add_task("eval", total=len(items))
         scores = ev.evaluate(items, t.translate, progress=lambda: bar.advance(task))
     scores.startup_s = startup
-    con = Console(width=max(Console().width, 110))
-    table = Table(
-        title=f"instruction translation: backend {t.name}, kb {args.kb}, {scores.n_program} items with a program"
-    )
-    for col in (
-        "method",
-        "moduleSelect",
-        "nodeSelect",
-        "paramSelect",
-        "configAction",
-        "overall",
-        "timer",
-    ):
-        table.add_column(col, justify="right")
-    table.add_row(
-        f"{args.kb} ({t.name})",
-        *(f"{100 * scores.rate(k):.1f}%" for k in ev.FIELDS + ("overall", "timer")),
-    )
-    table.add_row("paper: our KB", "95.5%", "95.5%", "93.5%", "87%", "87%", "-", style="dim")
-    table.add_row("paper: manual", "81%", "64.5%", "50%", "32%", "32%", "-", style="dim")
-    con.print(table)
+    con = Console()  # the terminal's width (80 in a log): every table below fits in 80
+    con.print(score_table(scores, t.name, args.kb))
     con.print(ev.summary_line(scores))
     con.print(per_param_table(scores))
     con.print(
@@ -232,17 +213,22 @@ def evaluate(args: argparse.Namespace) -> int:
     )
     for f in scores.failures[: args.failures]:
         got = f["got"]
-        con.print(
-            f"[red]miss[/red] line {f['line']} ({plain(f['kind'])}): {plain(repr(f['text']))}\n"
-            f"     gold {plain(json.dumps(f['gold']))}\n     got  relevant={got['relevant']} "
-            f"{plain(json.dumps(got['program']))} {plain(got['reason'] or '')}"
-            + (
-                f"\n     [red]acted wrongly:[/red] {plain(', '.join(f['wrong']))}"
-                if f["wrong"]
-                else ""
+        # the sentence and the programs are long: each on its own lines, wrapped under an indent
+        con.print(f"[red]miss[/red] line {f['line']} ({plain(f['kind'])}):", highlight=False)
+        body = [
+            plain(repr(f["text"])),
+            f"gold {plain(json.dumps(f['gold']))}",
+            (
+                f"got  relevant={got['relevant']} {plain(json.dumps(got['program']))} "
+                f"{plain(got['reason'] or '')}"
             ),
-            highlight=False,
-        )
+        ]
+        if f["wrong"]:
+            body.append(f"[red]acted wrongly:[/red] {plain(', '.join(f['wrong']))}")
+        for line in body:
+            for part in con.render_str(line, highlight=False).wrap(con, max(20, con.width - 5)):
+                part.rstrip()
+                con.print(Text("     ") + part, soft_wrap=True)
     if args.json:
         Path(args.json).write_text(
             json.dumps({"backend": t.name, "kb": args.kb, **scores.to_json()}, indent=1)
@@ -256,6 +242,33 @@ def evaluate(args: argparse.Namespace) -> int:
             return EXIT_FAILED
         con.print("targets met")
     return EXIT_OK
+
+
+# the paper's Table 1, for comparison: moduleSelect, nodeSelect, paramSelect, configAction,
+# overall, timer
+PAPER = {
+    "paper: our KB": ("95.5%", "95.5%", "93.5%", "87%", "87%", "-"),
+    "paper: manual": ("81%", "64.5%", "50%", "32%", "32%", "-"),
+}
+
+
+def score_table(s: Any, backend: str, kb: str) -> Table:
+    """Accuracy per AutoIR field beside the paper's, one row per field so that it fits in 80
+    columns with every field name whole (a column per field took 94)."""
+    from flexsim.translate import evaluate as ev
+
+    t = Table(
+        title=f"instruction translation: backend {backend}, kb {kb}, "
+        f"{s.n_program} items with a program"
+    )
+    t.add_column("field", no_wrap=True)
+    t.add_column(f"{kb} ({backend})", justify="right")
+    for name in PAPER:
+        t.add_column(name, justify="right", style="dim")
+    fields = (*ev.FIELDS, "overall", "timer")
+    for i, k in enumerate(fields):
+        t.add_row(k, f"{100 * s.rate(k):.1f}%", *(paper[i] for paper in PAPER.values()))
+    return t
 
 
 def per_param_table(s: Any) -> Table:
