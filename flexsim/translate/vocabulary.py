@@ -1,7 +1,8 @@
 """The translator's word knowledge, read from ``kb/vocabulary.yaml``: direction words and the
 marks of a complaint, each word with its sense, inflections derived rather than listed.
 
-Pure data and pure functions: :func:`load` reads and compiles once; :class:`Vocabulary` answers.
+Pure data and pure functions: :func:`load` reads (through :mod:`flexsim.core.load`, checked
+against :class:`VocabularyDoc`) and compiles once; :class:`Vocabulary` answers.
 """
 
 from __future__ import annotations
@@ -10,12 +11,51 @@ import re
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
+from typing import ClassVar
 
-import yaml
+from pydantic import Field
 
-from flexsim.translate.kb import KBError, kb_dir
+from flexsim.core.load import Strict
+from flexsim.translate.kb import KBFileError, kb_dir, read
 
-SENSES = ("up", "down")
+
+class DirectionDoc(Strict):
+    """Direction words by sense, each a lemma (its inflections are derived)."""
+
+    noun: ClassVar[str] = "sense"
+
+    up: list[str] | None = Field(
+        None, description="a list of words that say more of the quantity named"
+    )
+    down: list[str] | None = Field(None, description="a list of words that say less of it")
+
+
+SENSES = tuple(DirectionDoc.model_fields)  # ("up", "down")
+
+
+class VocabularyDoc(Strict):
+    """``kb/vocabulary.yaml``: the translator's direction words and the marks of a complaint."""
+
+    direction: DirectionDoc | None = None
+    complaint: list[str] | None = Field(
+        None, description="a list of regular expressions that make a describing clause a complaint"
+    )
+    elsewhere: list[str] | None = Field(
+        None,
+        description="a list of regular expressions that place a clause somewhere else than this "
+        "ride (it neither asks nor complains)",
+    )
+    habitual: list[str] | None = Field(
+        None,
+        description="a list of regular expressions that make a clause about what always happens",
+    )
+    spelling: dict[str, str] | None = Field(
+        None,
+        description="a mapping of a variant spelling (dialect, text-speak, a common typo) to the "
+        "standard word it is read as",
+    )
+
+
 _VOWELS = "aeiou"
 
 
@@ -92,36 +132,27 @@ class Vocabulary:
         return m.group(0) if m else None
 
 
+def _error(pattern: str) -> re.error | None:
+    try:
+        re.compile(pattern)
+    except re.error as exc:
+        return exc
+    return None
+
+
 @lru_cache(maxsize=4)
 def load(root: Path | None = None) -> Vocabulary:
     path = (root or kb_dir()) / "vocabulary.yaml"
     if not path.exists():  # a knowledge base of entries only shares the project's vocabulary
         path = kb_dir() / "vocabulary.yaml"
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8")) or {}
-    except (OSError, yaml.YAMLError) as exc:
-        raise KBError(f"{path}: cannot read the vocabulary: {exc}") from None
+    doc = read(path, VocabularyDoc, "vocabulary")
+    data = doc.data
     direction = {}
-    for sense, words in (data.get("direction") or {}).items():
-        if sense not in SENSES:
-            raise KBError(f"{path}: direction sense {sense!r} is not one of {', '.join(SENSES)}")
+    for sense, words in (data.get("direction") or {}).items():  # one of SENSES: checked
         forms = set().union(*(inflections(str(w).lower()) for w in words or []))
         direction[sense] = re.compile(rf"\b(?:{_alternation(forms)})\b")
-    complaint = None
-    if data.get("complaint"):
-        try:
-            complaint = re.compile(
-                r"\b(?:" + "|".join(f"(?:{c})" for c in data["complaint"]) + r")\b"
-            )
-        except re.error as exc:
-            raise KBError(
-                f"{path}: a complaint pattern is not a valid regular expression: {exc}"
-            ) from None
-    spelling = {}
-    for variant, standard in (data.get("spelling") or {}).items():
-        if not isinstance(standard, str) or not str(variant).strip():
-            raise KBError(f"{path}: spelling {variant!r}: expected a word mapped to a word")
-        spelling[str(variant).lower()] = standard.lower()
+    complaint = _patterns(doc, "complaint", "a complaint pattern", r"\b")
+    spelling = {str(v).lower(): w.lower() for v, w in (data.get("spelling") or {}).items()}
     respell = (
         re.compile(r"(?<![\w'-])(?:" + _alternation(set(spelling)) + r")(?![\w'-])")
         if spelling
@@ -133,16 +164,25 @@ def load(root: Path | None = None) -> Vocabulary:
         path,
         spelling,
         respell,
-        _patterns(data.get("elsewhere"), path, "elsewhere"),
-        _patterns(data.get("habitual"), path, "habitual"),
+        _patterns(doc, "elsewhere", "an elsewhere pattern"),
+        _patterns(doc, "habitual", "a habitual pattern"),
     )
 
 
-def _patterns(raw: object, path: Path, key: str) -> re.Pattern[str] | None:
-    """One regular expression for a list of patterns of the vocabulary, or None."""
+def _patterns(doc, key: str, what: str, end: str = "") -> re.Pattern[str] | None:
+    """One regular expression for the list of patterns under ``key``, or None; a bad pattern is
+    named with its position and its own error."""
+    raw = doc.data.get(key)
     if not raw:
         return None
     try:
-        return re.compile(r"\b(?:" + "|".join(f"(?:{c})" for c in raw) + r")")  # type: ignore[union-attr]
+        return re.compile(r"\b(?:" + "|".join(f"(?:{c})" for c in raw) + r")" + end)
     except re.error as exc:
-        raise KBError(f"{path}: a {key} pattern is not a valid regular expression: {exc}") from None
+        bad = [(j, e) for j, c in enumerate(raw) if (e := _error(c))]
+        at, why = (key,), exc
+        if bad:
+            at, why = (key, bad[0][0]), bad[0][1]
+            what = f"{key} pattern {raw[bad[0][0]]!r}"
+        raise KBFileError(
+            [f"{doc.where(at)}: {what} is not a valid regular expression: {why}"]
+        ) from None
