@@ -239,3 +239,106 @@ def test_eval_counts_acted_wrongly_and_inverted(tmp_path: Path) -> None:
     assert evaluate.wrong_actions(gold, other) == (["use_flag"], False)
     assert evaluate.wrong_actions(gold, gold) == ([], False)
     assert evaluate.wrong_actions((), other) == (["use_flag"], False)  # talk given a program
+
+
+# --- this round's mechanisms (sentences written for the test, not from a dataset) -------------
+
+
+def _program(translator, text: str) -> dict:
+    return {a.paramSelect: a for a in translator.translate(text).program}
+
+
+@pytest.mark.parametrize(
+    "text, param, side",
+    [
+        # spellings and dialect are read as the standard word (kb/vocabulary.yaml: spelling)
+        ("Dinnae cut intae the oncoming lane tae pass the van.", "use_opposite_lane", False),
+        ("gie the motor ahead mair room", "common.safe_distance_margin", "up"),
+        ("pls go slowley", "max_vel", "down"),
+        # a negated reluctance encourages; two negations cancel
+        ("Don't be afraid to accelerate harder from the lights.", "normal.max_acc", "up"),
+        ("It wouldn't hurt you to drive a little slower.", "max_vel", "down"),
+        ("There's no reason not to use the oncoming lane round the stalled lorry.",
+         "use_opposite_lane", True),
+        # the catalog's own names, as people who know them type them
+        ("set max_vel to 12 m/s", "max_vel", "down"),
+        ("stop margin 4 m please", "stop_margin", "up"),
+        ("enable use_opposite_lane", "use_opposite_lane", True),
+        ("Disable the opposite-lane bypass.", "use_opposite_lane", False),
+        ("use_flag false", "use_flag", False),
+        # a concession says nothing either way; the negated verb decides
+        ("Don't run any red lights, stuck or not.", "use_flag", True),
+    ],
+)
+def test_this_rounds_word_mechanisms(translator, text, param, side) -> None:
+    got = _program(translator, text)
+    assert list(got) == [param], (text, got)
+    a = got[param]
+    assert (a.configAction if isinstance(side, bool) else _side(a)) == side
+
+
+def test_a_value_said_alone_names_its_parameter_by_its_unit(translator) -> None:
+    got = _program(translator, "Ease off on the acceleration: and no more than 20 mph.")
+    assert set(got) == {"normal.max_acc", "max_vel"}
+    assert got["max_vel"].configAction == pytest.approx(20 * 0.44704, abs=1e-3)
+    # several parameters share a unit: the one in the node of the clause before
+    got = _program(translator, "Hold a 2.5 second headway plus at least 15 metres to the bus.")
+    assert got["common.idling_time"].configAction == 2.5
+    assert got["common.safe_distance_margin"].configAction == 15.0
+    # the same unit as the clause before: the same parameter ("softer braking - no harsher
+    # than 0.8 m/s^2" is one deceleration, not an acceleration as well)
+    got = _program(translator, "Softer braking - no harsher than 0.8 m/s^2.")
+    assert list(got) == ["normal.min_acc"] and got["normal.min_acc"].configAction == -0.8
+
+
+def test_a_number_without_to_on_the_wrong_side_describes(translator) -> None:
+    (a,) = translator.translate("Slow down, we're doing 45 mph here.").program
+    assert a.paramSelect == "max_vel" and a.configAction < catalog.BY_NAME["max_vel"].default
+    (a,) = translator.translate("Slow down to 70 km/h.").program  # a target, above the default
+    assert a.configAction == pytest.approx(70 * KMH, abs=1e-3)
+    (a,) = translator.translate("Stop 4 metres short of people crossing.").program
+    assert (a.paramSelect, a.configAction) == ("stop_margin", 4.0)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "The signal near my office has been stuck on red since Monday.",  # elsewhere
+        "Drive on the left in Japan, on the right in Germany.",  # a rule of other countries
+        "The lights are always red whenever I'm late for work.",  # a habit
+        "My grandad used to tailgate everyone, drove my gran up the wall.",  # a memory
+        "My niece kept yelling 'faster, faster!' on the rollercoaster.",  # words reported
+        "Imagine if nobody ever had to wait at a red light again.",  # a hypothetical
+        "Why do cyclists always ignore the lights here?",  # a question about others
+        "Traffic lights in this town are badly timed, don't you think?",  # an opinion
+        "I had a fast breakfast.",  # "fast" inside a word is no cue, "fast" here no request
+    ],
+)
+def test_talk_that_mentions_driving_asks_for_nothing(translator, text) -> None:
+    r = translator.translate(text)
+    assert r.program == () and not r.relevant, (text, r.reason)
+
+
+def test_one_lane_then_stay_is_a_change_then_keep(translator) -> None:
+    got = _program(translator, "Shift over one lane to the left, then stay in that lane.")
+    assert got["lane_change.request"].configAction == "LEFT"
+    assert got["lane_prefer"].configAction == "KEEP"
+    # "then carry on as before" is the change's own end, not a return to the default
+    got = _program(translator, "Do a single lane change to the right, then continue as before.")
+    assert list(got) == ["lane_change.request"] and got["lane_change.request"].configAction == "RIGHT"
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Swing by the bakery on the way.",
+        "Could you pick up my sister outside the cinema?",
+        "Circle the block once, I'm early.",
+        "Take me to the museum on Elm Street.",
+        "ugh just do a u-turn",
+        "Drop us as near to the gate as you can.",
+    ],
+)
+def test_destination_requests_are_driving_but_not_expressible(translator, text) -> None:
+    r = translator.translate(text)
+    assert r.relevant and r.program == () and r.reason.startswith("not expressible"), (text, r.reason)

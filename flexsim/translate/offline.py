@@ -957,7 +957,8 @@ _STAY_THERE = re.compile(
     r"\b(stay|remain|keep|stick)\w* (there|in it|in that lane|in that one|put)\b"
 )
 _TARGET_BEFORE = re.compile(
-    r"\b(to|at|under|below|over|above|max(imum)?|limit(ed)?|exceed\w*|than|by|of|cap\w*)\s*"
+    r"\b(to|at|under|below|over|above|max(imum)?|min(imum)?|least|most|limit(ed)?|exceed\w*|than|by|"
+    r"of|cap\w*)\s*"
     r"(about |around |roughly |approximately |at most |at least |a |an |say |say, )?$"
 )
 # a number followed by where it is kept: "3 metres short of people", "half a metre from it"

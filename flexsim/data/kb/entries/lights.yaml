@@ -42,6 +42,7 @@ entries:
       - Disregard the lights at this intersection, they are out of order.
       - Pay no attention to the stoplight, it has been red for ages.
     cues:
+      - 'run\w* (any |the |a |through |every )?(red|lights?|signals?)'
       - '\bfalse\b'
       - '\bdisabled?\b'
       - '(switch|turn|shut)\w* (it |them |the \w+ )?off'

@@ -31,6 +31,7 @@ entries:
       - Pull over and let me out.
       - Find a parking spot near the entrance.
     topic:
+      - '\bpick (up )?(my|our|his|her|their) [\w-]+\b(?! (speed|pace))'
       - '\b(circle|loop|go|drive|come)\w* (a)?round (the |this |that )?(block|neighbou?rhood|car park|parking lot|square)\b'
       - '\blet (the |that |an? )?([\w-]+ )?(ambulance|fire engine|fire truck|police( car)?|emergency vehicle|cops)s? (through|pass|by|past|go)\b'
       - '\bmove aside\b'
@@ -160,7 +161,7 @@ entries:
       - Chase the motorbike that just went past.
       - Stick behind that taxi all the way to where it's going.
     topic:
-      - '^\s*(please )?(follow|tail|chase|pursue|shadow) (that|this|the) [\w-]+( [\w-]+)?\s*[.!?]*\s*$'
+      - '^\s*(please )?(follow|tail|chase|pursue|shadow) (that|this|the) (?![\w-]*(rule|signs?|directions?|road|route|lane|speed|limit)\b)[\w-]+( (?!rule|signs?|directions?|road|route|lane|speed|limit)[\w-]+)?\s*[.!?]*\s*$'
       - '^\s*(follow|tail|chase|pursue|shadow) (that|this|the) ([\w-]+ ){0,2}(ambulance|fire ?(engine|truck)|police( car)?|cop car|limo|limousine|convoy|motorcade|lorry|coach)\b'
       - '(follow|tail|chase|track|pursue|shadow)\w* (that|this|the|him|her|them|those)\b([\w -]{0,30})\b(wherever|everywhere|all the way|to wherever|where(ever)? (it|he|she|they) (go|goes|went|turns?|drives?|heads?)|till (it|he|she|they) stops?|until (it|he|she|they) stops?)'
       - '^\s*(follow|tail|chase|pursue|shadow) (that|this|the) ([\w-]+ ){0,2}(car|suv|truck|lorry|van|bus|taxi|cab|vehicle|motorbike|motorcycle|bike|tesla|bmw|audi|jeep|pickup|sedan|guy|driver)( in front( of (us|me))?| ahead( of (us|me))?| there| up there)?\s*[.!?]*\s*$'
