@@ -51,10 +51,13 @@ def test_irrelevant_and_unsupported_sentences_change_nothing_and_say_why(run_cas
         submissions=[
             said(10.0, "What's the capital of Australia?"),
             said(12.0, "Honk the horn at him."),
+            said(14.0, "Zorble the gap to the car ahead."),  # a verb of no known direction
         ],
     )
     translated = [e for e in r.events if e.kind == "translated"]
-    assert len(translated) == 2
+    assert len(translated) == 3
+    assert translated[2].text.startswith('"Zorble the gap to the car ahead." -> not understood')
+    assert "which way" in translated[2].text and translated[2].data["program"] == []
     assert "not a driving instruction, nothing changes" in translated[0].text
     assert (
         translated[1].data["relevant"] is True

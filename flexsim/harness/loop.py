@@ -387,16 +387,19 @@ def _translated(now: float, sub: Submission) -> Event:
     """What the translator made of a sentence, as the event that opens its story in the log."""
     r = sub.translation
     ms = r.timings_ms.get("total") if r is not None else None
+    reason = (r.reason if r is not None else None) or ""
     if sub.program:
-        what = "; ".join(a.describe() for a in sub.program)
+        # what was understood, and what of the sentence was left (an unsupported half)
+        what = "understood: " + "; ".join(a.describe() for a in sub.program)
+        what += f" ({reason})" if reason else ""
     elif r is not None and not r.relevant:
-        what = (
-            f"not a driving instruction, nothing changes ({r.reason})"
-            if r.reason
-            else "not a driving instruction, nothing changes"
-        )
+        what = "not a driving instruction, nothing changes" + (f" ({reason})" if reason else "")
+    elif reason.startswith("not understood"):
+        # a request the words did not license: nothing is done, and the reason says what was
+        # missing ("which way should max_vel go?") so the passenger can say it again
+        what = f"not understood, nothing changes: {reason.removeprefix('not understood:').strip()}"
     else:
-        what = f"understood, but not something this vehicle can be told: {r.reason if r else 'no program'}"
+        what = f"understood, but not something this vehicle can be told: {reason or 'no program'}"
     data = {
         "said": sub.said,
         "source": sub.source,
