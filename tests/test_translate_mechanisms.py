@@ -258,8 +258,11 @@ def _program(translator, text: str) -> dict:
         # a negated reluctance encourages; two negations cancel
         ("Don't be afraid to accelerate harder from the lights.", "normal.max_acc", "up"),
         ("It wouldn't hurt you to drive a little slower.", "max_vel", "down"),
-        ("There's no reason not to use the oncoming lane round the stalled lorry.",
-         "use_opposite_lane", True),
+        (
+            "There's no reason not to use the oncoming lane round the stalled lorry.",
+            "use_opposite_lane",
+            True,
+        ),
         # the catalog's own names, as people who know them type them
         ("set max_vel to 12 m/s", "max_vel", "down"),
         ("stop margin 4 m please", "stop_margin", "up"),
@@ -325,7 +328,9 @@ def test_one_lane_then_stay_is_a_change_then_keep(translator) -> None:
     assert got["lane_prefer"].configAction == "KEEP"
     # "then carry on as before" is the change's own end, not a return to the default
     got = _program(translator, "Do a single lane change to the right, then continue as before.")
-    assert list(got) == ["lane_change.request"] and got["lane_change.request"].configAction == "RIGHT"
+    assert (
+        list(got) == ["lane_change.request"] and got["lane_change.request"].configAction == "RIGHT"
+    )
 
 
 @pytest.mark.parametrize(
@@ -341,4 +346,21 @@ def test_one_lane_then_stay_is_a_change_then_keep(translator) -> None:
 )
 def test_destination_requests_are_driving_but_not_expressible(translator, text) -> None:
     r = translator.translate(text)
-    assert r.relevant and r.program == () and r.reason.startswith("not expressible"), (text, r.reason)
+    assert r.relevant and r.program == () and r.reason.startswith("not expressible"), (
+        text,
+        r.reason,
+    )
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["Lower the speed cap, faster please.", "Reduce the gap to the van, keep well back."],
+)
+def test_a_verb_of_change_and_the_cues_that_disagree_do_nothing(translator, text) -> None:
+    r = translator.translate(text)
+    assert r.program == () and r.reason.startswith("not understood: which way"), r.reason
+
+
+def test_a_verb_of_change_that_agrees_acts(translator) -> None:
+    (a,) = translator.translate("Raise the max speed by 2 m/s.").program
+    assert (a.paramSelect, a.configMode, a.configAction) == ("max_vel", "add", 2.0)

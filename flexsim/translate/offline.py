@@ -692,7 +692,17 @@ class OfflineTranslator:
             else:
                 best, how_tie = tied[0], ""
             said[best].append(how_tie) if how_tie else None
-            return self.kb.entries[best], f"cues {said[best]}"
+            chosen_entry = self.kb.entries[best]
+            # two opinions: the entry's cues and the sentence's own direction words ("raise",
+            # "cut", "bigger") must not disagree; when they do, nothing is done
+            verb = self._leading_verb(text)
+            side = chosen_entry.value.get("direction")
+            if verb is not None and side and verb[0] != side:
+                return None, (
+                    f"not understood: which way should {fam.name} go? {verb[1]!r} says "
+                    f"{verb[0]}, the words {said[best]} say {side}"
+                )
+            return chosen_entry, f"cues {said[best]}"
         if fam.base is not None:
             entry, how = self.kb.entries[fam.base], "the family's bare meaning"
             if negs and entry.opposite:  # no cue to govern: a negation turns the bare meaning
@@ -708,6 +718,17 @@ class OfflineTranslator:
                 f"{text.strip(' ,.!?')!r} says more or less"
             )
         return found
+
+    def _leading_verb(self, text: str) -> tuple[str, str] | None:
+        """``(sense, word)`` of a verb of change that opens the request ("raise the max speed",
+        "please cut the gap"): the second opinion on an entry's direction. Comparatives and
+        intensifiers ("more gently", "too long") are no such verb."""
+        t = _LEAD_FILLER.sub("", text.strip())
+        for s, _e, sense, word in self.vocab.directions(t):
+            if s == 0 and word not in _NOT_VERBS and word.split()[0] not in _NOT_VERBS:
+                return sense, word
+            break
+        return None
 
     def _by_direction_word(
         self, fam: Family, text: str, negs: list[tuple[int, int]]
@@ -950,6 +971,54 @@ _RULE_NAME = re.compile(r"^\s*-?\s*(second|s|metre|meter|car[- ]length)?s?[- ]?r
 _SIGH = re.compile(
     r"^(ugh+|jeez|god|man|oh|ah|argh|sigh|honestly|seriously|ok|okay|right)[,!.]*\s+"
 )
+_LEAD_FILLER = re.compile(
+    r"^((please|pls|kindly|just|now|ok|okay|so|and|then|also|can you|could you|would you|will you|"
+    r"i want you to|i'd like you to)[\s,]+)+"
+)
+_NOT_VERBS = {
+    "more",
+    "less",
+    "big",
+    "bigger",
+    "large",
+    "larger",
+    "great",
+    "greater",
+    "long",
+    "longer",
+    "high",
+    "higher",
+    "further",
+    "farther",
+    "wide",
+    "wider",
+    "extra",
+    "additional",
+    "generous",
+    "small",
+    "smaller",
+    "short",
+    "shorter",
+    "few",
+    "fewer",
+    "tight",
+    "tighter",
+    "low",
+    # phrasal verbs that say "less of the doing", whose side depends on what is eased: "back off
+    # from the car" is a bigger gap, "ease off the brakes" gentler braking
+    "back",
+    "ease",
+    "go",
+    "mellow",
+    "soften",
+    "throttle",
+    "calm",
+    "tighten",
+    "tone",
+    "dial",
+    "turn",
+    "scale",
+}
 _CONCESSION = re.compile(r"^\s*(or not|or no|either way)\b")
 _ANAPHOR = re.compile(r"\b(them|him|her|those|these|folk|people|the person)\b")
 _ONE_LANE = re.compile(r"\b(one|a|1|the next|single) lane\b(?! change)|\bover a lane\b")
