@@ -364,3 +364,10 @@ def test_a_verb_of_change_and_the_cues_that_disagree_do_nothing(translator, text
 def test_a_verb_of_change_that_agrees_acts(translator) -> None:
     (a,) = translator.translate("Raise the max speed by 2 m/s.").program
     assert (a.paramSelect, a.configMode, a.configAction) == ("max_vel", "add", 2.0)
+
+
+def test_can_we_not_is_a_request_not_to(translator) -> None:
+    (a,) = translator.translate("Could we not cut into the oncoming lane, please?").program
+    assert (a.paramSelect, a.configAction) == ("use_opposite_lane", False)
+    (a,) = translator.translate("Can you take the oncoming lane round the skip?").program
+    assert (a.paramSelect, a.configAction) == ("use_opposite_lane", True)

@@ -73,6 +73,7 @@ entries:
       - Quicker take-offs, please.
       - Give it more throttle when pulling away.
     cues:
+      - '(some|more|a bit of|a little) (gas|juice|welly)'
       - '(floor|flooring|floored|floors|gun|gunning) it'
       - 'zoom'
       - 'floor it'

@@ -40,6 +40,7 @@ entries:
       - Stop tailgating him.
       - Leave more room to the vehicle ahead.
     cues:
+      - 'hold\w* back'
       - '!(you''re|you are|we''re|we are) (\w+ )?(riding|on|sitting on|glued to|up) ([\w'']+ ){0,2}(bumper|tail|arse|ass)'
       - '!(stop|quit|don''t|do not|didn''t|never|not) (\w+ ){0,3}(ride|riding|sit|sitting|glued)\w* ([\w'']+ ){0,3}(bumper|tail)'
       - '(well|further|farther|way|ease|stay|hang|drop|sit|keep|fall|pull)\w* back'

@@ -37,7 +37,7 @@ entries:
       - '\btrue\b'
       - '\benabled?\b'
       - 'swerv\w*'
-      - '\bcan\b'
+      - '\bcan\b(?! (we|you|i|us) not\b)'
       - 'may'
       - 'allow'
       - 'allowed'

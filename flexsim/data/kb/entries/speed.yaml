@@ -3,6 +3,8 @@
 # value used when no number is stated. A stated number is converted from the spoken unit and wins.
 param: max_vel
 strong:
+  - '(give|giving) (it|her|the car) (some|more|a bit of|a little|a touch of)? ?(gas|juice|welly|beans|throttle)\b(?! (when|from|as|at|off|after))'
+  - '(step|stepping|hit|hitting) on the (gas|accelerator)\b(?! (when|from|as|at|off|after))'
   - 'throttle back'
 topic:
   - speed
@@ -92,6 +94,7 @@ entries:
       - You're driving too slowly.
       - You can go up to 70 km/h on this road.
     cues:
+      - '(some|more|a bit of|a little) (gas|juice|welly|throttle)'
       - 'faster'
       - '(is|are|so|too|painfully|really|very|terribly|ridiculously) slow\b'
       - 'get (a move on|moving)'
