@@ -371,3 +371,31 @@ def test_can_we_not_is_a_request_not_to(translator) -> None:
     assert (a.paramSelect, a.configAction) == ("use_opposite_lane", False)
     (a,) = translator.translate("Can you take the oncoming lane round the skip?").program
     assert (a.paramSelect, a.configAction) == ("use_opposite_lane", True)
+
+
+@pytest.mark.parametrize(
+    "text, param, side",
+    [
+        ("Give the lorry in front an extra 4 metres.", "common.safe_distance_margin", "up"),
+        ("Don't bother stopping for the signals, they're dead.", "use_flag", False),
+        ("When you stop for that skip, leave 4 m between us and it.", "stop_margin", "up"),
+        ("Go easy on the throttle for a bit.", "normal.max_acc", "down"),
+        ("Chill on the acceleration please.", "normal.max_acc", "down"),
+    ],
+)
+def test_round_six_mechanisms(translator, text, param, side) -> None:
+    got = _program(translator, text)
+    assert list(got) == [param], (text, got)
+    a = got[param]
+    assert (a.configAction if isinstance(side, bool) else _side(a)) == side
+
+
+def test_a_gap_said_with_a_headway_is_its_own_action(translator) -> None:
+    got = _program(translator, "Hold a 2.5 s headway with a minimum gap of 12 m.")
+    assert got["common.idling_time"].configAction == 2.5
+    assert got["common.safe_distance_margin"].configAction == 12.0
+
+
+def test_someone_elses_opinion_of_the_driving_is_talk(translator) -> None:
+    r = translator.translate("My sister reckons I brake too late, as if she could talk.")
+    assert r.program == () and not r.relevant, r.reason

@@ -43,7 +43,7 @@ _FILLER = re.compile(
     r"\b(please|pls|could you|can you|would you|will you|kindly|hey|ok(ay)?|so|now|just|thanks?( you)?|i want you to|i'd like you to|i would like you to|car)\b[,!]?"
 )
 _SPLIT = re.compile(
-    r"\s*(?:;|\.\s+|!\s*|\?\s+|:\s+|\s[-\u2013\u2014]+\s|\u2014|,?\s+\b(?:and then|and also|and|then|but|also|plus|as well as|after that|afterwards)\b\s*|,\s+)"
+    r"\s*(?:;|\.\s+|!\s*|\?\s+|:\s+|\s+with (?:an?|1) (?=(?:minimum |maximum |min |max )?(?:gap|distance|margin|headway|time gap|buffer) of\b)|\s[-\u2013\u2014]+\s|\u2014|,?\s+\b(?:and then|and also|and|then|but|also|plus|as well as|after that|afterwards)\b\s*|,\s+)"
 )
 _GENERIC_UP = re.compile(
     r"\b(more|larger|bigger|greater|longer|further|farther|higher|increase\w*|raise|extra|wider|up)\b"
@@ -898,6 +898,8 @@ class OfflineTranslator:
                 p, round(delta, 4), "add"
             ), f"change by {q.spoken} = {delta:+.3f} {p.unit}"
         if _BY.search(text[: q.start]) or _AFTER_BY.match(text[q.end :]):
+            if direction is None and _ANOTHER.search(text[: q.start]):
+                direction = "up"  # "leave another 5 metres": more of it
             if direction is None:
                 return None, f"not understood: {q.spoken} more or less? no word says which way"
             delta = abs(value) if direction == "up" else -abs(value)
@@ -1018,7 +1020,9 @@ _NOT_VERBS = {
     "dial",
     "turn",
     "scale",
+    "chill",
 }
+_ANOTHER = re.compile(r"\b(another|an extra|extra|a further|an additional|additional)\s*$")
 _CONCESSION = re.compile(r"^\s*(or not|or no|either way)\b")
 _ANAPHOR = re.compile(r"\b(them|him|her|those|these|folk|people|the person)\b")
 _ONE_LANE = re.compile(r"\b(one|a|1|the next|single) lane\b(?! change)|\bover a lane\b")

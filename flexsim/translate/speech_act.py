@@ -117,7 +117,13 @@ _QUOTED = re.compile(
     r"\b(my|our|his|her|their|the) ([\w-]+ ){0,2}(always|once|used to|would) (said|say|told|taught)\b|"
     r"\b(my|our|his|her|their|the) ([\w-]+ ){0,2}(said|told (me|us|him|her)|taught (me|us)|used to say)"
     r"\b(?=.*\b(always|once|used to|when i was|when we were|back then|years ago|as a kid|learning)\b)|"
-    r"\bwhen i was (learning|a kid|young|little|training)\b"
+    r"\bwhen i was (learning|a kid|young|little|training)\b|"
+    # someone's opinion of how one drives, told: "my instructor said I brake too late",
+    # "grandpa still insists cars were better"
+    r"^(my|his|her|their|our|the) [\w-]+( [\w-]+)? (said|says|told me|reckons|thinks|claims|insists)"
+    r" (that )?(i|we|you|he|she|they|cars|people|drivers)\b|"
+    r"^(grandpa|grandma|granny|grandad|gran|mum|mom|dad|my \w+|his \w+|her \w+) (still |always |"
+    r"never |keeps )?(insists|says|said|reckons|thinks|claims|believes|tells|told)\b"
 )
 _ATTENTION = re.compile(
     r"^(look|see|check out|watch|listen|get a load of|wow|oh|ah|lol|haha|hey look)\b"
@@ -168,7 +174,8 @@ def quotes(text: str) -> bool:
 
 
 _IMAGINE = re.compile(
-    r"^(imagine|picture this|suppose|supposing|what if|if only|wouldn'?t it be)\b"
+    r"^(imagine|picture this|suppose|supposing|what if|if only|wouldn'?t it be|"
+    r"in an? (perfect|ideal) world)\b"
 )
 
 

@@ -59,6 +59,7 @@ direction:
     - drop
     - throttle back
     - mellow out
+    - chill
     - ease up
     - ease off
     - go easy
@@ -163,6 +164,7 @@ spelling:
   gimme: "give me"
   dont: "don't"
   soo: "so"
+  slwo: "slow"
   noo: "no"
   pleasee: "please"
   accel: "acceleration"

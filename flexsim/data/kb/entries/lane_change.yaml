@@ -1,6 +1,10 @@
 # One lane change: planning / behavior_path_planner / lane_change.request (enum NONE, LEFT, RIGHT).
 param: lane_change.request
 base: lane_free  # "change lanes again" with no side: free lane choice, not one change
+strong:
+  - '\b(get|move|pull|nip|squeeze|scoot|pop|slide|shift)\w* (over )?(in )?to the (left|right)\b(?! lane| side of| hand lane|most|-most| and stay| and keep)'
+  - '(changed? (my|our) mind|change of plan|forget it|never ?mind) ([\w-]+ ){0,3}(switching|changing|the) lanes?'
+  - '(?<!keep )(?<!stay )(?<!stick )(?<!remain )(into|to|in to|over to) the (next )?lane (on|to) (the|our|my|your) (left|right)'
 topic:
   - '(pop|nip|hop|scoot|slip|duck|jump|move|get|go|shift|slide|swing|drift)\w* (over )?(into |to )?(a|one|1|the next) lane'
   - '(one|1) (time )?lane change'
@@ -55,5 +59,9 @@ entries:
       - Never mind switching lanes, stay put.
       - Call off that merge.
     cues:
+      - 'call\w* (it|that|the \w+) off'
+      - 'changed? (my|our) mind'
+      - 'forget it'
+      - 'never ?mind'
       - '(cancel|abort|call\w* off|scrap|undo|scratch|never ?mind|forget about|forget|drop|belay|revoke|withdraw|hold\w* off( on)?|skip|no need for)\w*'
     value: {set: NONE}

@@ -42,6 +42,8 @@ entries:
       - Disregard the lights at this intersection, they are out of order.
       - Pay no attention to the stoplight, it has been red for ages.
     cues:
+      - '!(don''t|do not|no need to|never) bother (with|about|stopping for|waiting for) (the |any )?(traffic )?(lights?|signals?)'
+      - 'waving (cars|us|traffic|everyone|people) (through|on)'
       - 'run\w* (any |the |a |through |every )?(red|lights?|signals?)'
       - '\bfalse\b'
       - '\bdisabled?\b'

@@ -1,6 +1,8 @@
 # Stopping gap: planning / behavior_velocity_planner_node / stop_margin (m, default 1, 0.5 to 10):
 # the room kept when stopping for a pedestrian or a static obstacle in the path.
 param: stop_margin
+strong:
+  - '(when|whenever|if|once|as) (we|you) (stop|halt|pull up|come to a stop|brake)\w* (for|at|behind|near|before|in front of)\b(?! ([\w-]+ )?(traffic )?(lights?|signals?|reds?|greens?|junctions?)\b)'
 topic:
   - pedestrians?
   - crosswalks?
@@ -10,7 +12,7 @@ topic:
   - (people|person|someone|kids|children|child|walkers?|school ?kids|elderly|man|woman|lady|guy|anyone)\b.{0,25}\b(crossing|cross|walking|on the road|in the road)
   - (stop|stops|stopping|halt|halts)\b ([\w-]+ ){0,2}(further|farther|closer|nearer|short|back|earlier|well before|a bit before|sooner|further back|away)
   - (stop|stops|stopping|halt)\b ([\w-]+ ){0,2}(\d+(\.\d+)? (m|meters?|metres?|feet|foot|ft|yards?|car lengths?) )(before|from|in front|short|away|back|behind)
-  - (stop|stops|stopping|halt)\b ([\w-]+ )?(from|for) (the|a|an|any|people|someone|anyone|pedestrians|obstacles)\b
+  - (stop|stops|stopping|halt)\b ([\w-]+ )?(from|for) (the|a|an|any|people|someone|anyone|pedestrians|obstacles)\b(?! ([\w-]+ )?(traffic )?(lights?|signals?|reds?|greens?)\b)
   - (room|space|distance|gap|margin)\w* ([\w-]+ ){0,3}(when|while|as|whenever) (you |we )?(stop|halt|wait|brake)
   - stop(ping)? (margin|distance|gap|position)
   - (stop|halt|pull up)\w* (with|leaving|and leave|and keep) ([\w-]+ ){0,3}(more |less |extra |a bigger |a smaller |some )?(space|room|gap|distance|margin)

@@ -31,6 +31,10 @@ entries:
       - Pull over and let me out.
       - Find a parking spot near the entrance.
     topic:
+      - '\bback (in)?to the (space|spot|bay|driveway|garage|parking)'
+      - '\bdrive-?thr(u|ough)\b'
+      - '\bleave (me|us|her|him|them) (at|by|outside|near|in front of|round)\b'
+      - '\b(get|join) (in )?(the |a )?(queue|line) for\b'
       - '\bpick (up )?(my|our|his|her|their) [\w-]+\b(?! (speed|pace))'
       - '\b(circle|loop|go|drive|come)\w* (a)?round (the |this |that )?(block|neighbou?rhood|car park|parking lot|square)\b'
       - '\blet (the |that |an? )?([\w-]+ )?(ambulance|fire engine|fire truck|police( car)?|emergency vehicle|cops)s? (through|pass|by|past|go)\b'
