@@ -6,12 +6,11 @@ never sees the simulator itself.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
+from flexsim.core.frozen import frozen
 from flexsim.core.status import VehicleStatus
 
 
-@dataclass(frozen=True)
+@frozen
 class Percept:
     status: VehicleStatus
     edge: str

@@ -16,10 +16,11 @@ Every catalog parameter acts here and nowhere else:
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import replace
 
 from flexsim.ads.percept import Percept
 from flexsim.core.catalog import ParameterSet
+from flexsim.core.frozen import frozen
 
 EMERGENCY_DECEL = 4.5  # m/s^2: the hardest the planner brakes for a stop it did not see coming
 STOP_LINE_GAP_M = 1.0  # where the ego front stops before a red light's stop line
@@ -27,14 +28,14 @@ BYPASS_ONCOMING_GAP_M = 80.0  # oncoming vehicle at least this far: ~5.8 s at 50
 STOP_TOLERANCE_M = 0.05  # closer than this to a stop point counts as there
 
 
-@dataclass(frozen=True)
+@frozen
 class Memory:
     """What the planner remembers between steps."""
 
     request_target: int | None = None  # lane rank a lane_change.request is heading for
 
 
-@dataclass(frozen=True)
+@frozen
 class Command:
     """What the ego does next, in driving terms (the simulator edge turns it into its own modes)."""
 

@@ -9,9 +9,11 @@ are pure code that never touches the simulator.
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import asdict
 from enum import Enum
 from typing import Any
+
+from flexsim.core.frozen import frozen
 
 
 class Motion(str, Enum):
@@ -36,7 +38,7 @@ class LightState(str, Enum):
     OFF = "off"
 
 
-@dataclass(frozen=True)
+@frozen
 class TrafficLight:
     """The next traffic light on the ego's route."""
 
@@ -45,7 +47,7 @@ class TrafficLight:
     stuck: bool = False  # no switch scheduled for a long time (a malfunction)
 
 
-@dataclass(frozen=True)
+@frozen
 class Obstacle:
     """A static obstacle (a cone, a parked vehicle) ahead in the ego's lane."""
 
@@ -53,7 +55,7 @@ class Obstacle:
     distance_m: float  # bumper to the obstacle's rear
 
 
-@dataclass(frozen=True)
+@frozen
 class Pedestrian:
     """A person in the ego's path, or about to enter it."""
 
@@ -62,14 +64,14 @@ class Pedestrian:
     in_path: bool  # already on the ego's lane (False: about to step onto it)
 
 
-@dataclass(frozen=True)
+@frozen
 class LeadVehicle:
     id: str
     gap_m: float
     speed_mps: float
 
 
-@dataclass(frozen=True)
+@frozen
 class VehicleStatus:
     """One immutable snapshot; ``None`` perceptions mean "not perceived"."""
 
