@@ -9,6 +9,7 @@ libsumo; in the step loop, this module reads and ``actuate.py`` writes.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from types import ModuleType
@@ -138,23 +139,33 @@ def _heading(angle_deg: float) -> tuple[float, float]:
 
 CONTEXT_RADIUS_M = 150.0  # vehicles and people the ego perceives: a circle SUMO filters for us
 ROUTE_KEEP_M = 150.0  # a lane that leaves the route sooner than this is not one to prefer
+# A network with at most this many lanes (internal ones included) is a handful of roads: there
+# SUMO's context search (a lane tree walked, every edge's people sorted, each step) costs more
+# than subscribing each road user and keeping those in the same circle here (measured:
+# benchmarks/bench_step.py); its traffic is bounded by its few lanes. Larger ones: the context.
+SMALL_NET_LANES = 100
 
 
 class Sensors:
     """The ego's sensors: what perception reads from libsumo, the edge of the pure core.
 
-    Bounded (the default): one context subscription around the ego, for vehicles and for people,
-    so SUMO itself returns only the road users within :data:`CONTEXT_RADIUS_M` and a step costs
-    the same in a village and in a city.
-    ``everyone=True`` subscribes every road user of the network instead (a recording of the whole
-    network). What never changes (type, size) is read once per road user; the route, its best
-    lanes and the lanes' limits once per edge.
+    Bounded (the default): the ego perceives the road users within :data:`CONTEXT_RADIUS_M`, so
+    a step costs the same in a village and in a city. On a network of more than
+    :data:`SMALL_NET_LANES` lanes SUMO itself returns only those (one context subscription
+    around the ego, for vehicles and for people); on a smaller one each road user is subscribed
+    and the same circle is kept here, which is cheaper there and gives the same world.
+    ``everyone=True`` subscribes every road user of the network and keeps all of them (a
+    recording of the whole network). What never changes (type, size) is read once per road
+    user; the route, its best lanes and the lanes' limits once per edge. Each step's values come
+    from the subscriptions, read once (:meth:`ego_state`, :meth:`read`).
     """
 
     def __init__(self, traci: ModuleType, ego: str, road: Road, everyone: bool = False) -> None:
-        from libsumo import constants as tc
-
+        tc = traci.constants
         self.traci, self.ego, self.road, self.everyone = traci, ego, road, everyone
+        self.tc = tc
+        # every road user subscribed: the whole network, or a small one (kept to the circle here)
+        self.each = everyone or len(road.lanes) <= SMALL_NET_LANES
         self._vars = (tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED)
         self._ego_vars = (
             *self._vars,
@@ -162,20 +173,25 @@ class Sensors:
             tc.VAR_ROAD_ID,
             tc.VAR_LANE_INDEX,
             tc.VAR_LANEPOSITION,
+            tc.VAR_LEADER,  # with LOOKAHEAD_M: what getLeader(ego, LOOKAHEAD_M) answers
         )
         # VAR_LANE_ID only for people: context results of both domains come back in one dict
         self._pvars = (*self._vars, tc.VAR_LANE_ID)
         self._static: dict[str, tuple[str, float, float]] = {}
         self._limits: dict[str, float] = {}
         self._edge = ""
+        self._me: dict | None = None  # this step's ego values, once read
         self.route: tuple[str, ...] = ()
         # SUMO lane index -> (on the route's best lanes, metres it keeps the route from its start)
         self._usable: dict[int, tuple[bool, float]] = {}
+        # per edge, cleared on entering the next: route_ranks' and lane_facts' answers
+        self._rank_info: dict[tuple[int, ...], tuple] = {}
+        self._lanes: dict[int, tuple[bool, str, tuple[int, ...], int, bool]] = {}
         v = traci.vehicle
         self.ego_width = v.getWidth(ego)
         self.ego_min_gap = v.getMinGap(ego)
-        v.subscribe(ego, self._ego_vars)
-        if everyone:
+        v.subscribe(ego, self._ego_vars, parameters={tc.VAR_LEADER: LOOKAHEAD_M})
+        if self.each:
             for vid in v.getIDList():
                 if vid != ego:
                     v.subscribe(vid, self._vars)
@@ -195,22 +211,48 @@ class Sensors:
             known = self._static[vid] = (kind, v.getLength(vid), v.getWidth(vid))
         return known
 
+    def stepped(self, departed: Sequence[str] = (), departed_persons: Sequence[str] = ()) -> None:
+        """SUMO advanced a step: last step's values are stale; who entered the network is
+        subscribed when every road user is (the world's simulation subscription says who)."""
+        self._me = None
+        if self.each:
+            t = self.traci
+            for vid in departed:
+                if vid != self.ego:
+                    t.vehicle.subscribe(vid, self._vars)
+            for pid in departed_persons:
+                t.person.subscribe(pid, self._pvars)
+
     def ego_state(self) -> dict:
         """The ego's own subscribed values; empty once it has left the network."""
-        return self.traci.vehicle.getSubscriptionResults(self.ego)
+        if self._me is None:
+            self._me = self.traci.vehicle.getSubscriptionResults(self.ego)
+        return self._me
 
     def read(self) -> tuple[dict, dict, dict]:
         """The ego's values, then the vehicles and the people around it (id -> values)."""
         t = self.traci
-        if self.everyone:
-            for vid in t.simulation.getDepartedIDList():
-                if vid != self.ego:
-                    t.vehicle.subscribe(vid, self._vars)
-            for pid in t.simulation.getDepartedPersonIDList():
-                t.person.subscribe(pid, self._pvars)
+        me = self.ego_state()
+        if self.each:
             vehicles = t.vehicle.getAllSubscriptionResults()
-            return vehicles[self.ego], vehicles, t.person.getAllSubscriptionResults()
-        me = t.vehicle.getSubscriptionResults(self.ego)
+            persons = t.person.getAllSubscriptionResults()
+            if self.everyone:
+                return me, vehicles, persons
+            # the circle SUMO's context search keeps: 2-D distance of the positions (the ego's
+            # front) at most the radius
+            x, y = me[self._vars[0]]
+            pos, r = self._vars[0], CONTEXT_RADIUS_M
+            vehicles = {
+                k: o
+                for k, o in vehicles.items()
+                if math.sqrt((o[pos][0] - x) ** 2 + (o[pos][1] - y) ** 2) <= r
+            }
+            persons = {
+                k: o
+                for k, o in persons.items()
+                if math.sqrt((o[pos][0] - x) ** 2 + (o[pos][1] - y) ** 2) <= r
+            }
+            return me, vehicles, persons
         around = t.vehicle.getContextSubscriptionResults(self.ego)
         lane = self._lane_var
         vehicles = {k: x for k, x in around.items() if lane not in x}
@@ -231,6 +273,8 @@ class Sensors:
         v = self.traci.vehicle
         self.route = tuple(v.getRoute(self.ego))
         self._usable = {}
+        self._rank_info = {}
+        self._lanes = {}
         if edge.startswith(":"):
             return
         for lane_id, length, _occ, offset, continues, _next in v.getBestLanes(self.ego):
@@ -245,33 +289,58 @@ class Sensors:
 
     def route_ranks(self, ranks: tuple[int, ...], lane_pos: float) -> tuple[int, ...]:
         """Ranks of the lanes a preference may choose without stranding the ego off its route."""
-        if not self._usable:
-            return tuple(range(len(ranks)))
+        known = self._rank_info.get(ranks)
+        if known is None:  # what does not move with the ego along the edge, once per edge
+            known = self._rank_info[ranks] = self._rank_facts(ranks)
+        keeps, otherwise = known
         # SUMO's strategic lane changes (which a preference never overrides) take the ego back to
         # the best lanes ahead of a turn; so those lanes, when they keep the route long enough
+        ok = tuple(r for r, keep in keeps if keep - lane_pos >= ROUTE_KEEP_M)
+        return ok or otherwise
+
+    def _rank_facts(
+        self, ranks: tuple[int, ...]
+    ) -> tuple[tuple[tuple[int, float], ...], tuple[int, ...]]:
+        """The best lanes' (rank, metres they keep the route), and the ranks to take when none
+        keeps it far enough ahead: the best lanes, else the longest."""
+        if not self._usable:
+            return (), tuple(range(len(ranks)))
         none = (False, 0.0)
-        ok = tuple(
-            r
+        keeps = tuple(
+            (r, self._usable.get(idx, none)[1])
             for r, idx in enumerate(ranks)
             if self._usable.get(idx, none)[0]
-            and self._usable.get(idx, none)[1] - lane_pos >= ROUTE_KEEP_M
         )
-        if ok:
-            return ok
-        ok = tuple(r for r, idx in enumerate(ranks) if self._usable.get(idx, none)[0])
-        if ok:
-            return ok
+        if keeps:
+            return keeps, tuple(r for r, _ in keeps)
         best = max(self._usable.get(idx, none)[1] for idx in ranks)  # none is best: the longest
-        return tuple(r for r, idx in enumerate(ranks) if self._usable.get(idx, none)[1] >= best)
+        return (), tuple(r for r, idx in enumerate(ranks) if self._usable.get(idx, none)[1] >= best)
+
+    def lane_facts(self, edge: str, sumo_idx: int) -> tuple[bool, str, tuple[int, ...], int, bool]:
+        """What the lane the ego is on means for it, once per lane while on its edge: on the
+        opposite-direction edge (overtaking), the edge it drives along, that edge's lane ranks,
+        the ego's rank, and whether an opposite-direction lane runs beside it."""
+        known = self._lanes.get(sumo_idx)
+        if known is None:
+            road, route = self.road, self.route
+            # Overtaking through the opposite lane, SUMO puts the ego on the other direction's
+            # edge.
+            on_opposite = (
+                not edge.startswith(":") and edge not in route and road.opposite.get(edge) in route
+            )
+            own_edge = road.opposite[edge] if on_opposite else edge
+            ranks = road.ranks.get(own_edge) or (sumo_idx,)
+            rank = ranks.index(sumo_idx) if sumo_idx in ranks else len(ranks) - 1
+            beside = bool(road.opposite.get(own_edge)) or on_opposite
+            known = self._lanes[sumo_idx] = (on_opposite, own_edge, ranks, rank, beside)
+        return known
 
 
 def perceive(
     sensors: Sensors, now_s: float, stopped_since: float | None
 ) -> tuple[Percept, tuple[Actor, ...]]:
     """One snapshot of the ego's state and surroundings, and the road users around it."""
-    from libsumo import constants as tc
-
-    traci, ego, road = sensors.traci, sensors.ego, sensors.road
+    traci, ego, road, tc = sensors.traci, sensors.ego, sensors.road, sensors.tc
     v = traci.vehicle
     me, vehicles, persons = sensors.read()
     speed = me[tc.VAR_SPEED]
@@ -284,14 +353,7 @@ def perceive(
     ego_width = sensors.ego_width
     sensors.on_edge(edge)
 
-    # Overtaking through the opposite lane, SUMO puts the ego on the other direction's edge.
-    route = sensors.route
-    on_opposite = (
-        not edge.startswith(":") and edge not in route and road.opposite.get(edge) in route
-    )
-    own_edge = road.opposite[edge] if on_opposite else edge
-    ranks = road.ranks.get(own_edge) or (sumo_idx,)
-    lane_rank = ranks.index(sumo_idx) if sumo_idx in ranks else len(ranks) - 1
+    on_opposite, _own_edge, ranks, lane_rank, beside = sensors.lane_facts(edge, sumo_idx)
     keeps_route = (
         sensors.route_ranks(ranks, me[tc.VAR_LANEPOSITION])
         if not on_opposite
@@ -313,7 +375,7 @@ def perceive(
     # leader in the ego lane: a static obstacle or a lead vehicle. getLeader measures from the
     # ego's front plus its minGap, so add minGap back for the bumper-to-bumper gap.
     obstacle = lead = None
-    leader = v.getLeader(ego, LOOKAHEAD_M)
+    leader = me[tc.VAR_LEADER]  # ("", -1.0): none within the lookahead
     if leader and leader[0]:
         lid, dist = leader
         gap = dist + sensors.ego_min_gap
@@ -327,7 +389,7 @@ def perceive(
                 lead = LeadVehicle(lid, gap, o_speed)
 
     actors: list[Actor] = []
-    oncoming_gap: float | None = math.inf if road.opposite.get(own_edge) or on_opposite else None
+    oncoming_gap: float | None = math.inf if beside else None
     for vid, vals in vehicles.items():
         if vid == ego:
             continue

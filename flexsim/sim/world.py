@@ -79,6 +79,17 @@ class World:
         self.ego_width_m = traci.vehicle.getWidth(ego)
         self.everyone = everyone
         self._tls = tuple(traci.trafficlight.getIDList()) if everyone else ()
+        # what the loop asks of the simulation each step, answered by SUMO as it steps (one read
+        # instead of a call each)
+        tc = traci.constants
+        self._sim_vars = (
+            tc.VAR_TIME,
+            tc.VAR_DEPARTED_VEHICLES_IDS,
+            tc.VAR_DEPARTED_PERSONS_IDS,
+            tc.VAR_TELEPORT_STARTING_VEHICLES_IDS,
+        )
+        traci.simulation.subscribe(self._sim_vars)
+        self._now = traci.simulation.getTime()
 
     def _add_ego(self, spec: Any, begin_s: float) -> None:
         """Route the ego with SUMO's router from edge to edge and insert it at its time."""
@@ -106,7 +117,7 @@ class World:
             raise UserError(f"cannot add the ego {self.ego!r}: {exc}") from None
 
     def time_s(self) -> float:
-        return self.traci.simulation.getTime()
+        return self._now  # SUMO's time moves only in advance()
 
     def ego_present(self) -> bool:
         # the ego's subscription empties when it leaves (no getIDList of the whole network)
@@ -132,7 +143,10 @@ class World:
     def advance(self) -> Advance:
         sim = self.traci.simulation
         self.traci.simulationStep()
-        now = sim.getTime()
+        time_v, departed_v, departed_p, teleports_v = self._sim_vars
+        got = sim.getSubscriptionResults()
+        self._now = now = got[time_v]
+        self.sensors.stepped(got[departed_v], got[departed_p])
         collisions = [
             {
                 "time_s": now,
@@ -146,5 +160,5 @@ class World:
             }
             for c in sim.getCollisions()
         ]
-        teleports = [{"time_s": now, "vehicle": v} for v in sim.getStartingTeleportIDList()]
+        teleports = [{"time_s": now, "vehicle": v} for v in got[teleports_v]]
         return Advance(now, collisions, teleports)
