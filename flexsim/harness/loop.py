@@ -207,8 +207,9 @@ def run(
             last_edge = ""
             note: str | None = None
             # the loop makes short-lived objects only; a full collection would walk every
-            # long-lived one (the network, the translator's index) again and again
-            gc.collect()
+            # long-lived one (the network, the translator's index) again and again. No collection
+            # first: it cost 30-110 ms a run (a sweep point's whole simulation is ~30 ms), and
+            # whatever garbage is frozen here is collected after the run's unfreeze.
             gc.freeze()
             t0 = time.perf_counter()
             while True:
