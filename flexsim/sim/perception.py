@@ -139,33 +139,26 @@ def _heading(angle_deg: float) -> tuple[float, float]:
 
 CONTEXT_RADIUS_M = 150.0  # vehicles and people the ego perceives: a circle SUMO filters for us
 ROUTE_KEEP_M = 150.0  # a lane that leaves the route sooner than this is not one to prefer
-# A network with at most this many lanes (internal ones included) is a handful of roads: there
-# SUMO's context search (a lane tree walked, every edge's people sorted, each step) costs more
-# than subscribing each road user and keeping those in the same circle here (measured:
-# benchmarks/bench_step.py); its traffic is bounded by its few lanes. Larger ones: the context.
-SMALL_NET_LANES = 100
 
 
 class Sensors:
     """The ego's sensors: what perception reads from libsumo, the edge of the pure core.
 
-    Bounded (the default): the ego perceives the road users within :data:`CONTEXT_RADIUS_M`, so
-    a step costs the same in a village and in a city. On a network of more than
-    :data:`SMALL_NET_LANES` lanes SUMO itself returns only those (one context subscription
-    around the ego, for vehicles and for people); on a smaller one each road user is subscribed
-    and the same circle is kept here, which is cheaper there and gives the same world.
-    ``everyone=True`` subscribes every road user of the network and keeps all of them (a
-    recording of the whole network). What never changes (type, size) is read once per road
-    user; the route, its best lanes and the lanes' limits once per edge. Each step's values come
-    from the subscriptions, read once (:meth:`ego_state`, :meth:`read`).
+    Bounded (the default): one context subscription around the ego, for vehicles and for people,
+    so SUMO itself returns only the road users within :data:`CONTEXT_RADIUS_M` and a step costs
+    the same in a village and in a city. (Subscribing each road user and keeping the circle here
+    was measured on the four toy roads too: no cheaper on any, 20% dearer on the one with 25
+    vehicles, as SUMO then converts every vehicle's values for Python each step.)
+    ``everyone=True`` subscribes every road user of the network instead (a recording of the whole
+    network). What never changes (type, size) is read once per road user; the route, its best
+    lanes and the lanes' limits once per edge. Each step's values come from the subscriptions,
+    read once (:meth:`ego_state`, :meth:`read`).
     """
 
     def __init__(self, traci: ModuleType, ego: str, road: Road, everyone: bool = False) -> None:
         tc = traci.constants
         self.traci, self.ego, self.road, self.everyone = traci, ego, road, everyone
         self.tc = tc
-        # every road user subscribed: the whole network, or a small one (kept to the circle here)
-        self.each = everyone or len(road.lanes) <= SMALL_NET_LANES
         self._vars = (tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED)
         self._ego_vars = (
             *self._vars,
@@ -191,7 +184,7 @@ class Sensors:
         self.ego_width = v.getWidth(ego)
         self.ego_min_gap = v.getMinGap(ego)
         v.subscribe(ego, self._ego_vars, parameters={tc.VAR_LEADER: LOOKAHEAD_M})
-        if self.each:
+        if everyone:
             for vid in v.getIDList():
                 if vid != ego:
                     v.subscribe(vid, self._vars)
@@ -215,7 +208,7 @@ class Sensors:
         """SUMO advanced a step: last step's values are stale; who entered the network is
         subscribed when every road user is (the world's simulation subscription says who)."""
         self._me = None
-        if self.each:
+        if self.everyone:
             t = self.traci
             for vid in departed:
                 if vid != self.ego:
@@ -233,26 +226,8 @@ class Sensors:
         """The ego's values, then the vehicles and the people around it (id -> values)."""
         t = self.traci
         me = self.ego_state()
-        if self.each:
-            vehicles = t.vehicle.getAllSubscriptionResults()
-            persons = t.person.getAllSubscriptionResults()
-            if self.everyone:
-                return me, vehicles, persons
-            # the circle SUMO's context search keeps: 2-D distance of the positions (the ego's
-            # front) at most the radius
-            x, y = me[self._vars[0]]
-            pos, r = self._vars[0], CONTEXT_RADIUS_M
-            vehicles = {
-                k: o
-                for k, o in vehicles.items()
-                if math.sqrt((o[pos][0] - x) ** 2 + (o[pos][1] - y) ** 2) <= r
-            }
-            persons = {
-                k: o
-                for k, o in persons.items()
-                if math.sqrt((o[pos][0] - x) ** 2 + (o[pos][1] - y) ** 2) <= r
-            }
-            return me, vehicles, persons
+        if self.everyone:
+            return me, t.vehicle.getAllSubscriptionResults(), t.person.getAllSubscriptionResults()
         around = t.vehicle.getContextSubscriptionResults(self.ego)
         lane = self._lane_var
         vehicles = {k: x for k, x in around.items() if lane not in x}
