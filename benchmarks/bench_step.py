@@ -1,6 +1,9 @@
 """Cost of one step of the flexsim loop against bare libsumo stepping of the same network and
 routes, measured in one run per configuration (timings on a shared machine are noisy: read the
 ratio). Recording off (the loop perceives what is around the ego, as a run without --rrd does).
+Each figure is the best of --repeat runs, in this process's CPU time (another job on the other
+core slows the wall clock, not the work; the wall-clock ratio is printed beside it), and the
+machine's load is printed with the table.
 
     .venv/bin/python benchmarks/bench_step.py [--repeat 3] [--city-vph 12000] [--no-toy] [--no-city]
 
@@ -13,8 +16,8 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import math
 import os
-import statistics
 import subprocess
 import sys
 import tempfile
@@ -29,6 +32,7 @@ from flexsim.rules import base as rules
 from flexsim.rules.validator import Validator
 from flexsim.sim.network import sumo_home
 from flexsim.sim.session import Session
+from flexsim.sim.world import World
 
 CASES = [
     ("broken_light", "ignore_light"),
@@ -38,9 +42,9 @@ CASES = [
 ]
 
 
-def bare(sc, case, steps: int, from_s: float = 0.0) -> tuple[float, int]:
-    """Seconds for ``steps`` plain simulationStep calls on the same net and routes (after stepping
-    to ``from_s`` unmeasured); vehicles at the end."""
+def bare(sc, case, steps: int, from_s: float = 0.0) -> tuple[float, float, int]:
+    """Wall and CPU seconds for ``steps`` plain simulationStep calls on the same net and routes
+    (after stepping to ``from_s`` unmeasured); vehicles at the end."""
     inputs = sc.run_inputs()
     with Session(
         sc.net(case.variant),
@@ -51,10 +55,37 @@ def bare(sc, case, steps: int, from_s: float = 0.0) -> tuple[float, int]:
     ) as traci:
         while traci.simulation.getTime() < from_s - 1e-9:
             traci.simulationStep()
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         for _ in range(steps):
             traci.simulationStep()
-        return time.perf_counter() - t0, traci.vehicle.getIDCount()
+        wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+        return wall, cpu, traci.vehicle.getIDCount()
+
+
+def reads(sc, case, steps: int, wait_s: float | None = None) -> tuple[float, float]:
+    """Wall and CPU seconds a step of the loop's libsumo calls alone (the ego's and its
+    surroundings' subscriptions read, the next light, a speed written, the step with its
+    collisions): the floor under the loop, no Python perception, rules, planner or trace."""
+    inputs = sc.run_inputs()
+    with Session(
+        sc.net(case.variant),
+        inputs.routes,
+        seed=sc.seed,
+        config=inputs.config,
+        additional=inputs.additional,
+    ) as traci:
+        world = World(
+            traci, sc.ego, sc.net(case.variant), ego_route=inputs.ego_route, wait_until_s=wait_s
+        )
+        done = 0
+        t0, c0 = time.perf_counter(), time.process_time()
+        while done < steps and world.ego_present():
+            world.sensors.read()
+            traci.vehicle.getNextTLS(sc.ego)
+            traci.vehicle.setSpeed(sc.ego, -1.0)
+            world.advance()
+            done += 1
+        return (time.perf_counter() - t0) / done, (time.process_time() - c0) / done
 
 
 def city(tmp: Path, vph: float, warm_s: float):
@@ -118,33 +149,46 @@ def main(argv=None) -> int:
     ap.add_argument("--city-steps", type=int, default=300)
     ap.add_argument("--no-toy", action="store_true")
     ap.add_argument("--no-city", action="store_true")
+    ap.add_argument(
+        "--city-reads", action="store_true", help="the reads-only floor on the city too (slow)"
+    )
     args = ap.parse_args(argv)
-    table = Table(title=f"flexsim step cost, recording off (median of {args.repeat} runs)")
-    for col in (
-        "scenario/case",
-        "steps",
-        "vehicles",
-        "bare us/step",
-        "loop us/step",
-        "loop / bare",
-    ):
+    table = Table(title=f"flexsim step cost, recording off (best of {args.repeat} runs)")
+    cols = ("road", "steps", "vehicles", "bare us", "reads", "loop us", "loop", "wall")
+    for col in cols:
         table.add_column(col, justify="right")
     rb = rules.load()
+
+    def row(label: str, steps: int, n: int, loops: list, bares: list, floor: list) -> None:
+        # loops/bares/floor: (wall, cpu) seconds a step, one pair per run
+        lc, bc = min(c for _, c in loops), min(c for _, c in bares)
+        lw, bw = min(w for w, _ in loops), min(w for w, _ in bares)
+        rc = min(c for _, c in floor)
+        table.add_row(
+            label,
+            str(steps),
+            str(n),
+            f"{bc * 1e6:.1f}",
+            f"{rc / bc:.2f}x",
+            f"{lc * 1e6:.1f}",
+            f"{lc / bc:.2f}x",
+            f"{lw / bw:.2f}x",
+        )
+
+    load0 = os.getloadavg()[0]
     if not args.no_toy:
         for name, cname in CASES:
             sc = scenario.get(name)
             case = sc.case(cname)
             loop.run(sc, case, validator=Validator(rb))  # warm-up: network build, imports
-            b, lp = [], []
+            b, lp, rd = [], [], []
             for _ in range(args.repeat):
                 r = loop.run(sc, case, validator=Validator(rb))
-                lp.append(r.wall_s / r.steps)
-                secs, n = bare(sc, case, r.steps)
-                b.append(secs / r.steps)
-            mb, ml = (statistics.median(x) * 1e6 for x in (b, lp))
-            table.add_row(
-                f"{name}/{cname}", str(r.steps), str(n), f"{mb:.1f}", f"{ml:.1f}", f"{ml / mb:.2f}x"
-            )
+                lp.append((r.wall_s / r.steps, r.cpu_s / r.steps))
+                wall, cpu, n = bare(sc, case, r.steps)
+                b.append((wall / r.steps, cpu / r.steps))
+                rd.append(reads(sc, case, r.steps))
+            row(name, r.steps, n, lp, b, rd)
     if not args.no_city:
         with tempfile.TemporaryDirectory() as tmp:
             Console(stderr=True).print(
@@ -152,28 +196,24 @@ def main(argv=None) -> int:
             )
             sc = city(Path(tmp), args.city_vph, args.warm_s)
             case = sc.case("native")
-            b, lp = [], []
+            b, lp, rd = [], [], []
+            duration = args.warm_s + args.city_steps * 0.1 + 0.15
             for _ in range(args.repeat):
                 # the loop's world steps SUMO bare until the ego departs; wall_s is the loop alone
-                r = loop.run(
-                    sc,
-                    case,
-                    validator=Validator(rb),
-                    duration_s=args.warm_s + args.city_steps * 0.1 + 0.15,
-                )
+                r = loop.run(sc, case, validator=Validator(rb), duration_s=duration)
                 assert r.error is None, r.error
-                lp.append(r.wall_s / r.steps)
-                secs, n = bare(sc, case, r.steps, from_s=r.trace.time_s[0])
-                b.append(secs / r.steps)
-            mb, ml = (statistics.median(x) * 1e6 for x in (b, lp))
-            table.add_row(
-                f"adlershof {args.city_vph:g}/h",
-                str(r.steps),
-                str(n),
-                f"{mb:.1f}",
-                f"{ml:.1f}",
-                f"{ml / mb:.2f}x",
-            )
+                lp.append((r.wall_s / r.steps, r.cpu_s / r.steps))
+                wall, cpu, n = bare(sc, case, r.steps, from_s=r.trace.time_s[0])
+                b.append((wall / r.steps, cpu / r.steps))
+                if args.city_reads:
+                    rd.append(reads(sc, case, r.steps, wait_s=duration))
+            row(f"city {args.city_vph:g}/h", r.steps, n, lp, b, rd or [(math.nan,) * 2])
+    table.caption = (
+        f"cases: {', '.join(f'{n}/{c}' for n, c in CASES)}; city: Berlin-Adlershof. "
+        f"us: CPU time a step; reads: the loop's libsumo calls alone / bare; loop: loop / bare; "
+        f"wall: loop / bare by the clock. "
+        f"Load (1 min) {load0:.2f} before, {os.getloadavg()[0]:.2f} after."
+    )
     Console().print(table)
     return 0
 

@@ -69,6 +69,7 @@ class RunResult:
     termination: Termination = Termination.TIME_LIMIT
     steps: int = 0
     wall_s: float = 0.0  # the step loop alone
+    cpu_s: float = 0.0  # this process's CPU time in it (a benchmark on a shared machine reads it)
     trace: Trace | None = None
     events: list[Event] = field(default_factory=list)
     collisions: list[dict[str, Any]] = field(default_factory=list)
@@ -176,6 +177,7 @@ def run(
             )
         speech.load()  # the translator's index, before the clock starts
     t0 = time.perf_counter()  # reset below once SUMO is up: wall_s is the step loop alone
+    c0 = time.process_time()
     try:
         with Session(
             net,
@@ -211,7 +213,7 @@ def run(
             # first: it cost 30-110 ms a run (a sweep point's whole simulation is ~30 ms), and
             # whatever garbage is frozen here is collected after the run's unfreeze.
             gc.freeze()
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             while True:
                 now = world.time_s()
                 if now >= world.begin_s + duration - 1e-9:
@@ -372,6 +374,7 @@ def run(
             ]
         )
         result.wall_s = time.perf_counter() - t0
+        result.cpu_s = time.process_time() - c0
         result.events = list(trace.events)  # emitted in time order
     return result
 
