@@ -192,7 +192,12 @@ class Sensors:
                 traci.person.subscribe(pid, self._pvars)
         else:
             v.subscribeContext(ego, tc.CMD_GET_VEHICLE_VARIABLE, CONTEXT_RADIUS_M, self._vars)
-            v.subscribeContext(ego, tc.CMD_GET_PERSON_VARIABLE, CONTEXT_RADIUS_M, self._pvars)
+        # people: SUMO's search for them sorts each edge's walkers every step (~2 us on a toy
+        # road), so it starts with the first person; SUMO answers a subscription at once, so
+        # the step a person appears in reads the same as with it subscribed all along
+        self._people = False
+        if not everyone and traci.person.getIDCount():
+            self._watch_people()
         self._lane_var = tc.VAR_LANE_ID
         self.light_id: str | None = None  # the light ahead, if any (its state goes in the trace)
 
@@ -204,10 +209,25 @@ class Sensors:
             known = self._static[vid] = (kind, v.getLength(vid), v.getWidth(vid))
         return known
 
+    def _watch_people(self) -> None:
+        tc = self.tc
+        self.traci.vehicle.subscribeContext(
+            self.ego, tc.CMD_GET_PERSON_VARIABLE, CONTEXT_RADIUS_M, self._pvars
+        )
+        self._people = True
+
     def stepped(self, departed: Sequence[str] = (), departed_persons: Sequence[str] = ()) -> None:
         """SUMO advanced a step: last step's values are stale; who entered the network is
-        subscribed when every road user is (the world's simulation subscription says who)."""
+        subscribed when every road user is (the world says who)."""
         self._me = None
+        # (an ego that has just left the network takes no subscription)
+        if (
+            not self._people
+            and not self.everyone
+            and self.traci.person.getIDCount()
+            and self.ego_state()
+        ):
+            self._watch_people()
         if self.everyone:
             t = self.traci
             for vid in departed:

@@ -6,7 +6,6 @@ to advance; what SUMO reports as it advances (collisions, teleports) comes back 
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from pathlib import Path
 from types import ModuleType
 from typing import Any
@@ -14,6 +13,7 @@ from typing import Any
 from flexsim.ads.percept import Percept
 from flexsim.ads.planner import Command
 from flexsim.core.errors import UserError
+from flexsim.core.frozen import frozen
 from flexsim.sim import perception
 from flexsim.sim.actuate import actuate, hand_over_pedestrians
 from flexsim.sim.trace import Actor
@@ -23,13 +23,13 @@ ENTRY_WAIT_S = 120.0  # an ego flexsim adds may wait this long for a gap to ente
 EGO_ROUTE_ID = "flexsim_ego_route"
 
 
-@dataclass(frozen=True)
+@frozen
 class Advance:
-    """What happened while SUMO advanced one step."""
+    """What happened while SUMO advanced one step (made every step: tuples, not lists)."""
 
     time_s: float
-    collisions: list[dict[str, Any]] = field(default_factory=list)
-    teleports: list[dict[str, Any]] = field(default_factory=list)
+    collisions: tuple[dict[str, Any], ...] = ()
+    teleports: tuple[dict[str, Any], ...] = ()
 
 
 class World:
@@ -79,16 +79,6 @@ class World:
         self.ego_width_m = traci.vehicle.getWidth(ego)
         self.everyone = everyone
         self._tls = tuple(traci.trafficlight.getIDList()) if everyone else ()
-        # what the loop asks of the simulation each step, answered by SUMO as it steps (one read
-        # instead of a call each)
-        tc = traci.constants
-        self._sim_vars = (
-            tc.VAR_TIME,
-            tc.VAR_DEPARTED_VEHICLES_IDS,
-            tc.VAR_DEPARTED_PERSONS_IDS,
-            tc.VAR_TELEPORT_STARTING_VEHICLES_IDS,
-        )
-        traci.simulation.subscribe(self._sim_vars)
         self._now = traci.simulation.getTime()
 
     def _add_ego(self, spec: Any, begin_s: float) -> None:
@@ -141,13 +131,16 @@ class World:
         actuate(self.traci, self.ego, cmd, prev, percept)
 
     def advance(self) -> Advance:
+        # plain getters: each costs ~0.1 us, where a simulation subscription's results cost
+        # ~1.5 us to read
         sim = self.traci.simulation
         self.traci.simulationStep()
-        time_v, departed_v, departed_p, teleports_v = self._sim_vars
-        got = sim.getSubscriptionResults()
-        self._now = now = got[time_v]
-        self.sensors.stepped(got[departed_v], got[departed_p])
-        collisions = [
+        self._now = now = sim.getTime()
+        if self.everyone:  # who entered the network is subscribed as well
+            self.sensors.stepped(sim.getDepartedIDList(), sim.getDepartedPersonIDList())
+        else:
+            self.sensors.stepped()
+        collisions = tuple(
             {
                 "time_s": now,
                 "collider": c.collider,
@@ -159,6 +152,6 @@ class World:
                 "speed_victim": c.victimSpeed,
             }
             for c in sim.getCollisions()
-        ]
-        teleports = [{"time_s": now, "vehicle": v} for v in got[teleports_v]]
+        )
+        teleports = tuple({"time_s": now, "vehicle": v} for v in sim.getStartingTeleportIDList())
         return Advance(now, collisions, teleports)
