@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import threading
 from pathlib import Path
 
 EXIT_OK, EXIT_FAILED = 0, 1
@@ -150,16 +151,22 @@ def run(args: argparse.Namespace) -> int:
             ):
                 done0 = max(0, sum(1 for line in fh if line.endswith("\n")) - 1)
         bar.update(task, completed=min(done0, total))
-        ex = execute.execute(
-            sweep,
-            out,
-            workers=args.workers,
-            executor=args.executor,
-            ray_address=args.ray_address,
-            resume=args.resume,
-            max_points=args.max_points,
-            progress=progress,
-        )
+        # the results' imports while the points run (this process waits for its workers then)
+        preload = threading.Thread(target=report.preload, name="flexsim-preload", daemon=True)
+        preload.start()
+        try:
+            ex = execute.execute(
+                sweep,
+                out,
+                workers=args.workers,
+                executor=args.executor,
+                ray_address=args.ray_address,
+                resume=args.resume,
+                max_points=args.max_points,
+                progress=progress,
+            )
+        finally:
+            preload.join()  # never left importing while the interpreter exits
     an = report.analyse(sweep, ex.rows, rules_dir)
     files = report.write(
         sweep,

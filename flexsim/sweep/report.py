@@ -118,6 +118,17 @@ def _table_rows(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
     return out
 
 
+def preload() -> None:
+    """Import what :func:`write` needs (pyarrow, matplotlib: 1-2 s) ahead of it. ``flexsim
+    sweep`` calls this in a thread while the points run, when its process only waits for the
+    workers: otherwise the imports came after the last point, a serial step of every sweep."""
+    import pyarrow.parquet  # noqa: F401
+
+    from flexsim.sweep import plot
+
+    plot.preload()
+
+
 def write(
     sweep: Sweep,
     rows: list[dict[str, Any]],
