@@ -1,14 +1,21 @@
-"""Sweep throughput: the same 100-point sweep with 1 and with 2 local workers (and Ray if present).
+"""Sweep throughput through the CLI: the same 36-point sweep run by ``flexsim sweep`` with 1 and
+2 local workers and on a local Ray with 2 CPUs, in one run; prints each wall time (the whole
+command: interpreter start, imports, workers' start, points, results and plot) and the speed-ups.
+Aim (issue 11): 2 workers >= 1.8x faster than 1, and Ray the same.
 
-Prints wall time, points per second, the speed-up, and what a point costs beyond its simulation
-(the run's own loop time, ``sim_s``, against the worker's whole time for the point, ``point_s``).
-Aim (issue 6): 2 workers >= 1.6x faster than 1 on this 2-core machine.
+The machine's load (1-minute average) is printed before each command: on this shared 2-core
+machine a second worker only helps while the other core is free.
 
-    .venv/bin/python benchmarks/bench_sweep.py [--ray]
+    .venv/bin/python benchmarks/bench_sweep.py [--no-ray] [--repeat N]
 """
 
 from __future__ import annotations
 
+import argparse
+import json
+import os
+import statistics
+import subprocess
 import sys
 import tempfile
 import time
@@ -17,50 +24,69 @@ from pathlib import Path
 import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
-SWEEP = {
-    "name": "bench",
+SWEEP = {  # the shipped broken_light sweep (flexsim/data/sweeps/), on a 6 x 6 grid
+    "name": "bench36",
     "scenario": "broken_light",
     "case": "native",
-    "program": str(ROOT / "scenarios/broken_light/ignore_light.yaml"),
-    "duration_s": 60,
+    "program": str(ROOT / "flexsim/data/scenarios/broken_light/ignore_light.yaml"),
+    "duration_s": 80,
     "axes": {
-        "at_s": {"start": 20, "stop": 38, "step": 2, "condition": "speed_mps"},  # 10 values
-        "cross_vph": {"start": 0, "stop": 900, "step": 100},
-    },  # 10 values
+        "at_s": {"values": [20, 24, 28, 30, 32, 36], "condition": "speed_mps"},
+        "cross_vph": {"values": [0, 200, 400, 600, 800, 1000]},
+    },
     "goal": {"metric": "reached_edge", "args": {"edge": "JE"}, "equals": True},
 }
+RUNS = (("local", 1), ("local", 2), ("ray", 2))
 
 
-def main() -> None:
-    from flexsim.sweep import execute, spec
+def cli(sweep: Path, out: Path, executor: str, workers: int) -> tuple[float, float]:
+    """Wall seconds of one ``flexsim sweep`` command, and the points' own share (the
+    executor's wall time, from the summary it writes)."""
+    cmd = [sys.executable, "-m", "flexsim", "sweep", str(sweep), "--out", str(out), "--quiet"]
+    cmd += ["--workers", str(workers), "--executor", executor]
+    env = {
+        **os.environ,
+        "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")]),
+    }
+    t0 = time.perf_counter()
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env=env, cwd=out.parent)
+    wall = time.perf_counter() - t0
+    summary = json.loads((out / "summary.json").read_text(encoding="utf-8"))
+    assert summary["points"] == 36 and summary["complete"], summary
+    return wall, summary["wall_s"]
 
-    use_ray = "--ray" in sys.argv
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--no-ray", action="store_true", help="local workers only")
+    ap.add_argument("--repeat", type=int, default=1, help="runs of each command (median)")
+    args = ap.parse_args(argv)
+    runs = [r for r in RUNS if not (args.no_ray and r[0] == "ray")]
     with tempfile.TemporaryDirectory() as tmp:
-        path = Path(tmp) / "bench.yaml"
-        path.write_text(yaml.safe_dump(SWEEP))
-        sweep = spec.load(path)
-        n = len(sweep.points())
-        runs = [("local", 1), ("local", 2)] + ([("ray", 2)] if use_ray else [])
-        walls = {}
+        path = Path(tmp) / "bench36.yaml"
+        path.write_text(yaml.safe_dump(SWEEP), encoding="utf-8")
+        walls: dict[tuple[str, int], float] = {}
         for executor, workers in runs:
-            t0 = time.perf_counter()
-            ex = execute.execute(
-                sweep, Path(tmp) / f"{executor}{workers}", workers=workers, executor=executor
-            )
-            wall = time.perf_counter() - t0  # includes starting the workers
-            walls[(executor, workers)] = wall
-            sim = sum(r.get("sim_s", 0.0) for r in ex.rows)
-            point = sum(r["point_s"] for r in ex.rows)
-            print(
-                f"{executor:5s} {workers} worker(s): {n} points in {wall:6.2f} s  ({n / wall:5.1f} points/s); "
-                f"per point {point / n * 1e3:6.1f} ms of which the simulation loop {sim / n * 1e3:6.1f} ms "
-                f"({point / sim:4.2f}x)"
-            )
+            got = []
+            for k in range(args.repeat):
+                load = os.getloadavg()[0]
+                wall, points = cli(path, Path(tmp) / f"{executor}{workers}-{k}", executor, workers)
+                got.append(wall)
+                print(
+                    f"{executor:5s} x{workers}: {wall:6.2f} s for the command, "
+                    f"{points:6.2f} s running the points (load {load:.2f})",
+                    flush=True,
+                )
+            walls[(executor, workers)] = statistics.median(got)
         base = walls[("local", 1)]
-        for key, wall in walls.items():
-            if key != ("local", 1):
-                print(f"speed-up {key[0]} x{key[1]} vs local x1: {base / wall:.2f}x (aim >= 1.6x)")
+        for (executor, workers), wall in walls.items():
+            if (executor, workers) != ("local", 1):
+                print(
+                    f"speed-up {executor} x{workers} vs local x1: {base / wall:.2f}x (aim >= 1.8x)"
+                )
+        print(f"load after: {os.getloadavg()[0]:.2f}")
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())
