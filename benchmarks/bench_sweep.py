@@ -49,8 +49,12 @@ def cli(sweep: Path, out: Path, executor: str, workers: int) -> tuple[float, flo
         "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")]),
     }
     t0 = time.perf_counter()
-    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, env=env, cwd=out.parent)
+    done = subprocess.run(
+        cmd, check=False, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=env, cwd=out.parent
+    )
     wall = time.perf_counter() - t0
+    if done.returncode:
+        sys.exit(f"{' '.join(cmd)} failed ({done.returncode}):\n{done.stderr.decode()[-2000:]}")
     summary = json.loads((out / "summary.json").read_text(encoding="utf-8"))
     assert summary["points"] == 36 and summary["complete"], summary
     return wall, summary["wall_s"]
