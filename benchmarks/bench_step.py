@@ -169,7 +169,7 @@ def main(argv=None) -> int:
             str(steps),
             str(n),
             f"{bc * 1e6:.1f}",
-            f"{rc / bc:.2f}x",
+            "-" if math.isnan(rc) else f"{rc / bc:.2f}x",
             f"{lc * 1e6:.1f}",
             f"{lc / bc:.2f}x",
             f"{lw / bw:.2f}x",
