@@ -69,24 +69,28 @@ def main(argv=None) -> int:
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "bench36.yaml"
         path.write_text(yaml.safe_dump(SWEEP), encoding="utf-8")
-        walls: dict[tuple[str, int], float] = {}
+        walls: dict[tuple[str, int], tuple[float, float]] = {}
         for executor, workers in runs:
             got = []
             for k in range(args.repeat):
                 load = os.getloadavg()[0]
                 wall, points = cli(path, Path(tmp) / f"{executor}{workers}-{k}", executor, workers)
-                got.append(wall)
+                got.append((wall, points))
                 print(
-                    f"{executor:5s} x{workers}: {wall:6.2f} s for the command, "
-                    f"{points:6.2f} s running the points (load {load:.2f})",
+                    f"{executor:5s} x{workers}: {wall:6.2f} s the command; {points:6.2f} s of it "
+                    f"starting the workers and running the points (load {load:.2f})",
                     flush=True,
                 )
-            walls[(executor, workers)] = statistics.median(got)
-        base = walls[("local", 1)]
-        for (executor, workers), wall in walls.items():
+            walls[(executor, workers)] = (
+                statistics.median(w for w, _ in got),
+                statistics.median(p for _, p in got),
+            )
+        base, base_points = walls[("local", 1)]
+        for (executor, workers), (wall, points) in walls.items():
             if (executor, workers) != ("local", 1):
                 print(
-                    f"speed-up {executor} x{workers} vs local x1: {base / wall:.2f}x (aim >= 1.8x)"
+                    f"speed-up {executor} x{workers} vs local x1: {base / wall:.2f}x the command "
+                    f"(aim >= 1.8x); {base_points / points:.2f}x the workers and points"
                 )
         print(f"load after: {os.getloadavg()[0]:.2f}")
     return 0
