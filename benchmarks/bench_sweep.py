@@ -12,6 +12,7 @@ machine a second worker only helps while the other core is free.
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import json
 import os
 import statistics
@@ -65,7 +66,10 @@ def main(argv=None) -> int:
     ap.add_argument("--no-ray", action="store_true", help="local workers only")
     ap.add_argument("--repeat", type=int, default=1, help="runs of each command (median)")
     args = ap.parse_args(argv)
-    runs = [r for r in RUNS if not (args.no_ray and r[0] == "ray")]
+    no_ray = args.no_ray or importlib.util.find_spec("ray") is None
+    if no_ray and not args.no_ray:
+        print("Ray is not installed: local workers only (pip install 'flexsim[ray]')")
+    runs = [r for r in RUNS if not (no_ray and r[0] == "ray")]
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "bench36.yaml"
         path.write_text(yaml.safe_dump(SWEEP), encoding="utf-8")
