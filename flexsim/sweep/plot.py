@@ -101,14 +101,6 @@ def _axis_label(sweep, a) -> str:
     )
 
 
-def preload() -> None:
-    """Import matplotlib (with its headless backend) ahead of :func:`plot`: about a second."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot
-
-
 def plot(
     sweep,
     rows: list[dict[str, Any]],

@@ -122,11 +122,11 @@ def preload() -> None:
     """Import what :func:`write` needs (pyarrow, matplotlib: 1-2 s) ahead of it. ``flexsim
     sweep`` calls this in a thread while the points run, when its process only waits for the
     workers: otherwise the imports came after the last point, a serial step of every sweep."""
+    import matplotlib
     import pyarrow.parquet  # noqa: F401
 
-    from flexsim.sweep import plot
-
-    plot.preload()
+    matplotlib.use("Agg")  # headless, as flexsim.sweep.plot draws
+    import matplotlib.pyplot
 
 
 def write(
