@@ -3,8 +3,11 @@
 command: interpreter start, imports, workers' start, points, results and plot) and the speed-ups.
 Aim (issue 11): 2 workers >= 1.8x faster than 1, and Ray the same.
 
-The machine's load (1-minute average) is printed before each command: on this shared 2-core
-machine a second worker only helps while the other core is free.
+The machine's load (1-minute average) and how idle its CPUs were in the second before are printed
+with each command: on this shared 2-core machine a second worker only helps while nothing else
+runs, and where the kernel shares the CPU per session (``/proc/sys/kernel/sched_autogroup_enabled``
+is 1 here) a busy session of someone else's leaves the sweep's whole session (its workers
+together) about one core, however many workers it has.
 
     .venv/bin/python benchmarks/bench_sweep.py [--no-ray] [--repeat N]
 """
@@ -38,6 +41,23 @@ SWEEP = {  # the shipped broken_light sweep (flexsim/data/sweeps/), on a 6 x 6 g
     "goal": {"metric": "reached_edge", "args": {"edge": "JE"}, "equals": True},
 }
 RUNS = (("local", 1), ("local", 2), ("ray", 2))
+
+
+def idle(seconds: float = 1.0) -> float:
+    """Fraction of the machine's CPU time spent idle over the next ``seconds`` (Linux)."""
+
+    def snap() -> tuple[int, int]:
+        with open("/proc/stat", encoding="ascii") as f:
+            v = [int(x) for x in f.readline().split()[1:]]
+        return v[3] + v[4], sum(v)  # idle + iowait, all
+
+    try:
+        i0, t0 = snap()
+        time.sleep(seconds)
+        i1, t1 = snap()
+    except OSError:
+        return float("nan")
+    return (i1 - i0) / max(1, t1 - t0)
 
 
 def cli(sweep: Path, out: Path, executor: str, workers: int) -> tuple[float, float]:
@@ -77,12 +97,13 @@ def main(argv=None) -> int:
         for executor, workers in runs:
             got = []
             for k in range(args.repeat):
-                load = os.getloadavg()[0]
+                load, free = os.getloadavg()[0], idle()
                 wall, points = cli(path, Path(tmp) / f"{executor}{workers}-{k}", executor, workers)
                 got.append((wall, points))
                 print(
                     f"{executor:5s} x{workers}: {wall:6.2f} s the command; {points:6.2f} s of it "
-                    f"starting the workers and running the points (load {load:.2f})",
+                    f"starting the workers and running the points (load {load:.2f}, "
+                    f"CPU idle before {free:.0%})",
                     flush=True,
                 )
             walls[(executor, workers)] = (
