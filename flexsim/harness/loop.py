@@ -210,7 +210,7 @@ def run(
             note: str | None = None
             # the loop makes short-lived objects only; a full collection would walk every
             # long-lived one (the network, the translator's index) again and again. No collection
-            # first: it cost 30-110 ms a run (a sweep point's whole simulation is ~30 ms), and
+            # first: it cost 30-110 ms a run (a sweep point's whole simulation: ~0.1 s), and
             # whatever garbage is frozen here is collected after the run's unfreeze.
             gc.freeze()
             t0, c0 = time.perf_counter(), time.process_time()
