@@ -161,12 +161,28 @@ def _ray(
             *([str(repo)] if repo else []),
             *([os.environ["PYTHONPATH"]] if os.environ.get("PYTHONPATH") else []),
         ]
-        if paths:
-            kwargs["runtime_env"] = {"env_vars": {"PYTHONPATH": os.pathsep.join(paths)}}
+        env = {"PYTHONPATH": os.pathsep.join(paths)} if paths else {}
+        inherit: dict[str, str] = {}
+        if address:
+            if env:
+                kwargs["runtime_env"] = {"env_vars": env}
+        else:
+            # a local Ray's raylet, and the workers it starts, inherit this process's
+            # environment, set for the start only: a runtime env made the first tasks wait ~3 s
+            # more (its agent sets each worker up)
+            inherit = env
+        saved = {k: os.environ.get(k) for k in inherit}
+        os.environ.update(inherit)
         try:
             ray.init(**kwargs)
         except Exception as exc:  # noqa: BLE001 (a wrong address: the user's input)
             raise UserError(f"--ray-address {address!r}: cannot connect to Ray: {exc}") from None
+        finally:
+            for k, v in saved.items():
+                if v is None:
+                    os.environ.pop(k, None)
+                else:
+                    os.environ[k] = v
         started = True
     remote = ray.remote(num_cpus=1, max_retries=1)(run_point)
     sweep_ref = ray.put(sweep)
