@@ -288,6 +288,8 @@ class Sensors:
         if known is None:  # what does not move with the ego along the edge, once per edge
             known = self._rank_info[ranks] = self._rank_facts(ranks)
         keeps, otherwise = known
+        if not keeps:  # also where every best lane keeps the route to its end (the usual case)
+            return otherwise
         # SUMO's strategic lane changes (which a preference never overrides) take the ego back to
         # the best lanes ahead of a turn; so those lanes, when they keep the route long enough
         ok = tuple(r for r, keep in keeps if keep - lane_pos >= ROUTE_KEEP_M)
@@ -307,6 +309,8 @@ class Sensors:
             if self._usable.get(idx, none)[0]
         )
         if keeps:
+            if all(keep == math.inf for _, keep in keeps):  # the answer whatever the position
+                return (), tuple(r for r, _ in keeps)
             return keeps, tuple(r for r, _ in keeps)
         best = max(self._usable.get(idx, none)[1] for idx in ranks)  # none is best: the longest
         return (), tuple(r for r, idx in enumerate(ranks) if self._usable.get(idx, none)[1] >= best)
