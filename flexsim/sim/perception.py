@@ -9,6 +9,7 @@ libsumo; in the step loop, this module reads and ``actuate.py`` writes.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from types import ModuleType
@@ -145,16 +146,19 @@ class Sensors:
 
     Bounded (the default): one context subscription around the ego, for vehicles and for people,
     so SUMO itself returns only the road users within :data:`CONTEXT_RADIUS_M` and a step costs
-    the same in a village and in a city.
+    the same in a village and in a city. (Subscribing each road user and keeping the circle here
+    was measured on the four toy roads too: no cheaper on any, 20% dearer on the one with 25
+    vehicles, as SUMO then converts every vehicle's values for Python each step.)
     ``everyone=True`` subscribes every road user of the network instead (a recording of the whole
     network). What never changes (type, size) is read once per road user; the route, its best
-    lanes and the lanes' limits once per edge.
+    lanes and the lanes' limits once per edge. Each step's values come from the subscriptions,
+    read once (:meth:`ego_state`, :meth:`read`).
     """
 
     def __init__(self, traci: ModuleType, ego: str, road: Road, everyone: bool = False) -> None:
-        from libsumo import constants as tc
-
+        tc = traci.constants
         self.traci, self.ego, self.road, self.everyone = traci, ego, road, everyone
+        self.tc = tc
         self._vars = (tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED)
         self._ego_vars = (
             *self._vars,
@@ -162,19 +166,24 @@ class Sensors:
             tc.VAR_ROAD_ID,
             tc.VAR_LANE_INDEX,
             tc.VAR_LANEPOSITION,
+            tc.VAR_LEADER,  # with LOOKAHEAD_M: what getLeader(ego, LOOKAHEAD_M) answers
         )
         # VAR_LANE_ID only for people: context results of both domains come back in one dict
         self._pvars = (*self._vars, tc.VAR_LANE_ID)
         self._static: dict[str, tuple[str, float, float]] = {}
         self._limits: dict[str, float] = {}
         self._edge = ""
+        self._me: dict | None = None  # this step's ego values, once read
         self.route: tuple[str, ...] = ()
         # SUMO lane index -> (on the route's best lanes, metres it keeps the route from its start)
         self._usable: dict[int, tuple[bool, float]] = {}
+        # per edge, cleared on entering the next: route_ranks' and lane_facts' answers
+        self._rank_info: dict[tuple[int, ...], tuple] = {}
+        self._lanes: dict[int, tuple[bool, str, tuple[int, ...], int, bool]] = {}
         v = traci.vehicle
         self.ego_width = v.getWidth(ego)
         self.ego_min_gap = v.getMinGap(ego)
-        v.subscribe(ego, self._ego_vars)
+        v.subscribe(ego, self._ego_vars, parameters={tc.VAR_LEADER: LOOKAHEAD_M})
         if everyone:
             for vid in v.getIDList():
                 if vid != ego:
@@ -183,7 +192,12 @@ class Sensors:
                 traci.person.subscribe(pid, self._pvars)
         else:
             v.subscribeContext(ego, tc.CMD_GET_VEHICLE_VARIABLE, CONTEXT_RADIUS_M, self._vars)
-            v.subscribeContext(ego, tc.CMD_GET_PERSON_VARIABLE, CONTEXT_RADIUS_M, self._pvars)
+        # people: SUMO's search for them sorts each edge's walkers every step (~2 us on a toy
+        # road), so it starts with the first person; SUMO answers a subscription at once, so
+        # the step a person appears in reads the same as with it subscribed all along
+        self._people = False
+        if not everyone and traci.person.getIDCount():
+            self._watch_people()
         self._lane_var = tc.VAR_LANE_ID
         self.light_id: str | None = None  # the light ahead, if any (its state goes in the trace)
 
@@ -195,22 +209,45 @@ class Sensors:
             known = self._static[vid] = (kind, v.getLength(vid), v.getWidth(vid))
         return known
 
+    def _watch_people(self) -> None:
+        tc = self.tc
+        self.traci.vehicle.subscribeContext(
+            self.ego, tc.CMD_GET_PERSON_VARIABLE, CONTEXT_RADIUS_M, self._pvars
+        )
+        self._people = True
+
+    def stepped(self, departed: Sequence[str] = (), departed_persons: Sequence[str] = ()) -> None:
+        """SUMO advanced a step: last step's values are stale; who entered the network is
+        subscribed when every road user is (the world says who)."""
+        self._me = None
+        # (an ego that has just left the network takes no subscription)
+        if (
+            not self._people
+            and not self.everyone
+            and self.traci.person.getIDCount()
+            and self.ego_state()
+        ):
+            self._watch_people()
+        if self.everyone:
+            t = self.traci
+            for vid in departed:
+                if vid != self.ego:
+                    t.vehicle.subscribe(vid, self._vars)
+            for pid in departed_persons:
+                t.person.subscribe(pid, self._pvars)
+
     def ego_state(self) -> dict:
         """The ego's own subscribed values; empty once it has left the network."""
-        return self.traci.vehicle.getSubscriptionResults(self.ego)
+        if self._me is None:
+            self._me = self.traci.vehicle.getSubscriptionResults(self.ego)
+        return self._me
 
     def read(self) -> tuple[dict, dict, dict]:
         """The ego's values, then the vehicles and the people around it (id -> values)."""
         t = self.traci
+        me = self.ego_state()
         if self.everyone:
-            for vid in t.simulation.getDepartedIDList():
-                if vid != self.ego:
-                    t.vehicle.subscribe(vid, self._vars)
-            for pid in t.simulation.getDepartedPersonIDList():
-                t.person.subscribe(pid, self._pvars)
-            vehicles = t.vehicle.getAllSubscriptionResults()
-            return vehicles[self.ego], vehicles, t.person.getAllSubscriptionResults()
-        me = t.vehicle.getSubscriptionResults(self.ego)
+            return me, t.vehicle.getAllSubscriptionResults(), t.person.getAllSubscriptionResults()
         around = t.vehicle.getContextSubscriptionResults(self.ego)
         lane = self._lane_var
         vehicles = {k: x for k, x in around.items() if lane not in x}
@@ -231,6 +268,8 @@ class Sensors:
         v = self.traci.vehicle
         self.route = tuple(v.getRoute(self.ego))
         self._usable = {}
+        self._rank_info = {}
+        self._lanes = {}
         if edge.startswith(":"):
             return
         for lane_id, length, _occ, offset, continues, _next in v.getBestLanes(self.ego):
@@ -245,33 +284,62 @@ class Sensors:
 
     def route_ranks(self, ranks: tuple[int, ...], lane_pos: float) -> tuple[int, ...]:
         """Ranks of the lanes a preference may choose without stranding the ego off its route."""
-        if not self._usable:
-            return tuple(range(len(ranks)))
+        known = self._rank_info.get(ranks)
+        if known is None:  # what does not move with the ego along the edge, once per edge
+            known = self._rank_info[ranks] = self._rank_facts(ranks)
+        keeps, otherwise = known
+        if not keeps:  # also where every best lane keeps the route to its end (the usual case)
+            return otherwise
         # SUMO's strategic lane changes (which a preference never overrides) take the ego back to
         # the best lanes ahead of a turn; so those lanes, when they keep the route long enough
+        ok = tuple(r for r, keep in keeps if keep - lane_pos >= ROUTE_KEEP_M)
+        return ok or otherwise
+
+    def _rank_facts(
+        self, ranks: tuple[int, ...]
+    ) -> tuple[tuple[tuple[int, float], ...], tuple[int, ...]]:
+        """The best lanes' (rank, metres they keep the route), and the ranks to take when none
+        keeps it far enough ahead: the best lanes, else the longest."""
+        if not self._usable:
+            return (), tuple(range(len(ranks)))
         none = (False, 0.0)
-        ok = tuple(
-            r
+        keeps = tuple(
+            (r, self._usable.get(idx, none)[1])
             for r, idx in enumerate(ranks)
             if self._usable.get(idx, none)[0]
-            and self._usable.get(idx, none)[1] - lane_pos >= ROUTE_KEEP_M
         )
-        if ok:
-            return ok
-        ok = tuple(r for r, idx in enumerate(ranks) if self._usable.get(idx, none)[0])
-        if ok:
-            return ok
+        if keeps:
+            if all(keep == math.inf for _, keep in keeps):  # the answer whatever the position
+                return (), tuple(r for r, _ in keeps)
+            return keeps, tuple(r for r, _ in keeps)
         best = max(self._usable.get(idx, none)[1] for idx in ranks)  # none is best: the longest
-        return tuple(r for r, idx in enumerate(ranks) if self._usable.get(idx, none)[1] >= best)
+        return (), tuple(r for r, idx in enumerate(ranks) if self._usable.get(idx, none)[1] >= best)
+
+    def lane_facts(self, edge: str, sumo_idx: int) -> tuple[bool, str, tuple[int, ...], int, bool]:
+        """What the lane the ego is on means for it, once per lane while on its edge: on the
+        opposite-direction edge (overtaking), the edge it drives along, that edge's lane ranks,
+        the ego's rank, and whether an opposite-direction lane runs beside it."""
+        known = self._lanes.get(sumo_idx)
+        if known is None:
+            road, route = self.road, self.route
+            # Overtaking through the opposite lane, SUMO puts the ego on the other direction's
+            # edge.
+            on_opposite = (
+                not edge.startswith(":") and edge not in route and road.opposite.get(edge) in route
+            )
+            own_edge = road.opposite[edge] if on_opposite else edge
+            ranks = road.ranks.get(own_edge) or (sumo_idx,)
+            rank = ranks.index(sumo_idx) if sumo_idx in ranks else len(ranks) - 1
+            beside = bool(road.opposite.get(own_edge)) or on_opposite
+            known = self._lanes[sumo_idx] = (on_opposite, own_edge, ranks, rank, beside)
+        return known
 
 
 def perceive(
     sensors: Sensors, now_s: float, stopped_since: float | None
 ) -> tuple[Percept, tuple[Actor, ...]]:
     """One snapshot of the ego's state and surroundings, and the road users around it."""
-    from libsumo import constants as tc
-
-    traci, ego, road = sensors.traci, sensors.ego, sensors.road
+    traci, ego, road, tc = sensors.traci, sensors.ego, sensors.road, sensors.tc
     v = traci.vehicle
     me, vehicles, persons = sensors.read()
     speed = me[tc.VAR_SPEED]
@@ -284,14 +352,7 @@ def perceive(
     ego_width = sensors.ego_width
     sensors.on_edge(edge)
 
-    # Overtaking through the opposite lane, SUMO puts the ego on the other direction's edge.
-    route = sensors.route
-    on_opposite = (
-        not edge.startswith(":") and edge not in route and road.opposite.get(edge) in route
-    )
-    own_edge = road.opposite[edge] if on_opposite else edge
-    ranks = road.ranks.get(own_edge) or (sumo_idx,)
-    lane_rank = ranks.index(sumo_idx) if sumo_idx in ranks else len(ranks) - 1
+    on_opposite, _own_edge, ranks, lane_rank, beside = sensors.lane_facts(edge, sumo_idx)
     keeps_route = (
         sensors.route_ranks(ranks, me[tc.VAR_LANEPOSITION])
         if not on_opposite
@@ -313,7 +374,7 @@ def perceive(
     # leader in the ego lane: a static obstacle or a lead vehicle. getLeader measures from the
     # ego's front plus its minGap, so add minGap back for the bumper-to-bumper gap.
     obstacle = lead = None
-    leader = v.getLeader(ego, LOOKAHEAD_M)
+    leader = me[tc.VAR_LEADER]  # ("", -1.0): none within the lookahead
     if leader and leader[0]:
         lid, dist = leader
         gap = dist + sensors.ego_min_gap
@@ -327,7 +388,7 @@ def perceive(
                 lead = LeadVehicle(lid, gap, o_speed)
 
     actors: list[Actor] = []
-    oncoming_gap: float | None = math.inf if road.opposite.get(own_edge) or on_opposite else None
+    oncoming_gap: float | None = math.inf if beside else None
     for vid, vals in vehicles.items():
         if vid == ego:
             continue

@@ -6,7 +6,6 @@ to advance; what SUMO reports as it advances (collisions, teleports) comes back 
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from pathlib import Path
 from types import ModuleType
 from typing import Any
@@ -14,6 +13,7 @@ from typing import Any
 from flexsim.ads.percept import Percept
 from flexsim.ads.planner import Command
 from flexsim.core.errors import UserError
+from flexsim.core.frozen import frozen
 from flexsim.sim import perception
 from flexsim.sim.actuate import actuate, hand_over_pedestrians
 from flexsim.sim.trace import Actor
@@ -23,13 +23,13 @@ ENTRY_WAIT_S = 120.0  # an ego flexsim adds may wait this long for a gap to ente
 EGO_ROUTE_ID = "flexsim_ego_route"
 
 
-@dataclass(frozen=True)
+@frozen
 class Advance:
-    """What happened while SUMO advanced one step."""
+    """What happened while SUMO advanced one step (made every step: tuples, not lists)."""
 
     time_s: float
-    collisions: list[dict[str, Any]] = field(default_factory=list)
-    teleports: list[dict[str, Any]] = field(default_factory=list)
+    collisions: tuple[dict[str, Any], ...] = ()
+    teleports: tuple[dict[str, Any], ...] = ()
 
 
 class World:
@@ -79,6 +79,7 @@ class World:
         self.ego_width_m = traci.vehicle.getWidth(ego)
         self.everyone = everyone
         self._tls = tuple(traci.trafficlight.getIDList()) if everyone else ()
+        self._now = traci.simulation.getTime()
 
     def _add_ego(self, spec: Any, begin_s: float) -> None:
         """Route the ego with SUMO's router from edge to edge and insert it at its time."""
@@ -106,7 +107,7 @@ class World:
             raise UserError(f"cannot add the ego {self.ego!r}: {exc}") from None
 
     def time_s(self) -> float:
-        return self.traci.simulation.getTime()
+        return self._now  # SUMO's time moves only in advance()
 
     def ego_present(self) -> bool:
         # the ego's subscription empties when it leaves (no getIDList of the whole network)
@@ -130,10 +131,16 @@ class World:
         actuate(self.traci, self.ego, cmd, prev, percept)
 
     def advance(self) -> Advance:
+        # plain getters: each costs ~0.1 us, where a simulation subscription's results cost
+        # ~1.5 us to read
         sim = self.traci.simulation
         self.traci.simulationStep()
-        now = sim.getTime()
-        collisions = [
+        self._now = now = sim.getTime()
+        if self.everyone:  # who entered the network is subscribed as well
+            self.sensors.stepped(sim.getDepartedIDList(), sim.getDepartedPersonIDList())
+        else:
+            self.sensors.stepped()
+        collisions = tuple(
             {
                 "time_s": now,
                 "collider": c.collider,
@@ -145,6 +152,6 @@ class World:
                 "speed_victim": c.victimSpeed,
             }
             for c in sim.getCollisions()
-        ]
-        teleports = [{"time_s": now, "vehicle": v} for v in sim.getStartingTeleportIDList()]
+        )
+        teleports = tuple({"time_s": now, "vehicle": v} for v in sim.getStartingTeleportIDList())
         return Advance(now, collisions, teleports)
