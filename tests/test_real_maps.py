@@ -7,10 +7,9 @@ from __future__ import annotations
 import json
 import math
 import os
-import shutil
+import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
@@ -208,63 +207,56 @@ def _env() -> dict:
     return {**os.environ, "PYTHONPATH": os.pathsep.join([root, os.environ.get("PYTHONPATH", "")])}
 
 
-def _display():
-    """A virtual display for sumo-gui, or None when Xvfb is not there."""
-    xvfb = shutil.which("Xvfb")
-    if xvfb is None:
-        return None, None
-    for n in range(91, 120):
-        if not Path(f"/tmp/.X11-unix/X{n}").exists() and not Path(f"/tmp/.X{n}-lock").exists():
-            proc = subprocess.Popen(
-                [xvfb, f":{n}", "-screen", "0", "1280x1024x24"],
-                stdout=subprocess.DEVNULL,
-                stderr=subprocess.DEVNULL,
-            )
-            for _ in range(50):
-                if Path(f"/tmp/.X11-unix/X{n}").exists():
-                    return proc, f":{n}"
-                time.sleep(0.1)
-            proc.terminate()
-    return None, None
+GUI_RUN_S = 240  # the CLI's whole GUI run; measured 15-20 s on two shared cores
 
 
-@pytest.mark.skipif(
-    os.environ.get("FLEXSIM_TEST_GUI") != "1",
-    reason="sumo-gui under Xvfb hung past its timeout in one CI run of two; FLEXSIM_TEST_GUI=1 runs it",
-)
-def test_gui_tracks_and_highlights_the_ego_and_shows_the_events(tmp_path):
-    proc, display = _display()
-    if proc is None:
-        pytest.skip("no Xvfb: no display can be made for sumo-gui")
+def _run_bounded(cmd: list[str], env: dict, timeout: float) -> subprocess.CompletedProcess:
+    """Run ``cmd`` in its own process group with a deadline; whatever happens, nothing of it
+    (the CLI, its sumo-gui child) outlives this call."""
+    p = subprocess.Popen(
+        cmd,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=env,
+        start_new_session=True,
+    )
     try:
-        shot, summary = tmp_path / "gui.png", tmp_path / "s.json"
-        cmd = [
-            *CLI,
-            "run",
-            "adlershof_zebra",
-            "--case",
-            "larger_margin",
-            "--gui",
-            "--duration",
-            "15",
-            "--screenshot",
-            str(shot),
-            "--summary",
-            str(summary),
-            "--quiet",
-        ]
-        p = subprocess.run(
-            cmd,
-            check=False,
-            capture_output=True,
-            text=True,
-            env={**_env(), "DISPLAY": display},
-            timeout=300,
-        )
-        assert p.returncode == 0, p.stdout + p.stderr
-    finally:
-        proc.terminate()  # lets Xvfb remove its socket and lock
-        proc.wait(timeout=10)
+        out, err = p.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        os.killpg(p.pid, 9)
+        p.communicate()
+        pytest.fail(f"the GUI run did not end within {timeout} s: killed it")
+    try:
+        os.killpg(p.pid, 0)  # a member of the group is still alive: a process left behind
+    except ProcessLookupError:
+        left = False
+    else:
+        os.killpg(p.pid, 9)
+        left = True
+    assert not left, "the GUI run left a process behind (sumo-gui?)"
+    return subprocess.CompletedProcess(cmd, p.returncode, out, err)
+
+
+def test_gui_tracks_and_highlights_the_ego_and_shows_the_events(tmp_path, display):
+    shot, summary = tmp_path / "gui.png", tmp_path / "s.json"
+    cmd = [
+        *CLI,
+        "run",
+        "adlershof_zebra",
+        "--case",
+        "larger_margin",
+        "--gui",
+        "--duration",
+        "15",
+        "--screenshot",
+        str(shot),
+        "--summary",
+        str(summary),
+        "--quiet",
+    ]
+    p = _run_bounded(cmd, {**_env(), "DISPLAY": display}, GUI_RUN_S)
+    assert p.returncode == 0, p.stdout + p.stderr
     import numpy as np
     from PIL import Image
 
@@ -280,3 +272,36 @@ def test_gui_tracks_and_highlights_the_ego_and_shows_the_events(tmp_path):
     )  # tracked (centred), highlighted, event shown, a map drawn
     d = json.loads(summary.read_text())
     assert d["steps"] > 100 and any(e["kind"] == "applied" for e in d["events"])
+
+
+def test_a_gui_that_stops_answering_ends_the_run_with_one_line_and_no_process_left(
+    display, monkeypatch, scenarios
+):
+    from flexsim.harness.loop import Termination
+    from flexsim.sim import gui
+
+    monkeypatch.setenv("DISPLAY", display)
+    g = gui.Gui(call_timeout_s=3.0)
+    frozen = []
+
+    def freeze(status):
+        if status.time_s >= 4.0 and not frozen:  # the GUI hangs in the middle of the run
+            os.kill(g.pid, signal.SIGSTOP)
+            frozen.append(g.pid)
+        return ()
+
+    sc = scenarios["adlershof_zebra"]
+    r = loop.run(sc, sc.case("larger_margin"), duration_s=15, gui=g, on_step=freeze)
+    assert frozen and r.termination == Termination.ERROR
+    assert "did not answer a TraCI call within 3 s: stopped it" in r.error
+    with pytest.raises(ProcessLookupError):  # killed and reaped: nothing left behind
+        os.kill(frozen[0], 0)
+    assert r.steps < 100  # it ended where the GUI froze (4 s of 15), not at the time limit
+
+
+def test_gui_on_a_display_that_does_not_open_is_one_line_and_exit_2():
+    cmd = [*CLI, "run", "adlershof_zebra", "--gui", "--duration", "5", "--quiet"]
+    p = _run_bounded(cmd, {**_env(), "DISPLAY": ":9876"}, GUI_RUN_S)
+    assert p.returncode == 2 and "sumo-gui did not start" in p.stderr, p.stderr
+    assert "unable to open display" in p.stderr and "Traceback" not in p.stderr
+    assert len(p.stderr.strip().splitlines()) == 1

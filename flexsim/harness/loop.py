@@ -157,8 +157,6 @@ def run(
         extra += sumo_outputs.ssm_options(ego, ssm_file)
     if tripinfo_file:
         extra += sumo_outputs.tripinfo_options(ego, tripinfo_file)
-    if gui is not None:
-        extra += gui.options()
     extra += list(sumo_options)
     inputs = scenario.run_inputs()
     now = 0.0
@@ -184,7 +182,7 @@ def run(
             extra=extra,
             config=inputs.config,
             additional=inputs.additional,
-            gui=gui is not None,
+            gui=gui,
         ) as traci:
             world = World(
                 traci,
@@ -336,8 +334,6 @@ def run(
                 tmp_ssm.unlink(missing_ok=True)
         if tripinfo_file and tripinfo_file.exists():
             result.tripinfo = sumo_outputs.read_tripinfo(tripinfo_file, ego)
-        if gui is not None:
-            gui.detach()
         if validator is not None:
             validator, evs = validator.finish(now)
             emit(evs)

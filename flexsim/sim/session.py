@@ -12,6 +12,7 @@ import warnings
 from collections.abc import Sequence
 from pathlib import Path
 from types import ModuleType
+from typing import Any
 
 from flexsim.sim.network import sumo_home
 
@@ -58,10 +59,12 @@ class Session:
         extra: Sequence[str] = (),
         step_s: float = STEP_S,
         config: Path | None = None,
-        gui: bool = False,
+        gui: Any = None,
     ) -> None:
-        # libsumo runs sumo-gui in this process when cmd[0] names it
-        binary = str(sumo_home() / "bin" / "sumo-gui") if gui else "sumo"
+        """``gui``: a :class:`flexsim.sim.gui.Gui`, which runs the wheel's sumo-gui as a child
+        process and hands back the ``traci`` module connected to it (same API as libsumo)."""
+        self.gui = gui
+        binary = str(sumo_home() / "bin" / "sumo-gui") if gui is not None else "sumo"
         # a user's .sumocfg keeps its own options (begin, end, routing...); ours come after it on
         # the command line and win: step length, seed, no silent teleports, collision checks
         self.cmd = [binary, *(["-c", str(config)] if config else []), "-n", str(net)]
@@ -83,23 +86,39 @@ class Session:
         ]
         if additional:
             self.cmd += ["-a", ",".join(str(a) for a in additional)]
+        if gui is not None:
+            self.cmd += gui.options()
         self.traci: ModuleType | None = None
 
     def __enter__(self) -> ModuleType:
         global _open
         if _open:
             raise RuntimeError("a libsumo simulation is already running in this process")
-        traci = import_libsumo()
-        traci.start(self.cmd)
+        if self.gui is not None:
+            traci = self.gui.start(self.cmd)
+        else:
+            traci = import_libsumo()
+            traci.start(self.cmd)
         _open = True
         self.traci = traci
         return traci
 
-    def __exit__(self, *exc: object) -> None:
+    def __exit__(self, exc_type: type[BaseException] | None, *exc: object) -> None:
         global _open
-        if self.traci is not None:
-            try:
+        if self.traci is None:
+            return
+        try:
+            if self.gui is None:
                 self.traci.close()
-            finally:
-                _open = False
-                self.traci = None
+                return
+            from flexsim.sim.gui import GuiError
+
+            try:
+                self.gui.close()  # bounded: a GUI that hangs is killed, and says so
+            except GuiError:
+                if exc_type is KeyboardInterrupt:  # the user stopped it: that is the story
+                    return
+                raise
+        finally:
+            _open = False
+            self.traci = None

@@ -138,7 +138,8 @@ class World:
                 "time_s": now,
                 "collider": c.collider,
                 "victim": c.victim,
-                "type": c.type,
+                # libsumo names it type, traci (the GUI's connection) collisionType
+                "type": getattr(c, "type", None) or getattr(c, "collisionType", ""),
                 "lane": c.lane,
                 "pos": c.pos,
                 "speed_collider": c.colliderSpeed,
