@@ -1,8 +1,10 @@
-"""The one libsumo simulation of this process.
+"""The one libsumo simulation of this process (or, with the GUI, the one sumo-gui child).
 
 libsumo holds one simulation per process, and a second ``start`` silently replaces the first.
 This wrapper makes that explicit: starting while a session is open is an error, and ``close``
 always runs (a context manager), so a run that fails half way leaves no simulation behind.
+With ``gui`` the simulation is sumo-gui in a child process reached through ``traci`` (same API;
+see :mod:`flexsim.sim.gui` for why not libsumo's in-process GUI), closed with a bounded wait.
 """
 
 from __future__ import annotations
