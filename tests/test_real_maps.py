@@ -4,6 +4,7 @@ do not use, a user's own .sumocfg through the CLI, SUMO's SSM device, and sumo-g
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import os
@@ -151,6 +152,29 @@ def test_ssm_from_sumo_is_worse_with_a_tighter_gap(tmp_path):
     assert tight["min_ttc_s"] is not None and tight["min_ttc_s"] > 0
     assert tight["min_ttc_s"] < (loose["min_ttc_s"] or math.inf)
     assert metrics.measure(r, "ssm_min_ttc_s", {}).value == (loose["min_ttc_s"] or math.inf)
+    # to the lead alone (not a car closing in from behind at the light): the gap decides it
+    to_lead = {
+        m: f["by_foe"].get("lead", {}).get("min_ttc_s", math.inf) for m, f in figures.items()
+    }
+    assert to_lead[2.0] < 3.0 < to_lead[8.0]
+    assert metrics.measure(r, "ssm_min_ttc_s", {"foe": "lead"}).value == to_lead[8.0]
+
+
+def test_the_follow_case_judges_sumos_ttc_to_the_lead_and_fails_without_its_instruction():
+    sc = scenario.get("adlershof_follow")
+    case = sc.case("farther")
+    (ttc,) = [e for e in case.expect if e.metric == "ssm_min_ttc_s"]
+    assert ttc.args == {"foe": "lead"}
+    # no ssm_file: the case's expectation turns SUMO's device on by itself (as in regress)
+    r = loop.run(sc, case)
+    assert r.ssm is not None and r.ssm["by_foe"]["lead"]["min_ttc_s"] is not None
+    ok = metrics.check(r, ttc)
+    assert ok.passed and ok.actual >= ttc.min + 0.3  # with a margin, not by a hair
+    # the same case with its instruction removed: the gap stays 4 m + 2 s and the check fails
+    bare = loop.run(sc, dataclasses.replace(case, submissions=()))
+    assert not [e for e in bare.trace.events if e.kind == "applied"]
+    failed = metrics.check(bare, ttc)
+    assert not failed.passed and failed.actual <= ttc.min - 0.3
 
 
 def test_run_a_users_sumocfg_with_a_spoken_instruction(tmp_path):

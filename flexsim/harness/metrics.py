@@ -362,26 +362,33 @@ SSM_METRICS = (
 )  # these need SUMO's SSM device
 
 
-def _ssm(result, key: str, none_value: float, unit: str) -> Measure:
-    """A figure from SUMO's own SSM device for the ego (None: the device was not on)."""
+def _ssm(result, key: str, none_value: float, unit: str, foe: str | None) -> Measure:
+    """A figure from SUMO's own SSM device for the ego (None: the device was not on), over all
+    its encounters or those with ``foe`` only."""
     ssm = getattr(result, "ssm", None)
     if ssm is None:
         return Measure(None, unit)
+    if foe is not None:
+        mine = (ssm.get("by_foe") or {}).get(foe, {})
+        value = mine.get(key)
+        return Measure(none_value if value is None else value, unit, mine.get(key + "_time_s"))
     value = ssm.get(key)
     at = ssm.get(key + "_at") or {}
     return Measure(none_value if value is None else value, unit, at.get("time_s"))
 
 
 @metric
-def ssm_min_ttc_s(result) -> Measure:
-    """The ego's smallest time to collision by SUMO's SSM device (infinite: no conflict)."""
-    return _ssm(result, "min_ttc_s", math.inf, "s")
+def ssm_min_ttc_s(result, foe: str | None = None) -> Measure:
+    """The ego's smallest time to collision by SUMO's SSM device (infinite: no conflict), with
+    every road user or with ``foe`` (an id, e.g. the lead it follows) only."""
+    return _ssm(result, "min_ttc_s", math.inf, "s", foe)
 
 
 @metric
-def ssm_max_drac_mps2(result) -> Measure:
-    """The largest deceleration to avoid a crash SUMO's SSM device found for the ego (0: none)."""
-    return _ssm(result, "max_drac_mps2", 0.0, "m/s^2")
+def ssm_max_drac_mps2(result, foe: str | None = None) -> Measure:
+    """The largest deceleration to avoid a crash SUMO's SSM device found for the ego (0: none),
+    with every road user or with ``foe`` only."""
+    return _ssm(result, "max_drac_mps2", 0.0, "m/s^2", foe)
 
 
 @metric

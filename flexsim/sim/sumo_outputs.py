@@ -13,6 +13,10 @@ from typing import Any
 
 SSM_MEASURES = "TTC DRAC PET"
 SSM_RANGE_M = 50.0
+# An encounter is written when TTC < 6 s (SUMO's default: 3 s), DRAC > 3 m/s^2 or PET < 2 s
+# (SUMO's defaults). With 3 s, a following gap that never came that close reads as "no conflict"
+# whatever its TTC was; "keep more distance" is judged in the 3-6 s range, so it is measured.
+SSM_THRESHOLDS = "6 3 2"
 
 
 def ssm_options(ego: str, path: Path) -> list[str]:
@@ -23,6 +27,8 @@ def ssm_options(ego: str, path: Path) -> list[str]:
         SSM_MEASURES,
         "--device.ssm.range",
         f"{SSM_RANGE_M:g}",
+        "--device.ssm.thresholds",
+        SSM_THRESHOLDS,
         "--device.ssm.file",
         str(path),
     ]
@@ -51,12 +57,14 @@ def _num(text: str | None) -> float | None:
 
 def read_ssm(path: Path, ego: str) -> dict[str, Any]:
     """The ego's conflicts in an SSM file: count, minimum TTC, maximum DRAC, minimum PET, each with
-    its time and foe (None when SUMO found no such conflict)."""
+    its time and foe (None when SUMO found no such conflict), and the same three per foe
+    (``by_foe``: a case judges the gap to its own lead, not the car closing in from behind)."""
     out: dict[str, Any] = {
         "conflicts": 0,
         "min_ttc_s": None,
         "max_drac_mps2": None,
         "min_pet_s": None,
+        "by_foe": {},
     }
     try:
         root = ET.parse(path).getroot()
@@ -76,6 +84,9 @@ def read_ssm(path: Path, ego: str) -> dict[str, Any]:
             value = _num(el.get("value")) if el is not None else None
             if value is None:
                 continue
+            mine = out["by_foe"].setdefault(c.get("foe", ""), {})
+            if mine.get(key) is None or better(value, mine[key]) == value:
+                mine[key], mine[key + "_time_s"] = value, _num(el.get("time"))
             if key not in best or better(value, best[key][0]) == value and value != best[key][0]:
                 best[key] = (value, _num(el.get("time")), c.get("foe", ""))
     for key, (value, t, foe) in best.items():

@@ -28,4 +28,8 @@ cases:
     expect:
       - {metric: follow_gap_m, args: {at_s: 45}, approx: 30.0, tol: 2.0, why: "6 m + 8 m/s x 3 s"}
       - {metric: stop_gap_m, args: {to: lead}, approx: 6.0, tol: 0.5}
+      - metric: ssm_min_ttc_s
+        args: {foe: lead}
+        min: 3.4
+        why: "SUMO measured 3.9 s; 2.9 s without the instruction"
       - {metric: collisions, max: 0}
