@@ -3,10 +3,16 @@ routes, measured in one run per configuration (timings on a shared machine are n
 ratio). Recording off (the loop perceives what is around the ego, as a run without --rrd does).
 
     .venv/bin/python benchmarks/bench_step.py [--repeat 3] [--city-vph 12000] [--no-toy] [--no-city]
+    .venv/bin/python benchmarks/bench_step.py --record [--city-vph 6000] [--city-steps 600]
 
 Toy roads: the four shipped scenarios. City: Berlin-Adlershof (OSM, from the eclipse-sumo wheel)
 with random trips at --city-vph; both the bare stepping and the loop (an ego added at --warm-s)
 are measured over the same steps after --warm-s, with several hundred vehicles running.
+
+--record: the cost of a recorded city run (``--rrd``: every road user of the network recorded),
+beside the same run unrecorded and bare stepping, in one run: the step loop per step, the whole
+run (SUMO start to results, everything the recording adds during and after the loop) and
+writing the .rrd.
 """
 
 from __future__ import annotations
@@ -106,6 +112,59 @@ def city(tmp: Path, vph: float, warm_s: float):
     )
 
 
+def recorded(args, rb) -> Table:
+    """A recorded city run against the same run unrecorded and bare stepping (medians)."""
+    from flexsim.record import recording as record
+
+    table = Table(title=f"recorded city run, {args.city_vph:g}/h (median of {args.repeat} runs)")
+    for col in ("", "us/step", "/ bare", "run s", "rrd s", "actors", "MB"):
+        table.add_column(col, justify="right")
+    with tempfile.TemporaryDirectory() as tmp:
+        Console(stderr=True).print(
+            f"building the city: {args.city_vph:g} trips/h, warming up to {args.warm_s:g} s ..."
+        )
+        sc = city(Path(tmp), args.city_vph, args.warm_s)
+        case = sc.case("native")
+        duration = args.warm_s + args.city_steps * 0.1 + 0.15
+        rows: dict[str, list[tuple[float, float, float, int, float]]] = {"bare": []}
+        rows.update({"loop": [], "loop --rrd": []})
+        for _ in range(args.repeat):
+            for label, everyone in (("loop", False), ("loop --rrd", True)):
+                t0 = time.perf_counter()
+                r = loop.run(
+                    sc, case, validator=Validator(rb), duration_s=duration, record_all=everyone
+                )
+                run_s = time.perf_counter() - t0
+                assert r.error is None, r.error
+                rrd_s, actors, mb = 0.0, 0, 0.0
+                if everyone:
+                    out = Path(tmp) / "city.rrd"
+                    t1 = time.perf_counter()
+                    record.save_rrd(r.trace, out, net_file=r.net_file)
+                    rrd_s = time.perf_counter() - t1
+                    mb = out.stat().st_size / 1e6
+                    actors = sum(
+                        1 for e in record.summarize(out).entities if e.startswith("/world/actors/")
+                    )
+                rows[label].append((r.wall_s / r.steps, run_s, rrd_s, actors, mb))
+            secs, vehicles = bare(sc, case, r.steps, from_s=r.trace.time_s[0])
+            rows["bare"].append((secs / r.steps, 0.0, 0.0, 0, 0.0))
+            table.caption = f"{r.steps} steps, {vehicles} vehicles running at the end"
+        med = {k: [statistics.median(x[i] for x in v) for i in range(5)] for k, v in rows.items()}
+        b = med["bare"][0]
+        for label, (us, run_s, rrd_s, actors, mb) in med.items():
+            table.add_row(
+                label,
+                f"{us * 1e6:.0f}",
+                f"{us / b:.2f}x",
+                f"{run_s:.1f}" if run_s else "",
+                f"{rrd_s:.2f}" if rrd_s else "",
+                str(int(actors)) if actors else "",
+                f"{mb:.1f}" if mb else "",
+            )
+    return table
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=3)
@@ -118,7 +177,12 @@ def main(argv=None) -> int:
     ap.add_argument("--city-steps", type=int, default=300)
     ap.add_argument("--no-toy", action="store_true")
     ap.add_argument("--no-city", action="store_true")
+    ap.add_argument("--record", action="store_true", help="only: the cost of a recorded city run")
     args = ap.parse_args(argv)
+    rb = rules.load()
+    if args.record:
+        Console().print(recorded(args, rb))
+        return 0
     table = Table(title=f"flexsim step cost, recording off (median of {args.repeat} runs)")
     for col in (
         "scenario/case",
@@ -129,7 +193,6 @@ def main(argv=None) -> int:
         "loop / bare",
     ):
         table.add_column(col, justify="right")
-    rb = rules.load()
     if not args.no_toy:
         for name, cname in CASES:
             sc = scenario.get(name)
