@@ -672,3 +672,44 @@ def test_the_viewer_listens_on_this_machine_only(rrd, tmp_path):
             viewer.wait(timeout=10)
         xvfb.terminate()
         xvfb.wait(timeout=10)
+
+
+def test_a_city_recording_holds_every_road_user_while_perception_stays_bounded(tmp_path):
+    from flexsim.harness import loop, scenario
+    from flexsim.sim import perception
+
+    s = scenario.get("adlershof")  # Berlin-Adlershof with its background cars and walkers
+    r = loop.run(s, s.case("native"), duration_s=25, record_all=True)
+    assert r.error is None, r.error
+    tr = r.trace
+    radius = perception.CONTEXT_RADIUS_M
+    # the ego perceived what is around it only, --rrd or not
+    perceived = {a.id for step in tr.actors for a in step}
+    worst = max(
+        math.hypot(a.x - x, a.y - y)
+        for x, y, acts in zip(tr.ego_x, tr.ego_y, tr.actors, strict=True)
+        for a in acts
+    )
+    assert worst <= radius + 5.0  # positions are read a step apart
+    plain = loop.run(s, s.case("native"), duration_s=25)  # the same run, not recorded
+    assert plain.trace.status == tr.status  # the ego saw and did the same
+    path = record.save_rrd(tr, tmp_path / "city.rrd", net_file=r.net_file)
+    rec = Recording(path)
+    ego = {t: p[0] for t, p in rec.rows("world/markers/ego", "Points2D:positions")}
+    far: dict[str, float] = {}  # recorded actor -> farthest it was from the ego
+    kinds: dict[str, str] = {}
+    for ent in sorted(e for e in rec.entities() if e.startswith("/world/actors/")):
+        name = ent[1:]
+        person = rec.rows(name, "Points2D:positions")
+        rows = person or [(t, [s[0] for s in v]) for t, v in rec.rows(name, "LineStrips2D:strips")]
+        kinds[name] = "person" if person else "vehicle"
+        for t, pts in rows:
+            if pts and t in ego:
+                d = math.hypot(pts[0][0] - ego[t][0], pts[0][1] - ego[t][1])
+                far[name] = max(far.get(name, 0.0), d)
+    beyond = {n for n, d in far.items() if d > radius + 50.0}
+    assert {kinds[n] for n in beyond} == {"vehicle", "person"}  # cars and walkers far away
+    # some of them were never perceived at all: they come from SUMO's FCD, not from perception
+    unseen = {n for n in beyond if n.removeprefix("world/actors/") not in perceived}
+    assert len(unseen) > 10
+    assert len(far) > 3 * len(perceived)

@@ -37,6 +37,7 @@ from flexsim.core.status import LightState, TrafficLight, VehicleStatus
 from flexsim.core.submission import Submission
 from flexsim.harness import metrics
 from flexsim.harness.scenario import Case, Scenario
+from flexsim.sim import fcd as fcd_reader
 from flexsim.sim import perception, sumo_outputs
 from flexsim.sim.session import STEP_S, Session
 from flexsim.sim.trace import Trace
@@ -121,9 +122,9 @@ def run(
     unless the case says ``validate: false``; ``None`` applies programs at their submission time
     without validation (the rule-base sweeps and the planner's own tests need exactly that).
     ``ssm_file``/``tripinfo_file``: SUMO's SSM device (TTC, DRAC, PET) and trip info for the ego.
-    ``record_all``: perceive every road user of the network (for a recording of all of it);
-    otherwise the ego perceives what is around it only, at a cost that does not grow with the
-    network. ``gui``: a :class:`flexsim.sim.gui.Gui` to run in sumo-gui and show the events.
+    ``record_all``: keep every road user of the network for a recording (``trace.road_users``,
+    from SUMO's FCD output, read after the run); the ego perceives what is around it only either
+    way, at a cost that does not grow with the network. ``gui``: a :class:`flexsim.sim.gui.Gui` to run in sumo-gui and show the events.
     ``sumo_options``: more SUMO options (e.g. ``--load-state`` for a benchmark's warm start).
     """
     if validator == "auto":
@@ -143,8 +144,23 @@ def run(
     pending = sorted([*case.submissions, *submissions], key=lambda s: s.at_s)
     ledger = Ledger(baseline)
     extra: list[str] = []
+    inputs = scenario.run_inputs()
     if fcd:
         extra += ["--fcd-output", str(fcd), "--fcd-output.geo", "false"]
+    network_fcd = tmp_fcd = None
+    if record_all:
+        # the whole network for the recording comes from SUMO's own FCD output (the user's
+        # --fcd file when there is one), not from perception: the ego's perception stays bounded
+        if fcd:
+            network_fcd = fcd
+        else:
+            fd, name = tempfile.mkstemp(prefix="flexsim-fcd-", suffix=".xml")
+            os.close(fd)
+            network_fcd = tmp_fcd = Path(name)
+            # an ego flexsim adds departs at a known time (without a .sumocfg, whose begin we do
+            # not know here): the warm-up before it is not written
+            known = inputs.ego_route is not None and inputs.config is None
+            extra += fcd_reader.options(tmp_fcd, inputs.ego_route.depart_s if known else None)
     if collision_file:
         extra += ["--collision-output", str(collision_file)]
     tmp_ssm = None
@@ -158,8 +174,8 @@ def run(
     if tripinfo_file:
         extra += sumo_outputs.tripinfo_options(ego, tripinfo_file)
     extra += list(sumo_options)
-    inputs = scenario.run_inputs()
     now = 0.0
+    world: World | None = None
 
     def emit(events: Sequence[Event]) -> None:
         trace.events.extend(events)
@@ -190,7 +206,7 @@ def run(
                 net,
                 ego_route=inputs.ego_route,
                 wait_until_s=duration if scenario.sumo is not None else None,
-                everyone=record_all,
+                record_network=record_all,
             )
             if gui is not None:
                 gui.attach(traci, scenario.ego)
@@ -306,6 +322,8 @@ def run(
                 if result.teleports:
                     result.termination = Termination.TELEPORTED
                     break
+            if record_all:
+                world.read_type_sizes()  # types loaded during the run
             if gui is not None:
                 gui.detach()  # its screenshot needs the simulation still open
     except UserError:
@@ -334,6 +352,10 @@ def run(
                 tmp_ssm.unlink(missing_ok=True)
         if tripinfo_file and tripinfo_file.exists():
             result.tripinfo = sumo_outputs.read_tripinfo(tripinfo_file, ego)
+        if network_fcd is not None:
+            _read_network(trace, network_fcd, ego, world)
+            if tmp_fcd is not None:
+                tmp_fcd.unlink(missing_ok=True)
         if validator is not None:
             validator, evs = validator.finish(now)
             emit(evs)
@@ -369,6 +391,24 @@ def run(
         result.wall_s = time.perf_counter() - t0
         result.events = list(trace.events)  # emitted in time order
     return result
+
+
+def _read_network(trace: Trace, path: Path, ego: str, world: World | None) -> None:
+    """Every road user of the network at the trace's steps, from SUMO's FCD file (complete once
+    SUMO has closed). A file SUMO could not finish (the run died) is noted for the recording,
+    which then shows the road users the ego perceived."""
+    if not trace.time_s or not path.exists():
+        return
+    import xml.etree.ElementTree as ET
+
+    sizes = world.type_sizes if world is not None else {}
+    try:
+        trace.road_users = fcd_reader.read(path, trace.time_s, ego, sizes)
+    except (OSError, ET.ParseError, ValueError) as exc:
+        trace.record_note = (
+            f"recorder: SUMO's FCD output is unreadable ({exc}); recorded the road users the "
+            "ego perceived only"
+        )
 
 
 def _ran_red(last_light: tuple[str, TrafficLight] | None, last_edge: str, edge: str) -> bool:

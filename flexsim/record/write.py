@@ -17,7 +17,9 @@ entity path                         what                                        
 ``world/ego``                       the ego's footprint, a pentagon pointing where it    every step
                                     heads (LineStrips2D)
 ``world/actors/<id>``               vehicles (blue pentagons), obstacles (red            while present,
-                                    rectangles), persons (orange points)                 then one empty row
+                                    rectangles), persons (orange points): the whole      then one empty row
+                                    network (``Trace.road_users``, SUMO's FCD) when the
+                                    run kept it, else those the ego perceived
 ``world/lights/<tls>``              each link's stop line, coloured by its state (needs  on change
                                     the network: ``save_rrd(..., net_file=...)``)
 ``world/markers/<id>``              screen-sized points for the ego, obstacles, persons  as the actor
@@ -72,7 +74,7 @@ from flexsim.core.errors import UserError
 from flexsim.sim.network import stop_lines
 
 if TYPE_CHECKING:
-    from flexsim.sim.trace import Trace
+    from flexsim.sim.trace import RoadUsers, Trace
 TIMELINE = "sim_time"
 
 # Entity paths (also read by the tests and the README).
@@ -275,6 +277,35 @@ def actor_tracks(actors_per_step: Sequence[Sequence[Any]]) -> dict[str, _ActorTr
     return tracks
 
 
+def road_user_tracks(users: RoadUsers, n_steps: int) -> dict[str, _ActorTrack]:
+    """The whole network's road users (SUMO's FCD, already columns) as tracks, by actor id in
+    first-seen order; rows past ``n_steps`` (a trace cut short) are left out."""
+    keep = users.step < n_steps
+    code, step = users.code[keep], users.step[keep]
+    if not len(code):
+        return {}
+    nums = np.stack(
+        [
+            users.x[keep],
+            users.y[keep],
+            users.angle_deg[keep],
+            users.length_m[code],
+            users.width_m[code],
+        ],
+        axis=1,
+    )
+    perm = np.argsort(code, kind="stable")  # by actor, steps stay in order
+    bounds = np.searchsorted(code[perm], np.arange(len(users.ids) + 1))
+    tracks: dict[str, _ActorTrack] = {}
+    for c in np.unique(code):  # codes are given in first-seen order (flexsim.sim.fcd)
+        sel = perm[bounds[c] : bounds[c + 1]]
+        kind = users.kinds[c]
+        tracks[users.ids[c]] = _ActorTrack(
+            users.ids[c], kind, step[sel], [kind] * len(sel), nums[sel]
+        )
+    return tracks
+
+
 def _kind_colors(kinds: list[str]) -> np.ndarray:
     """(n, 3) uint8 colours of actor kinds (an id can switch, e.g. a vehicle parked as obstacle)."""
     distinct = set(kinds)
@@ -441,6 +472,12 @@ class _Recorder:
         self.stop_lines = stop_lines or {}
         self.n = len(trace)
         self.times = np.asarray(trace.time_s, dtype=np.float64)
+        # the whole network when the run kept it (SUMO's FCD), else what the ego perceived
+        self.tracks = (
+            road_user_tracks(trace.road_users, self.n)
+            if trace.road_users is not None
+            else actor_tracks(trace.actors)
+        )
         self.rec = rr.RecordingStream(application_id, recording_id=uuid.uuid4())
         self.rec.set_log_time_enabled(False)  # content must not depend on the wall clock
         self.rec.set_log_tick_enabled(False)
@@ -573,7 +610,7 @@ class _Recorder:
 
     def actors(self) -> int:
         rr = self.rr
-        tracks = actor_tracks(self.trace.actors)
+        tracks = self.tracks
         for tr in tracks.values():
             idx, lengths = tr.index_and_lengths(self.n)
             rows = tr.rows
@@ -623,7 +660,7 @@ class _Recorder:
                 draw_order=np.full(self.n, 50.0),
             ),
         )
-        for tr in actor_tracks(self.trace.actors).values():
+        for tr in self.tracks.values():
             if tr.kind not in ("obstacle", "person"):
                 continue
             idx, lengths = tr.index_and_lengths(self.n)
@@ -859,7 +896,7 @@ def save_rrd(
             rec.lights()
             rec.params()
             rec.perception()
-        rec.events(note)
+        rec.events("; ".join(n for n in (note, trace.record_note) if n) or None)
     finally:
         rec.close()
     return path

@@ -145,16 +145,15 @@ class Sensors:
 
     Bounded (the default): one context subscription around the ego, for vehicles and for people,
     so SUMO itself returns only the road users within :data:`CONTEXT_RADIUS_M` and a step costs
-    the same in a village and in a city.
-    ``everyone=True`` subscribes every road user of the network instead (a recording of the whole
-    network). What never changes (type, size) is read once per road user; the route, its best
-    lanes and the lanes' limits once per edge.
+    the same in a village and in a city (a recording of the whole network comes from SUMO's FCD
+    output, :mod:`flexsim.sim.fcd`, not from here). What never changes (type, size) is read once
+    per road user; the route, its best lanes and the lanes' limits once per edge.
     """
 
-    def __init__(self, traci: ModuleType, ego: str, road: Road, everyone: bool = False) -> None:
+    def __init__(self, traci: ModuleType, ego: str, road: Road) -> None:
         from libsumo import constants as tc
 
-        self.traci, self.ego, self.road, self.everyone = traci, ego, road, everyone
+        self.traci, self.ego, self.road = traci, ego, road
         self._vars = (tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED)
         self._ego_vars = (
             *self._vars,
@@ -175,15 +174,8 @@ class Sensors:
         self.ego_width = v.getWidth(ego)
         self.ego_min_gap = v.getMinGap(ego)
         v.subscribe(ego, self._ego_vars)
-        if everyone:
-            for vid in v.getIDList():
-                if vid != ego:
-                    v.subscribe(vid, self._vars)
-            for pid in traci.person.getIDList():
-                traci.person.subscribe(pid, self._pvars)
-        else:
-            v.subscribeContext(ego, tc.CMD_GET_VEHICLE_VARIABLE, CONTEXT_RADIUS_M, self._vars)
-            v.subscribeContext(ego, tc.CMD_GET_PERSON_VARIABLE, CONTEXT_RADIUS_M, self._pvars)
+        v.subscribeContext(ego, tc.CMD_GET_VEHICLE_VARIABLE, CONTEXT_RADIUS_M, self._vars)
+        v.subscribeContext(ego, tc.CMD_GET_PERSON_VARIABLE, CONTEXT_RADIUS_M, self._pvars)
         self._lane_var = tc.VAR_LANE_ID
         self.light_id: str | None = None  # the light ahead, if any (its state goes in the trace)
 
@@ -202,14 +194,6 @@ class Sensors:
     def read(self) -> tuple[dict, dict, dict]:
         """The ego's values, then the vehicles and the people around it (id -> values)."""
         t = self.traci
-        if self.everyone:
-            for vid in t.simulation.getDepartedIDList():
-                if vid != self.ego:
-                    t.vehicle.subscribe(vid, self._vars)
-            for pid in t.simulation.getDepartedPersonIDList():
-                t.person.subscribe(pid, self._pvars)
-            vehicles = t.vehicle.getAllSubscriptionResults()
-            return vehicles[self.ego], vehicles, t.person.getAllSubscriptionResults()
         me = t.vehicle.getSubscriptionResults(self.ego)
         around = t.vehicle.getContextSubscriptionResults(self.ego)
         lane = self._lane_var

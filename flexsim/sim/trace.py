@@ -2,12 +2,17 @@
 
 The step loop appends one row per step; the recorder (``flexsim.record.recording``) sends these columns to
 Rerun in one go and the outcome metrics read them. Nothing here touches SUMO or Rerun.
+``actors`` is what the ego perceived (bounded); ``road_users``, only for a recording, every road
+user of the network as SUMO wrote it (its FCD output, read after the run by
+:mod:`flexsim.sim.fcd`).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 from typing import Any, NamedTuple
+
+import numpy as np
 
 from flexsim.core.catalog import ParameterSet
 from flexsim.core.events import Event
@@ -38,6 +43,26 @@ class Actor(NamedTuple):
     speed_mps: float
 
 
+@dataclass(frozen=True)
+class RoadUsers:
+    """Every road user of the network but the ego, one row per road user per step it was on the
+    network, as columns (numpy arrays; never one object per row)."""
+
+    ids: tuple[str, ...]  # by code
+    kinds: tuple[str, ...]  # by code: "vehicle", "obstacle", "person"
+    length_m: np.ndarray  # by code
+    width_m: np.ndarray  # by code
+    step: np.ndarray  # per row: the trace step (index into Trace.time_s), increasing
+    code: np.ndarray  # per row: index into ids
+    x: np.ndarray
+    y: np.ndarray
+    angle_deg: np.ndarray
+    speed_mps: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.step)
+
+
 @dataclass
 class Trace:
     scenario: str
@@ -60,6 +85,8 @@ class Trace:
     constraints: list[str] = field(default_factory=list)  # what limited the ego's speed
     ego_length_m: float = 4.5
     ego_width_m: float = 1.8
+    road_users: RoadUsers | None = None  # the whole network, for a recording (run --rrd)
+    record_note: str | None = None  # what the recording could not show, for its event log
 
     def __len__(self) -> int:
         return len(self.time_s)

@@ -43,12 +43,13 @@ class World:
         *,
         ego_route: Any = None,
         wait_until_s: float | None = None,
-        everyone: bool = False,
+        record_network: bool = False,
     ) -> None:
         """``ego_route`` (a :class:`flexsim.harness.scenario.EgoSpec`-like object with
         ``from_edge``, ``to_edge``, ``depart_s``, ``type``): the ego is added and routed by SUMO;
         otherwise it is a vehicle of the demand, waited for until ``wait_until_s`` (default: the
-        first few steps). ``everyone``: perceive (and record) every road user of the network."""
+        first few steps). ``record_network``: a recording of the whole network is made (every light's
+        state each step, the road users' sizes; their positions come from SUMO's FCD output)."""
         self.traci, self.ego = traci, ego
         self.road = perception.read_road(traci, net_file)
         # times are counted from the simulation's begin (a .sumocfg may begin at 15:00:00)
@@ -74,11 +75,23 @@ class World:
                     )
                 )
         hand_over_pedestrians(traci, ego)
-        self.sensors = perception.Sensors(traci, ego, self.road, everyone=everyone)
+        self.sensors = perception.Sensors(traci, ego, self.road)
         self.ego_length_m = traci.vehicle.getLength(ego)
         self.ego_width_m = traci.vehicle.getWidth(ego)
-        self.everyone = everyone
-        self._tls = tuple(traci.trafficlight.getIDList()) if everyone else ()
+        self.record_network = record_network
+        self._tls = tuple(traci.trafficlight.getIDList()) if record_network else ()
+        self.type_sizes: dict[str, tuple[float, float]] = {}
+        if record_network:
+            self.read_type_sizes()
+
+    def read_type_sizes(self) -> dict[str, tuple[float, float]]:
+        """Length and width of every vehicle and person type SUMO knows (FCD names the type
+        only); read at the start and again at the end, for types loaded during the run."""
+        vt = self.traci.vehicletype
+        for t in vt.getIDList():
+            if t not in self.type_sizes:
+                self.type_sizes[t] = (vt.getLength(t), vt.getWidth(t))
+        return self.type_sizes
 
     def _add_ego(self, spec: Any, begin_s: float) -> None:
         """Route the ego with SUMO's router from edge to edge and insert it at its time."""
@@ -119,9 +132,9 @@ class World:
 
     def light_states(self) -> dict[str, str]:
         """Traffic lights' SUMO state strings, by id (for the recording): every light of the
-        network when perceiving everyone, else the light ahead of the ego."""
+        network when recording it (a handful of calls: lights are few), else the light ahead."""
         get = self.traci.trafficlight.getRedYellowGreenState
-        if self.everyone:
+        if self.record_network:
             return {t: get(t) for t in self._tls}
         tls = self.sensors.light_id
         return {tls: get(tls)} if tls else {}
