@@ -329,3 +329,32 @@ def test_gui_on_a_display_that_does_not_open_is_one_line_and_exit_2():
     assert p.returncode == 2 and "sumo-gui did not start" in p.stderr, p.stderr
     assert "unable to open display" in p.stderr and "Traceback" not in p.stderr
     assert len(p.stderr.strip().splitlines()) == 1
+
+
+def test_a_walker_alongside_the_ego_on_a_walking_area_is_no_reason_to_stop_hard():
+    """The 2.4 km arterial (Rudower Chaussee, 46039050#0 -> 40191607#1) among the scenario's 200
+    walkers. At t=193 s walker pw14 walks beside the ego on a junction's walking area, 3.9 m to
+    its right and parallel to it, drifting towards its path by 2 cm/s: that counted as walking
+    into the path, and the ego (at 3.3 m/s) braked to a stop "0.25 m" from them, the run's
+    smallest pedestrian gap, with nobody anywhere near its path. Someone who would need over a
+    minute to reach the path is not walking into it; the ego still stops for pw14 at the crossing
+    just before, where they stand at its end."""
+    sc = scenario.get("adlershof")
+    ego = dataclasses.replace(sc.sumo.ego, from_edge="46039050#0", to_edge="40191607#1")
+    sc = dataclasses.replace(sc, sumo=dataclasses.replace(sc.sumo, ego=ego))
+    r = loop.run(sc, sc.case("native"), duration_s=200)
+    assert (
+        r.error is None
+        and r.collisions == []
+        or all("ego" not in (c["collider"], c["victim"]) for c in r.collisions)
+    )
+    tr = r.trace
+    stops = [
+        (t, c)
+        for t, c in zip(tr.time_s, tr.constraints, strict=True)
+        if c.endswith("pedestrian pw14")
+    ]
+    assert stops and all(t < 190.0 for t, _ in stops), stops[-3:]  # the crossing, not beside
+    while_beside = [v for t, v in zip(tr.time_s, tr.ego_speed_mps, strict=True) if 192 <= t <= 196]
+    assert min(while_beside) > 0.5  # it kept going (it slows behind a car there, no stop)
+    assert metrics.measure(r, "min_gap_m", {"to": "pedestrian"}).value >= 0.9  # stop margin 1 m

@@ -35,6 +35,9 @@ PERSON_RADIUS_M = 0.25  # gaps to a person are measured to the edge of their bod
 PEDESTRIAN_APPROACH_M = (
     8.0  # lateral distance within which a person walking towards the path counts
 )
+# ... if they reach the path this soon: a walker beside the road, walking along it, drifts
+# towards it by centimetres a second and would count forever (a hard stop for no one)
+PEDESTRIAN_REACH_S = 6.0
 LIGHT_STATES = {
     "r": LightState.RED,
     "R": LightState.RED,
@@ -347,6 +350,7 @@ def perceive(
         walking_in = (
             abs(lateral) < PEDESTRIAN_APPROACH_M
             and lateral * lat_vel < 0
+            and abs(lateral) - half_w <= PEDESTRIAN_REACH_S * abs(lat_vel)
             and vals[tc.VAR_LANE_ID].startswith(":")  # on a crossing or walking area
         )
         # on a crossing the path crosses, or about to walk onto it (predicted): the margin is kept
