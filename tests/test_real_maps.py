@@ -4,13 +4,13 @@ do not use, a user's own .sumocfg through the CLI, SUMO's SSM device, and sumo-g
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import os
-import shutil
+import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
@@ -152,6 +152,29 @@ def test_ssm_from_sumo_is_worse_with_a_tighter_gap(tmp_path):
     assert tight["min_ttc_s"] is not None and tight["min_ttc_s"] > 0
     assert tight["min_ttc_s"] < (loose["min_ttc_s"] or math.inf)
     assert metrics.measure(r, "ssm_min_ttc_s", {}).value == (loose["min_ttc_s"] or math.inf)
+    # to the lead alone (not a car closing in from behind at the light): the gap decides it
+    to_lead = {
+        m: f["by_foe"].get("lead", {}).get("min_ttc_s", math.inf) for m, f in figures.items()
+    }
+    assert to_lead[2.0] < 3.0 < to_lead[8.0]
+    assert metrics.measure(r, "ssm_min_ttc_s", {"foe": "lead"}).value == to_lead[8.0]
+
+
+def test_the_follow_case_judges_sumos_ttc_to_the_lead_and_fails_without_its_instruction():
+    sc = scenario.get("adlershof_follow")
+    case = sc.case("farther")
+    (ttc,) = [e for e in case.expect if e.metric == "ssm_min_ttc_s"]
+    assert ttc.args == {"foe": "lead"}
+    # no ssm_file: the case's expectation turns SUMO's device on by itself (as in regress)
+    r = loop.run(sc, case)
+    assert r.ssm is not None and r.ssm["by_foe"]["lead"]["min_ttc_s"] is not None
+    ok = metrics.check(r, ttc)
+    assert ok.passed and ok.actual >= ttc.min + 0.3  # with a margin, not by a hair
+    # the same case with its instruction removed: the gap stays 4 m + 2 s and the check fails
+    bare = loop.run(sc, dataclasses.replace(case, submissions=()))
+    assert not [e for e in bare.trace.events if e.kind == "applied"]
+    failed = metrics.check(bare, ttc)
+    assert not failed.passed and failed.actual <= ttc.min - 0.3
 
 
 def test_run_a_users_sumocfg_with_a_spoken_instruction(tmp_path):
@@ -208,63 +231,56 @@ def _env() -> dict:
     return {**os.environ, "PYTHONPATH": os.pathsep.join([root, os.environ.get("PYTHONPATH", "")])}
 
 
-def _display():
-    """A virtual display for sumo-gui, or None when Xvfb is not there."""
-    xvfb = shutil.which("Xvfb")
-    if xvfb is None:
-        return None, None
-    for n in range(91, 120):
-        if not Path(f"/tmp/.X11-unix/X{n}").exists() and not Path(f"/tmp/.X{n}-lock").exists():
-            proc = subprocess.Popen(
-                [xvfb, f":{n}", "-screen", "0", "1280x1024x24"],
-                stdout=subprocess.DEVNULL,
-                stderr=subprocess.DEVNULL,
-            )
-            for _ in range(50):
-                if Path(f"/tmp/.X11-unix/X{n}").exists():
-                    return proc, f":{n}"
-                time.sleep(0.1)
-            proc.terminate()
-    return None, None
+GUI_RUN_S = 240  # the CLI's whole GUI run; measured 15-20 s on two shared cores
 
 
-@pytest.mark.skipif(
-    os.environ.get("FLEXSIM_TEST_GUI") != "1",
-    reason="sumo-gui under Xvfb hung past its timeout in one CI run of two; FLEXSIM_TEST_GUI=1 runs it",
-)
-def test_gui_tracks_and_highlights_the_ego_and_shows_the_events(tmp_path):
-    proc, display = _display()
-    if proc is None:
-        pytest.skip("no Xvfb: no display can be made for sumo-gui")
+def _run_bounded(cmd: list[str], env: dict, timeout: float) -> subprocess.CompletedProcess:
+    """Run ``cmd`` in its own process group with a deadline; whatever happens, nothing of it
+    (the CLI, its sumo-gui child) outlives this call."""
+    p = subprocess.Popen(
+        cmd,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=env,
+        start_new_session=True,
+    )
     try:
-        shot, summary = tmp_path / "gui.png", tmp_path / "s.json"
-        cmd = [
-            *CLI,
-            "run",
-            "adlershof_zebra",
-            "--case",
-            "larger_margin",
-            "--gui",
-            "--duration",
-            "15",
-            "--screenshot",
-            str(shot),
-            "--summary",
-            str(summary),
-            "--quiet",
-        ]
-        p = subprocess.run(
-            cmd,
-            check=False,
-            capture_output=True,
-            text=True,
-            env={**_env(), "DISPLAY": display},
-            timeout=300,
-        )
-        assert p.returncode == 0, p.stdout + p.stderr
-    finally:
-        proc.terminate()  # lets Xvfb remove its socket and lock
-        proc.wait(timeout=10)
+        out, err = p.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        os.killpg(p.pid, 9)
+        p.communicate()
+        pytest.fail(f"the GUI run did not end within {timeout} s: killed it")
+    try:
+        os.killpg(p.pid, 0)  # a member of the group is still alive: a process left behind
+    except ProcessLookupError:
+        left = False
+    else:
+        os.killpg(p.pid, 9)
+        left = True
+    assert not left, "the GUI run left a process behind (sumo-gui?)"
+    return subprocess.CompletedProcess(cmd, p.returncode, out, err)
+
+
+def test_gui_tracks_and_highlights_the_ego_and_shows_the_events(tmp_path, display):
+    shot, summary = tmp_path / "gui.png", tmp_path / "s.json"
+    cmd = [
+        *CLI,
+        "run",
+        "adlershof_zebra",
+        "--case",
+        "larger_margin",
+        "--gui",
+        "--duration",
+        "15",
+        "--screenshot",
+        str(shot),
+        "--summary",
+        str(summary),
+        "--quiet",
+    ]
+    p = _run_bounded(cmd, {**_env(), "DISPLAY": display}, GUI_RUN_S)
+    assert p.returncode == 0, p.stdout + p.stderr
     import numpy as np
     from PIL import Image
 
@@ -280,3 +296,65 @@ def test_gui_tracks_and_highlights_the_ego_and_shows_the_events(tmp_path):
     )  # tracked (centred), highlighted, event shown, a map drawn
     d = json.loads(summary.read_text())
     assert d["steps"] > 100 and any(e["kind"] == "applied" for e in d["events"])
+
+
+def test_a_gui_that_stops_answering_ends_the_run_with_one_line_and_no_process_left(
+    display, monkeypatch, scenarios
+):
+    from flexsim.harness.loop import Termination
+    from flexsim.sim import gui
+
+    monkeypatch.setenv("DISPLAY", display)
+    g = gui.Gui(call_timeout_s=3.0)
+    frozen = []
+
+    def freeze(status):
+        if status.time_s >= 4.0 and not frozen:  # the GUI hangs in the middle of the run
+            os.kill(g.pid, signal.SIGSTOP)
+            frozen.append(g.pid)
+        return ()
+
+    sc = scenarios["adlershof_zebra"]
+    r = loop.run(sc, sc.case("larger_margin"), duration_s=15, gui=g, on_step=freeze)
+    assert frozen and r.termination == Termination.ERROR
+    assert "did not answer a TraCI call within 3 s: stopped it" in r.error
+    with pytest.raises(ProcessLookupError):  # killed and reaped: nothing left behind
+        os.kill(frozen[0], 0)
+    assert r.steps < 100  # it ended where the GUI froze (4 s of 15), not at the time limit
+
+
+def test_gui_on_a_display_that_does_not_open_is_one_line_and_exit_2():
+    cmd = [*CLI, "run", "adlershof_zebra", "--gui", "--duration", "5", "--quiet"]
+    p = _run_bounded(cmd, {**_env(), "DISPLAY": ":9876"}, GUI_RUN_S)
+    assert p.returncode == 2 and "sumo-gui did not start" in p.stderr, p.stderr
+    assert "unable to open display" in p.stderr and "Traceback" not in p.stderr
+    assert len(p.stderr.strip().splitlines()) == 1
+
+
+def test_a_walker_alongside_the_ego_on_a_walking_area_is_no_reason_to_stop_hard():
+    """The 2.4 km arterial (Rudower Chaussee, 46039050#0 -> 40191607#1) among the scenario's 200
+    walkers. At t=193 s walker pw14 walks beside the ego on a junction's walking area, 3.9 m to
+    its right and parallel to it, drifting towards its path by 2 cm/s: that counted as walking
+    into the path, and the ego (at 3.3 m/s) braked to a stop "0.25 m" from them, the run's
+    smallest pedestrian gap, with nobody anywhere near its path. Someone who would need over a
+    minute to reach the path is not walking into it; the ego still stops for pw14 at the crossing
+    just before, where they stand at its end."""
+    sc = scenario.get("adlershof")
+    ego = dataclasses.replace(sc.sumo.ego, from_edge="46039050#0", to_edge="40191607#1")
+    sc = dataclasses.replace(sc, sumo=dataclasses.replace(sc.sumo, ego=ego))
+    r = loop.run(sc, sc.case("native"), duration_s=200)
+    assert (
+        r.error is None
+        and r.collisions == []
+        or all("ego" not in (c["collider"], c["victim"]) for c in r.collisions)
+    )
+    tr = r.trace
+    stops = [
+        (t, c)
+        for t, c in zip(tr.time_s, tr.constraints, strict=True)
+        if c.endswith("pedestrian pw14")
+    ]
+    assert stops and all(t < 190.0 for t, _ in stops), stops[-3:]  # the crossing, not beside
+    while_beside = [v for t, v in zip(tr.time_s, tr.ego_speed_mps, strict=True) if 192 <= t <= 196]
+    assert min(while_beside) > 0.5  # it kept going (it slows behind a car there, no stop)
+    assert metrics.measure(r, "min_gap_m", {"to": "pedestrian"}).value >= 0.9  # stop margin 1 m

@@ -9,7 +9,6 @@ libsumo; in the step loop, this module reads and ``actuate.py`` writes.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from types import ModuleType
@@ -36,6 +35,9 @@ PERSON_RADIUS_M = 0.25  # gaps to a person are measured to the edge of their bod
 PEDESTRIAN_APPROACH_M = (
     8.0  # lateral distance within which a person walking towards the path counts
 )
+# ... if they reach the path this soon: a walker beside the road, walking along it, drifts
+# towards it by centimetres a second and would count forever (a hard stop for no one)
+PEDESTRIAN_REACH_S = 6.0
 LIGHT_STATES = {
     "r": LightState.RED,
     "R": LightState.RED,
@@ -146,18 +148,18 @@ class Sensors:
 
     Bounded (the default): one context subscription around the ego, for vehicles and for people,
     so SUMO itself returns only the road users within :data:`CONTEXT_RADIUS_M` and a step costs
-    the same in a village and in a city. (Subscribing each road user and keeping the circle here
-    was measured on the four toy roads too: no cheaper on any, 20% dearer on the one with 25
-    vehicles, as SUMO then converts every vehicle's values for Python each step.)
-    ``everyone=True`` subscribes every road user of the network instead (a recording of the whole
-    network). What never changes (type, size) is read once per road user; the route, its best
-    lanes and the lanes' limits once per edge. Each step's values come from the subscriptions,
-    read once (:meth:`ego_state`, :meth:`read`).
+    the same in a village and in a city (a recording of the whole network comes from SUMO's FCD
+    output, :mod:`flexsim.sim.fcd`, not from here). (Subscribing each road user and keeping the
+    circle here was measured on the four toy roads too: no cheaper on any, 20% dearer on the one
+    with 25 vehicles, as SUMO then converts every vehicle's values for Python each step.) What
+    never changes (type, size) is read once per road user; the route, its best lanes and the
+    lanes' limits once per edge. Each step's values come from the subscriptions, read once
+    (:meth:`ego_state`, :meth:`read`).
     """
 
-    def __init__(self, traci: ModuleType, ego: str, road: Road, everyone: bool = False) -> None:
+    def __init__(self, traci: ModuleType, ego: str, road: Road) -> None:
         tc = traci.constants
-        self.traci, self.ego, self.road, self.everyone = traci, ego, road, everyone
+        self.traci, self.ego, self.road = traci, ego, road
         self.tc = tc
         self._vars = (tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED)
         self._ego_vars = (
@@ -184,19 +186,12 @@ class Sensors:
         self.ego_width = v.getWidth(ego)
         self.ego_min_gap = v.getMinGap(ego)
         v.subscribe(ego, self._ego_vars, parameters={tc.VAR_LEADER: LOOKAHEAD_M})
-        if everyone:
-            for vid in v.getIDList():
-                if vid != ego:
-                    v.subscribe(vid, self._vars)
-            for pid in traci.person.getIDList():
-                traci.person.subscribe(pid, self._pvars)
-        else:
-            v.subscribeContext(ego, tc.CMD_GET_VEHICLE_VARIABLE, CONTEXT_RADIUS_M, self._vars)
+        v.subscribeContext(ego, tc.CMD_GET_VEHICLE_VARIABLE, CONTEXT_RADIUS_M, self._vars)
         # people: SUMO's search for them sorts each edge's walkers every step (~2 us on a toy
         # road), so it starts with the first person; SUMO answers a subscription at once, so
         # the step a person appears in reads the same as with it subscribed all along
         self._people = False
-        if not everyone and traci.person.getIDCount():
+        if traci.person.getIDCount():
             self._watch_people()
         self._lane_var = tc.VAR_LANE_ID
         self.light_id: str | None = None  # the light ahead, if any (its state goes in the trace)
@@ -216,25 +211,13 @@ class Sensors:
         )
         self._people = True
 
-    def stepped(self, departed: Sequence[str] = (), departed_persons: Sequence[str] = ()) -> None:
-        """SUMO advanced a step: last step's values are stale; who entered the network is
-        subscribed when every road user is (the world says who)."""
+    def stepped(self) -> None:
+        """SUMO advanced a step: last step's values are stale; people are watched from the
+        first one on."""
         self._me = None
         # (an ego that has just left the network takes no subscription)
-        if (
-            not self._people
-            and not self.everyone
-            and self.traci.person.getIDCount()
-            and self.ego_state()
-        ):
+        if not self._people and self.traci.person.getIDCount() and self.ego_state():
             self._watch_people()
-        if self.everyone:
-            t = self.traci
-            for vid in departed:
-                if vid != self.ego:
-                    t.vehicle.subscribe(vid, self._vars)
-            for pid in departed_persons:
-                t.person.subscribe(pid, self._pvars)
 
     def ego_state(self) -> dict:
         """The ego's own subscribed values; empty once it has left the network."""
@@ -246,8 +229,6 @@ class Sensors:
         """The ego's values, then the vehicles and the people around it (id -> values)."""
         t = self.traci
         me = self.ego_state()
-        if self.everyone:
-            return me, t.vehicle.getAllSubscriptionResults(), t.person.getAllSubscriptionResults()
         around = t.vehicle.getContextSubscriptionResults(self.ego)
         lane = self._lane_var
         vehicles = {k: x for k, x in around.items() if lane not in x}
@@ -424,6 +405,7 @@ def perceive(
         walking_in = (
             abs(lateral) < PEDESTRIAN_APPROACH_M
             and lateral * lat_vel < 0
+            and abs(lateral) - half_w <= PEDESTRIAN_REACH_S * abs(lat_vel)
             and vals[tc.VAR_LANE_ID].startswith(":")  # on a crossing or walking area
         )
         # on a crossing the path crosses, or about to walk onto it (predicted): the margin is kept
