@@ -43,33 +43,34 @@ def add_args(p: argparse.ArgumentParser) -> None:
 def parse_current(items: Sequence[str]) -> dict[str, float]:
     """``["max_vel=4.17", ...]`` -> ``{"max_vel": 4.17}``; a UserError naming the bad item."""
     from flexsim.autoware.export import check_current
+    from flexsim.core.load import show
 
     out: dict[str, float] = {}
     for item in items:
         name, sep, raw = item.partition("=")
         name = name.strip()
-        shown = item if len(item) <= 60 else item[:57] + "..."
+        shown = show(item)  # repr, shortened: escapes of hostile text stay bounded
         if not sep:
-            raise UserError(f"--current {shown!r}: write PARAM=VALUE, e.g. max_vel=4.17")
+            raise UserError(f"--current {shown}: write PARAM=VALUE, e.g. max_vel=4.17")
         param = catalog.BY_NAME.get(name)
         if param is None:
             raise UserError(
-                f"--current {shown!r}: {name[:40]!r} is not a catalog parameter"
+                f"--current {shown}: {show(name)} is not a catalog parameter"
                 f"{catalog.suggest(name, catalog.BY_NAME)}"
             )
         if param.kind != "float":
             raise UserError(
-                f"--current {shown!r}: only numeric parameters take `add`; {name} is {param.kind}"
+                f"--current {shown}: only numeric parameters take `add`; {name} is {param.kind}"
             )
         try:
             value = float(raw)
         except ValueError:
             raise UserError(
-                f"--current {shown!r}: {raw[:40]!r} is not a number ({param.allowed()})"
+                f"--current {shown}: {show(raw)} is not a number ({param.allowed()})"
             ) from None
         if not math.isfinite(value):
             raise UserError(
-                f"--current {shown!r}: {raw[:40]!r} is not a finite number ({param.allowed()})"
+                f"--current {shown}: {show(raw)} is not a finite number ({param.allowed()})"
             )
         check_current(name, value, what="--current")
         out[name] = value
