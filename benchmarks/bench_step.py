@@ -113,11 +113,17 @@ def city(tmp: Path, vph: float, warm_s: float):
 
 
 def recorded(args, rb) -> Table:
-    """A recorded city run against the same run unrecorded and bare stepping (medians)."""
+    """A recorded city run against the same run unrecorded and bare stepping (medians).
+
+    CPU time of this process (libsumo runs in it), not wall time: on a shared machine the wall
+    clock varies by a third between identical runs, the CPU time much less. The step loop is
+    timed from its first to its last step (``on_step``); "after" is from the last step to the
+    end of ``loop.run`` (SUMO closing and writing its outputs, then reading the FCD back)."""
     from flexsim.record import recording as record
 
-    table = Table(title=f"recorded city run, {args.city_vph:g}/h (median of {args.repeat} runs)")
-    for col in ("", "us/step", "/ bare", "run s", "rrd s", "actors", "MB"):
+    title = f"recorded city run, {args.city_vph:g}/h, CPU time (median of {args.repeat} runs)"
+    table = Table(title=title)
+    for col in ("", "us/step", "/ bare", "after s", "rrd s", "actors", "MB"):
         table.add_column(col, justify="right")
     with tempfile.TemporaryDirectory() as tmp:
         Console(stderr=True).print(
@@ -126,38 +132,59 @@ def recorded(args, rb) -> Table:
         sc = city(Path(tmp), args.city_vph, args.warm_s)
         case = sc.case("native")
         duration = args.warm_s + args.city_steps * 0.1 + 0.15
-        rows: dict[str, list[tuple[float, float, float, int, float]]] = {"bare": []}
-        rows.update({"loop": [], "loop --rrd": []})
+        rows: dict[str, list[tuple[float, float, float, int, float]]] = {
+            "bare": [],
+            "loop": [],
+            "loop --rrd": [],
+        }
         for _ in range(args.repeat):
             for label, everyone in (("loop", False), ("loop --rrd", True)):
-                t0 = time.perf_counter()
+                stamps: list[float] = []
+
+                def stamp(_status, stamps=stamps):
+                    stamps.append(time.process_time())
+                    return ()
+
                 r = loop.run(
-                    sc, case, validator=Validator(rb), duration_s=duration, record_all=everyone
+                    sc,
+                    case,
+                    validator=Validator(rb),
+                    duration_s=duration,
+                    record_all=everyone,
+                    on_step=stamp,
                 )
-                run_s = time.perf_counter() - t0
+                after = time.process_time() - stamps[-1]
                 assert r.error is None, r.error
+                per_step = (stamps[-1] - stamps[0]) / (len(stamps) - 1)
                 rrd_s, actors, mb = 0.0, 0, 0.0
                 if everyone:
                     out = Path(tmp) / "city.rrd"
-                    t1 = time.perf_counter()
+                    c0 = time.process_time()
                     record.save_rrd(r.trace, out, net_file=r.net_file)
-                    rrd_s = time.perf_counter() - t1
+                    rrd_s = time.process_time() - c0
                     mb = out.stat().st_size / 1e6
                     actors = sum(
                         1 for e in record.summarize(out).entities if e.startswith("/world/actors/")
                     )
-                rows[label].append((r.wall_s / r.steps, run_s, rrd_s, actors, mb))
-            secs, vehicles = bare(sc, case, r.steps, from_s=r.trace.time_s[0])
+                rows[label].append((per_step, after, rrd_s, actors, mb))
+            inputs = sc.run_inputs()
+            with Session(sc.net(), inputs.routes, seed=sc.seed) as traci:
+                while traci.simulation.getTime() < r.trace.time_s[0] - 1e-9:
+                    traci.simulationStep()
+                c0 = time.process_time()
+                for _ in range(r.steps):
+                    traci.simulationStep()
+                secs, vehicles = time.process_time() - c0, traci.vehicle.getIDCount()
             rows["bare"].append((secs / r.steps, 0.0, 0.0, 0, 0.0))
             table.caption = f"{r.steps} steps, {vehicles} vehicles running at the end"
         med = {k: [statistics.median(x[i] for x in v) for i in range(5)] for k, v in rows.items()}
         b = med["bare"][0]
-        for label, (us, run_s, rrd_s, actors, mb) in med.items():
+        for label, (us, after, rrd_s, actors, mb) in med.items():
             table.add_row(
                 label,
                 f"{us * 1e6:.0f}",
                 f"{us / b:.2f}x",
-                f"{run_s:.1f}" if run_s else "",
+                f"{after:.2f}" if after else "",
                 f"{rrd_s:.2f}" if rrd_s else "",
                 str(int(actors)) if actors else "",
                 f"{mb:.1f}" if mb else "",

@@ -20,6 +20,7 @@ from __future__ import annotations
 import contextlib
 import io
 import os
+import socket
 import subprocess
 import tempfile
 from collections.abc import Sequence
@@ -110,8 +111,12 @@ class Gui:
             )
         self._label = f"flexsim-gui-{self.process.pid}"
         retries = max(1, int(self.connect_timeout_s))  # traci retries once a second
+        previous = socket.getdefaulttimeout()
         try:
-            # traci prints "Retrying in 1 seconds" while sumo-gui loads the network: not news
+            # the connection's socket is made inside traci, which has no timeout option: it
+            # takes the default timeout at its creation, so every call on it is bounded (the
+            # handshake too). traci prints "Retrying in 1 seconds" while sumo-gui loads: not news
+            socket.setdefaulttimeout(self.call_timeout_s)
             with contextlib.redirect_stdout(io.StringIO()):
                 traci.init(port, numRetries=retries, label=self._label, proc=self.process)
         except Exception as exc:  # noqa: BLE001 - any failure to connect: one line, child gone
@@ -121,9 +126,8 @@ class Gui:
             self._remove_files()
             # most often the display (a DISPLAY that does not open): the user's to fix, exit 2
             raise UserError(f"--gui: sumo-gui did not start: {why}") from None
-        sock = getattr(traci.getConnection(self._label), "_socket", None)
-        if sock is not None:  # traci has no public option for it; without it a stall would hang
-            sock.settimeout(self.call_timeout_s)
+        finally:
+            socket.setdefaulttimeout(previous)
         self.traci = traci
         return traci
 
@@ -212,7 +216,8 @@ class Gui:
             raise GuiError(problem)
 
     def _answering(self) -> bool:
-        """Whether the connection is still up (a timed-out call closes traci's socket)."""
+        """Whether the connection is still up: a call that timed out or failed makes traci close
+        its socket (``Connection._socket`` becomes None; traci has no public way to ask)."""
         if self.traci is None or self.process is None or self.process.poll() is not None:
             return False
         try:
