@@ -49,17 +49,22 @@ CASES = [
 ]
 
 
-def bare(sc, case, steps: int, from_s: float = 0.0) -> tuple[float, float, int]:
-    """Wall and CPU seconds for ``steps`` plain simulationStep calls on the same net and routes
-    (after stepping to ``from_s`` unmeasured); vehicles at the end."""
-    inputs = sc.run_inputs()
-    with Session(
+def _session(sc, case, inputs) -> Session:
+    """The same SUMO session the loop runs for ``case``: its net, routes, seed and files."""
+    return Session(
         sc.net(case.variant),
         inputs.routes,
         seed=sc.seed,
         config=inputs.config,
         additional=inputs.additional,
-    ) as traci:
+    )
+
+
+def bare(sc, case, steps: int, from_s: float = 0.0) -> tuple[float, float, int]:
+    """Wall and CPU seconds for ``steps`` plain simulationStep calls on the same net and routes
+    (after stepping to ``from_s`` unmeasured); vehicles at the end."""
+    inputs = sc.run_inputs()
+    with _session(sc, case, inputs) as traci:
         while traci.simulation.getTime() < from_s - 1e-9:
             traci.simulationStep()
         t0, c0 = time.perf_counter(), time.process_time()
@@ -74,13 +79,7 @@ def reads(sc, case, steps: int, wait_s: float | None = None) -> tuple[float, flo
     surroundings' subscriptions read, the next light, a speed written, the step with its
     collisions): the floor under the loop, no Python perception, rules, planner or trace."""
     inputs = sc.run_inputs()
-    with Session(
-        sc.net(case.variant),
-        inputs.routes,
-        seed=sc.seed,
-        config=inputs.config,
-        additional=inputs.additional,
-    ) as traci:
+    with _session(sc, case, inputs) as traci:
         world = World(
             traci, sc.ego, sc.net(case.variant), ego_route=inputs.ego_route, wait_until_s=wait_s
         )
