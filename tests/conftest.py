@@ -13,12 +13,28 @@ from pathlib import Path
 import pytest
 
 from flexsim.harness import loop, scenario
+from flexsim.translate import build
 from flexsim.translate.speech import default_speech
 
 
 @pytest.fixture(scope="session")
 def scenarios():
     return scenario.discover()
+
+
+@pytest.fixture(scope="session")
+def cache(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """One index cache for the session's translators: the index is built once, then read back."""
+    return tmp_path_factory.mktemp("flexsim-cache")
+
+
+@pytest.fixture(scope="session")
+def translator(cache: Path):
+    """The offline translator as `flexsim translate` builds it, its index in the session's cache."""
+    mp = pytest.MonkeyPatch()
+    mp.setenv("FLEXSIM_CACHE", str(cache))
+    yield build()
+    mp.undo()
 
 
 @pytest.fixture(scope="session")

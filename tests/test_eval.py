@@ -21,11 +21,6 @@ def items() -> list[evaluate.Item]:
 
 
 @pytest.fixture(scope="module")
-def cache(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    return tmp_path_factory.mktemp("flexsim-eval-cache")
-
-
-@pytest.fixture(scope="module")
 def ours(cache: Path, items):
     mp = pytest.MonkeyPatch()
     mp.setenv("FLEXSIM_CACHE", str(cache))

@@ -15,24 +15,11 @@ import pytest
 
 from flexsim import cli
 from flexsim.core import autoir, catalog
-from flexsim.translate import build, kb, values, vocabulary
+from flexsim.translate import kb, values, vocabulary
 from flexsim.translate.llm import LLMConfig, LLMError, LLMTranslator
 from flexsim.translate.retrieval import E5Embeddings, Retriever
 
 KMH, MPH, FT = 1 / 3.6, 0.44704, 0.3048
-
-
-@pytest.fixture(scope="session")
-def cache(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    return tmp_path_factory.mktemp("flexsim-cache")
-
-
-@pytest.fixture(scope="session")
-def translator(cache: Path):
-    mp = pytest.MonkeyPatch()
-    mp.setenv("FLEXSIM_CACHE", str(cache))
-    yield build()
-    mp.undo()
 
 
 @pytest.fixture()

@@ -16,26 +16,13 @@ from hypothesis import strategies as st
 
 from flexsim import cli
 from flexsim.core import autoir, catalog
-from flexsim.translate import build, kb, limits
+from flexsim.translate import kb, limits
 from flexsim.translate.result import read_lines
 from flexsim.translate.retrieval import Retriever
 
 # A hang detector, not a benchmark: the translator answers in tens of milliseconds; a pathological
 # pattern took 12 s on 10 KB and never finished on 1 MB before the bounds.
 HANG_S = 5.0
-
-
-@pytest.fixture(scope="module")
-def cache(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    return tmp_path_factory.mktemp("flexsim-hostile-cache")
-
-
-@pytest.fixture(scope="module")
-def translator(cache: Path):
-    mp = pytest.MonkeyPatch()
-    mp.setenv("FLEXSIM_CACHE", str(cache))
-    yield build()
-    mp.undo()
 
 
 def _timed(translator, text: str):

@@ -9,17 +9,9 @@ from pathlib import Path
 import pytest
 
 from flexsim.core import catalog
-from flexsim.translate import build, evaluate, speech_act, vocabulary
+from flexsim.translate import evaluate, speech_act, vocabulary
 
 KMH = 1 / 3.6
-
-
-@pytest.fixture(scope="module")
-def translator(tmp_path_factory: pytest.TempPathFactory):
-    mp = pytest.MonkeyPatch()
-    mp.setenv("FLEXSIM_CACHE", str(tmp_path_factory.mktemp("flexsim-mech-cache")))
-    yield build()
-    mp.undo()
 
 
 def _side(action) -> str:

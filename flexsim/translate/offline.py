@@ -363,7 +363,7 @@ class OfflineTranslator:
         # it is context for the clause that asks, or talk ("the bus ahead is covered in ads")
         def asks(c: _Clause) -> bool:
             # "ugh, just pull a u-turn": a sigh before a request leaves the request
-            t = _SIGH.sub("", c.text.strip())
+            t = speech_act.unsighed(c.text)
             if speech_act.not_a_request(t) or speech_act.reports(t):
                 return False
             if self.vocab.elsewhere(t) and not (c.family or "").startswith("unsupported:"):
@@ -377,7 +377,6 @@ class OfflineTranslator:
                 or speech_act.not_a_request(t)
                 or self.vocab.elsewhere(t)
                 or self.vocab.habitual(t)
-                or _THIRD_PARTY.match(t)
                 or speech_act.about_others(t)
             )
 
@@ -963,16 +962,7 @@ _VEHICLE = re.compile(
     r"\b(car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|"
     r"tractor|coach|pickup|lead|driver|traffic)\b"
 )
-# a clause about someone else's doing ("my brother parks so close to the kerb") is about them
-_THIRD_PARTY = re.compile(
-    r"^(my|his|her|their|our) (\w+ )?(brother|sister|dad|da|father|mum|mom|mother|wife|husband|son|"
-    r"daughter|friend|mate|boss|uncle|aunt|cousin|neighbou?r|colleague|grandma|grandpa|gran|granny|"
-    r"grandad|instructor|teacher|boyfriend|girlfriend|partner|kids?)\b"
-)
 _RULE_NAME = re.compile(r"^\s*-?\s*(second|s|metre|meter|car[- ]length)?s?[- ]?rule\b")
-_SIGH = re.compile(
-    r"^(ugh+|jeez|god|man|oh|ah|argh|sigh|honestly|seriously|ok|okay|right)[,!.]*\s+"
-)
 _LEAD_FILLER = re.compile(
     r"^((please|pls|kindly|just|now|ok|okay|so|and|then|also|can you|could you|would you|will you|"
     r"i want you to|i'd like you to)[\s,]+)+"

@@ -184,9 +184,30 @@ def imagines(text: str) -> bool:
     return bool(_IMAGINE.match(text.strip()))
 
 
+# someone the speaker knows: "my brother parks so close to the kerb" is about him
+_THIRD_PARTY = re.compile(
+    r"^(my|his|her|their|our) (\w+ )?(brother|sister|dad|da|father|mum|mom|mother|wife|husband|son|"
+    r"daughter|friend|mate|boss|uncle|aunt|cousin|neighbou?r|colleague|grandma|grandpa|gran|granny|"
+    r"grandad|instructor|teacher|boyfriend|girlfriend|partner|kids?)\b"
+)
+
+
 def about_others(clause: str) -> bool:
-    """The clause is about what other people do ("people who never indicate drive me mad")."""
-    return bool(_WHO_STATEMENT.match(clause.strip()))
+    """The clause is about what other people do ("people who never indicate drive me mad", "my
+    brother parks so close to the kerb")."""
+    c = clause.strip()
+    return bool(_WHO_STATEMENT.match(c) or _THIRD_PARTY.match(c))
+
+
+# a sigh before a request leaves the request: "ugh, just pull a u-turn"
+_SIGH = re.compile(
+    r"^(ugh+|jeez|god|man|oh|ah|argh|sigh|honestly|seriously|ok|okay|right)[,!.]*\s+"
+)
+
+
+def unsighed(clause: str) -> str:
+    """The clause without a sigh or interjection in front ("ugh, just pull a u-turn")."""
+    return _SIGH.sub("", clause.strip())
 
 
 def opines(text: str) -> bool:
