@@ -391,3 +391,90 @@ def test_a_gap_said_with_a_headway_is_its_own_action(translator) -> None:
 def test_someone_elses_opinion_of_the_driving_is_talk(translator) -> None:
     r = translator.translate("My sister reckons I brake too late, as if she could talk.")
     assert r.program == () and not r.relevant, r.reason
+
+
+# --- the fourth session's mechanisms (sentences written for the test) ------------------------
+
+
+def test_the_asking_clause_decides_the_way_not_its_context(translator) -> None:
+    # the describing sentence names the other side; the request's own words decide
+    got = _program(translator, "Please stay in the right lane. The one on the left scares me.")
+    assert got["lane_prefer"].configAction == "RIGHT"
+    got = _program(translator, "Accelerate harder from the lights, this pick-up is feeble.")
+    assert _side(got["normal.max_acc"]) == "up"
+
+
+def test_too_much_of_a_quantity_asks_for_less(translator) -> None:
+    got = _program(translator, "The headway is too long, shorten it a touch.")
+    assert _side(got["common.idling_time"]) == "down"
+    got = _program(translator, "Your time gap is too short.")
+    assert _side(got["common.idling_time"]) == "up"
+
+
+def test_not_so_is_less_of_it(translator) -> None:
+    got = _program(translator, "Not so strong on the acceleration, please.")
+    assert _side(got["normal.max_acc"]) == "down"
+
+
+def test_not_until_asks_for_the_wait(translator) -> None:
+    got = _program(
+        translator,
+        "Take the oncoming lane round the parked van, but not until you have waited 8 s.",
+    )
+    assert got["stop_duration"].configAction == 8.0
+    assert got["use_opposite_lane"].configAction is True
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Wow, that bus just pulled out without looking.",  # an interjection, then a statement
+        "Last summer a van broke down here and blocked the lane for hours.",  # a time in front
+        "Honestly I once stopped way too close to a cyclist, can you believe it?",  # rhetorical
+        "As a coach I always tell my students: brake early, accelerate gently.",  # advice told
+        "That tune goes round my head, 'speed up, slow down, keep it rolling'.",  # a song named
+    ],
+)
+def test_stories_and_reported_advice_ask_for_nothing(translator, text) -> None:
+    r = translator.translate(text)
+    assert r.program == (), (text, r.program)
+
+
+def test_words_told_end_where_the_speakers_request_begins(translator) -> None:
+    got = _program(translator, "My dad always said three seconds, but make the headway 4 s.")
+    assert list(got) == ["common.idling_time"] and got["common.idling_time"].configAction == 4.0
+
+
+def test_and_after_a_condition_is_a_second_request(translator) -> None:
+    got = _program(translator, "When you stop at the crossing leave 4 m, and drive slower here.")
+    assert set(got) == {"stop_margin", "max_vel"}
+    assert _side(got["max_vel"]) == "down"
+
+
+def test_a_named_lane_and_stay_is_a_preference_a_move_and_stay_a_change_then_keep(
+    translator,
+) -> None:
+    got = _program(translator, "Get over to the left-hand lane and stick to it.")
+    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "LEFT"}
+    got = _program(translator, "Change lanes to the right, then remain there.")
+    assert {p: a.configAction for p, a in got.items()} == {
+        "lane_change.request": "RIGHT",
+        "lane_prefer": "KEEP",
+    }
+
+
+def test_seconds_behind_a_vehicle_are_a_time_gap_metres_when_stopping_a_stop_gap(
+    translator,
+) -> None:
+    got = _program(translator, "Stay 3 seconds behind the lorry and 30 metres at least.")
+    assert got["common.idling_time"].configAction == 3.0
+    assert got["common.safe_distance_margin"].configAction == 30.0
+    got = _program(
+        translator, "If a bin is blocking the lane, keep 5 metres from it when you stop."
+    )
+    assert list(got) == ["stop_margin"] and got["stop_margin"].configAction == 5.0
+
+
+def test_a_turn_lane_is_a_turn_not_a_lane_change(translator) -> None:
+    r = translator.translate("Move into the right-turn lane for the car park.")
+    assert r.relevant and r.program == () and "turn" in r.reason

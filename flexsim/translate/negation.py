@@ -19,11 +19,12 @@ NEGATION = re.compile(
 
 
 # a negated reluctance is an encouragement: "don't be afraid to brake harder", "never hesitate to
-# use the other lane", "don't forget to keep your distance" ask for what follows, not its opposite
+# use the other lane", "don't forget to keep your distance" ask for what follows, not its
+# opposite; "not until you have waited 10 s" asks for the wait
 NOT_NEGATING = re.compile(
     r"\s*(be (afraid|scared|shy|nervous|frightened|too proud|ashamed)|hesitate|forget|fail|"
     r"(kill|hurt|harm) (you|us|anyone)|"
-    r"think twice (about|before)|wait to be told)\b"
+    r"think twice (about|before)|wait to be told|until|till|before)\b"
 )
 
 

@@ -113,6 +113,9 @@ class _Clause:
     score: float = 0.0
     matched: tuple[str, ...] = ()
     core: str = ""  # the clause that made the family; its numbers win over the context's
+    # the request, when everything merged into it only describes: its words alone say which way
+    # ("keep to the right lane, the one on the left scares me"); "" when all the words count
+    own: str = ""
 
 
 class OfflineTranslator:
@@ -319,9 +322,12 @@ class OfflineTranslator:
     def _clauses(self, body: str) -> list[_Clause]:
         pieces: list[_Clause] = []
         pos = 0
+        coordinated: set[int] = set()  # pieces after an "and" / "then": a request of their own
         for m in _SPLIT.finditer(body):
             if m.start() > pos:
                 pieces.append(_Clause(body[pos : m.start()], pos))
+            if re.search(r"\b(and|then)\b", m.group(0)):
+                coordinated.add(m.end())
             pos = m.end()
         if pos < len(body):
             pieces.append(_Clause(body[pos:], pos))
@@ -332,6 +338,7 @@ class OfflineTranslator:
                 joined
                 and _CONDITION.match(joined[-1].text.strip())
                 and joined[-1].text.count(" , ") == 0
+                and c.start not in coordinated  # "when you stop, give them 3 m, and go slower"
             ):
                 joined[-1] = _Clause(joined[-1].text + " , " + c.text, joined[-1].start)
             else:
@@ -371,13 +378,22 @@ class OfflineTranslator:
             return speech_act.wishes(t) or not (_DESCRIPTIVE.match(t) or speech_act.describes(t))
 
         def complains(c: _Clause) -> bool:
-            t = c.text.strip()
+            t = speech_act.unsighed(c.text)
             return bool(self.vocab.complains(t) or _COMPLAINT.search(t)) and not (
                 speech_act.narrates(t)
                 or speech_act.not_a_request(t)
                 or self.vocab.elsewhere(t)
                 or self.vocab.habitual(t)
                 or speech_act.about_others(t)
+            )
+
+        def tells(c: _Clause) -> bool:
+            t = speech_act.unsighed(c.text)
+            return bool(
+                speech_act.narrates(t)
+                or speech_act.about_others(t)
+                or self.vocab.habitual(t)
+                or self.vocab.elsewhere(t)
             )
 
         # a request with no concept of its own ("just drive on", "follow them again") asks for
@@ -387,7 +403,16 @@ class OfflineTranslator:
             for c in pieces
         )
         complaint = any(complains(c) for c in pieces)
-        if speech_act.quotes(body) or speech_act.opines(body) or speech_act.imagines(body):
+        turn = _CONTRAST.search(body)
+        if (
+            turn
+            and speech_act.quotes(body[: turn.start()])
+            and not speech_act.quotes(body[turn.end() :])
+        ):
+            # "my instructor always said two seconds, but make the headway 2.5 seconds": the
+            # words told end where the speaker's own request begins
+            pieces_asking = [c for c in pieces if c.start >= turn.start()]
+        elif speech_act.quotes(body) or speech_act.opines(body) or speech_act.imagines(body):
             # "'slow down, you move too fast', I love that song"; "..., don't you think?"
             pieces_asking = []
         else:
@@ -400,14 +425,37 @@ class OfflineTranslator:
                 if c.family and c.score >= 2.0 and (complains(c) or (bare_ask and complaint))
             ],
             [c for c in pieces_asking if c.family and asks(c)],
-            [c for c in pieces_asking if c.family and (complains(c) or bare_ask)],
+            # a request with no concept of its own takes one from a clause about now, not from a
+            # story or someone else's doing ("i failed my test because i stopped too close, can
+            # you believe it")
+            [
+                c
+                for c in pieces_asking
+                if c.family and (complains(c) or (bare_ask and not tells(c)))
+            ],
         ]
         keep = next((t for t in tiers if t), [])
         if keep is tiers[0]:
             # a compound: a second clause that asks with a concept of its own is a second
             # request even when only its context words name it ("... and at least 20 m to the
             # lorry ahead"); it is not dropped because another clause is named more strongly
-            keep = keep + [c for c in tiers[2] if c not in keep and self._states_value(c)]
+            keep = keep + [
+                c
+                for c in tiers[2]
+                if c not in keep
+                and (
+                    self._states_value(c) or (c.score >= 1.0 and _IMPERATIVE.match(_unlead(c.text)))
+                )
+            ]
+        for c in pieces:
+            # "if something is blocking the road, keep 3 yards from it when you stop": a gap to
+            # no vehicle, kept when stopping, is the stopping gap
+            if (
+                c.family == "common.safe_distance_margin"
+                and not _VEHICLE.search(c.text)
+                and _STOPPING.search(c.text)
+            ):
+                c.family = "stop_margin"
         if any(c.family == "stop_margin" for c in pieces):
             # "you stop way too close to folk on the crossing, give them more space": a gap
             # that names no vehicle, said beside the stopping gap, is that stopping gap
@@ -421,6 +469,7 @@ class OfflineTranslator:
                 ):
                     c.family = "stop_margin"
         self._talk_only = not keep and any(c.family for c in pieces)
+        describing = {c.start for c in pieces if not asks(c)}
         for c in pieces:
             if c.family and c not in keep:
                 c.family, c.score, c.matched = None, 0.0, ()
@@ -441,11 +490,19 @@ class OfflineTranslator:
                     prev.matched + c.matched,
                     # two clauses of one family: all their numbers count (the target one wins)
                     "" if c.family is not None else prev.core or prev.text,
+                    # a describing clause merged in is context: the request's words say the way
+                    (prev.own or prev.text) if c.family is None and c.start in describing else "",
                 )
             elif merged and merged[-1].family is None and not self._cabin(merged[-1].text):
                 prev = merged[-1]
                 merged[-1] = _Clause(
-                    prev.text + " , " + c.text, prev.start, c.family, c.score, c.matched, c.text
+                    prev.text + " , " + c.text,
+                    prev.start,
+                    c.family,
+                    c.score,
+                    c.matched,
+                    c.text,
+                    c.text if prev.start in describing else "",
                 )
             else:
                 merged.append(c)
@@ -563,7 +620,7 @@ class OfflineTranslator:
                 )
                 continue
             fam = self._situated(fam, c.text, context, why)
-            entry, how = self._entry_of(fam, c.text, entry_sim)
+            entry, how = self._entry_of(fam, c.text, entry_sim, c.own)
             if entry is None:
                 # no direction said: a stated value or "back to normal" needs none
                 action, note = self._undirected(fam, c.text, how, c.core)
@@ -585,19 +642,23 @@ class OfflineTranslator:
                 continue
             seen.add(action["paramSelect"])
             actions.append(action)
-        actions = self._stay_there(body, actions, why)
+        stayed = self._stay_there(body, actions, why)
+        if stayed is not actions:  # the "stay there" clause was understood with the change
+            reasons = [r for r in reasons if "lane_prefer" not in r]
+        actions = stayed
         if actions and unsupported:
             reasons = [r for r in reasons if r] + ["the rest was translated"]
         return actions, reasons, unsupported and not actions
 
     def _stay_there(self, body: str, actions: list[dict], why: list[str]) -> list[dict]:
-        """ "Get in the left lane and stay there" is a lane preference, not one lane change."""
-        if not _STAY_THERE.search(body):
-            return actions
-        pref = catalog.BY_NAME["lane_prefer"]
-        if _ONE_LANE.search(body) and any(
+        """ "Get in the left lane and stay there" is a lane preference, not one lane change; "merge
+        left, then stay in that lane" (a move, no lane named) is one change, then no more."""
+        if not _STAY_THERE.search(body) or not any(
             a["paramSelect"] == "lane_change.request" for a in actions
         ):
+            return actions
+        pref = catalog.BY_NAME["lane_prefer"]
+        if _ONE_LANE.search(body) or not _NAMED_LANE.search(body):
             # "move one lane to the right, then stay in that lane": one change, then no more
             why.append("'one lane ... stay there': the lane change, then lane preference KEEP")
             keep = [a for a in actions if a["paramSelect"] != "lane_prefer"]
@@ -630,13 +691,18 @@ class OfflineTranslator:
         why.append(f"situation: no lead vehicle ({seen} ahead): the distance is the stopping gap")
         return self._families["stop_margin"]
 
-    def _entry_of(self, fam: Family, text: str, entry_sim) -> tuple[Entry | None, str]:
+    def _entry_of(
+        self, fam: Family, text: str, entry_sim, own: str = ""
+    ) -> tuple[Entry | None, str]:
         """The entry the clause's cues point to; a negation governs the cue right after it.
 
         "stop respecting the lights at this broken junction": "respect" is negated, so it counts
         for ignoring, as "broken" does. A complaint cue ("so long", "too hard") already carries its
-        direction and is not flipped ("don't wait so long" is waiting less).
+        direction and is not flipped ("don't wait so long" is waiting less). Where the clause is a
+        request with context merged in ("keep to the lane on the right, that busy one on the left
+        frightens me"), the request's own words say which way when they say any.
         """
+        ask = _span_of(own, text)
         matches = []
         for e in fam.entries:
             for cue in e.cues:
@@ -647,6 +713,8 @@ class OfflineTranslator:
                         )
         # "broken or not", "whether it's broken or not": a concession says nothing either way
         chosen = [m for m in _non_overlapping(matches) if not _CONCESSION.match(text[m[1] :])]
+        own = [m for m in chosen if ask[0] <= m[0] and m[1] <= ask[1]]
+        chosen = own or chosen
         negs = negation.negations(text)
         score: dict[str, float] = defaultdict(float)
         said: dict[str, list[str]] = defaultdict(list)
@@ -667,7 +735,8 @@ class OfflineTranslator:
             complaint = (
                 immune
                 or bool(_COMPLAINT_WORDS.search(t))
-                or bool(re.search(r"\b(so|too|such|such an?)\s+$", text[:s]))
+                # "so strong" complains; "not so strong" asks for less of it
+                or bool(re.search(r"(?<!\bnot )\b(so|too|such|such an?)\s+$", text[:s]))
             )
             if (
                 gov is None
@@ -710,7 +779,7 @@ class OfflineTranslator:
             return entry, how
         # no entry cue: a direction word of the vocabulary ("enlarge", "boost") may say which
         # way; nothing else may (the nearest knowledge-base text never picks a direction)
-        found = self._by_direction_word(fam, text, negs)
+        found = self._by_direction_word(fam, text, negs, ask)
         if found is None:
             return None, (
                 f"not understood: which way should {fam.name} go? no word of "
@@ -730,14 +799,20 @@ class OfflineTranslator:
         return None
 
     def _by_direction_word(
-        self, fam: Family, text: str, negs: list[tuple[int, int]]
+        self, fam: Family, text: str, negs: list[tuple[int, int]], ask: tuple[int, int]
     ) -> tuple[Entry, str] | None:
         votes: dict[str, list[str]] = defaultdict(list)
-        for s, _e, sense, word in self.vocab.directions(text):
+        words = self.vocab.directions(text)
+        own = [w for w in words if ask[0] <= w[0] and w[1] <= ask[1]]
+        for s, _e, sense, word in own or words:
             gov = next((n for n in negs if n[1] <= s and negation.governs(text, n, s)), None)
             if gov is not None:
                 sense = "down" if sense == "up" else "up"
                 word = f"{text[gov[0] : gov[1]]} {word}"
+            elif _EXCESS.search(text[:s]):
+                # "your headway is too long, tighten it": too much of it asks for less
+                sense = "down" if sense == "up" else "up"
+                word = f"too {word}"
             votes[sense].append(word)
         if len(votes) != 1:
             return None  # none, or both ways at once: not a direction
@@ -958,11 +1033,30 @@ class OfflineTranslator:
         return ([action] if action else []), ([] if action else [note]), False
 
 
+_CONTRAST = re.compile(r"\s*,?\s*\b(but|however|though|still)\b\s*")
+_STOPPING = re.compile(
+    r"\b(when|whenever|if|once|as|before) (you|we) (stop|halt|pull up|come to a (stop|halt))\w*|"
+    r"\b(when|while) (stopping|stopped|halted|halting)\b|\bblock(s|ed|ing)? (the|our|my) (road|way|lane)\b"
+)
+_EXCESS = re.compile(r"\b(too|overly|excessively)\s+$")
 _VEHICLE = re.compile(
     r"\b(car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|"
     r"tractor|coach|pickup|lead|driver|traffic)\b"
 )
 _RULE_NAME = re.compile(r"^\s*-?\s*(second|s|metre|meter|car[- ]length)?s?[- ]?rule\b")
+# a clause that opens with a verb of driving is an order of its own ("..., and go slower around
+# here"), even when its concept is named only weakly; not a verb that only implies a concept
+# ("ease off" after a clause about braking is about the braking)
+_IMPERATIVE = re.compile(
+    r"(go|drive|slow|speed|keep|stay|get|move|pull|merge|leave|give|hold|wait|brake|accelerate|"
+    r"pass|follow)\b"
+)
+
+
+def _unlead(text: str) -> str:
+    return _LEAD_FILLER.sub("", text.strip(" ,"))
+
+
 _LEAD_FILLER = re.compile(
     r"^((please|pls|kindly|just|now|ok|okay|so|and|then|also|can you|could you|would you|will you|"
     r"i want you to|i'd like you to)[\s,]+)+"
@@ -1017,7 +1111,12 @@ _CONCESSION = re.compile(r"^\s*(or not|or no|either way)\b")
 _ANAPHOR = re.compile(r"\b(them|him|her|those|these|folk|people|the person)\b")
 _ONE_LANE = re.compile(r"\b(one|a|1|the next|single) lane\b(?! change)|\bover a lane\b")
 _STAY_THERE = re.compile(
-    r"\b(stay|remain|keep|stick)\w* (there|in it|in that lane|in that one|put)\b"
+    r"\b(stay|remain|keep|stick)\w* (there|put|(in|to|with) (it|that lane|that one|there))\b"
+)
+# a lane named by its side ("the right-hand lane"), not a move ("merge left")
+_NAMED_LANE = re.compile(
+    r"\b(left|right|left-hand|right-hand|leftmost|rightmost|far left|far right|outside|inside|"
+    r"fast|slow|overtaking|passing|kerb|curb) lanes?\b"
 )
 _TARGET_BEFORE = re.compile(
     r"\b(to|at|under|below|over|above|max(imum)?|min(imum)?|least|most|limit(ed)?|exceed\w*|than|by|"
@@ -1038,6 +1137,12 @@ _KNOCK = re.compile(r"\b(knock|take|shave|drop|cut)\s*$")  # "knock 5 km/h off"
 _LESS_BEFORE = re.compile(r"\b(less|not as|not so)\s+$")  # "brake less harshly": less of the cue
 _LESS_AFTER = re.compile(r"^\s*(\w+\s+){0,2}(less|not so much|no more)\b")
 _COMPLAINT_WORDS = re.compile(r"\b(too|so|such|for ages|forever)\b")
+
+
+def _span_of(core: str, text: str) -> tuple[int, int]:
+    """Where the asking clause lies in a clause merged with its context (the whole when unknown)."""
+    at = text.find(core) if core and core != text else -1
+    return (at, at + len(core)) if at >= 0 else (0, len(text))
 
 
 def _non_overlapping(matches: list[tuple]) -> list[tuple]:

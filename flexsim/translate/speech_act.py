@@ -24,12 +24,19 @@ _MODAL = (
     r"want|wanna|need to)"
 )
 # a place or time in front of the subject: "in germany some autobahns have no limit"
-_LEAD = r"(?:(?:in|on|at|around|across|near|over|round|here in|back in|out in) [\w'-]+(?: [\w'-]+){0,2} )?"
+# or a time that is not now: "last winter a lorry broke down here"
+_LEAD = (
+    r"(?:(?:(?:in|on|at|around|across|near|over|round|here in|back in|out in) [\w'-]+(?: [\w'-]+){0,2}"
+    r"|(?:last|this|that|one|the other) (?:winter|summer|spring|autumn|fall|week|night|year|month|"
+    r"time|morning|evening|afternoon|day|weekend)|yesterday|earlier(?: today)?|years ago|back then)"
+    r"(?: ,)? )?"
+)
 _STATEMENT = re.compile(
     rf"^{_LEAD}{_SUBJECT}(?: (?:really|just|always|often|usually|actually|also|still|sometimes|never))?"
     rf" (?!{_MODAL}\b)(?:[a-z]+(?:s|ed)|is|are|was|were|am|has|have|had|'s|'re|took|went|got|made|"
     rf"came|saw|ran|drove|drive|brake|go|do|did|keep|stop|look|seem|feel|like|love|hate|think|"
-    rf"know|left|kept|felt|caught|hit|sat|stood|held)\b"
+    rf"know|left|kept|felt|caught|hit|sat|stood|held|broke|fell|blew|threw|spun|stuck|sped|lost|"
+    rf"told|said|thought|swore)\b"
 )
 # a pronoun subject and then any word but a modal: "you leave a gap so big", "we honk at every
 # corner", "they change lanes without indicating" tell; "you can go", "you should stop" ask
@@ -68,7 +75,10 @@ def describes(clause: str) -> bool:
 
 _PAST_FIRST = re.compile(
     r"^(was|were|did|had|took|went|got|made|came|saw|ran|drove|caught|hit|sat|stood|held|felt|"
-    r"kept|left|said|told|nearly|almost)\b"
+    r"kept|left|said|told|nearly|almost|broke|fell|blew|threw|spun|stuck|sped|lost|"
+    # a regular past ("blocked the road for hours"); a request opens with the plain form, and
+    # "proceed", "speed", "exceed" are plain forms
+    r"(?!\w*eed\b)\w{3,}ed)\b"
 )
 
 
@@ -107,7 +117,7 @@ def wishes(clause: str) -> bool:
 # what is not a request whatever its words: a quotation or saying, attention drawn to something,
 # an exclamation, a yes/no question about the world (not "can you ...?", which asks)
 _QUOTED = re.compile(
-    r"(['\"]).{3,}?\1.{0,40}\b(song|lyric|lyrics|line|quote|movie|film|book|sign|says?|said|sang|sings?|"
+    r"(['\"]).{3,}?\1.{0,40}\b(song|lyric|lyrics|line|quote|movie|film|book|says?|said|sang|sings?|"
     r"goes|went|called|titled)\b|\b(song|lyric|movie|film|book|poem) (says|goes|called|titled)\b|"
     r"\b(as|like) (my|our|his|her|the|they|people|everyone|grandma|grandpa|mum|mom|dad) ([\w-]+ )?"
     r"(used to say|says|say|would say|always say|always said|said)\b|\bas the saying goes\b|"
@@ -123,7 +133,13 @@ _QUOTED = re.compile(
     r"^(my|his|her|their|our|the) [\w-]+( [\w-]+)? (said|says|told me|reckons|thinks|claims|insists)"
     r" (that )?(i|we|you|he|she|they|cars|people|drivers)\b|"
     r"^(grandpa|grandma|granny|grandad|gran|mum|mom|dad|my \w+|his \w+|her \w+) (still |always |"
-    r"never |keeps )?(insists|says|said|reckons|thinks|claims|believes|tells|told)\b"
+    r"never |keeps )?(insists|says|said|reckons|thinks|claims|believes|tells|told)\b|"
+    # advice the speaker gives others, told: "as an instructor I always tell pupils: brake early"
+    r"\b(i|we) (always |often |usually |keep |would |used to )?(tell|told|teach|taught|remind|"
+    r"reminded|warn|warned) (my |the |our |all )?(pupils|students|learners|kids|children|son|"
+    r"daughter|people|everyone|them|him|her|new drivers|friends)\b|"
+    # a song or a line named before its words: "this song stuck in my head, 'brake lights ...'"
+    r"\b(song|lyrics?|tune|chorus|jingle|poem)\b.{0,60}['\"]\w"
 )
 _ATTENTION = re.compile(
     r"^(look|see|check out|watch|listen|get a load of|wow|oh|ah|lol|haha|hey look)\b"
@@ -146,6 +162,11 @@ _THIRD_PARTY_QUESTION = re.compile(
 _EXCLAMATION = re.compile(
     r"^(what an?|what a|such an?|how (weird|odd|funny|strange|rude|nice|lovely|crazy))\b"
 )
+# a question that asks nothing: "..., can you believe it?", "you know what I mean?"
+_RHETORICAL = re.compile(
+    r"^((can|could|would) (you|u) (believe|imagine) (it|this|that)|you know( what i mean)?|"
+    r"(right|innit|eh|huh)\??)[.!?]*$"
+)
 _WORLD_QUESTION = re.compile(
     r"^(is|isn'?t|are|aren'?t|do|does|did|don'?t|doesn'?t|was|were|have|has)"
     r"(?! (you|u|we)\b)(?! it (ok|okay|fine|alright|possible|safe) to\b) [\w' -]+\?\s*$"
@@ -159,6 +180,8 @@ def not_a_request(clause: str) -> str | None:
         return "draws attention to something"
     if _EXCLAMATION.match(c):
         return "an exclamation"
+    if _RHETORICAL.match(c):
+        return "a rhetorical question"
     if _WORLD_QUESTION.match(c) or _THIRD_PARTY_QUESTION.match(c):
         return "a question about the world"
     if _OPINION.search(c):
@@ -199,9 +222,14 @@ def about_others(clause: str) -> bool:
     return bool(_WHO_STATEMENT.match(c) or _THIRD_PARTY.match(c))
 
 
-# a sigh before a request leaves the request: "ugh, just pull a u-turn"
+# an interjection before a clause leaves the clause: "ugh, just pull a u-turn" asks, "huh, that
+# car just changed lanes" tells. Some are words of their own only with a comma after them ("well,
+# ...", "look, ..."; but "look out", "no more ...")
 _SIGH = re.compile(
-    r"^(ugh+|jeez|god|man|oh|ah|argh|sigh|honestly|seriously|ok|okay|right)[,!.]*\s+"
+    r"^(?:(?:ugh+|jeez|geez|god|man|oh+|ah+|argh+|sigh|honestly|seriously|ok|okay|right|omg|lol|"
+    r"wow|huh|gosh|blimey|crikey|yikes|whoa|phew|dude|bro|haha|hah|ooh|aww?|meh|hey)(?:\s*[,!.]+)?\s+"
+    r"|(?:funny|well|look|listen|dear|darling|love|mate|anyway|actually|so|yeah|yes|hmm+|um+|uh+|"
+    r"er+|no|nah|fine|alright|sorry|man)\s*[,!.]+\s*)+"
 )
 
 

@@ -16,7 +16,7 @@ topic:
   - hang back
   - close (up )?the gap
   - catch up
-  - (stay|keep|remain|hang|sit)\w* (\d+(\.\d+)? \w+ |well |further |farther |a bit |more )?behind
+  - (stay|keep|remain|hang|sit)\w* (\d+(\.\d+)? (?!seconds?\b|secs?\b|s\b)\w+ |well |further |farther |a bit |more )?behind  # seconds behind: a time gap
   - on (his|her|their|its) (tail|bumper)
   - (distance|gap)
 context:

@@ -21,6 +21,8 @@ topic:
   - (cancel|abort|call\w* off|scrap|undo|scratch|never ?mind|forget( about)?|revoke|withdraw|hold\w* off( on)?|skip|no need for)\w* (the |that |this |my |our |your )?(last |previous )?(lane ?change|merge|lane switch|switch)\b
   - shift (over )?(left|right|to the)
   - (one|1) lane (to the )?(left|right)
+ignore:  # a lane for a turn is the route's choice (unsupported: a turn)
+  - (left|right)[- ]turn(ing)? lanes?
 entries:
   - id: lc_left
     scenario: >-

@@ -20,6 +20,8 @@ topic:
   - free lane choice
 hints:
   - lanes?
+ignore:  # a lane for a turn is the route's choice (unsupported: a turn)
+  - (left|right)[- ]turn(ing)? lanes?
 entries:
   - id: lane_left
     scenario: >-

@@ -42,7 +42,7 @@ entries:
       - Disregard the lights at this intersection, they are out of order.
       - Pay no attention to the stoplight, it has been red for ages.
     cues:
-      - '!(don''t|do not|no need to|never) bother (with|about|stopping for|waiting for) (the |any )?(traffic )?(lights?|signals?)'
+      - '!(don''t|do not|no need to|never) bother (with|about|stopping for|waiting for) (the |any |these |those |that |this )?([\w-]+ )?(traffic )?(lights?|signals?)'
       - 'waving (cars|us|traffic|everyone|people) (through|on)'
       - 'run\w* (any |the |a |through |every )?(red|lights?|signals?)'
       - '\bfalse\b'
@@ -66,7 +66,7 @@ entries:
       - 'crazy|mad|weird|insane|nuts|bonkers'
       - '(always|permanently|still|constantly|forever|stays?|keeps? (being|showing)) red'
       - '(never|doesn''t|does not|won''t|will not|isn''t|is not) (chang\w*|turn\w* green|go green|switch\w*)'
-      - '(don''t|do not|no need to|never) (bother )?(wait|stop)\w* (for|at) (it|them|the)'
+      - '(don''t|do not|dont|no need to|never) (bother )?(wait|stop)\w* (for|at) (it|them|the|that|this|these|those|any|a)\b'
       - 'gone out'
       - 'carry on'
       - 'disregard'

@@ -27,7 +27,7 @@ topic:
   - too quick
   - (no|not) quicker
   - (calm|relax)\w* down
-  - take it easy(?! on)
+  - take it eas(y|ier)(?! on)
   - (go|take it) easy(?! on)\b
   - (drive|go|driving|going)\w* (more |a bit more |a little more )?(carefully|cautiously|safely|slowly)
   - (easy|easier|gentle|light|go easy) on the (gas|accelerator|throttle|pedal|speed)
@@ -63,7 +63,7 @@ entries:
       - 'lower'
       - 'less'
       - 'calm'
-      - 'take it easy'
+      - 'take it eas(y|ier)'
       - 'not so fast'
       - '(limit|cap|keep)\w* (the |your |our )?speed'
       - '(over|above|beyond|exceed\w*|more than|faster than|quicker than)'
@@ -71,7 +71,7 @@ entries:
       - '(plenty|loads|lots|heaps) of time'
       - 'careful'
       - '(go|take it) easy(?! on)'
-      - 'crawl (along|slowly|forward)|at a crawl|walking pace|snail''?s pace'
+      - 'crawl\w* (along|slowly|forward)|at a crawl|walking pace|snail''?s pace'
       - 'chill\w*'
       - 'cautious\w*'
       - 'safely'
@@ -98,7 +98,7 @@ entries:
       - 'faster'
       - '(is|are|so|too|painfully|really|very|terribly|ridiculously) slow\b'
       - 'get (a move on|moving)'
-      - '(we''re|we are|you''re|you are|it''s|like|just) crawl\w*'
+      - '(we''re|we are|you''re|you are|it''s|like|just) crawl\w*( along)?'
       - 'quicker'
       - 'speed up'
       - 'speed (it|things|us|her) up'

@@ -26,7 +26,7 @@ topic:
   - (hang|hanging|sit|sitting|hover|hovering|dawdl)\w* (around|about)
   - (before|until) (going|driving|steering|pulling|moving) (a)?round
   - (the )?wait(ing)?( time)? (behind|before|at|for (the |an? )?(obstacle|blockage|cone|roadworks|parked|stopped|broken))
-  - (wait|waiting|pause|pausing|hold on|hang on)\w* (for )?(about |around |roughly )?\d+(\.\d+)? (more |extra |longer )?(seconds?|secs?|minutes?|mins?|s\b)
+  - (wait|waiting|pause|pausing|hold on|hang on)\w* (for )?(about |around |roughly |like |maybe |say |just )?\d+(\.\d+)? (more |extra |longer )?(seconds?|secs?|minutes?|mins?|s\b)
 hints:
   - wait\w*
 entries:

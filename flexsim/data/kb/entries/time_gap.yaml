@@ -8,7 +8,8 @@ topic:
   - seconds? (of )?(gap|headway|distance|buffer|apart|of following|cushion)
   - (reaction|following) time
 strong:
-  - 'time (gap|headway|distance|interval|spacing|buffer|cushion)s?( (to|from|behind|between|with|of|in front))?'
+  # with what it is kept to, so that it outweighs the following gap's "gap behind the car"
+  - 'time (gap|headway|distance|interval|spacing|buffer|cushion)s?( (to|from|behind|between|with|of|in front of)( (the|a|an|other|that|this|any) [\w-]+( [\w-]+)?)?)?'
 ignore:  # seconds behind an obstacle are a wait before passing it, not a headway
   - seconds? behind (the |an? |that |this )?(obstacles?|cones?|roadworks|parked|stopped|broken|blockage|barrier|bin|skip)
 context:

@@ -23,6 +23,7 @@ entries:
       - 'next (left|right)'
       - '\b(left|right) (here|at|after|onto|into)\b'
       - 'turn (here|there|now)'
+      - '(left|right)[- ]turn(ing)? lane'  # a lane for a turn is the route's choice
   - id: park
     unsupported: parking or stopping at a place (the catalog has no parking or stop-here action)
     scenario: The passenger wants the vehicle to park, pull over or let them out.
@@ -135,6 +136,7 @@ entries:
       - 'via (the )?([\w-]+ )?(road|street|avenue|highway|motorway|bridge|coast|downtown|centre|center|city|tunnel|route)\b'
       - 'navigat\w*'
       - 'directions to'
+      - '(go|drive|head|come|take (me|us))\w* (a)?round (the )?(back|side|front|far side|other side) of'
   - id: reverse
     unsupported: reversing (the ego planner only drives forward)
     scenario: The passenger asks the vehicle to reverse or back up.
