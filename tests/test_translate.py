@@ -355,7 +355,6 @@ def test_irrelevant_talk_gets_no_program(translator, text: str) -> None:
         ("Honk at him.", "horn"),
         ("Switch on the headlights.", "lights"),
         ("Take the highway instead.", "route"),
-        ("Wind my window down.", "windows"),
         ("Hand me the wheel, I'll drive.", "control"),
         ("Chase that taxi.", "following"),
         ("Stop at the cafe on the corner.", "stopping at a place"),

@@ -478,3 +478,50 @@ def test_seconds_behind_a_vehicle_are_a_time_gap_metres_when_stopping_a_stop_gap
 def test_a_turn_lane_is_a_turn_not_a_lane_change(translator) -> None:
     r = translator.translate("Move into the right-turn lane for the car park.")
     assert r.relevant and r.program == () and "turn" in r.reason
+
+
+def test_a_slip_of_two_letters_in_a_concept_word_is_read_as_the_word(translator) -> None:
+    got = _program(translator, "please ignore the traffic ligths, theyre broken")
+    assert got["use_flag"].configAction is False
+    assert vocabulary.swaps("brake") >= {"barke", "brkae"}
+    assert vocabulary.swaps("lane") == set()  # four letters: a swap is too often another word
+
+
+def test_a_count_of_something_else_is_no_value(translator) -> None:
+    got = _program(translator, "Brake softer please, I'm 6 months pregnant.")
+    assert _side(got["normal.min_acc"]) == "up"  # gentler: the 6 is months, not m/s^2
+
+
+def test_while_doing_and_with_a_time_gap_are_second_requests(translator) -> None:
+    got = _program(translator, "Slow down a little while keeping to this lane.")
+    assert _side(got["max_vel"]) == "down" and got["lane_prefer"].configAction == "KEEP"
+    got = _program(translator, "Keep 15 m behind the van with a 3 second time gap.")
+    assert got["common.safe_distance_margin"].configAction == 15.0
+    assert got["common.idling_time"].configAction == 3.0
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Truck drivers check their mirrors every few seconds, did you know that?",
+        "Do you ever get tired of stopping at crossings all day?",
+        "Could you wind the window down a bit?",  # the car's body, not how it drives
+        "Can you turn the AC up a notch?",  # the cabin, not a turn
+    ],
+)
+def test_facts_questions_for_talk_and_the_cabin_are_not_driving(translator, text) -> None:
+    r = translator.translate(text)
+    assert not r.relevant and r.program == (), (text, r.reason)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Overtake the bus with the green stripes.",
+        "Stop by the fountain over there.",
+        "Take me to gate 4.",
+    ],
+)
+def test_requests_about_things_and_places_are_driving_but_not_expressible(translator, text):
+    r = translator.translate(text)
+    assert r.relevant and r.program == () and r.reason.startswith("not expressible"), r.reason

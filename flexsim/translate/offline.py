@@ -43,7 +43,7 @@ _FILLER = re.compile(
     r"\b(please|pls|could you|can you|would you|will you|kindly|hey|ok(ay)?|so|now|just|thanks?( you)?|i want you to|i'd like you to|i would like you to|car)\b[,!]?"
 )
 _SPLIT = re.compile(
-    r"\s*(?:;|\.\s+|!\s*|\?\s+|:\s+|\s+with (?:an?|1) (?=(?:minimum |maximum |min |max )?(?:gap|distance|margin|headway|time gap|buffer) of\b)|\s[-\u2013\u2014]+\s|\u2014|,?\s+\b(?:and then|and also|and|then|but|also|plus|as well as|after that|afterwards)\b\s*|,\s+)"
+    r"\s*(?:;|\.\s+|!\s*|\?\s+|:\s+|\s+with (?:an?|1) (?=(?:minimum |maximum |min |max )?(?:gap|distance|margin|headway|time gap|buffer) of\b)|\s+with (?:an?|1) (?=[\d.]+[- ]?(?:seconds?|secs?|s)\b[- ]?(?:time )?(?:gap|headway)\b)|\s+while (?=\w+ing\b)|\s[-\u2013\u2014]+\s|\u2014|,?\s+\b(?:and then|and also|and|then|but|also|plus|as well as|after that|afterwards)\b\s*|,\s+)"
 )
 _GENERIC_UP = re.compile(
     r"\b(more|larger|bigger|greater|longer|further|farther|higher|increase\w*|raise|extra|wider|up)\b"
@@ -350,8 +350,10 @@ class OfflineTranslator:
             main = _PURPOSE.split(c.text, maxsplit=1)[0]
             found = self._family_of(main) if main != c.text else (None, 0.0, ())
             found = found if found[0] else self._family_of(c.text)
-            if self._cabin(c.text) and not (found[0] or "").startswith("unsupported:"):
-                continue  # "turn the music down": about the cabin, not the driving
+            if self._cabin(c.text) and found[0] not in _PLACES:
+                # "turn the music down", "turn up the AC": about the cabin, not the driving; but
+                # "drop me at the phone shop" names a place
+                continue
             c.family, c.score, c.matched = found
         self._elliptic(pieces)
         for prev, c in itertools.pairwise(pieces):
@@ -927,7 +929,8 @@ class OfflineTranslator:
                     return self._number(
                         sib, direction, e.value["vague"] if e else float(sib.default), text
                     )  # type: ignore[arg-type]
-            bare = [q for q in qs if q.dimension == "none"]
+            # "I'm 7 months pregnant", "we're 4 people": a count of something else is no value
+            bare = [q for q in qs if q.dimension == "none" and not _COUNTED.match(text[q.end :])]
             if bare:
                 d, factor, unit = V.BARE_UNIT.get(p.unit, ("none", 1.0, p.unit))
                 b = next((x for x in bare if _TARGET_BEFORE.search(text[: x.start])), bare[0])
@@ -1033,6 +1036,13 @@ class OfflineTranslator:
         return ([action] if action else []), ([] if action else [note]), False
 
 
+# requests about places, which may be named after things in the cabin ("the phone shop")
+_PLACES = frozenset(("unsupported:route", "unsupported:park", "unsupported:reverse"))
+_COUNTED = re.compile(
+    r"\s*(months?|years?|weeks?|days?|kids?|children|people|persons?|passengers?|times|kilos?|"
+    r"pounds?|lbs|percent|per ?cent|%|o'?clock|am|pm|floors?|stops?|exits?|lanes?|cars?|pupils?|"
+    r"students?|babies|dogs?|bags?|euros?|dollars?|bucks?)\b"
+)
 _CONTRAST = re.compile(r"\s*,?\s*\b(but|however|though|still)\b\s*")
 _STOPPING = re.compile(
     r"\b(when|whenever|if|once|as|before) (you|we) (stop|halt|pull up|come to a (stop|halt))\w*|"

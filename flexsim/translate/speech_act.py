@@ -45,8 +45,16 @@ _PRONOUN_STATEMENT = re.compile(
     rf"(?: (?:really|just|always|often|usually|actually|also|still|sometimes|never|all))?"
     rf" (?!{_MODAL}\b)(?!please\b)[a-z'-]+\b"
 )
-# a plural noun and a verb of being: "speed cameras are a way to make money"
-_PLURAL_STATEMENT = re.compile(r"^(?:[\w'-]+ ){0,5}?[\w'-]+s (?:are|were|have been|seem|look)\b")
+# a plural noun and a verb of being: "speed cameras are a way to make money"; people in general
+# and what they do: "rally drivers brake with their left foot"
+_PLURAL_STATEMENT = re.compile(
+    r"^(?:[\w'-]+ ){0,5}?[\w'-]+s (?:are|were|have been|seem|look)\b|"
+    r"^(?:(?:most|many|some|all|other|the|these|those|rally|racing|taxi|cab|bus|truck|lorry|"
+    r"delivery|uber|local|young|old|new|professional|german|american|british|italian|french) )*"
+    rf"(?:drivers|people|cyclists|racers|truckers|cabbies|pros|folks|locals|"
+    rf"tourists|americans|germans|brits|italians|londoners|new yorkers) (?!{_MODAL}\b)(?!please\b)"
+    rf"[a-z]+\b"
+)
 # people described by what they do: "people who never indicate drive me mad"
 _WHO_STATEMENT = re.compile(
     r"^(people|drivers|those|anyone|anybody|folk|everyone|someone|somebody|cyclists|guys) (who|that)\b"
@@ -165,7 +173,12 @@ _EXCLAMATION = re.compile(
 # a question that asks nothing: "..., can you believe it?", "you know what I mean?"
 _RHETORICAL = re.compile(
     r"^((can|could|would) (you|u) (believe|imagine) (it|this|that)|you know( what i mean)?|"
-    r"(right|innit|eh|huh)\??)[.!?]*$"
+    r"did (you|u) know( that)?|(right|innit|eh|huh)\??)[.!?]*$"
+)
+# a question about the listener's life, for talk: "do you ever get bored of waiting at lights?"
+_ABOUT_YOU = re.compile(
+    r"^(do|did|have|are|were) (you|u) (ever|like|enjoy|know|remember|miss|get bored|find it|"
+    r"get tired)\b"
 )
 _WORLD_QUESTION = re.compile(
     r"^(is|isn'?t|are|aren'?t|do|does|did|don'?t|doesn'?t|was|were|have|has)"
@@ -182,6 +195,8 @@ def not_a_request(clause: str) -> str | None:
         return "an exclamation"
     if _RHETORICAL.match(c):
         return "a rhetorical question"
+    if _ABOUT_YOU.match(c):
+        return "a question about you, for talk"
     if _WORLD_QUESTION.match(c) or _THIRD_PARTY_QUESTION.match(c):
         return "a question about the world"
     if _OPINION.search(c):

@@ -54,6 +54,11 @@ class VocabularyDoc(Strict):
         description="a mapping of a variant spelling (dialect, text-speak, a common typo) to the "
         "standard word it is read as",
     )
+    concepts: list[str] | None = Field(
+        None,
+        description="a list of words that name the catalog's concepts; each with two neighbouring "
+        "letters swapped (a typing slip) is read as the word",
+    )
 
 
 _VOWELS = "aeiou"
@@ -140,6 +145,16 @@ def _error(pattern: str) -> re.error | None:
     return None
 
 
+def swaps(word: str) -> set[str]:
+    """``word`` with two neighbouring letters swapped ("lights" -> "lihgts", "ligths"): the
+    typing slip a reader corrects without noticing. Short words are left alone (a swap of a
+    four-letter word is too often another word)."""
+    if len(word) < 5:
+        return set()
+    out = {word[:i] + word[i + 1] + word[i] + word[i + 2 :] for i in range(len(word) - 1)}
+    return out - {word}
+
+
 @lru_cache(maxsize=4)
 def load(root: Path | None = None) -> Vocabulary:
     path = (root or kb_dir()) / "vocabulary.yaml"
@@ -153,6 +168,9 @@ def load(root: Path | None = None) -> Vocabulary:
         direction[sense] = re.compile(rf"\b(?:{_alternation(forms)})\b")
     complaint = _patterns(doc, "complaint", "a complaint pattern", r"\b")
     spelling = {str(v).lower(): w.lower() for v, w in (data.get("spelling") or {}).items()}
+    for word in data.get("concepts") or []:
+        for slip in swaps(str(word).lower()):
+            spelling.setdefault(slip, str(word).lower())
     respell = (
         re.compile(r"(?<![\w'-])(?:" + _alternation(set(spelling)) + r")(?![\w'-])")
         if spelling

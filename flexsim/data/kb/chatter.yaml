@@ -59,10 +59,20 @@ anchors:
   - What's my schedule for today?
   - Add eggs to my shopping list.
   - Lower the fan speed of the air conditioner.
+  - Open the window a bit.
+  - Close the sunroof please.
+  - Lock the doors.
+  - Pop the boot open.
 # Things in the cabin that driving words can be about ("turn the music down", "fan speed"): a
 # clause that names one of these is about the cabin, not the driving.
 objects:
   - 'music'
+  # the car's body: not how it drives (docs/autoir.md: relevant is "an instruction about how the
+  # vehicle drives"), so a window, the sunroof, a door or the boot is about the cabin
+  - 'windows?'
+  - '(sun|moon) ?roof'
+  - '(open|close|shut|pop|lock|unlock)\w* (the |my |our |your )?(boot|trunk|tailgate|hatch)\b'
+  - '^\s*(open|close|shut|lock|unlock)\w* (the |my |all |all the |both )?(rear |front |back |passenger |driver''?s? |side |car )*doors?\b'
   - 'songs?'
   - 'radio'
   - 'volume'

@@ -210,3 +210,33 @@ spelling:
   trafic: "traffic"
   lite: "light"
   lites: "lights"
+
+# concepts: words the cues name the catalog's concepts with. Each is also read with two
+# neighbouring letters swapped ("ignore the traffic lihgts", "keep your distnace"): a typing slip.
+# Only words of five letters or more, and none whose slip is another word ("braking" is not
+# here: its slip "barking" is a word).
+concepts:
+  - lights
+  - signal
+  - signals
+  - traffic
+  - lanes
+  - speed
+  - slower
+  - faster
+  - distance
+  - brake
+  - brakes
+  - accelerate
+  - acceleration
+  - pedestrian
+  - pedestrians
+  - crossing
+  - obstacle
+  - overtake
+  - opposite
+  - oncoming
+  - headway
+  - margin
+  - behind
+  - ignore

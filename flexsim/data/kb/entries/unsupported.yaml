@@ -63,7 +63,7 @@ entries:
       - '^\s*(stop|halt|pull over)( the car| the vehicle| now| right now| here)?\s*[.!]*\s*$'
       - 'stop now'
       - '^\s*wait (here|there|outside|for me)\b'
-      - 'stop\w* (at|by|outside|in front of|near|next to) (the|that|this|a|an|my|our) (next |nearest |first |closest )?([\w-]+ ){0,2}(corner|entrance|gate|door|shop|store|station|hotel|cafe|café|coffee shop|restaurant|diner|pharmacy|bank|atm|house|building|office|mall|supermarket|market|bakery|garage|gym|hospital|airport|kiosk|petrol|gas|drive-?through|bar|pub)\b'
+      - 'stop\w* (at|by|outside|in front of|near|next to) (the|that|this|a|an|my|our) (next |nearest |first |closest )?([\w-]+ ){0,2}(corner|entrance|gate|door|shop|store|station|hotel|cafe|café|coffee shop|restaurant|diner|pharmacy|bank|atm|house|building|office|mall|supermarket|market|bakery|garage|gym|hospital|airport|kiosk|petrol|gas|drive-?through|bar|pub|shelter|statue|fountain|church|school|library|museum|cinema|theatre|theater|stadium|square|park)\b'
   - id: honk
     unsupported: using the horn (no catalog parameter controls it)
     scenario: The passenger asks the vehicle to honk or beep at someone.
@@ -136,6 +136,7 @@ entries:
       - 'via (the )?([\w-]+ )?(road|street|avenue|highway|motorway|bridge|coast|downtown|centre|center|city|tunnel|route)\b'
       - 'navigat\w*'
       - 'directions to'
+      - '^\s*(?:(?:please|can you|could you|would you|just|now) )*(go|drive|head|take (me|us)|get (me|us))\w* (straight )?to (terminal|gate|platform|level|floor|pier|dock|building|block|zone|bay|stand) \w+'
       - '(go|drive|head|come|take (me|us))\w* (a)?round (the )?(back|side|front|far side|other side) of'
   - id: reverse
     unsupported: reversing (the ego planner only drives forward)
@@ -189,17 +190,6 @@ entries:
       - '(autopilot|auto-?pilot|self[- ]driving (mode|off|on)|autonomous (mode|driving)|auto mode|driver assist\w*)'
       - 'disengage\w*'
       - '(start|turn on|turn off|switch off|switch on|kill|cut|shut off|shut down)\w* (the )?(engine|motor|ignition)\b'
-  - id: vehicle_body
-    unsupported: the vehicle's windows, sunroof, boot or doors (body controls, not driving parameters of the catalog)
-    scenario: The passenger asks to open or close a window, the sunroof, the boot or a door of the car.
-    phrasings:
-      - Crack the passenger window open.
-      - Put the rear windows up.
-      - Pop the boot open.
-    topic:
-      - '(roll|wind|put|open|close|shut|lower|raise|crack|drop|bring|pop)\w* (down |up )?(my |the |your |our |a |that |this |all |all the |both |both the |every |her |his )?(rear |front |back |passenger |driver''?s? |side |left |right |kids'' )*(windows?|sunroof|moon ?roof|boot|trunk|tailgate|hatch)\b'
-      - '(windows?|sunroof|moon ?roof|boot|trunk|tailgate) (down|up|open|shut|closed)\b'
-      - '^\s*(open|unlock|lock|close|shut) (the |my |all |all the |both )?(rear |front |back |passenger |driver''?s? |side |car )*doors?\b(?! at home)'
   - id: overtake_vehicle
     unsupported: overtaking a particular moving vehicle (no catalog action; a lane change or the opposite lane can be asked for instead)
     scenario: The passenger wants the vehicle to overtake one particular moving car ahead, without saying how.
@@ -207,4 +197,4 @@ entries:
       - Get past that slow minivan.
       - Pass the white pickup ahead.
     topic:
-      - '^\s*(overtake|pass|get past|get ahead of|go past|get in front of|zip past|blow past)\w* (the|that|this|those|these) (?!(?:parked|stopped|broken|stalled|stationary|blocking|delivery|double|obstacle|cones?|roadworks)\b)([\w-]+ ){0,3}(car|cars|tesla|bmw|audi|mercedes|porsche|suv|truck|lorry|van|minivan|bus|taxi|cab|pickup|vehicle|motorbike|motorcycle|bike|cyclist|tractor|sedan|guy|driver|jeep)\b( in front( of (us|me))?| ahead( of (us|me))?| there| up there)?\s*[.!?]*\s*$'
+      - '^\s*(overtake|pass|get past|get ahead of|go past|get in front of|zip past|blow past)\w* (the|that|this|those|these) (?!(?:parked|stopped|broken|stalled|stationary|blocking|delivery|double|obstacle|cones?|roadworks)\b)([\w-]+ ){0,3}(car|cars|tesla|bmw|audi|mercedes|porsche|suv|truck|lorry|van|minivan|bus|taxi|cab|pickup|vehicle|motorbike|motorcycle|bike|cyclist|tractor|sedan|guy|driver|jeep)\b( (in|with|wearing) [\w-]+( [\w-]+){0,3})?( in front( of (us|me))?| ahead( of (us|me))?| there| up there)?\s*[.!?]*\s*$'
