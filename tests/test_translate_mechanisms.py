@@ -520,6 +520,8 @@ def test_facts_questions_for_talk_and_the_cabin_are_not_driving(translator, text
         "Overtake the bus with the green stripes.",
         "Stop by the fountain over there.",
         "Take me to gate 4.",
+        "Let the taxi out, he's indicating.",
+        "Get past the lorry when it's safe.",
     ],
 )
 def test_requests_about_things_and_places_are_driving_but_not_expressible(translator, text):

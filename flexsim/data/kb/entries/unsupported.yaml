@@ -174,6 +174,16 @@ entries:
       - '^\s*(follow|tail|chase|pursue|shadow) (that|this|the) ([\w-]+ ){0,2}(car|suv|truck|lorry|van|bus|taxi|cab|vehicle|motorbike|motorcycle|bike|tesla|bmw|audi|jeep|pickup|sedan|guy|driver)( in front( of (us|me))?| ahead( of (us|me))?| there| up there)?\s*[.!?]*\s*$'
       - '\b(chase|tail|pursue)(s|ed|ing)? (that|this|the|him|her|them)\b'
       - '(stick|stay)\w* (behind|with|on) (that|this|the|him|her|them)( [\w-]+){0,3} (wherever|everywhere|all the way)'
+  - id: yield_vehicle
+    unsupported: letting a particular vehicle go first (no catalog action; the planner yields by the rules of the road)
+    scenario: The passenger wants the vehicle to let one particular car, bus or cyclist out, in or past.
+    phrasings:
+      - Let that bus pull out first.
+      - Let the van in, he's been waiting.
+      - Give way to the cyclist.
+    topic:
+      - '^\s*(please |can you |could you |just )?(let|allow|wave)\w* (that|this|the|those|these) ([\w-]+ ){0,2}(car|cars|bus|truck|van|taxi|cab|cyclist|lorry|vehicle|guy|driver|motorbike|bike|suv|tractor|lady|man|woman) (out|in|go|pass|through|merge|past|ahead|first|across)\b'
+      - '\b(give way|yield)\w* to (that|this|the|those) ([\w-]+ ){0,2}(car|cars|bus|truck|van|taxi|cab|cyclist|lorry|vehicle|guy|driver|motorbike|bike|suv|tractor)\b'
   - id: autonomy
     unsupported: handing over control or switching the driving mode, manual or autopilot (not a catalog parameter)
     scenario: The passenger wants to take over and drive by hand, or to switch the self-driving mode on or off.
@@ -197,4 +207,4 @@ entries:
       - Get past that slow minivan.
       - Pass the white pickup ahead.
     topic:
-      - '^\s*(overtake|pass|get past|get ahead of|go past|get in front of|zip past|blow past)\w* (the|that|this|those|these) (?!(?:parked|stopped|broken|stalled|stationary|blocking|delivery|double|obstacle|cones?|roadworks)\b)([\w-]+ ){0,3}(car|cars|tesla|bmw|audi|mercedes|porsche|suv|truck|lorry|van|minivan|bus|taxi|cab|pickup|vehicle|motorbike|motorcycle|bike|cyclist|tractor|sedan|guy|driver|jeep)\b( (in|with|wearing) [\w-]+( [\w-]+){0,3})?( in front( of (us|me))?| ahead( of (us|me))?| there| up there)?\s*[.!?]*\s*$'
+      - '^\s*(overtake|pass|get past|get ahead of|go past|get in front of|zip past|blow past)\w* (the|that|this|those|these) (?!(?:parked|stopped|broken|stalled|stationary|blocking|delivery|double|obstacle|cones?|roadworks)\b)([\w-]+ ){0,3}(car|cars|tesla|bmw|audi|mercedes|porsche|suv|truck|lorry|van|minivan|bus|taxi|cab|pickup|vehicle|motorbike|motorcycle|bike|cyclist|tractor|sedan|guy|driver|jeep)\b( (in|with|wearing) [\w-]+( [\w-]+){0,3})?( in front( of (us|me))?| ahead( of (us|me))?| there| up there)?( when (you|we) (can|get (a|the) chance)| (when|once|if|as soon as) (it''s|it is) (safe|clear|possible))?\s*[.!?]*\s*$'
