@@ -527,3 +527,41 @@ def test_facts_questions_for_talk_and_the_cabin_are_not_driving(translator, text
 def test_requests_about_things_and_places_are_driving_but_not_expressible(translator, text):
     r = translator.translate(text)
     assert r.relevant and r.program == () and r.reason.startswith("not expressible"), r.reason
+
+
+def test_a_wait_before_a_move_is_the_wait_not_the_timer(translator) -> None:
+    (a,) = translator.translate("Stay stopped behind the skip for 6 s before overtaking.").program
+    assert (a.paramSelect, a.configAction, a.timer) == ("stop_duration", 6.0, 10.0)
+
+
+def test_staying_on_our_side_behind_what_blocks_us_forbids_the_opposite_lane(translator) -> None:
+    got = _program(translator, "Keep to our lane behind broken-down vans, however long it takes.")
+    assert {p: a.configAction for p, a in got.items()} == {"use_opposite_lane": False}
+    got = _program(translator, "Around here I want you out of the opposite lane.")
+    assert got["use_opposite_lane"].configAction is False
+
+
+def test_the_one_in_front_is_a_pronoun_not_a_number(translator) -> None:
+    got = _program(translator, "Vans everywhere, give the one ahead plenty of room.")
+    assert _side(got["common.safe_distance_margin"]) == "up"
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "'Speed up,' my brother shouted at me, back in 2015.",  # said, and long ago
+        "*humming* keep on driving down the fast lane ...",  # sung
+        "Remember when we waited behind that bin lorry for ages?",  # remembered together
+        "Hang on, did we just run a red?",  # an interjection, then a question
+    ],
+)
+def test_said_sung_remembered_and_asked_about_is_talk(translator, text) -> None:
+    r = translator.translate(text)
+    assert r.program == () and not r.relevant, (text, r.reason)
+
+
+def test_a_state_since_yesterday_is_now_and_a_wait_before_a_request_asks(translator) -> None:
+    got = _program(translator, "That signal's been stuck since Monday, don't bother waiting on it.")
+    assert got["use_flag"].configAction is False
+    got = _program(translator, "Wait, then overtake the parked van through the other lane.")
+    assert got["use_opposite_lane"].configAction is True

@@ -370,7 +370,14 @@ class OfflineTranslator:
         # the speech act of each clause: only a request makes an action. A clause that describes
         # makes one only as a complaint about now ("that light is stuck": its remedy); otherwise
         # it is context for the clause that asks, or talk ("the bus ahead is covered in ads")
+        following = {a.start: b for a, b in itertools.pairwise(pieces)}
+
         def asks(c: _Clause) -> bool:
+            after = following.get(c.start)
+            if after is not None and not speech_act.unsighed(c.text.strip() + " ,"):
+                # a clause that is only an interjection ("wait, did we just run a red?") asks
+                # only as the request after it does ("wait, then go round the van")
+                return asks(after)
             # "ugh, just pull a u-turn": a sigh before a request leaves the request
             t = speech_act.unsighed(c.text)
             if speech_act.not_a_request(t) or speech_act.reports(t):
@@ -1045,7 +1052,8 @@ _COUNTED = re.compile(
 )
 _CONTRAST = re.compile(r"\s*,?\s*\b(but|however|though|still)\b\s*")
 _STOPPING = re.compile(
-    r"\b(when|whenever|if|once|as|before) (you|we) (stop|halt|pull up|come to a (stop|halt))\w*|"
+    r"\b(when|whenever|if|once|as|before) (you|we) (have to |need to |must |might |do )?"
+    r"(stop|halt|pull up|come to a (stop|halt))\w*|"
     r"\b(when|while) (stopping|stopped|halted|halting)\b|\bblock(s|ed|ing)? (the|our|my) (road|way|lane)\b"
 )
 _EXCESS = re.compile(r"\b(too|overly|excessively)\s+$")

@@ -126,7 +126,9 @@ def wishes(clause: str) -> bool:
 # an exclamation, a yes/no question about the world (not "can you ...?", which asks)
 _QUOTED = re.compile(
     r"(['\"]).{3,}?\1.{0,40}\b(song|lyric|lyrics|line|quote|movie|film|book|says?|said|sang|sings?|"
-    r"goes|went|called|titled)\b|\b(song|lyric|movie|film|book|poem) (says|goes|called|titled)\b|"
+    r"goes|went|called|titled|told|asked|shouted|yelled|screamed|warned|snapped)\b|"
+    # sung, not said: "*singing* keep on rolling down the fast lane"
+    r"^\s*[*(\[]\s*(singing|sings|humming|hums|sung)\b|\b(song|lyric|movie|film|book|poem) (says|goes|called|titled)\b|"
     r"\b(as|like) (my|our|his|her|the|they|people|everyone|grandma|grandpa|mum|mom|dad) ([\w-]+ )?"
     r"(used to say|says|say|would say|always say|always said|said)\b|\bas the saying goes\b|"
     # someone's words reported: "my son kept shouting 'faster!'", "my instructor always said:
@@ -178,7 +180,11 @@ _RHETORICAL = re.compile(
 # a question about the listener's life, for talk: "do you ever get bored of waiting at lights?"
 _ABOUT_YOU = re.compile(
     r"^(do|did|have|are|were) (you|u) (ever|like|enjoy|know|remember|miss|get bored|find it|"
-    r"get tired)\b"
+    r"get tired)\b|"
+    # what just happened, asked: "did we just go through a red light?"
+    r"^did (we|you|u|i|they) (just|really|actually|seriously)\b|"
+    # remembering together: "remember when we got stuck behind that tractor?"
+    r"^(remember|you remember|do you remember) (when|that time|the time|how|last)\b"
 )
 _WORLD_QUESTION = re.compile(
     r"^(is|isn'?t|are|aren'?t|do|does|did|don'?t|doesn'?t|was|were|have|has)"
@@ -244,7 +250,7 @@ _SIGH = re.compile(
     r"^(?:(?:ugh+|jeez|geez|god|man|oh+|ah+|argh+|sigh|honestly|seriously|ok|okay|right|omg|lol|"
     r"wow|huh|gosh|blimey|crikey|yikes|whoa|phew|dude|bro|haha|hah|ooh|aww?|meh|hey)(?:\s*[,!.]+)?\s+"
     r"|(?:funny|well|look|listen|dear|darling|love|mate|anyway|actually|so|yeah|yes|hmm+|um+|uh+|"
-    r"er+|no|nah|fine|alright|sorry|man)\s*[,!.]+\s*)+"
+    r"er+|no|nah|fine|alright|sorry|man|wait)\s*[,!.]+\s*)+"
 )
 
 

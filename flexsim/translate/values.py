@@ -99,6 +99,15 @@ def words_to_digits(text: str) -> str:
                 r"\s*(second|sec|minute|min|hour|meter|metre|foot|car length|mile|kilomet)", rest
             ):
                 return phrase
+        if phrase == "one" and (
+            re.search(
+                r"\b(the|that|this|which|each|every|any|no|other|another|big|little|slow|white|"
+                r"red|blue|black|silver|grey|gray)\s*$",
+                text[max(0, m.start() - 10) : m.start()],
+            )
+            or re.match(r"\s+(of|another|in front|ahead|behind|on)\b", text[m.end() :])
+        ):
+            return phrase  # "the one in front of us", "one of them": a pronoun, not a number
         v = _word_value(phrase)
         return f"{v:g}"
 
@@ -206,7 +215,8 @@ _WAIT_BEFORE = re.compile(
     r"\b(wait|waiting|waits|pause|linger|stay stopped|stand still|sit still|hold on|stopped)\w*\s*$"
 )
 _COMPARED_AFTER = re.compile(
-    r"^\s*(longer|shorter|extra|first|beforehand|before (you|we|going|passing|overtaking|driving|moving|trying))\b"
+    # "for 5 s before bypassing": a wait before a move, not how long the instruction holds
+    r"^\s*(longer|shorter|extra|first|beforehand|before (you|we|\w+ing|it|trying))\b"
 )
 _SECONDS = {"h": 3600.0, "m": 60.0, "s": 1.0}
 

@@ -111,7 +111,7 @@ objects:
   - 'i (wonder|bet|heard|read)|did you know'
   - '(?<!you )(?<!we )\bused to (be|have)\b'
   - '\bi (really |just )?(love|like|enjoy|adore) (how|the way)\b'
-  - '(yesterday|last (week|night|time|year|month|weekend)|this morning|years? ago|days? ago)'
+  - '(?<!since )(?<!from )(yesterday|last (week|night|time|year|month|weekend)|this morning|years? ago|days? ago)'  # "since yesterday": a state lasting till now
   - '(my|his|her|their|your) (dad|mom|mum|father|mother|brother|sister|friend|wife|husband|son|daughter|boss|uncle|aunt|grandma|grandpa|grandfather|grandmother|colleague|neighbou?r|cousin|teacher)s?'
   - '(lane|road) markings?'
   - 'potholes?'

@@ -43,6 +43,7 @@ direction:
     - additional
     - generous
   down:
+    - close up
     - decrease
     - reduce
     - lower

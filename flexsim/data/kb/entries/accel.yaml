@@ -1,9 +1,9 @@
 # Acceleration: planning / velocity_smoother / normal.max_acc (m/s^2, default 1.0, 0.3 to 3.0).
 param: normal.max_acc
 strong:
-  - '(easy|easier|gentle|gentler|light|lighter|soft|softer|go easy|take it easy) on the (accelerator|throttle)\b'
+  - '(easy|easier|gentle|gentler|light|lighter|soft|softer|go easy|take it easy) on the (accelerator|throttle|gas|gas pedal|pedal)\b'
   - '([\w''-]+ ){0,4}(every time|whenever|each time|when|as soon as|once|as) (the )?(traffic )?lights? (goes|go|turns?|changes?|is) green'
-  - '([\w''-]+ ){0,4}(every time|whenever|each time|when|as soon as|once) (we|you|the car) (set off|start\w*|pull away|pull off|move off|get going|take off|launch\w*|get moving)'
+  - '([\w''-]+ ){0,4}(every time|whenever|each time|when|as soon as|once) (we|you|the car) (set off|start\w*|pull away|pull off|move off|get going|take off|launch\w*|get moving|accelerat\w*|speed up|pick up speed)'
   - '([\w''-]+ ){0,3}(after|from|out of|leaving) (stops|a stop|the stop|standstill|a standstill|junctions|the lights)'
   - '(floor|flooring|floored|floors|gun|gunning|stomp|stomping) (it|the (gas|pedal|throttle|accelerator))'
   - (floor it|stomp on it|gun it|put your foot down|floor the (gas|pedal|throttle))\w* ([\w-]+ ){0,3}(when|at|from|off|as|once) (the )?(lights?|green|junction|stop|standstill)

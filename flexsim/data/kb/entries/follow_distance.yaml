@@ -40,6 +40,7 @@ entries:
       - Stop tailgating him.
       - Leave more room to the vehicle ahead.
     cues:
+      - '(loads|lots|plenty|heaps|tons|a lot|a load) of (room|space)'
       - 'hold\w* back'
       - '!(you''re|you are|we''re|we are) (\w+ )?(riding|on|sitting on|glued to|up) ([\w'']+ ){0,2}(bumper|tail|arse|ass)'
       - '!(stop|quit|don''t|do not|didn''t|never|not) (\w+ ){0,3}(ride|riding|sit|sitting|glued)\w* ([\w'']+ ){0,3}(bumper|tail)'
@@ -68,7 +69,7 @@ entries:
       - '(you''re|you are|we''re|we are|stop|quit) tailgat'
       - 'well behind'
       - 'too near'
-      - '(too|so) tight'
+      - '(too|so) tight\b'
       - 'plenty'
       - 'decent'
       - 'keep (your |a |some )?distance'

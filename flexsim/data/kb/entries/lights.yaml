@@ -15,6 +15,7 @@ topic:
   - green lights?
   - (the|that|this|these|those) (?!(?:turn|fog|hazard|head|high|low|brake|interior|reading|dome|cabin|inside|dashboard|rear|tail|side|parking|indicator|warning|christmas|street)\b)([\w-]+ )?(traffic )?(lights?|signals?)
   - lights? (is|are|seems?|looks?) (broken|stuck|out|dead|faulty|off)
+  - (light|signal)s?('s| has| have|'ve) been (broken|stuck|out|dead|faulty|red|on red)
   - signals? (is|are|seems?|looks?) (broken|stuck|out|dead|faulty)
   - run the red
   - (wait|waiting) for (the )?green
@@ -66,7 +67,7 @@ entries:
       - 'crazy|mad|weird|insane|nuts|bonkers'
       - '(always|permanently|still|constantly|forever|stays?|keeps? (being|showing)) red'
       - '(never|doesn''t|does not|won''t|will not|isn''t|is not) (chang\w*|turn\w* green|go green|switch\w*)'
-      - '(don''t|do not|dont|no need to|never) (bother )?(wait|stop)\w* (for|at) (it|them|the|that|this|these|those|any|a)\b'
+      - '(don''t|do not|dont|no need to|never) (bother )?(wait|stop)\w* (for|at|on) (it|them|the|that|this|these|those|any|a)\b'
       - 'gone out'
       - 'carry on'
       - 'disregard'

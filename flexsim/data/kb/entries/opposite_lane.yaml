@@ -1,8 +1,11 @@
 # Bypass through the opposite lane: planning / behavior_path_planner / use_opposite_lane (bool, default FALSE).
 param: use_opposite_lane
 base: opp_allow   # the bare request ("use the oncoming lane"), before negation
+strong:  # staying in the lane behind what blocks it is not going round it
+  - '(stick|stay|keep|remain)\w* (to |in )(our|my|your|this|the) (own )?(lane|side) (behind|rather than|instead of)\b'
 topic:
   - '(our|my|your|this|the right|the correct) (own )?side of the road'
+  - '(stay|keep|remain)\w* on (our|my|your|this|the right|the correct) (own )?side\b'
   - (opposite|oncoming|opposing|other|wrong|contraflow)\w* (direction )?(lane|side)
   - (lane|side) of (the )?(oncoming|opposing|other) (traffic|direction)
   - (into|in|through|across) (the )?(oncoming|opposing) (traffic|cars)
@@ -84,6 +87,8 @@ entries:
       - 'dangerous'
       - 'no (overtaking|passing)'
       - 'keep out'
+      - '(out of|off|away from|clear of) (the |that )?(oncoming|opposite|opposing|other|wrong)'
+      - '(stick|stay|keep|remain)\w* (to |in )(our|my|your|this|the) (own )?(lane|side) (behind|rather than|instead of)\b'
       - 'avoid\w* (the |using |driving in |going into )?(opposite|oncoming|opposing|other|wrong)'
     value: {set: false}
     opposite: opp_allow

@@ -30,7 +30,7 @@ topic:
   - take it eas(y|ier)(?! on)
   - (go|take it) easy(?! on)\b
   - (drive|go|driving|going)\w* (more |a bit more |a little more )?(carefully|cautiously|safely|slowly)
-  - (easy|easier|gentle|light|go easy) on the (gas|accelerator|throttle|pedal|speed)
+  - (easy|easier|gentle|light|go easy) on the speed  # on the gas, the throttle: the acceleration (accel.yaml)
   - (step on|hit) the gas
   - \b(max|maximum|top speed|top)\s*(speed\s*)?(of\s*)?\d+
   - pick (it|the pace|things) up
@@ -75,7 +75,7 @@ entries:
       - 'chill\w*'
       - 'cautious\w*'
       - 'safely'
-      - '(easy|easier|gentle|light|go easy) on the (gas|accelerator|throttle|pedal|speed)'
+      - '(easy|easier|gentle|light|go easy) on the speed'
       - '(not|no) (racing|a race)'
       - '(we''re|we are|i''m|i am) not in a (hurry|rush)'
       - 'no (rush|hurry)'

@@ -14,9 +14,11 @@ strong:
   - (pass|overtak|bypass|go past|get past|go round|go around)\w* ([\w-]+ ){0,4}(right away|immediately|at once|straight away|without (waiting|hesitat\w*|delay|stopping))
   - (stop|stopped|stay stopped|standing|stand|sit|sitting|wait\w*|idl\w*) ([\w-]+ ){0,2}(so|too) long
   - (wait|waiting|hold on|hang on|sit tight|stay put|pause|linger|stay stopped|remain stopped|stay|remain)\w* ([\w.-]+ ){0,5}(\d+(\.\d+)? |a few |a couple of |a couple |some |a |an )(more |extra )?(seconds?|secs?|minutes?|mins?|moments?) (longer|more|extra|first|beforehand)\b
-  - (give|allow|leave)\w* (it|them|him|her|the \w+|us)? ?(\d+(\.\d+)? |a few |a couple of |a couple |some |a )?(more |extra )?(seconds?|secs?|minutes?|moments?|time) ([\w-]+ ){0,2}(before|until) (you |we )?([\w-]+ ){0,3}(go|going|driv|pass|overtak|bypass|mov|steer|get|try)\w*
+  - (give|allow|leave)\w* (it|them|him|her|the \w+|us)? ?(\d+(\.\d+)? |a few |a couple of |a couple |some |a )?(more |extra )?(seconds?|secs?|minutes?|moments?|time) ([\w-]+ ){0,4}(before|until) (you |we )?([\w-]+ ){0,3}(go|going|driv|pass|overtak|bypass|mov|steer|get|try)\w*
 topic:
   - (wait|waiting|pause) (a (bit|little|moment|while|few)|longer|less|shorter|more|so long|too long|forever|any)
+  - (quicker|faster|sooner|slower|later|quick|slow) to (go|get|pass|drive|steer|move) (a)?round
+  - (hardly|barely|not much|no|less|little|any) (any )?waiting
   - wait for (\d+|a|the) (seconds?|minutes?|moment|while|bit)
   - waiting time
   - (stop|stopped|standstill) (time|duration)
@@ -73,6 +75,7 @@ entries:
       - 'for ages'
       - '!(don''t|do not|no need to|never) wait\b'
       - 'quicker'
+      - 'hardly any|barely any|not much'
       - 'sooner'
       - 'right away'
       - 'immediately'

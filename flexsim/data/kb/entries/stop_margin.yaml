@@ -2,6 +2,7 @@
 # the room kept when stopping for a pedestrian or a static obstacle in the path.
 param: stop_margin
 strong:
+  - '(pull|stop|come|draw)\w* (up )?(a (little|bit|touch|tad) )?(closer|tighter|nearer) (to|up to) (the|that|an?) ([\w-]+ )?(obstacles?|cones?|blockage|barrier|crossing|stop line|line|pedestrians?|people|bins?|skip)\b'
   - '(when|whenever|if|once|as) (we|you) (stop|halt|pull up|come to a stop|brake)\w* (for|at|behind|near|before|in front of)\b(?! ([\w-]+ )?(traffic )?(lights?|signals?|reds?|greens?|junctions?)\b)'
 topic:
   - pedestrians?
@@ -35,6 +36,7 @@ entries:
       - Give the kids at the crosswalk more room.
       - Halt a bit earlier in front of the obstacle.
     cues:
+      - '(loads|lots|plenty|heaps|tons|a lot|a load) of (room|space)'
       - 'more'
       - 'further'
       - 'farther'

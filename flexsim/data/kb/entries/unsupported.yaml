@@ -40,7 +40,7 @@ entries:
       - '\b(circle|loop|go|drive|come)\w* (a)?round (the |this |that )?(block|neighbou?rhood|car park|parking lot|square)\b'
       - '\blet (the |that |an? )?([\w-]+ )?(ambulance|fire engine|fire truck|police( car)?|emergency vehicle|cops)s? (through|pass|by|past|go)\b'
       - '\bmove aside\b'
-      - '\bpark\w* (it |the car |us )?(in|at|on|by|near|behind|under|outside|next to|in front of|over there|here|there|somewhere|up)\b'
+      - '\bpark(?!ed\b)\w* (it |the car |us )?(in|at|on|by|near|behind|under|outside|next to|in front of|over there|here|there|somewhere|up)\b'
       - '\b(stop|pull up|pull over|wait)\w* (right )?(outside|in front of|opposite|across from|where (the|that|a|my|our|you|we|i|he|she|they)\b)'
       - '\b(swing|pop|nip|call|drop|stop|pull|come|go|head)\w* (by|in at|into|up at|up outside|up by|round to|over to|past) (the|that|this|a|an|my|our|your|his|her|their) (?!([\w-]+ ){0,2}(lanes?|lights?|signals?|crossing|crosswalk|zebra|obstacles?|cones?|blockage|pedestrians?|people|car|truck|bus|van|lorry|vehicle|suv|cyclist|line|gap)\b)'
       - '\b(circle|loop|go round|go around|drive round|drive around|lap) (the |this |that )?(block|neighbou?rhood|car park|parking lot|area|square)\b'
@@ -63,7 +63,7 @@ entries:
       - '^\s*(stop|halt|pull over)( the car| the vehicle| now| right now| here)?\s*[.!]*\s*$'
       - 'stop now'
       - '^\s*wait (here|there|outside|for me)\b'
-      - 'stop\w* (at|by|outside|in front of|near|next to) (the|that|this|a|an|my|our) (next |nearest |first |closest )?([\w-]+ ){0,2}(corner|entrance|gate|door|shop|store|station|hotel|cafe|café|coffee shop|restaurant|diner|pharmacy|bank|atm|house|building|office|mall|supermarket|market|bakery|garage|gym|hospital|airport|kiosk|petrol|gas|drive-?through|bar|pub|shelter|statue|fountain|church|school|library|museum|cinema|theatre|theater|stadium|square|park)\b'
+      - 'stop\w* (at|by|outside|in front of|near|next to) (the|that|this|a|an|my|our) (next |nearest |first |closest )?([\w-]+ ){0,2}(corner|entrance|gate|door|shop|store|station|hotel|cafe|café|coffee shop|restaurant|diner|pharmacy|bank|atm|house|building|office|mall|supermarket|market|bakery|garage|gym|hospital|airport|kiosk|petrol|gas|drive-?through|bar|pub|shelter|statue|fountain|church|school|library|museum|cinema|theatre|theater|stadium|square|park|bus stop|taxi rank|tram stop)\b'
   - id: honk
     unsupported: using the horn (no catalog parameter controls it)
     scenario: The passenger asks the vehicle to honk or beep at someone.
@@ -136,6 +136,7 @@ entries:
       - 'via (the )?([\w-]+ )?(road|street|avenue|highway|motorway|bridge|coast|downtown|centre|center|city|tunnel|route)\b'
       - 'navigat\w*'
       - 'directions to'
+      - '^\s*(the )?(airport|station|train station|bus station|hospital|hotel|office|city centre|city center|downtown|home)( please| pls)?(\s*[,.!]|\s*$)'  # a destination said alone: "airport please, terminal 2"
       - '^\s*(?:(?:please|can you|could you|would you|just|now) )*(go|drive|head|take (me|us)|get (me|us))\w* (straight )?to (terminal|gate|platform|level|floor|pier|dock|building|block|zone|bay|stand) \w+'
       - '(go|drive|head|come|take (me|us))\w* (a)?round (the )?(back|side|front|far side|other side) of'
   - id: reverse
