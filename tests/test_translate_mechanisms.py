@@ -565,3 +565,32 @@ def test_a_state_since_yesterday_is_now_and_a_wait_before_a_request_asks(transla
     assert got["use_flag"].configAction is False
     got = _program(translator, "Wait, then overtake the parked van through the other lane.")
     assert got["use_opposite_lane"].configAction is True
+
+
+def test_hundreds_are_read_whole_and_a_negative_parameter_is_said_with_its_sign(translator):
+    (a,) = translator.translate("top speed one hundred and ten kilometres per hour").program
+    assert a.paramSelect == "max_vel" and a.configAction == pytest.approx(110 / 3.6, abs=1e-3)
+    (a,) = translator.translate("normal min acc minus 1.5").program
+    assert (a.paramSelect, a.configAction, a.configMode) == ("normal.min_acc", -1.5, "set")
+
+
+def test_an_interjection_in_front_is_no_permission(translator) -> None:
+    got = _program(translator, "Okay, enough now, go back to not taking the other lane.")
+    assert got["use_opposite_lane"].configAction is False
+
+
+def test_a_move_into_it_takes_its_side_from_the_lane_described(translator) -> None:
+    got = _program(translator, "The lane on our right is flowing better, slide over into it.")
+    assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "RIGHT"}
+
+
+def test_a_patient_is_a_person_and_how_long_is_no_direction(translator) -> None:
+    got = _program(translator, "Gentler acceleration please, there's a patient on the stretcher.")
+    assert list(got) == ["normal.max_acc"] and _side(got["normal.max_acc"]) == "down"
+    got = _program(translator, "Cut how long you sit behind a stalled car before passing it.")
+    assert _side(got["stop_duration"]) == "down"
+
+
+def test_more_time_between_us_and_the_car_is_the_time_gap(translator) -> None:
+    got = _program(translator, "Give us more time between us and the car ahead on this road.")
+    assert list(got) == ["common.idling_time"] and _side(got["common.idling_time"]) == "up"

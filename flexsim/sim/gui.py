@@ -114,11 +114,17 @@ class Gui:
         previous = socket.getdefaulttimeout()
         try:
             # the connection's socket is made inside traci, which has no timeout option: it
-            # takes the default timeout at its creation, so every call on it is bounded (the
-            # handshake too). traci prints "Retrying in 1 seconds" while sumo-gui loads: not news
-            socket.setdefaulttimeout(self.call_timeout_s)
+            # takes the default timeout at its creation, so every call on it is bounded. The
+            # handshake may wait for sumo-gui to finish loading the network (seconds on a loaded
+            # machine: a short call timeout alone failed it there), so it gets the longer of the
+            # two; the calls after it get the call timeout. traci prints "Retrying in 1
+            # seconds" while sumo-gui loads: not news
+            socket.setdefaulttimeout(max(self.call_timeout_s, self.connect_timeout_s))
             with contextlib.redirect_stdout(io.StringIO()):
                 traci.init(port, numRetries=retries, label=self._label, proc=self.process)
+            sock = getattr(traci.getConnection(self._label), "_socket", None)
+            if sock is not None:  # traci's own socket (no public setter); else the longer bound
+                sock.settimeout(self.call_timeout_s)
         except Exception as exc:  # noqa: BLE001 - any failure to connect: one line, child gone
             self._kill()
             why = self._last_words() or exc

@@ -363,6 +363,7 @@ class OfflineTranslator:
                 prev.family
                 and prev.score >= 2.0
                 and c.family != prev.family
+                and c.score < 2.0  # "..., hop over into it": a move of its own names its concept
                 and _PRONOUN_ASK.match(c.text.strip())
             ):
                 c.family, c.score, c.matched = prev.family, prev.score, prev.matched
@@ -712,11 +713,13 @@ class OfflineTranslator:
         frightens me"), the request's own words say which way when they say any.
         """
         ask = _span_of(own, text)
+        # an interjection in front is no cue: "okay, that's enough, go back to not using ..."
+        lead = len(text) - len(text.lstrip()) + len(text.strip()) - len(speech_act.unsighed(text))
         matches = []
         for e in fam.entries:
             for cue in e.cues:
                 for m in cue.pattern.finditer(text):
-                    if m.end() > m.start():
+                    if m.end() > m.start() and m.start() >= lead:
                         matches.append(
                             (m.start(), m.end(), cue.weight, e.id, m.group(0), cue.immune)
                         )
@@ -814,6 +817,8 @@ class OfflineTranslator:
         words = self.vocab.directions(text)
         own = [w for w in words if ask[0] <= w[0] and w[1] <= ask[1]]
         for s, _e, sense, word in own or words:
+            if re.search(r"\bhow\s+$", text[:s]):
+                continue  # "shorten how long you wait": a measure asked about, not a direction
             gov = next((n for n in negs if n[1] <= s and negation.governs(text, n, s)), None)
             if gov is not None:
                 sense = "down" if sense == "up" else "up"
@@ -973,7 +978,13 @@ class OfflineTranslator:
         if p.high is not None and p.high <= 0:
             value = -abs(value)  # decelerations are negative; people say them as magnitudes
         knock_off = bool(_KNOCK.search(text[: q.start]) and re.match(r"^\s*off\b", text[q.end :]))
-        signed = re.search(r"\b(to|at|of|is|be|=)\s+minus\s*$", text[: q.start])
+        signed = re.search(r"\b(to|at|of|is|be|=)\s+minus\s*$", text[: q.start]) or (
+            # "min acc minus 0.8": a parameter whose values are all negative is said with its sign
+            p.high is not None
+            and p.high <= 0
+            and re.search(r"\b(minus|negative)\s*$", text[: q.start])
+            and not re.search(r"\b(by|another|more|less)\s+(minus|negative)\s*$", text[: q.start])
+        )
         if (
             _ADD.search(text[: q.start]) or _SUBTRACT.search(text[: q.start]) or knock_off
         ) and not signed:

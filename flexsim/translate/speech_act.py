@@ -128,7 +128,7 @@ _QUOTED = re.compile(
     r"(['\"]).{3,}?\1.{0,40}\b(song|lyric|lyrics|line|quote|movie|film|book|says?|said|sang|sings?|"
     r"goes|went|called|titled|told|asked|shouted|yelled|screamed|warned|snapped)\b|"
     # sung, not said: "*singing* keep on rolling down the fast lane"
-    r"^\s*[*(\[]\s*(singing|sings|humming|hums|sung)\b|\b(song|lyric|movie|film|book|poem) (says|goes|called|titled)\b|"
+    r"^\s*[*(\[]\s*(singing|sings|humming|hums|sung)\b|^\s*[\u266a\u266b\U0001f3b5\U0001f3b6]|\b(song|lyric|movie|film|book|poem) (says|goes|called|titled)\b|"
     r"\b(as|like) (my|our|his|her|the|they|people|everyone|grandma|grandpa|mum|mom|dad) ([\w-]+ )?"
     r"(used to say|says|say|would say|always say|always said|said)\b|\bas the saying goes\b|"
     # someone's words reported: "my son kept shouting 'faster!'", "my instructor always said:

@@ -47,12 +47,15 @@ _TENS = {
     "eighty": 80,
     "ninety": 90,
 }
-_NUMBER_WORD = re.compile(
-    r"\b(?:(?:a|one) and a half|one and a half|half an?|a half|a (?:couple|few) of|a couple|a few|a dozen|"
-    r"(?:(?:one|a|two|three|four|five|six|seven|eight|nine) hundred(?: and)? )?"
+_SMALL_WORD = (
     r"(?:(?:twenty|thirty|forty|fourty|fifty|sixty|seventy|eighty|ninety)(?:[- ](?:one|two|three|four|five|six|seven|eight|nine))?"
     r"|zero|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|thirteen|fourteen|fifteen|sixteen|seventeen|eighteen|nineteen)"
-    r"(?: and a half)?|(?:a|one) hundred|an?)\b"
+)
+# the hundreds first: "one hundred kilometres per hour" is 100, never the 1 in front of it
+_NUMBER_WORD = re.compile(
+    r"\b(?:(?:a|one) and a half|one and a half|half an?|a half|a (?:couple|few) of|a couple|a few|a dozen|"
+    rf"(?:one|a|two|three|four|five|six|seven|eight|nine) hundred(?:(?: and)? {_SMALL_WORD}\b)?|"
+    rf"{_SMALL_WORD}(?: and a half)?|an?)\b"
 )
 
 

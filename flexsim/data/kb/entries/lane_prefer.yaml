@@ -67,7 +67,7 @@ entries:
       - Keep your current lane.
       - Don't switch lanes anymore.
     cues:
-      - '(stay|keep|remain|stick)\w* (in|to|on) (whatever|whichever|which ever|the|this) lane (you''re|you are|we''re|we are|you|we) (in|on)\b'  # not the free choice of "whatever lane"
+      - '(stay|keep|remain|stick)\w* (in|to|on|with) (whatever|whichever|which ever|the|this) lane (you''re|you are|we''re|we are|you|we) (in|on)\b'  # not the free choice of "whatever lane"
       - 'keep (in|to) (the |your |this |our )?lane'
       - '(this|current|your|our|same|present|my) lane'
       - 'no lane changes?'

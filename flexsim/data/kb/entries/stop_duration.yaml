@@ -17,12 +17,14 @@ strong:
   - (give|allow|leave)\w* (it|them|him|her|the \w+|us)? ?(\d+(\.\d+)? |a few |a couple of |a couple |some |a )?(more |extra )?(seconds?|secs?|minutes?|moments?|time) ([\w-]+ ){0,4}(before|until) (you |we )?([\w-]+ ){0,3}(go|going|driv|pass|overtak|bypass|mov|steer|get|try)\w*
 topic:
   - (wait|waiting|pause) (a (bit|little|moment|while|few)|longer|less|shorter|more|so long|too long|forever|any)
-  - (quicker|faster|sooner|slower|later|quick|slow) to (go|get|pass|drive|steer|move) (a)?round
+  - (quicker|faster|sooner|slower|later|quick|slow) (to|about|at) (go|get|pass|drive|steer|mov)\w* (a)?round
+  - (sit|sitting|wait|waiting|stay|staying|hang|hanging)\w* (there )?(too|so|far too|way too) long
+  - how long (you|we) (wait|sit|stay|hang)\w*
   - (hardly|barely|not much|no|less|little|any) (any )?waiting
   - wait for (\d+|a|the) (seconds?|minutes?|moment|while|bit)
   - waiting time
   - (stop|stopped|standstill) (time|duration)
-  - patien\w*
+  - (?<!a )(?<!the )(?<!our )(?<!my )patien(?!ts?\b)\w*|(be|being|more|less|so|very|stay|too) patient\b  # not "a patient in the back"
   - hesitat\w*
   - linger\w*
   - (hang|hanging|sit|sitting|hover|hovering|dawdl)\w* (around|about)

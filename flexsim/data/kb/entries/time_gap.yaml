@@ -8,6 +8,7 @@ topic:
   - seconds? (of )?(gap|headway|distance|buffer|apart|of following|cushion)
   - (reaction|following) time
 strong:
+  - '(more|less|extra|some|enough|a bit more|a little more|a lot more) time (between|behind|to|from) (us|me|the car|the vehicle|the one)\b'
   # with what it is kept to, so that it outweighs the following gap's "gap behind the car"
   - 'time (gap|headway|distance|interval|spacing|buffer|cushion)s?( (to|from|behind|between|with|of|in front of)( (the|a|an|other|that|this|any) [\w-]+( [\w-]+)?)?)?'
 ignore:  # seconds behind an obstacle are a wait before passing it, not a headway
