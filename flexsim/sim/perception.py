@@ -230,9 +230,15 @@ class Sensors:
         t = self.traci
         me = self.ego_state()
         around = t.vehicle.getContextSubscriptionResults(self.ego)
+        if not self._people:  # no people subscribed: every result is a vehicle's
+            return me, around, {}
         lane = self._lane_var
-        vehicles = {k: x for k, x in around.items() if lane not in x}
-        persons = {k: x for k, x in around.items() if lane in x}
+        vehicles, persons = {}, {}
+        for k, x in around.items():  # one pass, each in its domain's dict in SUMO's order
+            if lane in x:
+                persons[k] = x
+            else:
+                vehicles[k] = x
         return me, vehicles, persons
 
     def limit(self, lane_id: str) -> float:
