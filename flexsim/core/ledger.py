@@ -88,6 +88,8 @@ class Ledger:
 
     def expire(self, now_s: float) -> tuple[Ledger, list[Event]]:
         """Roll back every override whose timer has ended by ``now_s``."""
+        if not self.active:  # the usual step: nothing overridden, nothing to look at
+            return self, []
         done = [n for n, o in self.active.items() if now_s >= o.until_s - 1e-9]
         if not done:
             return self, []

@@ -244,8 +244,10 @@ def run(
                 else:
                     stopped_since = None
                 # 2. submit what is due
-                due = [s for s in pending if s.at_s <= now + 1e-9]
-                pending = [s for s in pending if s.at_s > now + 1e-9]
+                due = []
+                if pending and pending[0].at_s <= now + 1e-9:  # sorted by time: due come first
+                    due = [s for s in pending if s.at_s <= now + 1e-9]
+                    pending = [s for s in pending if s.at_s > now + 1e-9]
                 if on_step is not None:
                     due += list(on_step(status))
                 for sub in due:
@@ -317,12 +319,13 @@ def run(
                 # 8. advance SUMO
                 step = world.advance()
                 result.steps += 1
-                result.collisions += step.collisions
-                result.teleports += step.teleports
-                if any(ego in (c["collider"], c["victim"]) for c in result.collisions):
-                    result.termination = Termination.COLLISION
-                    break
-                if result.teleports:
+                if step.collisions:  # the earlier ones were checked as they came
+                    result.collisions += step.collisions
+                    if any(ego in (c["collider"], c["victim"]) for c in step.collisions):
+                        result.termination = Termination.COLLISION
+                        break
+                if step.teleports:
+                    result.teleports += step.teleports
                     result.termination = Termination.TELEPORTED
                     break
             if record_all:

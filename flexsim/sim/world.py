@@ -150,19 +150,26 @@ class World:
         self.traci.simulationStep()
         self._now = now = sim.getTime()
         self.sensors.stepped()
-        collisions = tuple(
-            {
-                "time_s": now,
-                "collider": c.collider,
-                "victim": c.victim,
-                # libsumo names it type, traci (the GUI's connection) collisionType
-                "type": getattr(c, "type", None) or getattr(c, "collisionType", ""),
-                "lane": c.lane,
-                "pos": c.pos,
-                "speed_collider": c.colliderSpeed,
-                "speed_victim": c.victimSpeed,
-            }
-            for c in sim.getCollisions()
+        # the lists are empty nearly every step: no generator built for them then
+        found = sim.getCollisions()
+        collisions = (
+            tuple(
+                {
+                    "time_s": now,
+                    "collider": c.collider,
+                    "victim": c.victim,
+                    # libsumo names it type, traci (the GUI's connection) collisionType
+                    "type": getattr(c, "type", None) or getattr(c, "collisionType", ""),
+                    "lane": c.lane,
+                    "pos": c.pos,
+                    "speed_collider": c.colliderSpeed,
+                    "speed_victim": c.victimSpeed,
+                }
+                for c in found
+            )
+            if found
+            else ()
         )
-        teleports = tuple({"time_s": now, "vehicle": v} for v in sim.getStartingTeleportIDList())
+        jumped = sim.getStartingTeleportIDList()
+        teleports = tuple({"time_s": now, "vehicle": v} for v in jumped) if jumped else ()
         return Advance(now, collisions, teleports)
