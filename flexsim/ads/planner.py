@@ -21,6 +21,7 @@ from dataclasses import replace
 from flexsim.ads.percept import Percept
 from flexsim.core.catalog import ParameterSet
 from flexsim.core.frozen import frozen
+from flexsim.core.status import LightState
 
 EMERGENCY_DECEL = 4.5  # m/s^2: the hardest the planner brakes for a stop it did not see coming
 STOP_LINE_GAP_M = 1.0  # where the ego front stops before a red light's stop line
@@ -51,22 +52,63 @@ class Command:
     note: str | None = None  # an override giving way to the route, said once when it starts
 
 
+_STOP_FOR = (LightState.RED, LightState.YELLOW)
+
+
+def _knobs(params: ParameterSet) -> tuple:
+    """The values the planner reads, converted once per parameter set: a set is immutable and
+    the same object step after step until an override changes it (the loop's ledger)."""
+    global _last_knobs
+    last = _last_knobs
+    if last is not None and last[0] is params:
+        return last[1]
+    knobs = (
+        -float(params["normal.min_acc"]),  # comfortable deceleration, positive
+        float(params["stop_margin"]),
+        float(params["max_vel"]),
+        bool(params["use_flag"]),
+        float(params["normal.max_acc"]),
+        str(params["lane_prefer"]),
+        str(params["lane_change.request"]),
+        params["use_opposite_lane"],
+        params["stop_duration"],
+        params["common.safe_distance_margin"],
+        params["common.idling_time"],
+    )
+    if isinstance(params, ParameterSet):  # a plain mapping may change under the same identity
+        _last_knobs = (params, knobs)
+    return knobs
+
+
+_last_knobs: tuple[ParameterSet, tuple] | None = None
+
+
 def plan(p: Percept, params: ParameterSet, mem: Memory, step_s: float) -> tuple[Command, Memory]:
     """The command for the next ``step_s`` seconds, and what to remember for the step after."""
     s = p.status
     v = s.speed_mps
-    comfort_decel = -float(params["normal.min_acc"])  # positive
-    margin = float(params["stop_margin"])
+    (
+        comfort_decel,
+        margin,
+        max_vel,
+        use_flag,
+        accel,
+        prefer,
+        request,
+        use_opposite,
+        stop_duration,
+        sdm,
+        headway,
+    ) = _knobs(params)
 
-    targets: list[tuple[float, str]] = [
-        (min(float(params["max_vel"]), p.speed_limit_mps), "max_vel")
-    ]
+    targets: list[tuple[float, str]] = [(min(max_vel, p.speed_limit_mps), "max_vel")]
     stops: list[tuple[float, str]] = []  # distances to stop points
 
-    if s.traffic_light and params["use_flag"] and s.traffic_light.state.value in ("red", "yellow"):
-        d = s.traffic_light.distance_m - STOP_LINE_GAP_M
+    light = s.traffic_light
+    if light and use_flag and light.state in _STOP_FOR:
+        d = light.distance_m - STOP_LINE_GAP_M
         # a yellow we cannot stop for comfortably is passed, as a driver would
-        if s.traffic_light.state.value == "red" or v * v / (2 * comfort_decel) < d:
+        if light.state is LightState.RED or v * v / (2 * comfort_decel) < d:
             stops.append((d, "red light"))
     if s.pedestrian is not None:
         stops.append((s.pedestrian.distance_m - margin, f"pedestrian {s.pedestrian.id}"))
@@ -74,8 +116,8 @@ def plan(p: Percept, params: ParameterSet, mem: Memory, step_s: float) -> tuple[
         stops.append((s.obstacle.distance_m - margin, f"obstacle {s.obstacle.id}"))
     if s.lead_vehicle is not None:
         lv = s.lead_vehicle
-        sdm = float(params["common.safe_distance_margin"])
-        headway = float(params["common.idling_time"])
+        sdm = float(sdm)
+        headway = float(headway)
         follow = (lv.gap_m - sdm) / headway
         safe = math.sqrt(max(0.0, lv.speed_mps**2 + 2 * comfort_decel * max(0.0, lv.gap_m - sdm)))
         targets.append((max(0.0, min(follow, safe)), f"following {lv.id}"))
@@ -94,8 +136,11 @@ def plan(p: Percept, params: ParameterSet, mem: Memory, step_s: float) -> tuple[
             targets.append((b * (math.sqrt(step_s**2 + 2 * d / b) - step_s), f"stop: {why}"))
             need[f"stop: {why}"] = v * v / (2 * d)
 
-    target, constraint = min(targets, key=lambda t: t[0])
-    accel = float(params["normal.max_acc"])
+    best = targets[0]  # the first of the lowest, as min() picks it (no key function to call)
+    for t in targets:
+        if t[0] < best[0]:
+            best = t
+    target, constraint = best
     if target >= v:
         speed = min(target, v + accel * step_s)
     elif constraint in need:
@@ -112,8 +157,6 @@ def plan(p: Percept, params: ParameterSet, mem: Memory, step_s: float) -> tuple[
 
     # lanes
     rank, count = s.lane_index, s.lane_count
-    prefer = str(params["lane_prefer"])
-    request = str(params["lane_change.request"])
     free_changes = prefer == "NONE"
     target_rank: int | None = None
     request_done = False
@@ -158,9 +201,9 @@ def plan(p: Percept, params: ParameterSet, mem: Memory, step_s: float) -> tuple[
     if p.on_opposite:
         allow_opposite = True  # finish what was started; back in its lane it is off again
     elif (
-        params["use_opposite_lane"]
+        use_opposite
         and s.obstacle is not None
-        and s.stopped_for_s >= float(params["stop_duration"])
+        and s.stopped_for_s >= float(stop_duration)
         and s.oncoming_gap_m is not None
         and s.oncoming_gap_m >= BYPASS_ONCOMING_GAP_M
     ):
@@ -171,7 +214,7 @@ def plan(p: Percept, params: ParameterSet, mem: Memory, step_s: float) -> tuple[
     next_speed = None if p.on_opposite else max(0.0, speed)
     cmd = Command(
         next_speed,
-        bool(params["use_flag"]),
+        use_flag,
         free_changes,
         target_rank,
         allow_opposite,
