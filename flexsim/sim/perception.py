@@ -134,6 +134,9 @@ def _rank_lanes(lanes: list) -> tuple[int, ...]:
     return tuple(ln.getIndex() for ln in sorted(lanes, key=left_offset))
 
 
+_tuple_new = tuple.__new__
+
+
 def _heading(angle_deg: float) -> tuple[float, float]:
     a = math.radians(angle_deg)  # SUMO: 0 = north, clockwise
     return math.sin(a), math.cos(a)
@@ -182,6 +185,7 @@ class Sensors:
         # per edge, cleared on entering the next: route_ranks' and lane_facts' answers
         self._rank_info: dict[tuple[int, ...], tuple] = {}
         self._lanes: dict[int, tuple[bool, str, tuple[int, ...], int, bool]] = {}
+        self._crossings: dict[tuple[int, int], tuple[Lane, ...]] = {}
         v = traci.vehicle
         self.ego_width = v.getWidth(ego)
         self.ego_min_gap = v.getMinGap(ego)
@@ -195,6 +199,9 @@ class Sensors:
             self._watch_people()
         self._lane_var = tc.VAR_LANE_ID
         self.light_id: str | None = None  # the light ahead, if any (its state goes in the trace)
+        # a network without traffic lights has none ahead, ever (TraCI adds programs to existing
+        # lights only): no getNextTLS a step for an answer known to be empty
+        self.has_lights = traci.trafficlight.getIDCount() > 0
 
     def _kind(self, vid: str) -> tuple[str, float, float]:
         known = self._static.get(vid)
@@ -240,6 +247,19 @@ class Sensors:
             else:
                 vehicles[k] = x
         return me, vehicles, persons
+
+    def crossings_near(self, x: float, y: float) -> tuple[Lane, ...]:
+        """The crossings the ego's path may meet from (x, y): a superset of those within the
+        lookahead (a city has hundreds, each tested against the path every step someone is
+        near), in the network's order; known once per grid cell the ego drives through."""
+        crossings = self.road.crossings
+        if len(crossings) <= CROSSINGS_SCANNED:
+            return crossings
+        cell = (math.floor(x / CROSSING_CELL_M), math.floor(y / CROSSING_CELL_M))
+        known = self._crossings.get(cell)
+        if known is None:
+            known = self._crossings[cell] = _crossings_near_cell(cell, crossings)
+        return known
 
     def limit(self, lane_id: str) -> float:
         known = self._limits.get(lane_id)
@@ -326,7 +346,7 @@ def perceive(
     sensors: Sensors, now_s: float, stopped_since: float | None
 ) -> tuple[Percept, tuple[Actor, ...]]:
     """One snapshot of the ego's state and surroundings, and the road users around it."""
-    traci, ego, road, tc = sensors.traci, sensors.ego, sensors.road, sensors.tc
+    traci, ego, tc = sensors.traci, sensors.ego, sensors.tc
     v = traci.vehicle
     me, vehicles, persons = sensors.read()
     speed = me[tc.VAR_SPEED]
@@ -350,7 +370,7 @@ def perceive(
     # the lane it is on; the index changes with the lane at junctions with many links)
     light = None
     sensors.light_id = None
-    tls = v.getNextTLS(ego)
+    tls = v.getNextTLS(ego) if sensors.has_lights else ()
     if tls:
         tls_id, _link, dist, state = tls[0]
         if dist <= LIGHT_LOOKAHEAD_M:
@@ -376,13 +396,17 @@ def perceive(
 
     actors: list[Actor] = []
     oncoming_gap: float | None = math.inf if beside else None
+    # one Actor per road user per step: built as the tuple it is (tuple.__new__, a C call; the
+    # NamedTuple's own __new__ is Python code around the same call), the constants as locals
+    pos_var, angle_var, speed_var = tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED
+    static = sensors._static
     for vid, vals in vehicles.items():
         if vid == ego:
             continue
-        ox, oy = vals[tc.VAR_POSITION]
-        oa = vals[tc.VAR_ANGLE]
-        kind, length, width = sensors._kind(vid)
-        actors.append(Actor(vid, kind, ox, oy, oa, length, width, vals[tc.VAR_SPEED]))
+        ox, oy = vals[pos_var]
+        oa = vals[angle_var]
+        kind, length, width = static.get(vid) or sensors._kind(vid)
+        actors.append(_tuple_new(Actor, (vid, kind, ox, oy, oa, length, width, vals[speed_var])))
         if oncoming_gap is not None and kind == "vehicle":
             rx, ry = ox - x, oy - y
             along = rx * hx + ry * hy
@@ -394,12 +418,12 @@ def perceive(
     # pedestrians: getLeader never returns persons, so project every person into the ego frame
     pedestrian = None
     half_w = ego_width / 2 + 0.5
-    ahead = crossings_ahead((x, y), (hx, hy), road.crossings) if persons else ()
+    ahead = crossings_ahead((x, y), (hx, hy), sensors.crossings_near(x, y)) if persons else ()
     for pid, vals in persons.items():
-        px, py = vals[tc.VAR_POSITION]
-        pa = vals[tc.VAR_ANGLE]
-        pspeed = vals[tc.VAR_SPEED]
-        actors.append(Actor(pid, "person", px, py, pa, 0.5, 0.5, pspeed))
+        px, py = vals[pos_var]
+        pa = vals[angle_var]
+        pspeed = vals[speed_var]
+        actors.append(_tuple_new(Actor, (pid, "person", px, py, pa, 0.5, 0.5, pspeed)))
         rx, ry = px - x, py - y
         along = rx * hx + ry * hy
         if not 0.0 < along < LOOKAHEAD_M:
@@ -481,6 +505,23 @@ EGO_LENGTH_M = 4.5
 Ahead = tuple[
     tuple[Lane, float, tuple[float, float]], ...
 ]  # crossing, distance, where the path meets it
+
+
+CROSSINGS_SCANNED = 8  # up to this many crossings in the network: all are tested every step
+CROSSING_CELL_M = 25.0  # else those near the ego's grid cell of this size
+
+
+def _crossings_near_cell(cell: tuple[int, int], crossings: tuple[Lane, ...]) -> tuple[Lane, ...]:
+    """Every crossing :func:`crossings_ahead` may find from a point in ``cell``: a hit counts
+    within ``LOOKAHEAD_M + width / 2`` of the ego, so a crossing farther than that (plus half
+    the cell's diagonal, plus a metre against rounding) from the cell's centre never does."""
+    cx, cy = (cell[0] + 0.5) * CROSSING_CELL_M, (cell[1] + 0.5) * CROSSING_CELL_M
+    reach = LOOKAHEAD_M + CROSSING_CELL_M * math.sqrt(0.5) + 1.0
+    return tuple(
+        c
+        for c in crossings
+        if _distance_to_segment(cx, cy, c.shape[0], c.shape[-1]) <= reach + c.width_m / 2
+    )
 
 
 def crossings_ahead(
