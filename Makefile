@@ -42,7 +42,7 @@ paper: $(VENV)/.installed
 	$(BIN)/flexsim paper --json out/paper.json
 
 bench: $(VENV)/.installed-test
-	for b in benchmarks/*.py; do $(BIN)/python $$b || exit 1; done
+	for b in benchmarks/bench_*.py; do $(BIN)/python $$b || exit 1; done
 
 # What CI checks (.ci/run runs it before the tests): lint findings and formatting, at the
 # line length pyproject.toml sets (100).
