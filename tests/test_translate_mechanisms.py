@@ -594,3 +594,15 @@ def test_a_patient_is_a_person_and_how_long_is_no_direction(translator) -> None:
 def test_more_time_between_us_and_the_car_is_the_time_gap(translator) -> None:
     got = _program(translator, "Give us more time between us and the car ahead on this road.")
     assert list(got) == ["common.idling_time"] and _side(got["common.idling_time"]) == "up"
+
+
+def test_a_comparative_after_and_is_a_request_of_its_own(translator) -> None:
+    got = _program(translator, "Softer braking and a lower top speed please, the road is icy.")
+    assert _side(got["normal.min_acc"]) == "up" and _side(got["max_vel"]) == "down"
+
+
+def test_seconds_given_to_a_vehicle_are_a_time_gap_to_an_obstacle_a_wait(translator) -> None:
+    got = _program(translator, "Give the vans ahead 3 seconds on this road.")
+    assert list(got) == ["common.idling_time"] and got["common.idling_time"].configAction == 3.0
+    got = _program(translator, "Give the stalled van 12 seconds before you go round it.")
+    assert list(got) == ["stop_duration"] and got["stop_duration"].configAction == 12.0

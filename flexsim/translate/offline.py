@@ -363,7 +363,8 @@ class OfflineTranslator:
                 prev.family
                 and prev.score >= 2.0
                 and c.family != prev.family
-                and c.score < 2.0  # "..., hop over into it": a move of its own names its concept
+                and c.score
+                < 3.0  # "..., hop over into it": a strong cue of its own names its concept
                 and _PRONOUN_ASK.match(c.text.strip())
             ):
                 c.family, c.score, c.matched = prev.family, prev.score, prev.matched
@@ -454,7 +455,9 @@ class OfflineTranslator:
                 for c in tiers[2]
                 if c not in keep
                 and (
-                    self._states_value(c) or (c.score >= 1.0 and _IMPERATIVE.match(_unlead(c.text)))
+                    self._states_value(c)
+                    or (c.score >= 1.0 and _IMPERATIVE.match(_unlead(c.text)))
+                    or _COMPARATIVE_ASK.match(_unlead(c.text))
                 )
             ]
         for c in pieces:
@@ -1079,6 +1082,13 @@ _RULE_NAME = re.compile(r"^\s*-?\s*(second|s|metre|meter|car[- ]length)?s?[- ]?r
 _IMPERATIVE = re.compile(
     r"(go|drive|slow|speed|keep|stay|get|move|pull|merge|leave|give|hold|wait|brake|accelerate|"
     r"pass|follow)\b"
+)
+
+
+# a request said as what it wants, after "and": "quicker acceleration and a higher top speed"
+_COMPARATIVE_ASK = re.compile(
+    r"(an? |the )?(higher|lower|bigger|smaller|longer|shorter|faster|slower|quicker|gentler|"
+    r"softer|harder|firmer|larger|wider|more|less)\b"
 )
 
 

@@ -31,9 +31,14 @@ _LEAD = (
     r"time|morning|evening|afternoon|day|weekend)|yesterday|earlier(?: today)?|years ago|back then)"
     r"(?: ,)? )?"
 )
+# nouns that look like a verb in -s or -ed after a subject: "a higher top speed please" asks
+_NOUN_NOT_VERB = (
+    r"(?:speed|lights|lanes|gaps|limits|seconds|secs|metres|meters|minutes|miles|kilometres|"
+    r"kilometers|cars|trucks|lorries|vans|buses|signals|crossings|pedestrians|people|settings)"
+)
 _STATEMENT = re.compile(
     rf"^{_LEAD}{_SUBJECT}(?: (?:really|just|always|often|usually|actually|also|still|sometimes|never))?"
-    rf" (?!{_MODAL}\b)(?:[a-z]+(?:s|ed)|is|are|was|were|am|has|have|had|'s|'re|took|went|got|made|"
+    rf" (?!{_MODAL}\b)(?:(?!{_NOUN_NOT_VERB}\b)[a-z]+(?:s|ed)|is|are|was|were|am|has|have|had|'s|'re|took|went|got|made|"
     rf"came|saw|ran|drove|drive|brake|go|do|did|keep|stop|look|seem|feel|like|love|hate|think|"
     rf"know|left|kept|felt|caught|hit|sat|stood|held|broke|fell|blew|threw|spun|stuck|sped|lost|"
     rf"told|said|thought|swore)\b"

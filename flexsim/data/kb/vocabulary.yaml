@@ -42,7 +42,12 @@ direction:
     - extra
     - additional
     - generous
+  # "headway down a bit" (but no "up a bit": "tighten it up a bit" is tighter)
   down:
+    - down a bit
+    - down a little
+    - down a touch
+    - down a notch
     - close up
     - decrease
     - reduce

@@ -92,6 +92,7 @@ entries:
       - You're free to pick the lane again.
     cues:
       - 'free lane choice'
+      - '\b(to|back to|at|=) none\b'  # the enum's own word
       - '(any|whichever|whatever) lane (you like|you want|is best)'
       - '(lane changes?|changing lanes?) (are|is) (fine|ok|okay|allowed|alright|permitted)'
       - 'whenever'

@@ -8,6 +8,8 @@ topic:
   - seconds? (of )?(gap|headway|distance|buffer|apart|of following|cushion)
   - (reaction|following) time
 strong:
+  - '(give|leave|allow)\w* (the |that |this |those )?(?!(blocked|broken|broken-down|parked|stopped|stalled|double-parked|stationary)\b)([\w-]+ )?(car|cars|truck|trucks|lorry|lorries|van|vans|bus|buses|vehicle|vehicles|one|ones)( in front| ahead)? (\d+(\.\d+)?|a few|a couple of) ?(seconds?|secs?)\b(?! (before|until|till))'  # not the wait behind an obstacle
+  - 'follow\w* (the|that|this) ([\w-]+ ){0,2}at (a |an )?(\d+(\.\d+)?|a few|a couple of)[- ]?(seconds?|secs?|s)\b'
   - '(more|less|extra|some|enough|a bit more|a little more|a lot more) time (between|behind|to|from) (us|me|the car|the vehicle|the one)\b'
   # with what it is kept to, so that it outweighs the following gap's "gap behind the car"
   - 'time (gap|headway|distance|interval|spacing|buffer|cushion)s?( (to|from|behind|between|with|of|in front of)( (the|a|an|other|that|this|any) [\w-]+( [\w-]+)?)?)?'

@@ -32,6 +32,7 @@ entries:
       - Pull over and let me out.
       - Find a parking spot near the entrance.
     topic:
+      - '\b(wait|stop|pull up|park)\w* (for (my|our|a|the|his|her) [\w-]+ )?(outside|under|beneath|underneath) (the|that|this|a|an|my|our) '
       - '\bback (in)?to the (space|spot|bay|driveway|garage|parking)'
       - '\bdrive-?thr(u|ough)\b'
       - '\bleave (me|us|her|him|them) (at|by|outside|near|in front of|round)\b'
@@ -136,6 +137,7 @@ entries:
       - 'via (the )?([\w-]+ )?(road|street|avenue|highway|motorway|bridge|coast|downtown|centre|center|city|tunnel|route)\b'
       - 'navigat\w*'
       - 'directions to'
+      - '^\s*(?:(?:please|can you|could you|just|now|ok|okay) )*(head|go|drive|take (me|us)|get (me|us))\w* (straight )?(back )?home\b'
       - '(follow|take|use)\w* (the )?(diversion|detour|bypass)\b(?! (it|them|him|her))'
       - '\bdiversion\b'
       - '^\s*(the )?(airport|station|train station|bus station|hospital|hotel|office|city centre|city center|downtown|home)( please| pls)?(\s*[,.!]|\s*$)'  # a destination said alone: "airport please, terminal 2"
