@@ -587,7 +587,11 @@ def _resolve(ref: str) -> Callable:
     return getattr(importlib.import_module(module), name)
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(only: str | None = "") -> argparse.ArgumentParser:
+    """The parser of every command; with ``only``, the arguments of that command alone (the
+    others are listed, with their help line, but their argument functions are not imported):
+    building them all imported ``flexsim.cli.translate`` and what it needs, 0.2-0.3 s of every
+    command's start."""
     parser = _Parser(
         prog="flexsim",
         description="Human-instructed, dynamically reconfigurable autonomous driving on SUMO: "
@@ -597,13 +601,11 @@ def build_parser() -> argparse.ArgumentParser:
     )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     for name, command in COMMANDS.items():
-        _resolve(command.args)(
-            sub.add_parser(
-                name,
-                help=command.help,
-                description=command.help[0].upper() + command.help[1:] + ".",
-            )
+        p = sub.add_parser(
+            name, help=command.help, description=command.help[0].upper() + command.help[1:] + "."
         )
+        if only == "" or name == only:
+            _resolve(command.args)(p)
     return parser
 
 
@@ -632,8 +634,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     from flexsim.core import progress, provenance
 
     progress.set_reporter(_announce)
-    provenance.set_command(["flexsim", *(sys.argv[1:] if argv is None else argv)])
-    parser = build_parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
+    provenance.set_command(["flexsim", *argv])
+    # the command is the first word that is not an option (there are no options before it)
+    parser = build_parser(next((a for a in argv if not a.startswith("-")), None))
     args = parser.parse_args(argv)
     if not args.command:
         parser.print_help()
