@@ -85,6 +85,10 @@ def _sweep_file(name: str) -> Path:
 
 
 def run(args: argparse.Namespace) -> int:
+    from flexsim.sweep import execute
+
+    if args.executor == "local":
+        execute.start_pool()  # first: the workers' imports overlap everything up to the points
     from rich.console import Console
     from rich.progress import (
         BarColumn,
@@ -98,7 +102,7 @@ def run(args: argparse.Namespace) -> int:
 
     from flexsim.cli.outputs import writable
     from flexsim.core.errors import UserError
-    from flexsim.sweep import execute, report, spec
+    from flexsim.sweep import report, spec
 
     sweep = spec.load(_sweep_file(args.file))
     # outputs belong to the user's working directory, never to the installed package

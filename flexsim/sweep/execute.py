@@ -1,8 +1,10 @@
 """Running a sweep's points: a local process pool or Ray, with results kept as they arrive.
 
 libsumo is one simulation per process, so parallel points are parallel processes: a pool of
-``spawn``-ed workers (a clean interpreter each, no inherited simulator or threads), or Ray tasks,
-each in a Ray worker process that runs one task at a time. Every finished point is appended to
+workers forked from a fork server (``forkserver``: a clean single-threaded process, started before
+the command imports or reads anything else, that has imported libsumo and the loop once:
+:mod:`flexsim.sweep.preload`; so no worker inherits a simulator or threads, and none pays the
+imports), or Ray tasks, each in a Ray worker process that runs one task at a time. Every finished point is appended to
 ``points.jsonl`` in the output folder at once (one whole JSON line per write, flushed and
 fsync-ed), so an interrupted sweep loses at most the points that were running; ``resume`` cuts a
 partial last line off (a kill while writing), reads the file back and runs only the points it
@@ -19,12 +21,13 @@ from collections.abc import Callable, Iterable
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from flexsim.core import resources
 from flexsim.core.errors import UserError
-from flexsim.sweep.point import run_point, warm
-from flexsim.sweep.spec import Sweep
+
+if TYPE_CHECKING:  # this module stays light: start_pool() runs before the command's imports
+    from flexsim.sweep.spec import Sweep
 
 EXECUTORS = ("local", "ray")
 POINTS_FILE = "points.jsonl"
@@ -94,11 +97,33 @@ def _append(f: Any, record: dict[str, Any]) -> None:
     os.fsync(f.fileno())
 
 
+def _context() -> Any:
+    """The pool's start method: a fork server preloaded with what a point needs (spawn where
+    there is no forkserver: each worker imports for itself)."""
+    if "forkserver" not in multiprocessing.get_all_start_methods():
+        return multiprocessing.get_context("spawn")
+    ctx = multiprocessing.get_context("forkserver")
+    ctx.set_forkserver_preload(["flexsim.sweep.preload"])  # before the server starts, or no effect
+    return ctx
+
+
+def start_pool() -> None:
+    """Start the local pool's fork server now, so that its imports (~1 s) overlap the command's
+    own imports and reading of the sweep instead of following them; the workers are forked
+    from it when the points start. Started once per process; a no-op without forkserver."""
+    if _context().get_start_method() == "forkserver":
+        from multiprocessing import forkserver
+
+        forkserver.ensure_running()
+
+
 def _local(
     sweep: Sweep, todo: list[tuple[int, dict]], workers: int, root: str | None
 ) -> Iterable[dict]:
-    ctx = multiprocessing.get_context("spawn")
-    # each worker pays its start-up (imports, the network read) once, in the initializer
+    from flexsim.sweep.point import run_point, warm
+
+    ctx = _context()
+    # each worker pays its start-up (the scenario and its network read) once, in the initializer
     with ProcessPoolExecutor(
         max_workers=workers, mp_context=ctx, initializer=warm, initargs=(sweep.scenario, root)
     ) as pool:
@@ -184,6 +209,8 @@ def _ray(
                 else:
                     os.environ[k] = v
         started = True
+    from flexsim.sweep.point import run_point
+
     remote = ray.remote(num_cpus=1, max_retries=1)(run_point)
     sweep_ref = ray.put(sweep)
     queue = list(todo)

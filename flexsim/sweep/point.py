@@ -54,12 +54,12 @@ def _scenario(name: str, root: str | None):
 
 
 def warm(name: str, root: str | None) -> None:
-    """A pool worker's start-up, paid once: libsumo imported, the scenario's networks built (or
-    found) and read, before its first point (not during it)."""
-    from flexsim.harness import loop  # noqa: F401 - imports the loop and everything it needs
-    from flexsim.sim import perception, session
+    """A pool worker's start-up, paid once: libsumo imported (already, in a worker forked from
+    the pool's fork server), the scenario's networks built (or found) and read, before its first
+    point (not during it)."""
+    from flexsim.sim import perception
+    from flexsim.sweep import preload  # noqa: F401 - libsumo and the loop
 
-    session.import_libsumo()
     s = _scenario(name, root)
     perception.read_road(None, s.net())
 
