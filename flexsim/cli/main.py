@@ -631,6 +631,20 @@ def _announce(what: str) -> Iterator[None]:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    """The command; ``argv`` None: this process is the ``flexsim`` program, ending after it."""
+    try:
+        return _main(argv)
+    finally:
+        if argv is None:
+            # the interpreter's last collections walk every object left (matplotlib, pyarrow,
+            # numpy, rich: 0.15-0.45 s of a sweep command's exit, measured); frozen, they are
+            # skipped, and the objects are still released (files were closed by then)
+            import gc
+
+            gc.freeze()
+
+
+def _main(argv: Sequence[str] | None) -> int:
     from flexsim.core import progress, provenance
 
     progress.set_reporter(_announce)
