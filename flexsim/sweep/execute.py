@@ -16,6 +16,7 @@ from __future__ import annotations
 import json
 import multiprocessing
 import os
+import threading
 import time
 from collections.abc import Callable, Iterable
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
@@ -31,6 +32,7 @@ if TYPE_CHECKING:  # this module stays light: start_pool() runs before the comma
 
 EXECUTORS = ("local", "ray")
 POINTS_FILE = "points.jsonl"
+_RAY_STOPPING: threading.Thread | None = None  # a Ray this module started, being shut down
 
 Progress = Callable[[int, int, dict[str, Any]], None]  # (done, total, row)
 
@@ -171,6 +173,10 @@ def _ray(
         raise UserError(
             "--executor ray needs Ray: pip install 'flexsim[ray]' (or pip install ray)"
         ) from None
+    global _RAY_STOPPING
+    if _RAY_STOPPING is not None:  # the last sweep's Ray, still stopping: finished first
+        _RAY_STOPPING.join()
+        _RAY_STOPPING = None
     started = False
     if not ray.is_initialized():
         kwargs: dict[str, Any] = {"ignore_reinit_error": True, "log_to_driver": False}
@@ -209,26 +215,38 @@ def _ray(
                 else:
                     os.environ[k] = v
         started = True
-    from flexsim.sweep.point import run_point
+    from flexsim.sweep.point import Worker
 
-    remote = ray.remote(num_cpus=1, max_retries=1)(run_point)
+    # an actor per CPU, warmed once (imports, the network read) like a pool worker, rather than
+    # a task per point whose first one in each Ray worker paid the imports (0.4-0.5 s); no more
+    # actors than the cluster has CPUs, or points queued at an actor never placed would wait
+    cpus = int(ray.cluster_resources().get("CPU", workers))
+    actor = ray.remote(num_cpus=1, max_restarts=1, max_task_retries=1)(Worker)
+    actors = [actor.remote(sweep.scenario, root) for _ in range(max(1, min(workers, cpus)))]
     sweep_ref = ray.put(sweep)
     queue = list(todo)
-    running: list[Any] = []
-    limit = max(2 * workers, 4)
+    running: dict[Any, Any] = {}  # a point's result ref -> the actor running it
     try:
-        while queue or running:
-            while queue and len(running) < limit:
+        for a in actors * 2:  # two points each: the next one waits at the actor, not here
+            if queue:
                 i, p = queue.pop(0)
-                running.append(remote.remote(sweep_ref, i, p, root))
-            done, running = ray.wait(running, num_returns=1)
-            for ref in done:
-                yield ray.get(ref)
+                running[a.run.remote(sweep_ref, i, p, root)] = a
+        while running:
+            (ref,), _ = ray.wait(list(running), num_returns=1)
+            a = running.pop(ref)
+            if queue:
+                i, p = queue.pop(0)
+                running[a.run.remote(sweep_ref, i, p, root)] = a
+            yield ray.get(ref)
     finally:
-        for ref in running:
-            ray.cancel(ref)
+        for a in actors:  # what they still run or hold is dropped with them
+            ray.kill(a)
         if started:
-            ray.shutdown()
+            # Ray stops its processes one after the other, waiting up to a second for each
+            # (1.2-1.7 s measured): in the background while the results and the plot are
+            # written; a non-daemon thread, so the interpreter waits for it before exiting
+            _RAY_STOPPING = threading.Thread(target=ray.shutdown, name="flexsim-ray-shutdown")
+            _RAY_STOPPING.start()
 
 
 def execute(

@@ -64,6 +64,19 @@ def warm(name: str, root: str | None) -> None:
     perception.read_road(None, s.net())
 
 
+class Worker:
+    """A worker holding a warm process (a Ray actor, one per CPU): warmed once when created, as
+    a pool worker is by its initializer, then running points one after the other."""
+
+    def __init__(self, name: str, root: str | None) -> None:
+        warm(name, root)
+
+    def run(
+        self, sweep: Sweep, index: int, point: dict[str, float], root: str | None
+    ) -> dict[str, Any]:
+        return run_point(sweep, index, point, root)
+
+
 def _rewrite_routes(scenario, knobs: list[tuple[Any, float]], tmp: Path) -> tuple[Path, ...]:
     """Copies of the routes files with each route knob's attribute set (the originals untouched)."""
     routes = list(scenario.routes)
