@@ -9,7 +9,7 @@ runs, and where the kernel shares the CPU per session (``/proc/sys/kernel/sched_
 is 1 here) a busy session of someone else's leaves the sweep's whole session (its workers
 together) about one core, however many workers it has.
 
-    .venv/bin/python benchmarks/bench_sweep.py [--no-ray] [--repeat N]
+    .venv/bin/python benchmarks/bench_sweep.py [--no-ray] [--repeat N] [--wait-idle 0.9]
 """
 
 from __future__ import annotations
@@ -60,6 +60,16 @@ def idle(seconds: float = 1.0) -> float:
     return (i1 - i0) / max(1, t1 - t0)
 
 
+def quiet(wanted: float, patience_s: float) -> float:
+    """Wait (at most ``patience_s``) for a second in which the CPUs were at least ``wanted``
+    idle; the idle fraction of the last second measured."""
+    end = time.monotonic() + patience_s
+    free = idle()
+    while free < wanted and time.monotonic() < end:
+        free = idle()
+    return free
+
+
 def cli(sweep: Path, out: Path, executor: str, workers: int) -> tuple[float, float]:
     """Wall seconds of one ``flexsim sweep`` command, and the points' own share (the
     executor's wall time, from the summary it writes)."""
@@ -85,6 +95,14 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--no-ray", action="store_true", help="local workers only")
     ap.add_argument("--repeat", type=int, default=1, help="runs of each command (median)")
+    ap.add_argument(
+        "--wait-idle",
+        type=float,
+        default=0.0,
+        metavar="FRACTION",
+        help="before each command, wait (up to a minute) for a second with the CPUs at least "
+        "this idle (e.g. 0.9: another session's work on a shared machine changes the ratios)",
+    )
     args = ap.parse_args(argv)
     no_ray = args.no_ray or importlib.util.find_spec("ray") is None
     if no_ray and not args.no_ray:
@@ -97,7 +115,8 @@ def main(argv=None) -> int:
         for executor, workers in runs:
             got = []
             for k in range(args.repeat):
-                load, free = os.getloadavg()[0], idle()
+                free = quiet(args.wait_idle, 60.0) if args.wait_idle else idle()
+                load = os.getloadavg()[0]
                 wall, points = cli(path, Path(tmp) / f"{executor}{workers}-{k}", executor, workers)
                 got.append((wall, points))
                 print(

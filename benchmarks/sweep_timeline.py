@@ -11,6 +11,7 @@ functions as they are imported and appends one line per event to a file; it adds
 process. Nothing of flexsim is changed.
 
     .venv/bin/python benchmarks/sweep_timeline.py [local:1 local:2 ray:2 ...] [--repeat N]
+        [--quiet] [--wait-idle 0.9]
 """
 
 from __future__ import annotations
@@ -138,7 +139,9 @@ SHOWN = (
 )
 
 
-def once(tracer: Path, executor: str, workers: int, quiet: bool) -> dict[str, float]:
+def once(
+    tracer: Path, executor: str, workers: int, quiet: bool, wait_idle: float
+) -> dict[str, float]:
     tmp = Path(tempfile.mkdtemp(prefix="flexsim-timeline-"))
     sweep = tmp / "bench36.yaml"
     sweep.write_text(yaml.safe_dump(bench_sweep.SWEEP), encoding="utf-8")
@@ -150,7 +153,8 @@ def once(tracer: Path, executor: str, workers: int, quiet: bool) -> dict[str, fl
     }
     cmd = [sys.executable, "-m", "flexsim", "sweep", str(sweep), "--out", str(tmp / "out")]
     cmd += ["--quiet", "--workers", str(workers), "--executor", executor]
-    load, free = os.getloadavg()[0], bench_sweep.idle()
+    free = bench_sweep.quiet(wait_idle, 60.0) if wait_idle else bench_sweep.idle()
+    load = os.getloadavg()[0]
     t0 = time.time()
     done = subprocess.run(
         cmd, check=False, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=env, cwd=tmp
@@ -191,11 +195,17 @@ def once(tracer: Path, executor: str, workers: int, quiet: bool) -> dict[str, fl
             f"a point {statistics.median(walls):.3f} s wall, "
             f"{statistics.median(cpus):.3f} s CPU (medians); first {walls[0]:.3f} s"
         )
+    every = [p for pts in points.values() for p in pts]
+    print(
+        f"  all points: {sum(e - s for s, e, _ in every):.2f} s wall, "
+        f"{sum(c for _, _, c in every):.2f} s CPU in all"
+    )
     return {
         "wall": wall,
         "first point": min(first),
         "points": max(last) - min(first),
         "after": wall - max(last),
+        "points CPU": sum(c for _, _, c in every),
     }
 
 
@@ -204,6 +214,9 @@ def main(argv=None) -> int:
     ap.add_argument("runs", nargs="*", default=["local:1", "local:2"], help="EXECUTOR:WORKERS")
     ap.add_argument("--repeat", type=int, default=1)
     ap.add_argument("--quiet", action="store_true", help="only the per-worker lines and summary")
+    ap.add_argument(
+        "--wait-idle", type=float, default=0.0, metavar="FRACTION", help="as bench_sweep"
+    )
     args = ap.parse_args(argv)
     with tempfile.TemporaryDirectory() as tracer:
         (Path(tracer) / "sitecustomize.py").write_text(TRACER, encoding="utf-8")
@@ -212,7 +225,7 @@ def main(argv=None) -> int:
             for run in args.runs:
                 executor, _, workers = run.partition(":")
                 got.setdefault(run, []).append(
-                    once(Path(tracer), executor, int(workers or 1), args.quiet)
+                    once(Path(tracer), executor, int(workers or 1), args.quiet, args.wait_idle)
                 )
     for run, rs in got.items():
         print(
