@@ -81,6 +81,7 @@ if _F:
         "flexsim.sweep.plot": lambda m: wrap(m, "plot"),
         "flexsim.cli.sweep": lambda m: wrap(m, "run", "cli sweep.run"),
         "flexsim.cli.main": lambda m: wrap(m, "main", "cli main"),
+        "flexsim.sweep.preload": None,
         "libsumo": None,
         "matplotlib.pyplot": None,
         "ray": None,
@@ -100,11 +101,12 @@ if _F:
                 return None
             orig = spec.loader.exec_module
             def exec_module(module, orig=orig):
+                c0 = time.process_time()
                 ev("import " + name + ">")
                 orig(module)
                 if PATCH[name]:
                     PATCH[name](module)
-                ev("import " + name + "<")
+                ev("import " + name + "<", cpu=round(time.process_time() - c0, 4))
             spec.loader.exec_module = exec_module
             return spec
     sys.meta_path.insert(0, Hook())
@@ -130,6 +132,8 @@ SHOWN = (
     "write<",
     "cli main<",
     "atexit",
+    "import flexsim.sweep.preload>",
+    "import flexsim.sweep.preload<",
     "import libsumo>",
     "import libsumo<",
     "import matplotlib.pyplot>",
