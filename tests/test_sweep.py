@@ -333,6 +333,35 @@ def test_an_interrupted_sweep_resumes_with_only_the_missing_points(tmp_path):
     assert rc == 2
 
 
+def test_pool_workers_see_the_environment_set_after_the_fork_server_started(tmp_path, monkeypatch):
+    # the workers are forked from a fork server that lives as long as this process and has the
+    # environment it started with; a scenario found only through FLEXSIM_SCENARIOS set since
+    # must still reach them, and behave as the shipped one it copies
+    import shutil
+
+    from flexsim.core import resources
+    from flexsim.sweep import execute
+
+    execute.start_pool()  # started now (a no-op if an earlier test did), before the change
+    scenarios = tmp_path / "scenarios"
+    shutil.copytree(resources.data("scenarios", "broken_light"), scenarios / "light_copy")
+    manifest = scenarios / "light_copy" / "scenario.yaml"
+    manifest.write_text(manifest.read_text().replace("name: broken_light", "name: light_copy"))
+    monkeypatch.setenv("FLEXSIM_SCENARIOS", str(scenarios))
+    sweep = spec.load(
+        _sweep_file(
+            tmp_path,
+            scenario="light_copy",
+            rule=None,
+            axes={"at_s": {"values": [24]}, "cross_vph": {"values": [0, 400]}},
+        )
+    )
+    ex = execute.execute(sweep, tmp_path / "out", workers=2)
+    assert ex.complete
+    outcome = {r["cross_vph"]: r["outcome"] for r in ex.rows}
+    assert outcome[0.0] == "safe" and outcome[400.0] == "unsafe"  # as the shipped scenario's
+
+
 def test_the_same_sweep_on_ray(tmp_path):
     pytest.importorskip(
         "ray", reason="Ray is the optional extra 'ray' (pip install 'flexsim[ray]')"

@@ -119,16 +119,25 @@ def start_pool() -> None:
         forkserver.ensure_running()
 
 
+def pool(scenario: str, workers: int, root: str | None) -> ProcessPoolExecutor:
+    """The local pool: each worker pays its start-up (the scenario and its network read) once,
+    in the initializer, which also hands it this process's environment as it is now."""
+    from flexsim.sweep.point import warm
+
+    return ProcessPoolExecutor(
+        max_workers=workers,
+        mp_context=_context(),
+        initializer=warm,
+        initargs=(scenario, root, dict(os.environ)),
+    )
+
+
 def _local(
     sweep: Sweep, todo: list[tuple[int, dict]], workers: int, root: str | None
 ) -> Iterable[dict]:
-    from flexsim.sweep.point import run_point, warm
+    from flexsim.sweep.point import run_point
 
-    ctx = _context()
-    # each worker pays its start-up (the scenario and its network read) once, in the initializer
-    with ProcessPoolExecutor(
-        max_workers=workers, mp_context=ctx, initializer=warm, initargs=(sweep.scenario, root)
-    ) as pool:
+    with pool(sweep.scenario, workers, root) as pool_:
         # keep a bounded number of points in flight so that stopping early wastes little
         queue = list(todo)
         running = set()
@@ -136,7 +145,7 @@ def _local(
             while queue or running:
                 while queue and len(running) < 2 * workers:
                     i, p = queue.pop(0)
-                    running.add(pool.submit(run_point, sweep, i, p, root))
+                    running.add(pool_.submit(run_point, sweep, i, p, root))
                 done, running = wait(running, return_when=FIRST_COMPLETED)
                 for f in done:
                     yield f.result()

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import os
 import shutil
 import tempfile
 import time
@@ -53,10 +54,16 @@ def _scenario(name: str, root: str | None):
     return _SCENARIOS[key]
 
 
-def warm(name: str, root: str | None) -> None:
+def warm(name: str, root: str | None, environ: dict[str, str] | None = None) -> None:
     """A pool worker's start-up, paid once: libsumo imported (already, in a worker forked from
     the pool's fork server), the scenario's networks built (or found) and read, before its first
-    point (not during it)."""
+    point (not during it). ``environ``: the sweeping process's environment, taken over (a worker
+    forked from a fork server has the server's, from when it started: in a long-lived process,
+    a ``FLEXSIM_DATA`` set since would be missed; its working directory and ``sys.path``
+    multiprocessing carries over itself)."""
+    if environ is not None and environ != os.environ:
+        os.environ.clear()
+        os.environ.update(environ)
     from flexsim.sim import perception
     from flexsim.sweep import preload  # noqa: F401 - libsumo and the loop
 
