@@ -4,8 +4,8 @@ libsumo is one simulation per process, so parallel points are parallel processes
 workers forked from a fork server (``forkserver``: a clean single-threaded process, started before
 the command imports or reads anything else, that has imported libsumo and the loop once:
 :mod:`flexsim.sweep.preload`; so no worker inherits a simulator or threads, and none pays the
-imports), or Ray tasks, each in a Ray worker process that runs one task at a time. Every finished point is appended to
-``points.jsonl`` in the output folder at once (one whole JSON line per write, flushed and
+imports), or Ray actors, one per CPU, each warmed once and running one point at a time. Every
+finished point is appended to ``points.jsonl`` in the output folder at once (one whole JSON line per write, flushed and
 fsync-ed), so an interrupted sweep loses at most the points that were running; ``resume`` cuts a
 partial last line off (a kill while writing), reads the file back and runs only the points it
 lacks; an empty file is a fresh start. A file written by a different sweep definition is refused rather than mixed in.
