@@ -5,10 +5,11 @@ workers forked from a fork server (``forkserver``: a clean single-threaded proce
 the command imports or reads anything else, that has imported libsumo and the loop once:
 :mod:`flexsim.sweep.preload`; so no worker inherits a simulator or threads, and none pays the
 imports), or Ray actors, one per CPU, each warmed once and running one point at a time. Every
-finished point is appended to ``points.jsonl`` in the output folder at once (one whole JSON line per write, flushed and
-fsync-ed), so an interrupted sweep loses at most the points that were running; ``resume`` cuts a
-partial last line off (a kill while writing), reads the file back and runs only the points it
-lacks; an empty file is a fresh start. A file written by a different sweep definition is refused rather than mixed in.
+finished point is appended to ``points.jsonl`` in the output folder at once (one whole JSON line
+per write, flushed and fsync-ed), so an interrupted sweep loses at most the points that were
+running; ``resume`` cuts a partial last line off (a kill while writing), reads the file back and
+runs only the points it lacks; an empty file is a fresh start. A file written by a different
+sweep definition is refused rather than mixed in.
 """
 
 from __future__ import annotations
