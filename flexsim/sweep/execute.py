@@ -1,12 +1,15 @@
 """Running a sweep's points: a local process pool or Ray, with results kept as they arrive.
 
 libsumo is one simulation per process, so parallel points are parallel processes: a pool of
-``spawn``-ed workers (a clean interpreter each, no inherited simulator or threads), or Ray tasks,
-each in a Ray worker process that runs one task at a time. Every finished point is appended to
-``points.jsonl`` in the output folder at once (one whole JSON line per write, flushed and
-fsync-ed), so an interrupted sweep loses at most the points that were running; ``resume`` cuts a
-partial last line off (a kill while writing), reads the file back and runs only the points it
-lacks; an empty file is a fresh start. A file written by a different sweep definition is refused rather than mixed in.
+workers forked from a fork server (``forkserver``: a clean single-threaded process, started before
+the command imports or reads anything else, that has imported libsumo and the loop once:
+:mod:`flexsim.sweep.preload`; so no worker inherits a simulator or threads, and none pays the
+imports), or Ray actors, one per CPU, each warmed once and running one point at a time. Every
+finished point is appended to ``points.jsonl`` in the output folder at once (one whole JSON line
+per write, flushed and fsync-ed), so an interrupted sweep loses at most the points that were
+running; ``resume`` cuts a partial last line off (a kill while writing), reads the file back and
+runs only the points it lacks; an empty file is a fresh start. A file written by a different
+sweep definition is refused rather than mixed in.
 """
 
 from __future__ import annotations
@@ -14,20 +17,23 @@ from __future__ import annotations
 import json
 import multiprocessing
 import os
+import threading
 import time
 from collections.abc import Callable, Iterable
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from flexsim.core import resources
 from flexsim.core.errors import UserError
-from flexsim.sweep.point import run_point, warm
-from flexsim.sweep.spec import Sweep
+
+if TYPE_CHECKING:  # this module stays light: start_pool() runs before the command's imports
+    from flexsim.sweep.spec import Sweep
 
 EXECUTORS = ("local", "ray")
 POINTS_FILE = "points.jsonl"
+_RAY_STOPPING: threading.Thread | None = None  # a Ray this module started, being shut down
 
 Progress = Callable[[int, int, dict[str, Any]], None]  # (done, total, row)
 
@@ -94,14 +100,45 @@ def _append(f: Any, record: dict[str, Any]) -> None:
     os.fsync(f.fileno())
 
 
+def _context() -> Any:
+    """The pool's start method: a fork server preloaded with what a point needs (spawn where
+    there is no forkserver: each worker imports for itself)."""
+    if "forkserver" not in multiprocessing.get_all_start_methods():
+        return multiprocessing.get_context("spawn")
+    ctx = multiprocessing.get_context("forkserver")
+    ctx.set_forkserver_preload(["flexsim.sweep.preload"])  # before the server starts, or no effect
+    return ctx
+
+
+def start_pool() -> None:
+    """Start the local pool's fork server now, so that its imports (~1 s) overlap the command's
+    own imports and reading of the sweep instead of following them; the workers are forked
+    from it when the points start. Started once per process; a no-op without forkserver."""
+    if _context().get_start_method() == "forkserver":
+        from multiprocessing import forkserver
+
+        forkserver.ensure_running()
+
+
+def pool(scenario: str, workers: int, root: str | None) -> ProcessPoolExecutor:
+    """The local pool: each worker pays its start-up (the scenario and its network read) once,
+    in the initializer, which also hands it this process's environment as it is now."""
+    from flexsim.sweep.point import warm
+
+    return ProcessPoolExecutor(
+        max_workers=workers,
+        mp_context=_context(),
+        initializer=warm,
+        initargs=(scenario, root, dict(os.environ)),
+    )
+
+
 def _local(
     sweep: Sweep, todo: list[tuple[int, dict]], workers: int, root: str | None
 ) -> Iterable[dict]:
-    ctx = multiprocessing.get_context("spawn")
-    # each worker pays its start-up (imports, the network read) once, in the initializer
-    with ProcessPoolExecutor(
-        max_workers=workers, mp_context=ctx, initializer=warm, initargs=(sweep.scenario, root)
-    ) as pool:
+    from flexsim.sweep.point import run_point
+
+    with pool(sweep.scenario, workers, root) as pool_:
         # keep a bounded number of points in flight so that stopping early wastes little
         queue = list(todo)
         running = set()
@@ -109,7 +146,7 @@ def _local(
             while queue or running:
                 while queue and len(running) < 2 * workers:
                     i, p = queue.pop(0)
-                    running.add(pool.submit(run_point, sweep, i, p, root))
+                    running.add(pool_.submit(run_point, sweep, i, p, root))
                 done, running = wait(running, return_when=FIRST_COMPLETED)
                 for f in done:
                     yield f.result()
@@ -146,6 +183,10 @@ def _ray(
         raise UserError(
             "--executor ray needs Ray: pip install 'flexsim[ray]' (or pip install ray)"
         ) from None
+    global _RAY_STOPPING
+    if _RAY_STOPPING is not None:  # the last sweep's Ray, still stopping: finished first
+        _RAY_STOPPING.join()
+        _RAY_STOPPING = None
     started = False
     if not ray.is_initialized():
         kwargs: dict[str, Any] = {"ignore_reinit_error": True, "log_to_driver": False}
@@ -184,24 +225,38 @@ def _ray(
                 else:
                     os.environ[k] = v
         started = True
-    remote = ray.remote(num_cpus=1, max_retries=1)(run_point)
+    from flexsim.sweep.point import Worker
+
+    # an actor per CPU, warmed once (imports, the network read) like a pool worker, rather than
+    # a task per point whose first one in each Ray worker paid the imports (0.4-0.5 s); no more
+    # actors than the cluster has CPUs, or points queued at an actor never placed would wait
+    cpus = int(ray.cluster_resources().get("CPU", workers))
+    actor = ray.remote(num_cpus=1, max_restarts=1, max_task_retries=1)(Worker)
+    actors = [actor.remote(sweep.scenario, root) for _ in range(max(1, min(workers, cpus)))]
     sweep_ref = ray.put(sweep)
     queue = list(todo)
-    running: list[Any] = []
-    limit = max(2 * workers, 4)
+    running: dict[Any, Any] = {}  # a point's result ref -> the actor running it
     try:
-        while queue or running:
-            while queue and len(running) < limit:
+        for a in actors * 2:  # two points each: the next one waits at the actor, not here
+            if queue:
                 i, p = queue.pop(0)
-                running.append(remote.remote(sweep_ref, i, p, root))
-            done, running = ray.wait(running, num_returns=1)
-            for ref in done:
-                yield ray.get(ref)
+                running[a.run.remote(sweep_ref, i, p, root)] = a
+        while running:
+            (ref,), _ = ray.wait(list(running), num_returns=1)
+            a = running.pop(ref)
+            if queue:
+                i, p = queue.pop(0)
+                running[a.run.remote(sweep_ref, i, p, root)] = a
+            yield ray.get(ref)
     finally:
-        for ref in running:
-            ray.cancel(ref)
+        for a in actors:  # what they still run or hold is dropped with them
+            ray.kill(a)
         if started:
-            ray.shutdown()
+            # Ray stops its processes one after the other, waiting up to a second for each
+            # (1.2-1.7 s measured): in the background while the results and the plot are
+            # written; a non-daemon thread, so the interpreter waits for it before exiting
+            _RAY_STOPPING = threading.Thread(target=ray.shutdown, name="flexsim-ray-shutdown")
+            _RAY_STOPPING.start()
 
 
 def execute(
