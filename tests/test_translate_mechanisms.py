@@ -606,3 +606,42 @@ def test_seconds_given_to_a_vehicle_are_a_time_gap_to_an_obstacle_a_wait(transla
     assert list(got) == ["common.idling_time"] and got["common.idling_time"].configAction == 3.0
     got = _program(translator, "Give the stalled van 12 seconds before you go round it.")
     assert list(got) == ["stop_duration"] and got["stop_duration"].configAction == 12.0
+
+
+def test_sarcasm_with_an_exaggeration_asks_for_nothing_but_right_slow_down_asks(translator):
+    got = _program(
+        translator, "Oh great, let's wait behind this skip all day. Or just overtake it?"
+    )
+    assert "stop_duration" not in got
+    got = _program(translator, "Right, slow down now.")
+    assert _side(got["max_vel"]) == "down"
+
+
+def test_a_negated_cue_with_no_opposite_is_no_vote_for_it(translator) -> None:
+    got = _program(translator, "Stop sitting in the right lane, any lane is fine now.")
+    assert got["lane_prefer"].configAction == "NONE"
+
+
+def test_stopping_well_short_and_only_a_moment(translator) -> None:
+    got = _program(translator, "When you stop for the cyclist, stop well short of her.")
+    assert _side(got["stop_margin"]) == "up"
+    got = _program(translator, "Only pause a second behind roadworks before going round them.")
+    assert _side(got["stop_duration"]) == "down"
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "The board said 'reduce speed now', which seemed odd on an empty road.",
+        "When I drove taxis we used to cut through the oncoming lane all the time.",
+        "Braking early saved me from a crash once.",
+    ],
+)
+def test_signs_read_past_jobs_and_a_doing_as_subject_tell(translator, text) -> None:
+    r = translator.translate(text)
+    assert r.program == (), (text, r.program)
+
+
+def test_a_gap_asked_after_whenever_we_stop_is_the_stop_gap(translator) -> None:
+    got = _program(translator, "Every time we stop for walkers, leave a big gap, four metres.")
+    assert list(got) == ["stop_margin"] and got["stop_margin"].configAction == 4.0

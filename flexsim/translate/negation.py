@@ -48,7 +48,13 @@ def negations(text: str) -> list[tuple[int, int]]:
 
 NEGATION_REACH_WORDS = 10
 # a negation's scope ends at a clause boundary or where a contrast begins
-SCOPE_END = re.compile(r" , |\b(but|unless|except|instead|rather|otherwise|just|only|and then)\b")
+SCOPE_END = re.compile(
+    r" , |\b(but|unless|except|instead|rather|otherwise|just|only|and then)\b|"
+    # a consequence starts a clause of its own: "vans stop without warning, trust me, so keep
+    # more space" (but "don't go so fast" keeps its "so")
+    r"\b(so|therefore|hence|trust me)\b(?! (fast|close|long|hard|slow|quick|near|much|far|soon|"
+    r"early|late|abrupt|harsh|rough|jerky|sharp|often|many)\b)"
+)
 
 
 def governs(text: str, neg: tuple[int, int], cue_start: int) -> bool:

@@ -356,15 +356,21 @@ class OfflineTranslator:
                 continue
             c.family, c.score, c.matched = found
         self._elliptic(pieces)
+        # "oh sure, let's sit behind this bus forever": said in mockery, it asks for nothing
+        mocked = {
+            b.start for a, b in itertools.pairwise(pieces) if speech_act.sarcastic(a.text, b.text)
+        }
         for prev, c in itertools.pairwise(pieces):
             # "your braking is so abrupt. ease off it": a short request about "it" is about what
-            # the clause before named, not what its own verb would name alone
+            # the clause before named, not what its own verb would name alone; but a strong cue
+            # of its own names its concept ("..., hop over into it"), and a mocked clause names
+            # nothing
             if (
                 prev.family
                 and prev.score >= 2.0
                 and c.family != prev.family
-                and c.score
-                < 3.0  # "..., hop over into it": a strong cue of its own names its concept
+                and c.score < 3.0
+                and prev.start not in mocked
                 and _PRONOUN_ASK.match(c.text.strip())
             ):
                 c.family, c.score, c.matched = prev.family, prev.score, prev.matched
@@ -428,6 +434,7 @@ class OfflineTranslator:
             pieces_asking = []
         else:
             pieces_asking = pieces
+        pieces_asking = [c for c in pieces_asking if c.start not in mocked]
         tiers = [
             [c for c in pieces_asking if c.family and c.score >= 2.0 and asks(c)],
             [
@@ -471,13 +478,20 @@ class OfflineTranslator:
                 c.family = "stop_margin"
         if any(c.family == "stop_margin" for c in pieces):
             # "you stop way too close to folk on the crossing, give them more space": a gap
-            # that names no vehicle, said beside the stopping gap, is that stopping gap
+            # that names no vehicle, said beside the stopping gap, is that stopping gap; so is
+            # any gap asked for after "whenever we halt for people, ..."
+            when_stopping = any(
+                c.family == "stop_margin" and _STOPPING.search(c.text) for c in pieces
+            )
             for c in pieces:
                 if (
                     c.family == "common.safe_distance_margin"
                     and not _VEHICLE.search(c.text)
                     and (
-                        _ANAPHOR.search(c.text) or not asks(c) or c.text.lstrip().startswith("no ")
+                        when_stopping
+                        or _ANAPHOR.search(c.text)
+                        or not asks(c)
+                        or c.text.lstrip().startswith("no ")
                     )
                 ):
                     c.family = "stop_margin"
@@ -762,6 +776,10 @@ class OfflineTranslator:
             if gov is not None and not complaint and self.kb.entries[eid].opposite:
                 target = self.kb.entries[eid].opposite
                 t = f"{text[gov[0] : gov[1]] or 'less'} {t} -> {target}"
+            elif gov is not None and not complaint:
+                # "stop hogging the left lane": a negated cue with no opposite says what not to
+                # do, which is no vote for doing it
+                continue
             score[target] += w
             said[target].append(t)
         if score:
@@ -1066,7 +1084,7 @@ _COUNTED = re.compile(
 )
 _CONTRAST = re.compile(r"\s*,?\s*\b(but|however|though|still)\b\s*")
 _STOPPING = re.compile(
-    r"\b(when|whenever|if|once|as|before) (you|we) (have to |need to |must |might |do )?"
+    r"\b(when|whenever|if|once|as|before|every time) (you|we) (have to |need to |must |might |do )?"
     r"(stop|halt|pull up|come to a (stop|halt))\w*|"
     r"\b(when|while) (stopping|stopped|halted|halting)\b|\bblock(s|ed|ing)? (the|our|my) (road|way|lane)\b"
 )

@@ -75,11 +75,22 @@ _HAS_VERB_FIRST = re.compile(
 )
 
 
+# a doing as the subject: "keeping a safe distance saved my life once"
+_GERUND_STATEMENT = re.compile(
+    r"^[a-z]+ing\b( [\w'-]+){0,5}? (saved|was|"
+    # but "passing through the other lane is allowed" permits
+    r"is(?! (allowed|fine|ok|okay|permitted|alright|acceptable|no problem|good|safe)\b)|"
+    r"has|had|made|makes|helped|helps|kept|got|cost|"
+    r"costs|took|takes|gets|means|meant)\b"
+)
+
+
 def describes(clause: str) -> bool:
     """The clause has a subject before its verb (a statement), not a verb first (a request)."""
     c = clause.strip()
     return bool(
-        _STATEMENT.match(c)
+        _GERUND_STATEMENT.match(c)
+        or _STATEMENT.match(c)
         or _PRONOUN_STATEMENT.match(c)
         or _PLURAL_STATEMENT.match(c)
         or _WHO_STATEMENT.match(c)
@@ -133,7 +144,9 @@ _QUOTED = re.compile(
     r"(['\"]).{3,}?\1.{0,40}\b(song|lyric|lyrics|line|quote|movie|film|book|says?|said|sang|sings?|"
     r"goes|went|called|titled|told|asked|shouted|yelled|screamed|warned|snapped)\b|"
     # sung, not said: "*singing* keep on rolling down the fast lane"
-    r"^\s*[*(\[]\s*(singing|sings|humming|hums|sung)\b|^\s*[\u266a\u266b\U0001f3b5\U0001f3b6]|\b(song|lyric|movie|film|book|poem) (says|goes|called|titled)\b|"
+    r"^\s*[*(\[]\s*(singing|sings|humming|hums|sung)\b|"
+    # a sign's or someone's words reported: "the sign said 'keep left'" (not "I said ...")
+    r"(?<!\bi )(?<!\bi've )(?<!\bi already )\b(said|says|read|reads|wrote)[:,]? ['\"]\w|^\s*[\u266a\u266b\U0001f3b5\U0001f3b6]|\b(song|lyric|movie|film|book|poem) (says|goes|called|titled)\b|"
     r"\b(as|like) (my|our|his|her|the|they|people|everyone|grandma|grandpa|mum|mom|dad) ([\w-]+ )?"
     r"(used to say|says|say|would say|always say|always said|said)\b|\bas the saying goes\b|"
     # someone's words reported: "my son kept shouting 'faster!'", "my instructor always said:
@@ -167,7 +180,9 @@ _OPINION = re.compile(
 )
 _HYPOTHETICAL = re.compile(
     r"^(imagine|picture this|suppose|supposing|what if|if only|wouldn'?t it be|back when|"
-    r"when i was|when we were|once upon|years ago|as a kid)\b"
+    r"when i was|when we were|once upon|years ago|as a kid)\b|"
+    # a time of the speaker's past: "when I did deliveries we used to overtake ..."
+    r"^when (i|we|he|she|they|my [\w-]+) (did|drove|worked|lived|had|used to|was|were|went|\w+ed)\b"
 )
 # a question about what other people do: "why do people always brake so hard here?"
 _THIRD_PARTY_QUESTION = re.compile(
@@ -191,6 +206,11 @@ _ABOUT_YOU = re.compile(
     # remembering together: "remember when we got stuck behind that tractor?"
     r"^(remember|you remember|do you remember) (when|that time|the time|how|last)\b"
 )
+# sarcasm: "oh sure, let's sit behind this bus forever" means the opposite; nothing is asked
+_SARCASM = re.compile(
+    r"^(sure|yeah right|oh sure|great|brilliant|fantastic|lovely|perfect|wonderful)\s*,?\s*"
+    r"(let'?s|just|go ahead and|keep|why not|wait|sit|take)\b"
+)
 _WORLD_QUESTION = re.compile(
     r"^(is|isn'?t|are|aren'?t|do|does|did|don'?t|doesn'?t|was|were|have|has)"
     r"(?! (you|u|we)\b)(?! it (ok|okay|fine|alright|possible|safe) to\b) [\w' -]+\?\s*$"
@@ -206,6 +226,8 @@ def not_a_request(clause: str) -> str | None:
         return "an exclamation"
     if _RHETORICAL.match(c):
         return "a rhetorical question"
+    if _SARCASM.match(c):
+        return "sarcasm"
     if _ABOUT_YOU.match(c):
         return "a question about you, for talk"
     if _WORLD_QUESTION.match(c) or _THIRD_PARTY_QUESTION.match(c):
@@ -257,6 +279,35 @@ _SIGH = re.compile(
     r"|(?:funny|well|look|listen|dear|darling|love|mate|anyway|actually|so|yeah|yes|hmm+|um+|uh+|"
     r"er+|no|nah|fine|alright|sorry|man|wait)\s*[,!.]+\s*)+"
 )
+
+
+# a clause of sarcasm that the next clause is said under: "oh sure, let's sit here forever"
+_SARCASTIC_LEAD = re.compile(
+    r"^(oh |yeah |ah )?(sure|right|great|brilliant|fantastic|lovely|perfect|wonderful|"
+    r"good idea|great idea)[.!]*$"
+)
+
+
+_HYPERBOLE = re.compile(
+    r"\b(forever|for ever|till christmas|until christmas|all day|all night|for (hours|ages|days|"
+    r"a year|years|eternity)|until (next week|doomsday|the cows come home|we die)|till (we die|"
+    r"next week|doomsday))\b"
+)
+
+
+# the mock request itself ("let's sit here forever"); a statement after "oh great" ("another red
+# light we'll wait at forever") is a sincere complaint
+_MOCK_REQUEST = re.compile(r"^(let'?s|just|go ahead and|wait|sit|keep|stay|take|why not)\b")
+
+
+def sarcastic(lead: str, clause: str) -> bool:
+    """A request said under a sarcastic lead and with an exaggeration ("oh sure, let's sit behind
+    this bus forever") means its opposite: nothing in it is asked. "Right, slow down" asks."""
+    return bool(
+        _SARCASTIC_LEAD.match(lead.strip())
+        and _MOCK_REQUEST.match(clause.strip())
+        and _HYPERBOLE.search(clause)
+    )
 
 
 def unsighed(clause: str) -> str:

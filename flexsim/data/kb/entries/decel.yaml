@@ -1,6 +1,8 @@
 # Braking: planning / velocity_smoother / normal.min_acc (m/s^2, negative, default -1.0, -3.0 to -0.3).
 # Gentler braking is a value nearer 0 (direction up); harder braking is more negative (down).
 param: normal.min_acc
+strong:
+  - '(smoother|gentler|softer|harder|firmer|sharper|more gradual|less abrupt|less harsh) (slowing( down)?|stops|stopping|deceleration)\b'
 topic:
   - brak\w*
   - brakes?

@@ -2,6 +2,7 @@
 param: lane_change.request
 base: lane_free  # "change lanes again" with no side: free lane choice, not one change
 strong:
+  - '\b(1|a|one) lane (more |further )?(to|towards|over to) (the )?(left|right)\b'
   - (hop|move|get|pull|switch|swap|nip|slide|slip|duck|cut)\w* (over )?(into|in|to) (it|that one|that lane|there)\b  # the lane the clause before named
   - '\b(get|move|pull|nip|squeeze|scoot|pop|slide|shift)\w* (over )?(in )?to the (left|right)\b(?! lane| side of| hand lane|most|-most| and stay| and keep)'
   - '(changed? (my|our) mind|change of plan|forget it|never ?mind) ([\w-]+ ){0,3}(switching|changing|the) lanes?'

@@ -68,6 +68,7 @@ entries:
       - Go around the obstacle without hesitating.
       - Shorter waiting before passing the stalled bus.
     cues:
+      - '(only|just) (wait|pause|stop|sit|hang on)?\w* ?(for )?(a |an )?(moment|second|sec|brief|short|split second|little while)'
       - 'less'
       - 'shorter'
       - '(so|too) long'

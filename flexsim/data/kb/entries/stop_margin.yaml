@@ -36,6 +36,7 @@ entries:
       - Give the kids at the crosswalk more room.
       - Halt a bit earlier in front of the obstacle.
     cues:
+      - '(stop|halt|pull up|come to a stop)\w* (well |a (good )?(bit|way) |further |farther |a few (metres|meters|feet) )?short of'
       - '(loads|lots|plenty|heaps|tons|a lot|a load) of (room|space)'
       - 'more'
       - 'further'

@@ -137,6 +137,7 @@ entries:
       - 'via (the )?([\w-]+ )?(road|street|avenue|highway|motorway|bridge|coast|downtown|centre|center|city|tunnel|route)\b'
       - 'navigat\w*'
       - 'directions to'
+      - '(keep|stay|bear|go|fork)\w* (to the )?(left|right) at the (fork|split|junction|interchange|exit|slip road|y)\b'
       - '^\s*(?:(?:please|can you|could you|just|now|ok|okay) )*(head|go|drive|take (me|us)|get (me|us))\w* (straight )?(back )?home\b'
       - '(follow|take|use)\w* (the )?(diversion|detour|bypass)\b(?! (it|them|him|her))'
       - '\bdiversion\b'
