@@ -645,3 +645,20 @@ def test_signs_read_past_jobs_and_a_doing_as_subject_tell(translator, text) -> N
 def test_a_gap_asked_after_whenever_we_stop_is_the_stop_gap(translator) -> None:
     got = _program(translator, "Every time we stop for walkers, leave a big gap, four metres.")
     assert list(got) == ["stop_margin"] and got["stop_margin"].configAction == 4.0
+
+
+def test_a_correction_takes_back_what_it_corrects(translator) -> None:
+    got = _program(translator, "Change into the right lane, no wait, I meant the left one.")
+    assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "LEFT"}
+    got = _program(translator, "Drop to 30 km/h, no wait, make it 45 km/h.")
+    assert got["max_vel"].configAction == pytest.approx(45 / 3.6, abs=1e-3)
+
+
+def test_a_negation_elsewhere_in_the_clause_does_not_turn_the_bare_meaning(translator) -> None:
+    got = _program(translator, "That skip isn't going anywhere, pass it on the other side.")
+    assert got["use_opposite_lane"].configAction is True
+
+
+def test_seconds_held_behind_an_obstacle_are_the_wait(translator) -> None:
+    got = _program(translator, "Hold for 8 seconds behind a stalled car before you pass it.")
+    assert {p: a.configAction for p, a in got.items()} == {"stop_duration": 8.0}

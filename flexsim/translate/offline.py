@@ -332,6 +332,7 @@ class OfflineTranslator:
         if pos < len(body):
             pieces.append(_Clause(body[pos:], pos))
         pieces = [c for c in pieces if c.text.strip()] or [_Clause(body, 0)]
+        pieces, corrected = _corrections(pieces)
         joined: list[_Clause] = []
         for c in pieces:  # "when we stop for pedestrians, leave a bigger gap": one request
             if (
@@ -381,6 +382,8 @@ class OfflineTranslator:
         following = {a.start: b for a, b in itertools.pairwise(pieces)}
 
         def asks(c: _Clause) -> bool:
+            if c.start in corrected:
+                return False  # "move into the left lane, no wait, I meant ...": taken back
             after = following.get(c.start)
             if after is not None and not speech_act.unsighed(c.text.strip() + " ,"):
                 # a clause that is only an interjection ("wait, did we just run a red?") asks
@@ -517,8 +520,13 @@ class OfflineTranslator:
                     prev.matched + c.matched,
                     # two clauses of one family: all their numbers count (the target one wins)
                     "" if c.family is not None else prev.core or prev.text,
-                    # a describing clause merged in is context: the request's words say the way
-                    (prev.own or prev.text) if c.family is None and c.start in describing else "",
+                    # a describing clause merged in is context: the request's words say the way;
+                    # a correction's words say it over what they correct
+                    c.text
+                    if c.family is None and prev.start in corrected and c.start not in corrected
+                    else (prev.own or prev.text)
+                    if c.family is None and c.start in describing
+                    else "",
                 )
             elif merged and merged[-1].family is None and not self._cabin(merged[-1].text):
                 prev = merged[-1]
@@ -806,9 +814,21 @@ class OfflineTranslator:
             return chosen_entry, f"cues {said[best]}"
         if fam.base is not None:
             entry, how = self.kb.entries[fam.base], "the family's bare meaning"
-            if negs and entry.opposite:  # no cue to govern: a negation turns the bare meaning
+            # no entry cue to govern: a negation turns the bare meaning when it governs the words
+            # that name the concept ("never use the oncoming lane"), not when it is elsewhere in
+            # the clause ("that lorry's not moving, go round it on the other side")
+            named = [m.start() for cue in fam.topic for m in cue.pattern.finditer(text)]
+            neg = next(
+                (
+                    n
+                    for n in negs
+                    if not named or any(n[1] <= p and negation.governs(text, n, p) for p in named)
+                ),
+                None,
+            )
+            if neg is not None and entry.opposite:
                 entry = self.kb.entries[entry.opposite]
-                how += f", negated ({text[negs[0][0] : negs[0][1]]!r}) -> {entry.id}"
+                how += f", negated ({text[neg[0] : neg[1]]!r}) -> {entry.id}"
             return entry, how
         # no entry cue: a direction word of the vocabulary ("enlarge", "boost") may say which
         # way; nothing else may (the nearest knowledge-base text never picks a direction)
@@ -1194,6 +1214,40 @@ _KNOCK = re.compile(r"\b(knock|take|shave|drop|cut)\s*$")  # "knock 5 km/h off"
 _LESS_BEFORE = re.compile(r"\b(less|not as|not so)\s+$")  # "brake less harshly": less of the cue
 _LESS_AFTER = re.compile(r"^\s*(\w+\s+){0,2}(less|not so much|no more)\b")
 _COMPLAINT_WORDS = re.compile(r"\b(too|so|such|for ages|forever)\b")
+
+
+# a correction: "no wait, I meant the right one", "scratch that, make it 40"
+_CORRECTION_ONLY = re.compile(r"^(no ,? ?)?(wait|hang on|sorry|oops)( ,? ?no)?[.!]*$")
+_CORRECTION_LEAD = re.compile(
+    r"^((no|oh|sorry|actually|wait|oops) ,? ?)*(i meant|i mean|make (that|it)|scratch that|"
+    r"correction|no wait)\b( ,)? ?"
+)
+
+
+def _corrections(pieces: list[_Clause]) -> tuple[list[_Clause], set[int]]:
+    """The pieces with a correction's own words left ("I meant the right one" -> "the right
+    one"), and the starts of the pieces it takes back: those before the last correction."""
+    out: list[_Clause] = []
+    last = None
+    pending = False
+    for i, c in enumerate(pieces):
+        t = c.text.strip()
+        if i and _CORRECTION_ONLY.match(t):
+            pending = True  # "..., no wait, ..."
+            continue
+        m = _CORRECTION_LEAD.match(t) if i else None
+        if m or pending:
+            rest = t[m.end() :] if m else t
+            if rest:
+                c = _Clause(rest, c.start)
+                last = len(out)
+            pending = False
+            if not rest:
+                continue
+        out.append(c)
+    if last is None:
+        return pieces, set()
+    return out, {c.start for c in out[:last]}
 
 
 def _span_of(core: str, text: str) -> tuple[int, int]:

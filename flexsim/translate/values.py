@@ -215,7 +215,8 @@ _TIMER = re.compile(
     r"|for (?:the )?(?:next|coming) (?P<unit3>minute|hour)\b"
 )
 _WAIT_BEFORE = re.compile(
-    r"\b(wait|waiting|waits|pause|linger|stay stopped|stand still|sit still|hold on|stopped)\w*\s*$"
+    r"\b(wait|waiting|waits|pause|linger|stay stopped|stand still|sit still|hold on|hold|stopped|"
+    r"give (it|them|him|her)|allow)\w*\s*$"
 )
 _COMPARED_AFTER = re.compile(
     # "for 5 s before bypassing": a wait before a move, not how long the instruction holds
