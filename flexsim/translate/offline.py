@@ -380,8 +380,16 @@ class OfflineTranslator:
         # makes one only as a complaint about now ("that light is stuck": its remedy); otherwise
         # it is context for the clause that asks, or talk ("the bus ahead is covered in ads")
         following = {a.start: b for a, b in itertools.pairwise(pieces)}
+        answered: dict[int, bool] = {}
 
         def asks(c: _Clause) -> bool:
+            # asked of each clause by every tier, the stop gap and the merge: once each (what it
+            # reads, the text and whether the family is an unsupported one, stays put here)
+            if c.start not in answered:
+                answered[c.start] = _asks(c)
+            return answered[c.start]
+
+        def _asks(c: _Clause) -> bool:
             if c.start in corrected:
                 return False  # "move into the left lane, no wait, I meant ...": taken back
             after = following.get(c.start)
@@ -470,14 +478,16 @@ class OfflineTranslator:
                     or _COMPARATIVE_ASK.match(_unlead(c.text))
                 )
             ]
-        for c in pieces:
-            # "if something is blocking the road, keep 3 yards from it when you stop": a gap to
-            # no vehicle, kept when stopping, is the stopping gap
-            if (
-                c.family == "common.safe_distance_margin"
-                and not _VEHICLE.search(c.text)
-                and _STOPPING.search(c.text)
-            ):
+        # a gap that names no vehicle may be the stopping gap
+        gaps = [
+            c
+            for c in pieces
+            if c.family == "common.safe_distance_margin" and not _VEHICLE.search(c.text)
+        ]
+        for c in gaps:
+            # "if something is blocking the road, keep 3 yards from it when you stop": kept
+            # when stopping, it is the stopping gap
+            if _STOPPING.search(c.text):
                 c.family = "stop_margin"
         if any(c.family == "stop_margin" for c in pieces):
             # "you stop way too close to folk on the crossing, give them more space": a gap
@@ -486,16 +496,12 @@ class OfflineTranslator:
             when_stopping = any(
                 c.family == "stop_margin" and _STOPPING.search(c.text) for c in pieces
             )
-            for c in pieces:
-                if (
-                    c.family == "common.safe_distance_margin"
-                    and not _VEHICLE.search(c.text)
-                    and (
-                        when_stopping
-                        or _ANAPHOR.search(c.text)
-                        or not asks(c)
-                        or c.text.lstrip().startswith("no ")
-                    )
+            for c in gaps:
+                if c.family == "common.safe_distance_margin" and (
+                    when_stopping
+                    or _ANAPHOR.search(c.text)
+                    or not asks(c)
+                    or c.text.lstrip().startswith("no ")
                 ):
                     c.family = "stop_margin"
         self._talk_only = not keep and any(c.family for c in pieces)
@@ -512,21 +518,26 @@ class OfflineTranslator:
                 and not (c.family is None and self._cabin(c.text))
             ):
                 prev = merged[-1]
+                if c.family is not None:
+                    # two clauses of one family: all their numbers count (the target one wins),
+                    # and all their words say the way
+                    core, own = "", ""
+                elif prev.start in corrected and c.start not in corrected:
+                    # a correction's words say the way over what they correct
+                    core, own = prev.core or prev.text, c.text
+                elif c.start in describing:
+                    # a describing clause merged in is context: the request's words say the way
+                    core, own = prev.core or prev.text, prev.own or prev.text
+                else:
+                    core, own = prev.core or prev.text, ""
                 merged[-1] = _Clause(
                     prev.text + " , " + c.text,
                     prev.start,
                     prev.family,
                     max(prev.score, c.score),
                     prev.matched + c.matched,
-                    # two clauses of one family: all their numbers count (the target one wins)
-                    "" if c.family is not None else prev.core or prev.text,
-                    # a describing clause merged in is context: the request's words say the way;
-                    # a correction's words say it over what they correct
-                    c.text
-                    if c.family is None and prev.start in corrected and c.start not in corrected
-                    else (prev.own or prev.text)
-                    if c.family is None and c.start in describing
-                    else "",
+                    core,
+                    own,
                 )
             elif merged and merged[-1].family is None and not self._cabin(merged[-1].text):
                 prev = merged[-1]
@@ -739,7 +750,7 @@ class OfflineTranslator:
         """
         ask = _span_of(own, text)
         # an interjection in front is no cue: "okay, that's enough, go back to not using ..."
-        lead = len(text) - len(text.lstrip()) + len(text.strip()) - len(speech_act.unsighed(text))
+        lead = speech_act.opening(text)
         matches = []
         for e in fam.entries:
             for cue in e.cues:
@@ -750,8 +761,8 @@ class OfflineTranslator:
                         )
         # "broken or not", "whether it's broken or not": a concession says nothing either way
         chosen = [m for m in _non_overlapping(matches) if not _CONCESSION.match(text[m[1] :])]
-        own = [m for m in chosen if ask[0] <= m[0] and m[1] <= ask[1]]
-        chosen = own or chosen
+        asked = [m for m in chosen if ask[0] <= m[0] and m[1] <= ask[1]]
+        chosen = asked or chosen
         negs = negation.negations(text)
         score: dict[str, float] = defaultdict(float)
         said: dict[str, list[str]] = defaultdict(list)
@@ -856,8 +867,8 @@ class OfflineTranslator:
     ) -> tuple[Entry, str] | None:
         votes: dict[str, list[str]] = defaultdict(list)
         words = self.vocab.directions(text)
-        own = [w for w in words if ask[0] <= w[0] and w[1] <= ask[1]]
-        for s, _e, sense, word in own or words:
+        asked = [w for w in words if ask[0] <= w[0] and w[1] <= ask[1]]
+        for s, _e, sense, word in asked or words:
             if re.search(r"\bhow\s+$", text[:s]):
                 continue  # "shorten how long you wait": a measure asked about, not a direction
             gov = next((n for n in negs if n[1] <= s and negation.governs(text, n, s)), None)

@@ -315,6 +315,13 @@ def unsighed(clause: str) -> str:
     return _SIGH.sub("", clause.strip())
 
 
+def opening(clause: str) -> int:
+    """Where in ``clause`` the words after any interjection in front begin: what
+    :func:`unsighed` keeps starts there."""
+    m = _SIGH.match(clause.strip())
+    return len(clause) - len(clause.lstrip()) + (m.end() if m else 0)
+
+
 def opines(text: str) -> bool:
     """The sentence offers an opinion for talk ("..., don't you think?", "if you ask me")."""
     return bool(_OPINION.search(text))
