@@ -662,3 +662,10 @@ def test_a_negation_elsewhere_in_the_clause_does_not_turn_the_bare_meaning(trans
 def test_seconds_held_behind_an_obstacle_are_the_wait(translator) -> None:
     got = _program(translator, "Hold for 8 seconds behind a stalled car before you pass it.")
     assert {p: a.configAction for p, a in got.items()} == {"stop_duration": 8.0}
+
+
+def test_a_sorry_before_a_statement_takes_nothing_back(translator) -> None:
+    got = _program(translator, "Ease off the speed, sorry, I'm a nervous passenger.")
+    assert _side(got["max_vel"]) == "down"
+    got = _program(translator, "Stay in the left lane, sorry, stay in the right one.")
+    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "RIGHT"}

@@ -1235,24 +1235,35 @@ _CORRECTION_LEAD = re.compile(
 )
 
 
+# what opens a statement, not a replacement ("I'm nervous", "there's a kid" after "sorry, ...")
+_TELLING = re.compile(
+    r"(i|i'm|im|i've|we|we're|he|he's|she|she's|it|it's|its|there|there's|theres|they|they're|"
+    r"that|that's|thats|this|you're|my|our)\b"
+)
+
+
 def _corrections(pieces: list[_Clause]) -> tuple[list[_Clause], set[int]]:
     """The pieces with a correction's own words left ("I meant the right one" -> "the right
     one"), and the starts of the pieces it takes back: those before the last correction."""
     out: list[_Clause] = []
     last = None
-    pending = False
+    pending: _Clause | None = None
     for i, c in enumerate(pieces):
         t = c.text.strip()
         if i and _CORRECTION_ONLY.match(t):
-            pending = True  # "..., no wait, ..."
+            pending = c  # "..., no wait, ..."
             continue
         m = _CORRECTION_LEAD.match(t) if i else None
-        if m or pending:
+        if pending is not None and not m and (speech_act.describes(t) or _TELLING.match(t)):
+            # "slow down, sorry, I'm nervous": a statement after the "sorry" corrects nothing
+            out.append(pending)
+            pending = None
+        if m or pending is not None:
             rest = t[m.end() :] if m else t
             if rest:
                 c = _Clause(rest, c.start)
                 last = len(out)
-            pending = False
+            pending = None
             if not rest:
                 continue
         out.append(c)
