@@ -669,3 +669,71 @@ def test_a_sorry_before_a_statement_takes_nothing_back(translator) -> None:
     assert _side(got["max_vel"]) == "down"
     got = _program(translator, "Stay in the left lane, sorry, stay in the right one.")
     assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "RIGHT"}
+
+
+def test_forget_x_then_y_instead_takes_x_back(translator) -> None:
+    got = _program(translator, "Never mind changing into the left lane, move right instead.")
+    assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "RIGHT"}
+
+
+def test_a_number_before_more_is_a_change_and_stays_in_its_unit(translator) -> None:
+    got = _program(translator, "Allow 2 extra seconds behind the truck ahead.")
+    a = got["common.idling_time"]
+    assert list(got) == ["common.idling_time"] and (a.configMode, a.configAction) == ("add", 2.0)
+    got = _program(translator, "Give it 8 more km/h on this stretch.")
+    a = got["max_vel"]
+    assert (a.configMode, a.configAction) == ("add", pytest.approx(8 / 3.6, abs=1e-3))
+    got = _program(translator, "Drive 4 mph quicker please.")  # a small number, still a change
+    assert got["max_vel"].configMode == "add" and got["max_vel"].configAction > 0
+    # a timer said with "more"/"another" stays the timer
+    (a,) = translator.translate("Keep right for another 4 minutes.").program
+    assert a.timer == 240.0
+    (a,) = translator.translate("Go slower for 3 more minutes.").program
+    assert a.timer == 180.0 and _side(a) == "down"
+
+
+def test_rather_than_and_needn_t_negate_what_follows(translator) -> None:
+    got = _program(translator, "Glide to a halt rather than slamming the brakes on.")
+    assert list(got) == ["normal.min_acc"] and _side(got["normal.min_acc"]) == "up"
+    got = _program(translator, "You needn't halt quite so far back from the people crossing.")
+    assert list(got) == ["stop_margin"] and _side(got["stop_margin"]) == "down"
+
+
+def test_how_the_car_slows_or_speeds_up_is_its_acceleration(translator) -> None:
+    got = _program(translator, "Please slow down a bit more gently at red lights.")
+    assert list(got) == ["normal.min_acc"] and _side(got["normal.min_acc"]) == "up"
+    got = _program(translator, "When you slow down, do it more firmly, no drifting.")
+    assert list(got) == ["normal.min_acc"] and _side(got["normal.min_acc"]) == "down"
+    got = _program(translator, "Gather speed more gradually, my tea is spilling.")
+    assert list(got) == ["normal.max_acc"] and _side(got["normal.max_acc"]) == "down"
+    # a lone adverb after the request says how, it asks for no speed of its own
+    got = _program(translator, "Speed up more softly, gently.")
+    assert list(got) == ["normal.max_acc"]
+
+
+def test_how_close_the_car_stops_is_the_stopping_gap(translator) -> None:
+    got = _program(
+        translator, "It worries me how near you stop to walkers at the zebra, leave a bigger gap."
+    )
+    assert list(got) == ["stop_margin"] and _side(got["stop_margin"]) == "up"
+    got = _program(translator, "You halt much too far back from cones, edge up closer.")
+    assert list(got) == ["stop_margin"] and _side(got["stop_margin"]) == "down"
+    # a gap beside a clause about people that is no stopping stays the following gap
+    got = _program(translator, "Shorten the following gap, people keep pushing in.")
+    assert list(got) == ["common.safe_distance_margin"]
+
+
+def test_a_wait_behind_a_blockage_before_passing_is_the_wait(translator) -> None:
+    got = _program(translator, "Sit behind any blockage for 20 seconds before you think about passing.")
+    assert {p: a.configAction for p, a in got.items()} == {"stop_duration": 20.0}
+    got = _program(translator, "Stay stopped behind the skip a bit longer, the driver is coming.")
+    assert list(got) == ["stop_duration"] and _side(got["stop_duration"]) == "up"
+    # "maybe" is no "may": it gives no permission
+    assert "use_opposite_lane" not in _program(translator, "Wait behind the van, maybe it moves.")
+
+
+def test_a_side_after_to_the_is_a_side_even_before_now(translator) -> None:
+    got = _program(translator, "Make one lane change over to the right now.")
+    assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "RIGHT"}
+    got = _program(translator, "could you get over one to the right, this bus is slow")
+    assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "RIGHT"}

@@ -14,7 +14,9 @@ NEGATION = re.compile(
     r"\b(don'?t|do not|dont|never|stay off|keep off|stay out of|keep out of|no longer|not|no more|stop (?=\w+ing\b)|quit|avoid|without|no need to|"
     r"nor|shouldn'?t|mustn'?t|can'?t|cannot|won'?t|isn'?t necessary|refrain from|no|"
     r"didn'?t|did not|wouldn'?t|would not|doesn'?t|does not|rather not|better not|"
-    r"disable|deactivate|switch off|turn off)\b"
+    r"disable|deactivate|switch off|turn off|needn'?t|need not|"
+    # "ease into the stops rather than slamming on": what follows is what is not wanted
+    r"rather than|instead of)\b"
 )
 
 

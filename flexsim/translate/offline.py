@@ -357,6 +357,10 @@ class OfflineTranslator:
                 continue
             c.family, c.score, c.matched = found
         self._elliptic(pieces)
+        for prev, c in itertools.pairwise(pieces):
+            # "sped up more smoothly, slowly": a lone adverb after a request says how it is done
+            if prev.family and _LONE_ADVERB.match(c.text):
+                c.family, c.score, c.matched = None, 0.0, ()
         # "oh sure, let's sit behind this bus forever": said in mockery, it asks for nothing
         mocked = {
             b.start for a, b in itertools.pairwise(pieces) if speech_act.sarcastic(a.text, b.text)
@@ -493,8 +497,12 @@ class OfflineTranslator:
             # "you stop way too close to folk on the crossing, give them more space": a gap
             # that names no vehicle, said beside the stopping gap, is that stopping gap; so is
             # any gap asked for after "whenever we halt for people, ..."
+            # "I'm nervous about how close you stop to people, could we keep a bigger gap?": a
+            # stopping gap only complained about is remedied by the gap asked for beside it
             when_stopping = any(
-                c.family == "stop_margin" and _STOPPING.search(c.text) for c in pieces
+                c.family == "stop_margin"
+                and (_STOPPING.search(c.text) or (not asks(c) and _STOP_VERB.search(c.text)))
+                for c in pieces
             )
             for c in gaps:
                 if c.family == "common.safe_distance_margin" and (
@@ -1019,7 +1027,8 @@ class OfflineTranslator:
         if q is None:
             q = own[0]
             side = (q.value > float(p.default)) - (q.value < float(p.default))
-            if direction in ("up", "down") and side == (-1 if direction == "up" else 1):
+            by = _BY.search(text[: q.start]) or _AFTER_BY.match(text[q.end :])
+            if direction in ("up", "down") and side == (-1 if direction == "up" else 1) and not by:
                 # "slow down, we're doing 60 mph": a number said without to/at/under, on the
                 # other side of the default from what the words ask, describes; it is no target
                 return _action(p, vague), (
@@ -1119,6 +1128,7 @@ _STOPPING = re.compile(
     r"(stop|halt|pull up|come to a (stop|halt))\w*|"
     r"\b(when|while) (stopping|stopped|halted|halting)\b|\bblock(s|ed|ing)? (the|our|my) (road|way|lane)\b"
 )
+_STOP_VERB = re.compile(r"\b(stop|stops|stopping|stopped|halt|halts|halting|pull up|pulls up)\b")
 _EXCESS = re.compile(r"\b(too|overly|excessively)\s+$")
 _VEHICLE = re.compile(
     r"\b(car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|"
@@ -1194,6 +1204,7 @@ _NOT_VERBS = {
     "scale",
     "chill",
 }
+_LONE_ADVERB = re.compile(r"^\s*(\w+ly)( please)?\s*[.!?]*\s*$")
 _ANOTHER = re.compile(r"\b(another|an extra|extra|a further|an additional|additional)\s*$")
 _CONCESSION = re.compile(r"^\s*(or not|or no|either way)\b")
 _ANAPHOR = re.compile(r"\b(them|him|her|those|these|folk|people|the person)\b")
@@ -1233,6 +1244,11 @@ _CORRECTION_LEAD = re.compile(
     r"^((no|oh|sorry|actually|wait|oops) ,? ?)*(i meant|i mean|make (that|it)|scratch that|"
     r"correction|no wait)\b( ,)? ?"
 )
+# "forget the lane change to the left, go right instead": the piece before is taken back
+_CANCELLED = re.compile(
+    r"^((no|oh|ok|okay|actually) ,? ?)*(forget|never ?mind|scrap|scratch|cancel|drop|ditch|skip)\b"
+)
+_INSTEAD = re.compile(r"\s*,?\s*\binstead\b[.!]*$")
 
 
 # what opens a statement, not a replacement ("I'm nervous", "there's a kid" after "sorry, ...")
@@ -1254,6 +1270,11 @@ def _corrections(pieces: list[_Clause]) -> tuple[list[_Clause], set[int]]:
             pending = c  # "..., no wait, ..."
             continue
         m = _CORRECTION_LEAD.match(t) if i else None
+        if i and not m and _INSTEAD.search(t) and _CANCELLED.match(pieces[i - 1].text.strip()):
+            c = _Clause(_INSTEAD.sub("", t), c.start)
+            last = len(out)
+            out.append(c)
+            continue
         if pending is not None and not m and (speech_act.describes(t) or _TELLING.match(t)):
             # "slow down, sorry, I'm nervous": a statement after the "sorry" corrects nothing
             out.append(pending)

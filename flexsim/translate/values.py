@@ -208,7 +208,7 @@ DIMENSION_OF_UNIT = {"m/s": "speed", "m": "distance", "s": "time", "m/s^2": "acc
 # --- durations that are timers ---------------------------------------------------------------
 
 _TIMER = re.compile(
-    r"(?:\bfor|\bduring|\bover)\s+(?:about\s+|roughly\s+|around\s+|approximately\s+)?"
+    r"(?:\bfor|\bduring|\bover)\s+(?:another\s+|a further\s+)?(?:about\s+|roughly\s+|around\s+|approximately\s+)?"
     r"(?:the\s+)?(?:next|coming|following|upcoming)?\s*"
     r"(?P<num>-?\d+(?:\.\d+)?)?\s*(?:more\s+)?(?P<unit>hours?|hrs?|minutes?|mins?|seconds?|secs?|s\b|h\b)"
     r"|(?P<num2>-?\d+(?:\.\d+)?)\s*(?:more\s+)?(?P<unit2>hours?|minutes?|mins?|seconds?|secs?)\s+(?:from now|more)"
@@ -319,6 +319,16 @@ def normalize(text: str) -> str:
         r"\b(\d+(?:\.\d+)?) (?:full|whole|entire|solid|good|long) "
         r"(seconds?|secs?|minutes?|mins?|hours?|met(?:er|re)s?|feet|foot|yards?|car lengths?)\b",
         r"\1 \2",
+        t,
+    )
+    # "one extra second", "5 more km/h": the quantity is a change ("1 second extra")
+    t = re.sub(
+        r"\b(\d+(?:\.\d+)?) (?:more|extra|additional|further) "
+        r"(seconds?|secs?|minutes?|mins?|hours?|met(?:er|re)s?|feet|foot|ft|yards?|car lengths?|"
+        r"km ?/ ?h|kph|kmh|mph|miles per hour|kilomet(?:er|re)s? per hour|m ?/ ?s)(?![\w/])",
+        lambda m: m.group(0)
+        if re.search(r"\b(for|during|over)( the next| another| about| around)? $", t[: m.start()])
+        else f"{m.group(1)} {m.group(2)} extra",  # "for 10 more minutes" stays a timer
         t,
     )
     # "two minutes and a half" -> "2.5 minutes"

@@ -8,8 +8,9 @@ strong:
   - '(floor|flooring|floored|floors|gun|gunning|stomp|stomping) (it|the (gas|pedal|throttle|accelerator))'
   - (floor it|stomp on it|gun it|put your foot down|floor the (gas|pedal|throttle))\w* ([\w-]+ ){0,3}(when|at|from|off|as|once) (the )?(lights?|green|junction|stop|standstill)
   - (get|getting|pull|pulling|come|coming) (off|away from) the (line|lights?|stop)
-  - (speed up|speeding up|pick up speed|get going|go faster|get up to speed)\w* ([\w-]+ )?(gradually|gently|smoothly|slowly|softly|progressively|less abruptly|more smoothly|more gently|more gradually)
+  - (speed up|speeding up|sped up|speeds up|pick up speed|picking up speed|build\w* up speed|build\w* speed|gather\w* speed|get going|go faster|get up to speed)\w* ([\w-]+ ){0,2}(gradually|gently|smoothly|slowly|softly|progressively|less abruptly|more smoothly|more gently|more gradually)
 topic:
+  - 'off the (line|lights|mark)'
   - 'pull(s|ing)? off'
   - 'zoom(s|ing)? off'
   - accelerat\w*

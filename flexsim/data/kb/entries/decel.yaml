@@ -2,6 +2,10 @@
 # Gentler braking is a value nearer 0 (direction up); harder braking is more negative (down).
 param: normal.min_acc
 strong:
+  # how the ego slows, not how fast it goes: "slow down more smoothly", "when you slow down, do
+  # it more decisively"
+  - '(slow|slows|slowing|slowed) down ([\w-]+ ){0,3}(more |less |a bit more |a little more )?(smooth|gentl|gradual|soft|progressive|decisive|firm|sharp|abrupt|sudden|jerk)\w*'
+  - '(slow|slows|slowing) down , do it ([\w-]+ ){0,3}(smooth|gentl|gradual|soft|progressive|decisive|firm|sharp|hard|abrupt|sudden|quick)\w*'
   - '(smoother|gentler|softer|harder|firmer|sharper|more gradual|less abrupt|less harsh) (slowing( down)?|stops|stopping|deceleration)\b'
 topic:
   - brak\w*

@@ -2,6 +2,7 @@
 param: lane_change.request
 base: lane_free  # "change lanes again" with no side: free lane choice, not one change
 strong:
+  - '\b(get|move|go|pull|hop|nip|shift|scoot|slide|pop|cut|duck|swing)\w* over (one|1) (to the |to |towards the )?(left|right)\b'
   - '\b(1|a|one) lane (more |further )?(to|towards|over to) (the )?(left|right)\b'
   - (hop|move|get|pull|switch|swap|nip|slide|slip|duck|cut)\w* (over )?(into|in|to) (it|that one|that lane|there)\b  # the lane the clause before named
   - '\b(get|move|pull|nip|squeeze|scoot|pop|slide|shift)\w* (over )?(in )?to the (left|right)\b(?! lane| side of| hand lane|most|-most| and stay| and keep)'
@@ -51,6 +52,7 @@ entries:
       - Merge right please.
     cues:
       - '\bright(wards?| hand side| side)\b'
+      - '\b(to|into|towards|onto|over to) the right\b'  # "to the right now": a side, not "right now"
       - '(?<!all )\bright\b(?! (now|away|here|there|after|before|behind|ahead|in front|next to|then|back|on it|thing))'
     value: {set: RIGHT}
     opposite: lane_keep

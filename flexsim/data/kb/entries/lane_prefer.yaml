@@ -51,6 +51,7 @@ entries:
       - Use the slow lane from here on.
       - I'd rather be in the right lane.
     cues:
+      - '\b(to|into|towards|onto|over to) the right\b'  # "to the right now": a side, not "right now"
       - '(?<!all )\bright\b(?! (now|away|here|there|after|before|behind|ahead|in front|next to|then|back|on it|thing))'
       - 'rightmost'
       - 'slow lane'

@@ -41,7 +41,7 @@ entries:
       - '\benabled?\b'
       - 'swerv\w*'
       - '\bcan\b(?! (we|you|i|us) not\b)'
-      - 'may'
+      - 'may\b'  # not "maybe"
       - 'allow'
       - 'allowed'
       - 'permit'

@@ -6,7 +6,7 @@ strong:
   - '(sit|sitting|wait\w*|hang\w* about|hang\w* around|stay\w*|stand\w*|idl\w*|linger\w*) behind ([\w-]+ ){0,4}(forever|for ages|so long|too long|all day)'
   - (wait|waiting|hold on|holding on|sit tight|stay put|pause|linger|hang on)\w* (a )?(little |bit |lot |few seconds |moment |while )?(longer|more|less|shorter)\b
   - (stop|stay stopped|wait|remain stopped|halt|stand)\w* (for )?(a )?(longer|shorter|bit longer|little longer|while longer|lot longer|more|less)( time| while| period)?\b
-  - (wait|waits|waiting|pause|linger|hesitat|stay stopped|remain stopped|sit|hang around|be patient|patient|hold)\w* ([\w.-]+ ){0,9}(before|until|till|ahead of) (you |we )?(go|going|driv|driving|steer|pass|passing|overtak|bypass|pull|mov|try|trying|attempt|head|squeez|get|getting|slip|edg|nudg)\w*
+  - (wait|waits|waiting|pause|linger|hesitat|stay stopped|remain stopped|sit|hang around|be patient|patient|hold)\w* ([\w.-]+ ){0,9}(before|until|till|ahead of) (you |we )?((consider|think\w* (of|about)|try|attempt|start|decide|even think about)\w* (to )?)?(go|going|driv|driving|steer|pass|passing|overtak|bypass|pull|mov|try|trying|attempt|head|squeez|get|getting|slip|edg|nudg)\w*
   - (\d+(\.\d+)?) (seconds?|minutes?|s|secs?) ([\w-]+ ){0,2}(before|until) (you |we )?(go|going|driv|driving|steer|pass|passing|overtak|bypass|pull|mov|try|attempt|head)\w*
   - (go|driv|pass|overtak|steer)\w* (a)?round ([\w-]+ ){0,4}(right away|immediately|at once|straight away|without (waiting|hesitat\w*|delay|stopping))
   - (waiting|hesitat\w*|linger\w*) (so|too) long
@@ -15,6 +15,8 @@ strong:
   - (stop|stopped|stay stopped|standing|stand|sit|sitting|wait\w*|idl\w*) ([\w-]+ ){0,2}(so|too) long
   - (wait|waiting|hold on|hang on|sit tight|stay put|pause|linger|stay stopped|remain stopped|stay|remain)\w* ([\w.-]+ ){0,5}(\d+(\.\d+)? |a few |a couple of |a couple |some |a |an )(more |extra )?(seconds?|secs?|minutes?|mins?|moments?) (longer|more|extra|first|beforehand)\b
   - (give|allow|leave)\w* (it|them|him|her|the \w+|us)? ?(a good |a solid |at least |a full |about |around |another )?(\d+(\.\d+)? |a few |a couple of |a couple |some |a )?(more |extra )?(seconds?|secs?|minutes?|moments?|time) ([\w-]+ ){0,4}(before|until) (you |we )?([\w-]+ ){0,3}(go|going|driv|pass|overtak|bypass|mov|steer|get|try|pull)\w*
+  # stopped behind what blocks the lane, for longer or shorter
+  - (stay|remain|keep|sit|wait)\w* (stopped |still |put |waiting )?(behind|at|by) (the |that |this |any |a |an )?(obstacles?|blockages?|cones?|roadworks|barriers?|bins?|skips?|(parked|stopped|stalled|broken[- ]down|blocking) [\w-]+) ([\w-]+ ){0,2}(a )?(bit |little |lot |while |touch |tad )?(longer|shorter|less|more)\b
 topic:
   - (wait|waiting|pause) (a (bit|little|moment|while|few)|longer|less|shorter|more|so long|too long|forever|any)
   - (quicker|faster|sooner|slower|later|quick|slow) (to|about|at) (go|get|pass|drive|steer|mov)\w* (a)?round

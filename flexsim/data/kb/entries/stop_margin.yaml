@@ -4,6 +4,8 @@ param: stop_margin
 strong:
   - '(pull|stop|come|draw)\w* (up )?(a (little|bit|touch|tad) )?(closer|tighter|nearer) (to|up to) (the|that|an?) ([\w-]+ )?(obstacles?|cones?|blockage|barrier|crossing|stop line|line|pedestrians?|people|bins?|skip)\b'
   - '(when|whenever|if|once|as) (we|you) (stop|halt|pull up|come to a stop|brake)\w* (for|at|behind|near|before|in front of)\b(?! ([\w-]+ )?(traffic )?(lights?|signals?|reds?|greens?|junctions?)\b)'
+  # "how close you stop to people on the crossing": the gap is the stopping gap
+  - (close|closer|near|nearer|far|farther|further)( back| away| up)? (you |we )?(stop|halt|pull up|come to a stop)\w* ([\w-]+ )?(to|from|behind|near|in front of) (the |a |an |any |those |these )?(obstacles?|people|pedestrians?|persons?|cones?|walkers|kids|children|crossing|zebra|crosswalk|barrier)\b
 topic:
   - pedestrians?
   - crosswalks?
@@ -21,6 +23,7 @@ topic:
   - people walking
   - (closer|nearer|further|farther)( back| away)? (to it |to them )?(before|when|as|once) (you |we )?(stop|halt|brake)
   - (stop|stopping|stopped|halt)\w* ([\w-]+ ){0,2}(far|close|near) (from|to) (obstacles?|people|pedestrians|cones?|things|stuff|the (car|obstacle|cone|barrier|person)s?)
+  - (stop|stopping|stopped|halt)\w* ([\w-]+ ){0,2}(far|close|near) (back|away|up) (from|to) (the |any )?(obstacles?|people|pedestrians|cones?|barriers?|blockages?)
 hints:
   - walk\w*
   - people
