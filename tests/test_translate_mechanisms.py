@@ -737,3 +737,60 @@ def test_a_side_after_to_the_is_a_side_even_before_now(translator) -> None:
     assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "RIGHT"}
     got = _program(translator, "could you get over one to the right, this bus is slow")
     assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "RIGHT"}
+
+
+def test_a_hint_alone_licenses_no_bare_meaning(translator) -> None:
+    # "cone" only says what the sentence may be about; nothing says to go round it
+    for text in ("Stop just beyond the traffic cone.", "the cones, please"):
+        r = translator.translate(text)
+        assert r.program == () and r.reason.startswith("not understood"), (text, r)
+    got = _program(translator, "Use the oncoming lane to get round the cone.")
+    assert got["use_opposite_lane"].configAction is True
+
+
+def test_closer_in_time_is_the_headway_alone(translator) -> None:
+    got = _program(translator, "Trail the van a little closer in time.")
+    assert list(got) == ["common.idling_time"] and _side(got["common.idling_time"]) == "down"
+
+
+def test_once_is_one_change_and_picking_lanes_again_is_the_free_choice(translator) -> None:
+    got = _program(translator, "Switch to the left lane once, then go back to choosing lanes freely.")
+    assert {p: a.configAction for p, a in got.items()} == {
+        "lane_change.request": "LEFT",
+        "lane_prefer": "NONE",
+    }
+    got = _program(translator, "Move into the left lane once we are past the lorry.")
+    assert "lane_change.request" in got  # "once we ..." is a time: still the one change
+
+
+def test_a_negation_reaches_past_an_intensifying_so(translator) -> None:
+    got = _program(translator, "Don't leave so big a gap to the bus in front.")
+    assert _side(got["common.safe_distance_margin"]) == "down"
+    got = _program(translator, "Don't sit so many seconds behind the car ahead.")
+    assert list(got) == ["common.idling_time"] and _side(got["common.idling_time"]) == "down"
+    got = _program(translator, "Pick up speed, but don't accelerate harshly.")
+    assert _side(got["normal.max_acc"]) == "down"
+
+
+def test_so_in_a_statement_is_a_complaint_of_excess(translator) -> None:
+    got = _program(translator, "Whenever you stop for walkers, you leave a space so big.")
+    assert list(got) == ["stop_margin"] and _side(got["stop_margin"]) == "down"
+
+
+def test_you_and_a_plain_verb_asks_after_please_or_a_condition(translator) -> None:
+    got = _program(translator, "Please, you drive slower, and you stop more far from the kids.")
+    assert _side(got["max_vel"]) == "down" and _side(got["stop_margin"]) == "up"
+    got = _program(translator, "After you stop behind a parked van, you wait 40 seconds.")
+    assert {p: a.configAction for p, a in got.items()} == {"stop_duration": 40.0}
+    # a habit or an excess still tells
+    assert translator.translate("You always go slower on this road.").program == ()
+
+
+def test_a_release_asks_and_a_negated_side_gives_the_choice_back(translator) -> None:
+    got = _program(translator, "You don't have to stay in the right lane any more.")
+    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "NONE"}
+
+
+def test_texting_and_learners_forms(translator) -> None:
+    got = _program(translator, "keep left n accelerate gentler pls")
+    assert got["lane_prefer"].configAction == "LEFT" and _side(got["normal.max_acc"]) == "down"

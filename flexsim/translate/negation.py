@@ -55,7 +55,9 @@ SCOPE_END = re.compile(
     # a consequence starts a clause of its own: "vans stop without warning, trust me, so keep
     # more space" (but "don't go so fast" keeps its "so")
     r"\b(so|therefore|hence|trust me)\b(?! (fast|close|long|hard|slow|quick|near|much|far|soon|"
-    r"early|late|abrupt|harsh|rough|jerky|sharp|often|many)\b)"
+    r"early|late|abrupt|harsh|rough|jerky|sharp|often|many|big|large|wide|small|tight|short|"
+    r"little|few|huge|massive|enormous|tiny|great|quickly|slowly|harshly|suddenly|abruptly|"
+    r"aggressive\w*|wildly)\b)"
 )
 
 
@@ -63,4 +65,7 @@ def governs(text: str, neg: tuple[int, int], cue_start: int) -> bool:
     """A negation governs the cues after it in its clause, a purpose included ("never use the
     oncoming lane to get around obstacles"), up to a contrast ("don't wait, just go around")."""
     between = text[neg[1] : cue_start]
-    return not SCOPE_END.search(between) and len(between.split()) <= NEGATION_REACH_WORDS
+    # searched in the whole text, so that "so" sees the word after it ("don't leave so big a gap")
+    end = SCOPE_END.search(text, neg[1])
+    blocked = end is not None and end.start() < cue_start
+    return not blocked and len(between.split()) <= NEGATION_REACH_WORDS

@@ -75,7 +75,7 @@ _PRONOUN_ASK = re.compile(
     r"( (quicker|faster|sooner|slower|earlier|later|more|less|gently|harder)( please)?)?"
     r"( (will|would|can|could) you)?[\s.!?,]*$"
 )
-_CONDITION = re.compile(r"^(when|whenever|while|if|once|as soon as|each time|every time|in case)\b")
+_CONDITION = re.compile(r"^(when|whenever|while|if|once|after|as soon as|each time|every time|in case)\b")
 # "how fast can a cheetah run?" asks; "why are you so close to him?" complains, "how about slowing down?" asks for
 _WH_QUESTION = re.compile(
     r"^(what|what's|whats|when|where|who|whom|which|how(?! about)|why(?! not| don't| dont)|"
@@ -384,6 +384,7 @@ class OfflineTranslator:
         # makes one only as a complaint about now ("that light is stuck": its remedy); otherwise
         # it is context for the clause that asks, or talk ("the bus ahead is covered in ads")
         following = {a.start: b for a, b in itertools.pairwise(pieces)}
+        preceding = {b.start: a for a, b in itertools.pairwise(pieces)}
         answered: dict[int, bool] = {}
 
         def asks(c: _Clause) -> bool:
@@ -405,6 +406,17 @@ class OfflineTranslator:
             t = speech_act.unsighed(c.text)
             if speech_act.not_a_request(t) or speech_act.reports(t):
                 return False
+            before = preceding.get(c.start)
+            main = t.split(" , ", 1)[-1] if _CONDITION.match(t) else t
+            if _YOU_DO.match(main) and not _YOU_DO_TELLS.search(main) and (
+                # a learner's or a procedure's request: "please, you go slower, and you stop
+                # farther from people"; "after you stop behind it, you wait one minute"
+                body.startswith("please")
+                or main is not t
+                or (before is not None and _CONDITION.match(before.text.strip()))
+                or (c.start in coordinated and before is not None and asks(before))
+            ):
+                return True
             if self.vocab.elsewhere(t) and not (c.family or "").startswith("unsupported:"):
                 return False  # "keep left in the UK"; but "take me to the hotel on X Road" asks
             return speech_act.wishes(t) or not (_DESCRIPTIVE.match(t) or speech_act.describes(t))
@@ -832,6 +844,14 @@ class OfflineTranslator:
                 )
             return chosen_entry, f"cues {said[best]}"
         if fam.base is not None:
+            if not any(c.weight >= 1.0 and c.pattern.search(text) for c in fam.topic):
+                # "stop just past the traffic cone": a hint ("cone", "around") says what the
+                # sentence may be about, not what to do about it; the bare meaning needs the
+                # words that name the concept
+                return None, (
+                    f"not understood: what should I do about it? {text.strip(' ,.!?')!r} only "
+                    f"mentions something {fam.name} is about"
+                )
             entry, how = self.kb.entries[fam.base], "the family's bare meaning"
             # no entry cue to govern: a negation turns the bare meaning when it governs the words
             # that name the concept ("never use the oncoming lane"), not when it is elsewhere in
@@ -883,7 +903,12 @@ class OfflineTranslator:
             if gov is not None:
                 sense = "down" if sense == "up" else "up"
                 word = f"{text[gov[0] : gov[1]]} {word}"
-            elif _EXCESS.search(text[:s]):
+            elif _EXCESS.search(text[:s]) or (
+                # "you leave a gap so big": "so" in a statement is a complaint of excess
+                re.search(r"\bso\s+$", text[:s])
+                and (_DESCRIPTIVE.match(piece := text[:s].rsplit(" , ", 1)[-1].strip())
+                     or speech_act.describes(piece))
+            ):
                 # "your headway is too long, tighten it": too much of it asks for less
                 sense = "down" if sense == "up" else "up"
                 word = f"too {word}"
@@ -1145,6 +1170,12 @@ _IMPERATIVE = re.compile(
 
 
 # a request said as what it wants, after "and": "quicker acceleration and a higher top speed"
+# "you go slower", "you wait one minute": a second person and a plain verb, no habit or excess
+_YOU_DO = re.compile(
+    r"^(and |then )?you (?!(are|were|was|have|had|always|never|keep|seem|look|just|really|"
+    r"know|think|said|told)\b)[a-z]+(?<!ed)(?<!s)\b"
+)
+_YOU_DO_TELLS = re.compile(r"\b(too|so|such|way|always|never|every time|again|like)\b")
 _COMPARATIVE_ASK = re.compile(
     r"(an? |the )?(higher|lower|bigger|smaller|longer|shorter|faster|slower|quicker|gentler|"
     r"softer|harder|firmer|larger|wider|more|less)\b"

@@ -126,6 +126,8 @@ _WISH = re.compile(
     r"i('m| am) (preferring|wanting|asking|requesting|begging)|"
     r"(is|are) (my|our) (preference|wish)|let'?s|we (should|need to|must|have to|could|can|'d better)|"
     r"(it's|it is) (fine|ok|okay|alright|safe|allowed) to|feel free to|"
+    # a release is a request too: "you no longer need to stick to the left lane"
+    r"you (no longer|don'?t|do not|needn'?t|need not) (need|have|got) to|you no longer have to|"
     r"(should|must|needs? to|has to|have to|ought to|could) (be|get|stay|go|become)|"
     r"(would be|'d be) (nice|good|great|better|appreciated|lovely)|"
     r"no reason not to|nothing wrong with|(might|may) as well|wouldn'?t (kill|hurt) (you|us))\b"

@@ -289,6 +289,10 @@ def normalize(text: str) -> str:
         "",
         t,
     )
+    # texting and learners' forms: "keep right n brake softer" (and), "more far" (farther)
+    t = re.sub(r"(?<=[a-z]) n (?=[a-z])", " and ", t)
+    t = re.sub(r"\bmore far\b", "farther", t)
+    t = re.sub(r"\bmore (near|close)\b", "closer", t)
     # a dropped g is the same word: "crossin'" is crossing, "goin'" going
     t = re.sub(r"\b(\w{2,}in)'(?=[\s,.!?;:]|$)", r"\1g", t)
     # "a full minute", "a whole second": the adjective is no part of the quantity

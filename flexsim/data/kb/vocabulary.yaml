@@ -42,6 +42,10 @@ direction:
     - extra
     - additional
     - generous
+    - proper  # "a proper cushion": a real, bigger one
+    - decent
+    - healthy
+    - many  # "so many seconds behind"
   # "headway down a bit" (but no "up a bit": "tighten it up a bit" is tighter)
   down:
     - down a bit

@@ -84,6 +84,7 @@ entries:
       - 'hard'
       - 'sudden\w*'
       - 'harder'
+      - 'harsh'  # "don't accelerate harshly": negated, the gentle one
       - 'quick'
       - 'fast'
       - 'brisk'

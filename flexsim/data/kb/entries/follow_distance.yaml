@@ -26,6 +26,7 @@ context:
   - right behind
 ignore:  # waiting behind an obstacle is not following a vehicle
   - behind (the |that |this |a |it|them)?(obstacle|parked|stopped|stalled|broken|blockage|cones?|roadworks|blocking|bin)
+  - (closer|close|nearer|further|farther|tighter)( [\w-]+)? in time  # a gap in time is the headway
 hints:
   - close
   - behind

@@ -1,6 +1,10 @@
 # Preferred lane: planning / mission_planner / lane_prefer (enum NONE, LEFT, RIGHT, KEEP).
 # Right-hand traffic words: the fast/passing lane is the left one, the slow lane the right one.
 param: lane_prefer
+strong:
+  # the lane choice given back: "go back to picking lanes freely", "choose the lanes yourself"
+  - (go|get|going)\w* back to (choosing|picking|selecting|deciding on) (the |your |its )?(own )?lanes?
+  - (choos|pick|select)\w* (the |your |its )?(own )?lanes? (yourself|freely|for yourself|on your own|as you (like|want|see fit|please))
 topic:
   - (stay|keep|remain|stick|driv|cruis|travel|hold|continu)\w* ([\w-]+ )?(in|to|on|with|within)( the| this| that| your| our| my| a)? (?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)([\w-]+ )?([\w-]+ )?lane
   - keep (to the )?(left|right)\b
@@ -41,6 +45,7 @@ entries:
       - 'inner lane'
       - 'inside lane'
     value: {set: LEFT}
+    opposite: lane_free  # "no longer stick to the left lane": the choice given back
   - id: lane_right
     scenario: >-
       The passenger wants the vehicle to move to and then cruise in the rightmost lane, for example
@@ -58,6 +63,7 @@ entries:
       - 'outer lane'
       - 'outside lane'
     value: {set: RIGHT}
+    opposite: lane_free
   - id: lane_keep
     scenario: >-
       The passenger wants no discretionary lane changes: the vehicle should stay in its current
@@ -74,11 +80,11 @@ entries:
       - 'no lane changes?'
       - 'weav'
       - '!(don''t|do not|never|no) (leave|exit|drift out of|change out of|switch out of|move out of) (this|your|the current|our|my|the) lane'
-      - '(stop|quit|no|don''t|do not|no more|avoid|without) ([\w-]+ )?(weav\w*|switching|changing|swapping|lane changes?|changing lanes|switching lanes)'
+      - '(stop|quit|no|don''t|do not|no more|avoid|without) ([\w-]+ )?(weav\w*|switching|changing|swapping|hopping|jumping|darting|flitting|bouncing|lane changes?|changing lanes|switching lanes)'
       - 'don''t (change|switch)'
       - 'stop (changing|switching)'
       - 'not (change|switch)'
-      - 'hold (the|this|your) lane'
+      - 'hold (the|this|your) (lane|one)'
       - 'where you are'
       - 'put'
     value: {set: KEEP}
@@ -103,6 +109,8 @@ entries:
       - 'as you (like|wish|please|see fit)'
       - 'up to you'
       - 'you choose'
+      - '(choos|pick|select)\w* (the |your |its )?(own )?lanes? (yourself|for yourself|on your own)'
+      - 'back to (choosing|picking|selecting|deciding on)'
       - 'your choice'
       - 'doesn''t matter'
     value: {set: NONE}

@@ -3,6 +3,8 @@ param: use_opposite_lane
 base: opp_allow   # the bare request ("use the oncoming lane"), before negation
 strong:  # staying in the lane behind what blocks it is not going round it
   - '(stick|stay|keep|remain)\w* (to |in )(our|my|your|this|the) (own )?(lane|side) (behind|rather than|instead of)\b'
+  # the oncoming lane named by who uses it: "the lane for oncoming cars"
+  - (the |a )?lane (for|of|with) (the )?(oncoming|opposite|opposing|other)( direction)?( traffic| cars| vehicles| side)?
 topic:
   - '(our|my|your|this|the right|the correct) (own )?side of the road'
   - '(stay|keep|remain)\w* on (our|my|your|this|the right|the correct) (own )?side\b'

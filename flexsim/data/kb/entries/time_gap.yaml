@@ -1,6 +1,7 @@
 # Time headway: planning / obstacle_cruise_planner / common.idling_time (s, default 2, 0.5 to 5).
 param: common.idling_time
 topic:
+  - (closer|close|nearer|further|farther|tighter|more|less)( [\w-]+)? in time\b
   - 'seconds? (of )?(gap|headway|spacing)'
   - headway
   - (keep|stay|leave|hold|maintain|remain)\w* (a |at least |about |around |roughly )?\d+(\.\d+)? seconds? (from|behind|to|between|of|back|off)
@@ -28,6 +29,8 @@ entries:
       - Increase the headway please.
     cues:
       - 'longer'
+      - 'further'
+      - 'farther'
       - 'more'
       - 'larger'
       - 'bigger'
@@ -47,6 +50,8 @@ entries:
       - Reduce the following time.
     cues:
       - 'shorter'
+      - 'closer'
+      - 'nearer'
       - 'less'
       - 'smaller'
       - 'reduce'
