@@ -794,3 +794,20 @@ def test_a_release_asks_and_a_negated_side_gives_the_choice_back(translator) -> 
 def test_texting_and_learners_forms(translator) -> None:
     got = _program(translator, "keep left n accelerate gentler pls")
     assert got["lane_prefer"].configAction == "LEFT" and _side(got["normal.max_acc"]) == "down"
+
+
+def test_a_request_run_on_after_a_statement_is_a_clause_of_its_own(translator) -> None:
+    got = _program(translator, "theres a dog by the kerb slow down")
+    assert list(got) == ["max_vel"] and _side(got["max_vel"]) == "down"
+    # what someone said, made or could do runs on too, and is no request
+    for text in (
+        "my gran always says slow down",
+        "the instructor made me change lanes ten times",
+        "my old van couldn't go faster than 80 km/h",
+    ):
+        assert translator.translate(text).program == (), text
+
+
+def test_someone_else_quicker_than_us_means_we_are_slow(translator) -> None:
+    got = _program(translator, "A tractor goes faster than this, come on!")
+    assert _side(got["max_vel"]) == "up"

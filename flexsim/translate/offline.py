@@ -323,7 +323,11 @@ class OfflineTranslator:
         pieces: list[_Clause] = []
         pos = 0
         coordinated: set[int] = set()  # pieces after an "and" / "then": a request of their own
-        for m in _SPLIT.finditer(body):
+        for m in sorted(
+            [*_SPLIT.finditer(body), *_run_ons(body)], key=lambda m: (m.start(), -m.end())
+        ):
+            if m.start() < pos:
+                continue
             if m.start() > pos:
                 pieces.append(_Clause(body[pos : m.start()], pos))
             if re.search(r"\b(and|then)\b", m.group(0)):
@@ -1287,6 +1291,37 @@ _TELLING = re.compile(
     r"(i|i'm|im|i've|we|we're|he|he's|she|she's|it|it's|its|there|there's|theres|they|they're|"
     r"that|that's|thats|this|you're|my|our)\b"
 )
+
+
+# a sentence said without punctuation ("there's a kid near the road slow down"): a request that
+# follows a complete statement starts a clause of its own
+_RUN_ON = re.compile(
+    r"(?<=[a-z]) (?=(slow down|slow it down|speed up|go slower|go faster|drive slower|drive faster|"
+    r"keep (left|right|back|your distance)|back off|ease off|ease up|hurry up|pull over|"
+    r"stay (left|right|back|in (this|the|your) lane)|change lanes|move over|get over|"
+    r"ignore (the|that|this) (light|lights|signal)|go (round|around) (it|the|that|them))\b)"
+)
+_RUN_ON_OPENER = re.compile(
+    r"^(there'?s|there is|there are|it'?s|its|the|that'?s|that|this|these|those|i'?m|we'?re|my|"
+    r"our|a|an|you'?re|he'?s|she'?s|they'?re)\b"
+)
+_RUN_ON_NOT_AFTER = re.compile(
+    r"\b(to|you|we|i|please|and|or|but|not|n't|just|will|would|can|could|should|must|might|may|"
+    r"let|lets|let's|need|want|gotta|wanna|better|why|how|don't|dont|do|did|then|so|now|pls|"
+    r"say|says|said|saying|tell|tells|told|yell\w*|shout\w*|sang|sing|sings|goes|went|like|"
+    r"telling|asked|asks|always|never|used to|would|'d|me|us|him|her|them|it|make|made|makes|"
+    r"help|helped|watch|watched|saw|see|heard|hear)$|n't$"
+)
+
+
+def _run_ons(body: str) -> list[re.Match[str]]:
+    """Zero-width clause starts before a request run on after a statement, with no comma."""
+    out = []
+    for m in _RUN_ON.finditer(body):
+        head = re.split(r"[,;.!?:]\s*|\s[-\u2013\u2014]+\s", body[: m.start()])[-1].strip()
+        if _RUN_ON_OPENER.match(head) and not _RUN_ON_NOT_AFTER.search(head):
+            out.append(m)
+    return out
 
 
 def _corrections(pieces: list[_Clause]) -> tuple[list[_Clause], set[int]]:

@@ -66,6 +66,7 @@ entries:
       - 'take it eas(y|ier)'
       - 'not so fast'
       - '(limit|cap|keep)\w* (the |your |our )?speed'
+      - '!(drives?|goes|walks?|moves?|runs?|cycles?|could go|would go|can go) ([\w-]+ )?(slower|more slowly|more carefully|calmer) than (this|that|you|us|we (are|do|go)|we''re)\b'
       - '(over|above|beyond|exceed\w*|more than|faster than|quicker than)'
       - 'no need to (rush|hurry|speed|go fast|race)'
       - '(plenty|loads|lots|heaps) of time'
@@ -96,6 +97,8 @@ entries:
     cues:
       - '(some|more|a bit of|a little) (gas|juice|welly|throttle)'
       - 'faster'
+      # someone else goes quicker than we do: we are too slow ("my nan drives quicker than this")
+      - '!(drives?|goes|walks?|moves?|runs?|cycles?|could go|would go|can go|crawls?) ([\w-]+ )?(quicker|faster) than (this|that|you|us|we (are|do|go)|we''re)\b'
       - '(is|are|so|too|painfully|really|very|terribly|ridiculously) slow\b'
       - 'get (a move on|moving)'
       - '(we''re|we are|you''re|you are|it''s|like|just) crawl\w*( along)?'
