@@ -811,3 +811,52 @@ def test_a_request_run_on_after_a_statement_is_a_clause_of_its_own(translator) -
 def test_someone_else_quicker_than_us_means_we_are_slow(translator) -> None:
     got = _program(translator, "A tractor goes faster than this, come on!")
     assert _side(got["max_vel"]) == "up"
+
+
+def test_a_particle_after_the_object_and_a_fear_negate(translator) -> None:
+    got = _program(translator, "Turn the oncoming-lane bypass off for now.")
+    assert got["use_opposite_lane"].configAction is False
+    got = _program(translator, "Swerving into the oncoming lane scares me, stay behind things.")
+    assert got["use_opposite_lane"].configAction is False
+
+
+def test_a_concept_only_hinted_at_takes_no_action_from_when_or_a_value(translator) -> None:
+    # "blockage" only hints at the bypass; "passing" after "before" says when the wait ends
+    got = _program(translator, "Sit tight behind the blockage before you think of passing.")
+    assert "use_opposite_lane" not in got
+    got = _program(translator, "Stop nearer behind the stalled van, a metre is fine.")
+    assert list(got) == ["stop_margin"] and _side(got["stop_margin"]) == "down"
+
+
+def test_an_attitude_beside_a_request_is_its_mood(translator) -> None:
+    got = _program(translator, "No hurry, hold on longer behind the bins before going round.")
+    assert list(got) == ["stop_duration"]
+    assert _side(_program(translator, "No hurry, slow down.")["max_vel"]) == "down"
+
+
+def test_words_followed_by_the_song_they_come_from_are_talk(translator) -> None:
+    r = translator.translate("Faster, faster, down the highway, this song is so catchy.")
+    assert r.program == () and not r.relevant
+
+
+def test_a_side_named_beside_a_bare_move_over_wins(translator) -> None:
+    got = _program(translator, "Please move over and keep to the rightmost lane.")
+    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "RIGHT"}
+
+
+def test_the_requests_own_verb_is_the_second_opinion_after_a_description(translator) -> None:
+    r = translator.translate("The wait behind parked lorries is endless, cut it a bit.")
+    assert all(_side(a) == "down" for a in r.program)  # never the longer wait
+
+
+def test_so_before_an_adjective_and_noun_and_counted_adjective_nouns(translator) -> None:
+    got = _program(translator, "My back hurts, so gentle braking please.")
+    assert _side(got["normal.min_acc"]) == "up"
+    got = _program(translator, "When you slow down, do it gently, not in one sudden lurch.")
+    a = got["normal.min_acc"]
+    assert _side(a) == "up" and a.configAction != -1.0  # "one" is no deceleration of 1
+
+
+def test_this_is_slower_than_asks_for_faster_and_really_slow_asks_slow(translator) -> None:
+    assert _side(_program(translator, "This is slower than a bicycle, step on it.")["max_vel"]) == "up"
+    assert _side(_program(translator, "Can we go really slow here?")["max_vel"]) == "down"

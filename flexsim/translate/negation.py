@@ -37,15 +37,32 @@ DOUBLE_NEGATION = re.compile(
 )
 
 
+# a verb and its particle around the object: "switch the opposite-lane bypass off"
+SPLIT_OFF = re.compile(
+    r"\b(switch|turn|shut|toggle|flip)\w*(?= ((the|that|this|your|its|my) )?[\w-]+( [\w-]+){0,3} off\b)"
+)
+# what is feared or disliked is not wanted: "going onto the wrong side frightens me"
+AVERSION = re.compile(
+    r"^(?=[a-z]+ing\b[\w' -]{0,60}? (frighten|scar|terrif|worr|upset|bother|stress|panic)\w* "
+    r"(me|us|the kids|the children|my|our)\b)"
+    r"|\b(i|we) (hate|dislike|can'?t stand|fear)\b|\b(i'?m|i am|we'?re|we are) (scared|afraid|frightened|"
+    r"terrified) of\b"
+)
+
+
 def negations(text: str) -> list[tuple[int, int]]:
     """Spans of negation words ("don't", "never", "stop ...ing", "no need to")."""
     cancelled = [(m.start(), m.end()) for m in DOUBLE_NEGATION.finditer(text)]
-    return [
-        (m.start(), m.end())
-        for m in NEGATION.finditer(text)
-        if not NOT_NEGATING.match(text, m.end())
-        and not any(s <= m.start() < e for s, e in cancelled)
-    ]
+    return sorted(
+        [
+            (m.start(), m.end())
+            for m in NEGATION.finditer(text)
+            if not NOT_NEGATING.match(text, m.end())
+            and not any(s <= m.start() < e for s, e in cancelled)
+        ]
+        + [(m.start(), m.end()) for m in SPLIT_OFF.finditer(text)]
+        + [(m.start(), m.end()) for m in AVERSION.finditer(text)]
+    )
 
 
 NEGATION_REACH_WORDS = 10

@@ -365,6 +365,15 @@ class OfflineTranslator:
             # "sped up more smoothly, slowly": a lone adverb after a request says how it is done
             if prev.family and _LONE_ADVERB.match(c.text):
                 c.family, c.score, c.matched = None, 0.0, ()
+        for c in pieces:
+            # "no rush, wait longer behind obstacles": an attitude with no verb is the mood of
+            # the request beside it, when that request names a concept of its own
+            if (
+                c.family
+                and _ATTITUDE.match(c.text)
+                and any(o.family and o.family != c.family and o.score >= 2.0 for o in pieces)
+            ):
+                c.family, c.score, c.matched = None, 0.0, ()
         # "oh sure, let's sit behind this bus forever": said in mockery, it asks for nothing
         mocked = {
             b.start for a, b in itertools.pairwise(pieces) if speech_act.sarcastic(a.text, b.text)
@@ -678,6 +687,7 @@ class OfflineTranslator:
         reasons: list[str] = []
         unsupported = False
         seen: set[str] = set()
+        bare_free: set[str] = set()  # lane parameters set to NONE only by their bare meaning
         for c in clauses:
             if c.family is None:
                 continue
@@ -691,6 +701,17 @@ class OfflineTranslator:
                 continue
             fam = self._situated(fam, c.text, context, why)
             entry, how = self._entry_of(fam, c.text, entry_sim, c.own)
+            if c.score < 1.0 and entry is not None and not self._hint_licensed(entry, c.text):
+                # "hold behind any blockage before you consider passing it", "half a metre is
+                # fine": only hinted at ("blockage"), the concept takes no action from a word
+                # said of when, or of a value
+                note = (
+                    f"not understood: {c.text.strip(' ,.!?')!r} only mentions something "
+                    f"{fam.name} is about ({', '.join(c.matched)}), not what to do with it"
+                )
+                why.append(f"clause {c.text.strip()!r}: {fam.name} only hinted at; {note}")
+                reasons.append(note)
+                continue
             if entry is None:
                 # no direction said: a stated value or "back to normal" needs none
                 action, note = self._undirected(fam, c.text, how, c.core)
@@ -705,13 +726,25 @@ class OfflineTranslator:
             if action["paramSelect"] in seen:
                 # the same parameter asked twice ("take it easy ... no more than 25 mph"): a
                 # stated value wins over a vague one
-                if note.startswith("stated"):
+                if note.startswith("stated") or action["paramSelect"] in bare_free:
+                    # ... and a side named wins over a bare "move over"
+                    bare_free.discard(action["paramSelect"])
                     actions = [
                         action if a["paramSelect"] == action["paramSelect"] else a for a in actions
                     ]
                 continue
             seen.add(action["paramSelect"])
+            if how.startswith("the family's bare meaning") and action["configAction"] == "NONE":
+                bare_free.add(action["paramSelect"])
             actions.append(action)
+        if bare_free and any(
+            a["configAction"] in ("LEFT", "RIGHT") and a["paramSelect"] in _LANE_PARAMS
+            for a in actions
+        ):
+            # "move over and stay in the leftmost lane": the bare "move over" is the way to the
+            # side named beside it, not a free lane choice of its own
+            why.append(f"{sorted(bare_free)} dropped: the lane side named beside it says it all")
+            actions = [a for a in actions if a["paramSelect"] not in bare_free]
         stayed = self._stay_there(body, actions, why)
         if stayed is not actions:  # the "stay there" clause was understood with the change
             reasons = [r for r in reasons if "lane_prefer" not in r]
@@ -800,7 +833,9 @@ class OfflineTranslator:
                     and negation.governs(text, n, s)
                     # a negation inside a longer cue is that cue's own meaning; one that is a
                     # cue by itself ("never") still governs what follows it
-                    and not any(cs <= n[0] < ce and (cs, ce) != n for cs, ce, *_ in chosen)
+                    and not any(
+                        cs <= n[0] < ce and (cs, ce) != n and n[1] > n[0] for cs, ce, *_ in chosen
+                    )
                 ),
                 None,
             )
@@ -840,6 +875,9 @@ class OfflineTranslator:
             # two opinions: the entry's cues and the sentence's own direction words ("raise",
             # "cut", "bigger") must not disagree; when they do, nothing is done
             verb = self._leading_verb(text)
+            if verb is None and ask != (0, len(text)):
+                # "the waiting behind vans takes forever, shorten it a bit": the request's verb
+                verb = self._leading_verb(text[ask[0] : ask[1]])
             side = chosen_entry.value.get("direction")
             if verb is not None and side and verb[0] != side:
                 return None, (
@@ -882,6 +920,26 @@ class OfflineTranslator:
                 f"{text.strip(' ,.!?')!r} says more or less"
             )
         return found
+
+    def _hint_licensed(self, entry: Entry, text: str) -> bool:
+        """A clause that only hints at its concept acts on an entry cue said as the request: not
+        one after "before/until" (when a wait ends), nor in a statement of a value ("half a
+        metre is fine")."""
+        spans = [
+            (m.start(), m.end()) for cue in entry.cues for m in cue.pattern.finditer(text)
+        ]
+        cut = re.search(r"\b(before|until|till|ahead of)\b", text)
+        for s, _e in spans:
+            if cut is not None and s >= cut.start():
+                continue
+            piece = text[:s].rsplit(" , ", 1)[-1].strip()
+            if (
+                (_DESCRIPTIVE.match(piece) or speech_act.describes(piece))
+                and not (text.lstrip().startswith("please") and piece.startswith("you "))
+            ) or _VALUE_IS.match(piece):
+                continue
+            return True
+        return False
 
     def _leading_verb(self, text: str) -> tuple[str, str] | None:
         """``(sense, word)`` of a verb of change that opens the request ("raise the max speed",
@@ -1149,7 +1207,9 @@ _PLACES = frozenset(("unsupported:route", "unsupported:park", "unsupported:rever
 _COUNTED = re.compile(
     r"\s*(months?|years?|weeks?|days?|kids?|children|people|persons?|passengers?|times|kilos?|"
     r"pounds?|lbs|percent|per ?cent|%|o'?clock|am|pm|floors?|stops?|exits?|lanes?|cars?|pupils?|"
-    r"students?|babies|dogs?|bags?|euros?|dollars?|bucks?)\b"
+    r"students?|babies|dogs?|bags?|euros?|dollars?|bucks?|things?|goes|go|shots?|moves?|pieces?|"
+    # "not in one big jerk": an adjective and a noun after the number count something
+    r"(big|huge|small|tiny|single|whole|long|quick|sudden|sharp|hard|massive|giant|great) [a-z]+)\b"
 )
 _CONTRAST = re.compile(r"\s*,?\s*\b(but|however|though|still)\b\s*")
 _STOPPING = re.compile(
@@ -1239,6 +1299,13 @@ _NOT_VERBS = {
     "scale",
     "chill",
 }
+_VALUE_IS = re.compile(r"^(like |about |around |maybe )?(half|a|an|\d+(\.\d+)?)\b[\w. ]* (is|are|'s)\b")
+_LANE_PARAMS = ("lane_prefer", "lane_change.request")
+_ATTITUDE = re.compile(
+    r"^\s*((oh |and |but )?(no (rush|hurry|stress|pressure|worries)|(there's |there is )?no rush|"
+    r"take your time|easy does it|plenty of time|we've got time|we have time|we're in no hurry|"
+    r"we're not in a (hurry|rush)|careful now))( please| though| mate| dear)?\s*[.!?]*\s*$"
+)
 _LONE_ADVERB = re.compile(r"^\s*(\w+ly)( please)?\s*[.!?]*\s*$")
 _ANOTHER = re.compile(r"\b(another|an extra|extra|a further|an additional|additional)\s*$")
 _CONCESSION = re.compile(r"^\s*(or not|or no|either way)\b")

@@ -169,7 +169,11 @@ _QUOTED = re.compile(
     r"reminded|warn|warned) (my |the |our |all )?(pupils|students|learners|kids|children|son|"
     r"daughter|people|everyone|them|him|her|new drivers|friends)\b|"
     # a song or a line named before its words: "this song stuck in my head, 'brake lights ...'"
-    r"\b(song|lyrics?|tune|chorus|jingle|poem)\b.{0,60}['\"]\w"
+    r"\b(song|lyrics?|tune|chorus|jingle|poem)\b.{0,60}['\"]\w|"
+    # words followed by the song they come from, unquoted: "drive, drive, faster down the road
+    # tonight, that song is stuck in my head"
+    r", (that|this|the) (song|tune|track|chorus|line|lyric)s? (is|are|'s|has been|keeps|won't|was)\b|"
+    r", (i )?(love|like|hate) (that|this) (song|tune|track|one)\b"
 )
 _ATTENTION = re.compile(
     r"^(look|see|check out|watch|listen|get a load of|wow|oh|ah|lol|haha|hey look)\b"

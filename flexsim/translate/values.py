@@ -293,6 +293,15 @@ def normalize(text: str) -> str:
     t = re.sub(r"(?<=[a-z]) n (?=[a-z])", " and ", t)
     t = re.sub(r"\bmore far\b", "farther", t)
     t = re.sub(r"\bmore (near|close)\b", "closer", t)
+    # "so gentle braking, gentle acceleration": "so" before an adjective and its noun is "so:",
+    # no complaint that the braking is too gentle
+    t = re.sub(
+        r"\bso (?=(gentle|smooth|soft|careful|calm|easy|slow|quick|fast|hard|firm|light|steady|"
+        r"gradual) (braking|brakes|stops|stopping|acceleration|accelerating|starts|take-?offs|"
+        r"driving|speed|pace|ride|cornering)\b)",
+        "",
+        t,
+    )
     # a dropped g is the same word: "crossin'" is crossing, "goin'" going
     t = re.sub(r"\b(\w{2,}in)'(?=[\s,.!?;:]|$)", r"\1g", t)
     # "a full minute", "a whole second": the adjective is no part of the quantity

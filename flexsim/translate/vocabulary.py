@@ -126,9 +126,14 @@ class Vocabulary:
 
     def directions(self, text: str) -> list[tuple[int, int, str, str]]:
         """``(start, end, sense, word)`` of each direction word in ``text``."""
-        out = []
+        found = []
         for sense, rx in self.direction.items():
-            out += [(m.start(), m.end(), sense, m.group(0)) for m in rx.finditer(text)]
+            found += [(m.start(), m.end(), sense, m.group(0)) for m in rx.finditer(text)]
+        # the longer phrase is the word: "drop back" (up) hides its "drop" (down)
+        out = []
+        for s, e, sense, word in sorted(found, key=lambda w: (w[0] - w[1], w[0])):
+            if not any(s < oe and os < e for os, oe, *_ in out):
+                out.append((s, e, sense, word))
         return sorted(out)
 
     def complains(self, text: str) -> str | None:

@@ -42,6 +42,12 @@ direction:
     - extra
     - additional
     - generous
+    - drop back  # a phrase of its own: not "drop" (down)
+    - fall back
+    - hang back
+    - sit back
+    - stay back
+    - keep back
     - proper  # "a proper cushion": a real, bigger one
     - decent
     - healthy

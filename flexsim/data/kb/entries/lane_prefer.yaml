@@ -8,6 +8,7 @@ strong:
 topic:
   - (stay|keep|remain|stick|driv|cruis|travel|hold|continu)\w* ([\w-]+ )?(in|to|on|with|within)( the| this| that| your| our| my| a)? (?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)([\w-]+ )?([\w-]+ )?lane
   - keep (to the )?(left|right)\b
+  - (hopping|weaving|switching|changing|swapping|darting|jumping|flitting|bouncing) (between |across |in and out of |from lane to )?lanes?
   - (as )?(close|near)\w* (as possible )?to the (left|right)( side| edge| road| lane| kerb| curb)?
   - as far (left|right) as possible
   - (driv|stay|keep|cruis|go|remain)\w* (on|in|to) the (far |extreme )?(left|right)( side| hand side| edge)?\s*[.!]*\s*$

@@ -97,9 +97,10 @@ entries:
     cues:
       - '(some|more|a bit of|a little) (gas|juice|welly|throttle)'
       - 'faster'
+      - '!(this|we|you|it)(''s| is| are|''re) (even |much |way |a lot )?slower than\b'  # "this is slower than a scooter"
       # someone else goes quicker than we do: we are too slow ("my nan drives quicker than this")
       - '!(drives?|goes|walks?|moves?|runs?|cycles?|could go|would go|can go|crawls?) ([\w-]+ )?(quicker|faster) than (this|that|you|us|we (are|do|go)|we''re)\b'
-      - '(is|are|so|too|painfully|really|very|terribly|ridiculously) slow\b'
+      - '(is|are|so|too|painfully|terribly|ridiculously) (really |very )?slow\b'  # "go really slow" asks for slow
       - 'get (a move on|moving)'
       - '(we''re|we are|you''re|you are|it''s|like|just) crawl\w*( along)?'
       - 'quicker'

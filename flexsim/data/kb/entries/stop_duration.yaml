@@ -15,6 +15,10 @@ strong:
   - (stop|stopped|stay stopped|standing|stand|sit|sitting|wait\w*|idl\w*) ([\w-]+ ){0,2}(so|too) long
   - (wait|waiting|hold on|hang on|sit tight|stay put|pause|linger|stay stopped|remain stopped|stay|remain)\w* ([\w.-]+ ){0,5}(\d+(\.\d+)? |a few |a couple of |a couple |some |a |an )(more |extra )?(seconds?|secs?|minutes?|mins?|moments?) (longer|more|extra|first|beforehand)\b
   - (give|allow|leave)\w* (it|them|him|her|the \w+|us)? ?(a good |a solid |at least |a full |about |around |another )?(\d+(\.\d+)? |a few |a couple of |a couple |some |a )?(more |extra )?(seconds?|secs?|minutes?|moments?|time) ([\w-]+ ){0,4}(before|until) (you |we )?([\w-]+ ){0,3}(go|going|driv|pass|overtak|bypass|mov|steer|get|try|pull)\w*
+  # the wait named loosely: "the stop wait thing before a bypass"
+  - (stop|stopping|stopped)[- ](wait|waiting|time)\b|\bwait(ing)?( time| thing| period)? before (a |the |any )?(bypass|pass|overtak|going (a)?round)\w*
+  # "give the stalled car a bit longer before you start to pass it"
+  - (give|allow)\w* (it|them|him|her|the( [\w-]+){1,2}|that( [\w-]+){1,2}) (a (bit|little|while|moment|touch|tad)|some time|more time|longer)( longer| more)? (before|until)\b
   # stopped behind what blocks the lane, for longer or shorter
   - (stay|remain|keep|sit|wait)\w* (stopped |still |put |waiting )?(behind|at|by) (the |that |this |any |a |an )?(obstacles?|blockages?|cones?|roadworks|barriers?|bins?|skips?|(parked|stopped|stalled|broken[- ]down|blocking) [\w-]+) ([\w-]+ ){0,2}(a )?(bit |little |lot |while |touch |tad )?(longer|shorter|less|more)\b
 topic:
