@@ -860,3 +860,24 @@ def test_so_before_an_adjective_and_noun_and_counted_adjective_nouns(translator)
 def test_this_is_slower_than_asks_for_faster_and_really_slow_asks_slow(translator) -> None:
     assert _side(_program(translator, "This is slower than a bicycle, step on it.")["max_vel"]) == "up"
     assert _side(_program(translator, "Can we go really slow here?")["max_vel"]) == "down"
+
+
+def test_waiting_behind_instead_of_going_round_forbids_the_bypass(translator) -> None:
+    got = _program(translator, "Just wait behind the roadworks rather than pulling out into oncoming traffic.")
+    assert got["use_opposite_lane"].configAction is False
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Go down that side street by the bakery.",
+        "Take the road past the old church.",
+        "Stay off the toll roads today.",
+        "Turn back, I forgot my keys.",
+        "Follow the van with the ladders on top.",
+        "Tail the red hatchback until it parks.",
+    ],
+)
+def test_a_way_or_a_vehicle_named_by_where_it_goes_is_unsupported(translator, text) -> None:
+    r = translator.translate(text)
+    assert r.program == () and r.relevant and r.reason.startswith("not expressible"), (text, r)

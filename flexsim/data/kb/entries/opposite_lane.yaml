@@ -3,6 +3,8 @@ param: use_opposite_lane
 base: opp_allow   # the bare request ("use the oncoming lane"), before negation
 strong:  # staying in the lane behind what blocks it is not going round it
   - '(stick|stay|keep|remain)\w* (to |in )(our|my|your|this|the) (own )?(lane|side) (behind|rather than|instead of)\b'
+  # waiting behind it instead of going round: "wait behind blockages instead of swinging out"
+  - (wait|stay|sit|stop|remain|hold)\w* (back )?behind ([\w-]+ ){0,3}(rather than|instead of) ([\w-]+ ){0,2}(go|going|swing|swinging|pull|pulling|pass|passing|overtak|driv|us|cross|head|veer|nip|duck|dart)\w*
   # the oncoming lane named by who uses it: "the lane for oncoming cars"
   - (the |a )?lane (for|of|with) (the )?(oncoming|opposite|opposing|other)( direction)?( traffic| cars| vehicles| side)?
 topic:

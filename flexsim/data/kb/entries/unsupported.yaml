@@ -127,6 +127,12 @@ entries:
       - '(navigate|head|go|drive)\w* (to|towards) (the )?([\w-]+ ){0,2}(airport|station|hotel|home|office|mall|hospital|downtown|city|centre|center|destination|beach|school|work|supermarket|pharmacy|restaurant|garage|car park|parking)\b'
       - '(a |the )?(faster|quicker|shorter|better|different|another|alternative|fastest|quickest|shortest|best) (way|route|road)\b'
       - 'another way'
+      # a way named by where it goes: "go down that alley", "take the road along the river",
+      # "go up the ramp into the multi-storey", "keep off the motorway", "go back, I left ..."
+      - '^\s*(?:(?:please|can you|could you|would you|just|now|ok|okay) )*(go|drive|head|turn)\w* (up|down|along|through|over|under|across|into|round|around) (the|that|this|a) ([\w-]+ )?(alley\w*|ramp|road|street|lane ?way|bridge|tunnel|hill|avenue|track|driveway|car park|multi-storey|garage|side street|back street|high street)\b'
+      - '^\s*(?:(?:please|can you|could you|would you|just|now) )*(take|use)\w* (the|that|this) ([\w-]+ )?(road|street|route|avenue|bridge|tunnel|exit|ring road|back way|coast road) (along|by|past|through|over|beside|next to|near|via)\b'
+      - '(keep|stay)\w* off (the |a )?(high ?way|freeway|motorway|interstate|toll\w*|main road|ring road|expressway|dual carriageway)\b'
+      - '^\s*(?:(?:please|can you|could you|would you|just|now|oh|wait|sorry) ,? ?)*(go|turn|head|drive) back\b(?! to (normal|the (usual|normal|default|old|original|previous))| to (how|what) )( , | now| please| round| around|$)'
       - '(get|take|bring|put)\w* (us|me) (on|onto|off|to) (the )?(high ?way|freeway|motorway|interstate|ring road|expressway)'
       - 'different way'
       - 'shortest way'
@@ -177,6 +183,9 @@ entries:
       - '^\s*(please )?(follow|tail|chase|pursue|shadow) (that|this|the) (?![\w-]*(rule|signs?|directions?|road|route|lane|speed|limit)\b)[\w-]+( (?!rule|signs?|directions?|road|route|lane|speed|limit)[\w-]+)?\s*[.!?]*\s*$'
       - '^\s*(follow|tail|chase|pursue|shadow) (that|this|the) ([\w-]+ ){0,2}(ambulance|fire ?(engine|truck)|police( car)?|cop car|limo|limousine|convoy|motorcade|lorry|coach)\b'
       - '(follow|tail|chase|track|pursue|shadow)\w* (that|this|the|him|her|them|those)\b([\w -]{0,30})\b(wherever|everywhere|all the way|to wherever|where(ever)? (it|he|she|they) (go|goes|went|turns?|drives?|heads?)|till (it|he|she|they) stops?|until (it|he|she|they) stops?)'
+      # the vehicle named by what it carries or does: "follow the car with the surfboards",
+      # "follow the black suv until it turns off" (not "follow it at 3 seconds": the headway)
+      - '^\s*(please )?(follow|tail|chase|pursue|shadow) (that|this|the) ([\w-]+ ){0,2}(car|suv|truck|lorry|van|bus|taxi|cab|vehicle|motorbike|motorcycle|bike|tesla|bmw|audi|jeep|pickup|sedan|guy|driver|one)s? (with|carrying|that|which|who|until|till|into|onto|to|out of|off)\b(?! ([\w-]+ ){0,3}(seconds?|secs?|metres?|meters?|m|feet|distance|gap|space|room)\b)'
       - '^\s*(follow|tail|chase|pursue|shadow) (that|this|the) ([\w-]+ ){0,2}(car|suv|truck|lorry|van|bus|taxi|cab|vehicle|motorbike|motorcycle|bike|tesla|bmw|audi|jeep|pickup|sedan|guy|driver)( in front( of (us|me))?| ahead( of (us|me))?| there| up there)?\s*[.!?]*\s*$'
       - '\b(chase|tail|pursue)(s|ed|ing)? (that|this|the|him|her|them)\b'
       - '(stick|stay)\w* (behind|with|on) (that|this|the|him|her|them)( [\w-]+){0,3} (wherever|everywhere|all the way)'
