@@ -881,3 +881,22 @@ def test_waiting_behind_instead_of_going_round_forbids_the_bypass(translator) ->
 def test_a_way_or_a_vehicle_named_by_where_it_goes_is_unsupported(translator, text) -> None:
     r = translator.translate(text)
     assert r.program == () and r.relevant and r.reason.startswith("not expressible"), (text, r)
+
+
+def test_a_duration_said_alone_after_a_request_is_its_timer(translator) -> None:
+    (a,) = translator.translate("Disregard the signals, forty seconds.").program
+    assert a.paramSelect == "use_flag" and a.timer == 40.0
+    (a,) = translator.translate("no overtaking on the other side for like the next minute").program
+    assert a.timer == 60.0
+    (a,) = translator.translate("Wait behind the stalled bus, twenty seconds.").program
+    assert a.paramSelect == "stop_duration" and a.configAction == 20.0 and a.timer == 10.0
+
+
+def test_stopping_in_front_of_people_is_the_stopping_gap_not_a_place(translator) -> None:
+    got = _program(translator, "Leave 2 metres when you stop in front of people crossing.")
+    assert {p: a.configAction for p, a in got.items()} == {"stop_margin": 2.0}
+
+
+def test_slow_as_a_tractor_off_the_line_asks_for_acceleration(translator) -> None:
+    got = _program(translator, "You set off like a snail, get a move on from the lights.")
+    assert list(got) == ["normal.max_acc"] and _side(got["normal.max_acc"]) == "up"

@@ -220,6 +220,10 @@ class OfflineTranslator:
             program_data, reasons, unsupported = self._generate_manual(body, clauses, hits, why)
         else:
             program_data, reasons, unsupported = self._generate(body, clauses, hits, why, context)
+        if timer is None and program_data:
+            timer = _trailing_duration(body, program_data)
+            if timer is not None:
+                why.append(f"timer {timer.seconds:g} s: a duration said on its own after the request")
         seconds = timer.seconds if timer else autoir.DEFAULT_TIMER_S
         for a in program_data:
             a["timer"] = float(seconds)
@@ -1358,6 +1362,30 @@ _TELLING = re.compile(
     r"(i|i'm|im|i've|we|we're|he|he's|she|she's|it|it's|its|there|there's|theres|they|they're|"
     r"that|that's|thats|this|you're|my|our)\b"
 )
+
+
+_DURATION_ALONE = re.compile(
+    r"^(for )?(like |about |around |maybe |just |say )?(?P<n>\d+(\.\d+)?) (?P<u>seconds?|secs?|minutes?|mins?|hours?)"
+    r"( or so| tops| max| only| please)?\s*[.!?]*$"
+)
+
+
+def _trailing_duration(body: str, program: list[dict]) -> V.Timer | None:
+    """"ignore the lights, thirty seconds": a duration said on its own after a request of
+    parameters that are no time is how long it holds."""
+    if any(catalog.BY_NAME[a["paramSelect"]].unit == "s" for a in program):
+        return None  # "wait behind it, thirty seconds" is the wait itself
+    pos = 0
+    for piece in re.split(r"( , |, )", body):
+        m = _DURATION_ALONE.match(piece.strip())
+        if m:
+            unit = m.group("u")
+            scale = 3600.0 if unit.startswith("h") else 60.0 if unit.startswith("m") else 1.0
+            seconds = float(m.group("n")) * scale
+            if 0 < seconds <= autoir.MAX_TIMER_S:
+                return V.Timer(seconds, pos, pos + len(piece))
+        pos += len(piece)
+    return None
 
 
 # a sentence said without punctuation ("there's a kid near the road slow down"): a request that

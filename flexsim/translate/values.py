@@ -208,7 +208,7 @@ DIMENSION_OF_UNIT = {"m/s": "speed", "m": "distance", "s": "time", "m/s^2": "acc
 # --- durations that are timers ---------------------------------------------------------------
 
 _TIMER = re.compile(
-    r"(?:\bfor|\bduring|\bover)\s+(?:another\s+|a further\s+)?(?:about\s+|roughly\s+|around\s+|approximately\s+)?"
+    r"(?:\bfor|\bduring|\bover)\s+(?:another\s+|a further\s+)?(?:about\s+|roughly\s+|around\s+|approximately\s+|like\s+|maybe\s+|say\s+|just\s+)?"
     r"(?:the\s+)?(?:next|coming|following|upcoming)?\s*"
     r"(?P<num>-?\d+(?:\.\d+)?)?\s*(?:more\s+)?(?P<unit>hours?|hrs?|minutes?|mins?|seconds?|secs?|s\b|h\b)"
     r"|(?P<num2>-?\d+(?:\.\d+)?)\s*(?:more\s+)?(?P<unit2>hours?|minutes?|mins?|seconds?|secs?)\s+(?:from now|more)"

@@ -13,6 +13,7 @@ topic:
   - 'off the (line|lights|mark)'
   - 'pull(s|ing)? off'
   - 'zoom(s|ing)? off'
+  - '(shot|shoot\w*|tore|tear\w*|zoomed|raced|leapt|leap\w*|lurched|bolted|rocketed|flew) off\b(?! the (road|bridge|edge))'
   - accelerat\w*
   - pick(s|ing)? up speed
   - gain(s|ing)? speed
@@ -75,6 +76,8 @@ entries:
       - Quicker take-offs, please.
       - Give it more throttle when pulling away.
     cues:
+      - 'get a move on'
+      - '!like a (tractor|snail|tortoise|turtle|slug|sloth|grandma|granny|hearse|milk float)'
       - '(some|more|a bit of|a little) (gas|juice|welly)'
       - '(floor|flooring|floored|floors|gun|gunning) it'
       - 'zoom'
