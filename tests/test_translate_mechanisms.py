@@ -900,3 +900,8 @@ def test_stopping_in_front_of_people_is_the_stopping_gap_not_a_place(translator)
 def test_slow_as_a_tractor_off_the_line_asks_for_acceleration(translator) -> None:
     got = _program(translator, "You set off like a snail, get a move on from the lights.")
     assert list(got) == ["normal.max_acc"] and _side(got["normal.max_acc"]) == "up"
+
+
+def test_going_round_road_works_is_no_route(translator) -> None:
+    got = _program(translator, "Go round the road works on the other side when it's clear.")
+    assert got["use_opposite_lane"].configAction is True

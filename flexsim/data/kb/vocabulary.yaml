@@ -48,6 +48,10 @@ direction:
     - sit back
     - stay back
     - keep back
+    - huge
+    - enormous
+    - massive
+    - vast
     - proper  # "a proper cushion": a real, bigger one
     - decent
     - healthy

@@ -76,6 +76,7 @@ entries:
       - Quicker take-offs, please.
       - Give it more throttle when pulling away.
     cues:
+      - '(some|more|a bit of|a little) (life|oomph|pep|zip|vim|punch|go)\b'
       - 'get a move on'
       - '!like a (tractor|snail|tortoise|turtle|slug|sloth|grandma|granny|hearse|milk float)'
       - '(some|more|a bit of|a little) (gas|juice|welly)'

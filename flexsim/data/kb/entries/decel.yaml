@@ -27,6 +27,7 @@ entries:
       - Smoother stops please, I'm getting carsick.
       - Decelerate gradually.
     cues:
+      - 'feather\w*'
       - 'progressive\w*'
       - '!(stops|stopping|braking|brakes|halts|deceleration) ([\w-]+ ){0,3}(harsh|abrupt|hard|sudden|jerky|rough|violent|aggressive)\w*'
       - '(too|so) (hard|abrupt\w*|sudden\w*|harsh\w*|rough\w*)'
@@ -61,6 +62,7 @@ entries:
       - Stop more sharply when you need to.
       - Stronger braking is fine with me.
     cues:
+      - 'stand\w* on (the brakes|them|it|the brake)'
       - '(too|so) (gentl\w*|soft\w*|weak\w*|early|timid\w*)'
       - 'hard'
       - 'firm'

@@ -129,7 +129,7 @@ entries:
       - 'another way'
       # a way named by where it goes: "go down that alley", "take the road along the river",
       # "go up the ramp into the multi-storey", "keep off the motorway", "go back, I left ..."
-      - '^\s*(?:(?:please|can you|could you|would you|just|now|ok|okay) )*(go|drive|head|turn)\w* (up|down|along|through|over|under|across|into|round|around) (the|that|this|a) ([\w-]+ )?(alley\w*|ramp|road|street|lane ?way|bridge|tunnel|hill|avenue|track|driveway|car park|multi-storey|garage|side street|back street|high street)\b'
+      - '^\s*(?:(?:please|can you|could you|would you|just|now|ok|okay) )*(go|drive|head|turn)\w* (up|down|along|through|over|under|across|into|round|around) (the|that|this|a) ([\w-]+ )?(alley\w*|ramp|road|street|lane ?way|bridge|tunnel|hill|avenue|track|driveway|car park|multi-storey|garage|side street|back street|high street)\b(?! ?works?\b)'
       - '^\s*(?:(?:please|can you|could you|would you|just|now) )*(take|use)\w* (the|that|this) ([\w-]+ )?(road|street|route|avenue|bridge|tunnel|exit|ring road|back way|coast road) (along|by|past|through|over|beside|next to|near|via)\b'
       - '(keep|stay)\w* off (the |a )?(high ?way|freeway|motorway|interstate|toll\w*|main road|ring road|expressway|dual carriageway)\b'
       - '^\s*(?:(?:please|can you|could you|would you|just|now|oh|wait|sorry) ,? ?)*(go|turn|head|drive) back\b(?! to (normal|the (usual|normal|default|old|original|previous))| to (how|what) )( , | now| please| round| around|$)'
