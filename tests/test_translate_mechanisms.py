@@ -905,3 +905,25 @@ def test_slow_as_a_tractor_off_the_line_asks_for_acceleration(translator) -> Non
 def test_going_round_road_works_is_no_route(translator) -> None:
     got = _program(translator, "Go round the road works on the other side when it's clear.")
     assert got["use_opposite_lane"].configAction is True
+
+
+def test_spoken_numbers_with_point_are_decimals(translator) -> None:
+    got = _program(translator, "keep a one point eight second gap to the lorry")
+    assert got["common.idling_time"].configAction == 1.8
+    got = _program(translator, "accelerate at no more than zero point eight metres per second squared")
+    assert got["normal.max_acc"].configAction == 0.8
+
+
+def test_corrections_and_reasons_said_straight_on(translator) -> None:
+    got = _program(translator, "go right no wait left lane change to the left")
+    assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "LEFT"}
+    got = _program(translator, "actually no forget that keep to the left lane")
+    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "LEFT"}
+    got = _program(translator, "stop switching lanes please my son feels ill")
+    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "KEEP"}
+
+
+def test_a_request_said_again_asks_and_opposite_words_in_equal_measure_abstain(translator):
+    assert _side(_program(translator, "I said 'go slower'!")["max_vel"]) == "down"
+    r = translator.translate("smooth sharp braking please")
+    assert r.program == () and "both" in r.reason

@@ -43,7 +43,7 @@ _FILLER = re.compile(
     r"\b(please|pls|could you|can you|would you|will you|kindly|hey|ok(ay)?|so|now|just|thanks?( you)?|i want you to|i'd like you to|i would like you to|car)\b[,!]?"
 )
 _SPLIT = re.compile(
-    r"\s*(?:;|\.\s+|!\s*|\?\s+|:\s+|\s+with (?:an?|1) (?=(?:minimum |maximum |min |max )?(?:gap|distance|margin|headway|time gap|buffer) of\b)|\s+with (?:an?|1) (?=[\d.]+[- ]?(?:seconds?|secs?|s)\b[- ]?(?:time )?(?:gap|headway)\b)|\s+while (?=\w+ing\b)|\s[-\u2013\u2014]+\s|\u2014|,?\s+\b(?:and then|and also|and|then|but|also|plus|as well as|after that|afterwards)\b\s*|,\s+)"
+    r"\s*(?:;|\.\s+|!\s*|\?\s+|:\s+|\s+with (?:an?|1) (?=(?:minimum |maximum |min |max )?(?:gap|distance|margin|headway|time gap|buffer) of\b)|\s+with (?:an?|1) (?=[\d.]+[- ]?(?:seconds?|secs?|s)\b[- ]?(?:time )?(?:gap|headway)\b)|\s+while (?=\w+ing\b)|\s[-\u2013\u2014]+\s|\u2014|,?\s+\b(?:and then|and also|and|then|but|also|plus|as well as|after that|afterwards)\b\s*|,\s+|\s+(?=now that\b))"
 )
 _GENERIC_UP = re.compile(
     r"\b(more|larger|bigger|greater|longer|further|farther|higher|increase\w*|raise|extra|wider|up)\b"
@@ -57,7 +57,7 @@ _DESCRIPTIVE = re.compile(
     r"^(i'?m|i am|we'?re|we are|you'?re|you are|you were|your|he'?s|she'?s|(this|that) (one|1|\w+)'s|i (really )?(like|love|enjoy|hate)|it'?s(?! (not )?(fine|ok|okay|alright|safe|allowed|good|dangerous|too dangerous|legal|illegal) to)|"
     r"it (keeps|is|was|has|seems|looks|brakes|stops)|they'?re|that'?s|"
     r"(that|this|the|these|those) \w+( \w+){0,2} (is|are|was|were|has|have|keeps?|seems?|looks?)|there'?s|there (is|are)|"
-    r"people|someone|somebody|i think|my|he|she|they|because|since|as)\b"
+    r"people|someone|somebody|i think|my|he|she|they|because|since|as|now that)\b"
 )
 _PURPOSE = re.compile(
     r"\b(?:so that|so as to|in order to|in order that|so (?=(?:the|we|i|they|you|he|she|it|nobody|"
@@ -867,6 +867,17 @@ class OfflineTranslator:
         if score:
             top = max(score.values())
             tied = [k for k in score if score[k] == top]
+            opposed = any(self.kb.entries[k].opposite in tied for k in tied)
+            if len(tied) > 1 and opposed:
+                # "gentle ... sharp" in equal measure: the words say both ways; the nearest
+                # knowledge-base text may rank them only when it clearly prefers one
+                sims = entry_sim()
+                ranked = sorted((sims.get(k, 0.0) for k in tied), reverse=True)
+                if ranked[0] - ranked[1] < TIE_MARGIN:
+                    return None, (
+                        f"not understood: which way should {fam.name} go? the words say both "
+                        f"({', '.join(f'{k}: {said[k]}' for k in tied)})"
+                    )
             if len(tied) > 1:
                 # the words license both: the nearest knowledge-base entry ranks them
                 sims = entry_sim()
@@ -1305,6 +1316,8 @@ _NOT_VERBS = {
 }
 _VALUE_IS = re.compile(r"^(like |about |around |maybe )?(half|a|an|\d+(\.\d+)?)\b[\w. ]* (is|are|'s)\b")
 _LANE_PARAMS = ("lane_prefer", "lane_change.request")
+# how much nearer one of two opposite entries must be for retrieval to break their tie (cosine)
+TIE_MARGIN = 0.02
 _ATTITUDE = re.compile(
     r"^\s*((oh |and |but )?(no (rush|hurry|stress|pressure|worries)|(there's |there is )?no rush|"
     r"take your time|easy does it|plenty of time|we've got time|we have time|we're in no hurry|"
@@ -1348,7 +1361,7 @@ _COMPLAINT_WORDS = re.compile(r"\b(too|so|such|for ages|forever)\b")
 _CORRECTION_ONLY = re.compile(r"^(no ,? ?)?(wait|hang on|sorry|oops)( ,? ?no)?[.!]*$")
 _CORRECTION_LEAD = re.compile(
     r"^((no|oh|sorry|actually|wait|oops) ,? ?)*(i meant|i mean|make (that|it)|scratch that|"
-    r"correction|no wait)\b( ,)? ?"
+    r"forget that|forget it|never mind that|correction|no wait)\b( ,)? ?"
 )
 # "forget the lane change to the left, go right instead": the piece before is taken back
 _CANCELLED = re.compile(
@@ -1396,6 +1409,14 @@ _RUN_ON = re.compile(
     r"stay (left|right|back|in (this|the|your) lane)|change lanes|move over|get over|"
     r"ignore (the|that|this) (light|lights|signal)|go (round|around) (it|the|that|them))\b)"
 )
+# a correction said straight on: "go left no wait right", "keep left sorry i mean right"
+_RUN_ON_CORRECTION = re.compile(
+    r"(?<=[a-z]) (?=(no wait|wait no|sorry i mean|sorry i meant|i mean|i meant|actually no|"
+    r"no sorry)\b)|"
+    # a reason run on after "please": "no more lane changes please my mum gets sick"
+    r"(?<=\bplease) (?=(my|i'm|im|i|we're|we|it's|its|there's|theres|the|they|he|she|our|this|"
+    r"that)\b)"
+)
 _RUN_ON_OPENER = re.compile(
     r"^(there'?s|there is|there are|it'?s|its|the|that'?s|that|this|these|those|i'?m|we'?re|my|"
     r"our|a|an|you'?re|he'?s|she'?s|they'?re)\b"
@@ -1416,7 +1437,7 @@ def _run_ons(body: str) -> list[re.Match[str]]:
         head = re.split(r"[,;.!?:]\s*|\s[-\u2013\u2014]+\s", body[: m.start()])[-1].strip()
         if _RUN_ON_OPENER.match(head) and not _RUN_ON_NOT_AFTER.search(head):
             out.append(m)
-    return out
+    return out + list(_RUN_ON_CORRECTION.finditer(body))
 
 
 def _corrections(pieces: list[_Clause]) -> tuple[list[_Clause], set[int]]:
@@ -1431,6 +1452,11 @@ def _corrections(pieces: list[_Clause]) -> tuple[list[_Clause], set[int]]:
             pending = c  # "..., no wait, ..."
             continue
         m = _CORRECTION_LEAD.match(t) if i else None
+        if not i and len(pieces) == 1 and (lead := _CORRECTION_LEAD.match(t)) and t[lead.end() :]:
+            # "actually no, forget that, stay in the right lane": what it takes back was said
+            # before this sentence; the rest is the request
+            out.append(_Clause(t[lead.end() :], c.start + lead.end()))
+            return out, set()
         if i and not m and _INSTEAD.search(t) and _CANCELLED.match(pieces[i - 1].text.strip()):
             c = _Clause(_INSTEAD.sub("", t), c.start)
             last = len(out)

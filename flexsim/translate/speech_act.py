@@ -99,7 +99,7 @@ def describes(clause: str) -> bool:
 
 _PAST_FIRST = re.compile(
     r"^(was|were|did|had|took|went|got|made|came|saw|ran|drove|caught|hit|sat|stood|held|felt|"
-    r"kept|left|said|told|nearly|almost|broke|fell|blew|threw|spun|stuck|sped|lost|"
+    r"kept|left(?! (lane|side|one|hand|turn|most|lane change))|said|told|nearly|almost|broke|fell|blew|threw|spun|stuck|sped|lost|"
     # a regular past ("blocked the road for hours"); a request opens with the plain form, and
     # "proceed", "speed", "exceed" are plain forms
     r"(?!\w*eed\b)\w{3,}ed)\b"
@@ -126,6 +126,8 @@ _WISH = re.compile(
     r"i('m| am) (preferring|wanting|asking|requesting|begging)|"
     r"(is|are) (my|our) (preference|wish)|let'?s|we (should|need to|must|have to|could|can|'d better)|"
     r"(it's|it is) (fine|ok|okay|alright|safe|allowed) to|feel free to|"
+    # a request said again: "i said slow down", "i told you to keep left" (not "i said that ...")
+    r"^(i|i've|i have) (already |just )?(said|told you|asked you)( to)?( ,| :)? (?!(that|it|so|this|yesterday|before|to (him|her|them|my))\b)['\"]?[a-z]+|"
     # a release is a request too: "you no longer need to stick to the left lane"
     r"you (no longer|don'?t|do not|needn'?t|need not) (need|have|got) to|you no longer have to|"
     r"(should|must|needs? to|has to|have to|ought to|could) (be|get|stay|go|become)|"

@@ -114,7 +114,9 @@ def words_to_digits(text: str) -> str:
         v = _word_value(phrase)
         return f"{v:g}"
 
-    return _NUMBER_WORD.sub(repl, text)
+    digits = _NUMBER_WORD.sub(repl, text)
+    # "one point five" -> "1.5", "two point 2 five" is no number people say
+    return re.sub(r"\b(\d+) point (\d)\b(?: (\d)\b)?", lambda m: f"{m[1]}.{m[2]}{m[3] or ''}", digits)
 
 
 _THOUSANDS = re.compile(r"(?<![\d.,])(\d{1,3}(?:,\d{3})+)(?![\d,])")

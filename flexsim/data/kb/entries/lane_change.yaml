@@ -16,7 +16,7 @@ topic:
   - '(one|a|1) lane (more )?(to the |towards the |over to the )?(left|right)\w*'
   - '(the )?next lane (over )?(on|to) the (left|right)'
   - (chang|switch|swap)\w* ([\w-]+ ){0,2}lanes?
-  - lane change
+  - lane changes?
   - (left|right) lane change
   - move (over|across)
   - (mov|shift|merg|get|pull|go|cut|slid|hop|switch|chang|swap)\w* ([\w-]+ )?(into|to|over to|onto|in) (the |a )?(?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)(?![\w-]*most\b)([\w-]+ )?lane
