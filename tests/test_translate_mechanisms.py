@@ -927,3 +927,21 @@ def test_a_request_said_again_asks_and_opposite_words_in_equal_measure_abstain(t
     assert _side(_program(translator, "I said 'go slower'!")["max_vel"]) == "down"
     r = translator.translate("smooth sharp braking please")
     assert r.program == () and "both" in r.reason
+
+
+def test_a_correction_takes_no_direction_from_what_it_takes_back(translator) -> None:
+    r = translator.translate("go quicker actually no keep the speed as it is")
+    assert r.program == ()  # the quicker is taken back, and nothing else says a way
+    got = _program(translator, "speed it up no actually slow it down")
+    assert _side(got["max_vel"]) == "down"
+
+
+def test_a_request_run_on_with_can_you_after_a_statement(translator) -> None:
+    got = _program(translator, "this feels like a fairground ride can you brake more gently")
+    assert list(got) == ["normal.min_acc"] and _side(got["normal.min_acc"]) == "up"
+
+
+def test_a_danger_named_is_no_permission(translator) -> None:
+    assert _program(translator, "no drive in other lane is dangerous")["use_opposite_lane"].configAction is False
+    got = _program(translator, "Don't accelerate like a lunatic.")
+    assert _side(got["normal.max_acc"]) == "down"

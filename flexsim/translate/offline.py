@@ -116,6 +116,7 @@ class _Clause:
     # the request, when everything merged into it only describes: its words alone say which way
     # ("keep to the right lane, the one on the left scares me"); "" when all the words count
     own: str = ""
+    corrects: bool = False  # a correction merged with what it takes back: only its own words say the way
 
 
 class OfflineTranslator:
@@ -575,6 +576,7 @@ class OfflineTranslator:
                     prev.matched + c.matched,
                     core,
                     own,
+                    prev.corrects or (prev.start in corrected and c.start not in corrected),
                 )
             elif merged and merged[-1].family is None and not self._cabin(merged[-1].text):
                 prev = merged[-1]
@@ -586,6 +588,7 @@ class OfflineTranslator:
                     c.matched,
                     c.text,
                     c.text if prev.start in describing else "",
+                    prev.start in corrected and c.start not in corrected,
                 )
             else:
                 merged.append(c)
@@ -704,7 +707,9 @@ class OfflineTranslator:
                 )
                 continue
             fam = self._situated(fam, c.text, context, why)
-            entry, how = self._entry_of(fam, c.text, entry_sim, c.own)
+            # a correction's own words alone say the way: "go faster, actually no, keep the speed
+            # as it is" takes back the faster, and says no other way
+            entry, how = self._entry_of(fam, c.own if c.corrects else c.text, entry_sim, c.own)
             if c.score < 1.0 and entry is not None and not self._hint_licensed(entry, c.text):
                 # "hold behind any blockage before you consider passing it", "half a metre is
                 # fine": only hinted at ("blockage"), the concept takes no action from a word
@@ -1361,7 +1366,7 @@ _COMPLAINT_WORDS = re.compile(r"\b(too|so|such|for ages|forever)\b")
 _CORRECTION_ONLY = re.compile(r"^(no ,? ?)?(wait|hang on|sorry|oops)( ,? ?no)?[.!]*$")
 _CORRECTION_LEAD = re.compile(
     r"^((no|oh|sorry|actually|wait|oops) ,? ?)*(i meant|i mean|make (that|it)|scratch that|"
-    r"forget that|forget it|never mind that|correction|no wait)\b( ,)? ?"
+    r"forget that|forget it|never mind that|correction|no wait|no actually|actually no)\b( ,)? ?"
 )
 # "forget the lane change to the left, go right instead": the piece before is taken back
 _CANCELLED = re.compile(
@@ -1407,12 +1412,13 @@ _RUN_ON = re.compile(
     r"(?<=[a-z]) (?=(slow down|slow it down|speed up|go slower|go faster|drive slower|drive faster|"
     r"keep (left|right|back|your distance)|back off|ease off|ease up|hurry up|pull over|"
     r"stay (left|right|back|in (this|the|your) lane)|change lanes|move over|get over|"
-    r"ignore (the|that|this) (light|lights|signal)|go (round|around) (it|the|that|them))\b)"
+    r"ignore (the|that|this) (light|lights|signal)|go (round|around) (it|the|that|them)|"
+    r"(can|could|would|will) (you|we) )\b)"
 )
 # a correction said straight on: "go left no wait right", "keep left sorry i mean right"
 _RUN_ON_CORRECTION = re.compile(
     r"(?<=[a-z]) (?=(no wait|wait no|sorry i mean|sorry i meant|i mean|i meant|actually no|"
-    r"no sorry)\b)|"
+    r"no actually|no sorry)\b)|"
     # a reason run on after "please": "no more lane changes please my mum gets sick"
     r"(?<=\bplease) (?=(my|i'm|im|i|we're|we|it's|its|there's|theres|the|they|he|she|our|this|"
     r"that)\b)"

@@ -88,7 +88,7 @@ entries:
       - 'not allowed'
       - 'prohibit'
       - 'too dangerous'
-      - 'dangerous'
+      - '!(?<!not )(?<!isn''t )(?<!never )\b(dangerous|unsafe|risky)'  # a danger named is no permission, whatever negation went before
       - 'no (overtaking|passing)'
       - 'keep out'
       - '(out of|off|away from|clear of) (the |that )?(oncoming|opposite|opposing|other|wrong)'

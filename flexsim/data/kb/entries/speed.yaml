@@ -65,7 +65,7 @@ entries:
       - 'calm'
       - 'take it eas(y|ier)'
       - 'not so fast'
-      - '(limit|cap|keep)\w* (the |your |our )?speed'
+      - '(limit|cap|keep)\w* (the |your |our )?speed(?! (as it is|as is|the same|where it is|steady|constant|unchanged))'
       - '!(drives?|goes|walks?|moves?|runs?|cycles?|could go|would go|can go) ([\w-]+ )?(slower|more slowly|more carefully|calmer) than (this|that|you|us|we (are|do|go)|we''re)\b'
       - '(over|above|beyond|exceed\w*|more than|faster than|quicker than)'
       - 'no need to (rush|hurry|speed|go fast|race)'
