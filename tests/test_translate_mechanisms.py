@@ -724,7 +724,9 @@ def test_how_close_the_car_stops_is_the_stopping_gap(translator) -> None:
 
 
 def test_a_wait_behind_a_blockage_before_passing_is_the_wait(translator) -> None:
-    got = _program(translator, "Sit behind any blockage for 20 seconds before you think about passing.")
+    got = _program(
+        translator, "Sit behind any blockage for 20 seconds before you think about passing."
+    )
     assert {p: a.configAction for p, a in got.items()} == {"stop_duration": 20.0}
     got = _program(translator, "Stay stopped behind the skip a bit longer, the driver is coming.")
     assert list(got) == ["stop_duration"] and _side(got["stop_duration"]) == "up"
@@ -754,7 +756,9 @@ def test_closer_in_time_is_the_headway_alone(translator) -> None:
 
 
 def test_once_is_one_change_and_picking_lanes_again_is_the_free_choice(translator) -> None:
-    got = _program(translator, "Switch to the left lane once, then go back to choosing lanes freely.")
+    got = _program(
+        translator, "Switch to the left lane once, then go back to choosing lanes freely."
+    )
     assert {p: a.configAction for p, a in got.items()} == {
         "lane_change.request": "LEFT",
         "lane_prefer": "NONE",
@@ -858,12 +862,16 @@ def test_so_before_an_adjective_and_noun_and_counted_adjective_nouns(translator)
 
 
 def test_this_is_slower_than_asks_for_faster_and_really_slow_asks_slow(translator) -> None:
-    assert _side(_program(translator, "This is slower than a bicycle, step on it.")["max_vel"]) == "up"
+    assert (
+        _side(_program(translator, "This is slower than a bicycle, step on it.")["max_vel"]) == "up"
+    )
     assert _side(_program(translator, "Can we go really slow here?")["max_vel"]) == "down"
 
 
 def test_waiting_behind_instead_of_going_round_forbids_the_bypass(translator) -> None:
-    got = _program(translator, "Just wait behind the roadworks rather than pulling out into oncoming traffic.")
+    got = _program(
+        translator, "Just wait behind the roadworks rather than pulling out into oncoming traffic."
+    )
     assert got["use_opposite_lane"].configAction is False
 
 
@@ -910,7 +918,9 @@ def test_going_round_road_works_is_no_route(translator) -> None:
 def test_spoken_numbers_with_point_are_decimals(translator) -> None:
     got = _program(translator, "keep a one point eight second gap to the lorry")
     assert got["common.idling_time"].configAction == 1.8
-    got = _program(translator, "accelerate at no more than zero point eight metres per second squared")
+    got = _program(
+        translator, "accelerate at no more than zero point eight metres per second squared"
+    )
     assert got["normal.max_acc"].configAction == 0.8
 
 
@@ -942,6 +952,11 @@ def test_a_request_run_on_with_can_you_after_a_statement(translator) -> None:
 
 
 def test_a_danger_named_is_no_permission(translator) -> None:
-    assert _program(translator, "no drive in other lane is dangerous")["use_opposite_lane"].configAction is False
+    assert (
+        _program(translator, "no drive in other lane is dangerous")[
+            "use_opposite_lane"
+        ].configAction
+        is False
+    )
     got = _program(translator, "Don't accelerate like a lunatic.")
     assert _side(got["normal.max_acc"]) == "down"

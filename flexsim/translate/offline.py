@@ -75,7 +75,9 @@ _PRONOUN_ASK = re.compile(
     r"( (quicker|faster|sooner|slower|earlier|later|more|less|gently|harder)( please)?)?"
     r"( (will|would|can|could) you)?[\s.!?,]*$"
 )
-_CONDITION = re.compile(r"^(when|whenever|while|if|once|after|as soon as|each time|every time|in case)\b")
+_CONDITION = re.compile(
+    r"^(when|whenever|while|if|once|after|as soon as|each time|every time|in case)\b"
+)
 # "how fast can a cheetah run?" asks; "why are you so close to him?" complains, "how about slowing down?" asks for
 _WH_QUESTION = re.compile(
     r"^(what|what's|whats|when|where|who|whom|which|how(?! about)|why(?! not| don't| dont)|"
@@ -116,7 +118,9 @@ class _Clause:
     # the request, when everything merged into it only describes: its words alone say which way
     # ("keep to the right lane, the one on the left scares me"); "" when all the words count
     own: str = ""
-    corrects: bool = False  # a correction merged with what it takes back: only its own words say the way
+    corrects: bool = (
+        False  # a correction merged with what it takes back: only its own words say the way
+    )
 
 
 class OfflineTranslator:
@@ -224,7 +228,9 @@ class OfflineTranslator:
         if timer is None and program_data:
             timer = _trailing_duration(body, program_data)
             if timer is not None:
-                why.append(f"timer {timer.seconds:g} s: a duration said on its own after the request")
+                why.append(
+                    f"timer {timer.seconds:g} s: a duration said on its own after the request"
+                )
         seconds = timer.seconds if timer else autoir.DEFAULT_TIMER_S
         for a in program_data:
             a["timer"] = float(seconds)
@@ -426,13 +432,17 @@ class OfflineTranslator:
                 return False
             before = preceding.get(c.start)
             main = t.split(" , ", 1)[-1] if _CONDITION.match(t) else t
-            if _YOU_DO.match(main) and not _YOU_DO_TELLS.search(main) and (
-                # a learner's or a procedure's request: "please, you go slower, and you stop
-                # farther from people"; "after you stop behind it, you wait one minute"
-                body.startswith("please")
-                or main is not t
-                or (before is not None and _CONDITION.match(before.text.strip()))
-                or (c.start in coordinated and before is not None and asks(before))
+            if (
+                _YOU_DO.match(main)
+                and not _YOU_DO_TELLS.search(main)
+                and (
+                    # a learner's or a procedure's request: "please, you go slower, and you stop
+                    # farther from people"; "after you stop behind it, you wait one minute"
+                    body.startswith("please")
+                    or main is not t
+                    or (before is not None and _CONDITION.match(before.text.strip()))
+                    or (c.start in coordinated and before is not None and asks(before))
+                )
             ):
                 return True
             if self.vocab.elsewhere(t) and not (c.family or "").startswith("unsupported:"):
@@ -945,9 +955,7 @@ class OfflineTranslator:
         """A clause that only hints at its concept acts on an entry cue said as the request: not
         one after "before/until" (when a wait ends), nor in a statement of a value ("half a
         metre is fine")."""
-        spans = [
-            (m.start(), m.end()) for cue in entry.cues for m in cue.pattern.finditer(text)
-        ]
+        spans = [(m.start(), m.end()) for cue in entry.cues for m in cue.pattern.finditer(text)]
         cut = re.search(r"\b(before|until|till|ahead of)\b", text)
         for s, _e in spans:
             if cut is not None and s >= cut.start():
@@ -988,8 +996,10 @@ class OfflineTranslator:
             elif _EXCESS.search(text[:s]) or (
                 # "you leave a gap so big": "so" in a statement is a complaint of excess
                 re.search(r"\bso\s+$", text[:s])
-                and (_DESCRIPTIVE.match(piece := text[:s].rsplit(" , ", 1)[-1].strip())
-                     or speech_act.describes(piece))
+                and (
+                    _DESCRIPTIVE.match(piece := text[:s].rsplit(" , ", 1)[-1].strip())
+                    or speech_act.describes(piece)
+                )
             ):
                 # "your headway is too long, tighten it": too much of it asks for less
                 sense = "down" if sense == "up" else "up"
@@ -1319,7 +1329,9 @@ _NOT_VERBS = {
     "scale",
     "chill",
 }
-_VALUE_IS = re.compile(r"^(like |about |around |maybe )?(half|a|an|\d+(\.\d+)?)\b[\w. ]* (is|are|'s)\b")
+_VALUE_IS = re.compile(
+    r"^(like |about |around |maybe )?(half|a|an|\d+(\.\d+)?)\b[\w. ]* (is|are|'s)\b"
+)
 _LANE_PARAMS = ("lane_prefer", "lane_change.request")
 # how much nearer one of two opposite entries must be for retrieval to break their tie (cosine)
 TIE_MARGIN = 0.02
@@ -1389,7 +1401,7 @@ _DURATION_ALONE = re.compile(
 
 
 def _trailing_duration(body: str, program: list[dict]) -> V.Timer | None:
-    """"ignore the lights, thirty seconds": a duration said on its own after a request of
+    """ "ignore the lights, thirty seconds": a duration said on its own after a request of
     parameters that are no time is how long it holds."""
     if any(catalog.BY_NAME[a["paramSelect"]].unit == "s" for a in program):
         return None  # "wait behind it, thirty seconds" is the wait itself

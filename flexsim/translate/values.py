@@ -116,7 +116,9 @@ def words_to_digits(text: str) -> str:
 
     digits = _NUMBER_WORD.sub(repl, text)
     # "one point five" -> "1.5", "two point 2 five" is no number people say
-    return re.sub(r"\b(\d+) point (\d)\b(?: (\d)\b)?", lambda m: f"{m[1]}.{m[2]}{m[3] or ''}", digits)
+    return re.sub(
+        r"\b(\d+) point (\d)\b(?: (\d)\b)?", lambda m: f"{m[1]}.{m[2]}{m[3] or ''}", digits
+    )
 
 
 _THOUSANDS = re.compile(r"(?<![\d.,])(\d{1,3}(?:,\d{3})+)(?![\d,])")
@@ -341,9 +343,13 @@ def normalize(text: str) -> str:
         r"\b(\d+(?:\.\d+)?) (?:more|extra|additional|further) "
         r"(seconds?|secs?|minutes?|mins?|hours?|met(?:er|re)s?|feet|foot|ft|yards?|car lengths?|"
         r"km ?/ ?h|kph|kmh|mph|miles per hour|kilomet(?:er|re)s? per hour|m ?/ ?s)(?![\w/])",
-        lambda m: m.group(0)
-        if re.search(r"\b(for|during|over)( the next| another| about| around)? $", t[: m.start()])
-        else f"{m.group(1)} {m.group(2)} extra",  # "for 10 more minutes" stays a timer
+        lambda m: (
+            m.group(0)
+            if re.search(
+                r"\b(for|during|over)( the next| another| about| around)? $", t[: m.start()]
+            )
+            else f"{m.group(1)} {m.group(2)} extra"
+        ),  # "for 10 more minutes" stays a timer
         t,
     )
     # "two minutes and a half" -> "2.5 minutes"
