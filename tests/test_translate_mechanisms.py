@@ -960,3 +960,18 @@ def test_a_danger_named_is_no_permission(translator) -> None:
     )
     got = _program(translator, "Don't accelerate like a lunatic.")
     assert _side(got["normal.max_acc"]) == "down"
+
+
+def test_why_dont_you_suggests_and_mockery_asks_nothing(translator) -> None:
+    assert _side(_program(translator, "why don't you slow down a bit")["max_vel"]) == "down"
+    for text in (
+        "oh great, sit right on his bumper some more, why don't you",
+        "perfect, yet another lane change, just what my back needed",
+    ):
+        assert translator.translate(text).program == (), text
+
+
+def test_speed_is_no_past_tense(translator) -> None:
+    # "speed" ends in -ed but tells of nothing past: the complaint asks
+    got = _program(translator, "I get queasy when you speed up that hard")
+    assert list(got) == ["normal.max_acc"] and _side(got["normal.max_acc"]) == "down"

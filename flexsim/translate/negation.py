@@ -32,6 +32,8 @@ NOT_NEGATING = re.compile(
 
 # two negations that cancel: "there's no reason not to pass", "I can't not say" ask for it
 DOUBLE_NEGATION = re.compile(
+    # a suggestion, not a negation: "why don't you slow down", "why not use the other lane"
+    r"\bwhy (don'?t|dont|not|do not)\b|"
     r"\b(no reason|nothing wrong with|no harm in|can'?t see why) (not )?(to |you )?(shouldn'?t |can'?t )?"
     r"|\bno reason not to\b|\bnot (unsafe|forbidden|illegal|wrong) to\b"
 )

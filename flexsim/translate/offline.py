@@ -389,6 +389,8 @@ class OfflineTranslator:
         mocked = {
             b.start for a, b in itertools.pairwise(pieces) if speech_act.sarcastic(a.text, b.text)
         }
+        if speech_act.mocks(body):
+            mocked = {c.start for c in pieces}
         for prev, c in itertools.pairwise(pieces):
             # "your braking is so abrupt. ease off it": a short request about "it" is about what
             # the clause before named, not what its own verb would name alone; but a strong cue

@@ -66,7 +66,7 @@ _WHO_STATEMENT = re.compile(
 )
 _PAST = re.compile(
     r"\b(was|were|did|had|took|went|got|made|came|saw|ran|drove|caught|hit|sat|stood|held|felt|"
-    r"yesterday|last (time|week|night|year|month)|ago|used to|back then|once upon)\b|\b\w{3,}ed\b"
+    r"yesterday|last (time|week|night|year|month)|ago|used to|back then|once upon)\b|\b(?!\w*eed\b)\w{3,}ed\b"
 )
 _PRESENT = re.compile(r"\b(is|are|am|has|have|keeps?|'s|'re|now|right now|still|always)\b")
 _HAS_VERB_FIRST = re.compile(
@@ -306,6 +306,21 @@ _HYPERBOLE = re.compile(
 # the mock request itself ("let's sit here forever"); a statement after "oh great" ("another red
 # light we'll wait at forever") is a sincere complaint
 _MOCK_REQUEST = re.compile(r"^(let'?s|just|go ahead and|wait|sit|keep|stay|take|why not)\b")
+
+
+# sarcasm said in the sentence's own words: "tailgate him some more, why don't you", "another
+# lane change, just what my stomach needed"
+_MOCKING = re.compile(
+    r"^(oh |yeah |go on |ah )?(sure|right|great|brilliant|fantastic|lovely|perfect|yes|go on)\b.*"
+    r"\bwhy (don'?t|dont) (you|we)\s*[?!.]*$|\bjust what (i|we|my [\w-]+|the [\w-]+) "
+    r"(needed|wanted|asked for)\b|\b(thanks a lot|thanks for nothing|"
+    r"real smooth|very smooth|nice going|way to go)\b"
+)
+
+
+def mocks(text: str) -> bool:
+    """The sentence mocks what it names: nothing in it is asked as said."""
+    return bool(_MOCKING.search(text.strip()))
 
 
 def sarcastic(lead: str, clause: str) -> bool:

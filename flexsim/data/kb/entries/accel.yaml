@@ -42,7 +42,7 @@ entries:
       - '!(shove|push|throw)\w* (me|us) (forward|back)'
       - 'progressive\w*'
       - '!(acceleration|accelerating|take-?offs?|starts|launch\w*) ([\w-]+ ){0,3}(harsh|abrupt|hard|sudden|jerky|rough|violent|aggressive)(?!er\b)\w*'  # not "launch harder"
-      - '(too|so) (hard|abrupt\w*|quick\w*|fast|aggressive\w*|sudden\w*)'
+      - '(too|so|that) (hard|abrupt\w*|quick\w*|fast|aggressive\w*|sudden\w*)'
       - 'gentl'
       - 'smooth'
       - 'soft'

@@ -30,7 +30,7 @@ entries:
       - 'feather\w*'
       - 'progressive\w*'
       - '!(stops|stopping|braking|brakes|halts|deceleration) ([\w-]+ ){0,3}(harsh|abrupt|hard|sudden|jerky|rough|violent|aggressive)\w*'
-      - '(too|so) (hard|abrupt\w*|sudden\w*|harsh\w*|rough\w*|sharp\w*|violent\w*|jerky)'
+      - '(too|so|that) (hard|abrupt\w*|sudden\w*|harsh\w*|rough\w*|sharp\w*|violent\w*|jerky)'
       - 'gentl'
       - 'smooth'
       - 'soft'
