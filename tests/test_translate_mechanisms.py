@@ -975,3 +975,21 @@ def test_speed_is_no_past_tense(translator) -> None:
     # "speed" ends in -ed but tells of nothing past: the complaint asks
     got = _program(translator, "I get queasy when you speed up that hard")
     assert list(got) == ["normal.max_acc"] and _side(got["normal.max_acc"]) == "down"
+
+
+def test_a_request_after_a_story_and_is_it_possible_ask(translator) -> None:
+    got = _program(
+        translator, "when I was young my dad never used the lights, could you keep left please"
+    )
+    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "LEFT"}
+    got = _program(translator, "is it possible you pass the stalled lorry using the other side?")
+    assert got["use_opposite_lane"].configAction is True
+
+
+def test_the_lights_as_a_place_and_but_not_too_as_moderation(translator) -> None:
+    got = _program(translator, "how you brake at the lights is horrible, be softer")
+    assert list(got) == ["normal.min_acc"] and _side(got["normal.min_acc"]) == "up"
+    got = _program(translator, "go a little faster but not too fast")
+    assert _side(got["max_vel"]) == "up"
+    got = _program(translator, "the traffic lamp is stuck, you may drive through")
+    assert got["use_flag"].configAction is False

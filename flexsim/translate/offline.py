@@ -353,6 +353,7 @@ class OfflineTranslator:
             if (
                 joined
                 and _CONDITION.match(joined[-1].text.strip())
+                and not speech_act.narrates(joined[-1].text)  # "when I was young, ...": a story
                 and joined[-1].text.count(" , ") == 0
                 and c.start not in coordinated  # "when you stop, give them 3 m, and go slower"
             ):
@@ -477,7 +478,7 @@ class OfflineTranslator:
             for c in pieces
         )
         complaint = any(complains(c) for c in pieces)
-        turn = _CONTRAST.search(body)
+        turn = _CONTRAST.search(body) or _REQUEST_TURN.search(body)
         if (
             turn
             and speech_act.quotes(body[: turn.start()])
@@ -1243,6 +1244,9 @@ _COUNTED = re.compile(
     # "not in one big jerk": an adjective and a noun after the number count something
     r"(big|huge|small|tiny|single|whole|long|quick|sudden|sharp|hard|massive|giant|great) [a-z]+)\b"
 )
+# where a story gives way to the speaker's own polite request: "when I was young we never drove
+# this fast, could you take it down a bit"
+_REQUEST_TURN = re.compile(r"\s*,\s*(?=(could|can|would|will) you\b|please\b)")
 _CONTRAST = re.compile(r"\s*,?\s*\b(but|however|though|still)\b\s*")
 _STOPPING = re.compile(
     r"\b(when|whenever|if|once|as|before|every time) (you|we) (have to |need to |must |might |do )?"

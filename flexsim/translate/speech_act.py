@@ -126,6 +126,7 @@ _WISH = re.compile(
     r"i('m| am) (preferring|wanting|asking|requesting|begging)|"
     r"(is|are) (my|our) (preference|wish)|let'?s|we (should|need to|must|have to|could|can|'d better)|"
     r"(it's|it is) (fine|ok|okay|alright|safe|allowed) to|feel free to|"
+    r"(is it|would it be|is that) (possible|ok|okay) (for you )?(to|you|that you)\b|"
     # a request said again: "i said slow down", "i told you to keep left" (not "i said that ...")
     r"^(i|i've|i have) (already |just )?(said|told you|asked you)( to)?( ,| :)? (?!(that|it|so|this|yesterday|before|to (him|her|them|my))\b)['\"]?[a-z]+|"
     # a release is a request too: "you no longer need to stick to the left lane"
@@ -221,7 +222,7 @@ _SARCASM = re.compile(
 )
 _WORLD_QUESTION = re.compile(
     r"^(is|isn'?t|are|aren'?t|do|does|did|don'?t|doesn'?t|was|were|have|has)"
-    r"(?! (you|u|we)\b)(?! it (ok|okay|fine|alright|possible|safe) to\b) [\w' -]+\?\s*$"
+    r"(?! (you|u|we)\b)(?! it (ok|okay|fine|alright|possible|safe) (for you )?(to|you|that you)\b) [\w' -]+\?\s*$"
 )
 
 

@@ -306,6 +306,13 @@ def normalize(text: str) -> str:
         "",
         t,
     )
+    # "a bit faster but not too fast": a moderation of the request, no request the other way
+    t = re.sub(
+        r",? but not too (much|fast|quick|quickly|far|close|long|slow|slowly|hard|soft|gently|"
+        r"harshly|abruptly|near|many|big|small)\b",
+        "",
+        t,
+    )
     # a dropped g is the same word: "crossin'" is crossing, "goin'" going
     t = re.sub(r"\b(\w{2,}in)'(?=[\s,.!?;:]|$)", r"\1g", t)
     # "a full minute", "a whole second": the adjective is no part of the quantity

@@ -24,6 +24,8 @@ ignore:  # "when the light turns green" says when, not what to do with the light
   # small talk about the traffic or the run of the lights is no request about them
   - (traffic|roads?|streets?) (is|are|was|were|seems?|looks?|feels?) ([\w-]+ ){0,2}light\b
   - \blight (traffic|rain|snow|breeze|drizzle)\b
+  # the lights as the place where one brakes or sets off: "the way you brake at the lights"
+  - (brake|brakes|braking|braked|slow|slowing|accelerat\w*|pull(ing)? away|set(ting)? off|start(ing)? off|take[- ]?offs?|pull(ing)? off) (down )?(at|for|before|after|from|towards|approaching|coming up to) (the |a |red |green )?(traffic )?(lights?|signals?)\b
   - \b(the|that|this) (traffic )?(light|signal)s? (is|are|'s|turned|has turned|just turned|went|goes|has gone) (green|amber|yellow)\b(?! (for|since|forever|all|and (stuck|broken|flashing)))
   - (caught|hit|got|made|had|catch|hitting|getting|making)\w* ([\w-]+ ){0,2}(every|all|each|all the|every single|so many|a lot of|lots of|loads of|plenty of|most|most of the|the) ([\w-]+ ){0,2}(lights?|signals?)\b
   - (lights?|signals?) (have|has|had|were|are) (all |mostly |nearly all |pretty much all |been all )?(been )?(green|kind|nice|good|great|perfect|on our side|with us)\b(?! (for|since) )
