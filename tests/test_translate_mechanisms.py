@@ -993,3 +993,10 @@ def test_the_lights_as_a_place_and_but_not_too_as_moderation(translator) -> None
     assert _side(got["max_vel"]) == "up"
     got = _program(translator, "the traffic lamp is stuck, you may drive through")
     assert got["use_flag"].configAction is False
+
+
+def test_things_in_general_are_talk_and_ignore_them_runs_on(translator) -> None:
+    r = translator.translate("roundabouts are such a nightmare in this town")
+    assert r.program == () and not r.relevant
+    got = _program(translator, "signals are dead here just ignore them")
+    assert got["use_flag"].configAction is False

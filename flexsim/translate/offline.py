@@ -1430,7 +1430,7 @@ _RUN_ON = re.compile(
     r"(?<=[a-z]) (?=(slow down|slow it down|speed up|go slower|go faster|drive slower|drive faster|"
     r"keep (left|right|back|your distance)|back off|ease off|ease up|hurry up|pull over|"
     r"stay (left|right|back|in (this|the|your) lane)|change lanes|move over|get over|"
-    r"ignore (the|that|this) (light|lights|signal)|go (round|around) (it|the|that|them)|"
+    r"(just )?ignore (the|that|this|them|it|those)|go (round|around) (it|the|that|them)|"
     r"(can|could|would|will) (you|we) )\b)"
 )
 # a correction said straight on: "go left no wait right", "keep left sorry i mean right"
@@ -1443,7 +1443,7 @@ _RUN_ON_CORRECTION = re.compile(
 )
 _RUN_ON_OPENER = re.compile(
     r"^(there'?s|there is|there are|it'?s|its|the|that'?s|that|this|these|those|i'?m|we'?re|my|"
-    r"our|a|an|you'?re|he'?s|she'?s|they'?re)\b"
+    r"our|a|an|you'?re|he'?s|she'?s|they'?re|[a-z]+s (are|is)|traffic)\b"
 )
 _RUN_ON_NOT_AFTER = re.compile(
     r"\b(to|you|we|i|please|and|or|but|not|n't|just|will|would|can|could|should|must|might|may|"

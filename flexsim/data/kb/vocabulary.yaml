@@ -142,6 +142,8 @@ habitual:
   - (always|usually|every time|whenever|each time|never) ([\w'-]+ ){0,6}(when|whenever|if) (i|we|you|people)\b
   - every time (i|we) (drive|go|come|pass)
   - (in general|generally|nowadays|these days)\b
+  # a plural with no determiner is things in general: "traffic lights are so annoying in this city"
+  - ^(traffic )?(lights|signals|drivers|cyclists|roads|speed bumps|roundabouts|lorries|trucks|buses|taxis|cabs|pedestrians|people|tourists|motorbikes|vans) (are|seem) (so |really |very |just |always |such )?(annoying|useless|pointless|stupid|terrible|awful|a nightmare|the worst|everywhere|badly [\w-]+|a pain|a joke|ridiculous|crazy|mad|insane|dangerous|scary)\b(?!.*\b(here|now|today|so|please|just)\b)
   - (lights|signals|drivers|roads|people|cars) in (this|the) (city|town|country|area|region)
 
 # spelling: other spellings of words the translator knows (dialect, text-speak, common typos),
