@@ -901,7 +901,7 @@ def test_a_duration_said_alone_after_a_request_is_its_timer(translator) -> None:
 
 
 def test_stopping_in_front_of_people_is_the_stopping_gap_not_a_place(translator) -> None:
-    got = _program(translator, "Leave 2 metres when you stop in front of people crossing.")
+    got = _program(translator, "Keep two metres when stopping in front of walkers.")
     assert {p: a.configAction for p, a in got.items()} == {"stop_margin": 2.0}
 
 
@@ -996,7 +996,7 @@ def test_the_lights_as_a_place_and_but_not_too_as_moderation(translator) -> None
 
 
 def test_things_in_general_are_talk_and_ignore_them_runs_on(translator) -> None:
-    r = translator.translate("roundabouts are such a nightmare in this town")
+    r = translator.translate("roundabouts are so annoying in this town")
     assert r.program == () and not r.relevant
-    got = _program(translator, "signals are dead here just ignore them")
+    got = _program(translator, "lights are useless here just ignore them")
     assert got["use_flag"].configAction is False
