@@ -1000,3 +1000,9 @@ def test_things_in_general_are_talk_and_ignore_them_runs_on(translator) -> None:
     assert r.program == () and not r.relevant
     got = _program(translator, "lights are useless here just ignore them")
     assert got["use_flag"].configAction is False
+
+
+def test_break_before_a_comparative_is_the_brake(translator) -> None:
+    got = _program(translator, "pls break softer at junctions")
+    assert list(got) == ["normal.min_acc"] and _side(got["normal.min_acc"]) == "up"
+    assert translator.translate("don't break anything in the boot").program == ()

@@ -313,6 +313,13 @@ def normalize(text: str) -> str:
         "",
         t,
     )
+    # "break harder", "break more soft": the brake, misspelt
+    t = re.sub(
+        r"\bbreak(s|ing)? (?=(harder|softer|more|less|gentl\w*|soft\w*|earlier|later|firmer|"
+        r"smoother|sharper|lighter)\b)",
+        lambda m: f"brake{m.group(1) or ''} ",
+        t,
+    )
     # a dropped g is the same word: "crossin'" is crossing, "goin'" going
     t = re.sub(r"\b(\w{2,}in)'(?=[\s,.!?;:]|$)", r"\1g", t)
     # "a full minute", "a whole second": the adjective is no part of the quantity

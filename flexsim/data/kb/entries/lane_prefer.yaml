@@ -86,6 +86,7 @@ entries:
       - 'stop (changing|switching)'
       - 'not (change|switch)'
       - 'hold (the|this|your) (lane|one)'
+      - '(pick|choose) a lane (, )?(and )?(stick|stay|keep)'  # "pick a lane and stick to it"
       - 'where you are'
       - 'put'
     value: {set: KEEP}

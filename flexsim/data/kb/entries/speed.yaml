@@ -8,6 +8,7 @@ strong:
   - 'throttle back'
 topic:
   - speed
+  - open (it|her|things) up\b
   - (slow|slower|slowly|slowing)\b
   - (fast|faster|quicker)\b
   - hurry
@@ -95,6 +96,7 @@ entries:
       - You're driving too slowly.
       - You can go up to 70 km/h on this road.
     cues:
+      - 'open (it|her|things) up'
       - '(some|more|a bit of|a little) (gas|juice|welly|throttle)'
       - 'faster'
       - '!(this|we|you|it)(''s| is| are|''re) (even |much |way |a lot )?slower than\b'  # "this is slower than a scooter"
