@@ -434,7 +434,9 @@ class OfflineTranslator:
             if speech_act.not_a_request(t) or speech_act.reports(t):
                 return False
             before = preceding.get(c.start)
-            main = t.split(" , ", 1)[-1] if _CONDITION.match(t) else t
+            # the main clause after a condition joined to it ("after you stop behind it, ...")
+            after_condition = bool(_CONDITION.match(t)) and " , " in t
+            main = t.split(" , ", 1)[1] if after_condition else t
             if (
                 _YOU_DO.match(main)
                 and not _YOU_DO_TELLS.search(main)
@@ -442,7 +444,7 @@ class OfflineTranslator:
                     # a learner's or a procedure's request: "please, you go slower, and you stop
                     # farther from people"; "after you stop behind it, you wait one minute"
                     body.startswith("please")
-                    or main is not t
+                    or after_condition
                     or (before is not None and _CONDITION.match(before.text.strip()))
                     or (c.start in coordinated and before is not None and asks(before))
                 )
@@ -450,7 +452,7 @@ class OfflineTranslator:
                 return True
             if self.vocab.elsewhere(t) and not (c.family or "").startswith("unsupported:"):
                 return False  # "keep left in the UK"; but "take me to the hotel on X Road" asks
-            return speech_act.wishes(t) or not (_DESCRIPTIVE.match(t) or speech_act.describes(t))
+            return speech_act.wishes(t) or not _statement(t)
 
         def complains(c: _Clause) -> bool:
             t = speech_act.unsighed(c.text)
@@ -563,6 +565,8 @@ class OfflineTranslator:
         # a clause with no family belongs to its neighbour ("when you stop for people, leave more room")
         merged: list[_Clause] = []
         for c in pieces:
+            # the clause corrects the one before it ("..., no wait, I meant the left one")
+            corrects = bool(merged) and merged[-1].start in corrected and c.start not in corrected
             if (
                 merged
                 and (c.family is None or c.family == merged[-1].family)
@@ -573,7 +577,7 @@ class OfflineTranslator:
                     # two clauses of one family: all their numbers count (the target one wins),
                     # and all their words say the way
                     core, own = "", ""
-                elif prev.start in corrected and c.start not in corrected:
+                elif corrects:
                     # a correction's words say the way over what they correct
                     core, own = prev.core or prev.text, c.text
                 elif c.start in describing:
@@ -589,7 +593,7 @@ class OfflineTranslator:
                     prev.matched + c.matched,
                     core,
                     own,
-                    prev.corrects or (prev.start in corrected and c.start not in corrected),
+                    prev.corrects or corrects,
                 )
             elif merged and merged[-1].family is None and not self._cabin(merged[-1].text):
                 prev = merged[-1]
@@ -601,7 +605,7 @@ class OfflineTranslator:
                     c.matched,
                     c.text,
                     c.text if prev.start in describing else "",
-                    prev.start in corrected and c.start not in corrected,
+                    corrects,
                 )
             else:
                 merged.append(c)
@@ -633,7 +637,7 @@ class OfflineTranslator:
                     ),
                     None,
                 )
-                if q is not None and not (_DESCRIPTIVE.match(t) or speech_act.describes(t)):
+                if q is not None and not _statement(t):
                     same = [
                         p
                         for p in catalog.PARAMS
@@ -683,10 +687,16 @@ class OfflineTranslator:
         why: list[str],
         context: object = None,
     ):
+        sims: dict[str, float] | None = None
+
         def entry_sim() -> dict[str, float]:
-            sims: dict[str, float] = {}
-            for h in hits or self._retrieve(why):
-                sims.setdefault(h.meta["entry"], h.score)
+            # asked by every tie of every clause; the query is the sentence's, so it is embedded
+            # (when it was not already) once
+            nonlocal sims
+            if sims is None:
+                sims = {}
+                for h in hits or self._retrieve(why):
+                    sims.setdefault(h.meta["entry"], h.score)
             return sims
 
         if not any(c.family for c in clauses):
@@ -885,20 +895,18 @@ class OfflineTranslator:
         if score:
             top = max(score.values())
             tied = [k for k in score if score[k] == top]
-            opposed = any(self.kb.entries[k].opposite in tied for k in tied)
-            if len(tied) > 1 and opposed:
-                # "gentle ... sharp" in equal measure: the words say both ways; the nearest
-                # knowledge-base text may rank them only when it clearly prefers one
+            if len(tied) > 1:
+                # the words license both: the nearest knowledge-base entry ranks them
                 sims = entry_sim()
                 ranked = sorted((sims.get(k, 0.0) for k in tied), reverse=True)
-                if ranked[0] - ranked[1] < TIE_MARGIN:
+                opposed = any(self.kb.entries[k].opposite in tied for k in tied)
+                if opposed and ranked[0] - ranked[1] < TIE_MARGIN:
+                    # "gentle ... sharp" in equal measure: the words say both ways, and the
+                    # nearest text does not clearly prefer one
                     return None, (
                         f"not understood: which way should {fam.name} go? the words say both "
                         f"({', '.join(f'{k}: {said[k]}' for k in tied)})"
                     )
-            if len(tied) > 1:
-                # the words license both: the nearest knowledge-base entry ranks them
-                sims = entry_sim()
                 best = max(tied, key=lambda k: sims.get(k, 0.0))
                 how_tie = f"; tie {tied} ranked by retrieval"
             else:
@@ -963,9 +971,9 @@ class OfflineTranslator:
         for s, _e in spans:
             if cut is not None and s >= cut.start():
                 continue
-            piece = text[:s].rsplit(" , ", 1)[-1].strip()
+            piece = _piece_before(text, s)
             if (
-                (_DESCRIPTIVE.match(piece) or speech_act.describes(piece))
+                _statement(piece)
                 and not (text.lstrip().startswith("please") and piece.startswith("you "))
             ) or _VALUE_IS.match(piece):
                 continue
@@ -998,11 +1006,7 @@ class OfflineTranslator:
                 word = f"{text[gov[0] : gov[1]]} {word}"
             elif _EXCESS.search(text[:s]) or (
                 # "you leave a gap so big": "so" in a statement is a complaint of excess
-                re.search(r"\bso\s+$", text[:s])
-                and (
-                    _DESCRIPTIVE.match(piece := text[:s].rsplit(" , ", 1)[-1].strip())
-                    or speech_act.describes(piece)
-                )
+                re.search(r"\bso\s+$", text[:s]) and _statement(_piece_before(text, s))
             ):
                 # "your headway is too long, tighten it": too much of it asks for less
                 sense = "down" if sense == "up" else "up"
@@ -1269,17 +1273,27 @@ _IMPERATIVE = re.compile(
 )
 
 
-# a request said as what it wants, after "and": "quicker acceleration and a higher top speed"
 # "you go slower", "you wait one minute": a second person and a plain verb, no habit or excess
 _YOU_DO = re.compile(
     r"^(and |then )?you (?!(are|were|was|have|had|always|never|keep|seem|look|just|really|"
     r"know|think|said|told)\b)[a-z]+(?<!ed)(?<!s)\b"
 )
 _YOU_DO_TELLS = re.compile(r"\b(too|so|such|way|always|never|every time|again|like)\b")
+# a request said as what it wants, after "and": "quicker acceleration and a higher top speed"
 _COMPARATIVE_ASK = re.compile(
     r"(an? |the )?(higher|lower|bigger|smaller|longer|shorter|faster|slower|quicker|gentler|"
     r"softer|harder|firmer|larger|wider|more|less)\b"
 )
+
+
+def _statement(text: str) -> bool:
+    """The clause states (a subject before its verb, "that bus is slow"); it does not ask."""
+    return bool(_DESCRIPTIVE.match(text) or speech_act.describes(text))
+
+
+def _piece_before(text: str, at: int) -> str:
+    """The words of ``text``'s comma piece that come before ``at``."""
+    return text[:at].rsplit(" , ", 1)[-1].strip()
 
 
 def _unlead(text: str) -> str:
@@ -1415,11 +1429,9 @@ def _trailing_duration(body: str, program: list[dict]) -> V.Timer | None:
     for piece in re.split(r"( , |, )", body):
         m = _DURATION_ALONE.match(piece.strip())
         if m:
-            unit = m.group("u")
-            scale = 3600.0 if unit.startswith("h") else 60.0 if unit.startswith("m") else 1.0
-            seconds = float(m.group("n")) * scale
-            if 0 < seconds <= autoir.MAX_TIMER_S:
-                return V.Timer(seconds, pos, pos + len(piece))
+            said = V.seconds(float(m.group("n")), m.group("u"))
+            if 0 < said <= autoir.MAX_TIMER_S:
+                return V.Timer(said, pos, pos + len(piece))
         pos += len(piece)
     return None
 
@@ -1511,15 +1523,9 @@ def _span_of(core: str, text: str) -> tuple[int, int]:
 
 
 def _non_overlapping(matches: list[tuple]) -> list[tuple]:
-    """Longest matches first, then heavier: "pick up speed" (acceleration) hides "speed"."""
-    taken: list[tuple[int, int]] = []
-    out = []
-    for m in sorted(matches, key=lambda m: (-(m[1] - m[0]), -m[2], m[0])):
-        if any(m[0] < e and s < m[1] for s, e in taken):
-            continue
-        taken.append((m[0], m[1]))
-        out.append(m)
-    return out
+    """Longest matches first, then heavier (a cue's weight is its third field): "pick up speed"
+    (acceleration) hides "speed"."""
+    return vocabulary.longest_first(matches, weight=lambda m: m[2])
 
 
 def _action(p: catalog.Param, value: object, mode: str = "set") -> dict:

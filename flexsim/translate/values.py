@@ -229,6 +229,11 @@ _COMPARED_AFTER = re.compile(
 _SECONDS = {"h": 3600.0, "m": 60.0, "s": 1.0}
 
 
+def seconds(n: float, unit: str) -> float:
+    """``n`` of a time unit as people say it ("hours", "min", "secs", "s") in seconds."""
+    return n * _SECONDS["h" if unit.startswith("h") else "m" if unit.startswith("m") else "s"]
+
+
 @dataclass(frozen=True)
 class Timer:
     seconds: float
@@ -257,8 +262,7 @@ def find_timer(text: str) -> Timer | None:
         ):
             continue  # "in seconds" is not a duration
         n = float(num) if num else 1.0
-        key = "h" if unit.startswith("h") else "m" if unit.startswith("m") else "s"
-        return Timer(n * _SECONDS[key], m.start(), m.end())
+        return Timer(seconds(n, unit), m.start(), m.end())
     return None
 
 

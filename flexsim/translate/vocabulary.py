@@ -8,6 +8,7 @@ against :class:`VocabularyDoc`) and compiles once; :class:`Vocabulary` answers.
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -130,16 +131,25 @@ class Vocabulary:
         for sense, rx in self.direction.items():
             found += [(m.start(), m.end(), sense, m.group(0)) for m in rx.finditer(text)]
         # the longer phrase is the word: "drop back" (up) hides its "drop" (down)
-        out = []
-        for s, e, sense, word in sorted(found, key=lambda w: (w[0] - w[1], w[0])):
-            if not any(s < oe and os < e for os, oe, *_ in out):
-                out.append((s, e, sense, word))
-        return sorted(out)
+        return sorted(longest_first(found))
 
     def complains(self, text: str) -> str | None:
         """The words that make a describing clause a complaint, or None."""
         m = self.complaint.search(text) if self.complaint else None
         return m.group(0) if m else None
+
+
+def longest_first(
+    spans: list[tuple], weight: Callable[[tuple], float] | None = None
+) -> list[tuple]:
+    """The ``(start, end, ...)`` spans that do not overlap, the longest taken first, then the
+    heavier by ``weight``, then the earlier: "pick up speed" hides its "speed"."""
+    key = weight or (lambda _span: 0.0)
+    out: list[tuple] = []
+    for span in sorted(spans, key=lambda m: (m[0] - m[1], -key(m), m[0])):
+        if not any(span[0] < e and s < span[1] for s, e, *_ in out):
+            out.append(span)
+    return out
 
 
 def _error(pattern: str) -> re.error | None:
