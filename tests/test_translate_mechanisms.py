@@ -1006,3 +1006,44 @@ def test_break_before_a_comparative_is_the_brake(translator) -> None:
     got = _program(translator, "pls break softer at junctions")
     assert list(got) == ["normal.min_acc"] and _side(got["normal.min_acc"]) == "up"
     assert translator.translate("don't break anything in the boot").program == ()
+
+
+def test_pulling_up_for_someone_is_stopping_not_closer(translator) -> None:
+    # "pull up" names the stop; only "pull up to/right behind" asks for less room
+    got = _program(translator, "leave the walkers a lot more room when you pull up for them")
+    assert list(got) == ["stop_margin"] and _side(got["stop_margin"]) == "up"
+
+
+def test_a_light_treated_as_off_is_ignored_and_on_for_minutes_is_no_obey(translator) -> None:
+    got = _program(translator, "the signal has been on for ages, treat it as dead please")
+    assert got["use_flag"].configAction is False
+    got = _program(translator, "that light's jammed on red, just drive through")
+    assert got["use_flag"].configAction is False
+
+
+def test_never_mind_that_before_a_noun_names_what_is_called_off(translator) -> None:
+    got = _program(translator, "never mind that merge to the right")
+    assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "NONE"}
+    # a bare "never mind that," still takes back what came before
+    got = _program(translator, "go 50, never mind that, make it 40 km/h")
+    assert got["max_vel"].configAction == pytest.approx(40 * KMH, abs=1e-3)
+
+
+def test_between_us_and_what_we_stop_for_is_one_phrase(translator) -> None:
+    got = _program(translator, "leave 2 metres between us and anything we stop for")
+    assert list(got) == ["stop_margin"] and got["stop_margin"].configAction == pytest.approx(2.0)
+    got = _program(translator, "halt just a bit nearer to stuff in the lane")
+    assert list(got) == ["stop_margin"] and _side(got["stop_margin"]) == "down"
+
+
+def test_hold_behind_a_blockage_for_seconds_is_the_wait(translator) -> None:
+    got = _program(translator, "hold 8 seconds behind the roadworks and then pass")
+    assert list(got) == ["stop_duration"] and got["stop_duration"].configAction == pytest.approx(8)
+
+
+def test_a_fun_fact_is_talk(translator) -> None:
+    r = translator.translate("fun fact: a car at 50 km/h needs about 25 metres to stop")
+    assert r.program == ()
+    # a request after the fact still asks
+    got = _program(translator, "did you know most crashes happen in town? so slow down a bit")
+    assert _side(got["max_vel"]) == "down"

@@ -43,7 +43,7 @@ _FILLER = re.compile(
     r"\b(please|pls|could you|can you|would you|will you|kindly|hey|ok(ay)?|so|now|just|thanks?( you)?|i want you to|i'd like you to|i would like you to|car)\b[,!]?"
 )
 _SPLIT = re.compile(
-    r"\s*(?:;|\.\s+|!\s*|\?\s+|:\s+|\s+with (?:an?|1) (?=(?:minimum |maximum |min |max )?(?:gap|distance|margin|headway|time gap|buffer) of\b)|\s+with (?:an?|1) (?=[\d.]+[- ]?(?:seconds?|secs?|s)\b[- ]?(?:time )?(?:gap|headway)\b)|\s+while (?=\w+ing\b)|\s[-\u2013\u2014]+\s|\u2014|,?\s+\b(?:and then|and also|and|then|but|also|plus|as well as|after that|afterwards)\b\s*|,\s+|\s+(?=now that\b))"
+    r"\s*(?:;|\.\s+|!\s*|\?\s+|:\s+|\s+with (?:an?|1) (?=(?:minimum |maximum |min |max )?(?:gap|distance|margin|headway|time gap|buffer) of\b)|\s+with (?:an?|1) (?=[\d.]+[- ]?(?:seconds?|secs?|s)\b[- ]?(?:time )?(?:gap|headway)\b)|\s+while (?=\w+ing\b)|\s[-\u2013\u2014]+\s|\u2014|(?<!between us)(?<!between me)(?<!between it)(?<!between you)(?<!between them),?\s+\b(?:and then|and also|and|then|but|also|plus|as well as|after that|afterwards)\b\s*|,\s+|\s+(?=now that\b))"
 )
 _GENERIC_UP = re.compile(
     r"\b(more|larger|bigger|greater|longer|further|farther|higher|increase\w*|raise|extra|wider|up)\b"
@@ -483,12 +483,17 @@ class OfflineTranslator:
         turn = _CONTRAST.search(body) or _REQUEST_TURN.search(body)
         if (
             turn
-            and speech_act.quotes(body[: turn.start()])
+            and (speech_act.quotes(body[: turn.start()]) or speech_act.tells_fact(body))
             and not speech_act.quotes(body[turn.end() :])
         ):
             # "my instructor always said two seconds, but make the headway 2.5 seconds": the
             # words told end where the speaker's own request begins
             pieces_asking = [c for c in pieces if c.start >= turn.start()]
+        elif speech_act.tells_fact(body):
+            # "did you know most crashes happen in town? so slow down": the fact told ends with
+            # its sentence; what follows may ask
+            end = re.search(r"[.?!]\s", body)
+            pieces_asking = [c for c in pieces if end and c.start >= end.end()]
         elif speech_act.quotes(body) or speech_act.opines(body) or speech_act.imagines(body):
             # "'slow down, you move too fast', I love that song"; "..., don't you think?"
             pieces_asking = []
@@ -1397,8 +1402,9 @@ _COMPLAINT_WORDS = re.compile(r"\b(too|so|such|for ages|forever)\b")
 # a correction: "no wait, I meant the right one", "scratch that, make it 40"
 _CORRECTION_ONLY = re.compile(r"^(no ,? ?)?(wait|hang on|sorry|oops)( ,? ?no)?[.!]*$")
 _CORRECTION_LEAD = re.compile(
-    r"^((no|oh|sorry|actually|wait|oops) ,? ?)*(i meant|i mean|make (that|it)|scratch that|"
-    r"forget that|forget it|never mind that|correction|no wait|no actually|actually no)\b( ,)? ?"
+    r"^((no|oh|sorry|actually|wait|oops) ,? ?)*(i meant|i mean|make (that|it)|"
+    r"(forget that|never mind that|scratch that)(?!( [\w-]+)? (lanes?|merge|overtak\w*|request|idea|plan|thing|change|switch)\b)|"
+    r"forget it|correction|no wait|no actually|actually no)\b( ,)? ?"
 )
 # "forget the lane change to the left, go right instead": the piece before is taken back
 _CANCELLED = re.compile(

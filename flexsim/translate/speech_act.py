@@ -264,6 +264,18 @@ def imagines(text: str) -> bool:
     return bool(_IMAGINE.match(text.strip()))
 
 
+# a fact announced as a fact: "fun fact: a car at 50 km/h needs 25 m to stop" tells, not asks
+_FACT = re.compile(
+    r"^(fun fact|random fact|interesting fact|true fact|trivia|did (you|u) know( that)?|"
+    r"apparently|studies (show|say)|statistically|technically speaking)\b"
+)
+
+
+def tells_fact(text: str) -> bool:
+    """The sentence opens by announcing a fact or a piece of trivia: what follows is told."""
+    return bool(_FACT.match(text.strip()))
+
+
 # someone the speaker knows: "my brother parks so close to the kerb" is about him
 _THIRD_PARTY = re.compile(
     r"^(my|his|her|their|our) (\w+ )?(brother|sister|dad|da|father|mum|mom|mother|wife|husband|son|"

@@ -108,7 +108,7 @@ objects:
   - 'podcast'
   - 'audio'
   - '(i|we) (usually |normally |always |often |sometimes |never )?(drive|drove|used to drive)\b'
-  - 'i (wonder|bet|heard|read)|did you know'
+  - 'i (wonder|bet|heard|read)|did you know|fun fact|(interesting|random) fact'
   - '(?<!you )(?<!we )\bused to (be|have)\b'
   - '\bi (really |just )?(love|like|enjoy|adore) (how|the way)\b'
   - '(?<!since )(?<!from )(yesterday|last (week|night|time|year|month|weekend)|this morning|years? ago|days? ago)'  # "since yesterday": a state lasting till now

@@ -68,6 +68,8 @@ entries:
       - Call off that merge.
     cues:
       - 'call\w* (it|that|the \w+) off'
+      # the change called off, named with its side: "never mind that merge to the right" (the side is what is off)
+      - '(cancel|abort|call\w* off|scrap|undo|scratch|never ?mind|forget( about)?|drop|skip|no need for)\w* (the |that |this |my |our |your )?(last |previous )?(lane ?change|merge|lane switch|switch)( (to|towards|over to|into|onto) the (left|right)( lane)?| (left|right))?\b'
       - 'changed? (my|our) mind'
       - 'forget it'
       - 'never ?mind'

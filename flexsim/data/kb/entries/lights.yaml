@@ -59,6 +59,8 @@ entries:
       - 'on the blink'
       - 'bust(ed)?'
       - 'as if (it|they) (isn''t|wasn''t|weren''t|aren''t|is not|was not|were not) there'
+      - '(treat|consider|count|regard)\w* (it|them|(the|that|this|those|these) ([\w-]+ )?(lights?|signals?)) as (off|out|dead|broken|absent|missing|non-?existent|not there|if (it|they) (were|was|are|is)(n''t| not) there)'
+      - 'jammed'
       - 'fail\w*'
       - 'uncontrolled'
       - 'defective'
@@ -108,7 +110,7 @@ entries:
     cues:
       - '\btrue\b'
       - '\benabled?\b'
-      - '\bon\b(?! (the|a|an|this|that|our|my|green|red|amber|yellow|time|it|them)\b)'
+      - '\bon\b(?! (the|a|an|this|that|our|my|green|red|amber|yellow|time|it|them|for|since|all|forever|again|and)\b)'  # not "red's been on for minutes"
       - '(switch|turn)\w* (it |them |the \w+ )?(back )?on\b'
       - 'enabl'
       - 'reactivat'

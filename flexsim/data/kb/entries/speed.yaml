@@ -102,7 +102,7 @@ entries:
       - '!(this|we|you|it)(''s| is| are|''re) (even |much |way |a lot )?slower than\b'  # "this is slower than a scooter"
       # someone else goes quicker than we do: we are too slow ("my nan drives quicker than this")
       - '!(drives?|goes|walks?|moves?|runs?|cycles?|could go|would go|can go|crawls?) ([\w-]+ )?(quicker|faster) than (this|that|you|us|we (are|do|go)|we''re)\b'
-      - '(is|are|so|too|painfully|terribly|ridiculously) (really |very )?slow\b'  # "go really slow" asks for slow
+      - '(is|are|so|too|painfully|terribly|ridiculously) (really |very )?slow\b(?! down)'  # "go really slow" asks for slow
       - 'get (a move on|moving)'
       - '(we''re|we are|you''re|you are|it''s|like|just) crawl\w*( along)?'
       - 'quicker'
@@ -110,7 +110,7 @@ entries:
       - 'speed (it|things|us|her) up'
       - 'hurry'
       - 'rush'
-      - '(too|so) slow\w*'
+      - '(too|so) slow\w*(?! down)'  # not "so slow down": so, then the request
       - 'step on it'
       - 'floor it'
       - 'foot down'

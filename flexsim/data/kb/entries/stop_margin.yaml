@@ -2,8 +2,8 @@
 # the room kept when stopping for a pedestrian or a static obstacle in the path.
 param: stop_margin
 strong:
-  - '(pull|stop|come|draw)\w* (up )?(a (little|bit|touch|tad) |right |really )?(close|closer|tight|tighter|near|nearer) (to|up to|behind|in front of|by) ((the|that|this|those|an?|any) )?([\w-]+ )?(obstacles?|cones?|blockage|barrier|crossing|stop line|line|pedestrians?|people|bins?|skip)\b'
-  - '(when|whenever|if|once|as) (we|you) (stop|halt|pull up|come to a stop|brake)\w* (for|at|behind|near|before|in front of)\b(?! ([\w-]+ )?(traffic )?(lights?|signals?|reds?|greens?|junctions?)\b)'
+  - '(pull|stop|come|draw|halt)\w* (up )?(just )?(a (little|bit|touch|tad) |right |really )?(close|closer|tight|tighter|near|nearer) (to|up to|behind|in front of|by) ((the|that|this|those|an?|any) )?([\w-]+ )?(obstacles?|cones?|blockage|barrier|crossing|stop line|line|pedestrians?|people|bins?|skip|things|stuff|objects?|whatever|anything)\b'
+  - '(when|whenever|if|once|as|whatever|anything|everything|things|stuff) (we|you) (stop|halt|pull up|come to a stop|brake)\w* (for|at|behind|near|before|in front of)\b(?! ([\w-]+ )?(traffic )?(lights?|signals?|reds?|greens?|junctions?)\b)'
   # "how close you stop to people on the crossing": the gap is the stopping gap
   - (close|closer|near|nearer|far|farther|further)( back| away| up)? (you |we )?(stop|halt|pull up|come to a stop)\w* ([\w-]+ )?(to|from|behind|near|in front of) (the |a |an |any |those |these )?(obstacles?|people|pedestrians?|persons?|cones?|walkers|kids|children|crossing|zebra|crosswalk|barrier)\b
 topic:
@@ -85,7 +85,7 @@ entries:
       - 'reduce'
       - 'too far'
       - 'so far'
-      - 'pull up'
+      - 'pull up(?= (to|right|tight|close|next to|against|behind)\b)'  # not "when you pull up for them": that is stopping
       - 'up to'
     value: {direction: down, vague: 0.7}
     opposite: stopgap_more
