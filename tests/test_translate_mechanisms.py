@@ -1010,7 +1010,7 @@ def test_break_before_a_comparative_is_the_brake(translator) -> None:
 
 def test_pulling_up_for_someone_is_stopping_not_closer(translator) -> None:
     # "pull up" names the stop; only "pull up to/right behind" asks for less room
-    got = _program(translator, "leave the walkers a lot more room when you pull up for them")
+    got = _program(translator, "leave walkers more room when you pull up for them")
     assert list(got) == ["stop_margin"] and _side(got["stop_margin"]) == "up"
 
 
@@ -1047,3 +1047,35 @@ def test_a_fun_fact_is_talk(translator) -> None:
     # a request after the fact still asks
     got = _program(translator, "did you know most crashes happen in town? so slow down a bit")
     assert _side(got["max_vel"]) == "down"
+
+
+def test_and_a_half_joined_by_hyphens_or_after_a_unit(translator) -> None:
+    got = _program(translator, "make it a three-and-a-half second headway")
+    assert got["common.idling_time"].configAction == pytest.approx(3.5)
+    got = _program(translator, "stop a metre and a half from people on the crossing")
+    assert got["stop_margin"].configAction == pytest.approx(1.5)
+
+
+def test_a_maximum_speed_named_before_its_number_is_the_target(translator) -> None:
+    got = _program(translator, "maximum speed 20 m/s please")
+    assert got["max_vel"].configAction == pytest.approx(20.0)
+
+
+def test_a_time_alone_a_do_you_think_tag_and_never_would_are_talk(translator) -> None:
+    for text in (
+        "she was driving on the wrong side of the road, can you believe it, on a Sunday",
+        "do autonomous cars ever ignore traffic lights, do you think?",
+        "I'd never have the nerve to overtake a lorry on this road",
+    ):
+        r = translator.translate(text)
+        assert r.program == (), text
+
+
+def test_going_round_sooner_is_the_wait_and_a_wait_before_any_bypass_no_timer(translator) -> None:
+    got = _program(translator, "drive round parked vans sooner")
+    assert list(got) == ["stop_duration"] and _side(got["stop_duration"]) == "down"
+    (a,) = translator.translate(
+        "remain stationary behind roadworks for 9 s before any pass"
+    ).program
+    assert a.paramSelect == "stop_duration" and a.configAction == pytest.approx(9.0)
+    assert a.timer == pytest.approx(10.0)  # the spec's default: the 9 s is the wait, not the timer

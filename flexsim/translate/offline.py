@@ -1380,7 +1380,7 @@ _NAMED_LANE = re.compile(
 )
 _TARGET_BEFORE = re.compile(
     r"\b(to|at|under|below|over|above|max(imum)?|min(imum)?|least|most|limit(ed)?|exceed\w*|than|by|"
-    r"of|cap\w*)\s*"
+    r"of|cap\w*|(max(imum)?|top|min(imum)?) (allowed |permitted )?(speed|velocity|vel)( (is|=|:))?)\s*"
     r"(about |around |roughly |approximately |at most |at least |a |an |say |say, )?$"
 )
 # a number followed by where it is kept: "3 metres short of people", "half a metre from it"

@@ -185,11 +185,14 @@ _ATTENTION = re.compile(
 # an opinion offered for talk: "..., don't you think?", "if you ask me"
 _OPINION = re.compile(
     r"\b(don'?t you think|wouldn'?t you say|if you ask me|in my (humble )?opinion|imho|"
-    r"is (it )?(crazy|insane|mad|nuts|ridiculous)[.!?]*$|(isn'?t|aren'?t|don'?t|doesn'?t) (it|they)\?$)"
+    r"is (it )?(crazy|insane|mad|nuts|ridiculous)[.!?]*$|(isn'?t|aren'?t|don'?t|doesn'?t) (it|they)\?$|"
+    r"\b(do|would) (you|u) (think|reckon|say)\?$)"
 )
 _HYPOTHETICAL = re.compile(
     r"^(imagine|picture this|suppose|supposing|what if|if only|wouldn'?t it be|back when|"
     r"when i was|when we were|once upon|years ago|as a kid)\b|"
+    # what the speaker would never do: "I'd never have the patience to wait behind a bus"
+    r"^(i'?d|i would|i could|i'?ll|i will) never (have|be|do|want|wait|drive|dare|get|manage)\b|"
     # a time of the speaker's past: "when I did deliveries we used to overtake ..."
     r"^when (i|we|he|she|they|my [\w-]+) (did|drove|worked|lived|had|used to|was|were|went|\w+ed)\b"
 )
@@ -197,6 +200,13 @@ _HYPOTHETICAL = re.compile(
 _THIRD_PARTY_QUESTION = re.compile(
     r"^(why|how come|what makes) (do|does|did|are|is|would|will|can) (people|drivers|everyone|"
     r"everybody|they|he|she|cars|cyclists|taxis|buses|other drivers|folks|most people)\b"
+)
+# a phrase of time alone asks nothing: "..., on a Tuesday morning", "in rush hour"
+_WHEN_ALONE = re.compile(
+    r"^(on|in|at|during|around|about|after|before|since|until|till|by) (a |an |the |this |that |"
+    r"last |next |one |my |our )?(monday|tuesday|wednesday|thursday|friday|saturday|sunday|"
+    r"morning|afternoon|evening|night|weekend|day|week|rush hour|school run|holiday|christmas|"
+    r"\d+ ?(am|pm|o'?clock))\w*( (morning|afternoon|evening|night|again|too|of all days))?[.!?]*$"
 )
 _EXCLAMATION = re.compile(
     r"^(what an?|what a|such an?|how (weird|odd|funny|strange|rude|nice|lovely|crazy))\b"
@@ -233,6 +243,8 @@ def not_a_request(clause: str) -> str | None:
         return "draws attention to something"
     if _EXCLAMATION.match(c):
         return "an exclamation"
+    if _WHEN_ALONE.match(c):
+        return "a time, alone"
     if _RHETORICAL.match(c):
         return "a rhetorical question"
     if _SARCASM.match(c):

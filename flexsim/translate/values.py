@@ -220,11 +220,13 @@ _TIMER = re.compile(
 )
 _WAIT_BEFORE = re.compile(
     r"\b(wait|waiting|waits|pause|linger|stay stopped|stand still|sit still|hold on|hold|stopped|"
+    r"stationary|"
     r"give (it|them|him|her)|allow)\w*\s*$"
 )
 _COMPARED_AFTER = re.compile(
     # "for 5 s before bypassing": a wait before a move, not how long the instruction holds
-    r"^\s*(longer|shorter|extra|first|beforehand|before (you|we|\w+ing|it|trying))\b"
+    r"^\s*(longer|shorter|extra|first|beforehand|before (you|we|\w+ing|it|trying)|"
+    r"before (any|a|the|each|every|an) (bypass|overtake|pass|move|manoeuvre|maneuver|attempt)\w*)\b"
 )
 _SECONDS = {"h": 3600.0, "m": 60.0, "s": 1.0}
 
@@ -332,6 +334,14 @@ def normalize(text: str) -> str:
         r"\1 \2",
         t,
     )
+    # "two-and-a-half" is "two and a half"; "a metre and a half" is 1.5 metres (read before the
+    # unit's "and a half" is taken for a number of its own)
+    t = re.sub(r"\b(\w+)-and-a-half\b", r"\1 and a half", t)
+    t = re.sub(
+        r"\b(a|an|one) (minute|hour|second|met(?:er|re)|foot|yard|mile|car length) and a half\b",
+        r"1.5 \2",
+        t,
+    )
     t = re.sub(
         r"\b(\d+|[a-z]+(?<!minute)(?<!second)(?<!hour)(?<!minutes)(?<!seconds)(?<!hours)) and a half\b",
         r"\1 and_a_half",
@@ -340,7 +350,6 @@ def normalize(text: str) -> str:
     t = re.sub(r"\bhalf (minute|hour|second)s?\b", r"0.5 \1", t)
     t = re.sub(r"\b((a|one) )?quarter (of an |an )?hour\b", "15 minutes", t)
     t = re.sub(r"\b(three|3) quarters of an hour\b", "45 minutes", t)
-    t = re.sub(r"\b(a|an|one) (minute|hour|second) and a half\b", r"1.5 \2", t)
     t = words_to_digits(t)
     # "two and a half seconds" -> "2.5 seconds" (marked before "half a second" is read)
     t = re.sub(

@@ -6,9 +6,11 @@ strong:
   - '(sit|sitting|wait\w*|hang\w* about|hang\w* around|stay\w*|stand\w*|idl\w*|linger\w*) behind ([\w-]+ ){0,4}(forever|for ages|so long|too long|all day)'
   - (wait|waiting|hold on|holding on|sit tight|stay put|pause|linger|hang on)\w* (a )?(little |bit |lot |few seconds |moment |while )?(longer|more|less|shorter)\b
   - (stop|stay stopped|wait|remain stopped|halt|stand)\w* (for )?(a )?(longer|shorter|bit longer|little longer|while longer|lot longer|more|less)( time| while| period)?\b
-  - (wait|waits|waiting|pause|linger|hesitat|stay stopped|remain stopped|sit|hang around|be patient|patient|hold)\w* ([\w.-]+ ){0,9}(before|until|till|ahead of) (you |we )?((consider|think\w* (of|about)|try|attempt|start|decide|even think about)\w* (to )?)?(go|going|driv|driving|steer|pass|passing|overtak|bypass|pull|mov|try|trying|attempt|head|squeez|get|getting|slip|edg|nudg)\w*
+  - (wait|waits|waiting|pause|linger|hesitat|stay stopped|remain stopped|stay stationary|remain stationary|stay still|remain still|sit|hang around|be patient|patient|hold)\w* ([\w.-]+ ){0,9}(before|until|till|ahead of) (you |we |any |a |the )?((consider|think\w* (of|about)|try|attempt|start|decide|even think about)\w* (to )?)?(go|going|driv|driving|steer|pass|passing|overtak|bypass|pull|mov|try|trying|attempt|head|squeez|get|getting|slip|edg|nudg)\w*
   - (\d+(\.\d+)?) (seconds?|minutes?|s|secs?) ([\w-]+ ){0,2}(before|until) (you |we )?(go|going|driv|driving|steer|pass|passing|overtak|bypass|pull|mov|try|attempt|head)\w*
   - (go|driv|pass|overtak|steer)\w* (a)?round ([\w-]+ ){0,4}(right away|immediately|at once|straight away|without (waiting|hesitat\w*|delay|stopping))
+  # "go around blockages sooner": the wait before the bypass, shorter (or "later": longer)
+  - (go|driv|pass|overtak|steer|get)\w* (a)?round ([\w-]+ ){0,3}(sooner|quicker|earlier|faster|later|less quickly)\b
   - (waiting|hesitat\w*|linger\w*) (so|too) long
   - (more|some|extra|a bit of|a little|enough|less|no) time ([\w-]+ ){0,2}(before|until) (you |we )?([\w-]+ )?(overtak|pass|go|driv|bypass|mov|steer|get)\w*
   - (pass|overtak|bypass|go past|get past|go round|go around)\w* ([\w-]+ ){0,4}(right away|immediately|at once|straight away|without (waiting|hesitat\w*|delay|stopping))
