@@ -1079,3 +1079,30 @@ def test_going_round_sooner_is_the_wait_and_a_wait_before_any_bypass_no_timer(tr
     ).program
     assert a.paramSelect == "stop_duration" and a.configAction == pytest.approx(9.0)
     assert a.timer == pytest.approx(10.0)  # the spec's default: the 9 s is the wait, not the timer
+
+
+def test_the_left_one_is_a_lane_not_a_number(translator) -> None:
+    got = _program(translator, "this lane is dead slow, hop over to the right one")
+    assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "RIGHT"}
+
+
+def test_actually_no_alone_takes_back_the_clause_before(translator) -> None:
+    got = _program(
+        translator, "pass the parked lorry on the other side - actually no, stay behind it"
+    )
+    assert "use_opposite_lane" not in got or got["use_opposite_lane"].configAction is False
+
+
+def test_our_own_lane_behind_a_blockage_and_whenever_as_a_condition(translator) -> None:
+    got = _program(translator, "whenever a van blocks the road, keep to our own lane")
+    assert {p: a.configAction for p, a in got.items()} == {"use_opposite_lane": False}
+
+
+def test_sick_when_you_change_lanes_keeps_the_lane(translator) -> None:
+    got = _program(translator, "I feel queasy every time you change lanes, please stop")
+    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "KEEP"}
+
+
+def test_advice_someone_told_in_quotes_is_talk(translator) -> None:
+    r = translator.translate("he told us 'just keep right and you can't go wrong' - rubbish advice")
+    assert r.program == ()

@@ -1400,7 +1400,9 @@ _COMPLAINT_WORDS = re.compile(r"\b(too|so|such|for ages|forever)\b")
 
 
 # a correction: "no wait, I meant the right one", "scratch that, make it 40"
-_CORRECTION_ONLY = re.compile(r"^(no ,? ?)?(wait|hang on|sorry|oops)( ,? ?no)?[.!]*$")
+_CORRECTION_ONLY = re.compile(
+    r"^((no ,? ?)?(wait|hang on|sorry|oops)( ,? ?no)?|actually ,? ?no|no ,? ?actually|no no|nope)[.!]*$"
+)
 _CORRECTION_LEAD = re.compile(
     r"^((no|oh|sorry|actually|wait|oops) ,? ?)*(i meant|i mean|make (that|it)|"
     r"(forget that|never mind that|scratch that)(?!( [\w-]+)? (lanes?|merge|overtak\w*|request|idea|plan|thing|change|switch)\b)|"

@@ -151,7 +151,7 @@ _QUOTED = re.compile(
     # sung, not said: "*singing* keep on rolling down the fast lane"
     r"^\s*[*(\[]\s*(singing|sings|humming|hums|sung)\b|"
     # a sign's or someone's words reported: "the sign said 'keep left'" (not "I said ...")
-    r"(?<!\bi )(?<!\bi've )(?<!\bi already )\b(said|says|read|reads|wrote)[:,]? ['\"]\w|^\s*[\u266a\u266b\U0001f3b5\U0001f3b6]|\b(song|lyric|movie|film|book|poem) (says|goes|called|titled)\b|"
+    r"(?<!\bi )(?<!\bi've )(?<!\bi already )\b(said|says|read|reads|wrote|told (me|us|him|her|them))[:,]? ['\"]\w|^\s*[\u266a\u266b\U0001f3b5\U0001f3b6]|\b(song|lyric|movie|film|book|poem) (says|goes|called|titled)\b|"
     r"\b(as|like) (my|our|his|her|the|they|people|everyone|grandma|grandpa|mum|mom|dad) ([\w-]+ )?"
     r"(used to say|says|say|would say|always say|always said|said)\b|\bas the saying goes\b|"
     # someone's words reported: "my son kept shouting 'faster!'", "my instructor always said:

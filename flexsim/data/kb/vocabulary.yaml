@@ -205,6 +205,8 @@ spelling:
   rigth: "right"
   rihgt: "right"
   letf: "left"
+  to the write: "to the right"  # a homophone typed for the side
+  write lane: "right lane"
   lfet: "left"
   traffic lamp: "traffic light"
   traffic lamps: "traffic lights"

@@ -5,6 +5,8 @@ strong:
   # the lane choice given back: "go back to picking lanes freely", "choose the lanes yourself"
   - (go|get|going)\w* back to (choosing|picking|selecting|deciding on) (the |your |its )?(own )?lanes?
   - (choos|pick|select)\w* (the |your |its )?(own )?lanes? (yourself|freely|for yourself|on your own|as you (like|want|see fit|please))
+  # lane changes complained of: "I get carsick whenever you switch lanes" asks to keep the lane
+  - '(carsick|car sick|sick|nauseous|queasy|dizzy|hate it|can''t stand it|don''t like it)\w* ([\w-]+ ){0,3}(when|whenever|every time|each time|if) (you|we) (switch|change|swap|hop|jump)\w* lanes?'
 topic:
   - (stay|keep|remain|stick|driv|cruis|travel|hold|continu)\w* ([\w-]+ )?(in|to|on|with|within)( the| this| that| your| our| my| a)? (?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)([\w-]+ )?([\w-]+ )?lane
   - keep (to the )?(left|right)\b
@@ -86,6 +88,7 @@ entries:
       - 'stop (changing|switching)'
       - 'not (change|switch)'
       - 'hold (the|this|your) (lane|one)'
+      - '(carsick|car sick|sick|nauseous|queasy|dizzy|hate it|can''t stand it|don''t like it)\w* ([\w-]+ ){0,3}(when|whenever|every time|each time|if) (you|we) (switch|change|swap|hop|jump)'
       - '(pick|choose) a lane (, )?(and )?(stick|stay|keep)'  # "pick a lane and stick to it"
       - 'where you are'
       - 'put'
@@ -104,7 +107,7 @@ entries:
       - '\b(to|back to|at|=) none\b'  # the enum's own word
       - '(any|whichever|whatever) lane (you like|you want|is best)'
       - '(lane changes?|changing lanes?) (are|is) (fine|ok|okay|allowed|alright|permitted)'
-      - 'whenever'
+      - 'whenever (you|it''s|it is) ([\w-]+ )?(like|want|wish|please|see fit|need|can|suits?|fits?|makes sense|safe)'  # not "whenever something blocks us, ...": a condition
       - '(any|whichever|whatever) lane'
       - 'freely'
       - 'free to'

@@ -3,6 +3,8 @@ param: use_opposite_lane
 base: opp_allow   # the bare request ("use the oncoming lane"), before negation
 strong:  # staying in the lane behind what blocks it is not going round it
   - '(stick|stay|keep|remain)\w* (to |in )(our|my|your|this|the) (own )?(lane|side) (behind|rather than|instead of)\b'
+  # "stay in our own lane": every writer so far meant not going round through the other side
+  - '(stick|stay|keep|remain)\w* (strictly |firmly |always )?(to |in |within )(our|my|your|the) own lane'
   # waiting behind it instead of going round: "wait behind blockages instead of swinging out"
   - (wait|stay|sit|stop|remain|hold)\w* (back )?behind ([\w-]+ ){0,3}(rather than|instead of) ([\w-]+ ){0,2}(go|going|swing|swinging|pull|pulling|pass|passing|overtak|driv|us|cross|head|veer|nip|duck|dart)\w*
   # the oncoming lane named by who uses it: "the lane for oncoming cars"
@@ -78,6 +80,7 @@ entries:
       - No driving in the lane of the other direction.
     cues:
       - '\bfalse\b'
+      - 'own lane'
       - '\bdisabled?\b'
       - 'never'
       - '(stay|wait|remain)\w* (behind|on our side|on this side|on your side|in our lane)'
