@@ -1106,3 +1106,11 @@ def test_sick_when_you_change_lanes_keeps_the_lane(translator) -> None:
 def test_advice_someone_told_in_quotes_is_talk(translator) -> None:
     r = translator.translate("he told us 'just keep right and you can't go wrong' - rubbish advice")
     assert r.program == ()
+
+
+def test_a_bare_number_too_small_for_a_speed_is_no_speed(translator) -> None:
+    # read as km/h, "1" would cap the car at 0.28 m/s: a number nobody asks for bare
+    r = translator.translate("go 2 please")
+    assert not any(a.paramSelect == "max_vel" and float(a.configAction) < 1.4 for a in r.program)
+    got = _program(translator, "drive at 40")
+    assert got["max_vel"].configAction == pytest.approx(40 * KMH, abs=1e-3)

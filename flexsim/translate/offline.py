@@ -1131,7 +1131,14 @@ class OfflineTranslator:
                         sib, direction, e.value["vague"] if e else float(sib.default), text
                     )  # type: ignore[arg-type]
             # "I'm 7 months pregnant", "we're 4 people": a count of something else is no value
-            bare = [q for q in qs if q.dimension == "none" and not _COUNTED.match(text[q.end :])]
+            bare = [
+                q
+                for q in qs
+                if q.dimension == "none"
+                and not _COUNTED.match(text[q.end :])
+                # "drive at 40" is km/h; "at 1" or "at 3" is no speed anyone asks for by number
+                and not (p.unit == "m/s" and q.value < BARE_SPEED_MIN_KMH)
+            ]
             if bare:
                 d, factor, unit = V.BARE_UNIT.get(p.unit, ("none", 1.0, p.unit))
                 b = next((x for x in bare if _TARGET_BEFORE.search(text[: x.start])), bare[0])
@@ -1358,6 +1365,8 @@ _VALUE_IS = re.compile(
     r"^(like |about |around |maybe )?(half|a|an|\d+(\.\d+)?)\b[\w. ]* (is|are|'s)\b"
 )
 _LANE_PARAMS = ("lane_prefer", "lane_change.request")
+# a number with no unit, read as km/h, below this is no speed asked for ("the left 1", "at 3")
+BARE_SPEED_MIN_KMH = 5.0
 # how much nearer one of two opposite entries must be for retrieval to break their tie (cosine)
 TIE_MARGIN = 0.02
 _ATTITUDE = re.compile(
