@@ -1114,3 +1114,15 @@ def test_a_bare_number_too_small_for_a_speed_is_no_speed(translator) -> None:
     assert not any(a.paramSelect == "max_vel" and float(a.configAction) < 1.4 for a in r.program)
     got = _program(translator, "drive at 40")
     assert got["max_vel"].configAction == pytest.approx(40 * KMH, abs=1e-3)
+
+
+def test_a_lone_no_between_two_requests_takes_back_the_first(translator) -> None:
+    got = _program(translator, "keep to the right lane, no, the left lane")
+    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "LEFT"}
+    got = _program(translator, "stick to the right lane no the left one")
+    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "LEFT"}
+    # but not when what follows corrects nothing: an interjection, words to someone else
+    got = _program(translator, "brake more gently, no, honestly")
+    assert _side(got["normal.min_acc"]) == "up"
+    got = _program(translator, "car, move one lane to the left... no, not you, Alex")
+    assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "LEFT"}

@@ -1410,16 +1410,21 @@ _COMPLAINT_WORDS = re.compile(r"\b(too|so|such|for ages|forever)\b")
 
 # a correction: "no wait, I meant the right one", "scratch that, make it 40"
 _CORRECTION_ONLY = re.compile(
-    r"^((no ,? ?)?(wait|hang on|sorry|oops)( ,? ?no)?|actually ,? ?no|no ,? ?actually|no no|nope)[.!]*$"
+    r"^((no ,? ?)?(wait|hang on|sorry|oops)( ,? ?no)?|actually ,? ?no|no ,? ?actually|no no|nope|no)[.!]*$"
 )
 _CORRECTION_LEAD = re.compile(
     r"^((no|oh|sorry|actually|wait|oops) ,? ?)*(i meant|i mean|make (that|it)|"
     r"(forget that|never mind that|scratch that)(?!( [\w-]+)? (lanes?|merge|overtak\w*|request|idea|plan|thing|change|switch)\b)|"
-    r"forget it|correction|no wait|no actually|actually no)\b( ,)? ?"
+    r"forget it|correction|no wait|no actually|actually no|"
+    r"no(?= the (left|right|other|middle|fast|slow|inside|outside)\b))\b( ,)? ?"
 )
 # "forget the lane change to the left, go right instead": the piece before is taken back
 _CANCELLED = re.compile(
     r"^((no|oh|ok|okay|actually) ,? ?)*(forget|never ?mind|scrap|scratch|cancel|drop|ditch|skip)\b"
+)
+_SIDE_WORD = re.compile(r"^\s*(right|left)\b")
+_NOT_TO_ME = re.compile(
+    r"^\s*(not (you|u)|i (wasn'?t|was not) talking to you|(i'?m )?talking to \w+)\b"
 )
 _INSTEAD = re.compile(r"\s*,?\s*\binstead\b[.!]*$")
 
@@ -1465,7 +1470,7 @@ _RUN_ON = re.compile(
 # a correction said straight on: "go left no wait right", "keep left sorry i mean right"
 _RUN_ON_CORRECTION = re.compile(
     r"(?<=[a-z]) (?=(no wait|wait no|sorry i mean|sorry i meant|i mean|i meant|actually no|"
-    r"no actually|no sorry)\b)|"
+    r"no actually|no sorry|no (?=the (left|right|other|middle|fast|slow|inside|outside)\b))\b)|"
     # a reason run on after "please": "no more lane changes please my mum gets sick"
     r"(?<=\bplease) (?=(my|i'm|im|i|we're|we|it's|its|there's|theres|the|they|he|she|our|this|"
     r"that)\b)"
@@ -1515,8 +1520,19 @@ def _corrections(pieces: list[_Clause]) -> tuple[list[_Clause], set[int]]:
             last = len(out)
             out.append(c)
             continue
-        if pending is not None and not m and (speech_act.describes(t) or _TELLING.match(t)):
-            # "slow down, sorry, I'm nervous": a statement after the "sorry" corrects nothing
+        if (
+            pending is not None
+            and not m
+            and (
+                speech_act.describes(t)
+                or _TELLING.match(t)
+                or (_INTERJECTION.match(t) and not _SIDE_WORD.match(t))
+                or _NOT_TO_ME.match(t)
+            )
+        ):
+            # "slow down, sorry, I'm nervous", "slow down, no, seriously", "..., no, not you,
+            # Sam": a statement, an interjection or words to someone else after the "sorry" or
+            # the "no" correct nothing ("no, sorry, right" does: "right" is a side there)
             out.append(pending)
             pending = None
         if m or pending is not None:
