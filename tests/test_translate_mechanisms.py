@@ -1126,3 +1126,22 @@ def test_a_lone_no_between_two_requests_takes_back_the_first(translator) -> None
     assert _side(got["normal.min_acc"]) == "up"
     got = _program(translator, "car, move one lane to the left... no, not you, Alex")
     assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "LEFT"}
+
+
+def test_overtook_is_no_over_and_easing_into_stops_is_the_brake(translator) -> None:
+    got = _program(translator, "a tractor just overtook us, speed up a bit")
+    assert list(got) == ["max_vel"] and _side(got["max_vel"]) == "up"
+    got = _program(translator, "glide into the stops more, please")
+    assert list(got) == ["normal.min_acc"] and _side(got["normal.min_acc"]) == "up"
+
+
+def test_like_a_racing_driver_and_stopping_in_front_of_things(translator) -> None:
+    got = _program(translator, "quit accelerating like a rally driver")
+    assert list(got) == ["normal.max_acc"] and _side(got["normal.max_acc"]) == "down"
+    got = _program(translator, "leave 3 metres when stopping in front of stuff on the road")
+    assert got["stop_margin"].configAction == pytest.approx(3.0)
+
+
+def test_a_phone_signal_is_no_traffic_signal(translator) -> None:
+    r = translator.translate("can you hear me? the signal is awful in here, I'll call you back")
+    assert r.program == () and not r.relevant

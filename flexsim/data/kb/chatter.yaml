@@ -109,6 +109,7 @@ objects:
   - 'audio'
   - '(i|we) (usually |normally |always |often |sometimes |never )?(drive|drove|used to drive)\b'
   - 'i (wonder|bet|heard|read)|did you know|fun fact|(interesting|random) fact'
+  - 'can you hear me|(ring|call) you back|(bad|no|weak|terrible|poor) (phone )?signal|signal''?s? (is )?(terrible|awful|bad|weak|rubbish|poor|gone|dropping)|(phone|mobile|cell) signal'  # a phone call, not a traffic signal
   - '(?<!you )(?<!we )\bused to (be|have)\b'
   - '\bi (really |just )?(love|like|enjoy|adore) (how|the way)\b'
   - '(?<!since )(?<!from )(yesterday|last (week|night|time|year|month|weekend)|this morning|years? ago|days? ago)'  # "since yesterday": a state lasting till now

@@ -37,7 +37,7 @@ entries:
       - Pick up speed smoothly, not so abruptly.
       - Ease into the throttle when we start moving.
     cues:
-      - '!like (a|some) (maniac|lunatic|madman|mad man|boy racer|getaway driver|bat out of hell)'
+      - '!like (a|some) (maniac|lunatic|madman|mad man|boy racer|getaway driver|bat out of hell|racing driver|race ?car driver|rally driver|racer|f1 driver|formula (one|1) driver)'
       - '!yank\w*'
       - '!(shove|push|throw)\w* (me|us) (forward|back)'
       - 'progressive\w*'

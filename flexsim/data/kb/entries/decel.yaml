@@ -7,6 +7,8 @@ strong:
   - '(slow|slows|slowing|slowed) down ([\w-]+ ){0,3}(more |less |a bit more |a little more )?(smooth|gentl|gradual|soft|progressive|decisive|firm|sharp|abrupt|sudden|jerk)\w*'
   - '(slow|slows|slowing) down , do it ([\w-]+ ){0,3}(smooth|gentl|gradual|soft|progressive|decisive|firm|sharp|hard|abrupt|sudden|quick)\w*'
   - '(smoother|gentler|softer|harder|firmer|sharper|more gradual|less abrupt|less harsh) (slowing( down)?|stops|stopping|deceleration)\b'
+  # "ease into the stops": the braking before each stop, gentler
+  - '(ease|glide|roll|coast|feather|float)\w* (gently |softly |smoothly )?(in)?to (the |your |our |each |every )?(stops?|halts?|standstills?)\b'
 topic:
   - brak\w*
   - brakes?
@@ -29,6 +31,8 @@ entries:
     cues:
       - 'feather\w*'
       - 'progressive\w*'
+      - 'glid\w*'
+      - 'coast\w*'
       - '!(stops|stopping|braking|brakes|halts|deceleration) ([\w-]+ ){0,3}(harsh|abrupt|hard|sudden|jerky|rough|violent|aggressive)\w*'
       - '(too|so|that) (hard|abrupt\w*|sudden\w*|harsh\w*|rough\w*|sharp\w*|violent\w*|jerky)'
       - 'gentl'
