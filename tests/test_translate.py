@@ -133,6 +133,18 @@ def test_a_bad_cue_pattern_is_reported_with_its_file(tmp_path: Path) -> None:
         kb.load(root=root)
 
 
+def test_a_bad_cabin_pattern_in_chatter_is_reported_with_its_line(tmp_path: Path) -> None:
+    # found by the load fuzzer: the objects were compiled joined, and a broken one raised re.error
+    root = _copy_kb(tmp_path)
+    f = root / "chatter.yaml"
+    f.write_text(f.read_text().replace("  - 'podcast'\n", "  - 'pod(cast'\n"))
+    with pytest.raises(
+        kb.KBError,
+        match=r"chatter\.yaml:\d+:5: objects: 'pod\(cast' is not a valid regular expression",
+    ):
+        kb.load(root=root)
+
+
 def test_a_misspelt_entry_field_is_one_line_with_position_entry_and_what_is_allowed(
     tmp_path: Path,
 ) -> None:

@@ -347,9 +347,18 @@ def load(kind: str = "ours", root: Path | None = None) -> KnowledgeBase:
 def _load_chatter(path: Path) -> tuple[tuple[str, ...], re.Pattern[str] | None]:
     if not path.exists():
         return (), None
-    data = read(path, ChatterDoc).data
+    doc = read(path, ChatterDoc)
+    data = doc.data
     anchors = tuple(str(a) for a in data.get("anchors", []))
     objs = data.get("objects") or []
+    for j, o in enumerate(objs):  # each on its own first, so that the error names the bad one
+        try:
+            re.compile(str(o).lower())
+        except re.error as exc:
+            raise _bad(
+                f"{doc.where(('objects', j))}: objects: {o!r} is not a valid regular "
+                f"expression: {exc}"
+            ) from None
     rx = re.compile(r"\b(?:" + "|".join(str(o).lower() for o in objs) + r")\b") if objs else None
     return anchors, rx
 
