@@ -165,11 +165,12 @@ class Sensors:
         self.traci, self.ego, self.road = traci, ego, road
         self.tc = tc
         self._vars = (tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED)
+        # The ego's position, angle and speed come from its own entry in the context results
+        # (SUMO computes them there anyway), its edge and lane index from the lane's id: each
+        # variable subscribed twice or derivable costs SUMO a value made and freed every step
+        # and the binding a conversion (5 of 8 ego variables fewer: ~1.5-3 us a step)
         self._ego_vars = (
-            *self._vars,
             tc.VAR_LANE_ID,
-            tc.VAR_ROAD_ID,
-            tc.VAR_LANE_INDEX,
             tc.VAR_LANEPOSITION,
             tc.VAR_LEADER,  # with LOOKAHEAD_M: what getLeader(ego, LOOKAHEAD_M) answers
         )
@@ -177,6 +178,7 @@ class Sensors:
         self._pvars = (*self._vars, tc.VAR_LANE_ID)
         self._static: dict[str, tuple[str, float, float]] = {}
         self._limits: dict[str, float] = {}
+        self._lane_parts: dict[str, tuple[str, int]] = {}
         self._edge = ""
         self._me: dict | None = None  # this step's ego values, once read
         self.route: tuple[str, ...] = ()
@@ -259,6 +261,32 @@ class Sensors:
         known = self._crossings.get(cell)
         if known is None:
             known = self._crossings[cell] = _crossings_near_cell(cell, crossings)
+        return known
+
+    def own(self, vehicles: dict) -> dict:
+        """The ego's position, angle and speed: its entry in the context results (it is within
+        its own circle), else (never seen; a safety net) the getters that entry is made of."""
+        known = vehicles.get(self.ego)
+        if known is None:
+            v, tc, ego = self.traci.vehicle, self.tc, self.ego
+            known = {
+                tc.VAR_POSITION: v.getPosition(ego),
+                tc.VAR_ANGLE: v.getAngle(ego),
+                tc.VAR_SPEED: v.getSpeed(ego),
+            }
+        return known
+
+    def lane_parts(self, lane_id: str) -> tuple[str, int]:
+        """What SUMO's getRoadID and getLaneIndex answer on this lane: a lane's id is its edge's
+        and its index (``edge_2``, ``:J0_0_1``); off the road, "" and SUMO's invalid index."""
+        known = self._lane_parts.get(lane_id)
+        if known is None:
+            if lane_id:
+                edge, idx = lane_id.rsplit("_", 1)
+                known = (edge, int(idx))
+            else:
+                known = ("", self.tc.INVALID_INT_VALUE)
+            self._lane_parts[lane_id] = known
         return known
 
     def limit(self, lane_id: str) -> float:
@@ -349,13 +377,13 @@ def perceive(
     traci, ego, tc = sensors.traci, sensors.ego, sensors.tc
     v = traci.vehicle
     me, vehicles, persons = sensors.read()
-    speed = me[tc.VAR_SPEED]
-    x, y = me[tc.VAR_POSITION]
-    angle = me[tc.VAR_ANGLE]
+    own = sensors.own(vehicles)
+    speed = own[tc.VAR_SPEED]
+    x, y = own[tc.VAR_POSITION]
+    angle = own[tc.VAR_ANGLE]
     hx, hy = _heading(angle)
     lane_id = me[tc.VAR_LANE_ID]
-    edge = me[tc.VAR_ROAD_ID]
-    sumo_idx = me[tc.VAR_LANE_INDEX]
+    edge, sumo_idx = sensors.lane_parts(lane_id)
     ego_width = sensors.ego_width
     sensors.on_edge(edge)
 
