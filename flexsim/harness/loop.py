@@ -287,10 +287,12 @@ def run(
                     t_rule = time.perf_counter()
                     validator, ledger, evs = validator.step(status, ledger)
                     result.validator_s.append(time.perf_counter() - t_rule)
-                    emit(evs)
+                    if evs:  # nothing to say nearly every step
+                        emit(evs)
                 # 4. expire
                 ledger, evs = ledger.expire(now)
-                emit(evs)
+                if evs:
+                    emit(evs)
                 # 5. plan
                 params = ledger.effective
                 cmd, mem = plan(percept, params, mem, STEP_S)

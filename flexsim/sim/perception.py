@@ -178,15 +178,14 @@ class Sensors:
         self._pvars = (*self._vars, tc.VAR_LANE_ID)
         self._static: dict[str, tuple[str, float, float]] = {}
         self._limits: dict[str, float] = {}
-        self._lane_parts: dict[str, tuple[str, int]] = {}
         self._edge = ""
         self._me: dict | None = None  # this step's ego values, once read
         self.route: tuple[str, ...] = ()
         # SUMO lane index -> (on the route's best lanes, metres it keeps the route from its start)
         self._usable: dict[int, tuple[bool, float]] = {}
-        # per edge, cleared on entering the next: route_ranks' and lane_facts' answers
+        # per edge, cleared on entering the next: route_ranks' and lane()'s answers
         self._rank_info: dict[tuple[int, ...], tuple] = {}
-        self._lanes: dict[int, tuple[bool, str, tuple[int, ...], int, bool]] = {}
+        self._lanes: dict[str, tuple[str, int, bool, tuple[int, ...], int, bool, float]] = {}
         self._crossings: dict[tuple[int, int], tuple[Lane, ...]] = {}
         v = traci.vehicle
         self.ego_width = v.getWidth(ego)
@@ -276,17 +275,25 @@ class Sensors:
             }
         return known
 
-    def lane_parts(self, lane_id: str) -> tuple[str, int]:
-        """What SUMO's getRoadID and getLaneIndex answer on this lane: a lane's id is its edge's
-        and its index (``edge_2``, ``:J0_0_1``); off the road, "" and SUMO's invalid index."""
-        known = self._lane_parts.get(lane_id)
+    def lane(self, lane_id: str) -> tuple[str, int, bool, tuple[int, ...], int, bool, float]:
+        """Everything the lane the ego is on says, once per lane while on its edge (one lookup a
+        step): its edge and SUMO index, the :meth:`lane_facts` (after :meth:`on_edge`: a lane
+        known here is on the edge last entered, as entering another clears them) and its limit.
+
+        Edge and index are what SUMO's getRoadID and getLaneIndex answer: a lane's id is its
+        edge's and its index (``edge_2``, ``:J0_0_1``); off the road, "" and SUMO's invalid index.
+        """
+        known = self._lanes.get(lane_id)
         if known is None:
             if lane_id:
                 edge, idx = lane_id.rsplit("_", 1)
-                known = (edge, int(idx))
+                sumo_idx = int(idx)
             else:
-                known = ("", self.tc.INVALID_INT_VALUE)
-            self._lane_parts[lane_id] = known
+                edge, sumo_idx = "", self.tc.INVALID_INT_VALUE
+            self.on_edge(edge)
+            on_opposite, _own_edge, ranks, rank, beside = self.lane_facts(edge, sumo_idx)
+            known = (edge, sumo_idx, on_opposite, ranks, rank, beside, self.limit(lane_id))
+            self._lanes[lane_id] = known
         return known
 
     def limit(self, lane_id: str) -> float:
@@ -351,23 +358,19 @@ class Sensors:
         return (), tuple(r for r, idx in enumerate(ranks) if self._usable.get(idx, none)[1] >= best)
 
     def lane_facts(self, edge: str, sumo_idx: int) -> tuple[bool, str, tuple[int, ...], int, bool]:
-        """What the lane the ego is on means for it, once per lane while on its edge: on the
-        opposite-direction edge (overtaking), the edge it drives along, that edge's lane ranks,
-        the ego's rank, and whether an opposite-direction lane runs beside it."""
-        known = self._lanes.get(sumo_idx)
-        if known is None:
-            road, route = self.road, self.route
-            # Overtaking through the opposite lane, SUMO puts the ego on the other direction's
-            # edge.
-            on_opposite = (
-                not edge.startswith(":") and edge not in route and road.opposite.get(edge) in route
-            )
-            own_edge = road.opposite[edge] if on_opposite else edge
-            ranks = road.ranks.get(own_edge) or (sumo_idx,)
-            rank = ranks.index(sumo_idx) if sumo_idx in ranks else len(ranks) - 1
-            beside = bool(road.opposite.get(own_edge)) or on_opposite
-            known = self._lanes[sumo_idx] = (on_opposite, own_edge, ranks, rank, beside)
-        return known
+        """What the lane the ego is on means for it: on the opposite-direction edge
+        (overtaking), the edge it drives along, that edge's lane ranks, the ego's rank, and
+        whether an opposite-direction lane runs beside it."""
+        road, route = self.road, self.route
+        # Overtaking through the opposite lane, SUMO puts the ego on the other direction's edge.
+        on_opposite = (
+            not edge.startswith(":") and edge not in route and road.opposite.get(edge) in route
+        )
+        own_edge = road.opposite[edge] if on_opposite else edge
+        ranks = road.ranks.get(own_edge) or (sumo_idx,)
+        rank = ranks.index(sumo_idx) if sumo_idx in ranks else len(ranks) - 1
+        beside = bool(road.opposite.get(own_edge)) or on_opposite
+        return on_opposite, own_edge, ranks, rank, beside
 
 
 def perceive(
@@ -383,11 +386,9 @@ def perceive(
     angle = own[tc.VAR_ANGLE]
     hx, hy = _heading(angle)
     lane_id = me[tc.VAR_LANE_ID]
-    edge, sumo_idx = sensors.lane_parts(lane_id)
+    edge, sumo_idx, on_opposite, ranks, lane_rank, beside, limit = sensors.lane(lane_id)
     ego_width = sensors.ego_width
-    sensors.on_edge(edge)
 
-    on_opposite, _own_edge, ranks, lane_rank, beside = sensors.lane_facts(edge, sumo_idx)
     keeps_route = (
         sensors.route_ranks(ranks, me[tc.VAR_LANEPOSITION])
         if not on_opposite
@@ -508,7 +509,7 @@ def perceive(
         edge=edge,
         sumo_lane_index=sumo_idx,
         rank_to_index=ranks,
-        speed_limit_mps=sensors.limit(lane_id),
+        speed_limit_mps=limit,
         on_opposite=on_opposite,
         x=x,
         y=y,
