@@ -165,11 +165,12 @@ class Sensors:
         self.traci, self.ego, self.road = traci, ego, road
         self.tc = tc
         self._vars = (tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED)
+        # The ego's position, angle and speed come from its own entry in the context results
+        # (SUMO computes them there anyway), its edge and lane index from the lane's id: each
+        # variable subscribed twice or derivable costs SUMO a value made and freed every step
+        # and the binding a conversion (5 of 8 ego variables fewer: ~1.5-3 us a step)
         self._ego_vars = (
-            *self._vars,
             tc.VAR_LANE_ID,
-            tc.VAR_ROAD_ID,
-            tc.VAR_LANE_INDEX,
             tc.VAR_LANEPOSITION,
             tc.VAR_LEADER,  # with LOOKAHEAD_M: what getLeader(ego, LOOKAHEAD_M) answers
         )
@@ -182,9 +183,9 @@ class Sensors:
         self.route: tuple[str, ...] = ()
         # SUMO lane index -> (on the route's best lanes, metres it keeps the route from its start)
         self._usable: dict[int, tuple[bool, float]] = {}
-        # per edge, cleared on entering the next: route_ranks' and lane_facts' answers
+        # per edge, cleared on entering the next: route_ranks' and lane()'s answers
         self._rank_info: dict[tuple[int, ...], tuple] = {}
-        self._lanes: dict[int, tuple[bool, str, tuple[int, ...], int, bool]] = {}
+        self._lanes: dict[str, tuple[str, int, bool, tuple[int, ...], int, bool, float]] = {}
         self._crossings: dict[tuple[int, int], tuple[Lane, ...]] = {}
         v = traci.vehicle
         self.ego_width = v.getWidth(ego)
@@ -261,6 +262,40 @@ class Sensors:
             known = self._crossings[cell] = _crossings_near_cell(cell, crossings)
         return known
 
+    def own(self, vehicles: dict) -> dict:
+        """The ego's position, angle and speed: its entry in the context results (it is within
+        its own circle), else (never seen; a safety net) the getters that entry is made of."""
+        known = vehicles.get(self.ego)
+        if known is None:
+            v, tc, ego = self.traci.vehicle, self.tc, self.ego
+            known = {
+                tc.VAR_POSITION: v.getPosition(ego),
+                tc.VAR_ANGLE: v.getAngle(ego),
+                tc.VAR_SPEED: v.getSpeed(ego),
+            }
+        return known
+
+    def lane(self, lane_id: str) -> tuple[str, int, bool, tuple[int, ...], int, bool, float]:
+        """Everything the lane the ego is on says, once per lane while on its edge (one lookup a
+        step): its edge and SUMO index, the :meth:`lane_facts` (after :meth:`on_edge`: a lane
+        known here is on the edge last entered, as entering another clears them) and its limit.
+
+        Edge and index are what SUMO's getRoadID and getLaneIndex answer: a lane's id is its
+        edge's and its index (``edge_2``, ``:J0_0_1``); off the road, "" and SUMO's invalid index.
+        """
+        known = self._lanes.get(lane_id)
+        if known is None:
+            if lane_id:
+                edge, idx = lane_id.rsplit("_", 1)
+                sumo_idx = int(idx)
+            else:
+                edge, sumo_idx = "", self.tc.INVALID_INT_VALUE
+            self.on_edge(edge)
+            on_opposite, _own_edge, ranks, rank, beside = self.lane_facts(edge, sumo_idx)
+            known = (edge, sumo_idx, on_opposite, ranks, rank, beside, self.limit(lane_id))
+            self._lanes[lane_id] = known
+        return known
+
     def limit(self, lane_id: str) -> float:
         known = self._limits.get(lane_id)
         if known is None:
@@ -323,23 +358,19 @@ class Sensors:
         return (), tuple(r for r, idx in enumerate(ranks) if self._usable.get(idx, none)[1] >= best)
 
     def lane_facts(self, edge: str, sumo_idx: int) -> tuple[bool, str, tuple[int, ...], int, bool]:
-        """What the lane the ego is on means for it, once per lane while on its edge: on the
-        opposite-direction edge (overtaking), the edge it drives along, that edge's lane ranks,
-        the ego's rank, and whether an opposite-direction lane runs beside it."""
-        known = self._lanes.get(sumo_idx)
-        if known is None:
-            road, route = self.road, self.route
-            # Overtaking through the opposite lane, SUMO puts the ego on the other direction's
-            # edge.
-            on_opposite = (
-                not edge.startswith(":") and edge not in route and road.opposite.get(edge) in route
-            )
-            own_edge = road.opposite[edge] if on_opposite else edge
-            ranks = road.ranks.get(own_edge) or (sumo_idx,)
-            rank = ranks.index(sumo_idx) if sumo_idx in ranks else len(ranks) - 1
-            beside = bool(road.opposite.get(own_edge)) or on_opposite
-            known = self._lanes[sumo_idx] = (on_opposite, own_edge, ranks, rank, beside)
-        return known
+        """What the lane the ego is on means for it: on the opposite-direction edge
+        (overtaking), the edge it drives along, that edge's lane ranks, the ego's rank, and
+        whether an opposite-direction lane runs beside it."""
+        road, route = self.road, self.route
+        # Overtaking through the opposite lane, SUMO puts the ego on the other direction's edge.
+        on_opposite = (
+            not edge.startswith(":") and edge not in route and road.opposite.get(edge) in route
+        )
+        own_edge = road.opposite[edge] if on_opposite else edge
+        ranks = road.ranks.get(own_edge) or (sumo_idx,)
+        rank = ranks.index(sumo_idx) if sumo_idx in ranks else len(ranks) - 1
+        beside = bool(road.opposite.get(own_edge)) or on_opposite
+        return on_opposite, own_edge, ranks, rank, beside
 
 
 def perceive(
@@ -349,17 +380,15 @@ def perceive(
     traci, ego, tc = sensors.traci, sensors.ego, sensors.tc
     v = traci.vehicle
     me, vehicles, persons = sensors.read()
-    speed = me[tc.VAR_SPEED]
-    x, y = me[tc.VAR_POSITION]
-    angle = me[tc.VAR_ANGLE]
+    own = sensors.own(vehicles)
+    speed = own[tc.VAR_SPEED]
+    x, y = own[tc.VAR_POSITION]
+    angle = own[tc.VAR_ANGLE]
     hx, hy = _heading(angle)
     lane_id = me[tc.VAR_LANE_ID]
-    edge = me[tc.VAR_ROAD_ID]
-    sumo_idx = me[tc.VAR_LANE_INDEX]
+    edge, sumo_idx, on_opposite, ranks, lane_rank, beside, limit = sensors.lane(lane_id)
     ego_width = sensors.ego_width
-    sensors.on_edge(edge)
 
-    on_opposite, _own_edge, ranks, lane_rank, beside = sensors.lane_facts(edge, sumo_idx)
     keeps_route = (
         sensors.route_ranks(ranks, me[tc.VAR_LANEPOSITION])
         if not on_opposite
@@ -480,7 +509,7 @@ def perceive(
         edge=edge,
         sumo_lane_index=sumo_idx,
         rank_to_index=ranks,
-        speed_limit_mps=sensors.limit(lane_id),
+        speed_limit_mps=limit,
         on_opposite=on_opposite,
         x=x,
         y=y,
