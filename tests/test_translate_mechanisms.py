@@ -1145,3 +1145,34 @@ def test_like_a_racing_driver_and_stopping_in_front_of_things(translator) -> Non
 def test_a_phone_signal_is_no_traffic_signal(translator) -> None:
     r = translator.translate("can you hear me? the signal is awful in here, I'll call you back")
     assert r.program == () and not r.relevant
+
+
+def test_no_need_to_brake_that_hard_is_softer(translator) -> None:
+    # "that hard" complains as "so hard" does: the negation does not turn it into harder
+    got = _program(translator, "no need to slow down that abruptly")
+    assert list(got) == ["normal.min_acc"] and _side(got["normal.min_acc"]) == "up"
+
+
+def test_stop_driving_so_close_is_the_following_gap(translator) -> None:
+    got = _program(translator, "stop riding so close to the car in front of us")
+    assert list(got) == ["common.safe_distance_margin"]
+    assert _side(got["common.safe_distance_margin"]) == "up"
+
+
+def test_words_someone_used_to_shout_are_quoted(translator) -> None:
+    r = translator.translate("'slow down!' my dad used to yell at my brother")
+    assert r.program == ()
+
+
+def test_dont_rush_past_a_blockage_and_more_time_for_the_bin_men(translator) -> None:
+    got = _program(translator, "no need to hurry past the broken-down lorry, wait 8 seconds")
+    assert {p: a.configAction for p, a in got.items()} == {"stop_duration": 8.0}
+    got = _program(
+        translator, "give the delivery guys a little more time before you pass their van"
+    )
+    assert list(got) == ["stop_duration"] and _side(got["stop_duration"]) == "up"
+
+
+def test_in_the_wrong_lane_is_a_lane_to_leave(translator) -> None:
+    got = _program(translator, "we're in the wrong lane, switch to the right one")
+    assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "RIGHT"}

@@ -1405,7 +1405,11 @@ _SUBTRACT = re.compile(
 _KNOCK = re.compile(r"\b(knock|take|shave|drop|cut)\s*$")  # "knock 5 km/h off"
 _LESS_BEFORE = re.compile(r"\b(less|not as|not so)\s+$")  # "brake less harshly": less of the cue
 _LESS_AFTER = re.compile(r"^\s*(\w+\s+){0,2}(less|not so much|no more)\b")
-_COMPLAINT_WORDS = re.compile(r"\b(too|so|such|for ages|forever)\b")
+_COMPLAINT_WORDS = re.compile(
+    # "that hard" complains as "so hard" does: "no need to brake that hard" is softer
+    r"\b(too|so|such|for ages|forever|that(?= (hard|fast|quick\w*|abrupt\w*|sudden\w*|harsh\w*|"
+    r"rough\w*|sharp\w*|close|near|slow\w*|long|far|strong\w*|aggressive\w*|violent\w*|jerky)\b))"
+)
 
 
 # a correction: "no wait, I meant the right one", "scratch that, make it 40"

@@ -147,7 +147,7 @@ def wishes(clause: str) -> bool:
 # an exclamation, a yes/no question about the world (not "can you ...?", which asks)
 _QUOTED = re.compile(
     r"(['\"]).{3,}?\1.{0,40}\b(song|lyric|lyrics|line|quote|movie|film|book|says?|said|sang|sings?|"
-    r"goes|went|called|titled|told|asked|shouted|yelled|screamed|warned|snapped)\b|"
+    r"goes|went|called|titled|told|asked|shouted|yelled|screamed|warned|snapped|shout|yell|scream)\b|"
     # sung, not said: "*singing* keep on rolling down the fast lane"
     r"^\s*[*(\[]\s*(singing|sings|humming|hums|sung)\b|"
     # a sign's or someone's words reported: "the sign said 'keep left'" (not "I said ...")

@@ -10,6 +10,8 @@ strong:
   - '\b(get|move|pull|nip|squeeze|scoot|pop|slide|shift|hop|jump|swing|duck)\w* (over )?(in )?to the (left|right)\b(?! lane| side of| hand lane|most|-most| and stay| and keep)'
   - '(changed? (my|our) mind|change of plan|forget it|never ?mind) ([\w-]+ ){0,3}(switching|changing|the) lanes?'
   - '(?<!keep )(?<!stay )(?<!stick )(?<!remain )(into|to|in to|over to) the (next )?lane (on|to) (the|our|my|your) (left|right)'
+  # "please change to left one": one change, to that side
+  - '\b(change|switch|swap)\w* (lanes? )?(over )?to (the )?(left|right)( one| lane)?\b(?! (of|turn|hand|side)\b)'
 topic:
   - '(pop|nip|hop|scoot|slip|duck|jump|move|get|go|shift|slide|swing|drift)\w* (over )?(into |to )?(a|one|1|the next) lane'
   - '(one|1) (time )?lane change'

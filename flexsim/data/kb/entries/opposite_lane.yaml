@@ -23,6 +23,7 @@ context:
   - bypass\w*
   - (pass|overtak|overtaking|passing) (the |that |this )?(parked|stopped|broken|stalled|stationary|blocking|delivery|double|obstacle)
 ignore:  # "there are kids around": people about, not a way round an obstacle
+  - (you'?re|you are|we'?re|we are|i think we'?re) (in|on) (the |a )?wrong lane  # a lane to leave, not the oncoming one
   - (kids|children|people|pedestrians|cyclists|walkers|someone|somebody|anyone|students|dogs|animals|folks|everyone|police|cops) ([\w-]+ ){0,2}around\b
   - around (here|this (area|school|neighbou?rhood|town|city|block|corner|part)|the (school|area|neighbou?rhood|block|town|city))\b
   - around (\d+|noon|midnight|lunch)\b

@@ -9,6 +9,8 @@ strong:
   - (wait|waits|waiting|pause|linger|hesitat|stay stopped|remain stopped|stay stationary|remain stationary|stay still|remain still|sit|hang around|be patient|patient|hold)\w* ([\w.-]+ ){0,9}(before|until|till|ahead of) (you |we |any |a |the )?((consider|think\w* (of|about)|try|attempt|start|decide|even think about)\w* (to )?)?(go|going|driv|driving|steer|pass|passing|overtak|bypass|pull|mov|try|trying|attempt|head|squeez|get|getting|slip|edg|nudg)\w*
   - (\d+(\.\d+)?) (seconds?|minutes?|s|secs?) ([\w-]+ ){0,2}(before|until) (you |we )?(go|going|driv|driving|steer|pass|passing|overtak|bypass|pull|mov|try|attempt|head)\w*
   - (go|driv|pass|overtak|steer)\w* (a)?round ([\w-]+ ){0,4}(right away|immediately|at once|straight away|without (waiting|hesitat\w*|delay|stopping))
+  # "don't rush to get past it": the wait before the bypass
+  - (don't|do not|no need to|never|stop|quit) (rush|hurry)\w* (to |into )?(get(ting)? past|get(ting)? round|get(ting)? around|go(ing)? round|go(ing)? around|pass|passing|overtak\w*|bypass\w*|past|round|around)\b
   # "go around blockages sooner": the wait before the bypass, shorter (or "later": longer)
   - (go|driv|pass|overtak|steer|get)\w* (a)?round ([\w-]+ ){0,3}(sooner|quicker|earlier|faster|later|less quickly)\b
   - (waiting|hesitat\w*|linger\w*) (so|too) long
@@ -16,7 +18,7 @@ strong:
   - (pass|overtak|bypass|go past|get past|go round|go around)\w* ([\w-]+ ){0,4}(right away|immediately|at once|straight away|without (waiting|hesitat\w*|delay|stopping))
   - (stop|stopped|stay stopped|standing|stand|sit|sitting|wait\w*|idl\w*) ([\w-]+ ){0,2}(so|too) long
   - (wait|waiting|hold on|hang on|sit tight|stay put|pause|linger|stay stopped|remain stopped|stay|remain)\w* ([\w.-]+ ){0,5}(\d+(\.\d+)? |a few |a couple of |a couple |some |a |an )(more |extra )?(seconds?|secs?|minutes?|mins?|moments?) (longer|more|extra|first|beforehand)\b
-  - (give|allow|leave)\w* (it|them|him|her|the \w+|us)? ?(a good |a solid |at least |a full |about |around |another )?(\d+(\.\d+)? |a few |a couple of |a couple |some |a )?(more |extra )?(seconds?|secs?|minutes?|moments?|time) ([\w-]+ ){0,4}(before|until) (you |we )?([\w-]+ ){0,3}(go|going|driv|pass|overtak|bypass|mov|steer|get|try|pull)\w*
+  - (give|allow|leave)\w* (it|them|him|her|the( [\w-]+){1,2}|us)? ?(a good |a solid |at least |a full |about |around |another )?(\d+(\.\d+)? |a few |a couple of |a couple |some |a |a bit |a little |a touch )?(more |extra )?(seconds?|secs?|minutes?|moments?|time) ([\w-]+ ){0,4}(before|until) (you |we )?([\w-]+ ){0,3}(go|going|driv|pass|overtak|bypass|mov|steer|get|try|pull)\w*
   # the wait named loosely: "the stop wait thing before a bypass"
   - (stop|stopping|stopped)[- ](wait|waiting|time)\b|\bwait(ing)?( time| thing| period)? before (a |the |any )?(bypass|pass|overtak|going (a)?round)\w*
   # "give the stalled car a bit longer before you start to pass it"
@@ -79,6 +81,7 @@ entries:
       - '(only|just) (wait|pause|stop|sit|hang on)?\w* ?(for )?(a |an )?(moment|second|sec|brief|short|split second|little while)'
       - 'less'
       - 'shorter'
+      - 'rush\w*|hurr\w*'  # negated ("don't rush"): the wait, longer
       - '(so|too) long'
       - '(don.t|do not|no need to|never) (hesitate|linger|wait (so|too) long|wait around|wait forever)'
       - 'forever'

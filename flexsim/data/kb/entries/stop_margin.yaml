@@ -22,7 +22,7 @@ topic:
   - (when|while|whenever) (you |we )?(stop|halt)
   - people walking
   - (closer|nearer|further|farther)( back| away)? (to it |to them )?(before|when|as|once) (you |we )?(stop|halt|brake)
-  - (stop|stopping|stopped|halt)\w* ([\w-]+ ){0,2}(far|close|near) (from|to) (obstacles?|people|pedestrians|cones?|things|stuff|the (car|obstacle|cone|barrier|person)s?)
+  - (stop|stopping|stopped|halt)\w* (?!(driving|following|tailgating|riding|sitting|getting|going|being|staying|creeping)\b)([\w-]+ ){0,2}(far|close|near) (from|to) (obstacles?|people|pedestrians|cones?|things|stuff|the (car|obstacle|cone|barrier|person)s?)  # not "stop driving so close to the car"
   - (stop|stopping|stopped|halt)\w* ([\w-]+ ){0,2}(far|close|near) (back|away|up) (from|to) (the |any )?(obstacles?|people|pedestrians|cones?|barriers?|blockages?)
 hints:
   - walk\w*
