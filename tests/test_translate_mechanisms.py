@@ -1176,3 +1176,8 @@ def test_dont_rush_past_a_blockage_and_more_time_for_the_bin_men(translator) -> 
 def test_in_the_wrong_lane_is_a_lane_to_leave(translator) -> None:
     got = _program(translator, "we're in the wrong lane, switch to the right one")
     assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "RIGHT"}
+
+
+def test_the_right_hand_side_lane_and_stay_there_is_a_preference(translator) -> None:
+    got = _program(translator, "move across to the left hand side lane and stay there please")
+    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "LEFT"}

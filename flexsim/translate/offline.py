@@ -1384,7 +1384,7 @@ _STAY_THERE = re.compile(
 )
 # a lane named by its side ("the right-hand lane"), not a move ("merge left")
 _NAMED_LANE = re.compile(
-    r"\b(left|right|left-hand|right-hand|leftmost|rightmost|far left|far right|outside|inside|"
+    r"\b((left|right)([- ]hand)?( side)?|leftmost|rightmost|far left|far right|outside|inside|"
     r"fast|slow|overtaking|passing|kerb|curb) lanes?\b"
 )
 _TARGET_BEFORE = re.compile(
