@@ -1181,3 +1181,26 @@ def test_in_the_wrong_lane_is_a_lane_to_leave(translator) -> None:
 def test_the_right_hand_side_lane_and_stay_there_is_a_preference(translator) -> None:
     got = _program(translator, "move across to the left hand side lane and stay there please")
     assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "LEFT"}
+
+
+def test_i_prefer_we_drive_in_a_lane_asks(translator) -> None:
+    got = _program(translator, "I'd prefer we drive in the rightmost lane today")
+    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "RIGHT"}
+
+
+def test_hold_back_seconds_behind_a_blockage_is_the_wait_not_behind_the_car_in_front(
+    translator,
+) -> None:
+    text = (
+        "if a delivery van blocks us, hold back 15 seconds, then you may pass it on the other side"
+    )
+    got = _program(translator, text)
+    assert got["stop_duration"].configAction == pytest.approx(15.0)
+    assert got["use_opposite_lane"].configAction is True
+    got = _program(translator, "hold back two more seconds behind the truck ahead")
+    assert list(got) == ["common.idling_time"]
+
+
+def test_such_a_tiny_gap_when_stopping_asks_for_more(translator) -> None:
+    got = _program(translator, "such a tiny gap when you stop for the walkers, come on")
+    assert list(got) == ["stop_margin"] and _side(got["stop_margin"]) == "up"

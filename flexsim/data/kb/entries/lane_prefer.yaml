@@ -4,7 +4,7 @@ param: lane_prefer
 strong:
   # the lane choice given back: "go back to picking lanes freely", "choose the lanes yourself"
   - (go|get|going)\w* back to (choosing|picking|selecting|deciding on) (the |your |its )?(own )?lanes?
-  - (choos|pick|select)\w* (the |your |its )?(own )?lanes? (yourself|freely|for yourself|on your own|as you (like|want|see fit|please))
+  - (choos|pick|select)\w* (the |your |its )?(own )?lanes? (yourself|freely|for yourself|on your own|again|as you (like|want|see fit|please))
   # lane changes complained of: "I get carsick whenever you switch lanes" asks to keep the lane
   - '(carsick|car sick|sick|nauseous|queasy|dizzy|hate it|can''t stand it|don''t like it)\w* ([\w-]+ ){0,3}(when|whenever|every time|each time|if) (you|we) (switch|change|swap|hop|jump)\w* lanes?'
 topic:

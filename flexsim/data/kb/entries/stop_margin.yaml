@@ -41,6 +41,7 @@ entries:
     cues:
       - '(stop|halt|pull up|come to a stop)\w* (well |a (good )?(bit|way) |further |farther |a few (metres|meters|feet) )?short of'
       - '(loads|lots|plenty|heaps|tons|a lot|a load) of (room|space)'
+      - '(such an? |so |too )(tiny|small|little|short|narrow|minimal|measly)\b'  # "such a tiny gap" complains: more
       - 'more'
       - 'further'
       - 'farther'
