@@ -1204,3 +1204,21 @@ def test_hold_back_seconds_behind_a_blockage_is_the_wait_not_behind_the_car_in_f
 def test_such_a_tiny_gap_when_stopping_asks_for_more(translator) -> None:
     got = _program(translator, "such a tiny gap when you stop for the walkers, come on")
     assert list(got) == ["stop_margin"] and _side(got["stop_margin"]) == "up"
+
+
+def test_hating_what_you_do_in_the_other_lane_forbids_it(translator) -> None:
+    text = "I can't stand it when you pull out into the oncoming lane, please stop doing that"
+    got = _program(translator, text)
+    assert {p: a.configAction for p, a in got.items()} == {"use_opposite_lane": False}
+
+
+def test_bleeding_the_speed_off_is_the_brake(translator) -> None:
+    got = _program(translator, "shed the speed off more gently when we come to a halt")
+    assert list(got) == ["normal.min_acc"] and _side(got["normal.min_acc"]) == "up"
+
+
+def test_a_roadblock_is_stopped_for_and_on_top_of_them_is_too_close(translator) -> None:
+    got = _program(translator, "don't halt so near to those bollards, leave 3 metres")
+    assert list(got) == ["stop_margin"] and got["stop_margin"].configAction == pytest.approx(3.0)
+    got = _program(translator, "please don't stop practically on top of the people crossing")
+    assert list(got) == ["stop_margin"] and _side(got["stop_margin"]) == "up"

@@ -82,6 +82,8 @@ entries:
     cues:
       - '\bfalse\b'
       - 'own lane'
+      # "I hate it when you swing out into the other lane, stop doing that": what is hated is not wanted
+      - '!(hate|dislike|can''t stand|don''t like|do not like)\w* (it )?(when|whenever|every time|if) (you|we) ([\w-]+ ){0,2}(swing|pull|go|drive|cut|veer|nip|move|head|dart|duck|pop)\w* (out )?(in)?to (the )?(other|oncoming|opposite|opposing|wrong)'
       - '\bdisabled?\b'
       - 'never'
       - '(stay|wait|remain)\w* (behind|on our side|on this side|on your side|in our lane)'

@@ -22,7 +22,7 @@ topic:
   - (when|while|whenever) (you |we )?(stop|halt)
   - people walking
   - (closer|nearer|further|farther)( back| away)? (to it |to them )?(before|when|as|once) (you |we )?(stop|halt|brake)
-  - (stop|stopping|stopped|halt)\w* (?!(driving|following|tailgating|riding|sitting|getting|going|being|staying|creeping)\b)([\w-]+ ){0,2}(far|close|near) (from|to) (obstacles?|people|pedestrians|cones?|things|stuff|the (car|obstacle|cone|barrier|person)s?)  # not "stop driving so close to the car"
+  - (stop|stopping|stopped|halt)\w* (?!(driving|following|tailgating|riding|sitting|getting|going|being|staying|creeping)\b)([\w-]+ ){0,2}(far|close|near) (from|to) (obstacles?|people|pedestrians|cones?|things|stuff|roadblocks?|bollards?|barriers?|blockages?|the (car|obstacle|cone|barrier|person)s?|(that|this|the|those|these) (roadblock|road block|barrier|blockage|bollard|cone|obstacle|skip|roadworks)s?)  # not "stop driving so close to the car"
   - (stop|stopping|stopped|halt)\w* ([\w-]+ ){0,2}(far|close|near) (back|away|up) (from|to) (the |any )?(obstacles?|people|pedestrians|cones?|barriers?|blockages?)
 hints:
   - walk\w*
@@ -41,6 +41,7 @@ entries:
     cues:
       - '(stop|halt|pull up|come to a stop)\w* (well |a (good )?(bit|way) |further |farther |a few (metres|meters|feet) )?short of'
       - '(loads|lots|plenty|heaps|tons|a lot|a load) of (room|space)'
+      - '!(right |practically |almost )?on top of (them|the|those|these|people|pedestrians|walkers|him|her)\b'  # "don't stop right on top of them": too close
       - '(such an? |so |too )(tiny|small|little|short|narrow|minimal|measly)\b'  # "such a tiny gap" complains: more
       - 'more'
       - 'further'
