@@ -226,8 +226,11 @@ _ABOUT_YOU = re.compile(
     r"^(remember|you remember|do you remember) (when|that time|the time|how|last)\b"
 )
 # sarcasm: "oh sure, let's sit behind this bus forever" means the opposite; nothing is asked
+# the praise that sarcasm is said with, one list for the three forms of it below (each adds the
+# words only it may open with: "right, slow down" asks, so only a lone "right." is a sarcastic lead)
+_MOCK_PRAISE = r"great|brilliant|fantastic|lovely|perfect|wonderful"
 _SARCASM = re.compile(
-    r"^(sure|yeah right|oh sure|great|brilliant|fantastic|lovely|perfect|wonderful)\s*,?\s*"
+    rf"^(sure|yeah right|oh sure|{_MOCK_PRAISE})\s*,?\s*"
     r"(let'?s|just|go ahead and|keep|why not|wait|sit|take)\b"
 )
 _WORLD_QUESTION = re.compile(
@@ -316,8 +319,7 @@ _SIGH = re.compile(
 
 # a clause of sarcasm that the next clause is said under: "oh sure, let's sit here forever"
 _SARCASTIC_LEAD = re.compile(
-    r"^(oh |yeah |ah )?(sure|right|great|brilliant|fantastic|lovely|perfect|wonderful|"
-    r"good idea|great idea)[.!]*$"
+    rf"^(oh |yeah |ah )?(sure|right|{_MOCK_PRAISE}|good idea|great idea)[.!]*$"
 )
 
 
@@ -336,7 +338,7 @@ _MOCK_REQUEST = re.compile(r"^(let'?s|just|go ahead and|wait|sit|keep|stay|take|
 # sarcasm said in the sentence's own words: "tailgate him some more, why don't you", "another
 # lane change, just what my stomach needed"
 _MOCKING = re.compile(
-    r"^(oh |yeah |go on |ah )?(sure|right|great|brilliant|fantastic|lovely|perfect|yes|go on)\b.*"
+    rf"^(oh |yeah |go on |ah )?(sure|right|{_MOCK_PRAISE}|yes|go on)\b.*"
     r"\bwhy (don'?t|dont) (you|we)\s*[?!.]*$|\bjust what (i|we|my [\w-]+|the [\w-]+) "
     r"(needed|wanted|asked for)\b|\b(thanks a lot|thanks for nothing|"
     r"real smooth|very smooth|nice going|way to go)\b"
