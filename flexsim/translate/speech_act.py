@@ -225,10 +225,10 @@ _ABOUT_YOU = re.compile(
     # remembering together: "remember when we got stuck behind that tractor?"
     r"^(remember|you remember|do you remember) (when|that time|the time|how|last)\b"
 )
-# sarcasm: "oh sure, let's sit behind this bus forever" means the opposite; nothing is asked
 # the praise that sarcasm is said with, one list for the three forms of it below (each adds the
 # words only it may open with: "right, slow down" asks, so only a lone "right." is a sarcastic lead)
 _MOCK_PRAISE = r"great|brilliant|fantastic|lovely|perfect|wonderful"
+# sarcasm: "oh sure, let's sit behind this bus forever" means the opposite; nothing is asked
 _SARCASM = re.compile(
     rf"^(sure|yeah right|oh sure|{_MOCK_PRAISE})\s*,?\s*"
     r"(let'?s|just|go ahead and|keep|why not|wait|sit|take)\b"
