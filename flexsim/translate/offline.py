@@ -481,15 +481,16 @@ class OfflineTranslator:
         )
         complaint = any(complains(c) for c in pieces)
         turn = _CONTRAST.search(body) or _REQUEST_TURN.search(body)
+        fact = speech_act.tells_fact(body)
         if (
             turn
-            and (speech_act.quotes(body[: turn.start()]) or speech_act.tells_fact(body))
+            and (speech_act.quotes(body[: turn.start()]) or fact)
             and not speech_act.quotes(body[turn.end() :])
         ):
             # "my instructor always said two seconds, but make the headway 2.5 seconds": the
             # words told end where the speaker's own request begins
             pieces_asking = [c for c in pieces if c.start >= turn.start()]
-        elif speech_act.tells_fact(body):
+        elif fact:
             # "did you know most crashes happen in town? so slow down": the fact told ends with
             # its sentence; what follows may ask
             end = re.search(r"[.?!]\s", body)
