@@ -1413,15 +1413,16 @@ _COMPLAINT_WORDS = re.compile(
 )
 
 
-# a correction: "no wait, I meant the right one", "scratch that, make it 40"
+# a correction: "no wait, I meant the right one", "scratch that, make it 40"; "no the right lane"
+# corrects as a lead and run on alike (one fragment for both)
+_NO_THE_SIDE = r"no(?= the (left|right|other|middle|fast|slow|inside|outside)\b)"
 _CORRECTION_ONLY = re.compile(
     r"^((no ,? ?)?(wait|hang on|sorry|oops)( ,? ?no)?|actually ,? ?no|no ,? ?actually|no no|nope|no)[.!]*$"
 )
 _CORRECTION_LEAD = re.compile(
     r"^((no|oh|sorry|actually|wait|oops) ,? ?)*(i meant|i mean|make (that|it)|"
     r"(forget that|never mind that|scratch that)(?!( [\w-]+)? (lanes?|merge|overtak\w*|request|idea|plan|thing|change|switch)\b)|"
-    r"forget it|correction|no wait|no actually|actually no|"
-    r"no(?= the (left|right|other|middle|fast|slow|inside|outside)\b))\b( ,)? ?"
+    rf"forget it|correction|no wait|no actually|actually no|{_NO_THE_SIDE})\b( ,)? ?"
 )
 # "forget the lane change to the left, go right instead": the piece before is taken back
 _CANCELLED = re.compile(
@@ -1475,7 +1476,7 @@ _RUN_ON = re.compile(
 # a correction said straight on: "go left no wait right", "keep left sorry i mean right"
 _RUN_ON_CORRECTION = re.compile(
     r"(?<=[a-z]) (?=(no wait|wait no|sorry i mean|sorry i meant|i mean|i meant|actually no|"
-    r"no actually|no sorry|no (?=the (left|right|other|middle|fast|slow|inside|outside)\b))\b)|"
+    rf"no actually|no sorry|{_NO_THE_SIDE})\b)|"
     # a reason run on after "please": "no more lane changes please my mum gets sick"
     r"(?<=\bplease) (?=(my|i'm|im|i|we're|we|it's|its|there's|theres|the|they|he|she|our|this|"
     r"that)\b)"
