@@ -344,6 +344,16 @@ def load(kind: str = "ours", root: Path | None = None) -> KnowledgeBase:
     )
 
 
+def regex_error(pattern: str) -> re.error | None:
+    """Why ``pattern`` is no regular expression, or None: for naming the bad one of a list that
+    is compiled as one."""
+    try:
+        re.compile(pattern)
+    except re.error as exc:
+        return exc
+    return None
+
+
 def _load_chatter(path: Path) -> tuple[tuple[str, ...], re.Pattern[str] | None]:
     if not path.exists():
         return (), None
@@ -352,13 +362,11 @@ def _load_chatter(path: Path) -> tuple[tuple[str, ...], re.Pattern[str] | None]:
     anchors = tuple(str(a) for a in data.get("anchors", []))
     objs = data.get("objects") or []
     for j, o in enumerate(objs):  # each on its own first, so that the error names the bad one
-        try:
-            re.compile(str(o).lower())
-        except re.error as exc:
+        if (exc := regex_error(str(o).lower())) is not None:
             raise _bad(
                 f"{doc.where(('objects', j))}: objects: {o!r} is not a valid regular "
                 f"expression: {exc}"
-            ) from None
+            )
     rx = re.compile(r"\b(?:" + "|".join(str(o).lower() for o in objs) + r")\b") if objs else None
     return anchors, rx
 

@@ -17,7 +17,7 @@ from typing import ClassVar
 from pydantic import Field
 
 from flexsim.core.load import Strict
-from flexsim.translate.kb import KBFileError, kb_dir, read
+from flexsim.translate.kb import KBFileError, kb_dir, read, regex_error
 
 
 class DirectionDoc(Strict):
@@ -152,14 +152,6 @@ def longest_first(
     return out
 
 
-def _error(pattern: str) -> re.error | None:
-    try:
-        re.compile(pattern)
-    except re.error as exc:
-        return exc
-    return None
-
-
 def swaps(word: str) -> set[str]:
     """``word`` with two neighbouring letters swapped ("lights" -> "lihgts", "ligths"): the
     typing slip a reader corrects without noticing. Short words are left alone (a swap of a
@@ -211,7 +203,7 @@ def _patterns(doc, key: str, what: str, end: str = "") -> re.Pattern[str] | None
     try:
         return re.compile(r"\b(?:" + "|".join(f"(?:{c})" for c in raw) + r")" + end)
     except re.error as exc:
-        bad = [(j, e) for j, c in enumerate(raw) if (e := _error(c))]
+        bad = [(j, e) for j, c in enumerate(raw) if (e := regex_error(c))]
         at, why = (key,), exc
         if bad:
             at, why = (key, bad[0][0]), bad[0][1]
