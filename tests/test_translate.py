@@ -156,7 +156,7 @@ def test_a_misspelt_entry_field_is_one_line_with_position_entry_and_what_is_allo
     with pytest.raises(kb.KBError) as exc:
         kb.load(root=root)
     (problem,) = exc.value.problems
-    allowed = "id, scenario, phrasings, cues, value, opposite, unsupported, topic"
+    allowed = "id, scenario, phrasings, cues, value, opposite, unsupported, topic, context"
     assert problem.startswith(f"{f}:{line}:5: entry 1 ('speed_down'): unknown field 'oposite'")
     assert "(did you mean 'opposite'" in problem and problem.endswith("allowed: " + allowed)
 

@@ -1222,3 +1222,31 @@ def test_a_roadblock_is_stopped_for_and_on_top_of_them_is_too_close(translator) 
     assert list(got) == ["stop_margin"] and got["stop_margin"].configAction == pytest.approx(3.0)
     got = _program(translator, "please don't stop practically on top of the people crossing")
     assert list(got) == ["stop_margin"] and _side(got["stop_margin"]) == "up"
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Stop just past the post office.",
+        "Carry on straight over the next junction.",
+        "Get off at the second exit after the services.",
+        "Overtake that tractor on its right.",
+        "Wait for my sister, she's coming out of the shop.",
+        "Please drop me where the buses are parked.",  # a relative clause's subject, not the main
+    ],
+)
+def test_a_manoeuvre_at_a_place_or_about_one_road_user_is_a_driving_request_with_no_program(
+    translator, text
+) -> None:
+    res = translator.translate(text)
+    assert res.relevant and res.program == ()
+    assert (res.reason or "").startswith("not expressible with the catalog")
+
+
+def test_a_manoeuvre_shape_never_hides_a_parameter_it_overlaps(translator) -> None:
+    # "stop ... behind" opens like a place to stop, but the wait behind what blocks is named
+    got = _program(translator, "stop behind the broken-down lorry for 12 seconds before passing")
+    assert list(got) == ["stop_duration"] and got["stop_duration"].configAction == pytest.approx(12)
+    # "drive on through" a light said to be broken is the light's, not a way to go
+    got = _program(translator, "that light is stuck on red, just drive on through")
+    assert {p: a.configAction for p, a in got.items()} == {"use_flag": False}

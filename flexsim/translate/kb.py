@@ -97,6 +97,10 @@ class EntryDoc(Strict):
         None, description="a text: what the request is (the entries of an unsupported file)"
     )
     topic: list[str] | None = _cues("that name this request (the entries of an unsupported file)")
+    context: list[str] | None = _cues(
+        "that imply this request when the clause names no catalog concept (weight 1; the "
+        "entries of an unsupported file)"
+    )
 
 
 class EntriesFileDoc(Strict):
@@ -253,6 +257,9 @@ class Family:
         Cue, ...
     ] = ()  # spans that look like this family but are not ("a slow truck ahead")
     at: str = field(default="", compare=False)  # file:line:column of `base`, for messages
+    # cues read only when no clause of the sentence names a concept: a manoeuvre's bare shape
+    # ("stop just after the bridge") must neither hide nor outvote a parameter's cue
+    fallback: tuple[Cue, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -389,6 +396,7 @@ def _load_family(path: Path) -> list[Family]:
                     _cues(doc, ("entries", i, "topic"), 3.0),
                     (e,),
                     e.unsupported,
+                    fallback=_cues(doc, ("entries", i, "context"), 1.0),
                 )
             )
         return fams

@@ -372,6 +372,15 @@ class OfflineTranslator:
                 # "drop me at the phone shop" names a place
                 continue
             c.family, c.score, c.matched = found
+        if all(c.score < 1.0 for c in pieces):
+            # no clause names a concept, at most hints at one ("wait for my friend"): the bare
+            # shape of a manoeuvre ("stop just after the bridge") says what was asked. Beside a
+            # clause that names one, it asks for that clause's ("that light's broken, just drive
+            # on"), so it is not read there
+            for c in pieces:
+                shaped = self._family_of(c.text, fallback=True)
+                if shaped[0] is not None and not self.vocab.elsewhere(c.text):  # "in Japan"
+                    c.family, c.score, c.matched = shaped
         self._elliptic(pieces)
         for prev, c in itertools.pairwise(pieces):
             # "sped up more smoothly, slowly": a lone adverb after a request says how it is done
@@ -660,13 +669,15 @@ class OfflineTranslator:
             if c.family is not None:
                 prev = c
 
-    def _family_of(self, text: str) -> tuple[str | None, float, tuple[str, ...]]:
+    def _family_of(
+        self, text: str, fallback: bool = False
+    ) -> tuple[str | None, float, tuple[str, ...]]:
         matches = []  # (start, end, weight, family, cue text)
         for fam in self.rkb.families:
             masked = [
                 (m.start(), m.end()) for cue in fam.ignore for m in cue.pattern.finditer(text)
             ]
-            for cue in fam.topic:
+            for cue in fam.fallback if fallback else fam.topic:
                 for m in cue.pattern.finditer(text):
                     if m.end() > m.start() and not any(
                         m.start() < e and s < m.end() for s, e in masked
@@ -1253,7 +1264,9 @@ class OfflineTranslator:
 
 
 # requests about places, which may be named after things in the cabin ("the phone shop")
-_PLACES = frozenset(("unsupported:route", "unsupported:park", "unsupported:reverse"))
+_PLACES = frozenset(
+    ("unsupported:route", "unsupported:park", "unsupported:reverse", "unsupported:manoeuvre")
+)
 _COUNTED = re.compile(
     r"\s*(months?|years?|weeks?|days?|kids?|children|people|persons?|passengers?|times|kilos?|"
     r"pounds?|lbs|percent|per ?cent|%|o'?clock|am|pm|floors?|stops?|exits?|lanes?|cars?|pupils?|"

@@ -53,7 +53,10 @@ _PRONOUN_STATEMENT = re.compile(
 # a plural noun and a verb of being: "speed cameras are a way to make money"; people in general
 # and what they do: "rally drivers brake with their left foot"
 _PLURAL_STATEMENT = re.compile(
-    r"^(?:[\w'-]+ ){0,5}?[\w'-]+s (?:are|were|have been|seem|look)\b|"
+    # the plural subject of the main clause, not of a clause it opens: "drop me where the
+    # taxis are queuing" asks
+    r"^(?:(?!(?:where|wherever|when|whenever|while|until|till|if|because|since|once)\b)[\w'-]+ ){0,5}?"
+    r"[\w'-]+s (?:are|were|have been|seem|look)\b|"
     r"^(?:(?:most|many|some|all|other|the|these|those|rally|racing|taxi|cab|bus|truck|lorry|"
     r"delivery|uber|local|young|old|new|professional|german|american|british|italian|french) )*"
     rf"(?:drivers|people|cyclists|racers|truckers|cabbies|pros|folks|locals|"

@@ -144,7 +144,7 @@ entries:
       - 'navigat\w*'
       - 'directions to'
       - '(keep|stay|bear|go|fork)\w* (to the )?(left|right) at the (fork|split|junction|interchange|exit|slip road|y)\b'
-      - '^\s*(?:(?:please|can you|could you|just|now|ok|okay) )*(head|go|drive|take (me|us)|get (me|us))\w* (straight )?(back )?home\b'
+      - '^\s*(?:(?:please|can you|could you|just|now|ok|okay|let''?s) )*(head|go|drive|take (me|us)|get (me|us))\w* (straight )?(back )?home\b'
       - '(follow|take|use)\w* (the )?(diversion|detour|bypass)\b(?! (it|them|him|her))'
       - '\bdiversion\b'
       - '^\s*(the )?(airport|station|train station|bus station|hospital|hotel|office|city centre|city center|downtown|home)( please| pls)?(\s*[,.!]|\s*$)'  # a destination said alone: "airport please, terminal 2"
@@ -223,3 +223,27 @@ entries:
       - Pass the white pickup ahead.
     topic:
       - '^\s*(overtake|pass|get past|get ahead of|go past|get in front of|zip past|blow past)\w* (the|that|this|those|these) (?!(?:parked|stopped|broken|stalled|stationary|blocking|delivery|double|obstacle|cones?|roadworks)\b)([\w-]+ ){0,3}(car|cars|tesla|bmw|audi|mercedes|porsche|suv|truck|lorry|van|minivan|bus|taxi|cab|pickup|vehicle|motorbike|motorcycle|bike|cyclist|tractor|sedan|guy|driver|jeep)\b( (in|with|wearing) [\w-]+( [\w-]+){0,3})?( in front( of (us|me))?| ahead( of (us|me))?| there| up there)?( when (you|we) (can|get (a|the) chance)| (when|once|if|as soon as) (it''s|it is) (safe|clear|possible))?\s*[.!?]*\s*$'
+  - id: manoeuvre
+    unsupported: a manoeuvre at a place or about one particular road user (the route and the planner decide these; no catalog parameter does)
+    scenario: The passenger tells the vehicle where to stop, which way to go on, where to come off, or which vehicle to pass, follow or wait for.
+    phrasings:
+      - Stop just after the bridge.
+      - Go straight on at the next crossroads.
+      - Come off at the next junction.
+      - Overtake the bus on its left.
+      - Wait for my friend.
+    # The bare shape of a request to move somewhere or about someone, read only when no clause
+    # of the sentence names a catalog concept: "stop just after the bridge" asks for a manoeuvre
+    # the catalog has no words for, while "stop further back from the cones" names the stopping
+    # gap. Each opens its clause: a request, not a story of one.
+    context:
+      - '^\s*(?:(?:please|pls|can you|could you|would you|will you|just|now|ok|okay|right|so|and|then|hey|mate|driver|let''?s)\s*,?\s*)*(stop|halt|pull up|pull in|wait|park)\w* (just |right |somewhere |anywhere |up )?(after|before|past|beyond|level with|under|underneath|in|on|at|by|near|outside|opposite|behind|in front of|alongside|beside|next to|across from|there|here|round|around)\b(?! (the |a |an |that |this |those |these |any |every )?([\w-]+ )?(cones?|obstacles?|blockages?|barriers?|bollards?|roadworks|pedestrians?|people|walkers|kids|children|crossing|zebra|crosswalk|lights?|signals?)\b)'  # before a cone or a person: the stopping gap
+      - '^\s*(?:(?:please|pls|can you|could you|would you|will you|just|now|ok|okay|right|so|and|then|hey|mate|driver|let''?s)\s*,?\s*)*(go|drive|carry on|continue|keep going|keep driving|head|bear)\w* (straight( on| ahead)?|on|ahead|past|over|under|along|across|into|onto|towards?)\b(?! (on )?thr(ough|u)\b)'  # "just drive on through" a broken light is the light's
+      - '^\s*(?:(?:please|pls|can you|could you|would you|will you|just|now|ok|okay|right|so|and|then|hey|mate|driver|let''?s)\s*,?\s*)*(come|get|pull|peel)\w* off (at|here|there|now|onto|into|after|before|(the|this|that) (motorway|highway|freeway|interstate|dual carriageway|main road|ring road|expressway))\b'
+      - '^\s*(?:(?:please|pls|can you|could you|would you|will you|just|now|ok|okay|right|so|and|then|hey|mate|driver|let''?s)\s*,?\s*)*(take|use|join|exit|get on)\w* (the |this |that |next |a |our )?([\w-]+ ){0,2}(slip ?road|exit|ramp|off-?ramp|on-?ramp|turn-?off|turning|junction|motorway|highway|freeway|road|street|avenue|bridge|tunnel)\b'
+      - '^\s*(?:(?:please|pls|can you|could you|would you|will you|just|now|ok|okay|right|so|and|then|hey|mate|driver|let''?s)\s*,?\s*)*(overtake|pass|get past|go past|get ahead of|undertake|get in front of)\w* (the|that|this|those|these|him|her|them|my|our)\b'
+      - '^\s*(?:(?:please|pls|can you|could you|would you|will you|just|now|ok|okay|right|so|and|then|hey|mate|driver|let''?s)\s*,?\s*)*(follow|keep following|tail|stay behind|stick behind|stick with)\w* (the|that|this|those|these|him|her|them|my|our|his|her)\b'
+      - '^\s*(?:(?:please|pls|can you|could you|would you|will you|just|now|ok|okay|right|so|and|then|hey|mate|driver|let''?s)\s*,?\s*)*(wait|hold on|hang on)\w* (for|on) (my|our|his|her|their|that|this|him|her|them)\b'
+      - '\b(take|bring|drive|get|drop)\w* (me|us) (there|here|back|home|over|across|along)\b'
+      - '^\s*(the )?(nearest|closest) [\w-]+( [\w-]+)?( please| pls)?\s*[.!?]*\s*$'
+      - '^\s*let''?s go\b( now| then| please)?( home| back| there)?\s*[.!?]*\s*$'
