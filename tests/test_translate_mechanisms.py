@@ -1250,3 +1250,59 @@ def test_a_manoeuvre_shape_never_hides_a_parameter_it_overlaps(translator) -> No
     # "drive on through" a light said to be broken is the light's, not a way to go
     got = _program(translator, "that light is stuck on red, just drive on through")
     assert {p: a.configAction for p, a in got.items()} == {"use_flag": False}
+
+
+def test_following_the_lights_is_obeying_them_not_a_vehicle_to_follow(translator) -> None:
+    got = _program(translator, "follow the lights")
+    assert {p: a.configAction for p, a in got.items()} == {"use_flag": True}
+
+
+def test_going_up_or_down_by_an_amount_is_a_change_that_way(translator) -> None:
+    got = _program(translator, "go up by 8 km/h")
+    assert got["max_vel"].configMode == "add"
+    assert got["max_vel"].configAction == pytest.approx(8 * KMH, abs=1e-3)
+
+
+def test_a_time_margin_is_the_headway(translator) -> None:
+    got = _program(translator, "use a shorter time margin behind the van")
+    assert list(got) == ["common.idling_time"] and _side(got["common.idling_time"]) == "down"
+
+
+def test_a_phrase_hyphenated_into_one_word_is_read_as_the_phrase(translator) -> None:
+    got = _program(translator, "switch off the pass-through-the-oncoming-lane thing")
+    assert {p: a.configAction for p, a in got.items()} == {"use_opposite_lane": False}
+
+
+def test_a_duration_said_of_the_wait_behind_an_obstacle_is_the_wait_not_the_timer(
+    translator,
+) -> None:
+    res = translator.translate("hang around for 4 seconds behind a parked car before passing")
+    (a,) = res.program
+    assert a.paramSelect == "stop_duration" and a.configAction == pytest.approx(4.0)
+    assert a.timer == pytest.approx(10.0)  # the default: no timer was said
+
+
+def test_pulling_up_a_distance_short_of_an_obstacle_is_the_stopping_gap(translator) -> None:
+    got = _program(translator, "pull up 2 metres short of the skip")
+    assert list(got) == ["stop_margin"] and got["stop_margin"].configAction == pytest.approx(2.0)
+
+
+def test_a_good_while_before_passing_is_a_longer_wait(translator) -> None:
+    got = _program(translator, "give it a good while before you overtake")
+    assert list(got) == ["stop_duration"] and _side(got["stop_duration"]) == "up"
+
+
+def test_whoever_is_in_front_is_the_vehicle_followed(translator) -> None:
+    got = _program(translator, "keep maybe 30 feet minimum from whoever is ahead")
+    (p,) = got
+    assert p == "common.safe_distance_margin"
+    assert got[p].configAction == pytest.approx(30 * 0.3048, abs=1e-3)
+
+
+def test_make_it_with_a_comparative_asks_about_what_the_description_named(translator) -> None:
+    # "make it 30" corrects a value; "make it quicker" asks about "it", the wait described
+    got = _program(translator, "the waiting behind broken-down vans takes ages, make it quicker")
+    assert list(got) == ["stop_duration"] and _side(got["stop_duration"]) == "down"
+    # ... and the request's own words say the way over the description's
+    got = _program(translator, "oh, the braking is too strong for me, make it more gentle")
+    assert list(got) == ["normal.min_acc"] and _side(got["normal.min_acc"]) == "up"

@@ -579,6 +579,7 @@ class OfflineTranslator:
                 c.family, c.score, c.matched = None, 0.0, ()
         # a clause with no family belongs to its neighbour ("when you stop for people, leave more room")
         merged: list[_Clause] = []
+        told: set[int] = set()  # merged clauses that hold a description
         for c in pieces:
             # the clause corrects the one before it ("..., no wait, I meant the left one")
             corrects = bool(merged) and merged[-1].start in corrected and c.start not in corrected
@@ -598,6 +599,11 @@ class OfflineTranslator:
                 elif c.start in describing:
                     # a describing clause merged in is context: the request's words say the way
                     core, own = prev.core or prev.text, prev.own or prev.text
+                elif prev.start in told:
+                    # requests merged into the description that names their concept say the
+                    # way when they say any: "the braking is too strong, make it softer"
+                    core = prev.core or prev.text
+                    own = f"{prev.own} , {c.text}" if prev.own else c.text
                 else:
                     core, own = prev.core or prev.text, ""
                 merged[-1] = _Clause(
@@ -619,11 +625,13 @@ class OfflineTranslator:
                     c.score,
                     c.matched,
                     c.text,
-                    c.text if prev.start in describing else "",
+                    c.text if prev.start in describing and c.start not in describing else "",
                     corrects,
                 )
             else:
                 merged.append(c)
+            if c.start in describing:
+                told.add(merged[-1].start)
         return merged
 
     @staticmethod
@@ -1433,7 +1441,9 @@ _CORRECTION_ONLY = re.compile(
     r"^((no ,? ?)?(wait|hang on|sorry|oops)( ,? ?no)?|actually ,? ?no|no ,? ?actually|no no|nope|no)[.!]*$"
 )
 _CORRECTION_LEAD = re.compile(
-    r"^((no|oh|sorry|actually|wait|oops) ,? ?)*(i meant|i mean|make (that|it)|"
+    # "make it 30" corrects a value; "make it quicker" asks about what "it" is
+    r"^((no|oh|sorry|actually|wait|oops) ,? ?)*(i meant|i mean|"
+    r"make (that|it)(?! (a (bit|little|touch|lot|tad) |much |way )?(\w+er|more|less)\b)|"
     r"(forget that|never mind that|scratch that)(?!( [\w-]+)? (lanes?|merge|overtak\w*|request|idea|plan|thing|change|switch)\b)|"
     rf"forget it|correction|no wait|no actually|actually no|{_NO_THE_SIDE})\b( ,)? ?"
 )

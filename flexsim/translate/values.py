@@ -220,13 +220,16 @@ _TIMER = re.compile(
 )
 _WAIT_BEFORE = re.compile(
     r"\b(wait|waiting|waits|pause|linger|stay stopped|stand still|sit still|hold on|hold|stopped|"
-    r"stationary|"
+    r"stationary|hang about|hang around|hanging about|hanging around|sit tight|idle|"
     r"give (it|them|him|her)|allow)\w*\s*$"
 )
 _COMPARED_AFTER = re.compile(
     # "for 5 s before bypassing": a wait before a move, not how long the instruction holds
     r"^\s*(longer|shorter|extra|first|beforehand|before (you|we|\w+ing|it|trying)|"
-    r"before (any|a|the|each|every|an) (bypass|overtake|pass|move|manoeuvre|maneuver|attempt)\w*)\b"
+    r"before (any|a|the|each|every|an) (bypass|overtake|pass|move|manoeuvre|maneuver|attempt)\w*|"
+    # "for one second behind an obstacle": stopped behind what blocks, a wait
+    r"behind (a |an |the |any |that |this |those |these |every |each )?([\w-]+ )?(obstacles?|"
+    r"blockages?|cones?|roadworks|barriers?|bins?|skips?|(parked|stopped|stalled|broken[- ]down) [\w-]+))\b"
 )
 _SECONDS = {"h": 3600.0, "m": 60.0, "s": 1.0}
 
@@ -330,13 +333,16 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b(\w{2,}in)'(?=[\s,.!?;:]|$)", r"\1g", t)
     # "a full minute", "a whole second": the adjective is no part of the quantity
     t = re.sub(
-        r"\b(a|an) (?:full|whole|entire|solid|good) (second|minute|hour|met(?:er|re)|foot|yard)\b",
+        r"\b(a|an) (?:full|whole|entire|solid|good) (second|minute|hour|met(?:er|re)|foot|yard|while)\b",
         r"\1 \2",
         t,
     )
     # "two-and-a-half" is "two and a half"; "a metre and a half" is 1.5 metres (read before the
     # unit's "and a half" is taken for a number of its own)
     t = re.sub(r"\b(\w+)-and-a-half\b", r"\1 and a half", t)
+    # a phrase hyphenated into one word of four or more ("the going-round-through-the-oncoming-
+    # lane thing") is that phrase; two-part words ("broken-down") stay whole
+    t = re.sub(r"\b[a-z']+(?:-[a-z']+){3,}\b", lambda m: m.group(0).replace("-", " "), t)
     t = re.sub(
         r"\b(a|an|one) (minute|hour|second|met(?:er|re)|foot|yard|mile|car length) and a half\b",
         r"1.5 \2",

@@ -30,6 +30,8 @@ direction:
     - step up
     - turn up
     - push up
+    - go up  # "go up by 10 km/h": a change, not "go up the ramp" (no quantity there)
+    - put up
     - more
     - big
     - large
@@ -86,6 +88,8 @@ direction:
     - soften
     - back off
     - turn down
+    - go down
+    - bring down
     - dial down
     - tone down
     - scale back

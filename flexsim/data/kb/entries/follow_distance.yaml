@@ -10,7 +10,7 @@ topic:
   - bumper
   - (give|leave|allow)\w* (it|the car|the truck|the bus|the van|the vehicle) (a bit |a little |some |much |a lot )?(more|extra|less|some|enough|plenty of) (room|space|distance|gap)
   - (keep|stay|hang|drop|sit|hold|remain)\w* (well |further |farther |a bit |a little |way |far )?back (from|behind)
-  - (keep|stay|remain|leave|hold)\w* (at least |about |around |a |roughly )?\d+(\.\d+)? (m|meters?|metres?|feet|foot|ft|yards?|car lengths?) (from|behind|to|between|of|back)
+  - (keep|stay|remain|leave|hold)\w* (at least |about |around |a |roughly |like |say |maybe |just )?\d+(\.\d+)? (m|meters?|metres?|feet|foot|ft|yards?|car lengths?) (min |minimum |at least |or so |or more )?(from|behind|to|between|of|back)
   - back off
   - drop back
   - hang back
@@ -21,6 +21,7 @@ topic:
   - (distance|gap)
 context:
   - (car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|one|guy|driver|lead car|lead vehicle|tractor|coach|pickup)s? (in front|ahead|before us|up front|in our lane)
+  - (whoever|whatever|anyone|anybody|someone|somebody)('s| is)? (in front|ahead)( of (us|me))?
   - (lead|leading|front|preceding) (car|vehicle|truck)
   - (follow|following|behind) (the|that|this) (car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|one|guy|driver|lead car|lead vehicle|tractor|coach|pickup)
   - right behind

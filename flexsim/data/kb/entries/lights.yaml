@@ -110,7 +110,7 @@ entries:
     cues:
       - '\btrue\b'
       - '\benabled?\b'
-      - '\bon\b(?! (the|a|an|this|that|our|my|green|red|amber|yellow|time|it|them|for|since|all|forever|again|and)\b)'  # not "red's been on for minutes"
+      - '(?<!crack )(?<!carry )(?<!drive )(?<!go )(?<!keep )(?<!move )(?<!push )(?<!press )(?<!get )\bon\b(?! (the|a|an|this|that|our|my|green|red|amber|yellow|time|it|them|for|since|all|forever|again|and)\b)'  # not "red's been on for minutes", nor "crack on" (go on)
       - '(switch|turn)\w* (it |them |the \w+ )?(back )?on\b'
       - 'enabl'
       - 'reactivat'

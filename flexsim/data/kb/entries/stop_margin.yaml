@@ -5,6 +5,8 @@ strong:
   - '(pull|stop|come|draw|halt)\w* (up )?(just )?(a (little|bit|touch|tad) |right |really )?(close|closer|tight|tighter|near|nearer) (to|up to|behind|in front of|by) ((the|that|this|those|an?|any) )?([\w-]+ )?(obstacles?|cones?|blockage|barrier|crossing|stop line|line|pedestrians?|people|bins?|skip|things|stuff|objects?|whatever|anything)\b'
   - '(when|whenever|if|once|as|whatever|anything|everything|things|stuff) (we|you) (stop|halt|pull up|come to a stop|brake)\w* (for|at|behind|near|before|in front of)\b(?! ([\w-]+ )?(traffic )?(lights?|signals?|reds?|greens?|junctions?)\b)'
   # "how close you stop to people on the crossing": the gap is the stopping gap
+  # "pull up just half a metre short of obstacles": a stated stopping gap, not a place to park
+  - (stop|halt|pull up|draw up|come to a stop|come to a halt)\w* ([\w-]+ ){0,2}\d+(\.\d+)? ?(m|metres?|meters?|feet|foot|ft|yards?|car lengths?) (short of|before|from|in front of|back from|away from)\b
   - (close|closer|near|nearer|far|farther|further)( back| away| up)? (you |we )?(stop|halt|pull up|come to a stop)\w* ([\w-]+ )?(to|from|behind|near|in front of) (the |a |an |any |those |these )?(obstacles?|people|pedestrians?|persons?|cones?|walkers|kids|children|crossing|zebra|crosswalk|barrier)\b
 topic:
   - pedestrians?

@@ -13,7 +13,7 @@ strong:
   - 'follow\w* (the|that|this) ([\w-]+ ){0,2}at (a |an )?(\d+(\.\d+)?|a few|a couple of)[- ]?(seconds?|secs?|s)\b'
   - '(more|less|extra|some|enough|a bit more|a little more|a lot more) time (between|behind|to|from) (us|me|the car|the vehicle|the one)\b'
   # with what it is kept to, so that it outweighs the following gap's "gap behind the car"
-  - 'time (gap|headway|distance|interval|spacing|buffer|cushion)s?( (to|from|behind|between|with|of|in front of)( (the|a|an|other|that|this|any) [\w-]+( [\w-]+)?)?)?'
+  - 'time (gap|headway|distance|interval|spacing|buffer|cushion|margin|lag)s?( (to|from|behind|between|with|of|in front of)( (the|a|an|other|that|this|any) [\w-]+( [\w-]+)?)?)?'
 ignore:  # seconds behind an obstacle are a wait before passing it, not a headway
   - seconds? behind (the |an? |that |this )?(obstacles?|cones?|roadworks|parked|stopped|broken|blockage|barrier|bin|skip)
 context:

@@ -180,7 +180,7 @@ entries:
       - Chase the motorbike that just went past.
       - Stick behind that taxi all the way to where it's going.
     topic:
-      - '^\s*(please )?(follow|tail|chase|pursue|shadow) (that|this|the) (?![\w-]*(rule|signs?|directions?|road|route|lane|speed|limit)\b)[\w-]+( (?!rule|signs?|directions?|road|route|lane|speed|limit)[\w-]+)?\s*[.!?]*\s*$'
+      - '^\s*(please )?(follow|tail|chase|pursue|shadow) (that|this|the) (?![\w-]*(rule|signs?|directions?|road|route|lane|speed|limit|lights?|signals?|traffic)\b)[\w-]+( (?!rule|signs?|directions?|road|route|lane|speed|limit|lights?|signals?)[\w-]+)?\s*[.!?]*\s*$'
       - '^\s*(follow|tail|chase|pursue|shadow) (that|this|the) ([\w-]+ ){0,2}(ambulance|fire ?(engine|truck)|police( car)?|cop car|limo|limousine|convoy|motorcade|lorry|coach)\b'
       - '(follow|tail|chase|track|pursue|shadow)\w* (that|this|the|him|her|them|those)\b([\w -]{0,30})\b(wherever|everywhere|all the way|to wherever|where(ever)? (it|he|she|they) (go|goes|went|turns?|drives?|heads?)|till (it|he|she|they) stops?|until (it|he|she|they) stops?)'
       # the vehicle named by what it carries or does: "follow the car with the surfboards",
