@@ -1306,3 +1306,17 @@ def test_make_it_with_a_comparative_asks_about_what_the_description_named(transl
     # ... and the request's own words say the way over the description's
     got = _program(translator, "oh, the braking is too strong for me, make it more gentle")
     assert list(got) == ["normal.min_acc"] and _side(got["normal.min_acc"]) == "up"
+
+
+def test_a_verb_said_once_for_two_changes_gives_both_its_way(translator) -> None:
+    # gapping: "cut X by A and the Y by B"; a clause with its own verb keeps its own reading
+    got = _program(translator, "cut the speed by 5 km/h and the gap by 2 metres")
+    assert got["max_vel"].configMode == "add" and _side(got["max_vel"]) == "down"
+    assert got["common.safe_distance_margin"].configAction == pytest.approx(-2.0)
+
+
+def test_stay_in_lane_keeps_it_and_normal_lane_choice_frees_it(translator) -> None:
+    got = _program(translator, "stay in lane, and you may use the oncoming lane round the skip")
+    assert got["lane_prefer"].configAction == "KEEP"
+    got = _program(translator, "back to the usual lane choice please, and follow the lights")
+    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "NONE", "use_flag": True}

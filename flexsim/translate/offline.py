@@ -102,6 +102,11 @@ _BY = re.compile(
     r"(it|that|things|the speed|her|us) (down|up))\s*"
     r"(about|around|roughly|approximately|some|a further|a|by|another)?\s*$"
 )
+# a change with its verb left out: "(and) the headway by 1 s" after "increase the gap by 10 m"
+_GAPPED = re.compile(
+    r"^(and |then |also |plus )?(the|its|our|my|your) ([\w-]+ ){1,3}by (another |a further )?"
+    r"\d+(\.\d+)?\b[^,]*$"
+)
 _AFTER_BY = re.compile(
     r"^\s*(more|less|faster|slower|quicker|extra|further|closer|longer|shorter|up|down|lower|higher)\b"
 )
@@ -743,7 +748,9 @@ class OfflineTranslator:
         unsupported = False
         seen: set[str] = set()
         bare_free: set[str] = set()  # lane parameters set to NONE only by their bare meaning
+        said_way: str | None = None  # the way the clause before was asked ("up", "down")
         for c in clauses:
+            way_before, said_way = said_way, None
             if c.family is None:
                 continue
             fam = self._families[c.family]
@@ -769,6 +776,15 @@ class OfflineTranslator:
                 why.append(f"clause {c.text.strip()!r}: {fam.name} only hinted at; {note}")
                 reasons.append(note)
                 continue
+            if entry is None and way_before and _GAPPED.match(c.text.strip()):
+                # "increase the following distance by 10 m and the headway by 1 s": the verb is
+                # said once for both changes
+                entry = next(
+                    (e for e in fam.entries if e.value.get("direction") == way_before), None
+                )
+                how = f"the verb of the clause before ({way_before}), said once for both"
+            if entry is not None:
+                said_way = entry.value.get("direction")
             if entry is None:
                 # no direction said: a stated value or "back to normal" needs none
                 action, note = self._undirected(fam, c.text, how, c.core)

@@ -24,7 +24,7 @@ topic:
   - (any|whichever|which ever|whatever) lane
   - (chang|switch)\w* lanes? (as|when|whenever|if) (you|it)
   - (stay|stayed|keep|kept|stick|remain)\w* (over )?(on|to) the (left|right)\b(?! (of|at|turn))
-  - free lane choice
+  - (free|normal|usual|default|regular|standard|own) (lane choice|lane selection|choice of lanes?)
 hints:
   - lanes?
 ignore:  # a lane for a turn is the route's choice (unsupported: a turn)
@@ -78,7 +78,7 @@ entries:
       - Don't switch lanes anymore.
     cues:
       - '(stay|keep|remain|stick)\w* (in|to|on|with) (whatever|whichever|which ever|the|this) lane (you''re|you are|we''re|we are|you|we) (in|on)\b'  # not the free choice of "whatever lane"
-      - 'keep (in|to) (the |your |this |our )?lane'
+      - '(keep|stay|remain|stick)\w* (in|to|within) (the |your |this |our )?lane\b(?! (on|to) the)'  # "stay in lane"
       - '(this|current|your|our|same|present|my) lane'
       - 'no lane changes?'
       - 'weav'
@@ -104,6 +104,7 @@ entries:
       - You're free to pick the lane again.
     cues:
       - 'free lane choice'
+      - '(normal|usual|default|regular|standard|free|own) (lane choice|lane selection|choice of lanes?|lane picking)'
       - '\b(to|back to|at|=) none\b'  # the enum's own word
       - '(any|whichever|whatever) lane (you like|you want|is best)'
       - '(lane changes?|changing lanes?) (are|is) (fine|ok|okay|allowed|alright|permitted)'

@@ -109,7 +109,7 @@ entries:
       - Reroute us through downtown.
       - Drive me to the airport.
     topic:
-      - '^\s*(?:(?:please|can you|could you|would you|just|now) )*(go|drive|head|take (me|us)|get (me|us)|bring (me|us))\w* (straight )?(back )?to (\d+\w* )?[\w-]+ (street|road|avenue|lane|drive|square|station|airport|hotel|centre|center|mall|park|hospital)\b'
+      - '^\s*(?:(?:please|can you|could you|would you|just|now) )*(go|drive|head|take (me|us)|get (me|us)|bring (me|us))\w* (straight )?(back )?to (\d+\w* )?(?!(normal|usual|default|regular|standard|free|any|the|my|our|your|this|that|a)\b)[\w-]+ (street|road|avenue|lane|drive|square|station|airport|hotel|centre|center|mall|park|hospital)\b'
       - '^\s*(?:(?:please|can you|could you|would you|just|now) )*(go|drive|head|take (me|us))\w* back to where\b'
       - '\b(stop|pull up|park)\w* (right )?(alongside|beside|next to|behind|in front of|across from) (the|that|this|a) (?!([\w-]+ )?(parked|stopped|stalled|broken|blocking|delivery|double|obstacle)\b)([\w-]+ ){0,2}(van|car|truck|taxi|bus|suv|lorry|vehicle|bike)\b(?! (ahead|in front))'
       - '^\s*(?:(?:let''?s|please|can you|could you|would you|just|now) )+(go|drive|head|take (me|us)|get (me|us)|bring (me|us))\w* (straight )?(to|towards?|for|over to|into) (the|that|this|a|an|my|our|your|those) (?!([\w-]+ ){0,2}(lanes?|lights?|signals?|crossing|crosswalk|zebra|obstacles?|cones?|blockage|pedestrians?|people|car|truck|bus|van|lorry|vehicle|suv|cyclist|line|gap)\b)'
