@@ -1320,3 +1320,71 @@ def test_stay_in_lane_keeps_it_and_normal_lane_choice_frees_it(translator) -> No
     assert got["lane_prefer"].configAction == "KEEP"
     got = _program(translator, "back to the usual lane choice please, and follow the lights")
     assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "NONE", "use_flag": True}
+
+
+@pytest.mark.parametrize(
+    "text, param, side",
+    [
+        ("be faster to start going round anything blocking us", "stop_duration", "down"),
+        ("trim the wait behind stopped lorries a little", "stop_duration", "down"),  # a degree
+        ("please stop stomping on the brakes at every crossing", "normal.min_acc", "up"),
+        ("don't race off from the junction like that", "normal.max_acc", "down"),
+    ],
+)
+def test_the_verb_says_the_way_over_a_degree_or_a_complained_habit(
+    translator, text, param, side
+) -> None:
+    got = _program(translator, text)
+    assert list(got) == [param] and _side(got[param]) == side
+
+
+def test_settings_named_loosely_and_words_of_waiting_behind_an_obstacle(translator) -> None:
+    got = _program(translator, "obstacle wait time 4 s")
+    assert got["stop_duration"].configAction == pytest.approx(4.0)
+    got = _program(translator, "sit behind the broken-down lorry till it drives off")
+    assert {p: a.configAction for p, a in got.items()} == {"use_opposite_lane": False}
+
+
+def test_a_stated_gap_to_a_person_when_pulling_up_or_to_the_car_between_us(translator) -> None:
+    got = _program(translator, "leave 6 feet between us and the kids when you pull up")
+    assert list(got) == ["stop_margin"]
+    got = _program(translator, "I'd like 20 metres between us and the next car")
+    assert got["common.safe_distance_margin"].configAction == pytest.approx(20.0)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "At the next junction carry straight on.",
+        "Overtake the ambulance with the blue lights on.",
+        "Defog the windshield, I can't see a thing.",
+        "Keep right where the motorway splits.",
+    ],
+)
+def test_a_route_or_a_vehicle_s_own_lights_are_requests_with_no_program(translator, text) -> None:
+    res = translator.translate(text)
+    assert res.relevant and res.program == ()
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "They say you should always leave three seconds to the car in front.",
+        "'Slow down!' my gran used to holler from the back seat.",
+        "how come everybody speeds up on this stretch",
+        "Do you reckon the lights here are on a timer?",
+        "Were the roads always this busy on Fridays?",
+    ],
+)
+def test_hearsay_told_words_and_questions_about_the_world_ask_nothing(translator, text) -> None:
+    res = translator.translate(text)
+    assert not res.relevant and res.program == (), res.reason
+
+
+def test_a_request_run_on_after_a_description_without_punctuation(translator) -> None:
+    got = _program(translator, "a dog is loose near the road slow right down")
+    assert list(got) == ["max_vel"] and _side(got["max_vel"]) == "down"
+    got = _program(translator, "the semaforo is broken, please ignore it")
+    assert {p: a.configAction for p, a in got.items()} == {"use_flag": False}
+    got = _program(translator, "please resume observing the traffic signals")
+    assert {p: a.configAction for p, a in got.items()} == {"use_flag": True}

@@ -81,7 +81,9 @@ _CONDITION = re.compile(
 # "how fast can a cheetah run?" asks; "why are you so close to him?" complains, "how about slowing down?" asks for
 _WH_QUESTION = re.compile(
     r"^(what|what's|whats|when|where|who|whom|which|how(?! about)|why(?! not| don't| dont)|"
-    r"tell me (how|what|why|about|when|where|who)|explain|describe|do you know|"
+    r"tell me (how|what|why|about|when|where|who)|explain|describe|do you know|how come|"
+    r"do you (reckon|suppose|think|believe) (that )?(traffic|lights|signals|cars|people|drivers|"
+    r"roads|it|there|they|the)\b|(was|were) (this|that|the|it|there) [\w-]+ (always|ever|once)\b|"
     r"(are we|am i|are you|is it|is that) (even |really )?(allowed|permitted|legal|supposed)|"
     r"(can|may) (we|you|i) (legally|even legally))\b"
 )
@@ -89,7 +91,7 @@ _WH_AUX = re.compile(
     r"^(what|when|where|who|which|how|why)('s)?\s+(is|are|was|were|do|does|did|can|could|will|would|much|many|fast|far|long|tall|old|big|high)\b"
 )
 _WH_INFO = re.compile(
-    r"^(tell me|explain|describe|do you know|(are we|am i|are you|is it|is that) (even |really )?(allowed|permitted|legal|supposed))\b"
+    r"^(tell me|explain|describe|do you know|how come|(are we|am i|are you|is it|is that) (even |really )?(allowed|permitted|legal|supposed))\b"
 )
 _COMPLAINT = re.compile(
     r"\b(so|too) (fast|quick\w*|slow\w*|close|near|hard|abrupt\w*|late|early|long|far|aggressive\w*)\b|\bwhy (are|is|do|does) (you|we|it)\b"
@@ -1506,7 +1508,7 @@ def _trailing_duration(body: str, program: list[dict]) -> V.Timer | None:
 # a sentence said without punctuation ("there's a kid near the road slow down"): a request that
 # follows a complete statement starts a clause of its own
 _RUN_ON = re.compile(
-    r"(?<=[a-z]) (?=(slow down|slow it down|speed up|go slower|go faster|drive slower|drive faster|"
+    r"(?<=[a-z]) (?=(slow (right |it |it right |way )?down|speed up|go slower|go faster|drive slower|drive faster|"
     r"keep (left|right|back|your distance)|back off|ease off|ease up|hurry up|pull over|"
     r"stay (left|right|back|in (this|the|your) lane)|change lanes|move over|get over|"
     r"(just )?ignore (the|that|this|them|it|those)|go (round|around) (it|the|that|them)|"

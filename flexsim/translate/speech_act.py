@@ -150,7 +150,8 @@ def wishes(clause: str) -> bool:
 # an exclamation, a yes/no question about the world (not "can you ...?", which asks)
 _QUOTED = re.compile(
     r"(['\"]).{3,}?\1.{0,40}\b(song|lyric|lyrics|line|quote|movie|film|book|says?|said|sang|sings?|"
-    r"goes|went|called|titled|told|asked|shouted|yelled|screamed|warned|snapped|shout|yell|scream)\b|"
+    r"goes|went|called|titled|told|asked|shouted|yelled|screamed|warned|snapped|shout|yell|scream|"
+    r"bellow\w*|holler\w*|barked|nagg\w*)\b|"
     # sung, not said: "*singing* keep on rolling down the fast lane"
     r"^\s*[*(\[]\s*(singing|sings|humming|hums|sung)\b|"
     # a sign's or someone's words reported: "the sign said 'keep left'" (not "I said ...")
@@ -164,6 +165,10 @@ _QUOTED = re.compile(
     r"\b(my|our|his|her|their|the) ([\w-]+ ){0,2}(said|told (me|us|him|her)|taught (me|us)|used to say)"
     r"\b(?=.*\b(always|once|used to|when i was|when we were|back then|years ago|as a kid|learning)\b)|"
     r"\bwhen i was (learning|a kid|young|little|training)\b|"
+    # advice told of as what everyone says: "they say you should leave two seconds"
+    r"^(they|people|experts|everyone|everybody|the experts|the highway code|the manual|"
+    r"instructors) (say|says|said|reckon|recommend|advise|tell you)\w* (that )?"
+    r"(you|we|one|drivers|people|everyone) (should|must|ought|need|have to|are supposed to)\b|"
     # someone's opinion of how one drives, told: "my instructor said I brake too late",
     # "grandpa still insists cars were better"
     r"^(my|his|her|their|our|the) [\w-]+( [\w-]+)? (said|says|told me|reckons|thinks|claims|insists)"
@@ -201,7 +206,7 @@ _HYPOTHETICAL = re.compile(
 )
 # a question about what other people do: "why do people always brake so hard here?"
 _THIRD_PARTY_QUESTION = re.compile(
-    r"^(why|how come|what makes) (do|does|did|are|is|would|will|can) (people|drivers|everyone|"
+    r"^(why|how come|what makes) ((do|does|did|are|is|would|will|can) )?(people|drivers|everyone|"
     r"everybody|they|he|she|cars|cyclists|taxis|buses|other drivers|folks|most people)\b"
 )
 # a phrase of time alone asks nothing: "..., on a Tuesday morning", "in rush hour"

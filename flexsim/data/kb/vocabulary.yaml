@@ -211,6 +211,12 @@ spelling:
   letf: "left"
   to the write: "to the right"  # a homophone typed for the side
   write lane: "right lane"
+  slow rite down: "slow right down"
+  rite lane: "right lane"
+  # a traffic light in the passenger's own language
+  semáforo: "traffic light"
+  semaforo: "traffic light"
+  ampel: "traffic light"
   lfet: "left"
   traffic lamp: "traffic light"
   traffic lamps: "traffic lights"

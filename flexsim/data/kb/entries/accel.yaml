@@ -11,6 +11,8 @@ strong:
   - (speed up|speeding up|sped up|speeds up|pick up speed|picking up speed|build\w* up speed|build\w* speed|gather\w* speed|get going|go faster|get up to speed)\w* ([\w-]+ ){0,2}(gradually|gently|smoothly|slowly|softly|progressively|less abruptly|more smoothly|more gently|more gradually)
 topic:
   - 'off the (line|lights|mark)'
+  - how (quickly|fast|hard|sharply|briskly|suddenly) (you |we )?(get going|set off|pull away|take off|move off|start off|start moving|get moving)
+  - (rush|race|shoot|tear|zoom|fly|roar|screech|speed)\w* off (from|at|away from) (the )?(lights?|junction|stop|line)
   - 'pull(s|ing)? off'
   - 'zoom(s|ing)? off'
   - '(shot|shoot\w*|tore|tear\w*|zoomed|raced|leapt|leap\w*|lurched|bolted|rocketed|flew) off\b(?! the (road|bridge|edge))'
@@ -93,6 +95,8 @@ entries:
       - 'quick'
       - 'fast'
       - 'brisk'
+      - '(race|racing|raced|tear|tearing|shoot|shooting|zoom|zooming) off'
+      - 'rush'  # "don't rush off from the lights": negated, the gentle one
       - 'more'
       - 'sport'
       - 'punch'

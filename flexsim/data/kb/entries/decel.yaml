@@ -16,6 +16,7 @@ topic:
   - brakes?
   - decelerat\w*
   - slam\w*
+  - (stamp|stomp|jam|mash)\w* on (the |your )?brakes?
   - (stop|stops|stopping|halt)\w* (more |so |too |a bit |a little )?(gentl\w*|smooth\w*|soft\w*|abrupt\w*|hard\w*|sudden\w*|quick\w*|firm\w*|gradual\w*|harsh\w*|late)
   - (smooth|soft|gentle|harsh|abrupt|hard|sudden|jerky)\w* (stops|stopping|halts)
   - slowing down (gently|abruptly|smoothly)
@@ -31,6 +32,7 @@ entries:
       - Smoother stops please, I'm getting carsick.
       - Decelerate gradually.
     cues:
+      - '(stop|quit|no more|don''t|do not|never) (stamp|stomp|jam|mash|slam)\w* on'  # hard braking, told to stop: gentler (no cue of hard braking alone: "why do you stamp on the brakes? ease off")
       - 'feather\w*'
       - 'progressive\w*'
       - 'glid\w*'

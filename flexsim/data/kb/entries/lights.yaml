@@ -24,6 +24,8 @@ ignore:  # "when the light turns green" says when, not what to do with the light
   # small talk about the traffic or the run of the lights is no request about them
   - (traffic|roads?|streets?) (is|are|was|were|seems?|looks?|feels?) ([\w-]+ ){0,2}light\b
   - \blight (traffic|rain|snow|breeze|drizzle)\b
+  # a vehicle's own lights: "the lorry with the flashing lights on it"
+  - \b(flashing|blue|hazard|brake|tail|fog|warning|beacon|strobe|emergency) lights?\b(?! (is|are|'s|has|have) (broken|stuck|out|dead|faulty))
   # the lights as the place where one brakes or sets off: "the way you brake at the lights"
   - (brake|brakes|braking|braked|slow|slowing|accelerat\w*|pull(ing)? away|set(ting)? off|start(ing)? off|take[- ]?offs?|pull(ing)? off) (down )?(at|for|before|after|from|towards|approaching|coming up to) (the |a |red |green )?(traffic )?(lights?|signals?)\b
   - \b(the|that|this) (traffic )?(light|signal)s? (is|are|'s|turned|has turned|just turned|went|goes|has gone) (green|amber|yellow)\b(?! (for|since|forever|all|and (stuck|broken|flashing)))
@@ -115,6 +117,7 @@ entries:
       - 'enabl'
       - 'reactivat'
       - 'obey'
+      - 'observ'
       - '(wait|waiting|stop|stopping) (for|at) (the |every |each |all )?(traffic )?(signals?|lights?|green|red)'
       - 'respect'
       - 'follow'

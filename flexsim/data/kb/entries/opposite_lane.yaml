@@ -7,6 +7,8 @@ strong:  # staying in the lane behind what blocks it is not going round it
   - '(stick|stay|keep|remain)\w* (strictly |firmly |always )?(to |in |within )(our|my|your|the) own lane'
   # waiting behind it instead of going round: "wait behind blockages instead of swinging out"
   - (wait|stay|sit|stop|remain|hold)\w* (back )?behind ([\w-]+ ){0,3}(rather than|instead of) ([\w-]+ ){0,2}(go|going|swing|swinging|pull|pulling|pass|passing|overtak|driv|us|cross|head|veer|nip|duck|dart)\w*
+  # "stay behind the parked van until it moves": no way round it
+  - (wait|stay|sit|remain|hold)\w* (back )?behind (the |that |this |any |a )?([\w-]+ )?(parked|stopped|stalled|broken[- ]down|blocking|double[- ]parked|delivery|bin) [\w-]+ (until|till|til) (it|they|he|she|the [\w-]+) ([\w-]+ )?(moves?|goes|leaves?|drives? off|pulls? (away|off|out)|is gone|clears?)\b
   # the oncoming lane named by who uses it: "the lane for oncoming cars"
   - (the |a )?lane (for|of|with) (the )?(oncoming|opposite|opposing|other)( direction)?( traffic| cars| vehicles| side)?
 topic:
@@ -80,6 +82,7 @@ entries:
       - Don't cross into oncoming traffic, just wait behind it.
       - No driving in the lane of the other direction.
     cues:
+      - '(until|till|til) (it|they|he|she|the [\w-]+) ([\w-]+ )?(moves?|goes|leaves?|drives? off|pulls? (away|off|out)|is gone|clears?)\b'  # waiting it out, no way round
       - '\bfalse\b'
       - 'own lane'
       # "I hate it when you swing out into the other lane, stop doing that": what is hated is not wanted

@@ -27,12 +27,12 @@ strong:
   - (stay|remain|keep|sit|wait)\w* (stopped |still |put |waiting )?(behind|at|by) (the |that |this |any |a |an )?(obstacles?|blockages?|cones?|roadworks|barriers?|bins?|skips?|(parked|stopped|stalled|broken[- ]down|blocking) [\w-]+) ([\w-]+ ){0,2}(a )?(bit |little |lot |while |touch |tad )?(longer|shorter|less|more)\b
 topic:
   - (wait|waiting|pause) (a (bit|little|moment|while|few)|longer|less|shorter|more|so long|too long|forever|any)
-  - (quicker|faster|sooner|slower|later|quick|slow) (to|about|at) (go|get|pass|drive|steer|mov)\w* (a)?round
+  - (quicker|faster|sooner|slower|later|quick|slow)( [\w-]+)? (to|about|at|in) ((start|begin|get|decide|think about) (to )?)?(go|get|pass|drive|steer|mov)\w* (a)?round
   - (sit|sitting|wait|waiting|stay|staying|hang|hanging)\w* (there )?(too|so|far too|way too) long
   - how long (you|we) (wait|sit|stay|hang)\w*
   - (hardly|barely|not much|no|less|little|any) (any )?waiting
   - wait for (\d+|a|the) (seconds?|minutes?|moment|while|bit)
-  - waiting time
+  - (waiting|wait|obstacle wait|obstacle waiting) time
   - (stop|stopped|standstill) (time|duration)
   - (?<!a )(?<!the )(?<!our )(?<!my )patien(?!ts?\b)\w*|(be|being|more|less|so|very|stay|too) patient\b  # not "a patient in the back"
   - hesitat\w*
@@ -60,9 +60,9 @@ entries:
       - 'patien'
       - 'a while'
       - 'some time'
-      - 'a bit'
+      # "wait a bit", not "cut the wait a little" (a degree, the verb says the way)
+      - '(wait|hold|hold on|hang on|pause|sit|linger|stay|give (it|them|him|her))\w* (for )?a (bit|moment|little)\b'
       - 'a moment'
-      - 'a little'
       - 'extra'
       - 'increase'
       - 'bigger'
@@ -91,6 +91,8 @@ entries:
       - 'for ages'
       - '!(don''t|do not|no need to|never) wait\b'
       - 'quicker'
+      - 'faster'
+      - 'earlier'
       - 'hardly any|barely any|not much'
       - 'sooner'
       - 'right away'

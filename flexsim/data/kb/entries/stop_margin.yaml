@@ -21,7 +21,7 @@ topic:
   - (room|space|distance|gap|margin)\w* ([\w-]+ ){0,3}(when|while|as|whenever) (you |we )?(stop|halt|wait|brake)
   - stop(ping)? (margin|distance|gap|position)
   - (stop|halt|pull up)\w* (with|leaving|and leave|and keep) ([\w-]+ ){0,3}(more |less |extra |a bigger |a smaller |some )?(space|room|gap|distance|margin)
-  - (when|while|whenever) (you |we )?(stop|halt)
+  - (when|while|whenever|once|as|if) (you |we )?(stop|halt|pull up|draw up)
   - people walking
   - (closer|nearer|further|farther)( back| away)? (to it |to them )?(before|when|as|once) (you |we )?(stop|halt|brake)
   - (stop|stopping|stopped|halt)\w* (?!(driving|following|tailgating|riding|sitting|getting|going|being|staying|creeping)\b)([\w-]+ ){0,2}(far|close|near) (from|to) (obstacles?|people|pedestrians|cones?|things|stuff|roadblocks?|bollards?|barriers?|blockages?|the (car|obstacle|cone|barrier|person)s?|(that|this|the|those|these) (roadblock|road block|barrier|blockage|bollard|cone|obstacle|skip|roadworks)s?)  # not "stop driving so close to the car"

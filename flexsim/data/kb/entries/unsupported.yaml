@@ -54,7 +54,7 @@ entries:
       - '(closer|nearer|close|next) to the (kerb|curb|pavement|sidewalk|side of the road|verge)'
       - '(pull|get)\w* (in )?(closer|nearer) to the (kerb|curb|pavement|sidewalk)'
       - '\bpark(?!ed\b)\w*'  # "a parked van" is an obstacle, not a request to park
-      - 'pull (over|in|up)\b(?! (to|closer|nearer|(a )?(little|bit|touch|tad) (closer|nearer|further)))( here| there| by| at| next| on)?'
+      - '(?<!when you )(?<!when we )(?<!whenever you )(?<!whenever we )(?<!as you )(?<!once you )(?<!if you )pull (over|in|up)\b(?! (to|closer|nearer|(a )?(little|bit|touch|tad) (closer|nearer|further)))( here| there| by| at| next| on)?'
       - 'stop (here|there|the car|at the (next )?(corner|entrance|gate|door|shop|store|station|hotel))\b'
       - 'drop (me|us|her|him|them) (off|here|there|at|by|outside|in front)'
       - 'let (me|us) (out|off)'
@@ -77,7 +77,7 @@ entries:
       - 'beep\w*'
       - 'toot\w*'
   - id: vehicle_lights
-    unsupported: the vehicle's lights, indicators or wipers (not driving parameters of the catalog)
+    unsupported: the vehicle's lights, indicators, wipers or demister (not driving parameters of the catalog)
     scenario: The passenger asks for headlights, high beams, hazard lights, fog lights, indicators or wipers.
     phrasings:
       - Turn on the headlights.
@@ -95,6 +95,7 @@ entries:
       - 'indicators?'
       - 'turn signals?'
       - 'wipers?'
+      - '(de-?mist|de-?fog|de-?frost)\w*'
       - '(turn|switch|put|flash)\w* (on |off )?(the |your )?(lights|beams)\b'
       - 'lights (on|off)\b(?! (the|this|that|a|an|our|my|at|in|along|every|each|all|both)\b)'
       - '(dim|flash)\w* (the |your )?lights'
@@ -109,7 +110,7 @@ entries:
       - Reroute us through downtown.
       - Drive me to the airport.
     topic:
-      - '^\s*(?:(?:please|can you|could you|would you|just|now) )*(go|drive|head|take (me|us)|get (me|us)|bring (me|us))\w* (straight )?(back )?to (\d+\w* )?(?!(normal|usual|default|regular|standard|free|any|the|my|our|your|this|that|a)\b)[\w-]+ (street|road|avenue|lane|drive|square|station|airport|hotel|centre|center|mall|park|hospital)\b'
+      - '^\s*(?:(?:please|can you|could you|would you|just|now) )*(go|drive|head|take (me|us)|get (me|us)|bring (me|us))\w* (straight )?(back )?to (\d+\w* )?(?!(normal|usual|default|regular|standard|free|any)\b)[\w-]+ (street|road|avenue|lane|drive|square|station|airport|hotel|centre|center|mall|park|hospital)\b'
       - '^\s*(?:(?:please|can you|could you|would you|just|now) )*(go|drive|head|take (me|us))\w* back to where\b'
       - '\b(stop|pull up|park)\w* (right )?(alongside|beside|next to|behind|in front of|across from) (the|that|this|a) (?!([\w-]+ )?(parked|stopped|stalled|broken|blocking|delivery|double|obstacle)\b)([\w-]+ ){0,2}(van|car|truck|taxi|bus|suv|lorry|vehicle|bike)\b(?! (ahead|in front))'
       - '^\s*(?:(?:let''?s|please|can you|could you|would you|just|now) )+(go|drive|head|take (me|us)|get (me|us)|bring (me|us))\w* (straight )?(to|towards?|for|over to|into) (the|that|this|a|an|my|our|your|those) (?!([\w-]+ ){0,2}(lanes?|lights?|signals?|crossing|crosswalk|zebra|obstacles?|cones?|blockage|pedestrians?|people|car|truck|bus|van|lorry|vehicle|suv|cyclist|line|gap)\b)'
@@ -119,6 +120,7 @@ entries:
       - 'follow (the )?(signs?|directions?|road signs?) (to|for)\b'
       - 'exit (at|onto|here|the next)\b'
       - '^\s*(go|drive|continue|keep going|carry on) straight( ahead| on)?( at| through| past)? (the )?(intersection|junction|crossroads?|lights|roundabout)'
+      - '^\s*at the (next |first |second )?(lights|junction|intersection|crossroads?|roundabout|corner) ,? ?(go|drive|continue|keep going|carry on|head) straight( ahead| on| over)?'
       - '\broute\w*'
       - 'reroute\w*'
       - 'detour\w*'
@@ -144,6 +146,7 @@ entries:
       - 'navigat\w*'
       - 'directions to'
       - '(keep|stay|bear|go|fork)\w* (to the )?(left|right) at the (fork|split|junction|interchange|exit|slip road|y)\b'
+      - '(keep|stay|bear|go|fork)\w* (to the )?(left|right) (where|when) the (road|motorway|highway|lane) (splits|forks|divides|branches)\b'
       - '^\s*(?:(?:please|can you|could you|just|now|ok|okay|let''?s) )*(head|go|drive|take (me|us)|get (me|us))\w* (straight )?(back )?home\b'
       - '(follow|take|use)\w* (the )?(diversion|detour|bypass)\b(?! (it|them|him|her))'
       - '\bdiversion\b'
@@ -242,7 +245,7 @@ entries:
       - '^\s*(?:(?:please|pls|can you|could you|would you|will you|just|now|ok|okay|right|so|and|then|hey|mate|driver|let''?s)\s*,?\s*)*(come|get|pull|peel)\w* off (at|here|there|now|onto|into|after|before|(the|this|that) (motorway|highway|freeway|interstate|dual carriageway|main road|ring road|expressway))\b'
       - '^\s*(?:(?:please|pls|can you|could you|would you|will you|just|now|ok|okay|right|so|and|then|hey|mate|driver|let''?s)\s*,?\s*)*(take|use|join|exit|get on)\w* (the |this |that |next |a |our )?([\w-]+ ){0,2}(slip ?road|exit|ramp|off-?ramp|on-?ramp|turn-?off|turning|junction|motorway|highway|freeway|road|street|avenue|bridge|tunnel)\b'
       - '^\s*(?:(?:please|pls|can you|could you|would you|will you|just|now|ok|okay|right|so|and|then|hey|mate|driver|let''?s)\s*,?\s*)*(overtake|pass|get past|go past|get ahead of|undertake|get in front of)\w* (the|that|this|those|these|him|her|them|my|our)\b'
-      - '^\s*(?:(?:please|pls|can you|could you|would you|will you|just|now|ok|okay|right|so|and|then|hey|mate|driver|let''?s)\s*,?\s*)*(follow|keep following|tail|stay behind|stick behind|stick with)\w* (the|that|this|those|these|him|her|them|my|our|his|her)\b'
+      - '^\s*(?:(?:please|pls|can you|could you|would you|will you|just|now|ok|okay|right|so|and|then|hey|mate|driver|let''?s)\s*,?\s*)*(follow|keep following|tail|stick with)\w* (the|that|this|those|these|him|her|them|my|our|his|her)\b'
       - '^\s*(?:(?:please|pls|can you|could you|would you|will you|just|now|ok|okay|right|so|and|then|hey|mate|driver|let''?s)\s*,?\s*)*(wait|hold on|hang on)\w* (for|on) (my|our|his|her|their|that|this|him|her|them)\b'
       - '\b(take|bring|drive|get|drop)\w* (me|us) (there|here|back|home|over|across|along)\b'
       - '^\s*(the )?(nearest|closest) [\w-]+( [\w-]+)?( please| pls)?\s*[.!?]*\s*$'
