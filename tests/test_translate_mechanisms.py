@@ -1388,3 +1388,30 @@ def test_a_request_run_on_after_a_description_without_punctuation(translator) ->
     assert {p: a.configAction for p, a in got.items()} == {"use_flag": False}
     got = _program(translator, "please resume observing the traffic signals")
     assert {p: a.configAction for p, a in got.items()} == {"use_flag": True}
+
+
+def test_moving_into_a_side_lane_once_is_a_lane_change(translator) -> None:
+    for text in ("could you nip into the right lane", "merge one over to the right please"):
+        got = _program(translator, text)
+        assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "RIGHT"}
+
+
+def test_cruising_along_a_lane_asks_no_speed(translator) -> None:
+    got = _program(translator, "get in the leftmost lane and cruise along there, no rush")
+    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "LEFT"}
+
+
+def test_a_description_after_the_request_names_the_concept_not_the_way(translator) -> None:
+    text = "take the right-hand lane and stay there, the left one's full of trucks"
+    got = _program(translator, text)
+    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "RIGHT"}
+
+
+def test_a_unit_hyphenated_to_its_number_and_a_count_of_things(translator) -> None:
+    got = _program(translator, "leave a 6-metre gap to the lorry")
+    assert got["common.safe_distance_margin"].configAction == pytest.approx(6.0)
+    got = _program(translator, "a 3-second gap to the car ahead, please")
+    assert got["common.idling_time"].configAction == pytest.approx(3.0)
+    # "3 dozen" counts eggs; it is no braking value
+    got = _program(translator, "brake softer, I have 3 dozen eggs in the boot")
+    assert list(got) == ["normal.min_acc"] and _side(got["normal.min_acc"]) == "up"

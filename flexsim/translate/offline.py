@@ -54,7 +54,8 @@ _GENERIC_DOWN = re.compile(
 # A clause that describes ("that bus is slow", "I'm not in a hurry") rather than asks: it gives its
 # words to the clause that asks, and only makes an action of its own when nothing else asks.
 _DESCRIPTIVE = re.compile(
-    r"^(i'?m|i am|we'?re|we are|you'?re|you are|you were|your|he'?s|she'?s|(this|that) (one|1|\w+)'s|i (really )?(like|love|enjoy|hate)|it'?s(?! (not )?(fine|ok|okay|alright|safe|allowed|good|dangerous|too dangerous|legal|illegal) to)|"
+    r"^(i'?m|i am|we'?re|we are|you'?re|you are|you were|your|he'?s|she'?s|(this|that) (one|1|\w+)'s|"
+    r"(the|this|that|these|those) ([\w-]+ ){0,2}(one|1|lane|light|road|street|car|gap)'s|i (really )?(like|love|enjoy|hate)|it'?s(?! (not )?(fine|ok|okay|alright|safe|allowed|good|dangerous|too dangerous|legal|illegal) to)|"
     r"it (keeps|is|was|has|seems|looks|brakes|stops)|they'?re|that'?s|"
     r"(that|this|the|these|those) \w+( \w+){0,2} (is|are|was|were|has|have|keeps?|seems?|looks?)|there'?s|there (is|are)|"
     r"people|someone|somebody|i think|my|he|she|they|because|since|as|now that)\b"
@@ -596,7 +597,12 @@ class OfflineTranslator:
                 and not (c.family is None and self._cabin(c.text))
             ):
                 prev = merged[-1]
-                if c.family is not None:
+                if c.family is not None and c.start in describing and prev.start not in told:
+                    # a description of the same concept after the request: its numbers count,
+                    # the request's words say the way ("pick the right-hand lane, the left one's
+                    # full of buses")
+                    core, own = "", prev.own or prev.text
+                elif c.family is not None:
                     # two clauses of one family: all their numbers count (the target one wins),
                     # and all their words say the way
                     core, own = "", ""
@@ -1297,6 +1303,7 @@ _COUNTED = re.compile(
     r"\s*(months?|years?|weeks?|days?|kids?|children|people|persons?|passengers?|times|kilos?|"
     r"pounds?|lbs|percent|per ?cent|%|o'?clock|am|pm|floors?|stops?|exits?|lanes?|cars?|pupils?|"
     r"students?|babies|dogs?|bags?|euros?|dollars?|bucks?|things?|goes|go|shots?|moves?|pieces?|"
+    r"dozens?|eggs|boxes|bottles|cups|glasses|plates|items|parcels|packages|"
     # "not in one big jerk": an adjective and a noun after the number count something
     r"(big|huge|small|tiny|single|whole|long|quick|sudden|sharp|hard|massive|giant|great) [a-z]+)\b"
 )

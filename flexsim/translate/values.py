@@ -171,7 +171,8 @@ _UNIT_TABLE: tuple[tuple[str, Dimension, float], ...] = (
     (r"seconds?|secs?|s\b", "time", 1.0),
 )
 _UNIT_RE = "|".join(f"(?P<u{i}>{rx})" for i, (rx, _, _) in enumerate(_UNIT_TABLE))
-_QUANTITY = re.compile(rf"(?<![\w.])(?P<num>-?\d+(?:[.,]\d+)?)\s*(?:(?:{_UNIT_RE})(?![\w/]))?")
+# "a 4-second gap", "the 3-metre rule": a unit hyphenated to its number is still its unit
+_QUANTITY = re.compile(rf"(?<![\w.])(?P<num>-?\d+(?:[.,]\d+)?)\s*(?:-?(?:{_UNIT_RE})(?![\w/]))?")
 
 
 @dataclass(frozen=True)

@@ -4,8 +4,9 @@ base: lane_free  # "change lanes again" with no side: free lane choice, not one 
 strong:
   # "take the lane to the right once": one time, one change ("once we pass it" is a time)
   - '\b(take|move|switch|change|go|get|pull|shift|hop|swap)\w* ([\w-]+ ){0,4}(left|right)( lane)? (just )?once\b(?! (we|you|it|the|i|they|there|that|this|past|clear)\b)'
-  - '\b(get|move|go|pull|hop|nip|shift|scoot|slide|pop|cut|duck|swing)\w* over (one|1) (to the |to |towards the )?(left|right)\b'
+  - '\b(get|move|go|pull|hop|nip|shift|scoot|slide|pop|cut|duck|swing|merge)\w* over (one|1) (to the |to |towards the )?(left|right)\b'
   - '\b(1|a|one) lane (more |further )?(to|towards|over to) (the )?(left|right)\b'
+  - '\b(merge|move|get|go|shift|pull|hop|nip|scoot|slide|pop)\w* (one|1) (lane )?over (to the |to |towards the )?(left|right)\b'  # "merge one over to the left"
   - (hop|move|get|pull|switch|swap|nip|slide|slip|duck|cut)\w* (over )?(into|in|to) (it|that one|that lane|there)\b  # the lane the clause before named
   - '\b(get|move|pull|nip|squeeze|scoot|pop|slide|shift|hop|jump|swing|duck)\w* (over )?(in )?to the (left|right)\b(?! lane| side of| hand lane|most|-most| and stay| and keep)'
   - '(changed? (my|our) mind|change of plan|forget it|never ?mind) ([\w-]+ ){0,3}(switching|changing|the) lanes?'
@@ -21,7 +22,7 @@ topic:
   - lane changes?
   - (left|right) lane change
   - move (over|across)
-  - (mov|shift|merg|get|pull|go|cut|slid|hop|switch|chang|swap)\w* ([\w-]+ )?(into|to|over to|onto|in) (the |a )?(?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)(?![\w-]*most\b)([\w-]+ )?lane
+  - (mov|shift|merg|get|pull|go|cut|slid|hop|switch|chang|swap|pop|nip|duck|slip|scoot|swing|squeez)\w* ([\w-]+ )?(into|to|over to|onto|in) (the |a )?(?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)(?![\w-]*most\b)([\w-]+ )?lane
   - (mov|shift|merg|pull|go|get|slid|hop)\w* (us |me |over |across )?(over )?(one|a|1) lane
   - (mov|shift|merg|pull|go|get|slid|hop|switch|chang)\w* (over |across )?(left|right) (by )?(one|a|1) lane
   - merge\w* (left|right|to the (left|right)|over)

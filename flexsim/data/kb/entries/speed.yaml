@@ -15,7 +15,7 @@ topic:
   - rush\w*
   - km ?/ ?h|kmh|kph|mph|miles (per|an|a) hour|kilometers? (per|an|a) hour|kilometres? (per|an|a) hour
   - velocity
-  - (adaptive )?cruise( control)?( speed)?|\bacc\b( speed)?
+  - (adaptive )?cruise (control|speed)( speed)?|\bacc\b( speed)?|cruising speed  # not "cruise along there" (a lane)
   - pace
   - crawl\w*
   - step on it
