@@ -1415,3 +1415,14 @@ def test_a_unit_hyphenated_to_its_number_and_a_count_of_things(translator) -> No
     # "3 dozen" counts eggs; it is no braking value
     got = _program(translator, "brake softer, I have 3 dozen eggs in the boot")
     assert list(got) == ["normal.min_acc"] and _side(got["normal.min_acc"]) == "up"
+
+
+def test_forget_about_doing_something_negates_it(translator) -> None:
+    got = _program(translator, "forget about keeping to the right lane, any lane will do")
+    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "NONE"}
+
+
+def test_a_time_of_day_is_no_value(translator) -> None:
+    text = "set off a bit more briskly from the lights? my train leaves at nine"
+    got = _program(translator, text)
+    assert list(got) == ["normal.max_acc"] and _side(got["normal.max_acc"]) == "up"

@@ -11,7 +11,7 @@ from __future__ import annotations
 import re
 
 NEGATION = re.compile(
-    r"\b(don'?t|do not|dont|never|stay off|keep off|stay out of|keep out of|no longer|not|no more|stop (?=\w+ing\b)|quit|avoid|without|no need to|"
+    r"\b(don'?t|do not|dont|never|stay off|keep off|stay out of|keep out of|no longer|not|no more|stop (?=\w+ing\b)|forget about (?=\w+ing\b)|never ?mind (?=\w+ing\b)|quit|avoid|without|no need to|"
     r"nor|shouldn'?t|mustn'?t|can'?t|cannot|won'?t|isn'?t necessary|refrain from|no|"
     r"didn'?t|did not|wouldn'?t|would not|doesn'?t|does not|rather not|better not|"
     r"disable|deactivate|switch off|turn off|needn'?t|need not|"

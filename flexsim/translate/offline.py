@@ -615,8 +615,8 @@ class OfflineTranslator:
                 elif prev.start in told:
                     # requests merged into the description that names their concept say the
                     # way when they say any: "the braking is too strong, make it softer"
-                    core = prev.core or prev.text
                     own = f"{prev.own} , {c.text}" if prev.own else c.text
+                    core = own  # ... and say the number: "the headway thing, set it to 2.5"
                 else:
                     core, own = prev.core or prev.text, ""
                 merged[-1] = _Clause(
@@ -1174,12 +1174,14 @@ class OfflineTranslator:
                     return self._number(
                         sib, direction, e.value["vague"] if e else float(sib.default), text
                     )  # type: ignore[arg-type]
-            # "I'm 7 months pregnant", "we're 4 people": a count of something else is no value
+            # "I'm 7 months pregnant", "we're 4 people": a count of something else is no value;
+            # nor is a time of day ("visiting hours end at 8 and it's 20 to")
             bare = [
                 q
                 for q in qs
                 if q.dimension == "none"
                 and not _COUNTED.match(text[q.end :])
+                and not _CLOCK.search(text[: q.start])
                 # "drive at 40" is km/h; "at 1" or "at 3" is no speed anyone asks for by number
                 and not (p.unit == "m/s" and q.value < BARE_SPEED_MIN_KMH)
             ]
@@ -1298,6 +1300,10 @@ class OfflineTranslator:
 # requests about places, which may be named after things in the cabin ("the phone shop")
 _PLACES = frozenset(
     ("unsupported:route", "unsupported:park", "unsupported:reverse", "unsupported:manoeuvre")
+)
+_CLOCK = re.compile(
+    r"\b((ends?|clos\w*|opens?|starts?|finish\w*|leaves?|departs?|arriv\w*|begins?|lands?|due) "
+    r"(at|by|until|till|before|around)|it'?s( already| nearly| almost)?)\s*$"
 )
 _COUNTED = re.compile(
     r"\s*(months?|years?|weeks?|days?|kids?|children|people|persons?|passengers?|times|kilos?|"
