@@ -1426,3 +1426,19 @@ def test_a_time_of_day_is_no_value(translator) -> None:
     text = "set off a bit more briskly from the lights? my train leaves at nine"
     got = _program(translator, text)
     assert list(got) == ["normal.max_acc"] and _side(got["normal.max_acc"]) == "up"
+
+
+def test_after_the_score_setting_off_seconds_behind_the_car_and_what_others_do(
+    translator,
+) -> None:
+    # round 23's wrong actions, each as its mechanism (fixed after its first-sight score)
+    got = _program(translator, "step on it a bit more when setting off, this is so sluggish")
+    assert list(got) == ["normal.max_acc"] and _side(got["normal.max_acc"]) == "up"
+    got = _program(translator, "keep two more seconds behind the car in front, it's icy")
+    assert list(got) == ["common.idling_time"]
+    for text in (
+        "Weird how nobody round here ever uses the right lane.",
+        "My dad drove buses for years and never once changed lanes without indicating.",
+    ):
+        res = translator.translate(text)
+        assert res.program == (), (text, res.program)

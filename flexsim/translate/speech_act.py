@@ -65,7 +65,10 @@ _PLURAL_STATEMENT = re.compile(
 )
 # people described by what they do: "people who never indicate drive me mad"
 _WHO_STATEMENT = re.compile(
-    r"^(people|drivers|those|anyone|anybody|folk|everyone|someone|somebody|cyclists|guys) (who|that)\b"
+    r"^(people|drivers|those|anyone|anybody|folk|everyone|someone|somebody|cyclists|guys) (who|that)\b|"
+    # what everyone here does: "funny how nobody here ever uses the left lane"
+    r"^(funny|weird|strange|odd|amazing|interesting|annoying) (how|that) (nobody|no one|everyone|everybody|"
+    r"people|drivers|they|no-one)\b"
 )
 _PAST = re.compile(
     r"\b(was|were|did|had|took|went|got|made|came|saw|ran|drove|caught|hit|sat|stood|held|felt|"
@@ -101,7 +104,9 @@ def describes(clause: str) -> bool:
 
 
 _PAST_FIRST = re.compile(
-    r"^(was|were|did|had|took|went|got|made|came|saw|ran|drove|caught|hit|sat|stood|held|felt|"
+    # "..., and never once changed lanes": an adverb before the past verb still tells
+    r"^(?:(?:never|always|often|once|then|also|still|just)\s+(?:once\s+|ever\s+)?)?"
+    r"(was|were|did|had|took|went|got|made|came|saw|ran|drove|caught|hit|sat|stood|held|felt|"
     r"kept|left(?! (lane|side|one|hand|turn|most|lane change))|said|told|nearly|almost|broke|fell|blew|threw|spun|stuck|sped|lost|"
     # a regular past ("blocked the road for hours"); a request opens with the plain form, and
     # "proceed", "speed", "exceed" are plain forms
