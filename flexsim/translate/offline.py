@@ -81,20 +81,22 @@ _CONDITION = re.compile(
     r"^(when|whenever|while|if|once|after|as soon as|each time|every time|in case)\b"
 )
 # "how fast can a cheetah run?" asks; "why are you so close to him?" complains, "how about slowing down?" asks for
+# words that ask to be told, a question with or without its "?" (one list for both patterns below)
+_ASKS_TO_KNOW = (
+    r"explain|describe|do you know|how come|"
+    r"(are we|am i|are you|is it|is that) (even |really )?(allowed|permitted|legal|supposed)"
+)
 _WH_QUESTION = re.compile(
     r"^(what|what's|whats|when|where|who|whom|which|how(?! about)|why(?! not| don't| dont)|"
-    r"tell me (how|what|why|about|when|where|who)|explain|describe|do you know|how come|"
+    r"tell me (how|what|why|about|when|where|who)|"
     r"do you (reckon|suppose|think|believe) (that )?(traffic|lights|signals|cars|people|drivers|"
     r"roads|it|there|they|the)\b|(was|were) (this|that|the|it|there) [\w-]+ (always|ever|once)\b|"
-    r"(are we|am i|are you|is it|is that) (even |really )?(allowed|permitted|legal|supposed)|"
-    r"(can|may) (we|you|i) (legally|even legally))\b"
+    rf"(can|may) (we|you|i) (legally|even legally)|{_ASKS_TO_KNOW})\b"
 )
 _WH_AUX = re.compile(
     r"^(what|when|where|who|which|how|why)('s)?\s+(is|are|was|were|do|does|did|can|could|will|would|much|many|fast|far|long|tall|old|big|high)\b"
 )
-_WH_INFO = re.compile(
-    r"^(tell me|explain|describe|do you know|how come|(are we|am i|are you|is it|is that) (even |really )?(allowed|permitted|legal|supposed))\b"
-)
+_WH_INFO = re.compile(rf"^(tell me|{_ASKS_TO_KNOW})\b")
 _COMPLAINT = re.compile(
     r"\b(so|too) (fast|quick\w*|slow\w*|close|near|hard|abrupt\w*|late|early|long|far|aggressive\w*)\b|\bwhy (are|is|do|does) (you|we|it)\b"
 )
