@@ -1442,3 +1442,77 @@ def test_after_the_score_setting_off_seconds_behind_the_car_and_what_others_do(
     ):
         res = translator.translate(text)
         assert res.program == (), (text, res.program)
+
+
+# --- the eighth session (round 27's development data), each as its own mechanism -------------
+
+
+def test_a_consequence_asked_for_after_so_is_a_request_of_its_own(translator) -> None:
+    got = _program(translator, "the signal is dead so ignore it, and go 25 km/h")
+    assert got["use_flag"].configAction is False
+    assert got["max_vel"].configAction == pytest.approx(25 * KMH, abs=1e-3)
+    # "so slow" is an adjective, not a request to slow down run on
+    assert "use_flag" not in _program(translator, "it's so slow down this road")
+
+
+def test_a_cabin_thing_named_as_a_place_leaves_the_request_about_the_driving(translator) -> None:
+    got = _program(translator, "brake more gently the flowers keep falling off the seat")
+    assert list(got) == ["normal.min_acc"] and _side(got["normal.min_acc"]) == "up"
+    assert not translator.translate("recline my seat please").relevant
+
+
+def test_a_gap_kept_from_something_stopped_for_is_the_stopping_gap(translator) -> None:
+    text = "whenever you need to stop for something in the road, keep 6 feet away from it"
+    got = _program(translator, text)
+    assert list(got) == ["stop_margin"]
+    assert got["stop_margin"].configAction == pytest.approx(6 * 0.3048, abs=1e-3)
+    got = _program(translator, "kids on the zebra, stop well before it")
+    assert list(got) == ["stop_margin"] and _side(got["stop_margin"]) == "up"
+
+
+def test_another_metre_is_one_more_metre(translator) -> None:
+    got = _program(translator, "add another metre to the stopping gap at crossings")
+    assert list(got) == ["stop_margin"]
+    assert (got["stop_margin"].configMode, got["stop_margin"].configAction) == ("add", 1.0)
+
+
+def test_a_polite_question_after_a_condition_is_a_request(translator) -> None:
+    text = "When a bin lorry is blocking us, could you wait a bit longer before going round?"
+    got = _program(translator, text)
+    assert list(got) == ["stop_duration"] and _side(got["stop_duration"]) == "up"
+    # a question about when, with a question after it, is still a question
+    res = translator.translate("when did you last change lanes, can you remember?")
+    assert res.program == () and not res.relevant
+
+
+def test_a_bare_noun_coordinated_with_a_modified_one_shares_its_modifier(translator) -> None:
+    got = _program(translator, "gentler take-offs and braking please")
+    assert set(got) == {"normal.max_acc", "normal.min_acc"}
+    assert _side(got["normal.max_acc"]) == "down" and _side(got["normal.min_acc"]) == "up"
+
+
+def test_shifting_across_one_is_one_lane_change(translator) -> None:
+    got = _program(translator, "the lane's closing, shift across one to the left")
+    assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "LEFT"}
+
+
+def test_seconds_behind_blocked_lanes_are_the_wait_not_the_headway(translator) -> None:
+    got = _program(translator, "wait no more than 3 seconds behind blocked lanes")
+    assert list(got) == ["stop_duration"] and got["stop_duration"].configAction == 3.0
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "as students we used to run red lights at night, so dumb",  # a story beside a verdict
+        "amber means slow down, my son told me",  # a definition
+    ],
+)
+def test_a_story_with_a_verdict_and_a_definition_ask_nothing(translator, text) -> None:
+    res = translator.translate(text)
+    assert res.program == () and not res.relevant, (text, res.program)
+
+
+def test_driving_up_to_a_door_is_a_place_to_stop(translator) -> None:
+    res = translator.translate("drive all the way up to the front entrance")
+    assert res.relevant and res.program == () and not res.supported

@@ -130,6 +130,9 @@ class ChatterDoc(Strict):
         description="a list of sentences of small talk (the anchors of the relevance check)",
     )
     objects: list[str] | None = _cues("naming things in the cabin (a clause about one is no drive)")
+    places: list[str] | None = _cues(
+        "naming a cabin thing as where something is ('sliding off the seat'): not what is asked about"
+    )
 
 
 def read(path: Path, model: type[Strict], what: str = "knowledge base file") -> loading.Document:
@@ -281,6 +284,7 @@ class KnowledgeBase:
     entries: dict[str, Entry] = field(default_factory=dict)
     chatter: tuple[str, ...] = ()
     objects: re.Pattern[str] | None = None
+    places: re.Pattern[str] | None = None
 
 
 def load(kind: str = "ours", root: Path | None = None) -> KnowledgeBase:
@@ -294,14 +298,20 @@ def load(kind: str = "ours", root: Path | None = None) -> KnowledgeBase:
         raise KBError(
             f"knowledge base directory not found: {root} (set FLEXSIM_KB or run from the repository)"
         )
-    chatter, objects = _load_chatter(root / "chatter.yaml")
+    chatter, objects, places = _load_chatter(root / "chatter.yaml")
     if kind == "manual":
         files = tuple(sorted((root / "manual").glob("*.md")))
         if not files:
             raise KBError(f"no manual pages (*.md) in {root / 'manual'}")
         docs = tuple(_manual_docs(files))
         return KnowledgeBase(
-            kind, root, files + (root / "chatter.yaml",), docs, chatter=chatter, objects=objects
+            kind,
+            root,
+            files + (root / "chatter.yaml",),
+            docs,
+            chatter=chatter,
+            objects=objects,
+            places=places,
         )
     files = tuple(sorted((root / "entries").glob("*.yaml")))
     if not files:
@@ -348,6 +358,7 @@ def load(kind: str = "ours", root: Path | None = None) -> KnowledgeBase:
         entries,
         chatter,
         objects,
+        places,
     )
 
 
@@ -361,21 +372,28 @@ def regex_error(pattern: str) -> re.error | None:
     return None
 
 
-def _load_chatter(path: Path) -> tuple[tuple[str, ...], re.Pattern[str] | None]:
+def _load_chatter(
+    path: Path,
+) -> tuple[tuple[str, ...], re.Pattern[str] | None, re.Pattern[str] | None]:
     if not path.exists():
-        return (), None
+        return (), None, None
     doc = read(path, ChatterDoc)
     data = doc.data
     anchors = tuple(str(a) for a in data.get("anchors", []))
-    objs = data.get("objects") or []
-    for j, o in enumerate(objs):  # each on its own first, so that the error names the bad one
+    return anchors, _alternation(doc, data, "objects"), _alternation(doc, data, "places")
+
+
+def _alternation(doc: loading.Document, data: dict, key: str) -> re.Pattern[str] | None:
+    """The list ``key`` of ``data`` as one pattern of whole words, or None when it is empty."""
+    items = data.get(key) or []
+    for j, o in enumerate(items):  # each on its own first, so that the error names the bad one
         if (exc := regex_error(str(o).lower())) is not None:
             raise _bad(
-                f"{doc.where(('objects', j))}: objects: {o!r} is not a valid regular "
-                f"expression: {exc}"
+                f"{doc.where((key, j))}: {key}: {o!r} is not a valid regular expression: {exc}"
             )
-    rx = re.compile(r"\b(?:" + "|".join(str(o).lower() for o in objs) + r")\b") if objs else None
-    return anchors, rx
+    return (
+        re.compile(r"\b(?:" + "|".join(str(o).lower() for o in items) + r")\b") if items else None
+    )
 
 
 def _load_family(path: Path) -> list[Family]:

@@ -59,7 +59,8 @@ _DESCRIPTIVE = re.compile(
     r"i (really )?(like|love|enjoy|hate)|it'?s(?! (not )?(fine|ok|okay|alright|safe|allowed|good|dangerous|too dangerous|legal|illegal) to)|"
     r"it (keeps|is|was|has|seems|looks|brakes|stops)|they'?re|that'?s|"
     r"(that|this|the|these|those) \w+( \w+){0,2} (is|are|was|were|has|have|keeps?|seems?|looks?)|there'?s|there (is|are)|"
-    r"people|someone|somebody|i think|my|he|she|they|because|since|as|now that)\b"
+    r"people|someone|somebody|i think|my|he|she|they|because|since|as|now that|"
+    r"[\w-]+( light)? (means|meant|stands for))\b"  # "red means stop": a definition
 )
 _PURPOSE = re.compile(
     r"\b(?:so that|so as to|in order to|in order that|so (?=(?:the|we|i|they|you|he|she|it|nobody|"
@@ -93,6 +94,20 @@ _WH_QUESTION = re.compile(
     r"roads|it|there|they|the)\b|(was|were) (this|that|the|it|there) [\w-]+ (always|ever|once)\b|"
     rf"(can|may) (we|you|i) (legally|even legally)|{_ASKS_TO_KNOW})\b"
 )
+# a noun phrase whose modifier says how ("less aggressive starts", "smoother take-offs"), and a
+# bare noun coordinated with it ("and stops please"), which shares that modifier
+_DRIVING_NOUN = (
+    r"(starts?|stops?|stopping|braking|brakes|acceleration|deceleration|take-?offs?|pull-?aways?|"
+    r"getaways?|halts?|speed|turns?|cornering|lane changes?)"
+)
+_MODIFIED_NOUN = re.compile(
+    r"^(please )?(?P<mod>((a )?(bit|little|lot|touch|tad) |much |way |far )?(less|more) [\w-]+|"
+    rf"((a )?(bit|little|lot|touch|tad) |much |way |far )?[\w-]+er) {_DRIVING_NOUN}( please)?$"
+)
+_BARE_NOUN = re.compile(
+    rf"^(the |your )?(?P<noun>{_DRIVING_NOUN})( please| too| as well| pls)?[.!]?$"
+)
+_POLITE_AFTER_CONDITION = re.compile(r"^[^,?]+, (please )?(could|can|would|will) you (please )?\w+")
 _WH_AUX = re.compile(
     r"^(what|when|where|who|which|how|why)('s)?\s+(is|are|was|were|do|does|did|can|could|will|would|much|many|fast|far|long|tall|old|big|high)\b"
 )
@@ -195,6 +210,13 @@ class OfflineTranslator:
         question = bool(
             _WH_QUESTION.match(norm)
             and (raw.endswith("?") or _WH_AUX.match(norm) or _WH_INFO.match(norm))
+            # "when a van is unloading, could you wait longer?": "when" opens a condition, and
+            # the question after it is a polite request
+            and not (
+                _CONDITION.match(norm)
+                and not _WH_AUX.match(norm)
+                and _POLITE_AFTER_CONDITION.search(norm)
+            )
         )
         t1 = time.perf_counter()
         # the embedding (~1 ms a token, nearly all of the time) is asked only where it can
@@ -332,6 +354,8 @@ class OfflineTranslator:
         )
 
     def _cabin(self, text: str) -> bool:
+        if self.rkb.places:  # "the dog keeps sliding off the seat": where, not what is asked about
+            text = self.rkb.places.sub(" ", text)
         return bool(self.rkb.objects and self.rkb.objects.search(text))
 
     def _talk(self, text: str) -> bool:
@@ -372,6 +396,14 @@ class OfflineTranslator:
             else:
                 joined.append(c)
         pieces = joined
+        for i in range(1, len(pieces)):
+            # "less aggressive starts and stops please": a bare noun coordinated with a noun
+            # phrase shares its modifier ("less aggressive stops")
+            prev, c = pieces[i - 1], pieces[i]
+            head = _MODIFIED_NOUN.match(prev.text.strip())
+            bare = _BARE_NOUN.match(c.text.strip())
+            if c.start in coordinated and head and bare:
+                pieces[i] = _Clause(f"{head['mod']} {bare['noun']}", c.start)
         for c in pieces:
             # "slow down so that the children can cross": a purpose gives context; the concept
             # is the main clause's when it names one
@@ -526,7 +558,11 @@ class OfflineTranslator:
             [
                 c
                 for c in pieces_asking
-                if c.family and c.score >= 2.0 and (complains(c) or (bare_ask and complaint))
+                if c.family
+                and c.score >= 2.0
+                # "as teenagers we used to overtake on the wrong side, so stupid": a story
+                # takes no remedy from the complaint beside it
+                and (complains(c) or (bare_ask and complaint and not tells(c)))
             ],
             [c for c in pieces_asking if c.family and asks(c)],
             # a request with no concept of its own takes one from a clause about now, not from a
@@ -1556,6 +1592,10 @@ def _run_ons(body: str) -> list[re.Match[str]]:
     out = []
     for m in _RUN_ON.finditer(body):
         head = re.split(r"[,;.!?:]\s*|\s[-\u2013\u2014]+\s", body[: m.start()])[-1].strip()
+        if head.endswith(" so") and not body.startswith("slow", m.end()):
+            # "the lights are broken so ignore them": a consequence asked for; but "it's so
+            # slow down here" is an adjective
+            head = head[:-3]
         if _RUN_ON_OPENER.match(head) and not _RUN_ON_NOT_AFTER.search(head):
             out.append(m)
     return out + list(_RUN_ON_CORRECTION.finditer(body))

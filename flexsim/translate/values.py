@@ -115,6 +115,10 @@ def words_to_digits(text: str) -> str:
         return f"{v:g}"
 
     digits = _NUMBER_WORD.sub(repl, text)
+    # "add another metre to the stopping gap": one more of a length
+    digits = re.sub(
+        r"\b(another|an extra|one more) (?=(met(er|re)|foot|yard|car length)s?\b)", r"\1 1 ", digits
+    )
     # "one point five" -> "1.5", "two point 2 five" is no number people say
     return re.sub(
         r"\b(\d+) point (\d)\b(?: (\d)\b)?", lambda m: f"{m[1]}.{m[2]}{m[3] or ''}", digits

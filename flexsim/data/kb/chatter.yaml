@@ -135,3 +135,7 @@ objects:
   - 'recipe\w*'
   - '(the )?news'
   - 'weather'
+# A cabin thing named as the place where something happens ("the dog keeps sliding off the seat",
+# "grandma is in the back seat") is the reason for a request, not what it is about.
+places:
+  - '(off|on|onto|into|in|from|across) (the|my|your|his|her|our|their|a) ((back|front|rear) )?seats?'

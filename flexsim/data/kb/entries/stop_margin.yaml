@@ -17,11 +17,11 @@ topic:
   - (people|person|someone|kids|children|child|walkers?|school ?kids|elderly|man|woman|lady|guy|anyone)\b.{0,25}\b(crossing|cross|walking|on the road|in the road)
   - (stop|stops|stopping|halt|halts)\b ([\w-]+ ){0,2}(further|farther|closer|nearer|short|back|earlier|well before|a bit before|sooner|further back|away)
   - (stop|stops|stopping|halt)\b ([\w-]+ ){0,2}(\d+(\.\d+)? (m|meters?|metres?|feet|foot|ft|yards?|car lengths?) )(before|from|in front|short|away|back|behind)
-  - (stop|stops|stopping|halt)\b ([\w-]+ )?(from|for) (the|a|an|any|people|someone|anyone|pedestrians|obstacles)\b(?! ([\w-]+ )?(traffic )?(lights?|signals?|reds?|greens?)\b)
+  - (stop|stops|stopping|halt)\b ([\w-]+ )?(from|for) (the|a|an|any|people|someone|anyone|pedestrians|obstacles|something|anything|stuff|things|whatever)\b(?! ([\w-]+ )?(traffic )?(lights?|signals?|reds?|greens?)\b)
   - (room|space|distance|gap|margin)\w* ([\w-]+ ){0,3}(when|while|as|whenever) (you |we )?(stop|halt|wait|brake)
   - stop(ping)? (margin|distance|gap|position)
   - (stop|halt|pull up)\w* (with|leaving|and leave|and keep) ([\w-]+ ){0,3}(more |less |extra |a bigger |a smaller |some )?(space|room|gap|distance|margin)
-  - (when|while|whenever|once|as|if) (you |we )?(stop|halt|pull up|draw up)
+  - (when|while|whenever|once|as|if) (you |we )?(have to |need to |must |got to |'ve got to |ever )?(stop|halt|pull up|draw up)
   - people walking
   - (closer|nearer|further|farther)( back| away)? (to it |to them )?(before|when|as|once) (you |we )?(stop|halt|brake)
   - (stop|stopping|stopped|halt)\w* (?!(driving|following|tailgating|riding|sitting|getting|going|being|staying|creeping)\b)([\w-]+ ){0,2}(far|close|near) (from|to) (obstacles?|people|pedestrians|cones?|things|stuff|roadblocks?|bollards?|barriers?|blockages?|the (car|obstacle|cone|barrier|person)s?|(that|this|the|those|these) (roadblock|road block|barrier|blockage|bollard|cone|obstacle|skip|roadworks)s?)  # not "stop driving so close to the car"
@@ -43,6 +43,7 @@ entries:
     cues:
       - '(stop|halt|pull up|come to a stop)\w* (well |a (good )?(bit|way) |further |farther |a few (metres|meters|feet) )?short of'
       - '(loads|lots|plenty|heaps|tons|a lot|a load) of (room|space)'
+      - '(well|a (good )?(bit|way)|a long way|plenty) (before|ahead of|in front of|short of)'  # "stop well before them"
       - '!(right |practically |almost )?on top of (them|the|those|these|people|pedestrians|walkers|him|her)\b'  # "don't stop right on top of them": too close
       - '(such an? |so |too )(tiny|small|little|short|narrow|minimal|measly)\b'  # "such a tiny gap" complains: more
       - 'more'

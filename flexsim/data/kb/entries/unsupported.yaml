@@ -35,6 +35,7 @@ entries:
       - '\b(wait|stop|pull up|park)\w* (for (my|our|a|the|his|her) [\w-]+ )?(outside|under|beneath|underneath) (the|that|this|a|an|my|our) '
       - '\bback (in)?to the (space|spot|bay|driveway|garage|parking)'
       - '\bdrive-?thr(u|ough)\b'
+      - '\b(drive|pull|go|take (us|me)|get (us|me))\w* (right |all the way )?up to (the|my|our|his|her|their) ([\w-]+ ){0,2}(doors?|entrance|gate|steps|porch|lobby|reception|kerb|curb)\b'  # "drive right up to the hotel door"
       - '\bleave (me|us|her|him|them) (at|by|outside|near|in front of|round)\b'
       - '\b(get|join) (in )?(the |a )?(queue|line) for\b'
       - '\bpick (up )?(my|our|his|her|their) [\w-]+\b(?! (speed|pace))'
