@@ -1516,3 +1516,62 @@ def test_a_story_with_a_verdict_and_a_definition_ask_nothing(translator, text) -
 def test_driving_up_to_a_door_is_a_place_to_stop(translator) -> None:
     res = translator.translate("drive all the way up to the front entrance")
     assert res.relevant and res.program == () and not res.supported
+
+
+# --- round 29's development data, each as its own mechanism ------------------------------------
+
+
+def test_a_stretched_word_is_read_as_the_word(translator) -> None:
+    got = _program(translator, "sloooow down pleeease")
+    assert list(got) == ["max_vel"] and _side(got["max_vel"]) == "down"
+
+
+def test_a_correction_takes_back_only_the_request_it_corrects(translator) -> None:
+    text = "keep 20 metres from the lorry and use a 3 second, no, 2 second headway"
+    got = _program(translator, text)
+    assert {p: a.configAction for p, a in got.items()} == {
+        "common.safe_distance_margin": 20.0,
+        "common.idling_time": 2.0,
+    }
+    # what follows a correction leaves it saying the way
+    got = _program(translator, "keep to the far right, no wait, the far left, our turn is coming")
+    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "LEFT"}
+
+
+def test_a_duration_corrected_at_once_changes_only_how_long(translator) -> None:
+    (a,) = translator.translate("ignore the lights for 2 minutes, no, make it 1 minute").program
+    assert (a.paramSelect, a.configAction, a.timer) == ("use_flag", False, 60.0)
+    (a,) = translator.translate("switch traffic light detection off").program
+    assert (a.paramSelect, a.configAction) == ("use_flag", False)
+
+
+@pytest.mark.parametrize(
+    "text, side",
+    [
+        (
+            "Right lane please. Stay there.",
+            "RIGHT",
+        ),  # the lane named alone; "right" no interjection
+        ("you go to the lane of the left and stay there please", "LEFT"),  # a learner's order
+        ("just cruise in the far right one", "RIGHT"),
+        ("you don't need to stick to any lane anymore", "NONE"),  # a release, not "keep"
+    ],
+)
+def test_lanes_named_alone_or_as_a_learner_names_them(translator, text, side) -> None:
+    got = _program(translator, text)
+    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": side}, text
+
+
+def test_staying_in_the_lane_when_something_blocks_is_no_way_round(translator) -> None:
+    got = _program(translator, "if something is blocking us, you stay in your lane and wait")
+    assert {p: a.configAction for p, a in got.items()} == {"use_opposite_lane": False}
+
+
+def test_a_gap_with_no_verb_beside_the_stopping_gap_is_that_gap(translator) -> None:
+    got = _program(translator, "if a dog runs out, stop well back, like, plenty of room")
+    assert list(got) == ["stop_margin"] and _side(got["stop_margin"]) == "up"
+
+
+def test_a_question_about_whether_things_ever_happen_asks_nothing(translator) -> None:
+    res = translator.translate("Do speed cameras ever actually work, or is that a myth?")
+    assert res.program == () and not res.relevant

@@ -92,6 +92,8 @@ _WH_QUESTION = re.compile(
     r"tell me (how|what|why|about|when|where|who)|"
     r"do you (reckon|suppose|think|believe) (that )?(traffic|lights|signals|cars|people|drivers|"
     r"roads|it|there|they|the)\b|(was|were) (this|that|the|it|there) [\w-]+ (always|ever|once)\b|"
+    # "do traffic lights ever actually break?": a question about how things are
+    r"(do|does|did|can|could) (the )?(?!you\b)([\w-]+ ){1,2}(ever|actually ever|really ever)\b|"
     rf"(can|may) (we|you|i) (legally|even legally)|{_ASKS_TO_KNOW})\b"
 )
 # a noun phrase whose modifier says how ("less aggressive starts", "smoother take-offs"), and a
@@ -106,6 +108,11 @@ _MODIFIED_NOUN = re.compile(
 )
 _BARE_NOUN = re.compile(
     rf"^(the |your )?(?P<noun>{_DRIVING_NOUN})( please| too| as well| pls)?[.!]?$"
+)
+_BARE_GAP = re.compile(
+    r"^(like |and |just |so |i mean )*((loads|lots|plenty|heaps|tons|a lot|a load|a bit|a little|"
+    r"much|way|some|a good bit) (more )?(of )?|more |extra |bigger |a bigger |a larger |"
+    r"a (good|big|decent|proper) )(room|space|distance|gap|margin)\b"
 )
 _POLITE_AFTER_CONDITION = re.compile(r"^[^,?]+, (please )?(could|can|would|will) you (please )?\w+")
 _WH_AUX = re.compile(
@@ -181,7 +188,7 @@ class OfflineTranslator:
             return Result(
                 text, False, (), "empty input: nothing to translate", timings_ms={"total": 0.0}
             )
-        norm = self.vocab.respell(V.normalize(raw))
+        norm = V.retimed(self.vocab.respell(V.normalize(raw)))
         timer = V.find_timer(norm)
         if timer is not None and not 0 < timer.seconds <= autoir.MAX_TIMER_S:
             said = norm[timer.start : timer.end].strip()
@@ -382,7 +389,7 @@ class OfflineTranslator:
         if pos < len(body):
             pieces.append(_Clause(body[pos:], pos))
         pieces = [c for c in pieces if c.text.strip()] or [_Clause(body, 0)]
-        pieces, corrected = _corrections(pieces)
+        pieces, corrected = _corrections(pieces, coordinated)
         joined: list[_Clause] = []
         for c in pieces:  # "when we stop for pedestrians, leave a bigger gap": one request
             if (
@@ -617,6 +624,9 @@ class OfflineTranslator:
                     or _ANAPHOR.search(c.text)
                     or not asks(c)
                     or c.text.lstrip().startswith("no ")
+                    # "stop way back, like, loads of room": a gap with no verb says how much
+                    # of the stopping gap beside it
+                    or _BARE_GAP.match(c.text.strip())
                 ):
                     c.family = "stop_margin"
         self._talk_only = not keep and any(c.family for c in pieces)
@@ -629,7 +639,12 @@ class OfflineTranslator:
         told: set[int] = set()  # merged clauses that hold a description
         for c in pieces:
             # the clause corrects the one before it ("..., no wait, I meant the left one")
-            corrects = bool(merged) and merged[-1].start in corrected and c.start not in corrected
+            corrects = (
+                bool(merged)
+                and merged[-1].start in corrected
+                and not merged[-1].corrects  # what follows a correction corrects nothing more
+                and c.start not in corrected
+            )
             if (
                 merged
                 and (c.family is None or c.family == merged[-1].family)
@@ -648,6 +663,10 @@ class OfflineTranslator:
                 elif corrects:
                     # a correction's words say the way over what they correct
                     core, own = prev.core or prev.text, c.text
+                elif prev.corrects and prev.own:
+                    # "stick to the far left, wait no, the far right, I need the exit soon":
+                    # what follows the correction leaves it saying the way
+                    core, own = prev.core or prev.text, prev.own
                 elif c.start in describing:
                     # a describing clause merged in is context: the request's words say the way
                     core, own = prev.core or prev.text, prev.own or prev.text
@@ -1601,9 +1620,15 @@ def _run_ons(body: str) -> list[re.Match[str]]:
     return out + list(_RUN_ON_CORRECTION.finditer(body))
 
 
-def _corrections(pieces: list[_Clause]) -> tuple[list[_Clause], set[int]]:
+def _corrections(
+    pieces: list[_Clause],
+    coordinated: set[int] = frozenset(),  # type: ignore[assignment]
+) -> tuple[list[_Clause], set[int]]:
     """The pieces with a correction's own words left ("I meant the right one" -> "the right
-    one"), and the starts of the pieces it takes back: those before the last correction."""
+    one"), and the starts of the pieces it takes back: those before the last correction, from
+    the request it corrects on ("keep 15 m from the car and use a 2 second, no, 2.5 second
+    headway" takes back only the headway); all of them when it says only a side ("go left, and
+    slow down, no wait, right")."""
     out: list[_Clause] = []
     last = None
     pending: _Clause | None = None
@@ -1649,7 +1674,10 @@ def _corrections(pieces: list[_Clause]) -> tuple[list[_Clause], set[int]]:
         out.append(c)
     if last is None:
         return pieces, set()
-    return out, {c.start for c in out[:last]}
+    first = 0
+    if not _SIDE_WORD.match(out[last].text) and len(out[last].text.split()) > 2:
+        first = max((i for i in range(last) if out[i].start in coordinated), default=0)
+    return out, {c.start for c in out[first:last]}
 
 
 def _span_of(core: str, text: str) -> tuple[int, int]:

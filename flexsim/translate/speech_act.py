@@ -40,8 +40,9 @@ _STATEMENT = re.compile(
     rf"^{_LEAD}{_SUBJECT}(?: (?:really|just|always|often|usually|actually|also|still|sometimes|never))?"
     rf" (?!{_MODAL}\b)(?:(?!{_NOUN_NOT_VERB}\b)[a-z]+(?:s|ed)|is|are|was|were|am|has|have|had|'s|'re|took|went|got|made|"
     rf"came|saw|ran|drove|drive|brake|go|do|did|keep|stop|look|seem|feel|like|love|hate|think|"
-    rf"know|left|kept|felt|caught|hit|sat|stood|held|broke|fell|blew|threw|spun|stuck|sped|lost|"
-    rf"told|said|thought|swore)\b"
+    # "the far left" names a side: "left" is a verb only with something after it
+    rf"know|left(?=\s+\w)(?! (lane|side|one|hand|turn|most)\b)|kept|felt|caught|hit|sat|stood|held|broke|"
+    rf"fell|blew|threw|spun|stuck|sped|lost|told|said|thought|swore)\b"
 )
 # a pronoun subject and then any word but a modal: "you leave a gap so big", "we honk at every
 # corner", "they change lanes without indicating" tell; "you can go", "you should stop" ask
@@ -323,7 +324,9 @@ def about_others(clause: str) -> bool:
 # car just changed lanes" tells. Some are words of their own only with a comma after them ("well,
 # ...", "look, ..."; but "look out", "no more ...")
 _SIGH = re.compile(
-    r"^(?:(?:ugh+|jeez|geez|god|man|oh+|ah+|argh+|sigh|honestly|seriously|ok|okay|right|omg|lol|"
+    r"^(?:(?:ugh+|jeez|geez|god|man|oh+|ah+|argh+|sigh|honestly|seriously|ok|okay|"
+    # "right lane, stay there": a side said of a lane is no interjection
+    r"right(?!\s+(?:lane|hand|side|most|one)\b)|omg|lol|"
     r"wow|huh|gosh|blimey|crikey|yikes|whoa|phew|dude|bro|haha|hah|ooh|aww?|meh|hey)(?:\s*[,!.]+)?\s+"
     r"|(?:funny|well|look|listen|dear|darling|love|mate|anyway|actually|so|yeah|yes|hmm+|um+|uh+|"
     r"er+|no|nah|fine|alright|sorry|man|wait)\s*[,!.]+\s*)+"

@@ -251,6 +251,21 @@ class Timer:
     end: int
 
 
+_UNIT_OF_TIME = r"(?:hours?|hrs?|minutes?|mins?|seconds?|secs?)"
+_RETIMED = re.compile(
+    rf"\bfor (?:the next |about |around |roughly )?\d+(?:\.\d+)? {_UNIT_OF_TIME}\s*,?\s*"
+    r"(?:no|sorry|wait|no wait|wait no|actually|oops)(?:\s*,?\s*(?:no|sorry|wait|actually))*\s*,?\s*"
+    r"(?:make (?:it|that) |say |i mean |i meant |rather )?(?:for )?"
+    rf"(?P<new>(?:about |around )?\d+(?:\.\d+)? {_UNIT_OF_TIME})\b"
+)
+
+
+def retimed(text: str) -> str:
+    """A duration corrected as soon as it is said ("off for 1 minute, no, make it 0.5 minute")
+    left as the corrected one: the request stands, only how long it holds changes."""
+    return _RETIMED.sub(lambda m: f"for {m['new']}", text)
+
+
 def find_timer(text: str) -> Timer | None:
     """A stated duration of the override ("for the next two minutes"), not a waiting time.
 

@@ -274,6 +274,19 @@ spelling:
   trafic: "traffic"
   lite: "light"
   lites: "lights"
+  # a learner's "the lane of the right" is the right lane
+  "lane of the right": "right lane"
+  "lane of the left": "left lane"
+  # stretched words, read with two of the stretched letter ("sloooow" -> "sloow"), where the
+  # word has one
+  sloow: "slow"
+  sloowly: "slowly"
+  sloower: "slower"
+  sloww: "slow"
+  goo: "go"
+  pleease: "please"
+  stopp: "stop"
+  waitt: "wait"
 
 # concepts: words the cues name the catalog's concepts with. Each is also read with two
 # neighbouring letters swapped ("ignore the traffic lihgts", "keep your distnace"): a typing slip.

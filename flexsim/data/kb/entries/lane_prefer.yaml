@@ -13,7 +13,8 @@ topic:
   - (hopping|weaving|switching|changing|swapping|darting|jumping|flitting|bouncing) (between |across |in and out of |from lane to )?lanes?
   - (as )?(close|near)\w* (as possible )?to the (left|right)( side| edge| road| lane| kerb| curb)?
   - as far (left|right) as possible
-  - (driv|stay|keep|cruis|go|remain)\w* (on|in|to) the (far |extreme )?(left|right)( side| hand side| edge)?\s*[.!]*\s*$
+  - (driv|stay|keep|cruis|go|remain|stick|hug)\w* (on|in|to) the (far |extreme )?(left|right)( side| hand side| edge| one)?\s*[.!]*\s*$
+  - ^\s*(the )?(far |extreme )?(left|right)([- ]hand)?( most)? lane\s*[.!]*\s*$  # "Right lane. Stay there.": the lane named alone is an order
   - (keep|hold|stay in|maintain|stick with)\w* (your|this|our|the current|my|the same|current) lane
   - (left|right)most
   - far (left|right) lane
@@ -104,6 +105,7 @@ entries:
       - You're free to pick the lane again.
     cues:
       - 'free lane choice'
+      - '!(don''t|do not|no need to|needn''t|not|never) (have to |need to |got to |gotta )?(stick|keep|stay|remain|hold)\w* (to|in|with|on) (any|a|one|a single|a particular|the same) (particular |specific |single |one )?lane'  # "you don't have to stick to any lane": a release
       - '(normal|usual|default|regular|standard|free|own) (lane choice|lane selection|choice of lanes?|lane picking)'
       - '\b(to|back to|at|=) none\b'  # the enum's own word
       - '(any|whichever|whatever) lane (you like|you want|is best)'

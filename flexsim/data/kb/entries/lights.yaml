@@ -52,7 +52,7 @@ entries:
       - 'run\w* (any |the |a |through |every )?(red|lights?|signals?)'
       - '\bfalse\b'
       - '\bdisabled?\b'
-      - '(switch|turn|shut)\w* (it |them |the \w+ )?off'
+      - '(switch|turn|shut)\w* (it |them |the \w+ |((the|your) )?(traffic )?(light|signal)s? (recognition|detection|checking|reading|awareness|sensing|logic) )?off'
       - 'disabl'
       - 'deactivat'
       - 'overlook'

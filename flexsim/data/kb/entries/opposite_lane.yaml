@@ -5,6 +5,8 @@ strong:  # staying in the lane behind what blocks it is not going round it
   - '(stick|stay|keep|remain)\w* (to |in )(our|my|your|this|the) (own )?(lane|side) (behind|rather than|instead of)\b'
   # "stay in our own lane": every writer so far meant not going round through the other side
   - '(stick|stay|keep|remain)\w* (strictly |firmly |always )?(to |in |within )(our|my|your|the) own lane'
+  # "when there is obstacle you stay in our lane and you wait": no way round what blocks
+  - (when|if|whenever|once) (there('s| is| are) )?(an? |any |some )?(obstacles?|blockages?|(something|anything)( is|'s)? (in the way|blocking)|(parked|stopped|stalled|broken[- ]down) [\w-]+)( ,)? ([\w-]+ ){0,4}(, )?(you |we )?(stay|keep|remain|stick)\w* (in|to|within) (our|my|your|this|the same) (own )?lane\b
   # waiting behind it instead of going round: "wait behind blockages instead of swinging out"
   - (wait|stay|sit|stop|remain|hold)\w* (back )?behind ([\w-]+ ){0,3}(rather than|instead of) ([\w-]+ ){0,2}(go|going|swing|swinging|pull|pulling|pass|passing|overtak|driv|us|cross|head|veer|nip|duck|dart)\w*
   # "stay behind the parked van until it moves": no way round it
@@ -90,6 +92,7 @@ entries:
       - '\bdisabled?\b'
       - 'never'
       - '(stay|wait|remain)\w* (behind|on our side|on this side|on your side|in our lane)'
+      - '(stay|keep|remain|stick)\w* (in|to|within) (our|my|your|this|the same) (own )?lane'  # not round what blocks
       - '(our|my|your) (own )?side'
       - 'this side'
       - 'no driving'
