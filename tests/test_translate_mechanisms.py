@@ -1575,3 +1575,52 @@ def test_a_gap_with_no_verb_beside_the_stopping_gap_is_that_gap(translator) -> N
 def test_a_question_about_whether_things_ever_happen_asks_nothing(translator) -> None:
     res = translator.translate("Do speed cameras ever actually work, or is that a myth?")
     assert res.program == () and not res.relevant
+
+
+# --- the older development sets' misses, each as its own mechanism -----------------------------
+
+
+def test_jumping_across_into_the_lane_just_named_is_one_change_to_its_side(translator) -> None:
+    got = _program(translator, "the right lane is flowing better, jump over into it")
+    assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "RIGHT"}
+
+
+def test_a_gap_in_seconds_is_the_headway(translator) -> None:
+    got = _program(translator, "make the gap in seconds to the van a bit longer")
+    assert list(got) == ["common.idling_time"] and _side(got["common.idling_time"]) == "up"
+
+
+def test_what_is_not_let_happen_is_negated_to_the_end_of_its_clause(translator) -> None:
+    text = "don't let the distance between us and the lorry in front of us get that small"
+    got = _program(translator, text)
+    assert list(got) == ["common.safe_distance_margin"]
+    assert _side(got["common.safe_distance_margin"]) == "up"
+
+
+def test_the_comfortable_acceleration_names_the_parameter_not_a_way(translator) -> None:
+    (a,) = translator.translate("raise the comfortable acceleration by 0.3 m/s^2").program
+    assert (a.paramSelect, a.configMode, a.configAction) == ("normal.max_acc", "add", 0.3)
+
+
+@pytest.mark.parametrize(
+    "text, value, timer",
+    [
+        ("give it 4 s behind parked vans before you pass", 4.0, 10.0),
+        ("buses stop a lot here so hold on behind them for about 12 sec", 12.0, 10.0),
+    ],
+)
+def test_seconds_said_after_where_the_car_waits_are_the_wait(translator, text, value, timer):
+    (a,) = translator.translate(text).program
+    assert (a.paramSelect, a.configAction, a.timer) == ("stop_duration", value, timer), text
+
+
+def test_waiting_behind_it_longer_and_no_need_to_wait_that_long(translator) -> None:
+    got = _program(translator, "the bin lorry will be done soon, so hang on behind it a bit longer")
+    assert list(got) == ["stop_duration"] and _side(got["stop_duration"]) == "up"
+    got = _program(translator, "there's no need to sit that long behind broken-down cars")
+    assert list(got) == ["stop_duration"] and _side(got["stop_duration"]) == "down"
+
+
+def test_ur_allowed_to_is_a_permission(translator) -> None:
+    got = _program(translator, "ur allowed to use the oncoming lane round parked cars")
+    assert {p: a.configAction for p, a in got.items()} == {"use_opposite_lane": True}

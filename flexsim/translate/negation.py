@@ -87,4 +87,7 @@ def governs(text: str, neg: tuple[int, int], cue_start: int) -> bool:
     # searched in the whole text, so that "so" sees the word after it ("don't leave so big a gap")
     end = SCOPE_END.search(text, neg[1])
     blocked = end is not None and end.start() < cue_start
-    return not blocked and len(between.split()) <= NEGATION_REACH_WORDS
+    # "don't let the gap in seconds to the car ahead get that short": what is not let happen
+    # reaches to the end of its clause
+    letting = bool(re.match(r"\s*(let|allow)\b", between))
+    return not blocked and (letting or len(between.split()) <= NEGATION_REACH_WORDS)

@@ -129,7 +129,7 @@ def narrates(clause: str) -> bool:
 
 _WISH = re.compile(
     r"\b(you (may|can|could|might|should|must|need to|have to|ought to)|"
-    r"you('re| are) (allowed|permitted|free|welcome|clear|ok|okay|fine) to|"
+    r"(you('re| are)|your|ur) (allowed|permitted|free|welcome|clear|ok|okay|fine) to|"
     r"(you )?(have|got) (my |our )?(permission|ok|okay|blessing)|"
     r"i (want|wanted|need|prefer|was hoping|am hoping|'m hoping)|i('d| would) (like|prefer|rather)|"
     r"i('m| am) (preferring|wanting|asking|requesting|begging)|"
@@ -142,7 +142,7 @@ _WISH = re.compile(
     r"you (no longer|don'?t|do not|needn'?t|need not) (need|have|got) to|you no longer have to|"
     r"(should|must|needs? to|has to|have to|ought to|could) (be|get|stay|go|become)|"
     r"(would be|'d be) (nice|good|great|better|appreciated|lovely)|"
-    r"no reason not to|nothing wrong with|(might|may) as well|wouldn'?t (kill|hurt) (you|us))\b"
+    r"there('s| is) no (need|reason) to|no reason not to|nothing wrong with|(might|may) as well|wouldn'?t (kill|hurt) (you|us))\b"
 )
 
 

@@ -274,6 +274,8 @@ spelling:
   trafic: "traffic"
   lite: "light"
   lites: "lights"
+  # a speech-to-text slip
+  "excel a rate": "accelerate"
   # a learner's "the lane of the right" is the right lane
   "lane of the right": "right lane"
   "lane of the left": "left lane"

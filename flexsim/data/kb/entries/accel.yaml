@@ -60,7 +60,7 @@ entries:
       - '!lurch'
       - '!jolt'
       - 'gradual'
-      - 'comfortabl'
+      - 'comfortabl(?!e (acceleration|deceleration|braking|accel|decel|rate|limit|value|setting)\b)'  # "the comfortable acceleration" names the parameter
       - 'relax'
       - 'careful'
       - 'mild'

@@ -47,7 +47,7 @@ entries:
       - 'light'
       - 'eas'
       - 'calm'
-      - 'comfortabl'
+      - 'comfortabl(?!e (acceleration|deceleration|braking|accel|decel|rate|limit|value|setting)\b)'  # "the comfortable acceleration" names the parameter
       - 'carsick'
       - 'early'
       - 'earlier'

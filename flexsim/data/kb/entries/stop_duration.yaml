@@ -17,12 +17,17 @@ strong:
   - (more|some|extra|a bit of|a little|enough|less|no) time ([\w-]+ ){0,2}(before|until) (you |we )?([\w-]+ )?(overtak|pass|go|driv|bypass|mov|steer|get)\w*
   - (pass|overtak|bypass|go past|get past|go round|go around)\w* ([\w-]+ ){0,4}(right away|immediately|at once|straight away|without (waiting|hesitat\w*|delay|stopping))
   - (stop|stopped|stay stopped|standing|stand|sit|sitting|wait\w*|idl\w*) ([\w-]+ ){0,2}(so|too) long
+  - (no need to|don't have to|do not have to|needn't|don't|do not) (wait|sit|stay|hang about|hang around)\w* (that|this) long behind\b
+  # "hold on behind them for about 15 sec": the wait, not how long the request holds
+  - (wait|hold on|hang on|pause|sit tight)\w* behind (it|them|him|her|the [\w-]+|that [\w-]+) for (about |around |roughly )?\d+(\.\d+)? ?(seconds?|secs?|s|minutes?|mins?)\b
   - (wait|waiting|hold on|hang on|sit tight|stay put|pause|linger|stay stopped|remain stopped|stay|remain)\w* ([\w.-]+ ){0,5}(\d+(\.\d+)? |a few |a couple of |a couple |some |a |an )(more |extra )?(seconds?|secs?|minutes?|mins?|moments?) (longer|more|extra|first|beforehand)\b
-  - (give|allow|leave)\w* (it|them|him|her|the( [\w-]+){1,2}|us)? ?(a good |a solid |at least |a full |about |around |another )?(\d+(\.\d+)? |a few |a couple of |a couple |some |a |a bit |a little |a touch )?(more |extra )?(seconds?|secs?|minutes?|moments?|time) ([\w-]+ ){0,4}(before|until) (you |we )?([\w-]+ ){0,3}(go|going|driv|pass|overtak|bypass|mov|steer|get|try|pull)\w*
+  - (give|allow|leave)\w* (it|them|him|her|the( [\w-]+){1,2}|us)? ?(a good |a solid |at least |a full |about |around |another )?(\d+(\.\d+)? ?|a few |a couple of |a couple |some |a |a bit |a little |a touch )?(more |extra )?(seconds?|secs?|s|minutes?|moments?|time) ([\w-]+ ){0,4}(before|until) (you |we )?([\w-]+ ){0,3}(go|going|driv|pass|overtak|bypass|mov|steer|get|try|pull)\w*
   # the wait named loosely: "the stop wait thing before a bypass"
   - (stop|stopping|stopped)[- ](wait|waiting|time)\b|\bwait(ing)?( time| thing| period)? before (a |the |any )?(bypass|pass|overtak|going (a)?round)\w*
   # "give the stalled car a bit longer before you start to pass it"
   - (give|allow)\w* (it|them|him|her|the( [\w-]+){1,2}|that( [\w-]+){1,2}) (a (bit|little|while|moment|touch|tad)|some time|more time|longer)( longer| more)? (before|until)\b
+  # "hang on behind it a bit longer": waiting behind what stands there
+  - (hang on|hold on|wait|waiting|pause)\w* (back )?behind (it|them|him|her) (for )?(a )?(little |bit |lot |while |touch |tad )?(longer|shorter|less)\b
   # stopped behind what blocks the lane, for longer or shorter
   - (stay|remain|keep|sit|wait)\w* (stopped |still |put |waiting )?(behind|at|by) (the |that |this |any |a |an )?(obstacles?|blockages?|cones?|roadworks|barriers?|bins?|skips?|(parked|stopped|stalled|broken[- ]down|blocking) [\w-]+) ([\w-]+ ){0,2}(a )?(bit |little |lot |while |touch |tad )?(longer|shorter|less|more)\b
 topic:

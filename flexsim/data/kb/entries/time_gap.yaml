@@ -1,7 +1,8 @@
 # Time headway: planning / obstacle_cruise_planner / common.idling_time (s, default 2, 0.5 to 5).
 param: common.idling_time
 topic:
-  - (closer|close|nearer|further|farther|tighter|more|less)( [\w-]+)? in time\b
+  - (closer|close|nearer|further|farther|tighter|more|less|longer|shorter|bigger|smaller|larger)( [\w-]+)? in time\b
+  - (gap|distance|spacing|space|room|cushion|buffer) in (seconds|secs|time)\b  # "the gap in seconds": a time gap
   - 'seconds? (of )?(gap|headway|spacing)'
   - headway
   - (keep|stay|leave|hold|maintain|remain)\w* (a |at least |about |around |roughly )?\d+(\.\d+)? seconds? (from|behind|to|between|of|back|off)
