@@ -1624,3 +1624,79 @@ def test_waiting_behind_it_longer_and_no_need_to_wait_that_long(translator) -> N
 def test_ur_allowed_to_is_a_permission(translator) -> None:
     got = _program(translator, "ur allowed to use the oncoming lane round parked cars")
     assert {p: a.configAction for p, a in got.items()} == {"use_opposite_lane": True}
+
+
+# --- round 31's development data (hedges, buried requests, engineers' units) ---------------------
+
+
+def test_faster_than_now_is_up_and_hedges_that_ask(translator) -> None:
+    (a,) = translator.translate(
+        "could you drive about 10 km/h faster than you're doing now"
+    ).program
+    assert (a.paramSelect, a.configMode) == ("max_vel", "add")
+    assert a.configAction == pytest.approx(10 * KMH, abs=1e-3)
+    got = _program(translator, "wouldn't hurt to be a little sharper when you pull away")
+    assert list(got) == ["normal.max_acc"] and _side(got["normal.max_acc"]) == "up"
+    got = _program(translator, "I wouldn't say no if you kept a bit more room to the car ahead")
+    assert list(got) == ["common.safe_distance_margin"]
+    assert _side(got["common.safe_distance_margin"]) == "up"
+    got = _program(translator, "is it at all possible to brake a bit less harshly")
+    assert list(got) == ["normal.min_acc"] and _side(got["normal.min_acc"]) == "up"
+
+
+def test_accelerations_in_g_and_a_number_said_from_its_point(translator) -> None:
+    (a,) = translator.translate("limit the acceleration to 0.2 g").program
+    assert a.paramSelect == "normal.max_acc"
+    assert a.configAction == pytest.approx(0.2 * 9.80665, abs=1e-3)
+    (a,) = translator.translate(
+        "keep the acceleration at point four metres per second squared"
+    ).program
+    assert (a.paramSelect, a.configAction) == ("normal.max_acc", 0.4)
+    # "a mile" is a figure of speech: the request stays vague, not 1 m
+    (a,) = translator.translate("you can follow a little closer, you're leaving a mile").program
+    assert a.paramSelect == "common.safe_distance_margin" and _side(a) == "down"
+    assert float(a.configAction) >= 2.0
+
+
+def test_an_apostrophe_is_no_quotation(translator) -> None:
+    got = _program(
+        translator, "I'd rather you didn't cross the middle line to get round parked vans"
+    )
+    assert {p: a.configAction for p, a in got.items()} == {"use_opposite_lane": False}
+
+
+@pytest.mark.parametrize(
+    "text, param, value",
+    [
+        ("signal detection off", "use_flag", False),
+        ("bypass through the oncoming lane: disabled", "use_opposite_lane", False),
+    ],
+)
+def test_a_setting_said_as_name_and_value(translator, text, param, value) -> None:
+    got = _program(translator, text)
+    assert {p: a.configAction for p, a in got.items()} == {param: value}, text
+
+
+def test_one_lane_further_and_switching_over_one(translator) -> None:
+    for text in (
+        "Tom, look, the left lane's clear. Car, change over one to the left.",
+        "we should be one lane further left, could you move over when it's clear?",
+    ):
+        got = _program(translator, text)
+        assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "LEFT"}, text
+
+
+def test_a_remark_on_how_things_feel_and_a_place_on_the_way(translator) -> None:
+    res = translator.translate("funny how braking always feels harder in the front seat")
+    assert res.program == () and not res.relevant
+    res = translator.translate("turn right after the BP garage")
+    assert res.relevant and res.program == () and not res.supported
+
+
+def test_a_request_after_what_someone_drilled_into_the_speaker(translator) -> None:
+    text = (
+        "when I was a learner my dad drummed into me that you keep left, so honestly "
+        "I'd feel better if you kept to the left lane"
+    )
+    got = _program(translator, text)
+    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "LEFT"}

@@ -25,7 +25,7 @@ NEGATION = re.compile(
 # opposite; "not until you have waited 10 s" asks for the wait
 NOT_NEGATING = re.compile(
     r"\s*(be (afraid|scared|shy|nervous|frightened|too proud|ashamed)|hesitate|forget|fail|"
-    r"(kill|hurt|harm) (you|us|anyone)|"
+    r"(kill|hurt|harm)( (you|us|anyone))?( to)?|"
     r"think twice (about|before)|wait to be told|until|till|before)\b"
 )
 
@@ -36,6 +36,8 @@ DOUBLE_NEGATION = re.compile(
     r"\bwhy (don'?t|dont|not|do not)\b|"
     r"\b(no reason|nothing wrong with|no harm in|can'?t see why) (not )?(to |you )?(shouldn'?t |can'?t )?"
     r"|\bno reason not to\b|\bnot (unsafe|forbidden|illegal|wrong) to\b"
+    # a hedge that asks: "I wouldn't say no if you braked more decisively"
+    r"|\b(wouldn'?t|would not) (say no|mind|object|complain)\b"
 )
 
 

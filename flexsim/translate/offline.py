@@ -43,7 +43,7 @@ _FILLER = re.compile(
     r"\b(please|pls|could you|can you|would you|will you|kindly|hey|ok(ay)?|so|now|just|thanks?( you)?|i want you to|i'd like you to|i would like you to|car)\b[,!]?"
 )
 _SPLIT = re.compile(
-    r"\s*(?:;|\.\s+|!\s*|\?\s+|:\s+|\s+with (?:an?|1) (?=(?:minimum |maximum |min |max )?(?:gap|distance|margin|headway|time gap|buffer) of\b)|\s+with (?:an?|1) (?=[\d.]+[- ]?(?:seconds?|secs?|s)\b[- ]?(?:time )?(?:gap|headway)\b)|\s+while (?=\w+ing\b)|\s[-\u2013\u2014]+\s|\u2014|(?<!between us)(?<!between me)(?<!between it)(?<!between you)(?<!between them),?\s+\b(?:and then|and also|and|then|but|also|plus|as well as|after that|afterwards)\b\s*|,\s+|\s+(?=now that\b))"
+    r"\s*(?:;|\.\s+|!\s*|\?\s+|:\s+(?!(?:disabled|enabled|off|on|true|false|yes|no|none|left|right|keep|allowed|forbidden)\s*[.!]*$)|\s+with (?:an?|1) (?=(?:minimum |maximum |min |max )?(?:gap|distance|margin|headway|time gap|buffer) of\b)|\s+with (?:an?|1) (?=[\d.]+[- ]?(?:seconds?|secs?|s)\b[- ]?(?:time )?(?:gap|headway)\b)|\s+while (?=\w+ing\b)|\s[-\u2013\u2014]+\s|\u2014|(?<!between us)(?<!between me)(?<!between it)(?<!between you)(?<!between them),?\s+\b(?:and then|and also|and|then|but|also|plus|as well as|after that|afterwards)\b\s*|,\s+|\s+(?=now that\b))"
 )
 _GENERIC_UP = re.compile(
     r"\b(more|larger|bigger|greater|longer|further|farther|higher|increase\w*|raise|extra|wider|up)\b"
@@ -396,6 +396,7 @@ class OfflineTranslator:
                 joined
                 and _CONDITION.match(joined[-1].text.strip())
                 and not speech_act.narrates(joined[-1].text)  # "when I was young, ...": a story
+                and not speech_act.not_a_request(joined[-1].text)  # "when I was a learner ..."
                 and joined[-1].text.count(" , ") == 0
                 and c.start not in coordinated  # "when you stop, give them 3 m, and go slower"
             ):
@@ -1373,7 +1374,11 @@ _COUNTED = re.compile(
 )
 # where a story gives way to the speaker's own polite request: "when I was young we never drove
 # this fast, could you take it down a bit"
-_REQUEST_TURN = re.compile(r"\s*,\s*(?=(could|can|would|will) you\b|please\b)")
+_REQUEST_TURN = re.compile(
+    # "my instructor drilled into me that ..., so honestly I'd feel better if you kept right"
+    r"\s*,\s*(?:so\s+(?:honestly\s+|really\s+|yeah\s+|basically\s+)?)?"
+    r"(?=(could|can|would|will) you\b|please\b|i'?d (feel|like|prefer|rather|be)\b)"
+)
 _CONTRAST = re.compile(r"\s*,?\s*\b(but|however|though|still)\b\s*")
 _STOPPING = re.compile(
     r"\b(when|whenever|if|once|as|before|every time) (you|we) (have to |need to |must |might |do )?"
@@ -1638,6 +1643,9 @@ def _corrections(
             pending = c  # "..., no wait, ..."
             continue
         m = _CORRECTION_LEAD.match(t) if i else None
+        if m and not t[m.end() :].strip(" .!") and _CANCELLED.match(pieces[i - 1].text.strip()):
+            # "never mind the lane change, forget it": the cancel said twice, no correction
+            continue
         if not i and len(pieces) == 1 and (lead := _CORRECTION_LEAD.match(t)) and t[lead.end() :]:
             # "actually no, forget that, stay in the right lane": what it takes back was said
             # before this sentence; the rest is the request

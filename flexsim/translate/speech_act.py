@@ -68,8 +68,10 @@ _PLURAL_STATEMENT = re.compile(
 _WHO_STATEMENT = re.compile(
     r"^(people|drivers|those|anyone|anybody|folk|everyone|someone|somebody|cyclists|guys) (who|that)\b|"
     # what everyone here does: "funny how nobody here ever uses the left lane"
-    r"^(funny|weird|strange|odd|amazing|interesting|annoying) (how|that) (nobody|no one|everyone|everybody|"
-    r"people|drivers|they|no-one)\b"
+    r"^(funny|weird|strange|odd|amazing|interesting|annoying|crazy|wild|mad) (how|that) (nobody|no one|"
+    r"everyone|everybody|people|drivers|they|no-one|the|a|an|some|every|my|our|his|her|their|"
+    # "funny how accelerating always feels faster from the back seat": a remark on a thing
+    r"[a-z]+ing)\b"
 )
 _PAST = re.compile(
     r"\b(was|were|did|had|took|went|got|made|came|saw|ran|drove|caught|hit|sat|stood|held|felt|"
@@ -142,7 +144,11 @@ _WISH = re.compile(
     r"you (no longer|don'?t|do not|needn'?t|need not) (need|have|got) to|you no longer have to|"
     r"(should|must|needs? to|has to|have to|ought to|could) (be|get|stay|go|become)|"
     r"(would be|'d be) (nice|good|great|better|appreciated|lovely)|"
-    r"there('s| is) no (need|reason) to|no reason not to|nothing wrong with|(might|may) as well|wouldn'?t (kill|hurt) (you|us))\b"
+    r"there('s| is) no (need|reason) to|no reason not to|nothing wrong with|(might|may) as well|"
+    r"wouldn'?t (kill|hurt)( (you|us))?|"
+    # a hedge that asks: "I wouldn't say no if you braked a bit more decisively"
+    r"i (wouldn'?t|would not) (say no|mind|object|complain)|"
+    r"(is it|would it be|is that) at all (possible|ok|okay))\b"
 )
 
 
@@ -155,7 +161,8 @@ def wishes(clause: str) -> bool:
 # what is not a request whatever its words: a quotation or saying, attention drawn to something,
 # an exclamation, a yes/no question about the world (not "can you ...?", which asks)
 _QUOTED = re.compile(
-    r"(['\"]).{3,}?\1.{0,40}\b(song|lyric|lyrics|line|quote|movie|film|book|says?|said|sang|sings?|"
+    # a quote mark, not an apostrophe ("i'd rather you didn't cross the centre line")
+    r"(?<![a-z])(['\"]).{3,}?\1(?![a-z]).{0,40}\b(song|lyric|lyrics|line|quote|movie|film|book|says?|said|sang|sings?|"
     r"goes|went|called|titled|told|asked|shouted|yelled|screamed|warned|snapped|shout|yell|scream|"
     r"bellow\w*|holler\w*|barked|nagg\w*)\b|"
     # sung, not said: "*singing* keep on rolling down the fast lane"

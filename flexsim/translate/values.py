@@ -99,7 +99,9 @@ def words_to_digits(text: str) -> str:
                 return phrase  # "kilometres an hour"
             rest = text[m.end() : m.end() + 12]
             if not re.match(
-                r"\s*(second|sec|minute|min|hour|meter|metre|foot|car length|mile|kilomet)", rest
+                # "you're leaving a mile": a mile is a figure of speech, no distance
+                r"\s*(second|sec|minute|min|hour|meter|metre|foot|car length|kilomet)",
+                rest,
             ):
                 return phrase
         if phrase == "one" and (
@@ -119,10 +121,11 @@ def words_to_digits(text: str) -> str:
     digits = re.sub(
         r"\b(another|an extra|one more) (?=(met(er|re)|foot|yard|car length)s?\b)", r"\1 1 ", digits
     )
-    # "one point five" -> "1.5", "two point 2 five" is no number people say
-    return re.sub(
+    # "one point five" -> "1.5", "two point 2 five" is no number people say; "point three" -> "0.3"
+    digits = re.sub(
         r"\b(\d+) point (\d)\b(?: (\d)\b)?", lambda m: f"{m[1]}.{m[2]}{m[3] or ''}", digits
     )
+    return re.sub(r"(?<![\w.])point (\d)\b(?: (\d)\b)?", lambda m: f"0.{m[1]}{m[2] or ''}", digits)
 
 
 _THOUSANDS = re.compile(r"(?<![\d.,])(\d{1,3}(?:,\d{3})+)(?![\d,])")
@@ -163,6 +166,8 @@ _UNIT_TABLE: tuple[tuple[str, Dimension, float], ...] = (
         1.0,
     ),
     (r"m ?/ ?s|meters? per second|metres? per second|mps", "speed", 1.0),
+    # an acceleration in g, as engineers say it ("cap the acceleration at 0.15 g")
+    (r"g(?:s|-force)?\b", "accel", 9.80665),
     (r"car[- ]lengths?", "distance", 4.5),
     (r"kilomet(?:er|re)s?|km", "distance", 1000.0),
     (r"centimet(?:er|re)s?|cm", "distance", 0.01),

@@ -4,7 +4,8 @@ base: lane_free  # "change lanes again" with no side: free lane choice, not one 
 strong:
   # "take the lane to the right once": one time, one change ("once we pass it" is a time)
   - '\b(take|move|switch|change|go|get|pull|shift|hop|swap)\w* ([\w-]+ ){0,4}(left|right)( lane)? (just )?once\b(?! (we|you|it|the|i|they|there|that|this|past|clear)\b)'
-  - '\b(get|move|go|pull|hop|nip|shift|scoot|slide|pop|cut|duck|swing|merge)\w* (over|across) (one|1) (to the |to |towards the )?(left|right)\b'
+  - '\b(get|move|go|pull|hop|nip|shift|scoot|slide|pop|cut|duck|swing|merge|switch|change|swap)\w* (over|across) (one|1) (to the |to |towards the )?(left|right)\b'
+  - '\b(one|1|a) lane (further|farther|more|over) (to the )?(left|right)\b'  # "we need to be one lane further right"
   - '\b(1|a|one) lane (more |further )?(to|towards|over to) (the )?(left|right)\b'
   - '\b(merge|move|get|go|shift|pull|hop|nip|scoot|slide|pop)\w* (one|1) (lane )?over (to the |to |towards the )?(left|right)\b'  # "merge one over to the left"
   - (hop|move|get|pull|switch|swap|nip|slide|slip|duck|cut|jump|shift|swing)\w* (over |across )?(into|in|to) (it|that one|that lane|there)\b  # the lane the clause before named

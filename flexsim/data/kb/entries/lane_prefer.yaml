@@ -8,7 +8,7 @@ strong:
   # lane changes complained of: "I get carsick whenever you switch lanes" asks to keep the lane
   - '(carsick|car sick|sick|nauseous|queasy|dizzy|hate it|can''t stand it|don''t like it)\w* ([\w-]+ ){0,3}(when|whenever|every time|each time|if) (you|we) (switch|change|swap|hop|jump)\w* lanes?'
 topic:
-  - (stay|keep|remain|stick|driv|cruis|travel|hold|continu)\w* ([\w-]+ )?(in|to|on|with|within)( the| this| that| your| our| my| a)? (?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)([\w-]+ )?([\w-]+ )?lane
+  - (stay|keep|kept|remain|stick|stuck|driv|drove|cruis|travel|hold|held|continu)\w* ([\w-]+ )?(in|to|on|with|within)( the| this| that| your| our| my| a)? (?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)([\w-]+ )?([\w-]+ )?lane
   - keep (to the )?(left|right)\b
   - (hopping|weaving|switching|changing|swapping|darting|jumping|flitting|bouncing) (between |across |in and out of |from lane to )?lanes?
   - (as )?(close|near)\w* (as possible )?to the (left|right)( side| edge| road| lane| kerb| curb)?

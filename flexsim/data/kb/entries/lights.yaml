@@ -53,6 +53,7 @@ entries:
       - '\bfalse\b'
       - '\bdisabled?\b'
       - '(switch|turn|shut)\w* (it |them |the \w+ |((the|your) )?(traffic )?(light|signal)s? (recognition|detection|checking|reading|awareness|sensing|logic) )?off'
+      - '(light|signal)s? (recognition|detection|checking|reading|awareness|sensing|logic)( (is|to|should be|must be))? ?[:=]? (off|disabled|false|deactivated|none)\b'  # "traffic light detection off"
       - 'disabl'
       - 'deactivat'
       - 'overlook'

@@ -50,6 +50,7 @@ entries:
     cues:
       - '\btrue\b'
       - '\benabled?\b'
+      - '!(bypass\w*|overtak\w*|passing|going round|opposite[- ]lane|oncoming[- ]lane)([\w -]{0,30})?:\s*(enabled|on|true|yes|allowed)\b'  # a setting said as "name: value"
       - 'swerv\w*'
       - '\bcan\b(?! (we|you|i|us) not\b)'
       - 'may\b'  # not "maybe"
@@ -90,6 +91,7 @@ entries:
       # "I hate it when you swing out into the other lane, stop doing that": what is hated is not wanted
       - '!(hate|dislike|can''t stand|don''t like|do not like)\w* (it )?(when|whenever|every time|if) (you|we) ([\w-]+ ){0,2}(swing|pull|go|drive|cut|veer|nip|move|head|dart|duck|pop)\w* (out )?(in)?to (the )?(other|oncoming|opposite|opposing|wrong)'
       - '\bdisabled?\b'
+      - '!(bypass\w*|overtak\w*|passing|going round|opposite[- ]lane|oncoming[- ]lane)([\w -]{0,30})?:\s*(disabled|off|false|no|forbidden|not allowed)\b'  # a setting said as "name: value"
       - 'never'
       - '(stay|wait|remain)\w* (behind|on our side|on this side|on your side|in our lane)'
       - '(stay|keep|remain|stick)\w* (in|to|within) (our|my|your|this|the same) (own )?lane'  # not round what blocks

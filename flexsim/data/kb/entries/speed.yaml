@@ -68,7 +68,7 @@ entries:
       - 'not so fast'
       - '(limit|cap|keep)\w* (the |your |our )?speed(?! (as it is|as is|the same|where it is|steady|constant|unchanged))'
       - '!(drives?|goes|walks?|moves?|runs?|cycles?|could go|would go|can go) ([\w-]+ )?(slower|more slowly|more carefully|calmer) than (this|that|you|us|we (are|do|go)|we''re)\b'
-      - '(over|above|beyond|exceed\w*|more than|faster than|quicker than)\b'  # not "a snail just overtook us"
+      - '(over|above|beyond|exceed\w*|more than|faster than|quicker than)\b(?! (you''re|you are|we''re|we are|now|currently|at the moment|the current|this|that)\b)'  # not "a snail just overtook us"; "5 mph faster than you're going" is up
       - 'no need to (rush|hurry|speed|go fast|race)'
       - '(plenty|loads|lots|heaps) of time'
       - 'careful'

@@ -38,6 +38,7 @@ entries:
       - '\b(drive|pull|go|take (us|me)|get (us|me))\w* (right |all the way )?up to (the|my|our|his|her|their) ([\w-]+ ){0,2}(doors?|entrance|gate|steps|porch|lobby|reception|kerb|curb)\b'  # "drive right up to the hotel door"
       - '\bleave (me|us|her|him|them) (at|by|outside|near|in front of|round)\b'
       - '\b(get|join) (in )?(the |a )?(queue|line) for\b'
+      - '\b(join|get in|get into) (the |a |that |this )?(queue|line)\b(?! of (traffic|cars))'
       - '\bpick (up )?(my|our|his|her|their) [\w-]+\b(?! (speed|pace))'
       - '\b(circle|loop|go|drive|come)\w* (a)?round (the |this |that )?(block|neighbou?rhood|car park|parking lot|square)\b'
       - '\blet (the |that |an? )?([\w-]+ )?(ambulance|fire engine|fire truck|police( car)?|emergency vehicle|cops)s? (through|pass|by|past|go)\b'
