@@ -1700,3 +1700,52 @@ def test_a_request_after_what_someone_drilled_into_the_speaker(translator) -> No
     )
     got = _program(translator, text)
     assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "LEFT"}
+
+
+# --- round 32's development data (engineers' words, small talk full of driving words) -----------
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "On Forza I always brake far too late and spin off at the chicane.",
+        "My aunt drives a bus and says the three-second rule is really five for buses.",
+    ],
+)
+def test_a_game_and_someone_elses_words_ask_nothing(translator, text) -> None:
+    res = translator.translate(text)
+    assert res.program == () and not res.relevant, (text, res.program)
+
+
+def test_engineers_words_name_and_unit(translator) -> None:
+    (a,) = translator.translate("max_vel 15 for the next 20 seconds").program
+    assert (a.paramSelect, a.configAction, a.timer) == ("max_vel", 15.0, 20.0)  # its own unit
+    (a,) = translator.translate("set lane preference to KEEP").program
+    assert (a.paramSelect, a.configAction) == ("lane_prefer", "KEEP")
+    res = translator.translate("raise the jerk limit to 1.5 m/s^3")
+    assert res.relevant and res.program == () and not res.supported
+
+
+def test_waits_said_as_nouns_and_behind_static_obstacles(translator) -> None:
+    got = _program(
+        translator, "Less gap when you stop for cones, and shorter waits behind them too."
+    )
+    assert set(got) == {"stop_margin", "stop_duration"}
+    assert _side(got["stop_margin"]) == "down" and _side(got["stop_duration"]) == "down"
+    (a,) = translator.translate("Pause for 6 seconds behind static obstacles.").program
+    assert (a.paramSelect, a.configAction) == ("stop_duration", 6.0)
+
+
+def test_a_lane_to_cruise_in_with_a_limit(translator) -> None:
+    text = "Move one lane right, then cruise in the rightmost lane with a limit of 80 km/h."
+    got = _program(translator, text)
+    assert {p: a.configAction for p, a in got.items() if p != "max_vel"} == {
+        "lane_change.request": "RIGHT",
+        "lane_prefer": "RIGHT",
+    }
+    assert got["max_vel"].configAction == pytest.approx(80 * KMH, abs=1e-3)
+
+
+def test_the_long_way_round_is_a_route(translator) -> None:
+    res = translator.translate("Go the long way round, by the canal.")
+    assert res.relevant and res.program == () and not res.supported

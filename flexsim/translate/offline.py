@@ -43,7 +43,7 @@ _FILLER = re.compile(
     r"\b(please|pls|could you|can you|would you|will you|kindly|hey|ok(ay)?|so|now|just|thanks?( you)?|i want you to|i'd like you to|i would like you to|car)\b[,!]?"
 )
 _SPLIT = re.compile(
-    r"\s*(?:;|\.\s+|!\s*|\?\s+|:\s+(?!(?:disabled|enabled|off|on|true|false|yes|no|none|left|right|keep|allowed|forbidden)\s*[.!]*$)|\s+with (?:an?|1) (?=(?:minimum |maximum |min |max )?(?:gap|distance|margin|headway|time gap|buffer) of\b)|\s+with (?:an?|1) (?=[\d.]+[- ]?(?:seconds?|secs?|s)\b[- ]?(?:time )?(?:gap|headway)\b)|\s+while (?=\w+ing\b)|\s[-\u2013\u2014]+\s|\u2014|(?<!between us)(?<!between me)(?<!between it)(?<!between you)(?<!between them),?\s+\b(?:and then|and also|and|then|but|also|plus|as well as|after that|afterwards)\b\s*|,\s+|\s+(?=now that\b))"
+    r"\s*(?:;|\.\s+|!\s*|\?\s+|:\s+(?!(?:disabled|enabled|off|on|true|false|yes|no|none|left|right|keep|allowed|forbidden)\s*[.!]*$)|\s+with (?:an?|1) (?=(?:minimum |maximum |min |max )?(?:gap|distance|margin|headway|time gap|buffer) of\b)|\s+with (?:an?|1) (?=[\d.]+[- ]?(?:seconds?|secs?|s)\b[- ]?(?:time )?(?:gap|headway)\b)|\s+with (?:an?|1) (?=(?:speed |top speed |max(?:imum)? speed )?(?:limit|cap|maximum) of\b)|\s+while (?=\w+ing\b)|\s[-\u2013\u2014]+\s|\u2014|(?<!between us)(?<!between me)(?<!between it)(?<!between you)(?<!between them),?\s+\b(?:and then|and also|and|then|but|also|plus|as well as|after that|afterwards)\b\s*|,\s+|\s+(?=now that\b))"
 )
 _GENERIC_UP = re.compile(
     r"\b(more|larger|bigger|greater|longer|further|farther|higher|increase\w*|raise|extra|wider|up)\b"
@@ -92,6 +92,8 @@ _WH_QUESTION = re.compile(
     r"tell me (how|what|why|about|when|where|who)|"
     r"do you (reckon|suppose|think|believe) (that )?(traffic|lights|signals|cars|people|drivers|"
     r"roads|it|there|they|the)\b|(was|were) (this|that|the|it|there) [\w-]+ (always|ever|once)\b|"
+    # "did you see the news about the pile-up?": a question about what happened
+    r"did (you|u) (see|hear|read|catch|notice|watch)\b|"
     # "do traffic lights ever actually break?": a question about how things are
     r"(do|does|did|can|could) (the )?(?!you\b)([\w-]+ ){1,2}(ever|actually ever|really ever)\b|"
     rf"(can|may) (we|you|i) (legally|even legally)|{_ASKS_TO_KNOW})\b"
@@ -1246,6 +1248,9 @@ class OfflineTranslator:
             ]
             if bare:
                 d, factor, unit = V.BARE_UNIT.get(p.unit, ("none", 1.0, p.unit))
+                if re.search(rf"(?<![\w.]){re.escape(p.name)}(?![\w.])", text):
+                    # "max_vel 20": said with the catalog's name, a number is in its unit
+                    d, factor, unit = V.DIMENSION_OF_UNIT.get(p.unit, "none"), 1.0, p.unit
                 b = next((x for x in bare if _TARGET_BEFORE.search(text[: x.start])), bare[0])
                 own = [
                     V.Quantity(b.value * factor, d, f"{b.spoken} (taken as {unit})", b.start, b.end)

@@ -110,7 +110,7 @@ _PAST_FIRST = re.compile(
     # "..., and never once changed lanes": an adverb before the past verb still tells
     r"^(?:(?:never|always|often|once|then|also|still|just)\s+(?:once\s+|ever\s+)?)?"
     r"(was|were|did|had|took|went|got|made|came|saw|ran|drove|caught|hit|sat|stood|held|felt|"
-    r"kept|left(?! (lane|side|one|hand|turn|most|lane change))|said|told|nearly|almost|broke|fell|blew|threw|spun|stuck|sped|lost|"
+    r"kept|left(?! (lane|side|one|hand|turn|most|lane change))|said|says|reckons|claims|insists|told|nearly|almost|broke|fell|blew|threw|spun|stuck|sped|lost|"
     # a regular past ("blocked the road for hours"); a request opens with the plain form, and
     # "proceed", "speed", "exceed" are plain forms
     r"(?!\w*eed\b)\w{3,}ed)\b"
@@ -126,7 +126,8 @@ def reports(clause: str) -> bool:
 def narrates(clause: str) -> bool:
     """The clause tells of something past ("that red light took forever"), not of now."""
     c = clause.strip()
-    return bool(_PAST.search(c)) and not _PRESENT.search(c)
+    # "my old Volvo used to keep a huge gap": "keep" after "used to" is the past too
+    return bool(_PAST.search(c)) and (not _PRESENT.search(c) or bool(re.search(r"\bused to\b", c)))
 
 
 _WISH = re.compile(
@@ -209,6 +210,8 @@ _OPINION = re.compile(
     r"is (it )?(crazy|insane|mad|nuts|ridiculous)[.!?]*$|(isn'?t|aren'?t|don'?t|doesn'?t) (it|they)\?$|"
     r"\b(do|would) (you|u) (think|reckon|say)\?$)"
 )
+# "my old Volvo used to keep a huge gap": what was done then (not "get used to it")
+_USED_TO = re.compile(r"(?<!\bget )(?<!\bgot )(?<!\bbe )(?<!\bam )(?<!\bare )(?<!\bis )\bused to\b")
 _HYPOTHETICAL = re.compile(
     r"^(imagine|picture this|suppose|supposing|what if|if only|wouldn'?t it be|back when|"
     r"when i was|when we were|once upon|years ago|as a kid)\b|"
@@ -279,6 +282,8 @@ def not_a_request(clause: str) -> str | None:
         return "a question about the world"
     if _OPINION.search(c):
         return "an opinion offered for talk"
+    if _USED_TO.search(c):
+        return "a past habit"
     if _HYPOTHETICAL.match(c):
         return "a hypothetical"
     return None

@@ -136,6 +136,7 @@ elsewhere:
   - (on|in|at|along|down) (?!(this|that|the|our|your|my|a|an|its|their|his|her|these|those|which|each|every)\b)[\w'-]+ (street|road|avenue|boulevard|square)\b
   - in (my|our|his|her|their) (town|city|country|village|street|neighbou?rhood|area|home ?town)
   - back home
+  - (in|on|playing) (gran turismo|forza|mario kart|need for speed|gta|grand theft auto|the game|a game|the simulator|my game|video games?)
   - (in|from) my (home )?country
   - (where|when) (i|we) (live|lived|grew up|come from|was born|used to live|learned to drive)
   - (in|across|around|all over) (my home country|my country|the )?(uk|u\.k\.|us|u\.s\.|usa|states|america|britain|england|scotland|ireland|wales|germany|france|spain|italy|japan|china|india|australia|canada|mexico|brazil|europe|asia|africa|the netherlands|holland|sweden|norway|poland|russia|london|paris|berlin|madrid|rome|tokyo|delhi|mumbai|new york|la|los angeles|sydney|dublin|glasgow|edinburgh)\b
@@ -146,6 +147,8 @@ habitual:
   - (always|usually|every time|whenever|each time|never) ([\w'-]+ ){0,6}(when|whenever|if) (i|we|you|people)\b
   - every time (i|we) (drive|go|come|pass)
   - (in general|generally|nowadays|these days)\b
+  # the speaker's own habit: "in Gran Turismo I always brake way too late"
+  - ^([\w'-]+ ){0,4}i (always|usually|normally|tend to|never) (brake|drive|go|speed|accelerate|overtake|tailgate|stop|change lanes)
   # a plural with no determiner is things in general: "traffic lights are so annoying in this city"
   - ^(traffic )?(lights|signals|drivers|cyclists|roads|speed bumps|roundabouts|lorries|trucks|buses|taxis|cabs|pedestrians|people|tourists|motorbikes|vans) (are|seem) (so |really |very |just |always |such )?(annoying|useless|pointless|stupid|terrible|awful|a nightmare|the worst|everywhere|badly [\w-]+|a pain|a joke|ridiculous|crazy|mad|insane|dangerous|scary)\b(?!.*\b(here|now|today|so|please|just)\b)
   - (lights|signals|drivers|roads|people|cars) in (this|the) (city|town|country|area|region)

@@ -81,6 +81,7 @@ entries:
       - '(stay|keep|remain|stick)\w* (in|to|on|with) (whatever|whichever|which ever|the|this) lane (you''re|you are|we''re|we are|you|we) (in|on)\b'  # not the free choice of "whatever lane"
       - '(keep|stay|remain|stick)\w* (in|to|within) (the |your |this |our )?lane\b(?! (on|to) the)'  # "stay in lane"
       - '(this|current|your|our|same|present|my) lane'
+      - '\b(to|at|=|:) keep\b'  # the enum's own word
       - 'no lane changes?'
       - 'weav'
       - '!(don''t|do not|never|no) (leave|exit|drift out of|change out of|switch out of|move out of) (this|your|the current|our|my|the) lane'

@@ -2,7 +2,7 @@
 # 0 to 60): how long the ego stays stopped behind a static obstacle before it may go around it.
 param: stop_duration
 strong:
-  - '(pause|wait|hold|hold on|waiting time|stop time|dwell\w*)s? ([\w-]+ ){0,5}(behind|at|before|for) (the |a |an )?(blocking |parked |stopped |stalled )?(obstacles?|blockages?|cones?|cars?|vehicles?|roadworks|(blocked|closed) (lanes?|roads?))(?! (in front|ahead)\b)'  # the car in front is followed, not waited for
+  - '(pause|wait|hold|hold on|waiting time|stop time|dwell\w*)s? ([\w-]+ ){0,5}(behind|at|before|for) (the |a |an |any )?(blocking |parked |stopped |stalled |static |stationary |fixed )?(obstacles?|blockages?|cones?|cars?|vehicles?|roadworks|(blocked|closed) (lanes?|roads?))(?! (in front|ahead)\b)'  # the car in front is followed, not waited for
   - '(sit|sitting|wait\w*|hang\w* about|hang\w* around|stay\w*|stand\w*|idl\w*|linger\w*) behind ([\w-]+ ){0,4}(forever|for ages|so long|too long|all day)'
   - (wait|waiting|hold on|holding on|sit tight|stay put|pause|linger|hang on)\w* (a )?(little |bit |lot |few seconds |moment |while )?(longer|more|less|shorter)\b
   - (stop|stay stopped|wait|remain stopped|halt|stand)\w* (for )?(a )?(longer|shorter|bit longer|little longer|while longer|lot longer|more|less)( time| while| period)?\b
@@ -31,6 +31,7 @@ strong:
   # stopped behind what blocks the lane, for longer or shorter
   - (stay|remain|keep|sit|wait)\w* (stopped |still |put |waiting )?(behind|at|by) (the |that |this |any |a |an )?(obstacles?|blockages?|cones?|roadworks|barriers?|bins?|skips?|(parked|stopped|stalled|broken[- ]down|blocking) [\w-]+) ([\w-]+ ){0,2}(a )?(bit |little |lot |while |touch |tad )?(longer|shorter|less|more)\b
 topic:
+  - (shorter|longer|less|more|quicker|briefer|fewer|long|short) (waits?|waiting|pauses?)( times?)?( (behind|at|for) (it|them|obstacles?|blockages?|the [\w-]+))?\b
   - (wait|waiting|pause) (a (bit|little|moment|while|few)|longer|less|shorter|more|so long|too long|forever|any)
   - (quicker|faster|sooner|slower|later|quick|slow)( [\w-]+)? (to|about|at|in) ((start|begin|get|decide|think about) (to )?)?(go|get|pass|drive|steer|mov)\w* (a)?round
   - (sit|sitting|wait|waiting|stay|staying|hang|hanging)\w* (there )?(too|so|far too|way too) long

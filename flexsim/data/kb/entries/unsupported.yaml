@@ -67,6 +67,15 @@ entries:
       - 'stop now'
       - '^\s*wait (here|there|outside|for me)\b'
       - 'stop\w* (at|by|outside|in front of|near|next to) (the|that|this|a|an|my|our) (next |nearest |first |closest )?([\w-]+ ){0,2}(corner|entrance|gate|door|shop|store|station|hotel|cafe|café|coffee shop|restaurant|diner|pharmacy|bank|atm|house|building|office|mall|supermarket|market|bakery|garage|gym|hospital|airport|kiosk|petrol|gas|drive-?through|bar|pub|shelter|statue|fountain|church|school|library|museum|cinema|theatre|theater|stadium|square|park|bus stop|taxi rank|tram stop)\b'
+  - id: jerk
+    unsupported: a jerk limit (the catalog bounds acceleration and deceleration, not how fast they change)
+    scenario: An engineer asks to change the jerk limit, how quickly the acceleration may change.
+    phrasings:
+      - Lower the jerk limit.
+      - Set max jerk to 0.8 m/s^3.
+    topic:
+      - '(jerk|jerk limit|max jerk|maximum jerk)\b(?!y)'
+      - 'm ?/ ?s ?(\^ ?3|³|3|cubed)'
   - id: honk
     unsupported: using the horn (no catalog parameter controls it)
     scenario: The passenger asks the vehicle to honk or beep at someone.
@@ -114,6 +123,7 @@ entries:
     topic:
       - '^\s*(?:(?:please|can you|could you|would you|just|now) )*(go|drive|head|take (me|us)|get (me|us)|bring (me|us))\w* (straight )?(back )?to (\d+\w* )?(?!(normal|usual|default|regular|standard|free|any)\b)[\w-]+ (street|road|avenue|lane|drive|square|station|airport|hotel|centre|center|mall|park|hospital)\b'
       - '^\s*(?:(?:please|can you|could you|would you|just|now) )*(go|drive|head|take (me|us))\w* back to where\b'
+      - '\b(go|take|drive|head)\w* (us |me )?(the )?(long|scenic|quick|quickest|short|shortest|other|back|pretty) (way|route)\b'  # a route
       - '\b(stop|pull up|park)\w* (right )?(alongside|beside|next to|behind|in front of|across from) (the|that|this|a) (?!([\w-]+ )?(parked|stopped|stalled|broken|blocking|delivery|double|obstacle)\b)([\w-]+ ){0,2}(van|car|truck|taxi|bus|suv|lorry|vehicle|bike)\b(?! (ahead|in front))'
       - '^\s*(?:(?:let''?s|please|can you|could you|would you|just|now) )+(go|drive|head|take (me|us)|get (me|us)|bring (me|us))\w* (straight )?(to|towards?|for|over to|into) (the|that|this|a|an|my|our|your|those) (?!([\w-]+ ){0,2}(lanes?|lights?|signals?|crossing|crosswalk|zebra|obstacles?|cones?|blockage|pedestrians?|people|car|truck|bus|van|lorry|vehicle|suv|cyclist|line|gap)\b)'
       - '\b(go|drive|head|take (me|us)|get (me|us))\w* (straight )?to (the )?(nearest|closest|next) (?!([\w-]+ ){0,2}(lanes?|lights?|signals?|crossing|crosswalk|zebra|obstacles?|cones?|blockage|pedestrians?|people|car|truck|bus|van|lorry|vehicle|suv|cyclist|line|gap)\b)'
