@@ -1749,3 +1749,27 @@ def test_a_lane_to_cruise_in_with_a_limit(translator) -> None:
 def test_the_long_way_round_is_a_route(translator) -> None:
     res = translator.translate("Go the long way round, by the canal.")
     assert res.relevant and res.program == () and not res.supported
+
+
+# --- late in the eighth session: the older sets' lane and gap misses --------------------------
+
+
+def test_a_verdict_beside_a_polite_request_is_its_reason(translator) -> None:
+    text = "could you pull up about a metre from the barrier? the space you leave is ridiculous"
+    got = _program(translator, text)
+    assert list(got) == ["stop_margin"] and got["stop_margin"].configAction == 1.0
+
+
+@pytest.mark.parametrize(
+    "text, param, value",
+    [
+        ("get over to the far right and stay there", "lane_prefer", "RIGHT"),
+        ("forget the keep-right rule, any lane will do", "lane_prefer", "NONE"),
+        ("clear the lane choice", "lane_prefer", "NONE"),
+        ("you pick the lanes from now on", "lane_prefer", "NONE"),
+        ("this lane is a car park, get into the one on our right", "lane_change.request", "RIGHT"),
+    ],
+)
+def test_lanes_and_gaps_said_the_way_people_say_them(translator, text, param, value) -> None:
+    got = _program(translator, text)
+    assert {p: a.configAction for p, a in got.items()} == {param: value}, text

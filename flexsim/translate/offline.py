@@ -116,6 +116,9 @@ _BARE_GAP = re.compile(
     r"much|way|some|a good bit) (more )?(of )?|more |extra |bigger |a bigger |a larger |"
     r"a (good|big|decent|proper) )(room|space|distance|gap|margin)\b"
 )
+_POLITE = re.compile(
+    r"^(please )?(could|can|would|will) you (please )?(?!(believe|imagine|think)\b)\w+"
+)
 _POLITE_AFTER_CONDITION = re.compile(r"^[^,?]+, (please )?(could|can|would|will) you (please )?\w+")
 _WH_AUX = re.compile(
     r"^(what|when|where|who|which|how|why)('s)?\s+(is|are|was|were|do|does|did|can|could|will|would|much|many|fast|far|long|tall|old|big|high)\b"
@@ -557,7 +560,13 @@ class OfflineTranslator:
             # its sentence; what follows may ask
             end = re.search(r"[.?!]\s", body)
             pieces_asking = [c for c in pieces if end and c.start >= end.end()]
-        elif speech_act.quotes(body) or speech_act.opines(body) or speech_act.imagines(body):
+        elif (
+            speech_act.quotes(body)
+            or speech_act.imagines(body)
+            # "could you stop half a metre from the cones? the gap you leave is ridiculous": a
+            # verdict beside a polite request is its reason, not an opinion offered for talk
+            or (speech_act.opines(body) and not any(_POLITE.match(c.text.strip()) for c in pieces))
+        ):
             # "'slow down, you move too fast', I love that song"; "..., don't you think?"
             pieces_asking = []
         else:

@@ -145,6 +145,7 @@ _WISH = re.compile(
     r"you (no longer|don'?t|do not|needn'?t|need not) (need|have|got) to|you no longer have to|"
     r"(should|must|needs? to|has to|have to|ought to|could) (be|get|stay|go|become)|"
     r"(would be|'d be) (nice|good|great|better|appreciated|lovely)|"
+    r"^(you|u) (choose|pick|decide) (the |your )?(lanes?|yourself)|"  # the choice handed back
     r"there('s| is) no (need|reason) to|no reason not to|nothing wrong with|(might|may) as well|"
     r"wouldn'?t (kill|hurt)( (you|us))?|"
     # a hedge that asks: "I wouldn't say no if you braked a bit more decisively"

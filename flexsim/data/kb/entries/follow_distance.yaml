@@ -13,6 +13,7 @@ topic:
   - \d+(\.\d+)? ?(m|metres?|meters?|feet|foot|ft|yards?|car lengths?) (between|from) (us|me) (and|to) (the|that|this) (next |lead |leading )?(car|vehicle|truck|lorry|van|bus|suv|taxi|cab|one)\b
   - (keep|stay|remain|leave|hold)\w* (at least |about |around |a |roughly |like |say |maybe |just )?\d+(\.\d+)? (m|meters?|metres?|feet|foot|ft|yards?|car lengths?) (min |minimum |at least |or so |or more )?(away )?(from|behind|to|between|of|back)
   - back off
+  - ^\s*\d+(\.\d+)? ?(m|metres?|meters?|feet|foot|ft|yards?|car lengths?) (to|from|behind) (the|that|this) ([\w-]+ )?(car|vehicle|truck|lorry|van|bus|one)\b  # "three metres to the car in front is fine"
   - drop back
   - hang back
   - close (up )?the gap

@@ -8,6 +8,7 @@ strong:
   - '\b(one|1|a) lane (further|farther|more|over) (to the )?(left|right)\b'  # "we need to be one lane further right"
   - '\b(1|a|one) lane (more |further )?(to|towards|over to) (the )?(left|right)\b'
   - '\b(merge|move|get|go|shift|pull|hop|nip|scoot|slide|pop)\w* (one|1) (lane )?over (to the |to |towards the )?(left|right)\b'  # "merge one over to the left"
+  - (hop|move|get|pull|switch|swap|nip|slide|slip|duck|cut|jump|shift|swing)\w* (over |across )?(into|in|to) the (one|lane) (on|to) (our|the|my) (left|right)\b  # "get into the one on our left"
   - (hop|move|get|pull|switch|swap|nip|slide|slip|duck|cut|jump|shift|swing)\w* (over |across )?(into|in|to) (it|that one|that lane|there)\b  # the lane the clause before named
   - '\b(get|move|pull|nip|squeeze|scoot|pop|slide|shift|hop|jump|swing|duck)\w* (over )?(in )?to the (left|right)\b(?! lane| side of| hand lane|most|-most| and stay| and keep)'
   - '(changed? (my|our) mind|change of plan|forget it|never ?mind) ([\w-]+ ){0,3}(switching|changing|the) lanes?'

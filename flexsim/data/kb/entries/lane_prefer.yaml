@@ -17,6 +17,7 @@ topic:
   - ^\s*(the )?(far |extreme )?(left|right)([- ]hand)?( most)? lane\s*[.!]*\s*$  # "Right lane. Stay there.": the lane named alone is an order
   - (keep|hold|stay in|maintain|stick with)\w* (your|this|our|the current|my|the same|current) lane
   - (left|right)most
+  - (get|move|go|pull|head|shift)\w* (over )?to the (far|extreme) (left|right)\b  # "get over to the far left": its outermost lane
   - far (left|right) lane
   - (fast|slow|passing|outer|inner|inside|outside|overtaking) lane
   - (us(?:e|ing)|prefer|tak|choos|pick)\w* (the |a )?(?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)([\w-]+ )?lane
@@ -106,6 +107,8 @@ entries:
       - You're free to pick the lane again.
     cues:
       - 'free lane choice'
+      - '!(clear|reset|remove|drop|cancel|forget|scrap|lose)\w* (the |my |any |that |this )?(lane (preference|choice|thing)|keep[- ](left|right)( thing| rule| idea)?)'  # "forget the keep-left thing": no preference
+      - '^\s*you (choose|pick|decide)\w* (the )?lanes?'
       - '!(don''t|do not|no need to|needn''t|not|never) (have to |need to |got to |gotta )?(stick|keep|stay|remain|hold)\w* (to|in|with|on) (any|a|one|a single|a particular|the same) (particular |specific |single |one )?lane'  # "you don't have to stick to any lane": a release
       - '(normal|usual|default|regular|standard|free|own) (lane choice|lane selection|choice of lanes?|lane picking)'
       - '\b(to|back to|at|=) none\b'  # the enum's own word
