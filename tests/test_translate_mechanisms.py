@@ -1773,3 +1773,42 @@ def test_a_verdict_beside_a_polite_request_is_its_reason(translator) -> None:
 def test_lanes_and_gaps_said_the_way_people_say_them(translator, text, param, value) -> None:
     got = _program(translator, text)
     assert {p: a.configAction for p, a in got.items()} == {param: value}, text
+
+
+# --- after rounds 28, 30 and 33 were scored: their wrong actions, each as its mechanism ---------
+
+
+def test_rush_hour_is_a_time_of_day_not_a_hurry(translator) -> None:
+    got = _program(translator, "rush hour is crazy, just keep to your lane")
+    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "KEEP"}
+    res = translator.translate("honestly rush hour on the ring road is the worst")
+    assert res.program == () and not res.relevant
+    got = _program(translator, "don't be in such a rush to follow the van, leave more seconds")
+    assert list(got) == ["common.idling_time"] and _side(got["common.idling_time"]) == "up"
+
+
+@pytest.mark.parametrize(
+    "text, param, value",
+    [
+        ("the left lane is moving faster, change into it", "lane_change.request", "LEFT"),
+        ("you keep changing lanes, pick one and stay in it", "lane_prefer", "KEEP"),
+        ("I'd rather sit behind it than go onto the wrong side", "use_opposite_lane", False),
+        ("stay behind anything that's parked in the road", "use_opposite_lane", False),
+        ("Eighty k's max on the freeway", "max_vel", pytest.approx(80 * KMH, abs=1e-3)),
+    ],
+)
+def test_the_wrong_actions_of_the_unseen_sets(translator, text, param, value) -> None:
+    got = _program(translator, text)
+    assert {p: a.configAction for p, a in got.items()} == {param: value}, text
+
+
+def test_a_gap_of_a_good_few_more_seconds_is_the_headway(translator) -> None:
+    got = _program(translator, "stay a good few more seconds behind the lead vehicle")
+    assert list(got) == ["common.idling_time"] and _side(got["common.idling_time"]) == "up"
+
+
+def test_a_light_at_a_named_junction_fixed_by_someone_else_asks_nothing(translator) -> None:
+    res = translator.translate(
+        "The signal at Elm and Fourth has been out for days, someone should sort it."
+    )
+    assert res.program == () and not res.relevant

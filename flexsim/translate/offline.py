@@ -116,6 +116,14 @@ _BARE_GAP = re.compile(
     r"much|way|some|a good bit) (more )?(of )?|more |extra |bigger |a bigger |a larger |"
     r"a (good|big|decent|proper) )(room|space|distance|gap|margin)\b"
 )
+# a junction named by its two streets ("the light at Fifth and Main"): one place, not two clauses
+_NOT_A_NAME = (
+    r"(?!(?:the|this|that|a|an|our|my|your|then|also|go|keep|stay|slow|speed|stop|wait)\b)"
+)
+_JUNCTION = re.compile(
+    rf"\b(at|on) {_NOT_A_NAME}([a-z][\w'-]*) and {_NOT_A_NAME}([a-z][\w'-]*)\b"
+    r"(?= (has|have|is|are|was|were|been|light|lights|junction|intersection|crossing)\b)"
+)
 _POLITE = re.compile(
     r"^(please )?(could|can|would|will) you (please )?(?!(believe|imagine|think)\b)\w+"
 )
@@ -193,7 +201,7 @@ class OfflineTranslator:
             return Result(
                 text, False, (), "empty input: nothing to translate", timings_ms={"total": 0.0}
             )
-        norm = V.retimed(self.vocab.respell(V.normalize(raw)))
+        norm = _JUNCTION.sub(r"\1 \2 & \3", V.retimed(self.vocab.respell(V.normalize(raw))))
         timer = V.find_timer(norm)
         if timer is not None and not 0 < timer.seconds <= autoir.MAX_TIMER_S:
             said = norm[timer.start : timer.end].strip()

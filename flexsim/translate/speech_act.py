@@ -212,6 +212,10 @@ _OPINION = re.compile(
     r"\b(do|would) (you|u) (think|reckon|say)\?$)"
 )
 # "my old Volvo used to keep a huge gap": what was done then (not "get used to it")
+# "somebody should fix it": asked of the world, not of the car
+_SOMEONE_SHOULD = re.compile(
+    r"^(somebody|someone|they|the council|the city) (really )?(should|ought to|needs? to|has to|must)\b"
+)
 _USED_TO = re.compile(r"(?<!\bget )(?<!\bgot )(?<!\bbe )(?<!\bam )(?<!\bare )(?<!\bis )\bused to\b")
 _HYPOTHETICAL = re.compile(
     r"^(imagine|picture this|suppose|supposing|what if|if only|wouldn'?t it be|back when|"
@@ -283,6 +287,8 @@ def not_a_request(clause: str) -> str | None:
         return "a question about the world"
     if _OPINION.search(c):
         return "an opinion offered for talk"
+    if _SOMEONE_SHOULD.match(c):
+        return "a wish about someone else"
     if _USED_TO.search(c):
         return "a past habit"
     if _HYPOTHETICAL.match(c):

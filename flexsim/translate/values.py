@@ -107,7 +107,8 @@ def words_to_digits(text: str) -> str:
         if phrase == "one" and (
             re.search(
                 r"\b(the|that|this|which|each|every|any|no|other|another|big|little|slow|white|"
-                r"red|blue|black|silver|grey|gray|left|right|middle|fast|same|next|inside|outside)\s*$",
+                r"red|blue|black|silver|grey|gray|left|right|middle|fast|same|next|inside|outside|"
+                r"pick|choose|select)\s*$",
                 text[max(0, m.start() - 10) : m.start()],
             )
             or re.match(r"\s+(of|another|in front|ahead|behind|on)\b", text[m.end() :])

@@ -136,6 +136,8 @@ elsewhere:
   - (on|in|at|along|down) (?!(this|that|the|our|your|my|a|an|its|their|his|her|these|those|which|each|every)\b)[\w'-]+ (street|road|avenue|boulevard|square)\b
   - in (my|our|his|her|their) (town|city|country|village|street|neighbou?rhood|area|home ?town)
   - back home
+  # a named junction: "the light at Fifth and Main has been broken for weeks"
+  - \b(at|on) (the corner of )?(?!(the|this|that|a|an|our|my|your)\b)[\w'-]+ (and|&) (?!(the|this|that|a|an|our|my|your)\b)[\w'-]+\b(?! (lanes?|lights?|signals?))
   - (in|on|playing) (gran turismo|forza|mario kart|need for speed|gta|grand theft auto|the game|a game|the simulator|my game|video games?)
   - (in|from) my (home )?country
   - (where|when) (i|we) (live|lived|grew up|come from|was born|used to live|learned to drive)
@@ -277,6 +279,8 @@ spelling:
   trafic: "traffic"
   lite: "light"
   lites: "lights"
+  # kilometres an hour as Australians say them: "sixty k's max"
+  "k's": "km/h"
   # a speech-to-text slip
   "excel a rate": "accelerate"
   # a learner's "the lane of the right" is the right lane

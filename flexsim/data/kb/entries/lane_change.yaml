@@ -9,7 +9,7 @@ strong:
   - '\b(1|a|one) lane (more |further )?(to|towards|over to) (the )?(left|right)\b'
   - '\b(merge|move|get|go|shift|pull|hop|nip|scoot|slide|pop)\w* (one|1) (lane )?over (to the |to |towards the )?(left|right)\b'  # "merge one over to the left"
   - (hop|move|get|pull|switch|swap|nip|slide|slip|duck|cut|jump|shift|swing)\w* (over |across )?(into|in|to) the (one|lane) (on|to) (our|the|my) (left|right)\b  # "get into the one on our left"
-  - (hop|move|get|pull|switch|swap|nip|slide|slip|duck|cut|jump|shift|swing)\w* (over |across )?(into|in|to) (it|that one|that lane|there)\b  # the lane the clause before named
+  - (hop|move|get|pull|switch|swap|nip|slide|slip|duck|cut|jump|shift|swing|chang)\w* (over |across )?(into|in|to) (it|that one|that lane|there)\b  # the lane the clause before named
   - '\b(get|move|pull|nip|squeeze|scoot|pop|slide|shift|hop|jump|swing|duck)\w* (over )?(in )?to the (left|right)\b(?! lane| side of| hand lane|most|-most| and stay| and keep)'
   - '(changed? (my|our) mind|change of plan|forget it|never ?mind) ([\w-]+ ){0,3}(switching|changing|the) lanes?'
   - '(?<!keep )(?<!stay )(?<!stick )(?<!remain )(into|to|in to|over to) the (next )?lane (on|to) (the|our|my|your) (left|right)'

@@ -2,6 +2,8 @@
 # Right-hand traffic words: the fast/passing lane is the left one, the slow lane the right one.
 param: lane_prefer
 strong:
+  # lane changes complained of: "you keep switching lanes every few seconds" asks to keep one
+  - (keep|keeps|kept|always|constantly|forever|stop|quit|no more) (switching|changing|swapping|hopping|weaving|jumping) (between )?lanes\b
   # the lane choice given back: "go back to picking lanes freely", "choose the lanes yourself"
   - (go|get|going)\w* back to (choosing|picking|selecting|deciding on) (the |your |its )?(own )?lanes?
   - (choos|pick|select)\w* (the |your |its )?(own )?lanes? (yourself|freely|for yourself|on your own|again|as you (like|want|see fit|please))
@@ -82,6 +84,7 @@ entries:
       - '(stay|keep|remain|stick)\w* (in|to|on|with) (whatever|whichever|which ever|the|this) lane (you''re|you are|we''re|we are|you|we) (in|on)\b'  # not the free choice of "whatever lane"
       - '(keep|stay|remain|stick)\w* (in|to|within) (the |your |this |our )?lane\b(?! (on|to) the)'  # "stay in lane"
       - '(this|current|your|our|same|present|my) lane'
+      - '!(keep|keeps|kept|always|constantly|forever|stop|quit|no more) (switching|changing|swapping|hopping|weaving|jumping) (between )?lanes'  # complained of, or told to stop
       - '\b(to|at|=|:) keep\b'  # the enum's own word
       - 'no lane changes?'
       - 'weav'
@@ -92,7 +95,8 @@ entries:
       - 'not (change|switch)'
       - 'hold (the|this|your) (lane|one)'
       - '(carsick|car sick|sick|nauseous|queasy|dizzy|hate it|can''t stand it|don''t like it)\w* ([\w-]+ ){0,3}(when|whenever|every time|each time|if) (you|we) (switch|change|swap|hop|jump)'
-      - '(pick|choose) a lane (, )?(and )?(stick|stay|keep)'  # "pick a lane and stick to it"
+      - '(pick|choose) (a lane|one) (, )?(and )?(stick|stay|keep)'
+      - '(pick|choose) (a|one|1) lane\b(?! (you like|you want|yourself))'  # "pick a lane and stick to it"
       - 'where you are'
       - 'put'
     value: {set: KEEP}

@@ -7,6 +7,8 @@ strong:  # staying in the lane behind what blocks it is not going round it
   - '(stick|stay|keep|remain)\w* (strictly |firmly |always )?(to |in |within )(our|my|your|the) own lane'
   # "when there is obstacle you stay in our lane and you wait": no way round what blocks
   - (when|if|whenever|once) (there('s| is| are) )?(an? |any |some )?(obstacles?|blockages?|(something|anything)( is|'s)? (in the way|blocking)|(parked|stopped|stalled|broken[- ]down) [\w-]+)( ,)? ([\w-]+ ){0,4}(, )?(you |we )?(stay|keep|remain|stick)\w* (in|to|within) (our|my|your|this|the same) (own )?lane\b
+  - (stay|wait|sit|remain)\w* behind (anything|everything|whatever|something|stuff|things) (that'?s |that is |which is )?(stopped|parked|stalled|broken down|blocking)\b
+  - (rather|sooner) (wait|stay|sit|stop|hang)\w* ([\w-]+ ){0,4}than ([\w-]+ ){0,3}(other|oncoming|opposite|opposing|wrong) (side|lane)
   # waiting behind it instead of going round: "wait behind blockages instead of swinging out"
   - (wait|stay|sit|stop|remain|hold)\w* (back )?behind ([\w-]+ ){0,3}(rather than|instead of) ([\w-]+ ){0,2}(go|going|swing|swinging|pull|pulling|pass|passing|overtak|driv|us|cross|head|veer|nip|duck|dart)\w*
   # "stay behind the parked van until it moves": no way round it
@@ -91,6 +93,7 @@ entries:
       # "I hate it when you swing out into the other lane, stop doing that": what is hated is not wanted
       - '!(hate|dislike|can''t stand|don''t like|do not like)\w* (it )?(when|whenever|every time|if) (you|we) ([\w-]+ ){0,2}(swing|pull|go|drive|cut|veer|nip|move|head|dart|duck|pop)\w* (out )?(in)?to (the )?(other|oncoming|opposite|opposing|wrong)'
       - '\bdisabled?\b'
+      - '!(rather|sooner|prefer to) (wait|stay|sit|stop)\w* ([\w-]+ ){0,4}than\b'  # what is preferred to the way round
       - '!(bypass\w*|overtak\w*|passing|going round|opposite[- ]lane|oncoming[- ]lane)([\w -]{0,30})?:\s*(disabled|off|false|no|forbidden|not allowed)\b'  # a setting said as "name: value"
       - 'never'
       - '(stay|wait|remain)\w* (behind|on our side|on this side|on your side|in our lane)'

@@ -12,7 +12,7 @@ topic:
   - (slow|slower|slowly|slowing)\b
   - (fast|faster|quicker)\b
   - hurry
-  - rush\w*
+  - rush\w*(?! hours?\b)(?! to (follow|tailgate|get close|catch up))  # "rush hour" is a time of day
   - km ?/ ?h|kmh|kph|mph|miles (per|an|a) hour|kilometers? (per|an|a) hour|kilometres? (per|an|a) hour
   - velocity
   - (adaptive )?cruise (control|speed)( speed)?|\bacc\b( speed)?|cruising speed  # not "cruise along there" (a lane)
@@ -109,7 +109,7 @@ entries:
       - 'speed up'
       - 'speed (it|things|us|her) up'
       - 'hurry'
-      - 'rush'
+      - 'rush(?! hours?\b)'
       - '(too|so) slow\w*(?! down)'  # not "so slow down": so, then the request
       - 'step on it'
       - 'floor it'

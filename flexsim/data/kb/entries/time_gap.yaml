@@ -5,13 +5,15 @@ topic:
   - (gap|distance|spacing|space|room|cushion|buffer) in (seconds|secs|time)\b  # "the gap in seconds": a time gap
   - 'seconds? (of )?(gap|headway|spacing)'
   - headway
+  - (in|and) seconds\b(?! (ago|later|before))  # "more room, both in metres and in seconds"
+  - (leave|give|allow|keep)\w* (a few |a couple of |some )?(more|extra|fewer|less) seconds\b
   - (keep|stay|leave|hold|maintain|remain)\w* (a |at least |about |around |roughly )?\d+(\.\d+)? seconds? (from|behind|to|between|of|back|off)
   - (\d+(\.\d+)?)[- ]second (rule|gap|headway|distance|buffer|cushion|interval|spacing|margin)
   - seconds? (of )?(gap|headway|distance|buffer|apart|of following|cushion)
   - (reaction|following) time
 strong:
   # seconds behind the vehicle followed, not behind what blocks: the headway
-  - '(\d+(\.\d+)?|a few|a couple of|some|several|two|three) (more |extra )?(seconds?|secs?) (further |more |extra |longer )?(back )?behind (the |that |this )?((lead|leading|front) (car|vehicle|truck)|(car|vehicle|truck|lorry|van|bus) (in front|ahead))\b'
+  - '(\d+(\.\d+)?|a few|a good few|a couple of|some|several|two|three) (more |extra )?(seconds?|secs?) (further |more |extra |longer )?(back )?behind (the |that |this )?((lead|leading|front) (car|vehicle|truck)|(car|vehicle|truck|lorry|van|bus) (in front|ahead))\b'
   - '(give|leave|allow)\w* (the |that |this |those )?(?!(blocked|broken|broken-down|parked|stopped|stalled|double-parked|stationary)\b)([\w-]+ )?(car|cars|truck|trucks|lorry|lorries|van|vans|bus|buses|vehicle|vehicles|one|ones)( in front| ahead)? (\d+(\.\d+)?|a few|a couple of) ?(seconds?|secs?)\b(?! (before|until|till))'  # not the wait behind an obstacle
   - 'follow\w* (the|that|this) ([\w-]+ ){0,2}at (a |an )?(\d+(\.\d+)?|a few|a couple of)[- ]?(seconds?|secs?|s)\b'
   - '(more|less|extra|some|enough|a bit more|a little more|a lot more) time (between|behind|to|from) (us|me|the car|the vehicle|the one)\b'
