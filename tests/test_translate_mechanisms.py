@@ -1812,3 +1812,41 @@ def test_a_light_at_a_named_junction_fixed_by_someone_else_asks_nothing(translat
         "The signal at Elm and Fourth has been out for days, someone should sort it."
     )
     assert res.program == () and not res.relevant
+
+
+@pytest.mark.parametrize(
+    "text, param, side",
+    [
+        (
+            "I wish you'd keep a bigger gap to the van, it brakes a lot",
+            "common.safe_distance_margin",
+            "up",
+        ),
+        (
+            "I wish you wouldn't swing into the oncoming lane round parked cars",
+            "use_opposite_lane",
+            False,
+        ),
+        ("I really wish you'd brake more gently, my back hurts", "normal.min_acc", "up"),
+    ],
+)
+def test_a_wish_said_to_the_car_asks(translator, text, param, side) -> None:
+    got = _program(translator, text)
+    assert list(got) == [param], text
+    a = got[param]
+    assert (a.configAction if isinstance(side, bool) else _side(a)) == side
+    # a wish about the weather or someone else asks nothing of the car
+    assert translator.translate("I wish my brother drove slower").program == ()
+
+
+@pytest.mark.parametrize(
+    "text, param, value",
+    [
+        ("Resume the traffic light detection.", "use_flag", True),
+        ("no lane preference from now on", "lane_prefer", "NONE"),
+        ("Drive twelve m/s max.", "max_vel", 12.0),
+    ],
+)
+def test_a_resumed_light_no_preference_and_metres_per_second(translator, text, param, value):
+    got = _program(translator, text)
+    assert {p: a.configAction for p, a in got.items()} == {param: value}, text

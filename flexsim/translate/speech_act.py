@@ -146,6 +146,8 @@ _WISH = re.compile(
     r"(should|must|needs? to|has to|have to|ought to|could) (be|get|stay|go|become)|"
     r"(would be|'d be) (nice|good|great|better|appreciated|lovely)|"
     r"^(you|u) (choose|pick|decide) (the |your )?(lanes?|yourself)|"  # the choice handed back
+    # a wish said to the car: "I wish you'd brake more smoothly", "I wish you wouldn't ..."
+    r"^(honestly |really |oh )?i (just |really |do )?wish (you'?d|you would|you wouldn'?t|you would not|you could|you'?d stop)|"
     r"there('s| is) no (need|reason) to|no reason not to|nothing wrong with|(might|may) as well|"
     r"wouldn'?t (kill|hurt)( (you|us))?|"
     # a hedge that asks: "I wouldn't say no if you braked a bit more decisively"

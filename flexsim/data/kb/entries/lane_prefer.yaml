@@ -111,6 +111,7 @@ entries:
       - You're free to pick the lane again.
     cues:
       - 'free lane choice'
+      - '\bno (more )?lane preference'  # "no lane preference any more"
       - '!(clear|reset|remove|drop|cancel|forget|scrap|lose)\w* (the |my |any |that |this )?(lane (preference|choice|thing)|keep[- ](left|right)( thing| rule| idea)?)'  # "forget the keep-left thing": no preference
       - '^\s*you (choose|pick|decide)\w* (the )?lanes?'
       - '!(don''t|do not|no need to|needn''t|not|never) (have to |need to |got to |gotta )?(stick|keep|stay|remain|hold)\w* (to|in|with|on) (any|a|one|a single|a particular|the same) (particular |specific |single |one )?lane'  # "you don't have to stick to any lane": a release

@@ -115,6 +115,7 @@ entries:
       - '\benabled?\b'
       - '(?<!crack )(?<!carry )(?<!drive )(?<!go )(?<!keep )(?<!move )(?<!push )(?<!press )(?<!get )\bon\b(?! (the|a|an|this|that|our|my|green|red|amber|yellow|time|it|them|for|since|all|forever|again|and)\b)'  # not "red's been on for minutes", nor "crack on" (go on)
       - '(switch|turn)\w* (it |them |the \w+ )?(back )?on\b'
+      - '(resume|restore|re-?enable|reactivate)\w* (the )?(traffic )?(lights?|signals?)( (recognition|detection|checking|reading))?'
       - 'enabl'
       - 'reactivat'
       - 'obey'
