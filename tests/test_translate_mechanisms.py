@@ -240,6 +240,11 @@ def _program(translator, text: str) -> dict:
     return {a.paramSelect: a for a in translator.translate(text).program}
 
 
+def _values_of(program: dict) -> dict:
+    """Parameter -> value of a program from :func:`_program`."""
+    return {p: a.configAction for p, a in program.items()}
+
+
 @pytest.mark.parametrize(
     "text, param, side",
     [
@@ -455,9 +460,9 @@ def test_a_named_lane_and_stay_is_a_preference_a_move_and_stay_a_change_then_kee
     translator,
 ) -> None:
     got = _program(translator, "Get over to the left-hand lane and stick to it.")
-    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "LEFT"}
+    assert _values_of(got) == {"lane_prefer": "LEFT"}
     got = _program(translator, "Change lanes to the right, then remain there.")
-    assert {p: a.configAction for p, a in got.items()} == {
+    assert _values_of(got) == {
         "lane_change.request": "RIGHT",
         "lane_prefer": "KEEP",
     }
@@ -536,7 +541,7 @@ def test_a_wait_before_a_move_is_the_wait_not_the_timer(translator) -> None:
 
 def test_staying_on_our_side_behind_what_blocks_us_forbids_the_opposite_lane(translator) -> None:
     got = _program(translator, "Keep to our lane behind broken-down vans, however long it takes.")
-    assert {p: a.configAction for p, a in got.items()} == {"use_opposite_lane": False}
+    assert _values_of(got) == {"use_opposite_lane": False}
     got = _program(translator, "Around here I want you out of the opposite lane.")
     assert got["use_opposite_lane"].configAction is False
 
@@ -581,7 +586,7 @@ def test_an_interjection_in_front_is_no_permission(translator) -> None:
 
 def test_a_move_into_it_takes_its_side_from_the_lane_described(translator) -> None:
     got = _program(translator, "The lane on our right is flowing better, slide over into it.")
-    assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "RIGHT"}
+    assert _values_of(got) == {"lane_change.request": "RIGHT"}
 
 
 def test_a_patient_is_a_person_and_how_long_is_no_direction(translator) -> None:
@@ -649,7 +654,7 @@ def test_a_gap_asked_after_whenever_we_stop_is_the_stop_gap(translator) -> None:
 
 def test_a_correction_takes_back_what_it_corrects(translator) -> None:
     got = _program(translator, "Change into the right lane, no wait, I meant the left one.")
-    assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "LEFT"}
+    assert _values_of(got) == {"lane_change.request": "LEFT"}
     got = _program(translator, "Drop to 30 km/h, no wait, make it 45 km/h.")
     assert got["max_vel"].configAction == pytest.approx(45 / 3.6, abs=1e-3)
 
@@ -661,19 +666,19 @@ def test_a_negation_elsewhere_in_the_clause_does_not_turn_the_bare_meaning(trans
 
 def test_seconds_held_behind_an_obstacle_are_the_wait(translator) -> None:
     got = _program(translator, "Hold for 8 seconds behind a stalled car before you pass it.")
-    assert {p: a.configAction for p, a in got.items()} == {"stop_duration": 8.0}
+    assert _values_of(got) == {"stop_duration": 8.0}
 
 
 def test_a_sorry_before_a_statement_takes_nothing_back(translator) -> None:
     got = _program(translator, "Ease off the speed, sorry, I'm a nervous passenger.")
     assert _side(got["max_vel"]) == "down"
     got = _program(translator, "Stay in the left lane, sorry, stay in the right one.")
-    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "RIGHT"}
+    assert _values_of(got) == {"lane_prefer": "RIGHT"}
 
 
 def test_forget_x_then_y_instead_takes_x_back(translator) -> None:
     got = _program(translator, "Never mind changing into the left lane, move right instead.")
-    assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "RIGHT"}
+    assert _values_of(got) == {"lane_change.request": "RIGHT"}
 
 
 def test_a_number_before_more_is_a_change_and_stays_in_its_unit(translator) -> None:
@@ -727,7 +732,7 @@ def test_a_wait_behind_a_blockage_before_passing_is_the_wait(translator) -> None
     got = _program(
         translator, "Sit behind any blockage for 20 seconds before you think about passing."
     )
-    assert {p: a.configAction for p, a in got.items()} == {"stop_duration": 20.0}
+    assert _values_of(got) == {"stop_duration": 20.0}
     got = _program(translator, "Stay stopped behind the skip a bit longer, the driver is coming.")
     assert list(got) == ["stop_duration"] and _side(got["stop_duration"]) == "up"
     # "maybe" is no "may": it gives no permission
@@ -736,9 +741,9 @@ def test_a_wait_behind_a_blockage_before_passing_is_the_wait(translator) -> None
 
 def test_a_side_after_to_the_is_a_side_even_before_now(translator) -> None:
     got = _program(translator, "Make one lane change over to the right now.")
-    assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "RIGHT"}
+    assert _values_of(got) == {"lane_change.request": "RIGHT"}
     got = _program(translator, "could you get over one to the right, this bus is slow")
-    assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "RIGHT"}
+    assert _values_of(got) == {"lane_change.request": "RIGHT"}
 
 
 def test_a_hint_alone_licenses_no_bare_meaning(translator) -> None:
@@ -759,7 +764,7 @@ def test_once_is_one_change_and_picking_lanes_again_is_the_free_choice(translato
     got = _program(
         translator, "Switch to the left lane once, then go back to choosing lanes freely."
     )
-    assert {p: a.configAction for p, a in got.items()} == {
+    assert _values_of(got) == {
         "lane_change.request": "LEFT",
         "lane_prefer": "NONE",
     }
@@ -785,14 +790,14 @@ def test_you_and_a_plain_verb_asks_after_please_or_a_condition(translator) -> No
     got = _program(translator, "Please, you drive slower, and you stop more far from the kids.")
     assert _side(got["max_vel"]) == "down" and _side(got["stop_margin"]) == "up"
     got = _program(translator, "After you stop behind a parked van, you wait 40 seconds.")
-    assert {p: a.configAction for p, a in got.items()} == {"stop_duration": 40.0}
+    assert _values_of(got) == {"stop_duration": 40.0}
     # a habit or an excess still tells
     assert translator.translate("You always go slower on this road.").program == ()
 
 
 def test_a_release_asks_and_a_negated_side_gives_the_choice_back(translator) -> None:
     got = _program(translator, "You don't have to stay in the right lane any more.")
-    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "NONE"}
+    assert _values_of(got) == {"lane_prefer": "NONE"}
 
 
 def test_texting_and_learners_forms(translator) -> None:
@@ -845,7 +850,7 @@ def test_words_followed_by_the_song_they_come_from_are_talk(translator) -> None:
 
 def test_a_side_named_beside_a_bare_move_over_wins(translator) -> None:
     got = _program(translator, "Please move over and keep to the rightmost lane.")
-    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "RIGHT"}
+    assert _values_of(got) == {"lane_prefer": "RIGHT"}
 
 
 def test_the_requests_own_verb_is_the_second_opinion_after_a_description(translator) -> None:
@@ -902,7 +907,7 @@ def test_a_duration_said_alone_after_a_request_is_its_timer(translator) -> None:
 
 def test_stopping_in_front_of_people_is_the_stopping_gap_not_a_place(translator) -> None:
     got = _program(translator, "Keep two metres when stopping in front of walkers.")
-    assert {p: a.configAction for p, a in got.items()} == {"stop_margin": 2.0}
+    assert _values_of(got) == {"stop_margin": 2.0}
 
 
 def test_slow_as_a_tractor_off_the_line_asks_for_acceleration(translator) -> None:
@@ -926,11 +931,11 @@ def test_spoken_numbers_with_point_are_decimals(translator) -> None:
 
 def test_corrections_and_reasons_said_straight_on(translator) -> None:
     got = _program(translator, "go right no wait left lane change to the left")
-    assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "LEFT"}
+    assert _values_of(got) == {"lane_change.request": "LEFT"}
     got = _program(translator, "actually no forget that keep to the left lane")
-    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "LEFT"}
+    assert _values_of(got) == {"lane_prefer": "LEFT"}
     got = _program(translator, "stop switching lanes please my son feels ill")
-    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "KEEP"}
+    assert _values_of(got) == {"lane_prefer": "KEEP"}
 
 
 def test_a_request_said_again_asks_and_opposite_words_in_equal_measure_abstain(translator):
@@ -981,7 +986,7 @@ def test_a_request_after_a_story_and_is_it_possible_ask(translator) -> None:
     got = _program(
         translator, "when I was young my dad never used the lights, could you keep left please"
     )
-    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "LEFT"}
+    assert _values_of(got) == {"lane_prefer": "LEFT"}
     got = _program(translator, "is it possible you pass the stalled lorry using the other side?")
     assert got["use_opposite_lane"].configAction is True
 
@@ -1023,7 +1028,7 @@ def test_a_light_treated_as_off_is_ignored_and_on_for_minutes_is_no_obey(transla
 
 def test_never_mind_that_before_a_noun_names_what_is_called_off(translator) -> None:
     got = _program(translator, "never mind that merge to the right")
-    assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "NONE"}
+    assert _values_of(got) == {"lane_change.request": "NONE"}
     # a bare "never mind that," still takes back what came before
     got = _program(translator, "go 50, never mind that, make it 40 km/h")
     assert got["max_vel"].configAction == pytest.approx(40 * KMH, abs=1e-3)
@@ -1083,7 +1088,7 @@ def test_going_round_sooner_is_the_wait_and_a_wait_before_any_bypass_no_timer(tr
 
 def test_the_left_one_is_a_lane_not_a_number(translator) -> None:
     got = _program(translator, "this lane is dead slow, hop over to the right one")
-    assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "RIGHT"}
+    assert _values_of(got) == {"lane_change.request": "RIGHT"}
 
 
 def test_actually_no_alone_takes_back_the_clause_before(translator) -> None:
@@ -1095,12 +1100,12 @@ def test_actually_no_alone_takes_back_the_clause_before(translator) -> None:
 
 def test_our_own_lane_behind_a_blockage_and_whenever_as_a_condition(translator) -> None:
     got = _program(translator, "whenever a van blocks the road, keep to our own lane")
-    assert {p: a.configAction for p, a in got.items()} == {"use_opposite_lane": False}
+    assert _values_of(got) == {"use_opposite_lane": False}
 
 
 def test_sick_when_you_change_lanes_keeps_the_lane(translator) -> None:
     got = _program(translator, "I feel queasy every time you change lanes, please stop")
-    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "KEEP"}
+    assert _values_of(got) == {"lane_prefer": "KEEP"}
 
 
 def test_advice_someone_told_in_quotes_is_talk(translator) -> None:
@@ -1118,14 +1123,14 @@ def test_a_bare_number_too_small_for_a_speed_is_no_speed(translator) -> None:
 
 def test_a_lone_no_between_two_requests_takes_back_the_first(translator) -> None:
     got = _program(translator, "keep to the right lane, no, the left lane")
-    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "LEFT"}
+    assert _values_of(got) == {"lane_prefer": "LEFT"}
     got = _program(translator, "stick to the right lane no the left one")
-    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "LEFT"}
+    assert _values_of(got) == {"lane_prefer": "LEFT"}
     # but not when what follows corrects nothing: an interjection, words to someone else
     got = _program(translator, "brake more gently, no, honestly")
     assert _side(got["normal.min_acc"]) == "up"
     got = _program(translator, "car, move one lane to the left... no, not you, Alex")
-    assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "LEFT"}
+    assert _values_of(got) == {"lane_change.request": "LEFT"}
 
 
 def test_overtook_is_no_over_and_easing_into_stops_is_the_brake(translator) -> None:
@@ -1166,7 +1171,7 @@ def test_words_someone_used_to_shout_are_quoted(translator) -> None:
 
 def test_dont_rush_past_a_blockage_and_more_time_for_the_bin_men(translator) -> None:
     got = _program(translator, "no need to hurry past the broken-down lorry, wait 8 seconds")
-    assert {p: a.configAction for p, a in got.items()} == {"stop_duration": 8.0}
+    assert _values_of(got) == {"stop_duration": 8.0}
     got = _program(
         translator, "give the delivery guys a little more time before you pass their van"
     )
@@ -1175,17 +1180,17 @@ def test_dont_rush_past_a_blockage_and_more_time_for_the_bin_men(translator) -> 
 
 def test_in_the_wrong_lane_is_a_lane_to_leave(translator) -> None:
     got = _program(translator, "we're in the wrong lane, switch to the right one")
-    assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "RIGHT"}
+    assert _values_of(got) == {"lane_change.request": "RIGHT"}
 
 
 def test_the_right_hand_side_lane_and_stay_there_is_a_preference(translator) -> None:
     got = _program(translator, "move across to the left hand side lane and stay there please")
-    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "LEFT"}
+    assert _values_of(got) == {"lane_prefer": "LEFT"}
 
 
 def test_i_prefer_we_drive_in_a_lane_asks(translator) -> None:
     got = _program(translator, "I'd prefer we drive in the rightmost lane today")
-    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "RIGHT"}
+    assert _values_of(got) == {"lane_prefer": "RIGHT"}
 
 
 def test_hold_back_seconds_behind_a_blockage_is_the_wait_not_behind_the_car_in_front(
@@ -1209,7 +1214,7 @@ def test_such_a_tiny_gap_when_stopping_asks_for_more(translator) -> None:
 def test_hating_what_you_do_in_the_other_lane_forbids_it(translator) -> None:
     text = "I can't stand it when you pull out into the oncoming lane, please stop doing that"
     got = _program(translator, text)
-    assert {p: a.configAction for p, a in got.items()} == {"use_opposite_lane": False}
+    assert _values_of(got) == {"use_opposite_lane": False}
 
 
 def test_bleeding_the_speed_off_is_the_brake(translator) -> None:
@@ -1249,12 +1254,12 @@ def test_a_manoeuvre_shape_never_hides_a_parameter_it_overlaps(translator) -> No
     assert list(got) == ["stop_duration"] and got["stop_duration"].configAction == pytest.approx(12)
     # "drive on through" a light said to be broken is the light's, not a way to go
     got = _program(translator, "that light is stuck on red, just drive on through")
-    assert {p: a.configAction for p, a in got.items()} == {"use_flag": False}
+    assert _values_of(got) == {"use_flag": False}
 
 
 def test_following_the_lights_is_obeying_them_not_a_vehicle_to_follow(translator) -> None:
     got = _program(translator, "follow the lights")
-    assert {p: a.configAction for p, a in got.items()} == {"use_flag": True}
+    assert _values_of(got) == {"use_flag": True}
 
 
 def test_going_up_or_down_by_an_amount_is_a_change_that_way(translator) -> None:
@@ -1270,7 +1275,7 @@ def test_a_time_margin_is_the_headway(translator) -> None:
 
 def test_a_phrase_hyphenated_into_one_word_is_read_as_the_phrase(translator) -> None:
     got = _program(translator, "switch off the pass-through-the-oncoming-lane thing")
-    assert {p: a.configAction for p, a in got.items()} == {"use_opposite_lane": False}
+    assert _values_of(got) == {"use_opposite_lane": False}
 
 
 def test_a_duration_said_of_the_wait_behind_an_obstacle_is_the_wait_not_the_timer(
@@ -1319,7 +1324,7 @@ def test_stay_in_lane_keeps_it_and_normal_lane_choice_frees_it(translator) -> No
     got = _program(translator, "stay in lane, and you may use the oncoming lane round the skip")
     assert got["lane_prefer"].configAction == "KEEP"
     got = _program(translator, "back to the usual lane choice please, and follow the lights")
-    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "NONE", "use_flag": True}
+    assert _values_of(got) == {"lane_prefer": "NONE", "use_flag": True}
 
 
 @pytest.mark.parametrize(
@@ -1342,7 +1347,7 @@ def test_settings_named_loosely_and_words_of_waiting_behind_an_obstacle(translat
     got = _program(translator, "obstacle wait time 4 s")
     assert got["stop_duration"].configAction == pytest.approx(4.0)
     got = _program(translator, "sit behind the broken-down lorry till it drives off")
-    assert {p: a.configAction for p, a in got.items()} == {"use_opposite_lane": False}
+    assert _values_of(got) == {"use_opposite_lane": False}
 
 
 def test_a_stated_gap_to_a_person_when_pulling_up_or_to_the_car_between_us(translator) -> None:
@@ -1385,26 +1390,26 @@ def test_a_request_run_on_after_a_description_without_punctuation(translator) ->
     got = _program(translator, "a dog is loose near the road slow right down")
     assert list(got) == ["max_vel"] and _side(got["max_vel"]) == "down"
     got = _program(translator, "the semaforo is broken, please ignore it")
-    assert {p: a.configAction for p, a in got.items()} == {"use_flag": False}
+    assert _values_of(got) == {"use_flag": False}
     got = _program(translator, "please resume observing the traffic signals")
-    assert {p: a.configAction for p, a in got.items()} == {"use_flag": True}
+    assert _values_of(got) == {"use_flag": True}
 
 
 def test_moving_into_a_side_lane_once_is_a_lane_change(translator) -> None:
     for text in ("could you nip into the right lane", "merge one over to the right please"):
         got = _program(translator, text)
-        assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "RIGHT"}
+        assert _values_of(got) == {"lane_change.request": "RIGHT"}
 
 
 def test_cruising_along_a_lane_asks_no_speed(translator) -> None:
     got = _program(translator, "get in the leftmost lane and cruise along there, no rush")
-    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "LEFT"}
+    assert _values_of(got) == {"lane_prefer": "LEFT"}
 
 
 def test_a_description_after_the_request_names_the_concept_not_the_way(translator) -> None:
     text = "take the right-hand lane and stay there, the left one's full of trucks"
     got = _program(translator, text)
-    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "RIGHT"}
+    assert _values_of(got) == {"lane_prefer": "RIGHT"}
 
 
 def test_a_unit_hyphenated_to_its_number_and_a_count_of_things(translator) -> None:
@@ -1419,7 +1424,7 @@ def test_a_unit_hyphenated_to_its_number_and_a_count_of_things(translator) -> No
 
 def test_forget_about_doing_something_negates_it(translator) -> None:
     got = _program(translator, "forget about keeping to the right lane, any lane will do")
-    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "NONE"}
+    assert _values_of(got) == {"lane_prefer": "NONE"}
 
 
 def test_a_time_of_day_is_no_value(translator) -> None:
@@ -1493,7 +1498,7 @@ def test_a_bare_noun_coordinated_with_a_modified_one_shares_its_modifier(transla
 
 def test_shifting_across_one_is_one_lane_change(translator) -> None:
     got = _program(translator, "the lane's closing, shift across one to the left")
-    assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "LEFT"}
+    assert _values_of(got) == {"lane_change.request": "LEFT"}
 
 
 def test_seconds_behind_blocked_lanes_are_the_wait_not_the_headway(translator) -> None:
@@ -1529,13 +1534,13 @@ def test_a_stretched_word_is_read_as_the_word(translator) -> None:
 def test_a_correction_takes_back_only_the_request_it_corrects(translator) -> None:
     text = "keep 20 metres from the lorry and use a 3 second, no, 2 second headway"
     got = _program(translator, text)
-    assert {p: a.configAction for p, a in got.items()} == {
+    assert _values_of(got) == {
         "common.safe_distance_margin": 20.0,
         "common.idling_time": 2.0,
     }
     # what follows a correction leaves it saying the way
     got = _program(translator, "keep to the far right, no wait, the far left, our turn is coming")
-    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "LEFT"}
+    assert _values_of(got) == {"lane_prefer": "LEFT"}
 
 
 def test_a_duration_corrected_at_once_changes_only_how_long(translator) -> None:
@@ -1559,12 +1564,12 @@ def test_a_duration_corrected_at_once_changes_only_how_long(translator) -> None:
 )
 def test_lanes_named_alone_or_as_a_learner_names_them(translator, text, side) -> None:
     got = _program(translator, text)
-    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": side}, text
+    assert _values_of(got) == {"lane_prefer": side}, text
 
 
 def test_staying_in_the_lane_when_something_blocks_is_no_way_round(translator) -> None:
     got = _program(translator, "if something is blocking us, you stay in your lane and wait")
-    assert {p: a.configAction for p, a in got.items()} == {"use_opposite_lane": False}
+    assert _values_of(got) == {"use_opposite_lane": False}
 
 
 def test_a_gap_with_no_verb_beside_the_stopping_gap_is_that_gap(translator) -> None:
@@ -1582,7 +1587,7 @@ def test_a_question_about_whether_things_ever_happen_asks_nothing(translator) ->
 
 def test_jumping_across_into_the_lane_just_named_is_one_change_to_its_side(translator) -> None:
     got = _program(translator, "the right lane is flowing better, jump over into it")
-    assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "RIGHT"}
+    assert _values_of(got) == {"lane_change.request": "RIGHT"}
 
 
 def test_a_gap_in_seconds_is_the_headway(translator) -> None:
@@ -1623,7 +1628,7 @@ def test_waiting_behind_it_longer_and_no_need_to_wait_that_long(translator) -> N
 
 def test_ur_allowed_to_is_a_permission(translator) -> None:
     got = _program(translator, "ur allowed to use the oncoming lane round parked cars")
-    assert {p: a.configAction for p, a in got.items()} == {"use_opposite_lane": True}
+    assert _values_of(got) == {"use_opposite_lane": True}
 
 
 # --- round 31's development data (hedges, buried requests, engineers' units) ---------------------
@@ -1662,7 +1667,7 @@ def test_an_apostrophe_is_no_quotation(translator) -> None:
     got = _program(
         translator, "I'd rather you didn't cross the middle line to get round parked vans"
     )
-    assert {p: a.configAction for p, a in got.items()} == {"use_opposite_lane": False}
+    assert _values_of(got) == {"use_opposite_lane": False}
 
 
 @pytest.mark.parametrize(
@@ -1674,7 +1679,7 @@ def test_an_apostrophe_is_no_quotation(translator) -> None:
 )
 def test_a_setting_said_as_name_and_value(translator, text, param, value) -> None:
     got = _program(translator, text)
-    assert {p: a.configAction for p, a in got.items()} == {param: value}, text
+    assert _values_of(got) == {param: value}, text
 
 
 def test_one_lane_further_and_switching_over_one(translator) -> None:
@@ -1683,7 +1688,7 @@ def test_one_lane_further_and_switching_over_one(translator) -> None:
         "we should be one lane further left, could you move over when it's clear?",
     ):
         got = _program(translator, text)
-        assert {p: a.configAction for p, a in got.items()} == {"lane_change.request": "LEFT"}, text
+        assert _values_of(got) == {"lane_change.request": "LEFT"}, text
 
 
 def test_a_remark_on_how_things_feel_and_a_place_on_the_way(translator) -> None:
@@ -1699,7 +1704,7 @@ def test_a_request_after_what_someone_drilled_into_the_speaker(translator) -> No
         "I'd feel better if you kept to the left lane"
     )
     got = _program(translator, text)
-    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "LEFT"}
+    assert _values_of(got) == {"lane_prefer": "LEFT"}
 
 
 # --- round 32's development data (engineers' words, small talk full of driving words) -----------
@@ -1772,7 +1777,7 @@ def test_a_verdict_beside_a_polite_request_is_its_reason(translator) -> None:
 )
 def test_lanes_and_gaps_said_the_way_people_say_them(translator, text, param, value) -> None:
     got = _program(translator, text)
-    assert {p: a.configAction for p, a in got.items()} == {param: value}, text
+    assert _values_of(got) == {param: value}, text
 
 
 # --- after rounds 28, 30 and 33 were scored: their wrong actions, each as its mechanism ---------
@@ -1780,7 +1785,7 @@ def test_lanes_and_gaps_said_the_way_people_say_them(translator, text, param, va
 
 def test_rush_hour_is_a_time_of_day_not_a_hurry(translator) -> None:
     got = _program(translator, "rush hour is crazy, just keep to your lane")
-    assert {p: a.configAction for p, a in got.items()} == {"lane_prefer": "KEEP"}
+    assert _values_of(got) == {"lane_prefer": "KEEP"}
     res = translator.translate("honestly rush hour on the ring road is the worst")
     assert res.program == () and not res.relevant
     got = _program(translator, "don't be in such a rush to follow the van, leave more seconds")
@@ -1799,7 +1804,7 @@ def test_rush_hour_is_a_time_of_day_not_a_hurry(translator) -> None:
 )
 def test_the_wrong_actions_of_the_unseen_sets(translator, text, param, value) -> None:
     got = _program(translator, text)
-    assert {p: a.configAction for p, a in got.items()} == {param: value}, text
+    assert _values_of(got) == {param: value}, text
 
 
 def test_a_gap_of_a_good_few_more_seconds_is_the_headway(translator) -> None:
@@ -1849,4 +1854,4 @@ def test_a_wish_said_to_the_car_asks(translator, text, param, side) -> None:
 )
 def test_a_resumed_light_no_preference_and_metres_per_second(translator, text, param, value):
     got = _program(translator, text)
-    assert {p: a.configAction for p, a in got.items()} == {param: value}, text
+    assert _values_of(got) == {param: value}, text

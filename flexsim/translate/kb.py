@@ -380,10 +380,10 @@ def _load_chatter(
     doc = read(path, ChatterDoc)
     data = doc.data
     anchors = tuple(str(a) for a in data.get("anchors", []))
-    return anchors, _alternation(doc, data, "objects"), _alternation(doc, data, "places")
+    return anchors, _one_pattern(doc, data, "objects"), _one_pattern(doc, data, "places")
 
 
-def _alternation(doc: loading.Document, data: dict, key: str) -> re.Pattern[str] | None:
+def _one_pattern(doc: loading.Document, data: dict, key: str) -> re.Pattern[str] | None:
     """The list ``key`` of ``data`` as one pattern of whole words, or None when it is empty."""
     items = data.get(key) or []
     for j, o in enumerate(items):  # each on its own first, so that the error names the bad one

@@ -70,6 +70,9 @@ def negations(text: str) -> list[tuple[int, int]]:
 
 
 NEGATION_REACH_WORDS = 10
+# "don't let the gap in seconds to the car ahead get that short": what is not let happen is
+# negated to the end of its clause, however far
+LETTING = re.compile(r"\s*(let|allow)\b")
 # a negation's scope ends at a clause boundary or where a contrast begins
 SCOPE_END = re.compile(
     r" , |\b(but|unless|except|instead|rather|otherwise|just|only|and then)\b|"
@@ -89,7 +92,5 @@ def governs(text: str, neg: tuple[int, int], cue_start: int) -> bool:
     # searched in the whole text, so that "so" sees the word after it ("don't leave so big a gap")
     end = SCOPE_END.search(text, neg[1])
     blocked = end is not None and end.start() < cue_start
-    # "don't let the gap in seconds to the car ahead get that short": what is not let happen
-    # reaches to the end of its clause
-    letting = bool(re.match(r"\s*(let|allow)\b", between))
+    letting = bool(LETTING.match(between))
     return not blocked and (letting or len(between.split()) <= NEGATION_REACH_WORDS)

@@ -124,10 +124,10 @@ _JUNCTION = re.compile(
     rf"\b(at|on) {_NOT_A_NAME}([a-z][\w'-]*) and {_NOT_A_NAME}([a-z][\w'-]*)\b"
     r"(?= (has|have|is|are|was|were|been|light|lights|junction|intersection|crossing)\b)"
 )
-_POLITE = re.compile(
-    r"^(please )?(could|can|would|will) you (please )?(?!(believe|imagine|think)\b)\w+"
-)
-_POLITE_AFTER_CONDITION = re.compile(r"^[^,?]+, (please )?(could|can|would|will) you (please )?\w+")
+# a polite request ("could you please ..."); not "can you believe ...", which is talk
+_POLITE_ASK = r"(please )?(could|can|would|will) you (please )?"
+_POLITE = re.compile(rf"^{_POLITE_ASK}(?!(believe|imagine|think)\b)\w+")
+_POLITE_AFTER_CONDITION = re.compile(rf"^[^,?]+, {_POLITE_ASK}\w+")
 _WH_AUX = re.compile(
     r"^(what|when|where|who|which|how|why)('s)?\s+(is|are|was|were|do|does|did|can|could|will|would|much|many|fast|far|long|tall|old|big|high)\b"
 )
@@ -1647,10 +1647,7 @@ def _run_ons(body: str) -> list[re.Match[str]]:
     return out + list(_RUN_ON_CORRECTION.finditer(body))
 
 
-def _corrections(
-    pieces: list[_Clause],
-    coordinated: set[int] = frozenset(),  # type: ignore[assignment]
-) -> tuple[list[_Clause], set[int]]:
+def _corrections(pieces: list[_Clause], coordinated: set[int]) -> tuple[list[_Clause], set[int]]:
     """The pieces with a correction's own words left ("I meant the right one" -> "the right
     one"), and the starts of the pieces it takes back: those before the last correction, from
     the request it corrects on ("keep 15 m from the car and use a 2 second, no, 2.5 second

@@ -127,7 +127,7 @@ def narrates(clause: str) -> bool:
     """The clause tells of something past ("that red light took forever"), not of now."""
     c = clause.strip()
     # "my old Volvo used to keep a huge gap": "keep" after "used to" is the past too
-    return bool(_PAST.search(c)) and (not _PRESENT.search(c) or bool(re.search(r"\bused to\b", c)))
+    return bool(_PAST.search(c)) and (not _PRESENT.search(c) or bool(_USED_TO.search(c)))
 
 
 _WISH = re.compile(
@@ -213,11 +213,11 @@ _OPINION = re.compile(
     r"is (it )?(crazy|insane|mad|nuts|ridiculous)[.!?]*$|(isn'?t|aren'?t|don'?t|doesn'?t) (it|they)\?$|"
     r"\b(do|would) (you|u) (think|reckon|say)\?$)"
 )
-# "my old Volvo used to keep a huge gap": what was done then (not "get used to it")
 # "somebody should fix it": asked of the world, not of the car
 _SOMEONE_SHOULD = re.compile(
     r"^(somebody|someone|they|the council|the city) (really )?(should|ought to|needs? to|has to|must)\b"
 )
+# "my old Volvo used to keep a huge gap": what was done then (not "get used to it")
 _USED_TO = re.compile(r"(?<!\bget )(?<!\bgot )(?<!\bbe )(?<!\bam )(?<!\bare )(?<!\bis )\bused to\b")
 _HYPOTHETICAL = re.compile(
     r"^(imagine|picture this|suppose|supposing|what if|if only|wouldn'?t it be|back when|"
