@@ -1855,3 +1855,136 @@ def test_a_wish_said_to_the_car_asks(translator, text, param, side) -> None:
 def test_a_resumed_light_no_preference_and_metres_per_second(translator, text, param, value):
     got = _program(translator, text)
     assert _values_of(got) == {param: value}, text
+
+
+# --- the ninth session's mechanisms (sentences written for them, not taken from a set) ---------
+
+
+def test_a_tag_question_asks_for_assent_not_for_anything() -> None:
+    from flexsim.translate import values
+
+    assert values.normalize("no more overtaking on the wrong side, ok? just wait") == (
+        "no more overtaking on the wrong side. just wait"
+    )
+
+
+def test_a_tag_question_does_not_allow_what_it_follows(translator) -> None:
+    text = "No more using the wrong side to get round things, ok? Just wait."
+    assert _values_of(_program(translator, text)) == {"use_opposite_lane": False}
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["Make the acceleration more zippy.", "Please brake more dreamily."],
+)
+def test_more_before_a_word_nobody_knows_says_no_way(translator, text) -> None:
+    res = translator.translate(text)
+    assert res.relevant and res.program == () and "which way" in (res.reason or "")
+
+
+@pytest.mark.parametrize(
+    "text, param, side",
+    [
+        ("Brake more, please.", "normal.min_acc", "down"),  # more of the braking
+        ("You set off so feebly, give it more oomph.", "normal.max_acc", "up"),  # a noun
+    ],
+)
+def test_more_of_a_thing_still_asks_for_more(translator, text, param, side) -> None:
+    got = _program(translator, text)
+    assert list(got) == [param] and _side(got[param]) == side, text
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Honestly nobody here keeps to the lanes, and still it works somehow.",
+        "The instructor told me to keep two seconds behind the car ahead, in 1994.",
+        "In Poland we say, drive slow and you will arrive.",
+        "The van behind us is right on our bumper, some people never learn.",
+        "These lanes are so weird.",
+    ],
+)
+def test_remarks_sayings_and_others_doings_ask_nothing(translator, text) -> None:
+    res = translator.translate(text)
+    assert res.program == () and not res.relevant, (text, res.reason)
+
+
+def test_a_slow_vehicle_named_beside_a_request_is_no_speed_request(translator) -> None:
+    text = "Keep right, next to the slow lorries."
+    assert _values_of(_program(translator, text)) == {"lane_prefer": "RIGHT"}
+
+
+@pytest.mark.parametrize(
+    "text, param, value",
+    [
+        ("Cap the speed at 60 km/h, no, 55.", "max_vel", 55 * KMH),
+        ("Set the gap to 20 metres, no, 25.", "common.safe_distance_margin", 25.0),
+        ("Change lanes to the right, no wait, left.", "lane_change.request", "LEFT"),
+        ("Go one lane over to the left, I mean right.", "lane_change.request", "RIGHT"),
+    ],
+)
+def test_a_number_or_a_side_corrected_at_once(translator, text, param, value) -> None:
+    got = _values_of(_program(translator, text))
+    assert list(got) == [param], text
+    assert (
+        got[param] == pytest.approx(value, rel=1e-3)
+        if isinstance(value, float)
+        else (got[param] == value)
+    )
+
+
+@pytest.mark.parametrize(
+    "text, param, value",
+    [
+        ("Drive up to 90 kilometres in the hour.", "max_vel", 25.0),
+        ("Brake softly, maximum 0.6 m/s2.", "normal.min_acc", -0.6),
+    ],
+)
+def test_a_unit_as_learners_say_it_and_a_target_of_the_clause_before(
+    translator, text, param, value
+) -> None:
+    got = _values_of(_program(translator, text))
+    assert list(got) == [param] and got[param] == pytest.approx(value, rel=1e-3), text
+
+
+@pytest.mark.parametrize(
+    "text, param, side",
+    [
+        ("The gap is a bit short for my liking.", "common.safe_distance_margin", "up"),
+        ("This is rather quick for my taste.", "max_vel", "down"),
+        ("Start moving more gently at junctions.", "normal.max_acc", "down"),
+        ("Don't blast off from every light like that.", "normal.max_acc", "down"),
+        ("Less hard on the gas, please.", "normal.max_acc", "down"),
+    ],
+)
+def test_too_much_for_the_speaker_and_setting_off_said_plainly(translator, text, param, side):
+    got = _program(translator, text)
+    assert list(got) == [param] and _side(got[param]) == side, text
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        ("don't wait at the lights anymore theyre broken", {"use_flag": False}),
+        ("Pick the lane by yourself again, whatever is best.", {"lane_prefer": "NONE"}),
+        ("Never take the lane of incoming traffic.", {"use_opposite_lane": False}),
+        (
+            "Move one lane to the right, then keep that lane.",
+            {
+                "lane_change.request": "RIGHT",
+                "lane_prefer": "KEEP",
+            },
+        ),
+    ],
+)
+def test_negation_ends_at_a_new_subject_and_lane_words(translator, text, values) -> None:
+    assert _values_of(_program(translator, text)) == values, text
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["Bring us to the bakery that is open on Sundays.", "Swing by the car wash on the way back."],
+)
+def test_a_destination_or_a_stop_on_the_way_is_unsupported(translator, text) -> None:
+    res = translator.translate(text)
+    assert res.relevant and res.program == () and "route" in (res.reason or ""), text

@@ -78,6 +78,9 @@ SCOPE_END = re.compile(
     r" , |\b(but|unless|except|instead|rather|otherwise|just|only|and then)\b|"
     # a consequence starts a clause of its own: "vans stop without warning, trust me, so keep
     # more space" (but "don't go so fast" keeps its "so")
+    # a new subject with its verb starts a clause of its own, said without a comma: "dont
+    # ignore the lights anymore theyre back on"
+    r"\b(they'?re|they are|it'?s|it is|we'?re|we are|i'?m|i am|he'?s|she'?s|there'?s|that'?s)\b|"
     r"\b(so|therefore|hence|trust me)\b(?! (fast|close|long|hard|slow|quick|near|much|far|soon|"
     r"early|late|abrupt|harsh|rough|jerky|sharp|often|many|big|large|wide|small|tight|short|"
     r"little|few|huge|massive|enormous|tiny|great|quickly|slowly|harshly|suddenly|abruptly|"

@@ -201,7 +201,9 @@ class OfflineTranslator:
             return Result(
                 text, False, (), "empty input: nothing to translate", timings_ms={"total": 0.0}
             )
-        norm = _JUNCTION.sub(r"\1 \2 & \3", V.retimed(self.vocab.respell(V.normalize(raw))))
+        norm = _JUNCTION.sub(
+            r"\1 \2 & \3", V.renumbered(V.retimed(self.vocab.respell(V.normalize(raw))))
+        )
         timer = V.find_timer(norm)
         if timer is not None and not 0 < timer.seconds <= autoir.MAX_TIMER_S:
             said = norm[timer.start : timer.end].strip()
@@ -224,9 +226,9 @@ class OfflineTranslator:
         counter = getattr(self.retriever.embeddings, "token_count", None)
         if counter is not None:
             query = limits.bound_query(query, counter)
-        self._talk_only = False
+        self._talk_only = self._remark_only = False
         clauses = self._clauses(body)
-        talk_only = self._talk_only
+        talk_only, remark_only = self._talk_only, self._remark_only
         question = bool(
             _WH_QUESTION.match(norm)
             and (raw.endswith("?") or _WH_AUX.match(norm) or _WH_INFO.match(norm))
@@ -287,6 +289,28 @@ class OfflineTranslator:
         seconds = timer.seconds if timer else autoir.DEFAULT_TIMER_S
         for a in program_data:
             a["timer"] = float(seconds)
+        if (
+            not program_data
+            and remark_only
+            and reasons
+            and not unsupported
+            and all(r.startswith("not understood: which way") for r in reasons)
+        ):
+            # "the lanes are so big": said of the road, with no remedy one can read, it is talk
+            why.append("a remark with no remedy asked for: talk")
+            return self._done(
+                text,
+                False,
+                (),
+                "not a driving instruction: a remark on how things are, asking for nothing I can "
+                "read (" + "; ".join(reasons) + ")",
+                why,
+                t0,
+                t1,
+                t2,
+                t3,
+                True,
+            )
         if not program_data:
             reason = (
                 "; ".join(reasons) or "a driving request, but no catalog parameter expresses it"
@@ -436,6 +460,20 @@ class OfflineTranslator:
                 # "drop me at the phone shop" names a place
                 continue
             c.family, c.score, c.matched = found
+        sided: set[int] = set()
+        for i, c in enumerate(pieces):
+            # "change to the left lane, no, right": a correction that says only the side is of
+            # the lane request it takes back ("the right lane" alone would be a preference), and
+            # asks as that request did ("right" alone is no assent here, "left" no past verb)
+            lane = pieces[i - 1] if i and pieces[i - 1].start in corrected else None
+            if (
+                c.start not in corrected
+                and lane is not None
+                and lane.family in _LANE_PARAMS
+                and _SIDE_ONLY.match(c.text.strip())
+            ):
+                c.family, c.score, c.matched = lane.family, max(lane.score, 2.0), lane.matched
+                sided.add(c.start)
         if all(c.score < 1.0 for c in pieces):
             # no clause names a concept, at most hints at one ("wait for my friend"): the bare
             # shape of a manoeuvre ("stop just after the bridge") says what was asked. Beside a
@@ -497,6 +535,8 @@ class OfflineTranslator:
         def _asks(c: _Clause) -> bool:
             if c.start in corrected:
                 return False  # "move into the left lane, no wait, I meant ...": taken back
+            if c.start in sided:
+                return True
             after = following.get(c.start)
             if after is not None and not speech_act.unsighed(c.text.strip() + " ,"):
                 # a clause that is only an interjection ("wait, did we just run a red?") asks
@@ -650,6 +690,9 @@ class OfflineTranslator:
                 ):
                     c.family = "stop_margin"
         self._talk_only = not keep and any(c.family for c in pieces)
+        # only described, asked of no one: a remark ("the lanes are so big") is an indirect
+        # request only where its remedy is understood
+        self._remark_only = bool(keep) and not any(asks(c) for c in keep)
         describing = {c.start for c in pieces if not asks(c)}
         for c in pieces:
             if c.family and c not in keep:
@@ -740,31 +783,44 @@ class OfflineTranslator:
         counts: "we're doing 60 mph" describes and names nothing."""
         prev: _Clause | None = None
         for c in pieces:
-            if c.family is None and prev is not None or c.family is None and c is pieces[0]:
-                t = c.text.strip()
-                q = next(
-                    (
-                        x
-                        for x in V.quantities(t)
-                        if x.dimension in V.DIMENSION_OF_UNIT.values()
-                        and (_TARGET_BEFORE.search(t[: x.start]) or not t[: x.start].strip())
-                    ),
-                    None,
-                )
-                if q is not None and not _statement(t):
-                    same = [
-                        p
-                        for p in catalog.PARAMS
-                        if V.DIMENSION_OF_UNIT.get(p.unit) == q.dimension
-                        and p.name in self._families
-                    ]
-                    near = catalog.BY_NAME.get(prev.family) if prev is not None else None  # type: ignore[arg-type]
-                    if near is not None and V.DIMENSION_OF_UNIT.get(near.unit) == q.dimension:
-                        same = [near]  # "progressive braking - no harsher than 1.2 m/s^2"
-                    elif len(same) > 1 and near is not None:
-                        same = [p for p in same if p.node == near.node]
-                    if len(same) == 1:
-                        c.family, c.score, c.matched = same[0].name, 2.0, (q.spoken,)
+            t = c.text.strip()
+            q = next(
+                (
+                    x
+                    for x in V.quantities(t)
+                    if x.dimension in V.DIMENSION_OF_UNIT.values()
+                    and (_TARGET_BEFORE.search(t[: x.start]) or not t[: x.start].strip())
+                ),
+                None,
+            )
+            own = catalog.BY_NAME.get(c.family or "")
+            if (
+                own is not None
+                and q is not None
+                and prev is not None
+                and V.DIMENSION_OF_UNIT.get(own.unit) != q.dimension
+            ):
+                # "brake gentle, maximum 0.7 m/s2": a target in another unit than its clause's
+                # cue names ("maximum" of a speed) is of the clause before, when its unit fits
+                c.family = None
+            if (
+                c.family is None
+                and (prev is not None or c is pieces[0])
+                and q is not None
+                and not _statement(t)
+            ):
+                same = [
+                    p
+                    for p in catalog.PARAMS
+                    if V.DIMENSION_OF_UNIT.get(p.unit) == q.dimension and p.name in self._families
+                ]
+                near = catalog.BY_NAME.get(prev.family) if prev is not None else None  # type: ignore[arg-type]
+                if near is not None and V.DIMENSION_OF_UNIT.get(near.unit) == q.dimension:
+                    same = [near]  # "progressive braking - no harsher than 1.2 m/s^2"
+                elif len(same) > 1 and near is not None:
+                    same = [p for p in same if p.node == near.node]
+                if len(same) == 1:
+                    c.family, c.score, c.matched = same[0].name, 2.0, (q.spoken,)
             if c.family is not None:
                 prev = c
 
@@ -1004,6 +1060,10 @@ class OfflineTranslator:
                 # "so strong" complains; "not so strong" asks for less of it
                 or bool(re.search(r"(?<!\bnot )\b(so|too|such|such an?)\s+$", text[:s]))
             )
+            if t in ("less", "more") and _degree_of_word(text, s, e_):
+                # "make the braking more sweet": the way is the word's after "more", and no
+                # cue knows that word; "more" alone would guess it
+                continue
             if (
                 gov is None
                 and t not in ("less", "more")
@@ -1127,6 +1187,8 @@ class OfflineTranslator:
         for s, _e, sense, word in asked or words:
             if re.search(r"\bhow\s+$", text[:s]):
                 continue  # "shorten how long you wait": a measure asked about, not a direction
+            if word in ("more", "less") and _degree_of_word(text, s, _e):
+                continue  # "more sweet": the unknown word after it says the way, not "more"
             gov = next((n for n in negs if n[1] <= s and negation.governs(text, n, s)), None)
             if gov is not None:
                 sense = "down" if sense == "up" else "up"
@@ -1518,7 +1580,8 @@ _CONCESSION = re.compile(r"^\s*(or not|or no|either way)\b")
 _ANAPHOR = re.compile(r"\b(them|him|her|those|these|folk|people|the person)\b")
 _ONE_LANE = re.compile(r"\b(one|a|1|the next|single) lane\b(?! change)|\bover a lane\b")
 _STAY_THERE = re.compile(
-    r"\b(stay|remain|keep|stick)\w* (there|put|(in|to|with) (it|that lane|that one|there))\b"
+    r"\b(stay|remain|keep|stick)\w* (there|put|(in|to|with) (it|that lane|that one|there)|"
+    r"(in |to |with )?(that|the new|this) lane)\b"
 )
 # a lane named by its side ("the right-hand lane"), not a move ("merge left")
 _NAMED_LANE = re.compile(
@@ -1542,6 +1605,25 @@ _SUBTRACT = re.compile(
 )
 _KNOCK = re.compile(r"\b(knock|take|shave|drop|cut)\s*$")  # "knock 5 km/h off"
 _LESS_BEFORE = re.compile(r"\b(less|not as|not so)\s+$")  # "brake less harshly": less of the cue
+# a degree word is the degree of the word after it when that word says how: an adverb ("more
+# sweetly") or what something is made or kept ("make the braking more sweet"); not of a noun
+# ("more pickup", "less speed"), which it asks more or less of
+_DEGREE_OF_WORD = re.compile(
+    r"^ (?!(only|early|really|nearly|fully)\b)(?P<word>[a-z]+) ?(?:$|[,.!?;])"
+)
+_MADE_SO = re.compile(
+    r"\b(make|makes|making|get|gets|keep|keeps|be|is|are|was|feel|feels|seem|seems|look|looks) "
+    r"(it|them|this|that|(the|your|our|this|that|my) [\w-]+( [\w-]+)?) $"
+)
+
+
+def _degree_of_word(text: str, start: int, end: int) -> bool:
+    """The "more" or "less" at ``start:end`` is the degree of the word after it (so it says no
+    way of its own): "make the braking more sweet", "brake more sweetly"."""
+    m = _DEGREE_OF_WORD.match(text[end:])
+    return bool(m) and (m["word"].endswith("ly") or bool(_MADE_SO.search(text[:start])))
+
+
 _LESS_AFTER = re.compile(r"^\s*(\w+\s+){0,2}(less|not so much|no more)\b")
 _COMPLAINT_WORDS = re.compile(
     # "that hard" complains as "so hard" does: "no need to brake that hard" is softer
@@ -1568,6 +1650,9 @@ _CANCELLED = re.compile(
     r"^((no|oh|ok|okay|actually) ,? ?)*(forget|never ?mind|scrap|scratch|cancel|drop|ditch|skip)\b"
 )
 _SIDE_WORD = re.compile(r"^\s*(right|left)\b")
+_SIDE_ONLY = re.compile(
+    r"^(to |into |in )?(the )?(far )?(left|right)([- ]hand)?( (one|lane|side))?( please)?[.!]*$"
+)
 _NOT_TO_ME = re.compile(
     r"^\s*(not (you|u)|i (wasn'?t|was not) talking to you|(i'?m )?talking to \w+)\b"
 )

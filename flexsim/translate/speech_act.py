@@ -27,6 +27,9 @@ _MODAL = (
 # or a time that is not now: "last winter a lorry broke down here"
 _LEAD = (
     r"(?:(?:(?:in|on|at|around|across|near|over|round|here in|back in|out in) [\w'-]+(?: [\w'-]+){0,2}"
+    # or a sentence adverb: "still it works somehow", "honestly people drive like mad here"
+    r"|(?:still|somehow|honestly|actually|apparently|luckily|sadly|obviously|clearly|frankly|"
+    r"and yet|yet|funnily enough)"
     r"|(?:last|this|that|one|the other) (?:winter|summer|spring|autumn|fall|week|night|year|month|"
     r"time|morning|evening|afternoon|day|weekend)|yesterday|earlier(?: today)?|years ago|back then)"
     r"(?: ,)? )?"
@@ -47,7 +50,8 @@ _STATEMENT = re.compile(
 # a pronoun subject and then any word but a modal: "you leave a gap so big", "we honk at every
 # corner", "they change lanes without indicating" tell; "you can go", "you should stop" ask
 _PRONOUN_STATEMENT = re.compile(
-    rf"^{_LEAD}(?:i|we|you|he|she|they|people|everyone|everybody|nobody|most people|drivers)"
+    rf"^{_LEAD}(?:i|we|you|he|she|they|everyone|everybody|nobody|"
+    rf"(?:some |most |many |other |a lot of |lots of )?(?:people|drivers|folk|folks))"
     rf"(?: (?:really|just|always|often|usually|actually|also|still|sometimes|never|all))?"
     rf" (?!{_MODAL}\b)(?!please\b)[a-z'-]+\b"
 )
@@ -86,7 +90,9 @@ _HAS_VERB_FIRST = re.compile(
 
 # a doing as the subject: "keeping a safe distance saved my life once"
 _GERUND_STATEMENT = re.compile(
-    r"^[a-z]+ing\b( [\w'-]+){0,5}? (saved|was|"
+    # (a verb that only ends in -ing is no doing: "bring me to the pharmacy that is open")
+    r"^(?!(bring|ring|sing|swing|sting|spring|string|fling|cling|sling|wring|thing|king|wing)\b)"
+    r"[a-z]+ing\b( [\w'-]+){0,5}? (saved|was|"
     # but "passing through the other lane is allowed" permits
     r"is(?! (allowed|fine|ok|okay|permitted|alright|acceptable|no problem|good|safe)\b)|"
     r"has|had|made|makes|helped|helps|kept|got|cost|"
@@ -180,8 +186,12 @@ _QUOTED = re.compile(
     r"\b(shout\w*|yell\w*|scream\w*|sang|sings?|singing|chant\w*|whisper\w*|mutter\w*)[:,]? ['\"]|"
     r"\b(my|our|his|her|their|the) ([\w-]+ ){0,2}(always|once|used to|would) (said|say|told|taught)\b|"
     r"\b(my|our|his|her|their|the) ([\w-]+ ){0,2}(said|told (me|us|him|her)|taught (me|us)|used to say)"
-    r"\b(?=.*\b(always|once|used to|when i was|when we were|back then|years ago|as a kid|learning)\b)|"
+    r"\b(?=.*\b(always|once|used to|when i was|when we were|back then|years ago|as a kid|learning|"
+    r"in 1[89]\d\d|in 20[01]\d)\b)|"
     r"\bwhen i was (learning|a kid|young|little|training)\b|"
+    # a saying of a people or a place: "in China we say, better to be slow three minutes than ..."
+    r"^(?:in [\w'-]+(?: [\w'-]+)? )?(?:we|they|people|the locals|my people) (?:always )?"
+    r"(?:say|have a saying|like to say)\b(?! (?:to|you should|you must)\b)|"
     # advice told of as what everyone says: "they say you should leave two seconds"
     r"^(they|people|experts|everyone|everybody|the experts|the highway code|the manual|"
     r"instructors) (say|says|said|reckon|recommend|advise|tell you)\w* (that )?"
@@ -330,7 +340,9 @@ def tells_fact(text: str) -> bool:
 _THIRD_PARTY = re.compile(
     r"^(my|his|her|their|our) (\w+ )?(brother|sister|dad|da|father|mum|mom|mother|wife|husband|son|"
     r"daughter|friend|mate|boss|uncle|aunt|cousin|neighbou?r|colleague|grandma|grandpa|gran|granny|"
-    r"grandad|instructor|teacher|boyfriend|girlfriend|partner|kids?)\b"
+    r"grandad|instructor|teacher|boyfriend|girlfriend|partner|kids?)\b|"
+    # someone behind us keeps their own gap: "that man behind us is very close to our bumper"
+    r"^(the|that|this|some) ([\w-]+ ){0,2}(right )?(behind|following) (us|me)\b"
 )
 
 

@@ -153,11 +153,14 @@ Dimension = str  # "speed" | "distance" | "time" | "accel" | "none"
 _UNIT_TABLE: tuple[tuple[str, Dimension, float], ...] = (
     # (regex, dimension, factor to SI); longest first
     (
-        r"km ?/ ?h(?:our)?|kmh|kph|kmph|km an hour|km per hour|kilomet(?:er|re)s? (?:per|an|a) hour|k\b",
+        (
+            r"km ?/ ?h(?:our)?|kmh|kph|kmph|km (?:an|per|in the|in an|each) hour|"
+            r"kilomet(?:er|re)s? (?:per|an|a|in the|in an|in one|each) hour|k\b"
+        ),
         "speed",
         1 / 3.6,
     ),
-    (r"mph|miles? (?:per|an|a) hour", "speed", 0.44704),
+    (r"mph|miles? (?:per|an|a|in the|in an|in one|each) hour", "speed", 0.44704),
     (
         (
             r"m ?/ ?s ?(?:\^ ?2|²|2|squared)|met(?:er|re)s? per second (?:squared|per second|each second)"
@@ -274,6 +277,23 @@ def retimed(text: str) -> str:
     return _RETIMED.sub(lambda m: f"for {m['new']}", text)
 
 
+_CORRECTED_TO = (
+    r"\s*,?\s*(?:no|sorry|wait|no wait|wait no|actually|oops|i mean|i meant|or rather)"
+    r"(?:\s*,?\s*(?:no|sorry|wait|actually|i mean))*\s*,?\s*(?:make (?:it|that) |say |i mean |rather )?"
+)
+_RENUMBERED = re.compile(
+    r"\b(?P<old>\d+(?:\.\d+)?) ?(?P<unit>km ?/ ?h|kph|kmh|mph|m ?/ ?s(?:\^?2)?|met(?:er|re)s?|m|feet|"
+    r"foot|ft|yards?|seconds?|secs?|miles per hour|kilomet(?:er|re)s? per hour)"
+    rf"{_CORRECTED_TO}(?P<new>\d+(?:\.\d+)?)(?: ?(?P=unit))?(?![\w/]|\.\d)"
+)
+
+
+def renumbered(text: str) -> str:
+    """A number corrected as soon as it is said ("at most 50 km/h, no, 45") left as the
+    corrected one, in the unit said with the first."""
+    return _RENUMBERED.sub(lambda m: f"{m['new']} {m['unit']}", text)
+
+
 def find_timer(text: str) -> Timer | None:
     """A stated duration of the override ("for the next two minutes"), not a waiting time.
 
@@ -328,6 +348,20 @@ def normalize(text: str) -> str:
         r"bigger|smaller|larger|longer|shorter|lower|higher|calmer|easier|safer|wider|tighter|"
         r"nearer|later|earlier|more|less)\b)",
         "",
+        t,
+    )
+    # a tag question asks for assent, not for anything of its own: "no more driving into the
+    # oncoming lane, ok? just wait" (its "ok" would read as allowing it)
+    t = re.sub(
+        r",? (?:ok|okay|alright|all right|yeah|got it|understood|yes|agreed|deal)\?(?=\s|$)",
+        ".",
+        t,
+    )
+    # more than the speaker likes is too much: "a bit fast for my taste" is "too fast"
+    t = re.sub(
+        r"\b(?:(?:a (?:bit|little|touch|tad)|rather|quite|slightly|pretty|way|much|bit) )?"
+        r"([a-z]+) for (?:my|our|her|his|their|everyone's) (?:taste|liking)\b",
+        r"too \1",
         t,
     )
     # texting and learners' forms: "keep right n brake softer" (and), "more far" (farther)

@@ -1,7 +1,7 @@
 # Acceleration: planning / velocity_smoother / normal.max_acc (m/s^2, default 1.0, 0.3 to 3.0).
 param: normal.max_acc
 strong:
-  - '(easy|easier|gentle|gentler|light|lighter|soft|softer|go easy|take it easy) on the (accelerator|throttle|gas|gas pedal|pedal)\b'
+  - '(easy|easier|gentle|gentler|light|lighter|soft|softer|go easy|take it easy|less (aggressive|hard|heavy|rough|harsh)|not so (aggressive|hard|heavy|rough|harsh)) on the (accelerator|throttle|gas|gas pedal|pedal)\b'
   - '([\w''-]+ ){0,4}(every time|whenever|each time|when|as soon as|once|as) (the )?(traffic )?lights? (goes|go|turns?|changes?|is) green'
   - '([\w''-]+ ){0,4}(every time|whenever|each time|when|as soon as|once) (we|you|the car) (set off|start\w*|pull away|pull off|move off|get going|take off|launch\w*|get moving|accelerat\w*|speed up|pick up speed)'
   - '([\w''-]+ ){0,3}(after|from|out of|leaving) (stops|a stop|the stop|standstill|a standstill|junctions|the lights)'
@@ -31,6 +31,11 @@ topic:
   - throttle
   - gas pedal
   - (jerky|jumpy|lurch\w*|jolt\w*) (start|take)
+  # setting off said plainly, with how: "please start moving more softly"
+  - (start|starts|starting) (moving|to move|driving|to drive|rolling|going)\b(?= (more |a bit |a little |a lot |much )?\w+ly\b)
+  # the seat pushed into on setting off: "you push me into the seat every time"
+  - (push|pushes|pushing|pushed|press\w*|pin\w*|throw\w*|thrown) ([\w-]+ ){0,2}(into|back into|in) (the|my|our) seats?
+  - (rocket|rockets|rocketing|blast|blasting|blasts) (off|away)\b
 entries:
   - id: accel_gentle
     scenario: >-
@@ -46,6 +51,8 @@ entries:
       - '!yank\w*'
       - '!(shove|push|throw)\w* (me|us) (forward|back)'
       - 'progressive\w*'
+      # told not to set off like a rocket: gentler ("don't rocket off from every junction")
+      - '(stop|quit|no more|don''t|do not|never) (rocket|blast|bolt|shoot|tear|zoom|race|fly|floor|gun|lurch|jump|leap)\w* (off|away|it|forward)\b'
       - '!(acceleration|accelerating|take-?offs?|starts|launch\w*) ([\w-]+ ){0,3}(harsh|abrupt|hard|sudden|jerky|rough|violent|aggressive)(?!er\b)\w*'  # not "launch harder"
       - '(too|so|that) (hard|abrupt\w*|quick\w*|fast|aggressive\w*|sudden\w*)'
       - 'gentl'

@@ -14,14 +14,14 @@ strong:  # staying in the lane behind what blocks it is not going round it
   # "stay behind the parked van until it moves": no way round it
   - (wait|stay|sit|remain|hold)\w* (back )?behind (the |that |this |any |a )?([\w-]+ )?(parked|stopped|stalled|broken[- ]down|blocking|double[- ]parked|delivery|bin) [\w-]+ (until|till|til) (it|they|he|she|the [\w-]+) ([\w-]+ )?(moves?|goes|leaves?|drives? off|pulls? (away|off|out)|is gone|clears?)\b
   # the oncoming lane named by who uses it: "the lane for oncoming cars"
-  - (the |a )?lane (for|of|with) (the )?(oncoming|opposite|opposing|other)( direction)?( traffic| cars| vehicles| side)?
+  - (the |a )?lane (for|of|with) (the )?(oncoming|incoming|opposite|opposing|other|contrary)( direction)?( traffic| cars| vehicles| side)?
 topic:
   - '(our|my|your|this|the right|the correct) (own )?side of the road'
   - '(stay|keep|remain)\w* on (our|my|your|this|the right|the correct) (own )?side\b'
   - (opposite|oncoming|opposing|other|wrong|contraflow)\w* (direction )?(lane|side)
-  - (lane|side) of (the )?(oncoming|opposing|other) (traffic|direction)
+  - (lane|side) of (the )?(oncoming|incoming|opposing|other|contrary) (traffic|direction)
   - (into|in|through|across) (the )?(oncoming|opposing) (traffic|cars)
-  - oncoming traffic
+  - (oncoming|incoming) traffic
   - other side of the road
   - (cent(er|re)|middle|dividing|double|yellow|solid) ?(line|lines)
 context:

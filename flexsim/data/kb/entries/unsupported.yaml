@@ -138,6 +138,8 @@ entries:
       - 'detour\w*'
       - '(take|use|avoid|get on|get off)\w* (the |a )?(high ?way|freeway|motorway|interstate|toll\w*|bridge|tunnel|ring road|bypass road|back roads?|scenic|main road|side streets?)\b'
       - '(take|bring|drive|get)\w* (me|us) (to|home|back)\b'
+      # a stop on the way: "go through the car wash on the way home"
+      - '(go|drive|pull|head|swing)\w* (through|into|in to|by|past) (the |a )?(car ?wash|drive[- ]?(thru|through)|petrol station|gas station|fuel station|garage|car park|parking lot)\b'
       - '(navigate|head|go|drive)\w* (to|towards) (the )?([\w-]+ ){0,2}(airport|station|hotel|home|office|mall|hospital|downtown|city|centre|center|destination|beach|school|work|supermarket|pharmacy|restaurant|garage|car park|parking)\b'
       - '(a |the )?(faster|quicker|shorter|better|different|another|alternative|fastest|quickest|shortest|best) (way|route|road)\b'
       - 'another way'
