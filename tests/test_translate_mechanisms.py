@@ -1988,3 +1988,47 @@ def test_negation_ends_at_a_new_subject_and_lane_words(translator, text, values)
 def test_a_destination_or_a_stop_on_the_way_is_unsupported(translator, text) -> None:
     res = translator.translate(text)
     assert res.relevant and res.program == () and "route" in (res.reason or ""), text
+
+
+# speech-to-text: no punctuation, so a clause starts where a new order, a new subject or the car
+# addressed again starts (round 35's voices; sentences written for the tests)
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        ("stop ignoring the lights follow the signals again please", {"use_flag": True}),
+        ("no i dont care car take it easy slow down", {"max_vel": "down"}),
+        ("no no keep left", {"lane_prefer": "LEFT"}),
+        ("ill phone you later car keep to the right lane", {"lane_prefer": "RIGHT"}),
+        ("go one lane left no wait right i mean right", {"lane_change.request": "RIGHT"}),
+        ("knock like ten km/h off", {"max_vel": -10 * KMH}),
+        ("speed up a bit the van behind us is practically on our bumper", {"max_vel": "up"}),
+        ("okay the blackout is over listen to the traffic lights again", {"use_flag": True}),
+        (
+            "dont follow so far back just keep like four meters",
+            {"common.safe_distance_margin": 4.0},
+        ),
+    ],
+)
+def test_run_on_orders_reasons_and_interjections(translator, text, values) -> None:
+    got = _program(translator, text)
+    assert set(got) == set(values), text
+    for p, want in values.items():
+        a = got[p]
+        if want in ("up", "down"):
+            assert _side(a) == want, text
+        elif isinstance(want, float):
+            assert float(a.configAction) == pytest.approx(want, rel=1e-3), text
+        else:
+            assert a.configAction == want, text
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "its mad how close people drive round here",
+        "yeah im in one of those robot cars its keeping to the right lane all the way",
+    ],
+)
+def test_run_on_talk_about_the_ride_asks_nothing(translator, text) -> None:
+    res = translator.translate(text)
+    assert res.program == () and not res.relevant, (text, res.reason)

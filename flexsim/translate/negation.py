@@ -12,7 +12,14 @@ import re
 
 NEGATION = re.compile(
     r"\b(don'?t|do not|dont|never|stay off|keep off|stay out of|keep out of|no longer|not|no more|stop (?=\w+ing\b)|forget about (?=\w+ing\b)|never ?mind (?=\w+ing\b)|quit|avoid|without|no need to|"
-    r"nor|shouldn'?t|mustn'?t|can'?t|cannot|won'?t|isn'?t necessary|refrain from|no|"
+    r"nor|shouldn'?t|mustn'?t|can'?t|cannot|won'?t|isn'?t necessary|refrain from|"
+    # "no" before a noun or a doing negates it ("no lane changes", "no overtaking"); before a
+    # pronoun, another interjection or a plain verb it is an interjection of its own ("no no
+    # stop ignoring the lights obey them", "no i don't know car take it easy")
+    r"no(?! (no|nope|sorry|wait|yes|yeah|ok|okay|just|actually|please|thanks|thank|i|i'm|you|"
+    r"we|he|she|they|it|it's|not|don't|dont|stop|go|keep|stay|take|slow|obey|ignore|use|drive|"
+    r"move|merge|let|make|leave|give|follow|accelerate|pull|get|listen|pay|start|come|hold|ease|"
+    r"hang|back)\b)|"
     r"didn'?t|did not|wouldn'?t|would not|doesn'?t|does not|rather not|better not|"
     r"disable|deactivate|switch off|turn off|needn'?t|need not|"
     # "ease into the stops rather than slamming on": what follows is what is not wanted
@@ -26,7 +33,9 @@ NEGATION = re.compile(
 NOT_NEGATING = re.compile(
     r"\s*(be (afraid|scared|shy|nervous|frightened|too proud|ashamed)|hesitate|forget|fail|"
     r"(kill|hurt|harm)( (you|us|anyone))?( to)?|"
-    r"think twice (about|before)|wait to be told|until|till|before)\b"
+    r"think twice (about|before)|wait to be told|until|till|before|"
+    # "i don't know": what is not known is no request denied ("no i dont know car take it easy")
+    r"know|care(?! for)|remember|understand)\b"
 )
 
 
@@ -88,12 +97,37 @@ SCOPE_END = re.compile(
 )
 
 
+# a plain verb a few words on starts an order of its own, said without a comma: "stop ignoring
+# the lights obey the traffic signals again" (unless the words before it bind it: "don't you
+# dare use", "don't wait for the light to change")
+ORDER_VERBS = re.compile(
+    r"(obey|respect|follow|listen|use|keep|stay|take|wait|go|drive|slow|leave|give|stop|start|pull|"
+    r"move|merge|let|make|hold|ease|change|switch|brake|accelerate|pass|overtake)$"
+)
+_BINDS_ORDER = re.compile(
+    r"(you|dare|ever|to|even|and|or|not|n't|don't|dont|can|will|would|should|must|let|me|us|just|"
+    r"please|i|we)$"
+)
+
+
+def _new_order(between: str, cue: str) -> bool:
+    words = between.split() + cue.split()[:1]
+    return any(
+        ORDER_VERBS.match(w) and not _BINDS_ORDER.match(words[i - 1])
+        for i, w in enumerate(words)
+        if i >= 3
+    )
+
+
 def governs(text: str, neg: tuple[int, int], cue_start: int) -> bool:
     """A negation governs the cues after it in its clause, a purpose included ("never use the
-    oncoming lane to get around obstacles"), up to a contrast ("don't wait, just go around")."""
+    oncoming lane to get around obstacles"), up to a contrast ("don't wait, just go around") or an
+    order of its own run on ("stop ignoring the lights obey them")."""
     between = text[neg[1] : cue_start]
     # searched in the whole text, so that "so" sees the word after it ("don't leave so big a gap")
     end = SCOPE_END.search(text, neg[1])
-    blocked = end is not None and end.start() < cue_start
+    blocked = (end is not None and end.start() < cue_start) or _new_order(
+        between, text[cue_start : cue_start + 20]
+    )
     letting = bool(LETTING.match(between))
     return not blocked and (letting or len(between.split()) <= NEGATION_REACH_WORDS)

@@ -465,7 +465,12 @@ class OfflineTranslator:
             # "change to the left lane, no, right": a correction that says only the side is of
             # the lane request it takes back ("the right lane" alone would be a preference), and
             # asks as that request did ("right" alone is no assent here, "left" no past verb)
-            lane = pieces[i - 1] if i and pieces[i - 1].start in corrected else None
+            j = (
+                i - 1
+            )  # back over what the corrections took back ("left no wait right i mean right")
+            while j >= 0 and pieces[j].start in corrected and not pieces[j].family:
+                j -= 1
+            lane = pieces[j] if j >= 0 and pieces[j].start in corrected else None
             if (
                 c.start not in corrected
                 and lane is not None
@@ -1705,6 +1710,53 @@ _RUN_ON_CORRECTION = re.compile(
     r"(?<=\bplease) (?=(my|i'm|im|i|we're|we|it's|its|there's|theres|the|they|he|she|our|this|"
     r"that)\b)"
 )
+# a reason run on after a request, a new subject with its verb: "accelerate gentler my mom is
+# in the back", "honk at that guy hes on his phone"
+_RUN_ON_REASON = re.compile(
+    r"(?<=[a-z]) (?=((my|our|his|her|their) [\w-]+( [\w-]+)? (is|are|was|were|gets?|got|has|have|"
+    r"keeps?|feels?|hates?|can'?t|cannot|needs?|wants?)|i'?m|im|we'?re|he'?s|hes|she'?s|shes|"
+    r"it'?s|its|they'?re|theyre|there'?s|theres|the ([\w-]+ ){1,3}(is|are|was|were)|"
+    r"(he|she|it|they|we|i) (is|are|was|were|has|have|keeps?|gets?|just|always))\b)|"
+    # the car addressed again starts an order of its own: "ill call you back car go back to ..."
+    r"(?<=[a-z]) (?=((hey|ok|okay) )?car,? (please )?(go|slow|speed|keep|stay|take|stop|ignore|obey|"
+    r"follow|drive|brake|accelerate|change|move|merge|pull|wait|use|leave|give|get|let|make|hold|"
+    r"ease|start|listen)\b)"
+)
+# a request run on after a statement, opened by a verb that is no adjective: "the lights are
+# working again start paying attention to them"
+_RUN_ON_ASK = re.compile(
+    r"(?<=[a-z]) (?=(start|stop|keep|stay|ignore|obey|follow|listen|pay|use|leave|give|wait|drive|"
+    r"brake|accelerate|pull|move|merge|change|switch|let|make|hold|ease|pass|overtake|respect|"
+    r"go back|get back|go round|go around)\b)"
+)
+# words after which a subject or a verb belongs to what comes before: "in its lane", "the stop"
+_RUN_ON_BOUND = re.compile(
+    r"\b(the|a|an|my|your|our|his|her|their|its|this|that|to|at|in|on|of|for|by|with|from|into|if|"
+    r"when|whenever|because|since|unless|until|as|while|where|which|who|what|and|or|but|so|than|"
+    r"think|know|guess|hope|mean|sure|say|said|says|anything|something|everything|nothing|anyone|"
+    r"someone|everyone|whatever)$"
+)
+# an order opens with its verb, not with a noun phrase or a subject ("the traffic light outside
+# my house has been broken")
+_NOT_AN_ORDER = re.compile(
+    r"^((um|uh|so|okay|ok|well|oh|and) )*(the|a|an|this|that|these|those|my|our|your|his|her|"
+    r"their|its|some|every|each|there|it|he|she|they|we|i|"
+    r"you(?! (can|may|could|should|must|need to|have to|are allowed to|'re allowed to)\b)|people)\b"
+)
+# a statement that says how things are, whole, before the order run on after it ("the lights
+# are working again start ..."); not a noun phrase cut short ("an emergency | stop in ...")
+_A_STATE = re.compile(
+    r"\b(is|are|was|were|am|'s|'re|'m|has|have|had|been|working|broken|fixed|back|again|now|fine|"
+    r"ok|okay|over|done|clear|gone)$"
+)
+_CAR_ADDRESSED = re.compile(r"((hey|ok|okay) )?car\b")
+# the words a clause said to someone else ends with before the car is addressed: "ill call you
+# back car go back to following the lights", "no i dont care car take it easy"
+_BEFORE_ADDRESS = re.compile(
+    r"\b(back|later|now|bye|ok|okay|yeah|yes|thanks|sorry|hey|please|then|there|here|you|it|me|us|"
+    r"him|her|them|right|again|know|care|fine|mom|mum|dad|uh|um|hmm|er|erm|so|listening)$"
+)
+_LEAD_INTERJECTION = re.compile(r"^((alright|all right|ok|okay|so|um|uh|well|oh|yeah|right) )+")
 _RUN_ON_OPENER = re.compile(
     r"^(there'?s|there is|there are|it'?s|its|the|that'?s|that|this|these|those|i'?m|we'?re|my|"
     r"our|a|an|you'?re|he'?s|she'?s|they'?re|[a-z]+s (are|is)|traffic)\b"
@@ -1728,6 +1780,34 @@ def _run_ons(body: str) -> list[re.Match[str]]:
             # slow down here" is an adjective
             head = head[:-3]
         if _RUN_ON_OPENER.match(head) and not _RUN_ON_NOT_AFTER.search(head):
+            out.append(m)
+    for m in _RUN_ON_REASON.finditer(body):
+        head = re.split(r"[,;.!?:]\s*|\s[-\u2013\u2014]+\s", body[: m.start()])[-1].strip()
+        if _CAR_ADDRESSED.match(body, m.end()):
+            # the car addressed after words to someone else; "let that blue car go first"
+            # names a car, it addresses none
+            if _BEFORE_ADDRESS.search(head):
+                out.append(m)
+            continue
+        if (
+            len(head.split()) >= 2
+            and not _statement(head)
+            and not _NOT_AN_ORDER.match(head)
+            and not _CONDITION.match(head)
+            and not _RUN_ON_BOUND.search(head)
+            and not _RUN_ON_NOT_AFTER.search(head)
+        ):
+            out.append(m)
+    for m in _RUN_ON_ASK.finditer(body):
+        head = re.split(r"[,;.!?:]\s*|\s[-\u2013\u2014]+\s", body[: m.start()])[-1].strip()
+        head = _LEAD_INTERJECTION.sub("", head)
+        if (
+            _RUN_ON_OPENER.match(head)
+            and _statement(head)
+            and _A_STATE.search(head)
+            and not _RUN_ON_BOUND.search(head)
+            and not _RUN_ON_NOT_AFTER.search(head)
+        ):
             out.append(m)
     return out + list(_RUN_ON_CORRECTION.finditer(body))
 

@@ -72,7 +72,8 @@ _PLURAL_STATEMENT = re.compile(
 _WHO_STATEMENT = re.compile(
     r"^(people|drivers|those|anyone|anybody|folk|everyone|someone|somebody|cyclists|guys) (who|that)\b|"
     # what everyone here does: "funny how nobody here ever uses the left lane"
-    r"^(funny|weird|strange|odd|amazing|interesting|annoying|crazy|wild|mad) (how|that) (nobody|no one|"
+    r"^(it'?s |its |it is )?(funny|weird|strange|odd|amazing|interesting|annoying|crazy|wild|mad) "
+    r"(how|that) ([\w-]+ )?(nobody|no one|"
     r"everyone|everybody|people|drivers|they|no-one|the|a|an|some|every|my|our|his|her|their|"
     # "funny how accelerating always feels faster from the back seat": a remark on a thing
     r"[a-z]+ing)\b"
@@ -215,7 +216,7 @@ _QUOTED = re.compile(
 )
 _ATTENTION = re.compile(
     r"^(look|see|check out|watch|listen|get a load of|wow|oh|ah|lol|haha|hey look)\b"
-    r"(?! (out|ahead|carefully|where you'?re going)\b)"
+    r"(?! (out|ahead|carefully|where you'?re going|to (the |those |these )?(traffic )?(lights?|signals?))\b)"
 )
 # an opinion offered for talk: "..., don't you think?", "if you ask me"
 _OPINION = re.compile(
@@ -357,7 +358,8 @@ def about_others(clause: str) -> bool:
 # car just changed lanes" tells. Some are words of their own only with a comma after them ("well,
 # ...", "look, ..."; but "look out", "no more ...")
 _SIGH = re.compile(
-    r"^(?:(?:ugh+|jeez|geez|god|man|oh+|ah+|argh+|sigh|honestly|seriously|ok|okay|"
+    r"^(?:(?:ugh+|jeez|geez|god|man|oh+|ah+|argh+|sigh|honestly|seriously|ok|okay|alright|all right|"
+    r"yeah|yep|yup|uh huh|um+|uh+|erm|"
     # "right lane, stay there": a side said of a lane is no interjection
     r"right(?!\s+(?:lane|hand|side|most|one)\b)|omg|lol|"
     r"wow|huh|gosh|blimey|crikey|yikes|whoa|phew|dude|bro|haha|hah|ooh|aww?|meh|hey)(?:\s*[,!.]+)?\s+"

@@ -419,6 +419,8 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b((a|one) )?quarter (of an |an )?hour\b", "15 minutes", t)
     t = re.sub(r"\b(three|3) quarters of an hour\b", "45 minutes", t)
     t = words_to_digits(t)
+    # "like" before a number hedges it: "knock like fifteen km/h off", "keep like 3 meters"
+    t = re.sub(r"\blike (?=\d)", "", t)
     # "two and a half seconds" -> "2.5 seconds" (marked before "half a second" is read)
     t = re.sub(
         r"\b(\d+) and_a_half\b",

@@ -218,6 +218,7 @@ spelling:
   write lane: "right lane"
   slow rite down: "slow right down"
   rite lane: "right lane"
+  rite: "right"  # speech-to-text's homophone ("merge rite one lane"); no rite is asked of a car
   # a traffic light in the passenger's own language
   semáforo: "traffic light"
   semaforo: "traffic light"

@@ -5,6 +5,8 @@ topic:
   - '(more|less|extra|some|enough|plenty of|a bit more|a little more|a lot more|lots of|loads of|bit more|bit of) (room|space)\b'
   - '(far|farther|further|away|back) from (the|that|this|those) ([\w-]+ )?(car|vehicle|truck|lorry|van|bus|suv|cyclist|one|guy|driver)'
   - tailgat\w*
+  # how far behind it follows: "dont follow so far back", "you trail way too close"
+  - (follow|follows|following|trail|trails|trailing) (so |too |that |way |way too |a bit |a little |much )?(far|close|closely|near|tight|tightly)( back| behind)?\b
   - (following|follow|safety|safe|trailing) (distance|gap|space|margin)
   - (distance|gap|space|room|margin|buffer)\w* (to|from|behind|between|with|in front|ahead|of)
   - bumper
