@@ -465,9 +465,8 @@ class OfflineTranslator:
             # "change to the left lane, no, right": a correction that says only the side is of
             # the lane request it takes back ("the right lane" alone would be a preference), and
             # asks as that request did ("right" alone is no assent here, "left" no past verb)
-            j = (
-                i - 1
-            )  # back over what the corrections took back ("left no wait right i mean right")
+            # back over what the corrections took back ("left no wait right i mean right")
+            j = i - 1
             while j >= 0 and pieces[j].start in corrected and not pieces[j].family:
                 j -= 1
             lane = pieces[j] if j >= 0 and pieces[j].start in corrected else None
@@ -1770,11 +1769,21 @@ _RUN_ON_NOT_AFTER = re.compile(
 )
 
 
+_PIECE_BREAK = re.compile(r"[,;.!?:]\s*|\s[-\u2013\u2014]+\s")
+
+
+def _piece_ending_at(body: str, at: int) -> str:
+    """The words of ``body`` before ``at``, back to the last punctuation or dash: what a run-on
+    split would leave before it."""
+    return _PIECE_BREAK.split(body[:at])[-1].strip()
+
+
 def _run_ons(body: str) -> list[re.Match[str]]:
-    """Zero-width clause starts before a request run on after a statement, with no comma."""
+    """Zero-width clause starts before a request run on after a statement (or a reason after a
+    request, or the car addressed again), with no comma."""
     out = []
     for m in _RUN_ON.finditer(body):
-        head = re.split(r"[,;.!?:]\s*|\s[-\u2013\u2014]+\s", body[: m.start()])[-1].strip()
+        head = _piece_ending_at(body, m.start())
         if head.endswith(" so") and not body.startswith("slow", m.end()):
             # "the lights are broken so ignore them": a consequence asked for; but "it's so
             # slow down here" is an adjective
@@ -1782,7 +1791,7 @@ def _run_ons(body: str) -> list[re.Match[str]]:
         if _RUN_ON_OPENER.match(head) and not _RUN_ON_NOT_AFTER.search(head):
             out.append(m)
     for m in _RUN_ON_REASON.finditer(body):
-        head = re.split(r"[,;.!?:]\s*|\s[-\u2013\u2014]+\s", body[: m.start()])[-1].strip()
+        head = _piece_ending_at(body, m.start())
         if _CAR_ADDRESSED.match(body, m.end()):
             # the car addressed after words to someone else; "let that blue car go first"
             # names a car, it addresses none
@@ -1799,7 +1808,7 @@ def _run_ons(body: str) -> list[re.Match[str]]:
         ):
             out.append(m)
     for m in _RUN_ON_ASK.finditer(body):
-        head = re.split(r"[,;.!?:]\s*|\s[-\u2013\u2014]+\s", body[: m.start()])[-1].strip()
+        head = _piece_ending_at(body, m.start())
         head = _LEAD_INTERJECTION.sub("", head)
         if (
             _RUN_ON_OPENER.match(head)
