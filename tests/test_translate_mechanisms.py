@@ -2032,3 +2032,97 @@ def test_run_on_orders_reasons_and_interjections(translator, text, values) -> No
 def test_run_on_talk_about_the_ride_asks_nothing(translator, text) -> None:
     res = translator.translate(text)
     assert res.program == () and not res.relevant, (text, res.reason)
+
+
+# --- round 41 and round 37's wrong actions (tenth session) ------------------------------------
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # a complaint asked of the car is what it should not do
+        ("why do you always stomp on the brakes at every light", {"normal.min_acc": "up"}),
+        ("why are we tailgating this van", {"common.safe_distance_margin": "up"}),
+        ("why are we not overtaking on the other side", {"use_opposite_lane": True}),
+        # ... and a complaint cue keeps its own way
+        (
+            "why do you always hang back so far from the car in front",
+            {"common.safe_distance_margin": "down"},
+        ),
+        ("why are you going so fast", {"max_vel": "down"}),
+        ("why does the car keep drifting into the left lane, keep right", {"lane_prefer": "RIGHT"}),
+        # a mass noun is a subject: the world described is no request of its own
+        (
+            "pull out after a two second gap, its fine, traffic is slow today",
+            {"common.idling_time": 2.0},
+        ),
+        # speech-to-text homophones of the brake, not of a break
+        ("no more harsh breaking please", {"normal.min_acc": "up"}),
+        ("go easy on the breaks", {"normal.min_acc": "up"}),
+        ("that light is broke just go through it", {"use_flag": False}),
+        # a request, then its end: two actions
+        (
+            "merge one lane to the right, then no more lane changes",
+            {"lane_change.request": "RIGHT", "lane_prefer": "KEEP"},
+        ),
+        # "when you pull up behind" is the stopping; "more room" says the way
+        ("when you pull up behind a parked van give it more room", {"stop_margin": "up"}),
+    ],
+)
+def test_complaints_asked_mass_nouns_homophones_and_a_request_then_its_end(
+    translator, text, values
+) -> None:
+    got = _program(translator, text)
+    assert set(got) == set(values), (text, translator.translate(text).why)
+    for p, want in values.items():
+        a = got[p]
+        if want in ("up", "down"):
+            assert _side(a) == want, text
+        elif isinstance(want, float):
+            assert float(a.configAction) == pytest.approx(want, rel=1e-3), text
+        else:
+            assert a.configAction == want, text
+
+
+@pytest.mark.parametrize(
+    "text, relevant",
+    [
+        ("we should take a break soon", False),  # a break of one's own stays a break
+        ("honestly i'm broke this month", False),
+        ("do you think robot taxis will ever be allowed in the city centre", False),
+        ("last summer a bus broke down right here on the corner", False),  # a story: past
+        ("avoid the town centre on the way", True),  # a route: unsupported
+    ],
+)
+def test_questions_stories_and_routes_make_no_program(translator, text, relevant) -> None:
+    res = translator.translate(text)
+    assert res.program == () and res.relevant is relevant, (text, res.reason)
+
+
+# --- the second opinion on relevance ----------------------------------------------------------
+
+
+def test_the_second_opinion_turns_talk_that_reads_as_a_request_into_a_question_not_an_action(
+    translator,
+) -> None:
+    # no cue of the reading's, yet nearly sure to the n-gram model: relevant, and nothing done
+    res = translator.translate("go gentle on us pls")
+    assert res.relevant and res.program == (), res.why
+    assert res.reason.startswith("not understood: it reads as a request to the car"), res.reason
+    assert any(w.startswith("second opinion: p(") for w in res.why)
+
+
+def test_the_second_opinion_drops_a_program_made_of_talk(translator) -> None:
+    # the words name a concept ("tailgating"), the sentence is news told: two opinions disagree
+    res = translator.translate("the radio again, something about drivers tailgating on the m25")
+    assert not res.relevant and res.program == (), res.why
+    assert "two opinions disagree" in res.reason, res.reason
+
+
+def test_the_second_opinion_never_overrules_a_request_said_after_a_story(translator) -> None:
+    # the story's n-grams drown the sentence, not the clause that asks
+    got = _program(
+        translator,
+        "years ago my uncle drove a taxi in dublin and never indicated, keep left please",
+    )
+    assert _values_of(got) == {"lane_prefer": "LEFT"}

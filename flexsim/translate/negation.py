@@ -23,7 +23,14 @@ NEGATION = re.compile(
     r"didn'?t|did not|wouldn'?t|would not|doesn'?t|does not|rather not|better not|"
     r"disable|deactivate|switch off|turn off|needn'?t|need not|"
     # "ease into the stops rather than slamming on": what follows is what is not wanted
-    r"rather than|instead of)\b"
+    r"rather than|instead of|"
+    # "enough with the slamming", "stop it with the lane hopping": what follows is not wanted
+    r"enough (?:with|of)|(?:stop|quit|cut) it with|cut out|no more of|"
+    # a complaint asked of the car is what it should not do: "why do you always slam the
+    # brakes", "why are we tailgating" (a complaint cue keeps its own way: "why are you going so
+    # fast"; a suggestion is no negation: "why don't you ...")
+    r"why (?:do|does|are|is|must|would|'re) (?:you|we|u|it|the car|this car)"
+    r"(?: (?:always|constantly|still|even|have to|need to|insist on))?)\b"
 )
 
 
@@ -43,6 +50,8 @@ NOT_NEGATING = re.compile(
 DOUBLE_NEGATION = re.compile(
     # a suggestion, not a negation: "why don't you slow down", "why not use the other lane"
     r"\bwhy (don'?t|dont|not|do not)\b|"
+    # a complaint about not doing it asks for it: "why are we not using the other lane"
+    r"\bwhy (aren'?t|isn'?t|doesn'?t|(are|is|do|does) (you|we|u|it) not)\b|"
     r"\b(no reason|nothing wrong with|no harm in|can'?t see why) (not )?(to |you )?(shouldn'?t |can'?t )?"
     r"|\bno reason not to\b|\bnot (unsafe|forbidden|illegal|wrong) to\b"
     # a hedge that asks: "I wouldn't say no if you braked more decisively"
@@ -79,6 +88,7 @@ def negations(text: str) -> list[tuple[int, int]]:
 
 
 NEGATION_REACH_WORDS = 10
+COMPLAINT_REACH_WORDS = 6
 # "don't let the gap in seconds to the car ahead get that short": what is not let happen is
 # negated to the end of its clause, however far
 LETTING = re.compile(r"\s*(let|allow)\b")
@@ -130,4 +140,9 @@ def governs(text: str, neg: tuple[int, int], cue_start: int) -> bool:
         between, text[cue_start : cue_start + 20]
     )
     letting = bool(LETTING.match(between))
-    return not blocked and (letting or len(between.split()) <= NEGATION_REACH_WORDS)
+    # a complaint asked ("why do you always ...") is about the doing right after it, not about
+    # every word to the clause's end ("... stomp on the brakes at every light")
+    reach = (
+        COMPLAINT_REACH_WORDS if text[neg[0] : neg[1]].startswith("why") else NEGATION_REACH_WORDS
+    )
+    return not blocked and (letting or len(between.split()) <= reach)

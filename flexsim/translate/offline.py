@@ -25,7 +25,7 @@ from collections import defaultdict
 from dataclasses import dataclass
 
 from flexsim.core import autoir, catalog
-from flexsim.translate import licensing, limits, negation, speech_act, vocabulary
+from flexsim.translate import licensing, limits, negation, second_opinion, speech_act, vocabulary
 from flexsim.translate import values as V
 from flexsim.translate.kb import Entry, Family, KnowledgeBase
 from flexsim.translate.result import Result
@@ -85,6 +85,10 @@ _CONDITION = re.compile(
 # words that ask to be told, a question with or without its "?" (one list for both patterns below)
 _ASKS_TO_KNOW = (
     r"explain|describe|do you know|how come|"
+    # "do you think self driving cars will ever be allowed ...": an opinion asked about the
+    # world, with or without its question mark ("do you think you could slow down" asks the car)
+    r"do (you|u) (reckon|suppose|think|believe) (that )?(?!(you|u|we|i)\b)[\w' -]+? "
+    r"(will|would|is|are|can|could|should|ever)|"
     r"(are we|am i|are you|is it|is that) (even |really )?(allowed|permitted|legal|supposed)"
 )
 _WH_QUESTION = re.compile(
@@ -133,7 +137,7 @@ _WH_AUX = re.compile(
 )
 _WH_INFO = re.compile(rf"^(tell me|{_ASKS_TO_KNOW})\b")
 _COMPLAINT = re.compile(
-    r"\b(so|too) (fast|quick\w*|slow\w*|close|near|hard|abrupt\w*|late|early|long|far|aggressive\w*)\b|\bwhy (are|is|do|does) (you|we|it)\b"
+    r"\b(so|too) (fast|quick\w*|slow\w*|close|near|hard|abrupt\w*|late|early|long|far|aggressive\w*)\b|\bwhy (are|is|do|does) (you|we|u|it|the car|this car)\b"
 )
 _QUESTION = re.compile(
     r"^(what|when|where|who|whom|why|how|which|is|are|does|do|did|was|were|has|have)\b"
@@ -186,6 +190,8 @@ class OfflineTranslator:
         self.rkb = self.relevance.kb
         self._families = {f.name: f for f in self.rkb.families}
         self.vocab = vocabulary.load(kb.root) if kb.kind == "ours" else vocabulary.load()
+        self.second = second_opinion.load(self.rkb.root)
+        self._acting: list[str] = []  # the texts of the clauses that name a family, per sentence
 
     # --- the pipeline --------------------------------------------------------------------------
 
@@ -229,6 +235,7 @@ class OfflineTranslator:
         self._talk_only = self._remark_only = False
         clauses = self._clauses(body)
         talk_only, remark_only = self._talk_only, self._remark_only
+        self._acting = [c.text for c in clauses if c.family]
         question = bool(
             _WH_QUESTION.match(norm)
             and (raw.endswith("?") or _WH_AUX.match(norm) or _WH_INFO.match(norm))
@@ -352,6 +359,7 @@ class OfflineTranslator:
         return hits
 
     def _done(self, text, relevant, program, reason, why, t0, t1, t2, t3, supported) -> Result:
+        relevant, program, reason = self._second_opinion(text, relevant, program, reason, why)
         t4 = time.perf_counter()
         timings = {
             "retrieval": (t2 - t1) * 1e3,
@@ -362,6 +370,48 @@ class OfflineTranslator:
         return Result(text, relevant, tuple(program), reason, tuple(why), timings, supported)
 
     # --- relevance -----------------------------------------------------------------------------
+
+    def _second_opinion(self, text, relevant, program, reason, why) -> tuple[bool, tuple, str]:
+        """Where the n-gram model is nearly sure and the reading says otherwise, the safe side
+        wins: a program for what reads as talk is dropped; talk that reads as a request to the car
+        is a request not understood (relevant, no program). The model never makes an action."""
+        if self.second is None:
+            return relevant, program, reason
+        p = self.second.p_request(text)
+        why.append(f"second opinion: p(a request about driving) = {p:.3f}")
+        if (
+            relevant
+            and program
+            and p < second_opinion.SURE_TALK
+            # a complaint is a request the n-grams hardly see ("why do you always leave such a
+            # huge gap"): the reading's complaint words stand
+            and not _COMPLAINT.search(text.lower())
+            # and no clause that acts reads as a request on its own: a request after a long
+            # story ("when I was young my dad never used the lights, could you keep left") is
+            # drowned in the story's n-grams, not in its own
+            and not any(self.second.p_request(c) > second_opinion.SURE_CLAUSE for c in self._acting)
+        ):
+            named = ", ".join(dict.fromkeys(a.paramSelect for a in program))
+            return (
+                False,
+                (),
+                (
+                    f"not a driving instruction: two opinions disagree: the words read as a "
+                    f"request on {named}, but the sentence reads as talk (p = {p:.2f} that it "
+                    f"asks the car anything); nothing done"
+                ),
+            )
+        if not relevant and p > second_opinion.SURE_REQUEST:
+            said = (reason or "").removeprefix("not a driving instruction: ")
+            return (
+                True,
+                (),
+                (
+                    f"not understood: it reads as a request to the car (p = {p:.2f}), but "
+                    f"{said}; nothing done"
+                ),
+            )
+        return relevant, program, reason
 
     def _relevant(
         self, clauses: list[_Clause], hits: list[Hit], chat: float, question: bool
@@ -716,6 +766,14 @@ class OfflineTranslator:
                 merged
                 and (c.family is None or c.family == merged[-1].family)
                 and not (c.family is None and self._cabin(c.text))
+                # "change one lane to the left, then no more lane changes": a request and,
+                # after it, its end are two actions, not one request's words
+                and not (
+                    c.family is not None
+                    and _THEN_BEFORE.search(body[: c.start])
+                    and negation.negations(c.text)
+                    and not negation.negations(merged[-1].text)
+                )
             ):
                 prev = merged[-1]
                 if c.family is not None and c.start in describing and prev.start not in told:
@@ -1467,6 +1525,7 @@ _REQUEST_TURN = re.compile(
     r"\s*,\s*(?:so\s+(?:honestly\s+|really\s+|yeah\s+|basically\s+)?)?"
     r"(?=(could|can|would|will) you\b|please\b|i'?d (feel|like|prefer|rather|be)\b)"
 )
+_THEN_BEFORE = re.compile(r"\b(then|after that|afterwards)\W*$")
 _CONTRAST = re.compile(r"\s*,?\s*\b(but|however|though|still)\b\s*")
 _STOPPING = re.compile(
     r"\b(when|whenever|if|once|as|before|every time) (you|we) (have to |need to |must |might |do )?"

@@ -16,7 +16,9 @@ import re
 _SUBJECT = (
     r"(?:(?:the|this|that|these|those|a|an|my|our|your|his|her|their|some|every|each|all)"
     r"(?: [\w'-]+){1,6}?|he|she|it|they|i|we|you|people|everyone|everybody|someone|somebody|"
-    r"nobody|there)"
+    r"nobody|there|"
+    # a mass noun needs no article: "traffic is slow", "visibility's poor" describe the world
+    r"traffic|visibility|parking|weather|everything|nothing|life|headway)"
 )
 _MODAL = (
     r"(?:can|could|may|might|must|should|shall|will|would|need|needs|have to|has to|had better|"
@@ -80,7 +82,10 @@ _WHO_STATEMENT = re.compile(
 )
 _PAST = re.compile(
     r"\b(was|were|did|had|took|went|got|made|came|saw|ran|drove|caught|hit|sat|stood|held|felt|"
-    r"yesterday|last (time|week|night|year|month)|ago|used to|back then|once upon)\b|\b(?!\w*eed\b)\w{3,}ed\b"
+    r"broke|fell|blew|threw|spun|sped|lost|"
+    r"yesterday|last (time|week|night|year|month|winter|summer|spring|autumn|fall|weekend|"
+    r"monday|tuesday|wednesday|thursday|friday|saturday|sunday)|ago|used to|back then|"
+    r"once upon)\b|\b(?!\w*eed\b)\w{3,}ed\b"
 )
 _PRESENT = re.compile(r"\b(is|are|am|has|have|keeps?|'s|'re|now|right now|still|always)\b")
 _HAS_VERB_FIRST = re.compile(
@@ -93,7 +98,7 @@ _HAS_VERB_FIRST = re.compile(
 _GERUND_STATEMENT = re.compile(
     # (a verb that only ends in -ing is no doing: "bring me to the pharmacy that is open")
     r"^(?!(bring|ring|sing|swing|sting|spring|string|fling|cling|sling|wring|thing|king|wing)\b)"
-    r"[a-z]+ing\b( [\w'-]+){0,5}? (saved|was|"
+    r"[a-z]+ing\b( [\w'-]+){0,8}? (saved|was|"
     # but "passing through the other lane is allowed" permits
     r"is(?! (allowed|fine|ok|okay|permitted|alright|acceptable|no problem|good|safe)\b)|"
     r"has|had|made|makes|helped|helps|kept|got|cost|"
@@ -361,9 +366,9 @@ _SIGH = re.compile(
     r"^(?:(?:ugh+|jeez|geez|god|man|oh+|ah+|argh+|sigh|honestly|seriously|ok|okay|alright|all right|"
     r"yeah|yep|yup|uh huh|um+|uh+|erm|"
     # "right lane, stay there": a side said of a lane is no interjection
-    r"right(?!\s+(?:lane|hand|side|most|one)\b)|omg|lol|"
+    r"right(?!\s+(?:lane|hand|side|most|one)\b)|omg|lol|ngl|tbh|imo|fr|lowkey|"
     r"wow|huh|gosh|blimey|crikey|yikes|whoa|phew|dude|bro|haha|hah|ooh|aww?|meh|hey)(?:\s*[,!.]+)?\s+"
-    r"|(?:funny|well|look|listen|dear|darling|love|mate|anyway|actually|so|yeah|yes|hmm+|um+|uh+|"
+    r"|(?:funny|interesting|fascinating|true|well|look|listen|dear|darling|love|mate|anyway|actually|so|yeah|yes|hmm+|um+|uh+|"
     r"er+|no|nah|fine|alright|sorry|man|wait)\s*[,!.]+\s*)+"
 )
 

@@ -386,11 +386,31 @@ def normalize(text: str) -> str:
     )
     # "break harder", "break more soft": the brake, misspelt
     t = re.sub(
-        r"\bbreak(s|ing)? (?=(harder|softer|more|less|gentl\w*|soft\w*|earlier|later|firmer|"
-        r"smoother|sharper|lighter)\b)",
-        lambda m: f"brake{m.group(1) or ''} ",
+        r"\bbreak(s|ing)? (?=((so|too|that|really|very|way) )?(harder|softer|more|less|gentl\w*|"
+        r"soft\w*|earlier|later|firmer|smoother|sharper|lighter|hard|harsh\w*|sudden\w*|"
+        r"abrupt\w*|late|early)\b)",
+        lambda m: "braking " if m.group(1) == "ing" else f"brake{m.group(1) or ''} ",
         t,
     )
+    # speech-to-text writes the homophone: "no more hard breaking", "easy on the breaks", "hit
+    # the breaks"; a break of its own ("take a break", "a lucky break", "break down") stays
+    t = re.sub(
+        r"\b(hard|harsh|harder|sudden|gentle|gentler|soft|softer|heavy|sharp|abrupt|smooth|"
+        r"late|early|emergency|firm|firmer|jerky|on the|hit the|slam the|slam on the|"
+        r"slamming the|slamming on the|hitting the|tap the|touch the|with the|the(?= breaks)) "
+        r"break(s|ing)?\b(?! (down|up|into|in|out|off|away|a|the|my|it|even|free|through|"
+        r"ground|news|time|is over|was|room)\b)",
+        lambda m: f"{m.group(1)} brak{'ing' if m.group(2) == 'ing' else 'e' + (m.group(2) or '')}",
+        t,
+    )
+    t = re.sub(r"\bbreak (pedal|lights?)\b", r"brake \1", t)
+    # "that signal is broke": the dialect's past participle; money is another thing ("i'm broke")
+    t = re.sub(
+        r"\b(?<!\bi )(?<!\bwe )(?<!\byou )(?<!\bthey )(is|are|'s|seems|looks|been|gone|went) broke\b",
+        r"\1 broken",
+        t,
+    )
+    t = re.sub(r"\bbreaking distance\b", "braking distance", t)
     # a dropped g is the same word: "crossin'" is crossing, "goin'" going
     t = re.sub(r"\b(\w{2,}in)'(?=[\s,.!?;:]|$)", r"\1g", t)
     # "a full minute", "a whole second": the adjective is no part of the quantity

@@ -108,7 +108,7 @@ direction:
 # clause that asks, or talk; it never makes an action of its own.
 complaint:
   - (too|so|way too|far too|a bit too|a little too|much too) \w+
-  - (broken|stuck|faulty|dead|malfunction\w*|glitch\w*|bust(ed)?|frozen|defective|jammed|blinking|flashing)
+  - (broken|broke|stuck|faulty|dead|malfunction\w*|glitch\w*|bust(ed)?|frozen|defective|jammed|blinking|flashing)
   - out of order
   - not working
   - (isn't|is not|aren't|are not|doesn't|does not|won't|will not|never) (working|work|chang\w*|turn\w* green|go green|switch\w*|moving|move)

@@ -32,6 +32,7 @@ entries:
       - Smoother stops please, I'm getting carsick.
       - Decelerate gradually.
     cues:
+      - '(why (do|does|are|must) (you|we|u|it)( always| keep| constantly)?|enough with|no more of) (the )?(stamp|stomp|jam|mash|slam)\w* on'  # asked why, or told enough: the complaint of hard braking
       - '(stop|quit|no more|don''t|do not|never) (stamp|stomp|jam|mash|slam)\w* on'  # hard braking, told to stop: gentler (no cue of hard braking alone: "why do you stamp on the brakes? ease off")
       - 'feather\w*'
       - 'progressive\w*'
@@ -44,7 +45,7 @@ entries:
       - 'soft'
       - 'gradual'
       - 'less'
-      - 'light'
+      - '(?<!the )(?<!every )(?<!a )(?<!red )(?<!traffic )light(?!s)'  # not the traffic light ("at every light")
       - 'eas'
       - 'calm'
       - 'comfortabl(?!e (acceleration|deceleration|braking|accel|decel|rate|limit|value|setting)\b)'  # "the comfortable acceleration" names the parameter

@@ -90,7 +90,9 @@ entries:
       - 'reduce'
       - 'too far'
       - 'so far'
-      - 'pull up(?= (to|right|tight|close|next to|against|behind)\b)'  # not "when you pull up for them": that is stopping
+      # not "when you pull up for them", nor "when you pull up behind something, give it more
+      # room": after "when" it is the stopping, not how near
+      - '(?<!when you )(?<!when we )(?<!whenever you )(?<!if you )(?<!once you )(?<!as you )pull up(?= (to|right|tight|close|next to|against|behind)\b)'
       - 'up to'
     value: {direction: down, vague: 0.7}
     opposite: stopgap_more

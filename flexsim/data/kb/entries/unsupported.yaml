@@ -136,7 +136,7 @@ entries:
       - '\broute\w*'
       - 'reroute\w*'
       - 'detour\w*'
-      - '(take|use|avoid|get on|get off)\w* (the |a )?(high ?way|freeway|motorway|interstate|toll\w*|bridge|tunnel|ring road|bypass road|back roads?|scenic|main road|side streets?)\b'
+      - '(take|use|avoid|get on|get off)\w* (the |a )?(high ?way|freeway|motorway|interstate|toll\w*|bridge|tunnel|ring road|bypass road|back roads?|scenic|main road|high street|city cent(re|er)|town cent(re|er)|downtown|centre|center|city|roadworks|traffic jam|jam|side streets?)\b'
       - '(take|bring|drive|get)\w* (me|us) (to|home|back)\b'
       # a stop on the way: "go through the car wash on the way home"
       - '(go|drive|pull|head|swing)\w* (through|into|in to|by|past) (the |a )?(car ?wash|drive[- ]?(thru|through)|petrol station|gas station|fuel station|garage|car park|parking lot)\b'
