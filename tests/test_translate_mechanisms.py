@@ -2089,9 +2089,10 @@ def test_complaints_asked_mass_nouns_homophones_and_a_request_then_its_end(
     [
         ("we should take a break soon", False),  # a break of one's own stays a break
         ("honestly i'm broke this month", False),
-        ("do you think robot taxis will ever be allowed in the city centre", False),
+        ("do you think driverless vans will ever be allowed at full speed in town", False),
+        ("headway is what the engineers call the time gap, interesting stuff", False),
         ("last summer a bus broke down right here on the corner", False),  # a story: past
-        ("avoid the town centre on the way", True),  # a route: unsupported
+        ("avoid the high street today it's rammed", True),  # a route: unsupported
     ],
 )
 def test_questions_stories_and_routes_make_no_program(translator, text, relevant) -> None:
