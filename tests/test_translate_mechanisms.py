@@ -2127,3 +2127,69 @@ def test_the_second_opinion_never_overrules_a_request_said_after_a_story(transla
         "years ago my uncle drove a taxi in dublin and never indicated, keep left please",
     )
     assert _values_of(got) == {"lane_prefer": "LEFT"}
+
+
+# --- round 38 (scored at first sight on a543435, then development data) -----------------------
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # the car's hurry is a complaint (down); a hurry to do something else is about that doing
+        ("why are you in such a hurry", {"max_vel": "down"}),
+        (
+            "don't be in such a rush to go round the bin lorry, wait a bit longer behind it",
+            {"stop_duration": "up"},
+        ),
+        # what was said before is taken back; the rest is the request
+        ("forget what I said about the right lane, any lane is fine", {"lane_prefer": "NONE"}),
+        # the unit as an afterthought; a number corrected past a word of where
+        ("hold it under fifty, miles an hour that is", {"max_vel": 50 * 0.44704}),
+        ("keep ten metres back, no, call it twelve", {"common.safe_distance_margin": 12.0}),
+        ("get back to watching the signals please", {"use_flag": True}),
+        (
+            "keep a solid forty yards between us and the bloke ahead",
+            {"common.safe_distance_margin": 36.576},
+        ),
+        # a gap in miles is a figure of speech: the request's own way counts
+        (
+            "tighten the gap a bit, no need to leave half a mile",
+            {"common.safe_distance_margin": "down"},
+        ),
+        # a permission onto the other side
+        (
+            "you're permitted onto the other side of the road to get round it",
+            {"use_opposite_lane": True},
+        ),
+    ],
+)
+def test_hurries_take_backs_afterthought_units_and_permissions(translator, text, values) -> None:
+    got = _program(translator, text)
+    assert set(got) == set(values), (text, translator.translate(text).why)
+    for p, want in values.items():
+        a = got[p]
+        if want in ("up", "down"):
+            assert _side(a) == want, text
+        elif isinstance(want, float):
+            assert float(a.configAction) == pytest.approx(want, rel=1e-3), text
+        else:
+            assert a.configAction == want, text
+
+
+@pytest.mark.parametrize(
+    "text, relevant",
+    [
+        (
+            "what speed were we doing on the bridge? felt like sixty",
+            False,
+        ),  # a question, then a past
+        ("turn round at the next chance, I forgot my phone", True),  # a turn: unsupported
+        ("dim the lights in here please", False),  # the cabin's lights
+        ("you brake lovely and smooth, not like the bus", False),  # praise goes on describing
+    ],
+)
+def test_praise_questions_cabin_lights_and_turns_make_no_program(
+    translator, text, relevant
+) -> None:
+    res = translator.translate(text)
+    assert res.program == () and res.relevant is relevant, (text, res.reason)

@@ -601,6 +601,14 @@ class OfflineTranslator:
             if speech_act.not_a_request(t) or speech_act.reports(t):
                 return False
             before = preceding.get(c.start)
+            if (
+                before is not None
+                and _LONE_MODIFIER.match(t.strip(" .!"))
+                and _statement(speech_act.unsighed(before.text))
+            ):
+                # "you brake lovely and smooth": the adjective goes on describing; a comparative
+                # after a complaint asks ("you're too fast, slower")
+                return False
             # the main clause after a condition joined to it ("after you stop behind it, ...")
             after_condition = bool(_CONDITION.match(t)) and " , " in t
             main = t.split(" , ", 1)[1] if after_condition else t
@@ -643,7 +651,13 @@ class OfflineTranslator:
         # a request with no concept of its own ("just drive on", "follow them again") asks for
         # what the describing clause named
         bare_ask = any(
-            not c.family and asks(c) and not self._cabin(c.text) and not _INTERJECTION.match(c.text)
+            not c.family
+            and asks(c)
+            and not self._cabin(c.text)
+            and not _INTERJECTION.match(c.text)
+            # a name said to the car ("..., Dave, ...") or a comparison ("not like the bus")
+            # asks nothing
+            and not _NO_ASK_ALONE.match(_unlead(c.text).strip(" .!?"))
             for c in pieces
         )
         complaint = any(complains(c) for c in pieces)
@@ -1525,6 +1539,18 @@ _REQUEST_TURN = re.compile(
     r"\s*,\s*(?:so\s+(?:honestly\s+|really\s+|yeah\s+|basically\s+)?)?"
     r"(?=(could|can|would|will) you\b|please\b|i'?d (feel|like|prefer|rather|be)\b)"
 )
+# a piece that asks nothing however it stands: one word that is no order, or a comparison
+_NO_ASK_ALONE = re.compile(
+    r"^(?!(go|drive|slow|speed|keep|stay|get|move|pull|merge|leave|give|hold|wait|brake|"
+    r"accelerate|pass|follow|overtake|ignore|obey|use|stop|continue|proceed|carry|hurry|"
+    r"faster|slower|quicker|left|right|back|on|off|now|again|yes|no)$)[a-z']+$|"
+    r"^(not like|unlike|like|just like|same as|as opposed to) "
+)
+# one word of manner, not a comparative: "smooth", "nicely", "so gentle"
+_LONE_MODIFIER = re.compile(
+    r"^((so|very|really|nice and|lovely and) )?"
+    r"(?!(more|less|please|pls|just|now|thanks|again|ok|okay|then|too|also|instead)$)[a-z]+(?<!er)$"
+)
 _THEN_BEFORE = re.compile(r"\b(then|after that|afterwards)\W*$")
 _CONTRAST = re.compile(r"\s*,?\s*\b(but|however|though|still)\b\s*")
 _STOPPING = re.compile(
@@ -1704,9 +1730,14 @@ _CORRECTION_ONLY = re.compile(
 _CORRECTION_LEAD = re.compile(
     # "make it 30" corrects a value; "make it quicker" asks about what "it" is
     r"^((no|oh|sorry|actually|wait|oops) ,? ?)*(i meant|i mean|"
-    r"make (that|it)(?! (a (bit|little|touch|lot|tad) |much |way )?(\w+er|more|less)\b)|"
+    r"(make|call) (that|it)(?! off\b)(?! (a (bit|little|touch|lot|tad) |much |way )?(\w+er|more|less)\b)|"
     r"(forget that|never mind that|scratch that)(?!( [\w-]+)? (lanes?|merge|overtak\w*|request|idea|plan|thing|change|switch)\b)|"
     rf"forget it|correction|no wait|no actually|actually no|{_NO_THE_SIDE})\b( ,)? ?"
+)
+_TAKEN_BACK_LEAD = re.compile(
+    r"^\s*(forget|ignore|never ?mind|scratch|disregard|cancel) (what|everything|all) (i|we) "
+    r"(said|told you|asked( for)?|mentioned)( (earlier|before|just now|back there))?"
+    r"( (about|regarding|on|re))?\s*"
 )
 # "forget the lane change to the left, go right instead": the piece before is taken back
 _CANCELLED = re.compile(
@@ -1886,6 +1917,13 @@ def _corrections(pieces: list[_Clause], coordinated: set[int]) -> tuple[list[_Cl
     the request it corrects on ("keep 15 m from the car and use a 2 second, no, 2.5 second
     headway" takes back only the headway); all of them when it says only a side ("go left, and
     slow down, no wait, right")."""
+    back = _TAKEN_BACK_LEAD.match(pieces[0].text) if len(pieces) > 1 else None
+    if back:
+        # "forget what I said about staying in the one lane, choose your lanes freely": what it
+        # names was said before this sentence and is taken back (context, no request); the rest
+        # is the request
+        named = _Clause(pieces[0].text[back.end() :], pieces[0].start + back.end())
+        return [named, *pieces[1:]], {named.start}
     out: list[_Clause] = []
     last = None
     pending: _Clause | None = None

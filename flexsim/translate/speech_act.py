@@ -39,7 +39,10 @@ _LEAD = (
 # nouns that look like a verb in -s or -ed after a subject: "a higher top speed please" asks
 _NOUN_NOT_VERB = (
     r"(?:speed|lights|lanes|gaps|limits|seconds|secs|metres|meters|minutes|miles|kilometres|"
-    r"kilometers|cars|trucks|lorries|vans|buses|signals|crossings|pedestrians|people|settings)"
+    r"kilometers|cars|trucks|lorries|vans|buses|signals|crossings|pedestrians|people|settings|"
+    # and words in -s that are no verb at all: "a three-second time gap as well"
+    r"as|us|this|his|yes|plus|thus|bus|gas|less|across|always|perhaps|towards|afterwards|"
+    r"sometimes|unless|minus|is)"
 )
 _STATEMENT = re.compile(
     rf"^{_LEAD}{_SUBJECT}(?: (?:really|just|always|often|usually|actually|also|still|sometimes|never))?"
@@ -47,7 +50,7 @@ _STATEMENT = re.compile(
     rf"came|saw|ran|drove|drive|brake|go|do|did|keep|stop|look|seem|feel|like|love|hate|think|"
     # "the far left" names a side: "left" is a verb only with something after it
     rf"know|left(?=\s+\w)(?! (lane|side|one|hand|turn|most)\b)|kept|felt|caught|hit|sat|stood|held|broke|"
-    rf"fell|blew|threw|spun|stuck|sped|lost|told|said|thought|swore)\b"
+    rf"fell|blew|threw|spun|stuck|sped|lost|told|said|thought|swore|cut|put|shut|bit|let)\b"
 )
 # a pronoun subject and then any word but a modal: "you leave a gap so big", "we honk at every
 # corner", "they change lanes without indicating" tell; "you can go", "you should stop" ask
@@ -145,6 +148,7 @@ def narrates(clause: str) -> bool:
 _WISH = re.compile(
     r"\b(you (may|can|could|might|should|must|need to|have to|ought to)|"
     r"(you('re| are)|your|ur) (allowed|permitted|free|welcome|clear|ok|okay|fine) to|"
+    r"(you('re| are)|ur) (allowed|permitted|cleared) (onto|on|into|in|through|across|over|round|around)|"
     r"(you )?(have|got) (my |our )?(permission|ok|okay|blessing)|"
     r"i (want|wanted|need|prefer|was hoping|am hoping|'m hoping)|i('d| would) (like|prefer|rather)|"
     r"i('m| am) (preferring|wanting|asking|requesting|begging)|"
@@ -286,9 +290,19 @@ _WORLD_QUESTION = re.compile(
 )
 
 
+# a question word opens a question: "what speed were we doing back there?" (split from its
+# verb by speech-to-text or a comma); not "what about ...", "what I want is ..."
+_WH_OPENED = re.compile(
+    r"^(what|which|whose|how (fast|much|many|far|long|quick|close|near|big|high))\b"
+    r"(?! (about|if|i|we) )(?!'s (the )?(plan|idea)\b)"
+)
+
+
 def not_a_request(clause: str) -> str | None:
     """Why a clause asks for nothing whatever its words say, or None."""
     c = clause.strip()
+    if _WH_OPENED.match(c):
+        return "a question"
     if _ATTENTION.match(c):
         return "draws attention to something"
     if _EXCLAMATION.match(c):

@@ -199,10 +199,15 @@ class Quantity:
     end: int
 
 
+_MILES_AFTER = re.compile(r"\s*miles?\b(?! ?(per|an|a|in the|in an|each) hour)")
+
+
 def quantities(text: str) -> list[Quantity]:
     """Every number in ``text`` (already through :func:`words_to_digits`), in order."""
     out = []
     for m in _QUANTITY.finditer(text):
+        if m.group(0).strip() == m.group("num") and _MILES_AFTER.match(text, m.end()):
+            continue  # "no need to leave half a mile": a gap in miles is a figure of speech
         num = float(m.group("num").replace(",", "."))
         dim, factor = "none", 1.0
         for i, (_, d, f) in enumerate(_UNIT_TABLE):
@@ -279,11 +284,13 @@ def retimed(text: str) -> str:
 
 _CORRECTED_TO = (
     r"\s*,?\s*(?:no|sorry|wait|no wait|wait no|actually|oops|i mean|i meant|or rather)"
-    r"(?:\s*,?\s*(?:no|sorry|wait|actually|i mean))*\s*,?\s*(?:make (?:it|that) |say |i mean |rather )?"
+    r"(?:\s*,?\s*(?:no|sorry|wait|actually|i mean))*\s*,?\s*(?:(?:make|call) (?:it|that) |say |i mean |rather )?"
 )
 _RENUMBERED = re.compile(
     r"\b(?P<old>\d+(?:\.\d+)?) ?(?P<unit>km ?/ ?h|kph|kmh|mph|m ?/ ?s(?:\^?2)?|met(?:er|re)s?|m|feet|"
     r"foot|ft|yards?|seconds?|secs?|miles per hour|kilomet(?:er|re)s? per hour)"
+    # a word of where or how much between ("keep ten metres back, no, call it twelve")
+    r"(?P<mid>(?: (?:back|behind|away|off|ahead|clear|max|maximum|tops|minimum|at least|please))?)"
     rf"{_CORRECTED_TO}(?P<new>\d+(?:\.\d+)?)(?: ?(?P=unit))?(?![\w/]|\.\d)"
 )
 
@@ -291,7 +298,7 @@ _RENUMBERED = re.compile(
 def renumbered(text: str) -> str:
     """A number corrected as soon as it is said ("at most 50 km/h, no, 45") left as the
     corrected one, in the unit said with the first."""
-    return _RENUMBERED.sub(lambda m: f"{m['new']} {m['unit']}", text)
+    return _RENUMBERED.sub(lambda m: f"{m['new']} {m['unit']}{m['mid']}", text)
 
 
 def find_timer(text: str) -> Timer | None:
@@ -467,6 +474,13 @@ def normalize(text: str) -> str:
             )
             else f"{m.group(1)} {m.group(2)} extra"
         ),  # "for 10 more minutes" stays a timer
+        t,
+    )
+    # the unit as an afterthought: "keep it under seventy, miles an hour that is"
+    t = re.sub(
+        r"\b(\d+(?:\.\d+)?) ?, ?((?:miles|kilometres|kilometers|km|mph|kph|km/h|metres|meters|"
+        r"feet|yards)(?: an hour| per hour| a second| per second)?),? (?:that is|i mean|mind you)\b",
+        r"\1 \2",
         t,
     )
     # "two minutes and a half" -> "2.5 minutes"

@@ -81,6 +81,8 @@ objects:
   - 'tracks?'
   - 'fan'
   - '(cabin|interior|reading|dome|ambient|mood|inside) lights?'
+  - 'lights? (inside|in here|in the back|in the cabin|on the ceiling|over my seat|above me)\b'  # "dim the light inside the car"
+  - '(dim|brighten)\w* (the |that |this )?lights?\b'
   - 'bass'
   - 'treble'
   - 'tunes?'

@@ -107,7 +107,9 @@ direction:
 # clause without one ("the bus ahead is covered in ads", "you drive smoothly") is context for the
 # clause that asks, or talk; it never makes an action of its own.
 complaint:
-  - (too|so|way too|far too|a bit too|a little too|much too) \w+
+  # "too" complains of anything; "so" of what is not praise ("you brake so smooth" praises)
+  - (too|way too|far too|a bit too|a little too|much too) \w+
+  - so (?!(smooth|smoothly|gentle|gently|nice|nicely|lovely|well|good|great|safe|safely|careful|carefully|comfortable|comfortably|calm|calmly|relaxed|relaxing|pleasant|perfect|perfectly|steady|steadily)\b)\w+
   - (broken|broke|stuck|faulty|dead|malfunction\w*|glitch\w*|bust(ed)?|frozen|defective|jammed|blinking|flashing)
   - out of order
   - not working

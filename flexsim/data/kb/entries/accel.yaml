@@ -10,7 +10,7 @@ strong:
   - (get|getting|pull|pulling|come|coming) (off|away from) the (line|lights?|stop)
   # the moment of setting off said with a gerund: "put your foot down when pulling away"
   - '([\w''-]+ ){0,4}(every time|whenever|each time|when|while|as soon as|once|as) (pulling away|pulling off|setting off|moving off|starting off|taking off|getting going|getting moving)\b'
-  - (speed up|speeding up|sped up|speeds up|pick up speed|picking up speed|build\w* up speed|build\w* speed|gather\w* speed|get going|go faster|get up to speed)\w* ([\w-]+ ){0,2}(gradually|gently|smoothly|slowly|softly|progressively|less abruptly|more smoothly|more gently|more gradually)
+  - (speed up|speeding up|sped up|speeds up|pick up speed|picking up speed|build\w* up speed|build\w* speed|gather\w* speed|get going|go faster|get up to speed)\w* ([\w-]+ ){0,2}(gradually|gently|smoothly|slowly|softly|progressively|less abruptly|more smoothly|more gently|more gradually|briskly|more briskly|more quickly|more sharply|more firmly|harder|more decisively|punchier|more punchily)
 topic:
   - 'off the (line|lights|mark)'
   - (the way|how) (you|we|the car|it) (speed|speeds|sped|speeding) up\b  # "the way you speed up": the acceleration

@@ -83,7 +83,7 @@ entries:
     cues:
       - '(stay|keep|remain|stick)\w* (in|to|on|with) (whatever|whichever|which ever|the|this) lane (you''re|you are|we''re|we are|you|we) (in|on)\b'  # not the free choice of "whatever lane"
       - '(keep|stay|remain|stick)\w* (in|to|within) (the |your |this |our )?lane\b(?! (on|to) the)'  # "stay in lane"
-      - '(this|current|your|our|same|present|my) lane'
+      - '(this|current|your|our|same|present|my) lane(?!s)'
       - '!(keep|keeps|kept|always|constantly|forever|stop|quit|no more) (switching|changing|swapping|hopping|weaving|jumping) (between )?lanes'  # complained of, or told to stop
       - '\b(to|at|=|:) keep\b'  # the enum's own word
       - 'no lane changes?'
@@ -127,6 +127,7 @@ entries:
       - 'up to you'
       - 'you choose'
       - '(choos|pick|select)\w* (the |your |its )?(own )?lanes? (yourself|for yourself|by yourself|on your own|alone)'
+      - '!(choos|pick|select)\w* (your|its) own lanes?'  # "pick your own lanes again": the choice handed back
       - '(whatever|whichever) (you think |you feel |you reckon )?is best'
       - 'back to (choosing|picking|selecting|deciding on)'
       - 'your choice'

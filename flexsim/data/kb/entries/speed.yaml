@@ -40,7 +40,7 @@ ignore:  # a slow vehicle ahead is a description, not a request about our speed
   - (cyclists?|guy|cars?|trucks?|bus|buses|drivers?|bikes?|bikers?|motorbikes?|vans?|taxis?|lorry|lorries|tractors?|person|man|woman|everyone|everybody|people|others|he|she|they|locals|tourists) ([\w-]+ ){0,2}(is |are |was |were |'s |'re )?(riding|driving|going|moving|speeding|cycling|walking|running|racing|drives|rides|goes|go|drive|ride|move|moves|race|races)( \w+)? (really |so |too |very |pretty |quite |super |way |incredibly |insanely )?(fast|slow|slowly|quick|quickly)\b
   - (slow|slower|slow-moving|fast|faster|speeding) (cars?|trucks?|tractors?|bus|buses|vans?|vehicles?|drivers?|lorry|lorries|cyclists?|traffic|lanes?|coaches|taxis?|bikes?|motorbikes?|ones)\b
 context:  # verbs that imply speed only when the clause names no other concept
-  - ease (off|up)(?! (on|the|your|with) )
+  - eas(e|ing) (off|up)(?! (on|the|your|with) )
 hints:
   - quick(ly)?
   - limit
@@ -57,8 +57,8 @@ entries:
       - Take it easy, no need to rush.
     cues:
       - 'slow'
-      - '(too|so) (fast|quick\w*)'
-      - 'ease (off|up)'
+      - '(too|so) (fast|quick\w*|brisk\w*|nippy|zippy|speedy)'
+      - 'eas(e|ing) (off|up)'
       - 'reduce'
       - 'decrease'
       - 'lower'
@@ -81,6 +81,7 @@ entries:
       - '(not|no) (racing|a race)'
       - '(we''re|we are|i''m|i am) not in a (hurry|rush)'
       - 'no (rush|hurry)'
+      - '(such a|so much of a) (rush|hurry)(?! to \w)'  # "why are you in such a hurry"
       - 'max(imum)?(?![ _.-]?(vel|speed|velocity|cap|limit|\d))'
       - 'gentle'
       - 'down'
@@ -108,8 +109,10 @@ entries:
       - 'quicker'
       - 'speed up'
       - 'speed (it|things|us|her) up'
-      - 'hurry'
-      - 'rush(?! hours?\b)'
+      # the speaker's hurry ("we're in a rush"); not the car's ("you're in such a rush": down)
+      # nor a hurry to do something else ("in such a rush to go round them": that doing)
+      - '(?<!such a )(?<!so much of a )hurry(?! to \w)'
+      - '(?<!such a )(?<!so much of a )rush(?! hours?\b)(?! to \w)'
       - '(too|so) slow\w*(?! down)'  # not "so slow down": so, then the request
       - 'step on it'
       - 'floor it'

@@ -11,7 +11,7 @@ entries:
       - Make a U-turn here.
     topic:
       - '\bturn (to )?(the )?(left|right)( hand)?( side)?\b(?! lane)'
-      - 'turn (left|right|around|off|into|onto|down|up (the|this|that|at))\b(?! the (music|volume|radio|heat|heating|ac|air|fan|temperature))\w*'
+      - 'turn (left|right|around|round|back|off|into|onto|down|up (the|this|that|at))\b(?! the (music|volume|radio|heat|heating|ac|air|fan|temperature|clock))\w*'
       - '(take|make|hang|do)\w* (a |the )?(next |first |second |third |sharp |quick )?(left|right|u-?turn|exit)\b(?! lane)'
       - 'u-?turn'
       - '(3|three)[- ]point turn'
@@ -33,7 +33,7 @@ entries:
       - Find a parking spot near the entrance.
     topic:
       - '\b(wait|stop|pull up|park)\w* (for (my|our|a|the|his|her) [\w-]+ )?(outside|under|beneath|underneath) (the|that|this|a|an|my|our) '
-      - '\bback (in)?to the (space|spot|bay|driveway|garage|parking)'
+      - '\b(back|reverse|park|nose)\w* (in)?to (the|that|this|a|yon) ([\w-]+ )?(space|spot|bay|driveway|garage|parking)'
       - '\bdrive-?thr(u|ough)\b'
       - '\b(drive|pull|go|take (us|me)|get (us|me))\w* (right |all the way )?up to (the|my|our|his|her|their) ([\w-]+ ){0,2}(doors?|entrance|gate|steps|porch|lobby|reception|kerb|curb)\b'  # "drive right up to the hotel door"
       - '\bleave (me|us|her|him|them) (at|by|outside|near|in front of|round)\b'
@@ -137,7 +137,7 @@ entries:
       - 'reroute\w*'
       - 'detour\w*'
       - '(take|use|avoid|get on|get off)\w* (the |a )?(high ?way|freeway|motorway|interstate|toll\w*|bridge|tunnel|ring road|bypass road|back roads?|scenic|main road|high street|city cent(re|er)|town cent(re|er)|downtown|centre|center|city|roadworks|traffic jam|jam|side streets?)\b'
-      - '(take|bring|drive|get)\w* (me|us) (to|home|back)\b'
+      - '(take|bring|drive|get|run|pop)\w* (me|us) (down |up |over |round |along |across )?(to|home|back)\b'
       # a stop on the way: "go through the car wash on the way home"
       - '(go|drive|pull|head|swing)\w* (through|into|in to|by|past) (the |a )?(car ?wash|drive[- ]?(thru|through)|petrol station|gas station|fuel station|garage|car park|parking lot)\b'
       - '(navigate|head|go|drive)\w* (to|towards) (the )?([\w-]+ ){0,2}(airport|station|hotel|home|office|mall|hospital|downtown|city|centre|center|destination|beach|school|work|supermarket|pharmacy|restaurant|garage|car park|parking)\b'
