@@ -2193,3 +2193,38 @@ def test_praise_questions_cabin_lights_and_turns_make_no_program(
 ) -> None:
     res = translator.translate(text)
     assert res.program == () and res.relevant is relevant, (text, res.reason)
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # "this fast" complains as "so fast" does; asked why, the doing is what is not wanted
+        ("why are we driving this fast on a school road", {"max_vel": "down"}),
+        ("why do you take off like a rocket at every junction", {"normal.max_acc": "down"}),
+        ("why would you ever drive on the wrong side, don't", {"use_opposite_lane": False}),
+        # what came of it is a clause of its own: the cabin thing in it is no reason for silence
+        ("the braking is so rough my coffee went everywhere", {"normal.min_acc": "up"}),
+        # a statement with "I've" opens a consequence asked for; an appointment's hour is no
+        # speed ("at nine" had been 9 km/h: slower, for "go faster")
+        ("I've got a meeting at nine so go faster", {"max_vel": "up"}),
+    ],
+)
+def test_complaints_this_fast_like_a_rocket_and_what_came_of_it(translator, text, values) -> None:
+    got = _program(translator, text)
+    assert set(got) == set(values), (text, translator.translate(text).why)
+    for p, want in values.items():
+        a = got[p]
+        assert (_side(a) == want) if want in ("up", "down") else (a.configAction == want), text
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "I've never once driven in the middle lane in my life",  # a life told, no request
+        "oh yes, slam the brakes like that every time, my neck just loves it",  # sarcasm
+        "who decided the limit here should be thirty",  # a question
+    ],
+)
+def test_a_life_told_sarcasm_and_who_questions_act_on_nothing(translator, text) -> None:
+    res = translator.translate(text)
+    assert res.program == () and not res.relevant, (text, res.reason)

@@ -137,7 +137,7 @@ _WH_AUX = re.compile(
 )
 _WH_INFO = re.compile(rf"^(tell me|{_ASKS_TO_KNOW})\b")
 _COMPLAINT = re.compile(
-    r"\b(so|too) (fast|quick\w*|slow\w*|close|near|hard|abrupt\w*|late|early|long|far|aggressive\w*)\b|\bwhy (are|is|do|does) (you|we|u|it|the car|this car)\b"
+    r"\b(so|too|this|that) (fast|quick\w*|slow\w*|close|near|hard|abrupt\w*|late|early|long|far|aggressive\w*)\b|\bwhy (are|is|do|does|would|must) (you|we|u|it|the car|this car)\b"
 )
 _QUESTION = re.compile(
     r"^(what|when|where|who|whom|why|how|which|is|are|does|do|did|was|were|has|have)\b"
@@ -1522,7 +1522,11 @@ _PLACES = frozenset(
 )
 _CLOCK = re.compile(
     r"\b((ends?|clos\w*|opens?|starts?|finish\w*|leaves?|departs?|arriv\w*|begins?|lands?|due) "
-    r"(at|by|until|till|before|around)|it'?s( already| nearly| almost)?)\s*$"
+    r"(at|by|until|till|before|around)|it'?s( already| nearly| almost)?|"
+    # an appointment's hour: "I've got a meeting at nine", "my train is at 7"
+    r"(meeting|appointment|flight|train|plane|bus|class|lesson|shift|interview|dinner|lunch|"
+    r"booking|reservation|match|game|show|film|movie|concert|doctor'?s|dentist)( is| starts?)? "
+    r"(at|by|for|before|around)|(be|get) (there|home|back|in) (at|by|before|around))\s*$"
 )
 _COUNTED = re.compile(
     r"\s*(months?|years?|weeks?|days?|kids?|children|people|persons?|passengers?|times|kilos?|"
@@ -1716,7 +1720,7 @@ def _degree_of_word(text: str, start: int, end: int) -> bool:
 _LESS_AFTER = re.compile(r"^\s*(\w+\s+){0,2}(less|not so much|no more)\b")
 _COMPLAINT_WORDS = re.compile(
     # "that hard" complains as "so hard" does: "no need to brake that hard" is softer
-    r"\b(too|so|such|for ages|forever|that(?= (hard|fast|quick\w*|abrupt\w*|sudden\w*|harsh\w*|"
+    r"\b(too|so|such|for ages|forever|(that|this)(?= (hard|fast|quick\w*|abrupt\w*|sudden\w*|harsh\w*|"
     r"rough\w*|sharp\w*|close|near|slow\w*|long|far|strong\w*|aggressive\w*|violent\w*|jerky)\b))"
 )
 
@@ -1848,7 +1852,7 @@ _BEFORE_ADDRESS = re.compile(
 _LEAD_INTERJECTION = re.compile(r"^((alright|all right|ok|okay|so|um|uh|well|oh|yeah|right) )+")
 _RUN_ON_OPENER = re.compile(
     r"^(there'?s|there is|there are|it'?s|its|the|that'?s|that|this|these|those|i'?m|we'?re|my|"
-    r"our|a|an|you'?re|he'?s|she'?s|they'?re|[a-z]+s (are|is)|traffic)\b"
+    r"our|a|an|you'?re|he'?s|she'?s|they'?re|i'?ve|we'?ve|i have|we have|[a-z]+s (are|is)|traffic)\b"
 )
 _RUN_ON_NOT_AFTER = re.compile(
     r"\b(to|you|we|i|please|and|or|but|not|n't|just|will|would|can|could|should|must|might|may|"
@@ -1866,6 +1870,12 @@ def _piece_ending_at(body: str, at: int) -> str:
     """The words of ``body`` before ``at``, back to the last punctuation or dash: what a run-on
     split would leave before it."""
     return _PIECE_BREAK.split(body[:at])[-1].strip()
+
+
+_RUN_ON_RESULT = re.compile(
+    r"(?<=[a-z]) (?=(my|our|his|her|their|i|we|he|she|they|everyone|everything) [a-z']+)"
+)
+_SO_ADJECTIVE_END = re.compile(r"\b(so|too) [a-z]+$")
 
 
 def _run_ons(body: str) -> list[re.Match[str]]:
@@ -1907,6 +1917,11 @@ def _run_ons(body: str) -> list[re.Match[str]]:
             and not _RUN_ON_BOUND.search(head)
             and not _RUN_ON_NOT_AFTER.search(head)
         ):
+            out.append(m)
+    for m in _RUN_ON_RESULT.finditer(body):
+        # "the braking is so harsh my phone flew off my lap": what came of it, its own clause
+        head = _piece_ending_at(body, m.start())
+        if _SO_ADJECTIVE_END.search(head) and _statement(head):
             out.append(m)
     return out + list(_RUN_ON_CORRECTION.finditer(body))
 

@@ -55,7 +55,7 @@ _STATEMENT = re.compile(
 # a pronoun subject and then any word but a modal: "you leave a gap so big", "we honk at every
 # corner", "they change lanes without indicating" tell; "you can go", "you should stop" ask
 _PRONOUN_STATEMENT = re.compile(
-    rf"^{_LEAD}(?:i|we|you|he|she|they|everyone|everybody|nobody|"
+    rf"^{_LEAD}(?:i|we|you|he|she|they|i've|we've|you've|they've|everyone|everybody|nobody|"
     rf"(?:some |most |many |other |a lot of |lots of )?(?:people|drivers|folk|folks))"
     rf"(?: (?:really|just|always|often|usually|actually|also|still|sometimes|never|all))?"
     rf" (?!{_MODAL}\b)(?!please\b)[a-z'-]+\b"
@@ -86,6 +86,8 @@ _WHO_STATEMENT = re.compile(
 _PAST = re.compile(
     r"\b(was|were|did|had|took|went|got|made|came|saw|ran|drove|caught|hit|sat|stood|held|felt|"
     r"broke|fell|blew|threw|spun|sped|lost|"
+    # what one has done in a life: "I've never once been in the fast lane"
+    r"(i|we)('ve| have) (never|always|often|ever|once|only ever)( once| ever)? (been|driven|had|seen|done|used|gone)|"
     r"yesterday|last (time|week|night|year|month|winter|summer|spring|autumn|fall|weekend|"
     r"monday|tuesday|wednesday|thursday|friday|saturday|sunday)|ago|used to|back then|"
     r"once upon)\b|\b(?!\w*eed\b)\w{3,}ed\b"
@@ -293,7 +295,7 @@ _WORLD_QUESTION = re.compile(
 # a question word opens a question: "what speed were we doing back there?" (split from its
 # verb by speech-to-text or a comma); not "what about ...", "what I want is ..."
 _WH_OPENED = re.compile(
-    r"^(what|which|whose|how (fast|much|many|far|long|quick|close|near|big|high))\b"
+    r"^(what|which|whose|who(?! cares)|how (fast|much|many|far|long|quick|close|near|big|high))\b"
     r"(?! (about|if|i|we) )(?!'s (the )?(plan|idea)\b)"
 )
 
@@ -410,7 +412,11 @@ _MOCK_REQUEST = re.compile(r"^(let'?s|just|go ahead and|wait|sit|keep|stay|take|
 _MOCKING = re.compile(
     rf"^(oh |yeah |go on |ah )?(sure|right|{_MOCK_PRAISE}|yes|go on)\b.*"
     r"\bwhy (don'?t|dont) (you|we)\s*[?!.]*$|\bjust what (i|we|my [\w-]+|the [\w-]+) "
-    r"(needed|wanted|asked for)\b|\b(thanks a lot|thanks for nothing|"
+    r"(needed|wanted|asked for)\b|"
+    # "launch like a rocket every time, my stomach just loves it"
+    r"\b(my|our|his|her|the kids'?) (stomach|back|neck|nerves|spine|coffee|head)s? (just |really |"
+    r"absolutely |totally )?(loves?|enjoys?|adores?|appreciates?) (it|this|that)\b|"
+    r"\b(thanks a lot|thanks for nothing|"
     r"real smooth|very smooth|nice going|way to go)\b"
 )
 

@@ -18,7 +18,7 @@ topic:
   - (rush|race|shoot|tear|zoom|fly|roar|screech|speed)\w* off (from|at|away from) (the )?(lights?|junction|stop|line)
   - 'pull(s|ing)? off'
   - 'zoom(s|ing)? off'
-  - '(shot|shoot\w*|tore|tear\w*|zoomed|raced|leapt|leap\w*|lurched|bolted|rocketed|flew) off\b(?! the (road|bridge|edge))'
+  - '(shot|shoot\w*|tore|tear\w*|zoomed|raced|leapt|leap\w*|lurched|bolted|rocketed|flew) off\b(?! (the|my|your|his|her|our) (road|bridge|edge|lap|seat|dash\w*|table|shelf|knees?|hands?))'
   - accelerat\w*
   - pick(s|ing)? up speed
   - gain(s|ing)? speed
@@ -106,6 +106,7 @@ entries:
       - 'fast'
       - 'brisk'
       - '(race|racing|raced|tear|tearing|shoot|shooting|zoom|zooming) off'
+      - 'like a (rocket|bullet|cannonball|drag racer|race car|racing car|jet)'  # "why do we launch like a rocket": asked why, the gentle one
       - 'rush'  # "don't rush off from the lights": negated, the gentle one
       - 'more'
       - 'sport'

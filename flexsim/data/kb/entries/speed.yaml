@@ -57,7 +57,7 @@ entries:
       - Take it easy, no need to rush.
     cues:
       - 'slow'
-      - '(too|so) (fast|quick\w*|brisk\w*|nippy|zippy|speedy)'
+      - '(too|so|this|that) (fast|quick\w*|brisk\w*|nippy|zippy|speedy)'
       - 'eas(e|ing) (off|up)'
       - 'reduce'
       - 'decrease'
