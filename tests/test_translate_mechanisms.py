@@ -2228,3 +2228,42 @@ def test_complaints_this_fast_like_a_rocket_and_what_came_of_it(translator, text
 def test_a_life_told_sarcasm_and_who_questions_act_on_nothing(translator, text) -> None:
     res = translator.translate(text)
     assert res.program == () and not res.relevant, (text, res.reason)
+
+
+# --- rounds 39 and 40 (kept unseen all the tenth session, then development data) -------------
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        ("keep one and half seconds behind the car ahead", {"common.idling_time": 1.5}),
+        ("stop crawling, I need the 8:15 train", {"max_vel": "up"}),  # a clock time, no speed
+        ("stay in the left lane, no rush today", {"lane_prefer": "LEFT"}),  # the hurry: a reason
+        ("could you pull away more gently at the lights", {"normal.max_acc": "down"}),
+        ("accelerate at no more than 1 metre per second every second", {"normal.max_acc": 1.0}),
+    ],
+)
+def test_learners_numbers_clock_times_hurries_and_pulling_away(translator, text, values) -> None:
+    got = _program(translator, text)
+    assert set(got) == set(values), (text, translator.translate(text).why)
+    for p, want in values.items():
+        a = got[p]
+        if want in ("up", "down"):
+            assert _side(a) == want, text
+        elif isinstance(want, float):
+            assert float(a.configAction) == pytest.approx(want, rel=1e-3), text
+        else:
+            assert a.configAction == want, text
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "in Tokyo the traffic is so slow that people take the train",  # a place said first
+        "heard that they are putting a speed camera on this road",  # news heard
+        "look, honey, that truck has its lights flashing",  # said to someone else
+    ],
+)
+def test_places_news_and_words_to_someone_else_act_on_nothing(translator, text) -> None:
+    res = translator.translate(text)
+    assert res.program == () and not res.relevant, (text, res.reason)

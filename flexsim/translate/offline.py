@@ -601,6 +601,8 @@ class OfflineTranslator:
             if speech_act.not_a_request(t) or speech_act.reports(t):
                 return False
             before = preceding.get(c.start)
+            if before is not None and speech_act.addresses_someone_else(before.text):
+                return False  # "look, sweetie, a fire engine with its lights flashing!"
             if (
                 before is not None
                 and _LONE_MODIFIER.match(t.strip(" .!"))
@@ -629,8 +631,23 @@ class OfflineTranslator:
                 return False  # "keep left in the UK"; but "take me to the hotel on X Road" asks
             return speech_act.wishes(t) or not _statement(t)
 
+        def placed_elsewhere(c: _Clause) -> bool:
+            # "in mexico city (,) the traffic is so slow ...": a place said first is where the
+            # clause after it happens
+            before = preceding.get(c.start)
+            return (
+                before is not None
+                and bool(_PLACE_ONLY.match(before.text.strip()))
+                and bool(self.vocab.elsewhere(before.text))
+            )
+
         def complains(c: _Clause) -> bool:
             t = speech_act.unsighed(c.text)
+            before = preceding.get(c.start)
+            if before is not None and speech_act.addresses_someone_else(before.text):
+                return False  # said to the child: "look, sweetie, its lights are flashing!"
+            if placed_elsewhere(c):
+                return False
             return bool(self.vocab.complains(t) or _COMPLAINT.search(t)) and not (
                 speech_act.narrates(t)
                 or speech_act.not_a_request(t)
@@ -724,6 +741,10 @@ class OfflineTranslator:
                     or _COMPARATIVE_ASK.match(_unlead(c.text))
                 )
             ]
+        if len({c.family for c in keep}) > 1:
+            # "go around sooner, in a hurry", "keep to the rightmost lane, no rush today": the
+            # speaker's hurry beside a request of another concept is its reason, not a speed
+            keep = [c for c in keep if not _HURRY_STATE.match(_unlead(speech_act.unsighed(c.text)))]
         # a gap that names no vehicle may be the stopping gap
         gaps = [
             c
@@ -1872,6 +1893,14 @@ def _piece_ending_at(body: str, at: int) -> str:
     return _PIECE_BREAK.split(body[:at])[-1].strip()
 
 
+_HURRY_STATE = re.compile(
+    r"^((we'?re|we are|i'?m|i am) )?(not )?(in (a|such a|no) (hurry|rush)|no (rush|hurry)|"
+    r"(running )?late|short on time|plenty of time|(do not|don'?t|no need to) (rush|hurry))"
+    r"( today| now| this time| though| anyway)?[.!]*$"
+)
+_PLACE_ONLY = re.compile(
+    r"^(in|on|at|around|across|over in|back in|here in|out in)( [\w'-]+){1,3}$"
+)
 _RUN_ON_RESULT = re.compile(
     r"(?<=[a-z]) (?=(my|our|his|her|their|i|we|he|she|they|everyone|everything) [a-z']+)"
 )

@@ -30,7 +30,8 @@ _MODAL = (
 _LEAD = (
     r"(?:(?:(?:in|on|at|around|across|near|over|round|here in|back in|out in) [\w'-]+(?: [\w'-]+){0,2}"
     # or a sentence adverb: "still it works somehow", "honestly people drive like mad here"
-    r"|(?:still|somehow|honestly|actually|apparently|luckily|sadly|obviously|clearly|frankly|"
+    r"|(?:here|round here|around here|over here|"
+    r"still|somehow|honestly|actually|apparently|luckily|sadly|obviously|clearly|frankly|"
     r"and yet|yet|funnily enough)"
     r"|(?:last|this|that|one|the other) (?:winter|summer|spring|autumn|fall|week|night|year|month|"
     r"time|morning|evening|afternoon|day|weekend)|yesterday|earlier(?: today)?|years ago|back then)"
@@ -300,9 +301,29 @@ _WH_OPENED = re.compile(
 )
 
 
+# a child or a partner addressed: "look, sweetie, a fire engine with its lights flashing!"
+_TO_SOMEONE_ELSE = re.compile(
+    r"^((look|see|oh|wow|hey)\s*,?\s*)?(sweetie|sweetheart|honey|darling|kiddo|kids|guys|baby|"
+    r"buddy|munchkin|pumpkin)\b\s*[,!]"
+)
+
+
+_VOCATIVE_ELSEWHERE = re.compile(
+    r"^\s*(sweetie|sweetheart|honey|darling|kiddo|kids|guys|baby|buddy|munchkin|pumpkin)[.!]*\s*$"
+)
+
+
+def addresses_someone_else(piece: str) -> bool:
+    """The piece is only a name for a child or a partner ("..., sweetie, ..."): what follows it
+    is said to them, not to the car."""
+    return bool(_VOCATIVE_ELSEWHERE.match(piece))
+
+
 def not_a_request(clause: str) -> str | None:
     """Why a clause asks for nothing whatever its words say, or None."""
     c = clause.strip()
+    if _TO_SOMEONE_ELSE.match(c):
+        return "said to someone else"
     if _WH_OPENED.match(c):
         return "a question"
     if _ATTENTION.match(c):
@@ -348,6 +369,8 @@ def imagines(text: str) -> bool:
 
 # a fact announced as a fact: "fun fact: a car at 50 km/h needs 25 m to stop" tells, not asks
 _FACT = re.compile(
+    # news read or heard: "read that the limit here drops to 20 mph next year"
+    r"^((i|we) )?(just )?(read|heard|saw) (somewhere |online |on the news |in the (paper|news) )?that\b|"
     r"^(fun fact|random fact|interesting fact|true fact|trivia|did (you|u) know( that)?|"
     r"apparently|studies (show|say)|statistically|technically speaking)\b"
 )

@@ -163,7 +163,7 @@ _UNIT_TABLE: tuple[tuple[str, Dimension, float], ...] = (
     (r"mph|miles? (?:per|an|a|in the|in an|in one|each) hour", "speed", 0.44704),
     (
         (
-            r"m ?/ ?s ?(?:\^ ?2|²|2|squared)|met(?:er|re)s? per second (?:squared|per second|each second)"
+            r"m ?/ ?s ?(?:\^ ?2|²|2|squared)|met(?:er|re)s? per second (?:squared|per second|each second|every second|a second)"
             r"|m ?/ ?s (?:per|each|every) second|m/s/s|m ?/ ?s2|mps2|m/sec\^?2"
         ),
         "accel",
@@ -199,6 +199,7 @@ class Quantity:
     end: int
 
 
+_CLOCK_TIME = re.compile(r"\s*\d{1,2}h\d\d\b")
 _MILES_AFTER = re.compile(r"\s*miles?\b(?! ?(per|an|a|in the|in an|each) hour)")
 
 
@@ -208,6 +209,8 @@ def quantities(text: str) -> list[Quantity]:
     for m in _QUANTITY.finditer(text):
         if m.group(0).strip() == m.group("num") and _MILES_AFTER.match(text, m.end()):
             continue  # "no need to leave half a mile": a gap in miles is a figure of speech
+        if _CLOCK_TIME.match(text, m.start()):
+            continue  # "the 8:15 train" (normalised "8h15"): an hour, no quantity
         num = float(m.group("num").replace(",", "."))
         dim, factor = "none", 1.0
         for i, (_, d, f) in enumerate(_UNIT_TABLE):
@@ -429,6 +432,16 @@ def normalize(text: str) -> str:
     # "two-and-a-half" is "two and a half"; "a metre and a half" is 1.5 metres (read before the
     # unit's "and a half" is taken for a number of its own)
     t = re.sub(r"\b(\w+)-and-a-half\b", r"\1 and a half", t)
+    t = re.sub(r"\b(\w+) and half\b", r"\1 and a half", t)  # "two and half seconds": a learner's
+    # a clock time is no quantity: "need the 8:15 train"
+    t = re.sub(r"\b([01]?\d|2[0-3]):([0-5]\d)\b", r"\1h\2", t)
+    # "you stop to close to him": the learner's "to" for "too" before a degree word
+    t = re.sub(
+        r"\bto (fast|quick|quickly|close|near|far|hard|harsh|harshly|late|early|much|long|big|"
+        r"small|strong|sudden|suddenly)\b(?= (to|for|behind|from|in|at)\b|\s*[,.!?]|\s*$)",
+        r"too \1",
+        t,
+    )
     # a phrase hyphenated into one word of four or more ("the going-round-through-the-oncoming-
     # lane thing") is that phrase; two-part words ("broken-down") stay whole
     t = re.sub(r"\b[a-z']+(?:-[a-z']+){3,}\b", lambda m: m.group(0).replace("-", " "), t)

@@ -135,7 +135,7 @@ complaint:
 # It neither asks nor complains about now.
 elsewhere:
   - (outside|near|by|at|next to|in front of|behind|round|around) (my|our|his|her|their|your) (house|home|place|flat|apartment|office|work|school|college|uni|street|building|parents'?|mum'?s|mom'?s)
-  - (on|in|at|along|down) (?!(this|that|the|our|your|my|a|an|its|their|his|her|these|those|which|each|every)\b)[\w'-]+ (street|road|avenue|boulevard|square)\b
+  - (on|in|at|along|down) (?!(this|that|the|our|your|my|a|an|its|their|his|her|these|those|which|each|every)\b)[\w'-]+ (street|road|avenue|boulevard|square|st|rd|ave|blvd)\b
   - in (my|our|his|her|their) (town|city|country|village|street|neighbou?rhood|area|home ?town)
   - back home
   # a named junction: "the light at Fifth and Main has been broken for weeks"

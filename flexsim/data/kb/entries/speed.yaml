@@ -74,6 +74,7 @@ entries:
       - 'careful'
       - '(go|take it) easy(?! on)'
       - 'crawl\w* (along|slowly|forward)|at a crawl|walking pace|snail''?s pace'
+      - '(?:^|(?<=\bstop )|(?<=\bquit )|(?<=please )|(?<=n''t )|(?<=\bnot ))crawl\w*'  # "crawl past the school"; told to stop it ("stop crawling"): faster; not "the traffic's only crawling"
       - 'chill\w*'
       - 'cautious\w*'
       - 'safely'
