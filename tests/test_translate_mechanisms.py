@@ -245,6 +245,21 @@ def _values_of(program: dict) -> dict:
     return {p: a.configAction for p, a in program.items()}
 
 
+def _assert_program(translator, text: str, values: dict) -> None:
+    """The program names exactly ``values``' parameters, each with its side ("up"/"down"), its
+    number (a float, within 0.1 %) or its word."""
+    got = _program(translator, text)
+    assert set(got) == set(values), (text, translator.translate(text).why)
+    for p, want in values.items():
+        a = got[p]
+        if want in ("up", "down"):
+            assert _side(a) == want, text
+        elif isinstance(want, float):
+            assert float(a.configAction) == pytest.approx(want, rel=1e-3), text
+        else:
+            assert a.configAction == want, text
+
+
 @pytest.mark.parametrize(
     "text, param, side",
     [
@@ -2010,16 +2025,7 @@ def test_a_destination_or_a_stop_on_the_way_is_unsupported(translator, text) -> 
     ],
 )
 def test_run_on_orders_reasons_and_interjections(translator, text, values) -> None:
-    got = _program(translator, text)
-    assert set(got) == set(values), text
-    for p, want in values.items():
-        a = got[p]
-        if want in ("up", "down"):
-            assert _side(a) == want, text
-        elif isinstance(want, float):
-            assert float(a.configAction) == pytest.approx(want, rel=1e-3), text
-        else:
-            assert a.configAction == want, text
+    _assert_program(translator, text, values)
 
 
 @pytest.mark.parametrize(
@@ -2072,16 +2078,7 @@ def test_run_on_talk_about_the_ride_asks_nothing(translator, text) -> None:
 def test_complaints_asked_mass_nouns_homophones_and_a_request_then_its_end(
     translator, text, values
 ) -> None:
-    got = _program(translator, text)
-    assert set(got) == set(values), (text, translator.translate(text).why)
-    for p, want in values.items():
-        a = got[p]
-        if want in ("up", "down"):
-            assert _side(a) == want, text
-        elif isinstance(want, float):
-            assert float(a.configAction) == pytest.approx(want, rel=1e-3), text
-        else:
-            assert a.configAction == want, text
+    _assert_program(translator, text, values)
 
 
 @pytest.mark.parametrize(
@@ -2164,16 +2161,7 @@ def test_the_second_opinion_never_overrules_a_request_said_after_a_story(transla
     ],
 )
 def test_hurries_take_backs_afterthought_units_and_permissions(translator, text, values) -> None:
-    got = _program(translator, text)
-    assert set(got) == set(values), (text, translator.translate(text).why)
-    for p, want in values.items():
-        a = got[p]
-        if want in ("up", "down"):
-            assert _side(a) == want, text
-        elif isinstance(want, float):
-            assert float(a.configAction) == pytest.approx(want, rel=1e-3), text
-        else:
-            assert a.configAction == want, text
+    _assert_program(translator, text, values)
 
 
 @pytest.mark.parametrize(
@@ -2210,11 +2198,7 @@ def test_praise_questions_cabin_lights_and_turns_make_no_program(
     ],
 )
 def test_complaints_this_fast_like_a_rocket_and_what_came_of_it(translator, text, values) -> None:
-    got = _program(translator, text)
-    assert set(got) == set(values), (text, translator.translate(text).why)
-    for p, want in values.items():
-        a = got[p]
-        assert (_side(a) == want) if want in ("up", "down") else (a.configAction == want), text
+    _assert_program(translator, text, values)
 
 
 @pytest.mark.parametrize(
@@ -2244,16 +2228,7 @@ def test_a_life_told_sarcasm_and_who_questions_act_on_nothing(translator, text) 
     ],
 )
 def test_learners_numbers_clock_times_hurries_and_pulling_away(translator, text, values) -> None:
-    got = _program(translator, text)
-    assert set(got) == set(values), (text, translator.translate(text).why)
-    for p, want in values.items():
-        a = got[p]
-        if want in ("up", "down"):
-            assert _side(a) == want, text
-        elif isinstance(want, float):
-            assert float(a.configAction) == pytest.approx(want, rel=1e-3), text
-        else:
-            assert a.configAction == want, text
+    _assert_program(translator, text, values)
 
 
 @pytest.mark.parametrize(

@@ -1,8 +1,8 @@
 """A second opinion on relevance: a hashed n-gram model of "is this said to the car about driving?"
 
 The translator's own reading (cues, speech acts, clauses) decides. This model, trained on every
-labelled sentence in the knowledge base's datasets (``kb/*.jsonl``: ~14 000 sentences by some
-forty writers), is a second, independent signal, consulted only where the two can disagree:
+labelled sentence in the knowledge base's datasets (``kb/*.jsonl``: ~11 000 distinct sentences by
+some forty writers), is a second, independent signal, consulted only where the two can disagree:
 
 - the reading makes a program of a sentence the model is nearly sure is talk ("there was a crash on
   the news this morning, something about someone tailgating"): two opinions disagree, nothing is
