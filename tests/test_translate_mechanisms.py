@@ -245,6 +245,12 @@ def _values_of(program: dict) -> dict:
     return {p: a.configAction for p, a in program.items()}
 
 
+def _no_program(translator, text: str, relevant: bool = False) -> None:
+    """No program, and relevant as said (a request not understood or unsupported) or not (talk)."""
+    res = translator.translate(text)
+    assert res.program == () and res.relevant is relevant, (text, res.reason)
+
+
 def _assert_program(translator, text: str, values: dict) -> None:
     """The program names exactly ``values``' parameters, each with its side ("up"/"down"), its
     number (a float, within 0.1 %) or its word."""
@@ -1529,8 +1535,7 @@ def test_seconds_behind_blocked_lanes_are_the_wait_not_the_headway(translator) -
     ],
 )
 def test_a_story_with_a_verdict_and_a_definition_ask_nothing(translator, text) -> None:
-    res = translator.translate(text)
-    assert res.program == () and not res.relevant, (text, res.program)
+    _no_program(translator, text)
 
 
 def test_driving_up_to_a_door_is_a_place_to_stop(translator) -> None:
@@ -1733,8 +1738,7 @@ def test_a_request_after_what_someone_drilled_into_the_speaker(translator) -> No
     ],
 )
 def test_a_game_and_someone_elses_words_ask_nothing(translator, text) -> None:
-    res = translator.translate(text)
-    assert res.program == () and not res.relevant, (text, res.program)
+    _no_program(translator, text)
 
 
 def test_engineers_words_name_and_unit(translator) -> None:
@@ -1920,8 +1924,7 @@ def test_more_of_a_thing_still_asks_for_more(translator, text, param, side) -> N
     ],
 )
 def test_remarks_sayings_and_others_doings_ask_nothing(translator, text) -> None:
-    res = translator.translate(text)
-    assert res.program == () and not res.relevant, (text, res.reason)
+    _no_program(translator, text)
 
 
 def test_a_slow_vehicle_named_beside_a_request_is_no_speed_request(translator) -> None:
@@ -2036,8 +2039,7 @@ def test_run_on_orders_reasons_and_interjections(translator, text, values) -> No
     ],
 )
 def test_run_on_talk_about_the_ride_asks_nothing(translator, text) -> None:
-    res = translator.translate(text)
-    assert res.program == () and not res.relevant, (text, res.reason)
+    _no_program(translator, text)
 
 
 # --- round 41 and round 37's wrong actions (tenth session) ------------------------------------
@@ -2093,8 +2095,7 @@ def test_complaints_asked_mass_nouns_homophones_and_a_request_then_its_end(
     ],
 )
 def test_questions_stories_and_routes_make_no_program(translator, text, relevant) -> None:
-    res = translator.translate(text)
-    assert res.program == () and res.relevant is relevant, (text, res.reason)
+    _no_program(translator, text, relevant)
 
 
 # --- the second opinion on relevance ----------------------------------------------------------
@@ -2179,8 +2180,7 @@ def test_hurries_take_backs_afterthought_units_and_permissions(translator, text,
 def test_praise_questions_cabin_lights_and_turns_make_no_program(
     translator, text, relevant
 ) -> None:
-    res = translator.translate(text)
-    assert res.program == () and res.relevant is relevant, (text, res.reason)
+    _no_program(translator, text, relevant)
 
 
 @pytest.mark.parametrize(
@@ -2210,8 +2210,7 @@ def test_complaints_this_fast_like_a_rocket_and_what_came_of_it(translator, text
     ],
 )
 def test_a_life_told_sarcasm_and_who_questions_act_on_nothing(translator, text) -> None:
-    res = translator.translate(text)
-    assert res.program == () and not res.relevant, (text, res.reason)
+    _no_program(translator, text)
 
 
 # --- rounds 39 and 40 (kept unseen all the tenth session, then development data) -------------
@@ -2240,5 +2239,4 @@ def test_learners_numbers_clock_times_hurries_and_pulling_away(translator, text,
     ],
 )
 def test_places_news_and_words_to_someone_else_act_on_nothing(translator, text) -> None:
-    res = translator.translate(text)
-    assert res.program == () and not res.relevant, (text, res.reason)
+    _no_program(translator, text)

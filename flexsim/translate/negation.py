@@ -10,6 +10,9 @@ from __future__ import annotations
 
 import re
 
+# a complaint asked of the car: "why do you ...", "why are we ...", "why does the car ..."
+COMPLAINT_ASKED = r"why (?:do|does|are|is|must|would|'re) (?:you|we|u|it|the car|this car)"
+
 NEGATION = re.compile(
     r"\b(don'?t|do not|dont|never|stay off|keep off|stay out of|keep out of|no longer|not|no more|stop (?=\w+ing\b)|forget about (?=\w+ing\b)|never ?mind (?=\w+ing\b)|quit|avoid|without|no need to|"
     r"nor|shouldn'?t|mustn'?t|can'?t|cannot|won'?t|isn'?t necessary|refrain from|"
@@ -29,7 +32,7 @@ NEGATION = re.compile(
     # a complaint asked of the car is what it should not do: "why do you always slam the
     # brakes", "why are we tailgating" (a complaint cue keeps its own way: "why are you going so
     # fast"; a suggestion is no negation: "why don't you ...")
-    r"why (?:do|does|are|is|must|would|'re) (?:you|we|u|it|the car|this car)"
+    rf"{COMPLAINT_ASKED}"
     r"(?: (?:always|constantly|still|even|have to|need to|insist on))?)\b"
 )
 

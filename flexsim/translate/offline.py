@@ -137,7 +137,8 @@ _WH_AUX = re.compile(
 )
 _WH_INFO = re.compile(rf"^(tell me|{_ASKS_TO_KNOW})\b")
 _COMPLAINT = re.compile(
-    r"\b(so|too|this|that) (fast|quick\w*|slow\w*|close|near|hard|abrupt\w*|late|early|long|far|aggressive\w*)\b|\bwhy (are|is|do|does|would|must) (you|we|u|it|the car|this car)\b"
+    r"\b(so|too|this|that) (fast|quick\w*|slow\w*|close|near|hard|abrupt\w*|late|early|long|far|aggressive\w*)\b|"
+    rf"\b{negation.COMPLAINT_ASKED}\b"
 )
 _QUESTION = re.compile(
     r"^(what|when|where|who|whom|why|how|which|is|are|does|do|did|was|were|has|have)\b"
@@ -305,19 +306,11 @@ class OfflineTranslator:
         ):
             # "the lanes are so big": said of the road, with no remedy one can read, it is talk
             why.append("a remark with no remedy asked for: talk")
-            return self._done(
-                text,
-                False,
-                (),
+            remark = (
                 "not a driving instruction: a remark on how things are, asking for nothing I can "
-                "read (" + "; ".join(reasons) + ")",
-                why,
-                t0,
-                t1,
-                t2,
-                t3,
-                True,
+                f"read ({'; '.join(reasons)})"
             )
+            return self._done(text, False, (), remark, why, t0, t1, t2, t3, True)
         if not program_data:
             reason = (
                 "; ".join(reasons) or "a driving request, but no catalog parameter expresses it"
@@ -326,18 +319,8 @@ class OfflineTranslator:
         try:
             program = autoir.from_data(program_data, "translation")
         except autoir.AutoIRError as exc:  # never emit an invalid program
-            return self._done(
-                text,
-                True,
-                (),
-                f"refused: the program would be invalid ({exc})",
-                why,
-                t0,
-                t1,
-                t2,
-                t3,
-                True,
-            )
+            refused = f"refused: the program would be invalid ({exc})"
+            return self._done(text, True, (), refused, why, t0, t1, t2, t3, True)
         reason = "; ".join(reasons) if reasons else None
         return self._done(text, True, program, reason, why, t0, t1, t2, t3, True)
 
@@ -601,7 +584,7 @@ class OfflineTranslator:
             if speech_act.not_a_request(t) or speech_act.reports(t):
                 return False
             before = preceding.get(c.start)
-            if before is not None and speech_act.addresses_someone_else(before.text):
+            if to_someone_else(c):
                 return False  # "look, sweetie, a fire engine with its lights flashing!"
             if (
                 before is not None
@@ -631,6 +614,11 @@ class OfflineTranslator:
                 return False  # "keep left in the UK"; but "take me to the hotel on X Road" asks
             return speech_act.wishes(t) or not _statement(t)
 
+        def to_someone_else(c: _Clause) -> bool:
+            # "look, sweetie, a fire engine with its lights flashing!": said to the child
+            before = preceding.get(c.start)
+            return before is not None and speech_act.addresses_someone_else(before.text)
+
         def placed_elsewhere(c: _Clause) -> bool:
             # "in mexico city (,) the traffic is so slow ...": a place said first is where the
             # clause after it happens
@@ -643,10 +631,7 @@ class OfflineTranslator:
 
         def complains(c: _Clause) -> bool:
             t = speech_act.unsighed(c.text)
-            before = preceding.get(c.start)
-            if before is not None and speech_act.addresses_someone_else(before.text):
-                return False  # said to the child: "look, sweetie, its lights are flashing!"
-            if placed_elsewhere(c):
+            if to_someone_else(c) or placed_elsewhere(c):
                 return False
             return bool(self.vocab.complains(t) or _COMPLAINT.search(t)) and not (
                 speech_act.narrates(t)
@@ -1887,6 +1872,12 @@ _RUN_ON_NOT_AFTER = re.compile(
 _PIECE_BREAK = re.compile(r"[,;.!?:]\s*|\s[-\u2013\u2014]+\s")
 
 
+def _ends_free(head: str) -> bool:
+    """No last word of ``head`` binds what follows to it ("in its lane", "you can", "to"): an
+    order of its own may start after it."""
+    return not _RUN_ON_BOUND.search(head) and not _RUN_ON_NOT_AFTER.search(head)
+
+
 def _piece_ending_at(body: str, at: int) -> str:
     """The words of ``body`` before ``at``, back to the last punctuation or dash: what a run-on
     split would leave before it."""
@@ -1932,8 +1923,7 @@ def _run_ons(body: str) -> list[re.Match[str]]:
             and not _statement(head)
             and not _NOT_AN_ORDER.match(head)
             and not _CONDITION.match(head)
-            and not _RUN_ON_BOUND.search(head)
-            and not _RUN_ON_NOT_AFTER.search(head)
+            and _ends_free(head)
         ):
             out.append(m)
     for m in _RUN_ON_ASK.finditer(body):
@@ -1943,8 +1933,7 @@ def _run_ons(body: str) -> list[re.Match[str]]:
             _RUN_ON_OPENER.match(head)
             and _statement(head)
             and _A_STATE.search(head)
-            and not _RUN_ON_BOUND.search(head)
-            and not _RUN_ON_NOT_AFTER.search(head)
+            and _ends_free(head)
         ):
             out.append(m)
     for m in _RUN_ON_RESULT.finditer(body):

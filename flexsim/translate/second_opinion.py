@@ -160,8 +160,11 @@ def _write(path: Path, weights: np.ndarray) -> None:
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(prefix=path.stem + ".", suffix=".npy", dir=path.parent)
+    except OSError:
+        return  # a read-only cache costs the next start-up the training again, nothing else
+    try:
         with os.fdopen(fd, "wb") as f:
             np.save(f, weights, allow_pickle=False)
         os.replace(tmp, path)  # atomic: a concurrent reader sees the old file or the new
     except OSError:
-        pass  # a read-only cache costs the next start-up the training again, nothing else
+        Path(tmp).unlink(missing_ok=True)  # a full disk leaves no half-written file behind
