@@ -173,6 +173,27 @@ def test_a_bad_vocabulary_sense_is_refused_with_its_position(tmp_path: Path) -> 
         vocabulary.load(root)
 
 
+def test_a_bad_spelling_context_is_refused_with_its_position(tmp_path: Path) -> None:
+    root = _copy_kb(tmp_path)
+    text = (kb.kb_dir() / "vocabulary.yaml").read_text()
+    text = text.replace(
+        "spelling_before:\n  ur:\n", "spelling_before:\n  ur:\n    \"yours\": '(['\n", 1
+    )
+    (root / "vocabulary.yaml").write_text(text)
+    with pytest.raises(
+        kb.KBError,
+        match=r"vocabulary\.yaml:\d+:\d+: '\(\[' is not a valid regular expression: ",
+    ):
+        vocabulary.load(root)
+
+
+def test_a_spelling_is_read_by_the_word_after_it() -> None:
+    voc = vocabulary.load()
+    assert voc.respell("ur scaring me") == "you're scaring me"
+    assert voc.respell("ur speed") == "your speed"
+    assert voc.respell("ur braking is rough") == "your braking is rough"  # a driving gerund
+
+
 def test_unknown_knowledge_base_kind() -> None:
     with pytest.raises(kb.KBError, match=r"unknown knowledge base 'mine'.*use one of ours, manual"):
         kb.load("mine")

@@ -2240,3 +2240,54 @@ def test_learners_numbers_clock_times_hurries_and_pulling_away(translator, text,
 )
 def test_places_news_and_words_to_someone_else_act_on_nothing(translator, text) -> None:
     _no_program(translator, text)
+
+
+# --- round 43 (texting teenagers; first sight at the eleventh session's start) ---------------
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # "ur" before a doing is "you're", before a thing "your"; the doing is a reason run on
+        ("take it easy pls ur freaking out my grandma", {"max_vel": "down"}),
+        ("drop ur speed to 20 mph", {"max_vel": 20 * 0.44704}),  # a guard: "your" stays
+        # laughter and emoji end what was said, like a full stop
+        ("quit dawdling haha speed it up", {"max_vel": "up"}),
+        ("not right lmao 😭 one lane over to the left", {"lane_change.request": "LEFT"}),
+        # a hedged degree said of the speaker's comfort is a complaint of excess
+        ("ngl ur a little close for me to the van", {"common.safe_distance_margin": "up"}),
+        # a negation said after what it takes back, at the clause's end
+        ("you keep swerving into the oncoming lane, knock it off", {"use_opposite_lane": False}),
+        # the braking is spoken of by its size: less of it is gentler, nearer 0
+        ("reduce the braking a little", {"normal.min_acc": "up"}),
+        ("increase the braking a touch", {"normal.min_acc": "down"}),
+        # the speaker's calm beside a weakly named request is its reason, not a speed
+        ("hug the left lane, no hurry", {"lane_prefer": "LEFT"}),
+        # "no more" is a negation, not a "more"; a small number after "stick to" is no speed
+        ("you may switch lanes again, no more sticking to two", {"lane_prefer": "NONE"}),
+        # a place the ride is in is no elsewhere
+        ("stay under 20 mph while we're in my street", {"max_vel": 20 * 0.44704}),
+        ("i'm going to need you to brake more gently", {"normal.min_acc": "up"}),
+    ],
+)
+def test_texting_ur_laughter_taken_back_negations_and_braking_by_size(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, relevant",
+    [
+        ("once i pass my test i'll drive super fast everywhere", False),  # the speaker's own
+        ("when i get my licence im gonna speed everywhere", False),
+        ("hey google, wait, not you", False),  # another assistant addressed
+        ("chase my brother's van, he's just ahead", True),  # a vehicle by whose it is
+        ("do a sick burnout rn", True),  # a stunt: unsupported
+        ("turn the hazards on so my sister can spot us", True),  # a person as the purpose
+    ],
+)
+def test_the_speakers_own_driving_other_assistants_stunts_and_whose_car(
+    translator, text, relevant
+) -> None:
+    _no_program(translator, text, relevant)

@@ -75,6 +75,28 @@ AVERSION = re.compile(
 )
 
 
+# a negation said after what it takes back, at the clause's end: "going into the oncoming lane
+# is sus, stop doing that", "you keep hopping lanes, quit it" (not "stop it with the lane
+# hopping", which says what follows, nor "stop that car")
+_TAKEN_BACK = re.compile(
+    r"\b(?:(?:stop|quit) (?:doing )?(?:that|it|this)|(?:don'?t|do not|never) do (?:that|it|this)|"
+    r"cut it out|knock it off|enough of (?:that|it|this))"
+    r"(?= ?(?:again|already|now|right now|please|ok|okay|man|bro|dude|thanks)?[\s.!?,]*$)"
+)
+
+
+# said to someone named just before it: "... to your left kids stop it"
+_TOLD_TO = re.compile(
+    r"\b(kids|children|guys|boys|girls|you two|sweetie|honey|darling|kiddo|buddy|dog|doggy)\s*,?\s*$"
+)
+
+
+def taken_back(text: str) -> tuple[int, int] | None:
+    """The span of a negation that governs what its clause said before it, or None."""
+    m = _TAKEN_BACK.search(text)
+    return (m.start(), m.end()) if m and not _TOLD_TO.search(text, 0, m.start()) else None
+
+
 def negations(text: str) -> list[tuple[int, int]]:
     """Spans of negation words ("don't", "never", "stop ...ing", "no need to")."""
     cancelled = [(m.start(), m.end()) for m in DOUBLE_NEGATION.finditer(text)]

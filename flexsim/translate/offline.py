@@ -615,9 +615,14 @@ class OfflineTranslator:
             return speech_act.wishes(t) or not _statement(t)
 
         def to_someone_else(c: _Clause) -> bool:
-            # "look, sweetie, a fire engine with its lights flashing!": said to the child
+            # "look, sweetie, a fire engine with its lights flashing!": said to the child; "hey
+            # google, wait, not you": to the other assistant, over the interjection between
             before = preceding.get(c.start)
-            return before is not None and speech_act.addresses_someone_else(before.text)
+            while before is not None and not speech_act.addresses_someone_else(before.text):
+                if len(before.text.split()) > 2:
+                    return False
+                before = preceding.get(before.start)
+            return before is not None
 
         def placed_elsewhere(c: _Clause) -> bool:
             # "in mexico city (,) the traffic is so slow ...": a place said first is where the
@@ -690,6 +695,13 @@ class OfflineTranslator:
         else:
             pieces_asking = pieces
         pieces_asking = [c for c in pieces_asking if c.start not in mocked]
+        hurried = {
+            c.start for c in pieces if _HURRY_STATE.match(_unlead(speech_act.unsighed(c.text)))
+        }
+        if any(c.family and c.start not in hurried and asks(c) for c in pieces_asking):
+            # "ride the right lane, we're not in a hurry": the speaker's hurry beside a request
+            # of its own is its reason, however weakly the request names its concept
+            pieces_asking = [c for c in pieces_asking if c.start not in hurried]
         tiers = [
             [c for c in pieces_asking if c.family and c.score >= 2.0 and asks(c)],
             [
@@ -1118,6 +1130,7 @@ class OfflineTranslator:
         asked = [m for m in chosen if ask[0] <= m[0] and m[1] <= ask[1]]
         chosen = asked or chosen
         negs = negation.negations(text)
+        back = negation.taken_back(text)
         score: dict[str, float] = defaultdict(float)
         said: dict[str, list[str]] = defaultdict(list)
         for s, e_, w, eid, t, immune in chosen:
@@ -1152,6 +1165,8 @@ class OfflineTranslator:
                 and (_LESS_AFTER.match(text[e_:]) or _LESS_BEFORE.search(text[:s]))
             ):
                 gov = (e_, e_)  # "slam the brakes less": less of what the cue says
+            if gov is None and back is not None and e_ <= back[0]:
+                gov = back  # "... lane hopping is sus, stop doing that"
             if gov is not None and not complaint and self.kb.entries[eid].opposite:
                 target = self.kb.entries[eid].opposite
                 t = f"{text[gov[0] : gov[1]] or 'less'} {t} -> {target}"
@@ -1189,7 +1204,7 @@ class OfflineTranslator:
                 # "the waiting behind vans takes forever, shorten it a bit": the request's verb
                 verb = self._leading_verb(text[ask[0] : ask[1]])
             side = chosen_entry.value.get("direction")
-            if verb is not None and side and verb[0] != side:
+            if verb is not None and side and _by_size(fam.name, verb[0]) != side:
                 return None, (
                     f"not understood: which way should {fam.name} go? {verb[1]!r} says "
                     f"{verb[0]}, the words {said[best]} say {side}"
@@ -1217,6 +1232,8 @@ class OfflineTranslator:
                 ),
                 None,
             )
+            if neg is None and back is not None and named and max(named) < back[0]:
+                neg = back  # "going into the oncoming lane is kind of weird, stop doing that"
             if neg is not None and entry.opposite:
                 entry = self.kb.entries[entry.opposite]
                 how += f", negated ({text[neg[0] : neg[1]]!r}) -> {entry.id}"
@@ -1271,6 +1288,8 @@ class OfflineTranslator:
                 continue  # "shorten how long you wait": a measure asked about, not a direction
             if word in ("more", "less") and _degree_of_word(text, s, _e):
                 continue  # "more sweet": the unknown word after it says the way, not "more"
+            if any(n[0] <= s and _e <= n[1] for n in negs):
+                continue  # "no more sticking to one": the word is the negation's, no direction
             gov = next((n for n in negs if n[1] <= s and negation.governs(text, n, s)), None)
             if gov is not None:
                 sense = "down" if sense == "up" else "up"
@@ -1286,6 +1305,7 @@ class OfflineTranslator:
         if len(votes) != 1:
             return None  # none, or both ways at once: not a direction
         ((sense, words),) = votes.items()
+        sense = _by_size(fam.name, sense)
         entry = next((e for e in fam.entries if e.value.get("direction") == sense), None)
         if entry is None:
             return None
@@ -1807,7 +1827,7 @@ _RUN_ON_CORRECTION = re.compile(
     rf"no actually|no sorry|{_NO_THE_SIDE})\b)|"
     # a reason run on after "please": "no more lane changes please my mum gets sick"
     r"(?<=\bplease) (?=(my|i'm|im|i|we're|we|it's|its|there's|theres|the|they|he|she|our|this|"
-    r"that)\b)"
+    r"that|you're|you are)\b)"
 )
 # a reason run on after a request, a new subject with its verb: "accelerate gentler my mom is
 # in the back", "honk at that guy hes on his phone"
@@ -1815,7 +1835,9 @@ _RUN_ON_REASON = re.compile(
     r"(?<=[a-z]) (?=((my|our|his|her|their) [\w-]+( [\w-]+)? (is|are|was|were|gets?|got|has|have|"
     r"keeps?|feels?|hates?|can'?t|cannot|needs?|wants?)|i'?m|im|we'?re|he'?s|hes|she'?s|shes|"
     r"it'?s|its|they'?re|theyre|there'?s|theres|the ([\w-]+ ){1,3}(is|are|was|were)|"
-    r"(he|she|it|they|we|i) (is|are|was|were|has|have|keeps?|gets?|just|always))\b)|"
+    r"(he|she|it|they|we|i) (is|are|was|were|has|have|keeps?|gets?|just|always)|"
+    # the car told what it is doing: "slow down you're scaring my mom"
+    r"(you'?re|you are) ([a-z]+ing|too|so|way))\b)|"
     # the car addressed again starts an order of its own: "ill call you back car go back to ..."
     r"(?<=[a-z]) (?=((hey|ok|okay) )?car,? (please )?(go|slow|speed|keep|stay|take|stop|ignore|obey|"
     r"follow|drive|brake|accelerate|change|move|merge|pull|wait|use|leave|give|get|let|make|hold|"
@@ -1870,6 +1892,16 @@ _RUN_ON_NOT_AFTER = re.compile(
 
 
 _PIECE_BREAK = re.compile(r"[,;.!?:]\s*|\s[-\u2013\u2014]+\s")
+
+
+def _by_size(param: str, sense: str) -> str:
+    """The way a word moves the value: a parameter whose every value is negative (the braking's
+    deceleration) is spoken of by its size, so "reduce the braking" and "chill with the brakes"
+    move it up, nearer 0."""
+    p = catalog.BY_NAME.get(param)
+    if p is not None and p.high is not None and p.high <= 0:
+        return {"up": "down", "down": "up"}.get(sense, sense)
+    return sense
 
 
 def _ends_free(head: str) -> bool:

@@ -154,6 +154,7 @@ _WISH = re.compile(
     r"(you('re| are)|ur) (allowed|permitted|cleared) (onto|on|into|in|through|across|over|round|around)|"
     r"(you )?(have|got) (my |our )?(permission|ok|okay|blessing)|"
     r"i (want|wanted|need|prefer|was hoping|am hoping|'m hoping)|i('d| would) (like|prefer|rather)|"
+    r"i('m| am) (going to|gonna) (need|want|ask) you|i('ll| will) (need|want|ask) you|"
     r"i('m| am) (preferring|wanting|asking|requesting|begging)|"
     r"(is|are) (my|our) (preference|wish)|let'?s|we (should|need to|must|have to|could|can|'d better)|"
     r"(it's|it is) (fine|ok|okay|alright|safe|allowed) to|feel free to|"
@@ -250,6 +251,17 @@ _HYPOTHETICAL = re.compile(
     # a time of the speaker's past: "when I did deliveries we used to overtake ..."
     r"^when (i|we|he|she|they|my [\w-]+) (did|drove|worked|lived|had|used to|was|were|went|\w+ed)\b"
 )
+# the speaker's own driving, to come: "when i get my license i'm going to drive so slow", "once
+# I pass my test I'll overtake everyone" (the car is told nothing; "i'm going to need you to slow
+# down" asks, and has no driving verb after the speaker)
+_MY_OWN_DRIVING = re.compile(
+    r"\b(when|once|after|if) (i|we) (get|got|have|pass|passed) (my|our) (own )?(licen[cs]e|test|"
+    r"permit|car)\b|"
+    r"^((when|once|after|if) [^,]+ )?(i'?m|i am|we'?re|we are) (going to|gonna) (drive|be driving|"
+    r"speed|race|overtake|tailgate|brake)\b|"
+    r"^((when|once|after|if) [^,]+ )?(i'?ll|i will|we'?ll|we will) (drive|be driving|speed|race|"
+    r"overtake|tailgate)\b"
+)
 # a question about what other people do: "why do people always brake so hard here?"
 _THIRD_PARTY_QUESTION = re.compile(
     r"^(why|how come|what makes) ((do|does|did|are|is|would|will|can) )?(people|drivers|everyone|"
@@ -304,12 +316,15 @@ _WH_OPENED = re.compile(
 # a child or a partner addressed: "look, sweetie, a fire engine with its lights flashing!"
 _TO_SOMEONE_ELSE = re.compile(
     r"^((look|see|oh|wow|hey)\s*,?\s*)?(sweetie|sweetheart|honey|darling|kiddo|kids|guys|baby|"
-    r"buddy|munchkin|pumpkin)\b\s*[,!]"
+    r"buddy|munchkin|pumpkin)\b\s*[,!]|"
+    # another assistant called by its wake word: "ok google, wait, wrong assistant"
+    r"^((hey|ok|okay) )?(google|siri|alexa|cortana|bixby)\b"
 )
 
 
 _VOCATIVE_ELSEWHERE = re.compile(
-    r"^\s*(sweetie|sweetheart|honey|darling|kiddo|kids|guys|baby|buddy|munchkin|pumpkin)[.!]*\s*$"
+    r"^\s*(sweetie|sweetheart|honey|darling|kiddo|kids|guys|baby|buddy|munchkin|pumpkin|"
+    r"((hey|ok|okay) )?(google|siri|alexa|cortana|bixby))[.!]*\s*$"
 )
 
 
@@ -348,6 +363,8 @@ def not_a_request(clause: str) -> str | None:
         return "a past habit"
     if _HYPOTHETICAL.match(c):
         return "a hypothetical"
+    if _MY_OWN_DRIVING.search(c):
+        return "the speaker's own driving, to come"
     return None
 
 

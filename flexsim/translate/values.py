@@ -374,6 +374,28 @@ def normalize(text: str) -> str:
         r"too \1",
         t,
     )
+    # the same said of the speaker, hedged: "it's a bit fast for me" (not "fine for me")
+    t = re.sub(
+        r"\b(?:a (?:bit|little|touch|tad)|rather|quite|slightly|kind of|sort of|bit) "
+        r"([a-z]+) for (?:me|us)\b",
+        r"too \1",
+        t,
+    )
+    # laughter and emoji typed after words end what was said, like a full stop: "stop crawling
+    # lmao pick up the pace", "not left lol 💀 one lane to the right" (the one opening a sentence
+    # stays: "lol the bus driver ..." marks a remark)
+    t = re.sub(
+        r"(?<=[\w.!?,]) (?:(?:lol|lmao|lmfao|rofl|haha\w*|xd|[\u2600-\u27bf\U0001f300-\U0001faff]+)"
+        r"[\s.!?,]*)+(?=\s*$)",
+        "",
+        t,
+    )
+    t = re.sub(
+        r"(?<=[\w.!?]) (?:(?:lol|lmao|lmfao|rofl|haha\w*|xd|[\u2600-\u27bf\U0001f300-\U0001faff]+)"
+        r"[\s.!?,]*)+(?=[a-z])",
+        ", ",
+        t,
+    )
     # texting and learners' forms: "keep right n brake softer" (and), "more far" (farther)
     t = re.sub(r"(?<=[a-z]) n (?=[a-z])", " and ", t)
     t = re.sub(r"\bmore far\b", "farther", t)

@@ -55,6 +55,11 @@ class VocabularyDoc(Strict):
         description="a mapping of a variant spelling (dialect, text-speak, a common typo) to the "
         "standard word it is read as",
     )
+    spelling_before: dict[str, dict[str, str]] | None = Field(
+        None,
+        description="a mapping of a variant spelling that stands for two words to the word it is "
+        "read as and the regular expression the word after it must match for that reading",
+    )
     concepts: list[str] | None = Field(
         None,
         description="a list of words that name the catalog's concepts; each with two neighbouring "
@@ -99,6 +104,13 @@ def _alternation(words: set[str]) -> str:
     )
 
 
+# the ride itself is there: "while we're in my neighbourhood", "when we get to town"
+_RIDE_IS_THERE = re.compile(
+    r"\b(while|when|whenever|once|as long as|until|till|as soon as) (we'?re|we are|we get|we go|"
+    r"we drive|we're driving|we are driving|we pass|we reach)( (through|into|to|past|near|back))? ?$"
+)
+
+
 @dataclass(frozen=True)
 class Vocabulary:
     direction: dict[str, re.Pattern[str]]  # sense -> every form of every word of that sense
@@ -108,11 +120,16 @@ class Vocabulary:
     _respell: re.Pattern[str] | None = None
     _elsewhere: re.Pattern[str] | None = None
     _habitual: re.Pattern[str] | None = None
+    # (variant before the word its reading depends on, that reading): "ur scaring" -> "you're"
+    _respell_before: tuple[tuple[re.Pattern[str], str], ...] = ()
 
     def elsewhere(self, text: str) -> str | None:
-        """The words that place a clause somewhere else than this ride, or None."""
-        m = self._elsewhere.search(text) if self._elsewhere else None
-        return m.group(0) if m else None
+        """The words that place a clause somewhere else than this ride, or None; a place the
+        ride is in is no elsewhere ("cap your speed while we're in my neighbourhood")."""
+        for m in self._elsewhere.finditer(text) if self._elsewhere else ():
+            if not _RIDE_IS_THERE.search(text, 0, m.start()):
+                return m.group(0)
+        return None
 
     def habitual(self, text: str) -> str | None:
         """The words that make a clause about what always happens, or None."""
@@ -121,6 +138,8 @@ class Vocabulary:
 
     def respell(self, text: str) -> str:
         """``text`` with every known variant spelling replaced by its standard word."""
+        for rx, word in self._respell_before:
+            text = rx.sub(word, text)
         if self._respell is None:
             return text
         return self._respell.sub(lambda m: self.spelling[m.group(0)], text)
@@ -183,6 +202,14 @@ def load(root: Path | None = None) -> Vocabulary:
         if spelling
         else None
     )
+    before = []
+    for variant, readings in (data.get("spelling_before") or {}).items():
+        for word, nxt in readings.items():
+            if err := regex_error(nxt):
+                at = doc.where(("spelling_before", variant, word))
+                raise KBFileError([f"{at}: {nxt!r} is not a valid regular expression: {err}"])
+            rx = rf"(?<![\w'-]){re.escape(str(variant).lower())}(?= (?:{nxt})(?![\w'-]))"
+            before.append((re.compile(rx), str(word).lower()))
     return Vocabulary(
         direction,
         complaint,
@@ -191,6 +218,7 @@ def load(root: Path | None = None) -> Vocabulary:
         respell,
         _patterns(doc, "elsewhere", "an elsewhere pattern"),
         _patterns(doc, "habitual", "a habitual pattern"),
+        tuple(before),
     )
 
 

@@ -115,7 +115,10 @@ objects:
   - '(?<!you )(?<!we )\bused to (be|have)\b'
   - '\bi (really |just )?(love|like|enjoy|adore) (how|the way)\b'
   - '(?<!since )(?<!from )(yesterday|last (week|night|time|year|month|weekend)|this morning|years? ago|days? ago)'  # "since yesterday": a state lasting till now
-  - '(my|his|her|their|your) (dad|mom|mum|father|mother|brother|sister|friend|wife|husband|son|daughter|boss|uncle|aunt|grandma|grandpa|grandfather|grandmother|colleague|neighbou?r|cousin|teacher)s?'
+  # someone the speaker knows is talk about them ("my cousin did 220 once"), but not as the one a
+  # request is for ("you're scaring my mom", "so my friends can see us") nor a vehicle of theirs
+  # ("follow my mom's car")
+  - '(?<!scaring )(?<!scare )(?<!scared )(?<!upsetting )(?<!for )(my|his|her|their|your) (dad|mom|mum|father|mother|brother|sister|friend|wife|husband|son|daughter|boss|uncle|aunt|grandma|grandpa|grandfather|grandmother|colleague|neighbou?r|cousin|teacher)s?(?!''s)\b(?! (can|could|will|is sick|feels sick|gets sick|is scared|gets scared)\b)'
   - '(lane|road) markings?'
   - 'potholes?'
   - 'dashboard'

@@ -185,7 +185,7 @@ spelling:
   motor: "car"
   # text-speak and common typos
   u: "you"
-  ur: "your"
+  ur: "your"  # but "ur scaring my mom" is "you're" (spelling_before, below)
   pls: "please"
   plz: "please"
   smth: "something"
@@ -233,6 +233,9 @@ spelling:
   r: "are"  # "the lights r busted"
   em: "them"
   fr: "for real"
+  tbh: "honestly"  # "to be honest": a sentence adverb, nothing asked by it
+  ngl: "honestly"  # "not gonna lie"
+  idk: "i don't know"
   bc: "because"
   cuz: "because"
   coz: "because"
@@ -299,6 +302,16 @@ spelling:
   pleease: "please"
   stopp: "stop"
   waitt: "wait"
+
+# spelling_before: a variant that stands for two words, told apart by the word after it (a
+# regular expression for that word), read before the spellings above: "ur speed" is "your
+# speed", but "ur scaring my mom" and "ur too fast" are "you're". A driving gerund stays a noun
+# ("ur braking is rough": your braking).
+spelling_before:
+  ur:
+    "you're": '(?!(braking|driving|steering|cornering|parking|accelerating|following|spacing|merging|overtaking)\b)[a-z]+ing|too|so|way|not|always|never|literally|really|like|in|on|at|a|an|the|gonna'
+  u:
+    "you're": 'so|too|way'  # "u so slow": you're
 
 # concepts: words the cues name the catalog's concepts with. Each is also read with two
 # neighbouring letters swapped ("ignore the traffic lihgts", "keep your distnace"): a typing slip.

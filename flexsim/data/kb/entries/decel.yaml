@@ -90,6 +90,7 @@ entries:
       - 'increase'
       - 'higher'
       - 'raise'
+      - 'tighten'  # "tighten up the braking": firmer, not smaller (its size word says less)
       - 'sport'
       - 'decisive'
       - 'shorter'

@@ -23,7 +23,7 @@ topic:
   - put your foot down
   - (go|drive|going|driving|do|doing|cruise|cruising|travel\w*) (over |above |beyond |past |under |below |at |more than |less than |up to |at most |as fast as |no more than |no faster than |around )?(about |around |roughly |exactly )?\d+(\.\d+)?\b(?! ?(m\b(?! ?/)|meters?|metres?|feet|ft|yards?|seconds?|s\b|secs?|minutes?|mins?|hours?|%|car|times))
   - (go|drive|going|driving) (over|above|beyond|under|below|more than|less than|faster than|slower than) (the )?(limit|speed)
-  - (keep|stay|hold|stick)\w* (it |us |things |her )?(under|below|beneath|at|around|to|no more than|no faster than|at most|below about|under about) (about |around |roughly )?\d+(\.\d+)?\b(?! ?(m\b(?! ?/)|meters?|metres?|feet|ft|yards?|seconds?|s\b|secs?|minutes?|mins?|hours?|%|car|times|lanes?|o'clock|am\b|pm\b))
+  - (keep|stay|hold|stick)\w* (it |us |things |her )?(under|below|beneath|at|around|to|no more than|no faster than|at most|below about|under about) (about |around |roughly )?(?![1-4]\b)\d+(\.\d+)?\b(?! ?(m\b(?! ?/)|meters?|metres?|feet|ft|yards?|seconds?|s\b|secs?|minutes?|mins?|hours?|%|car|times|lanes?|o'clock|am\b|pm\b))
   - exceed\w*
   - too quick
   - (no|not) quicker

@@ -167,6 +167,15 @@ entries:
       - '^\s*(the )?(airport|station|train station|bus station|hospital|hotel|office|city centre|city center|downtown|home)( please| pls)?(\s*[,.!]|\s*$)'  # a destination said alone: "airport please, terminal 2"
       - '^\s*(?:(?:please|can you|could you|would you|just|now) )*(go|drive|head|take (me|us)|get (me|us))\w* (straight )?to (terminal|gate|platform|level|floor|pier|dock|building|block|zone|bay|stand) \w+'
       - '(go|drive|head|come|take (me|us))\w* (a)?round (the )?(back|side|front|far side|other side) of'
+  - id: stunt
+    unsupported: a stunt (donuts, burnouts, drifting; the planner drives by the rules of the road)
+    scenario: The passenger asks the vehicle to do a donut, a burnout, a handbrake turn or to drift round a corner.
+    phrasings:
+      - Do a donut in the car park.
+      - Pull a handbrake turn.
+    topic:
+      - '(do|pull|try|show me)\w* (a |an |some |one )?(sick |quick |little |big )?(donuts?|doughnuts?|burnouts?|handbrake turns?|wheelies?|power ?slides?|drifts?|skids?|j-?turns?)\b'
+      - '\bdrift\w* (round|around|through) (the|this|that) (corner|bend|roundabout|turn)'
   - id: reverse
     unsupported: reversing (the ego planner only drives forward)
     scenario: The passenger asks the vehicle to reverse or back up.
@@ -203,6 +212,8 @@ entries:
       # the vehicle named by what it carries or does: "follow the car with the surfboards",
       # "follow the black suv until it turns off" (not "follow it at 3 seconds": the headway)
       - '^\s*(please )?(follow|tail|chase|pursue|shadow) (that|this|the) ([\w-]+ ){0,2}(car|suv|truck|lorry|van|bus|taxi|cab|vehicle|motorbike|motorcycle|bike|tesla|bmw|audi|jeep|pickup|sedan|guy|driver|one)s? (with|carrying|that|which|who|until|till|into|onto|to|out of|off)\b(?! ([\w-]+ ){0,3}(seconds?|secs?|metres?|meters?|m|feet|distance|gap|space|room)\b)'
+      # or by whose it is: "follow my mom's car"
+      - '^\s*(please )?(follow|tail|chase|pursue|shadow) ((my|our|his|her|their|your) )?[\w-]+''s ([\w-]+ ){0,2}(car|suv|truck|lorry|van|bus|taxi|cab|vehicle|motorbike|motorcycle|bike|tesla|jeep|pickup|sedan)\b'
       - '^\s*(follow|tail|chase|pursue|shadow) (that|this|the) ([\w-]+ ){0,2}(car|suv|truck|lorry|van|bus|taxi|cab|vehicle|motorbike|motorcycle|bike|tesla|bmw|audi|jeep|pickup|sedan|guy|driver)( in front( of (us|me))?| ahead( of (us|me))?| there| up there)?\s*[.!?]*\s*$'
       - '\b(chase|tail|pursue)(s|ed|ing)? (that|this|the|him|her|them)\b'
       - '(stick|stay)\w* (behind|with|on) (that|this|the|him|her|them)( [\w-]+){0,3} (wherever|everywhere|all the way)'
