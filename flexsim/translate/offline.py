@@ -695,8 +695,10 @@ class OfflineTranslator:
         else:
             pieces_asking = pieces
         pieces_asking = [c for c in pieces_asking if c.start not in mocked]
-        hurried = {
-            c.start for c in pieces if _HURRY_STATE.match(_unlead(speech_act.unsighed(c.text)))
+        hurried = {  # the main clause after a condition joined to it counts ("if ..., don't rush")
+            c.start
+            for c in pieces
+            if _HURRY_STATE.match(_unlead(speech_act.unsighed(c.text.split(" , ")[-1])))
         }
         if any(c.family and c.start not in hurried and asks(c) for c in pieces_asking):
             # "ride the right lane, we're not in a hurry": the speaker's hurry beside a request
