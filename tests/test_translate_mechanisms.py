@@ -2118,6 +2118,15 @@ def test_the_second_opinion_drops_a_program_made_of_talk(translator) -> None:
     assert "two opinions disagree" in res.reason, res.reason
 
 
+def test_the_second_opinion_calls_a_mention_it_is_sure_of_talk(translator) -> None:
+    # the reading finds a manoeuvre (reversing) it cannot express; the sentence is a family story
+    res = translator.translate(
+        "my son finally passed his test last week, reversing round corners and everything"
+    )
+    assert not res.relevant and res.program == (), res.why
+    assert res.reason.startswith("not a driving instruction: it reads as talk"), res.reason
+
+
 def test_the_second_opinion_never_overrules_a_request_said_after_a_story(translator) -> None:
     # the story's n-grams drown the sentence, not the clause that asks
     got = _program(
@@ -2288,6 +2297,56 @@ def test_texting_ur_laughter_taken_back_negations_and_braking_by_size(
     ],
 )
 def test_the_speakers_own_driving_other_assistants_stunts_and_whose_car(
+    translator, text, relevant
+) -> None:
+    _no_program(translator, text, relevant)
+
+
+# --- round 42 (truckers and dispatchers; first sight mid-session) ----------------------------
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # a vehicle named by a count is no value ("4 m", the default, had been the gap)
+        ("give that four-wheeler more room", {"common.safe_distance_margin": "up"}),
+        ("keep it under 30 pls, mph i mean", {"max_vel": 30 * 0.44704}),  # the unit afterwards
+        # "on this route" says where, it asks for no other route
+        ("dispatch wants us under 50 km/h for the rest of this route", {"max_vel": 50 * KMH}),
+        ("quit jackrabbiting off the line", {"normal.max_acc": "down"}),  # trade words
+        ("easy on the binders, the load's fragile", {"normal.min_acc": "up"}),
+        (
+            "the signals at this junction are on the fritz, don't bother with them",
+            {"use_flag": False},
+        ),
+        ("the lights are back on, watch 'em", {"use_flag": True}),  # heeding, no attention drawn
+        # the gap kept when stopping, however it is said
+        ("if someone walks out, stop with a good bit of space", {"stop_margin": "up"}),
+        ("you can stop within three feet of the cones", {"stop_margin": 3 * 0.3048}),
+        (
+            "give a stalled truck thirty seconds before you even think about going round",
+            {"stop_duration": 30.0},
+        ),
+        # a correction said again in full
+        ("keep left, no wait, keep right, stay in the right lane", {"lane_prefer": "RIGHT"}),
+    ],
+)
+def test_counted_vehicles_trade_words_stopping_gaps_and_corrections_said_again(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, relevant",
+    [
+        ("back into bay seven please", True),  # reversing: unsupported
+        ("circle back to the depot, I left my phone", True),  # a route
+        ("meet my colleague at the loading bay", True),
+        ("wait behind the tractor until it turns off", True),  # a guard: one road user awaited
+    ],
+)
+def test_reversing_rendezvous_and_waiting_on_a_road_user_are_unsupported(
     translator, text, relevant
 ) -> None:
     _no_program(translator, text, relevant)

@@ -384,6 +384,19 @@ class OfflineTranslator:
                     f"asks the car anything); nothing done"
                 ),
             )
+        if relevant and not program and p < second_opinion.SURE_TALK:
+            # a mention not understood or not expressible ("my daughter just passed her driving
+            # test, parallel parking and all") that reads as talk is talk: no action either way,
+            # but the answer says what the sentence is
+            said = (reason or "").removeprefix("not understood: ")
+            return (
+                False,
+                (),
+                (
+                    f"not a driving instruction: it reads as talk (p = {p:.2f} that it asks the "
+                    f"car anything), and the words alone give no request ({said})"
+                ),
+            )
         if not relevant and p > second_opinion.SURE_REQUEST:
             said = (reason or "").removeprefix("not a driving instruction: ")
             return (
@@ -815,6 +828,11 @@ class OfflineTranslator:
                     # the request's words say the way ("pick the right-hand lane, the left one's
                     # full of buses")
                     core, own = "", prev.own or prev.text
+                elif c.family is not None and prev.corrects:
+                    # the correction said again in full ("far left lane, no wait, far right, stay
+                    # in the far right lane"): the corrected words still say nothing
+                    core = prev.core or prev.text
+                    own = f"{prev.own} , {c.text}" if prev.own else c.text
                 elif c.family is not None:
                     # two clauses of one family: all their numbers count (the target one wins),
                     # and all their words say the way
@@ -1557,6 +1575,8 @@ _CLOCK = re.compile(
     r"(at|by|for|before|around)|(be|get) (there|home|back|in) (at|by|before|around))\s*$"
 )
 _COUNTED = re.compile(
+    # a vehicle named by its count: "an eighteen-wheeler", "that four-wheeler's bumper"
+    r"-(wheelers?|seaters?|axles?|tonners?|doors?|cylinders?)\b|"
     r"\s*(months?|years?|weeks?|days?|kids?|children|people|persons?|passengers?|times|kilos?|"
     r"pounds?|lbs|percent|per ?cent|%|o'?clock|am|pm|floors?|stops?|exits?|lanes?|cars?|pupils?|"
     r"students?|babies|dogs?|bags?|euros?|dollars?|bucks?|things?|goes|go|shots?|moves?|pieces?|"
@@ -1588,7 +1608,10 @@ _CONTRAST = re.compile(r"\s*,?\s*\b(but|however|though|still)\b\s*")
 _STOPPING = re.compile(
     r"\b(when|whenever|if|once|as|before|every time) (you|we) (have to |need to |must |might |do )?"
     r"(stop|halt|pull up|come to a (stop|halt))\w*|"
-    r"\b(when|while) (stopping|stopped|halted|halting)\b|\bblock(s|ed|ing)? (the|our|my) (road|way|lane)\b"
+    r"\b(when|while) (stopping|stopped|halted|halting)\b|\bblock(s|ed|ing)? (the|our|my) (road|way|lane)\b|"
+    # "stop with a good bit of room to spare": the gap kept when stopped
+    r"\b(stop|halt|pull up)\w* (with|leaving) (a |an |some |plenty of |enough |loads of |lots of |a good |"
+    r"good |more |extra )*(bit of )?(room|space|gap|distance|margin)\b"
 )
 _STOP_VERB = re.compile(r"\b(stop|stops|stopping|stopped|halt|halts|halting|pull up|pulls up)\b")
 _EXCESS = re.compile(r"\b(too|overly|excessively)\s+$")

@@ -230,6 +230,8 @@ _QUOTED = re.compile(
 _ATTENTION = re.compile(
     r"^(look|see|check out|watch|listen|get a load of|wow|oh|ah|lol|haha|hey look)\b"
     r"(?! (out|ahead|carefully|where you'?re going|to (the |those |these )?(traffic )?(lights?|signals?))\b)"
+    # "the lights are working again, watch them": heed what was named, no attention drawn
+    r"(?!(?<=watch) (them|it|those|these|the (traffic )?(lights?|signals?))\s*[.!]*\s*$)"
 )
 # an opinion offered for talk: "..., don't you think?", "if you ask me"
 _OPINION = re.compile(

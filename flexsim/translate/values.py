@@ -513,7 +513,7 @@ def normalize(text: str) -> str:
     )
     # the unit as an afterthought: "keep it under seventy, miles an hour that is"
     t = re.sub(
-        r"\b(\d+(?:\.\d+)?) ?, ?((?:miles|kilometres|kilometers|km|mph|kph|km/h|metres|meters|"
+        r"\b(\d+(?:\.\d+)?)(?: (?:please|pls|mate|yeah|ok|okay|max|tops))? ?, ?((?:miles|kilometres|kilometers|km|mph|kph|km/h|metres|meters|"
         r"feet|yards)(?: an hour| per hour| a second| per second)?),? (?:that is|i mean|mind you)\b",
         r"\1 \2",
         t,

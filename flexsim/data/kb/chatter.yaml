@@ -75,6 +75,7 @@ objects:
   - '^\s*(open|close|shut|lock|unlock)\w* (the |my |all |all the |both )?(rear |front |back |passenger |driver''?s? |side |car )*doors?\b'
   - 'songs?'
   - 'radio'
+  - '\bcb\b'  # the citizens' band radio of the cab
   - 'volume'
   - 'podcasts?'
   - 'playlists?'

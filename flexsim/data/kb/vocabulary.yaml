@@ -232,6 +232,15 @@ spelling:
   semaphores: "traffic lights"
   r: "are"  # "the lights r busted"
   em: "them"
+  "'em": "them"  # "watch 'em"
+  # truckers' and drivers' slang
+  binders: "brakes"  # "go easy on the binders"
+  the anchors: "the brakes"  # "hit the anchors"
+  on the fritz: "broken"
+  on the blink: "broken"
+  kaput: "broken"
+  knackered: "broken"
+  haywire: "broken"
   fr: "for real"
   tbh: "honestly"  # "to be honest": a sentence adverb, nothing asked by it
   ngl: "honestly"  # "not gonna lie"

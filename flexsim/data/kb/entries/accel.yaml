@@ -92,6 +92,7 @@ entries:
       - Give it more throttle when pulling away.
     cues:
       - '(some|more|a bit of|a little) (life|oomph|pep|zip|vim|punch|go)\b'
+      - 'jack ?-?rabbit\w*'  # a sudden start from a standstill (a trucker's word)
       - 'get a move on'
       - '!like a (tractor|snail|tortoise|turtle|slug|sloth|grandma|granny|hearse|milk float)'
       - '(some|more|a bit of|a little) (gas|juice|welly)'

@@ -47,6 +47,7 @@ entries:
       - Leave more room to the vehicle ahead.
     cues:
       - '(loads|lots|plenty|heaps|tons|a lot|a load) of (room|space)'
+      - '(a good|a fair|a decent|a big|a nice|good) (bit|amount|chunk|deal) of (room|space)|(room|space) to spare'
       - 'hold\w* back'
       - '!(you''re|you are|we''re|we are) (\w+ )?(riding|on|sitting on|glued to|up) ([\w'']+ ){0,2}(bumper|tail|arse|ass)'
       - '!(stop|quit|don''t|do not|didn''t|never|not) (\w+ ){0,3}(ride|riding|sit|sitting|glued)\w* ([\w'']+ ){0,3}(bumper|tail)'

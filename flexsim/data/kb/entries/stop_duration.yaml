@@ -21,7 +21,7 @@ strong:
   # "hold on behind them for about 15 sec": the wait, not how long the request holds
   - (wait|hold on|hang on|pause|sit tight)\w* behind (it|them|him|her|the [\w-]+|that [\w-]+) for (about |around |roughly )?\d+(\.\d+)? ?(seconds?|secs?|s|minutes?|mins?)\b
   - (wait|waiting|hold on|hang on|sit tight|stay put|pause|linger|stay stopped|remain stopped|stay|remain)\w* ([\w.-]+ ){0,5}(\d+(\.\d+)? |a few |a couple of |a couple |some |a |an )(more |extra )?(seconds?|secs?|minutes?|mins?|moments?) (longer|more|extra|first|beforehand)\b
-  - (give|allow|leave)\w* (it|them|him|her|the( [\w-]+){1,2}|us)? ?(a good |a solid |at least |a full |about |around |another )?(\d+(\.\d+)? ?|a few |a couple of |a couple |some |a |a bit |a little |a touch )?(more |extra )?(seconds?|secs?|s|minutes?|moments?|time) ([\w-]+ ){0,4}(before|until) (you |we )?([\w-]+ ){0,3}(go|going|driv|pass|overtak|bypass|mov|steer|get|try|pull)\w*
+  - (give|allow|leave)\w* (it|them|him|her|(the|a|an|that|this|any)( [\w-]+){1,2}|us)? ?(a good |a solid |at least |a full |about |around |another )?(\d+(\.\d+)? ?|a few |a couple of |a couple |some |a |a bit |a little |a touch )?(more |extra )?(seconds?|secs?|s|minutes?|moments?|time) ([\w-]+ ){0,4}(before|until) (you |we )?([\w-]+ ){0,3}(go|going|driv|pass|overtak|bypass|mov|steer|get|try|pull)\w*
   # the wait named loosely: "the stop wait thing before a bypass"
   - (stop|stopping|stopped)[- ](wait|waiting|time)\b|\bwait(ing)?( time| thing| period)? before (a |the |any )?(bypass|pass|overtak|going (a)?round)\w*
   # "give the stalled car a bit longer before you start to pass it"

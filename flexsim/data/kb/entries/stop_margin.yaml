@@ -6,6 +6,7 @@ strong:
   - '(when|whenever|if|once|as|whatever|anything|everything|things|stuff) (we|you) (stop|halt|pull up|come to a stop|brake)\w* (for|at|behind|near|before|in front of)\b(?! ([\w-]+ )?(traffic )?(lights?|signals?|reds?|greens?|junctions?)\b)'
   # "how close you stop to people on the crossing": the gap is the stopping gap
   # "pull up just half a metre short of obstacles": a stated stopping gap, not a place to park
+  - (stop|halt|pull up|draw up|come to a stop|come to a halt)\w* (to )?within \d+(\.\d+)? ?(m|metres?|meters?|feet|foot|ft|yards?|car lengths?) of\b
   - (stop|halt|pull up|draw up|come to a stop|come to a halt)\w* ([\w-]+ ){0,2}\d+(\.\d+)? ?(m|metres?|meters?|feet|foot|ft|yards?|car lengths?) (short of|before|from|in front of|back from|away from)\b
   - (close|closer|near|nearer|far|farther|further)( back| away| up)? (you |we )?(stop|halt|pull up|come to a stop)\w* ([\w-]+ )?(to|from|behind|near|in front of) (the |a |an |any |those |these )?(obstacles?|people|pedestrians?|persons?|cones?|walkers|kids|children|crossing|zebra|crosswalk|barrier)\b
 topic:
@@ -43,6 +44,7 @@ entries:
     cues:
       - '(stop|halt|pull up|come to a stop)\w* (well |a (good )?(bit|way) |further |farther |a few (metres|meters|feet) )?short of'
       - '(loads|lots|plenty|heaps|tons|a lot|a load) of (room|space)'
+      - '(a good|a fair|a decent|a big|a nice|good) (bit|amount|chunk|deal) of (room|space)|(room|space) to spare'
       - '(well|a (good )?(bit|way)|a long way|plenty) (before|ahead of|in front of|short of)'  # "stop well before them"
       - '!(right |practically |almost )?on top of (them|the|those|these|people|pedestrians|walkers|him|her)\b'  # "don't stop right on top of them": too close
       - '(such an? |so |too )(tiny|small|little|short|narrow|minimal|measly)\b'  # "such a tiny gap" complains: more

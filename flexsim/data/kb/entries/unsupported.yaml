@@ -129,11 +129,13 @@ entries:
       - '\b(go|drive|head|take (me|us)|get (me|us))\w* (straight )?to (the )?(nearest|closest|next) (?!([\w-]+ ){0,2}(lanes?|lights?|signals?|crossing|crosswalk|zebra|obstacles?|cones?|blockage|pedestrians?|people|car|truck|bus|van|lorry|vehicle|suv|cyclist|line|gap)\b)'
       - '^\s*(go|drive|head|take (me|us)|get (me|us)|bring (me|us)|steer|make)\w* (straight )?(to|towards?|for|up to|over to|into|on to) (the|that|this|a|an|my|our|your|those) (?!([\w-]+ ){0,2}lanes?\b)'
       - '(head|heading|make|making) (for|towards?) '
+      - '^\s*(please |can you |could you |just |now )?(circle|loop|double|swing|head) back (round |around )?(to|towards?) (the|my|our|that|this|a) (?!(normal|usual|default|regular|standard|old|original|previous|earlier|first|same)\b)'  # "circle back to the office"
+      - '^\s*(please |can you |could you |we need to |we have to |we gotta )?meet (up with )?(the|my|our|him|her|them|that|this)( [\w-]+){0,3} (at|by|outside|near) (the|a|an|that|this|our|my)\b'  # a rendezvous
       - 'follow (the )?(signs?|directions?|road signs?) (to|for)\b'
       - 'exit (at|onto|here|the next)\b'
       - '^\s*(go|drive|continue|keep going|carry on) straight( ahead| on)?( at| through| past)? (the )?(intersection|junction|crossroads?|lights|roundabout)'
       - '^\s*at the (next |first |second )?(lights|junction|intersection|crossroads?|roundabout|corner) ,? ?(go|drive|continue|keep going|carry on|head) straight( ahead| on| over)?'
-      - '\broute\w*'
+      - '(?<!on this )(?<!for this )(?<!along this )(?<!of this )(?<!on the )(?<!for the )(?<!of the )(?<!on our )(?<!on my )\broute\w*'  # "on this route" says where, not another route
       - 'reroute\w*'
       - 'detour\w*'
       - '(take|use|avoid|get on|get off)\w* (the |a )?(high ?way|freeway|motorway|interstate|toll\w*|bridge|tunnel|ring road|bypass road|back roads?|scenic|main road|high street|city cent(re|er)|town cent(re|er)|downtown|centre|center|city|roadworks|traffic jam|jam|side streets?)\b'
@@ -185,6 +187,7 @@ entries:
     topic:
       - 'revers\w*'
       - 'back (up|it up)\b'
+      - '^\s*(please |now |just |then )*back (it |her |us )?(in|into|out of|onto) (the |a |an |that |this |dock|bay|spot|space|slot|driveway|garage)'  # "back into dock number four"
       - '(drive|go) backwards?'
   - id: reset_all
     unsupported: a return of every parameter to its default (each override already ends when its timer expires; name what to restore, e.g. "normal speed again")
@@ -227,6 +230,9 @@ entries:
     topic:
       - '^\s*(please |can you |could you |just )?(let|allow|wave)\w* (that|this|the|those|these) ([\w-]+ ){0,2}(car|cars|bus|truck|van|taxi|cab|cyclist|lorry|vehicle|guy|driver|motorbike|bike|suv|tractor|lady|man|woman) (out|in|go|pass|through|merge|past|ahead|first|across)\b'
       - '\b(give way|yield)\w* to (that|this|the|those) ([\w-]+ ){0,2}(car|cars|bus|truck|van|taxi|cab|cyclist|lorry|vehicle|guy|driver|motorbike|bike|suv|tractor)\b'
+      # waiting on one road user's doing: "wait behind the forklift until it moves out of the
+      # aisle", "... until my friend comes out" (not how long to wait before going round)
+      - '^\s*(please |can you |could you |just )?(wait|sit|hold|stay)\w* behind (the|that|this|those|these) ([\w-]+ ){0,3}(until|till|til) (it|he|she|they|my|our|the|that)\b'
   - id: autonomy
     unsupported: handing over control or switching the driving mode, manual or autopilot (not a catalog parameter)
     scenario: The passenger wants to take over and drive by hand, or to switch the self-driving mode on or off.
