@@ -2350,3 +2350,30 @@ def test_reversing_rendezvous_and_waiting_on_a_road_user_are_unsupported(
     translator, text, relevant
 ) -> None:
     _no_program(translator, text, relevant)
+
+
+# --- round 39's remaining misses (a learner's English; development data since the tenth session)
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # a question set aside ("whatever", "anyway") leaves the request after it
+        ("how do you spell kilometre? whatever, keep it under 40 km/h", {"max_vel": 40 * KMH}),
+        (
+            "how long is a car length? anyway, stay 20 metres back from the car ahead",
+            {"common.safe_distance_margin": 20.0},
+        ),
+        # a learner's "half metre", a sign said as a word, a change said after its quantity
+        ("raise the acceleration by half metre per second squared", {"normal.max_acc": 0.5}),
+        (
+            "make the deceleration firmer, to minus 2.5 metres per second squared",
+            {"normal.min_acc": -2.5},
+        ),
+        ("give the car in front a few seconds more", {"common.idling_time": 3.0}),
+        # "normally" in a condition says which braking, it restores nothing
+        ("if you brake normally, do it at 1.5 m/s², no softer", {"normal.min_acc": -1.5}),
+    ],
+)
+def test_questions_set_aside_learners_numbers_and_which_braking(translator, text, values) -> None:
+    _assert_program(translator, text, values)

@@ -78,6 +78,11 @@ _PRONOUN_ASK = re.compile(
     r"( (quicker|faster|sooner|slower|earlier|later|more|less|gently|harder)( please)?)?"
     r"( (will|would|can|could) you)?[\s.!?,]*$"
 )
+# words that set a question aside and go on: "..., whatever, keep 40 feet back"
+_SET_ASIDE = re.compile(
+    r"\b(whatever|anyway|anyhow|never ?mind|nevermind|doesn'?t matter|does not matter|it doesn'?t "
+    r"matter|no matter|either way|in any case|forget it|not important|regardless|oh well)\b"
+)
 _CONDITION = re.compile(
     r"^(when|whenever|while|if|once|after|as soon as|each time|every time|in case)\b"
 )
@@ -237,9 +242,13 @@ class OfflineTranslator:
         clauses = self._clauses(body)
         talk_only, remark_only = self._talk_only, self._remark_only
         self._acting = [c.text for c in clauses if c.family]
+        # a question asked and then set aside ("how many feet is a meter? whatever, keep 40
+        # feet to the car in front"): what follows it is said on its own
+        after = norm.partition("? ")[2]
         question = bool(
             _WH_QUESTION.match(norm)
             and (raw.endswith("?") or _WH_AUX.match(norm) or _WH_INFO.match(norm))
+            and not (after and _SET_ASIDE.search(after))
             # "when a van is unloading, could you wait longer?": "when" opens a condition, and
             # the question after it is a polite request
             and not (
@@ -1346,6 +1355,10 @@ class OfflineTranslator:
             restore = None  # "twice the usual distance" is a change, not a return to the default
         if restore and re.search(r"\bthan\s+(you|we|it|i)?\s*(\w+\s+)?$", text[: restore.start()]):
             restore = None  # "3 seconds longer than you normally do": a change from the usual
+        if restore and re.search(
+            r"\b(when|whenever|if|while|as) (you|we|it) \w+\s+$", text[: restore.start()]
+        ):
+            restore = None  # "when you brake normally, decelerate with 2 m/s^2": which braking
         if restore and not ("set" in entry.value and p.kind == "bool" and "cues" in how):
             return _action(p, p.default), f"restore the default {p.format(p.default)}"
         if "set" in entry.value:

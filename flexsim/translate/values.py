@@ -53,7 +53,10 @@ _SMALL_WORD = (
 )
 # the hundreds first: "one hundred kilometres per hour" is 100, never the 1 in front of it
 _NUMBER_WORD = re.compile(
-    r"\b(?:(?:a|one) and a half|one and a half|half an?|a half|a (?:couple|few) of|a couple|a few|a dozen|"
+    # a learner's "half meter" is half a metre
+    r"\b(?:(?:a|one) and a half|one and a half|half an?|a half|"
+    r"half(?= (?:metres?|meters?|m|seconds?|secs?|minutes?|mins?|miles?|kilometres?|kilometers?|km|"
+    r"feet|foot|yards?|g)\b)|a (?:couple|few) of|a couple|a few|a dozen|"
     rf"(?:one|a|two|three|four|five|six|seven|eight|nine) hundred(?:(?: and)? {_SMALL_WORD}\b)?|"
     rf"{_SMALL_WORD}(?: and a half)?|an?)\b"
 )
@@ -61,7 +64,7 @@ _NUMBER_WORD = re.compile(
 
 def _word_value(phrase: str) -> float:
     p = phrase.replace("-", " ")
-    if p in ("half a", "half an", "a half"):
+    if p in ("half a", "half an", "a half", "half"):
         return 0.5
     if p.startswith("a couple") or p == "a couple of":
         return 2.0
@@ -350,6 +353,8 @@ def normalize(text: str) -> str:
     )
     t = t.replace("\u00b2", "^2")
     t = re.sub(r"\s+", " ", t).strip()
+    # a sign said as a word: "to minus 1.5 metres per second squared"
+    t = re.sub(r"\b(?:minus|negative) (?=\d)", "-", t)
     # stretched words: "sooo slow", "pleeease" (three or more of a letter read as two)
     t = re.sub(r"([a-z])\1{2,}", r"\1\1", t)
     # "so gentler braking" is "so: gentler braking", no complaint that it is too gentle
@@ -509,6 +514,13 @@ def normalize(text: str) -> str:
             )
             else f"{m.group(1)} {m.group(2)} extra"
         ),  # "for 10 more minutes" stays a timer
+        t,
+    )
+    # the change said after its quantity: "make the time gap a couple of seconds more"
+    t = re.sub(
+        r"\b(\d+(?:\.\d+)?) (seconds?|secs?|minutes?|mins?|met(?:er|re)s?|feet|foot|ft|yards?|"
+        r"car lengths?|km ?/ ?h|kph|kmh|mph) more\b(?! than)",
+        r"\1 \2 extra",
         t,
     )
     # the unit as an afterthought: "keep it under seventy, miles an hour that is"
