@@ -2377,3 +2377,22 @@ def test_reversing_rendezvous_and_waiting_on_a_road_user_are_unsupported(
 )
 def test_questions_set_aside_learners_numbers_and_which_braking(translator, text, values) -> None:
     _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # "the next couple of minutes" is a timer of two minutes (checked below)
+        ("skip that dead red, then ease down to 30 km/h", {"use_flag": False, "max_vel": 30 * KMH}),
+        # the gerund as a subject names its concept; too much of a cue asks for its opposite
+        ("your speeding up is way too harsh", {"normal.max_acc": "down"}),
+        ("never drive in the lane of the coming traffic", {"use_opposite_lane": False}),
+    ],
+)
+def test_dead_reds_gerund_subjects_excess_and_a_learners_lanes(translator, text, values) -> None:
+    _assert_program(translator, text, values)
+
+
+def test_the_next_couple_of_minutes_is_the_timer(translator) -> None:
+    (a,) = translator.translate("keep to the right lane for the next couple of minutes").program
+    assert a.paramSelect == "lane_prefer" and a.configAction == "RIGHT" and a.timer == 120.0

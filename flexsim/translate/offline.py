@@ -1199,6 +1199,16 @@ class OfflineTranslator:
             if gov is not None and not complaint and self.kb.entries[eid].opposite:
                 target = self.kb.entries[eid].opposite
                 t = f"{text[gov[0] : gov[1]] or 'less'} {t} -> {target}"
+            elif (
+                not immune
+                and self.kb.entries[eid].opposite
+                and _TOO.search(text, 0, s)
+                and not re.match(r"(too|so|that|such)\b", t)  # the cue is the complaint itself
+            ):
+                # "your speeding up is way too harsh": too much of what the cue says asks for
+                # its opposite, where no entry spells the complaint out
+                target = self.kb.entries[eid].opposite
+                t = f"too {t} -> {target}"
             elif gov is not None and not complaint:
                 # "stop hogging the left lane": a negated cue with no opposite says what not to
                 # do, which is no vote for doing it
@@ -1628,6 +1638,7 @@ _STOPPING = re.compile(
 )
 _STOP_VERB = re.compile(r"\b(stop|stops|stopping|stopped|halt|halts|halting|pull up|pulls up)\b")
 _EXCESS = re.compile(r"\b(too|overly|excessively)\s+$")
+_TOO = re.compile(r"(?<!\bnot )\b(too|overly|excessively)\s+$")
 _VEHICLE = re.compile(
     r"\b(car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|"
     r"tractor|coach|pickup|lead|driver|traffic)\b"

@@ -14,6 +14,8 @@ import re
 
 # a subject and its finite verb: a statement ("this guy in front brakes", "you drive smoothly")
 _SUBJECT = (
+    # "all the way keep to the left lane": how long, not who
+    r"(?!(?:all the way|the whole way|the whole time|the entire way)\b)"
     r"(?:(?:the|this|that|these|those|a|an|my|our|your|his|her|their|some|every|each|all)"
     r"(?: [\w'-]+){1,6}?|he|she|it|they|i|we|you|people|everyone|everybody|someone|somebody|"
     r"nobody|there|"

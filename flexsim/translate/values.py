@@ -353,6 +353,9 @@ def normalize(text: str) -> str:
     )
     t = t.replace("\u00b2", "^2")
     t = re.sub(r"\s+", " ", t).strip()
+    # "for the next couple of minutes": the count without its "a"
+    t = re.sub(r"\b(next|following|coming) couple(?: of)?\b", r"\1 two", t)
+    t = re.sub(r"\b(next|following|coming) few\b", r"\1 three", t)
     # a sign said as a word: "to minus 1.5 metres per second squared"
     t = re.sub(r"\b(?:minus|negative) (?=\d)", "-", t)
     # stretched words: "sooo slow", "pleeease" (three or more of a letter read as two)
@@ -374,8 +377,8 @@ def normalize(text: str) -> str:
     )
     # more than the speaker likes is too much: "a bit fast for my taste" is "too fast"
     t = re.sub(
-        r"\b(?:(?:a (?:bit|little|touch|tad)|rather|quite|slightly|pretty|way|much|bit) )?"
-        r"([a-z]+) for (?:my|our|her|his|their|everyone's) (?:taste|liking)\b",
+        r"\b(?:(?:a (?:bit|little|touch|tad)|rather|quite|slightly|pretty|way|much|bit|too|way too|"
+        r"far too) )?([a-z]+) for (?:my|our|her|his|their|everyone's) (?:taste|liking)\b",
         r"too \1",
         t,
     )

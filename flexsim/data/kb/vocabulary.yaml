@@ -301,6 +301,12 @@ spelling:
   # a learner's "the lane of the right" is the right lane
   "lane of the right": "right lane"
   "lane of the left": "left lane"
+  "lane most on the left": "leftmost lane"
+  "lane most on the right": "rightmost lane"
+  "lane most to the left": "leftmost lane"
+  "lane most to the right": "rightmost lane"
+  "lane of the coming cars": "oncoming lane"
+  "lane of the coming traffic": "oncoming lane"
   # stretched words, read with two of the stretched letter ("sloooow" -> "sloow"), where the
   # word has one
   sloow: "slow"

@@ -15,6 +15,7 @@ strong:
   - (speed up|speeding up|sped up|speeds up|pick up speed|picking up speed|build\w* up speed|build\w* speed|gather\w* speed|get going|go faster|get up to speed)\w* ([\w-]+ ){0,2}(gradually|gently|smoothly|slowly|softly|progressively|less abruptly|more smoothly|more gently|more gradually|briskly|more briskly|more quickly|more sharply|more firmly|harder|more decisively|punchier|more punchily)
 topic:
   - 'off the (line|lights|mark)'
+  - '(^|(the|your|this|that|all this|all that) )speeding up (is|was|feels|seems|makes|gets)\b'  # the gerund as a subject: "speeding up is too aggressive"
   - (the way|how) (you|we|the car|it) (speed|speeds|sped|speeding) up\b  # "the way you speed up": the acceleration
   - how (quickly|fast|hard|sharply|briskly|suddenly) (you |we )?(get going|set off|pull away|take off|move off|start off|start moving|get moving)
   - (rush|race|shoot|tear|zoom|fly|roar|screech|speed)\w* off (from|at|away from) (the )?(lights?|junction|stop|line)

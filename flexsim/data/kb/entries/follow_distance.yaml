@@ -21,7 +21,8 @@ topic:
   - close (up )?the gap
   - catch up
   - (stay|keep|remain|hang|sit)\w* (\d+(\.\d+)? (?!seconds?\b|secs?\b|s\b)\w+ |well |further |farther |a bit |more )?behind  # seconds behind: a time gap
-  - on (his|her|their|its) (tail|bumper)
+  - on (his|her|their|its) (tail|bumper|back|rear)\b
+  - '(go|drop|fall|stay|keep|get)\w* back (a little |a bit |a touch |some )?from (him|her|them|it|the car|that car|the one)\b'  # "go back a little from him"
   - (distance|gap)
 context:
   - (car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|one|guy|driver|lead car|lead vehicle|tractor|coach|pickup)s? (in front|ahead|before us|up front|in our lane)
@@ -49,7 +50,9 @@ entries:
       - '(loads|lots|plenty|heaps|tons|a lot|a load) of (room|space)'
       - '(a good|a fair|a decent|a big|a nice|good) (bit|amount|chunk|deal) of (room|space)|(room|space) to spare'
       - 'hold\w* back'
-      - '!(you''re|you are|we''re|we are) (\w+ )?(riding|on|sitting on|glued to|up) ([\w'']+ ){0,2}(bumper|tail|arse|ass)'
+      - '!(you''re|you are|we''re|we are) (\w+ )?(riding|on|sitting on|glued to|up|sticking (on|to)) ([\w'']+ ){0,2}(bumper|tail|arse|ass|back)'
+      - '!like glue'
+      - '(go|drop|fall|get)\w* back (a little |a bit |a touch |some )?from'
       - '!(stop|quit|don''t|do not|didn''t|never|not) (\w+ ){0,3}(ride|riding|sit|sitting|glued)\w* ([\w'']+ ){0,3}(bumper|tail)'
       - '(well|further|farther|way|ease|stay|hang|drop|sit|keep|fall|pull)\w* back'
       - '(a )?(good|healthy|respectable|proper|comfortable) (distance|gap|space|margin|buffer)'

@@ -24,7 +24,7 @@ topic:
   - lane changes?
   - (left|right) lane change
   - move (over|across)
-  - (mov|shift|merg|get|pull|go|cut|slid|hop|switch|chang|swap|pop|nip|duck|slip|scoot|swing|squeez)\w* ([\w-]+ )?(into|to|over to|onto|in) (the |a )?(?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)(?![\w-]*most\b)([\w-]+ )?lane
+  - (mov|shift|merg|get|pull|go|cut|slid|hop|switch|chang|swap|pop|nip|duck|slip|scoot|swing|squeez)\w* ([\w-]+ )?(into|to|over to|onto|in) (the |a )?(?!(?:(?:the|a) )?(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)(?![\w-]*most\b)([\w-]+ )?lane
   - (mov|shift|merg|pull|go|get|slid|hop)\w* (us |me |over |across )?(over )?(one|a|1) lane
   - (mov|shift|merg|pull|go|get|slid|hop|switch|chang)\w* (over |across )?(left|right) (by )?(one|a|1) lane
   - merge\w* (left|right|to the (left|right)|over)

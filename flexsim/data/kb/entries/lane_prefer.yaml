@@ -10,7 +10,7 @@ strong:
   # lane changes complained of: "I get carsick whenever you switch lanes" asks to keep the lane
   - '(carsick|car sick|sick|nauseous|queasy|dizzy|hate it|can''t stand it|don''t like it)\w* ([\w-]+ ){0,3}(when|whenever|every time|each time|if) (you|we) (switch|change|swap|hop|jump)\w* lanes?'
 topic:
-  - (stay|keep|kept|remain|stick|stuck|driv|drove|cruis|travel|hold|held|continu)\w* ([\w-]+ )?(in|to|on|with|within)( the| this| that| your| our| my| a)? (?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)([\w-]+ )?([\w-]+ )?lane
+  - (stay|keep|kept|remain|stick|stuck|driv|drove|cruis|travel|hold|held|continu)\w* ([\w-]+ )?(in|to|on|with|within)( the| this| that| your| our| my| a)? (?!(?:(?:the|this|that|your|our|my|a) )?(?:[\w-]+ )?(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)([\w-]+ )?([\w-]+ )?lane
   - keep (to the )?(left|right)\b
   - (hopping|weaving|switching|changing|swapping|darting|jumping|flitting|bouncing) (between |across |in and out of |from lane to )?lanes?
   - (as )?(close|near)\w* (as possible )?to the (left|right)( side| edge| road| lane| kerb| curb)?
@@ -22,7 +22,7 @@ topic:
   - (get|move|go|pull|head|shift)\w* (over )?to the (far|extreme) (left|right)\b  # "get over to the far left": its outermost lane
   - far (left|right) lane
   - (fast|slow|passing|outer|inner|inside|outside|overtaking) lane
-  - (us(?:e|ing)|prefer|tak|choos|pick)\w* (the |a )?(?!(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)([\w-]+ )?lane
+  - (us(?:e|ing)|prefer|tak|choos|pick)\w* (the |a )?(?!(?:(?:the|a) )?(?:[\w-]+ )?(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)([\w-]+ )?lane
   - weav\w*
   - lane changes
   - (any|whichever|which ever|whatever) lane

@@ -7,6 +7,7 @@ strong:
   - '(traffic )?(light|signal)s? (detection|recognition|classifier|classification|perception|detector)'
 topic:
   - '(broken|faulty|dead|flashing|blinking|stuck|malfunction\w*|defective|kaput|frozen|bust\w*|knackered) ([\w-]+ )?(traffic )?signals?'
+  - '(broken|faulty|dead|stuck|malfunction\w*|defective|kaput|frozen|bust\w*|knackered|jammed) reds?\b'  # "ignore that stuck red"
   - traffic ?lights?
   - traffic signals?
   - stop ?lights?

@@ -101,6 +101,7 @@ entries:
       - 'full beams?'
       - 'dipped'
       - 'hazards?( lights)?'
+      - 'flashers'
       - 'fog ?lights?'
       - 'blinkers?'
       - 'indicators?'
