@@ -2396,3 +2396,27 @@ def test_dead_reds_gerund_subjects_excess_and_a_learners_lanes(translator, text,
 def test_the_next_couple_of_minutes_is_the_timer(translator) -> None:
     (a,) = translator.translate("keep to the right lane for the next couple of minutes").program
     assert a.paramSelect == "lane_prefer" and a.configAction == "RIGHT" and a.timer == 120.0
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # a fraction of a unit; none at all is the least the catalog allows
+        (
+            "could you hold back a quarter of a minute behind a stalled car before passing",
+            {"stop_duration": 15.0},
+        ),
+        ("no waiting at all behind the bin lorry, just go round it", {"stop_duration": 0.0}),
+    ],
+)
+def test_a_quarter_of_a_minute_and_no_waiting_at_all(translator, text, values) -> None:
+    _assert_program(translator, text, values)
+
+
+def test_an_extra_unit_is_one_more_of_it(translator) -> None:
+    (a,) = translator.translate("give the van in front an extra second of headway").program
+    assert (a.paramSelect, a.configMode, float(a.configAction)) == (
+        "common.idling_time",
+        "add",
+        1.0,
+    )

@@ -1482,6 +1482,10 @@ class OfflineTranslator:
         if not own:
             if direction is None:
                 return None, ""
+            if direction == "down" and p.low is not None and _NONE_AT_ALL.search(text):
+                # "don't wait at all behind it, bypass it straight away": none of it, the least
+                # the catalog allows
+                return _action(p, float(p.low)), f"none at all: the least, {p.format(p.low)}"
             return _action(
                 p, vague
             ), f"no number stated: {direction} from the default, {p.format(vague)}"
@@ -1638,6 +1642,7 @@ _STOPPING = re.compile(
 )
 _STOP_VERB = re.compile(r"\b(stop|stops|stopping|stopped|halt|halts|halting|pull up|pulls up)\b")
 _EXCESS = re.compile(r"\b(too|overly|excessively)\s+$")
+_NONE_AT_ALL = re.compile(r"\b(wait|waiting|pause|pausing|hesitat\w*|linger\w*) at all\b")
 _TOO = re.compile(r"(?<!\bnot )\b(too|overly|excessively)\s+$")
 _VEHICLE = re.compile(
     r"\b(car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|"

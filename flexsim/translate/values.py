@@ -54,7 +54,8 @@ _SMALL_WORD = (
 # the hundreds first: "one hundred kilometres per hour" is 100, never the 1 in front of it
 _NUMBER_WORD = re.compile(
     # a learner's "half meter" is half a metre
-    r"\b(?:(?:a|one) and a half|one and a half|half an?|a half|"
+    r"\b(?:(?:a|one) and a half|one and a half|half an?|a half|three quarters of an?|"
+    r"(?:a |one )?quarter of an?|"
     r"half(?= (?:metres?|meters?|m|seconds?|secs?|minutes?|mins?|miles?|kilometres?|kilometers?|km|"
     r"feet|foot|yards?|g)\b)|a (?:couple|few) of|a couple|a few|a dozen|"
     rf"(?:one|a|two|three|four|five|six|seven|eight|nine) hundred(?:(?: and)? {_SMALL_WORD}\b)?|"
@@ -66,6 +67,8 @@ def _word_value(phrase: str) -> float:
     p = phrase.replace("-", " ")
     if p in ("half a", "half an", "a half", "half"):
         return 0.5
+    if "quarter" in p:
+        return 0.75 if p.startswith("three") else 0.25
     if p.startswith("a couple") or p == "a couple of":
         return 2.0
     if p.startswith("a few"):
@@ -503,6 +506,13 @@ def normalize(text: str) -> str:
         r"\b(\d+(?:\.\d+)?) (?:full|whole|entire|solid|good|long) "
         r"(seconds?|secs?|minutes?|mins?|hours?|met(?:er|re)s?|feet|foot|yards?|car lengths?)\b",
         r"\1 \2",
+        t,
+    )
+    # "an extra second", "a further metre": one of the unit, as a change
+    t = re.sub(
+        r"\b(?:an?|one) (extra|more|additional|further) (second|sec|minute|metre|meter|foot|yard|"
+        r"car length|km/h|mph)\b",
+        r"1 \1 \2",
         t,
     )
     # "one extra second", "5 more km/h": the quantity is a change ("1 second extra")

@@ -96,6 +96,7 @@ entries:
       - '!(don''t|do not|no|never) (hang|wait|sit|hover|linger) (around|about)'
       - 'for ages'
       - '!(don''t|do not|no need to|never) wait\b'
+      - '!no (more )?(wait|waiting)\b'  # "no waiting at all behind the bin lorry"
       - 'quicker'
       - 'faster'
       - 'earlier'
