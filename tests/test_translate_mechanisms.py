@@ -2420,3 +2420,20 @@ def test_an_extra_unit_is_one_more_of_it(translator) -> None:
         "add",
         1.0,
     )
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        ("pick the lane you like, i have no preference for lanes", {"lane_prefer": "NONE"}),
+        ("scrap the lane restriction, free choice again", {"lane_prefer": "NONE"}),
+        ("could you do 70 km/h? nah wait, 65", {"max_vel": 65 * KMH}),  # corrected past a "?"
+        ("the lights at the roundabout are dead, ignore them", {"use_flag": False}),  # no turn
+        # a gap to follow at is the gap, not a chase
+        ("follow the minibus at about five metres", {"common.safe_distance_margin": 5.0}),
+    ],
+)
+def test_lane_choice_handed_back_corrections_past_a_question_and_places(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)

@@ -277,11 +277,18 @@ class Timer:
 
 
 _UNIT_OF_TIME = r"(?:hours?|hrs?|minutes?|mins?|seconds?|secs?)"
+# the words that take back what was just said and say it again: one list for a duration and a
+# number corrected ("for 1 minute, no, make it half a minute", "60 km/h? nah wait, 55")
+_CORRECTION_MARK = (
+    r"(?:no wait|wait no|nah wait|no|nah|nope|sorry|wait|actually|oops|i mean|i meant|or rather)"
+)
+_CORRECTED_TO = (
+    rf"\s*[,?]?\s*{_CORRECTION_MARK}(?:\s*,?\s*{_CORRECTION_MARK})*\s*,?\s*"
+    r"(?:(?:make|call) (?:it|that) |say |i mean |i meant |rather )?"
+)
 _RETIMED = re.compile(
-    rf"\bfor (?:the next |about |around |roughly )?\d+(?:\.\d+)? {_UNIT_OF_TIME}\s*,?\s*"
-    r"(?:no|sorry|wait|no wait|wait no|actually|oops)(?:\s*,?\s*(?:no|sorry|wait|actually))*\s*,?\s*"
-    r"(?:make (?:it|that) |say |i mean |i meant |rather )?(?:for )?"
-    rf"(?P<new>(?:about |around )?\d+(?:\.\d+)? {_UNIT_OF_TIME})\b"
+    rf"\bfor (?:the next |about |around |roughly )?\d+(?:\.\d+)? {_UNIT_OF_TIME}{_CORRECTED_TO}"
+    rf"(?:for )?(?P<new>(?:about |around )?\d+(?:\.\d+)? {_UNIT_OF_TIME})\b"
 )
 
 
@@ -291,10 +298,6 @@ def retimed(text: str) -> str:
     return _RETIMED.sub(lambda m: f"for {m['new']}", text)
 
 
-_CORRECTED_TO = (
-    r"\s*,?\s*(?:no|sorry|wait|no wait|wait no|actually|oops|i mean|i meant|or rather)"
-    r"(?:\s*,?\s*(?:no|sorry|wait|actually|i mean))*\s*,?\s*(?:(?:make|call) (?:it|that) |say |i mean |rather )?"
-)
 _RENUMBERED = re.compile(
     r"\b(?P<old>\d+(?:\.\d+)?) ?(?P<unit>km ?/ ?h|kph|kmh|mph|m ?/ ?s(?:\^?2)?|met(?:er|re)s?|m|feet|"
     r"foot|ft|yards?|seconds?|secs?|miles per hour|kilomet(?:er|re)s? per hour)"

@@ -302,6 +302,8 @@ spelling:
   "lane of the right": "right lane"
   "lane of the left": "left lane"
   "lane most on the left": "leftmost lane"
+  far-left: "far left"
+  far-right: "far right"
   "lane most on the right": "rightmost lane"
   "lane most to the left": "leftmost lane"
   "lane most to the right": "rightmost lane"

@@ -132,5 +132,10 @@ entries:
       - 'back to (choosing|picking|selecting|deciding on)'
       - 'your choice'
       - 'doesn''t matter'
+      - 'free choice'
+      - '(choos|pick|select)\w* (the|any|a|whichever|whatever) lane (you|that you) (want|like|prefer|wish)'  # "you can choose the lane you want again"
+      - '(no|don''t have a|do not have a|have no|haven''t got a) (particular )?preference (of|for|about|on|over) (the )?lanes?'
+      - '!(lane|lanes) (restriction|rule|limit)s?'  # "drop the lane restriction": what is dropped is a rule, no lane
+      - '(i )?(don''t|do not) mind (which|what) lane'
     value: {set: NONE}
     opposite: lane_keep

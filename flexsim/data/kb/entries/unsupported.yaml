@@ -18,7 +18,7 @@ entries:
       - 'k-?turn'
       - '(hang|take) a (left|right)'
       - 'at the (next |first |second )?(junction|intersection|corner|crossroads?|roundabout|lights)\b.{0,15}(left|right|turn)'
-      - 'roundabout'
+      - '(?<!lights at the )(?<!light at the )(?<!signals at the )(?<!lights on the )roundabout(?! (lights?|signals?)\b)'  # not the lights at one
       - '(take|use|get off at|leave at|go out at|come off at|turn off at|pull off at)\w* (the |this |that |next |our |an )?([\w-]+ )?exit\b'
       - 'next (left|right)'
       - '\b(left|right) (here|at|after|onto|into)\b'
