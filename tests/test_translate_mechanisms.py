@@ -2437,3 +2437,23 @@ def test_lane_choice_handed_back_corrections_past_a_question_and_places(
     translator, text, values
 ) -> None:
     _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        ("left a lane please, this one is crawling", {"lane_change.request": "LEFT"}),
+        # the wait after which to go round is a request of its own
+        (
+            "pass the stalled lorry through the oncoming lane after waiting 8 seconds behind it",
+            {"use_opposite_lane": True, "stop_duration": 8.0},
+        ),
+        # a request run on after a request
+        (
+            "keep to the left lane slow down and leave more room to the bus ahead",
+            {"lane_prefer": "LEFT", "max_vel": "down", "common.safe_distance_margin": "up"},
+        ),
+    ],
+)
+def test_a_lane_to_a_side_a_wait_said_after_and_requests_run_on(translator, text, values) -> None:
+    _assert_program(translator, text, values)

@@ -43,7 +43,10 @@ _FILLER = re.compile(
     r"\b(please|pls|could you|can you|would you|will you|kindly|hey|ok(ay)?|so|now|just|thanks?( you)?|i want you to|i'd like you to|i would like you to|car)\b[,!]?"
 )
 _SPLIT = re.compile(
-    r"\s*(?:;|\.\s+|!\s*|\?\s+|:\s+(?!(?:disabled|enabled|off|on|true|false|yes|no|none|left|right|keep|allowed|forbidden)\s*[.!]*$)|\s+with (?:an?|1) (?=(?:minimum |maximum |min |max )?(?:gap|distance|margin|headway|time gap|buffer) of\b)|\s+with (?:an?|1) (?=[\d.]+[- ]?(?:seconds?|secs?|s)\b[- ]?(?:time )?(?:gap|headway)\b)|\s+with (?:an?|1) (?=(?:speed |top speed |max(?:imum)? speed )?(?:limit|cap|maximum) of\b)|\s+while (?=\w+ing\b)|\s[-\u2013\u2014]+\s|\u2014|(?<!between us)(?<!between me)(?<!between it)(?<!between you)(?<!between them),?\s+\b(?:and then|and also|and|then|but|also|plus|as well as|after that|afterwards)\b\s*|,\s+|\s+(?=now that\b))"
+    r"\s*(?:;|\.\s+|!\s*|\?\s+|:\s+(?!(?:disabled|enabled|off|on|true|false|yes|no|none|left|right|keep|allowed|forbidden)\s*[.!]*$)|\s+with (?:an?|1) (?=(?:minimum |maximum |min |max )?(?:gap|distance|margin|headway|time gap|buffer) of\b)|\s+with (?:an?|1) (?=[\d.]+[- ]?(?:seconds?|secs?|s)\b[- ]?(?:time )?(?:gap|headway)\b)|\s+with (?:an?|1) (?=(?:speed |top speed |max(?:imum)? speed )?(?:limit|cap|maximum) of\b)|\s+while (?=\w+ing\b)|\s[-\u2013\u2014]+\s|\u2014|(?<!between us)(?<!between me)(?<!between it)(?<!between you)(?<!between them),?\s+\b(?:and then|and also|and|then|but|also|plus|as well as|after that|afterwards)\b\s*|,\s+|\s+(?=now that\b)"
+    # "go round it via the oncoming lane after waiting 5 seconds": the wait is a request of its own
+    r"|\s+(?=after (?:waiting|you'?ve waited|you wait|having waited|pausing) (?:for )?(?:\d|a |an |half))"
+    r")"
 )
 _GENERIC_UP = re.compile(
     r"\b(more|larger|bigger|greater|longer|further|farther|higher|increase\w*|raise|extra|wider|up)\b"
@@ -1995,6 +1998,14 @@ def _run_ons(body: str) -> list[re.Match[str]]:
             # slow down here" is an adjective
             head = head[:-3]
         if _RUN_ON_OPENER.match(head) and not _RUN_ON_NOT_AFTER.search(head):
+            out.append(m)
+        elif (
+            # a request run on after a request: "stay in the right lane slow down and ..."
+            _IMPERATIVE.match(_unlead(head))
+            and len(head.split()) >= 3
+            and _ends_free(head)
+            and not re.search(r"\b(and|or|but|not|n't|than|so)\b", head)
+        ):
             out.append(m)
     for m in _RUN_ON_REASON.finditer(body):
         head = _piece_ending_at(body, m.start())

@@ -359,6 +359,12 @@ def normalize(text: str) -> str:
     )
     t = t.replace("\u00b2", "^2")
     t = re.sub(r"\s+", " ", t).strip()
+    # "right a lane, mate": a lane to that side
+    t = re.sub(
+        r"^((?:ok|okay|so|now|right|mate|please)[ ,]+)?(left|right) (?:a|one) lane\b",
+        r"\1one lane to the \2",
+        t,
+    )
     # "for the next couple of minutes": the count without its "a"
     t = re.sub(r"\b(next|following|coming) couple(?: of)?\b", r"\1 two", t)
     t = re.sub(r"\b(next|following|coming) few\b", r"\1 three", t)

@@ -22,6 +22,7 @@ topic:
   - catch up
   - (stay|keep|remain|hang|sit)\w* (\d+(\.\d+)? (?!seconds?\b|secs?\b|s\b)\w+ |well |further |farther |a bit |more )?behind  # seconds behind: a time gap
   - on (his|her|their|its) (tail|bumper|back|rear)\b
+  - '(close|closing) (it |the gap |things )?up (on|to|behind) (the|that|this|him|her|them)\b'  # "close up on the car ahead a bit"
   - 'follow\w* ([\w-]+ ){0,3}at (about |just |around |roughly |only |a )?\d+(\.\d+)? ?(m|metres?|meters?|feet|ft|foot|yards?|car lengths?)\b'  # "follow the shuttle at three metres": the gap, no chase
   - '(go|drop|fall|stay|keep|get)\w* back (a little |a bit |a touch |some )?from (him|her|them|it|the car|that car|the one)\b'  # "go back a little from him"
   - (distance|gap)
