@@ -1997,15 +1997,15 @@ def _run_ons(body: str) -> list[re.Match[str]]:
             # "the lights are broken so ignore them": a consequence asked for; but "it's so
             # slow down here" is an adjective
             head = head[:-3]
-        if _RUN_ON_OPENER.match(head) and not _RUN_ON_NOT_AFTER.search(head):
-            out.append(m)
-        elif (
-            # a request run on after a request: "stay in the right lane slow down and ..."
+        stated = _RUN_ON_OPENER.match(head) and not _RUN_ON_NOT_AFTER.search(head)
+        # or a request run on after a request: "stay in the right lane slow down and ..."
+        asked = (
             _IMPERATIVE.match(_unlead(head))
             and len(head.split()) >= 3
             and _ends_free(head)
             and not re.search(r"\b(and|or|but|not|n't|than|so)\b", head)
-        ):
+        )
+        if stated or asked:
             out.append(m)
     for m in _RUN_ON_REASON.finditer(body):
         head = _piece_ending_at(body, m.start())
