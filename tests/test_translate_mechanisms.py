@@ -2457,3 +2457,27 @@ def test_lane_choice_handed_back_corrections_past_a_question_and_places(
 )
 def test_a_lane_to_a_side_a_wait_said_after_and_requests_run_on(translator, text, values) -> None:
     _assert_program(translator, text, values)
+
+
+# --- voices from elsewhere (written for the eleventh session's mechanisms, no set's sentences) --
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # a speaker from a country that drives on the left: the slow lane is the leftmost
+        ("the motorway's chocka, stay in the slow lane", {"lane_prefer": "LEFT"}),
+        ("stay in the slow lane", {"lane_prefer": "RIGHT"}),  # a guard: the default side
+        ("i'm pregnant, so no sharp stops please", {"normal.min_acc": "up"}),
+        ("please don't overtake anyone today", {"use_opposite_lane": False}),
+        ("haud on a wee bit longer behind the bin lorry", {"stop_duration": "up"}),  # Scots
+        # a request passed on is said to the car
+        ("my carer says i should ask you to go slower round here", {"max_vel": "down"}),
+        # the lights as where a gap is kept
+        ("please leave a bigger gap at red lights", {"common.safe_distance_margin": "up"}),
+    ],
+)
+def test_left_hand_traffic_relayed_requests_and_where_a_gap_is_kept(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)

@@ -157,6 +157,8 @@ _WISH = re.compile(
     r"(you )?(have|got) (my |our )?(permission|ok|okay|blessing)|"
     r"i (want|wanted|need|prefer|was hoping|am hoping|'m hoping)|i('d| would) (like|prefer|rather)|"
     r"i('m| am) (going to|gonna) (need|want|ask) you|i('ll| will) (need|want|ask) you|"
+    # a request passed on: "my carer says i should ask you to go slower"
+    r"(says|said|told me|wants me to|asked me to) (that )?(i should |i'd |to )?(ask|tell) you to|"
     r"i('m| am) (preferring|wanting|asking|requesting|begging)|"
     r"(is|are) (my|our) (preference|wish)|let'?s|we (should|need to|must|have to|could|can|'d better)|"
     r"(it's|it is) (fine|ok|okay|alright|safe|allowed) to|feel free to|"
@@ -372,9 +374,15 @@ def not_a_request(clause: str) -> str | None:
     return None
 
 
+# a request passed on is said to the car: "my carer says i should ask you to go slower"
+_RELAYED = re.compile(
+    r"\b(says|said|told me|wants me to|asked me to) (that )?(i should |i'd |to )?(ask|tell) you to\b"
+)
+
+
 def quotes(text: str) -> bool:
     """The sentence quotes or cites words (a song, a saying) rather than saying them to the car."""
-    return bool(_QUOTED.search(text))
+    return bool(_QUOTED.search(text)) and not _RELAYED.search(text)
 
 
 _IMAGINE = re.compile(

@@ -60,6 +60,11 @@ class VocabularyDoc(Strict):
         description="a mapping of a variant spelling that stands for two words to the word it is "
         "read as and the regular expression the word after it must match for that reading",
     )
+    left_hand_traffic: list[str] | None = Field(
+        None,
+        description="a list of regular expressions that mark the speaker as from a country that "
+        "drives on the left, where the slow lane is the leftmost and the fast lane the rightmost",
+    )
     concepts: list[str] | None = Field(
         None,
         description="a list of words that name the catalog's concepts; each with two neighbouring "
@@ -122,6 +127,19 @@ class Vocabulary:
     _habitual: re.Pattern[str] | None = None
     # (variant before the word its reading depends on, that reading): "ur scaring" -> "you're"
     _respell_before: tuple[tuple[re.Pattern[str], str], ...] = ()
+    _left_hand: re.Pattern[str] | None = None
+
+    def sided(self, text: str) -> str:
+        """``text`` with a lane named by its speed given its side: on the right by default (the
+        catalog's lanes are counted in the travel direction), on the left where the words mark a
+        speaker from a country that drives on the left ("stay in the slow lane on the
+        motorway"). A lane whose side is said ("the slow lane on the right") keeps it."""
+        if re.search(r"\b(slow|fast|passing|overtaking) lane (on|to) the (left|right)\b", text):
+            return text
+        if not (self._left_hand and self._left_hand.search(text)):
+            return text
+        text = re.sub(r"\b(fast|passing|overtaking) lane\b", "rightmost lane", text)
+        return re.sub(r"\bslow lane\b", "leftmost lane", text)
 
     def elsewhere(self, text: str) -> str | None:
         """The words that place a clause somewhere else than this ride, or None; a place the
@@ -219,6 +237,7 @@ def load(root: Path | None = None) -> Vocabulary:
         _patterns(doc, "elsewhere", "an elsewhere pattern"),
         _patterns(doc, "habitual", "a habitual pattern"),
         tuple(before),
+        _patterns(doc, "left_hand_traffic", "a left-hand traffic pattern"),
     )
 
 

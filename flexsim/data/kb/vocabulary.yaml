@@ -176,6 +176,10 @@ spelling:
   tae: "to"
   mair: "more"
   wee: "little"
+  haud: "hold"
+  speed breaker: "speed bump"  # Indian English
+  speed breakers: "speed bumps"
+  bide: "stay"
   gie: "give"
   ye: "you"
   yer: "your"
@@ -319,6 +323,15 @@ spelling:
   pleease: "please"
   stopp: "stop"
   waitt: "wait"
+
+# left_hand_traffic: words of a speaker from a country that drives on the left (Britain,
+# Ireland, India, Australia, New Zealand, Japan): there the slow lane is the leftmost and the
+# fast (overtaking) lane the rightmost, the other way round from the default. "Inside" and
+# "outside" lanes need none of this: the inside lane is the left one either way.
+left_hand_traffic:
+  - (motorway|dual carriageway|carriageway|hard shoulder|kerb|lorry|lorries|petrol station|zebra crossing|roundabout|give way|overtaking lane)
+  - \b(m|a)\d{1,3}\b  # "on the m25"
+  - (mate|bloke|arvo|ute|servo|chocka|reckon|innit|wee|nae|dinnae|lakh|crore|bhai|yaar|chalo)\b
 
 # spelling_before: a variant that stands for two words, told apart by the word after it (a
 # regular expression for that word), read before the spellings above: "ur speed" is "your

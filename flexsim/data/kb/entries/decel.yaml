@@ -7,6 +7,7 @@ strong:
   - '(slow|slows|slowing|slowed) down ([\w-]+ ){0,3}(more |less |a bit more |a little more )?(smooth|gentl|gradual|soft|progressive|decisive|firm|sharp|abrupt|sudden|jerk)\w*'
   - '(slow|slows|slowing) down , do it ([\w-]+ ){0,3}(smooth|gentl|gradual|soft|progressive|decisive|firm|sharp|hard|abrupt|sudden|quick)\w*'
   - '(smoother|gentler|softer|harder|firmer|sharper|more gradual|less abrupt|less harsh) (slowing( down)?|stops|stopping|deceleration)\b'
+  - '(no|fewer|less|not so many|none of these|none of the|stop the) (sharp|hard|sudden|abrupt|harsh|jerky|violent) (stops|stopping|braking)\b'  # "no sharp stops": the braking
   # "bleed the speed off more gradually": the braking
   - '(bleed|shed|scrub|wash|lose)\w* (the |your |our )?(speed|pace|momentum) off\b|(bleed|shed|scrub)\w* off (the |your |our )?(speed|pace|momentum)\b'
   # "ease into the stops": the braking before each stop, gentler

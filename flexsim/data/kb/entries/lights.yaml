@@ -22,6 +22,8 @@ topic:
   - (wait|waiting) for (the )?green
   - lights?
 ignore:  # "when the light turns green" says when, not what to do with the lights
+  # the lights as where a gap is kept: "leave a bigger gap at red lights"
+  - (gap|distance|space|room|margin|headway)( [\w-]+){0,3} (at|behind cars at|when we stop at|when stopped at) (the |a |red |traffic )*(lights?|signals?)\b
   # small talk about the traffic or the run of the lights is no request about them
   - (traffic|roads?|streets?) (is|are|was|were|seems?|looks?|feels?) ([\w-]+ ){0,2}light\b
   - \blight (traffic|rain|snow|breeze|drizzle)\b

@@ -28,6 +28,7 @@ context:
   - (go|driv|get|steer|swing|pull|mov|going|driving|getting|steering)\w* (a)?round (it|the|that|this|them|those)
   - bypass\w*
   - (pass|overtak|overtaking|passing) (the |that |this )?(parked|stopped|broken|stalled|stationary|blocking|delivery|double|obstacle)
+  - (pass|overtak|overtaking|passing)\w* (anything|anyone|anybody|any (cars?|vehicles?|one|of them))\b  # "not overtake anything today": no way round anything
 ignore:  # "there are kids around": people about, not a way round an obstacle
   - (you'?re|you are|we'?re|we are|i think we'?re) (in|on) (the |a )?wrong lane  # a lane to leave, not the oncoming one
   - (kids|children|people|pedestrians|cyclists|walkers|someone|somebody|anyone|students|dogs|animals|folks|everyone|police|cops) ([\w-]+ ){0,2}around\b
