@@ -129,14 +129,15 @@ class Vocabulary:
     _respell_before: tuple[tuple[re.Pattern[str], str], ...] = ()
     _left_hand: re.Pattern[str] | None = None
 
-    def sided(self, text: str) -> str:
+    def sided(self, text: str, said: str = "") -> str:
         """``text`` with a lane named by its speed given its side: on the right by default (the
         catalog's lanes are counted in the travel direction), on the left where the words mark a
         speaker from a country that drives on the left ("stay in the slow lane on the
-        motorway"). A lane whose side is said ("the slow lane on the right") keeps it."""
+        motorway"), in ``said`` (the words before respelling: "wee") or ``text``. A lane whose
+        side is said ("the slow lane on the right") keeps it."""
         if re.search(r"\b(slow|fast|passing|overtaking) lane (on|to) the (left|right)\b", text):
             return text
-        if not (self._left_hand and self._left_hand.search(text)):
+        if not (self._left_hand and self._left_hand.search(f"{said} {text}")):
             return text
         text = re.sub(r"\b(fast|passing|overtaking) lane\b", "rightmost lane", text)
         return re.sub(r"\bslow lane\b", "leftmost lane", text)
