@@ -216,10 +216,10 @@ class OfflineTranslator:
             return Result(
                 text, False, (), "empty input: nothing to translate", timings_ms={"total": 0.0}
             )
-        said = V.normalize(raw)
+        plain = V.normalize(raw)
         norm = _JUNCTION.sub(
             r"\1 \2 & \3",
-            V.renumbered(V.retimed(self.vocab.sided(self.vocab.respell(said), said))),
+            V.renumbered(V.retimed(self.vocab.sided(self.vocab.respell(plain), plain))),
         )
         timer = V.find_timer(norm)
         if timer is not None and not 0 < timer.seconds <= autoir.MAX_TIMER_S:
@@ -344,8 +344,8 @@ class OfflineTranslator:
         res = self.translate(text)
         if not res.relevant:
             return licensing.Reading(frozenset(), {}, res.reason or "not a driving instruction")
-        said = V.normalize(limits.clean(text).strip())
-        norm = self.vocab.sided(self.vocab.respell(said), said)
+        plain = V.normalize(limits.clean(text).strip())
+        norm = self.vocab.sided(self.vocab.respell(plain), plain)
         self._talk_only = False
         named = frozenset(c.family for c in self._clauses(norm) if c.family in catalog.BY_NAME)
         return licensing.Reading(named, {a.paramSelect: a for a in res.program}, None)
