@@ -2481,3 +2481,28 @@ def test_left_hand_traffic_relayed_requests_and_where_a_gap_is_kept(
     translator, text, values
 ) -> None:
     _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # a doing said to upset someone is what is not wanted (each had been inverted)
+        (
+            "it makes me nervous when you leave such a small gap",
+            {"common.safe_distance_margin": "up"},
+        ),
+        ("the sudden braking is making me sick", {"normal.min_acc": "up"}),
+        (
+            "i don't want to be a nuisance but those sudden stops are making me queasy",
+            {"normal.min_acc": "up"},
+        ),
+        ("brake harder, i'm nervous", {"normal.min_acc": "down"}),  # a guard: the request's own way
+        # fewer of what is named, however it is said
+        ("fewer lane changes please", {"lane_prefer": "KEEP"}),
+        ("with my motion sickness, the less lane switching the better", {"lane_prefer": "KEEP"}),
+        ("the fewer sudden stops the better", {"normal.min_acc": "up"}),
+        ("she's asleep in the back, so could we just take it nice and easy", {"max_vel": "down"}),
+    ],
+)
+def test_what_upsets_is_not_wanted_and_fewer_of_what_is_named(translator, text, values) -> None:
+    _assert_program(translator, text, values)

@@ -1166,6 +1166,16 @@ class OfflineTranslator:
         chosen = asked or chosen
         negs = negation.negations(text)
         back = negation.taken_back(text)
+        # a describing clause that says what the doing does to someone ("the sudden braking is
+        # making me sick", "it makes me nervous when you leave such a small gap"): the doing it
+        # names is what is not wanted
+        pieces = [speech_act.unsighed(p).strip() for p in text.split(" , ")]
+        effect = (
+            ask == (0, len(text))
+            and any(_EFFECT.search(p) and _statement(p) for p in pieces)
+            # no request merged with its reason ("i'm so nervous, could we go a lot slower")
+            and not any(_ASKING.match(p) or speech_act.wishes(p) for p in pieces)
+        )
         score: dict[str, float] = defaultdict(float)
         said: dict[str, list[str]] = defaultdict(list)
         for s, e_, w, eid, t, immune in chosen:
@@ -1208,13 +1218,14 @@ class OfflineTranslator:
             elif (
                 not immune
                 and self.kb.entries[eid].opposite
-                and _TOO.search(text, 0, s)
+                and (_TOO.search(text, 0, s) or effect)
                 and not re.match(r"(too|so|that|such)\b", t)  # the cue is the complaint itself
             ):
                 # "your speeding up is way too harsh": too much of what the cue says asks for
-                # its opposite, where no entry spells the complaint out
+                # its opposite, where no entry spells the complaint out; so does a doing said to
+                # upset someone
                 target = self.kb.entries[eid].opposite
-                t = f"too {t} -> {target}"
+                t = f"{'too' if _TOO.search(text, 0, s) else 'upsetting'} {t} -> {target}"
             elif gov is not None and not complaint:
                 # "stop hogging the left lane": a negated cue with no opposite says what not to
                 # do, which is no vote for doing it
@@ -1279,13 +1290,17 @@ class OfflineTranslator:
             )
             if neg is None and back is not None and named and max(named) < back[0]:
                 neg = back  # "going into the oncoming lane is kind of weird, stop doing that"
+            if neg is None and named:
+                # "fewer lane changes please", "less lane switching": less of what it names
+                fewer = _LESS_BEFORE.search(text, 0, min(named))
+                neg = (fewer.start(), fewer.end()) if fewer else None
             if neg is not None and entry.opposite:
                 entry = self.kb.entries[entry.opposite]
                 how += f", negated ({text[neg[0] : neg[1]]!r}) -> {entry.id}"
             return entry, how
         # no entry cue: a direction word of the vocabulary ("enlarge", "boost") may say which
         # way; nothing else may (the nearest knowledge-base text never picks a direction)
-        found = self._by_direction_word(fam, text, negs, ask)
+        found = self._by_direction_word(fam, text, negs, ask, effect)
         if found is None:
             return None, (
                 f"not understood: which way should {fam.name} go? no word of "
@@ -1323,7 +1338,12 @@ class OfflineTranslator:
         return None
 
     def _by_direction_word(
-        self, fam: Family, text: str, negs: list[tuple[int, int]], ask: tuple[int, int]
+        self,
+        fam: Family,
+        text: str,
+        negs: list[tuple[int, int]],
+        ask: tuple[int, int],
+        effect: bool = False,
     ) -> tuple[Entry, str] | None:
         votes: dict[str, list[str]] = defaultdict(list)
         words = self.vocab.directions(text)
@@ -1346,6 +1366,10 @@ class OfflineTranslator:
                 # "your headway is too long, tighten it": too much of it asks for less
                 sense = "down" if sense == "up" else "up"
                 word = f"too {word}"
+            elif effect:
+                # "it makes me nervous when you leave such a small gap": what upsets is not wanted
+                sense = "down" if sense == "up" else "up"
+                word = f"upsetting {word}"
             votes[sense].append(word)
         if len(votes) != 1:
             return None  # none, or both ways at once: not a direction
@@ -1648,6 +1672,18 @@ _STOPPING = re.compile(
 )
 _STOP_VERB = re.compile(r"\b(stop|stops|stopping|stopped|halt|halts|halting|pull up|pulls up)\b")
 _EXCESS = re.compile(r"\b(too|overly|excessively)\s+$")
+# what a doing does to someone, said as a complaint (not "less nervous", "no longer scared")
+_EFFECT = re.compile(
+    r"(?<!\bless )(?<!\bnot )(?<!\bno longer )(?<!n't )\b(sick|carsick|queasy|nauseous|dizzy|scared|"
+    r"scares|scary|scaring|frighten\w*|terrif\w*|nervous|anxious|uneasy|uncomfortable|hurts?|spill\w*)\b"
+)
+# a piece that asks, by its opening: a polite question, a permission, or a verb first
+_ASKING = re.compile(
+    r"^(?:(?:please|pls|so|just|now|and|then|ok|okay|driver|car|mate|um|uh)\s+)*"
+    r"(?:(?:could|can|would|will|shall) (?:you|we|u)\b|you (?:can|could|may|should|must)\b|"
+    r"let'?s\b|please\b|(?:go|drive|slow|speed|keep|stay|get|move|pull|merge|leave|give|hold|wait|"
+    r"brake|accelerate|pass|follow|pick|stop|ease|take|stick|use|change|switch|back|drop)\b)"
+)
 _NONE_AT_ALL = re.compile(r"\b(wait|waiting|pause|pausing|hesitat\w*|linger\w*) at all\b")
 _TOO = re.compile(r"(?<!\bnot )\b(too|overly|excessively)\s+$")
 _VEHICLE = re.compile(
@@ -1783,7 +1819,8 @@ _SUBTRACT = re.compile(
     r"\b(subtract|minus|take off|knock off|shave off)\s*(another |about |around )?$"
 )
 _KNOCK = re.compile(r"\b(knock|take|shave|drop|cut)\s*$")  # "knock 5 km/h off"
-_LESS_BEFORE = re.compile(r"\b(less|not as|not so)\s+$")  # "brake less harshly": less of the cue
+# "brake less harshly", "fewer sudden stops": less of what the cue (or the concept) says
+_LESS_BEFORE = re.compile(r"\b(less|fewer|not as|not so|not as many|not so many)\s+$")
 # a degree word is the degree of the word after it when that word says how: an adverb ("more
 # sweetly") or what something is made or kept ("make the braking more sweet"); not of a noun
 # ("more pickup", "less speed"), which it asks more or less of

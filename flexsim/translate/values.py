@@ -359,6 +359,12 @@ def normalize(text: str) -> str:
     )
     t = t.replace("\u00b2", "^2")
     t = re.sub(r"\s+", " ", t).strip()
+    # "take it nice and easy": the adjective is the request ("take it easy")
+    t = re.sub(
+        r"\bnice and (?=(easy|slow|slowly|gentle|gently|smooth|smoothly|steady|calm)\b)", "", t
+    )
+    # "the less lane switching the better": less of it, asked
+    t = re.sub(r"\bthe (less|fewer) ([\w -]+?),? the better\b", r"\1 \2 please", t)
     # "right a lane, mate": a lane to that side
     t = re.sub(
         r"^((?:ok|okay|so|now|right|mate|please)[ ,]+)?(left|right) (?:a|one) lane\b",

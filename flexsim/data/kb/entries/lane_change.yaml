@@ -17,6 +17,7 @@ strong:
   - '\b(change|switch|swap)\w* (lanes? )?(over )?to (the )?(left|right)( one| lane)?\b(?! (of|turn|hand|side)\b)'
 topic:
   - '(pop|nip|hop|scoot|slip|duck|jump|move|get|go|shift|slide|swing|drift)\w* (over )?(into |to )?(a|one|1|the next) lane'
+  - 'lane (switching|swapping|hopping|changing|weaving)'  # "less lane switching"
   - '(one|1) (time )?lane change'
   - '(one|a|1) lane (more )?(to the |towards the |over to the )?(left|right)\w*'
   - '(the )?next lane (over )?(on|to) the (left|right)'
