@@ -2506,3 +2506,19 @@ def test_left_hand_traffic_relayed_requests_and_where_a_gap_is_kept(
 )
 def test_what_upsets_is_not_wanted_and_fewer_of_what_is_named(translator, text, values) -> None:
     _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # more than the speaker would like is too much (each had been inverted)
+        ("you stop closer to people than i'd like", {"stop_margin": "up"}),
+        ("the gap you leave is smaller than i'd like", {"common.safe_distance_margin": "up"}),
+        # "so" of degree complains of its word; the "so" of a consequence does not
+        ("i'd rather you didn't brake so late", {"normal.min_acc": "up"}),
+        ("the light is dead, so ignore it", {"use_flag": False}),  # a guard
+        ("please stop hanging about behind parked cars", {"stop_duration": "down"}),
+    ],
+)
+def test_more_than_one_would_like_and_so_of_degree(translator, text, values) -> None:
+    _assert_program(translator, text, values)

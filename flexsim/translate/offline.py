@@ -1218,14 +1218,14 @@ class OfflineTranslator:
             elif (
                 not immune
                 and self.kb.entries[eid].opposite
-                and (_TOO.search(text, 0, s) or effect)
+                and (self._excess(text, s, e_) or effect)
                 and not re.match(r"(too|so|that|such)\b", t)  # the cue is the complaint itself
             ):
-                # "your speeding up is way too harsh": too much of what the cue says asks for
-                # its opposite, where no entry spells the complaint out; so does a doing said to
-                # upset someone
+                # "your speeding up is way too harsh", "I'd rather you didn't brake so late": too
+                # much of what the cue says asks for its opposite, where no entry spells the
+                # complaint out; so does a doing said to upset someone
                 target = self.kb.entries[eid].opposite
-                t = f"{'too' if _TOO.search(text, 0, s) else 'upsetting'} {t} -> {target}"
+                t = f"{'too' if self._excess(text, s, e_) else 'upsetting'} {t} -> {target}"
             elif gov is not None and not complaint:
                 # "stop hogging the left lane": a negated cue with no opposite says what not to
                 # do, which is no vote for doing it
@@ -1307,6 +1307,24 @@ class OfflineTranslator:
                 f"{text.strip(' ,.!?')!r} says more or less"
             )
         return found
+
+    def _excess(self, text: str, s: int, e: int) -> bool:
+        """The word at ``text[s:e]`` is said to be too much: after "too", or after "so"/"such"
+        where that is a complaint and not praise ("you brake so smoothly" praises)."""
+        m = _TOO.search(text, 0, s)
+        if m is None:
+            return False
+        if m.group(1) in ("too", "overly", "excessively"):
+            return True
+        # "so" of degree, before a word of how ("brake so late"), not the "so" of a consequence
+        # ("the light is dead, so ignore it")
+        before = text[: m.start()].rstrip()
+        return (
+            bool(before)
+            and not before.endswith(",")
+            and bool(_HOW_WORD.match(text, m.end()))
+            and bool(self.vocab.complains(text[m.start() : e]))
+        )
 
     def _hint_licensed(self, entry: Entry, text: str) -> bool:
         """A clause that only hints at its concept acts on an entry cue said as the request: not
@@ -1685,7 +1703,11 @@ _ASKING = re.compile(
     r"brake|accelerate|pass|follow|pick|stop|ease|take|stick|use|change|switch|back|drop)\b)"
 )
 _NONE_AT_ALL = re.compile(r"\b(wait|waiting|pause|pausing|hesitat\w*|linger\w*) at all\b")
-_TOO = re.compile(r"(?<!\bnot )\b(too|overly|excessively)\s+$")
+_HOW_WORD = re.compile(
+    r"(\w+ly|hard|harsh|late|early|fast|quick|slow|close|near|far|long|short|sharp|sudden|abrupt|"
+    r"aggressive|big|small|tight|wide|strong|rough|jerky|violent|heavy|huge|tiny)\b"
+)
+_TOO = re.compile(r"(?<!\bnot )\b(too|overly|excessively|so|such an?|such)\s+$")
 _VEHICLE = re.compile(
     r"\b(car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|"
     r"tractor|coach|pickup|lead|driver|traffic)\b"

@@ -400,6 +400,14 @@ def normalize(text: str) -> str:
         r"too \1",
         t,
     )
+    # more than the speaker would like: "you stop closer to people than i'd like"
+    t = re.sub(
+        r"\b([a-z]+er)((?: (?!than\b)[\w-]+){0,3}) than (?:i'?d|i would|we'?d|we would|"
+        r"i'?m comfortable with|i'?m happy with|i like|i want|necessary|needed)"
+        r"(?: like| want| prefer)?\b",
+        r"too \1\2",
+        t,
+    )
     # the same said of the speaker, hedged: "it's a bit fast for me" (not "fine for me")
     t = re.sub(
         r"\b(?:a (?:bit|little|touch|tad)|rather|quite|slightly|kind of|sort of|bit) "

@@ -97,6 +97,7 @@ entries:
       - 'for ages'
       - '!(don''t|do not|no need to|never) wait\b'
       - '!no (more )?(wait|waiting)\b'  # "no waiting at all behind the bin lorry"
+      - '!(stop|quit|no more|enough) (hanging|waiting|sitting|hovering|lingering|dawdling) (around|about)\b'
       - 'quicker'
       - 'faster'
       - 'earlier'
