@@ -2518,6 +2518,11 @@ def test_what_upsets_is_not_wanted_and_fewer_of_what_is_named(translator, text, 
         ("i'd rather you didn't brake so late", {"normal.min_acc": "up"}),
         ("the light is dead, so ignore it", {"use_flag": False}),  # a guard
         ("please stop hanging about behind parked cars", {"stop_duration": "down"}),
+        # a wait complained of as endless stays a complaint under a negation (had been longer)
+        (
+            "no need to sit behind the bin lorry all day, nip round it when it's safe",
+            {"stop_duration": "down"},
+        ),
     ],
 )
 def test_more_than_one_would_like_and_so_of_degree(translator, text, values) -> None:

@@ -1693,7 +1693,8 @@ _EXCESS = re.compile(r"\b(too|overly|excessively)\s+$")
 # what a doing does to someone, said as a complaint (not "less nervous", "no longer scared")
 _EFFECT = re.compile(
     r"(?<!\bless )(?<!\bnot )(?<!\bno longer )(?<!n't )\b(sick|carsick|queasy|nauseous|dizzy|scared|"
-    r"scares|scary|scaring|frighten\w*|terrif\w*|nervous|anxious|uneasy|uncomfortable|hurts?|spill\w*)\b"
+    r"scares|scary|scaring|frighten\w*|terrif\w*|nervous|anxious|uneasy|uncomfortable|hurts?|spill\w*|"
+    r"jumpy|jittery|tense|panic\w*|upset\w*|on edge)\b"
 )
 # a piece that asks, by its opening: a polite question, a permission, or a verb first
 _ASKING = re.compile(
