@@ -2527,3 +2527,19 @@ def test_what_upsets_is_not_wanted_and_fewer_of_what_is_named(translator, text, 
 )
 def test_more_than_one_would_like_and_so_of_degree(translator, text, values) -> None:
     _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # a state of weeks is the town's, told, not this ride's to remedy
+        "the lights on the high street have been broken for weeks, the council does nothing",
+    ],
+)
+def test_a_state_of_weeks_is_the_towns(translator, text) -> None:
+    _no_program(translator, text)
+
+
+def test_a_request_beside_a_state_of_weeks_still_asks(translator) -> None:
+    got = _program(translator, "that light's been broken for weeks, just ignore it")
+    assert _values_of(got) == {"use_flag": False}

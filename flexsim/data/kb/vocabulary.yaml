@@ -156,6 +156,10 @@ habitual:
   # a plural with no determiner is things in general: "traffic lights are so annoying in this city"
   - ^(traffic )?(lights|signals|drivers|cyclists|roads|speed bumps|roundabouts|lorries|trucks|buses|taxis|cabs|pedestrians|people|tourists|motorbikes|vans) (are|seem) (so |really |very |just |always |such )?(annoying|useless|pointless|stupid|terrible|awful|a nightmare|the worst|everywhere|badly [\w-]+|a pain|a joke|ridiculous|crazy|mad|insane|dangerous|scary)\b(?!.*\b(here|now|today|so|please|just)\b)
   - (lights|signals|drivers|roads|people|cars) in (this|the) (city|town|country|area|region)
+  # a state of weeks or more is the town's, not this ride's: "the lights on the high street have
+  # been broken for weeks, the council does nothing"
+  - (has|have|'s|'ve) been ([\w-]+ ){0,3}for (weeks|months|years)\b
+  - \bthe council\b
 
 # spelling: other spellings of words the translator knows (dialect, text-speak, common typos),
 # each read as the standard word before anything else looks at the sentence. A word is replaced
