@@ -135,10 +135,11 @@ SCOPE_END = re.compile(
 # a plain verb a few words on starts an order of its own, said without a comma: "stop ignoring
 # the lights obey the traffic signals again" (unless the words before it bind it: "don't you
 # dare use", "don't wait for the light to change")
-ORDER_VERBS = re.compile(
-    r"(obey|respect|follow|listen|use|keep|stay|take|wait|go|drive|slow|leave|give|stop|start|pull|"
-    r"move|merge|let|make|hold|ease|change|switch|brake|accelerate|pass|overtake)$"
+ORDER_VERB_WORDS = (
+    r"obey|respect|follow|listen|use|keep|stay|take|wait|go|drive|slow|leave|give|stop|start|pull|"
+    r"move|merge|let|make|hold|ease|change|switch|brake|accelerate|pass|overtake"
 )
+ORDER_VERBS = re.compile(rf"({ORDER_VERB_WORDS})$")
 _BINDS_ORDER = re.compile(
     r"(you|dare|ever|to|even|and|or|not|n't|don't|dont|can|will|would|should|must|let|me|us|just|"
     r"please|i|we)$"

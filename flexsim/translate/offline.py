@@ -1700,8 +1700,7 @@ _EFFECT = re.compile(
 _ASKING = re.compile(
     r"^(?:(?:please|pls|so|just|now|and|then|ok|okay|driver|car|mate|um|uh)\s+)*"
     r"(?:(?:could|can|would|will|shall) (?:you|we|u)\b|you (?:can|could|may|should|must)\b|"
-    r"let'?s\b|please\b|(?:go|drive|slow|speed|keep|stay|get|move|pull|merge|leave|give|hold|wait|"
-    r"brake|accelerate|pass|follow|pick|stop|ease|take|stick|use|change|switch|back|drop)\b)"
+    rf"let'?s\b|please\b|(?:{negation.ORDER_VERB_WORDS}|speed|get|pick|stick|back|drop)\b)"
 )
 _NONE_AT_ALL = re.compile(r"\b(wait|waiting|pause|pausing|hesitat\w*|linger\w*) at all\b")
 _HOW_WORD = re.compile(
