@@ -2543,3 +2543,20 @@ def test_a_state_of_weeks_is_the_towns(translator, text) -> None:
 def test_a_request_beside_a_state_of_weeks_still_asks(translator) -> None:
     got = _program(translator, "that light's been broken for weeks, just ignore it")
     assert _values_of(got) == {"use_flag": False}
+
+
+# --- rounds 44 and 45 (kept unseen all the eleventh session, then development data) ---------
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # "we drive" asked ("could we ...") is no story of the speaker's driving
+        ("could we drive in the left lane for a bit", {"lane_prefer": "LEFT"}),
+        ("shall we drive in the rightmost lane from here", {"lane_prefer": "RIGHT"}),
+        ("please go back to paying attention to the signals", {"use_flag": True}),
+        ("could you take about 10 km/h off our speed", {"max_vel": -10 * KMH}),  # a change
+    ],
+)
+def test_asking_we_drive_heeding_again_and_taking_speed_off(translator, text, values) -> None:
+    _assert_program(translator, text, values)

@@ -365,6 +365,13 @@ def normalize(text: str) -> str:
     )
     # "the less lane switching the better": less of it, asked
     t = re.sub(r"\bthe (less|fewer) ([\w -]+?),? the better\b", r"\1 \2 please", t)
+    # "knock about 15 km/h off your speed": a change by that much, down
+    t = re.sub(
+        r"\b(?:knock|take|shave|chop|cut)\w* (about |around |roughly )?(\d+(?:\.\d+)?) ?(km/h|kph|kmh|mph) "
+        r"off\b(?: (?:your|the|our) speed\b)?",
+        r"slow down by \1\2 \3",
+        t,
+    )
     # "right a lane, mate": a lane to that side
     t = re.sub(
         r"^((?:ok|okay|so|now|right|mate|please)[ ,]+)?(left|right) (?:a|one) lane\b",

@@ -110,7 +110,7 @@ objects:
   - 'episodes?'
   - 'podcast'
   - 'audio'
-  - '(?<!prefer )(?<!rather )(?<!suggest )(?<!propose )(?<!wish )(?<!that )(i|we) (usually |normally |always |often |sometimes |never )?(drive|drove|used to drive)\b'  # not "I prefer we drive on the left lane"
+  - '(?<!prefer )(?<!rather )(?<!suggest )(?<!propose )(?<!wish )(?<!that )(?<!could )(?<!can )(?<!shall )(?<!should )(?<!would )(i|we) (usually |normally |always |often |sometimes |never )?(drive|drove|used to drive)\b'  # not "I prefer we drive on the left lane", "could we drive in the rightmost lane"
   - 'i (wonder|bet|heard|read)|did you know'
   - 'can you hear me|(ring|call) you back|(bad|no|weak|terrible|poor) (phone )?signal|signal''?s? (is )?(terrible|awful|bad|weak|rubbish|poor|gone|dropping)|(phone|mobile|cell) signal'  # a phone call, not a traffic signal
   - '(?<!you )(?<!we )\bused to (be|have)\b'

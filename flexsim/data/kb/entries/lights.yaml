@@ -119,7 +119,7 @@ entries:
       - '(?<!crack )(?<!carry )(?<!drive )(?<!go )(?<!keep )(?<!move )(?<!push )(?<!press )(?<!get )\bon\b(?! (the|a|an|this|that|our|my|green|red|amber|yellow|time|it|them|for|since|all|forever|again|and)\b)'  # not "red's been on for minutes", nor "crack on" (go on)
       - '(switch|turn)\w* (it |them |the \w+ )?(back )?on\b'
       - '(resume|restore|re-?enable|reactivate)\w* (the )?(traffic )?(lights?|signals?)( (recognition|detection|checking|reading))?'
-      - '(go|get|going|back)\w* (back )?to (watching|minding|heeding|reading|checking|noticing|looking at) (the |for )?(traffic )?(lights?|signals?)'  # "go back to watching the traffic lights"
+      - '(go|get|going|back)\w* (back )?to (watching|minding|heeding|reading|checking|noticing|looking at|paying attention to) (the |for )?(traffic )?(lights?|signals?)'  # "go back to watching the traffic lights"
       - 'enabl'
       - 'reactivat'
       - 'obey'
