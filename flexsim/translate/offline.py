@@ -1218,14 +1218,14 @@ class OfflineTranslator:
             elif (
                 not immune
                 and self.kb.entries[eid].opposite
-                and (self._excess(text, s, e_) or effect)
                 and not re.match(r"(too|so|that|such)\b", t)  # the cue is the complaint itself
+                and (excess := self._excess(text, s, e_)) | effect
             ):
                 # "your speeding up is way too harsh", "I'd rather you didn't brake so late": too
                 # much of what the cue says asks for its opposite, where no entry spells the
                 # complaint out; so does a doing said to upset someone
                 target = self.kb.entries[eid].opposite
-                t = f"{'too' if self._excess(text, s, e_) else 'upsetting'} {t} -> {target}"
+                t = f"{'too' if excess else 'upsetting'} {t} -> {target}"
             elif gov is not None and not complaint:
                 # "stop hogging the left lane": a negated cue with no opposite says what not to
                 # do, which is no vote for doing it

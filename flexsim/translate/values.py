@@ -53,11 +53,7 @@ _SMALL_WORD = (
 )
 # the hundreds first: "one hundred kilometres per hour" is 100, never the 1 in front of it
 _NUMBER_WORD = re.compile(
-    # a learner's "half meter" is half a metre
-    r"\b(?:(?:a|one) and a half|one and a half|half an?|a half|three quarters of an?|"
-    r"(?:a |one )?quarter of an?|"
-    r"half(?= (?:metres?|meters?|m|seconds?|secs?|minutes?|mins?|miles?|kilometres?|kilometers?|km|"
-    r"feet|foot|yards?|g)\b)|a (?:couple|few) of|a couple|a few|a dozen|"
+    r"\b(?:(?:a|one) and a half|one and a half|half an?|a half|a (?:couple|few) of|a couple|a few|a dozen|"
     rf"(?:one|a|two|three|four|five|six|seven|eight|nine) hundred(?:(?: and)? {_SMALL_WORD}\b)?|"
     rf"{_SMALL_WORD}(?: and a half)?|an?)\b"
 )
@@ -65,10 +61,8 @@ _NUMBER_WORD = re.compile(
 
 def _word_value(phrase: str) -> float:
     p = phrase.replace("-", " ")
-    if p in ("half a", "half an", "a half", "half"):
+    if p in ("half a", "half an", "a half"):
         return 0.5
-    if "quarter" in p:
-        return 0.75 if p.startswith("three") else 0.25
     if p.startswith("a couple") or p == "a couple of":
         return 2.0
     if p.startswith("a few"):
@@ -518,9 +512,17 @@ def normalize(text: str) -> str:
         r"\1 and_a_half",
         t,
     )
-    t = re.sub(r"\bhalf (minute|hour|second)s?\b", r"0.5 \1", t)
+    # a unit's half or quarter: "half minute", a learner's "half meter", "a quarter of a minute"
+    t = re.sub(
+        r"\bhalf (minute|hour|second|sec|min|met(?:er|re)|m|mile|kilomet(?:er|re)|km|foot|feet|"
+        r"yard|g)s?\b",
+        r"0.5 \1",
+        t,
+    )
     t = re.sub(r"\b((a|one) )?quarter (of an |an )?hour\b", "15 minutes", t)
     t = re.sub(r"\b(three|3) quarters of an hour\b", "45 minutes", t)
+    t = re.sub(r"\b((a|one) )?quarter of an? minute\b", "15 seconds", t)
+    t = re.sub(r"\b(three|3) quarters of an? minute\b", "45 seconds", t)
     t = words_to_digits(t)
     # "like" before a number hedges it: "knock like fifteen km/h off", "keep like 3 meters"
     t = re.sub(r"\blike (?=\d)", "", t)

@@ -116,6 +116,10 @@ _RIDE_IS_THERE = re.compile(
 )
 
 
+_LANE_BY_SPEED = re.compile(r"\b(slow|fast|passing|overtaking) lane\b")
+_SIDE_SAID = re.compile(r"\b(slow|fast|passing|overtaking) lane (on|to) the (left|right)\b")
+
+
 @dataclass(frozen=True)
 class Vocabulary:
     direction: dict[str, re.Pattern[str]]  # sense -> every form of every word of that sense
@@ -135,12 +139,13 @@ class Vocabulary:
         speaker from a country that drives on the left ("stay in the slow lane on the
         motorway"), in ``said`` (the words before respelling: "wee") or ``text``. A lane whose
         side is said ("the slow lane on the right") keeps it."""
-        if re.search(r"\b(slow|fast|passing|overtaking) lane (on|to) the (left|right)\b", text):
+        if not (self._left_hand and _LANE_BY_SPEED.search(text)) or _SIDE_SAID.search(text):
             return text
-        if not (self._left_hand and self._left_hand.search(f"{said} {text}")):
+        if not self._left_hand.search(f"{said} {text}"):
             return text
-        text = re.sub(r"\b(fast|passing|overtaking) lane\b", "rightmost lane", text)
-        return re.sub(r"\bslow lane\b", "leftmost lane", text)
+        return _LANE_BY_SPEED.sub(
+            lambda m: "leftmost lane" if m[1] == "slow" else "rightmost lane", text
+        )
 
     def elsewhere(self, text: str) -> str | None:
         """The words that place a clause somewhere else than this ride, or None; a place the
