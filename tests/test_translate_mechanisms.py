@@ -2560,3 +2560,79 @@ def test_a_request_beside_a_state_of_weeks_still_asks(translator) -> None:
 )
 def test_asking_we_drive_heeding_again_and_taking_speed_off(translator, text, values) -> None:
     _assert_program(translator, text, values)
+
+
+# --- round 46 (English as a second language; development data from the twelfth session) -----
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # other road users' speed is theirs: the request beside it is the only one
+        (
+            "put the max acceleration at 1.5, the traffic's way too quick here",
+            {"normal.max_acc": 1.5},
+        ),
+        # a big gap asked for is more of it; complained of, less
+        ("keep a big gap to the van in front", {"common.safe_distance_margin": "up"}),
+        ("no need for a big gap to the van", {"common.safe_distance_margin": "down"}),
+        # "N more than now" is a change from now
+        ("make the headway a couple of seconds more than now", {"common.idling_time": 2.0}),
+        # seconds of gap are the time gap, whatever names the car
+        ("leave more seconds of gap to the bus in front", {"common.idling_time": "up"}),
+        # a bare hurry said last urges the requests before it on
+        ("wait two seconds behind the cones, then go round, please hurry", {"stop_duration": 2.0}),
+        # the wait said after the bypass it comes before
+        ("before you steer round a stalled van, give it half a minute", {"stop_duration": 30.0}),
+        # "normally" in a condition says which braking, it restores nothing
+        ("allow braking up to 1.5 m/s² when you slow down normally", {"normal.min_acc": -1.5}),
+        # what a preference turns down is not wanted
+        (
+            "brake firmer when you need to, I'd rather be on time than super gentle",
+            {"normal.min_acc": "down"},
+        ),
+        # how to go through the broken light is no speed
+        ("the signal is dead, ignore the lights and go carefully", {"use_flag": False}),
+        # a learner's "stop to ..." is "stop ...ing"
+        ("please stop to ignore the red lights", {"use_flag": True}),
+        # a learner's word for the oncoming lane, and leave given with the subject left out
+        ("is okay to take the counter lane around the parked lorry", {"use_opposite_lane": True}),
+        # a time that is no target of any sibling is no value of the gap
+        (
+            "my train leaves in 25 minutes, keep the distance to the car ahead a bit shorter",
+            {"common.safe_distance_margin": "down"},
+        ),
+        # a side's lane kept without "to" or "in"
+        ("keep the left lane, drive max 70 km/h", {"lane_prefer": "LEFT", "max_vel": 70 * KMH}),
+        (
+            "obey the lights again and change lanes as you want",
+            {"use_flag": True, "lane_prefer": "NONE"},
+        ),
+        # "make it N" is the target: "it" is the concept told before
+        (
+            "In Spain we learn to keep three seconds gap, but here please make it four seconds",
+            {"common.idling_time": 4.0},
+        ),
+    ],
+)
+def test_learners_english_preferences_and_what_is_said_of_others(translator, text, values) -> None:
+    _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, relevant",
+    [
+        ("the traffic's going way too quick round here", False),  # their speed
+        ("take the motorway, not the ring road, is faster", True),  # a route, its reason
+        ("go 15 km/h over the limit", True),  # a speed from a limit not known here
+        ("stay 5 mph under the speed limit", True),
+        ("go a little over the speed limit, we're late", True),  # unsupported
+        ("I get nervous when people drive too close behind me, ever since 2019", False),
+        ("does the car also stop for the geese crossing?", False),  # asked about, for talk
+        ("sorry we're running twenty minutes behind", False),  # late, no gap
+    ],
+)
+def test_others_speed_routes_limits_years_and_questions_make_no_action(
+    translator, text, relevant
+) -> None:
+    _no_program(translator, text, relevant)

@@ -14,7 +14,11 @@ import re
 COMPLAINT_ASKED = r"why (?:do|does|are|is|must|would|'re) (?:you|we|u|it|the car|this car)"
 
 NEGATION = re.compile(
-    r"\b(don'?t|do not|dont|never|stay off|keep off|stay out of|keep out of|no longer|not|no more|stop (?=\w+ing\b)|forget about (?=\w+ing\b)|never ?mind (?=\w+ing\b)|quit|avoid|without|no need to|"
+    r"\b(don'?t|do not|dont|never|stay off|keep off|stay out of|keep out of|no longer|not|no more|stop (?=\w+ing\b)|"
+    # a learner's "stop to ..." for "stop ...ing" with a doing that goes on ("please stop to
+    # ignore the traffic lights"; "stop to let them cross" halts for a purpose)
+    r"stop to (?=(?:ignore|use|change|switch|hop|weave|tailgate|speed|follow|hog|run|jump|cut|overtake|brake|accelerate|drive)\b)|"
+    r"forget about (?=\w+ing\b)|never ?mind (?=\w+ing\b)|quit|avoid|without|no need to|"
     r"nor|shouldn'?t|mustn'?t|can'?t|cannot|won'?t|isn'?t necessary|refrain from|"
     # "no" before a noun or a doing negates it ("no lane changes", "no overtaking"); before a
     # pronoun, another interjection or a plain verb it is an interjection of its own ("no no

@@ -43,7 +43,7 @@ _FILLER = re.compile(
     r"\b(please|pls|could you|can you|would you|will you|kindly|hey|ok(ay)?|so|now|just|thanks?( you)?|i want you to|i'd like you to|i would like you to|car)\b[,!]?"
 )
 _SPLIT = re.compile(
-    r"\s*(?:;|\.\s+|!\s*|\?\s+|:\s+(?!(?:disabled|enabled|off|on|true|false|yes|no|none|left|right|keep|allowed|forbidden)\s*[.!]*$)|\s+with (?:an?|1) (?=(?:minimum |maximum |min |max )?(?:gap|distance|margin|headway|time gap|buffer) of\b)|\s+with (?:an?|1) (?=[\d.]+[- ]?(?:seconds?|secs?|s)\b[- ]?(?:time )?(?:gap|headway)\b)|\s+with (?:an?|1) (?=(?:speed |top speed |max(?:imum)? speed )?(?:limit|cap|maximum) of\b)|\s+while (?=\w+ing\b)|\s[-\u2013\u2014]+\s|\u2014|(?<!between us)(?<!between me)(?<!between it)(?<!between you)(?<!between them),?\s+\b(?:and then|and also|and|then|but|also|plus|as well as|after that|afterwards)\b\s*|,\s+|\s+(?=now that\b)"
+    r"\s*(?:;|\.\s+|!\s*|\?\s+|:\s+(?!(?:disabled|enabled|off|on|true|false|yes|no|none|left|right|keep|allowed|forbidden)\s*[.!]*$)|\s+with (?:an?|1) (?=(?:minimum |maximum |min |max )?(?:gap|distance|margin|headway|time gap|buffer) of\b)|\s+with (?:an?|1) (?=[\d.]+[- ]?(?:seconds?|secs?|s)\b[- ]?(?:time )?(?:gap|headway)\b)|\s+with (?:an?|1) (?=(?:speed |top speed |max(?:imum)? speed )?(?:limit|cap|maximum) of\b)|\s+while (?=\w+ing\b)|\s[-\u2013\u2014]+\s|\u2014|(?<!between us)(?<!between me)(?<!between it)(?<!between you)(?<!between them),?\s+\b(?:and then|and also|and|then|but|(?<!do you )(?<!did you )(?<!does it )(?<!are you )(?<!does the car )(?<!do we )(?<!is it )also|plus|as well as|after that|afterwards)\b\s*|,\s+|\s+(?=now that\b)"
     # "go round it via the oncoming lane after waiting 5 seconds": the wait is a request of its own
     r"|\s+(?=after (?:waiting|you'?ve waited|you wait|having waited|pausing) (?:for )?(?:\d|a |an |half))"
     r")"
@@ -87,7 +87,11 @@ _SET_ASIDE = re.compile(
     r"matter|no matter|either way|in any case|forget it|not important|regardless|oh well)\b"
 )
 _CONDITION = re.compile(
-    r"^(when|whenever|while|if|once|after|as soon as|each time|every time|in case)\b"
+    r"^(when|whenever|while|if|once|after|before|as soon as|each time|every time|in case)\b"
+)
+_CONDITION_NOW = re.compile(
+    r"^(when|whenever|if|once|before|as soon as|each time|every time) (you|we) "
+    r"(?!(was|were|did|had|got|went|came|saw|ran|drove|hit|took|made|\w+ed)\b)[a-z]+\b"
 )
 # "how fast can a cheetah run?" asks; "why are you so close to him?" complains, "how about slowing down?" asks for
 # words that ask to be told, a question with or without its "?" (one list for both patterns below)
@@ -493,7 +497,12 @@ class OfflineTranslator:
             if (
                 joined
                 and _CONDITION.match(joined[-1].text.strip())
-                and not speech_act.narrates(joined[-1].text)  # "when I was young, ...": a story
+                # "when I was young, ...": a story; "before you steer round a stalled van, ..."
+                # is none (its verb is present; "stalled" says which van)
+                and not (
+                    speech_act.narrates(joined[-1].text)
+                    and not _CONDITION_NOW.match(joined[-1].text.strip())
+                )
                 and not speech_act.not_a_request(joined[-1].text)  # "when I was a learner ..."
                 and joined[-1].text.count(" , ") == 0
                 and c.start not in coordinated  # "when you stop, give them 3 m, and go slower"
@@ -672,6 +681,8 @@ class OfflineTranslator:
                 or self.vocab.elsewhere(t)
                 or self.vocab.habitual(t)
                 or speech_act.about_others(t)
+                # others' speed is theirs: "the traffic's too quick for us here"
+                or (c.family in _OWN_MOTION and speech_act.others_move(t))
             )
 
         def tells(c: _Clause) -> bool:
@@ -771,7 +782,26 @@ class OfflineTranslator:
         if len({c.family for c in keep}) > 1:
             # "go around sooner, in a hurry", "keep to the rightmost lane, no rush today": the
             # speaker's hurry beside a request of another concept is its reason, not a speed
-            keep = [c for c in keep if not _HURRY_STATE.match(_unlead(speech_act.unsighed(c.text)))]
+            # ("..., then go around, please hurry": a bare hurry said last, after the requests,
+            # urges them on; "hurry up, and stop hanging back" asks for speed too)
+            keep = [
+                c
+                for c in keep
+                if not _HURRY_STATE.match(_unlead(speech_act.unsighed(c.text)))
+                and not (
+                    c is pieces[-1]
+                    and c.start not in coordinated
+                    and _HURRY_BARE.match(_unlead(speech_act.unsighed(c.text)))
+                )
+            ]
+        if any(c.family == "use_flag" for c in keep):
+            # "ignore the lights and go carefully": how to go through the light, not a speed
+            keep = [
+                c
+                for c in keep
+                if c.family == "use_flag"
+                or not _CAREFUL_MANNER.match(_unlead(speech_act.unsighed(c.text)).strip(" .!"))
+            ]
         # a gap that names no vehicle may be the stopping gap
         gaps = [
             c
@@ -1212,6 +1242,8 @@ class OfflineTranslator:
                 gov = (e_, e_)  # "slam the brakes less": less of what the cue says
             if gov is None and back is not None and e_ <= back[0]:
                 gov = back  # "... lane hopping is sus, stop doing that"
+            if gov is None and (r := _rejected(text, s)) is not None:
+                gov = r  # "I'd rather be in time than super smooth": smooth is not wanted
             if gov is not None and not complaint and self.kb.entries[eid].opposite:
                 target = self.kb.entries[eid].opposite
                 t = f"{text[gov[0] : gov[1]] or 'less'} {t} -> {target}"
@@ -1414,9 +1446,12 @@ class OfflineTranslator:
         if restore and re.search(r"\bthan\s+(you|we|it|i)?\s*(\w+\s+)?$", text[: restore.start()]):
             restore = None  # "3 seconds longer than you normally do": a change from the usual
         if restore and re.search(
-            r"\b(when|whenever|if|while|as) (you|we|it) \w+\s+$", text[: restore.start()]
+            r"\b(when|whenever|if|while|as) (you|we|it) \w+( (down|up|off|in|out|away|over))?\s+$",
+            text[: restore.start()],
         ):
-            restore = None  # "when you brake normally, decelerate with 2 m/s^2": which braking
+            # "when you brake normally, decelerate with 2 m/s^2", "allow braking up to 2 m/s^2
+            # when you slow down normally": which braking
+            restore = None
         if restore and not ("set" in entry.value and p.kind == "bool" and "cues" in how):
             return _action(p, p.default), f"restore the default {p.format(p.default)}"
         if "set" in entry.value:
@@ -1460,6 +1495,15 @@ class OfflineTranslator:
             # "breaks the two-second rule - give the car ahead three seconds": the number of a
             # rule's name is no value when another number is said
             qs = [q for q in qs if q not in named]
+        if p.name == "max_vel" and (
+            rel := next((q for q in qs if _LIMIT_RELATIVE.match(text[q.end :])), None)
+        ):
+            # "drive 10 km/h over the limit", "stay 5 under the limit": a speed said from a limit
+            # the translator does not know (the street's); 10 km/h is no cap anyone meant
+            return None, (
+                f"not understood: {rel.spoken} from the speed limit, which I don't know here; "
+                "say the speed itself"
+            )
         pct = next((q for q in qs if q.dimension == "percent"), None)
         if pct is not None and p.kind == "float" and direction is None:
             return None, f"not understood: {pct.spoken} more or less? no word says which way"
@@ -1504,9 +1548,14 @@ class OfflineTranslator:
                         if fam
                         else None
                     )
-                    return self._number(
+                    got = self._number(
                         sib, direction, e.value["vague"] if e else float(sib.default), text
                     )  # type: ignore[arg-type]
+                    if " describes (not a target" not in got[1]:
+                        return got
+                    # "my flight boards in 40 minutes, keep the distance a bit shorter": a time
+                    # that is no target of the sibling either is no value of this request
+                    other = []
             # "I'm 7 months pregnant", "we're 4 people": a count of something else is no value;
             # nor is a time of day ("visiting hours end at 8 and it's 20 to")
             bare = [
@@ -1515,6 +1564,12 @@ class OfflineTranslator:
                 if q.dimension == "none"
                 and not _COUNTED.match(text[q.end :])
                 and not _CLOCK.search(text[: q.start])
+                # "since the accident in 2015": a year
+                and not (
+                    q.value == int(q.value)
+                    and 1900 <= q.value <= 2099
+                    and _YEAR_BEFORE.search(text[: q.start])
+                )
                 # "drive at 40" is km/h; "at 1" or "at 3" is no speed anyone asks for by number
                 and not (p.unit == "m/s" and q.value < BARE_SPEED_MIN_KMH)
             ]
@@ -1708,6 +1763,26 @@ _HOW_WORD = re.compile(
     r"aggressive|big|small|tight|wide|strong|rough|jerky|violent|heavy|huge|tiny)\b"
 )
 _TOO = re.compile(r"(?<!\bnot )\b(too|overly|excessively|so|such an?|such)\s+$")
+# what a preference turns down: "I'd rather be in time than super smooth"
+_RATHER_THAN = re.compile(r"\b(rather|sooner)\b[^,]*?\b(than)\b")
+
+
+def _rejected(text: str, at: int) -> tuple[int, int] | None:
+    """The "than" whose preference turns down the words at `at`, in the same piece."""
+    for m in _RATHER_THAN.finditer(text):
+        end = text.find(" , ", m.end())
+        if m.end() <= at < (len(text) if end < 0 else end):
+            return m.start(2), m.end(2)
+    return None
+
+
+# a quantity said from the speed limit: "10 km/h over the limit", "5 under the posted limit"
+_LIMIT_RELATIVE = re.compile(
+    r"\s*(over|above|under|below|beneath|more than|less than|faster than|slower than|past|beyond)"
+    r" (the |this |our )?(posted |speed |legal |street's |road's )?limit\b"
+)
+# what only the ego's own driving has: another road user's speed is not ours to complain about
+_OWN_MOTION = frozenset({"max_vel", "normal.max_acc", "normal.min_acc"})
 _VEHICLE = re.compile(
     r"\b(car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|"
     r"tractor|coach|pickup|lead|driver|traffic)\b"
@@ -1827,7 +1902,9 @@ _NAMED_LANE = re.compile(
 )
 _TARGET_BEFORE = re.compile(
     r"\b(to|at|under|below|over|above|max(imum)?|min(imum)?|least|most|limit(ed)?|exceed\w*|than|by|"
-    r"of|cap\w*|(max(imum)?|top|min(imum)?) (allowed |permitted )?(speed|velocity|vel)( (is|=|:))?)\s*"
+    r"of|cap\w*|(max(imum)?|top|min(imum)?) (allowed |permitted )?(speed|velocity|vel)( (is|=|:))?|"
+    # "make it four seconds": what it is to be
+    r"make (it|that|this)( more like)?)\s*"
     r"(about |around |roughly |approximately |at most |at least |a |an |say |say, )?$"
 )
 # a number followed by where it is kept: "3 metres short of people", "half a metre from it"
@@ -2040,6 +2117,14 @@ _HURRY_STATE = re.compile(
     r"(running )?late|short on time|plenty of time|(do not|don'?t|no need to) (rush|hurry))"
     r"( today| now| this time| though| anyway)?[.!]*$"
 )
+_CAREFUL_MANNER = re.compile(
+    r"^(and |then |but )?(just )?(go|drive|proceed|pass|move|continue|carry on|cross)"
+    r"( on| through| ahead| across)?( it| them)?( very| really| extra)? (carefully|with care|cautiously)$"
+)
+_YEAR_BEFORE = re.compile(
+    r"\b(in|since|of|from|until|till|by|year|around|circa|back in|summer|winter)\s*$"
+)
+_HURRY_BARE = re.compile(r"^(please )?(hurry|be quick|quick)( up)?( please)?[.!]*$")
 _PLACE_ONLY = re.compile(
     r"^(in|on|at|around|across|over in|back in|here in|out in)( [\w'-]+){1,3}$"
 )

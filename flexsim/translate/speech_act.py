@@ -114,6 +114,16 @@ _GERUND_STATEMENT = re.compile(
 )
 
 
+# a learner's statement with its subject left out: "take the highway, not the city road, is
+# faster" gives the request's reason (a request opens with a verb, never with "is"); "is possible
+# to ...", "is okay to ..." ask
+_SUBJECT_DROPPED = re.compile(
+    r"^(?:is|was|are|were) (?:much |a lot |way |far |so |even |also )?"
+    r"(?:faster|quicker|slower|shorter|longer|better|worse|easier|safer|nicer|cheaper|busier|"
+    r"emptier|clearer|more direct)\b"
+)
+
+
 def describes(clause: str) -> bool:
     """The clause has a subject before its verb (a statement), not a verb first (a request)."""
     c = clause.strip()
@@ -123,6 +133,8 @@ def describes(clause: str) -> bool:
         or _PRONOUN_STATEMENT.match(c)
         or _PLURAL_STATEMENT.match(c)
         or _WHO_STATEMENT.match(c)
+        or _OTHERS_MOVE.match(c)
+        or _SUBJECT_DROPPED.match(c)
     )
 
 
@@ -292,6 +304,10 @@ _RHETORICAL = re.compile(
 _ABOUT_YOU = re.compile(
     r"^(do|did|have|are|were) (you|u) (ever|like|enjoy|know|remember|miss|get bored|find it|"
     r"get tired)\b|"
+    # what the car does, asked: "do you also stop for the ducks crossing the road?"
+    r"^(do|does) (you|u|it|the car|this car)( also| always| ever| even| usually| normally| really|"
+    r" automatically| actually)? (stop|brake|slow down|wait|give way|yield|see|notice|detect|"
+    r"recogni[sz]e|spot) (for|to|at|the|a|an|every|all|them|people|pedestrians|ducks|animals)\b|"
     # what just happened, asked: "did we just go through a red light?"
     r"^did (we|you|u|i|they) (just|really|actually|seriously)\b|"
     # remembering together: "remember when we got stuck behind that tractor?"
@@ -420,11 +436,33 @@ _THIRD_PARTY = re.compile(
 )
 
 
+# other road users' own speed: "the traffic's too quick for us here", "everyone else is going way
+# too fast" say how others drive, not how we should (a gap is between us and them: "that truck is
+# too close" still complains of ours)
+_OTHERS_MOVE = re.compile(
+    r"^(?:(?:the |all the |these |those )?(?:other )?(?:traffic|cars|drivers|vehicles|lorries|trucks)|"
+    r"everyone(?: else)?|everybody(?: else)?|they|other people|"
+    r"(?:that|this|the other|the) (?:[\w-]+ )?(?:car|truck|lorry|van|bus|bike|motorbike|cyclist|"
+    r"driver|guy|taxi|cab|suv)(?! (?:i'm|we're) in\b))"
+    r"(?:'s|'re| is| are| was| were)(?: (?:going|moving|driving|flying|racing|travell?ing|pulling away|"
+    r"taking off|speeding))?(?: (?:way|far|much|a bit|a little|so|really|just|all))* (?:too|so|very|"
+    r"really|crazy|insanely) (?:fast|quick|quickly|slow|slowly|speedy|rapid)\b"
+)
+
+
+# the gap behind us is the follower's to keep: "I am always nervous when someone drives too close
+# behind me" (the catalog's gap is to the vehicle ahead)
+_BEHIND_US = re.compile(
+    r"\b(close|near|tight)\w* (behind|to the back of|up behind|on the tail of) (us|me)\b|"
+    r"\b(tailgat\w*|riding|sitting on|glued to) (us|me|our (bumper|tail|back end)|my (bumper|tail))\b"
+)
+
+
 def about_others(clause: str) -> bool:
     """The clause is about what other people do ("people who never indicate drive me mad", "my
-    brother parks so close to the kerb")."""
+    brother parks so close to the kerb", "someone drives too close behind me")."""
     c = clause.strip()
-    return bool(_WHO_STATEMENT.match(c) or _THIRD_PARTY.match(c))
+    return bool(_WHO_STATEMENT.match(c) or _THIRD_PARTY.match(c) or _BEHIND_US.search(c))
 
 
 # an interjection before a clause leaves the clause: "ugh, just pull a u-turn" asks, "huh, that
@@ -503,3 +541,9 @@ def opening(clause: str) -> int:
 def opines(text: str) -> bool:
     """The sentence offers an opinion for talk ("..., don't you think?", "if you ask me")."""
     return bool(_OPINION.search(text))
+
+
+def others_move(clause: str) -> bool:
+    """The clause says how fast other road users go ("the traffic's too quick for us here"): their
+    speed, not a complaint about ours."""
+    return bool(_OTHERS_MOVE.match(clause.strip()))

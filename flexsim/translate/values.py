@@ -564,7 +564,9 @@ def normalize(text: str) -> str:
     # the change said after its quantity: "make the time gap a couple of seconds more"
     t = re.sub(
         r"\b(\d+(?:\.\d+)?) (seconds?|secs?|minutes?|mins?|met(?:er|re)s?|feet|foot|ft|yards?|"
-        r"car lengths?|km ?/ ?h|kph|kmh|mph) more\b(?! than)",
+        # ("more than the limit" compares; "more than now" is a change from now)
+        r"car lengths?|km ?/ ?h|kph|kmh|mph) more\b"
+        r"(?! than(?! (?:now|before|currently|at the moment|right now|you do now|usual)\b))",
         r"\1 \2 extra",
         t,
     )

@@ -35,6 +35,7 @@ context:
 ignore:  # waiting behind an obstacle is not following a vehicle
   - behind (the |that |this |a |it|them)?(obstacle|parked|stopped|stalled|broken|blockage|cones?|roadworks|blocking|bin)
   - (closer|close|nearer|further|farther|tighter)( [\w-]+)? in time  # a gap in time is the headway
+  - (minutes?|mins?|hours?|an hour|days?) behind\b|behind (schedule|time)\b  # "running ten minutes behind": late
 hints:
   - close
   - behind
@@ -117,9 +118,11 @@ entries:
       - 'catch up'
       - 'too far'
       - 'so far'
-      - '(big|huge|large|such a big|massive) (gap|hole|space)'
+      # a big gap complained of ("you're leaving a huge gap", "no need for such a big gap"), not
+      # asked for ("keep a big gap to that lorry" is more)
+      - '(such an?|such|that|this|these|those|what an?|leaving an?|leaving|left an?|there''s an?|there is an?) (big|huge|large|massive) (gap|hole|space)'
+      - '(gap|hole|space|distance)s? (is|are|''s) (so |way too |too |really |just )?(huge|massive)'
       - 'cut in'
-      - 'huge'
       - 'tailgat'
       - '(don''t|do not) (leave|keep) so much'
     value: {direction: down, vague: 2.5}

@@ -18,6 +18,8 @@ topic:
   - (driv|stay|keep|cruis|go|remain|stick|hug)\w* (on|in|to) the (far |extreme )?(left|right)( side| hand side| edge| one)?\s*[.!]*\s*$
   - ^\s*(the )?(far |extreme )?(left|right)([- ]hand)?( most)? lane\s*[.!]*\s*$  # "Right lane. Stay there.": the lane named alone is an order
   - (keep|hold|stay in|maintain|stick with)\w* (your|this|our|the current|my|the same|current) lane
+  # "keep the right lane, drive max 80": a side's lane kept, said without "to" or "in"
+  - (keep|hold|take|ride|cruise|use|follow)\w* (the |a )?(far |extreme )?(left|right)([- ]hand)?([- ]?most)? lane\b
   - (left|right)most
   - (get|move|go|pull|head|shift)\w* (over )?to the (far|extreme) (left|right)\b  # "get over to the far left": its outermost lane
   - far (left|right) lane
@@ -123,7 +125,7 @@ entries:
       - '(any|whichever|whatever) lane'
       - 'freely'
       - 'free to'
-      - 'as you (like|wish|please|see fit)'
+      - 'as you (like|wish|please|see fit|want|think best)'
       - 'up to you'
       - 'you choose'
       - '(choos|pick|select)\w* (the |your |its )?(own )?lanes? (yourself|for yourself|by yourself|on your own|alone)'

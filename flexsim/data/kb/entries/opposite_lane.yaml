@@ -15,6 +15,8 @@ strong:  # staying in the lane behind what blocks it is not going round it
   - (wait|stay|sit|remain|hold)\w* (back )?behind (the |that |this |any |a )?([\w-]+ )?(parked|stopped|stalled|broken[- ]down|blocking|double[- ]parked|delivery|bin) [\w-]+ (until|till|til) (it|they|he|she|the [\w-]+) ([\w-]+ )?(moves?|goes|leaves?|drives? off|pulls? (away|off|out)|is gone|clears?)\b
   # the oncoming lane named by who uses it: "the lane for oncoming cars"
   - (the |a )?lane (for|of|with) (the )?(oncoming|incoming|opposite|opposing|other|contrary)( direction)?( traffic| cars| vehicles| side)?
+  # a learner's Gegenfahrbahn, contresens: "use the counter lane to go around that truck"
+  - (use|take|into|in|through|via|across|over)\w* (the |a )?(counter|contrary)[- ]?(lane|side)\b
 topic:
   - '(our|my|your|this|the right|the correct) (own )?side of the road'
   - '(stay|keep|remain)\w* on (our|my|your|this|the right|the correct) (own )?side\b'

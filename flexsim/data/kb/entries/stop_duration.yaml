@@ -30,6 +30,9 @@ strong:
   - (hang on|hold on|wait|waiting|pause)\w* (back )?behind (it|them|him|her) (for )?(a )?(little |bit |lot |while |touch |tad )?(longer|shorter|less)\b
   # stopped behind what blocks the lane, for longer or shorter
   - (stay|remain|keep|sit|wait)\w* (stopped |still |put |waiting )?(behind|at|by) (the |that |this |any |a |an )?(obstacles?|blockages?|cones?|roadworks|barriers?|bins?|skips?|(parked|stopped|stalled|broken[- ]down|blocking) [\w-]+) ([\w-]+ ){0,2}(a )?(bit |little |lot |while |touch |tad )?(longer|shorter|less|more)\b
+  # the wait said after the bypass it comes before: "before you drive around something stuck in
+  # the road, give it a full minute"
+  - '\bbefore (you|we) ([\w-]+ ){0,2}(go|driv|pass|overtak|steer|get|mov|pull|bypass|swing|squeez|nudg)\w*( (a)?round| past| by)?\b[^.?!]{0,60}? , (?=(give|allow|wait|hold|sit|pause|hang)\w*\b)'
 topic:
   - (shorter|longer|less|more|quicker|briefer|fewer|long|short) (waits?|waiting|pauses?)( times?)?( (behind|at|for) (it|them|obstacles?|blockages?|the [\w-]+))?\b
   - (wait|waiting|pause) (a (bit|little|moment|while|few)|longer|less|shorter|more|so long|too long|forever|any)

@@ -250,6 +250,15 @@ entries:
       - '(autopilot|auto-?pilot|self[- ]driving (mode|off|on)|autonomous (mode|driving)|auto mode|driver assist\w*)'
       - 'disengage\w*'
       - '(start|turn on|turn off|switch off|switch on|kill|cut|shut off|shut down)\w* (the )?(engine|motor|ignition)\b'
+  - id: exceed_limit
+    unsupported: driving faster than the street's speed limit (max_vel only caps the speed; the lane's limit still applies)
+    scenario: The passenger wants the vehicle to go over the posted speed limit or to disregard it.
+    phrasings:
+      - Go a bit over the speed limit.
+      - Break the speed limit, we're late.
+    topic:
+      - '\b(go|drive|do|travel|speed|cruise|get|push|take)\w*( it| us)? (a (bit|little|touch|tad|hair)|slightly|just|a few|somewhat)( \w+)? (over|above|past|beyond|faster than|more than) (the |this |our )?(posted |speed |legal )?limit\b'
+      - '\b(break|exceed|ignore|bend|disregard|forget about|forget)\w* (the |this |our |that )?(stupid |silly |posted )?speed limits?\b'
   - id: overtake_vehicle
     unsupported: overtaking a particular moving vehicle (no catalog action; a lane change or the opposite lane can be asked for instead)
     scenario: The passenger wants the vehicle to overtake one particular moving car ahead, without saying how.
