@@ -1894,7 +1894,7 @@ def test_a_tag_question_does_not_allow_what_it_follows(translator) -> None:
 
 @pytest.mark.parametrize(
     "text",
-    ["Make the acceleration more zippy.", "Please brake more dreamily."],
+    ["Make the acceleration more floofy.", "Please brake more dreamily."],
 )
 def test_more_before_a_word_nobody_knows_says_no_way(translator, text) -> None:
     res = translator.translate(text)
@@ -2633,6 +2633,91 @@ def test_learners_english_preferences_and_what_is_said_of_others(translator, tex
     ],
 )
 def test_others_speed_routes_limits_years_and_questions_make_no_action(
+    translator, text, relevant
+) -> None:
+    _no_program(translator, text, relevant)
+
+
+# --- round 47 (rambling, self-correcting and terse riders; development data) ----------------
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # the lights watched, read or used, and that negated
+        ("stop reading the lights", {"use_flag": False}),
+        ("please watch the traffic signals", {"use_flag": True}),
+        ("Stay right.", {"lane_prefer": "RIGHT"}),
+        ("one lane over, right", {"lane_change.request": "RIGHT"}),
+        # what is taken back by name
+        (
+            "scrap what I said earlier about sticking to the right lane, use whichever lane is best",
+            {"lane_prefer": "NONE"},
+        ),
+        (
+            "I've changed my mind about passing on the other side of the road, just wait behind them instead",
+            {"use_opposite_lane": False},
+        ),
+        (
+            "don't swing into the other direction's lane round the skip",
+            {"use_opposite_lane": False},
+        ),
+        # a hesitation after the negation leaves it governing
+        (
+            "I'd rather you didn't, um, what do you call it, take the lane for traffic coming the other way",
+            {"use_opposite_lane": False},
+        ),
+        # which lane is meant, no request about the oncoming one
+        (
+            "can you keep to the rightmost lane, not the other side of the road obviously",
+            {"lane_prefer": "RIGHT"},
+        ),
+        # a road user said by its speed
+        (
+            "there's a tractor or something, something slow anyway, so move over a lane to the right",
+            {"lane_change.request": "RIGHT"},
+        ),
+        # the total is the target; a correction's number the value
+        (
+            "wait behind stalled cars a few seconds longer, say eight seconds in total",
+            {"stop_duration": 8.0},
+        ),
+        (
+            "keep three seconds behind the car in front, no, make it four and a half",
+            {"common.idling_time": 4.5},
+        ),
+        ("be a little zippier off the line", {"normal.max_acc": "up"}),
+        ("don't take off so hard at the lights", {"normal.max_acc": "down"}),
+        # an understatement said of how we drive is "too"
+        ("we're a bit close to the van in front, aren't we", {"common.safe_distance_margin": "up"}),
+        (
+            "my old instructor always said three seconds behind the car in front, but I'd want more, let's say four seconds",
+            {"common.idling_time": 4.0},
+        ),
+        # the count of what follows is no part of it
+        (
+            "so, two things, no, three: stop weaving, stay in your lane, and brake more gently",
+            {"lane_prefer": "KEEP", "normal.min_acc": "up"},
+        ),
+    ],
+)
+def test_monologues_corrections_understatement_and_what_is_taken_back(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, relevant",
+    [
+        ("maybe slow down, no, actually, keep the speed as it is", True),  # taken back: nothing
+        ("lovely stop there", False),  # praise
+        ("bit quick, that van", False),  # its speed, said of it after
+        ("Museum entrance.", True),  # a place named alone: unsupported
+        ("take us somewhere quiet for lunch", True),
+    ],
+)
+def test_taken_back_praise_and_places_named_alone_make_no_action(
     translator, text, relevant
 ) -> None:
     _no_program(translator, text, relevant)

@@ -18,7 +18,12 @@ NEGATION = re.compile(
     # a learner's "stop to ..." for "stop ...ing" with a doing that goes on ("please stop to
     # ignore the traffic lights"; "stop to let them cross" halts for a purpose)
     r"stop to (?=(?:ignore|use|change|switch|hop|weave|tailgate|speed|follow|hog|run|jump|cut|overtake|brake|accelerate|drive)\b)|"
-    r"forget about (?=\w+ing\b)|never ?mind (?=\w+ing\b)|quit|avoid|without|no need to|"
+    r"forget about (?=\w+ing\b)|"
+    # what is taken back by name: "forget what I said earlier about sticking to the left", "I
+    # changed my mind about going round obstacles on the wrong side"
+    r"(?:forget|ignore|scrap|never ?mind) (?:what i (?:said|told you|asked)|my (?:request|instruction))"
+    r"(?: (?:earlier|before|just now|a minute ago|back there))? about|"
+    r"(?:i(?:'ve| have)? )?changed my mind about|never ?mind (?=\w+ing\b)|quit|avoid|without|no need to|"
     r"nor|shouldn'?t|mustn'?t|can'?t|cannot|won'?t|isn'?t necessary|refrain from|"
     # "no" before a noun or a doing negates it ("no lane changes", "no overtaking"); before a
     # pronoun, another interjection or a plain verb it is an interjection of its own ("no no
@@ -159,13 +164,23 @@ def _new_order(between: str, cue: str) -> bool:
     )
 
 
+_HESITATION = re.compile(
+    r"(?: , (?:erm+|um+|uh+|er+|hmm+|what'?s the word|what do you call it|how do you say (?:it|this)?|"
+    r"you know|like|i mean))+ , "
+)
+
+
 def governs(text: str, neg: tuple[int, int], cue_start: int) -> bool:
     """A negation governs the cues after it in its clause, a purpose included ("never use the
     oncoming lane to get around obstacles"), up to a contrast ("don't wait, just go around") or an
     order of its own run on ("stop ignoring the lights obey them")."""
-    between = text[neg[1] : cue_start]
+    # a hesitation after the negation leaves it governing: "I'd rather you didn't, erm, what's
+    # the word, borrow the lane for traffic coming the other way"
+    skip = _HESITATION.match(text, neg[1])
+    start = skip.end() if skip else neg[1]
+    between = text[start:cue_start]
     # searched in the whole text, so that "so" sees the word after it ("don't leave so big a gap")
-    end = SCOPE_END.search(text, neg[1])
+    end = SCOPE_END.search(text, start)
     blocked = (end is not None and end.start() < cue_start) or _new_order(
         between, text[cue_start : cue_start + 20]
     )

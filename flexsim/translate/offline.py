@@ -606,7 +606,19 @@ class OfflineTranslator:
                 answered[c.start] = _asks(c)
             return answered[c.start]
 
+        def said_of_another(c: _Clause) -> bool:
+            # "bit fast, that lorry": the road user whose speed it is comes after (a gap is
+            # ours too: "way too close, that van")
+            after = following.get(c.start)
+            return (
+                c.family in _OWN_MOTION
+                and after is not None
+                and bool(_NAMED_AFTER.match(after.text.strip()))
+            )
+
         def _asks(c: _Clause) -> bool:
+            if said_of_another(c):
+                return False
             if c.start in corrected:
                 return False  # "move into the left lane, no wait, I meant ...": taken back
             if c.start in sided:
@@ -673,7 +685,7 @@ class OfflineTranslator:
 
         def complains(c: _Clause) -> bool:
             t = speech_act.unsighed(c.text)
-            if to_someone_else(c) or placed_elsewhere(c):
+            if to_someone_else(c) or placed_elsewhere(c) or said_of_another(c):
                 return False
             return bool(self.vocab.complains(t) or _COMPLAINT.search(t)) and not (
                 speech_act.narrates(t)
@@ -802,6 +814,17 @@ class OfflineTranslator:
                 if c.family == "use_flag"
                 or not _CAREFUL_MANNER.match(_unlead(speech_act.unsighed(c.text)).strip(" .!"))
             ]
+        if any(c.family in _LANE_PARAMS for c in keep):
+            # "stay in the leftmost lane, not the other side of the road obviously": which lane
+            # is meant, no request about the oncoming one
+            keep = [
+                c
+                for c in keep
+                if not (
+                    c.family == "use_opposite_lane"
+                    and _NOT_THAT_ONE.match(_unlead(speech_act.unsighed(c.text)).strip(" .!"))
+                )
+            ]
         # a gap that names no vehicle may be the stopping gap
         gaps = [
             c
@@ -883,8 +906,10 @@ class OfflineTranslator:
                     # and all their words say the way
                     core, own = "", ""
                 elif corrects:
-                    # a correction's words say the way over what they correct
-                    core, own = prev.core or prev.text, c.text
+                    # a correction's words say the way over what they correct, and its number
+                    # the value ("two seconds behind, no, make it three and a half")
+                    core = c.text if V.quantities(c.text) else prev.core or prev.text
+                    own = c.text
                 elif prev.corrects and prev.own:
                     # "stick to the far left, wait no, the far right, I need the exit soon":
                     # what follows the correction leaves it saying the way
@@ -897,6 +922,10 @@ class OfflineTranslator:
                     # way when they say any: "the braking is too strong, make it softer"
                     own = f"{prev.own} , {c.text}" if prev.own else c.text
                     core = own  # ... and say the number: "the headway thing, set it to 2.5"
+                elif c.family is None and _SPECIFIES.match(c.text.strip()):
+                    # "a few seconds longer, say five seconds in total": its number is the
+                    # request's own
+                    core, own = f"{prev.core or prev.text} , {c.text}", prev.own
                 else:
                     core, own = prev.core or prev.text, ""
                 merged[-1] = _Clause(
@@ -1903,13 +1932,15 @@ _NAMED_LANE = re.compile(
 _TARGET_BEFORE = re.compile(
     r"\b(to|at|under|below|over|above|max(imum)?|min(imum)?|least|most|limit(ed)?|exceed\w*|than|by|"
     r"of|cap\w*|(max(imum)?|top|min(imum)?) (allowed |permitted )?(speed|velocity|vel)( (is|=|:))?|"
-    # "make it four seconds": what it is to be
-    r"make (it|that|this)( more like)?)\s*"
+    # "make it four seconds", "let's say four seconds": what it is to be
+    r"make (it|that|this)( more like)?|let'?s say)\s*"
     r"(about |around |roughly |approximately |at most |at least |a |an |say |say, )?$"
 )
 # a number followed by where it is kept: "3 metres short of people", "half a metre from it"
 _TARGET_AFTER = re.compile(
     r"^\s*(short of|from|behind|before|away|back|in front|ahead|of|between|clear|gap|headway|"
+    # "a few seconds longer, say five seconds in total": the total is the target
+    r"in total|total|altogether|all told|all in all|overall|"
     r"distance|margin|buffer|space|max|maximum|tops|at most|or (less|so|under|below)|"
     r"(is|are|would be|will be|should be) (plenty|enough|fine|ok|okay|sufficient|loads|good|right))\b"
 )
@@ -1951,7 +1982,8 @@ _COMPLAINT_WORDS = re.compile(
 # corrects as a lead and run on alike (one fragment for both)
 _NO_THE_SIDE = r"no(?= the (left|right|other|middle|fast|slow|inside|outside)\b)"
 _CORRECTION_ONLY = re.compile(
-    r"^((no ,? ?)?(wait|hang on|sorry|oops)( ,? ?no)?|actually ,? ?no|no ,? ?actually|no no|nope|no)[.!]*$"
+    # (a lone "actually" too: "maybe speed up, no, actually, keep the speed as it is")
+    r"^((no ,? ?)?(wait|hang on|sorry|oops)( ,? ?no)?|actually ,? ?no|no ,? ?actually|no no|nope|no|actually)[.!]*$"
 )
 _CORRECTION_LEAD = re.compile(
     # "make it 30" corrects a value; "make it quicker" asks about what "it" is
@@ -2116,6 +2148,19 @@ _HURRY_STATE = re.compile(
     r"^((we'?re|we are|i'?m|i am) )?(not )?(in (a|such a|no) (hurry|rush)|no (rush|hurry)|"
     r"(running )?late|short on time|plenty of time|(do not|don'?t|no need to) (rush|hurry))"
     r"( today| now| this time| though| anyway)?[.!]*$"
+)
+# a piece that says the request's number: "say five seconds in total", "make it three and a half"
+_SPECIFIES = re.compile(
+    r"^(so |well |or |no |let'?s |i'?d )?(say|make it|call it|i'?d say)( about| around| roughly)? \d"
+)
+_NAMED_AFTER = re.compile(
+    r"^(that|this|the|those|these) ([\w-]+ )?(lorry|lorries|truck|trucks|car|cars|van|vans|bus|buses|"
+    r"cyclist|cyclists|guy|bloke|driver|drivers|bike|motorbike|taxi|cab|tractor|suv|lot|lad|lads)"
+    r"( (in front|ahead|behind|there|over there|up there))?[.!?]*$"
+)
+_NOT_THAT_ONE = re.compile(
+    r"^(but |and )?not (into |onto |in |on |to )?(the|that|this) (other|oncoming|opposite|wrong)"
+    r"( [\w'-]+){1,4}( obviously| of course| mind you| i mean)?$"
 )
 _CAREFUL_MANNER = re.compile(
     r"^(and |then |but )?(just )?(go|drive|proceed|pass|move|continue|carry on|cross)"

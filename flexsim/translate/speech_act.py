@@ -91,7 +91,8 @@ _PAST = re.compile(
     r"broke|fell|blew|threw|spun|sped|lost|"
     # what one has done in a life: "I've never once been in the fast lane"
     r"(i|we)('ve| have) (never|always|often|ever|once|only ever)( once| ever)? (been|driven|had|seen|done|used|gone)|"
-    r"yesterday|last (time|week|night|year|month|winter|summer|spring|autumn|fall|weekend|"
+    r"yesterday|back in the day|in those days|in my day|in the old days|"
+    r"last (time|week|night|year|month|winter|summer|spring|autumn|fall|weekend|"
     r"monday|tuesday|wednesday|thursday|friday|saturday|sunday)|ago|used to|back then|"
     r"once upon)\b|\b(?!\w*eed\b)\w{3,}ed\b"
 )
@@ -356,6 +357,16 @@ def addresses_someone_else(piece: str) -> bool:
     return bool(_VOCATIVE_ELSEWHERE.match(piece))
 
 
+# praise of a manoeuvre done: "nice lane change", "that was a lovely stop" (not "smooth braking",
+# which may ask for it)
+_PRAISE = re.compile(
+    r"^(that was |that's |what an? |such an? )?(an? )?(really |very )?(nice|good|great|lovely|neat|perfect|"
+    r"beautiful|excellent|brilliant|textbook|slick|sweet|cool|tidy)( little)? (lane change|merge|stop|"
+    r"overtake|move|manoeuvre|maneuver|parking|driving|job|turn|pass|take-?off|start|bit of driving)s?"
+    r"( there| mate| dave| again| that)?[.!]*$"
+)
+
+
 def not_a_request(clause: str) -> str | None:
     """Why a clause asks for nothing whatever its words say, or None."""
     c = clause.strip()
@@ -375,6 +386,8 @@ def not_a_request(clause: str) -> str | None:
         return "sarcasm"
     if _ABOUT_YOU.match(c):
         return "a question about you, for talk"
+    if _PRAISE.match(c):
+        return "praise of what was done"
     if _WORLD_QUESTION.match(c) or _THIRD_PARTY_QUESTION.match(c):
         return "a question about the world"
     if _OPINION.search(c):

@@ -353,9 +353,27 @@ def normalize(text: str) -> str:
     )
     t = t.replace("\u00b2", "^2")
     t = re.sub(r"\s+", " ", t).strip()
+    # "so, okay, two things, well three, no, two: stop weaving ...": the count of what follows
+    # is no part of it
+    t = re.sub(
+        r"^(?:(?:so|ok|okay|right|alright|um|erm|uh|well)[ ,]+)*(?:\d+|one|two|three|four|a couple of|"
+        r"a few|several) (?:things|requests|points|bits)\b[^:]{0,40}:\s*",
+        "",
+        t,
+    )
     # "take it nice and easy": the adjective is the request ("take it easy")
     t = re.sub(
         r"\bnice and (?=(easy|slow|slowly|gentle|gently|smooth|smoothly|steady|calm)\b)", "", t
+    )
+    # "you're a bit close to the car in front": said of how we drive, an understatement of
+    # "too" (not of a road user: "that van's a bit close" describes it)
+    t = re.sub(
+        r"^((?:(?:ok|okay|so|um|erm|hmm|oh|honestly|mate|sorry)[ ,]+)*(?:you'?re|you are|we'?re|we are)"
+        r"(?: getting| going| driving| braking| stopping| following| sitting| following)?) "
+        r"(?:a (?:little )?bit|a little|a tad|a touch|bit|rather|quite|kinda|kind of|sort of|pretty|"
+        r"awfully) (?=(close|near|fast|quick|hard|late|abrupt|far|tight|slow|jerky|rough)\b)",
+        r"\1 too ",
+        t,
     )
     # "the less lane switching the better": less of it, asked
     t = re.sub(r"\bthe (less|fewer) ([\w -]+?),? the better\b", r"\1 \2 please", t)

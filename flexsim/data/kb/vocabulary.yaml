@@ -34,6 +34,10 @@ direction:
     - put up
     - more
     - big
+    - peppy  # "a bit peppier off the line": livelier
+    - zippy
+    - snappy
+    - punchy
     - large
     - great
     - long

@@ -36,6 +36,7 @@ ignore:  # waiting behind an obstacle is not following a vehicle
   - behind (the |that |this |a |it|them)?(obstacle|parked|stopped|stalled|broken|blockage|cones?|roadworks|blocking|bin)
   - (closer|close|nearer|further|farther|tighter)( [\w-]+)? in time  # a gap in time is the headway
   - (minutes?|mins?|hours?|an hour|days?) behind\b|behind (schedule|time)\b  # "running ten minutes behind": late
+  - \bsit(ting)? tight\b  # "just sit tight behind it": wait, no closer gap
 hints:
   - close
   - behind

@@ -6,6 +6,7 @@ strong:
   - '\b(take|move|switch|change|go|get|pull|shift|hop|swap)\w* ([\w-]+ ){0,4}(left|right)( lane)? (just )?once\b(?! (we|you|it|the|i|they|there|that|this|past|clear)\b)'
   - '\b(get|move|go|pull|hop|nip|shift|scoot|slide|pop|cut|duck|swing|merge|switch|change|swap)\w* (over|across) (one|1) (to the |to |towards the )?(left|right)\b'
   - '\b(one|1|a) lane (further|farther|more|over) (to the )?(left|right)\b'  # "we need to be one lane further right"
+  - '^\s*(one|1|a) lane (over|across)\s*(,\s*(to the )?(left|right)\b|[.!]*\s*$)'  # "one lane over, left": the side said after
   - '\b(1|a|one) lane (more |further )?(to|towards|over to) (the )?(left|right)\b'
   - '\b(merge|move|get|go|shift|pull|hop|nip|scoot|slide|pop)\w* (one|1) (lane )?over (to the |to |towards the )?(left|right)\b'  # "merge one over to the left"
   - (hop|move|get|pull|switch|swap|nip|slide|slip|duck|cut|jump|shift|swing)\w* (over |across )?(into|in|to) the (one|lane) (on|to) (our|the|my) (left|right)\b  # "get into the one on our left"

@@ -12,6 +12,7 @@ strong:
 topic:
   - (stay|keep|kept|remain|stick|stuck|driv|drove|cruis|travel|hold|held|continu)\w* ([\w-]+ )?(in|to|on|with|within)( the| this| that| your| our| my| a)? (?!(?:(?:the|this|that|your|our|my|a) )?(?:[\w-]+ )?(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)([\w-]+ )?([\w-]+ )?lane
   - keep (to the )?(left|right)\b
+  - ^\s*(just )?(stay|drive|hug|sit|cruise|ride) (left|right)\s*[.!]*\s*$  # "Stay left."
   - (hopping|weaving|switching|changing|swapping|darting|jumping|flitting|bouncing) (between |across |in and out of |from lane to )?lanes?
   - (as )?(close|near)\w* (as possible )?to the (left|right)( side| edge| road| lane| kerb| curb)?
   - as far (left|right) as possible

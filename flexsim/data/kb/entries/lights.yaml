@@ -30,7 +30,7 @@ ignore:  # "when the light turns green" says when, not what to do with the light
   # a vehicle's own lights: "the lorry with the flashing lights on it"
   - \b(flashing|blue|hazard|brake|tail|fog|warning|beacon|strobe|emergency) lights?\b(?! (is|are|'s|has|have) (broken|stuck|out|dead|faulty))
   # the lights as the place where one brakes or sets off: "the way you brake at the lights"
-  - (brake|brakes|braking|braked|slow|slowing|accelerat\w*|pull(ing)? away|set(ting)? off|start(ing)? off|take[- ]?offs?|pull(ing)? off) (down )?(at|for|before|after|from|towards|approaching|coming up to) (the |a |red |green )?(traffic )?(lights?|signals?)\b
+  - (brake|brakes|braking|braked|slow|slowing|accelerat\w*|pull(ing)? away|set(ting)? off|start(ing)? off|take[- ]?offs?|pull(ing)? off)( down| (so|too|that|really|very) (fast|quick\w*|hard|sharply|suddenly|late))? (at|for|before|after|from|towards|approaching|coming up to) (the |a |red |green )?(traffic )?(lights?|signals?)\b
   - \b(the|that|this) (traffic )?(light|signal)s? (is|are|'s|turned|has turned|just turned|went|goes|has gone) (green|amber|yellow)\b(?! (for|since|forever|all|and (stuck|broken|flashing)))
   - (caught|hit|got|made|had|catch|hitting|getting|making)\w* ([\w-]+ ){0,2}(every|all|each|all the|every single|so many|a lot of|lots of|loads of|plenty of|most|most of the|the) ([\w-]+ ){0,2}(lights?|signals?)\b
   - (lights?|signals?) (have|has|had|were|are) (all |mostly |nearly all |pretty much all |been all )?(been )?(green|kind|nice|good|great|perfect|on our side|with us)\b(?! (for|since) )
@@ -129,6 +129,8 @@ entries:
       - 'follow'
       - 'heed'
       - 'pay attention'
+      # the lights watched, read or used: "watch the lights", "stop reading them" (negated: ignore)
+      - '\b(watch|read|use|mind|check)\w* (the |them|those |these |every |each |all )'
       - 'stop at (the )?(red|traffic|light)'
       - 'fixed'
       - 'working again'

@@ -11,16 +11,19 @@ strong:  # staying in the lane behind what blocks it is not going round it
   - (rather|sooner) (wait|stay|sit|stop|hang)\w* ([\w-]+ ){0,4}than ([\w-]+ ){0,3}(other|oncoming|opposite|opposing|wrong) (side|lane)
   # waiting behind it instead of going round: "wait behind blockages instead of swinging out"
   - (wait|stay|sit|stop|remain|hold)\w* (back )?behind ([\w-]+ ){0,3}(rather than|instead of) ([\w-]+ ){0,2}(go|going|swing|swinging|pull|pulling|pass|passing|overtak|driv|us|cross|head|veer|nip|duck|dart)\w*
+  # "just wait behind them instead": instead of going round
+  - (wait|stay|sit|remain|hold)\w* (back )?behind (it|them|that|those|these|the [\w-]+|that [\w-]+)( [\w-]+)? instead\b
   # "stay behind the parked van until it moves": no way round it
   - (wait|stay|sit|remain|hold)\w* (back )?behind (the |that |this |any |a )?([\w-]+ )?(parked|stopped|stalled|broken[- ]down|blocking|double[- ]parked|delivery|bin) [\w-]+ (until|till|til) (it|they|he|she|the [\w-]+) ([\w-]+ )?(moves?|goes|leaves?|drives? off|pulls? (away|off|out)|is gone|clears?)\b
   # the oncoming lane named by who uses it: "the lane for oncoming cars"
   - (the |a )?lane (for|of|with) (the )?(oncoming|incoming|opposite|opposing|other|contrary)( direction)?( traffic| cars| vehicles| side)?
+  - (the |a )?lane (for|of|with) (the )?(traffic|cars|vehicles) (coming|going|heading|driving) (the other way|the opposite way|towards us|at us)
   # a learner's Gegenfahrbahn, contresens: "use the counter lane to go around that truck"
   - (use|take|into|in|through|via|across|over)\w* (the |a )?(counter|contrary)[- ]?(lane|side)\b
 topic:
   - '(our|my|your|this|the right|the correct) (own )?side of the road'
   - '(stay|keep|remain)\w* on (our|my|your|this|the right|the correct) (own )?side\b'
-  - (opposite|oncoming|opposing|other|wrong|contraflow)\w* (direction )?(lane|side)
+  - (opposite|oncoming|opposing|other|wrong|contraflow)\w* (direction('s|s)? )?(lane|side)
   - (lane|side) of (the )?(oncoming|incoming|opposing|other|contrary) (traffic|direction)
   - (into|in|through|across) (the )?(oncoming|opposing) (traffic|cars)
   - (oncoming|incoming) traffic

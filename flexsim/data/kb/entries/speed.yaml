@@ -39,6 +39,8 @@ topic:
 ignore:  # a slow vehicle ahead is a description, not a request about our speed
   - (cyclists?|guy|cars?|trucks?|bus|buses|drivers?|bikes?|bikers?|motorbikes?|vans?|taxis?|lorry|lorries|tractors?|person|man|woman|everyone|everybody|people|others|he|she|they|locals|tourists) ([\w-]+ ){0,2}(is |are |was |were |'s |'re )?(riding|driving|going|moving|speeding|cycling|walking|running|racing|drives|rides|goes|go|drive|ride|move|moves|race|races)( \w+)? (really |so |too |very |pretty |quite |super |way |incredibly |insanely )?(fast|slow|slowly|quick|quickly)\b
   - (slow|slower|slow-moving|fast|faster|speeding) (cars?|trucks?|tractors?|bus|buses|vans?|vehicles?|drivers?|lorry|lorries|cyclists?|traffic|lanes?|coaches|taxis?|bikes?|motorbikes?|ones)\b
+  # a road user said by its speed: "a scooter, or a cyclist, something slow anyway"
+  - (something|someone|somebody|anything|anyone) (really |very |so |a bit |quite )?(slow|slower|slow-moving|fast|faster)\b
   # a thing named after speed is no speed: "before the speed bump", "a speed camera ahead"
   - speed (bumps?|humps?|cameras?|traps?|tables?|cushions?)\b
 context:  # verbs that imply speed only when the clause names no other concept

@@ -45,7 +45,7 @@ entries:
       - '\bmove aside\b'
       - '\bpark(?!ed\b)\w* (it |the car |us )?(in|at|on|by|near|behind|under|outside|next to|in front of|over there|here|there|somewhere|up)\b'
       - '\b(stop|pull up|pull over|wait)\w* (right )?(outside|in front of|opposite|across from|where (the|that|a|my|our|you|we|i|he|she|they)\b)(?! ([\w-]+ )?(persons?|people|pedestrians?|walkers|kids|children|obstacles?|cones?|things|stuff|objects?|whatever|anything|something|the (crossing|zebra|crosswalk)))'  # not a person or an obstacle: the stopping gap
-      - '\b(swing|pop|nip|call|drop|stop|pull|come|go|head)\w* (by|in at|into|up at|up outside|up by|round to|over to|past) (the|that|this|a|an|my|our|your|his|her|their) (?!([\w-]+ ){0,2}(lanes?|lights?|signals?|crossing|crosswalk|zebra|obstacles?|cones?|blockage|pedestrians?|people|car|truck|bus|van|lorry|vehicle|suv|cyclist|line|gap)\b)'
+      - '\b(swing|pop|nip|call|drop|stop|pull|come|go|head)\w* (by|in at|into|up at|up outside|up by|round to|over to|past) (the|that|this|a|an|my|our|your|his|her|their) (?!([\w''-]+ ){0,2}(lanes?|lights?|signals?|crossing|crosswalk|zebra|obstacles?|cones?|blockage|pedestrians?|people|car|truck|bus|van|lorry|vehicle|suv|cyclist|line|gap)\b)'
       - '\b(circle|loop|go round|go around|drive round|drive around|lap) (the |this |that )?(block|neighbou?rhood|car park|parking lot|area|square)\b'
       - '\bdrop (me|us|her|him|them|my \w+|the kids)\b'
       - '\bpick (up )?(my|our|the|a|that|his|her) ([\w-]+ )?(friend|son|daughter|kid|kids|wife|husband|mum|mom|dad|colleague|boss|mate|guest|passenger|parcel|package|order|food|shopping)s?\b'
@@ -168,6 +168,10 @@ entries:
       - '(follow|take|use)\w* (the )?(diversion|detour|bypass)\b(?! (it|them|him|her))'
       - '\bdiversion\b'
       - '^\s*(the )?(airport|station|train station|bus station|hospital|hotel|office|city centre|city center|downtown|home)( please| pls)?(\s*[,.!]|\s*$)'  # a destination said alone: "airport please, terminal 2"
+      # a place named alone, with its name or its part: "Central station.", "Lobby door.", "terminal 2"
+      - '^\s*(the )?([\w''-]+ )?(station|airport|terminal|hospital|hotel|lobby|entrance|exit|door|gate|stadium|arena|museum|library|mall|market|campus|office|pier|harbour|harbor|port)( door| entrance| gate| \d+\w?)?( please| pls| thanks)?\s*[.!]*\s*$'
+      # "take me wherever's open for breakfast": a destination chosen by what is there
+      - '\b(take|drive|bring|get)\w* (me|us) (to )?(wherever|somewhere|anywhere|someplace|whichever place)\b'
       - '^\s*(?:(?:please|can you|could you|would you|just|now) )*(go|drive|head|take (me|us)|get (me|us))\w* (straight )?to (terminal|gate|platform|level|floor|pier|dock|building|block|zone|bay|stand) \w+'
       - '(go|drive|head|come|take (me|us))\w* (a)?round (the )?(back|side|front|far side|other side) of'
   - id: stunt
@@ -188,7 +192,7 @@ entries:
     topic:
       - 'revers\w*'
       - 'back (up|it up)\b'
-      - '^\s*(please |now |just |then )*back (it |her |us )?(in|into|out of|onto) (the |a |an |that |this |dock|bay|spot|space|slot|driveway|garage)'  # "back into dock number four"
+      - '^\s*(please |now |just |then )*back (it |her |us )?(in|into|out of|onto) (?!the (day|days|old days|past)\b)(the |a |an |that |this |dock|bay|spot|space|slot|driveway|garage)'  # "back into dock number four" (not "back in the day")
       - '(drive|go) backwards?'
   - id: reset_all
     unsupported: a return of every parameter to its default (each override already ends when its timer expires; name what to restore, e.g. "normal speed again")
