@@ -2721,3 +2721,36 @@ def test_taken_back_praise_and_places_named_alone_make_no_action(
     translator, text, relevant
 ) -> None:
     _no_program(translator, text, relevant)
+
+
+# --- left from rounds 44 and 45 (development data) ---------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # the size complained of beside the stopping gap is of that gap
+        ("stop a metre from the cones, please, don't leave such a big gap", {"stop_margin": 1.0}),
+        ("gather speed a bit faster when we join the motorway", {"normal.max_acc": "up"}),
+        # what is said not to change is left as it is
+        (
+            "keep a longer time gap to the van but not a bigger stopping gap, that's fine as it is",
+            {"common.idling_time": "up"},
+        ),
+    ],
+)
+def test_a_stopping_gap_complained_of_gathering_speed_and_what_is_left_as_is(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, relevant",
+    [
+        ("isn't it odd how the lights on this road are always red when we're late", False),
+        ("i'm less nervous when you keep a big gap", True),  # how one feels: no less gap
+    ],
+)
+def test_a_remark_asked_and_a_feeling_make_no_action(translator, text, relevant) -> None:
+    _no_program(translator, text, relevant)

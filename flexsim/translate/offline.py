@@ -806,6 +806,16 @@ class OfflineTranslator:
                     and _HURRY_BARE.match(_unlead(speech_act.unsighed(c.text)))
                 )
             ]
+        # "... but not a bigger stopping gap, that's fine as is": what is said not to change is
+        # left as it is, not turned the other way
+        left_as_is = {
+            c.start
+            for c in pieces
+            if negation.negations(c.text)
+            and (after := following.get(c.start)) is not None
+            and _AS_IS.match(after.text.strip())
+        }
+        keep = [c for c in keep if c.start not in left_as_is]
         if any(c.family == "use_flag" for c in keep):
             # "ignore the lights and go carefully": how to go through the light, not a speed
             keep = [
@@ -853,6 +863,9 @@ class OfflineTranslator:
                     or _ANAPHOR.search(c.text)
                     or not asks(c)
                     or c.text.lstrip().startswith("no ")
+                    # "stop just half a metre from the obstacle, don't leave such a big gap": the
+                    # size complained of beside the stopping gap is of that gap
+                    or _GAP_SIZE_COMPLAINED.search(c.text)
                     # "stop way back, like, loads of room": a gap with no verb says how much
                     # of the stopping gap beside it
                     or _BARE_GAP.match(c.text.strip())
@@ -862,7 +875,8 @@ class OfflineTranslator:
         # only described, asked of no one: a remark ("the lanes are so big") is an indirect
         # request only where its remedy is understood
         self._remark_only = bool(keep) and not any(asks(c) for c in keep)
-        describing = {c.start for c in pieces if not asks(c)}
+        # (what is left as it is, is context too: its words say nothing of the request beside it)
+        describing = {c.start for c in pieces if not asks(c)} | left_as_is
         for c in pieces:
             if c.family and c not in keep:
                 c.family, c.score, c.matched = None, 0.0, ()
@@ -1259,6 +1273,9 @@ class OfflineTranslator:
                 # "so strong" complains; "not so strong" asks for less of it
                 or bool(re.search(r"(?<!\bnot )\b(so|too|such|such an?)\s+$", text[:s]))
             )
+            if t in ("less", "more") and _FEELING_AFTER.match(text, e_):
+                # "i'm less nervous when you keep a big gap": how the speaker feels, no less gap
+                continue
             if t in ("less", "more") and _degree_of_word(text, s, e_):
                 # "make the braking more sweet": the way is the word's after "more", and no
                 # cue knows that word; "more" alone would guess it
@@ -1950,6 +1967,17 @@ _SUBTRACT = re.compile(
 )
 _KNOCK = re.compile(r"\b(knock|take|shave|drop|cut)\s*$")  # "knock 5 km/h off"
 # "brake less harshly", "fewer sudden stops": less of what the cue (or the concept) says
+_AS_IS = re.compile(
+    r"^(that'?s|it'?s|that is|it is|which is|those are|they'?re)( just)? (fine|ok|okay|good|alright|"
+    r"all right|right|perfect|spot on)( as (it is|is|they are)| the way (it is|they are)| already)?[.!]*$"
+)
+_GAP_SIZE_COMPLAINED = re.compile(
+    r"\b(such|so|too|that) (an? )?(big|huge|large|massive|small|tiny|short|long|wide) (gap|space|distance)"
+)
+_FEELING_AFTER = re.compile(
+    r" (nervous|anxious|scared|afraid|worried|stressed|tense|relaxed|comfortable|calm|safe|sick|"
+    r"carsick|car sick|nauseous|queasy|frightened|at ease|confident|happy|jumpy|on edge|uneasy)\b"
+)
 _LESS_BEFORE = re.compile(r"\b(less|fewer|not as|not so|not as many|not so many)\s+$")
 # a degree word is the degree of the word after it when that word says how: an adverb ("more
 # sweetly") or what something is made or kept ("make the braking more sweet"); not of a noun

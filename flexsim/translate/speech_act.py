@@ -80,7 +80,7 @@ _PLURAL_STATEMENT = re.compile(
 _WHO_STATEMENT = re.compile(
     r"^(people|drivers|those|anyone|anybody|folk|everyone|someone|somebody|cyclists|guys) (who|that)\b|"
     # what everyone here does: "funny how nobody here ever uses the left lane"
-    r"^(it'?s |its |it is )?(funny|weird|strange|odd|amazing|interesting|annoying|crazy|wild|mad) "
+    r"^(it'?s |its |it is |isn'?t it |is it not |ain'?t it )?(funny|weird|strange|odd|amazing|interesting|annoying|crazy|wild|mad) "
     r"(how|that) ([\w-]+ )?(nobody|no one|"
     r"everyone|everybody|people|drivers|they|no-one|the|a|an|some|every|my|our|his|her|their|"
     # "funny how accelerating always feels faster from the back seat": a remark on a thing

@@ -24,6 +24,7 @@ topic:
   - '(shot|shoot\w*|tore|tear\w*|zoomed|raced|leapt|leap\w*|lurched|bolted|rocketed|flew) off\b(?! (the|my|your|his|her|our) (road|bridge|edge|lap|seat|dash\w*|table|shelf|knees?|hands?))'
   - accelerat\w*
   - pick(s|ing)? up speed
+  - gather(s|ed|ing)? (up )?speed  # "gather speed a bit quicker": how fast the speed comes
   - gain(s|ing)? speed
   - (get|getting|gets) up to speed
   - take[- ]?offs?
