@@ -2754,3 +2754,40 @@ def test_a_stopping_gap_complained_of_gathering_speed_and_what_is_left_as_is(
 )
 def test_a_remark_asked_and_a_feeling_make_no_action(translator, text, relevant) -> None:
     _no_program(translator, text, relevant)
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # setting off from stops is the acceleration, not the braking
+        ("pull away from stops a bit more smoothly", {"normal.max_acc": "down"}),
+        # a correction that says only the way is of the concept it takes back
+        ("brake harder, no wait, softer", {"normal.min_acc": "up"}),
+        (
+            "give to the bus in front more seconds, like 4 seconds of following time",
+            {"common.idling_time": 4.0},
+        ),
+        ("speed up bit by bit please, not so sudden", {"normal.max_acc": "down"}),
+        # 50 km/h is the default said in km/h: a target, on neither side of it
+        ("you can go faster, like 50 km/h here", {"max_vel": 50 * KMH}),
+    ],
+)
+def test_setting_off_ways_corrected_and_numbers_beside_where(translator, text, values) -> None:
+    _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, relevant",
+    [
+        ("drop me at the station, and hurry", True),  # the trip urged on: unsupported
+        ("race cars brake much later than you do", False),  # vehicles in general
+    ],
+)
+def test_a_trip_urged_on_and_vehicles_in_general_make_no_action(translator, text, relevant) -> None:
+    _no_program(translator, text, relevant)
+
+
+def test_a_where_after_a_number_is_no_change_by_it(translator) -> None:
+    # "down the hill" says where: "25 mph down" is no change by 25 mph
+    (a,) = translator.translate("don't go over 25 mph down the hill").program
+    assert a.configMode == "set" and float(a.configAction) == pytest.approx(11.176, rel=1e-3)

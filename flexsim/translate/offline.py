@@ -167,6 +167,8 @@ _GAPPED = re.compile(
 )
 _AFTER_BY = re.compile(
     r"^\s*(more|less|faster|slower|quicker|extra|further|closer|longer|shorter|up|down|lower|higher)\b"
+    # "don't go over 20 mph down this street": where, not which way
+    r"(?! (this|the|that|a|our|my) ([\w-]+ )?(street|road|hill|lane|motorway|highway|avenue|way|stretch|bit)\b)"
 )
 
 
@@ -548,6 +550,16 @@ class OfflineTranslator:
             ):
                 c.family, c.score, c.matched = lane.family, max(lane.score, 2.0), lane.matched
                 sided.add(c.start)
+            elif (
+                c.start not in corrected
+                and lane is not None
+                and lane.family
+                and lane.family not in _LANE_PARAMS
+                and _WAY_ONLY.match(c.text.strip())
+            ):
+                # "accelerate faster, no wait, slower": a correction that says only the way is of
+                # the concept it takes back ("slower" alone would be the speed)
+                c.family, c.score, c.matched = lane.family, max(lane.score, 2.0), lane.matched
         if all(c.score < 1.0 for c in pieces):
             # no clause names a concept, at most hints at one ("wait for my friend"): the bare
             # shape of a manoeuvre ("stop just after the bridge") says what was asked. Beside a
@@ -802,7 +814,13 @@ class OfflineTranslator:
                 if not _HURRY_STATE.match(_unlead(speech_act.unsighed(c.text)))
                 and not (
                     c is pieces[-1]
-                    and c.start not in coordinated
+                    # ("take me to the airport, terminal 2, and hurry": the trip urged on)
+                    and (
+                        c.start not in coordinated
+                        or all(
+                            (o.family or "").startswith("unsupported:") for o in keep if o is not c
+                        )
+                    )
                     and _HURRY_BARE.match(_unlead(speech_act.unsighed(c.text)))
                 )
             ]
@@ -1649,7 +1667,9 @@ class OfflineTranslator:
         )
         if q is None:
             q = own[0]
-            side = (q.value > float(p.default)) - (q.value < float(p.default))
+            # (50 km/h is the default 13.89 m/s, said in another unit: on neither side)
+            gap = q.value - float(p.default)
+            side = 0 if abs(gap) < 0.01 else (gap > 0) - (gap < 0)
             by = _BY.search(text[: q.start]) or _AFTER_BY.match(text[q.end :])
             if direction in ("up", "down") and side == (-1 if direction == "up" else 1) and not by:
                 # "slow down, we're doing 60 mph": a number said without to/at/under, on the
@@ -2030,6 +2050,12 @@ _CANCELLED = re.compile(
     r"^((no|oh|ok|okay|actually) ,? ?)*(forget|never ?mind|scrap|scratch|cancel|drop|ditch|skip)\b"
 )
 _SIDE_WORD = re.compile(r"^\s*(right|left)\b")
+_WAY_ONLY = re.compile(
+    r"^(a (bit|little|lot|touch) |much |way )?(slower|faster|gentler|harder|softer|smoother|quicker|"
+    r"sharper|firmer|more|less|closer|nearer|further|farther|longer|shorter|sooner|later|smaller|"
+    r"bigger|larger|wider|tighter|lower|higher|"
+    r"more (gently|slowly|softly|smoothly|quickly|firmly))( please| then| instead)?[.!]*$"
+)
 _SIDE_ONLY = re.compile(
     r"^(to |into |in )?(the )?(far )?(left|right)([- ]hand)?( (one|lane|side))?( please)?[.!]*$"
 )

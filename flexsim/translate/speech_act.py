@@ -72,7 +72,9 @@ _PLURAL_STATEMENT = re.compile(
     r"[\w'-]+s (?:are|were|have been|seem|look)\b|"
     r"^(?:(?:most|many|some|all|other|the|these|those|rally|racing|taxi|cab|bus|truck|lorry|"
     r"delivery|uber|local|young|old|new|professional|german|american|british|italian|french) )*"
-    rf"(?:drivers|people|cyclists|racers|truckers|cabbies|pros|folks|locals|"
+    # (and vehicles in general: "rocket league cars accelerate way faster than u lol")
+    rf"(?:drivers|people|cyclists|racers|truckers|cabbies|pros|folks|locals|cars|trucks|lorries|"
+    rf"vans|buses|bikes|motorbikes|teslas|racecars|race cars|taxis|cabs|"
     rf"tourists|americans|germans|brits|italians|londoners|new yorkers) (?!{_MODAL}\b)(?!please\b)"
     rf"[a-z]+\b"
 )

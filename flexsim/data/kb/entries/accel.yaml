@@ -9,10 +9,10 @@ strong:
   - (floor it|stomp on it|gun it|put your foot down|floor the (gas|pedal|throttle))\w* ([\w-]+ ){0,3}(when|at|from|off|as|once) (the )?(lights?|green|junction|stop|standstill)
   - (get|getting|pull|pulling|come|coming) (off|away from) the (line|lights?|stop)
   # how one pulls away is the acceleration: "I'd feel better if you pulled away a lot more slowly"
-  - (pull|pulls|pulled|pulling) (away|off)( [\w-]+){0,3} (slowly|gently|smoothly|softly|gradually|quickly|quicker|faster|harder|sharply|briskly|more slowly|more gently|less quickly)\b
+  - (pull|pulls|pulled|pulling) (away|off)( [\w-]+){0,4} (slowly|gently|smoothly|softly|gradually|quickly|quicker|faster|harder|sharply|briskly|more slowly|more gently|more smoothly|more softly|more gradually|less quickly)\b
   # the moment of setting off said with a gerund: "put your foot down when pulling away"
   - '([\w''-]+ ){0,4}(every time|whenever|each time|when|while|as soon as|once|as) (pulling away|pulling off|setting off|moving off|starting off|taking off|getting going|getting moving)\b'
-  - (speed up|speeding up|sped up|speeds up|pick up speed|picking up speed|build\w* up speed|build\w* speed|gather\w* speed|get going|go faster|get up to speed)\w* ([\w-]+ ){0,2}(gradually|gently|smoothly|slowly|softly|progressively|less abruptly|more smoothly|more gently|more gradually|briskly|more briskly|more quickly|more sharply|more firmly|harder|more decisively|punchier|more punchily)
+  - (speed up|speeding up|sped up|speeds up|pick up speed|picking up speed|build\w* up speed|build\w* speed|gather\w* speed|get going|go faster|get up to speed)\w* ([\w-]+ ){0,2}(gradually|gently|smoothly|slowly|softly|progressively|less abruptly|more smoothly|more gently|more gradually|briskly|more briskly|more quickly|more sharply|more firmly|harder|more decisively|punchier|more punchily|little by little|bit by bit|a bit at a time|step by step)
 topic:
   - 'off the (line|lights|mark)'
   - '(^|(the|your|this|that|all this|all that) )speeding up (is|was|feels|seems|makes|gets)\b'  # the gerund as a subject: "speeding up is too aggressive"
@@ -55,6 +55,7 @@ entries:
       - '!yank\w*'
       - '!(shove|push|throw)\w* (me|us) (forward|back)'
       - 'progressive\w*'
+      - '(little by little|bit by bit|step by step|a bit at a time)'
       # told not to set off like a rocket: gentler ("don't rocket off from every junction")
       - '(stop|quit|no more|don''t|do not|never) (rocket|blast|bolt|shoot|tear|zoom|race|fly|floor|gun|lurch|jump|leap)\w* (off|away|it|forward)\b'
       - '!(acceleration|accelerating|take-?offs?|starts|launch\w*) ([\w-]+ ){0,3}(harsh|abrupt|hard|sudden|jerky|rough|violent|aggressive)(?!er\b)\w*'  # not "launch harder"
