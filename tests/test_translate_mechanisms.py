@@ -2791,3 +2791,24 @@ def test_a_where_after_a_number_is_no_change_by_it(translator) -> None:
     # "down the hill" says where: "25 mph down" is no change by 25 mph
     (a,) = translator.translate("don't go over 25 mph down the hill").program
     assert a.configMode == "set" and float(a.configAction) == pytest.approx(11.176, rel=1e-3)
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # sitting for a time behind what blocks is the wait, not the timer
+        (
+            "before you pass anything blocking the road, sit behind it for twenty seconds",
+            {"stop_duration": 20.0},
+        ),
+        # what is said to fall short is no target
+        ("leave more time to the van ahead, one second isn't enough", {"common.idling_time": "up"}),
+        # a request endorsed by whom it comes from still asks
+        (
+            "please keep two and a half seconds behind the van in front, that's what my instructor always told me",
+            {"common.idling_time": 2.5},
+        ),
+    ],
+)
+def test_a_wait_sat_out_a_shortfall_and_an_endorsed_request(translator, text, values) -> None:
+    _assert_program(translator, text, values)

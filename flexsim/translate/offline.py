@@ -1553,7 +1553,8 @@ class OfflineTranslator:
                 core  # "you're doing 60 in a 30 zone, slow down to 30": the asking clause's number
             )
         dim = V.DIMENSION_OF_UNIT.get(p.unit, "none")
-        qs = V.quantities(text)
+        # "a couple of seconds isn't enough": what is said to fall short is no target
+        qs = [q for q in V.quantities(text) if not _NOT_ENOUGH.match(text, q.end)]
         named = [q for q in qs if _RULE_NAME.match(text[q.end :])]
         if named and len(named) < len(qs):
             # "breaks the two-second rule - give the car ahead three seconds": the number of a
@@ -2050,6 +2051,10 @@ _CANCELLED = re.compile(
     r"^((no|oh|ok|okay|actually) ,? ?)*(forget|never ?mind|scrap|scratch|cancel|drop|ditch|skip)\b"
 )
 _SIDE_WORD = re.compile(r"^\s*(right|left)\b")
+_NOT_ENOUGH = re.compile(
+    r"\s*(isn'?t|is not|aren'?t|are not|wasn'?t|was not|ain'?t) (nearly |near |quite |really )?"
+    r"(enough|sufficient|plenty|adequate)\b"
+)
 _WAY_ONLY = re.compile(
     r"^(a (bit|little|lot|touch) |much |way )?(slower|faster|gentler|harder|softer|smoother|quicker|"
     r"sharper|firmer|more|less|closer|nearer|further|farther|longer|shorter|sooner|later|smaller|"

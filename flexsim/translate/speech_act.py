@@ -411,9 +411,17 @@ _RELAYED = re.compile(
 )
 
 
+# a request endorsed by whom it comes from: "keep about three seconds behind the car in front,
+# that's what my driving instructor always said" asks (the words cited are the request's own)
+_ENDORSED = re.compile(
+    r", (that'?s|that is|which is|it'?s) (what|how) (my|our|his|her|the|they) ([\w-]+ ){0,3}"
+    r"(always |once |used to )?(said|says|say|taught|teaches|told|tell)\b"
+)
+
+
 def quotes(text: str) -> bool:
     """The sentence quotes or cites words (a song, a saying) rather than saying them to the car."""
-    return bool(_QUOTED.search(text)) and not _RELAYED.search(text)
+    return bool(_QUOTED.search(text)) and not _RELAYED.search(text) and not _ENDORSED.search(text)
 
 
 _IMAGINE = re.compile(

@@ -242,7 +242,8 @@ _TIMER = re.compile(
 )
 _WAIT_BEFORE = re.compile(
     r"\b(wait|waiting|waits|pause|linger|stay stopped|stand still|sit still|hold on|hold|stopped|"
-    r"stationary|hang about|hang around|hanging about|hanging around|sit tight|idle|"
+    r"stationary|hang about|hang around|hanging about|hanging around|sit tight|idle|sit|sitting|"
+    r"hang back|hold back|"
     r"give (it|them|him|her)|allow)\w*"
     # "hold on behind them for about 15 sec": the wait, said after where it is
     r"( (back )?behind (it|them|him|her|the [\w-]+|that [\w-]+))?\s*$"
