@@ -89,6 +89,7 @@ _SET_ASIDE = re.compile(
 _CONDITION = re.compile(
     r"^(when|whenever|while|if|once|after|before|as soon as|each time|every time|in case)\b"
 )
+# a condition with a present verb ("before you steer round a stalled van"): no story
 _CONDITION_NOW = re.compile(
     r"^(when|whenever|if|once|before|as soon as|each time|every time) (you|we) "
     r"(?!(was|were|did|had|got|went|came|saw|ran|drove|hit|took|made|\w+ed)\b)[a-z]+\b"
@@ -1871,10 +1872,12 @@ _YOU_DO = re.compile(
 )
 _YOU_DO_TELLS = re.compile(r"\b(too|so|such|way|always|never|every time|again|like)\b")
 # a request said as what it wants, after "and": "quicker acceleration and a higher top speed"
-_COMPARATIVE_ASK = re.compile(
-    r"(an? |the )?(higher|lower|bigger|smaller|longer|shorter|faster|slower|quicker|gentler|"
-    r"softer|harder|firmer|larger|wider|more|less)\b"
+# the comparatives a request says its way with (one list for the patterns below)
+_COMPARATIVES = (
+    r"higher|lower|bigger|smaller|longer|shorter|faster|slower|quicker|gentler|softer|harder|"
+    r"firmer|larger|wider|more|less"
 )
+_COMPARATIVE_ASK = re.compile(rf"(an? |the )?({_COMPARATIVES})\b")
 
 
 def _statement(text: str) -> bool:
@@ -1987,18 +1990,21 @@ _SUBTRACT = re.compile(
     r"\b(subtract|minus|take off|knock off|shave off)\s*(another |about |around )?$"
 )
 _KNOCK = re.compile(r"\b(knock|take|shave|drop|cut)\s*$")  # "knock 5 km/h off"
-# "brake less harshly", "fewer sudden stops": less of what the cue (or the concept) says
+# said of what was just named: it stays as it is ("..., that's fine as is")
 _AS_IS = re.compile(
     r"^(that'?s|it'?s|that is|it is|which is|those are|they'?re)( just)? (fine|ok|okay|good|alright|"
     r"all right|right|perfect|spot on)( as (it is|is|they are)| the way (it is|they are)| already)?[.!]*$"
 )
+# a gap's size complained of ("don't leave such a big gap")
 _GAP_SIZE_COMPLAINED = re.compile(
     r"\b(such|so|too|that) (an? )?(big|huge|large|massive|small|tiny|short|long|wide) (gap|space|distance)"
 )
+# how the speaker feels after "less"/"more": a feeling, not an amount of the concept
 _FEELING_AFTER = re.compile(
     r" (nervous|anxious|scared|afraid|worried|stressed|tense|relaxed|comfortable|calm|safe|sick|"
     r"carsick|car sick|nauseous|queasy|frightened|at ease|confident|happy|jumpy|on edge|uneasy)\b"
 )
+# "brake less harshly", "fewer sudden stops": less of what the cue (or the concept) says
 _LESS_BEFORE = re.compile(r"\b(less|fewer|not as|not so|not as many|not so many)\s+$")
 # a degree word is the degree of the word after it when that word says how: an adverb ("more
 # sweetly") or what something is made or kept ("make the braking more sweet"); not of a noun
@@ -2051,15 +2057,16 @@ _CANCELLED = re.compile(
     r"^((no|oh|ok|okay|actually) ,? ?)*(forget|never ?mind|scrap|scratch|cancel|drop|ditch|skip)\b"
 )
 _SIDE_WORD = re.compile(r"^\s*(right|left)\b")
+# a quantity said to fall short: "a couple of seconds isn't enough"
 _NOT_ENOUGH = re.compile(
     r"\s*(isn'?t|is not|aren'?t|are not|wasn'?t|was not|ain'?t) (nearly |near |quite |really )?"
     r"(enough|sufficient|plenty|adequate)\b"
 )
+# a correction that says only the way: "no wait, slower"
 _WAY_ONLY = re.compile(
-    r"^(a (bit|little|lot|touch) |much |way )?(slower|faster|gentler|harder|softer|smoother|quicker|"
-    r"sharper|firmer|more|less|closer|nearer|further|farther|longer|shorter|sooner|later|smaller|"
-    r"bigger|larger|wider|tighter|lower|higher|"
-    r"more (gently|slowly|softly|smoothly|quickly|firmly))( please| then| instead)?[.!]*$"
+    rf"^(a (bit|little|lot|touch) |much |way )?(more (gently|slowly|softly|smoothly|quickly|firmly)|"
+    rf"{_COMPARATIVES}|smoother|sharper|closer|nearer|further|farther|sooner|later|tighter)"
+    r"( please| then| instead)?[.!]*$"
 )
 _SIDE_ONLY = re.compile(
     r"^(to |into |in )?(the )?(far )?(left|right)([- ]hand)?( (one|lane|side))?( please)?[.!]*$"
@@ -2212,22 +2219,27 @@ _HURRY_STATE = re.compile(
 _SPECIFIES = re.compile(
     r"^(so |well |or |no |let'?s |i'?d )?(say|make it|call it|i'?d say)( about| around| roughly)? \d"
 )
+# the road user a remark was about, named after it: "bit fast, that lorry"
 _NAMED_AFTER = re.compile(
     r"^(that|this|the|those|these) ([\w-]+ )?(lorry|lorries|truck|trucks|car|cars|van|vans|bus|buses|"
     r"cyclist|cyclists|guy|bloke|driver|drivers|bike|motorbike|taxi|cab|tractor|suv|lot|lad|lads)"
     r"( (in front|ahead|behind|there|over there|up there))?[.!?]*$"
 )
+# which side is not meant, said without a verb: "not the other side of the road obviously"
 _NOT_THAT_ONE = re.compile(
     r"^(but |and )?not (into |onto |in |on |to )?(the|that|this) (other|oncoming|opposite|wrong)"
     r"( [\w'-]+){1,4}( obviously| of course| mind you| i mean)?$"
 )
+# how to go through: "go carefully", "drive through it with care"
 _CAREFUL_MANNER = re.compile(
     r"^(and |then |but )?(just )?(go|drive|proceed|pass|move|continue|carry on|cross)"
     r"( on| through| ahead| across)?( it| them)?( very| really| extra)? (carefully|with care|cautiously)$"
 )
+# words before a year: "since 2015", "back in 1998"
 _YEAR_BEFORE = re.compile(
     r"\b(in|since|of|from|until|till|by|year|around|circa|back in|summer|winter)\s*$"
 )
+# a bare hurry, said alone: "please hurry", "quick!"
 _HURRY_BARE = re.compile(r"^(please )?(hurry|be quick|quick)( up)?( please)?[.!]*$")
 _PLACE_ONLY = re.compile(
     r"^(in|on|at|around|across|over in|back in|here in|out in)( [\w'-]+){1,3}$"
