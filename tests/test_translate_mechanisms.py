@@ -2812,3 +2812,21 @@ def test_a_where_after_a_number_is_no_change_by_it(translator) -> None:
 )
 def test_a_wait_sat_out_a_shortfall_and_an_endorsed_request(translator, text, values) -> None:
     _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # how to brake when the car stops is the braking, not the stopping gap its condition names
+        ("brake a bit firmer when you have to stop", {"normal.min_acc": "down"}),
+        # the wait said with the way round it refused: the refusal is the request
+        (
+            "wait behind the parked skip dont cross into the other lane",
+            {"use_opposite_lane": False},
+        ),
+    ],
+)
+def test_braking_when_stopping_and_a_wait_with_the_way_round_refused(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)

@@ -2,6 +2,9 @@
 # Gentler braking is a value nearer 0 (direction up); harder braking is more negative (down).
 param: normal.min_acc
 strong:
+  # how to brake when the car stops: "brake firmer when you need to stop" is the braking, not the
+  # stopping gap its condition names
+  - '(brake|break|braking)\w* ([\w-]+ ){0,2}(harder|firmer|more firmly|sharper|more sharply|softer|gentler|more gently|more softly|smoother|more smoothly)( [\w''-]+){0,3} (when|if|whenever|as|once) (you |we )?(have to |need to |must |got to )?(stop|halt)\w*'
   # how the ego slows, not how fast it goes: "slow down more smoothly", "when you slow down, do
   # it more decisively"
   - '(slow|slows|slowing|slowed) down ([\w-]+ ){0,3}(more |less |a bit more |a little more )?(smooth|gentl|gradual|soft|progressive|decisive|firm|sharp|abrupt|sudden|jerk)\w*'

@@ -11,6 +11,9 @@ strong:  # staying in the lane behind what blocks it is not going round it
   - (rather|sooner) (wait|stay|sit|stop|hang)\w* ([\w-]+ ){0,4}than ([\w-]+ ){0,3}(other|oncoming|opposite|opposing|wrong) (side|lane)
   # waiting behind it instead of going round: "wait behind blockages instead of swinging out"
   - (wait|stay|sit|stop|remain|hold)\w* (back )?behind ([\w-]+ ){0,3}(rather than|instead of) ([\w-]+ ){0,2}(go|going|swing|swinging|pull|pulling|pass|passing|overtak|driv|us|cross|head|veer|nip|duck|dart)\w*
+  # "wait behind the parked van dont cross into the other lane": the wait said with the way round
+  # it refused, the refusal is the request
+  - (wait|stay|sit|remain|hold)\w* (back )?behind ([\w-]+ ){0,4}(,? )?(and )?(don'?t|dont|do not|never|not) (cross|go|swing|pull|use|drive|pass|cut|move)\w* (into |in |through |onto |over |over into |across )?(the )?(other|oncoming|opposite|opposing|wrong) (lane|side)
   # "just wait behind them instead": instead of going round
   - (wait|stay|sit|remain|hold)\w* (back )?behind (it|them|that|those|these|the [\w-]+|that [\w-]+)( [\w-]+)? instead\b
   # "stay behind the parked van until it moves": no way round it
