@@ -2830,3 +2830,43 @@ def test_braking_when_stopping_and_a_wait_with_the_way_round_refused(
     translator, text, values
 ) -> None:
     _assert_program(translator, text, values)
+
+
+# --- rounds 48 and 49 (kept unseen all the twelfth session, then development data) -----------
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # gamers' direction words
+        ("bump the stopping gap by two metres", {"stop_margin": 2.0}),
+        ("nerf the braking, we're not racing", {"normal.min_acc": "up"}),
+        ("cooldown before passing an obstacle: 8 s", {"stop_duration": 8.0}),
+        (
+            "follow further back and go slower, I'm feeling sick",
+            {"common.safe_distance_margin": "up", "max_vel": "down"},
+        ),
+        # an amount added is a change by it, and so is one said against now
+        ("add 5 mph to your speed, this is painfully slow", {"max_vel": 2.2352}),
+        ("make the acceleration 0.2 m/s² softer than it is now", {"normal.max_acc": -0.2}),
+    ],
+)
+def test_gamers_words_and_amounts_added_or_said_against_now(translator, text, values) -> None:
+    _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, relevant",
+    [
+        ("y'all ever notice nobody here uses the left lane?", False),
+        ("Nana drives thirty in the fast lane and never moves over", False),
+        ("whoever planned these lights should be fired", False),
+        ("I'm not asking you to do anything, just saying the braking feels different today", False),
+        ("get on the 101 south", True),  # a road by its number: unsupported
+        ("find the fastest path home", True),
+    ],
+)
+def test_remarks_relatives_disclaimers_and_roads_by_number_make_no_action(
+    translator, text, relevant
+) -> None:
+    _no_program(translator, text, relevant)

@@ -674,6 +674,8 @@ class OfflineTranslator:
                 return True
             if self.vocab.elsewhere(t) and not (c.family or "").startswith("unsupported:"):
                 return False  # "keep left in the UK"; but "take me to the hotel on X Road" asks
+            if speech_act.about_others(t) and not speech_act.wishes(t):
+                return False  # "Grandpa drives forty in the fast lane": what someone else does
             return speech_act.wishes(t) or not _statement(t)
 
         def to_someone_else(c: _Clause) -> bool:
@@ -1672,7 +1674,13 @@ class OfflineTranslator:
             # (50 km/h is the default 13.89 m/s, said in another unit: on neither side)
             gap = q.value - float(p.default)
             side = 0 if abs(gap) < 0.01 else (gap > 0) - (gap < 0)
-            by = _BY.search(text[: q.start]) or _AFTER_BY.match(text[q.end :])
+            # ("add 5 km/h to your speed" is a change by it, not a speed that describes)
+            by = (
+                _BY.search(text[: q.start])
+                or _AFTER_BY.match(text[q.end :])
+                or _ADD.search(text[: q.start])
+                or _SUBTRACT.search(text[: q.start])
+            )
             if direction in ("up", "down") and side == (-1 if direction == "up" else 1) and not by:
                 # "slow down, we're doing 60 mph": a number said without to/at/under, on the
                 # other side of the default from what the words ask, describes; it is no target

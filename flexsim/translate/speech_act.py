@@ -90,7 +90,7 @@ _WHO_STATEMENT = re.compile(
 )
 _PAST = re.compile(
     r"\b(was|were|did|had|took|went|got|made|came|saw|ran|drove|caught|hit|sat|stood|held|felt|"
-    r"broke|fell|blew|threw|spun|sped|lost|"
+    r"broke|fell|blew|threw|spun|sped|lost|taught|brought|bought|fought|"
     # what one has done in a life: "I've never once been in the fast lane"
     r"(i|we)('ve| have) (never|always|often|ever|once|only ever)( once| ever)? (been|driven|had|seen|done|used|gone)|"
     r"yesterday|back in the day|in those days|in my day|in the old days|"
@@ -256,11 +256,18 @@ _ATTENTION = re.compile(
 _OPINION = re.compile(
     r"\b(don'?t you think|wouldn'?t you say|if you ask me|in my (humble )?opinion|imho|"
     r"is (it )?(crazy|insane|mad|nuts|ridiculous)[.!?]*$|(isn'?t|aren'?t|don'?t|doesn'?t) (it|they)\?$|"
-    r"\b(do|would) (you|u) (think|reckon|say)\?$)"
+    r"\b(do|would) (you|u) (think|reckon|say)\?$|"
+    # said not to ask: "ok I'm not asking you to do anything, just saying ...", "quick question,
+    # not an instruction, ..."
+    r"\b(i'?m|i am) not asking (you )?(to do anything|for anything|you to change anything)\b|"
+    r"\bnot an? (instruction|request|order|command)\b|^just saying\b)"
 )
 # "somebody should fix it": asked of the world, not of the car
 _SOMEONE_SHOULD = re.compile(
-    r"^(somebody|someone|they|the council|the city) (really )?(should|ought to|needs? to|has to|must)\b"
+    r"^(somebody|someone|they|the council|the city) (really )?(should|ought to|needs? to|has to|must)\b|"
+    # "whoever designed this roundabout should be nerfed"
+    r"^(whoever|anyone who|anybody who|the (guy|person|people|idiot|genius) who) [\w' -]+ "
+    r"(should|ought to|needs? to|deserves?)\b"
 )
 # "my old Volvo used to keep a huge gap": what was done then (not "get used to it")
 _USED_TO = re.compile(r"(?<!\bget )(?<!\bgot )(?<!\bbe )(?<!\bam )(?<!\bare )(?<!\bis )\bused to\b")
@@ -307,6 +314,9 @@ _RHETORICAL = re.compile(
 _ABOUT_YOU = re.compile(
     r"^(do|did|have|are|were) (you|u) (ever|like|enjoy|know|remember|miss|get bored|find it|"
     r"get tired)\b|"
+    # "y'all ever notice the left lane is always the slowest in Atlanta?"
+    r"^((do|did|have) )?(you|u|y'?all|you guys|ya) ever (notice|noticed|seen|see|wonder|wondered|"
+    r"think|thought|realise|realize|realised|realized)\b|"
     # what the car does, asked: "do you also stop for the ducks crossing the road?"
     r"^(do|does) (you|u|it|the car|this car)( also| always| ever| even| usually| normally| really|"
     r" automatically| actually)? (stop|brake|slow down|wait|give way|yield|see|notice|detect|"
@@ -451,6 +461,10 @@ def tells_fact(text: str) -> bool:
 
 # someone the speaker knows: "my brother parks so close to the kerb" is about him
 _THIRD_PARTY = re.compile(
+    # a relative named by what one calls them: "Grandpa drives forty in the fast lane"
+    r"^(grandpa|grandma|grandad|granddad|gramps|grampa|nana|nan|gran|granny|pops|papa|mama|"
+    r"auntie|mum|mom|dad|daddy|mommy|mummy) (drives|always|never|used to|is|was|has|had|keeps|goes|"
+    r"went|drove|hates|loves)\b|"
     r"^(my|his|her|their|our) (\w+ )?(brother|sister|dad|da|father|mum|mom|mother|wife|husband|son|"
     r"daughter|friend|mate|boss|uncle|aunt|cousin|neighbou?r|colleague|grandma|grandpa|gran|granny|"
     r"grandad|instructor|teacher|boyfriend|girlfriend|partner|kids?)\b|"

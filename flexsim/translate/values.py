@@ -589,6 +589,16 @@ def normalize(text: str) -> str:
         r"\1 \2 extra",
         t,
     )
+    # "make the braking 0.3 m/s^2 gentler than it is now": a change by that much, its way the
+    # comparative's
+    t = re.sub(
+        r"\b(\d+(?:\.\d+)?) ?(m/s\^2|m/s|km ?/ ?h|kph|mph|seconds?|secs?|met(?:er|re)s?|feet|ft|yards?) "
+        r"(gentler|softer|harder|firmer|faster|slower|quicker|longer|shorter|closer|further|farther|"
+        r"bigger|smaller|higher|lower|more|less) than (?:it is |you are |we are |it's )?"
+        r"(?:now|currently|at the moment|right now|before)\b",
+        r"\3 by \1 \2",
+        t,
+    )
     # the unit as an afterthought: "keep it under seventy, miles an hour that is"
     t = re.sub(
         r"\b(\d+(?:\.\d+)?)(?: (?:please|pls|mate|yeah|ok|okay|max|tops))? ?, ?((?:miles|kilometres|kilometers|km|mph|kph|km/h|metres|meters|"

@@ -25,6 +25,8 @@ direction:
     - double
     - triple
     - bump up
+    - bump  # "bump the stop margin by a metre"
+    - buff  # a gamer's "buff the acceleration": stronger
     - crank up
     - ramp up
     - step up
@@ -64,6 +66,7 @@ direction:
     - many  # "so many seconds behind"
   # "headway down a bit" (but no "up a bit": "tighten it up a bit" is tighter)
   down:
+    - nerf  # a gamer's "nerf the acceleration": weaker
     - down a bit
     - down a little
     - down a touch
@@ -195,6 +198,8 @@ spelling:
   aboot: "about"
   awa: "away"
   motor: "car"
+  # gamers
+  cooldown: "wait"  # "cooldown before bypassing an obstacle: 5 s"
   # text-speak and common typos
   u: "you"
   ur: "your"  # but "ur scaring my mom" is "you're" (spelling_before, below)

@@ -1,6 +1,7 @@
 # Following gap: planning / obstacle_cruise_planner / common.safe_distance_margin (m, default 4, 2 to 100).
 param: common.safe_distance_margin
 topic:
+  - \bfollow\w* (a (bit|little|lot|touch) )?(further|farther) back\b  # "follow further back and slow down"
   - (close|closer|closely|near|nearer|tight|tighter|far|farther|further)\w* (to|behind|from) (the |that |this )?(car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|one|guy|driver|lead car|lead vehicle|tractor|coach|pickup)
   - '(more|less|extra|some|enough|plenty of|a bit more|a little more|a lot more|lots of|loads of|bit more|bit of) (room|space)\b'
   - '(far|farther|further|away|back) from (the|that|this|those) ([\w-]+ )?(car|vehicle|truck|lorry|van|bus|suv|cyclist|one|guy|driver)'

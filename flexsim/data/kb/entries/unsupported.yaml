@@ -170,6 +170,9 @@ entries:
       - '^\s*(the )?(airport|station|train station|bus station|hospital|hotel|office|city centre|city center|downtown|home)( please| pls)?(\s*[,.!]|\s*$)'  # a destination said alone: "airport please, terminal 2"
       # a place named alone, with its name or its part: "Central station.", "Lobby door.", "terminal 2"
       - '^\s*(the )?([\w''-]+ )?(station|airport|terminal|hospital|hotel|lobby|entrance|exit|door|gate|stadium|arena|museum|library|mall|market|campus|office|pier|harbour|harbor|port)( door| entrance| gate| \d+\w?)?( please| pls| thanks)?\s*[.!]*\s*$'
+      # a road by its number: "get on the 405 north"; the way planned: "find the shortest path home"
+      - '\b(get|hop|jump|go)\w* (on|onto|on to) (the )?(\d{1,3}|i-?\d{1,3}|m\d{1,3}|a\d{1,4}|us-?\d{1,3})( (north|south|east|west)(bound)?)?\b'
+      - '\b(find|take|plan|pick|use|get)\w* (me |us )?(the )?(shortest|fastest|quickest|best|cheapest|scenic) (path|route|way)\b'
       # "take me wherever's open for breakfast": a destination chosen by what is there
       - '\b(take|drive|bring|get)\w* (me|us) (to )?(wherever|somewhere|anywhere|someplace|whichever place)\b'
       - '^\s*(?:(?:please|can you|could you|would you|just|now) )*(go|drive|head|take (me|us)|get (me|us))\w* (straight )?to (terminal|gate|platform|level|floor|pier|dock|building|block|zone|bay|stand) \w+'
