@@ -806,6 +806,11 @@ class OfflineTranslator:
                     or _COMPARATIVE_ASK.match(_unlead(c.text))
                 )
             ]
+
+        def said(c: _Clause) -> str:
+            # the clause's own words, its lead-in and sigh left out, as the filters below read them
+            return _unlead(speech_act.unsighed(c.text))
+
         if len({c.family for c in keep}) > 1:
             # "go around sooner, in a hurry", "keep to the rightmost lane, no rush today": the
             # speaker's hurry beside a request of another concept is its reason, not a speed
@@ -814,7 +819,7 @@ class OfflineTranslator:
             keep = [
                 c
                 for c in keep
-                if not _HURRY_STATE.match(_unlead(speech_act.unsighed(c.text)))
+                if not _HURRY_STATE.match(said(c))
                 and not (
                     c is pieces[-1]
                     # ("take me to the airport, terminal 2, and hurry": the trip urged on)
@@ -824,7 +829,7 @@ class OfflineTranslator:
                             (o.family or "").startswith("unsupported:") for o in keep if o is not c
                         )
                     )
-                    and _HURRY_BARE.match(_unlead(speech_act.unsighed(c.text)))
+                    and _HURRY_BARE.match(said(c))
                 )
             ]
         # "... but not a bigger stopping gap, that's fine as is": what is said not to change is
@@ -842,8 +847,7 @@ class OfflineTranslator:
             keep = [
                 c
                 for c in keep
-                if c.family == "use_flag"
-                or not _CAREFUL_MANNER.match(_unlead(speech_act.unsighed(c.text)).strip(" .!"))
+                if c.family == "use_flag" or not _CAREFUL_MANNER.match(said(c).strip(" .!"))
             ]
         if any(c.family in _LANE_PARAMS for c in keep):
             # "stay in the leftmost lane, not the other side of the road obviously": which lane
@@ -852,8 +856,7 @@ class OfflineTranslator:
                 c
                 for c in keep
                 if not (
-                    c.family == "use_opposite_lane"
-                    and _NOT_THAT_ONE.match(_unlead(speech_act.unsighed(c.text)).strip(" .!"))
+                    c.family == "use_opposite_lane" and _NOT_THAT_ONE.match(said(c).strip(" .!"))
                 )
             ]
         # a gap that names no vehicle may be the stopping gap
@@ -1619,7 +1622,7 @@ class OfflineTranslator:
                     got = self._number(
                         sib, direction, e.value["vague"] if e else float(sib.default), text
                     )  # type: ignore[arg-type]
-                    if " describes (not a target" not in got[1]:
+                    if _DESCRIBES not in got[1]:
                         return got
                     # "my flight boards in 40 minutes, keep the distance a bit shorter": a time
                     # that is no target of the sibling either is no value of this request
@@ -1685,7 +1688,7 @@ class OfflineTranslator:
                 # "slow down, we're doing 60 mph": a number said without to/at/under, on the
                 # other side of the default from what the words ask, describes; it is no target
                 return _action(p, vague), (
-                    f"{q.spoken} describes (not a target: {direction} is asked); "
+                    f"{q.spoken}{_DESCRIBES}{direction} is asked); "
                     f"{direction} from the default, {p.format(vague)}"
                 )
         value = q.value
@@ -2065,6 +2068,8 @@ _CANCELLED = re.compile(
     r"^((no|oh|ok|okay|actually) ,? ?)*(forget|never ?mind|scrap|scratch|cancel|drop|ditch|skip)\b"
 )
 _SIDE_WORD = re.compile(r"^\s*(right|left)\b")
+# the note of a number that describes rather than sets (the sibling check reads it back)
+_DESCRIBES = " describes (not a target: "
 # a quantity said to fall short: "a couple of seconds isn't enough"
 _NOT_ENOUGH = re.compile(
     r"\s*(isn'?t|is not|aren'?t|are not|wasn'?t|was not|ain'?t) (nearly |near |quite |really )?"
