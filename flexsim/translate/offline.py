@@ -630,8 +630,11 @@ class OfflineTranslator:
             )
 
         def _asks(c: _Clause) -> bool:
-            if said_of_another(c):
+            if said_of_another(c) or c.start in mocked:
                 return False
+            before = preceding.get(c.start)
+            if before is not None and speech_act.mock_praised(before.text, c.text):
+                return False  # "oh great, tailgating a cement mixer": a complaint, no request
             if c.start in corrected:
                 return False  # "move into the left lane, no wait, I meant ...": taken back
             if c.start in sided:
@@ -939,6 +942,10 @@ class OfflineTranslator:
                     # in the far right lane"): the corrected words still say nothing
                     core = prev.core or prev.text
                     own = f"{prev.own} , {c.text}" if prev.own else c.text
+                elif c.family is not None and prev.start in told and c.start not in describing:
+                    # the request after a description of its concept says the way and the number:
+                    # "oh great, tailgating a cement mixer ... leave 50 feet, minimum"
+                    core = own = c.text
                 elif c.family is not None:
                     # two clauses of one family: all their numbers count (the target one wins),
                     # and all their words say the way
@@ -952,6 +959,9 @@ class OfflineTranslator:
                     # "stick to the far left, wait no, the far right, I need the exit soon":
                     # what follows the correction leaves it saying the way
                     core, own = prev.core or prev.text, prev.own
+                elif c.family is None and _CAP.fullmatch(c.text.strip(" .!")):
+                    # "go 40 mph, not a hair more": the bound goes with the request's number
+                    core, own = f"{prev.core or prev.text} , {c.text}", prev.own
                 elif c.start in describing:
                     # a describing clause merged in is context: the request's words say the way
                     core, own = prev.core or prev.text, prev.own or prev.text
@@ -985,7 +995,7 @@ class OfflineTranslator:
                     c.score,
                     c.matched,
                     c.text,
-                    c.text if prev.start in describing and c.start not in describing else "",
+                    c.text if prev.start in told and c.start not in describing else "",
                     corrects,
                 )
             else:
@@ -1260,6 +1270,18 @@ class OfflineTranslator:
         # "broken or not", "whether it's broken or not": a concession says nothing either way
         chosen = [m for m in _non_overlapping(matches) if not _CONCESSION.match(text[m[1] :])]
         asked = [m for m in chosen if ask[0] <= m[0] and m[1] <= ask[1]]
+        p = catalog.BY_NAME.get(fam.name)
+        dim = V.DIMENSION_OF_UNIT.get(p.unit) if p is not None else None
+        if (
+            not asked
+            and ask != (0, len(text))
+            and dim is not None
+            and any(q.dimension == dim for q in V.quantities(text[ask[0] : ask[1]]))
+            and not self.vocab.directions(text[ask[0] : ask[1]])  # "drop it by 15 km/h"
+        ):
+            # "oh great, tailgating a cement mixer ... leave 50 feet, minimum": a request that
+            # states its value takes no way from the words that describe
+            return None, "the request states its value, and the words that describe say no way"
         chosen = asked or chosen
         negs = negation.negations(text)
         back = negation.taken_back(text)
@@ -1473,6 +1495,8 @@ class OfflineTranslator:
                 continue  # "shorten how long you wait": a measure asked about, not a direction
             if word in ("more", "less") and _degree_of_word(text, s, _e):
                 continue  # "more sweet": the unknown word after it says the way, not "more"
+            if word in ("more", "less") and _FEELING_AFTER.match(text, _e):
+                continue  # "i'm less nervous when you keep a big gap": a feeling, no less gap
             if any(n[0] <= s and _e <= n[1] for n in negs):
                 continue  # "no more sticking to one": the word is the negation's, no direction
             gov = next((n for n in negs if n[1] <= s and negation.governs(text, n, s)), None)
@@ -1560,7 +1584,12 @@ class OfflineTranslator:
             )
         dim = V.DIMENSION_OF_UNIT.get(p.unit, "none")
         # "a couple of seconds isn't enough": what is said to fall short is no target
-        qs = [q for q in V.quantities(text) if not _NOT_ENOUGH.match(text, q.end)]
+        # nor is one turned down: "not half a second like just now", "80 km/h, not 81"
+        qs = [
+            q
+            for q in V.quantities(text)
+            if not _NOT_ENOUGH.match(text, q.end) and not _TURNED_DOWN.search(text[: q.start])
+        ]
         named = [q for q in qs if _RULE_NAME.match(text[q.end :])]
         if named and len(named) < len(qs):
             # "breaks the two-second rule - give the car ahead three seconds": the number of a
@@ -1718,6 +1747,13 @@ class OfflineTranslator:
             return _action(
                 p, round(delta, 4), "add"
             ), f"change by {q.spoken} = {delta:+.3f} {p.unit}"
+        if direction == "up" and value == 0 and p.low is not None and float(p.low) == 0:
+            # "zero seconds of patience behind that car, wait longer": more than none at all
+            # says none is how it is now, no target
+            return _action(p, vague), (
+                f"{q.spoken}{_DESCRIBES}{direction} is asked); "
+                f"{direction} from the default, {p.format(vague)}"
+            )
         if not p.in_range(value):
             return None, (
                 f"{q.spoken} = {value:.4g} {p.unit} is outside {p.name}'s range "
@@ -1989,12 +2025,18 @@ _TARGET_BEFORE = re.compile(
     r"(about |around |roughly |approximately |at most |at least |a |an |say |say, )?$"
 )
 # a number followed by where it is kept: "3 metres short of people", "half a metre from it"
+# a bound said after a number: "go 40 mph, not a hair more", "20 m, no less"
+_CAP = re.compile(
+    r"(and |but )?(not|no|never) (a |one )?([\w-]+ )?(more|faster|quicker|higher|over|above|"
+    r"further|less|slower|lower|under|below|closer|nearer)"
+)
 _TARGET_AFTER = re.compile(
     r"^\s*(short of|from|behind|before|away|back|in front|ahead|of|between|clear|gap|headway|"
     # "a few seconds longer, say five seconds in total": the total is the target
     r"in total|total|altogether|all told|all in all|overall|"
     r"distance|margin|buffer|space|max|maximum|tops|at most|or (less|so|under|below)|"
-    r"(is|are|would be|will be|should be) (plenty|enough|fine|ok|okay|sufficient|loads|good|right))\b"
+    r"(is|are|would be|will be|should be) (plenty|enough|fine|ok|okay|sufficient|loads|good|right)|"
+    rf",? ?{_CAP.pattern})\b"  # "go 40 mph, not a hair more": a cap said after the number
 )
 _ADD = re.compile(r"\b(add|plus|put on)\s*(another |an extra |a further |about |around )?$")
 _SUBTRACT = re.compile(
@@ -2074,6 +2116,10 @@ _DESCRIBES = " describes (not a target: "
 _NOT_ENOUGH = re.compile(
     r"\s*(isn'?t|is not|aren'?t|are not|wasn'?t|was not|ain'?t) (nearly |near |quite |really )?"
     r"(enough|sufficient|plenty|adequate)\b"
+)
+# a number turned down as it is said: "..., not half a second like just now", "not 81, not 79"
+_TURNED_DOWN = re.compile(
+    r"(?:^|\s,\s*|,\s*|\s)(not|instead of|unlike|rather than) (even |like |exactly )?$"
 )
 # a correction that says only the way: "no wait, slower"
 _WAY_ONLY = re.compile(
@@ -2379,8 +2425,21 @@ def _corrections(pieces: list[_Clause], coordinated: set[int]) -> tuple[list[_Cl
     if last is None:
         return pieces, set()
     first = 0
+    said = V.quantities(out[last].text)
     if not _SIDE_WORD.match(out[last].text) and len(out[last].text.split()) > 2:
         first = max((i for i in range(last) if out[i].start in coordinated), default=0)
+    elif said:
+        # "..., keep a two-second gap to the car ahead... no, three seconds": a number alone
+        # takes back the request that said a number of its kind, not the ones before it
+        dim = said[0].dimension
+        first = max(
+            (
+                i
+                for i in range(last)
+                if any(dim in (q.dimension, "none") for q in V.quantities(out[i].text))
+            ),
+            default=0,
+        )
     return out, {c.start for c in out[first:last]}
 
 

@@ -191,6 +191,10 @@ _WISH = re.compile(
     r"wouldn'?t (kill|hurt)( (you|us))?|"
     # a hedge that asks: "I wouldn't say no if you braked a bit more decisively"
     r"i (wouldn'?t|would not) (say no|mind|object|complain)|"
+    # what would ease the speaker: "i'm less nervous when you keep a big gap"
+    r"^i('m| am| feel| get|'d feel|'d be| would feel| would be) (much |a lot |so much |way |far )?"
+    r"(less (nervous|anxious|scared|stressed|tense)|more (comfortable|relaxed|at ease)|happier|calmer|"
+    r"safer|better) (when|if|whenever) (you|u|we)\b|"
     r"(is it|would it be|is that) at all (possible|ok|okay))\b"
 )
 
@@ -250,7 +254,10 @@ _ATTENTION = re.compile(
     r"^(look|see|check out|watch|listen|get a load of|wow|oh|ah|lol|haha|hey look)\b"
     r"(?! (out|ahead|carefully|where you'?re going|to (the |those |these )?(traffic )?(lights?|signals?))\b)"
     # "the lights are working again, watch them": heed what was named, no attention drawn
-    r"(?!(?<=watch) (them|it|those|these|the (traffic )?(lights?|signals?))\s*[.!]*\s*$)"
+    # ("watch the signals from now on": how long or how closely to heed them is no sight shown)
+    r"(?!(?<=watch) (them|it|those|these|the (traffic )?(lights?|signals?))"
+    r"( (from now on|again|please|properly|carefully|closely|this time|for me|today|from here on|"
+    r"for the rest of the (trip|ride|drive|way)))*\s*[.!]*\s*$)"
 )
 # an opinion offered for talk: "..., don't you think?", "if you ask me"
 _OPINION = re.compile(
@@ -512,7 +519,8 @@ _SIGH = re.compile(
     r"right(?!\s+(?:lane|hand|side|most|one)\b)|omg|lol|ngl|tbh|imo|fr|lowkey|"
     r"wow|huh|gosh|blimey|crikey|yikes|whoa|phew|dude|bro|haha|hah|ooh|aww?|meh|hey)(?:\s*[,!.]+)?\s+"
     r"|(?:funny|interesting|fascinating|true|well|look|listen|dear|darling|love|mate|anyway|actually|so|yeah|yes|hmm+|um+|uh+|"
-    r"er+|no|nah|fine|alright|sorry|man|wait)\s*[,!.]+\s*)+"
+    r"er+|no|nah|fine|alright|sorry|man|wait|hang on|hold on|one sec|one second|one moment|just a sec|"
+    r"just a second)\s*[,!.]+\s*)+"
 )
 
 
@@ -544,8 +552,17 @@ _MOCKING = re.compile(
     r"\b(my|our|his|her|the kids'?) (stomach|back|neck|nerves|spine|coffee|head)s? (just |really |"
     r"absolutely |totally )?(loves?|enjoys?|adores?|appreciates?) (it|this|that)\b|"
     r"\b(thanks a lot|thanks for nothing|"
-    r"real smooth|very smooth|nice going|way to go)\b"
+    r"real smooth|very smooth|nice going|way to go)\b|"
+    # "oh great, another red light. i just love waiting"
+    rf"^(oh |ah |yeah )?({_MOCK_PRAISE}|super|awesome|fabulous|marvellous)\b.*\bi (just |really |"
+    r"absolutely |simply |so )?(love|adore|enjoy)\w* (waiting|sitting|stopping|crawling|queu\w*|"
+    r"it|this|that|being)\b"
 )
+# what is going on, said under mock praise: "oh great, tailgating a cement mixer"
+_PRAISE_LEAD = re.compile(
+    rf"^(oh |ah |yeah )?({_MOCK_PRAISE}|super|awesome|fabulous|marvellous)[.!]*$"
+)
+_DOING = re.compile(r"^[\w-]+ing\b")
 
 
 def mocks(text: str) -> bool:
@@ -561,6 +578,12 @@ def sarcastic(lead: str, clause: str) -> bool:
         and _MOCK_REQUEST.match(clause.strip())
         and _HYPERBOLE.search(clause)
     )
+
+
+def mock_praised(lead: str, clause: str) -> bool:
+    """What is going on, said under mock praise ("oh great, tailgating a cement mixer"): a
+    complaint about it, no request to do it."""
+    return bool(_PRAISE_LEAD.match(lead.strip()) and _DOING.match(clause.strip()))
 
 
 def unsighed(clause: str) -> str:

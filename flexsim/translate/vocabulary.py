@@ -65,6 +65,11 @@ class VocabularyDoc(Strict):
         description="a list of regular expressions that mark the speaker as from a country that "
         "drives on the left, where the slow lane is the leftmost and the fast lane the rightmost",
     )
+    words_of_their_own: list[str] | None = Field(
+        None,
+        description="a list of words that look like an inflection of a direction word but are "
+        "words of their own (a bumper is no more bump), so they say no direction",
+    )
     concepts: list[str] | None = Field(
         None,
         description="a list of words that name the catalog's concepts; each with two neighbouring "
@@ -213,8 +218,9 @@ def load(root: Path | None = None) -> Vocabulary:
     doc = read(path, VocabularyDoc, "vocabulary")
     data = doc.data
     direction = {}
+    own = {str(w).lower() for w in data.get("words_of_their_own") or []}
     for sense, words in (data.get("direction") or {}).items():  # one of SENSES: checked
-        forms = set().union(*(inflections(str(w).lower()) for w in words or []))
+        forms = set().union(*(inflections(str(w).lower()) for w in words or [])) - own
         direction[sense] = re.compile(rf"\b(?:{_alternation(forms)})\b")
     complaint = _patterns(doc, "complaint", "a complaint pattern", r"\b")
     spelling = {str(v).lower(): w.lower() for v, w in (data.get("spelling") or {}).items()}

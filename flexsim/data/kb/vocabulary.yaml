@@ -17,6 +17,7 @@ direction:
     - widen
     - extend
     - lengthen
+    - stretch  # "stretch the following time a little"
     - expand
     - grow
     - augment
@@ -56,6 +57,7 @@ direction:
     - sit back
     - stay back
     - keep back
+    - good few  # "a good few seconds": quite a lot, not few
     - huge
     - enormous
     - massive
@@ -108,6 +110,23 @@ direction:
     - tight
     - tighten
     - low
+
+# words that the inflections of a direction word above would make but that are words of their own:
+# "bumper" is no more "bump", a "buffer" (a gap) no more "buff", "shorts" no less "short"
+words_of_their_own:
+  - bumper
+  - buffer
+  - booster
+  - cutter
+  - cuter
+  - chiller
+  - trimmer
+  - dropper
+  - highs
+  - lows
+  - shorts
+  - tights
+  - greats
 
 # complaint: in a clause that only describes ("the light is broken", "you're too close"), these say
 # the situation is a problem the passenger wants remedied: an indirect request. A describing

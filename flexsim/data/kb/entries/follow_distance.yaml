@@ -11,11 +11,15 @@ topic:
   - (following|follow|safety|safe|trailing) (distance|gap|space|margin)
   - (distance|gap|space|room|margin|buffer)\w* (to|from|behind|between|with|in front|ahead|of)
   - bumper
+  # a vehicle's back end followed too close: "stop riding that cyclist's back wheel"
+  - (riding|ride|rides|hugging|hug|hugs|kissing|glued to|sitting on|sniffing|crowding) ([\w']+ ){0,3}(back wheel|rear wheel|tail|exhaust|rear end|back end)\b
   - (give|leave|allow)\w* (it|the car|the truck|the bus|the van|the vehicle) (a bit |a little |some |much |a lot )?(more|extra|less|some|enough|plenty of) (room|space|distance|gap)
   - (keep|stay|hang|drop|sit|hold|remain)\w* (well |further |farther |a bit |a little |way |far )?back (from|behind)
   - \d+(\.\d+)? ?(m|metres?|meters?|feet|foot|ft|yards?|car lengths?) (between|from) (us|me) (and|to) (the|that|this|him|her|them) ?(next |lead |leading )?(car|vehicle|truck|lorry|van|bus|suv|taxi|cab|one|chap|guy|fellow|fella|bloke|driver|lad|man|woman|lady)?\b
   - (keep|stay|remain|leave|hold)\w* (at least |about |around |a |a good |a solid |roughly |like |say |maybe |just )?\d+(\.\d+)? (m|meters?|metres?|feet|foot|ft|yards?|car lengths?) (min |minimum |at least |or so |or more )?(away )?(from|behind|to|between|of|back)
   - back off
+  # a length left with nothing after it: "leave 50 feet, minimum", "give him like 30 metres"
+  - (leave|give|allow)\w* (him |her |them )?(at least |about |around |a good |like |roughly )?\d+(\.\d+)? ?(m|metres?|meters?|feet|foot|ft|yards?|car lengths?)\b(?= *(,|\.|!|$| minimum| min\b| at least| or (so|more)| please| mate))
   - ^\s*\d+(\.\d+)? ?(m|metres?|meters?|feet|foot|ft|yards?|car lengths?) (to|from|behind) (the|that|this) ([\w-]+ )?(car|vehicle|truck|lorry|van|bus|one)\b  # "three metres to the car in front is fine"
   - drop back
   - hang back
@@ -58,7 +62,7 @@ entries:
       - '!(you''re|you are|we''re|we are) (\w+ )?(riding|on|sitting on|glued to|up|sticking (on|to)) ([\w'']+ ){0,2}(bumper|tail|arse|ass|back)'
       - '!like glue'
       - '(go|drop|fall|get)\w* back (a little |a bit |a touch |some )?from'
-      - '!(stop|quit|don''t|do not|didn''t|never|not) (\w+ ){0,3}(ride|riding|sit|sitting|glued)\w* ([\w'']+ ){0,3}(bumper|tail)'
+      - '!(stop|quit|don''t|do not|didn''t|never|not) (\w+ ){0,3}(ride|riding|sit|sitting|glued|hug|hugging|kiss|kissing|crowd|crowding|sniff|sniffing)\w* ([\w'']+ ){0,3}(bumper|tail|back wheel|rear wheel|exhaust|rear end|back end)'
       - '(well|further|farther|way|ease|stay|hang|drop|sit|keep|fall|pull)\w* back'
       - '(a )?(good|healthy|respectable|proper|comfortable) (distance|gap|space|margin|buffer)'
       - 'twice'

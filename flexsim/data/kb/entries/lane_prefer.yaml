@@ -10,7 +10,8 @@ strong:
   # lane changes complained of: "I get carsick whenever you switch lanes" asks to keep the lane
   - '(carsick|car sick|sick|nauseous|queasy|dizzy|hate it|can''t stand it|don''t like it)\w* ([\w-]+ ){0,3}(when|whenever|every time|each time|if) (you|we) (switch|change|swap|hop|jump)\w* lanes?'
 topic:
-  - (stay|keep|kept|remain|stick|stuck|driv|drove|cruis|travel|hold|held|continu)\w* ([\w-]+ )?(in|to|on|with|within)( the| this| that| your| our| my| a)? (?!(?:(?:the|this|that|your|our|my|a) )?(?:[\w-]+ )?(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)([\w-]+ )?([\w-]+ )?lane
+  # ("hang out in the right lane", "sit in the slow lane", "camp in the left lane": stay there)
+  - (stay|keep|kept|remain|stick|stuck|driv|drove|cruis|travel|hold|held|continu|hang|sit|chill|camp)\w* ([\w-]+ )?(in|to|on|with|within)( the| this| that| your| our| my| a)? (?!(?:(?:the|this|that|your|our|my|a) )?(?:[\w-]+ )?(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)([\w-]+ )?([\w-]+ )?lane
   - keep (to the )?(left|right)\b
   - ^\s*(just )?(stay|drive|hug|sit|cruise|ride) (left|right)\s*[.!]*\s*$  # "Stay left."
   - (hopping|weaving|switching|changing|swapping|darting|jumping|flitting|bouncing) (between |across |in and out of |from lane to )?lanes?

@@ -9,7 +9,7 @@ strong:
 topic:
   - speed
   - open (it|her|things) up\b
-  - (slow|slower|slowly|slowing)\b
+  - (slow|slower|slowly|slowing|slowed)\b  # "I'd feel safer if you slowed down"
   - (fast|faster|quicker)\b
   - hurry
   - rush\w*(?! hours?\b)(?! to (follow|tailgate|get close|catch up))  # "rush hour" is a time of day

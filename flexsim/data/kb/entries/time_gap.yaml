@@ -13,7 +13,7 @@ topic:
   - (reaction|following) time
 strong:
   # seconds behind the vehicle followed, not behind what blocks: the headway
-  - '(\d+(\.\d+)?|a few|a good few|a couple of|some|several|two|three) (more |extra )?(seconds?|secs?) (further |more |extra |longer )?(back )?behind (the |that |this )?((lead|leading|front) (car|vehicle|truck)|(car|vehicle|truck|lorry|van|bus) (in front|ahead))\b'
+  - '(\d+(\.\d+)?|a few|a good few|a couple of|some|several|two|three) (more |extra )?(seconds?|secs?) (further |more |extra |longer )?(back behind|back from|behind) (the |that |this )?((lead|leading|front) (car|vehicle|truck)|(car|vehicle|truck|lorry|van|bus) (in front|ahead))\b'
   - '(give|leave|allow)\w* (the |that |this |those )?(?!(blocked|broken|broken-down|parked|stopped|stalled|double-parked|stationary)\b)([\w-]+ )?(car|cars|truck|trucks|lorry|lorries|van|vans|bus|buses|vehicle|vehicles|one|ones)( in front| ahead)? (\d+(\.\d+)?|a few|a couple of) ?(seconds?|secs?)\b(?! (before|until|till))'  # not the wait behind an obstacle
   - 'follow\w* (the|that|this) ([\w-]+ ){0,2}at (a |an )?(\d+(\.\d+)?|a few|a couple of)[- ]?(seconds?|secs?|s)\b'
   - '(more|less|extra|some|enough|a bit more|a little more|a lot more|a longer|a shorter|longer|shorter) time (between|behind|to|from) (us|me|the car|the vehicle|the one|(the|that|this) [\w-]+ (in front|ahead))\b'
