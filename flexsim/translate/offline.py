@@ -63,7 +63,10 @@ _DESCRIPTIVE = re.compile(
     r"it (keeps|is|was|has|seems|looks|brakes|stops)|they'?re|that'?s|"
     r"(that|this|the|these|those) \w+( \w+){0,2} (is|are|was|were|has|have|keeps?|seems?|looks?)|there'?s|there (is|are)|"
     r"people|someone|somebody|i think|my|he|she|they|because|since|as|now that|"
-    r"[\w-]+( light)? (means|meant|stands for))\b"  # "red means stop": a definition
+    r"[\w-]+( light)? (means|meant|stands for)|"  # "red means stop": a definition
+    # "35 km/h is pathetic": a value judged
+    r"\d+(\.\d+)? ?(km/h|kmh|kph|mph|m/s|metres?|meters?|m|feet|ft|yards?|seconds?|secs?|s) "
+    r"(is|was|feels|seems|looks))\b"
 )
 _PURPOSE = re.compile(
     r"\b(?:so that|so as to|in order to|in order that|so (?=(?:the|we|i|they|you|he|she|it|nobody|"
@@ -572,6 +575,11 @@ class OfflineTranslator:
                     c.family, c.score, c.matched = shaped
         self._elliptic(pieces)
         for prev, c in itertools.pairwise(pieces):
+            # "park across from the bakery, on the opposite side": where the request the catalog
+            # cannot express is done, no request of its own
+            if (prev.family or "").startswith("unsupported:") and _PLACE_PHRASE.match(c.text.strip()):
+                c.family, c.score, c.matched = None, 0.0, ()
+        for prev, c in itertools.pairwise(pieces):
             # "sped up more smoothly, slowly": a lone adverb after a request says how it is done
             if prev.family and _LONE_ADVERB.match(c.text):
                 c.family, c.score, c.matched = None, 0.0, ()
@@ -824,7 +832,9 @@ class OfflineTranslator:
                 for c in keep
                 if not _HURRY_STATE.match(said(c))
                 and not (
-                    c is pieces[-1]
+                    # (last, or with only its reason after it: "..., and hurry up, my flight
+                    # boards in ten")
+                    all(not asks(o) for o in pieces[pieces.index(c) + 1 :])
                     # ("take me to the airport, terminal 2, and hurry": the trip urged on)
                     and (
                         c.start not in coordinated
@@ -2025,6 +2035,11 @@ _TARGET_BEFORE = re.compile(
     r"(about |around |roughly |approximately |at most |at least |a |an |say |say, )?$"
 )
 # a number followed by where it is kept: "3 metres short of people", "half a metre from it"
+# a place said alone: "on the opposite side", "at the far corner", "by the main entrance"
+_PLACE_PHRASE = re.compile(
+    r"^(on|at|by|across|near|next to|opposite|outside|in front of) (the |a |that |this )?([\w-]+ ){0,3}"
+    r"(side|corner|end|entrance|door|gate|kerb|curb|street|road|building|shop|stop)( please)?[.!]*$"
+)
 # a bound said after a number: "go 40 mph, not a hair more", "20 m, no less"
 _CAP = re.compile(
     r"(and |but )?(not|no|never) (a |one )?([\w-]+ )?(more|faster|quicker|higher|over|above|"
@@ -2172,7 +2187,8 @@ _RUN_ON = re.compile(
     r"keep (left|right|back|your distance)|back off|ease off|ease up|hurry up|pull over|"
     r"stay (left|right|back|in (this|the|your) lane)|change lanes|move over|get over|"
     r"(just )?ignore (the|that|this|them|it|those)|go (round|around) (it|the|that|them)|"
-    r"(can|could|would|will) (you|we) )\b)"
+    r"(can|could|would|will) (you|we) |(don'?t|do not|never) (go|drive) (any )?(faster|quicker|slower|over|above|"
+    r"under|below|more)\b)\b)"
 )
 # a correction said straight on: "go left no wait right", "keep left sorry i mean right"
 _RUN_ON_CORRECTION = re.compile(
@@ -2233,7 +2249,8 @@ _BEFORE_ADDRESS = re.compile(
 _LEAD_INTERJECTION = re.compile(r"^((alright|all right|ok|okay|so|um|uh|well|oh|yeah|right) )+")
 _RUN_ON_OPENER = re.compile(
     r"^(there'?s|there is|there are|it'?s|its|the|that'?s|that|this|these|those|i'?m|we'?re|my|"
-    r"our|a|an|you'?re|he'?s|she'?s|they'?re|i'?ve|we'?ve|i have|we have|[a-z]+s (are|is)|traffic)\b"
+    r"our|a|an|you'?re|he'?s|she'?s|they'?re|i'?ve|we'?ve|i have|we have|[a-z]+s (are|is)|traffic|"
+    r"\d+(\.\d+)? ?[\w/]+ (is|was))\b"  # "25 mph is plenty don't go faster than that"
 )
 _RUN_ON_NOT_AFTER = re.compile(
     r"\b(to|you|we|i|please|and|or|but|not|n't|just|will|would|can|could|should|must|might|may|"
@@ -2319,7 +2336,7 @@ def _run_ons(body: str) -> list[re.Match[str]]:
             # "the lights are broken so ignore them": a consequence asked for; but "it's so
             # slow down here" is an adjective
             head = head[:-3]
-        stated = _RUN_ON_OPENER.match(head) and not _RUN_ON_NOT_AFTER.search(head)
+        stated = _RUN_ON_OPENER.match(speech_act.unsighed(head)) and not _RUN_ON_NOT_AFTER.search(head)
         # or a request run on after a request: "stay in the right lane slow down and ..."
         asked = (
             _IMPERATIVE.match(_unlead(head))
@@ -2382,6 +2399,9 @@ def _corrections(pieces: list[_Clause], coordinated: set[int]) -> tuple[list[_Cl
     for i, c in enumerate(pieces):
         t = c.text.strip()
         if i and _CORRECTION_ONLY.match(t):
+            if all(_INTERJECTION.match(o.text) for o in pieces[:i]):
+                out.append(c)  # "yeah, no, 35 km/h is pathetic": nothing said before to correct
+                continue
             pending = c  # "..., no wait, ..."
             continue
         m = _CORRECTION_LEAD.match(t) if i else None

@@ -315,7 +315,10 @@ _EXCLAMATION = re.compile(
 # a question that asks nothing: "..., can you believe it?", "you know what I mean?"
 _RHETORICAL = re.compile(
     r"^((can|could|would) (you|u) (believe|imagine) (it|this|that)|you know( what i mean)?|"
-    r"did (you|u) know( that)?|(right|innit|eh|huh)\??)[.!?]*$"
+    r"did (you|u) know( that)?|(right|innit|eh|huh)\??)[.!?]*$|"
+    # asked to mock: "could you possibly go any slower?" (it is too slow)
+    r"^(could|can|would) (you|u) (possibly |maybe |perhaps |like )?(go|drive|be|get|brake|stop|"
+    r"accelerate|follow|sit) (any|even) (\w+er|more|less|closer)\b"
 )
 # a question about the listener's life, for talk: "do you ever get bored of waiting at lights?"
 _ABOUT_YOU = re.compile(
