@@ -321,6 +321,25 @@ class OfflineTranslator:
         seconds = timer.seconds if timer else autoir.DEFAULT_TIMER_S
         for a in program_data:
             a["timer"] = float(seconds)
+        steps = [m.end() for m in _SEQUENCE.finditer(body)]
+        if timer is not None and len(program_data) > 1 and steps:
+            # "change one lane left, and after that, stop changing lanes for the next couple of
+            # minutes": a duration said in one step of a sequence is that step's
+            def step(at: int) -> int:
+                return sum(at >= e for e in steps)
+
+            # (a clause's step is where its words end: "and after that, stop ..." opens with the
+            # words that end the step before; "..., then" closing one is the next step's)
+            ends = [c.start for c in clauses[1:]] + [len(body)]
+            said_in = {
+                c.family: c.start + len(_STEP_TAIL.sub("", body[c.start : end])) - 1
+                for c, end in zip(clauses, ends)
+                if c.family
+            }
+            for a in program_data:
+                at = said_in.get(a["paramSelect"])
+                if at is not None and step(at) != step(timer.start):
+                    a["timer"] = float(autoir.DEFAULT_TIMER_S)
         if (
             not program_data
             and remark_only
@@ -577,7 +596,9 @@ class OfflineTranslator:
         for prev, c in itertools.pairwise(pieces):
             # "park across from the bakery, on the opposite side": where the request the catalog
             # cannot express is done, no request of its own
-            if (prev.family or "").startswith("unsupported:") and _PLACE_PHRASE.match(c.text.strip()):
+            if (prev.family or "").startswith("unsupported:") and _PLACE_PHRASE.match(
+                c.text.strip()
+            ):
                 c.family, c.score, c.matched = None, 0.0, ()
         for prev, c in itertools.pairwise(pieces):
             # "sped up more smoothly, slowly": a lone adverb after a request says how it is done
@@ -2035,6 +2056,9 @@ _TARGET_BEFORE = re.compile(
     r"(about |around |roughly |approximately |at most |at least |a |an |say |say, )?$"
 )
 # a number followed by where it is kept: "3 metres short of people", "half a metre from it"
+# the steps of a sequence: "..., then ...", "..., and after that, ..."
+_SEQUENCE = re.compile(r"\b(then|after that|afterwards)\b")
+_STEP_TAIL = re.compile(r"[\s,.;:!?-]*\b(and then|and|then|after that|afterwards)?[\s,]*$")
 # a place said alone: "on the opposite side", "at the far corner", "by the main entrance"
 _PLACE_PHRASE = re.compile(
     r"^(on|at|by|across|near|next to|opposite|outside|in front of) (the |a |that |this )?([\w-]+ ){0,3}"
@@ -2336,7 +2360,9 @@ def _run_ons(body: str) -> list[re.Match[str]]:
             # "the lights are broken so ignore them": a consequence asked for; but "it's so
             # slow down here" is an adjective
             head = head[:-3]
-        stated = _RUN_ON_OPENER.match(speech_act.unsighed(head)) and not _RUN_ON_NOT_AFTER.search(head)
+        stated = _RUN_ON_OPENER.match(speech_act.unsighed(head)) and not _RUN_ON_NOT_AFTER.search(
+            head
+        )
         # or a request run on after a request: "stay in the right lane slow down and ..."
         asked = (
             _IMPERATIVE.match(_unlead(head))

@@ -43,6 +43,7 @@ entries:
       - '\b(circle|loop|go|drive|come)\w* (a)?round (the |this |that )?(block|neighbou?rhood|car park|parking lot|square)\b'
       - '\blet (the |that |an? )?([\w-]+ )?(ambulance|fire engine|fire truck|police( car)?|emergency vehicle|cops)s? (through|pass|by|past|go)\b'
       - '\bmove aside\b'
+      - '\b(move|pull|roll|creep|inch|edge|scoot)\w* (up |forward |over |along )?(to|towards|onto) (the|that|this) ([\w-]+ ){0,3}(bit|spot|patch|bay|area|place)\b'  # "move up to the dry bit by the kerb"
       - '\bpark(?!ed\b)\w* (it |the car |us )?(in|at|on|by|near|behind|under|outside|next to|in front of|over there|here|there|somewhere|up)\b'
       - '\b(stop|pull up|pull over|wait)\w* (right )?(outside|in front of|opposite|across from|where (the|that|a|my|our|you|we|i|he|she|they)\b)(?! ([\w-]+ )?(persons?|people|pedestrians?|walkers|kids|children|obstacles?|cones?|things|stuff|objects?|whatever|anything|something|the (crossing|zebra|crosswalk)))'  # not a person or an obstacle: the stopping gap
       - '\b(swing|pop|nip|call|drop|stop|pull|come|go|head)\w* (by|in at|into|up at|up outside|up by|round to|over to|past) (the|that|this|a|an|my|our|your|his|her|their) (?!([\w''-]+ ){0,2}(lanes?|lights?|signals?|crossing|crosswalk|zebra|obstacles?|cones?|blockage|pedestrians?|people|car|truck|bus|van|lorry|vehicle|suv|cyclist|line|gap)\b)'
