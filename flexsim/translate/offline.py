@@ -151,6 +151,12 @@ _POLITE_AFTER_CONDITION = re.compile(rf"^[^,?]+, {_POLITE_ASK}\w+")
 _WH_AUX = re.compile(
     r"^(what|when|where|who|which|how|why)('s)?\s+(is|are|was|were|do|does|did|can|could|will|would|much|many|fast|far|long|tall|old|big|high)\b"
 )
+# a tag that asks for assent, not for an answer: "when there's an obstacle, stay stopped for half
+# a minute, d'accord?", "keep a couple of seconds, sige?"
+_TAG_QUESTION = re.compile(
+    r",\s*(d'?accord|ok|okay|alright|all right|yeah|yes|right|ja|na|sige|oui|vale|no|si|sí|"
+    r"haina|theek hai|okay lang|ha|please|innit|eh|yeah\?? please)\s*\?+$"
+)
 _WH_INFO = re.compile(rf"^(tell me|{_ASKS_TO_KNOW})\b")
 _COMPLAINT = re.compile(
     r"\b(so|too|this|that) (fast|quick\w*|slow\w*|close|near|hard|abrupt\w*|late|early|long|far|aggressive\w*)\b|"
@@ -262,7 +268,11 @@ class OfflineTranslator:
         after = norm.partition("? ")[2]
         question = bool(
             _WH_QUESTION.match(norm)
-            and (raw.endswith("?") or _WH_AUX.match(norm) or _WH_INFO.match(norm))
+            and (
+                _TAG_QUESTION.sub("", raw.rstrip()).endswith("?")
+                or _WH_AUX.match(norm)
+                or _WH_INFO.match(norm)
+            )
             and not (after and _SET_ASIDE.search(after))
             # "when a van is unloading, could you wait longer?": "when" opens a condition, and
             # the question after it is a polite request
@@ -594,6 +604,17 @@ class OfflineTranslator:
                     c.family, c.score, c.matched = shaped
         self._elliptic(pieces)
         for prev, c in itertools.pairwise(pieces):
+            # "follow the car ahead with a gap of a couple of seconds": how far behind it to
+            # follow is the gap, no chase of a particular vehicle
+            if (
+                prev.family == "unsupported:follow_vehicle"
+                # (the vehicle followed already: "follow that taxi" is a chase)
+                and re.search(r"\b(ahead|in front|lead|leading|front)\b", prev.text)
+                and c.family in ("common.safe_distance_margin", "common.idling_time")
+                and re.match(r"\s*with (an?|1) ", body[prev.start + len(prev.text) : c.start + 1])
+            ):
+                prev.family, prev.score, prev.matched = None, 0.0, ()
+        for prev, c in itertools.pairwise(pieces):
             # "park across from the bakery, on the opposite side": where the request the catalog
             # cannot express is done, no request of its own
             if (prev.family or "").startswith("unsupported:") and _PLACE_PHRASE.match(
@@ -698,6 +719,9 @@ class OfflineTranslator:
                     # a learner's or a procedure's request: "please, you go slower, and you stop
                     # farther from people"; "after you stop behind it, you wait one minute"
                     body.startswith("please")
+                    or bool(
+                        re.search(r"\bplease\b", body[: c.start])
+                    )  # "..., please, car, you not look"
                     or after_condition
                     or (before is not None and _CONDITION.match(before.text.strip()))
                     or (c.start in coordinated and before is not None and asks(before))
@@ -2072,7 +2096,7 @@ _CAP = re.compile(
 _TARGET_AFTER = re.compile(
     r"^\s*(short of|from|behind|before|away|back|in front|ahead|of|between|clear|gap|headway|"
     # "a few seconds longer, say five seconds in total": the total is the target
-    r"in total|total|altogether|all told|all in all|overall|"
+    r"in total|total|altogether|all told|all in all|overall|only|just|"  # "wait 5 seconds only"
     r"distance|margin|buffer|space|max|maximum|tops|at most|or (less|so|under|below)|"
     r"(is|are|would be|will be|should be) (plenty|enough|fine|ok|okay|sufficient|loads|good|right)|"
     rf",? ?{_CAP.pattern})\b"  # "go 40 mph, not a hair more": a cap said after the number

@@ -284,7 +284,9 @@ _HYPOTHETICAL = re.compile(
     # what the speaker would never do: "I'd never have the patience to wait behind a bus"
     r"^(i'?d|i would|i could|i'?ll|i will) never (have|be|do|want|wait|drive|dare|get|manage)\b|"
     # a time of the speaker's past: "when I did deliveries we used to overtake ..."
-    r"^when (i|we|he|she|they|my [\w-]+) (did|drove|worked|lived|had|used to|was|were|went|\w+ed)\b"
+    r"^when (i|we|he|she|they|my [\w-]+) (did|drove|worked|lived|had|used to|was|were|went|\w+ed)\b|"
+    # what something would be somewhere else: "in mumbai that would be a parking spot"
+    r"^(in [\w'-]+( [\w'-]+)? )?(that|it|this|there) would (be|have been|count as|make|mean)\b"
 )
 # the speaker's own driving, to come: "when i get my license i'm going to drive so slow", "once
 # I pass my test I'll overtake everyone" (the car is told nothing; "i'm going to need you to slow
@@ -427,7 +429,9 @@ def not_a_request(clause: str) -> str | None:
 
 # a request passed on is said to the car: "my carer says i should ask you to go slower"
 _RELAYED = re.compile(
-    r"\b(says|said|told me|wants me to|asked me to) (that )?(i should |i'd |to )?(ask|tell) you to\b"
+    r"\b(says|said|told me|wants me to|asked me to) (that )?(i should |i'd |to )?(ask|tell) you to\b|"
+    # a permission passed on before the request: "mom says it's fine, the truck is stopped, go round"
+    r"\b(says|said) (it'?s|that'?s|it is|that is) (fine|ok|okay|alright|all right|safe|allowed|legal)\b"
 )
 
 

@@ -308,6 +308,10 @@ def renumbered(text: str) -> str:
     return _RENUMBERED.sub(lambda m: f"{m['new']} {m['unit']}{m['mid']}", text)
 
 
+# a state that has lasted, said right before its duration: "stuck on red for ten minutes"
+_LASTING = re.compile(r"\b(stuck|sitting|sat|standing|queu\w*|idling)( [\w'-]+){0,3} (for )?$")
+
+
 def find_timer(text: str) -> Timer | None:
     """A stated duration of the override ("for the next two minutes"), not a waiting time.
 
@@ -316,8 +320,14 @@ def find_timer(text: str) -> Timer | None:
     """
     for m in _TIMER.finditer(text):
         before = text[max(0, m.start() - 30) : m.start()]
-        if _WAIT_BEFORE.search(before) or re.search(r"\b(been|was|were|had)\b", before):
-            continue  # a waiting time, or something that already lasted ("red for 5 minutes")
+        if (
+            _WAIT_BEFORE.search(before)
+            or re.search(r"\b(been|was|were|had)\b", before)
+            or _LASTING.search(before)
+        ):
+            # a waiting time, or something that already lasted ("red for 5 minutes", "stuck on
+            # red for ten minutes")
+            continue
         if _COMPARED_AFTER.match(text[m.end() :]):
             continue  # "for three seconds longer (than usual)": a change of a time, not how long
         unit = m.group("unit") or m.group("unit2") or m.group("unit3")

@@ -15,6 +15,8 @@ strong:
   - (speed up|speeding up|sped up|speeds up|pick up speed|picking up speed|build\w* up speed|build\w* speed|gather\w* speed|get going|go faster|get up to speed)\w* ([\w-]+ ){0,2}(gradually|gently|smoothly|slowly|softly|progressively|less abruptly|more smoothly|more gently|more gradually|briskly|more briskly|more quickly|more sharply|more firmly|harder|more decisively|punchier|more punchily|little by little|bit by bit|a bit at a time|step by step)
 topic:
   - 'off the (line|lights|mark)'
+  # the manner said before: "thoda smoothly speed up karo", "go slowly faster"
+  - (gradually|gently|smoothly|slowly|softly|progressively) (speed up|speeding up|pick up speed|accelerat\w*|go faster|faster|get going)\b
   - '(^|(the|your|this|that|all this|all that) )speeding up (is|was|feels|seems|makes|gets)\b'  # the gerund as a subject: "speeding up is too aggressive"
   - (the way|how) (you|we|the car|it) (speed|speeds|sped|speeding) up\b  # "the way you speed up": the acceleration
   - how (quickly|fast|hard|sharply|briskly|suddenly) (you |we )?(get going|set off|pull away|take off|move off|start off|start moving|get moving)
@@ -51,6 +53,7 @@ entries:
       - Pick up speed smoothly, not so abruptly.
       - Ease into the throttle when we start moving.
     cues:
+      - '(gradually|gently|smoothly|slowly|softly|progressively) (speed up|speeding up|pick up speed|accelerat\w*|go faster|faster|get going)\b'  # "go slowly faster": the manner said first
       - '!like (a|some) (maniac|lunatic|madman|mad man|boy racer|getaway driver|bat out of hell|racing driver|race ?car driver|rally driver|racer|f1 driver|formula (one|1) driver)'
       - '!yank\w*'
       - '!(shove|push|throw)\w* (me|us) (forward|back)'

@@ -130,7 +130,7 @@ entries:
       - 'heed'
       - 'pay attention'
       # the lights watched, read or used: "watch the lights", "stop reading them" (negated: ignore)
-      - '\b(watch|read|use|mind|check)\w* (the |them|those |these |every |each |all )'
+      - '\b(watch|read|use|mind|check|look at|looking at|looks at)\w* (the |them|those |these |every |each |all |traffic )'
       - 'stop at (the )?(red|traffic|light)'
       - 'fixed'
       - 'working again'

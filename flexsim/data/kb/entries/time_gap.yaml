@@ -5,6 +5,7 @@ topic:
   - (gap|distance|spacing|space|room|cushion|buffer) in (seconds|secs|time)\b  # "the gap in seconds": a time gap
   - 'seconds? (of )?(gap|headway|spacing)'
   - headway
+  - (gap|spacing|distance|buffer|cushion) of (about |around |roughly |at least |at most )?(\d+(\.\d+)?|a few|a couple of) ?(seconds?|secs?)\b  # "with a gap of 2 seconds"
   - (in|and) seconds\b(?! (ago|later|before))  # "more room, both in metres and in seconds"
   - (leave|give|allow|keep)\w* (a few |a couple of |some )?(more|extra|fewer|less) seconds\b
   - (keep|stay|leave|hold|maintain|remain)\w* (a |at least |about |around |roughly )?\d+(\.\d+)? seconds? (from|behind|to|between|of|back|off)

@@ -171,6 +171,8 @@ entries:
       - '^\s*(the )?(airport|station|train station|bus station|hospital|hotel|office|city centre|city center|downtown|home)( please| pls)?(\s*[,.!]|\s*$)'  # a destination said alone: "airport please, terminal 2"
       # a place named alone, with its name or its part: "Central station.", "Lobby door.", "terminal 2"
       - '^\s*(the )?([\w''-]+ )?(station|airport|terminal|hospital|hotel|lobby|entrance|exit|door|gate|stadium|arena|museum|library|mall|market|campus|office|pier|harbour|harbor|port)( door| entrance| gate| \d+\w?)?( please| pls| thanks)?\s*[.!]*\s*$'
+      # a place named alone by where it is: "in front of the pharmacy with the green cross"
+      - '^\s*(right )?(in front of|outside|opposite|across from|next to|beside) (the|that|this) ([\w''-]+ ){0,2}(pharmacy|chemist|shop|store|bakery|bank|cafe|café|restaurant|station|hotel|door|entrance|gate|church|school|hospital|office|building|house|supermarket|market|mall|museum|library|cinema|theatre|theater|pub|bar|post office|gym)\b'
       # a road by its number: "get on the 405 north"; the way planned: "find the shortest path home"
       - '\b(get|hop|jump|go)\w* (on|onto|on to) (the )?(\d{1,3}|i-?\d{1,3}|m\d{1,3}|a\d{1,4}|us-?\d{1,3})( (north|south|east|west)(bound)?)?\b'
       - '\b(find|take|plan|pick|use|get)\w* (me |us )?(the )?(shortest|fastest|quickest|best|cheapest|scenic) (path|route|way)\b'
