@@ -2870,3 +2870,139 @@ def test_remarks_relatives_disclaimers_and_roads_by_number_make_no_action(
     translator, text, relevant
 ) -> None:
     _no_program(translator, text, relevant)
+
+
+# --- rounds 50 and 53 (the thirteenth session; 51 and 52 kept unseen to its end) -------------
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # staying in a lane said with "hang around", "sit", "camp"
+        ("hang around in the slow lane for a while", {"lane_prefer": "RIGHT"}),
+        # heeding the lights for how long, or looked at
+        ("watch the signals from here on", {"use_flag": True}),
+        ("keep looking at the traffic lights", {"use_flag": True}),
+        # what would ease the speaker is a wish; "less nervous" is a feeling, no less gap
+        ("I'm calmer when you keep a bigger gap to the van", {"common.safe_distance_margin": "up"}),
+        (
+            "i'm less anxious when you leave a big gap to the bus",
+            {"common.safe_distance_margin": "up"},
+        ),
+        ("I'd feel safer if you slowed down a little", {"max_vel": "down"}),
+        # a vehicle's back end followed too close
+        ("stop riding that scooter's rear wheel", {"common.safe_distance_margin": "up"}),
+        ("quit kissing the bumper of the bus", {"common.safe_distance_margin": "up"}),
+        # a word that looks like an inflection is a word of its own: a buffer is no "buff"
+        ("shrink the buffer to the lorry", {"common.safe_distance_margin": "down"}),
+        # words of size and time: "a good few", "stretch"
+        ("stay a good few seconds back from the lorry", {"common.idling_time": "up"}),
+        ("stretch the headway a bit", {"common.idling_time": "up"}),
+        # lengths kept said with "tuck in" or nothing after them
+        (
+            "you can tuck in to about 6 metres behind them, people keep cutting into the gap",
+            {"common.safe_distance_margin": 6.0},
+        ),
+        ("leave 40 feet, at least", {"common.safe_distance_margin": 40 * 0.3048}),
+    ],
+)
+def test_round_fifty_words_stays_and_wishes(translator, text, values) -> None:
+    _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # a number turned down is no value
+        ("keep 3 seconds behind the truck, not 1 second like before", {"common.idling_time": 3.0}),
+        # a bound said after the number keeps it a target
+        ("drive 45 mph, not one bit faster", {"max_vel": 45 * 0.44704}),
+        ("wait 4 seconds only behind obstacles, not more", {"stop_duration": 4.0}),
+        # a correction that says only a number takes back only the request of its kind
+        (
+            "go 60 km/h, stay in the left lane and keep 3 seconds behind the bus, no, 4 seconds",
+            {"max_vel": 60 * KMH, "lane_prefer": "LEFT", "common.idling_time": 4.0},
+        ),
+        # none at all, said with "more": how it is now, no target
+        (
+            "zero seconds behind the stalled van, really? wait longer before going round",
+            {"stop_duration": "up"},
+        ),
+        # the request after a mocked description of its concept says its own number
+        (
+            "oh fantastic, tailgating a tractor again. leave 20 metres, minimum",
+            {"common.safe_distance_margin": 20.0},
+        ),
+        # "yeah, no" corrects nothing; a value judged describes
+        ("yeah, no, 40 km/h is too slow. go 55", {"max_vel": 55 * KMH}),
+        ("45 km/h is silly, go 60", {"max_vel": 60 * KMH}),
+        # a mock question asks for nothing; the request after it does
+        ("could you possibly drive any slower? speed up", {"max_vel": "up"}),
+        # a tag asking assent makes no question
+        (
+            "when you see cones, wait ten seconds before going round, ok?",
+            {"stop_duration": 10.0},
+        ),
+        # a permission passed on before the request is no quote
+        (
+            "dad says it's fine, the bin lorry is parked, use the oncoming lane to get past",
+            {"use_opposite_lane": True},
+        ),
+        # "please" said before a request put as what you do
+        (
+            "my daughter say to me the light is broken. please, car, you not wait for the light",
+            {"use_flag": False},
+        ),
+        # the car already followed, with a gap: the gap
+        ("follow the car in front with a gap of 3 seconds", {"common.idling_time": 3.0}),
+        # the manner said before the speed-up is the acceleration
+        ("gradually go faster from the lights", {"normal.max_acc": "down"}),
+        # seconds behind a vehicle before overtaking it are the wait
+        ("15 seconds behind the tractor before you overtake it", {"stop_duration": 15.0}),
+    ],
+)
+def test_round_fifty_numbers_corrections_and_speech_acts(translator, text, values) -> None:
+    _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, relevant",
+    [
+        ("hold on, is this the left lane?", False),  # an interjection, then a question
+        (
+            "take me to the stadium, and hurry, kick-off is in ten minutes",
+            True,
+        ),  # the trip urged on
+        ("in Rome that would be a parking space", False),  # what it would be elsewhere
+        ("oh great, another red light. I just love waiting at these", False),  # mockery
+    ],
+)
+def test_round_fifty_places_trips_and_mockery_make_no_action(translator, text, relevant) -> None:
+    _no_program(translator, text, relevant)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "park near the florist, on the opposite side",  # where to park, no lane
+        "in front of the pharmacy with the blue sign",  # a place named by where it is
+        "ugh, you stopped in a puddle. move up to the dry bit by the wall",  # a stop at a place
+    ],
+)
+def test_places_said_with_a_stop_are_not_expressible(translator, text) -> None:
+    res = translator.translate(text)
+    assert res.program == () and res.reason.startswith("not expressible"), (text, res.reason)
+
+
+def test_a_duration_said_in_one_step_of_a_sequence_times_that_step(translator) -> None:
+    res = translator.translate("slow to 40 km/h, then after that keep right for three minutes")
+    timers = {a.paramSelect: a.timer for a in res.program}
+    assert timers == {"max_vel": 10.0, "lane_prefer": 180.0}, res.why
+    # ... and said of all the requests joined by "and", it times them all
+    res = translator.translate("slow down and keep left for two minutes")
+    assert {a.timer for a in res.program} == {120.0}, res.why
+
+
+def test_a_state_that_lasted_gives_no_timer(translator) -> None:
+    (a,) = translator.translate("stuck at this red for five minutes, ignore the light").program
+    assert (a.paramSelect, a.configAction, a.timer) == ("use_flag", False, 10.0)

@@ -66,7 +66,9 @@ _DESCRIPTIVE = re.compile(
     r"[\w-]+( light)? (means|meant|stands for)|"  # "red means stop": a definition
     # "35 km/h is pathetic": a value judged
     r"\d+(\.\d+)? ?(km/h|kmh|kph|mph|m/s|metres?|meters?|m|feet|ft|yards?|seconds?|secs?|s) "
-    r"(is|was|feels|seems|looks))\b"
+    r"(is|was|feels|seems|looks)|"
+    # "kick-off is in ten minutes", "boarding starts at nine": a time told
+    r"[\w-]+ (is|starts|leaves|boards|opens|closes|ends) (in|at) )\b"
 )
 _PURPOSE = re.compile(
     r"\b(?:so that|so as to|in order to|in order that|so (?=(?:the|we|i|they|you|he|she|it|nobody|"
@@ -1601,6 +1603,8 @@ class OfflineTranslator:
             # "when you brake normally, decelerate with 2 m/s^2", "allow braking up to 2 m/s^2
             # when you slow down normally": which braking
             restore = None
+        if restore and re.search(r"\bnot\b[^,]*$", text[: restore.start()]):
+            restore = None  # "..., not 1 second like before": what was before, turned down
         if restore and not ("set" in entry.value and p.kind == "bool" and "cues" in how):
             return _action(p, p.default), f"restore the default {p.format(p.default)}"
         if "set" in entry.value:
@@ -2090,7 +2094,7 @@ _PLACE_PHRASE = re.compile(
 )
 # a bound said after a number: "go 40 mph, not a hair more", "20 m, no less"
 _CAP = re.compile(
-    r"(and |but )?(not|no|never) (a |one )?([\w-]+ )?(more|faster|quicker|higher|over|above|"
+    r"(and |but )?(not|no|never) (a |one |1 )?([\w-]+ )?(more|faster|quicker|higher|over|above|"
     r"further|less|slower|lower|under|below|closer|nearer)"
 )
 _TARGET_AFTER = re.compile(

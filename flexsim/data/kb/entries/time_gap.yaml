@@ -13,6 +13,8 @@ topic:
   - seconds? (of )?(gap|headway|distance|buffer|apart|of following|cushion)
   - (reaction|following) time
 strong:
+  # seconds back from a vehicle: "stay a good few seconds back from the lorry"
+  - '(\d+(\.\d+)?|a few|a good few|a couple of|some|several) (more |extra )?(seconds?|secs?) back from (the|that|this|him|her|them|whoever)\b'
   # seconds behind the vehicle followed, not behind what blocks: the headway
   - '(\d+(\.\d+)?|a few|a good few|a couple of|some|several|two|three) (more |extra )?(seconds?|secs?) (further |more |extra |longer )?(back behind|back from|behind) (the |that |this )?((lead|leading|front) (car|vehicle|truck)|(car|vehicle|truck|lorry|van|bus) (in front|ahead))\b'
   - '(give|leave|allow)\w* (the |that |this |those )?(?!(blocked|broken|broken-down|parked|stopped|stalled|double-parked|stationary)\b)([\w-]+ )?(car|cars|truck|trucks|lorry|lorries|van|vans|bus|buses|vehicle|vehicles|one|ones)( in front| ahead)? (\d+(\.\d+)?|a few|a couple of) ?(seconds?|secs?)\b(?! (before|until|till))'  # not the wait behind an obstacle
