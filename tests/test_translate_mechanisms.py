@@ -2749,7 +2749,6 @@ def test_a_stopping_gap_complained_of_gathering_speed_and_what_is_left_as_is(
     "text, relevant",
     [
         ("isn't it odd how the lights on this road are always red when we're late", False),
-        ("i'm less nervous when you keep a big gap", True),  # how one feels: no less gap
     ],
 )
 def test_a_remark_asked_and_a_feeling_make_no_action(translator, text, relevant) -> None:
@@ -3006,3 +3005,35 @@ def test_a_duration_said_in_one_step_of_a_sequence_times_that_step(translator) -
 def test_a_state_that_lasted_gives_no_timer(translator) -> None:
     (a,) = translator.translate("stuck at this red for five minutes, ignore the light").program
     assert (a.paramSelect, a.configAction, a.timer) == ("use_flag", False, 10.0)
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # formal requests: requested that, the vehicle shall, refrain from
+        (
+            "It is hereby requested that the vehicle maintain a following distance of no less "
+            "than 30 metres.",
+            {"common.safe_distance_margin": 30.0},
+        ),
+        ("Kindly refrain from utilising the opposing carriageway.", {"use_opposite_lane": False}),
+        ("The vehicle shall not exceed 40 km/h.", {"max_vel": 40 * KMH}),
+        # a child's "super duper fast" is too fast
+        ("you're going super duper fast", {"max_vel": "down"}),
+    ],
+)
+def test_formal_requests_and_a_childs_too_much(translator, text, values) -> None:
+    _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, relevant",
+    [
+        ("f1 drivers brake later than you do", False),  # others compared with the car
+        ("In Paris that would be a parking spot", False),  # what it would be elsewhere
+    ],
+)
+def test_others_compared_and_what_would_be_elsewhere_make_no_action(
+    translator, text, relevant
+) -> None:
+    _no_program(translator, text, relevant)

@@ -138,6 +138,11 @@ _BARE_GAP = re.compile(
     r"much|way|some|a good bit) (more )?(of )?|more |extra |bigger |a bigger |a larger |"
     r"a (good|big|decent|proper) )(room|space|distance|gap|margin)\b"
 )
+_BARE_LENGTH = re.compile(
+    r"^(leave|give|allow|keep)\w* (him |her |them )?(at least |about |around |a good |like |roughly )?"
+    r"\d+(\.\d+)? ?(m|metres?|meters?|feet|foot|ft|yards?)\b[\s,]*(minimum|min|at least|or (so|more)|"
+    r"please)?[.!]*$"
+)
 # a junction named by its two streets ("the light at Fifth and Main"): one place, not two clauses
 _NOT_A_NAME = (
     r"(?!(?:the|this|that|a|an|our|my|your|then|also|go|keep|stay|slow|speed|stop|wait)\b)"
@@ -162,6 +167,8 @@ _TAG_QUESTION = re.compile(
 _WH_INFO = re.compile(rf"^(tell me|{_ASKS_TO_KNOW})\b")
 _COMPLAINT = re.compile(
     r"\b(so|too|this|that) (fast|quick\w*|slow\w*|close|near|hard|abrupt\w*|late|early|long|far|aggressive\w*)\b|"
+    # "you're going super duper fast"
+    r"\b(super( duper)?|really|very|crazy|insanely|ridiculously|stupidly|mega|well) (fast|quick)\b|"
     rf"\b{negation.COMPLAINT_ASKED}\b"
 )
 _QUESTION = re.compile(
@@ -953,6 +960,8 @@ class OfflineTranslator:
                     # "stop way back, like, loads of room": a gap with no verb says how much
                     # of the stopping gap beside it
                     or _BARE_GAP.match(c.text.strip())
+                    # "don't halt so near to those bollards, leave 3 metres": a length alone
+                    or _BARE_LENGTH.match(c.text.strip())
                 ):
                     c.family = "stop_margin"
         self._talk_only = not keep and any(c.family for c in pieces)
@@ -1495,7 +1504,7 @@ class OfflineTranslator:
         m = _TOO.search(text, 0, s)
         if m is None:
             return False
-        if m.group(1) in ("too", "overly", "excessively"):
+        if m.group(1) not in ("so", "such", "such a", "such an"):
             return True
         # "so" of degree, before a word of how ("brake so late"), not the "so" of a consequence
         # ("the light is dead, so ignore it")
@@ -1923,7 +1932,8 @@ _EXCESS = re.compile(r"\b(too|overly|excessively)\s+$")
 _EFFECT = re.compile(
     r"(?<!\bless )(?<!\bnot )(?<!\bno longer )(?<!n't )\b(sick|carsick|queasy|nauseous|dizzy|scared|"
     r"scares|scary|scaring|frighten\w*|terrif\w*|nervous|anxious|uneasy|uncomfortable|hurts?|spill\w*|"
-    r"jumpy|jittery|tense|panic\w*|upset\w*|on edge)\b"
+    r"jumpy|jittery|tense|panic\w*|upset\w*|on edge|"
+    r"(tummy|stomach|belly) (feels|goes|is|gets) (all )?(funny|weird|wobbly|sick|bad|upset|icky))\b"
 )
 # a piece that asks, by its opening: a polite question, a permission, or a verb first
 _ASKING = re.compile(
@@ -1936,7 +1946,11 @@ _HOW_WORD = re.compile(
     r"(\w+ly|hard|harsh|late|early|fast|quick|slow|close|near|far|long|short|sharp|sudden|abrupt|"
     r"aggressive|big|small|tight|wide|strong|rough|jerky|violent|heavy|huge|tiny)\b"
 )
-_TOO = re.compile(r"(?<!\bnot )\b(too|overly|excessively|so|such an?|such)\s+$")
+# (a child's "super duper fast", an adult's "insanely fast": too much of it)
+_TOO = re.compile(
+    r"(?<!\bnot )\b(too|overly|excessively|super duper|insanely|ridiculously|stupidly|crazy|so|such an?|"
+    r"such)\s+$"
+)
 # what a preference turns down: "I'd rather be in time than super smooth"
 _RATHER_THAN = re.compile(r"\b(rather|sooner)\b[^,]*?\b(than)\b")
 

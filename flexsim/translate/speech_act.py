@@ -191,6 +191,13 @@ _WISH = re.compile(
     r"wouldn'?t (kill|hurt)( (you|us))?|"
     # a hedge that asks: "I wouldn't say no if you braked a bit more decisively"
     r"i (wouldn'?t|would not) (say no|mind|object|complain)|"
+    # a formal request: "it is hereby requested that ...", "the vehicle shall not exceed 40 km/h"
+    r"^(it is|it's) (hereby |kindly |respectfully |formally |therefore )?(requested|asked|required|"
+    r"instructed|directed|recommended|advised|desired|expected) (that|of you)|"
+    r"^(i|we) (hereby |formally |respectfully |must |would )?(request|require|instruct|direct|ask) that\b|"
+    r"^(the )?(vehicle|car|ego vehicle|autopilot|system|driver)( is| are)? (shall|is to|must|should|"
+    r"ought to|needs to|has to|will kindly|is required to|is requested to|is instructed to)\b|"
+    r"(would be|'d be|is) (prudent|wise|sensible|advisable|preferable|desirable|appreciated)\b|"
     # what would ease the speaker: "i'm less nervous when you keep a big gap"
     r"^i('m| am| feel| get|'d feel|'d be| would feel| would be) (much |a lot |so much |way |far )?"
     r"(less (nervous|anxious|scared|stressed|tense)|more (comfortable|relaxed|at ease)|happier|calmer|"
@@ -286,7 +293,7 @@ _HYPOTHETICAL = re.compile(
     # a time of the speaker's past: "when I did deliveries we used to overtake ..."
     r"^when (i|we|he|she|they|my [\w-]+) (did|drove|worked|lived|had|used to|was|were|went|\w+ed)\b|"
     # what something would be somewhere else: "in mumbai that would be a parking spot"
-    r"^(in [\w'-]+( [\w'-]+)? )?(that|it|this|there) would (be|have been|count as|make|mean)\b"
+    r"^in [\w'-]+( [\w'-]+)? (that|it|this|there) would (be|have been|count as|make|mean)\b"
 )
 # the speaker's own driving, to come: "when i get my license i'm going to drive so slow", "once
 # I pass my test I'll overtake everyone" (the car is told nothing; "i'm going to need you to slow
@@ -483,7 +490,10 @@ _THIRD_PARTY = re.compile(
     r"daughter|friend|mate|boss|uncle|aunt|cousin|neighbou?r|colleague|grandma|grandpa|gran|granny|"
     r"grandad|instructor|teacher|boyfriend|girlfriend|partner|kids?)\b|"
     # someone behind us keeps their own gap: "that man behind us is very close to our bumper"
-    r"^(the|that|this|some) ([\w-]+ ){0,2}(right )?(behind|following) (us|me)\b"
+    r"^(the|that|this|some) ([\w-]+ ){0,2}(right )?(behind|following) (us|me)\b|"
+    # others compared with the car: "rocket league cars accelerate way faster than u lol"
+    r"^([\w-]+ ){0,3}(cars|drivers|people|trucks|lorries|bikes|racers|taxis|buses|everyone|they) "
+    r"(accelerate|brake|drive|go|stop|corner|speed|overtake|pull away|set off)\w*\b.*\bthan (you|u)\b"
 )
 
 

@@ -61,7 +61,7 @@ entries:
       - Take it easy, no need to rush.
     cues:
       - 'slow'
-      - '(too|so|this|that) (fast|quick\w*|brisk\w*|nippy|zippy|speedy)'
+      - '(too|so|this|that|super duper|insanely|ridiculously|stupidly|crazy) (fast|quick\w*|brisk\w*|nippy|zippy|speedy)'  # a child's "super duper fast" too
       - 'eas(e|ing) (off|up)'
       - 'reduce'
       - 'decrease'
