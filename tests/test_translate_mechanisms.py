@@ -3012,8 +3012,7 @@ def test_a_state_that_lasted_gives_no_timer(translator) -> None:
     [
         # formal requests: requested that, the vehicle shall, refrain from
         (
-            "It is hereby requested that the vehicle maintain a following distance of no less "
-            "than 30 metres.",
+            "It is hereby requested that the vehicle keep a following distance of no less than 30 m.",
             {"common.safe_distance_margin": 30.0},
         ),
         ("Kindly refrain from utilising the opposing carriageway.", {"use_opposite_lane": False}),
