@@ -3036,3 +3036,24 @@ def test_others_compared_and_what_would_be_elsewhere_make_no_action(
     translator, text, relevant
 ) -> None:
     _no_program(translator, text, relevant)
+
+
+@pytest.mark.parametrize(
+    "text, relevant",
+    [
+        # what someone said, asked about
+        ("the older kids say red lights don't matter when they're broken, is that true?", False),
+        # a request disclaimed
+        ("I am not, I repeat not, asking you to ignore the lights", False),
+    ],
+)
+def test_hearsay_asked_about_and_a_request_disclaimed_make_no_action(
+    translator, text, relevant
+) -> None:
+    _no_program(translator, text, relevant)
+
+
+def test_the_lane_described_by_its_traffic_is_that_lane(translator) -> None:
+    _assert_program(
+        translator, "stay in the lane where the trucks go slow", {"lane_prefer": "RIGHT"}
+    )

@@ -273,7 +273,9 @@ _OPINION = re.compile(
     r"\b(do|would) (you|u) (think|reckon|say)\?$|"
     # said not to ask: "ok I'm not asking you to do anything, just saying ...", "quick question,
     # not an instruction, ..."
-    r"\b(i'?m|i am) not asking (you )?(to do anything|for anything|you to change anything)\b|"
+    r"\b(i'?m|i am) not,?( i repeat not,?| repeat not,?)? asking (you )?(to|for)\b|"
+    # what someone said, asked about: "the big kids say red lights don't matter, is that true?"
+    r"\b(is|was) (that|it|this) (really )?(true|right|correct|so)\s*\?*$|"
     r"\bnot an? (instruction|request|order|command)\b|^just saying\b)"
 )
 # "somebody should fix it": asked of the world, not of the car

@@ -51,6 +51,7 @@ entries:
       - '\bleft'
       - 'leftmost'
       - 'fast lane'
+      - '(lane|one) where (the )?(cars|traffic|people|everyone|everybody) (go|goes|drive|drives|are going|is going|move|moves) (fast|faster|quick|quicker)'  # the fast lane, described
       - 'passing lane'
       - 'overtaking lane'
       - 'inner lane'
@@ -71,6 +72,7 @@ entries:
       - '(?<!all )\bright\b(?! (now|away|here|there|after|before|behind|ahead|in front|next to|then|back|on it|thing))'
       - 'rightmost'
       - 'slow lane'
+      - '(lane|one) where (the )?(cars|traffic|people|everyone|everybody|trucks|lorries) (go|goes|drive|drives|are going|is going|move|moves) (slow|slower|slowly)'  # the slow lane, described
       - 'outer lane'
       - 'outside lane'
     value: {set: RIGHT}
