@@ -3057,3 +3057,27 @@ def test_the_lane_described_by_its_traffic_is_that_lane(translator) -> None:
     _assert_program(
         translator, "stay in the lane where the trucks go slow", {"lane_prefer": "RIGHT"}
     )
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # a feeling of now: its participle ("scared") is no past; "really close" is too close
+        (
+            "I get scared when you get really close to the van",
+            {"common.safe_distance_margin": "up"},
+        ),
+        ("you're really close to that lorry", {"common.safe_distance_margin": "up"}),
+        # a parent's request passed on
+        ("mum said you should stop further back from the crossing", {"stop_margin": "up"}),
+        # an excessive speed, a way to "moderate"
+        ("I would submit that the present velocity is excessive here", {"max_vel": "down"}),
+        ("the braking is unacceptable; moderate it", {"normal.min_acc": "up"}),
+    ],
+)
+def test_feelings_of_now_requests_passed_on_and_formal_complaints(translator, text, values) -> None:
+    _assert_program(translator, text, values)
+
+
+def test_a_teachers_rule_for_always_is_talk(translator) -> None:
+    _no_program(translator, "teacher says we should always wait for the green man")

@@ -1408,7 +1408,7 @@ class OfflineTranslator:
             elif (
                 not immune
                 and self.kb.entries[eid].opposite
-                and not re.match(r"(too|so|that|such)\b", t)  # the cue is the complaint itself
+                and not re.match(_SAYS_TOO, t)  # the cue is the complaint itself
                 and (excess := self._excess(text, s, e_)) | effect
             ):
                 # "your speeding up is way too harsh", "I'd rather you didn't brake so late": too
@@ -1927,12 +1927,17 @@ _STOPPING = re.compile(
     r"good |more |extra )*(bit of )?(room|space|gap|distance|margin)\b"
 )
 _STOP_VERB = re.compile(r"\b(stop|stops|stopping|stopped|halt|halts|halting|pull up|pulls up)\b")
+# a cue that is itself the complaint: "too close", "so late", "really close"
+_SAYS_TOO = (
+    r"(too|so|that|such|really|very|super|super duper|awfully|dangerously|scarily|uncomfortably|way|"
+    r"insanely|ridiculously|stupidly|crazy)\b"
+)
 _EXCESS = re.compile(r"\b(too|overly|excessively)\s+$")
 # what a doing does to someone, said as a complaint (not "less nervous", "no longer scared")
 _EFFECT = re.compile(
     r"(?<!\bless )(?<!\bnot )(?<!\bno longer )(?<!n't )\b(sick|carsick|queasy|nauseous|dizzy|scared|"
     r"scares|scary|scaring|frighten\w*|terrif\w*|nervous|anxious|uneasy|uncomfortable|hurts?|spill\w*|"
-    r"jumpy|jittery|tense|panic\w*|upset\w*|on edge|"
+    r"jumpy|jittery|tense|panic\w*|upset\w*|on edge|(like )?a roller ?coaster|"
     r"(tummy|stomach|belly) (feels|goes|is|gets) (all )?(funny|weird|wobbly|sick|bad|upset|icky))\b"
 )
 # a piece that asks, by its opening: a polite question, a permission, or a verb first

@@ -98,7 +98,11 @@ _PAST = re.compile(
     r"monday|tuesday|wednesday|thursday|friday|saturday|sunday)|ago|used to|back then|"
     r"once upon)\b|\b(?!\w*eed\b)\w{3,}ed\b"
 )
-_PRESENT = re.compile(r"\b(is|are|am|has|have|keeps?|'s|'re|now|right now|still|always)\b")
+_PRESENT = re.compile(
+    r"\b(is|are|am|has|have|keeps?|'s|'re|'m|now|right now|still|always)\b|"
+    # "i get scared when you ...": a feeling of now, its participle no past
+    r"\b(i|we|it|that|this) (get|gets|feel|feels)\b"
+)
 _HAS_VERB_FIRST = re.compile(
     r"^(?:please |kindly |just |now |ok |okay )*(?!(?:the|this|that|these|those|a|an|my|our|his|"
     r"her|their|he|she|it|they|i|we|there)\b)[a-z']+"
@@ -244,7 +248,8 @@ _QUOTED = re.compile(
     # "grandpa still insists cars were better"
     r"^(my|his|her|their|our|the) [\w-]+( [\w-]+)? (said|says|told me|reckons|thinks|claims|insists)"
     r" (that )?(i|we|you|he|she|they|cars|people|drivers)\b|"
-    r"^(grandpa|grandma|granny|grandad|gran|mum|mom|dad|my \w+|his \w+|her \w+) (still |always |"
+    r"^(grandpa|grandma|granny|grandad|gran|mum|mom|dad|teacher|the teacher|our teacher|coach|miss|"
+    r"my \w+|his \w+|her \w+) (still |always |"
     r"never |keeps )?(insists|says|said|reckons|thinks|claims|believes|tells|told)\b|"
     # advice the speaker gives others, told: "as an instructor I always tell pupils: brake early"
     r"\b(i|we) (always |often |usually |keep |would |used to )?(tell|told|teach|taught|remind|"
@@ -439,6 +444,9 @@ def not_a_request(clause: str) -> str | None:
 # a request passed on is said to the car: "my carer says i should ask you to go slower"
 _RELAYED = re.compile(
     r"\b(says|said|told me|wants me to|asked me to) (that )?(i should |i'd |to )?(ask|tell) you to\b|"
+    # a parent's request passed on: "mum said you should stop further back" (not advice for always)
+    r"^(mum|mom|mummy|mommy|dad|daddy|mama|papa|my (mum|mom|dad|wife|husband|doctor|boss)) (says|said) "
+    r"(that )?you (should|must|have to|need to|ought to)\b(?!.*\b(always|never|every)\b)|"
     # a permission passed on before the request: "mom says it's fine, the truck is stopped, go round"
     r"\b(says|said) (it'?s|that'?s|it is|that is) (fine|ok|okay|alright|all right|safe|allowed|legal)\b"
 )

@@ -101,6 +101,7 @@ direction:
     - bring down
     - dial down
     - tone down
+    - moderate  # "the acceleration is unacceptable; moderate it"
     - scale back
     - cut back
     - less

@@ -77,7 +77,7 @@ entries:
       - 'back off'
       - 'drop back'
       - 'hang back'
-      - '(too|so) (close|near)'
+      - '(too|so|really|very|super|awfully|dangerously|scarily|uncomfortably|way) (close|near)'
       - 'extra'
       - 'wider'
       - 'increase'

@@ -61,6 +61,7 @@ entries:
       - Take it easy, no need to rush.
     cues:
       - 'slow'
+      - '(speed|velocity|pace) (is |seems |feels |appears )?(rather |somewhat |a bit |frankly |clearly )?(excessive|too high|unsafe)'
       - '(too|so|this|that|super duper|insanely|ridiculously|stupidly|crazy) (fast|quick\w*|brisk\w*|nippy|zippy|speedy)'  # a child's "super duper fast" too
       - 'eas(e|ing) (off|up)'
       - 'reduce'
