@@ -3081,3 +3081,16 @@ def test_feelings_of_now_requests_passed_on_and_formal_complaints(translator, te
 
 def test_a_teachers_rule_for_always_is_talk(translator) -> None:
     _no_program(translator, "teacher says we should always wait for the green man")
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # a reason about the car said after someone else's state
+        ("my little sister is crying because you brake too hard", {"normal.min_acc": "up"}),
+        # what the braking does to a stomach is not wanted
+        ("my tummy does a flip every time you slam on the brakes", {"normal.min_acc": "up"}),
+    ],
+)
+def test_a_reason_about_the_car_and_a_stomach_flipped(translator, text, values) -> None:
+    _assert_program(translator, text, values)

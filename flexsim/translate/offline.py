@@ -46,6 +46,8 @@ _SPLIT = re.compile(
     r"\s*(?:;|\.\s+|!\s*|\?\s+|:\s+(?!(?:disabled|enabled|off|on|true|false|yes|no|none|left|right|keep|allowed|forbidden)\s*[.!]*$)|\s+with (?:an?|1) (?=(?:minimum |maximum |min |max )?(?:gap|distance|margin|headway|time gap|buffer) of\b)|\s+with (?:an?|1) (?=[\d.]+[- ]?(?:seconds?|secs?|s)\b[- ]?(?:time )?(?:gap|headway)\b)|\s+with (?:an?|1) (?=(?:speed |top speed |max(?:imum)? speed )?(?:limit|cap|maximum) of\b)|\s+while (?=\w+ing\b)|\s[-\u2013\u2014]+\s|\u2014|(?<!between us)(?<!between me)(?<!between it)(?<!between you)(?<!between them),?\s+\b(?:and then|and also|and|then|but|(?<!do you )(?<!did you )(?<!does it )(?<!are you )(?<!does the car )(?<!do we )(?<!is it )also|plus|as well as|after that|afterwards)\b\s*|,\s+|\s+(?=now that\b)"
     # "go round it via the oncoming lane after waiting 5 seconds": the wait is a request of its own
     r"|\s+(?=after (?:waiting|you'?ve waited|you wait|having waited|pausing) (?:for )?(?:\d|a |an |half))"
+    # "my little brother is crying because you brake too hard": the reason is about the car
+    r"|\s+(?=(?:because|cos|'cause|coz) (?:you|u)\b)"
     r")"
 )
 _GENERIC_UP = re.compile(
@@ -1938,7 +1940,8 @@ _EFFECT = re.compile(
     r"(?<!\bless )(?<!\bnot )(?<!\bno longer )(?<!n't )\b(sick|carsick|queasy|nauseous|dizzy|scared|"
     r"scares|scary|scaring|frighten\w*|terrif\w*|nervous|anxious|uneasy|uncomfortable|hurts?|spill\w*|"
     r"jumpy|jittery|tense|panic\w*|upset\w*|on edge|(like )?a roller ?coaster|"
-    r"(tummy|stomach|belly) (feels|goes|is|gets) (all )?(funny|weird|wobbly|sick|bad|upset|icky))\b"
+    r"(tummy|stomach|belly) (feels|goes|is|gets) (all )?(funny|weird|wobbly|sick|bad|upset|icky)|"
+    r"(tummy|stomach|belly) (does|did) (a )?(flip|somersault|backflip))\b"
 )
 # a piece that asks, by its opening: a polite question, a permission, or a verb first
 _ASKING = re.compile(

@@ -145,6 +145,8 @@ complaint:
   - (for ages|forever|for ever|for a while now|all day)
   - (crazy|mad|weird|insane|nuts|bonkers)
   - (scary|scared|scaring|frighten\w*|terrif\w*|nervous|anxious|uncomfortable|unsafe|dangerous|sick|carsick|dizzy|queasy|nauseous)
+  - (stomach|tummy|belly) (does|did|goes|turns|flips|drops|lurches)( a)?( flip| somersault| backflip)?
+  - (like )?a roller ?coaster
   - (tailgat\w*|speeding|crawling|dawdling|racing|rushing|hesitat\w*)
   - (harsh|abrupt|jerky|rough|violent|aggressive|sudden)\w*
   - (late|in a hurry|in a rush|running behind|short on time)

@@ -78,6 +78,7 @@ entries:
       - 'drop back'
       - 'hang back'
       - '(too|so|really|very|super|awfully|dangerously|scarily|uncomfortably|way) (close|near)'
+      - '(scary|frightening|worrying|alarming|terrifying|nerve-?wracking) how (close|near)'  # "it's a bit scary how close you are"
       - 'extra'
       - 'wider'
       - 'increase'
