@@ -3094,3 +3094,16 @@ def test_a_teachers_rule_for_always_is_talk(translator) -> None:
 )
 def test_a_reason_about_the_car_and_a_stomach_flipped(translator, text, values) -> None:
     _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # "the maximum speed" names the cap; the verb says the way
+        ("as agreed, kindly raise the maximum speed by 10 km/h", {"max_vel": 10 * KMH}),
+        # how suddenly it speeds up is the acceleration
+        ("don't speed up so abruptly, my coffee is open", {"normal.max_acc": "down"}),
+    ],
+)
+def test_the_maximum_named_and_a_speed_up_complained_of(translator, text, values) -> None:
+    _assert_program(translator, text, values)

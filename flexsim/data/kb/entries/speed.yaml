@@ -88,7 +88,7 @@ entries:
       - '(we''re|we are|i''m|i am) not in a (hurry|rush)'
       - 'no (rush|hurry)'
       - '(such a|so much of a) (rush|hurry)(?! to \w)'  # "why are you in such a hurry"
-      - 'max(imum)?(?![ _.-]?(vel|speed|velocity|cap|limit|\d))'
+      - 'max(imum)?\b(?![ _.-]?(vel|speed|velocity|cap|limit|\d))'  # ("the maximum speed" names the cap: no way)
       - 'gentle'
       - 'down'
     value: {direction: down, vague: 8.33}
