@@ -2105,7 +2105,6 @@ _TARGET_BEFORE = re.compile(
     r"make (it|that|this)( more like)?|let'?s say)\s*"
     r"(about |around |roughly |approximately |at most |at least |a |an |say |say, )?$"
 )
-# a number followed by where it is kept: "3 metres short of people", "half a metre from it"
 # the steps of a sequence: "..., then ...", "..., and after that, ..."
 _SEQUENCE = re.compile(r"\b(then|after that|afterwards)\b")
 _STEP_TAIL = re.compile(r"[\s,.;:!?-]*\b(and then|and|then|after that|afterwards)?[\s,]*$")
@@ -2119,6 +2118,7 @@ _CAP = re.compile(
     r"(and |but )?(not|no|never) (a |one |1 )?([\w-]+ )?(more|faster|quicker|higher|over|above|"
     r"further|less|slower|lower|under|below|closer|nearer)"
 )
+# a number followed by where it is kept: "3 metres short of people", "half a metre from it"
 _TARGET_AFTER = re.compile(
     r"^\s*(short of|from|behind|before|away|back|in front|ahead|of|between|clear|gap|headway|"
     # "a few seconds longer, say five seconds in total": the total is the target
