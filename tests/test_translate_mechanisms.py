@@ -3107,3 +3107,12 @@ def test_a_reason_about_the_car_and_a_stomach_flipped(translator, text, values) 
 )
 def test_the_maximum_named_and_a_speed_up_complained_of(translator, text, values) -> None:
     _assert_program(translator, text, values)
+
+
+def test_what_someone_named_did_says_nothing_of_the_requests_way(translator) -> None:
+    # "tightened" is what happened to Sam's brace, not a firmer stop
+    _assert_program(
+        translator,
+        "could you stop more gently? Sam just had his brace tightened",
+        {"normal.min_acc": "up"},
+    )

@@ -709,6 +709,10 @@ class OfflineTranslator:
             t = speech_act.unsighed(c.text)
             if speech_act.not_a_request(t) or speech_act.reports(t):
                 return False
+            if not c.family and _NAMED_PAST.match(t.strip()):
+                # "..., oliver just had his braces tightened": what happened is context, and its
+                # words ("tightened") say nothing of the request's way
+                return False
             before = preceding.get(c.start)
             if to_someone_else(c):
                 return False  # "look, sweetie, a fire engine with its lights flashing!"
@@ -1987,6 +1991,11 @@ _RULE_NAME = re.compile(r"^\s*-?\s*(second|s|metre|meter|car[- ]length)?s?[- ]?r
 # a clause that opens with a verb of driving is an order of its own ("..., and go slower around
 # here"), even when its concept is named only weakly; not a verb that only implies a concept
 # ("ease off" after a clause about braking is about the braking)
+# someone named, then what they did: "oliver just had his braces tightened"
+_NAMED_PAST = re.compile(
+    r"^(?!(?:please|just|now|then|so|and)\b)[a-z]+ (just |already |finally |recently )?"
+    r"(had|has had|was|were|did|got|went|came|[a-z]{3,}ed)\b"
+)
 _IMPERATIVE = re.compile(
     r"(go|drive|slow|speed|keep|stay|get|move|pull|merge|leave|give|hold|wait|brake|accelerate|"
     r"pass|follow)\b"
