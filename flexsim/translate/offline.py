@@ -1079,9 +1079,7 @@ class OfflineTranslator:
     @staticmethod
     def _states_value(c: _Clause) -> bool:
         """The clause says a value in its family's own unit ("at least 20 metres")."""
-        p = catalog.BY_NAME.get(c.family or "")
-        dim = V.DIMENSION_OF_UNIT.get(p.unit) if p is not None else None
-        return dim is not None and any(q.dimension == dim for q in V.quantities(c.text))
+        return _says_value(c.family, c.text)
 
     def _elliptic(self, pieces: list[_Clause]) -> None:
         """A clause that states only a target value ("and at least 20 metres to the lorry", "no
@@ -1342,13 +1340,10 @@ class OfflineTranslator:
         # "broken or not", "whether it's broken or not": a concession says nothing either way
         chosen = [m for m in _non_overlapping(matches) if not _CONCESSION.match(text[m[1] :])]
         asked = [m for m in chosen if ask[0] <= m[0] and m[1] <= ask[1]]
-        p = catalog.BY_NAME.get(fam.name)
-        dim = V.DIMENSION_OF_UNIT.get(p.unit) if p is not None else None
         if (
             not asked
             and ask != (0, len(text))
-            and dim is not None
-            and any(q.dimension == dim for q in V.quantities(text[ask[0] : ask[1]]))
+            and _says_value(fam.name, text[ask[0] : ask[1]])
             and not self.vocab.directions(text[ask[0] : ask[1]])  # "drop it by 15 km/h"
         ):
             # "oh great, tailgating a cement mixer ... leave 50 feet, minimum": a request that
@@ -1790,10 +1785,7 @@ class OfflineTranslator:
             if direction in ("up", "down") and side == (-1 if direction == "up" else 1) and not by:
                 # "slow down, we're doing 60 mph": a number said without to/at/under, on the
                 # other side of the default from what the words ask, describes; it is no target
-                return _action(p, vague), (
-                    f"{q.spoken}{_DESCRIBES}{direction} is asked); "
-                    f"{direction} from the default, {p.format(vague)}"
-                )
+                return _described(p, q, direction, vague)
         value = q.value
         if p.high is not None and p.high <= 0:
             value = -abs(value)  # decelerations are negative; people say them as magnitudes
@@ -1824,10 +1816,7 @@ class OfflineTranslator:
         if direction == "up" and value == 0 and p.low is not None and float(p.low) == 0:
             # "zero seconds of patience behind that car, wait longer": more than none at all
             # says none is how it is now, no target
-            return _action(p, vague), (
-                f"{q.spoken}{_DESCRIBES}{direction} is asked); "
-                f"{direction} from the default, {p.format(vague)}"
-            )
+            return _described(p, q, direction, vague)
         if not p.in_range(value):
             return None, (
                 f"{q.spoken} = {value:.4g} {p.unit} is outside {p.name}'s range "
@@ -1934,9 +1923,11 @@ _STOPPING = re.compile(
 )
 _STOP_VERB = re.compile(r"\b(stop|stops|stopping|stopped|halt|halts|halting|pull up|pulls up)\b")
 # a cue that is itself the complaint: "too close", "so late", "really close"
+# (words of excess beyond "too": a child's "super duper fast", an adult's "insanely fast")
+_EXCESSIVELY = r"super duper|insanely|ridiculously|stupidly|crazy"
 _SAYS_TOO = (
-    r"(too|so|that|such|really|very|super|super duper|awfully|dangerously|scarily|uncomfortably|way|"
-    r"insanely|ridiculously|stupidly|crazy)\b"
+    r"(too|so|that|such|really|very|super|awfully|dangerously|scarily|uncomfortably|way|"
+    rf"{_EXCESSIVELY})\b"
 )
 _EXCESS = re.compile(r"\b(too|overly|excessively)\s+$")
 # what a doing does to someone, said as a complaint (not "less nervous", "no longer scared")
@@ -1958,11 +1949,7 @@ _HOW_WORD = re.compile(
     r"(\w+ly|hard|harsh|late|early|fast|quick|slow|close|near|far|long|short|sharp|sudden|abrupt|"
     r"aggressive|big|small|tight|wide|strong|rough|jerky|violent|heavy|huge|tiny)\b"
 )
-# (a child's "super duper fast", an adult's "insanely fast": too much of it)
-_TOO = re.compile(
-    r"(?<!\bnot )\b(too|overly|excessively|super duper|insanely|ridiculously|stupidly|crazy|so|such an?|"
-    r"such)\s+$"
-)
+_TOO = re.compile(rf"(?<!\bnot )\b(too|overly|excessively|{_EXCESSIVELY}|so|such an?|such)\s+$")
 # what a preference turns down: "I'd rather be in time than super smooth"
 _RATHER_THAN = re.compile(r"\b(rather|sooner)\b[^,]*?\b(than)\b")
 
@@ -2217,7 +2204,7 @@ _NOT_ENOUGH = re.compile(
 )
 # a number turned down as it is said: "..., not half a second like just now", "not 81, not 79"
 _TURNED_DOWN = re.compile(
-    r"(?:^|\s,\s*|,\s*|\s)(not|instead of|unlike|rather than) (even |like |exactly )?$"
+    r"(?:^|[\s,])(not|instead of|unlike|rather than) (even |like |exactly )?$"
 )
 # a correction that says only the way: "no wait, slower"
 _WAY_ONLY = re.compile(
@@ -2548,6 +2535,13 @@ def _corrections(pieces: list[_Clause], coordinated: set[int]) -> tuple[list[_Cl
     return out, {c.start for c in out[first:last]}
 
 
+def _says_value(family: str | None, text: str) -> bool:
+    """``text`` says a value in the unit of ``family``'s parameter ("at least 20 metres")."""
+    p = catalog.BY_NAME.get(family or "")
+    dim = V.DIMENSION_OF_UNIT.get(p.unit) if p is not None else None
+    return dim is not None and any(q.dimension == dim for q in V.quantities(text))
+
+
 def _span_of(core: str, text: str) -> tuple[int, int]:
     """Where the asking clause lies in a clause merged with its context (the whole when unknown)."""
     at = text.find(core) if core and core != text else -1
@@ -2558,6 +2552,14 @@ def _non_overlapping(matches: list[tuple]) -> list[tuple]:
     """Longest matches first, then heavier (a cue's weight is its third field): "pick up speed"
     (acceleration) hides "speed"."""
     return vocabulary.longest_first(matches, weight=lambda m: m[2])
+
+
+def _described(p: catalog.Param, q: V.Quantity, direction: str, vague: float) -> tuple[dict, str]:
+    """A number that describes how things are, not the target: the vague value the way asked."""
+    return _action(p, vague), (
+        f"{q.spoken}{_DESCRIBES}{direction} is asked); {direction} from the default, "
+        f"{p.format(vague)}"
+    )
 
 
 def _action(p: catalog.Param, value: object, mode: str = "set") -> dict:
