@@ -12,6 +12,7 @@ from flexsim.core import catalog
 from flexsim.translate import evaluate, speech_act, vocabulary
 
 KMH = 1 / 3.6
+MPH = 0.44704
 
 
 def _side(action) -> str:
@@ -3116,3 +3117,50 @@ def test_what_someone_named_did_says_nothing_of_the_requests_way(translator) -> 
         "could you stop more gently? Sam just had his brace tightened",
         {"normal.min_acc": "up"},
     )
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # a bare number said again in a correction is in the unit just used
+        ("keep it under 40 mph, sorry, under 35", {"max_vel": 35 * MPH}),
+        # a verb of change right before the number is a change by it ("by" left out)
+        ("speed down 20 kmh", {"max_vel": -20 * KMH}),
+        ("ramp up 10 km/h", {"max_vel": 10 * KMH}),
+        # how far behind to trail is the gap itself, no change by it
+        ("trail the van ahead by two and a half seconds", {"common.idling_time": 2.5}),
+        # following the car in front with a headway is the headway, no chase
+        ("follow the lead vehicle with a shorter time headway", {"common.idling_time": "down"}),
+        # the wait before a bypass said in a formal register
+        ("remain stopped for 20 seconds before commencing a bypass", {"stop_duration": 20.0}),
+        # a person in the way named beside the gap: the gap kept when stopping for them
+        ("a kid is crossing, keep more distance", {"stop_margin": "up"}),
+    ],
+)
+def test_units_carried_changes_by_a_verb_and_gaps_by_whom(translator, text, values) -> None:
+    _assert_program(translator, text, values)
+
+
+def test_a_number_said_to_be_too_much_is_no_target(translator) -> None:
+    # two seconds is what is complained of: shorter than it, not it
+    (a,) = translator.translate("shorten the time gap, 2 seconds is too cautious").program
+    assert a.paramSelect == "common.idling_time" and a.configAction < 2.0
+
+
+@pytest.mark.parametrize(
+    "text, relevant",
+    [
+        ("tailgaters drive me up the wall", False),  # what annoys, when it is not the car
+        ("traffic in the tunnel is always slow at six", False),  # a mass noun and its place
+        ("drivers always brake late near the school", False),  # people in general
+        # a rule for the listener on a bike, passed on
+        ("Mrs Lee says you should stay well behind the car in front when you ride your bike", False),
+        # what one overtakes moves: no lane change or speed is asked, nor by "it's so slow"
+        ("overtake the horse trailer, it's so slow", True),
+        ("just here is fine", True),  # where to be let out
+    ],
+)
+def test_others_annoyances_habits_and_overtaking_a_mover_make_no_action(
+    translator, text, relevant
+) -> None:
+    _no_program(translator, text, relevant)

@@ -178,7 +178,9 @@ _QUESTION = re.compile(
 )
 _BY = re.compile(
     r"\b(by|another|an extra|extra|(take|bring|knock|turn|dial|drop|bump|crank|ramp|notch|step)\w* "
-    r"(it|that|things|the speed|her|us) (down|up))\s*"
+    r"(it|that|things|the speed|her|us) (down|up)|"
+    # "speed down 15 kmh", "drop 10 km/h": a verb of change right before the number, "by" left out
+    r"(slow|speed|step|ease|bump|ramp)\w* (down|up|off)|drop|cut)\s*"
     r"(about|around|roughly|approximately|some|a further|a|by|another)?\s*$"
 )
 # a change with its verb left out: "(and) the headway by 1 s" after "increase the gap by 10 m"
@@ -1209,7 +1211,7 @@ class OfflineTranslator:
                     f"clause {c.text.strip()!r}: unsupported request ({fam.entries[0].id}) from cues {list(c.matched)}"
                 )
                 continue
-            fam = self._situated(fam, c.text, context, why)
+            fam = self._situated(fam, c.text, context, why, body)
             # a correction's own words alone say the way: "go faster, actually no, keep the speed
             # as it is" takes back the faster, and says no other way
             entry, how = self._entry_of(fam, c.own if c.corrects else c.text, entry_sim, c.own)
@@ -1296,12 +1298,20 @@ class OfflineTranslator:
                 out.append(a)
         return out
 
-    def _situated(self, fam: Family, text: str, context: object, why: list[str]) -> Family:
+    def _situated(
+        self, fam: Family, text: str, context: object, why: list[str], body: str = ""
+    ) -> Family:
         """The vehicle's situation settles who "him" is. With no lead vehicle perceived, "keep a
         larger distance from him" cannot be the following gap: it is the gap kept to a person or an
         obstacle when stopping (the paper's pedestrian experiment, said before the person is on the
-        crossing). A sentence that names a vehicle keeps the following gap."""
-        if fam.name != "common.safe_distance_margin" or context is None or _VEHICLE.search(text):
+        crossing). So does the sentence's: "a pedestrian is crossing, keep more distance" names
+        the person the gap is to. A sentence that names a vehicle keeps the following gap."""
+        if fam.name != "common.safe_distance_margin" or _VEHICLE.search(body or text):
+            return fam
+        if _IN_THE_WAY.search(body):
+            why.append("the sentence names a person in the way and no vehicle: the stopping gap")
+            return self._families["stop_margin"]
+        if context is None:
             return fam
         if not hasattr(context, "lead_vehicle") or context.lead_vehicle is not None:
             return fam
@@ -1643,6 +1653,9 @@ class OfflineTranslator:
     def _number(
         self, p: catalog.Param, direction: str | None, vague: float, text: str, core: str = ""
     ) -> tuple[dict | None, str]:
+        dim = V.DIMENSION_OF_UNIT.get(p.unit, "none")
+        # "keep it under 35 mph, sorry, under 30": a bare number said again is in the unit just used
+        said = [q for q in V.quantities(text) if q.dimension == dim]
         if (
             core
             and core != text
@@ -1651,8 +1664,8 @@ class OfflineTranslator:
             text = (
                 core  # "you're doing 60 in a 30 zone, slow down to 30": the asking clause's number
             )
-        dim = V.DIMENSION_OF_UNIT.get(p.unit, "none")
-        # "a couple of seconds isn't enough": what is said to fall short is no target
+        # "a couple of seconds isn't enough": what is said to fall short (or to be too much) is
+        # no target
         # nor is one turned down: "not half a second like just now", "80 km/h, not 81"
         qs = [
             q
@@ -1744,6 +1757,8 @@ class OfflineTranslator:
             ]
             if bare:
                 d, factor, unit = V.BARE_UNIT.get(p.unit, ("none", 1.0, p.unit))
+                if said and (m := re.match(r"([\d.]+)\s*(\S.*)", said[-1].spoken)):
+                    d, factor, unit = dim, said[-1].value / float(m[1]), m[2]
                 if re.search(rf"(?<![\w.]){re.escape(p.name)}(?![\w.])", text):
                     # "max_vel 20": said with the catalog's name, a number is in its unit
                     d, factor, unit = V.DIMENSION_OF_UNIT.get(p.unit, "none"), 1.0, p.unit
@@ -1804,7 +1819,8 @@ class OfflineTranslator:
             return _action(
                 p, round(delta, 4), "add"
             ), f"change by {q.spoken} = {delta:+.3f} {p.unit}"
-        if _BY.search(text[: q.start]) or _AFTER_BY.match(text[q.end :]):
+        trail = direction is None and _TRAIL_BY.search(text[: q.start])
+        if (_BY.search(text[: q.start]) or _AFTER_BY.match(text[q.end :])) and not trail:
             if direction is None and _ANOTHER.search(text[: q.start]):
                 direction = "up"  # "leave another 5 metres": more of it
             if direction is None:
@@ -1974,6 +1990,12 @@ _VEHICLE = re.compile(
     r"\b(car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|"
     r"tractor|coach|pickup|lead|driver|traffic)\b"
 )
+# a person on foot in the ego's way: the gap to them is kept when stopping
+_IN_THE_WAY = re.compile(
+    r"\b(pedestrians?|crosswalk|zebra|on foot|walkers?|"
+    r"(somebody|someone|people|a person|kids?|children|child|a man|a woman|an? old (man|woman|lady))"
+    r" (is |are )?(cross|crosses|crossing|walking|stepping|steps|step)\b)"
+)
 _RULE_NAME = re.compile(r"^\s*-?\s*(second|s|metre|meter|car[- ]length)?s?[- ]?rule\b")
 # a clause that opens with a verb of driving is an order of its own ("..., and go slower around
 # here"), even when its concept is named only weakly; not a verb that only implies a concept
@@ -2127,6 +2149,11 @@ _ADD = re.compile(r"\b(add|plus|put on)\s*(another |an extra |a further |about |
 _SUBTRACT = re.compile(
     r"\b(subtract|minus|take off|knock off|shave off)\s*(another |about |around )?$"
 )
+# "trail the guy ahead by a second and a half": how far behind is the gap itself, no change
+_TRAIL_BY = re.compile(
+    r"\b(trail|follow|tail|stay behind|sit behind|keep behind|hang back behind)\w*\b[^,]{0,30} by\s*"
+    r"(about|around|roughly|some)?\s*$"
+)
 _KNOCK = re.compile(r"\b(knock|take|shave|drop|cut)\s*$")  # "knock 5 km/h off"
 # said of what was just named: it stays as it is ("..., that's fine as is")
 _AS_IS = re.compile(
@@ -2199,8 +2226,11 @@ _SIDE_WORD = re.compile(r"^\s*(right|left)\b")
 _DESCRIBES = " describes (not a target: "
 # a quantity said to fall short: "a couple of seconds isn't enough"
 _NOT_ENOUGH = re.compile(
-    r"\s*(isn'?t|is not|aren'?t|are not|wasn'?t|was not|ain'?t) (nearly |near |quite |really )?"
-    r"(enough|sufficient|plenty|adequate)\b"
+    r"\s*((isn'?t|is not|aren'?t|are not|wasn'?t|was not|ain'?t) (nearly |near |quite |really )?"
+    r"(enough|sufficient|plenty|adequate)\b|"
+    # "two seconds is too cautious": what is said to be too much or too little is no target
+    r"(is|are|feels|seems|was) (way |far |much |a bit |a little |just |a tad )?"
+    r"(too|overly|excessively) \w)"
 )
 # a number turned down as it is said: "..., not half a second like just now", "not 81, not 79"
 _TURNED_DOWN = re.compile(

@@ -19,8 +19,10 @@ _SUBJECT = (
     r"(?:(?:the|this|that|these|those|a|an|my|our|your|his|her|their|some|every|each|all)"
     r"(?: [\w'-]+){1,6}?|he|she|it|they|i|we|you|people|everyone|everybody|someone|somebody|"
     r"nobody|there|"
-    # a mass noun needs no article: "traffic is slow", "visibility's poor" describe the world
-    r"traffic|visibility|parking|weather|everything|nothing|life|headway)"
+    # a mass noun needs no article: "traffic is slow", "visibility's poor" describe the world,
+    # also with where: "traffic on this bridge is always slow at five"
+    r"(?:traffic|visibility|parking|weather|everything|nothing|life|headway)"
+    r"(?: (?:on|in|around|near|at|through|over|along) (?:the|this|that|our|my) [\w'-]+)?)"
 )
 _MODAL = (
     r"(?:can|could|may|might|must|should|shall|will|would|need|needs|have to|has to|had better|"
@@ -313,6 +315,13 @@ _MY_OWN_DRIVING = re.compile(
     r"^((when|once|after|if) [^,]+ )?(i'?ll|i will|we'?ll|we will) (drive|be driving|speed|race|"
     r"overtake|tailgate)\b"
 )
+# a rule for the listener on their own wheels or feet: "Mr Patel says you should stay two seconds
+# behind the car in front when you ride your bike" (a car rides no bike)
+_NOT_AS_A_CAR = re.compile(
+    r"\b(when|whenever|while|if|once) (you'?re |you are |you )(ride|riding|cycle|cycling|on) "
+    r"(your |a |the )?(bike|bicycle|scooter|skateboard|horse|pony|motorbike)\b|"
+    r"\b(when|whenever|while|if) (you'?re |you are |you )(walk|walking|cross|crossing) the (road|street)\b"
+)
 # a question about what other people do: "why do people always brake so hard here?"
 _THIRD_PARTY_QUESTION = re.compile(
     r"^(why|how come|what makes) ((do|does|did|are|is|would|will|can) )?(people|drivers|everyone|"
@@ -438,6 +447,8 @@ def not_a_request(clause: str) -> str | None:
         return "a hypothetical"
     if _MY_OWN_DRIVING.search(c):
         return "the speaker's own driving, to come"
+    if _NOT_AS_A_CAR.search(c):
+        return "said to someone not driving the car"
     return None
 
 
@@ -529,11 +540,34 @@ _BEHIND_US = re.compile(
 )
 
 
+# what annoys the speaker, when it is not the car: "left lane hogs drive me crazy" (but "your
+# braking drives me mad" complains of ours)
+_ANNOYED_BY_OTHERS = re.compile(
+    r"^(?!.*\b(you|your|u|ur|we|our)\b)[\w' -]+ (drives?|drove|make|makes|made|send|sends) me "
+    r"(crazy|mad|nuts|insane|bonkers|up the wall|round the bend|around the bend|spare)\b"
+)
+
+
+# people in general and what they do: "(why is it that) people brake so abruptly in tunnels"
+# (but "people get nervous when you brake so hard" complains of ours)
+_PEOPLE_DO = re.compile(
+    r"^(?!.*\b(you|your|u|ur|we|our|us)\b)(that |how )?(some |most |many |other |a lot of |lots of )?(people|drivers|folks?|everyone|"
+    r"everybody) (really |always |never |just |often |usually |all |still )?"
+    rf"(?!{_MODAL}\b)(?!please\b)[a-z]+(?<!ing)\b"
+)
+
+
 def about_others(clause: str) -> bool:
     """The clause is about what other people do ("people who never indicate drive me mad", "my
     brother parks so close to the kerb", "someone drives too close behind me")."""
     c = clause.strip()
-    return bool(_WHO_STATEMENT.match(c) or _THIRD_PARTY.match(c) or _BEHIND_US.search(c))
+    return bool(
+        _WHO_STATEMENT.match(c)
+        or _THIRD_PARTY.match(c)
+        or _BEHIND_US.search(c)
+        or _ANNOYED_BY_OTHERS.match(c)
+        or _PEOPLE_DO.match(c)
+    )
 
 
 # an interjection before a clause leaves the clause: "ugh, just pull a u-turn" asks, "huh, that

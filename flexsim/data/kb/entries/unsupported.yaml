@@ -67,7 +67,9 @@ entries:
       - '^\s*(stop|halt|pull over)( the car| the vehicle| now| right now| here)?\s*[.!]*\s*$'
       - 'stop now'
       - '^\s*wait (here|there|outside|for me)\b'
-      - 'stop\w* (at|by|outside|in front of|near|next to) (the|that|this|a|an|my|our) (next |nearest |first |closest )?([\w-]+ ){0,2}(corner|entrance|gate|door|shop|store|station|hotel|cafe|café|coffee shop|restaurant|diner|pharmacy|bank|atm|house|building|office|mall|supermarket|market|bakery|garage|gym|hospital|airport|kiosk|petrol|gas|drive-?through|bar|pub|shelter|statue|fountain|church|school|library|museum|cinema|theatre|theater|stadium|square|park|bus stop|taxi rank|tram stop)\b'
+      # where to be let out, said of the place alone: "here. here's fine."
+      - '^\s*(right )?(here|there|just here|just there)(''s| is)( just)? (fine|good|great|perfect|ok|okay|grand)\s*([.!,]|thanks|$)'
+      - '(stop|wait)\w* (at|by|outside|in front of|near|next to) (the|that|this|a|an|my|our) (next |nearest |first |closest )?([\w-]+ ){0,2}(corner|entrance|gate|door|shop|store|station|hotel|cafe|café|coffee shop|restaurant|diner|pharmacy|bank|atm|house|building|office|mall|supermarket|market|bakery|garage|gym|hospital|airport|kiosk|petrol|gas|drive-?through|bar|pub|shelter|statue|fountain|church|school|library|museum|cinema|theatre|theater|stadium|square|park|bus stop|taxi rank|tram stop)\b'
   - id: jerk
     unsupported: a jerk limit (the catalog bounds acceleration and deceleration, not how fast they change)
     scenario: An engineer asks to change the jerk limit, how quickly the acceleration may change.
@@ -225,7 +227,7 @@ entries:
       - '(follow|tail|chase|track|pursue|shadow)\w* (that|this|the|him|her|them|those)\b([\w -]{0,30})\b(wherever|everywhere|all the way|to wherever|where(ever)? (it|he|she|they) (go|goes|went|turns?|drives?|heads?)|till (it|he|she|they) stops?|until (it|he|she|they) stops?)'
       # the vehicle named by what it carries or does: "follow the car with the surfboards",
       # "follow the black suv until it turns off" (not "follow it at 3 seconds": the headway)
-      - '^\s*(please )?(follow|tail|chase|pursue|shadow) (that|this|the) ([\w-]+ ){0,2}(car|suv|truck|lorry|van|bus|taxi|cab|vehicle|motorbike|motorcycle|bike|tesla|bmw|audi|jeep|pickup|sedan|guy|driver|one)s? (with|carrying|that|which|who|until|till|into|onto|to|out of|off)\b(?! ([\w-]+ ){0,3}(seconds?|secs?|metres?|meters?|m|feet|distance|gap|space|room)\b)'
+      - '^\s*(please )?(follow|tail|chase|pursue|shadow) (that|this|the) ([\w-]+ ){0,2}(car|suv|truck|lorry|van|bus|taxi|cab|vehicle|motorbike|motorcycle|bike|tesla|bmw|audi|jeep|pickup|sedan|guy|driver|one)s? (with|carrying|that|which|who|until|till|into|onto|to|out of|off)\b(?! ([\w-]+ ){0,3}(seconds?|secs?|metres?|meters?|m|feet|distance|gap|space|room|headway|margin|buffer|cushion|following)\b)'
       # or by whose it is: "follow my mom's car"
       - '^\s*(please )?(follow|tail|chase|pursue|shadow) ((my|our|his|her|their|your) )?[\w-]+''s ([\w-]+ ){0,2}(car|suv|truck|lorry|van|bus|taxi|cab|vehicle|motorbike|motorcycle|bike|tesla|jeep|pickup|sedan)\b'
       - '^\s*(follow|tail|chase|pursue|shadow) (that|this|the) ([\w-]+ ){0,2}(car|suv|truck|lorry|van|bus|taxi|cab|vehicle|motorbike|motorcycle|bike|tesla|bmw|audi|jeep|pickup|sedan|guy|driver)( in front( of (us|me))?| ahead( of (us|me))?| there| up there)?\s*[.!?]*\s*$'
@@ -277,6 +279,8 @@ entries:
       - Pass the white pickup ahead.
     topic:
       - '^\s*(overtake|pass|get past|get ahead of|go past|get in front of|zip past|blow past)\w* (the|that|this|those|these) (?!(?:parked|stopped|broken|stalled|stationary|blocking|delivery|double|obstacle|cones?|roadworks)\b)([\w-]+ ){0,3}(car|cars|tesla|bmw|audi|mercedes|porsche|suv|truck|lorry|van|minivan|bus|taxi|cab|pickup|vehicle|motorbike|motorcycle|bike|cyclist|tractor|sedan|guy|driver|jeep)\b( (in|with|wearing) [\w-]+( [\w-]+){0,3})?( in front( of (us|me))?| ahead( of (us|me))?| there| up there)?( when (you|we) (can|get (a|the) chance)| (when|once|if|as soon as) (it''s|it is) (safe|clear|possible))?\s*[.!?]*\s*$'
+      # what one overtakes moves: "overtake the horse box" (a thing in the way is bypassed)
+      - '^\s*overtake\w* (the|that|this|those|these) (?!([\w-]+ ){0,2}(parked|stopped|broken|broken-down|stalled|stationary|blocking|obstacles?|obstructions?|cones?|roadworks|works|barriers?|skip|bins?)\b)([\w-]+ ){0,2}[\w-]+\s*[.!?]*\s*$'
   - id: manoeuvre
     unsupported: a manoeuvre at a place or about one particular road user (the route and the planner decide these; no catalog parameter does)
     scenario: The passenger tells the vehicle where to stop, which way to go on, where to come off, or which vehicle to pass, follow or wait for.
