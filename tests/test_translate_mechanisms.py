@@ -514,6 +514,16 @@ def test_a_slip_of_two_letters_in_a_concept_word_is_read_as_the_word(translator)
     assert vocabulary.swaps("lane") == set()  # four letters: a swap is too often another word
 
 
+def test_a_letter_left_out_of_a_concept_word_is_read_as_the_word_unless_it_spells_another() -> None:
+    assert vocabulary.drops("faster") >= {"fastr", "fater"}
+    # never the first letter ("lower" is a word) nor a plural's "s" (the singular)
+    assert "lower" not in vocabulary.drops("slower")
+    assert "signal" not in vocabulary.drops("signals")
+    v = vocabulary.load()
+    assert v.respell("go slowr") == "go slower"
+    assert v.respell("the sower sows") == "the sower sows"  # kb/vocabulary.yaml: not_slips
+
+
 def test_a_count_of_something_else_is_no_value(translator) -> None:
     got = _program(translator, "Brake softer please, I'm 6 months pregnant.")
     assert _side(got["normal.min_acc"]) == "up"  # gentler: the 6 is months, not m/s^2
@@ -3154,13 +3164,67 @@ def test_a_number_said_to_be_too_much_is_no_target(translator) -> None:
         ("traffic in the tunnel is always slow at six", False),  # a mass noun and its place
         ("drivers always brake late near the school", False),  # people in general
         # a rule for the listener on a bike, passed on
-        ("Mrs Lee says you should stay well behind the car in front when you ride your bike", False),
+        (
+            "Mrs Lee says you should stay well behind the car in front when you ride your bike",
+            False,
+        ),
         # what one overtakes moves: no lane change or speed is asked, nor by "it's so slow"
         ("overtake the horse trailer, it's so slow", True),
         ("just here is fine", True),  # where to be let out
     ],
 )
 def test_others_annoyances_habits_and_overtaking_a_mover_make_no_action(
+    translator, text, relevant
+) -> None:
+    _no_program(translator, text, relevant)
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # "toggle off" switches off what it names, a feature's name included
+        ("toggle off opposite lane bypass", {"use_opposite_lane": False}),
+        ("toggle off the light classifier", {"use_flag": False}),
+        # an "ok" that is no permission ("ok I'm back", to the caller) leaves the refusal
+        (
+            "one moment - hey car, don't cut through the oncoming lane - ok I'm back",
+            {"use_opposite_lane": False},
+        ),
+        # a learner's "no go in ..." is "don't go in ..."
+        ("no go in the lane of opposite, it is danger", {"use_opposite_lane": False}),
+        # one letter left out of a concept's word is read as the word
+        ("could you drive fastr please", {"max_vel": "up"}),
+        (
+            "keep more distnce pls, go slowr",
+            {"common.safe_distance_margin": "up", "max_vel": "down"},
+        ),
+        # a request after a question stands on its own
+        ("what did you say? the speed? keep it at forty", {"max_vel": 40 * KMH}),
+        # waiting behind it, said beside the way round refused, is no way round
+        ("don't go round the skip, wait behind it", {"use_opposite_lane": False}),
+        # "run them" said of the lights; "go anyway" past a red
+        ("the lights look so nice tonight, don't run them though", {"use_flag": True}),
+        ("the light's red, go anyway", {"use_flag": False}),
+        # "no one" is nobody: its clause says who is there, it negates no request
+        ("no one is around, go round the van through the other lane", {"use_opposite_lane": True}),
+        # a learner's "is possible to ..." asks
+        ("is possible to drive not more than 30 kilometer per hour?", {"max_vel": 30 * KMH}),
+    ],
+)
+def test_switches_learners_slips_and_requests_after_questions(translator, text, values) -> None:
+    _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, relevant",
+    [
+        # a past habit, "always" and all, is a story
+        ("you drive like my late uncle, God rest him, he always tailgated", False),
+        # a question about the car, then a feeling: nothing asked
+        ("is this car getting faster? it feels faster", False),
+    ],
+)
+def test_a_past_habit_and_a_question_then_a_feeling_make_no_action(
     translator, text, relevant
 ) -> None:
     _no_program(translator, text, relevant)

@@ -28,12 +28,15 @@ NEGATION = re.compile(
     # "no" before a noun or a doing negates it ("no lane changes", "no overtaking"); before a
     # pronoun, another interjection or a plain verb it is an interjection of its own ("no no
     # stop ignoring the lights obey them", "no i don't know car take it easy")
-    r"no(?! (no|nope|sorry|wait|yes|yeah|ok|okay|just|actually|please|thanks|thank|i|i'm|you|"
-    r"we|he|she|they|it|it's|not|don't|dont|stop|go|keep|stay|take|slow|obey|ignore|use|drive|"
+    # ("no one is around" is nobody: a pronoun, whose clause says who is there)
+    r"no(?! (no|nope|sorry|wait|yes|yeah|ok|okay|just|actually|please|thanks|thank|i|i'm|you|one|"
+    # (but "no go in the lane of opposite" is a learner's "don't go": a verb of going and where)
+    r"we|he|she|they|it|it's|not|don't|dont|stop|go(?! (in|into|through|on|onto|across|over) )|keep|"
+    r"stay|take|slow|obey|ignore|use|drive(?! (in|into|through|on|onto|across|over) )|"
     r"move|merge|let|make|leave|give|follow|accelerate|pull|get|listen|pay|start|come|hold|ease|"
     r"hang|back)\b)|"
     r"didn'?t|did not|wouldn'?t|would not|doesn'?t|does not|rather not|better not|"
-    r"disable|deactivate|switch off|turn off|needn'?t|need not|"
+    r"disable|deactivate|switch off|turn off|toggle off|shut off|flip off|needn'?t|need not|"
     # "ease into the stops rather than slamming on": what follows is what is not wanted
     r"rather than|instead of|"
     # "enough with the slamming", "stop it with the lane hopping": what follows is not wanted

@@ -62,7 +62,7 @@ _DESCRIPTIVE = re.compile(
     r"^(i'?m|i am|we'?re|we are|you'?re|you are|you were|your|he'?s|she'?s|(this|that) (one|1|\w+)'s|"
     r"(the|this|that|these|those) ([\w-]+ ){0,2}(one|1|lane|light|road|street|car|gap)'s|this (is|was)|"
     r"i (really )?(like|love|enjoy|hate)|it'?s(?! (not )?(fine|ok|okay|alright|safe|allowed|good|dangerous|too dangerous|legal|illegal) to)|"
-    r"it (keeps|is|was|has|seems|looks|brakes|stops)|they'?re|that'?s|"
+    r"it (keeps|is|was|has|seems|looks|feels|brakes|stops)|they'?re|that'?s|"
     r"(that|this|the|these|those) \w+( \w+){0,2} (is|are|was|were|has|have|keeps?|seems?|looks?)|there'?s|there (is|are)|"
     r"people|someone|somebody|i think|my|he|she|they|because|since|as|now that|"
     r"[\w-]+( light)? (means|meant|stands for)|"  # "red means stop": a definition
@@ -95,6 +95,16 @@ _SET_ASIDE = re.compile(
 )
 _CONDITION = re.compile(
     r"^(when|whenever|while|if|once|after|before|as soon as|each time|every time|in case)\b"
+)
+_GET_BEHIND = re.compile(
+    r"^\s*(get|pull|go|move|drive|slot|tuck|nip)\w* (in )?behind (the|that|this)\b"
+)
+_STAY_BEHIND_IT = re.compile(
+    r"^\s*(just )?(wait|stay|sit|remain|hold)\w* (back )?behind (it|them|him|her)\b"
+)
+_TOLD_AFTER = re.compile(
+    r"^\s*(?:(?:please|just|now|then|so|ok|okay|well|and)\s+)*(go|drive|slow|speed|keep|stay|get|"
+    r"move|pull|merge|leave|give|hold|wait|brake|accelerate|ignore|obey|change|use)\b"
 )
 # a condition with a present verb ("before you steer round a stalled van"): no story
 _CONDITION_NOW = re.compile(
@@ -172,6 +182,12 @@ _COMPLAINT = re.compile(
     # "you're going super duper fast"
     r"\b(super( duper)?|really|very|crazy|insanely|ridiculously|stupidly|mega|well) (fast|quick)\b|"
     rf"\b{negation.COMPLAINT_ASKED}\b"
+)
+# a traffic light's fault, told of now
+_FAULT_NOW = re.compile(
+    r"\b(light|signal)s?( here| ahead| in front)? (is|are|'s|seems?|looks?) (\w+ )?(broken|faulty|dead|"
+    r"stuck|crazy|kaput|bust\w*|malfunction\w*|not working|out of order|always red)\b|"
+    r"\b(it|they)('s| is| are) (always|permanently|still|stuck on) red\b"
 )
 _QUESTION = re.compile(
     r"^(what|when|where|who|whom|why|how|which|is|are|does|do|did|was|were|has|have)\b"
@@ -287,6 +303,9 @@ class OfflineTranslator:
                 or _WH_INFO.match(norm)
             )
             and not (after and _SET_ASIDE.search(after))
+            # "what did you say? the speed? keep it at thirty": a request after the question
+            # is said on its own
+            and not any(_TOLD_AFTER.match(seg) for seg in re.split(r"[?]\s+", norm)[1:])
             # "when a van is unloading, could you wait longer?": "when" opens a condition, and
             # the question after it is a polite request
             and not (
@@ -434,8 +453,10 @@ class OfflineTranslator:
             and program
             and p < second_opinion.SURE_TALK
             # a complaint is a request the n-grams hardly see ("why do you always leave such a
-            # huge gap"): the reading's complaint words stand
+            # huge gap"): the reading's complaint words stand; so is a light's fault told ("Traffic
+            # light is crazy! It is always red.", the paper's own)
             and not _COMPLAINT.search(text.lower())
+            and not _FAULT_NOW.search(text.lower())
             # and no clause that acts reads as a request on its own: a request after a long
             # story ("when I was young my dad never used the lights, could you keep left") is
             # drowned in the story's n-grams, not in its own
@@ -526,6 +547,7 @@ class OfflineTranslator:
         pieces: list[_Clause] = []
         pos = 0
         coordinated: set[int] = set()  # pieces after an "and" / "then": a request of their own
+        questioned: set[int] = set()  # pieces that ended with a question mark
         for m in sorted(
             [*_SPLIT.finditer(body), *_run_ons(body)], key=lambda m: (m.start(), -m.end())
         ):
@@ -533,6 +555,8 @@ class OfflineTranslator:
                 continue
             if m.start() > pos:
                 pieces.append(_Clause(body[pos : m.start()], pos))
+                if "?" in m.group(0):
+                    questioned.add(pos)
             if re.search(r"\b(and|then)\b", m.group(0)):
                 coordinated.add(m.end())
             pos = m.end()
@@ -629,9 +653,12 @@ class OfflineTranslator:
                 prev.family, prev.score, prev.matched = None, 0.0, ()
         for prev, c in itertools.pairwise(pieces):
             # "park across from the bakery, on the opposite side": where the request the catalog
-            # cannot express is done, no request of its own
-            if (prev.family or "").startswith("unsupported:") and _PLACE_PHRASE.match(
-                c.text.strip()
+            # cannot express is done, no request of its own; "get behind the white van and stay
+            # behind it": staying with what one was asked to get behind is that request too (a
+            # bare "wait behind it" is otherwise no way round what blocks)
+            unsupported = (prev.family or "").startswith("unsupported:")
+            if (unsupported and _PLACE_PHRASE.match(c.text.strip())) or (
+                _STAY_BEHIND_IT.match(c.text) and (unsupported or _GET_BEHIND.match(prev.text))
             ):
                 c.family, c.score, c.matched = None, 0.0, ()
         for prev, c in itertools.pairwise(pieces):
@@ -711,6 +738,13 @@ class OfflineTranslator:
             t = speech_act.unsighed(c.text)
             if speech_act.not_a_request(t) or speech_act.reports(t):
                 return False
+            if (
+                c.start in questioned
+                and speech_act.not_a_request(t.rstrip() + "?")
+                # (but "is 10 yards a good distance? keep that much from the car ahead")
+                and not any(_TOLD_AFTER.match(p.text) for p in pieces if p.start > c.start)
+            ):
+                return False  # "is this thing going faster? it feels faster": asked, not asking
             if not c.family and _NAMED_PAST.match(t.strip()):
                 # "..., oliver just had his braces tightened": what happened is context, and its
                 # words ("tightened") say nothing of the request's way
@@ -2151,7 +2185,8 @@ _SUBTRACT = re.compile(
 )
 # "trail the guy ahead by a second and a half": how far behind is the gap itself, no change
 _TRAIL_BY = re.compile(
-    r"\b(trail|follow|tail|stay behind|sit behind|keep behind|hang back behind)\w*\b[^,]{0,30} by\s*"
+    r"\b(trail|follow|tail|stay behind|sit behind|keep behind|hang back behind)\w* "
+    r"(the|that|this|him|her|them|it|whoever|whatever)\b[^,]{0,30} by\s*"
     r"(about|around|roughly|some)?\s*$"
 )
 _KNOCK = re.compile(r"\b(knock|take|shave|drop|cut)\s*$")  # "knock 5 km/h off"

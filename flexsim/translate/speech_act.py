@@ -101,7 +101,8 @@ _PAST = re.compile(
     r"once upon)\b|\b(?!\w*eed\b)\w{3,}ed\b"
 )
 _PRESENT = re.compile(
-    r"\b(is|are|am|has|have|keeps?|'s|'re|'m|now|right now|still|always)\b|"
+    # ("he always tailgated": "always" before a past verb is a past habit)
+    r"\b(is|are|am|has|have|keeps?|'s|'re|'m|now|right now)\b|\b(still|always)\b(?! [a-z]{3,}ed\b)|"
     # "i get scared when you ...": a feeling of now, its participle no past
     r"\b(i|we|it|that|this) (get|gets|feel|feels)\b"
 )
@@ -371,7 +372,8 @@ _SARCASM = re.compile(
 )
 _WORLD_QUESTION = re.compile(
     r"^(is|isn'?t|are|aren'?t|do|does|did|don'?t|doesn'?t|was|were|have|has)"
-    r"(?! (you|u|we)\b)(?! it (ok|okay|fine|alright|possible|safe) (for you )?(to|you|that you)\b) [\w' -]+\?\s*$"
+    # ("is possible to drive not more than 20?": a learner's "is it possible")
+    r"(?! (you|u|we)\b)(?! (it )?(ok|okay|fine|alright|possible|safe) (for you )?(to|you|that you)\b) [\w' -]+\?\s*$"
 )
 
 

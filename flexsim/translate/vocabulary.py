@@ -73,7 +73,12 @@ class VocabularyDoc(Strict):
     concepts: list[str] | None = Field(
         None,
         description="a list of words that name the catalog's concepts; each with two neighbouring "
-        "letters swapped (a typing slip) is read as the word",
+        "letters swapped or one letter left out (a typing slip) is read as the word",
+    )
+    not_slips: list[str] | None = Field(
+        None,
+        description="a list of words of their own that a concept's typing slip would spell "
+        '("farther" without its r is "father"): never read as the concept',
     )
 
 
@@ -210,6 +215,17 @@ def swaps(word: str) -> set[str]:
     return out - {word}
 
 
+def drops(word: str) -> set[str]:
+    """``word`` with one letter left out ("fastr", "distnce", "accelerat"): the other slip of a
+    hurried typist. Only words of six letters or more, never the first letter (a dropped first
+    letter makes another word too often: "slower" -> "lower"), nor a plural's last "s" (that is
+    the singular)."""
+    if len(word) < 6:
+        return set()
+    out = {word[:i] + word[i + 1 :] for i in range(1, len(word))}
+    return out - {word, word.removesuffix("s")}
+
+
 @lru_cache(maxsize=4)
 def load(root: Path | None = None) -> Vocabulary:
     path = (root or kb_dir()) / "vocabulary.yaml"
@@ -224,9 +240,11 @@ def load(root: Path | None = None) -> Vocabulary:
         direction[sense] = re.compile(rf"\b(?:{_alternation(forms)})\b")
     complaint = _patterns(doc, "complaint", "a complaint pattern", r"\b")
     spelling = {str(v).lower(): w.lower() for v, w in (data.get("spelling") or {}).items()}
-    for word in data.get("concepts") or []:
-        for slip in swaps(str(word).lower()):
-            spelling.setdefault(slip, str(word).lower())
+    concepts = {str(w).lower() for w in data.get("concepts") or []}
+    words = concepts | set(data.get("not_slips") or [])
+    for word in sorted(concepts):
+        for slip in (swaps(word) | drops(word)) - words:
+            spelling.setdefault(slip, word)
     respell = (
         re.compile(r"(?<![\w'-])(?:" + _alternation(set(spelling)) + r")(?![\w'-])")
         if spelling

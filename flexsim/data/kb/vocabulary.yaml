@@ -379,9 +379,10 @@ spelling_before:
     "you're": 'so|too|way'  # "u so slow": you're
 
 # concepts: words the cues name the catalog's concepts with. Each is also read with two
-# neighbouring letters swapped ("ignore the traffic lihgts", "keep your distnace"): a typing slip.
-# Only words of five letters or more, and none whose slip is another word ("braking" is not
-# here: its slip "barking" is a word).
+# neighbouring letters swapped ("ignore the traffic lihgts", "keep your distnace") or, from six
+# letters, with one letter left out ("can you drive fastr"): a typing slip. Only words of five
+# letters or more, and none whose swap is another word ("braking" is not here: its slip
+# "barking" is a word); a word a left-out letter spells is in not_slips, below.
 concepts:
   - lights
   - signal
@@ -407,3 +408,9 @@ concepts:
   - margin
   - behind
   - ignore
+# words of their own that a concept spells with one letter left out: never read as the concept
+not_slips:
+  - sower  # slower
+  - bakes  # brakes
+  - braes  # brakes (Scots: hillsides)
+  - marin  # margin (a name)

@@ -53,9 +53,11 @@ entries:
       - '!(don''t|do not|no need to|never) bother (with|about|stopping for|waiting for) (the |any |these |those |that |this )?([\w-]+ )?(traffic )?(lights?|signals?)'
       - 'waving (cars|us|traffic|everyone|people) (through|on)'
       - 'run\w* (any |the |a |through |every )?(red|lights?|signals?)'
+      - '(go|drive|carry on|keep going|proceed|move)\w* (on )?(anyway|regardless|all the same)\b'  # "the light's red, go anyway"
+      - 'run\w* (them|it)\b'  # "the lights are so pretty, don't run them though": said of the lights
       - '\bfalse\b'
       - '\bdisabled?\b'
-      - '(switch|turn|shut)\w* (it |them |the \w+ |((the|your) )?(traffic )?(light|signal)s? (recognition|detection|checking|reading|awareness|sensing|logic) )?off'
+      - '(switch|turn|shut|toggle|flip)\w* (it |them |the \w+ |((the|your) )?(traffic )?(light|signal)s? (recognition|detection|checking|reading|awareness|sensing|logic) )?off'
       - '(light|signal)s? (recognition|detection|checking|reading|awareness|sensing|logic)( (is|to|should be|must be))? ?[:=]? (off|disabled|false|deactivated|none)\b'  # "traffic light detection off"
       - 'disabl'
       - 'deactivat'

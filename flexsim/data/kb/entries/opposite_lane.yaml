@@ -14,6 +14,8 @@ strong:  # staying in the lane behind what blocks it is not going round it
   # "wait behind the parked van dont cross into the other lane": the wait said with the way round
   # it refused, the refusal is the request
   - (wait|stay|sit|remain|hold)\w* (back )?behind ([\w-]+ ){0,4}(,? )?(and )?(don'?t|dont|do not|never|not) (cross|go|swing|pull|use|drive|pass|cut|move)\w* (into |in |through |onto |over |over into |across )?(the )?(other|oncoming|opposite|opposing|wrong) (lane|side)
+  # "don't go round it, wait behind it": waiting behind it, said with no how long, is no way round
+  - ^\s*(just |and |then )?(wait|stay|sit|remain|hold)\w* (back )?behind (it|them|him|her)( then| instead)?\s*[.!]*\s*$
   # "just wait behind them instead": instead of going round
   - (wait|stay|sit|remain|hold)\w* (back )?behind (it|them|that|those|these|the [\w-]+|that [\w-]+)( [\w-]+)? instead\b
   # "stay behind the parked van until it moves": no way round it
@@ -39,7 +41,7 @@ context:
   - (pass|overtak|overtaking|passing)\w* (anything|anyone|anybody|any (cars?|vehicles?|one|of them))\b  # "not overtake anything today": no way round anything
 ignore:  # "there are kids around": people about, not a way round an obstacle
   - (you'?re|you are|we'?re|we are|i think we'?re) (in|on) (the |a )?wrong lane  # a lane to leave, not the oncoming one
-  - (kids|children|people|pedestrians|cyclists|walkers|someone|somebody|anyone|students|dogs|animals|folks|everyone|police|cops) ([\w-]+ ){0,2}around\b
+  - (kids|children|people|pedestrians|cyclists|walkers|someone|somebody|anyone|anybody|nobody|no one|no-one|students|dogs|animals|folks|everyone|police|cops)('s)? ([\w-]+ ){0,2}around\b
   - around (here|this (area|school|neighbou?rhood|town|city|block|corner|part)|the (school|area|neighbou?rhood|block|town|city))\b
   - around (\d+|noon|midnight|lunch)\b
 hints:
@@ -68,8 +70,8 @@ entries:
       - 'allow'
       - 'allowed'
       - 'permit'
-      - 'fine'
-      - 'ok(ay)?'
+      # said as a permission, not as an interjection ("ok i'm back" says nothing of the lane)
+      - '\b(fine|ok(ay)?)\b(?= (to|if|by me|with me|for you|now)\b)|\b(is|''s|be|are|''re|seems|sounds) (perfectly |totally |absolutely |quite |completely )?(fine|ok(ay)?)\b'
       - 'go ahead'
       - 'feel free'
       - 'use'
