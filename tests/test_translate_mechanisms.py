@@ -3228,3 +3228,49 @@ def test_a_past_habit_and_a_question_then_a_feeling_make_no_action(
     translator, text, relevant
 ) -> None:
     _no_program(translator, text, relevant)
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # on the phone: only the sentence said to the car by name asks; the caller's words
+        # ("sorry, go on", "still here") take nothing back
+        ("Hold on, Mark, one sec. Car, speed up a little. Sorry, go on.", {"max_vel": "up"}),
+        (
+            "Yes I'm listening. Car, keep a bigger gap to that bus. Sorry, still here.",
+            {"common.safe_distance_margin": "up"},
+        ),
+        ("accelerate with 1.5 meter per second square", {"normal.max_acc": 1.5}),
+        # where to spend the rest of the way
+        ("do the rest of this trip in the right lane", {"lane_prefer": "RIGHT"}),
+        # the end of lane changes after one, opened by "after that"
+        (
+            "move one lane right, and after that no more lane changes",
+            {"lane_change.request": "RIGHT", "lane_prefer": "KEEP"},
+        ),
+        # a learner's "you ..." asking assent at its end asks
+        ("here you stop 10 seconds behind the truck before passing, ok", {"stop_duration": 10.0}),
+        # one verb for a gap said in both units
+        (
+            "leave more room to the van, both in metres and in seconds",
+            {"common.safe_distance_margin": "up", "common.idling_time": "up"},
+        ),
+        # a value judged enough is asked for
+        ("two metres is plenty when you stop for pedestrians", {"stop_margin": 2.0}),
+    ],
+)
+def test_the_car_named_on_a_call_assent_asked_and_values_judged_enough(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, relevant",
+    [
+        ("could you talk a bit slower, I don't understand", False),  # speech, not driving
+        ("follow the bus number 17 please", True),  # a number that names is no distance
+    ],
+)
+def test_speaking_slowly_and_a_bus_by_its_number_make_no_action(translator, text, relevant) -> None:
+    _no_program(translator, text, relevant)

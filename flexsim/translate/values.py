@@ -163,7 +163,7 @@ _UNIT_TABLE: tuple[tuple[str, Dimension, float], ...] = (
     (r"mph|miles? (?:per|an|a|in the|in an|in one|each) hour", "speed", 0.44704),
     (
         (
-            r"m ?/ ?s ?(?:\^ ?2|²|2|squared)|met(?:er|re)s? per second (?:squared|per second|each second|every second|a second)"
+            r"m ?/ ?s ?(?:\^ ?2|²|2|squared)|met(?:er|re)s? per second (?:squared|square|per second|each second|every second|a second)"
             r"|m ?/ ?s (?:per|each|every) second|m/s/s|m ?/ ?s2|mps2|m/sec\^?2"
         ),
         "accel",

@@ -74,6 +74,8 @@ objects:
   - '(open|close|shut|pop|lock|unlock)\w* (the |my |our |your )?(boot|trunk|tailgate|hatch)\b'
   - '^\s*(open|close|shut|lock|unlock)\w* (the |my |all |all the |both )?(rear |front |back |passenger |driver''?s? |side |car )*doors?\b'
   - 'songs?'
+  # how one speaks is no driving: "can you speak more slowly? my english is not so good"
+  - '\b(speak|talk|say (it|that)|repeat (it|that)|explain)\w* (a (bit|little) )?(more |much )?(slow\w*|fast\w*|quick\w*)'
   - 'radio'
   - '\bcb\b'  # the citizens' band radio of the cab
   - 'volume'

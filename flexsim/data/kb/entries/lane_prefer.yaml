@@ -13,6 +13,8 @@ topic:
   # ("hang out in the right lane", "sit in the slow lane", "camp in the left lane": stay there)
   - (stay|keep|kept|remain|stick|stuck|driv|drove|cruis|travel|hold|held|continu|hang|sit|chill|camp)\w* ([\w-]+ )?(in|to|on|with|within)( the| this| that| your| our| my| a)? (?!(?:(?:the|this|that|your|our|my|a) )?(?:[\w-]+ )?(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)([\w-]+ )?([\w-]+ )?lane
   - keep (to the )?(left|right)\b
+  # "do the rest of this motorway in the left lane": where to spend the way
+  - (the rest of|the remainder of|all of|the whole( of)?) (this |the |our )?(motorway|highway|freeway|trip|drive|ride|way|road|journey|route|stretch|leg|dual carriageway) (in|on) the (far )?(left|right)([- ]hand)?([- ]?most)? lane
   - ^\s*(just )?(stay|drive|hug|sit|cruise|ride) (left|right)\s*[.!]*\s*$  # "Stay left."
   - (hopping|weaving|switching|changing|swapping|darting|jumping|flitting|bouncing) (between |across |in and out of |from lane to )?lanes?
   - (as )?(close|near)\w* (as possible )?to the (left|right)( side| edge| road| lane| kerb| curb)?

@@ -13,6 +13,8 @@ topic:
   - seconds? (of )?(gap|headway|distance|buffer|apart|of following|cushion)
   - (reaction|following) time
 strong:
+  # the gap said in time: "hang back a bit more in time from the car ahead"
+  - '(back|behind|gap|distance|space|room)( a (bit|little|touch|tad))?( more| less| further)? in time (from|to|behind)\b'
   # seconds back from a vehicle: "stay a good few seconds back from the lorry"
   - '(\d+(\.\d+)?|a few|a good few|a couple of|some|several) (more |extra )?(seconds?|secs?) back from (the|that|this|him|her|them|whoever)\b'
   # seconds behind the vehicle followed, not behind what blocks: the headway
