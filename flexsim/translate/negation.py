@@ -36,7 +36,7 @@ NEGATION = re.compile(
     r"move|merge|let|make|leave|give|follow|accelerate|pull|get|listen|pay|start|come|hold|ease|"
     r"hang|back)\b)|"
     r"didn'?t|did not|wouldn'?t|would not|doesn'?t|does not|rather not|better not|"
-    r"disable|deactivate|switch off|turn off|toggle off|shut off|flip off|needn'?t|need not|"
+    r"disable|deactivate|disallow|forbid|prohibit|switch off|turn off|toggle off|shut off|flip off|needn'?t|need not|"
     # "ease into the stops rather than slamming on": what follows is what is not wanted
     r"rather than|instead of|"
     # "enough with the slamming", "stop it with the lane hopping": what follows is not wanted

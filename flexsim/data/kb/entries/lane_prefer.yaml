@@ -89,6 +89,7 @@ entries:
       - Keep your current lane.
       - Don't switch lanes anymore.
     cues:
+      - 'lane[- ]?keep(ing)?( mode| setting)?( on| enabled| active)?\b'  # "lane keep mode on": the setting by its name
       - '(stay|keep|remain|stick)\w* (in|to|on|with) (whatever|whichever|which ever|the|this) lane (you''re|you are|we''re|we are|you|we) (in|on)\b'  # not the free choice of "whatever lane"
       - '(keep|stay|remain|stick)\w* (in|to|within) (the |your |this |our )?lane\b(?! (on|to) the)'  # "stay in lane"
       - '(this|current|your|our|same|present|my) lane(?!s)'

@@ -28,7 +28,7 @@ strong:  # staying in the lane behind what blocks it is not going round it
 topic:
   - '(our|my|your|this|the right|the correct) (own )?side of the road'
   - '(stay|keep|remain)\w* on (our|my|your|this|the right|the correct) (own )?side\b'
-  - (opposite|oncoming|opposing|other|wrong|contraflow)\w* (direction('s|s)? )?(lane|side|carriageway)
+  - (opposite|oncoming|opposing|other|wrong|contraflow)\w*[- ](direction('s|s)? )?(lane|side|carriageway)
   - (lane|side) of (the )?(oncoming|incoming|opposing|other|contrary) (traffic|direction)
   - (into|in|through|across) (the )?(oncoming|opposing) (traffic|cars)
   - (oncoming|incoming) traffic

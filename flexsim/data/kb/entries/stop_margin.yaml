@@ -20,7 +20,7 @@ topic:
   - (stop|stops|stopping|halt)\b ([\w-]+ ){0,2}(\d+(\.\d+)? (m|meters?|metres?|feet|foot|ft|yards?|car lengths?) )(before|from|in front|short|away|back|behind)
   - (stop|stops|stopping|halt)\b ([\w-]+ )?(from|for) (the|a|an|any|people|someone|anyone|pedestrians|obstacles|something|anything|stuff|things|whatever)\b(?! ([\w-]+ )?(traffic )?(lights?|signals?|reds?|greens?)\b)
   - (room|space|distance|gap|margin)\w* ([\w-]+ ){0,3}(when|while|as|whenever) (you |we )?(stop|halt|wait|brake)
-  - stop(ping)? (margin|distance|gap|position)
+  - stop(ping)?( line)? (margin|distance|gap|position|buffer|offset|clearance)
   - (stop|halt|pull up)\w* (with|leaving|and leave|and keep) ([\w-]+ ){0,3}(more |less |extra |a bigger |a smaller |some )?(space|room|gap|distance|margin)
   - (when|while|whenever|once|as|if) (you |we )?(have to |need to |must |got to |'ve got to |ever )?(stop|halt|pull up|draw up)
   - people walking

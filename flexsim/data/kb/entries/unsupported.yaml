@@ -212,6 +212,8 @@ entries:
     topic:
       - '(go|going|get|getting|switch|switching|come|coming|put|set|turn)\w* (it |everything |all |things )?back to (normal|default|defaults|the defaults|usual|the usual|standard)( settings| behaviou?r| driving| mode)?\s*[.!]*\s*$'
       - '(reset|revert|restore)\w* (it |everything |all |things |all settings |the settings )?(to )?(normal|default|defaults|the defaults|usual|standard)?( settings| behaviou?r| driving| mode)?\s*[.!]*\s*$'
+      # "restore default parameters", "go back to the default settings": every setting at once
+      - '(reset|revert|restore|go back to|return to|back to)\w* (all |the |every )?(default |original |factory |standard )?(settings|parameters|params|config|configuration)\b'
       - '(undo|cancel|forget)\w* (that|it|all that|everything|the last (one|instruction)|my last (one|instruction)|what i said)\s*[.!]*\s*$'
       - '^\s*(back to normal|as you were|as before)\s*[.!]*\s*$'
   - id: follow_vehicle
