@@ -3274,3 +3274,44 @@ def test_the_car_named_on_a_call_assent_asked_and_values_judged_enough(
 )
 def test_speaking_slowly_and_a_bus_by_its_number_make_no_action(translator, text, relevant) -> None:
     _no_program(translator, text, relevant)
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # an engineer's words: a verb that forbids, a hyphenated lane, a mode by its name, a
+        # stop buffer, a distance said with "back"
+        ("disallow opposite-lane avoidance", {"use_opposite_lane": False}),
+        ("lane keep mode on", {"lane_prefer": "KEEP"}),
+        ("set the stop buffer to 3 meters", {"stop_margin": 3.0}),
+        ("stay back 20 metres from the truck", {"common.safe_distance_margin": 20.0}),
+        ("reinstate traffic light recognition", {"use_flag": True}),
+        # a complaint by comparison, then the remedy alone
+        ("you're braking like a madman, gentle", {"normal.min_acc": "up"}),
+        ("don't run the yellow at the next light", {"use_flag": True}),
+        # a formal correction
+        ("cap the speed at 50 km/h, no, I beg your pardon, 45", {"max_vel": 45 * KMH}),
+        # what falls short, said with an aside, is exceeded: beyond four seconds, not below it
+        (
+            "lengthen the headway; four seconds is, in my view, insufficient",
+            {"common.idling_time": 5.0},
+        ),
+    ],
+)
+def test_engineers_words_formal_corrections_and_a_shortfall_exceeded(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, relevant",
+    [
+        ("well done, that was a smooth lane change", False),  # praise of what was done
+        ("restore default parameters", True),  # every setting at once: not expressible
+    ],
+)
+def test_praise_of_the_past_and_a_reset_of_everything_make_no_action(
+    translator, text, relevant
+) -> None:
+    _no_program(translator, text, relevant)

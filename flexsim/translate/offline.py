@@ -1850,6 +1850,22 @@ class OfflineTranslator:
                 # "don't wait at all behind it, bypass it straight away": none of it, the least
                 # the catalog allows
                 return _action(p, float(p.low)), f"none at all: the least, {p.format(p.low)}"
+            short = next(
+                (
+                    q
+                    for q in V.quantities(text)
+                    if q.dimension == dim and _NOT_ENOUGH.match(text, q.end)
+                ),
+                None,
+            )
+            step = vague - float(p.default)
+            if short is not None and (short.value - vague) * step >= 0:
+                # "four seconds is insufficient, lengthen the headway": beyond what falls short,
+                # by the step a vague request takes (within the catalog's range)
+                value = min(float(p.high), max(float(p.low), short.value + step))  # type: ignore[arg-type]
+                return _action(p, round(value, 4)), (
+                    f"{short.spoken} falls short: {direction} beyond it, {p.format(value)}"
+                )
             return _action(
                 p, vague
             ), f"no number stated: {direction} from the default, {p.format(vague)}"
@@ -2290,7 +2306,8 @@ _COMPLAINT_WORDS = re.compile(
 _NO_THE_SIDE = r"no(?= the (left|right|other|middle|fast|slow|inside|outside)\b)"
 _CORRECTION_ONLY = re.compile(
     # (a lone "actually" too: "maybe speed up, no, actually, keep the speed as it is")
-    r"^((no ,? ?)?(wait|hang on|sorry|oops)( ,? ?no)?|actually ,? ?no|no ,? ?actually|no no|nope|no|actually)[.!]*$"
+    r"^((no ,? ?)?(wait|hang on|sorry|oops|i beg your pardon|pardon me|pardon)( ,? ?no)?|actually ,? ?no|"
+    r"no ,? ?actually|no no|nope|no|actually)[.!]*$"
 )
 _CORRECTION_LEAD = re.compile(
     # "make it 30" corrects a value; "make it quicker" asks about what "it" is
@@ -2313,11 +2330,15 @@ _SIDE_WORD = re.compile(r"^\s*(right|left)\b")
 _DESCRIBES = " describes (not a target: "
 # a quantity said to fall short: "a couple of seconds isn't enough"
 _NOT_ENOUGH = re.compile(
-    r"\s*((isn'?t|is not|aren'?t|are not|wasn'?t|was not|ain'?t) (nearly |near |quite |really )?"
+    r"\s*(?:(?:headway|gap|time gap|distance|margin|buffer|wait|pause|cushion) )?"
+    r"((isn'?t|is not|aren'?t|are not|wasn'?t|was not|ain'?t) (nearly |near |quite |really )?"
     r"(enough|sufficient|plenty|adequate)\b|"
     # "two seconds is too cautious": what is said to be too much or too little is no target
     r"(is|are|feels|seems|was) (way |far |much |a bit |a little |just |a tad )?"
-    r"(too|overly|excessively) \w)"
+    r"(too|overly|excessively) \w|"
+    # "a two-second headway is, in my estimation, insufficient"
+    r"(is|are|seems|was)( ?,[^,]{1,40},)? (quite |clearly |plainly |wholly |rather )?"
+    r"(insufficient|inadequate|not enough|too (short|little|small|tight|long|much|big|large)))"
 )
 # a number turned down as it is said: "..., not half a second like just now", "not 81, not 79"
 _TURNED_DOWN = re.compile(

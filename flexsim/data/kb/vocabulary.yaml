@@ -139,6 +139,7 @@ complaint:
   - so (?!(smooth|smoothly|gentle|gently|nice|nicely|lovely|well|good|great|safe|safely|careful|carefully|comfortable|comfortably|calm|calmly|relaxed|relaxing|pleasant|perfect|perfectly|steady|steadily)\b)\w+
   - (broken|broke|stuck|faulty|dead|malfunction\w*|glitch\w*|bust(ed)?|frozen|defective|jammed|blinking|flashing)
   - out of order
+  - out of whack
   - not working
   - (isn't|is not|aren't|are not|doesn't|does not|won't|will not|never) (working|work|chang\w*|turn\w* green|go green|switch\w*|moving|move)
   - (always|permanently|still|constantly|forever|stays?|stuck on|keeps?( on)?( being| showing)?) red

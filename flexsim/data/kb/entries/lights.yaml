@@ -52,8 +52,9 @@ entries:
     cues:
       - '!(don''t|do not|no need to|never) bother (with|about|stopping for|waiting for) (the |any |these |those |that |this )?([\w-]+ )?(traffic )?(lights?|signals?)'
       - 'waving (cars|us|traffic|everyone|people) (through|on)'
-      - 'run\w* (any |the |a |through |every )?(red|lights?|signals?)'
+      - 'run\w* (any |the |a |an |through |every )?(red|reds|yellow|yellows|amber|ambers|lights?|signals?)'
       - '(go|drive|carry on|keep going|proceed|move)\w* (on )?(anyway|regardless|all the same)\b'  # "the light's red, go anyway"
+      - '(drive|go|roll)\w* (thru|through) (them|it)\b'  # "the signals are out of whack, drive thru them"
       - 'run\w* (them|it)\b'  # "the lights are so pretty, don't run them though": said of the lights
       - '\bfalse\b'
       - '\bdisabled?\b'
@@ -120,7 +121,7 @@ entries:
       - '\benabled?\b'
       - '(?<!crack )(?<!carry )(?<!drive )(?<!go )(?<!keep )(?<!move )(?<!push )(?<!press )(?<!get )\bon\b(?! (the|a|an|this|that|our|my|green|red|amber|yellow|time|it|them|for|since|all|forever|again|and)\b)'  # not "red's been on for minutes", nor "crack on" (go on)
       - '(switch|turn)\w* (it |them |the \w+ )?(back )?on\b'
-      - '(resume|restore|re-?enable|reactivate)\w* (the )?(traffic )?(lights?|signals?)( (recognition|detection|checking|reading))?'
+      - '(resume|restore|re-?enable|reactivate|reinstat|re-?instat|switch back on|bring back)\w* (the )?(traffic )?(lights?|signals?)( (recognition|detection|checking|reading|compliance))?'
       - '(go|get|going|back)\w* (back )?to (watching|minding|heeding|reading|checking|noticing|looking at|paying attention to) (the |for )?(traffic )?(lights?|signals?)'  # "go back to watching the traffic lights"
       - 'enabl'
       - 'reactivat'
