@@ -3315,3 +3315,23 @@ def test_praise_of_the_past_and_a_reset_of_everything_make_no_action(
     translator, text, relevant
 ) -> None:
     _no_program(translator, text, relevant)
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # the request's own words say the way over its condition's ("hard" says when)
+        (
+            "when you brake hard the dog slides off the seat, brake softer",
+            {"normal.min_acc": "up"},
+        ),
+        # how it stops, said of when something happens, is the braking, not the stopping gap
+        ("i feel queasy when u stop hard", {"normal.min_acc": "up"}),
+        # so close it is inside the car ahead: more room
+        ("we're virtually in the back seat of that van", {"common.safe_distance_margin": "up"}),
+    ],
+)
+def test_a_conditions_words_a_hard_stop_and_being_inside_the_car_ahead(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)

@@ -609,7 +609,9 @@ class OfflineTranslator:
                 and joined[-1].text.count(" , ") == 0
                 and c.start not in coordinated  # "when you stop, give them 3 m, and go slower"
             ):
-                joined[-1] = _Clause(joined[-1].text + " , " + c.text, joined[-1].start)
+                # (the request's own words say its way: "when you stop hard the bags fall over,
+                # brake gently" is gentler braking, the condition's "hard" only says when)
+                joined[-1] = _Clause(joined[-1].text + " , " + c.text, joined[-1].start, own=c.text)
             else:
                 joined.append(c)
         pieces = joined

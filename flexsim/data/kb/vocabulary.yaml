@@ -159,6 +159,7 @@ complaint:
   - (raining|snowing|icy|slippery|wet|foggy|dark)
   - (cut(ting)? in|cuts in)
   - (close|near) (behind|to)
+  - (practically|almost|basically|nearly|virtually|pretty much) (in|on|up) ([\w']+ ){0,2}(boot|trunk|bumper|exhaust|tail|back seat)
   - (i|we) (hate|can't stand|don't like|do not like|dislike)
 
 # elsewhere: a clause about another place is about there, not about this ride: "the light outside

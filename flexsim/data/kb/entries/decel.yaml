@@ -5,6 +5,8 @@ strong:
   # how to brake when the car stops: "brake firmer when you need to stop" is the braking, not the
   # stopping gap its condition names
   - '(brake|break|braking)\w* ([\w-]+ ){0,2}(harder|firmer|more firmly|sharper|more sharply|softer|gentler|more gently|more softly|smoother|more smoothly)( [\w''-]+){0,3} (when|if|whenever|as|once) (you |we )?(have to |need to |must |got to )?(stop|halt)\w*'
+  # how it stops, said of when: "i feel sick when u stop hard" is the braking, not the gap
+  - '(when|whenever|every time|each time|if) (you|u|we) (stop|halt|brake)\w* (so |too |really |very |that )?(hard|harsh\w*|sudden\w*|abrupt\w*|sharp\w*|violent\w*|rough\w*|like that)\b'
   # how the ego slows, not how fast it goes: "slow down more smoothly", "when you slow down, do
   # it more decisively"
   - '(slow|slows|slowing|slowed) down ([\w-]+ ){0,3}(more |less |a bit more |a little more )?(smooth|gentl|gradual|soft|progressive|decisive|firm|sharp|abrupt|sudden|jerk)\w*'

@@ -27,6 +27,8 @@ topic:
   - catch up
   - (stay|keep|remain|hang|sit)\w* (\d+(\.\d+)? (?!seconds?\b|secs?\b|s\b)\w+ |well |further |farther |a bit |more )?behind  # seconds behind: a time gap
   - on (his|her|their|its) (tail|bumper|back|rear)\b
+  # "we're practically in that guy's boot": so close it is inside the car ahead
+  - (practically|almost|basically|nearly|virtually|pretty much) (in|on|up) ([\w']+ ){0,2}(boot|trunk|bumper|exhaust|tail|back seat)\b
   - '(close|closing) (it |the gap |things )?up (on|to|behind) (the|that|this|him|her|them)\b'  # "close up on the car ahead a bit"
   - 'follow\w* ([\w-]+ ){0,3}at (about |just |around |roughly |only |a )?\d+(\.\d+)? ?(m|metres?|meters?|feet|ft|foot|yards?|car lengths?)\b'  # "follow the shuttle at three metres": the gap, no chase
   - '(go|drop|fall|stay|keep|get)\w* back (a little |a bit |a touch |some )?from (him|her|them|it|the car|that car|the one)\b'  # "go back a little from him"
@@ -59,7 +61,7 @@ entries:
       - '(loads|lots|plenty|heaps|tons|a lot|a load) of (room|space)'
       - '(a good|a fair|a decent|a big|a nice|good) (bit|amount|chunk|deal) of (room|space)|(room|space) to spare'
       - 'hold\w* back'
-      - '!(you''re|you are|we''re|we are) (\w+ )?(riding|on|sitting on|glued to|up|sticking (on|to)) ([\w'']+ ){0,2}(bumper|tail|arse|ass|back)'
+      - '!(you''re|you are|we''re|we are) (\w+ )?(riding|on|in|sitting on|glued to|up|sticking (on|to)) ([\w'']+ ){0,2}(bumper|tail|arse|ass|back|boot|trunk|exhaust)'
       - '!like glue'
       - '(go|drop|fall|get)\w* back (a little |a bit |a touch |some )?from'
       - '!(stop|quit|don''t|do not|didn''t|never|not) (\w+ ){0,3}(ride|riding|sit|sitting|glued|hug|hugging|kiss|kissing|crowd|crowding|sniff|sniffing)\w* ([\w'']+ ){0,3}(bumper|tail|back wheel|rear wheel|exhaust|rear end|back end)'
