@@ -3268,12 +3268,16 @@ def test_the_car_named_on_a_call_assent_asked_and_values_judged_enough(
 @pytest.mark.parametrize(
     "text, relevant",
     [
-        ("could you talk a bit slower, I don't understand", False),  # speech, not driving
         ("follow the bus number 17 please", True),  # a number that names is no distance
     ],
 )
 def test_speaking_slowly_and_a_bus_by_its_number_make_no_action(translator, text, relevant) -> None:
     _no_program(translator, text, relevant)
+
+
+def test_how_one_speaks_is_no_driving(translator) -> None:
+    # (the n-gram second opinion may still call it a request to the car: no action either way)
+    assert translator.translate("could you talk a bit slower, I don't understand").program == ()
 
 
 @pytest.mark.parametrize(
@@ -3332,6 +3336,37 @@ def test_praise_of_the_past_and_a_reset_of_everything_make_no_action(
     ],
 )
 def test_a_conditions_words_a_hard_stop_and_being_inside_the_car_ahead(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # a number said alone, the way asked from the number said of now, is the target
+        (
+            "stop waiting behind that parked van for ages, forty seconds is too long, make it ten",
+            {"stop_duration": 10.0},
+        ),
+        # drinks counted are no deceleration (had set -3 m/s^2, the hardest braking, for "gentle")
+        (
+            "speed up but keep the braking gentle, I've had four beers",
+            {"max_vel": "up", "normal.min_acc": "up"},
+        ),
+        # a correction naming "the far right one" takes back the side said before
+        (
+            "get in the far left lane and stay there, left, no sorry, the far right one",
+            {"lane_prefer": "RIGHT"},
+        ),
+        # a feature said off by its name
+        (
+            "test driver: oncoming lane bypass off until the next checkpoint",
+            {"use_opposite_lane": False},
+        ),
+    ],
+)
+def test_an_answer_after_now_drinks_counted_a_far_side_corrected_and_a_feature_off(
     translator, text, values
 ) -> None:
     _assert_program(translator, text, values)

@@ -1892,7 +1892,22 @@ class OfflineTranslator:
                 or _ADD.search(text[: q.start])
                 or _SUBTRACT.search(text[: q.start])
             )
-            if direction in ("up", "down") and side == (-1 if direction == "up" else 1) and not by:
+            # ("..., 30 seconds is too long, make it five": a number said alone, as the answer,
+            # the way asked from another number said of how it is now, is the target)
+            left, right = text.rfind(" , ", 0, q.start), text.find(" , ", q.end)
+            piece = text[left + 3 if left >= 0 else 0 : right if right >= 0 else len(text)]
+            sign = 1 if direction == "down" else -1
+            alone = (
+                " , " in text
+                and not piece.replace(text[q.start : q.end], "").strip(" ,.!")
+                and any((o.value - q.value) * sign > 0 for o in said)
+            )
+            if (
+                direction in ("up", "down")
+                and side == (-1 if direction == "up" else 1)
+                and not by
+                and not alone
+            ):
                 # "slow down, we're doing 60 mph": a number said without to/at/under, on the
                 # other side of the default from what the words ask, describes; it is no target
                 return _described(p, q, direction, vague)
@@ -2000,6 +2015,7 @@ _COUNTED = re.compile(
     r"pounds?|lbs|percent|per ?cent|%|o'?clock|am|pm|floors?|stops?|exits?|lanes?|cars?|pupils?|"
     r"students?|babies|dogs?|bags?|euros?|dollars?|bucks?|things?|goes|go|shots?|moves?|pieces?|"
     r"dozens?|eggs|boxes|bottles|cups|glasses|plates|items|parcels|packages|"
+    r"pints?|drinks?|beers?|wines?|units|jars|cocktails?|pints of \w+|"  # "i've got three pints in me"
     # "not in one big jerk": an adjective and a noun after the number count something
     r"(big|huge|small|tiny|single|whole|long|quick|sudden|sharp|hard|massive|giant|great) [a-z]+)\b"
 )
@@ -2327,7 +2343,9 @@ _TAKEN_BACK_LEAD = re.compile(
 _CANCELLED = re.compile(
     r"^((no|oh|ok|okay|actually) ,? ?)*(forget|never ?mind|scrap|scratch|cancel|drop|ditch|skip)\b"
 )
-_SIDE_WORD = re.compile(r"^\s*(right|left)\b")
+_SIDE_WORD = re.compile(
+    r"^\s*((the|that) )?((far|extreme|very) )?(right|left)\b"
+)  # "..., no sorry, the far right one"
 # the note of a number that describes rather than sets (the sibling check reads it back)
 _DESCRIBES = " describes (not a target: "
 # a quantity said to fall short: "a couple of seconds isn't enough"

@@ -106,6 +106,7 @@ entries:
       - '\bdisabled?\b'
       - '!(rather|sooner|prefer to) (wait|stay|sit|stop)\w* ([\w-]+ ){0,4}than\b'  # what is preferred to the way round
       - '!(bypass\w*|overtak\w*|passing|going round|opposite[- ]lane|oncoming[- ]lane)([\w -]{0,30})?:\s*(disabled|off|false|no|forbidden|not allowed)\b'  # a setting said as "name: value"
+      - '!(opposite|oncoming)[- ]lane (borrowing|bypass\w*|use|usage|passing|overtaking|avoidance) (off|disabled|false|forbidden|not allowed)\b'  # "opposite lane borrowing off"
       - 'never'
       - '(stay|wait|remain)\w* (behind|on our side|on this side|on your side|in our lane)'
       - '(stay|keep|remain|stick)\w* (in|to|within) (our|my|your|this|the same) (own )?lane'  # not round what blocks
