@@ -101,8 +101,10 @@ _GET_BEHIND = re.compile(
 )
 # the sentences of a text, and one that opens by naming the car it speaks to ("Car, slow down")
 _SENTENCE = re.compile(r"(?:[^.!?]|[.!?](?!\s|$))+[.!?]*")  # (not at "1.2": no space after)
+_CAR_ADDRESSED = re.compile(r"((hey|ok|okay) )?car\b")
 _TO_CAR = re.compile(
-    r"\s*(?:(?:yes|yeah|ok|okay|oh|oh gosh|so|right|and|um|uh|sorry|hey)[\s,]+)*(?:hey |ok |okay )?car\s*,"
+    r"\s*(?:(?:yes|yeah|ok|okay|oh|oh gosh|so|right|and|um|uh|sorry|hey)[\s,]+)*"
+    rf"{_CAR_ADDRESSED.pattern}\s*,"
 )
 _STAY_BEHIND_IT = re.compile(
     r"^\s*(just )?(wait|stay|sit|remain|hold)\w* (back )?behind (it|them|him|her)\b"
@@ -1744,9 +1746,10 @@ class OfflineTranslator:
         # "a couple of seconds isn't enough": what is said to fall short (or to be too much) is
         # no target
         # nor is one turned down: "not half a second like just now", "80 km/h, not 81"
+        found = V.quantities(text)
         qs = [
             q
-            for q in V.quantities(text)
+            for q in found
             if not _NOT_ENOUGH.match(text, q.end) and not _TURNED_DOWN.search(text[: q.start])
         ]
         named = [q for q in qs if _RULE_NAME.match(text[q.end :])]
@@ -1853,12 +1856,7 @@ class OfflineTranslator:
                 # the catalog allows
                 return _action(p, float(p.low)), f"none at all: the least, {p.format(p.low)}"
             short = next(
-                (
-                    q
-                    for q in V.quantities(text)
-                    if q.dimension == dim and _NOT_ENOUGH.match(text, q.end)
-                ),
-                None,
+                (q for q in found if q.dimension == dim and _NOT_ENOUGH.match(text, q.end)), None
             )
             step = vague - float(p.default)
             if short is not None and (short.value - vague) * step >= 0:
@@ -2467,7 +2465,6 @@ _A_STATE = re.compile(
     r"\b(is|are|was|were|am|'s|'re|'m|has|have|had|been|working|broken|fixed|back|again|now|fine|"
     r"ok|okay|over|done|clear|gone)$"
 )
-_CAR_ADDRESSED = re.compile(r"((hey|ok|okay) )?car\b")
 # the words a clause said to someone else ends with before the car is addressed: "ill call you
 # back car go back to following the lights", "no i dont care car take it easy"
 _BEFORE_ADDRESS = re.compile(
