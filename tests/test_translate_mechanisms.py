@@ -3370,3 +3370,61 @@ def test_an_answer_after_now_drinks_counted_a_far_side_corrected_and_a_feature_o
     translator, text, values
 ) -> None:
     _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # a refusal after a proposal takes it back ("didn't" said after the lane, not before it)
+        (
+            "should we squeeze past him on the wrong side? i'd rather you didn't",
+            {"use_opposite_lane": False},
+        ),
+        ("borrow the oncoming lane? better not", {"use_opposite_lane": False}),
+        # a comparison with the value just said bounds it; it asks nothing of its own
+        (
+            "three seconds behind the van is loads, no need to hang back further than that",
+            {"common.idling_time": 3.0},
+        ),
+        # a negated adjective after a statement goes on describing
+        (
+            "brake at 2 m/s^2, we're in no rush but not that slow either",
+            {"normal.min_acc": -2.0},
+        ),
+        # "the lane we're in", kept
+        ("keep the lane we're on", {"lane_prefer": "KEEP"}),
+        ("switch lanes whenever you think it's best", {"lane_prefer": "NONE"}),
+        # the weather as the reason keeps the request
+        ("bit quick for me in this weather", {"max_vel": "down"}),
+        # advice endorsed after a question mark is the request's own
+        (
+            "can you leave four seconds to the lorry? that's what my dad always told me",
+            {"common.idling_time": 4.0},
+        ),
+    ],
+)
+def test_a_refusal_after_a_proposal_a_bound_by_comparison_and_a_reason_of_weather(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, relevant",
+    [
+        # a house's light is no traffic light
+        ("wait at the yellow house, the one with the kitchen light on", True),
+        # a question about another road user's speed asks nothing of ours
+        ("why is that taxi in the left lane going so slow, honestly", False),
+        # the traffic's crawl is where we are, not a speed asked
+        ("a 4 metre gap is plenty, no need for more in all this crawl", True),
+        # a road kept off is the route
+        ("skip the coast road today, it floods", True),
+    ],
+)
+def test_a_houses_light_anothers_speed_and_a_road_avoided_make_no_speed_or_light(
+    translator, text, relevant
+) -> None:
+    r = translator.translate(text)
+    assert r.relevant is relevant, r.reason
+    assert not any(a.paramSelect in ("use_flag", "max_vel") for a in r.program), r.program

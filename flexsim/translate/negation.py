@@ -92,7 +92,11 @@ AVERSION = re.compile(
 # hopping", which says what follows, nor "stop that car")
 _TAKEN_BACK = re.compile(
     r"\b(?:(?:stop|quit) (?:doing )?(?:that|it|this)|(?:don'?t|do not|never) do (?:that|it|this)|"
-    r"cut it out|knock it off|enough of (?:that|it|this))"
+    r"cut it out|knock it off|enough of (?:that|it|this)|"
+    # a refusal of what was just proposed or asked: "is it safe to go into the oncoming lane? I'd
+    # rather you didn't", "overtake him? better not"
+    r"(?:i'?d|i would) (?:rather|prefer(?: it if)?) (?:you|we) (?:didn'?t|did not|don'?t|do not|wouldn'?t)|"
+    r"(?:i'?d|i would) (?:rather|prefer) not|better not|let'?s not|please don'?t)"
     r"(?= ?(?:again|already|now|right now|please|ok|okay|man|bro|dude|thanks)?[\s.!?,]*$)"
 )
 

@@ -794,6 +794,14 @@ class OfflineTranslator:
                 # "you brake lovely and smooth": the adjective goes on describing; a comparative
                 # after a complaint asks ("you're too fast, slower")
                 return False
+            if (
+                before is not None
+                and _ELIDED_NOT.match(t.strip(" .!"))
+                and _statement(speech_act.unsighed(before.text))
+            ):
+                # "we're not in a hurry but not that slow either": the negated adjective goes on
+                # describing, with the statement's verb before it
+                return False
             # the main clause after a condition joined to it ("after you stop behind it, ...")
             after_condition = bool(_CONDITION.match(t)) and " , " in t
             main = t.split(" , ", 1)[1] if after_condition else t
@@ -988,6 +996,16 @@ class OfflineTranslator:
             and _AS_IS.match(after.text.strip())
         }
         keep = [c for c in keep if c.start not in left_as_is]
+        # "a couple of seconds behind is plenty, you don't need to hang back longer than that":
+        # a comparison with the value just said bounds that value; it asks nothing of its own
+        keep = [
+            c
+            for c in keep
+            if not (
+                _THAN_THAT.search(c.text)
+                and any(b.family and V.quantities(b.text) for b in pieces if b.start < c.start)
+            )
+        ]
         if any(c.family == "use_flag" for c in keep):
             # "ignore the lights and go carefully": how to go through the light, not a speed
             keep = [
@@ -2039,6 +2057,15 @@ _NO_ASK_ALONE = re.compile(
 _LONE_MODIFIER = re.compile(
     r"^((so|very|really|nice and|lovely and) )?"
     r"(?!(more|less|please|pls|just|now|thanks|again|ok|okay|then|too|also|instead)$)[a-z]+(?<!er)$"
+)
+# a negated adjective that goes on describing: "(we're not in a hurry) but not that slow either"
+_ELIDED_NOT = re.compile(
+    r"^(but )?not ((that|all that) [a-z]+( either)?|(too|so|overly) [a-z]+ either)$"
+)
+# a comparison with the value just said: "(2 seconds is plenty,) no need to hang back longer than that"
+_THAN_THAT = re.compile(
+    r"\b(more|longer|further|farther|bigger|larger|closer|shorter|less|nearer|higher|lower) "
+    r"(than|then) (that|this|it)\b"
 )
 _THEN_BEFORE = re.compile(r"\b(then|after that|afterwards)\W*$")
 _CONTRAST = re.compile(r"\s*,?\s*\b(but|however|though|still)\b\s*")

@@ -326,7 +326,12 @@ _NOT_AS_A_CAR = re.compile(
 # a question about what other people do: "why do people always brake so hard here?"
 _THIRD_PARTY_QUESTION = re.compile(
     r"^(why|how come|what makes) ((do|does|did|are|is|would|will|can) )?(people|drivers|everyone|"
-    r"everybody|they|he|she|cars|cyclists|taxis|buses|other drivers|folks|most people)\b"
+    r"everybody|they|he|she|cars|cyclists|taxis|buses|other drivers|folks|most people|"
+    # another road user pointed at: "why is that car in the left lane going so slowly?" (not "why
+    # is this car ...", which is ours)
+    r"(that|those) (car|cars|van|truck|lorry|bus|taxi|cab|guy|bloke|man|woman|lady|driver|cyclist|"
+    r"biker|motorbike|idiot|muppet|one|person|tractor)|the (car|van|truck|lorry|bus|driver|guy) "
+    r"(in front|ahead|behind|next to us|beside us|in the (left|right|other|next|middle) lane))\b"
 )
 # a phrase of time alone asks nothing: "..., on a Tuesday morning", "in rush hour"
 _WHEN_ALONE = re.compile(
@@ -468,8 +473,10 @@ _RELAYED = re.compile(
 # a request endorsed by whom it comes from: "keep about three seconds behind the car in front,
 # that's what my driving instructor always said" asks (the words cited are the request's own)
 _ENDORSED = re.compile(
-    r", (that'?s|that is|which is|it'?s) (what|how) (my|our|his|her|the|they) ([\w-]+ ){0,3}"
-    r"(always |once |used to )?(said|says|say|taught|teaches|told|tell)\b"
+    r"[,.?!] (that'?s|that is|which is|it'?s) (what|how) (my|our|his|her|the|they) ([\w-]+ ){0,3}"
+    r"(always |once |used to )?(said|says|say|taught|teaches|told|tell)\b|"
+    # "... to the car ahead. my instructor always said so"
+    r"[,.?!] (my|our|his|her|the) ([\w-]+ ){0,3}(always |once |used to )?(said|says|say) so\b"
 )
 
 

@@ -147,5 +147,7 @@ objects:
 # "grandma is in the back seat") is the reason for a request, not what it is about.
 places:
   - '(off|on|onto|into|in|from|across) (the|my|your|his|her|our|their|a) ((back|front|rear) )?seats?'
+  # the weather as the reason: "it's a bit fast for my taste in this weather"
+  - '(in|for|with|given|because of) (this|the|such|all this|that|weather like this) ?([\w-]+ )?(weather|conditions)\b'
   # "turn left after the Shell garage": a place on the way
   - '(after|past|before|at|by|near|behind|outside|opposite|for|to) (the|that|this|a) ([\w-]+ )?(garage|car wash|tyre shop|tire shop|mechanic)'

@@ -22,6 +22,8 @@ topic:
   - (driv|stay|keep|cruis|go|remain|stick|hug)\w* (on|in|to) the (far |extreme )?(left|right)( side| hand side| edge| one)?\s*[.!]*\s*$
   - ^\s*(the )?(far |extreme )?(left|right)([- ]hand)?( most)? lane\s*[.!]*\s*$  # "Right lane. Stay there.": the lane named alone is an order
   - (keep|hold|stay in|maintain|stick with)\w* (your|this|our|the current|my|the same|current) lane
+  # "keep the lane you're in": the lane named by where we are
+  - (keep|hold|maintain|stick with)\w* (the|this) lane (you'?re|you are|we'?re|we are) (in|on)\b
   # "keep the right lane, drive max 80": a side's lane kept, said without "to" or "in"
   - (keep|hold|take|ride|cruise|use|follow)\w* (the |a )?(far |extreme )?(left|right)([- ]hand)?([- ]?most)? lane\b
   - (left|right)most
@@ -90,7 +92,7 @@ entries:
       - Don't switch lanes anymore.
     cues:
       - 'lane[- ]?keep(ing)?( mode| setting)?( on| enabled| active)?\b'  # "lane keep mode on": the setting by its name
-      - '(stay|keep|remain|stick)\w* (in|to|on|with) (whatever|whichever|which ever|the|this) lane (you''re|you are|we''re|we are|you|we) (in|on)\b'  # not the free choice of "whatever lane"
+      - '(stay|keep|remain|stick|hold)\w* ((in|to|on|with) )?(whatever|whichever|which ever|the|this) lane (, )?(you''re|you are|we''re|we are|you|we) (in|on)\b'  # not the free choice of "whatever lane"
       - '(keep|stay|remain|stick)\w* (in|to|within) (the |your |this |our )?lane\b(?! (on|to) the)'  # "stay in lane"
       - '(this|current|your|our|same|present|my) lane(?!s)'
       - '!(keep|keeps|kept|always|constantly|forever|stop|quit|no more) (switching|changing|swapping|hopping|weaving|jumping) (between )?lanes'  # complained of, or told to stop
@@ -128,7 +130,7 @@ entries:
       - '\b(to|back to|at|=) none\b'  # the enum's own word
       - '(any|whichever|whatever) lane (you like|you want|is best)'
       - '(lane changes?|changing lanes?) (are|is) (fine|ok|okay|allowed|alright|permitted)'
-      - 'whenever (you|it''s|it is) ([\w-]+ )?(like|want|wish|please|see fit|need|can|suits?|fits?|makes sense|safe)'  # not "whenever something blocks us, ...": a condition
+      - 'whenever (you|it''s|it is) ([\w-]+ )?(like|want|wish|please|see fit|need|can|suits?|fits?|makes sense|safe|think (it''s |it is )?best|think is best|feel like)'  # not "whenever something blocks us, ...": a condition
       - '(any|whichever|whatever) lane'
       - 'freely'
       - 'free to'

@@ -27,6 +27,8 @@ ignore:  # "when the light turns green" says when, not what to do with the light
   # small talk about the traffic or the run of the lights is no request about them
   - (traffic|roads?|streets?) (is|are|was|were|seems?|looks?|feels?) ([\w-]+ ){0,2}light\b
   - \blight (traffic|rain|snow|breeze|drizzle)\b
+  # a house's or a room's lights: "the house with the porch light on" names a place, not a signal
+  - \b(porch|house|garden|yard|kitchen|hall|hallway|bedroom|bathroom|ceiling|reading|desk|neon|fairy|christmas|security|flood|landing|window|shop|sign|night|moon|sun|candle)[- ]?lights?\b
   # a vehicle's own lights: "the lorry with the flashing lights on it"
   - \b(flashing|blue|hazard|brake|tail|fog|warning|beacon|strobe|emergency) lights?\b(?! (is|are|'s|has|have) (broken|stuck|out|dead|faulty))
   # the lights as the place where one brakes or sets off: "the way you brake at the lights"

@@ -41,6 +41,8 @@ ignore:  # a slow vehicle ahead is a description, not a request about our speed
   - (slow|slower|slow-moving|fast|faster|speeding) (cars?|trucks?|tractors?|bus|buses|vans?|vehicles?|drivers?|lorry|lorries|cyclists?|traffic|lanes?|coaches|taxis?|bikes?|motorbikes?|ones)\b
   # a road user said by its speed: "a scooter, or a cyclist, something slow anyway"
   - (something|someone|somebody|anything|anyone) (really |very |so |a bit |quite )?(slow|slower|slow-moving|fast|faster)\b
+  # the traffic's pace as where we are: "3 metres is fine, no need for more in this crawl"
+  - \b(in|with|during|given|through|at) (this|the|all this|that|such a) (crawl|snail'?s pace)\b(?! (please|pls|now|again|thanks))
   # a thing named after speed is no speed: "before the speed bump", "a speed camera ahead"
   - speed (bumps?|humps?|cameras?|traps?|tables?|cushions?)\b
 context:  # verbs that imply speed only when the clause names no other concept

@@ -154,6 +154,8 @@ entries:
       - '^\s*(?:(?:please|can you|could you|would you|just|now|ok|okay) )*(go|drive|head|turn)\w* (up|down|along|through|over|under|across|into|round|around) (the|that|this|a) ([\w-]+ )?(alley\w*|ramp|road|street|lane ?way|bridge|tunnel|hill|avenue|track|driveway|car park|multi-storey|garage|side street|back street|high street)\b(?! ?works?\b)'
       - '^\s*(?:(?:please|can you|could you|would you|just|now) )*(take|use)\w* (the|that|this) ([\w-]+ )?(road|street|route|avenue|bridge|tunnel|exit|ring road|back way|coast road) (along|by|past|through|over|beside|next to|near|via)\b'
       - '(keep|stay)\w* off (the |a )?(high ?way|freeway|motorway|interstate|toll\w*|main road|ring road|expressway|dual carriageway)\b'
+      # a road named by where it runs, kept off: "avoid the hill road tonight", "skip the coast road"
+      - '^\s*(?:(?:please|can you|could you|would you|just|now|let''?s) )*(avoid|skip|stay off|keep off|steer clear of)\w* (the|that|this) ([\w-]+ )?(road|street|avenue|lane ?way|hill|pass|track|bridge|tunnel|way|route)\b'
       - '^\s*(?:(?:please|can you|could you|would you|just|now|oh|wait|sorry) ,? ?)*(go|turn|head|drive) back\b(?! to (normal|the (usual|normal|default|old|original|previous))| to (how|what) )( , | now| please| round| around|$)'
       - '(get|take|bring|put)\w* (us|me) (on|onto|off|to) (the )?(high ?way|freeway|motorway|interstate|ring road|expressway)'
       - 'different way'
