@@ -3428,3 +3428,31 @@ def test_a_houses_light_anothers_speed_and_a_road_avoided_make_no_speed_or_light
     r = translator.translate(text)
     assert r.relevant is relevant, r.reason
     assert not any(a.paramSelect in ("use_flag", "max_vel") for a in r.program), r.program
+
+
+@pytest.mark.parametrize(
+    "text, relevant",
+    [
+        # what others are taught is advice told of ("week 2" is no deceleration either)
+        ("learners are taught to brake softly and early, and lots forget by week 3", False),
+        ("cyclists are told to slow down near the school, and most do", False),
+        # a request after a condition that the listener is not driving is not for the car
+        ("when you're cycling to school, slow down at the crossing", None),
+    ],
+)
+def test_advice_others_get_and_a_request_to_a_cyclist_make_no_action(
+    translator, text, relevant
+) -> None:
+    r = translator.translate(text)
+    assert r.program == (), r.program
+    if relevant is not None:
+        assert r.relevant is relevant, r.reason
+
+
+def test_staying_put_beside_a_cancelled_lane_change_keeps_no_lane(translator) -> None:
+    # the stay is the cancellation said again, not a lane kept from now on
+    _assert_program(
+        translator,
+        "scrap the lane change, we'll stay put for now",
+        {"lane_change.request": "NONE"},
+    )

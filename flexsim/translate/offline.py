@@ -786,6 +786,8 @@ class OfflineTranslator:
             before = preceding.get(c.start)
             if to_someone_else(c):
                 return False  # "look, sweetie, a fire engine with its lights flashing!"
+            if before is not None and speech_act.not_as_a_car(before.text):
+                return False  # "when you ride your bike, brake gently": said to a cyclist
             if (
                 before is not None
                 and _LONE_MODIFIER.match(t.strip(" .!"))
@@ -868,6 +870,7 @@ class OfflineTranslator:
             t = speech_act.unsighed(c.text)
             return bool(
                 speech_act.narrates(t)
+                or speech_act.told_of_others(t)
                 or speech_act.about_others(t)
                 or self.vocab.habitual(t)
                 or self.vocab.elsewhere(t)
@@ -1369,6 +1372,18 @@ class OfflineTranslator:
         if stayed is not actions:  # the "stay there" clause was understood with the change
             reasons = [r for r in reasons if "lane_prefer" not in r]
         actions = stayed
+        if _STAY_PUT.search(body) and any(
+            a["paramSelect"] == "lane_change.request" and a["configAction"] == "NONE"
+            for a in actions
+        ):
+            # "cancel that lane change, we're staying put": staying is the cancelled change
+            # said again, not a lane kept from now on
+            why.append("'stay put' beside a cancelled lane change: no lane preference of its own")
+            actions = [
+                a
+                for a in actions
+                if not (a["paramSelect"] == "lane_prefer" and a["configAction"] == "KEEP")
+            ]
         if actions and unsupported:
             reasons = [r for r in reasons if r] + ["the rest was translated"]
         return actions, reasons, unsupported and not actions
@@ -2037,7 +2052,9 @@ _COUNTED = re.compile(
 )
 _NAMED_BY_NUMBER = re.compile(
     r"\b(number|no\.?|#|route|line|platform|gate|bay|stand|bus|tram|flight|room|house|apartment|"
-    r"flat|unit|building|terminal|pier)\s*$"
+    r"flat|unit|building|terminal|pier|"
+    # a place in time by its number: "most forget by week two", "on day 3", "in year 2"
+    r"week|day|month|year|lesson|level|round|stage|season|episode|chapter|page)\s*$"
 )
 # where a story gives way to the speaker's own polite request: "when I was young we never drove
 # this fast, could you take it down a bit"
@@ -2257,6 +2274,10 @@ _STAY_THERE = re.compile(
     r"(in |to |with )?(that|the new|this) lane)\b"
 )
 # a lane named by its side ("the right-hand lane"), not a move ("merge left")
+# staying where we are, with no lane named ("stay put", "we're staying here")
+_STAY_PUT = re.compile(
+    r"\b(stay|staying|stays|remain|remaining)( right)? (put|here|where (we|you) are)\b"
+)
 _NAMED_LANE = re.compile(
     r"\b((left|right)([- ]hand)?( side)?|leftmost|rightmost|far left|far right|outside|inside|"
     r"fast|slow|overtaking|passing|kerb|curb) lanes?\b"

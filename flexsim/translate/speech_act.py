@@ -321,8 +321,29 @@ _MY_OWN_DRIVING = re.compile(
 _NOT_AS_A_CAR = re.compile(
     r"\b(when|whenever|while|if|once) (you'?re |you are |you )(ride|riding|cycle|cycling|on) "
     r"(your |a |the )?(bike|bicycle|scooter|skateboard|horse|pony|motorbike)\b|"
+    r"\b(when|whenever|while|if|once) (you'?re |you are |you )(cycling|biking|walking|skating)\b|"
     r"\b(when|whenever|while|if) (you'?re |you are |you )(walk|walking|cross|crossing) the (road|street)\b"
 )
+
+
+def not_as_a_car(text: str) -> bool:
+    """The clause says the listener is not driving the car ("when you ride your bike, ...")."""
+    return bool(_NOT_AS_A_CAR.search(text))
+
+
+# what others are told or taught is advice reported: "learner drivers are told to brake gently"
+_TOLD_OF_OTHERS = re.compile(
+    r"\b(drivers|learners|learner drivers|new drivers|pupils|students|people|kids|children|cyclists|"
+    r"truckers|cabbies|taxi drivers|we|they) (are|were|get|got) (always |usually |often |all )?"
+    r"(told|taught|advised|instructed|trained|warned) (to|not to)\b"
+)
+
+
+def told_of_others(text: str) -> bool:
+    """The clause tells what others are told or taught ("learners are told to brake early")."""
+    return bool(_TOLD_OF_OTHERS.search(text))
+
+
 # a question about what other people do: "why do people always brake so hard here?"
 _THIRD_PARTY_QUESTION = re.compile(
     r"^(why|how come|what makes) ((do|does|did|are|is|would|will|can) )?(people|drivers|everyone|"
@@ -456,6 +477,8 @@ def not_a_request(clause: str) -> str | None:
         return "the speaker's own driving, to come"
     if _NOT_AS_A_CAR.search(c):
         return "said to someone not driving the car"
+    if _TOLD_OF_OTHERS.search(c):
+        return "advice others are given, told of"
     return None
 
 
