@@ -3456,3 +3456,54 @@ def test_staying_put_beside_a_cancelled_lane_change_keeps_no_lane(translator) ->
         "scrap the lane change, we'll stay put for now",
         {"lane_change.request": "NONE"},
     )
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # a value judged plenty is the target, "metre's" as "metre is"
+        ("when you stop behind a skip, half a metre's plenty, tuck right in", {"stop_margin": 0.5}),
+        # "the left's ending" describes: the side asked is the request's
+        (
+            "when you get the chance, one lane over to the right, the left's ending soon",
+            {"lane_change.request": "RIGHT"},
+        ),
+        # staying there by sitting in it, holding it
+        ("move into the right lane and sit there for a while", {"lane_prefer": "RIGHT"}),
+        (
+            "change one lane to the left, then hold that lane",
+            {"lane_change.request": "LEFT", "lane_prefer": "KEEP"},
+        ),
+        # a retail or business park is a place, not parking
+        ("the signals by the business park are dead, ignore them", {"use_flag": False}),
+        # a correction said again in full as a lane change is that change only
+        (
+            "left lane, no sorry, right, do a lane change to the right",
+            {"lane_change.request": "RIGHT"},
+        ),
+        ("swing right one lane", {"lane_change.request": "RIGHT"}),
+        # more than the default compared against goes beyond it
+        ("a bigger time gap than the usual two seconds please", {"common.idling_time": "up"}),
+    ],
+)
+def test_a_value_judged_plenty_a_side_described_a_lane_held_and_a_correction_restated(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # a road user pointed at, doing something: theirs, not ours
+        "that van's leaving a huge gap to the bus, good on him",
+        # what we would do back then is a past habit
+        "back in the day we'd leave a huge gap to the car in front",
+        # a thing presented and a verdict with no verb ask nothing
+        "news for you: he's doing 40 km/h down the high street, impressive stuff",
+    ],
+)
+def test_another_road_users_doing_a_past_habit_and_a_verdict_make_no_action(
+    translator, text
+) -> None:
+    assert translator.translate(text).program == ()

@@ -60,7 +60,9 @@ _GENERIC_DOWN = re.compile(
 # words to the clause that asks, and only makes an action of its own when nothing else asks.
 _DESCRIPTIVE = re.compile(
     r"^(i'?m|i am|we'?re|we are|you'?re|you are|you were|your|he'?s|she'?s|(this|that) (one|1|\w+)'s|"
-    r"(the|this|that|these|those) ([\w-]+ ){0,2}(one|1|lane|light|road|street|car|gap)'s|(this|that) (is|was)|"
+    r"(the|this|that|these|those) ([\w-]+ ){0,2}(one|1|lane|light|road|street|car|gap|left|right)'s|(this|that) (is|was)|"
+    # "we've been stuck in the left lane for twenty minutes": a state up to now
+    r"(i|we|you|they)('ve| have) been|"
     r"i (really )?(like|love|enjoy|hate)|it'?s(?! (not )?(fine|ok|okay|alright|safe|allowed|good|dangerous|too dangerous|legal|illegal) to)|"
     r"it (keeps|is|was|has|seems|looks|feels|brakes|stops)|they'?re|that'?s|"
     r"(that|this|the|these|those) \w+( \w+){0,2} (is|are|was|were|has|have|keeps?|seems?|looks?)|there'?s|there (is|are)|"
@@ -1172,6 +1174,17 @@ class OfflineTranslator:
                 merged.append(c)
             if c.start in describing:
                 told.add(merged[-1].start)
+        for a, b in itertools.pairwise(merged):
+            # "right lane, no wait, left, do one lane change to the left": the correction said
+            # again in full as the other lane request is that request, not a second one
+            if (
+                a.corrects
+                and a.family in _LANE_PARAMS
+                and b.family in _LANE_PARAMS
+                and a.family != b.family
+                and _SIDES.findall(a.own or a.text)[-1:] == _SIDES.findall(b.text)[-1:] != []
+            ):
+                a.family, a.score, a.matched = None, 0.0, ()
         return merged
 
     @staticmethod
@@ -1942,6 +1955,10 @@ class OfflineTranslator:
                 # "slow down, we're doing 60 mph": a number said without to/at/under, on the
                 # other side of the default from what the words ask, describes; it is no target
                 return _described(p, q, direction, vague)
+            if direction in ("up", "down") and side == 0 and _THAN_BEFORE.search(text[: q.start]):
+                # "more seconds of headway than the two-second rule": the default compared
+                # against is what the request goes beyond, not its target
+                return _described(p, q, direction, vague)
         value = q.value
         if p.high is not None and p.high <= 0:
             value = -abs(value)  # decelerations are negative; people say them as magnitudes
@@ -2068,7 +2085,13 @@ _NO_ASK_ALONE = re.compile(
     r"^(?!(go|drive|slow|speed|keep|stay|get|move|pull|merge|leave|give|hold|wait|brake|"
     r"accelerate|pass|follow|overtake|ignore|obey|use|stop|continue|proceed|carry|hurry|"
     r"faster|slower|quicker|left|right|back|on|off|now|again|yes|no)$)[a-z']+$|"
-    r"^(not like|unlike|like|just like|same as|as opposed to) "
+    r"^(not like|unlike|like|just like|same as|as opposed to) |"
+    # a thing presented to the listener: "stats for you: he's averaging 45 km/h"
+    r"^(some |a few |a little |quick )?[a-z]+ (for|to) (you|u|y'?all|everyone|the viewers|viewers|"
+    r"the folks at home)$|"
+    # a verdict with no verb: "..., remarkable consistency", "textbook stuff"
+    r"^(remarkable|incredible|unbelievable|amazing|great|brilliant|lovely|superb|textbook|classic|"
+    r"pure|excellent|outstanding|impressive|beautiful|fantastic|terrific|sublime|tidy) [a-z]+$"
 )
 # one word of manner, not a comparative: "smooth", "nicely", "so gentle"
 _LONE_MODIFIER = re.compile(
@@ -2248,13 +2271,15 @@ _NOT_VERBS = {
 }
 # a value of the concept judged enough is asked for
 _ENOUGH_VALUE = re.compile(
-    r"^(?:[\w-]+ ){0,4}?\d+(\.\d+)? ?[a-z/^]+(?: [a-z]+)? (is|are|'s|would be|will be|should be) "
+    r"^(?:[\w-]+ ){0,4}?\d+(\.\d+)? ?[a-z/^]+(?: [a-z]+)?(?: (is|are|'s|would be|will be|should be)|'s) "
     r"(just |more than |quite |plenty )?(plenty|enough|fine|ok|okay|sufficient|alright)\b"
 )
 _VALUE_IS = re.compile(
-    r"^(like |about |around |maybe )?(half|a|an|\d+(\.\d+)?)\b[\w. ]* (is|are|'s)\b"
+    r"^(like |about |around |maybe )?(half|a|an|\d+(\.\d+)?)\b[\w. ]*(?: (is|are|'s)|'s)\b"
 )
 _LANE_PARAMS = ("lane_prefer", "lane_change.request")
+_THAN_BEFORE = re.compile(r"\bthan (the |a |an |your |my |our |that |this |usual |normal )*$")
+_SIDES = re.compile(r"\b(left|right)\b")
 # a number with no unit, read as km/h, below this is no speed asked for ("the left 1", "at 3")
 BARE_SPEED_MIN_KMH = 5.0
 # how much nearer one of two opposite entries must be for retrieval to break their tie (cosine)
@@ -2270,7 +2295,7 @@ _CONCESSION = re.compile(r"^\s*(or not|or no|either way)\b")
 _ANAPHOR = re.compile(r"\b(them|him|her|those|these|folk|people|the person)\b")
 _ONE_LANE = re.compile(r"\b(one|a|1|the next|single) lane\b(?! change)|\bover a lane\b")
 _STAY_THERE = re.compile(
-    r"\b(stay|remain|keep|stick)\w* (there|put|(in|to|with) (it|that lane|that one|there)|"
+    r"\b(stay|remain|keep|stick|hold|cruise|sit|ride|drive)\w* (there|put|(in|to|with) (it|that lane|that one|there)|"
     r"(in |to |with )?(that|the new|this) lane)\b"
 )
 # a lane named by its side ("the right-hand lane"), not a move ("merge left")

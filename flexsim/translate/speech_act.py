@@ -165,11 +165,21 @@ def reports(clause: str) -> bool:
     return bool(_PAST_FIRST.match(clause.strip()))
 
 
+# what one would do back then: "back in the day we'd floor it off the lights for a laugh"
+_WOULD_BACK_THEN = re.compile(
+    r"^(back in the day|in my day|in the old days|in those days|when (i|we) (was|were) (young|"
+    r"younger|a kid|kids|a teenager|teenagers|students?)|as (kids|teenagers|students))\s*,? "
+    r"(i|we|they|he|she|my \w+|people|everyone)('d| would| used to)\b"
+)
+
+
 def narrates(clause: str) -> bool:
     """The clause tells of something past ("that red light took forever"), not of now."""
     c = clause.strip()
     # "my old Volvo used to keep a huge gap": "keep" after "used to" is the past too
-    return bool(_PAST.search(c)) and (not _PRESENT.search(c) or bool(_USED_TO.search(c)))
+    return (bool(_PAST.search(c)) and (not _PRESENT.search(c) or bool(_USED_TO.search(c)))) or bool(
+        _WOULD_BACK_THEN.match(c)
+    )
 
 
 _WISH = re.compile(
@@ -469,7 +479,7 @@ def not_a_request(clause: str) -> str | None:
         return "an opinion offered for talk"
     if _SOMEONE_SHOULD.match(c):
         return "a wish about someone else"
-    if _USED_TO.search(c):
+    if _USED_TO.search(c) or _WOULD_BACK_THEN.match(c):
         return "a past habit"
     if _HYPOTHETICAL.match(c):
         return "a hypothetical"
@@ -589,6 +599,17 @@ _PEOPLE_DO = re.compile(
 )
 
 
+# a road user pointed at, doing something: "that lorry's keeping a massive gap from the car
+# ahead", "the bus is doing 60" (not "the car", which may be ours; not "that van is too close",
+# which complains of our gap)
+_ROAD_USER_DOES = re.compile(
+    r"^(that|this|those|these|the) ([\w-]+ )?(lorry|lorries|truck|trucks|van|vans|bus|buses|cab|taxi|"
+    r"cyclist|cyclists|driver|drivers|guy|bloke|tractor|motorbike|biker|suv|coach)('s| is| are|'re|"
+    r" was| were) (keeping|averaging|doing|leaving|holding|sitting|cruising|hogging|weaving|"
+    r"braking|accelerating|overtaking|running|jumping)\b"
+)
+
+
 def about_others(clause: str) -> bool:
     """The clause is about what other people do ("people who never indicate drive me mad", "my
     brother parks so close to the kerb", "someone drives too close behind me")."""
@@ -599,6 +620,7 @@ def about_others(clause: str) -> bool:
         or _BEHIND_US.search(c)
         or _ANNOYED_BY_OTHERS.match(c)
         or _PEOPLE_DO.match(c)
+        or _ROAD_USER_DOES.match(c)
     )
 
 

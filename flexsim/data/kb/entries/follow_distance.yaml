@@ -92,7 +92,7 @@ entries:
       - 'well behind'
       - 'too near'
       - '(too|so) tight\b'
-      - 'plenty'
+      - '(?<!is )(?<!''s )(?<!are )(?<!be )(?<!is just )(?<!''s just )plenty'  # not "half a metre's plenty": the value judged enough
       - 'decent'
       - 'keep (your |a |some )?distance'
       - 'stay back'

@@ -28,7 +28,9 @@ topic:
   - move (over|across)
   - (mov|shift|merg|get|pull|go|cut|slid|hop|switch|chang|swap|pop|nip|duck|slip|scoot|swing|squeez)\w* ([\w-]+ )?(into|to|over to|onto|in) (the |a )?(?!(?:(?:the|a) )?(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)(?![\w-]*most\b)([\w-]+ )?lane
   - (mov|shift|merg|pull|go|get|slid|hop)\w* (us |me |over |across )?(over )?(one|a|1) lane
-  - (mov|shift|merg|pull|go|get|slid|hop|switch|chang)\w* (over |across )?(left|right) (by )?(one|a|1) lane
+  - (mov|shift|merg|pull|go|get|slid|hop|switch|chang|swing|swung|nip|pop|duck|slip|scoot|cut|jump)\w* (out |over |across )?(left|right) (by )?(one|a|1) lane
+  # "swing out one lane to the right": out of ours into the next
+  - (swing|swung|pull|pulled|move|moved|step|nip|pop|duck)\w* out (by )?(one|a|1) lane (to the |towards the )?(left|right)\b
   - merge\w* (left|right|to the (left|right)|over)
   - (cancel|abort|call\w* off|scrap|undo|scratch|never ?mind|forget( about)?|revoke|withdraw|hold\w* off( on)?|skip|no need for)\w* (the |that |this |my |our |your )?(last |previous )?(lane ?change|merge|lane switch|switch)\b
   - shift (over )?(left|right|to the)

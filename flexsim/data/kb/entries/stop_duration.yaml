@@ -7,7 +7,7 @@ strong:
   - (wait|waiting|hold on|holding on|sit tight|stay put|pause|linger|hang on)\w* (a )?(little |bit |lot |few seconds |moment |while |tad |touch ){0,2}(longer|more|less|shorter)\b
   - (stop|stay stopped|wait|remain stopped|halt|stand)\w* (for )?(a )?(longer|shorter|bit longer|little longer|while longer|lot longer|more|less)( time| while| period)?\b
   - (wait|waits|waiting|pause|linger|hesitat|stay stopped|remain stopped|stay stationary|remain stationary|stay still|remain still|sit|hang around|be patient|patient|hold)\w* ([\w.-]+ ){0,9}(before|until|till|ahead of) (you |we |any |a |the )?((consider|think\w* (of|about)|try|attempt|start|decide|even think about)\w* (to )?|(undertak|commenc|begin|initiat|perform|attempt)\w* (a |an |any |the )?)?(go|going|driv|driving|steer|pass|passing|overtak|bypass|pull|mov|try|trying|attempt|head|squeez|get|getting|slip|edg|nudg)\w*
-  - (\d+(\.\d+)?) (seconds?|minutes?|s|secs?) ([\w-]+ ){0,4}(before|until) (you |we )?(go|going|driv|driving|steer|pass|passing|overtak|bypass|pull|mov|try|attempt|head)\w*
+  - (\d+(\.\d+)?) (seconds?|minutes?|s|secs?) ([\w-]+ ){0,7}(before|until) (you |we )?(go|going|driv|driving|steer|pass|passing|overtak|bypass|pull|mov|try|attempt|head)\w*
   - (go|driv|pass|overtak|steer)\w* (a)?round ([\w-]+ ){0,4}(right away|immediately|at once|straight away|without (waiting|hesitat\w*|delay|stopping))
   # "don't rush to get past it": the wait before the bypass
   - (don't|do not|no need to|never|stop|quit) (rush|hurry)\w* (to |into )?(get(ting)? past|get(ting)? round|get(ting)? around|go(ing)? round|go(ing)? around|pass|passing|overtak\w*|bypass\w*|past|round|around)\b

@@ -62,7 +62,7 @@ entries:
       - 'extra'
       - '(too|so) (close|near)'
       - 'increase'
-      - 'plenty'
+      - '(?<!is )(?<!''s )(?<!are )(?<!be )(?<!is just )(?<!''s just )plenty'  # not "half a metre's plenty": the value judged enough
       - 'safe'
       - 'too close'
       - 'scar'

@@ -29,7 +29,7 @@ strong:
   # with what it is kept to, so that it outweighs the following gap's "gap behind the car"
   - 'time (gap|headway|distance|interval|spacing|buffer|cushion|margin|lag)s?( (to|from|behind|between|with|of|in front of)( (the|a|an|other|that|this|any) [\w-]+( [\w-]+)?)?)?'
 ignore:  # seconds behind an obstacle are a wait before passing it, not a headway
-  - seconds? behind (the |an? |that |this |any )?((static|stationary|fixed|parked) )?(obstacles?|cones?|roadworks|parked|stopped|broken|blockages?|blocked|blocking|barriers?|bins?|skips?|stalled|stationary|double-parked)
+  - seconds? behind (the |an? |that |this |any )?((static|stationary|fixed|parked) )?(anything|something|whatever|obstacles?|cones?|roadworks|parked|stopped|broken|blockages?|blocked|blocking|barriers?|bins?|skips?|stalled|stationary|double-parked)
 context:
   - seconds? (behind|to|from|between|ahead|in front)
 entries:

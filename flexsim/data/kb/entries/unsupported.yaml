@@ -56,7 +56,7 @@ entries:
       - 'pick (up )?(my|our|the|a|that) (friend|kid|kids|wife|husband|son|daughter|colleague|mate|guest)'
       - '(closer|nearer|close|next) to the (kerb|curb|pavement|sidewalk|side of the road|verge)'
       - '(pull|get)\w* (in )?(closer|nearer) to the (kerb|curb|pavement|sidewalk)'
-      - '\bpark(?!ed\b)\w*'  # "a parked van" is an obstacle, not a request to park
+      - '(?<!retail )(?<!business )(?<!industrial )(?<!theme )(?<!trailer )(?<!national )(?<!science )(?<!office )(?<!water )(?<!safari )(?<!skate )(?<!holiday )\bpark(?!ed\b)\w*'  # "a parked van" is an obstacle, not a request to park; "the retail park" is a place
       - '(?<!when you )(?<!when we )(?<!whenever you )(?<!whenever we )(?<!as you )(?<!once you )(?<!if you )pull (over|in|up)\b(?! (to|closer|nearer|(a )?(little|bit|touch|tad) (closer|nearer|further)))( here| there| by| at| next| on)?'
       - 'stop (here|there|the car|at the (next )?(corner|entrance|gate|door|shop|store|station|hotel))\b'
       - 'drop (me|us|her|him|them) (off|here|there|at|by|outside|in front)'
