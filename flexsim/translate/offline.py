@@ -506,7 +506,7 @@ class OfflineTranslator:
                     f"asks the car anything); nothing done"
                 ),
             )
-        if relevant and not program and p < second_opinion.SURE_TALK:
+        if relevant and not program and p < second_opinion.SURE_MENTION:
             # a mention not understood or not expressible ("my daughter just passed her driving
             # test, parallel parking and all") that reads as talk is talk: no action either way,
             # but the answer says what the sentence is

@@ -14,9 +14,18 @@ some forty writers), is a second, independent signal, consulted only where the t
 Measured before adoption, leave-one-writer-out on the first-sight outputs of rounds 34-37 and 41
 (1 423 sentences; the model trained without the round it judged): relevance fixed on 16 sentences
 and lost on none (the upward gate at 0.98); 2 wrong programs dropped and no right one (the downward
-gate at 0.05; at 0.1 it dropped 5, but the paper's own "Traffic light is crazy! It is always red."
-reads p = 0.097: a complaint is a request the n-grams hardly see). Alone the model is as good as the reading at relevance (97.0 %): the two err on
+gate at 0.05). Alone the model is as good as the reading at relevance (97.0 %): the two err on
 different sentences, which is what makes a second opinion worth its ~0.1 ms.
+
+The gates were measured again on the first-sight outputs of rounds 34-59 (7 400 sentences, 52
+sets, each judged by a model trained without its round: ``benchmarks/second_opinion_gates.py``),
+with the exemptions below (complaints, a light's fault told) applied: dropping a program below
+p = 0.3 drops 15 wrong programs and no right one (0.05 dropped 2; 0.35 loses a right one);
+calling a mention not understood talk below 0.1 fixes 11 and loses none (0.2 loses one);
+calling talk a request not understood above 0.95 fixes 31 and makes 2 irrelevant sentences
+"not understood" (0.98: 19 and none), which does nothing either way. Measured leave-one-round-out,
+the gates do not drift as sets are folded in: the in-sample p of a folded sentence is not what
+an unseen one reads.
 
 Features: words, word pairs, the first two words (a request opens with its verb, talk with its
 subject) and character 4-grams (typos, inflections), hashed into 2^18 weights; logistic
@@ -49,9 +58,11 @@ STEP = 0.05
 RECIPE = f"ngram-logreg/v1/dim{DIM}/chars{CHARS}/it{ITERATIONS}/l2{L2}/step{STEP}"
 # fewer labelled sentences, or one class only, and there is no second opinion worth the name
 MIN_TRAINING = 1000
-# how sure the model must be to overrule: measured on first-sight outputs (module docstring)
-SURE_TALK = 0.05
-SURE_REQUEST = 0.98
+# how sure the model must be to overrule: measured on first-sight outputs, leave-one-round-out
+# (module docstring): to drop a program, to call a mention talk, to call talk a request
+SURE_TALK = 0.3
+SURE_MENTION = 0.1
+SURE_REQUEST = 0.95
 # a clause that acts and reads as a request on its own vetoes the drop (a short clause reads
 # nearer 0.5 than its sentence: fewer words, less evidence either way)
 SURE_CLAUSE = 0.9

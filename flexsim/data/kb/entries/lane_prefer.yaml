@@ -11,7 +11,7 @@ strong:
   - '(carsick|car sick|sick|nauseous|queasy|dizzy|hate it|can''t stand it|don''t like it)\w* ([\w-]+ ){0,3}(when|whenever|every time|each time|if) (you|we) (switch|change|swap|hop|jump)\w* lanes?'
 topic:
   # ("hang out in the right lane", "sit in the slow lane", "camp in the left lane": stay there)
-  - (stay|keep|kept|remain|stick|stuck|driv|drove|cruis|travel|hold|held|continu|hang|sit|chill|camp)\w* ([\w-]+ )?(in|to|on|with|within)( the| this| that| your| our| my| a)? (?!(?:(?:the|this|that|your|our|my|a) )?(?:[\w-]+ )?(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)([\w-]+ )?([\w-]+ )?lane
+  - (stay|keep|kept|remain|stick|stuck(?! ([\w-]+ )?(in|on|within)\b)|driv|drove|cruis|travel|hold|held|continu|hang|sit|chill|camp)\w* ([\w-]+ )?(in|to|on|with|within)( the| this| that| your| our| my| a)? (?!(?:(?:the|this|that|your|our|my|a) )?(?:[\w-]+ )?(?:opposite|oncoming|opposing|other|wrong|contraflow)\b)([\w-]+ )?([\w-]+ )?lane
   - keep (to the )?(left|right)\b
   # "do the rest of this motorway in the left lane": where to spend the way
   - (the rest of|the remainder of|all of|the whole( of)?) (this |the |our )?(motorway|highway|freeway|trip|drive|ride|way|road|journey|route|stretch|leg|dual carriageway) (in|on) the (far )?(left|right)([- ]hand)?([- ]?most)? lane
