@@ -22,8 +22,8 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
-from flexsim.translate import offline, second_opinion  # noqa: E402
-from flexsim.translate.evaluate import load_dataset  # noqa: E402
+from flexsim.translate import offline, second_opinion
+from flexsim.translate.evaluate import load_dataset
 
 KB = REPO / "flexsim" / "data" / "kb"
 
