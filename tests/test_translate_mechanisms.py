@@ -3507,3 +3507,29 @@ def test_another_road_users_doing_a_past_habit_and_a_verdict_make_no_action(
     translator, text
 ) -> None:
     assert translator.translate(text).program == ()
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # a performative and a formal command say what they do; a permission taken back negates
+        ("we hereby revoke permission to use the oncoming lane", {"use_opposite_lane": False}),
+        ("on no account are you to cross into the opposing lane", {"use_opposite_lane": False}),
+        # metres a second is a speed
+        ("hold it at 8 metres a second", {"max_vel": 8.0}),
+        # "deciding to" go round ends the wait
+        (
+            "hold for 20 seconds behind the stalled van before deciding to go round",
+            {"stop_duration": 20.0},
+        ),
+        # "whichever one you want", the lanes named before
+        (
+            "about the lanes: pick whichever one you want, I don't mind any more",
+            {"lane_prefer": "NONE"},
+        ),
+    ],
+)
+def test_performatives_formal_commands_a_rate_in_metres_and_whichever_one(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)

@@ -25,6 +25,11 @@ NEGATION = re.compile(
     r"(?: (?:earlier|before|just now|a minute ago|back there))? about|"
     r"(?:i(?:'ve| have)? )?changed my mind about|never ?mind (?=\w+ing\b)|quit|avoid|without|no need to|"
     r"nor|shouldn'?t|mustn'?t|can'?t|cannot|won'?t|isn'?t necessary|refrain from|"
+    # the formal prohibition and a permission taken back: "under no circumstances are you to
+    # enter ...", "I withdraw my earlier permission to use the oncoming lane"
+    r"under no circumstances|on no account|in no case|"
+    r"(?:withdraw|revoke|rescind|take back|retract)\w* (?:my |the |our )?(?:earlier |previous |prior )?"
+    r"(?:permission|consent|ok|okay|approval|go-ahead) (?:to|for)|"
     # "no" before a noun or a doing negates it ("no lane changes", "no overtaking"); before a
     # pronoun, another interjection or a plain verb it is an interjection of its own ("no no
     # stop ignoring the lights obey them", "no i don't know car take it easy")

@@ -212,6 +212,13 @@ _WISH = re.compile(
     r"^(it is|it's) (hereby |kindly |respectfully |formally |therefore )?(requested|asked|required|"
     r"instructed|directed|recommended|advised|desired|expected) (that|of you)|"
     r"^(i|we) (hereby |formally |respectfully |must |would )?(request|require|instruct|direct|ask) that\b|"
+    # a performative: saying it does it ("I withdraw my permission to ...", "I hereby instruct
+    # the vehicle to ...")
+    r"^(i|we) (hereby |formally |now |herewith )?(withdraw|revoke|rescind|retract|instruct|order|"
+    r"direct|command|forbid|prohibit|permit|authori[sz]e|grant|give you permission)\b|"
+    # a formal command: "under no circumstances are you to enter ...", "you are not to ..."
+    r"^(under no circumstances|on no account|in no case) (are|is|should|must|may|shall|will|do) "
+    r"(you|we|the (car|vehicle))\b|^(you|the (car|vehicle)) (are|is) (not )?to\b|"
     r"^(the )?(vehicle|car|ego vehicle|autopilot|system|driver)( is| are)? (shall|is to|must|should|"
     r"ought to|needs to|has to|will kindly|is required to|is requested to|is instructed to)\b|"
     r"(would be|'d be|is) (prudent|wise|sensible|advisable|preferable|desirable|appreciated)\b|"

@@ -169,7 +169,8 @@ _UNIT_TABLE: tuple[tuple[str, Dimension, float], ...] = (
         "accel",
         1.0,
     ),
-    (r"m ?/ ?s|meters? per second|metres? per second|mps", "speed", 1.0),
+    # ("10 metres a second", "5 meters each second": the speed, said as a rate)
+    (r"m ?/ ?s|met(?:er|re)s? (?:per|a|an|each|every) second|mps", "speed", 1.0),
     # an acceleration in g, as engineers say it ("cap the acceleration at 0.15 g")
     (r"g(?:s|-force)?\b", "accel", 9.80665),
     (r"car[- ]lengths?", "distance", 4.5),

@@ -126,7 +126,7 @@ objects:
   - 'potholes?'
   - 'dashboard'
   - '(needs?|need) (new|a new|replacing|fixing|repair\w*|a service|servicing|an oil change)'
-  - '(mechanic|garage|repair shop|car wash|tyre shop|tire shop|oil change)'
+  - '(mechanic|(?<!parking )(?<!multi-storey )(?<!underground )garage|repair shop|car wash|tyre shop|tire shop|oil change)'  # a parking garage is a place one drives in
   - '(i|we) (really )?(love|like|hate|enjoy|enjoyed|miss|loved|liked|hated)\w* (\w+ )?(driving|cars?|road trips?)'
   - 'audiobooks?'
   - 'playback'

@@ -27,6 +27,8 @@ topic:
   - 'zoom(s|ing)? off'
   - '(shot|shoot\w*|tore|tear\w*|zoomed|raced|leapt|leap\w*|lurched|bolted|rocketed|flew) off\b(?! (the|my|your|his|her|our) (road|bridge|edge|lap|seat|dash\w*|table|shelf|knees?|hands?))'
   - accelerat\w*
+  # the pedal pressed some way: "squeeze on the gas progressively", "feed in the throttle"
+  - (squeeze|press|feed|roll|ease)\w* (on |in |into )?(the )?(gas|throttle|accelerator)\b
   - pick(s|ing)? up speed
   - gather(s|ed|ing)? (up )?speed  # "gather speed a bit quicker": how fast the speed comes
   - gain(s|ing)? speed

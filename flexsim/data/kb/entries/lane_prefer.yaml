@@ -132,6 +132,7 @@ entries:
       - '(lane changes?|changing lanes?) (are|is) (fine|ok|okay|allowed|alright|permitted)'
       - 'whenever (you|it''s|it is) ([\w-]+ )?(like|want|wish|please|see fit|need|can|suits?|fits?|makes sense|safe|think (it''s |it is )?best|think is best|feel like)'  # not "whenever something blocks us, ...": a condition
       - '(any|whichever|whatever) lane'
+      - '(use|take|pick|choose) (whichever|whatever|any) (one|1)( you| that you)? (like|want|prefer|fancy|wish|please)'  # "use whichever one you like" (of the lanes)
       - 'freely'
       - 'free to'
       - 'as you (like|wish|please|see fit|want|think best)'
