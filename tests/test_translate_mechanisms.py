@@ -3533,3 +3533,24 @@ def test_performatives_formal_commands_a_rate_in_metres_and_whichever_one(
     translator, text, values
 ) -> None:
     _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # miles said for miles an hour where a speed is kept
+        ("hold it around forty miles or so", {"max_vel": 17.8816}),
+        # an appointment's hour is no speed (had set 9 km/h for "speed up")
+        ("speed up please, my presentation is at nine", {"max_vel": "up"}),
+        # a speed pushed to, a bare number in km/h
+        ("we're behind schedule, crank it to 80", {"max_vel": 22.2222}),
+        # urged on
+        ("get a move on, the shop shuts soon", {"max_vel": "up"}),
+        # a request said as what the speaker must ask
+        ("I'm sorry but I really must ask you to brake more gently", {"normal.min_acc": "up"}),
+    ],
+)
+def test_miles_for_a_speed_an_hour_of_the_day_a_speed_pushed_to_and_asking_by_saying_so(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)

@@ -2052,9 +2052,12 @@ _CLOCK = re.compile(
     r"\b((ends?|clos\w*|opens?|starts?|finish\w*|leaves?|departs?|arriv\w*|begins?|lands?|due) "
     r"(at|by|until|till|before|around)|it'?s( already| nearly| almost)?|"
     # an appointment's hour: "I've got a meeting at nine", "my train is at 7"
-    r"(meeting|appointment|flight|train|plane|bus|class|lesson|shift|interview|dinner|lunch|"
-    r"booking|reservation|match|game|show|film|movie|concert|doctor'?s|dentist)( is| starts?)? "
-    r"(at|by|for|before|around)|(be|get) (there|home|back|in) (at|by|before|around))\s*$"
+    r"(meeting|appointment|flight|train|plane|bus|class|lesson|shift|interview|dinner|lunch|call|"
+    r"booking|reservation|match|game|show|film|movie|concert|doctor'?s|dentist|pitch|presentation|"
+    r"conference|session|demo|briefing|standup|stand-up|kick-?off|check-?in|deadline)( call| is| starts?)? "
+    r"(at|by|for|before|around)|(be|get) (there|home|back|in) (at|by|before|around)|"
+    # a time from now: "I need to be there in ten, floor it"
+    r"(be|get|got to|arrive|land|start|starts|leave|leaves|boards?|due) (there |home |back |in )?in)\s*$"
 )
 _COUNTED = re.compile(
     # a vehicle named by its count: "an eighteen-wheeler", "that four-wheeler's bumper"

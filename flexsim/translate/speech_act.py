@@ -189,6 +189,8 @@ _WISH = re.compile(
     r"(you )?(have|got) (my |our )?(permission|ok|okay|blessing)|"
     r"i (want|wanted|need|prefer|was hoping|am hoping|'m hoping)|i('d| would) (like|prefer|rather)|"
     r"i('m| am) (going to|gonna) (need|want|ask) you|i('ll| will) (need|want|ask) you|"
+    # "I'm afraid I must ask you to slow down", "I have to ask you to stop"
+    r"i (must|have to|need to|would|'d|will|'ll|am going to|'m going to|really must) (ask|beg|request|tell|urge) you\b|"
     # a request passed on: "my carer says i should ask you to go slower"
     r"(says|said|told me|wants me to|asked me to) (that )?(i should |i'd |to )?(ask|tell) you to|"
     r"i('m| am) (preferring|wanting|asking|requesting|begging)|"

@@ -155,7 +155,7 @@ _UNIT_TABLE: tuple[tuple[str, Dimension, float], ...] = (
     (
         (
             r"km ?/ ?h(?:our)?|kmh|kph|kmph|km (?:an|per|in the|in an|each) hour|"
-            r"kilomet(?:er|re)s? (?:per|an|a|in the|in an|in one|each) hour|k\b"
+            r"kilomet(?:er|re)s? (?:per|an|a|in the|in an|in one|each) hour|klicks?|k\b"
         ),
         "speed",
         1 / 3.6,
@@ -202,6 +202,18 @@ class Quantity:
 
 _CLOCK_TIME = re.compile(r"\s*\d{1,2}h\d\d\b")
 _MILES_AFTER = re.compile(r"\s*miles?\b(?! ?(per|an|a|in the|in an|each) hour)")
+# miles said for miles an hour, where a speed is kept: "keep it around thirty miles or so", "do
+# like fifty miles" (not "thirty miles to go", "five miles away")
+_MILES_AS_SPEED = re.compile(
+    r"\b(keep(ing)? (it|her|us|things)|go|going|do|doing|drive|driving|cruise|cruising|"
+    r"hold(ing)? (it|her)|sit|sitting|stay|at|under|below|over|above|max|maximum|limit|"
+    r"no more than|less than|up to|top speed( of)?)\s+((at|to|around|about|under|below|over|"
+    r"roughly|like|maybe|no more than|less than|at most|just|only|a steady)\s+)*$"
+)
+_MILES_ON = re.compile(
+    r"\s*miles?\b(?! ?(to go|away|from|ahead|down|up|out|left|long|of|further|more|back|behind|"
+    r"before|after|in front|off|into|per|an hour|a hour|in the|in an|each hour))"
+)
 
 
 def quantities(text: str) -> list[Quantity]:
@@ -209,6 +221,11 @@ def quantities(text: str) -> list[Quantity]:
     out = []
     for m in _QUANTITY.finditer(text):
         if m.group(0).strip() == m.group("num") and _MILES_AFTER.match(text, m.end()):
+            num = float(m.group("num").replace(",", "."))
+            miles = _MILES_ON.match(text, m.end())
+            if 5 <= num <= 90 and miles and _MILES_AS_SPEED.search(text, 0, m.start()):
+                spoken = text[m.start() : miles.end()].strip()
+                out.append(Quantity(num * 0.44704, "speed", spoken, m.start(), miles.end()))
             continue  # "no need to leave half a mile": a gap in miles is a figure of speech
         if _CLOCK_TIME.match(text, m.start()):
             continue  # "the 8:15 train" (normalised "8h15"): an hour, no quantity

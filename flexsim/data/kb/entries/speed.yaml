@@ -19,6 +19,7 @@ topic:
   - pace
   - crawl\w*
   - step on it
+  - (get a move on|chop,? chop|hurry it up|get cracking|shake a leg)(?! (off|from|away from|out of) the (line|lights?|mark|stop|junction))  # "get a move on off the line": the take-off
   - floor it
   - put your foot down
   - (go|drive|going|driving|do|doing|cruise|cruising|travel\w*) (over |above |beyond |past |under |below |at |more than |less than |up to |at most |as fast as |no more than |no faster than |around )?(about |around |roughly |exactly )?\d+(\.\d+)?\b(?! ?(m\b(?! ?/)|meters?|metres?|feet|ft|yards?|seconds?|s\b|secs?|minutes?|mins?|hours?|%|car|times))
@@ -35,6 +36,8 @@ topic:
   - (step on|hit) the gas
   - \b(max|maximum|top speed|top)\s*(speed\s*)?(of\s*)?\d+
   - pick (it|the pace|things) up
+  # a speed pushed to: "we need to make up time, push it to 70" (a bare number is km/h)
+  - (push|crank|bump|nudge|ramp|wind|open)\w* (it|her|us|things|the car)( up| down)? to (about |around |roughly |like )?\d+(\.\d+)?\b(?! ?(m\b(?! ?/)|meters?|metres?|feet|ft|yards?|seconds?|s\b|secs?|minutes?|mins?|%|percent))
   - (not|no) (racing|a race|rush|hurry)
 ignore:  # a slow vehicle ahead is a description, not a request about our speed
   - (cyclists?|guy|cars?|trucks?|bus|buses|drivers?|bikes?|bikers?|motorbikes?|vans?|taxis?|lorry|lorries|tractors?|person|man|woman|everyone|everybody|people|others|he|she|they|locals|tourists) ([\w-]+ ){0,2}(is |are |was |were |'s |'re )?(riding|driving|going|moving|speeding|cycling|walking|running|racing|drives|rides|goes|go|drive|ride|move|moves|race|races)( \w+)? (really |so |too |very |pretty |quite |super |way |incredibly |insanely )?(fast|slow|slowly|quick|quickly)\b
@@ -123,6 +126,7 @@ entries:
       - '(?<!such a )(?<!so much of a )rush(?! hours?\b)(?! to \w)'
       - '(too|so) slow\w*(?! down)'  # not "so slow down": so, then the request
       - 'step on it'
+      - 'get a move on|chop,? chop|hurry it up|look sharp|get cracking|shake a leg'  # urged on
       - 'floor it'
       - 'foot down'
       - 'pick up the pace'
