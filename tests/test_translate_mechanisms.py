@@ -3554,3 +3554,25 @@ def test_miles_for_a_speed_an_hour_of_the_day_a_speed_pushed_to_and_asking_by_sa
     translator, text, values
 ) -> None:
     _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # a rule's number names the rule (had read "151 m" and translated nothing)
+        (
+            "Rule 151 says keep well back from the car in front, so leave more room",
+            {"common.safe_distance_margin": "up"},
+        ),
+        # a multiple of the default, or of the number said of the concept
+        ("double the headway, it's foggy", {"common.idling_time": 4.0}),
+        ("the two-second rule doubles in fog, so please double it", {"common.idling_time": 4.0}),
+    ],
+)
+def test_a_rules_number_and_a_multiple_of_the_gap(translator, text, values) -> None:
+    _assert_program(translator, text, values)
+
+
+def test_a_multiple_of_braking_is_no_value(translator) -> None:
+    # "double" says no way for a deceleration (softer? harder?): nothing, not -2 m/s^2
+    assert translator.translate("double the braking softness").program == ()

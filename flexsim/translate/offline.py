@@ -1812,6 +1812,18 @@ class OfflineTranslator:
                 f"not understood: {rel.spoken} from the speed limit, which I don't know here; "
                 "say the speed itself"
             )
+        times = _TIMES.search(text)
+        if times and dim in ("distance", "time") and direction != "down":
+            # "the two-second rule doubles in the wet, so double it", "double the time gap": a
+            # multiple of the number said of the concept, else of the default (a gap or a wait;
+            # "twice as fast" is no cap anyone means, "double the softness" of braking no value)
+            base = next((q for q in qs if q.dimension == dim), None)
+            start = float(p.default) if base is None else base.value
+            value = start * (3.0 if times.group(1) in ("triple", "treble") else 2.0)
+            if p.in_range(value):
+                return _action(p, round(value, 4)), (
+                    f"{times.group(0)}: {p.format(start)} x {value / start:g} = {p.format(value)}"
+                )
         pct = next((q for q in qs if q.dimension == "percent"), None)
         if pct is not None and p.kind == "float" and direction is None:
             return None, f"not understood: {pct.spoken} more or less? no word says which way"
@@ -2072,7 +2084,7 @@ _COUNTED = re.compile(
 )
 _NAMED_BY_NUMBER = re.compile(
     r"\b(number|no\.?|#|route|line|platform|gate|bay|stand|bus|tram|flight|room|house|apartment|"
-    r"flat|unit|building|terminal|pier|"
+    r"flat|unit|building|terminal|pier|rule|section|article|paragraph|clause|regulation|code|"
     # a place in time by its number: "most forget by week two", "on day 3", "in year 2"
     r"week|day|month|year|lesson|level|round|stage|season|episode|chapter|page)\s*$"
 )
@@ -2281,6 +2293,10 @@ _VALUE_IS = re.compile(
     r"^(like |about |around |maybe )?(half|a|an|\d+(\.\d+)?)\b[\w. ]*(?: (is|are|'s)|'s)\b"
 )
 _LANE_PARAMS = ("lane_prefer", "lane_change.request")
+# a multiple asked: "double it", "twice the gap", "triple the wait"
+_TIMES = re.compile(
+    r"\b(double|twice|triple|treble)(?:s|d)?\b(?= (it|that|this|the|your|our|my|as (long|much|far|big))\b)"
+)
 _THAN_BEFORE = re.compile(r"\bthan (the |a |an |your |my |our |that |this |usual |normal )*$")
 _SIDES = re.compile(r"\b(left|right)\b")
 # a number with no unit, read as km/h, below this is no speed asked for ("the left 1", "at 3")
