@@ -3576,3 +3576,37 @@ def test_a_rules_number_and_a_multiple_of_the_gap(translator, text, values) -> N
 def test_a_multiple_of_braking_is_no_value(translator) -> None:
     # "double" says no way for a deceleration (softer? harder?): nothing, not -2 m/s^2
     assert translator.translate("double the braking softness").program == ()
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # words quoted end with their closing mark: the sentence after is the speaker's, about
+        # what the quote names
+        (
+            "The handbook says 'Keep left unless overtaking.' So please keep to the leftmost lane.",
+            {"lane_prefer": "LEFT"},
+        ),
+        (
+            (
+                "The guide says 'Comfortable acceleration is 1.2 metres per second squared.' "
+                "Could you make it 0.6?"
+            ),
+            {"normal.max_acc": 0.6},
+        ),
+        # an apology inside a correction leaves it a correction
+        (
+            "change one lane to the left, no, my apologies, to the right",
+            {"lane_change.request": "RIGHT"},
+        ),
+        # the stop said before with "you've got to": what is kept from them is the stopping gap
+        (
+            "If there are cows on the road and you've got to stop, stay four metres back from them",
+            {"stop_margin": 4.0},
+        ),
+    ],
+)
+def test_a_quote_closed_then_a_request_an_apology_in_a_correction_and_a_stop_said_before(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)

@@ -43,7 +43,7 @@ _FILLER = re.compile(
     r"\b(please|pls|could you|can you|would you|will you|kindly|hey|ok(ay)?|so|now|just|thanks?( you)?|i want you to|i'd like you to|i would like you to|car)\b[,!]?"
 )
 _SPLIT = re.compile(
-    r"\s*(?:;|\.\s+|!\s*|\?\s+|:\s+(?!(?:disabled|enabled|off|on|true|false|yes|no|none|left|right|keep|allowed|forbidden)\s*[.!]*$)|\s+with (?:an?|1) (?=(?:minimum |maximum |min |max )?(?:gap|distance|margin|headway|time gap|buffer) of\b)|\s+with (?:an?|1) (?=[\d.]+[- ]?(?:seconds?|secs?|s)\b[- ]?(?:time )?(?:gap|headway)\b)|\s+with (?:an?|1) (?=(?:speed |top speed |max(?:imum)? speed )?(?:limit|cap|maximum) of\b)|\s+while (?=\w+ing\b)|\s[-\u2013\u2014]+\s|\u2014|(?<!between us)(?<!between me)(?<!between it)(?<!between you)(?<!between them),?\s+\b(?:and then|and also|and|then|but|(?<!do you )(?<!did you )(?<!does it )(?<!are you )(?<!does the car )(?<!do we )(?<!is it )also|plus|as well as|after that|afterwards)\b\s*|,\s+|\s+(?=now that\b)"
+    r"\s*(?:;|[.!?]['\"\u2019\u201d]\s+|\.\s+|!\s*|\?\s+|:\s+(?!(?:disabled|enabled|off|on|true|false|yes|no|none|left|right|keep|allowed|forbidden)\s*[.!]*$)|\s+with (?:an?|1) (?=(?:minimum |maximum |min |max )?(?:gap|distance|margin|headway|time gap|buffer) of\b)|\s+with (?:an?|1) (?=[\d.]+[- ]?(?:seconds?|secs?|s)\b[- ]?(?:time )?(?:gap|headway)\b)|\s+with (?:an?|1) (?=(?:speed |top speed |max(?:imum)? speed )?(?:limit|cap|maximum) of\b)|\s+while (?=\w+ing\b)|\s[-\u2013\u2014]+\s|\u2014|(?<!between us)(?<!between me)(?<!between it)(?<!between you)(?<!between them),?\s+\b(?:and then|and also|and|then|but|(?<!do you )(?<!did you )(?<!does it )(?<!are you )(?<!does the car )(?<!do we )(?<!is it )also|plus|as well as|after that|afterwards)\b\s*|,\s+|\s+(?=now that\b)"
     # "go round it via the oncoming lane after waiting 5 seconds": the wait is a request of its own
     r"|\s+(?=after (?:waiting|you'?ve waited|you wait|having waited|pausing) (?:for )?(?:\d|a |an |half))"
     # "my little brother is crying because you brake too hard": the reason is about the car
@@ -309,7 +309,9 @@ class OfflineTranslator:
         self._assent_asked = bool(_ASSENT_ASKED.search(raw.lower()))
         clauses = self._clauses(body)
         talk_only, remark_only = self._talk_only, self._remark_only
-        self._acting = [c.text for c in clauses if c.family]
+        # (with the asking words alone where context was merged in: "what did you say? the
+        # speed? keep it at forty" reads as talk whole, "keep it at 40" as a request)
+        self._acting = [t for c in clauses if c.family for t in {c.text, c.core, c.own} if t]
         # a question asked and then set aside ("how many feet is a meter? whatever, keep 40
         # feet to the car in front"): what follows it is said on its own
         after = norm.partition("? ")[2]
@@ -893,7 +895,23 @@ class OfflineTranslator:
         complaint = any(complains(c) for c in pieces)
         turn = _CONTRAST.search(body) or _REQUEST_TURN.search(body)
         fact = speech_act.tells_fact(body)
+        closed = _QUOTE_CLOSED.search(body)
         if (
+            closed
+            and speech_act.quotes(body[: closed.end()])
+            and not speech_act.quotes(body[closed.end() :])
+            # ("... yelling 'faster, faster!' on the rollercoaster": the sentence goes on)
+            and not _GOES_ON.match(body, closed.end())
+        ):
+            # "the manual says 'keep right except to pass.' so please keep to the right lane":
+            # the words quoted end with their closing mark; the sentence after is the speaker's.
+            # What they quote asks nothing, but names what the request after it is about ("the
+            # manual says 'comfortable acceleration is 1.0 m/s^2.' could you make it 0.5?")
+            for c in pieces:
+                if c.start < closed.end():
+                    answered[c.start] = False
+            pieces_asking = pieces
+        elif (
             turn
             and (speech_act.quotes(body[: turn.start()]) or fact)
             and not speech_act.quotes(body[turn.end() :])
@@ -1037,7 +1055,11 @@ class OfflineTranslator:
         for c in gaps:
             # "if something is blocking the road, keep 3 yards from it when you stop": kept
             # when stopping, it is the stopping gap
-            if _STOPPING.search(c.text):
+            if _STOPPING.search(c.text) or (
+                # "if there's sheep on the road and you've to stop, stay five metres back from
+                # them": the stop said before, what is kept from them is the stopping gap
+                _STOPPING.search(body[: c.start]) and _ANAPHOR.search(c.text)
+            ):
                 c.family = "stop_margin"
         if any(c.family == "stop_margin" for c in pieces):
             # "you stop way too close to folk on the crossing, give them more space": a gap
@@ -2125,8 +2147,11 @@ _THAN_THAT = re.compile(
 _THEN_BEFORE = re.compile(r"\b(then|after that|afterwards)\W*$")
 _CONTRAST = re.compile(r"\s*,?\s*\b(but|however|though|still)\b\s*")
 _STOPPING = re.compile(
-    r"\b(when|whenever|if|once|as|before|every time) (you|we) (have to |need to |must |might |do )?"
+    r"\b(when|whenever|if|once|as|before|every time) (you|we)( have to| need to| must| might| do|"
+    r"'ve to|'ve got to| have got to| got to| gotta)? ?"
     r"(stop|halt|pull up|come to a (stop|halt))\w*|"
+    # "if there's sheep on the road and you've to stop, ..."
+    r"(\band|,) (you|we)('ve to|'ve got to| have to| need to| must| got to| gotta) (stop|halt|pull up)\b|"
     r"\b(when|while) (stopping|stopped|halted|halting)\b|\bblock(s|ed|ing)? (the|our|my) (road|way|lane)\b|"
     # "stop with a good bit of room to spare": the gap kept when stopped
     r"\b(stop|halt|pull up)\w* (with|leaving) (a |an |some |plenty of |enough |loads of |lots of |a good |"
@@ -2293,6 +2318,15 @@ _VALUE_IS = re.compile(
     r"^(like |about |around |maybe )?(half|a|an|\d+(\.\d+)?)\b[\w. ]*(?: (is|are|'s)|'s)\b"
 )
 _LANE_PARAMS = ("lane_prefer", "lane_change.request")
+# words quoted, closed, and a sentence after them: "the manual says 'stop one metre before a
+# pedestrian.' that is too close" (an opening mark after a space, so no "driver's")
+_GOES_ON = re.compile(
+    r"\s*(on|in|at|by|during|with|near|for|from|to|while|when|as|all|the whole|every|because|"
+    r"and (then )?(he|she|they|we|i|everyone)|he|she|they|which|who)\b"
+)
+_QUOTE_CLOSED = re.compile(
+    r"(?:(?<=\s)|(?<=:)|^)(['\"\u2018\u201c])[^'\"\u2019\u201d]{3,}?[.!?]?['\"\u2019\u201d][.!?]?(?=\s+\S)"
+)
 # a multiple asked: "double it", "twice the gap", "triple the wait"
 _TIMES = re.compile(
     r"\b(double|twice|triple|treble)(?:s|d)?\b(?= (it|that|this|the|your|our|my|as (long|much|far|big))\b)"
@@ -2414,7 +2448,8 @@ _COMPLAINT_WORDS = re.compile(
 _NO_THE_SIDE = r"no(?= the (left|right|other|middle|fast|slow|inside|outside)\b)"
 _CORRECTION_ONLY = re.compile(
     # (a lone "actually" too: "maybe speed up, no, actually, keep the speed as it is")
-    r"^((no ,? ?)?(wait|hang on|sorry|oops|i beg your pardon|pardon me|pardon)( ,? ?no)?|actually ,? ?no|"
+    r"^((no ,? ?)?(wait|hang on|sorry|oops|i beg your pardon|pardon me|pardon|(i am|i'm|i'?m so|i am so|i am very) sorry|"
+    r"my (mistake|bad|apologies)|excuse me)( ,? ?no)?|actually ,? ?no|"
     r"no ,? ?actually|no no|nope|no|actually)[.!]*$"
 )
 _CORRECTION_LEAD = re.compile(
