@@ -2318,12 +2318,13 @@ _VALUE_IS = re.compile(
     r"^(like |about |around |maybe )?(half|a|an|\d+(\.\d+)?)\b[\w. ]*(?: (is|are|'s)|'s)\b"
 )
 _LANE_PARAMS = ("lane_prefer", "lane_change.request")
-# words quoted, closed, and a sentence after them: "the manual says 'stop one metre before a
-# pedestrian.' that is too close" (an opening mark after a space, so no "driver's")
+# what goes on with the quoting sentence after the closing mark: "... 'faster!' on the rollercoaster"
 _GOES_ON = re.compile(
     r"\s*(on|in|at|by|during|with|near|for|from|to|while|when|as|all|the whole|every|because|"
     r"and (then )?(he|she|they|we|i|everyone)|he|she|they|which|who)\b"
 )
+# words quoted, closed, and a sentence after them: "the manual says 'stop one metre before a
+# pedestrian.' that is too close" (an opening mark after a space, so no "driver's")
 _QUOTE_CLOSED = re.compile(
     r"(?:(?<=\s)|(?<=:)|^)(['\"\u2018\u201c])[^'\"\u2019\u201d]{3,}?[.!?]?['\"\u2019\u201d][.!?]?(?=\s+\S)"
 )
