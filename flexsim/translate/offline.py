@@ -310,8 +310,15 @@ class OfflineTranslator:
         clauses = self._clauses(body)
         talk_only, remark_only = self._talk_only, self._remark_only
         # (with the asking words alone where context was merged in: "what did you say? the
-        # speed? keep it at forty" reads as talk whole, "keep it at 40" as a request)
-        self._acting = [t for c in clauses if c.family for t in {c.text, c.core, c.own} if t]
+        # speed? keep it at forty" reads as talk whole, "keep it at 40" as a request; three words
+        # alone, "..., max speed 80", read as anything)
+        self._acting = [
+            t
+            for c in clauses
+            if c.family
+            for t in {c.text, c.core, c.own}
+            if t == c.text or len(t.split()) >= 4
+        ]
         # a question asked and then set aside ("how many feet is a meter? whatever, keep 40
         # feet to the car in front"): what follows it is said on its own
         after = norm.partition("? ")[2]

@@ -21,7 +21,7 @@ The gates were measured again on the first-sight outputs of rounds 34-59 (7 400 
 sets, each judged by a model trained without its round: ``benchmarks/second_opinion_gates.py``),
 with the exemptions below applied (complaints, a light's fault told, a clause that acts read as a
 request on its own): dropping a program below
-p = 0.3 drops 14 wrong programs and no right one (0.05 dropped 3; 0.4 loses two right ones);
+p = 0.3 drops 15 wrong programs and no right one (0.05 dropped 3; 0.4 loses two right ones);
 calling a mention not understood talk below 0.1 fixes 11 and loses none (0.2 loses one);
 calling talk a request not understood above 0.95 fixes 31 and makes 2 irrelevant sentences
 "not understood" (0.98: 20 and none), which does nothing either way. Measured leave-one-round-out,
