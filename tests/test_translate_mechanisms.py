@@ -3610,3 +3610,9 @@ def test_a_quote_closed_then_a_request_an_apology_in_a_correction_and_a_stop_sai
     translator, text, values
 ) -> None:
     _assert_program(translator, text, values)
+
+
+def test_a_multiple_of_nothing_is_nothing(translator) -> None:
+    # "double" of a stated zero wait is zero (the note had divided by it: a traceback)
+    (a,) = translator.translate("double the 0 second wait behind the parked van").program
+    assert a.paramSelect == "stop_duration" and float(a.configAction) == 0.0

@@ -1848,10 +1848,11 @@ class OfflineTranslator:
             # "twice as fast" is no cap anyone means, "double the softness" of braking no value)
             base = next((q for q in qs if q.dimension == dim), None)
             start = float(p.default) if base is None else base.value
-            value = start * (3.0 if times.group(1) in ("triple", "treble") else 2.0)
+            factor = 3 if times.group(1) in ("triple", "treble") else 2
+            value = start * factor
             if p.in_range(value):
                 return _action(p, round(value, 4)), (
-                    f"{times.group(0)}: {p.format(start)} x {value / start:g} = {p.format(value)}"
+                    f"{times.group(0)}: {p.format(start)} x {factor} = {p.format(value)}"
                 )
         pct = next((q for q in qs if q.dimension == "percent"), None)
         if pct is not None and p.kind == "float" and direction is None:
