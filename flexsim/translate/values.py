@@ -150,6 +150,8 @@ def _scaled(text: str) -> str:
 
 Dimension = str  # "speed" | "distance" | "time" | "accel" | "none"
 
+MPH = 0.44704  # m/s in a mile an hour
+
 _UNIT_TABLE: tuple[tuple[str, Dimension, float], ...] = (
     # (regex, dimension, factor to SI); longest first
     (
@@ -160,7 +162,7 @@ _UNIT_TABLE: tuple[tuple[str, Dimension, float], ...] = (
         "speed",
         1 / 3.6,
     ),
-    (r"mph|miles? (?:per|an|a|in the|in an|in one|each) hour", "speed", 0.44704),
+    (r"mph|miles? (?:per|an|a|in the|in an|in one|each) hour", "speed", MPH),
     (
         (
             r"m ?/ ?s ?(?:\^ ?2|²|2|squared)|met(?:er|re)s? per second (?:squared|square|per second|each second|every second|a second)"
@@ -220,16 +222,15 @@ def quantities(text: str) -> list[Quantity]:
     """Every number in ``text`` (already through :func:`words_to_digits`), in order."""
     out = []
     for m in _QUANTITY.finditer(text):
+        num = float(m.group("num").replace(",", "."))
         if m.group(0).strip() == m.group("num") and _MILES_AFTER.match(text, m.end()):
-            num = float(m.group("num").replace(",", "."))
             miles = _MILES_ON.match(text, m.end())
             if 5 <= num <= 90 and miles and _MILES_AS_SPEED.search(text, 0, m.start()):
                 spoken = text[m.start() : miles.end()].strip()
-                out.append(Quantity(num * 0.44704, "speed", spoken, m.start(), miles.end()))
+                out.append(Quantity(num * MPH, "speed", spoken, m.start(), miles.end()))
             continue  # "no need to leave half a mile": a gap in miles is a figure of speech
         if _CLOCK_TIME.match(text, m.start()):
             continue  # "the 8:15 train" (normalised "8h15"): an hour, no quantity
-        num = float(m.group("num").replace(",", "."))
         dim, factor = "none", 1.0
         for i, (_, d, f) in enumerate(_UNIT_TABLE):
             if m.group(f"u{i}"):
