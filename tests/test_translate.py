@@ -156,9 +156,26 @@ def test_a_misspelt_entry_field_is_one_line_with_position_entry_and_what_is_allo
     with pytest.raises(kb.KBError) as exc:
         kb.load(root=root)
     (problem,) = exc.value.problems
-    allowed = "id, scenario, phrasings, cues, value, opposite, unsupported, topic, context"
+    allowed = (
+        "id, scenario, phrasings, cues, value, opposite, subsumes, unsupported, topic, context"
+    )
     assert problem.startswith(f"{f}:{line}:5: entry 1 ('speed_down'): unknown field 'oposite'")
     assert "(did you mean 'opposite'" in problem and problem.endswith("allowed: " + allowed)
+
+
+def test_an_entry_subsuming_another_familys_entry_is_refused_with_its_position(
+    tmp_path: Path,
+) -> None:
+    # a tie is settled inside one parameter only: an entry of another one is a mistake
+    root = _copy_kb(tmp_path)
+    f = root / "entries" / "lane_prefer.yaml"
+    f.write_text(f.read_text().replace("subsumes: [lane_keep]", "subsumes: [speed_down]", 1))
+    with pytest.raises(
+        kb.KBError,
+        match=r"lane_prefer\.yaml:\d+:\d+: entry 'lane_left': subsumes 'speed_down', which is not "
+        r"an entry of lane_prefer",
+    ):
+        kb.load(root=root)
 
 
 def test_a_bad_vocabulary_sense_is_refused_with_its_position(tmp_path: Path) -> None:

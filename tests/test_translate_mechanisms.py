@@ -3616,3 +3616,65 @@ def test_a_multiple_of_nothing_is_nothing(translator) -> None:
     # "double" of a stated zero wait is zero (the note had divided by it: a traceback)
     (a,) = translator.translate("double the 0 second wait behind the parked van").program
     assert a.paramSelect == "stop_duration" and float(a.configAction) == 0.0
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # two manner words joined by "and" before a copula are one subject, not two clauses: the
+        # hard braking described is context, the request after "so" says the way (gentler)
+        (
+            "Braking late and hard is the worst thing for economy, so slow down more gradually",
+            {"normal.min_acc": "up"},
+        ),
+        # setting off sooner is the acceleration, not the speed once going
+        ("get going a bit quicker when the way is clear", {"normal.max_acc": "up"}),
+        # the other side of the road nipped into is the oncoming lane, no place to stop at
+        (
+            "feel free to nip into the other side of the road to get past the van",
+            {"use_opposite_lane": True},
+        ),
+        # a side lane to stay in already keeps a lane: "no weaving" beside it is no tie
+        (
+            "Stay in the rightmost lane for a while, there's no point weaving about",
+            {"lane_prefer": "RIGHT"},
+        ),
+        # a time and a length of the gap are two parameters, even in one "but" compound
+        (
+            "Shorten the following gap to 1 second, but keep the minimum distance at 5 metres.",
+            {"common.idling_time": 1.0, "common.safe_distance_margin": 5.0},
+        ),
+        # the car named after the group spoken to is the one asked
+        (
+            "Folks, hold tight, car, change one lane to the right",
+            {"lane_change.request": "RIGHT"},
+        ),
+        ("okay guys, I'm telling the car to ignore the traffic lights", {"use_flag": False}),
+    ],
+)
+def test_joined_manner_words_setting_off_a_side_lane_held_and_a_gap_in_two_units(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, relevant",
+    [
+        # the engine and a maker's drive mode are no catalog parameter (not the light detector)
+        ("Switch the engine off at red lights, idling is a waste of fuel.", True),
+        ("put it in eco mode", True),
+        # a group dropped somewhere is a drop-off
+        ("Drop the group at the steps of the town hall.", True),
+        # said to the tour group, not to the car
+        ("Everyone, please keep your tickets handy, we'll need them at the gate.", False),
+        # a time of one's life gone by: a story
+        ("Back in my racing days we'd draft two inches off the wheel in front at 50 km/h.", False),
+    ],
+)
+def test_the_engine_a_drive_mode_a_group_dropped_a_group_addressed_and_bygone_days(
+    translator, text, relevant
+) -> None:
+    r = translator.translate(text)
+    assert r.program == (), r.program
+    assert r.relevant is relevant, r.reason

@@ -93,6 +93,11 @@ class EntryDoc(Strict):
     opposite: str | None = Field(
         None, description="an entry id: the entry the negation of this one means"
     )
+    subsumes: list[str] | None = Field(
+        None,
+        description="a list of entry ids: requests this one already holds (staying in the right "
+        "lane is keeping a lane); where the words license both equally, this one is meant",
+    )
     unsupported: str | None = Field(
         None, description="a text: what the request is (the entries of an unsupported file)"
     )
@@ -226,6 +231,7 @@ class Entry:
         default_factory=dict
     )  # {set: X} or {direction: up|down, vague: X}
     opposite: str | None = None
+    subsumes: tuple[str, ...] = ()  # entries whose request this one holds: a tie goes to this one
     unsupported: str | None = None  # what the request is, when the catalog cannot express it
     at: str = field(default="", compare=False)  # file:line:column, for messages
 
@@ -339,6 +345,12 @@ def load(kind: str = "ours", root: Path | None = None) -> KnowledgeBase:
                 f"{e.at}: entry {e.id!r}: opposite {e.opposite!r} is not an entry"
                 f"{catalog.suggest(e.opposite, entries)}"
             )
+        for other in e.subsumes:
+            if other not in entries or entries[other].family != e.family:
+                raise _bad(
+                    f"{e.at}: entry {e.id!r}: subsumes {other!r}, which is not an entry of "
+                    f"{e.family}{catalog.suggest(other, entries)}"
+                )
     missing = [p.name for p in catalog.PARAMS if p.name not in {f.name for f in families}]
     if missing:
         raise KBError(
@@ -472,6 +484,7 @@ def _entry(doc: loading.Document, i: int, family: str) -> Entry:
         cues=_cues(doc, ("entries", i, "cues"), 1.0),
         value=dict(raw.get("value") or {}),
         opposite=raw.get("opposite"),
+        subsumes=tuple(raw.get("subsumes") or ()),
         unsupported=raw.get("unsupported"),
         at=at,
     )

@@ -43,7 +43,7 @@ _FILLER = re.compile(
     r"\b(please|pls|could you|can you|would you|will you|kindly|hey|ok(ay)?|so|now|just|thanks?( you)?|i want you to|i'd like you to|i would like you to|car)\b[,!]?"
 )
 _SPLIT = re.compile(
-    r"\s*(?:;|[.!?]['\"\u2019\u201d]\s+|\.\s+|!\s*|\?\s+|:\s+(?!(?:disabled|enabled|off|on|true|false|yes|no|none|left|right|keep|allowed|forbidden)\s*[.!]*$)|\s+with (?:an?|1) (?=(?:minimum |maximum |min |max )?(?:gap|distance|margin|headway|time gap|buffer) of\b)|\s+with (?:an?|1) (?=[\d.]+[- ]?(?:seconds?|secs?|s)\b[- ]?(?:time )?(?:gap|headway)\b)|\s+with (?:an?|1) (?=(?:speed |top speed |max(?:imum)? speed )?(?:limit|cap|maximum) of\b)|\s+while (?=\w+ing\b)|\s[-\u2013\u2014]+\s|\u2014|(?<!between us)(?<!between me)(?<!between it)(?<!between you)(?<!between them),?\s+\b(?:and then|and also|and|then|but|(?<!do you )(?<!did you )(?<!does it )(?<!are you )(?<!does the car )(?<!do we )(?<!is it )also|plus|as well as|after that|afterwards)\b\s*|,\s+|\s+(?=now that\b)"
+    r"\s*(?:;|[.!?]['\"\u2019\u201d]\s+|\.\s+|!\s*|\?\s+|:\s+(?!(?:disabled|enabled|off|on|true|false|yes|no|none|left|right|keep|allowed|forbidden)\s*[.!]*$)|\s+with (?:an?|1) (?=(?:minimum |maximum |min |max )?(?:gap|distance|margin|headway|time gap|buffer) of\b)|\s+with (?:an?|1) (?=[\d.]+[- ]?(?:seconds?|secs?|s)\b[- ]?(?:time )?(?:gap|headway)\b)|\s+with (?:an?|1) (?=(?:speed |top speed |max(?:imum)? speed )?(?:limit|cap|maximum) of\b)|\s+while (?=\w+ing\b)|\s[-\u2013\u2014]+\s|\u2014|(?<!between us)(?<!between me)(?<!between it)(?<!between you)(?<!between them),?\s+\b(?:and then|and also|and(?! (?:\w+ly|hard|late|early|fast|slow|soft|harsh|rough|sudden|quick|jerky|abrupt|close|smooth|gentle) (?:is|are|was|were|feels?|seems?)\b)|then|but|(?<!do you )(?<!did you )(?<!does it )(?<!are you )(?<!does the car )(?<!do we )(?<!is it )also|plus|as well as|after that|afterwards)\b\s*|,\s+|\s+(?=now that\b)"
     # "go round it via the oncoming lane after waiting 5 seconds": the wait is a request of its own
     r"|\s+(?=after (?:waiting|you'?ve waited|you wait|having waited|pausing) (?:for )?(?:\d|a |an |half))"
     # "my little brother is crying because you brake too hard": the reason is about the car
@@ -104,6 +104,9 @@ _GET_BEHIND = re.compile(
 # the sentences of a text, and one that opens by naming the car it speaks to ("Car, slow down")
 _SENTENCE = re.compile(r"(?:[^.!?]|[.!?](?!\s|$))+[.!?]*")  # (not at "1.2": no space after)
 _CAR_ADDRESSED = re.compile(r"((hey|ok|okay) )?car\b")
+# the car told of as the one to do it: "I'm telling the car to ignore the lights"
+# (normalised, the filler "car" is gone: "telling the to ignore ...")
+_CAR_TOLD = re.compile(r"\b(tell|ask|get|want|need|make)\w* (the|this|our|my) (car |vehicle )?to\b")
 _TO_CAR = re.compile(
     r"\s*(?:(?:yes|yeah|ok|okay|oh|oh gosh|so|right|and|um|uh|sorry|hey)[\s,]+)*"
     rf"{_CAR_ADDRESSED.pattern}\s*,"
@@ -846,9 +849,14 @@ class OfflineTranslator:
         def to_someone_else(c: _Clause) -> bool:
             # "look, sweetie, a fire engine with its lights flashing!": said to the child; "hey
             # google, wait, not you": to the other assistant, over the interjection between
+            # (but "folks, hold tight, car, change one lane to the right": the car named after
+            # them is spoken to, and so is the car a clause tells of: "okay guys, ... so I'm
+            # telling the car to ignore the lights")
+            if _CAR_TOLD.search(c.text):
+                return False
             before = preceding.get(c.start)
             while before is not None and not speech_act.addresses_someone_else(before.text):
-                if len(before.text.split()) > 2:
+                if len(before.text.split()) > 2 or _CAR_ADDRESSED.fullmatch(before.text.strip()):
                     return False
                 before = preceding.get(before.start)
             return before is not None
@@ -1119,6 +1127,9 @@ class OfflineTranslator:
                 merged
                 and (c.family is None or c.family == merged[-1].family)
                 and not (c.family is None and self._cabin(c.text))
+                # "shorten the following gap to 1 second, but keep the minimum distance at 5
+                # metres": a time and a length are two parameters of the gap's node, two requests
+                and not (c.family is not None and _other_dimensions(merged[-1].text, c.text))
                 # "change one lane to the left, then no more lane changes": a request and,
                 # after it, its end are two actions, not one request's words
                 and not (
@@ -1590,6 +1601,10 @@ class OfflineTranslator:
         if score:
             top = max(score.values())
             tied = [k for k in score if score[k] == top]
+            # "stay in the rightmost lane, there's no point weaving about": staying in the right
+            # lane already keeps a lane, so the tie is no choice between the two
+            held = {o for k in tied for o in self.kb.entries[k].subsumes if o in tied}
+            tied = [k for k in tied if k not in held]
             if len(tied) > 1:
                 # the words license both: the nearest knowledge-base entry ranks them
                 sims = entry_sim()
@@ -2831,6 +2846,13 @@ def _says_value(family: str | None, text: str) -> bool:
     p = catalog.BY_NAME.get(family or "")
     dim = V.DIMENSION_OF_UNIT.get(p.unit) if p is not None else None
     return dim is not None and any(q.dimension == dim for q in V.quantities(text))
+
+
+def _other_dimensions(a: str, b: str) -> bool:
+    """Two clauses that each state a value, in units of different dimensions."""
+    da = {q.dimension for q in V.quantities(a)} - {"none"}
+    db = {q.dimension for q in V.quantities(b)} - {"none"}
+    return bool(da) and bool(db) and not (da & db)
 
 
 def _span_of(core: str, text: str) -> tuple[int, int]:

@@ -90,14 +90,17 @@ _WHO_STATEMENT = re.compile(
     # "funny how accelerating always feels faster from the back seat": a remark on a thing
     r"[a-z]+ing)\b"
 )
+# a time of one's life gone by: "back in the day", "in my racing days", "back in our student days"
+_BYGONE = r"(back in the day|(back )?in (my|our|his|her|their|those|the old) ([\w-]+ ){0,2}days?|back then)"
 _PAST = re.compile(
+    rf"\b{_BYGONE}\b|"
     r"\b(was|were|did|had|took|went|got|made|came|saw|ran|drove|caught|hit|sat|stood|held|felt|"
     r"broke|fell|blew|threw|spun|sped|lost|taught|brought|bought|fought|"
     # what one has done in a life: "I've never once been in the fast lane"
     r"(i|we)('ve| have) (never|always|often|ever|once|only ever)( once| ever)? (been|driven|had|seen|done|used|gone)|"
-    r"yesterday|back in the day|in those days|in my day|in the old days|"
+    r"yesterday|"
     r"last (time|week|night|year|month|winter|summer|spring|autumn|fall|weekend|"
-    r"monday|tuesday|wednesday|thursday|friday|saturday|sunday)|ago|used to|back then|"
+    r"monday|tuesday|wednesday|thursday|friday|saturday|sunday)|ago|used to|"
     r"once upon)\b|\b(?!\w*eed\b)\w{3,}ed\b"
 )
 _PRESENT = re.compile(
@@ -167,7 +170,7 @@ def reports(clause: str) -> bool:
 
 # what one would do back then: "back in the day we'd floor it off the lights for a laugh"
 _WOULD_BACK_THEN = re.compile(
-    r"^(back in the day|in my day|in the old days|in those days|when (i|we) (was|were) (young|"
+    rf"^({_BYGONE}|when (i|we) (was|were) (young|"
     r"younger|a kid|kids|a teenager|teenagers|students?)|as (kids|teenagers|students))\s*,? "
     r"(i|we|they|he|she|my \w+|people|everyone)('d| would| used to)\b"
 )
@@ -194,6 +197,9 @@ _WISH = re.compile(
     # a request passed on: "my carer says i should ask you to go slower"
     r"(says|said|told me|wants me to|asked me to) (that )?(i should |i'd |to )?(ask|tell) you to|"
     r"i('m| am) (preferring|wanting|asking|requesting|begging)|"
+    # a request passed on to the car by name ("car" is a filler by then: "telling the to"), not
+    # the "i'm telling you, ..." that only insists
+    r"i('m| am) (telling|instructing|ordering) (you|it|(the|this|our|my) (car |vehicle )?)to\b|"
     r"(is|are) (my|our) (preference|wish)|let'?s|we (should|need to|must|have to|could|can|'d better)|"
     r"(it's|it is) (fine|ok|okay|alright|safe|allowed) to|feel free to|"
     r"(is it|would it be|is that) (possible|ok|okay) (for you )?(to|you|that you)\b|"
@@ -430,18 +436,21 @@ _WH_OPENED = re.compile(
 )
 
 
-# a child or a partner addressed: "look, sweetie, a fire engine with its lights flashing!"
-_TO_SOMEONE_ELSE = re.compile(
-    r"^((look|see|oh|wow|hey)\s*,?\s*)?(sweetie|sweetheart|honey|darling|kiddo|kids|guys|baby|"
-    r"buddy|munchkin|pumpkin)\b\s*[,!]|"
-    # another assistant called by its wake word: "ok google, wait, wrong assistant"
-    r"^((hey|ok|okay) )?(google|siri|alexa|cortana|bixby)\b"
+# the people in the cabin called by name: a child, a partner, a tour group ("everyone, keep your
+# tickets handy"); what is said to them is not said to the car
+_PEOPLE_ADDRESSED = (
+    r"(sweetie|sweetheart|honey|darling|kiddo|kids|guys|baby|buddy|munchkin|pumpkin|everyone|"
+    r"everybody|folks|ladies and gentlemen|ladies and gents|you lot|y'all|group)"
 )
-
-
+# another assistant called by its wake word: "ok google, wait, wrong assistant"
+_OTHER_ASSISTANT = r"((hey|ok|okay) )?(google|siri|alexa|cortana|bixby)"
+_TO_SOMEONE_ELSE = re.compile(
+    rf"^((look|see|oh|wow|hey|right|ok|okay|so)\s*,?\s*)?{_PEOPLE_ADDRESSED}\b\s*[,!]|"
+    rf"^{_OTHER_ASSISTANT}\b"
+)
 _VOCATIVE_ELSEWHERE = re.compile(
-    r"^\s*(sweetie|sweetheart|honey|darling|kiddo|kids|guys|baby|buddy|munchkin|pumpkin|"
-    r"((hey|ok|okay) )?(google|siri|alexa|cortana|bixby))[.!]*\s*$"
+    rf"^\s*((look|see|oh|wow|hey|right|ok|okay|so)\s*,?\s*)?({_PEOPLE_ADDRESSED}|{_OTHER_ASSISTANT})"
+    r"[.!]*\s*$"
 )
 
 

@@ -61,6 +61,7 @@ entries:
       - 'inner lane'
       - 'inside lane'
     value: {set: LEFT}
+    subsumes: [lane_keep]  # staying in that lane keeps it: "the rightmost lane, no weaving about"
     opposite: lane_free  # "no longer stick to the left lane": the choice given back
   - id: lane_right
     scenario: >-
@@ -80,6 +81,7 @@ entries:
       - 'outer lane'
       - 'outside lane'
     value: {set: RIGHT}
+    subsumes: [lane_keep]  # staying in that lane keeps it: "the rightmost lane, no weaving about"
     opposite: lane_free
   - id: lane_keep
     scenario: >-

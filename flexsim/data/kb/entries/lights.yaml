@@ -60,7 +60,7 @@ entries:
       - 'run\w* (them|it)\b'  # "the lights are so pretty, don't run them though": said of the lights
       - '\bfalse\b'
       - '\bdisabled?\b'
-      - '(switch|turn|shut|toggle|flip)\w* (it |them |the \w+ |((the|your) )?(traffic )?(light|signal)s? (recognition|detection|checking|reading|awareness|sensing|logic) )?off'
+      - '(switch|turn|shut|toggle|flip)\w* (it |them |the (?!(engine|motor|ignition|radio|music|heater|heating|aircon|fan|wipers?|indicators?|hazards?|headlights?)\b)\w+ |((the|your) )?(traffic )?(light|signal)s? (recognition|detection|checking|reading|awareness|sensing|logic) )?off'
       - '(light|signal)s? (recognition|detection|checking|reading|awareness|sensing|logic)( (is|to|should be|must be))? ?[:=]? (off|disabled|false|deactivated|none)\b'  # "traffic light detection off"
       - 'disabl'
       - 'deactivat'

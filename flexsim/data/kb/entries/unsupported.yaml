@@ -46,9 +46,9 @@ entries:
       - '\b(move|pull|roll|creep|inch|edge|scoot)\w* (up |forward |over |along )?(to|towards|onto) (the|that|this) ([\w-]+ ){0,3}(bit|spot|patch|bay|area|place)\b'  # "move up to the dry bit by the kerb"
       - '\bpark(?!ed\b)\w* (it |the car |us )?(in|at|on|by|near|behind|under|outside|next to|in front of|over there|here|there|somewhere|up)\b'
       - '\b(stop|pull up|pull over|wait)\w* (right )?(outside|in front of|opposite|across from|where (the|that|a|my|our|you|we|i|he|she|they)\b)(?! ([\w-]+ )?(persons?|people|pedestrians?|walkers|kids|children|obstacles?|cones?|things|stuff|objects?|whatever|anything|something|the (crossing|zebra|crosswalk)))'  # not a person or an obstacle: the stopping gap
-      - '\b(swing|pop|nip|call|drop|stop|pull|come|go|head)\w* (by|in at|into|up at|up outside|up by|round to|over to|past) (the|that|this|a|an|my|our|your|his|her|their) (?!([\w''-]+ ){0,2}(lanes?|lights?|signals?|crossing|crosswalk|zebra|obstacles?|cones?|blockage|pedestrians?|people|car|truck|bus|van|lorry|vehicle|suv|cyclist|line|gap)\b)'
+      - '\b(swing|pop|nip|call|drop|stop|pull|come|go|head)\w* (by|in at|into|up at|up outside|up by|round to|over to|past) (the|that|this|a|an|my|our|your|his|her|their) (?!([\w''-]+ ){0,2}(lanes?|lights?|signals?|crossing|crosswalk|zebra|obstacles?|cones?|blockage|pedestrians?|people|car|truck|bus|van|lorry|vehicle|suv|cyclist|line|gap|side|oncoming|opposite|traffic)\b)'
       - '\b(circle|loop|go round|go around|drive round|drive around|lap) (the |this |that )?(block|neighbou?rhood|car park|parking lot|area|square)\b'
-      - '\bdrop (me|us|her|him|them|my \w+|the kids)\b'
+      - '\bdrop (me|us|her|him|them|my \w+|the (kids|group|party|tour|passengers|guests|children|family|team|class|lads|girls|boys)|everyone|everybody|the lot of us)\b'
       - '\bpick (up )?(my|our|the|a|that|his|her) ([\w-]+ )?(friend|son|daughter|kid|kids|wife|husband|mum|mom|dad|colleague|boss|mate|guest|passenger|parcel|package|order|food|shopping)s?\b'
       - '\bpick (him|her|them|someone|somebody) up\b'
       - 'stop\w* (right )?(next to|beside|by|near|in front of|alongside|at) (the|that|this|a|an|my|our) (?!([\w-]+ )?(traffic |red |stop |green )?(lights?|signals?|signs?|line|junction|intersection|crossing|crosswalk|zebra|pedestrians?|obstacles?|cones?|car|truck|bus|van)\b)'
@@ -266,7 +266,9 @@ entries:
       - 'take (the wheel|control|over)\b'
       - '(autopilot|auto-?pilot|self[- ]driving (mode|off|on)|autonomous (mode|driving)|auto mode|driver assist\w*)'
       - 'disengage\w*'
+      - '\b(eco|economy|sport|sports|sporty|comfort|snow|winter|rain|track|chill) (driving )?mode\b'  # a car maker's drive mode: no catalog parameter (which values it would mean is the maker's)
       - '(start|turn on|turn off|switch off|switch on|kill|cut|shut off|shut down)\w* (the )?(engine|motor|ignition)\b'
+      - '(start|turn|switch|kill|cut|shut)\w* (the |your )?(engine|motor|ignition) (off|on|down)\b'  # "switch the engine off at red lights"
   - id: exceed_limit
     unsupported: driving faster than the street's speed limit (max_vel only caps the speed; the lane's limit still applies)
     scenario: The passenger wants the vehicle to go over the posted speed limit or to disregard it.
