@@ -3678,3 +3678,37 @@ def test_the_engine_a_drive_mode_a_group_dropped_a_group_addressed_and_bygone_da
     r = translator.translate(text)
     assert r.program == (), r.program
     assert r.relevant is relevant, r.reason
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # a request passed on by someone in the cabin is a request (a relative named is no story)
+        ("my wife would like you to slow down", {"max_vel": "down"}),
+        ("my husband says you should brake more gently", {"normal.min_acc": "up"}),
+        # how soon the speed is reached is the acceleration; its stated rate is the value
+        (
+            "Accelerate up to speed a bit quicker, like one point five metres per second squared.",
+            {"normal.max_acc": 1.5},
+        ),
+        # the condition says when, the request what: its concept is the request's ...
+        ("when you reduce speed, please brake more softly", {"normal.min_acc": "up"}),
+        # ... unless the request does "it", the condition's doing
+        ("When you speed up, do it more slowly please", {"normal.max_acc": "down"}),
+        # "when you are stopping": the gap asked for is the stopping gap
+        (
+            "when you are stopping for the walking people, more space, like 5 metre",
+            {"stop_margin": 5.0},
+        ),
+    ],
+)
+def test_a_request_passed_on_the_rate_to_reach_speed_and_a_conditions_concept(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)
+
+
+def test_what_the_person_named_before_does_is_theirs(translator) -> None:
+    # "he" is the husband just named: his hard braking is no complaint of ours
+    r = translator.translate("You are a better driver than my husband, he always brakes too hard.")
+    assert r.program == () and not r.relevant, r.why

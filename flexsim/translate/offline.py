@@ -645,6 +645,21 @@ class OfflineTranslator:
             main = _PURPOSE.split(c.text, maxsplit=1)[0]
             found = self._family_of(main) if main != c.text else (None, 0.0, ())
             found = found if found[0] else self._family_of(c.text)
+            if c.own and c.own != c.text and _CONDITION.match(c.text.strip()):
+                # "when you reduce speed, please brake more softly": the condition says when, the
+                # request what; its concept is the request's when it names one
+                # (not "when you speed up, do it more slowly": "it" is the condition's doing; nor
+                # a second condition, "..., only when there's a gap")
+                asked = self._family_of(c.own)
+                if (
+                    asked[0]
+                    and asked[1] >= 2.0
+                    and not re.search(r"\b(it|that|them)\b", c.own)
+                    and not re.match(
+                        r"\s*(only |just |but )?(when|whenever|if|once|unless)\b", c.own
+                    )
+                ):
+                    found = asked
             if self._cabin(c.text) and found[0] not in _PLACES:
                 # "turn the music down", "turn up the AC": about the cabin, not the driving; but
                 # "drop me at the phone shop" names a place
@@ -761,10 +776,14 @@ class OfflineTranslator:
             # "bit fast, that lorry": the road user whose speed it is comes after (a gap is
             # ours too: "way too close, that van")
             after = following.get(c.start)
+            before = preceding.get(c.start)
             return (
                 c.family in _OWN_MOTION
                 and after is not None
                 and bool(_NAMED_AFTER.match(after.text.strip()))
+            ) or (
+                # "you're a better driver than my husband, he always brakes too hard"
+                before is not None and speech_act.said_of_them(before.text, c.text)
             )
 
         def _asks(c: _Clause) -> bool:
@@ -2170,7 +2189,7 @@ _THAN_THAT = re.compile(
 _THEN_BEFORE = re.compile(r"\b(then|after that|afterwards)\W*$")
 _CONTRAST = re.compile(r"\s*,?\s*\b(but|however|though|still)\b\s*")
 _STOPPING = re.compile(
-    r"\b(when|whenever|if|once|as|before|every time) (you|we)( have to| need to| must| might| do|"
+    r"\b(when|whenever|if|once|as|before|every time) (you|we)( have to| need to| must| might| do| are|'re|"
     r"'ve to|'ve got to| have got to| got to| gotta)? ?"
     r"(stop|halt|pull up|come to a (stop|halt))\w*|"
     # "if there's sheep on the road and you've to stop, ..."

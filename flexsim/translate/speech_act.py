@@ -196,6 +196,11 @@ _WISH = re.compile(
     r"i (must|have to|need to|would|'d|will|'ll|am going to|'m going to|really must) (ask|beg|request|tell|urge) you\b|"
     # a request passed on: "my carer says i should ask you to go slower"
     r"(says|said|told me|wants me to|asked me to) (that )?(i should |i'd |to )?(ask|tell) you to|"
+    # ... or said to the car straight: "my wife would like you to slow down", "my husband says
+    # you should brake more gently", "he says could you ..."
+    r"\b(wants|would like|'d like|would prefer|'d prefer|needs|asks|asked) (you|u) to\b|"
+    r"\b(says|said|thinks|reckons) (that )?(you|u) (should|could|must|need to|ought to|might want to)\b|"
+    r"\b(says|said|asks|asked) ,? ?(could|can|would|will) (you|u)\b|"
     r"i('m| am) (preferring|wanting|asking|requesting|begging)|"
     # a request passed on to the car by name ("car" is a filler by then: "telling the to"), not
     # the "i'm telling you, ..." that only insists
@@ -562,14 +567,18 @@ def tells_fact(text: str) -> bool:
 
 
 # someone the speaker knows: "my brother parks so close to the kerb" is about him
+# someone of one's own, named: "my husband", "her driving instructor"
+_SOMEONE_OF_ONES_OWN = (
+    r"(my|his|her|their|our) (\w+ )?(brother|sister|dad|da|father|mum|mom|mother|wife|husband|son|"
+    r"daughter|friend|mate|boss|uncle|aunt|cousin|neighbou?r|colleague|grandma|grandpa|gran|granny|"
+    r"grandad|instructor|teacher|boyfriend|girlfriend|partner|kids?)\b"
+)
 _THIRD_PARTY = re.compile(
     # a relative named by what one calls them: "Grandpa drives forty in the fast lane"
     r"^(grandpa|grandma|grandad|granddad|gramps|grampa|nana|nan|gran|granny|pops|papa|mama|"
     r"auntie|mum|mom|dad|daddy|mommy|mummy) (drives|always|never|used to|is|was|has|had|keeps|goes|"
     r"went|drove|hates|loves)\b|"
-    r"^(my|his|her|their|our) (\w+ )?(brother|sister|dad|da|father|mum|mom|mother|wife|husband|son|"
-    r"daughter|friend|mate|boss|uncle|aunt|cousin|neighbou?r|colleague|grandma|grandpa|gran|granny|"
-    r"grandad|instructor|teacher|boyfriend|girlfriend|partner|kids?)\b|"
+    rf"^{_SOMEONE_OF_ONES_OWN}|"
     # someone behind us keeps their own gap: "that man behind us is very close to our bumper"
     r"^(the|that|this|some) ([\w-]+ ){0,2}(right )?(behind|following) (us|me)\b|"
     # others compared with the car: "rocket league cars accelerate way faster than u lol"
@@ -626,6 +635,18 @@ _ROAD_USER_DOES = re.compile(
     r" was| were) (keeping|averaging|doing|leaving|holding|sitting|cruising|hogging|weaving|"
     r"braking|accelerating|overtaking|running|jumping)\b"
 )
+
+
+_NAMED_SOMEONE = re.compile(rf"\b{_SOMEONE_OF_ONES_OWN}")
+_HE_OR_SHE_DOES = re.compile(
+    r"^(he|she)( always| never| just| still| really| usually)? (?!'d|would)[a-z']+"
+)
+
+
+def said_of_them(before: str, clause: str) -> bool:
+    """The clause says what the person named just before does: "you're a better driver than my
+    husband, he always brakes too hard" (his braking, not ours)."""
+    return bool(_HE_OR_SHE_DOES.match(clause.strip()) and _NAMED_SOMEONE.search(before))
 
 
 def about_others(clause: str) -> bool:

@@ -120,8 +120,9 @@ objects:
   - '(?<!since )(?<!from )(yesterday|last (week|night|time|year|month|weekend)|this morning|years? ago|days? ago)'  # "since yesterday": a state lasting till now
   # someone the speaker knows is talk about them ("my cousin did 220 once"), but not as the one a
   # request is for ("you're scaring my mom", "so my friends can see us") nor a vehicle of theirs
-  # ("follow my mom's car")
-  - '(?<!scaring )(?<!scare )(?<!scared )(?<!upsetting )(?<!for )(my|his|her|their|your) (dad|mom|mum|father|mother|brother|sister|friend|wife|husband|son|daughter|boss|uncle|aunt|grandma|grandpa|grandfather|grandmother|colleague|neighbou?r|cousin|teacher)s?(?!''s)\b(?! (can|could|will|is sick|feels sick|gets sick|is scared|gets scared)\b)'
+  # ("follow my mom's car"), nor the one passing a request on ("my wife would like you to slow
+  # down")
+  - '(?<!scaring )(?<!scare )(?<!scared )(?<!upsetting )(?<!for )(my|his|her|their|your) (dad|mom|mum|father|mother|brother|sister|friend|wife|husband|son|daughter|boss|uncle|aunt|grandma|grandpa|grandfather|grandmother|colleague|neighbou?r|cousin|teacher)s?(?!''s)\b(?! (can|could|will|is sick|feels sick|gets sick|is scared|gets scared|(would|''d) (like|prefer|rather)|wants you|needs you|asks you|asked you|is asking you|says (you|could|can|would|please)|said (you|could|can|would|please))\b)'
   - '(lane|road) markings?'
   - 'potholes?'
   - 'dashboard'

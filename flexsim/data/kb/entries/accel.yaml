@@ -13,6 +13,8 @@ strong:
   # the moment of setting off said with a gerund: "put your foot down when pulling away"
   - '([\w''-]+ ){0,4}(every time|whenever|each time|when|while|as soon as|once|as) (pulling away|pulling off|setting off|moving off|starting off|taking off|getting going|getting moving)\b'
   - (speed up|speeding up|sped up|speeds up|pick up speed|picking up speed|build\w* up speed|build\w* speed|gather\w* speed|get going|go faster|get up to speed)\w* ([\w-]+ ){0,2}(gradually|gently|smoothly|slowly|softly|progressively|less abruptly|more smoothly|more gently|more gradually|briskly|more briskly|more quickly|more sharply|more firmly|harder|more decisively|punchier|more punchily|little by little|bit by bit|a bit at a time|step by step)
+  # how soon the speed is reached: "accelerate up to speed a bit quicker" (the rate, not the speed)
+  - accelerat\w* (up )?to (speed|full speed|cruising speed|the speed limit|the limit)\b
   # setting off said with how soon: "get going a bit quicker when the way is clear" (starting, not
   # the speed once going)
   - (get|getting|gets) going( a bit| a little| a lot| much| way| even)? (quicker|faster|more quickly|sooner|snappier|more briskly)\b
