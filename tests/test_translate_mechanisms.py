@@ -3712,3 +3712,28 @@ def test_what_the_person_named_before_does_is_theirs(translator) -> None:
     # "he" is the husband just named: his hard braking is no complaint of ours
     r = translator.translate("You are a better driver than my husband, he always brakes too hard.")
     assert r.program == () and not r.relevant, r.why
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # "headway" is no "head to" (a destination)
+        ("Headway to the lead vehicle a second and a half, please", {"common.idling_time": 1.5}),
+        # a choice handed over, said as a statement
+        ("the lane choice is back to you", {"lane_prefer": "NONE"}),
+        # a named thing turned up by an amount is a change by it
+        ("bump the speed ceiling up 5 mph", {"max_vel": 2.2352}),
+        # the amount said after the request ("say five") is its target
+        (
+            "wait a couple of seconds longer than usual before passing, say five seconds",
+            {"stop_duration": 5.0},
+        ),
+    ],
+)
+def test_headway_a_choice_handed_over_a_named_thing_turned_up_and_an_amount_said_after(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)
+    if "bump" in text:
+        (a,) = translator.translate(text).program
+        assert a.configMode == "add"

@@ -207,7 +207,8 @@ _QUESTION = re.compile(
 )
 _BY = re.compile(
     r"\b(by|another|an extra|extra|(take|bring|knock|turn|dial|drop|bump|crank|ramp|notch|step)\w* "
-    r"(it|that|things|the speed|her|us) (down|up)|"
+    # (what is changed may be named: "bump the speed ceiling up 5 mph")
+    r"(it|that|things|her|us|(the|my|our|your|its) ([\w-]+ ){0,2}[\w-]+) (down|up)|"
     # "speed down 15 kmh", "drop 10 km/h": a verb of change right before the number, "by" left out
     r"(slow|speed|step|ease|bump|ramp)\w* (down|up|off)|drop|cut)\s*"
     r"(about|around|roughly|approximately|some|a further|a|by|another)?\s*$"
@@ -2404,10 +2405,12 @@ _NAMED_LANE = re.compile(
     r"fast|slow|overtaking|passing|kerb|curb) lanes?\b"
 )
 _TARGET_BEFORE = re.compile(
-    r"\b(to|at|under|below|over|above|max(imum)?|min(imum)?|least|most|limit(ed)?|exceed\w*|than|by|"
+    r"(\b(to|at|under|below|over|above|max(imum)?|min(imum)?|least|most|limit(ed)?|exceed\w*|than|by|"
     r"of|cap\w*|(max(imum)?|top|min(imum)?) (allowed |permitted )?(speed|velocity|vel)( (is|=|:))?|"
     # "make it four seconds", "let's say four seconds": what it is to be
-    r"make (it|that|this)( more like)?|let'?s say)\s*"
+    r"make (it|that|this)( more like)?|let'?s say)|"
+    # "... longer than usual, say five seconds": the amount said after the request is its target
+    r"(^|,)\s*(so |well |or |i'?d )?(say|call it))\s*"
     r"(about |around |roughly |approximately |at most |at least |a |an |say |say, )?$"
 )
 # the steps of a sequence: "..., then ...", "..., and after that, ..."

@@ -205,6 +205,8 @@ _WISH = re.compile(
     # a request passed on to the car by name ("car" is a filler by then: "telling the to"), not
     # the "i'm telling you, ..." that only insists
     r"i('m| am) (telling|instructing|ordering) (you|it|(the|this|our|my) (car |vehicle )?)to\b|"
+    # a choice handed over: "the lane choice is back to you"
+    r"\b(is|'s|are) (back |over |all )?(up )?to you\b|"
     r"(is|are) (my|our) (preference|wish)|let'?s|we (should|need to|must|have to|could|can|'d better)|"
     r"(it's|it is) (fine|ok|okay|alright|safe|allowed) to|feel free to|"
     r"(is it|would it be|is that) (possible|ok|okay) (for you )?(to|you|that you)\b|"

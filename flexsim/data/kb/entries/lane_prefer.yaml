@@ -37,6 +37,8 @@ topic:
   - (chang|switch)\w* lanes? (as|when|whenever|if) (you|it)
   - (stay|stayed|keep|kept|stick|remain)\w* (over )?(on|to) the (left|right)\b(?! (of|at|turn))
   - (free|normal|usual|default|regular|standard|own) (lane choice|lane selection|choice of lanes?)
+  # the choice named and handed over: "lane choice is back to you"
+  - (the )?(lane (choice|selection|picking)|choice of lanes?)( is| 's)? (back |over )?(up )?to you
 hints:
   - lanes?
 ignore:  # a lane for a turn is the route's choice (unsupported: a turn)
@@ -139,6 +141,7 @@ entries:
       - 'free to'
       - 'as you (like|wish|please|see fit|want|think best)'
       - 'up to you'
+      - '(lane (choice|selection|picking)|choice of lanes?)( is| ''s)? (back |over )?(up )?to you'  # handed back
       - 'you choose'
       - '(choos|pick|select)\w* (the |your |its )?(own )?lanes? (yourself|for yourself|by yourself|on your own|alone)'
       - '!(choos|pick|select)\w* (your|its) own lanes?'  # "pick your own lanes again": the choice handed back

@@ -46,7 +46,7 @@ entries:
       - '\b(move|pull|roll|creep|inch|edge|scoot)\w* (up |forward |over |along )?(to|towards|onto) (the|that|this) ([\w-]+ ){0,3}(bit|spot|patch|bay|area|place)\b'  # "move up to the dry bit by the kerb"
       - '\bpark(?!ed\b)\w* (it |the car |us )?(in|at|on|by|near|behind|under|outside|next to|in front of|over there|here|there|somewhere|up)\b'
       - '\b(stop|pull up|pull over|wait)\w* (right )?(outside|in front of|opposite|across from|where (the|that|a|my|our|you|we|i|he|she|they)\b)(?! ([\w-]+ )?(persons?|people|pedestrians?|walkers|kids|children|obstacles?|cones?|things|stuff|objects?|whatever|anything|something|the (crossing|zebra|crosswalk)))'  # not a person or an obstacle: the stopping gap
-      - '\b(swing|pop|nip|call|drop|stop|pull|come|go|head)\w* (by|in at|into|up at|up outside|up by|round to|over to|past) (the|that|this|a|an|my|our|your|his|her|their) (?!([\w''-]+ ){0,2}(lanes?|lights?|signals?|crossing|crosswalk|zebra|obstacles?|cones?|blockage|pedestrians?|people|car|truck|bus|van|lorry|vehicle|suv|cyclist|line|gap|side|oncoming|opposite|traffic)\b)'
+      - '\b(swing|pop|nip|call|drop|stop|pull|come|go|head(?!way))\w* (by|in at|into|up at|up outside|up by|round to|over to|past) (the|that|this|a|an|my|our|your|his|her|their) (?!([\w''-]+ ){0,2}(lanes?|lights?|signals?|crossing|crosswalk|zebra|obstacles?|cones?|blockage|pedestrians?|people|car|truck|bus|van|lorry|vehicle|suv|cyclist|line|gap|side|oncoming|opposite|traffic)\b)'
       - '\b(circle|loop|go round|go around|drive round|drive around|lap) (the |this |that )?(block|neighbou?rhood|car park|parking lot|area|square)\b'
       - '\bdrop (me|us|her|him|them|my \w+|the (kids|group|party|tour|passengers|guests|children|family|team|class|lads|girls|boys)|everyone|everybody|the lot of us)\b'
       - '\bpick (up )?(my|our|the|a|that|his|her) ([\w-]+ )?(friend|son|daughter|kid|kids|wife|husband|mum|mom|dad|colleague|boss|mate|guest|passenger|parcel|package|order|food|shopping)s?\b'
@@ -125,13 +125,13 @@ entries:
       - Reroute us through downtown.
       - Drive me to the airport.
     topic:
-      - '^\s*(?:(?:please|can you|could you|would you|just|now) )*(go|drive|head|take (me|us)|get (me|us)|bring (me|us))\w* (straight )?(back )?to (\d+\w* )?(?!(normal|usual|default|regular|standard|free|any)\b)[\w-]+ (street|road|avenue|lane|drive|square|station|airport|hotel|centre|center|mall|park|hospital)\b'
-      - '^\s*(?:(?:please|can you|could you|would you|just|now) )*(go|drive|head|take (me|us))\w* back to where\b'
-      - '\b(go|take|drive|head)\w* (us |me )?(the )?(long|scenic|quick|quickest|short|shortest|other|back|pretty) (way|route)\b'  # a route
+      - '^\s*(?:(?:please|can you|could you|would you|just|now) )*(go|drive|head(?!way)|take (me|us)|get (me|us)|bring (me|us))\w* (straight )?(back )?to (\d+\w* )?(?!(normal|usual|default|regular|standard|free|any)\b)[\w-]+ (street|road|avenue|lane|drive|square|station|airport|hotel|centre|center|mall|park|hospital)\b'
+      - '^\s*(?:(?:please|can you|could you|would you|just|now) )*(go|drive|head(?!way)|take (me|us))\w* back to where\b'
+      - '\b(go|take|drive|head(?!way))\w* (us |me )?(the )?(long|scenic|quick|quickest|short|shortest|other|back|pretty) (way|route)\b'  # a route
       - '\b(stop|pull up|pull|draw up|draw|come up|park)\w* (right )?(alongside|beside|next to|behind|in front of|across from) (the|that|this|a) (?!([\w-]+ )?(parked|stopped|stalled|broken|blocking|delivery|double|obstacle)\b)([\w-]+ ){0,2}(van|car|truck|taxi|bus|suv|lorry|vehicle|bike)\b(?! (ahead|in front))'
-      - '^\s*(?:(?:let''?s|please|can you|could you|would you|just|now) )+(go|drive|head|take (me|us)|get (me|us)|bring (me|us))\w* (straight )?(to|towards?|for|over to|into) (the|that|this|a|an|my|our|your|those) (?!([\w-]+ ){0,2}(lanes?|lights?|signals?|crossing|crosswalk|zebra|obstacles?|cones?|blockage|pedestrians?|people|car|truck|bus|van|lorry|vehicle|suv|cyclist|line|gap)\b)'
-      - '\b(go|drive|head|take (me|us)|get (me|us))\w* (straight )?to (the )?(nearest|closest|next) (?!([\w-]+ ){0,2}(lanes?|lights?|signals?|crossing|crosswalk|zebra|obstacles?|cones?|blockage|pedestrians?|people|car|truck|bus|van|lorry|vehicle|suv|cyclist|line|gap)\b)'
-      - '^\s*(go|drive|head|take (me|us)|get (me|us)|bring (me|us)|steer|make)\w* (straight )?(to|towards?|for|up to|over to|into|on to) (the|that|this|a|an|my|our|your|those) (?!([\w-]+ ){0,2}lanes?\b)'
+      - '^\s*(?:(?:let''?s|please|can you|could you|would you|just|now) )+(go|drive|head(?!way)|take (me|us)|get (me|us)|bring (me|us))\w* (straight )?(to|towards?|for|over to|into) (the|that|this|a|an|my|our|your|those) (?!([\w-]+ ){0,2}(lanes?|lights?|signals?|crossing|crosswalk|zebra|obstacles?|cones?|blockage|pedestrians?|people|car|truck|bus|van|lorry|vehicle|suv|cyclist|line|gap)\b)'
+      - '\b(go|drive|head(?!way)|take (me|us)|get (me|us))\w* (straight )?to (the )?(nearest|closest|next) (?!([\w-]+ ){0,2}(lanes?|lights?|signals?|crossing|crosswalk|zebra|obstacles?|cones?|blockage|pedestrians?|people|car|truck|bus|van|lorry|vehicle|suv|cyclist|line|gap)\b)'
+      - '^\s*(go|drive|head(?!way)|take (me|us)|get (me|us)|bring (me|us)|steer|make)\w* (straight )?(to|towards?|for|up to|over to|into|on to) (the|that|this|a|an|my|our|your|those) (?!([\w-]+ ){0,2}lanes?\b)'
       - '(head|heading|make|making) (for|towards?) '
       - '^\s*(please |can you |could you |just |now )?(circle|loop|double|swing|head) back (round |around )?(to|towards?) (the|my|our|that|this|a) (?!(normal|usual|default|regular|standard|old|original|previous|earlier|first|same)\b)'  # "circle back to the office"
       - '^\s*(please |can you |could you |we need to |we have to |we gotta )?meet (up with )?(the|my|our|him|her|them|that|this)( [\w-]+){0,3} (at|by|outside|near) (the|a|an|that|this|our|my)\b'  # a rendezvous
@@ -145,18 +145,18 @@ entries:
       - '(take|use|avoid|get on|get off)\w* (the |a )?(high ?way|freeway|motorway|interstate|toll\w*|bridge|tunnel|ring road|bypass road|back roads?|scenic|main road|high street|city cent(re|er)|town cent(re|er)|downtown|centre|center|city|roadworks|traffic jam|jam|side streets?)\b'
       - '(take|bring|drive|get|run|pop)\w* (me|us) (down |up |over |round |along |across )?(to|home|back)\b'
       # a stop on the way: "go through the car wash on the way home"
-      - '(go|drive|pull|head|swing)\w* (through|into|in to|by|past) (the |a )?(car ?wash|drive[- ]?(thru|through)|petrol station|gas station|fuel station|garage|car park|parking lot)\b'
-      - '(navigate|head|go|drive)\w* (to|towards) (the )?([\w-]+ ){0,2}(airport|station|hotel|home|office|mall|hospital|downtown|city|centre|center|destination|beach|school|work|supermarket|pharmacy|restaurant|garage|car park|parking)\b'
+      - '(go|drive|pull|head(?!way)|swing)\w* (through|into|in to|by|past) (the |a )?(car ?wash|drive[- ]?(thru|through)|petrol station|gas station|fuel station|garage|car park|parking lot)\b'
+      - '(navigate|head(?!way)|go|drive)\w* (to|towards) (the )?([\w-]+ ){0,2}(airport|station|hotel|home|office|mall|hospital|downtown|city|centre|center|destination|beach|school|work|supermarket|pharmacy|restaurant|garage|car park|parking)\b'
       - '(a |the )?(faster|quicker|shorter|better|different|another|alternative|fastest|quickest|shortest|best) (way|route|road)\b'
       - 'another way'
       # a way named by where it goes: "go down that alley", "take the road along the river",
       # "go up the ramp into the multi-storey", "keep off the motorway", "go back, I left ..."
-      - '^\s*(?:(?:please|can you|could you|would you|just|now|ok|okay) )*(go|drive|head|turn)\w* (up|down|along|through|over|under|across|into|round|around) (the|that|this|a) ([\w-]+ )?(alley\w*|ramp|road|street|lane ?way|bridge|tunnel|hill|avenue|track|driveway|car park|multi-storey|garage|side street|back street|high street)\b(?! ?works?\b)'
+      - '^\s*(?:(?:please|can you|could you|would you|just|now|ok|okay) )*(go|drive|head(?!way)|turn)\w* (up|down|along|through|over|under|across|into|round|around) (the|that|this|a) ([\w-]+ )?(alley\w*|ramp|road|street|lane ?way|bridge|tunnel|hill|avenue|track|driveway|car park|multi-storey|garage|side street|back street|high street)\b(?! ?works?\b)'
       - '^\s*(?:(?:please|can you|could you|would you|just|now) )*(take|use)\w* (the|that|this) ([\w-]+ )?(road|street|route|avenue|bridge|tunnel|exit|ring road|back way|coast road) (along|by|past|through|over|beside|next to|near|via)\b'
       - '(keep|stay)\w* off (the |a )?(high ?way|freeway|motorway|interstate|toll\w*|main road|ring road|expressway|dual carriageway)\b'
       # a road named by where it runs, kept off: "avoid the hill road tonight", "skip the coast road"
       - '^\s*(?:(?:please|can you|could you|would you|just|now|let''?s) )*(avoid|skip|stay off|keep off|steer clear of)\w* (the|that|this) ([\w-]+ )?(road|street|avenue|lane ?way|hill|pass|track|bridge|tunnel|way|route)\b'
-      - '^\s*(?:(?:please|can you|could you|would you|just|now|oh|wait|sorry) ,? ?)*(go|turn|head|drive) back\b(?! to (normal|the (usual|normal|default|old|original|previous))| to (how|what) )( , | now| please| round| around|$)'
+      - '^\s*(?:(?:please|can you|could you|would you|just|now|oh|wait|sorry) ,? ?)*(go|turn|head(?!way)|drive) back\b(?! to (normal|the (usual|normal|default|old|original|previous))| to (how|what) )( , | now| please| round| around|$)'
       - '(get|take|bring|put)\w* (us|me) (on|onto|off|to) (the )?(high ?way|freeway|motorway|interstate|ring road|expressway)'
       - 'different way'
       - 'shortest way'
@@ -182,8 +182,8 @@ entries:
       - '\b(find|take|plan|pick|use|get)\w* (me |us )?(the )?(shortest|fastest|quickest|best|cheapest|scenic) (path|route|way)\b'
       # "take me wherever's open for breakfast": a destination chosen by what is there
       - '\b(take|drive|bring|get)\w* (me|us) (to )?(wherever|somewhere|anywhere|someplace|whichever place)\b'
-      - '^\s*(?:(?:please|can you|could you|would you|just|now) )*(go|drive|head|take (me|us)|get (me|us))\w* (straight )?to (terminal|gate|platform|level|floor|pier|dock|building|block|zone|bay|stand) \w+'
-      - '(go|drive|head|come|take (me|us))\w* (a)?round (the )?(back|side|front|far side|other side) of'
+      - '^\s*(?:(?:please|can you|could you|would you|just|now) )*(go|drive|head(?!way)|take (me|us)|get (me|us))\w* (straight )?to (terminal|gate|platform|level|floor|pier|dock|building|block|zone|bay|stand) \w+'
+      - '(go|drive|head(?!way)|come|take (me|us))\w* (a)?round (the )?(back|side|front|far side|other side) of'
   - id: stunt
     unsupported: a stunt (donuts, burnouts, drifting; the planner drives by the rules of the road)
     scenario: The passenger asks the vehicle to do a donut, a burnout, a handbrake turn or to drift round a corner.
@@ -303,7 +303,7 @@ entries:
     # gap. Each opens its clause: a request, not a story of one.
     context:
       - '^\s*(?:(?:please|pls|can you|could you|would you|will you|just|now|ok|okay|right|so|and|then|hey|mate|driver|let''?s)\s*,?\s*)*(stop|halt|pull up|pull in|wait|park)\w* (just |right |somewhere |anywhere |up )?(after|before|past|beyond|level with|under|underneath|in|on|at|by|near|outside|opposite|behind|in front of|alongside|beside|next to|across from|there|here|round|around)\b(?! (the |a |an |that |this |those |these |any |every )?([\w-]+ )?(cones?|obstacles?|blockages?|barriers?|bollards?|roadworks|pedestrians?|people|walkers|kids|children|crossing|zebra|crosswalk|lights?|signals?)\b)'  # before a cone or a person: the stopping gap
-      - '^\s*(?:(?:please|pls|can you|could you|would you|will you|just|now|ok|okay|right|so|and|then|hey|mate|driver|let''?s)\s*,?\s*)*(go|drive|carry on|continue|keep going|keep driving|head|bear)\w* (straight( on| ahead)?|on|ahead|past|over|under|along|across|into|onto|towards?)\b(?! (on )?thr(ough|u)\b)'  # "just drive on through" a broken light is the light's
+      - '^\s*(?:(?:please|pls|can you|could you|would you|will you|just|now|ok|okay|right|so|and|then|hey|mate|driver|let''?s)\s*,?\s*)*(go|drive|carry on|continue|keep going|keep driving|head(?!way)|bear)\w* (straight( on| ahead)?|on|ahead|past|over|under|along|across|into|onto|towards?)\b(?! (on )?thr(ough|u)\b)'  # "just drive on through" a broken light is the light's
       - '^\s*(?:(?:please|pls|can you|could you|would you|will you|just|now|ok|okay|right|so|and|then|hey|mate|driver|let''?s)\s*,?\s*)*(come|get|pull|peel)\w* off (at|here|there|now|onto|into|after|before|(the|this|that) (motorway|highway|freeway|interstate|dual carriageway|main road|ring road|expressway))\b'
       - '^\s*(?:(?:please|pls|can you|could you|would you|will you|just|now|ok|okay|right|so|and|then|hey|mate|driver|let''?s)\s*,?\s*)*(take|use|join|exit|get on)\w* (the |this |that |next |a |our )?([\w-]+ ){0,2}(slip ?road|exit|ramp|off-?ramp|on-?ramp|turn-?off|turning|junction|motorway|highway|freeway|road|street|avenue|bridge|tunnel)\b'
       - '^\s*(?:(?:please|pls|can you|could you|would you|will you|just|now|ok|okay|right|so|and|then|hey|mate|driver|let''?s)\s*,?\s*)*(overtake|pass|get past|go past|get ahead of|undertake|get in front of)\w* (the|that|this|those|these|him|her|them|my|our)\b'
