@@ -3737,3 +3737,41 @@ def test_headway_a_choice_handed_over_a_named_thing_turned_up_and_an_amount_said
     if "bump" in text:
         (a,) = translator.translate(text).program
         assert a.configMode == "add"
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # Spanish mixed into English is read as its English (kb/vocabulary.yaml: mixed_in)
+        ("Frena más suave, mi hijo se marea.", {"normal.min_acc": "up"}),
+        ("bajale 10 km/h, we're not in a race", {"max_vel": -2.7778}),
+        ("Quédate en el carril de la derecha, please.", {"lane_prefer": "RIGHT"}),
+        ("Cámbiate un carril a la izquierda when it's safe.", {"lane_change.request": "LEFT"}),
+        (
+            "Más rápido, pero keep like 15 metres from the car in front.",
+            {
+                "max_vel": "up",
+                "common.safe_distance_margin": 15.0,
+            },
+        ),
+        # the car asked in the third person is no vehicle to keep a gap from: "when it stops
+        # behind something" is the stopping gap
+        (
+            "Can you ask the car to leave more room when it stops behind something blocking the road?",
+            {"stop_margin": "up"},
+        ),
+    ],
+)
+def test_spanish_mixed_in_and_the_car_asked_in_the_third_person(translator, text, values) -> None:
+    _assert_program(translator, text, values)
+
+
+def test_spanish_destinations_are_unsupported_and_a_quoted_sign_is_no_request(translator) -> None:
+    for text in ("Llévame al aeropuerto, please.", "Déjame aquí, en la esquina."):
+        r = translator.translate(text)
+        assert r.program == () and r.relevant and r.supported is False, (text, r.reason)
+    # a sign's words quoted, then talk: the quotation alone is no clause that asks
+    r = translator.translate(
+        "'Keep left unless overtaking', that's what the sign says, funny how nobody does"
+    )
+    assert r.program == () and not r.relevant, r.why

@@ -104,6 +104,8 @@ _GET_BEHIND = re.compile(
 # the sentences of a text, and one that opens by naming the car it speaks to ("Car, slow down")
 _SENTENCE = re.compile(r"(?:[^.!?]|[.!?](?!\s|$))+[.!?]*")  # (not at "1.2": no space after)
 _CAR_ADDRESSED = re.compile(r"((hey|ok|okay) )?car\b")
+# a text that is all one quotation: "'keep left unless overtaking'" is the sign's, no request
+_QUOTED_ONLY = re.compile(r"^\s*['\"\u2018\u201c][^'\"\u2019\u201d]*['\"\u2019\u201d][\s.!?,]*$")
 # the car told of as the one to do it: "I'm telling the car to ignore the lights"
 # (normalised, the filler "car" is gone: "telling the to ignore ...")
 _CAR_TOLD = re.compile(r"\b(tell|ask|get|want|need|make)\w* (the|this|our|my) (car |vehicle )?to\b")
@@ -321,7 +323,7 @@ class OfflineTranslator:
             for c in clauses
             if c.family
             for t in {c.text, c.core, c.own}
-            if t == c.text or len(t.split()) >= 4
+            if t == c.text or (len(t.split()) >= 4 and not _QUOTED_ONLY.match(t))
         ]
         # a question asked and then set aside ("how many feet is a meter? whatever, keep 40
         # feet to the car in front"): what follows it is said on its own
@@ -2190,7 +2192,7 @@ _THAN_THAT = re.compile(
 _THEN_BEFORE = re.compile(r"\b(then|after that|afterwards)\W*$")
 _CONTRAST = re.compile(r"\s*,?\s*\b(but|however|though|still)\b\s*")
 _STOPPING = re.compile(
-    r"\b(when|whenever|if|once|as|before|every time) (you|we)( have to| need to| must| might| do| are|'re|"
+    r"\b(when|whenever|if|once|as|before|every time) (you|we|it|the car)( have to| need to| must| might| do| are|'re|"
     r"'ve to|'ve got to| have got to| got to| gotta)? ?"
     r"(stop|halt|pull up|come to a (stop|halt))\w*|"
     # "if there's sheep on the road and you've to stop, ..."
@@ -2250,7 +2252,8 @@ _LIMIT_RELATIVE = re.compile(
 # what only the ego's own driving has: another road user's speed is not ours to complain about
 _OWN_MOTION = frozenset({"max_vel", "normal.max_acc", "normal.min_acc"})
 _VEHICLE = re.compile(
-    r"\b(car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|"
+    # (not the car asked: "can you ask the car to leave more room when it stops ...")
+    r"\b((?<!ask the )(?<!tell the )(?<!asking the )(?<!telling the )car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|"
     r"tractor|coach|pickup|lead|driver|traffic)\b"
 )
 # a person on foot in the ego's way: the gap to them is kept when stopping

@@ -55,6 +55,11 @@ class VocabularyDoc(Strict):
         description="a mapping of a variant spelling (dialect, text-speak, a common typo) to the "
         "standard word it is read as",
     )
+    mixed_in: dict[str, str] | None = Field(
+        None,
+        description="a mapping of a word or phrase of another language that speakers mix into "
+        "English (code-switching: 'frena más suave') to the English it is read as",
+    )
     spelling_before: dict[str, dict[str, str]] | None = Field(
         None,
         description="a mapping of a variant spelling that stands for two words to the word it is "
@@ -240,6 +245,10 @@ def load(root: Path | None = None) -> Vocabulary:
         direction[sense] = re.compile(rf"\b(?:{_alternation(forms)})\b")
     complaint = _patterns(doc, "complaint", "a complaint pattern", r"\b")
     spelling = {str(v).lower(): w.lower() for v, w in (data.get("spelling") or {}).items()}
+    # words of another language are read as their English, like a variant spelling; a spelling
+    # of the same text wins (it is this project's English)
+    for v, w in (data.get("mixed_in") or {}).items():
+        spelling.setdefault(str(v).lower(), str(w).lower())
     concepts = {str(w).lower() for w in data.get("concepts") or []}
     words = concepts | set(data.get("not_slips") or [])
     for word in sorted(concepts):
