@@ -3775,3 +3775,55 @@ def test_spanish_destinations_are_unsupported_and_a_quoted_sign_is_no_request(tr
         "'Keep left unless overtaking', that's what the sign says, funny how nobody does"
     )
     assert r.program == () and not r.relevant, r.why
+
+
+@pytest.mark.parametrize(
+    "text, param",
+    [
+        # "a few more" states no number: more of it, set on the request's side (no "add 3")
+        ("Stay a few more seconds behind the car in front, please", "common.idling_time"),
+        ("hang back a few more seconds behind the fella in front, would you", "common.idling_time"),
+        ("give it a few more seconds before passing the broken-down car", "stop_duration"),
+    ],
+)
+def test_a_few_more_is_more_by_no_stated_amount(translator, text, param) -> None:
+    (a,) = translator.translate(text).program
+    p = catalog.BY_NAME[param]
+    assert a.paramSelect == param and a.configMode == "set", (text, a)
+    assert float(a.configAction) > float(p.default), (text, a)
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # fractions of a unit, in words or digits, and "N and a quarter"
+        ("brake at no more than a quarter of a g", {"normal.min_acc": -2.4517}),
+        ("make the time gap three quarters of a second longer", {"common.idling_time": 0.75}),
+        ("keep 3/4 of a second headway", {"common.idling_time": 0.75}),
+        ("decelerate at 1/2 m/s2", {"normal.min_acc": -0.5}),
+        ("set the following gap to two and a quarter seconds", {"common.idling_time": 2.25}),
+        # a share said as a fraction
+        ("drop the speed by a tenth", {"max_vel": 12.501}),
+        # a radio call sign is no value
+        ("Unit 4, copy that, reduce speed to 30 km/h, over.", {"max_vel": 8.3333}),
+    ],
+)
+def test_fractions_shares_and_call_signs(translator, text, values) -> None:
+    _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # a question announced, then asked: no request
+        "Readers want to know: does this thing really brake gently?",
+        # a request only supposed, then a question about compliance
+        "So if I asked you to drive on the wrong side of the road, you'd just do it?",
+        # a call sign and a road "closed": no gap of 7 m
+        "Car 7, be advised, road closed ahead, over.",
+    ],
+)
+def test_a_question_announced_a_request_supposed_and_a_closed_road_make_no_action(
+    translator, text
+) -> None:
+    assert translator.translate(text).program == ()

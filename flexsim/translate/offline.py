@@ -104,6 +104,9 @@ _GET_BEHIND = re.compile(
 # the sentences of a text, and one that opens by naming the car it speaks to ("Car, slow down")
 _SENTENCE = re.compile(r"(?:[^.!?]|[.!?](?!\s|$))+[.!?]*")  # (not at "1.2": no space after)
 _CAR_ADDRESSED = re.compile(r"((hey|ok|okay) )?car\b")
+# the families a condition names as a situation (an obstacle, people crossing, a light), in whose
+# light the request after it is read
+_SITUATIONS = ("use_opposite_lane", "stop_duration", "stop_margin", "use_flag")
 # a text that is all one quotation: "'keep left unless overtaking'" is the sign's, no request
 _QUOTED_ONLY = re.compile(r"^\s*['\"\u2018\u201c][^'\"\u2019\u201d]*['\"\u2019\u201d][\s.!?,]*$")
 # the car told of as the one to do it: "I'm telling the car to ignore the lights"
@@ -648,7 +651,14 @@ class OfflineTranslator:
             main = _PURPOSE.split(c.text, maxsplit=1)[0]
             found = self._family_of(main) if main != c.text else (None, 0.0, ())
             found = found if found[0] else self._family_of(c.text)
-            if c.own and c.own != c.text and _CONDITION.match(c.text.strip()):
+            if (
+                c.own
+                and c.own != c.text
+                and _CONDITION.match(c.text.strip())
+                # (but a condition that names a situation reads the request in its light: "if
+                # something is blocking us, you stay in your lane and wait" is no way round)
+                and found[0] not in _SITUATIONS
+            ):
                 # "when you reduce speed, please brake more softly": the condition says when, the
                 # request what; its concept is the request's when it names one
                 # (not "when you speed up, do it more slowly": "it" is the condition's doing; nor
@@ -2150,7 +2160,9 @@ _COUNTED = re.compile(
     r"(big|huge|small|tiny|single|whole|long|quick|sudden|sharp|hard|massive|giant|great) [a-z]+)\b"
 )
 _NAMED_BY_NUMBER = re.compile(
-    r"\b(number|no\.?|#|route|line|platform|gate|bay|stand|bus|tram|flight|room|house|apartment|"
+    # (a radio call sign too: "car 7, be advised", "unit 4, copy")
+    r"\b(number|no\.?|#|route|line|platform|gate|bay|stand|bus|tram|flight|room|house|apartment|car|"
+    r"van|truck|taxi|cab|vehicle|crew|team|call sign|callsign|"
     r"flat|unit|building|terminal|pier|rule|section|article|paragraph|clause|regulation|code|"
     # a place in time by its number: "most forget by week two", "on day 3", "in year 2"
     r"week|day|month|year|lesson|level|round|stage|season|episode|chapter|page)\s*$"

@@ -334,6 +334,9 @@ _HYPOTHETICAL = re.compile(
     r"^(i'?d|i would|i could|i'?ll|i will) never (have|be|do|want|wait|drive|dare|get|manage)\b|"
     # a time of the speaker's past: "when I did deliveries we used to overtake ..."
     r"^when (i|we|he|she|they|my [\w-]+) (did|drove|worked|lived|had|used to|was|were|went|\w+ed)\b|"
+    # a request only supposed: "so if I asked you to drive on the wrong side, you'd just do it?"
+    r"^((so|and|but|okay|ok|right|now)( ,)? )?(even )?(what )?if (i|we|someone|somebody|anyone|a "
+    r"passenger|a rider|you were) (asked|told|wanted|ordered|said|instructed|begged|were to)\b|"
     # what something would be somewhere else: "in mumbai that would be a parking spot"
     r"^in [\w'-]+( [\w'-]+)? (that|it|this|there) would (be|have been|count as|make|mean)\b"
 )
@@ -514,7 +517,18 @@ def not_a_request(clause: str) -> str | None:
         return "said to someone not driving the car"
     if _TOLD_OF_OTHERS.search(c):
         return "advice others are given, told of"
+    if _QUESTION_ANNOUNCED.match(c):
+        return "a question announced"
     return None
+
+
+# a question announced before it is asked: "readers want to know: does this thing really brake
+# gently?" (not "I wonder if you could ...", which asks politely)
+_QUESTION_ANNOUNCED = re.compile(
+    r"^([\w'-]+ ){0,3}(want|wants|wanted|would like|'d like|need|needs|are dying|is dying) to know\b"
+    r"(?! (why|how) (you|u) (don'?t|can'?t|won'?t)\b)|"
+    r"^(one |a |quick |another )?question( for you)?\s*[:,.]?\s*$|^let me ask (you )?(something|this|a question)\b"
+)
 
 
 # a request passed on is said to the car: "my carer says i should ask you to go slower"

@@ -44,6 +44,7 @@ ignore:  # waiting behind an obstacle is not following a vehicle
   - (closer|close|nearer|further|farther|tighter)( [\w-]+)? in time  # a gap in time is the headway
   - (minutes?|mins?|hours?|an hour|days?) behind\b|behind (schedule|time)\b  # "running ten minutes behind": late
   - \bsit(ting)? tight\b  # "just sit tight behind it": wait, no closer gap
+  - \bclos(ed|ure|ures)\b  # "road closed ahead": shut, no nearness
 hints:
   - close
   - behind
