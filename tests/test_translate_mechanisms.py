@@ -3827,3 +3827,20 @@ def test_a_question_announced_a_request_supposed_and_a_closed_road_make_no_actio
     translator, text
 ) -> None:
     assert translator.translate(text).program == ()
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # a deceleration said as a magnitude is on the harder side of the default: the target
+        ("brake as hard as 3 m/s2 if needed", {"normal.min_acc": -3.0}),
+        ("Allow stronger deceleration, like 2.5 m/s^2.", {"normal.min_acc": -2.5}),
+        # a cap said after the number and what it is for
+        ("Use 1.5 m/s² for braking, no harder", {"normal.min_acc": -1.5}),
+        ("wait 5 seconds, no longer", {"stop_duration": 5.0}),
+    ],
+)
+def test_a_deceleration_said_as_a_magnitude_and_a_cap_after_the_number(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)

@@ -2015,8 +2015,10 @@ class OfflineTranslator:
         )
         if q is None:
             q = own[0]
-            # (50 km/h is the default 13.89 m/s, said in another unit: on neither side)
-            gap = q.value - float(p.default)
+            # (50 km/h is the default 13.89 m/s, said in another unit: on neither side; a
+            # deceleration is said as a magnitude, "as hard as 3 m/s2" is -3)
+            said_value = -abs(q.value) if p.high is not None and p.high <= 0 else q.value
+            gap = said_value - float(p.default)
             side = 0 if abs(gap) < 0.01 else (gap > 0) - (gap < 0)
             # ("add 5 km/h to your speed" is a change by it, not a speed that describes)
             by = (
@@ -2439,7 +2441,8 @@ _PLACE_PHRASE = re.compile(
 # a bound said after a number: "go 40 mph, not a hair more", "20 m, no less"
 _CAP = re.compile(
     r"(and |but )?(not|no|never) (a |one |1 )?([\w-]+ )?(more|faster|quicker|higher|over|above|"
-    r"further|less|slower|lower|under|below|closer|nearer)"
+    r"further|less|slower|lower|under|below|closer|nearer|harder|firmer|stronger|softer|gentler|"
+    r"longer|shorter)"
 )
 # a number followed by where it is kept: "3 metres short of people", "half a metre from it"
 _TARGET_AFTER = re.compile(
@@ -2448,7 +2451,9 @@ _TARGET_AFTER = re.compile(
     r"in total|total|altogether|all told|all in all|overall|only|just|"  # "wait 5 seconds only"
     r"distance|margin|buffer|space|max|maximum|tops|at most|or (less|so|under|below)|"
     r"(is|are|would be|will be|should be) (plenty|enough|fine|ok|okay|sufficient|loads|good|right)|"
-    rf",? ?{_CAP.pattern})\b"  # "go 40 mph, not a hair more": a cap said after the number
+    # "go 40 mph, not a hair more", "use 1.5 m/s² for braking, no harder": a cap said after the
+    # number (and what it is for)
+    rf"(for ([\w-]+ ){{1,2}})?,? ?{_CAP.pattern})\b"
 )
 _ADD = re.compile(r"\b(add|plus|put on)\s*(another |an extra |a further |about |around )?$")
 _SUBTRACT = re.compile(
