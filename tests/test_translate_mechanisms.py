@@ -3844,3 +3844,22 @@ def test_a_deceleration_said_as_a_magnitude_and_a_cap_after_the_number(
     translator, text, values
 ) -> None:
     _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # the words quoted, then taken up by the speaker
+        ('"Reduce speed now", says the sign, so do that please.', {"max_vel": "down"}),
+        # a noun phrase asked for whose noun is a verb's form
+        ("any chance of a gentler stop next time?", {"normal.min_acc": "up"}),
+        ("a smoother stop please", {"normal.min_acc": "up"}),
+    ],
+)
+def test_a_quote_taken_up_and_a_noun_phrase_asked_for(translator, text, values) -> None:
+    _assert_program(translator, text, values)
+
+
+def test_no_more_no_less_says_no_way(translator) -> None:
+    # exactly the limit: "no" does not turn "less" into "more"
+    assert translator.translate("do the speed limit, no more no less").program == ()

@@ -137,9 +137,20 @@ _SUBJECT_DROPPED = re.compile(
 )
 
 
+# a noun phrase asked for, its noun a verb's form: "a gentler stop next time", "a smoother ride"
+# (no subject "a gentler" and verb "stop")
+_NOUN_PHRASE_ASKED = re.compile(
+    r"^(a|an|some)( (little|bit|lot|touch))? ([a-z]+er|more [a-z]+|less [a-z]+) "
+    r"(stop|start|brake|drive|ride|go|launch|pull away)( next time| please| this time| from now on)*"
+    r"[\s.!?]*$"
+)
+
+
 def describes(clause: str) -> bool:
     """The clause has a subject before its verb (a statement), not a verb first (a request)."""
     c = clause.strip()
+    if _NOUN_PHRASE_ASKED.match(c):
+        return False
     return bool(
         _GERUND_STATEMENT.match(c)
         or _STATEMENT.match(c)
@@ -548,7 +559,10 @@ _ENDORSED = re.compile(
     r"[,.?!] (that'?s|that is|which is|it'?s) (what|how) (my|our|his|her|the|they) ([\w-]+ ){0,3}"
     r"(always |once |used to )?(said|says|say|taught|teaches|told|tell)\b|"
     # "... to the car ahead. my instructor always said so"
-    r"[,.?!] (my|our|his|her|the) ([\w-]+ ){0,3}(always |once |used to )?(said|says|say) so\b"
+    r"[,.?!] (my|our|his|her|the) ([\w-]+ ){0,3}(always |once |used to )?(said|says|say) so\b|"
+    # the words quoted, then taken up: '"reduce speed now", says the sign, so do that please'
+    r"[,.?!] (so |then |just |and )*(do|follow|obey|heed|respect)( please)? (that|it|this|"
+    r"what (it|the sign|the app|the nav|they|he|she) (says|said))\b"
 )
 
 

@@ -443,6 +443,12 @@ def normalize(text: str) -> str:
     t = re.sub(
         r"\ba few (?=(?:more|extra) (?:seconds|secs|metres|meters|feet|yards|m)\b)", "some ", t
     )
+    # "do the speed limit, no more no less": exactly, no way to go ("no" would turn "less" round)
+    t = re.sub(
+        r"\b(?:no more,? (?:and )?no less|neither more nor less|not more,? not less)\b",
+        "exactly",
+        t,
+    )
     # "for the next couple of minutes": the count without its "a"
     t = re.sub(r"\b(next|following|coming) couple(?: of)?\b", r"\1 two", t)
     t = re.sub(r"\b(next|following|coming) few\b", r"\1 three", t)
