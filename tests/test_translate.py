@@ -178,6 +178,18 @@ def test_an_entry_subsuming_another_familys_entry_is_refused_with_its_position(
         kb.load(root=root)
 
 
+def test_an_upsetting_entry_of_another_family_is_refused(tmp_path: Path) -> None:
+    root = _copy_kb(tmp_path)
+    f = root / "entries" / "speed.yaml"
+    f.write_text(f.read_text().replace("upsetting: speed_down", "upsetting: decel_gentle", 1))
+    with pytest.raises(
+        kb.KBError,
+        match=r"speed\.yaml:\d+:\d+: family max_vel: upsetting 'decel_gentle' is not an entry "
+        r"of max_vel",
+    ):
+        kb.load(root=root)
+
+
 def test_a_bad_vocabulary_sense_is_refused_with_its_position(tmp_path: Path) -> None:
     root = _copy_kb(tmp_path)
     text = (kb.kb_dir() / "vocabulary.yaml").read_text().replace("  down:\n", "  downward:\n")

@@ -3863,3 +3863,21 @@ def test_a_quote_taken_up_and_a_noun_phrase_asked_for(translator, text, values) 
 def test_no_more_no_less_says_no_way(translator) -> None:
     # exactly the limit: "no" does not turn "less" into "more"
     assert translator.translate("do the speed limit, no more no less").program == ()
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # the concept as it is upsets someone, no word says which way: eased (entries' upsetting)
+        ("your acceleration is making me feel sick", {"normal.max_acc": "down"}),
+        ("the braking is making me sick", {"normal.min_acc": "up"}),
+        ("your speed is scaring me", {"max_vel": "down"}),
+        # "jump a red" is running it, and a cue in a concession says nothing either way
+        ("never jump a red, even if it's broken", {"use_flag": True}),
+        ("never run a red, even if it's broken", {"use_flag": True}),
+    ],
+)
+def test_a_concept_that_upsets_is_eased_and_a_concession_says_no_way(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)

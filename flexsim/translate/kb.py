@@ -124,6 +124,11 @@ class EntriesFileDoc(Strict):
     base: str | None = Field(
         None, description="an entry id: what a bare mention means when no entry cue speaks"
     )
+    upsetting: str | None = Field(
+        None,
+        description="an entry id: what is meant when the concept as it is upsets someone and no "
+        "entry cue speaks ('your acceleration is making me sick': gentler)",
+    )
     entries: list[EntryDoc] = Field(description="a list of entries")
 
 
@@ -265,6 +270,7 @@ class Family:
     ignore: tuple[
         Cue, ...
     ] = ()  # spans that look like this family but are not ("a slow truck ahead")
+    upsetting: str | None = None  # the entry meant when the concept, as it is, upsets someone
     at: str = field(default="", compare=False)  # file:line:column of `base`, for messages
     # cues read only when no clause of the sentence names a concept: a manoeuvre's bare shape
     # ("stop just after the bridge") must neither hide nor outvote a parameter's cue
@@ -338,6 +344,12 @@ def load(kind: str = "ours", root: Path | None = None) -> KnowledgeBase:
             raise _bad(
                 f"{fam.at}: family {fam.name}: base {fam.base!r} is not an entry"
                 f"{catalog.suggest(fam.base, entries)}"
+            )
+        up = fam.upsetting
+        if up is not None and (up not in entries or entries[up].family != fam.name):
+            raise _bad(
+                f"{fam.at}: family {fam.name}: upsetting {up!r} is not an entry of {fam.name}"
+                f"{catalog.suggest(up, entries)}"
             )
     for e in entries.values():
         if e.opposite and e.opposite not in entries:
@@ -451,6 +463,7 @@ def _load_family(path: Path) -> list[Family]:
             topic,
             entries,
             base=base,
+            upsetting=data.get("upsetting"),
             ignore=_cues(doc, ("ignore",), 0.0),
             at=doc.where(("base",)),
         )

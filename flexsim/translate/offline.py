@@ -1545,7 +1545,12 @@ class OfflineTranslator:
                             (m.start(), m.end(), cue.weight, e.id, m.group(0), cue.immune)
                         )
         # "broken or not", "whether it's broken or not": a concession says nothing either way
-        chosen = [m for m in _non_overlapping(matches) if not _CONCESSION.match(text[m[1] :])]
+        # ... nor does a cue in a concession: "never jump a red, even if it's broken"
+        chosen = [
+            m
+            for m in _non_overlapping(matches)
+            if not _CONCESSION.match(text[m[1] :]) and not _CONCEDED.search(text[: m[0]])
+        ]
         asked = [m for m in chosen if ask[0] <= m[0] and m[1] <= ask[1]]
         if (
             not asked
@@ -1668,6 +1673,10 @@ class OfflineTranslator:
                     f"{verb[0]}, the words {said[best]} say {side}"
                 )
             return chosen_entry, f"cues {said[best]}"
+        if fam.upsetting is not None and effect:
+            # "your acceleration is making me feel sick": the concept as it is upsets, and no
+            # word says which way; the family says what easing it means (gentler, slower)
+            return self.kb.entries[fam.upsetting], "upsetting as it is: eased"
         if fam.base is not None:
             if not any(c.weight >= 1.0 and c.pattern.search(text) for c in fam.topic):
                 # "stop just past the traffic cone": a hint ("cone", "around") says what the
@@ -2406,6 +2415,7 @@ _ATTITUDE = re.compile(
 _LONE_ADVERB = re.compile(r"^\s*(\w+ly)( please)?\s*[.!?]*\s*$")
 _ANOTHER = re.compile(r"\b(another|an extra|extra|a further|an additional|additional)\s*$")
 _CONCESSION = re.compile(r"^\s*(or not|or no|either way)\b")
+_CONCEDED = re.compile(r"\b(even if|even when|even though|even where)\b(?!.* , )[^,]*$")
 _ANAPHOR = re.compile(r"\b(them|him|her|those|these|folk|people|the person)\b")
 _ONE_LANE = re.compile(r"\b(one|a|1|the next|single) lane\b(?! change)|\bover a lane\b")
 _STAY_THERE = re.compile(

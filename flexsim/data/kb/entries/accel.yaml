@@ -1,5 +1,6 @@
 # Acceleration: planning / velocity_smoother / normal.max_acc (m/s^2, default 1.0, 0.3 to 3.0).
 param: normal.max_acc
+upsetting: accel_gentle  # "your acceleration is making me sick: gentler"
 strong:
   - '(easy|easier|gentle|gentler|light|lighter|soft|softer|go easy|take it easy|less (aggressive|hard|heavy|rough|harsh)|not so (aggressive|hard|heavy|rough|harsh)) on the (accelerator|throttle|gas|gas pedal|pedal)\b'
   - '([\w''-]+ ){0,4}(every time|whenever|each time|when|as soon as|once|as) (the )?(traffic )?lights? (goes|go|turns?|changes?|is) green'

@@ -1,6 +1,7 @@
 # Braking: planning / velocity_smoother / normal.min_acc (m/s^2, negative, default -1.0, -3.0 to -0.3).
 # Gentler braking is a value nearer 0 (direction up); harder braking is more negative (down).
 param: normal.min_acc
+upsetting: decel_gentle  # "the braking is making me sick: gentler"
 strong:
   # how to brake when the car stops: "brake firmer when you need to stop" is the braking, not the
   # stopping gap its condition names

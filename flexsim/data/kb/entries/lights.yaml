@@ -19,6 +19,7 @@ topic:
   - (light|signal)s?('s| has| have|'ve) been (broken|stuck|out|dead|faulty|red|on red)
   - signals? (is|are|seems?|looks?) (broken|stuck|out|dead|faulty)
   - run the red
+  - (run|runs|ran|running|jump|jumps|jumped|jumping) (a|the|any) (red|reds|lights?)\b  # "never run a red"
   - (wait|waiting) for (the )?green
   - lights?
 ignore:  # "when the light turns green" says when, not what to do with the lights
@@ -55,6 +56,7 @@ entries:
       - '!(don''t|do not|no need to|never) bother (with|about|stopping for|waiting for) (the |any |these |those |that |this )?([\w-]+ )?(traffic )?(lights?|signals?)'
       - 'waving (cars|us|traffic|everyone|people) (through|on)'
       - 'run\w* (any |the |a |an |through |every )?(red|reds|yellow|yellows|amber|ambers|lights?|signals?)'
+      - '(jump|jumps|jumped|jumping|shoot|shooting|blow|blowing|blast|blasting) (any |the |a |an |through |every )?(red|reds|amber|ambers|lights?|signals?)'  # "jump a red": run it
       - '(go|drive|carry on|keep going|proceed|move)\w* (on )?(anyway|regardless|all the same)\b'  # "the light's red, go anyway"
       - '(drive|go|roll)\w* (thru|through) (them|it)\b'  # "the signals are out of whack, drive thru them"
       - 'run\w* (them|it)\b'  # "the lights are so pretty, don't run them though": said of the lights

@@ -2,6 +2,7 @@
 # `value.direction` says on which side of the default a vague request lands; `value.vague` is the
 # value used when no number is stated. A stated number is converted from the spoken unit and wins.
 param: max_vel
+upsetting: speed_down  # "your speed is scaring me: slower"
 strong:
   - '(give|giving) (it|her|the car) (some|more|a bit of|a little|a touch of)? ?(gas|juice|welly|beans|throttle)\b(?! (when|from|as|at|off|after))'
   - '(step|stepping|hit|hitting) on the (gas|accelerator)\b(?! (when|from|as|at|off|after))'
