@@ -3881,3 +3881,19 @@ def test_a_concept_that_upsets_is_eased_and_a_concession_says_no_way(
     translator, text, values
 ) -> None:
     _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # "it's not like X" negates X
+        ("it's not like we're in a hurry", {"max_vel": "down"}),
+        # a correction set off by dashes, as with commas
+        (
+            "Please slow down to 30 km/h — actually 25 — for the next two minutes.",
+            {"max_vel": 6.9444},
+        ),
+    ],
+)
+def test_not_like_negates_and_a_correction_between_dashes(translator, text, values) -> None:
+    _assert_program(translator, text, values)

@@ -398,6 +398,14 @@ def normalize(text: str) -> str:
         .replace("\u201d", '"')
     )
     t = t.replace("\u00b2", "^2")
+    # a correction set off by dashes is one said with commas: "slow down to 30 km/h — actually
+    # 25 — for two minutes" (other dashes stay: "one second - car, move left" is no timer)
+    t = re.sub(
+        r"\s+[-\u2013\u2014]+\s+((?:actually|no|sorry|wait|make it|i mean|or rather|rather)\b"
+        r"[^-\u2013\u2014]*?)(?:\s+[-\u2013\u2014]+\s+|(?=[.!?]*$))",
+        r", \1, ",
+        t,
+    )
     t = re.sub(r"\s+", " ", t).strip()
     # "so, okay, two things, well three, no, two: stop weaving ...": the count of what follows
     # is no part of it
@@ -442,6 +450,12 @@ def normalize(text: str) -> str:
     # dataset). Read as "some": the cues that name a gap in seconds still read it
     t = re.sub(
         r"\ba few (?=(?:more|extra) (?:seconds|secs|metres|meters|feet|yards|m)\b)", "some ", t
+    )
+    # "it's not like we're in a hurry" is "we're not in a hurry": the negation is the clause's
+    t = re.sub(
+        r"\b(?:it'?s|it is|it isn'?t|it's not) (?:not )?(?:like|as if|as though) (we|you|i)('re| are|'m| am) ",
+        r"\1\2 not ",
+        t,
     )
     # "do the speed limit, no more no less": exactly, no way to go ("no" would turn "less" round)
     t = re.sub(
