@@ -3897,3 +3897,55 @@ def test_a_concept_that_upsets_is_eased_and_a_concession_says_no_way(
 )
 def test_not_like_negates_and_a_correction_between_dashes(translator, text, values) -> None:
     _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # a sign's or an app's words quoted, closed with a comma, then the speaker's request
+        (
+            "The sign says 'Keep left unless overtaking', so keep to the left lane.",
+            {"lane_prefer": "LEFT"},
+        ),
+        ("The sign says 'Ice on road', so brake gently from now on.", {"normal.min_acc": "up"}),
+        # "sat behind ... for 15 seconds" is the wait, no timer
+        (
+            "I'd rather you sat behind a broken-down van for 15 seconds before going round it",
+            {"stop_duration": 15.0},
+        ),
+        # stopping a doing is no stopping gap
+        ("stop flooring it away from the lights", {"normal.max_acc": "down"}),
+        # taking back alone makes what follows the correction
+        (
+            "Slow down by a third, no, scratch that, slow down by 15 km/h.",
+            {"max_vel": -4.1667},
+        ),
+        # "a full hundred" is a hundred
+        (
+            "Leave a full hundred metres to the car in front.",
+            {"common.safe_distance_margin": 100.0},
+        ),
+    ],
+)
+def test_a_sign_quoted_then_a_request_a_wait_sat_a_doing_stopped_and_a_taking_back(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # still quoting after the first quotation closes
+        "The sat nav said 'keep left' and then 'keep right', it keeps changing its mind.",
+        # claims others make, reported, and the speaker's own doing to come
+        "Reviewers say these cars wait too long behind parked lorries.",
+        "The article I read says these cars brake too hard; I'll believe it when I see it.",
+        # taken back, nothing instead
+        "change lanes to the left, scratch that",
+    ],
+)
+def test_quoting_on_a_claim_reported_and_a_request_taken_back_make_no_action(
+    translator, text
+) -> None:
+    assert translator.translate(text).program == ()

@@ -67,6 +67,9 @@ _DESCRIPTIVE = re.compile(
     r"it (keeps|is|was|has|seems|looks|feels|brakes|stops)|they'?re|that'?s|"
     r"(that|this|the|these|those) \w+( \w+){0,2} (is|are|was|were|has|have|keeps?|seems?|looks?)|there'?s|there (is|are)|"
     r"people|someone|somebody|i think|my|he|she|they|because|since|as|now that|"
+    # the speaker's own doing to come: "i'll believe it when i see it" (a request is a wish:
+    # "i'll need you to slow down")
+    r"i'?ll|i will|i shall|"
     r"[\w-]+( light)? (means|meant|stands for)|"  # "red means stop": a definition
     # "35 km/h is pathetic": a value judged
     r"\d+(\.\d+)? ?(km/h|kmh|kph|mph|m/s|metres?|meters?|m|feet|ft|yards?|seconds?|secs?|s) "
@@ -949,6 +952,8 @@ class OfflineTranslator:
             and not speech_act.quotes(body[closed.end() :])
             # ("... yelling 'faster, faster!' on the rollercoaster": the sentence goes on)
             and not _GOES_ON.match(body, closed.end())
+            # ("... said 'keep left' and then 'keep right', ...": still quoting)
+            and not re.search(r"(?:(?<=\s)|^)['\"\u2018\u201c]\w", body[closed.end() :])
         ):
             # "the manual says 'keep right except to pass.' so please keep to the right lane":
             # the words quoted end with their closing mark; the sentence after is the speaker's.
@@ -2395,7 +2400,7 @@ _GOES_ON = re.compile(
 # words quoted, closed, and a sentence after them: "the manual says 'stop one metre before a
 # pedestrian.' that is too close" (an opening mark after a space, so no "driver's")
 _QUOTE_CLOSED = re.compile(
-    r"(?:(?<=\s)|(?<=:)|^)(['\"\u2018\u201c])[^'\"\u2019\u201d]{3,}?[.!?]?['\"\u2019\u201d][.!?]?(?=\s+\S)"
+    r"(?:(?<=\s)|(?<=:)|^)(['\"\u2018\u201c])[^'\"\u2019\u201d]{3,}?[.!?]?['\"\u2019\u201d][.!?,;]?(?=\s+\S)"
 )
 # a multiple asked: "double it", "twice the gap", "triple the wait"
 _TIMES = re.compile(
@@ -2534,6 +2539,10 @@ _CORRECTION_LEAD = re.compile(
     r"(make|call) (that|it)(?! off\b)(?! (a (bit|little|touch|lot|tad) |much |way )?(\w+er|more|less)\b)|"
     r"(forget that|never mind that|scratch that)(?!( [\w-]+)? (lanes?|merge|overtak\w*|request|idea|plan|thing|change|switch)\b)|"
     rf"forget it|correction|no wait|no actually|actually no|{_NO_THE_SIDE})\b( ,)? ?"
+)
+_TAKEN_BACK_ALONE = re.compile(
+    r"^((no|oh|uh|um|sorry|actually) ,? ?)*(scratch|forget|strike|never ?mind|cancel|ignore) (that|it)"
+    r"[.!]*$"
 )
 _TAKEN_BACK_LEAD = re.compile(
     r"^\s*(forget|ignore|never ?mind|scratch|disregard|cancel) (what|everything|all) (i|we) "
@@ -2870,8 +2879,17 @@ def _corrections(pieces: list[_Clause], coordinated: set[int]) -> tuple[list[_Cl
                 last = len(out)
             pending = None
             if not rest:
+                if _TAKEN_BACK_ALONE.match(t):
+                    # "slow down by a quarter, scratch that, slow down by 15 km/h": taking back
+                    # alone, as "no wait" alone, makes what follows the correction (not "I
+                    # mean" alone: "in seconds, I mean, not metres" restates)
+                    pending = c
                 continue
         out.append(c)
+    if pending is not None and last is None and _TAKEN_BACK_ALONE.match(pending.text.strip()):
+        # "change lanes to the left, scratch that": taken back, and nothing said instead (what
+        # follows, "I'm tired", is no request)
+        return out, {c.start for c in out if c.start < pending.start}
     if last is None:
         return pieces, set()
     first = 0

@@ -91,11 +91,16 @@ _WHO_STATEMENT = re.compile(
     r"[a-z]+ing)\b"
 )
 # a time of one's life gone by: "back in the day", "in my racing days", "back in our student days"
-_BYGONE = r"(back in the day|(back )?in (my|our|his|her|their|those|the old) ([\w-]+ ){0,2}days?|back then)"
+_BYGONE = (
+    r"(back in the day|(back )?in (my|our|his|her|their|those|the old) ([\w-]+ ){0,2}days?|back then|"
+    # "on the last test run we capped it at ...": a time gone by, by what happened in it
+    r"(on|during|in) (the|our|my) (last|previous|first) ([\w-]+ ){0,2}(run|trip|drive|test|ride|"
+    r"shift|time|journey|lap|session))"
+)
 _PAST = re.compile(
     rf"\b{_BYGONE}\b|"
     r"\b(was|were|did|had|took|went|got|made|came|saw|ran|drove|caught|hit|sat|stood|held|felt|"
-    r"broke|fell|blew|threw|spun|sped|lost|taught|brought|bought|fought|"
+    r"broke|fell|blew|threw|spun|sped|lost|taught|brought|bought|fought|kept|"
     # what one has done in a life: "I've never once been in the fast lane"
     r"(i|we)('ve| have) (never|always|often|ever|once|only ever)( once| ever)? (been|driven|had|seen|done|used|gone)|"
     r"yesterday|"
@@ -227,6 +232,8 @@ _WISH = re.compile(
     r"you (no longer|don'?t|do not|needn'?t|need not) (need|have|got) to|you no longer have to|"
     r"(should|must|needs? to|has to|have to|ought to|could) (be|get|stay|go|become)|"
     r"(would be|'d be) (nice|good|great|better|appreciated|lovely)|"
+    # "I'd feel better with a longer time gap": what would ease the speaker
+    r"^(i|we)('d| would) (feel|be) (better|safer|happier|calmer|more comfortable|more relaxed) (with|if)\b|"
     r"^(you|u) (choose|pick|decide) (the |your )?(lanes?|yourself)|"  # the choice handed back
     # a wish said to the car: "I wish you'd brake more smoothly", "I wish you wouldn't ..."
     r"^(honestly |really |oh )?i (just |really |do )?wish (you'?d|you would|you wouldn'?t|you would not|you could|you'?d stop)|"
@@ -530,7 +537,22 @@ def not_a_request(clause: str) -> str | None:
         return "advice others are given, told of"
     if _QUESTION_ANNOUNCED.match(c):
         return "a question announced"
+    if _CLAIMED.match(c):
+        return "a claim others make, reported"
     return None
+
+
+# what people or publications claim, reported: "critics say autonomous cars hesitate too long
+# behind vans", "the article I'm writing says these things brake too hard" (not a sign's or an
+# app's words, which instruct, nor "my wife says you should ...", a request passed on)
+_CLAIMED = re.compile(
+    r"^(the |my |this |that |our |an? |some |many |most )?([\w'-]+ ){0,4}?(critics|reviewers?|experts?|"
+    r"studies|study|reports?|articles?|papers?|readers|journalists|reporters|the news|research|"
+    r"researchers|skeptics|sceptics|commenters|commentators|people online|the internet|twitter|"
+    r"forums?|editors?|colleagues) ([\w'-]+ ){0,3}?(say|says|said|claim|claims|claimed|reckon|reckons|"
+    r"think|thinks|report|reports|reported|found|write|writes|wrote|argue|argues|insist|insists)"
+    r"( that)? (?!(you|u) (should|must|need to|have to|ought to)\b)"
+)
 
 
 # a question announced before it is asked: "readers want to know: does this thing really brake

@@ -262,10 +262,11 @@ _TIMER = re.compile(
 _WAIT_BEFORE = re.compile(
     r"\b(wait|waiting|waits|pause|linger|stay stopped|stand still|sit still|hold on|hold|stopped|"
     r"stationary|hang about|hang around|hanging about|hanging around|sit tight|idle|sit|sitting|"
-    r"hang back|hold back|"
+    r"hang back|hold back|sat|"
     r"give (it|them|him|her)|allow)\w*"
-    # "hold on behind them for about 15 sec": the wait, said after where it is
-    r"( (back )?behind (it|them|him|her|the [\w-]+|that [\w-]+))?\s*$"
+    # "hold on behind them for about 15 sec", "sat behind a stopped bus for 20 seconds": the
+    # wait, said after where it is
+    r"( (back )?behind (it|them|him|her|(the|that|this|a|an) ([\w-]+ )?[\w-]+))?( for)?\s*$"
 )
 _COMPARED_AFTER = re.compile(
     # "for 5 s before bypassing": a wait before a move, not how long the instruction holds
@@ -573,7 +574,8 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b(\w{2,}in)'(?=[\s,.!?;:]|$)", r"\1g", t)
     # "a full minute", "a whole second": the adjective is no part of the quantity
     t = re.sub(
-        r"\b(a|an) (?:full|whole|entire|solid|good) (second|minute|hour|met(?:er|re)|foot|yard|while)\b",
+        r"\b(a|an) (?:full|whole|entire|solid|good) (second|minute|hour|met(?:er|re)|foot|yard|while|"
+        r"hundred|dozen)\b",
         r"\1 \2",
         t,
     )

@@ -16,7 +16,7 @@ topic:
   - (pedestrian|zebra|school|foot) crossings?
   - crossing the (street|road)
   - (people|person|someone|kids|children|child|walkers?|school ?kids|elderly|man|woman|lady|guy|anyone)\b.{0,25}\b(crossing|cross|walking|on the road|in the road)
-  - (stop|stops|stopping|halt|halts)\b ([\w-]+ ){0,2}(further|farther|closer|nearer|short|back|earlier|well before|a bit before|sooner|further back|away)
+  - (stop|stops|stopping|halt|halts)\b (?!\w+ing\b)([\w-]+ ){0,2}(further|farther|closer|nearer|short|back|earlier|well before|a bit before|sooner|further back|away)  # not "stop flooring it away from the lights": stop doing it
   - (stop|stops|stopping|halt)\b ([\w-]+ ){0,2}(\d+(\.\d+)? (m|meters?|metres?|feet|foot|ft|yards?|car lengths?) )(before|from|in front|short|away|back|behind)
   - (stop|stops|stopping|halt)\b ([\w-]+ )?(from|for) (the|a|an|any|people|someone|anyone|pedestrians|obstacles|something|anything|stuff|things|whatever)\b(?! ([\w-]+ )?(traffic )?(lights?|signals?|reds?|greens?)\b)
   - (room|space|distance|gap|margin)\w* ([\w-]+ ){0,3}(when|while|as|whenever) (you |we )?(stop|halt|wait|brake)
