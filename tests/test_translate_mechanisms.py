@@ -3949,3 +3949,38 @@ def test_quoting_on_a_claim_reported_and_a_request_taken_back_make_no_action(
     translator, text
 ) -> None:
     assert translator.translate(text).program == ()
+
+
+@pytest.mark.parametrize(
+    "text, values, timer",
+    [
+        # "so" and a verb of asking opens the request (its reason before, no comma)
+        ("the nav says roadworks ahead so keep it under 20 mph", {"max_vel": 8.9408}, 10.0),
+        # a bound on how near is the gap
+        ("never get closer than 12 metres to the van", {"common.safe_distance_margin": 12.0}, 10.0),
+        # a change by an amount said before its comparative
+        ("make the acceleration 0.3 m/s2 gentler", {"normal.max_acc": -0.3}, 10.0),
+        # a span with no "for", and one and a half minutes
+        (
+            "use the oncoming lane to pass the lorry, next 45 secs only",
+            {"use_opposite_lane": True},
+            45.0,
+        ),
+        (
+            "keep a 3 second headway for the next minute and a half",
+            {"common.idling_time": 3.0},
+            90.0,
+        ),
+        # permission for a span is no wait
+        (
+            "passing parked cars on the other side is allowed for the next minute",
+            {"use_opposite_lane": True},
+            60.0,
+        ),
+    ],
+)
+def test_so_opens_a_request_a_bound_on_nearness_and_spans_said_loosely(
+    translator, text, values, timer
+) -> None:
+    _assert_program(translator, text, values)
+    assert all(a.timer == timer for a in translator.translate(text).program), text

@@ -48,6 +48,11 @@ _SPLIT = re.compile(
     r"|\s+(?=after (?:waiting|you'?ve waited|you wait|having waited|pausing) (?:for )?(?:\d|a |an |half))"
     # "my little brother is crying because you brake too hard": the reason is about the car
     r"|\s+(?=(?:because|cos|'cause|coz) (?:you|u)\b)"
+    # "the app says speed cameras ahead so keep it under 30 mph": "so" and a verb of asking
+    # opens the request the words before give the reason for
+    # (not "so slow", a degree: "this lane is so slow")
+    r"|\s+so (?=(?:keep|stay|slow down|go|drive|brake|use|stick|leave|wait|change|move|get|"
+    r"ignore|don't|do not|please|just|stop|take|hold|make|let|give|pull|hang|drop|ease)\b)"
     r")"
 )
 _GENERIC_UP = re.compile(
@@ -231,7 +236,9 @@ _IN_UNITS_TOO = re.compile(
     r"( (too|as well))?\s*[.!]*$"
 )
 _AFTER_BY = re.compile(
-    r"^\s*(more|less|faster|slower|quicker|extra|further|closer|longer|shorter|up|down|lower|higher)\b"
+    # ("make the braking 0.5 m/s² stronger": a change by that much)
+    r"^\s*(more|less|faster|slower|quicker|extra|further|closer|longer|shorter|up|down|lower|higher|"
+    r"stronger|harder|firmer|sharper|gentler|softer|weaker|smoother)\b"
     # "don't go over 20 mph down this street": where, not which way
     r"(?! (this|the|that|a|our|my) ([\w-]+ )?(street|road|hill|lane|motorway|highway|avenue|way|stretch|bit)\b)"
 )

@@ -258,12 +258,18 @@ _TIMER = re.compile(
     r"(?P<num>-?\d+(?:\.\d+)?)?\s*(?:more\s+)?(?P<unit>hours?|hrs?|minutes?|mins?|seconds?|secs?|s\b|h\b)"
     r"|(?P<num2>-?\d+(?:\.\d+)?)\s*(?:more\s+)?(?P<unit2>hours?|minutes?|mins?|seconds?|secs?)\s+(?:from now|more)"
     r"|for (?:the )?(?:next|coming) (?P<unit3>minute|hour)\b"
+    # the span said after a comma or "that's", with no "for": "..., next 30 secs only", "...,
+    # that's the next three minutes or so"
+    r"|(?:,\s*|\bthat'?s\s+)(?:the\s+)?(?:next|coming)\s+(?P<num4>\d+(?:\.\d+)?)\s*"
+    r"(?P<unit4>hours?|minutes?|mins?|seconds?|secs?)\b"
 )
 _WAIT_BEFORE = re.compile(
     r"\b(wait|waiting|waits|pause|linger|stay stopped|stand still|sit still|hold on|hold|stopped|"
     r"stationary|hang about|hang around|hanging about|hanging around|sit tight|idle|sit|sitting|"
     r"hang back|hold back|sat|"
-    r"give (it|them|him|her)|allow)\w*"
+    # ("allow 3 seconds before passing" is the wait; "passing is allowed for the next minute" is
+    # not)
+    r"give (it|them|him|her)|(?<!is )(?<!are )(?<!be )allow)\w*"
     # "hold on behind them for about 15 sec", "sat behind a stopped bus for 20 seconds": the
     # wait, said after where it is
     r"( (back )?behind (it|them|him|her|(the|that|this|a|an) ([\w-]+ )?[\w-]+))?( for)?\s*$"
@@ -350,8 +356,8 @@ def find_timer(text: str) -> Timer | None:
             continue
         if _COMPARED_AFTER.match(text[m.end() :]):
             continue  # "for three seconds longer (than usual)": a change of a time, not how long
-        unit = m.group("unit") or m.group("unit2") or m.group("unit3")
-        num = m.group("num") or m.group("num2")
+        unit = m.group("unit") or m.group("unit2") or m.group("unit3") or m.group("unit4")
+        num = m.group("num") or m.group("num2") or m.group("num4")
         if (
             m.group("unit")
             and num is None
@@ -464,6 +470,8 @@ def normalize(text: str) -> str:
         "exactly",
         t,
     )
+    # "for the next minute and a half": one and a half of it
+    t = re.sub(r"\b(next|following|coming) (minute|hour) and a half\b", r"\1 1.5 \2s", t)
     # "for the next couple of minutes": the count without its "a"
     t = re.sub(r"\b(next|following|coming) couple(?: of)?\b", r"\1 two", t)
     t = re.sub(r"\b(next|following|coming) few\b", r"\1 three", t)

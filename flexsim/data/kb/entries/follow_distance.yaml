@@ -39,6 +39,8 @@ context:
   - (lead|leading|front|preceding) (car|vehicle|truck)
   - (follow|following|behind) (the|that|this) (car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|one|guy|driver|lead car|lead vehicle|tractor|coach|pickup)
   - right behind
+  # a bound on how near: "never get closer than 5 metres" (the gap, when no stop is named)
+  - (never|don't|do not|no) (get|go|come|drive|be)\w* (any )?(closer|nearer) than \d+(\.\d+)? ?(m|metres?|meters?|feet|ft|yards?)\b
 ignore:  # waiting behind an obstacle is not following a vehicle
   - behind (the |that |this |a |it|them)?(obstacle|parked|stopped|stalled|broken|blockage|cones?|roadworks|blocking|bin)
   - (closer|close|nearer|further|farther|tighter)( [\w-]+)? in time  # a gap in time is the headway
