@@ -3984,3 +3984,12 @@ def test_so_opens_a_request_a_bound_on_nearness_and_spans_said_loosely(
 ) -> None:
     _assert_program(translator, text, values)
     assert all(a.timer == timer for a in translator.translate(text).program), text
+
+
+def test_a_request_joined_to_a_condition_that_states_asks_by_its_opening(translator) -> None:
+    # the condition's "the lights are green" states; "pull away gently" asks
+    _assert_program(
+        translator,
+        "as soon as the lights are green, pull away gently",
+        {"normal.max_acc": "down"},
+    )

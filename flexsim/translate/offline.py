@@ -71,7 +71,8 @@ _DESCRIPTIVE = re.compile(
     r"i (really )?(like|love|enjoy|hate)|it'?s(?! (not )?(fine|ok|okay|alright|safe|allowed|good|dangerous|too dangerous|legal|illegal) to)|"
     r"it (keeps|is|was|has|seems|looks|feels|brakes|stops)|they'?re|that'?s|"
     r"(that|this|the|these|those) \w+( \w+){0,2} (is|are|was|were|has|have|keeps?|seems?|looks?)|there'?s|there (is|are)|"
-    r"people|someone|somebody|i think|my|he|she|they|because|since|as|now that|"
+    # ("as" of a reason, not the condition "as soon as the lights are green, pull away gently")
+    r"people|someone|somebody|i think|my|he|she|they|because|since|as(?! soon as| long as)|now that|"
     # the speaker's own doing to come: "i'll believe it when i see it" (a request is a wish:
     # "i'll need you to slow down")
     r"i'?ll|i will|i shall|"
@@ -886,7 +887,13 @@ class OfflineTranslator:
                 return False  # "Grandpa drives forty in the fast lane": what someone else does
             if c.family and _ENOUGH_VALUE.match(t.strip()) and _says_value(c.family, t):
                 return True  # "half a metre is enough when you stop behind an obstacle"
-            return speech_act.wishes(t) or not _statement(t)
+            # (a condition states; the request joined to it asks by its opening: "as soon as the
+            # lights are green, pull away gently")
+            return (
+                speech_act.wishes(t)
+                or not _statement(t)
+                or (after_condition and bool(c.own) and bool(_ASKING.match(c.own.strip())))
+            )
 
         def to_someone_else(c: _Clause) -> bool:
             # "look, sweetie, a fire engine with its lights flashing!": said to the child; "hey
