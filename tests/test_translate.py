@@ -163,30 +163,32 @@ def test_a_misspelt_entry_field_is_one_line_with_position_entry_and_what_is_allo
     assert "(did you mean 'opposite'" in problem and problem.endswith("allowed: " + allowed)
 
 
-def test_an_entry_subsuming_another_familys_entry_is_refused_with_its_position(
-    tmp_path: Path,
+@pytest.mark.parametrize(
+    "file, said, wrong, error",
+    [
+        # a tie is settled inside one parameter only: an entry of another one is a mistake
+        (
+            "lane_prefer",
+            "subsumes: [lane_keep]",
+            "subsumes: [speed_down]",
+            r"entry 'lane_left': subsumes 'speed_down', which is not an entry of lane_prefer",
+        ),
+        # what easing an upsetting concept means is an entry of that concept
+        (
+            "speed",
+            "upsetting: speed_down",
+            "upsetting: decel_gentle",
+            r"family max_vel: upsetting 'decel_gentle' is not an entry of max_vel",
+        ),
+    ],
+)
+def test_an_entry_of_another_family_where_one_of_its_own_is_meant_is_refused(
+    tmp_path: Path, file: str, said: str, wrong: str, error: str
 ) -> None:
-    # a tie is settled inside one parameter only: an entry of another one is a mistake
     root = _copy_kb(tmp_path)
-    f = root / "entries" / "lane_prefer.yaml"
-    f.write_text(f.read_text().replace("subsumes: [lane_keep]", "subsumes: [speed_down]", 1))
-    with pytest.raises(
-        kb.KBError,
-        match=r"lane_prefer\.yaml:\d+:\d+: entry 'lane_left': subsumes 'speed_down', which is not "
-        r"an entry of lane_prefer",
-    ):
-        kb.load(root=root)
-
-
-def test_an_upsetting_entry_of_another_family_is_refused(tmp_path: Path) -> None:
-    root = _copy_kb(tmp_path)
-    f = root / "entries" / "speed.yaml"
-    f.write_text(f.read_text().replace("upsetting: speed_down", "upsetting: decel_gentle", 1))
-    with pytest.raises(
-        kb.KBError,
-        match=r"speed\.yaml:\d+:\d+: family max_vel: upsetting 'decel_gentle' is not an entry "
-        r"of max_vel",
-    ):
+    f = root / "entries" / f"{file}.yaml"
+    f.write_text(f.read_text().replace(said, wrong, 1))
+    with pytest.raises(kb.KBError, match=rf"{file}\.yaml:\d+:\d+: {error}"):
         kb.load(root=root)
 
 
