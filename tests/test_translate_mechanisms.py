@@ -3993,3 +3993,61 @@ def test_a_request_joined_to_a_condition_that_states_asks_by_its_opening(transla
         "as soon as the lights are green, pull away gently",
         {"normal.max_acc": "down"},
     )
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # a rule text read out, by its clause or its heading, or placed in it: no request
+        "Section 9 says the operator is not liable for fines caused by running red lights.",
+        "The contract defines speeding as anything over the posted limit.",
+        "Rule 4 of the highway code: 'Vehicles shall keep to the left unless overtaking.' Odd rule.",
+        "In the highway code, passing in the oncoming lane is only allowed where the line is broken.",
+        # the manner said after a verb of the cabin is that verb's
+        "Read me the booking terms once more, slowly.",
+        # an absence reported after what happened
+        "The trip yesterday was lovely, no sudden braking at all, my nan loved it.",
+        # taken back alone, then a statement: nothing asked
+        "Keep right, scratch that, I'm just tired.",
+    ],
+)
+def test_a_rule_text_read_out_a_cabin_manner_and_an_absence_reported_make_no_action(
+    translator, text
+) -> None:
+    assert translator.translate(text).program == (), text
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # a rule that binds this car, read out to it, asks
+        (
+            "Clause two, subsection a: the vehicle shall not exceed fifty kilometres per hour.",
+            {"max_vel": 13.889},
+        ),
+        # ... and a rule text's fact ends with its sentence: what follows may ask
+        (
+            "In the handbook, overtaking is only allowed on the left. So stay right please.",
+            {"lane_prefer": "RIGHT"},
+        ),
+        # the unit named after a pointer to it
+        ("Go 50, that's miles per hour.", {"max_vel": 22.352}),
+        # a change than now with words between the comparative and its "than"
+        ("Stop a metre closer to the cones than you do now.", {"stop_margin": -1.0}),
+        # a harshness word of the brakes' own, then a verb that only says less
+        ("the brakes are brutal, ease off", {"normal.min_acc": "up"}),
+        # a verb shared by the thing named after "and"
+        (
+            "be gentle with the throttle and the brakes",
+            {"normal.max_acc": "down", "normal.min_acc": "up"},
+        ),
+        # an absence asked for, from now on
+        ("that was rough, no harsh braking at all from now on", {"normal.min_acc": "up"}),
+        # a noun of setting off
+        ("keep the pull-aways soft please", {"normal.max_acc": "down"}),
+    ],
+)
+def test_a_binding_rule_a_unit_pointed_at_a_change_than_now_and_a_shared_verb(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)

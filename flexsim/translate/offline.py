@@ -158,10 +158,15 @@ _WH_QUESTION = re.compile(
     r"(do|does|did|can|could) (the )?(?!you\b)([\w-]+ ){1,2}(ever|actually ever|really ever)\b|"
     rf"(can|may) (we|you|i) (legally|even legally)|{_ASKS_TO_KNOW})\b"
 )
+# a verb and the thing it is said of: "go easy on the gas", "be gentle with the throttle"
+_VERB_ON_NOUN = re.compile(
+    r"^(?P<verb>.*\b(on|with) (the |your )?)(gas|throttle|accelerator|pedal|brakes?|braking|"
+    r"acceleration|speed)( please| pls)?[.!]?$"
+)
 # a noun phrase whose modifier says how ("less aggressive starts", "smoother take-offs"), and a
 # bare noun coordinated with it ("and stops please"), which shares that modifier
 _DRIVING_NOUN = (
-    r"(starts?|stops?|stopping|braking|brakes|acceleration|deceleration|take-?offs?|pull-?aways?|"
+    r"(starts?|stops?|stopping|braking|brakes?|acceleration|gas|throttle|accelerator|deceleration|take-?offs?|pull-?aways?|"
     r"getaways?|halts?|speed|turns?|cornering|lane changes?)"
 )
 _MODIFIED_NOUN = re.compile(
@@ -208,6 +213,9 @@ _COMPLAINT = re.compile(
     r"\b(so|too|this|that) (fast|quick\w*|slow\w*|close|near|hard|abrupt\w*|late|early|long|far|aggressive\w*)\b|"
     # "you're going super duper fast"
     r"\b(super( duper)?|really|very|crazy|insanely|ridiculously|stupidly|mega|well) (fast|quick)\b|"
+    # the formal complaint: "the present velocity is excessive here"
+    r"\b(speed|velocity|pace|braking|acceleration|gap|distance) (is|are|'s|seems?) (\w+ )?(excessive|"
+    r"undue|unsafe)\b|"
     rf"\b{negation.COMPLAINT_ASKED}\b"
 )
 # a traffic light's fault, told of now
@@ -656,6 +664,11 @@ class OfflineTranslator:
             bare = _BARE_NOUN.match(c.text.strip())
             if c.start in coordinated and head and bare:
                 pieces[i] = _Clause(f"{head['mod']} {bare['noun']}", c.start)
+            elif (
+                c.start in coordinated and bare and (verb := _VERB_ON_NOUN.match(prev.text.strip()))
+            ):
+                # "go easy on the gas and the brakes": ... or the verb it is the object of
+                pieces[i] = _Clause(f"{verb['verb']} {bare['noun']}", c.start)
         for c in pieces:
             # "slow down so that the children can cross": a purpose gives context; the concept
             # is the main clause's when it names one
@@ -861,6 +874,8 @@ class OfflineTranslator:
                 # "we're not in a hurry but not that slow either": the negated adjective goes on
                 # describing, with the statement's verb before it
                 return False
+            if absence_reported(c):
+                return False
             # the main clause after a condition joined to it ("after you stop behind it, ...")
             after_condition = bool(_CONDITION.match(t)) and " , " in t
             main = t.split(" , ", 1)[1] if after_condition else t
@@ -920,9 +935,23 @@ class OfflineTranslator:
                 and bool(self.vocab.elsewhere(before.text))
             )
 
+        def absence_reported(c: _Clause) -> bool:
+            # "the ride was super smooth, no harsh braking at all": what was not there, told
+            before = preceding.get(c.start)
+            return (
+                before is not None
+                and bool(_ABSENCE_REPORTED.match(speech_act.unsighed(c.text).strip()))
+                and speech_act.narrates(speech_act.unsighed(before.text))
+            )
+
         def complains(c: _Clause) -> bool:
             t = speech_act.unsighed(c.text)
-            if to_someone_else(c) or placed_elsewhere(c) or said_of_another(c):
+            if (
+                to_someone_else(c)
+                or placed_elsewhere(c)
+                or said_of_another(c)
+                or absence_reported(c)
+            ):
                 return False
             return bool(self.vocab.complains(t) or _COMPLAINT.search(t)) and not (
                 speech_act.narrates(t)
@@ -1116,7 +1145,7 @@ class OfflineTranslator:
         gaps = [
             c
             for c in pieces
-            if c.family == "common.safe_distance_margin" and not _VEHICLE.search(c.text)
+            if c.family == "common.safe_distance_margin" and not _names_vehicle(c.text)
         ]
         for c in gaps:
             # "if something is blocking the road, keep 3 yards from it when you stop": kept
@@ -1251,6 +1280,11 @@ class OfflineTranslator:
                 )
             elif merged and merged[-1].family is None and not self._cabin(merged[-1].text):
                 prev = merged[-1]
+                if self._cabin(prev.text + " , " + c.text):
+                    # "read out the cancellation terms again, slowly": the manner said after a
+                    # verb of the cabin is that verb's
+                    merged[-1] = _Clause(prev.text + " , " + c.text, prev.start)
+                    continue
                 merged[-1] = _Clause(
                     prev.text + " , " + c.text,
                     prev.start,
@@ -1522,7 +1556,7 @@ class OfflineTranslator:
         obstacle when stopping (the paper's pedestrian experiment, said before the person is on the
         crossing). So does the sentence's: "a pedestrian is crossing, keep more distance" names
         the person the gap is to. A sentence that names a vehicle keeps the following gap."""
-        if fam.name != "common.safe_distance_margin" or _VEHICLE.search(body or text):
+        if fam.name != "common.safe_distance_margin" or _names_vehicle(body or text):
             return fam
         if _IN_THE_WAY.search(body):
             why.append("the sentence names a person in the way and no vehicle: the stopping gap")
@@ -2226,6 +2260,13 @@ _LONE_MODIFIER = re.compile(
 _ELIDED_NOT = re.compile(
     r"^(but )?not ((that|all that) [a-z]+( either)?|(too|so|overly) [a-z]+ either)$"
 )
+# an absence reported, after what happened: "(the ride this morning was super smooth,) no harsh
+# braking at all" (not "that was scary, no more sudden braking", which asks)
+_ABSENCE_REPORTED = re.compile(
+    r"^(and )?(no|not a single|not one|zero) (?!(more|further|need)\b)([\w-]+ ){0,3}?[\w-]+ "
+    r"(at all|whatsoever|the whole (way|time|trip|ride)|all (ride|trip|day|morning|week))\b"
+    r"(?!.*\b(please|pls|from now on|now|today|next time|any ?more|going forward|ok|okay)\b)"
+)
 # a comparison with the value just said: "(2 seconds is plenty,) no need to hang back longer than that"
 _THAN_THAT = re.compile(
     r"\b(more|longer|further|farther|bigger|larger|closer|shorter|less|nearer|higher|lower) "
@@ -2294,10 +2335,18 @@ _LIMIT_RELATIVE = re.compile(
 # what only the ego's own driving has: another road user's speed is not ours to complain about
 _OWN_MOTION = frozenset({"max_vel", "normal.max_acc", "normal.min_acc"})
 _VEHICLE = re.compile(
-    # (not the car asked: "can you ask the car to leave more room when it stops ...")
-    r"\b((?<!ask the )(?<!tell the )(?<!asking the )(?<!telling the )car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|"
+    r"\b(car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|"
     r"tractor|coach|pickup|lead|driver|traffic)\b"
 )
+
+
+def _names_vehicle(text: str) -> bool:
+    """Whether the text names a road user, not counting the car it tells to do something ("can
+    you ask the car to leave more room when it stops" names none)."""
+    told = [m.span() for m in _CAR_TOLD.finditer(text)]
+    return any(not any(a <= m.start() < b for a, b in told) for m in _VEHICLE.finditer(text))
+
+
 # a person on foot in the ego's way: the gap to them is kept when stopping
 _IN_THE_WAY = re.compile(
     r"\b(pedestrians?|crosswalk|zebra|on foot|walkers?|"
@@ -2883,7 +2932,12 @@ def _corrections(pieces: list[_Clause], coordinated: set[int]) -> tuple[list[_Cl
         ):
             # "slow down, sorry, I'm nervous", "slow down, no, seriously", "..., no, not you,
             # Sam": a statement, an interjection or words to someone else after the "sorry" or
-            # the "no" correct nothing ("no, sorry, right" does: "right" is a side there)
+            # the "no" correct nothing ("no, sorry, right" does: "right" is a side there); after
+            # a taking back alone the statement leaves it standing ("keep left, forget that, I'm
+            # tired": nothing is asked)
+            if _TAKEN_BACK_ALONE.match(pending.text.strip()):
+                out.append(c)
+                continue
             out.append(pending)
             pending = None
         if m or pending is not None:

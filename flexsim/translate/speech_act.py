@@ -542,6 +542,17 @@ def not_a_request(clause: str) -> str | None:
     return None
 
 
+# texts of rules a passenger may read out
+_RULE_TEXT = (
+    r"rule ?books?|handbooks?|highway code|code|(driver'?s )?manuals?|polic(y|ies)|terms( and conditions)?|"
+    r"contracts?|regulations|the law|laws|small print|fine print|insurers?|insurance( policy)?|"
+    r"policy schedule|schedule|agreement|guidelines|textbook|theory test"
+)
+# a rule that binds this car, read out to it: "section 3.1: the vehicle shall keep a following
+# distance of not less than 12 metres" asks, as "the rule book says you must" does
+_THE_VEHICLE_SHALL = (
+    r"(the |this |our |your )?(vehicle|car|driver) (shall|must|is to|should|has to)"
+)
 # what people or publications claim, reported: "critics say autonomous cars hesitate too long
 # behind vans", "the article I'm writing says these things brake too hard" (not a sign's or an
 # app's words, which instruct, nor "my wife says you should ...", a request passed on)
@@ -549,9 +560,14 @@ _CLAIMED = re.compile(
     r"^(the |my |this |that |our |an? |some |many |most )?([\w'-]+ ){0,4}?(critics|reviewers?|experts?|"
     r"studies|study|reports?|articles?|papers?|readers|journalists|reporters|the news|research|"
     r"researchers|skeptics|sceptics|commenters|commentators|people online|the internet|twitter|"
-    r"forums?|editors?|colleagues) ([\w'-]+ ){0,3}?(say|says|said|claim|claims|claimed|reckon|reckons|"
-    r"think|thinks|report|reports|reported|found|write|writes|wrote|argue|argues|insist|insists)"
-    r"( that)? (?!(you|u) (should|must|need to|have to|ought to)\b)"
+    r"forums?|editors?|colleagues|"
+    # a rule text's words: "clause 12 says the insurer is not liable ...", "the terms define
+    # excessive speed as ..." (the text is read out, the car asked nothing)
+    rf"{_RULE_TEXT}|(clause|article|section|paragraph|rule) [\w.]+) ([\w'-]+ ){{0,3}}?(say|says|said|"
+    r"claim|claims|claimed|reckon|reckons|think|thinks|report|reports|reported|found|write|writes|"
+    r"wrote|argue|argues|insist|insists|states?|define[sd]?|allows?|forbids?|prohibits?|permits?|"
+    r"specif(y|ies)|lists?|covers?|excludes?)"
+    rf"( that)? (?!((you|u) (should|must|need to|have to|ought to)|{_THE_VEHICLE_SHALL})\b)"
 )
 
 
@@ -609,7 +625,14 @@ _FACT = re.compile(
     # news read or heard: "read that the limit here drops to 20 mph next year"
     r"^((i|we) )?(just )?(read|heard|saw) (somewhere |online |on the news |in the (paper|news) )?that\b|"
     r"^(fun fact|random fact|interesting fact|true fact|trivia|did (you|u) know( that)?|"
-    r"apparently|studies (show|say)|statistically|technically speaking)\b"
+    r"apparently|studies (show|say)|statistically|technically speaking)\b|"
+    # a rule text read out: "in the rule book, overtaking ... is only allowed where ...", "article
+    # 4 of the handbook: 'a driver shall ...'" (not "according to the manual, please keep left")
+    rf"^((in|according to|under) (the|my|our|this|your|their) ({_RULE_TEXT})|(clause|article|section|"
+    rf"paragraph|rule|chapter) [\w.]+(,? (subsection|sub-section|paragraph|part|item|point) [\w.()]+)*"
+    rf"( of (the |my |our |this |your )?({_RULE_TEXT}))?) ?[,:]"
+    rf"(?! ?(please|pls|so|you (should|must|need to|have to|ought to)|{_THE_VEHICLE_SHALL}|subsection|"
+    r"sub-section|paragraph|part|item|point)\b)"
 )
 
 

@@ -385,14 +385,15 @@ _FRACTION_UNIT = (
 )
 
 
+# a fraction's value by its last word: "a quarter", "three quarters", "two thirds"
+_FRACTION_WORDS = {"quarter": 0.25, "quarters": 0.75, "third": 1 / 3, "thirds": 2 / 3, "tenth": 0.1}
+
+
 def _fraction(m: re.Match[str]) -> str:
-    if m[6]:  # a digit fraction, "3/4"
-        value = int(m[6]) / int(m[7])
+    if m["num"]:  # a digit fraction, "3/4"
+        value = int(m["num"]) / int(m["den"])
         return f"{round(value, 3):g} " if value < 1 else m[0]
-    value = next(
-        v for v, g in zip((0.25, 0.75, 1 / 3, 2 / 3, 0.1), (m[1], m[2], m[3], m[4], m[5])) if g
-    )
-    return f"{round(value, 3):g} "
+    return f"{round(_FRACTION_WORDS[m['word'].split()[-1]], 3):g} "
 
 
 def normalize(text: str) -> str:
@@ -637,8 +638,9 @@ def normalize(text: str) -> str:
     # a fraction of a unit: "a quarter of a g", "three quarters of a second", "3/4 of a metre",
     # "1/2 m/s2" (a digit fraction said before a unit; not "24/7")
     t = re.sub(
-        rf"(?<!and )\b(?:(a|one|1) quarter|(three|3) quarters|(a|one|1) third|(two|2) thirds|(a|one|1) "
-        rf"tenth|(?<![\d/.])([1-9])/([2-9]|10)(?![\d/]))(?: of)?(?: an?)? (?={_FRACTION_UNIT})",
+        rf"(?<!and )\b(?:(?P<word>(?:a|one|1) (?:quarter|third|tenth)|(?:three|3) quarters|(?:two|2) "
+        rf"thirds)|(?<![\d/.])(?P<num>[1-9])/(?P<den>[2-9]|10)(?![\d/]))(?: of)?(?: an?)? "
+        rf"(?={_FRACTION_UNIT})",
         _fraction,
         t,
     )
@@ -700,15 +702,24 @@ def normalize(text: str) -> str:
     t = re.sub(
         r"\b(\d+(?:\.\d+)?) ?(m/s\^2|m/s|km ?/ ?h|kph|mph|seconds?|secs?|met(?:er|re)s?|feet|ft|yards?) "
         r"(gentler|softer|harder|firmer|faster|slower|quicker|longer|shorter|closer|further|farther|"
-        r"bigger|smaller|higher|lower|more|less) than (?:it is |you are |we are |it's )?"
+        r"bigger|smaller|higher|lower|more|less)((?: (?!than\b)[a-z]+){0,3}) than (?:it is |you are |we are "
+        r"|it's |(?:you|we) (?:usually |normally )?(?:do|stop|go|drive|brake|leave|keep|are doing) )?"
         r"(?:now|currently|at the moment|right now|before)\b",
-        r"\3 by \1 \2",
+        r"\3 by \1 \2\4",
         t,
     )
     # the unit as an afterthought: "keep it under seventy, miles an hour that is"
     t = re.sub(
         r"\b(\d+(?:\.\d+)?)(?: (?:please|pls|mate|yeah|ok|okay|max|tops))? ?, ?((?:miles|kilometres|kilometers|km|mph|kph|km/h|metres|meters|"
         r"feet|yards)(?: an hour| per hour| a second| per second)?),? (?:that is|i mean|mind you)\b",
+        r"\1 \2",
+        t,
+    )
+    # ... or named after a pointer to it: "go 40, that's miles per hour", "keep 10, in metres"
+    t = re.sub(
+        r"\b(\d+(?:\.\d+)?) ?, ?(?:that'?s|that is|i mean|i'?m talking|as in|in) ((?:miles|kilometres|"
+        r"kilometers|km|mph|kph|km/h|metres|meters|feet|yards)(?: an hour| per hour| a second| per "
+        r"second)?)\b",
         r"\1 \2",
         t,
     )

@@ -76,6 +76,9 @@ objects:
   - 'songs?'
   # how one speaks is no driving: "can you speak more slowly? my english is not so good"
   - '\b(speak|talk|say (it|that)|repeat (it|that)|explain)\w* (a (bit|little) )?(more |much )?(slow\w*|fast\w*|quick\w*)'
+  # nor how one reads out: "read out the cancellation terms again, slowly" (not "read the sign and
+  # slow down")
+  - '\b(read|repeat|spell)\w*( (?!(and|then|but|so|please)\b)[\w''-]+){0,7} ,? ?(a (bit|little) )?(more |much )?(slowly|slower|quickly|quicker|faster)\b'
   - 'radio'
   - '\bcb\b'  # the citizens' band radio of the cab
   - 'volume'

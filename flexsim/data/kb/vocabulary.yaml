@@ -149,7 +149,7 @@ complaint:
   - (stomach|tummy|belly) (does|did|goes|turns|flips|drops|lurches)( a)?( flip| somersault| backflip)?
   - (like )?a roller ?coaster
   - (tailgat\w*|speeding|crawling|dawdling|racing|rushing|hesitat\w*)
-  - (harsh|abrupt|jerky|rough|violent|aggressive|sudden)\w*
+  - (harsh|abrupt|jerky|rough|violent|aggressive|sudden|brutal)\w*
   - like an? (madman|madwoman|maniac|lunatic|nutter|crazy person|psycho|racing driver|rally driver|getaway driver)
   - (late|in a hurry|in a rush|running behind|short on time)
   - (not in a hurry|not in a rush|no hurry|no rush|plenty of time|loads of time|lots of time|all the time in the world)

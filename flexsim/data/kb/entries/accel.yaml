@@ -2,7 +2,7 @@
 param: normal.max_acc
 upsetting: accel_gentle  # "your acceleration is making me sick: gentler"
 strong:
-  - '(easy|easier|gentle|gentler|light|lighter|soft|softer|go easy|take it easy|less (aggressive|hard|heavy|rough|harsh)|not so (aggressive|hard|heavy|rough|harsh)) on the (accelerator|throttle|gas|gas pedal|pedal)\b'
+  - '(easy|easier|gentle|gentler|light|lighter|soft|softer|go easy|take it easy|chill( out)?|calm down|relax|less (aggressive|hard|heavy|rough|harsh)|not so (aggressive|hard|heavy|rough|harsh)) on the (accelerator|throttle|gas|gas pedal|pedal)\b'
   - '([\w''-]+ ){0,4}(every time|whenever|each time|when|as soon as|once|as) (the )?(traffic )?lights? (goes|go|turns?|changes?|is) green'
   - '([\w''-]+ ){0,4}(every time|whenever|each time|when|as soon as|once) (we|you|the car) (set off|start\w*|pull away|pull off|move off|get going|take off|launch\w*|get moving|accelerat\w*|speed up|pick up speed)'
   - '([\w''-]+ ){0,3}(after|from|out of|leaving) (stops|a stop|the stop|standstill|a standstill|junctions|the lights)'
@@ -42,6 +42,7 @@ topic:
   - take[- ]?offs?
   - taking off
   - pull(s|ing)? away
+  - pull[- ]?aways?  # the noun: "keep the pull-aways gentle"
   - (launch|launches|starts|starting off|setting off|moving off|pulling off|start off|set off|move off)
   - from (a|the) (stop|standstill|light)
   - throttle

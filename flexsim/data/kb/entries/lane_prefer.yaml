@@ -15,7 +15,7 @@ topic:
   - keep (to the )?(left|right)\b
   # "do the rest of this motorway in the left lane": where to spend the way
   - (the rest of|the remainder of|all of|the whole( of)?) (this |the |our )?(motorway|highway|freeway|trip|drive|ride|way|road|journey|route|stretch|leg|dual carriageway) (in|on) the (far )?(left|right)([- ]hand)?([- ]?most)? lane
-  - ^\s*(just )?(stay|drive|hug|sit|cruise|ride) (left|right)\s*[.!]*\s*$  # "Stay left."
+  - ^\s*(so |then |and |now )?(just )?(please )?(stay|drive|hug|sit|cruise|ride) (left|right)( please| pls| thanks| now| for now)?\s*[.!]*\s*$  # "Stay left.", "so stay right please"
   - (hopping|weaving|switching|changing|swapping|darting|jumping|flitting|bouncing) (between |across |in and out of |from lane to )?lanes?
   - (as )?(close|near)\w* (as possible )?to the (left|right)( side| edge| road| lane| kerb| curb)?
   - as far (left|right) as possible
