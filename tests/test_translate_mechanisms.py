@@ -4051,3 +4051,46 @@ def test_a_binding_rule_a_unit_pointed_at_a_change_than_now_and_a_shared_verb(
     translator, text, values
 ) -> None:
     _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # a change "off" the speed with its number in words
+        ("Shave about fifteen km/h off your speed, please.", {"max_vel": -4.1667}),
+        # the need denied is no need: no wait
+        (
+            "You don't need to wait behind a parked van before passing it.",
+            {"stop_duration": "down"},
+        ),
+        # a second request with a verb of following and its comparative
+        (
+            "Speed up a little, and you can follow a bit closer too.",
+            {"max_vel": "up", "common.safe_distance_margin": "down"},
+        ),
+        # ... but the other gap's value said after it says which gap was meant
+        (
+            "Follow closer, time gap 1.5 seconds.",
+            {"common.idling_time": 1.5},
+        ),
+        # the number's unit picks the concept among those named (the braking, not the stop)
+        (
+            "Braking at up to one and a half metres per second squared is fine when you stop.",
+            {"normal.min_acc": -1.5},
+        ),
+        # a learner's order with "you keep" and a noun; a habit complained of with "-ing"
+        (
+            "Please, you keep the headway to the front car at three seconds.",
+            {"common.idling_time": 3.0},
+        ),
+        ("you keep tailgating that van", {"common.safe_distance_margin": "up"}),
+    ],
+)
+def test_a_change_off_a_need_denied_a_following_comparative_and_the_units_concept(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)
+
+
+def test_a_tag_question_after_a_fault_is_talk(translator) -> None:
+    _no_program(translator, "That light has been stuck on red for years, hasn't it?")

@@ -1326,6 +1326,17 @@ class OfflineTranslator:
         prev: _Clause | None = None
         for c in pieces:
             t = c.text.strip()
+            said = [
+                x.dimension for x in V.quantities(t) if x.dimension in V.DIMENSION_OF_UNIT.values()
+            ]
+            own_dimension = _dimension_of(c.family)
+            if own_dimension is not None and said and own_dimension not in said:
+                # "decelerating at up to 2 m/s^2 is fine when you stop": the number's unit says
+                # which of the concepts the clause names it is of (the braking, not the stop
+                # its condition names)
+                fit = self._family_of(t, dimension=said[0])
+                if fit[0] is not None and fit[1] >= 1.0:
+                    c.family, c.score, c.matched = fit
             q = next(
                 (
                     x
@@ -1365,12 +1376,28 @@ class OfflineTranslator:
                     c.family, c.score, c.matched = same[0].name, 2.0, (q.spoken,)
             if c.family is not None:
                 prev = c
+        for a, b in itertools.pairwise(pieces):
+            # "follow closer, time gap 1.5 seconds": a gap asked with no number, then the other
+            # gap's value said without a verb: the value says which gap was meant
+            if (
+                {a.family, b.family} == {"common.safe_distance_margin", "common.idling_time"}
+                and not V.quantities(a.text)
+                and V.quantities(b.text)
+                and re.match(
+                    r"\s*(a |an |the )?(\d|time gap|time headway|headway|gap|distance)", b.text
+                )
+            ):
+                a.family, a.score, a.matched = None, 0.0, ()
 
     def _family_of(
-        self, text: str, fallback: bool = False
+        self, text: str, fallback: bool = False, dimension: str | None = None
     ) -> tuple[str | None, float, tuple[str, ...]]:
+        """The family the text names most strongly (of the parameters in ``dimension``'s unit,
+        when given)."""
         matches = []  # (start, end, weight, family, cue text)
         for fam in self.rkb.families:
+            if dimension is not None and _dimension_of(fam.name) != dimension:
+                continue
             masked = [
                 (m.start(), m.end()) for cue in fam.ignore for m in cue.pattern.finditer(text)
             ]
@@ -2370,7 +2397,8 @@ _IMPERATIVE = re.compile(
 
 # "you go slower", "you wait one minute": a second person and a plain verb, no habit or excess
 _YOU_DO = re.compile(
-    r"^(and |then |here |now |so |but )?you (?!(are|were|was|have|had|always|never|keep|seem|look|just|really|"
+    # (not "you keep braking", a habit; "you keep the time distance at 2.5 s" is a learner's order)
+    r"^(and |then |here |now |so |but )?you (?!(are|were|was|have|had|always|never|keep (\w+ing|on)|seem|look|just|really|"
     r"know|think|said|told)\b)[a-z]+(?<!ed)(?<!s)\b"
 )
 _YOU_DO_TELLS = re.compile(r"\b(too|so|such|way|always|never|every time|again|like)\b")
@@ -2391,6 +2419,12 @@ def _statement(text: str) -> bool:
 def _piece_before(text: str, at: int) -> str:
     """The words of ``text``'s comma piece that come before ``at``."""
     return text[:at].rsplit(" , ", 1)[-1].strip()
+
+
+def _dimension_of(family: str | None) -> str | None:
+    """The dimension of a catalog parameter's unit ("speed", "length", ...); None for any other."""
+    p = catalog.BY_NAME.get(family or "")
+    return V.DIMENSION_OF_UNIT.get(p.unit) if p is not None else None
 
 
 def _unlead(text: str) -> str:

@@ -327,7 +327,7 @@ _ATTENTION = re.compile(
 # an opinion offered for talk: "..., don't you think?", "if you ask me"
 _OPINION = re.compile(
     r"\b(don'?t you think|wouldn'?t you say|if you ask me|in my (humble )?opinion|imho|"
-    r"is (it )?(crazy|insane|mad|nuts|ridiculous)[.!?]*$|(isn'?t|aren'?t|don'?t|doesn'?t) (it|they)\?$|"
+    r"is (it )?(crazy|insane|mad|nuts|ridiculous)[.!?]*$|(isn'?t|aren'?t|don'?t|doesn'?t|hasn'?t|haven'?t|wasn'?t|weren'?t|didn'?t|hadn'?t) (it|they)\?$|"
     r"\b(do|would) (you|u) (think|reckon|say)\?$|"
     # said not to ask: "ok I'm not asking you to do anything, just saying ...", "quick question,
     # not an instruction, ..."

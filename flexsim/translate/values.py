@@ -439,13 +439,6 @@ def normalize(text: str) -> str:
     )
     # "the less lane switching the better": less of it, asked
     t = re.sub(r"\bthe (less|fewer) ([\w -]+?),? the better\b", r"\1 \2 please", t)
-    # "knock about 15 km/h off your speed": a change by that much, down
-    t = re.sub(
-        r"\b(?:knock|take|shave|chop|cut)\w* (about |around |roughly )?(\d+(?:\.\d+)?) ?(km/h|kph|kmh|mph) "
-        r"off\b(?: (?:your|the|our) speed\b)?",
-        r"slow down by \1\2 \3",
-        t,
-    )
     # "right a lane, mate": a lane to that side
     t = re.sub(
         r"^((?:ok|okay|so|now|right|mate|please)[ ,]+)?(left|right) (?:a|one) lane\b",
@@ -660,6 +653,13 @@ def normalize(text: str) -> str:
         t,
     ).replace("and_a_half", "and a half")
     t = _scaled(t)
+    # "knock about fifteen km/h off your speed": a change by that much, down (its number in digits)
+    t = re.sub(
+        r"\b(?:knock|take|shave|chop|cut)\w* (about |around |roughly |maybe |say )?(\d+(?:\.\d+)?) ?(km/h|kph|kmh|mph) "
+        r"off\b(?: (?:your|the|our) (?:speed|pace)\b)?",
+        r"slow down by \1\2 \3",
+        t,
+    )
     # "one full minute", "two whole seconds": the adjective is no part of the quantity
     t = re.sub(
         r"\b(\d+(?:\.\d+)?) (?:full|whole|entire|solid|good|long) "

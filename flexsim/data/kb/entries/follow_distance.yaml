@@ -1,7 +1,7 @@
 # Following gap: planning / obstacle_cruise_planner / common.safe_distance_margin (m, default 4, 2 to 100).
 param: common.safe_distance_margin
 topic:
-  - \bfollow\w* (a (bit|little|lot|touch) )?(further|farther) back\b  # "follow further back and slow down"
+  - \bfollow\w* (a (bit|little|lot|touch) |much |way )?((further|farther) back|closer|nearer|more closely|less closely|tighter)\b  # "follow further back and slow down", "you can follow a bit closer too"
   - (close|closer|closely|near|nearer|tight|tighter|far|farther|further)\w* (to|behind|from) (the |that |this )?(car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|one|guy|driver|lead car|lead vehicle|tractor|coach|pickup)
   - '(more|less|extra|some|enough|plenty of|a bit more|a little more|a lot more|lots of|loads of|bit more|bit of) (room|space)\b'
   - '(far|farther|further|away|back) from (the|that|this|those) ([\w-]+ )?(car|vehicle|truck|lorry|van|bus|suv|cyclist|one|guy|driver)'
@@ -91,7 +91,7 @@ entries:
       - 'generous'
       - 'safer'
       - '(a |at a |keep a )?safe (distance|gap)'
-      - '(you''re|you are|we''re|we are|stop|quit) tailgat'
+      - '(you''re|you are|we''re|we are|stop|quit|(you|we) (keep|always|constantly)( on)?|(you''ve|you have|we''ve|we have) been) tailgat'  # the habit complained of: "you keep tailgating"
       - 'well behind'
       - 'too near'
       - '(too|so) tight\b'

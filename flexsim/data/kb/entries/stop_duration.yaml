@@ -99,7 +99,7 @@ entries:
       - '!(don''t|do not|no|never) (hang|wait|sit|hover|linger) (around|about)'
       - 'for ages'
       - '!all day|all night|for an age|for an eternity'  # "no need to sit behind the bin lorry all day": a complaint, whatever negation went before
-      - '!(don''t|do not|no need to|never|needn''t|need not) wait\b'
+      - '!(don''t|do not|no need to|never|needn''t|need not|(don''t|do not|dont) (really )?(need|have) to) wait\b'  # "you don't need to wait behind it": no need
       - '!no (more )?(wait|waiting)\b'  # "no waiting at all behind the bin lorry"
       - '!(stop|quit|no more|enough) (hanging|waiting|sitting|hovering|lingering|dawdling) (around|about)\b'
       - 'quicker'

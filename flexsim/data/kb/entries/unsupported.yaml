@@ -67,6 +67,8 @@ entries:
       - '^\s*(stop|halt|pull over)( the car| the vehicle| now| right now| here)?\s*[.!]*\s*$'
       - 'stop now'
       - '^\s*wait (here|there|outside|for me)\b'
+      # a wait for someone to come back is a wait at a place, for no time the catalog can say
+      - '\bwait\w* ([\w-]+ ){0,4}(until|till|til|for) (he|she|they|my|our|the|your|his|her) ([\w-]+ ){0,2}(gets? back|comes? back|returns?|is back|are back|arrives?|shows? up|turns? up)\b'
       # where to be let out, said of the place alone: "here. here's fine."
       - '^\s*(right )?(here|there|just here|just there)(''s| is)( just)? (fine|good|great|perfect|ok|okay|grand)\s*([.!,]|thanks|$)'
       - '(stop|wait)\w* (at|by|outside|in front of|near|next to) (the|that|this|a|an|my|our) (next |nearest |first |closest )?([\w-]+ ){0,2}(corner|entrance|gate|door|shop|store|station|hotel|cafe|café|coffee shop|restaurant|diner|pharmacy|bank|atm|house|building|office|mall|supermarket|market|bakery|garage|gym|hospital|airport|kiosk|petrol|gas|drive-?through|bar|pub|shelter|statue|fountain|church|school|library|museum|cinema|theatre|theater|stadium|square|park|bus stop|taxi rank|tram stop)\b'
