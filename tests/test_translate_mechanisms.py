@@ -4094,3 +4094,31 @@ def test_a_change_off_a_need_denied_a_following_comparative_and_the_units_concep
 
 def test_a_tag_question_after_a_fault_is_talk(translator) -> None:
     _no_program(translator, "That light has been stuck on red for years, hasn't it?")
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # a number said again bare carries the unit it was said with
+        ("Forty miles an hour, tops. Forty! Not a bit over forty.", {"max_vel": 17.8816}),
+        ("The board said 50, and that's km/h, so stay under 50.", {"max_vel": 13.8889}),
+        # a range is one quantity, and "call it" after it says the value
+        (
+            "Wait somewhere between four and eight seconds behind obstacles, call it six.",
+            {"stop_duration": 6.0},
+        ),
+        # "I mean" with nothing after it restates; it takes nothing back
+        ("A longer headway to the van in front, in seconds I mean.", {"common.idling_time": "up"}),
+        # a closeness that names no length, then the time gap asked: the time gap was meant
+        ("Don't tailgate, give a longer time gap.", {"common.idling_time": "up"}),
+        # a bare "comply" asks for what the clause before it states
+        ("The top speed allowed on this road is 40 km/h; please comply.", {"max_vel": 11.1111}),
+        # ... but a second gap said "too" is a second request
+        (
+            "Hang back further from the van and give it a longer time gap too.",
+            {"common.safe_distance_margin": "up", "common.idling_time": "up"},
+        ),
+    ],
+)
+def test_a_unit_carried_a_range_restated_and_which_gap_was_meant(translator, text, values) -> None:
+    _assert_program(translator, text, values)

@@ -1378,13 +1378,23 @@ class OfflineTranslator:
                 prev = c
         for a, b in itertools.pairwise(pieces):
             # "follow closer, time gap 1.5 seconds": a gap asked with no number, then the other
-            # gap's value said without a verb: the value says which gap was meant
+            # gap's value said without a verb: the value says which gap was meant; so does a
+            # time gap asked after a closeness that names no length ("don't tailgate, leave a
+            # longer time gap")
             if (
                 {a.family, b.family} == {"common.safe_distance_margin", "common.idling_time"}
                 and not V.quantities(a.text)
-                and V.quantities(b.text)
-                and re.match(
-                    r"\s*(a |an |the )?(\d|time gap|time headway|headway|gap|distance)", b.text
+                and (
+                    V.quantities(b.text)
+                    and re.match(
+                        r"\s*(a |an |the )?(\d|time gap|time headway|headway|gap|distance)", b.text
+                    )
+                    or (
+                        b.family == "common.idling_time"
+                        and not _LENGTH_WORD.search(a.text)
+                        # ("hang back from the lorry and give it a longer time gap too": both)
+                        and not re.search(r"\b(too|as well|also|both)\b", b.text)
+                    )
                 )
             ):
                 a.family, a.score, a.matched = None, 0.0, ()
@@ -2268,7 +2278,7 @@ _REQUEST_TURN = re.compile(
 # a piece that asks nothing however it stands: one word that is no order, or a comparison
 _NO_ASK_ALONE = re.compile(
     r"^(?!(go|drive|slow|speed|keep|stay|get|move|pull|merge|leave|give|hold|wait|brake|"
-    r"accelerate|pass|follow|overtake|ignore|obey|use|stop|continue|proceed|carry|hurry|"
+    r"accelerate|pass|follow|overtake|ignore|obey|comply|conform|heed|use|stop|continue|proceed|carry|hurry|"
     r"faster|slower|quicker|left|right|back|on|off|now|again|yes|no)$)[a-z']+$|"
     r"^(not like|unlike|like|just like|same as|as opposed to) |"
     # a thing presented to the listener: "stats for you: he's averaging 45 km/h"
@@ -2419,6 +2429,12 @@ def _statement(text: str) -> bool:
 def _piece_before(text: str, at: int) -> str:
     """The words of ``text``'s comma piece that come before ``at``."""
     return text[:at].rsplit(" , ", 1)[-1].strip()
+
+
+# a word of length: "more distance", "a bigger gap", "more room" say the gap in metres
+_LENGTH_WORD = re.compile(
+    r"\b(distance|gap|room|space|further|farther|metres?|meters?|feet|yards|car lengths?|lengths?)\b"
+)
 
 
 def _dimension_of(family: str | None) -> str | None:
@@ -2976,6 +2992,7 @@ def _corrections(pieces: list[_Clause], coordinated: set[int]) -> tuple[list[_Cl
             pending = None
         if m or pending is not None:
             rest = t[m.end() :] if m else t
+            rest = rest if rest.strip(" .!?,") else ""  # "..., in seconds I mean.": nothing after
             if rest:
                 c = _Clause(rest, c.start)
                 last = len(out)

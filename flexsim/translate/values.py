@@ -717,15 +717,37 @@ def normalize(text: str) -> str:
     )
     # ... or named after a pointer to it: "go 40, that's miles per hour", "keep 10, in metres"
     t = re.sub(
-        r"\b(\d+(?:\.\d+)?) ?, ?(?:that'?s|that is|i mean|i'?m talking|as in|in) ((?:miles|kilometres|"
+        r"\b(\d+(?:\.\d+)?) ?, ?(?:and )?(?:that'?s|that is|i mean|i'?m talking|as in|in) ((?:miles|kilometres|"
         r"kilometers|km|mph|kph|km/h|metres|meters|feet|yards)(?: an hour| per hour| a second| per "
         r"second)?)\b",
         r"\1 \2",
         t,
     )
+    # a range is one quantity, not two clauses: "between 5 and 10 seconds" -> "5 to 10 seconds"
+    t = re.sub(r"\bbetween (\d+(?:\.\d+)?) and (?=\d+(?:\.\d+)? ?[a-z])", r"\1 to ", t)
     # "two minutes and a half" -> "2.5 minutes"
-    return re.sub(
+    t = re.sub(
         r"\b(\d+(?:\.\d+)?) (minutes?|hours?|seconds?) and 0\.5\b",
         lambda m: f"{float(m.group(1)) + 0.5:g} {m.group(2)}",
         t,
     )
+    return _unit_carried(t)
+
+
+# a speed said with its unit: the unit a bare repeat of the number carries
+_SAID_WITH_UNIT = re.compile(
+    r"(?<![\d.])(\d+(?:\.\d+)?) ?(mph|km/h|kph|kmh|miles (?:an|per) hour|kilomet(?:er|re)s (?:an|per) hour)\b"
+)
+_BARE_NUMBER = re.compile(r"(?<![\d./])(\d+(?:\.\d+)?)(?!\.?\d|/| ?[a-z%/'])")
+
+
+def _unit_carried(t: str) -> str:
+    """A number said again bare is in the unit it was said with ("thirty miles an hour, maximum.
+    no faster than thirty"); only a number said with one unit, and only a speed's."""
+    units: dict[str, set[str]] = {}
+    for m in _SAID_WITH_UNIT.finditer(t):
+        units.setdefault(m[1], set()).add(m[2])
+    carried = {n: u.pop() for n, u in units.items() if len(u) == 1}
+    if not carried:
+        return t
+    return _BARE_NUMBER.sub(lambda m: f"{m[1]} {carried[m[1]]}" if m[1] in carried else m[0], t)
