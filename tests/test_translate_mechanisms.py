@@ -4111,6 +4111,12 @@ def test_a_tag_question_after_a_fault_is_talk(translator) -> None:
         ("A longer headway to the van in front, in seconds I mean.", {"common.idling_time": "up"}),
         # a closeness that names no length, then the time gap asked: the time gap was meant
         ("Don't tailgate, give a longer time gap.", {"common.idling_time": "up"}),
+        # a lane said with how many times to move there is one change
+        ("Right lane, one change, now.", {"lane_change.request": "RIGHT"}),
+        ("Take the lane on the right, just one time.", {"lane_change.request": "RIGHT"}),
+        # a way round said with when is the wait before it (going round "it", the thing waited
+        # behind, is what follows any wait)
+        ("Go round it after about ten seconds.", {"stop_duration": 10.0}),
         # a bare "comply" asks for what the clause before it states
         ("The top speed allowed on this road is 40 km/h; please comply.", {"max_vel": 11.1111}),
         # ... but a second gap said "too" is a second request

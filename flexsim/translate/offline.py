@@ -751,6 +751,16 @@ class OfflineTranslator:
                 and re.match(r"\s*with (an?|1) ", body[prev.start + len(prev.text) : c.start + 1])
             ):
                 prev.family, prev.score, prev.matched = None, 0.0, ()
+            # "left lane, one change, go", "take the lane at the left, just one time": a lane
+            # said with how many times to move there is one change, no preference
+            if (
+                prev.family == "lane_prefer"
+                and c.family is None
+                and _ONE_TIME.match(c.text.strip())
+                and _SIDES.findall(prev.text)
+                and not re.search(r"\b(stay|keep|remain|stick|hold)", prev.text)
+            ):
+                prev.family = "lane_change.request"
         for prev, c in itertools.pairwise(pieces):
             # "park across from the bakery, on the opposite side": where the request the catalog
             # cannot express is done, no request of its own; "get behind the white van and stay
@@ -2431,6 +2441,11 @@ def _piece_before(text: str, at: int) -> str:
     return text[:at].rsplit(" , ", 1)[-1].strip()
 
 
+# how many times, said alone: once
+_ONE_TIME = re.compile(
+    r"^(and )?(just |only )?(once|(one|1) time|the once|(one|1) change|a single change|(just )?(the )?"
+    r"(one|1) (move|change|lane change|switch))( please| only| mind| go| now)?[.!]*$"
+)
 # a word of length: "more distance", "a bigger gap", "more room" say the gap in metres
 _LENGTH_WORD = re.compile(
     r"\b(distance|gap|room|space|further|farther|metres?|meters?|feet|yards|car lengths?|lengths?)\b"

@@ -723,6 +723,14 @@ def normalize(text: str) -> str:
         r"\1 \2",
         t,
     )
+    # a way round said with when: "go around it after 5 seconds" is a wait, then the way round
+    t = re.sub(
+        r"\b((?:go|drive|get|steer)(?:ing)? (?:a)?round|bypass(?:ing)?|overtak(?:e|ing)|pass(?:ing)?)"
+        r"((?: (?!after\b)[\w'-]+){0,5}?) after (?:waiting |about |around |roughly |only |just )*"
+        r"(\d+(?:\.\d+)?) ?(seconds?|secs?)\b(?: already)?",
+        r"wait \3 \4, then \1\2",
+        t,
+    )
     # a range is one quantity, not two clauses: "between 5 and 10 seconds" -> "5 to 10 seconds"
     t = re.sub(r"\bbetween (\d+(?:\.\d+)?) and (?=\d+(?:\.\d+)? ?[a-z])", r"\1 to ", t)
     # "two minutes and a half" -> "2.5 minutes"
