@@ -4117,6 +4117,11 @@ def test_a_tag_question_after_a_fault_is_talk(translator) -> None:
         # a way round said with when is the wait before it (going round "it", the thing waited
         # behind, is what follows any wait)
         ("Go round it after about ten seconds.", {"stop_duration": 10.0}),
+        # what is told of elsewhere, taken up with "do the same"
+        (
+            "Back home we wait about fifteen seconds behind a stopped bus before passing, do the same.",
+            {"stop_duration": 15.0},
+        ),
         # a bare "comply" asks for what the clause before it states
         ("The top speed allowed on this road is 40 km/h; please comply.", {"max_vel": 11.1111}),
         # ... but a second gap said "too" is a second request

@@ -985,6 +985,9 @@ class OfflineTranslator:
 
         # a request with no concept of its own ("just drive on", "follow them again") asks for
         # what the describing clause named
+        # "at home we wait twenty seconds behind a stopped truck, do the same": what is told is
+        # taken up as the request
+        adopted = any(_ADOPTS.match(_unlead(c.text).strip(" .!")) for c in pieces[1:])
         bare_ask = any(
             not c.family
             and asks(c)
@@ -1068,7 +1071,7 @@ class OfflineTranslator:
             [
                 c
                 for c in pieces_asking
-                if c.family and (complains(c) or (bare_ask and not tells(c)))
+                if c.family and (complains(c) or (bare_ask and (adopted or not tells(c))))
             ],
         ]
         keep = next((t for t in tiers if t), [])
@@ -2441,6 +2444,10 @@ def _piece_before(text: str, at: int) -> str:
     return text[:at].rsplit(" , ", 1)[-1].strip()
 
 
+# what was told, taken up: "(..., ) do the same"
+_ADOPTS = re.compile(
+    r"(do|drive) (the same|likewise|it like that|it that way)( please| here| now)?$"
+)
 # how many times, said alone: once
 _ONE_TIME = re.compile(
     r"^(and )?(just |only )?(once|(one|1) time|the once|(one|1) change|a single change|(just )?(the )?"
