@@ -4122,6 +4122,11 @@ def test_a_tag_question_after_a_fault_is_talk(translator) -> None:
             "Back home we wait about fifteen seconds behind a stopped bus before passing, do the same.",
             {"stop_duration": 15.0},
         ),
+        # "it's time to ..." asks; "make that move" urges it on and corrects nothing
+        (
+            "And now it's time to swing out one lane to the left, go on, make that move!",
+            {"lane_change.request": "LEFT"},
+        ),
         # a bare "comply" asks for what the clause before it states
         ("The top speed allowed on this road is 40 km/h; please comply.", {"max_vel": 11.1111}),
         # ... but a second gap said "too" is a second request

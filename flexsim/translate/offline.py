@@ -2671,7 +2671,8 @@ _CORRECTION_ONLY = re.compile(
 _CORRECTION_LEAD = re.compile(
     # "make it 30" corrects a value; "make it quicker" asks about what "it" is
     r"^((no|oh|sorry|actually|wait|oops) ,? ?)*(i meant|i mean|"
-    r"(make|call) (that|it)(?! off\b)(?! (a (bit|little|touch|lot|tad) |much |way )?(\w+er|more|less)\b)|"
+    r"(make|call) (that|it)(?! off\b)(?! (a (bit|little|touch|lot|tad) |much |way )?(\w+er|more|less)\b)"
+    r"(?! (move|happen|work|count|quick|snappy|stick)\b)|"
     r"(forget that|never mind that|scratch that)(?!( [\w-]+)? (lanes?|merge|overtak\w*|request|idea|plan|thing|change|switch)\b)|"
     rf"forget it|correction|no wait|no actually|actually no|{_NO_THE_SIDE})\b( ,)? ?"
 )

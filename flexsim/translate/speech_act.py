@@ -225,6 +225,8 @@ _WISH = re.compile(
     r"\b(is|'s|are) (back |over |all )?(up )?to you\b|"
     r"(is|are) (my|our) (preference|wish)|let'?s|we (should|need to|must|have to|could|can|'d better)|"
     r"(it's|it is) (fine|ok|okay|alright|safe|allowed) to|feel free to|"
+    # "it's time to swing out one lane to the right"
+    r"(it'?s|it is|now'?s|now is) (high |about |the )?(time|moment) (to|for (us|you) to)\b|"
     r"(is it|would it be|is that) (possible|ok|okay) (for you )?(to|you|that you)\b|"
     # a request said again: "i said slow down", "i told you to keep left" (not "i said that ...")
     r"^(i|i've|i have) (already |just )?(said|told you|asked you)( to)?( ,| :)? (?!(that|it|so|this|yesterday|before|to (him|her|them|my))\b)['\"]?[a-z]+|"
