@@ -4127,6 +4127,11 @@ def test_a_tag_question_after_a_fault_is_talk(translator) -> None:
             "And now it's time to swing out one lane to the left, go on, make that move!",
             {"lane_change.request": "LEFT"},
         ),
+        # a wait bounded with "only ... at most"
+        (
+            "Behind a stalled car, could you wait only twenty seconds at most?",
+            {"stop_duration": 20.0},
+        ),
         # a bare "comply" asks for what the clause before it states
         ("The top speed allowed on this road is 40 km/h; please comply.", {"max_vel": 11.1111}),
         # ... but a second gap said "too" is a second request

@@ -49,7 +49,7 @@ topic:
   - (hang|hanging|sit|sitting|hover|hovering|dawdl)\w* (around|about)
   - (before|until) (going|driving|steering|pulling|moving) (a)?round
   - (the )?wait(ing)?( time)? (behind|before|at|for (the |an? )?(obstacle|blockage|cone|roadworks|parked|stopped|broken))
-  - (wait|waiting|pause|pausing|hold on|hang on|sit tight)\w* (for )?(about |around |roughly |like |maybe |say |just )?\d+(\.\d+)? (more |extra |longer )?(seconds?|secs?|minutes?|mins?|s\b)
+  - (wait|waiting|pause|pausing|hold on|hang on|sit tight)\w* (for )?(about |around |roughly |like |maybe |say |just |only |no more than |at most |up to )?\d+(\.\d+)? (more |extra |longer )?(seconds?|secs?|minutes?|mins?|s\b)
   # "hold back 20 seconds" behind what is stuck, not behind the car in front (the time gap)
   - hold back (for )?(about |around |roughly |like |maybe |say |just )?\d+(\.\d+)? (more |extra |longer )?(seconds?|secs?|s)\b( extra| more)?(?! ([\w-]+ ){0,4}(in front|ahead)\b)
 hints:
