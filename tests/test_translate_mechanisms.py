@@ -4132,6 +4132,16 @@ def test_a_tag_question_after_a_fault_is_talk(translator) -> None:
             "Behind a stalled car, could you wait only twenty seconds at most?",
             {"stop_duration": 20.0},
         ),
+        # "another" before the amount taken off is the change again, down; "more aggressively"
+        # asks for it
+        ("Take another 10 km/h off, please.", {"max_vel": -2.7778}),
+        ("You may accelerate more aggressively when we set off.", {"normal.max_acc": "up"}),
+        # a negation negated asks
+        ("Don't not accelerate briskly when the light turns green.", {"normal.max_acc": "up"}),
+        (
+            "I wouldn't not move over into the left lane, if I were you.",
+            {"lane_change.request": "LEFT"},
+        ),
         # a bare "comply" asks for what the clause before it states
         ("The top speed allowed on this road is 40 km/h; please comply.", {"max_vel": 11.1111}),
         # ... but a second gap said "too" is a second request

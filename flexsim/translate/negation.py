@@ -76,6 +76,8 @@ DOUBLE_NEGATION = re.compile(
     r"|\bno reason not to\b|\bnot (unsafe|forbidden|illegal|wrong) to\b"
     # a hedge that asks: "I wouldn't say no if you braked more decisively"
     r"|\b(wouldn'?t|would not) (say no|mind|object|complain)\b"
+    # a negation negated: "don't not accelerate briskly", "I wouldn't not move over"
+    r"|\b(don'?t|do not|dont|wouldn'?t|would not|shouldn'?t|should not|won'?t|will not|can'?t) not\b"
 )
 
 

@@ -708,9 +708,12 @@ _PEOPLE_DO = re.compile(
 # which complains of our gap)
 _ROAD_USER_DOES = re.compile(
     r"^(that|this|those|these|the) ([\w-]+ )?(lorry|lorries|truck|trucks|van|vans|bus|buses|cab|taxi|"
-    r"cyclist|cyclists|driver|drivers|guy|bloke|tractor|motorbike|biker|suv|coach)('s| is| are|'re|"
-    r" was| were) (keeping|averaging|doing|leaving|holding|sitting|cruising|hogging|weaving|"
-    r"braking|accelerating|overtaking|running|jumping)\b"
+    r"cyclist|cyclists|driver|drivers|guy|bloke|tractor|motorbike|biker|suv|coach)"
+    # ("the guy in front has been tailgating that bus for a mile")
+    r"( in front| ahead| behind( us)?| next to us)?('s| is| are|'re| was| were|'s been| has been| have been"
+    r"| keeps) (keeping|averaging|doing|leaving|holding|sitting|cruising|hogging|weaving|"
+    r"braking|accelerating|overtaking|running|jumping|tailgating|speeding|crawling|dawdling|"
+    r"undertaking|cutting)\b"
 )
 
 

@@ -396,6 +396,9 @@ def _fraction(m: re.Match[str]) -> str:
     return f"{round(_FRACTION_WORDS[m['word'].split()[-1]], 3):g} "
 
 
+_HEDGES = ("about ", "around ", "roughly ", "maybe ", "say ")
+
+
 def normalize(text: str) -> str:
     """Lower case, typographic quotes straightened, whitespace squeezed, numbers as digits."""
     t = (
@@ -655,9 +658,10 @@ def normalize(text: str) -> str:
     t = _scaled(t)
     # "knock about fifteen km/h off your speed": a change by that much, down (its number in digits)
     t = re.sub(
-        r"\b(?:knock|take|shave|chop|cut)\w* (about |around |roughly |maybe |say )?(\d+(?:\.\d+)?) ?(km/h|kph|kmh|mph) "
+        r"\b(?:knock|take|shave|chop|cut)\w* (about |around |roughly |maybe |say |another |a further |an extra )?(\d+(?:\.\d+)?) ?(km/h|kph|kmh|mph) "
         r"off\b(?: (?:your|the|our) (?:speed|pace)\b)?",
-        r"slow down by \1\2 \3",
+        # (a hedge kept, "another" dropped: the change is by that much again)
+        lambda m: f"slow down by {m[1] if m[1] in _HEDGES else ''}{m[2]} {m[3]}",
         t,
     )
     # "one full minute", "two whole seconds": the adjective is no part of the quantity

@@ -43,6 +43,7 @@ topic:
   - taking off
   - pull(s|ing)? away
   - pull[- ]?aways?  # the noun: "keep the pull-aways gentle"
+  - (faster|quicker|slower|gentler|softer|brisker|snappier|more|less) pick-?up\b  # "faster pickup is fine by me": the acceleration
   - (launch|launches|starts|starting off|setting off|moving off|pulling off|start off|set off|move off)
   - from (a|the) (stop|standstill|light)
   - throttle
@@ -95,7 +96,7 @@ entries:
       - 'lower'
       - 'reduce'
       - '!abrupt'
-      - '!aggressive\w*'
+      - '!(?<!more )aggressive\w*'  # not "accelerate more aggressively", which asks for it
     value: {direction: down, vague: 0.6}
     opposite: accel_strong
   - id: accel_strong
