@@ -260,12 +260,31 @@ def _wait_for(log: Path, needle: str, count: int = 1, timeout: float = 30.0) -> 
     raise AssertionError(f"{needle!r} not seen {count}x in {log.read_text()!r}")
 
 
+def _wait_for_sleep(group: int, timeout: float = 30.0) -> None:
+    """Until a `sleep` of the process group runs: the script is in its hold. (The read-back is
+    logged before the fake `ros2` exits; once in a CI run on a loaded machine, a Ctrl-C sent right
+    after it was lost and the script held its full 30 s and exited 0. This is the hold the test
+    means to interrupt.)"""
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        for stat in Path("/proc").glob("[0-9]*/stat"):
+            try:
+                head, _, rest = stat.read_text().rpartition(")")
+            except OSError:
+                continue  # the process ended while we looked
+            if head.endswith("(sleep") and int(rest.split()[2]) == group:
+                return
+        time.sleep(0.05)
+    raise AssertionError(f"no sleep of process group {group} within {timeout} s")
+
+
 @needs_bash
 def test_ctrl_c_during_the_hold_restores_and_exits_130(fake_ros2, tmp_path):
     p, log = _start(
         fake_ros2, tmp_path, render.render_sh(autoware.export((act("max_vel", 5.0, timer=30),)))
     )
-    _wait_for(log, f"param get {VS} max_vel", 2)  # applied and read back: now holding
+    _wait_for(log, f"param get {VS} max_vel", 2)  # applied and read back
+    _wait_for_sleep(p.pid)  # now holding
     os.killpg(p.pid, signal.SIGINT)  # what a terminal's Ctrl-C does: the whole foreground group
     _, err = p.communicate(timeout=60)
     assert p.returncode == 130, err
