@@ -238,6 +238,12 @@ def test_a_restore_that_fails_once_is_retried_and_succeeds(fake_ros2, tmp_path):
 
 def _start(fake_ros2, tmp_path: Path, text: str, **env_extra: str):
     script, env, log = setup(fake_ros2, tmp_path, text, **env_extra)
+    if signal.getsignal(signal.SIGINT) is signal.SIG_IGN:
+        # the script is to meet Ctrl-C as from a terminal. A test run started in the background
+        # of a script inherits SIGINT ignored, its children too, and bash cannot trap a signal
+        # ignored on entry (the script then holds its full timer and exits 0: seen in a
+        # fresh-clone CI run); handled here, it is at its default after the child's exec
+        signal.signal(signal.SIGINT, signal.default_int_handler)
     p = subprocess.Popen(
         ["bash", str(script)],
         stdout=subprocess.PIPE,
@@ -261,10 +267,8 @@ def _wait_for(log: Path, needle: str, count: int = 1, timeout: float = 30.0) -> 
 
 
 def _wait_for_sleep(group: int, timeout: float = 30.0) -> None:
-    """Until a `sleep` of the process group runs: the script is in its hold. (The read-back is
-    logged before the fake `ros2` exits; once in a CI run on a loaded machine, a Ctrl-C sent right
-    after it was lost and the script held its full 30 s and exited 0. This is the hold the test
-    means to interrupt.)"""
+    """Until a `sleep` of the process group runs: the script is in its hold, the moment the test
+    means to interrupt (the read-back is logged before the fake `ros2` has exited)."""
     end = time.monotonic() + timeout
     while time.monotonic() < end:
         for stat in Path("/proc").glob("[0-9]*/stat"):
