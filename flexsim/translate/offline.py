@@ -757,7 +757,7 @@ class OfflineTranslator:
                 prev.family == "lane_prefer"
                 and c.family is None
                 and _ONE_TIME.match(c.text.strip())
-                and _SIDES.findall(prev.text)
+                and _SIDES.search(prev.text)
                 and not re.search(r"\b(stay|keep|remain|stick|hold)", prev.text)
             ):
                 prev.family = "lane_change.request"
@@ -1293,13 +1293,14 @@ class OfflineTranslator:
                 )
             elif merged and merged[-1].family is None and not self._cabin(merged[-1].text):
                 prev = merged[-1]
-                if self._cabin(prev.text + " , " + c.text):
+                joined_text = prev.text + " , " + c.text
+                if self._cabin(joined_text):
                     # "read out the cancellation terms again, slowly": the manner said after a
                     # verb of the cabin is that verb's
-                    merged[-1] = _Clause(prev.text + " , " + c.text, prev.start)
+                    merged[-1] = _Clause(joined_text, prev.start)
                     continue
                 merged[-1] = _Clause(
-                    prev.text + " , " + c.text,
+                    joined_text,
                     prev.start,
                     c.family,
                     c.score,
@@ -1339,9 +1340,9 @@ class OfflineTranslator:
         prev: _Clause | None = None
         for c in pieces:
             t = c.text.strip()
-            said = [
-                x.dimension for x in V.quantities(t) if x.dimension in V.DIMENSION_OF_UNIT.values()
-            ]
+            # the values said in a catalog unit, read once for both checks below
+            stated = [x for x in V.quantities(t) if x.dimension in V.DIMENSION_OF_UNIT.values()]
+            said = [x.dimension for x in stated]
             own_dimension = _dimension_of(c.family)
             if own_dimension is not None and said and own_dimension not in said:
                 # "decelerating at up to 2 m/s^2 is fine when you stop": the number's unit says
@@ -1353,9 +1354,8 @@ class OfflineTranslator:
             q = next(
                 (
                     x
-                    for x in V.quantities(t)
-                    if x.dimension in V.DIMENSION_OF_UNIT.values()
-                    and (_TARGET_BEFORE.search(t[: x.start]) or not t[: x.start].strip())
+                    for x in stated
+                    if _TARGET_BEFORE.search(t[: x.start]) or not t[: x.start].strip()
                 ),
                 None,
             )
@@ -3055,8 +3055,7 @@ def _corrections(pieces: list[_Clause], coordinated: set[int]) -> tuple[list[_Cl
 
 def _says_value(family: str | None, text: str) -> bool:
     """``text`` says a value in the unit of ``family``'s parameter ("at least 20 metres")."""
-    p = catalog.BY_NAME.get(family or "")
-    dim = V.DIMENSION_OF_UNIT.get(p.unit) if p is not None else None
+    dim = _dimension_of(family)
     return dim is not None and any(q.dimension == dim for q in V.quantities(text))
 
 

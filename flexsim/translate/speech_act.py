@@ -555,6 +555,8 @@ _RULE_TEXT = (
 _THE_VEHICLE_SHALL = (
     r"(the |this |our |your )?(vehicle|car|driver) (shall|must|is to|should|has to)"
 )
+# the parts a rule text's heading is divided into: "clause 7, subsection b"
+_SUBDIVISION = r"subsection|sub-section|paragraph|part|item|point"
 # what people or publications claim, reported: "critics say autonomous cars hesitate too long
 # behind vans", "the article I'm writing says these things brake too hard" (not a sign's or an
 # app's words, which instruct, nor "my wife says you should ...", a request passed on)
@@ -631,10 +633,10 @@ _FACT = re.compile(
     # a rule text read out: "in the rule book, overtaking ... is only allowed where ...", "article
     # 4 of the handbook: 'a driver shall ...'" (not "according to the manual, please keep left")
     rf"^((in|according to|under) (the|my|our|this|your|their) ({_RULE_TEXT})|(clause|article|section|"
-    rf"paragraph|rule|chapter) [\w.]+(,? (subsection|sub-section|paragraph|part|item|point) [\w.()]+)*"
+    rf"paragraph|rule|chapter) [\w.]+(,? ({_SUBDIVISION}) [\w.()]+)*"
     rf"( of (the |my |our |this |your )?({_RULE_TEXT}))?) ?[,:]"
-    rf"(?! ?(please|pls|so|you (should|must|need to|have to|ought to)|{_THE_VEHICLE_SHALL}|subsection|"
-    r"sub-section|paragraph|part|item|point)\b)"
+    rf"(?! ?(please|pls|so|you (should|must|need to|have to|ought to)|{_THE_VEHICLE_SHALL}|"
+    rf"{_SUBDIVISION})\b)"
 )
 
 

@@ -396,6 +396,7 @@ def _fraction(m: re.Match[str]) -> str:
     return f"{round(_FRACTION_WORDS[m['word'].split()[-1]], 3):g} "
 
 
+# the hedges before an amount that a rewrite keeps ("knock about 10 km/h off")
 _HEDGES = ("about ", "around ", "roughly ", "maybe ", "say ")
 
 
@@ -658,7 +659,8 @@ def normalize(text: str) -> str:
     t = _scaled(t)
     # "knock about fifteen km/h off your speed": a change by that much, down (its number in digits)
     t = re.sub(
-        r"\b(?:knock|take|shave|chop|cut)\w* (about |around |roughly |maybe |say |another |a further |an extra )?(\d+(?:\.\d+)?) ?(km/h|kph|kmh|mph) "
+        rf"\b(?:knock|take|shave|chop|cut)\w* ({'|'.join(_HEDGES)}|another |a further |an extra )?"
+        r"(\d+(?:\.\d+)?) ?(km/h|kph|kmh|mph) "
         r"off\b(?: (?:your|the|our) (?:speed|pace)\b)?",
         # (a hedge kept, "another" dropped: the change is by that much again)
         lambda m: f"slow down by {m[1] if m[1] in _HEDGES else ''}{m[2]} {m[3]}",
