@@ -4153,3 +4153,73 @@ def test_a_tag_question_after_a_fault_is_talk(translator) -> None:
 )
 def test_a_unit_carried_a_range_restated_and_which_gap_was_meant(translator, text, values) -> None:
     _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # the car compared with something slow or fast complains of it: the remedy is the other way
+        ("You pull away slower than a tired tortoise.", {"normal.max_acc": "up"}),
+        ("You brake harder than a panicking learner.", {"normal.min_acc": "up"}),
+        # ... while an order with a comparative keeps its own way
+        ("Go slower than the bus in front.", {"max_vel": "down"}),
+        # a negative question urges what it asks
+        ("Won't you ease the speed down a bit?", {"max_vel": "down"}),
+        ("Why can't you leave a bigger gap to that lorry?", {"common.safe_distance_margin": "up"}),
+        # a permission cue is not inside its negative contraction: "can't" forbids
+        ("You can't pass the skip on the wrong side.", {"use_opposite_lane": False}),
+        # a tag after an imperative asks it politely, even after a condition
+        (
+            "When people are on the zebra, stop further back from them, will you?",
+            {"stop_margin": "up"},
+        ),
+        # a bare comparative or "so do that" after a question is the request
+        ("What did I say about school zones? Slower, please.", {"max_vel": "down"}),
+        # a pause asked of whoever listens is no wait of the car's
+        ("Hang on a sec, slow down.", {"max_vel": "down"}),
+        # a particle verb with an intensifier inside is still that verb: "back right off" the car
+        ("Back well off the truck in front.", {"common.safe_distance_margin": "up"}),
+        # a side indicated is the side of the lane change asked next
+        ("Signal right and then change lanes.", {"lane_change.request": "RIGHT"}),
+        # "&" joins two requests as "and" does
+        (
+            "keep 20 m behind the van & dont go past 40 km/h",
+            {"common.safe_distance_margin": 20.0, "max_vel": 11.1111},
+        ),
+        # a unit's participle is no past: the request stands
+        ("Brake at 1 metre per second squared, actually, make that 0.7.", {"normal.min_acc": -0.7}),
+        # patience urged after a wait is that wait's manner, no speed of its own
+        ("wait eight seconds behind the stopped bus, don't rush it", {"stop_duration": 8.0}),
+        # on a call, the car named opens a turn; what is said back to the caller asks nothing
+        (
+            (
+                "I'm in the cab now, it's slow - hey car, only wait two seconds behind stuck cars - "
+                "sorry, carry on"
+            ),
+            {"stop_duration": 2.0},
+        ),
+    ],
+)
+def test_a_comparison_complained_a_negative_question_and_turns_on_a_call(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # what we are doing now, told, with a pause asked of the caller first
+        "Hold on a sec, we're doing sixty on the bypass, I'll call you back.",
+        # a message to pass on tells what happens; its negated doing asks nothing
+        "Tell Priya I'm late, the cab's stuck behind a tractor and won't overtake it.",
+        # a negated third person, subject dropped, is told
+        "The shuttle sits behind the parked lorry and doesn't go round it, typical.",
+        # a rule of a named place is told
+        "In Tasmania you have to keep left unless you're overtaking.",
+    ],
+)
+def test_a_progressive_told_a_message_passed_on_and_a_places_rule_make_no_action(
+    translator, text
+) -> None:
+    assert translator.translate(text).program == (), text

@@ -211,7 +211,8 @@ def _cues(doc: loading.Document, at: loading.Path_, weight: float) -> tuple[Cue,
             start = r"\b" if re.match(r"\w", text) else ""
             if text.startswith("(") and not text.startswith("(?"):
                 start = r"(?<!\w)"
-            rx = re.compile(start + f"(?:{text})")
+            # and none ends inside a negative contraction: "can" (a permission) is not in "can't"
+            rx = re.compile(start + f"(?:{text})(?!n?'t\\b)")
         except re.error as exc:
             ctx = f"{_entry_label(doc, at[1])}: " if at[0] == "entries" else ""
             raise _bad(

@@ -72,6 +72,9 @@ DOUBLE_NEGATION = re.compile(
     r"\bwhy (don'?t|dont|not|do not)\b|"
     # a complaint about not doing it asks for it: "why are we not using the other lane"
     r"\bwhy (aren'?t|isn'?t|doesn'?t|(are|is|do|does) (you|we|u|it) not)\b|"
+    # a negative question urges it: "won't you slow down", "why can't we go a bit faster",
+    # "couldn't you leave more room"
+    r"\b(won'?t|wont|will not|can'?t|cannot|couldn'?t|could not|wouldn'?t) (you|u|ya|we)\b|"
     r"\b(no reason|nothing wrong with|no harm in|can'?t see why) (not )?(to |you )?(shouldn'?t |can'?t )?"
     r"|\bno reason not to\b|\bnot (unsafe|forbidden|illegal|wrong) to\b"
     # a hedge that asks: "I wouldn't say no if you braked more decisively"

@@ -91,7 +91,10 @@ _PURPOSE = re.compile(
 _INTERJECTION = re.compile(
     r"^\s*(\w+ly|anyway|well|so|yeah|yes|no|man|dude|wow|oh|right|ok|okay|sure|thanks|cheers|please|"
     r"hey|hmm|um|uh|look|listen|mate|buddy|sir|madam|gross|yuck|ew+|eh|aye|lovely|nice|cool|weird|"
-    r"typical|classic|unbelievable|amazing|ridiculous|crazy|awful|terrible|brilliant|great|lol|haha)"
+    r"typical|classic|unbelievable|amazing|ridiculous|crazy|awful|terrible|brilliant|great|lol|haha|"
+    # a pause asked of the one on the phone: "hang on mate, we're doing 70 ..."
+    r"(hang|hold) on( a (sec\w*|minute|moment|tick))?( [a-z]+)?|one sec\w*( [a-z]+)?|"
+    r"just a (sec\w*|minute|moment|tick)( [a-z]+)?|bear with me)"
     r"[\s.!?,]*$"
 )
 _PRONOUN_ASK = re.compile(
@@ -125,12 +128,37 @@ _TO_CAR = re.compile(
     r"\s*(?:(?:yes|yeah|ok|okay|oh|oh gosh|so|right|and|um|uh|sorry|hey)[\s,]+)*"
     rf"{_CAR_ADDRESSED.pattern}\s*,"
 )
+# patience urged, with nothing named: "don't rush it", "take your time", "no hurry"
+_UNHURRIED = re.compile(
+    r"((just|please|and|so) )*((don't|do not|no need to|never) (rush|hurry)( it| things| this)?|"
+    r"take (your|our) time|no (rush|hurry)|there's no (rush|hurry)|be patient|easy does it)"
+    r"( please| mate| ok)?"
+)
+# a turn of a call said in the same sentence: the car named, or an apology back to the caller
+_TURN = re.compile(r"(?:,| -|,? --) (?=(?:(?:hey|ok|okay) )?car, |sorry, )")
+
+
+def _turns(body: str, start: int, end: int) -> list[tuple[int, int]]:
+    """The spans of ``body[start:end]`` split where a new turn opens (see ``_TURN``), after words
+    said to someone (not after a "please" alone: "please, car, ...")."""
+    cuts = [start]
+    for m in _TURN.finditer(body, start, end):
+        if len(body[cuts[-1] : m.start()].split()) >= 3:
+            cuts.append(m.end())
+    cuts.append(end)
+    return [(a, b) for a, b in itertools.pairwise(cuts) if b > a]
+
+
 _STAY_BEHIND_IT = re.compile(
     r"^\s*(just )?(wait|stay|sit|remain|hold)\w* (back )?behind (it|them|him|her)\b"
 )
 _TOLD_AFTER = re.compile(
     r"^\s*(?:(?:please|just|now|then|so|ok|okay|well|and)\s+)*(go|drive|slow|speed|keep|stay|get|"
-    r"move|pull|merge|leave|give|hold|wait|brake|accelerate|ignore|obey|change|use)\b"
+    r"move|pull|merge|leave|give|hold|wait|brake|accelerate|ignore|obey|change|use|"
+    # a bare comparative or an adopting "do that" after a question is the request: "what did i
+    # tell you about wet roads? slower. now, please", "what does the handbook say? ... so do that"
+    r"slower|faster|gentler|softer|smoother|further|farther|closer|"
+    r"(do|follow) (that|it|so|as it says))\b"
 )
 # a condition with a present verb ("before you steer round a stalled van"): no story
 _CONDITION_NOW = re.compile(
@@ -148,7 +176,9 @@ _ASKS_TO_KNOW = (
     r"(are we|am i|are you|is it|is that) (even |really )?(allowed|permitted|legal|supposed)"
 )
 _WH_QUESTION = re.compile(
-    r"^(what|what's|whats|when|where|who|whom|which|how(?! about)|why(?! not| don't| dont)|"
+    # ("why can't you leave a bigger gap": a negative question urges, see negation.py)
+    r"^(what|what's|whats|when|where|who|whom|which|how(?! about)|"
+    r"why(?! not| don't| dont| can't| cant| won't| wont| couldn't| wouldn't)|"
     r"tell me (how|what|why|about|when|where|who)|"
     r"do you (reckon|suppose|think|believe) (that )?(traffic|lights|signals|cars|people|drivers|"
     r"roads|it|there|they|the)\b|(was|were) (this|that|the|it|there) [\w-]+ (always|ever|once)\b|"
@@ -205,7 +235,9 @@ _WH_AUX = re.compile(
 # a minute, d'accord?", "keep a couple of seconds, sige?"
 _TAG_QUESTION = re.compile(
     r",\s*(d'?accord|ok|okay|alright|all right|yeah|yes|right|ja|na|sige|oui|vale|no|si|sí|"
-    r"haina|theek hai|okay lang|ha|please|innit|eh|yeah\?? please)\s*\?+$"
+    r"haina|theek hai|okay lang|ha|please|innit|eh|yeah\?? please|"
+    # the tag after an imperative asks it politely: "leave a bigger gap, would you?"
+    r"(would|will|could|can|won't) (you|ya|u))\s*\?+$"
 )
 _ASSENT_ASKED = re.compile(r",\s*(ok|okay|alright|all right|yes|right|please)\s*[?!.]*\s*$")
 _WH_INFO = re.compile(rf"^(tell me|{_ASKS_TO_KNOW})\b")
@@ -359,8 +391,11 @@ class OfflineTranslator:
             )
             and not (after and _SET_ASIDE.search(after))
             # "what did you say? the speed? keep it at thirty": a request after the question
-            # is said on its own
-            and not any(_TOLD_AFTER.match(seg) for seg in re.split(r"[?]\s+", norm)[1:])
+            # is said on its own (a sentence of its own, not one more question)
+            and not any(
+                _TOLD_AFTER.match(seg) and not seg.rstrip().endswith("?")
+                for seg in re.findall(r"[^?.!]+[?.!]*", after)
+            )
             # "when a van is unloading, could you wait longer?": "when" opens a condition, and
             # the question after it is a polite request
             and not (
@@ -483,7 +518,12 @@ class OfflineTranslator:
         said to the car by name: "Hang on, Sarah, one sec. Car, slow down please. Sorry, go on."
         asks only "Car, slow down please". A sentence that names a concept of its own stays
         ("The light is broken. Car, ignore it."). Blanked with spaces, so every position holds."""
-        spans = [(m.start(), m.end()) for m in _SENTENCE.finditer(body)]
+        # (on a call the turns come in one breath, joined by dashes: "i'm in the robotaxi - hey
+        # car, only wait one second - sorry, go on": the car named and the apology back to the
+        # caller each open a turn)
+        spans = [
+            span for m in _SENTENCE.finditer(body) for span in _turns(body, m.start(), m.end())
+        ]
         if len(spans) < 2 or not any(_TO_CAR.match(body, s) for s, _e in spans):
             return body
         out = body
@@ -1205,6 +1245,15 @@ class OfflineTranslator:
         for c in pieces:
             if c.family and c not in keep:
                 c.family, c.score, c.matched = None, 0.0, ()
+        for a, b in itertools.pairwise(pieces):
+            # "wait ten seconds when something's blocking the road, don't rush it": patience urged
+            # after a wait is that wait's manner, no speed of its own
+            if (
+                a.family == "stop_duration"
+                and b.family == "max_vel"
+                and _UNHURRIED.fullmatch(b.text.strip(" ,.!"))
+            ):
+                b.family, b.score, b.matched = None, 0.0, ()
         # a clause with no family belongs to its neighbour ("when you stop for people, leave more room")
         merged: list[_Clause] = []
         told: set[int] = set()  # merged clauses that hold a description

@@ -65,6 +65,13 @@ _PRONOUN_STATEMENT = re.compile(
     rf"(?: (?:really|just|always|often|usually|actually|also|still|sometimes|never|all))?"
     rf" (?!{_MODAL}\b)(?!please\b)[a-z'-]+\b"
 )
+# what we are doing now, told: "we're doing 80 on the freeway and the road noise is shocking"
+# (not "you're going to slow down", an order in the future)
+_PROGRESSIVE_STATEMENT = re.compile(
+    rf"^{_LEAD}(?:we're|we are|you're|you are|they're|they are|i'm|i am|it's|it is)"
+    r"(?: (?:really|just|always|still|currently|now|basically|literally|only))? "
+    r"(?!going to\b|gonna\b|about to\b)[a-z]+ing\b"
+)
 # a plural noun and a verb of being: "speed cameras are a way to make money"; people in general
 # and what they do: "rally drivers brake with their left foot"
 _PLURAL_STATEMENT = re.compile(
@@ -106,7 +113,8 @@ _PAST = re.compile(
     r"yesterday|"
     r"last (time|week|night|year|month|winter|summer|spring|autumn|fall|weekend|"
     r"monday|tuesday|wednesday|thursday|friday|saturday|sunday)|ago|used to|"
-    r"once upon)\b|\b(?!\w*eed\b)\w{3,}ed\b"
+    # (a participle of a unit is no past: "1 metre per second squared")
+    r"once upon)\b|\b(?!\w*eed\b)(?!squared\b)\w{3,}ed\b"
 )
 _PRESENT = re.compile(
     # ("he always tailgated": "always" before a past verb is a past habit)
@@ -138,7 +146,11 @@ _GERUND_STATEMENT = re.compile(
 _SUBJECT_DROPPED = re.compile(
     r"^(?:is|was|are|were) (?:much |a lot |way |far |so |even |also )?"
     r"(?:faster|quicker|slower|shorter|longer|better|worse|easier|safer|nicer|cheaper|busier|"
-    r"emptier|clearer|more direct)\b"
+    r"emptier|clearer|more direct)\b|"
+    # a negated third person is told, never asked: "the taxi's stuck behind a bin lorry and
+    # won't go round it" (but "won't you slow down", "can't we go round" ask)
+    r"^(?:won't|wont|will not|doesn't|doesnt|does not|isn't|is not|didn't|did not|hasn't|"
+    r"has not|wasn't|can't|cannot|couldn't|wouldn't)\b(?! (?:you|u|we|ya)\b)"
 )
 
 
@@ -160,6 +172,7 @@ def describes(clause: str) -> bool:
         _GERUND_STATEMENT.match(c)
         or _STATEMENT.match(c)
         or _PRONOUN_STATEMENT.match(c)
+        or _PROGRESSIVE_STATEMENT.match(c)
         or _PLURAL_STATEMENT.match(c)
         or _WHO_STATEMENT.match(c)
         or _OTHERS_MOVE.match(c)
@@ -202,7 +215,8 @@ def narrates(clause: str) -> bool:
 
 
 _WISH = re.compile(
-    r"\b(you (may|can|could|might|should|must|need to|have to|ought to)|"
+    # (not negated: "you can't go round it" forbids)
+    r"\b(you (may|can|could|might|should|must|need to|have to|ought to)(?!n?'t\b|n?t\b|not\b| not\b)|"
     r"(you('re| are)|your|ur) (allowed|permitted|free|welcome|clear|ok|okay|fine) to|"
     r"(you('re| are)|ur) (allowed|permitted|cleared) (onto|on|into|in|through|across|over|round|around)|"
     r"(you )?(have|got) (my |our )?(permission|ok|okay|blessing)|"
@@ -630,6 +644,11 @@ _FACT = re.compile(
     r"^((i|we) )?(just )?(read|heard|saw) (somewhere |online |on the news |in the (paper|news) )?that\b|"
     r"^(fun fact|random fact|interesting fact|true fact|trivia|did (you|u) know( that)?|"
     r"apparently|studies (show|say)|statistically|technically speaking)\b|"
+    # a message for someone else, to pass on: "tell kev i'll be late, the car's stuck behind a
+    # garbage truck" (not "tell the car to ...", nor "tell me ...")
+    r"^((can|could|would) (you|u) |please )?(tell|text|message|remind) (?!(the|this|our|my) (car|"
+    r"vehicle)\b|it\b|you\b|u\b|me\b|us\b)[\w'-]+ (that )?(i|i'm|i'll|i've|we|we're|we'll|we've|"
+    r"the|it's|my|our)\b|"
     # a rule text read out: "in the rule book, overtaking ... is only allowed where ...", "article
     # 4 of the handbook: 'a driver shall ...'" (not "according to the manual, please keep left")
     rf"^((in|according to|under) (the|my|our|this|your|their) ({_RULE_TEXT})|(clause|article|section|"

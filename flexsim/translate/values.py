@@ -400,6 +400,21 @@ def _fraction(m: re.Match[str]) -> str:
 _HEDGES = ("about ", "around ", "roughly ", "maybe ", "say ")
 
 
+# the positive of a comparative said of the car: "harder than my dad" complains "too hard"
+_POSITIVE = {
+    "faster": "fast",
+    "quicker": "quick",
+    "slower": "slow",
+    "closer": "close",
+    "nearer": "near",
+    "harder": "hard",
+    "sharper": "sharp",
+    "rougher": "rough",
+    "jerkier": "jerky",
+    "later": "late",
+}
+
+
 def normalize(text: str) -> str:
     """Lower case, typographic quotes straightened, whitespace squeezed, numbers as digits."""
     t = (
@@ -507,6 +522,18 @@ def normalize(text: str) -> str:
         r"too \1\2",
         t,
     )
+    # the car compared with something that is slow or fast is a complaint, as "too" is: "you're
+    # slower off the mark than a wombat" asks for more, "you brake harder than my dad" for less
+    # (not against a time of its own: "slower than usual" may be praise; the thing compared with
+    # goes, as a simile about someone else would read as talk)
+    t = re.sub(
+        r"\b((?:you|u|we|this car|the car|it)(?:'re| are| is|'s)?(?: always| really)?(?: [\w-]+){0,2}) "
+        r"(faster|quicker|slower|closer|nearer|harder|sharper|rougher|jerkier|later)"
+        r"((?: (?!than\b)[\w-]+){0,5}) than (?:a|an|my|your|his|her|our|their|some|any|every)\b"
+        r"(?! ?\w+ (?:usual|before|normal|yesterday|last)\b)[^,.;:!?]*",
+        lambda m: f"{m.group(1)} too {_POSITIVE[m.group(2)]}{m.group(3)}",
+        t,
+    )
     # the same said of the speaker, hedged: "it's a bit fast for me" (not "fine for me")
     t = re.sub(
         r"\b(?:a (?:bit|little|touch|tad)|rather|quite|slightly|kind of|sort of|bit) "
@@ -531,6 +558,25 @@ def normalize(text: str) -> str:
     )
     # texting and learners' forms: "keep right n brake softer" (and), "more far" (farther)
     t = re.sub(r"(?<=[a-z]) n (?=[a-z])", " and ", t)
+    t = re.sub(r"(?<=\w) & (?=\w)", " and ", t)
+    # a pause asked of whoever is listening, said on its own, is no wait of the car's: "hang on a
+    # sec, slow down", "one sec, ..." (but "hang on a sec behind the van" waits there)
+    t = re.sub(
+        r"\b(?:hang|hold) on (?:a |one )?(?:sec|secs|second|tick|moment|min|minute)\b"
+        r"(?=\s*(?:[,.!?;]|-\s|$))|"
+        r"(?:^|(?<=[,.!?] ))(?:one|just a) (?:sec|secs|second|tick|moment)(?=\s*(?:,|-\s))",
+        "hang on",
+        t,
+    )
+    # a side indicated is the side of the lane change asked next (a lane change signals by
+    # itself): "indicate left, move over one lane" is "move over one lane to the left"
+    t = re.sub(
+        r"\b(?:indicate|signal)\w* (left|right)(?: ,|,| and)+ (?:then )?((?:move|change|switch|"
+        r"merge|shift|pull|get)\w* (?:over |across )?(?:(?:1|one|a) lanes?|lanes?|over)\b)"
+        r"(?![^,.!?]*\b(?:left|right)\b)",  # (a side of its own: the words disagree, as said)
+        r"\2 to the \1",
+        t,
+    )  # "stay 40 ft behind & dont go over 30mph"
     t = re.sub(r"\bmore far\b", "farther", t)
     t = re.sub(r"\bmore (near|close)\b", "closer", t)
     # "so gentle braking, gentle acceleration": "so" before an adjective and its noun is "so:",

@@ -113,8 +113,11 @@ def inflections(lemma: str) -> set[str]:
     ):
         d = w + w[-1]
         forms |= {d + "ed", d + "ing", d + "er", d + "est"}
-    if rest:  # "bumping up" but also "bump it up", "bump the gap up"
-        return {f + tail for f in forms} | {f"{f} (?:\\w+ ){{1,3}}{rest}" for f in forms}
+    if rest:  # "bumping up" but also "bump it up", "bump the gap up" (not an intensifier there:
+        # "back right off the car in front" is the gap's own "back off", more room)
+        return {f + tail for f in forms} | {
+            f"{f} (?!(?:right|well|way|straight|just) )(?:\\w+ ){{1,3}}{rest}" for f in forms
+        }
     return forms
 
 

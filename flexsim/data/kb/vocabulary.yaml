@@ -177,6 +177,9 @@ elsewhere:
   - (where|when) (i|we) (live|lived|grew up|come from|was born|used to live|learned to drive)
   - (in|across|around|all over) (my home country|my country|the )?(uk|u\.k\.|us|u\.s\.|usa|states|america|britain|england|scotland|ireland|wales|germany|france|spain|italy|japan|china|india|australia|canada|mexico|brazil|europe|asia|africa|the netherlands|holland|sweden|norway|poland|russia|london|paris|berlin|madrid|rome|tokyo|delhi|mumbai|new york|la|los angeles|sydney|dublin|glasgow|edinburgh)\b
   - (some|other|most|many|these) countries
+  # a rule of a named place, told: "in queensland you have to keep left unless overtaking" (not
+  # a condition of the ride: "in fog you have to slow down", "in traffic ...")
+  - ^in (?!(this|that|the|these|those|our|my|your|a|an|fog|rain|snow|ice|traffic|town|winter|summer|doubt|future|tunnels?|emergenc\w*|case|short|particular|heavy|busy|bad|here|there|general|practice|theory|reverse|time)\b)[a-z]+,? (you|we|people|drivers|everyone|everybody|one) (have to|has to|must|need to|are supposed to|is supposed to|should|can't|cannot|aren't allowed|are not allowed|drive|keep)\b
 # habitual: a clause about what always happens is talk about the world, not a complaint about now:
 # "the lights are always red when I'm in a hurry", "every time I drive there".
 habitual:

@@ -2,7 +2,7 @@
 param: normal.max_acc
 upsetting: accel_gentle  # "your acceleration is making me sick: gentler"
 strong:
-  - '(easy|easier|gentle|gentler|light|lighter|soft|softer|go easy|take it easy|chill( out)?|calm down|relax|less (aggressive|hard|heavy|rough|harsh)|not so (aggressive|hard|heavy|rough|harsh)) on the (accelerator|throttle|gas|gas pedal|pedal)\b'
+  - '(easy|easier|gentle|gentler|gently|light|lighter|lightly|soft|softer|softly|smoothly|go easy|take it easy|chill( out)?|calm down|relax|less (aggressive|hard|heavy|rough|harsh)|not so (aggressive|hard|heavy|rough|harsh)) on the (accelerator|throttle|gas|gas pedal|pedal)\b'
   - '([\w''-]+ ){0,4}(every time|whenever|each time|when|as soon as|once|as) (the )?(traffic )?lights? (goes|go|turns?|changes?|is) green'
   - '([\w''-]+ ){0,4}(every time|whenever|each time|when|as soon as|once) (we|you|the car) (set off|start\w*|pull away|pull off|move off|get going|take off|launch\w*|get moving|accelerat\w*|speed up|pick up speed)'
   - '([\w''-]+ ){0,3}(after|from|out of|leaving) (stops|a stop|the stop|standstill|a standstill|junctions|the lights)'
@@ -111,7 +111,7 @@ entries:
     cues:
       - '(some|more|a bit of|a little) (life|oomph|pep|zip|vim|punch|go)\b'
       - 'jack ?-?rabbit\w*'  # a sudden start from a standstill (a trucker's word)
-      - 'get a move on'
+      - 'get a (move|wriggle) on'  # the Australian "get a wriggle on": hurry
       - '!like a (tractor|snail|tortoise|turtle|slug|sloth|grandma|granny|hearse|milk float)'
       - '(some|more|a bit of|a little) (gas|juice|welly)'
       - '(floor|flooring|floored|floors|gun|gunning) it'

@@ -17,7 +17,7 @@ topic:
   - (keep|stay|hang|drop|sit|hold|remain)\w* (well |further |farther |a bit |a little |way |far )?back (from|behind)
   - \d+(\.\d+)? ?(m|metres?|meters?|feet|foot|ft|yards?|car lengths?) (between|from) (us|me) (and|to) (the|that|this|him|her|them) ?(next |lead |leading )?(car|vehicle|truck|lorry|van|bus|suv|taxi|cab|one|chap|guy|fellow|fella|bloke|driver|lad|man|woman|lady)?\b
   - (keep|stay|remain|leave|hold|hang|tuck\w* in to|tuck\w* in at|tuck\w* in|sit|slot\w* in)\w* (back )?(at least |about |around |a |a good |a solid |roughly |like |say |maybe |just )?\d+(\.\d+)? (m|meters?|metres?|feet|foot|ft|yards?|car lengths?) (min |minimum |at least |or so |or more )?(away )?(from|behind|to|between|of|back)
-  - back off
+  - back (right |well |way )?off
   # a length left with nothing after it: "leave 50 feet, minimum", "give him like 30 metres"
   - (leave|give|allow)\w* (him |her |them )?(at least |about |around |a good |like |roughly )?\d+(\.\d+)? ?(m|metres?|meters?|feet|foot|ft|yards?|car lengths?)\b(?= *(,|\.|!|$| minimum| min\b| at least| or (so|more)| please| mate))
   - ^\s*\d+(\.\d+)? ?(m|metres?|meters?|feet|foot|ft|yards?|car lengths?) (to|from|behind) (the|that|this) ([\w-]+ )?(car|vehicle|truck|lorry|van|bus|one)\b  # "three metres to the car in front is fine"
@@ -79,7 +79,7 @@ entries:
       - 'longer'
       - 'further'
       - 'farther'
-      - 'back off'
+      - 'back (right |well |way )?off'
       - 'drop back'
       - 'hang back'
       - '(too|so|really|very|super|awfully|dangerously|scarily|uncomfortably|way) (close|near)'

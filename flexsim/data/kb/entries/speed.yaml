@@ -20,7 +20,7 @@ topic:
   - pace
   - crawl\w*
   - step on it
-  - (get a move on|chop,? chop|hurry it up|get cracking|shake a leg)(?! (off|from|away from|out of) the (line|lights?|mark|stop|junction))  # "get a move on off the line": the take-off
+  - (get a (move|wriggle) on|chop,? chop|hurry it up|get cracking|shake a leg)(?! (off|from|away from|out of) the (line|lights?|mark|stop|junction))  # "get a move on off the line": the take-off
   - floor it
   - put your foot down
   - (go|drive|going|driving|do|doing|cruise|cruising|travel\w*) (over |above |beyond |past |under |below |at |more than |less than |up to |at most |as fast as |no more than |no faster than |around )?(about |around |roughly |exactly )?\d+(\.\d+)?\b(?! ?(m\b(?! ?/)|meters?|metres?|feet|ft|yards?|seconds?|s\b|secs?|minutes?|mins?|hours?|%|car|times))
@@ -116,7 +116,7 @@ entries:
       # someone else goes quicker than we do: we are too slow ("my nan drives quicker than this")
       - '!(drives?|goes|walks?|moves?|runs?|cycles?|could go|would go|can go|crawls?) ([\w-]+ )?(quicker|faster) than (this|that|you|us|we (are|do|go)|we''re)\b'
       - '(is|are|so|too|painfully|terribly|ridiculously) (really |very )?slow\b(?! down)'  # "go really slow" asks for slow
-      - 'get (a move on|moving)'
+      - 'get (a (move|wriggle) on|moving)'
       - '(we''re|we are|you''re|you are|it''s|like|just) crawl\w*( along)?'
       - 'quicker'
       - 'speed up'
@@ -127,7 +127,7 @@ entries:
       - '(?<!such a )(?<!so much of a )rush(?! hours?\b)(?! to \w)'
       - '(too|so) slow\w*(?! down)'  # not "so slow down": so, then the request
       - 'step on it'
-      - 'get a move on|chop,? chop|hurry it up|look sharp|get cracking|shake a leg'  # urged on
+      - 'get a (move|wriggle) on|chop,? chop|hurry it up|look sharp|get cracking|shake a leg'  # urged on
       - 'floor it'
       - 'foot down'
       - 'pick up the pace'
