@@ -4223,3 +4223,54 @@ def test_a_progressive_told_a_message_passed_on_and_a_places_rule_make_no_action
     translator, text
 ) -> None:
     assert translator.translate(text).program == (), text
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # the manner said after coming to rest is how the car brakes
+        ("Come to a halt gently at the next stop, please.", {"normal.min_acc": "up"}),
+        ("Please stop at the junction, slowly.", {"normal.min_acc": "up"}),
+        # what every stop should be, softened: the braking
+        ("Keep the speed down and soften each stop.", {"max_vel": "down", "normal.min_acc": "up"}),
+        # a comparison with the past asks about now
+        ("Take off more briskly than you did last time.", {"normal.max_acc": "up"}),
+        # following at a number of seconds is the time gap; its bound in metres the gap
+        (
+            "Follow at three seconds, never closer than 8 metres.",
+            {"common.idling_time": 3.0, "common.safe_distance_margin": 8.0},
+        ),
+        ("Don't hang so many seconds back.", {"common.idling_time": "down"}),
+        # a wide berth is more room
+        ("Give that horse box a wide berth.", {"common.safe_distance_margin": "up"}),
+        # a simile's slow thing is no speed
+        (
+            "Leave four seconds, like a slow heartbeat, to the car in front.",
+            {"common.idling_time": 4.0},
+        ),
+    ],
+)
+def test_a_stop_s_manner_a_comparison_with_the_past_and_the_gaps_named_loosely(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # the speaker's own ability is no permission for the car
+        "Stop beside the cones so I can ask the workman the way.",
+        # where to park, said after it, is that place: no way round anything
+        "Park opposite the bakery, on the other side of the street.",
+        # a share of us told of, and a noun subject with its verb contracted, state
+        "The road's long and most of us never change lanes on it.",
+    ],
+)
+def test_an_ability_a_place_after_parking_and_a_share_told_make_no_action(translator, text) -> None:
+    assert translator.translate(text).program == (), text
+
+
+def test_a_road_user_let_in_by_pronoun_is_a_yield_the_catalog_cannot_say(translator) -> None:
+    res = translator.translate("That van's indicating, let him in.")
+    assert res.program == () and res.reason.startswith("not expressible"), res.reason

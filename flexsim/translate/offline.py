@@ -134,6 +134,18 @@ _UNHURRIED = re.compile(
     r"take (your|our) time|no (rush|hurry)|there's no (rush|hurry)|be patient|easy does it)"
     r"( please| mate| ok)?"
 )
+# a manner said alone, and the stop it can be the manner of
+_MANNER_ONLY = re.compile(
+    r"(very |so |nice and |really )?(slowly|gently|softly|smoothly|gradually)( please)?"
+)
+_COMING_TO_REST = re.compile(
+    r"\b(come|comes|coming) to (a )?(rest|halt|stop|standstill)\b|^\s*(please )?(stop|halt|pull up)\b"
+)
+# a place said alone: "on the other side of the road"
+_OTHER_SIDE_ONLY = re.compile(
+    r"(just |right )?(on|at|to|across|over|onto) (the )?(other|opposite|far) side"
+    r"( of the (road|street|lane))?( please)?"
+)
 # a turn of a call said in the same sentence: the car named, or an apology back to the caller
 _TURN = re.compile(r"(?:,| -|,? --) (?=(?:(?:hey|ok|okay) )?car, |sorry, )")
 
@@ -1252,8 +1264,21 @@ class OfflineTranslator:
                 a.family == "stop_duration"
                 and b.family == "max_vel"
                 and _UNHURRIED.fullmatch(b.text.strip(" ,.!"))
+            ) or (
+                # "park across from the pub, on the other side of the road": where to stop, said
+                # after the request for a place, is that place (no way round anything)
+                (a.family or "").startswith("unsupported:")
+                and _OTHER_SIDE_ONLY.fullmatch(b.text.strip(" ,.!"))
             ):
                 b.family, b.score, b.matched = None, 0.0, ()
+            elif (
+                b.family == "max_vel"
+                and _MANNER_ONLY.fullmatch(b.text.strip(" ,.!"))
+                and _COMING_TO_REST.search(a.text)
+            ):
+                # "let the car come to rest the way a leaf settles on a pond, slowly": the manner
+                # said after a stop is how it brakes, no speed of its own
+                b.family, b.score, b.matched = "normal.min_acc", 2.0, (b.text.strip(" ,.!"),)
         # a clause with no family belongs to its neighbour ("when you stop for people, leave more room")
         merged: list[_Clause] = []
         told: set[int] = set()  # merged clauses that hold a description

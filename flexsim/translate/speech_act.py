@@ -57,11 +57,20 @@ _STATEMENT = re.compile(
     rf"know|left(?=\s+\w)(?! (lane|side|one|hand|turn|most)\b)|kept|felt|caught|hit|sat|stood|held|broke|"
     rf"fell|blew|threw|spun|stuck|sped|lost|told|said|thought|swore|cut|put|shut|bit|let)\b"
 )
+# a noun subject with its verb contracted: "life's a long road", "the traffic's awful" (not
+# "it's time to ...", whose "it" is no subject of a description)
+_CONTRACTED_STATEMENT = re.compile(
+    rf"^{_LEAD}(?!(?:it|there|that|he|she|what|who|where|here)'s\b){_SUBJECT}"
+    r"(?<!\bwhoever)(?<!\bwho)(?<!\bwhat)(?<!\bwhere)(?<!\bthat)(?<!\bit)(?<!\bthere)(?<!\bhere)'s "
+    r"(?!(?:got to|gotta|going to|gonna|time to)\b)"
+)
 # a pronoun subject and then any word but a modal: "you leave a gap so big", "we honk at every
 # corner", "they change lanes without indicating" tell; "you can go", "you should stop" ask
 _PRONOUN_STATEMENT = re.compile(
     rf"^{_LEAD}(?:i|we|you|he|she|they|i've|we've|you've|they've|everyone|everybody|nobody|"
-    rf"(?:some |most |many |other |a lot of |lots of )?(?:people|drivers|folk|folks))"
+    rf"(?:some |most |many |other |a lot of |lots of )?(?:people|drivers|folk|folks)|"
+    # a share of us told of: "most of us never change lanes"
+    rf"(?:most|many|some|all|none|few|a lot|lots|half|each|both) of (?:us|them|you))"
     rf"(?: (?:really|just|always|often|usually|actually|also|still|sometimes|never|all))?"
     rf" (?!{_MODAL}\b)(?!please\b)[a-z'-]+\b"
 )
@@ -173,6 +182,7 @@ def describes(clause: str) -> bool:
         or _STATEMENT.match(c)
         or _PRONOUN_STATEMENT.match(c)
         or _PROGRESSIVE_STATEMENT.match(c)
+        or _CONTRACTED_STATEMENT.match(c)
         or _PLURAL_STATEMENT.match(c)
         or _WHO_STATEMENT.match(c)
         or _OTHERS_MOVE.match(c)
@@ -205,9 +215,17 @@ _WOULD_BACK_THEN = re.compile(
 )
 
 
+# a comparison with the past asks about now: "pull away sharper than you did last time"
+_THAN_THE_PAST = re.compile(
+    r"\bthan (?:(?:you|we|u|it|i) (?:did|were|was|had|used to)\b(?: it| that| so)?"
+    r"(?: (?:last time|the last time|yesterday|before|earlier|this morning|last week|that time))?|"
+    r"(?:last time|the last time|yesterday|before|earlier|this morning|last week|that time)\b)"
+)
+
+
 def narrates(clause: str) -> bool:
     """The clause tells of something past ("that red light took forever"), not of now."""
-    c = clause.strip()
+    c = _THAN_THE_PAST.sub("", clause.strip())
     # "my old Volvo used to keep a huge gap": "keep" after "used to" is the past too
     return (bool(_PAST.search(c)) and (not _PRESENT.search(c) or bool(_USED_TO.search(c)))) or bool(
         _WOULD_BACK_THEN.match(c)

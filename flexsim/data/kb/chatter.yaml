@@ -120,7 +120,7 @@ objects:
   - 'can you hear me|(ring|call) you back|(bad|no|weak|terrible|poor) (phone )?signal|signal''?s? (is )?(terrible|awful|bad|weak|rubbish|poor|gone|dropping)|(phone|mobile|cell) signal'  # a phone call, not a traffic signal
   - '(?<!you )(?<!we )\bused to (be|have)\b'
   - '\bi (really |just )?(love|like|enjoy|adore) (how|the way)\b'
-  - '(?<!since )(?<!from )(yesterday|last (week|night|time|year|month|weekend)|this morning|years? ago|days? ago)'  # "since yesterday": a state lasting till now
+  - '(?<!since )(?<!from )(?<!than )(?<!than you did )(?<!than we did )(?<!than you were )(yesterday|last (week|night|time|year|month|weekend)|this morning|years? ago|days? ago)'  # "since yesterday": a state lasting till now; "sharper than you did last time": a comparison asked of now
   # someone the speaker knows is talk about them ("my cousin did 220 once"), but not as the one a
   # request is for ("you're scaring my mom", "so my friends can see us") nor a vehicle of theirs
   # ("follow my mom's car"), nor the one passing a request on ("my wife would like you to slow

@@ -141,7 +141,7 @@ complaint:
   - out of order
   - out of whack
   - not working
-  - (isn't|is not|aren't|are not|doesn't|does not|won't|will not|never) (working|work|chang\w*|turn\w* green|go green|switch\w*|moving|move)
+  - (isn't|is not|aren't|are not|doesn't|does not|won't|will not|never) (working|work|chang\w*(?! lanes?\b)|turn\w* green|go green|switch\w*(?! lanes?\b)|moving|move)  # a light that never changes (not "never change lanes")
   - (always|permanently|still|constantly|forever|stays?|stuck on|keeps?( on)?( being| showing)?) red
   - (for ages|forever|for ever|for a while now|all day)
   - (crazy|mad|weird|insane|nuts|bonkers)

@@ -10,7 +10,7 @@ strong:
   - (floor it|stomp on it|gun it|put your foot down|floor the (gas|pedal|throttle))\w* ([\w-]+ ){0,3}(when|at|from|off|as|once) (the )?(lights?|green|junction|stop|standstill)
   - (get|getting|pull|pulling|come|coming) (off|away from) the (line|lights?|stop)
   # how one pulls away is the acceleration: "I'd feel better if you pulled away a lot more slowly"
-  - (pull|pulls|pulled|pulling) (away|off)( [\w-]+){0,4} (slowly|gently|smoothly|softly|gradually|quickly|quicker|faster|harder|sharply|briskly|more slowly|more gently|more smoothly|more softly|more gradually|less quickly)\b
+  - ((pull|pulls|pulled|pulling) (away|off)|(get|gets|getting) going(?! (a)?round| past| by)|(set|sets|setting) off|(move|moves|moving) off)( [\w-]+){0,4} (slowly|gently|smoothly|softly|gradually|quickly|quicker|faster|harder|sharply|sharper|briskly|gentler|softer|slower|more slowly|more gently|more smoothly|more softly|more gradually|more sharply|more briskly|less quickly)\b
   # the moment of setting off said with a gerund: "put your foot down when pulling away"
   - '([\w''-]+ ){0,4}(every time|whenever|each time|when|while|as soon as|once|as) (pulling away|pulling off|setting off|moving off|starting off|taking off|getting going|getting moving)\b'
   - (speed up|speeding up|sped up|speeds up|pick up speed|picking up speed|build\w* up speed|build\w* speed|gather\w* speed|get going|go faster|get up to speed)\w* ([\w-]+ ){0,2}(gradually|gently|smoothly|slowly|softly|progressively|less abruptly|more smoothly|more gently|more gradually|briskly|more briskly|more quickly|more sharply|more firmly|harder|more decisively|punchier|more punchily|little by little|bit by bit|a bit at a time|step by step)
@@ -122,6 +122,7 @@ entries:
       - 'hard'
       - 'sudden\w*'
       - 'harder'
+      - 'sharp\w*'  # "pull away more sharply"
       - 'harsh'  # "don't accelerate harshly": negated, the gentle one
       - 'quick'
       - 'fast'

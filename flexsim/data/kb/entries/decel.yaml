@@ -18,6 +18,9 @@ strong:
   - '(bleed|shed|scrub|wash|lose)\w* (the |your |our )?(speed|pace|momentum) off\b|(bleed|shed|scrub)\w* off (the |your |our )?(speed|pace|momentum)\b'
   # "ease into the stops": the braking before each stop, gentler
   - '(ease|glide|roll|coast|feather|float)\w* (gently |softly |smoothly )?(in)?to (the |your |our |each |every )?(stops?|halts?|standstills?)\b'
+  # how it comes to rest, or what it softens: "come to rest slowly, no jolt", "soften every stop"
+  - '(come|comes|coming|came) to (a )?(rest|halt|stop|standstill) ([\w-]+ ){0,2}(slowly|gently|softly|smoothly|gradually|easily|gentler|softer|smoother)\b|\b(slowly|gently|softly|smoothly|gradually) (come|comes|coming) to (a )?(rest|halt|stop|standstill)\b'
+  - '(soften|smooth|ease|cushion)\w*( out)? (every|each|the|your|our|all|all the|those|these) (stops?|halts?|braking)\b'
 topic:
   - brak\w*
   - brakes?
@@ -51,6 +54,7 @@ entries:
       - 'smooth'
       - 'soft'
       - 'gradual'
+      - 'slowly'  # "come to rest slowly": the stop drawn out
       - 'less'
       - '(?<!the )(?<!every )(?<!a )(?<!red )(?<!traffic )light(?!s)'  # not the traffic light ("at every light")
       - 'eas'

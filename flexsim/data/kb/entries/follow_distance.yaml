@@ -6,6 +6,8 @@ topic:
   - '(more|less|extra|some|enough|plenty of|a bit more|a little more|a lot more|lots of|loads of|bit more|bit of) (room|space)\b'
   - '(far|farther|further|away|back) from (the|that|this|those) ([\w-]+ )?(car|vehicle|truck|lorry|van|bus|suv|cyclist|one|guy|driver)'
   - tailgat\w*
+  - (?<!stop )(?<!stopping )(?<!halt )(?<!stops )(never|not|no|don't get|do not get) (any )?(closer|nearer) than (about |around |roughly )?\d+(\.\d+)? ?(m|metres?|meters?|feet|foot|ft|yards?|car lengths?)\b  # "never closer than 6 metres": the least gap
+  - (a |an )?(wide|wider|big|bigger|good|generous|extra|more|plenty of|a lot more) berth\b  # "give the cattle truck a wide berth"
   # how far behind it follows: "dont follow so far back", "you trail way too close"
   - (follow|follows|following|trail|trails|trailing) (so |too |that |way |way too |a bit |a little |much )?(far|close|closely|near|tight|tightly)( back| behind)?\b
   - (following|follow|safety|safe|trailing) (distance|gap|space|margin)
@@ -80,6 +82,7 @@ entries:
       - 'further'
       - 'farther'
       - 'back (right |well |way )?off'
+      - 'berth'
       - 'drop back'
       - 'hang back'
       - '(too|so|really|very|super|awfully|dangerously|scarily|uncomfortably|way) (close|near)'

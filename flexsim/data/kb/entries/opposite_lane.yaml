@@ -65,7 +65,7 @@ entries:
       - '\benabled?\b'
       - '!(bypass\w*|overtak\w*|passing|going round|opposite[- ]lane|oncoming[- ]lane)([\w -]{0,30})?:\s*(enabled|on|true|yes|allowed)\b'  # a setting said as "name: value"
       - 'swerv\w*'
-      - '\bcan\b(?! (we|you|i|us) not\b)'
+      - '(?<!\bi )(?<!\bhe )(?<!\bshe )(?<!\bthey )(?<!\bso we )\bcan\b(?! (we|you|i|us) not\b)'  # not the speaker's own ability: "... so i can talk to the workman"
       - 'may\b'  # not "maybe"
       - 'allow'
       - 'allowed'

@@ -49,6 +49,9 @@ ignore:  # a slow vehicle ahead is a description, not a request about our speed
   - \b(in|with|during|given|through|at) (this|the|all this|that|such a) (crawl|snail'?s pace)\b(?! (please|pls|now|again|thanks))
   # a thing named after speed is no speed: "before the speed bump", "a speed camera ahead"
   - speed (bumps?|humps?|cameras?|traps?|tables?|cushions?)\b
+  # a slow thing of a simile or an aside is no speed: "five seconds, a long slow breath,
+  # between us and the car ahead", "like a slow river"
+  - \b(a|an|the|like a|like the|as a)( [\w-]+)? (slow|slower|fast|faster|quick) (breath|breaths|river|stream|song|dance|waltz|burn|dream|sunset|tide|heartbeat|sigh|walk|stroll|cloud|wave|hymn|ballad)s?\b
 context:  # verbs that imply speed only when the clause names no other concept
   - eas(e|ing) (off|up)(?! (on|the|your|with) )
 hints:

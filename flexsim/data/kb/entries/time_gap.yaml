@@ -18,12 +18,14 @@ strong:
   # hanging back by seconds is the headway, whoever is ahead: "hang back some more seconds behind
   # the fella in front" (waiting seconds behind what blocks is another verb)
   - '(hang|stay|keep|drop|fall)\w* back (some |a few |a couple of |several |\d+(\.\d+)? )?(more |extra )?(seconds?|secs?)\b'
+  # "don't sit so many seconds back": the seconds behind whoever is followed
+  - '(sit|hang|stay|keep|hold)\w* (so many|that many|this many|too many|a few|some|several|a couple of|\d+(\.\d+)?) (more |extra )?(seconds?|secs?) back\b'
   # seconds back from a vehicle: "stay a good few seconds back from the lorry"
   - '(\d+(\.\d+)?|a few|a good few|a couple of|some|several) (more |extra )?(seconds?|secs?) back from (the|that|this|him|her|them|whoever)\b'
   # seconds behind the vehicle followed, not behind what blocks: the headway
   - '(\d+(\.\d+)?|a few|a good few|a couple of|some|several|two|three) (more |extra )?(seconds?|secs?) (further |more |extra |longer )?(back behind|back from|behind) (the |that |this )?((lead|leading|front) (car|vehicle|truck)|(car|vehicle|truck|lorry|van|bus) (in front|ahead)|whoever(''s| is) (in front|ahead))\b'
   - '(give|leave|allow)\w* (the |that |this |those )?(?!(blocked|broken|broken-down|parked|stopped|stalled|double-parked|stationary)\b)([\w-]+ )?(car|cars|truck|trucks|lorry|lorries|van|vans|bus|buses|vehicle|vehicles|one|ones)( in front| ahead)? (\d+(\.\d+)?|a few|a couple of) ?(seconds?|secs?)\b(?! (before|until|till))'  # not the wait behind an obstacle
-  - 'follow\w* (the|that|this) ([\w-]+ ){0,2}at (a |an )?(\d+(\.\d+)?|a few|a couple of)[- ]?(seconds?|secs?|s)\b'
+  - 'follow\w* ((the|that|this) ([\w-]+ ){0,2}|(him|her|them) )?at (a |an )?(\d+(\.\d+)?|a few|a couple of)[- ]?(seconds?|secs?|s)\b'  # "follow at one and a half seconds"
   - '(more|less|extra|some|enough|a bit more|a little more|a lot more|a longer|a shorter|longer|shorter) time (between|behind|to|from) (us|me|the car|the vehicle|the one|(the|that|this) [\w-]+ (in front|ahead))\b'
   # "give to the car in front more seconds": seconds given to the vehicle followed
   - '(give|leave|allow|keep)\w* (to )?(the )?((car|vehicle|one|van|truck|lorry|bus) (in front|ahead)|(lead|front|leading) (car|vehicle)) (a few |a couple of |some |a bit )?(more|extra|fewer|less) (seconds|secs)\b'

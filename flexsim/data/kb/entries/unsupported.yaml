@@ -250,6 +250,8 @@ entries:
     topic:
       - '^\s*(please |can you |could you |just )?(let|allow|wave)\w* (that|this|the|those|these) ([\w-]+ ){0,2}(car|cars|bus|truck|van|taxi|cab|cyclist|lorry|vehicle|guy|driver|motorbike|bike|suv|tractor|lady|man|woman) (out|in|go|pass|through|merge|past|ahead|first|across)\b'
       - '\b(give way|yield)\w* to (that|this|the|those) ([\w-]+ ){0,2}(car|cars|bus|truck|van|taxi|cab|cyclist|lorry|vehicle|guy|driver|motorbike|bike|suv|tractor)\b'
+      # the road user named before, let in by pronoun: "if that lorry indicates, let him in ahead of us"
+      - '\b(let|allow|wave)\w* (him|her|them) (in|out|merge|through|ahead of us|in front of us|in ahead)\b'
       # waiting on one road user's doing: "wait behind the forklift until it moves out of the
       # aisle", "... until my friend comes out" (not how long to wait before going round)
       - '^\s*(please |can you |could you |just )?(wait|sit|hold|stay)\w* behind (the|that|this|those|these) ([\w-]+ ){0,3}(until|till|til) (it|he|she|they|my|our|the|that)\b'
