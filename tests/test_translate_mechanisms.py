@@ -4274,3 +4274,38 @@ def test_an_ability_a_place_after_parking_and_a_share_told_make_no_action(transl
 def test_a_road_user_let_in_by_pronoun_is_a_yield_the_catalog_cannot_say(translator) -> None:
     res = translator.translate("That van's indicating, let him in.")
     assert res.program == () and res.reason.startswith("not expressible"), res.reason
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # a condition of a thing said after the request states when; it asks nothing of its own
+        (
+            "Move one lane to the right now, while the gap is big, rather than later.",
+            {"lane_change.request": "RIGHT"},
+        ),
+        # ... and so before a request of another concept
+        (
+            "If the bin lorry stays stopped in our lane, you may pass it using the oncoming lane.",
+            {"use_opposite_lane": True},
+        ),
+        # ... but a request with no concept of its own takes the condition's
+        ("If the signal stays red, just go.", {"use_flag": False}),
+        # the pedal urged after a request about pulling away urges that request on
+        (
+            "Quicker off the line please, honestly, just give it some welly.",
+            {"normal.max_acc": "up"},
+        ),
+    ],
+)
+def test_a_stated_condition_and_the_pedal_urged_again(translator, text, values) -> None:
+    _assert_program(translator, text, values)
+
+
+def test_waiting_for_a_road_user_to_go_then_parking_is_one_request_the_catalog_cannot_say(
+    translator,
+) -> None:
+    res = translator.translate(
+        "Wait behind the skip lorry until it leaves, then park where it was."
+    )
+    assert res.program == () and res.reason.startswith("not expressible"), res.reason

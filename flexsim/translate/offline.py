@@ -134,6 +134,28 @@ _UNHURRIED = re.compile(
     r"take (your|our) time|no (rush|hurry)|there's no (rush|hurry)|be patient|easy does it)"
     r"( please| mate| ok)?"
 )
+# a condition of a thing, not of us ("when you stop for people give them 2 m" holds its request
+# unmarked, "if there's a van in the way wait ten seconds" too), nor a step ("after that ...")
+_STATED_CONDITION = re.compile(
+    r"^(when|whenever|while|if|once|as long as) "
+    r"(?=(the|that|this|these|those|a|an|our|my|his|her|their|some|any|it)\b)"
+)
+# ... with no order inside it, unmarked: "when a car is blocking wait 20 seconds"
+_ORDER_INSIDE = re.compile(
+    r"\b(wait|stop|keep|leave|go|drive|give|stay|slow|change|move|pull|hold|use|take|ignore|"
+    r"brake|accelerate|follow|ease|let|overtake|pass)\b"
+)
+# waiting for a road user to go away: "until it leaves", "till he pulls out"
+_UNTIL_IT_GOES = re.compile(
+    r"\b(until|till|til) (it|he|she|they|the [\w-]+)( has)? (leaves|goes|moves|pulls (out|away|off)|"
+    r"drives (off|away)|left|gone|moved)\b"
+)
+# the pedal urged, with nothing said of when: speed or acceleration by what was asked before it
+_MORE_GAS = re.compile(
+    r"(just |so |now |come on,? )*((give|giving) (it|her|the car) (some|more|a bit of|a little|a touch of)? ?"
+    r"(gas|juice|welly|beans|throttle)|floor it|step on it|put your foot down|(hit|step on) the gas)"
+    r"( please| mate| then)?"
+)
 # a manner said alone, and the stop it can be the manner of
 _MANNER_ONLY = re.compile(
     r"(very |so |nice and |really )?(slowly|gently|softly|smoothly|gradually)( please)?"
@@ -938,6 +960,24 @@ class OfflineTranslator:
                 return False
             if absence_reported(c):
                 return False
+            head, _, rest = t.strip().partition(" , ")
+            if (
+                (cond := _STATED_CONDITION.match(head))
+                and not _ORDER_INSIDE.search(head, cond.end())
+                and _statement(head[cond.end() :].strip())
+                # (alone, or with only what it is preferred to: "..., rather than later")
+                and (not rest or re.match(r"(rather than|instead of)\b", rest))
+                and (
+                    # after the request it is said of, or before a request of another concept
+                    (before is not None and before.family and before.family != c.family)
+                    or (after is not None and after.family and after.family != c.family)
+                )
+            ):
+                # a condition said on its own states when, it asks nothing: "make a single lane
+                # change to the left now, while the gap is large", "if that delivery van stays
+                # parked in our lane, you're allowed to go around it" (but "if the light stays
+                # red, just go": the request has no concept but the condition's)
+                return False
             # the main clause after a condition joined to it ("after you stop behind it, ...")
             after_condition = bool(_CONDITION.match(t)) and " , " in t
             main = t.split(" , ", 1)[1] if after_condition else t
@@ -1258,9 +1298,10 @@ class OfflineTranslator:
             if c.family and c not in keep:
                 c.family, c.score, c.matched = None, 0.0, ()
         for a, b in itertools.pairwise(pieces):
-            # "wait ten seconds when something's blocking the road, don't rush it": patience urged
-            # after a wait is that wait's manner, no speed of its own
+            # the clauses whose concept belongs to the one beside them, which says what is asked
             if (
+                # "wait ten seconds when something's blocking the road, don't rush it": patience
+                # urged after a wait is that wait's manner, no speed of its own
                 a.family == "stop_duration"
                 and b.family == "max_vel"
                 and _UNHURRIED.fullmatch(b.text.strip(" ,.!"))
@@ -1272,6 +1313,15 @@ class OfflineTranslator:
             ):
                 b.family, b.score, b.matched = None, 0.0, ()
             elif (
+                # "wait behind the delivery truck until it leaves, then park there": the wait for
+                # a road user to go is the first step of parking in its place, no stand taken on
+                # the oncoming lane
+                a.family == "use_opposite_lane"
+                and _UNTIL_IT_GOES.search(a.text)
+                and (b.family or "").startswith("unsupported:")
+            ):
+                a.family, a.score, a.matched = None, 0.0, ()
+            elif (
                 b.family == "max_vel"
                 and _MANNER_ONLY.fullmatch(b.text.strip(" ,.!"))
                 and _COMING_TO_REST.search(a.text)
@@ -1279,6 +1329,16 @@ class OfflineTranslator:
                 # "let the car come to rest the way a leaf settles on a pond, slowly": the manner
                 # said after a stop is how it brakes, no speed of its own
                 b.family, b.score, b.matched = "normal.min_acc", 2.0, (b.text.strip(" ,.!"),)
+        for i, c in enumerate(pieces):
+            named = [p.family for p in pieces[:i] if p.family]
+            if (
+                c.family == "max_vel"
+                and named[-1:] == ["normal.max_acc"]
+                and _MORE_GAS.fullmatch(_unlead(c.text).strip(" ,.!"))
+            ):
+                # "more oomph when we pull away, you're so timid, just give it some welly": the
+                # pedal urged after a request about pulling away urges that request on
+                c.family = "normal.max_acc"
         # a clause with no family belongs to its neighbour ("when you stop for people, leave more room")
         merged: list[_Clause] = []
         told: set[int] = set()  # merged clauses that hold a description

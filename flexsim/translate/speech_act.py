@@ -88,7 +88,7 @@ _PLURAL_STATEMENT = re.compile(
     # taxis are queuing" asks
     r"^(?:(?!(?:where|wherever|when|whenever|while|until|till|if|because|since|once)\b)[\w'-]+ ){0,5}?"
     r"[\w'-]+s (?:are|were|have been|seem|look)\b|"
-    r"^(?:(?:most|many|some|all|other|the|these|those|rally|racing|taxi|cab|bus|truck|lorry|"
+    r"^(?:(?:most|many|some|all|other|the|these|those|oncoming|opposing|approaching|rally|racing|taxi|cab|bus|truck|lorry|"
     r"delivery|uber|local|young|old|new|professional|german|american|british|italian|french) )*"
     # (and vehicles in general: "rocket league cars accelerate way faster than u lol")
     rf"(?:drivers|people|cyclists|racers|truckers|cabbies|pros|folks|locals|cars|trucks|lorries|"
