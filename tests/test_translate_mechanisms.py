@@ -4309,3 +4309,29 @@ def test_waiting_for_a_road_user_to_go_then_parking_is_one_request_the_catalog_c
         "Wait behind the skip lorry until it leaves, then park where it was."
     )
     assert res.program == () and res.reason.startswith("not expressible"), res.reason
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # a requirement of the ride's terms, or of the party they protect, read out asks
+        (
+            "The contract requires a following gap of at least 25 metres.",
+            {"common.safe_distance_margin": 25.0},
+        ),
+        ("The insured party requests that braking stay gentle.", {"normal.min_acc": "up"}),
+        # ... and so does what a rule text states this car shall do
+        (
+            "The agreement states that the vehicle shall not exceed 30 mph.",
+            {"max_vel": 13.4112},
+        ),
+        # a request announced with "I'm saying" is asked
+        ("I'm saying please go a little slower.", {"max_vel": "down"}),
+        # a speed to take us up to is no destination
+        ("Take us up to 90 km/h, the road is empty.", {"max_vel": 25.0}),
+    ],
+)
+def test_a_requirement_read_out_a_request_announced_and_a_speed_taken_up_to(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)

@@ -64,7 +64,9 @@ _GENERIC_DOWN = re.compile(
 # A clause that describes ("that bus is slow", "I'm not in a hurry") rather than asks: it gives its
 # words to the clause that asks, and only makes an action of its own when nothing else asks.
 _DESCRIPTIVE = re.compile(
-    r"^(i'?m|i am|we'?re|we are|you'?re|you are|you were|your|he'?s|she'?s|(this|that) (one|1|\w+)'s|"
+    # (not a request announced: "i'm saying please drive slower", "i'm asking you to ...")
+    r"^((i'?m|i am)(?! (saying|asking|telling|begging|requesting)\b)|we'?re|we are|you'?re|you are|"
+    r"you were|your|he'?s|she'?s|(this|that) (one|1|\w+)'s|"
     r"(the|this|that|these|those) ([\w-]+ ){0,2}(one|1|lane|light|road|street|car|gap|left|right)'s|(this|that) (is|was)|"
     # "we've been stuck in the left lane for twenty minutes": a state up to now
     r"(i|we|you|they)('ve| have) been|"

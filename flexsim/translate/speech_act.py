@@ -79,7 +79,9 @@ _PRONOUN_STATEMENT = re.compile(
 _PROGRESSIVE_STATEMENT = re.compile(
     rf"^{_LEAD}(?:we're|we are|you're|you are|they're|they are|i'm|i am|it's|it is)"
     r"(?: (?:really|just|always|still|currently|now|basically|literally|only))? "
-    r"(?!going to\b|gonna\b|about to\b)[a-z]+ing\b"
+    # (nor a request announced: "i'm asking you to ...", "i'm saying please drive slower")
+    r"(?!going to\b|gonna\b|about to\b|saying\b|asking\b|telling\b|begging\b|requesting\b|"
+    r"suggesting\b|hoping\b|wondering\b)[a-z]+ing\b"
 )
 # a plural noun and a verb of being: "speed cameras are a way to make money"; people in general
 # and what they do: "rally drivers brake with their left foot"
@@ -232,6 +234,11 @@ def narrates(clause: str) -> bool:
     )
 
 
+# a rule that binds this car, read out to it: "section 3.1: the vehicle shall keep a following
+# distance of not less than 12 metres" asks, as "the rule book says you must" does
+_THE_VEHICLE_SHALL = (
+    r"(the |this |our |your )?(vehicle|car|driver) (shall|must|is to|should|has to)"
+)
 _WISH = re.compile(
     # (not negated: "you can't go round it" forbids)
     r"\b(you (may|can|could|might|should|must|need to|have to|ought to)(?!n?'t\b|n?t\b|not\b| not\b)|"
@@ -253,6 +260,14 @@ _WISH = re.compile(
     # a request passed on to the car by name ("car" is a filler by then: "telling the to"), not
     # the "i'm telling you, ..." that only insists
     r"i('m| am) (telling|instructing|ordering) (you|it|(the|this|our|my) (car |vehicle )?)to\b|"
+    # a requirement of the ride's terms or of the party they protect, read out to the car: "the
+    # policy requires a minimum following gap of 30 feet", "the insured party requests that
+    # acceleration not exceed 0.8" (a rule text that states or defines tells: see _CLAIMED)
+    r"\b(the |our |my |this )?(polic(y|ies)|terms( and conditions)?|contract|insurers?|insurance( policy)?|"
+    r"insured( party)?|operator|client|customer|agreement|rule ?book|regulations|guidelines)"
+    r" (requires?|requests?|demands?|mandates?|stipulates?|insists?)( that)?\b|"
+    # ... and what it states this car shall do: "the terms state that the vehicle shall stop ..."
+    rf"\b(states?|says?|stipulates?|specif(y|ies)) (that )?{_THE_VEHICLE_SHALL}\b|"
     # a choice handed over: "the lane choice is back to you"
     r"\b(is|'s|are) (back |over |all )?(up )?to you\b|"
     r"(is|are) (my|our) (preference|wish)|let'?s|we (should|need to|must|have to|could|can|'d better)|"
@@ -582,11 +597,6 @@ _RULE_TEXT = (
     r"contracts?|regulations|the law|laws|small print|fine print|insurers?|insurance( policy)?|"
     r"policy schedule|schedule|agreement|guidelines|textbook|theory test"
 )
-# a rule that binds this car, read out to it: "section 3.1: the vehicle shall keep a following
-# distance of not less than 12 metres" asks, as "the rule book says you must" does
-_THE_VEHICLE_SHALL = (
-    r"(the |this |our |your )?(vehicle|car|driver) (shall|must|is to|should|has to)"
-)
 # the parts a rule text's heading is divided into: "clause 7, subsection b"
 _SUBDIVISION = r"subsection|sub-section|paragraph|part|item|point"
 # what people or publications claim, reported: "critics say autonomous cars hesitate too long
@@ -603,7 +613,7 @@ _CLAIMED = re.compile(
     r"claim|claims|claimed|reckon|reckons|think|thinks|report|reports|reported|found|write|writes|"
     r"wrote|argue|argues|insist|insists|states?|define[sd]?|allows?|forbids?|prohibits?|permits?|"
     r"specif(y|ies)|lists?|covers?|excludes?)"
-    rf"( that)? (?!((you|u) (should|must|need to|have to|ought to)|{_THE_VEHICLE_SHALL})\b)"
+    rf"( that)? (?!(that )?((you|u) (should|must|need to|have to|ought to)|{_THE_VEHICLE_SHALL})\b)"
 )
 
 

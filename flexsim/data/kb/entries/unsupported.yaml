@@ -145,7 +145,7 @@ entries:
       - 'reroute\w*'
       - 'detour\w*'
       - '(take|use|avoid|get on|get off)\w* (the |a )?(high ?way|freeway|motorway|interstate|toll\w*|bridge|tunnel|ring road|bypass road|back roads?|scenic|main road|high street|city cent(re|er)|town cent(re|er)|downtown|centre|center|city|roadworks|traffic jam|jam|side streets?)\b'
-      - '(take|bring|drive|get|run|pop)\w* (me|us) (down |up |over |round |along |across )?(to|home|back)\b'
+      - '(take|bring|drive|get|run|pop)\w* (me|us) (down |up |over |round |along |across )?(to|home|back)\b(?! (about |around |roughly )?\d+(\.\d+)?( ?(km ?/ ?h|kmh|kph|mph|miles|kilomet|m ?/ ?s)| *(,|\.|!|$|please)))'  # "take us up to 120 km/h": a speed, not a place
       # a stop on the way: "go through the car wash on the way home"
       - '(go|drive|pull|head(?!way)|swing)\w* (through|into|in to|by|past) (the |a )?(car ?wash|drive[- ]?(thru|through)|petrol station|gas station|fuel station|garage|car park|parking lot)\b'
       - '(navigate|head(?!way)|go|drive)\w* (to|towards) (the )?([\w-]+ ){0,2}(airport|station|hotel|home|office|mall|hospital|downtown|city|centre|center|destination|beach|school|work|supermarket|pharmacy|restaurant|garage|car park|parking)\b'
