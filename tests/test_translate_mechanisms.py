@@ -4335,3 +4335,48 @@ def test_a_requirement_read_out_a_request_announced_and_a_speed_taken_up_to(
     translator, text, values
 ) -> None:
     _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # a request relayed as it was said is asked
+        ("Dad says ease off a bit.", {"max_vel": "down"}),
+        # room given to the one followed is more room; to people when stopping, the stopping gap
+        (
+            "You're following like a hungry dog, give him room.",
+            {"common.safe_distance_margin": "up"},
+        ),
+        (
+            "There are kids at the crossing, give them space when you stop.",
+            {"stop_margin": "up"},
+        ),
+    ],
+)
+def test_a_request_relayed_as_said_and_room_given(translator, text, values) -> None:
+    _assert_program(translator, text, values)
+
+
+def test_a_request_closed_by_a_mocking_verdict_is_not_asked(translator) -> None:
+    # "great idea" after the request mocks it: nothing in it is asked as said
+    assert translator.translate("Oh sure, tailgate the lorry, great idea.").program == ()
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # a mocking lead and a boast of time to spare, or mock praise closing the request
+        "Sure, brake even earlier, I've got all day.",
+        "Oh yes, let's crawl along at 20, brilliant.",
+        # "don't mind me" before a doing kept on
+        "Don't mind me, just keep tailgating the van.",
+    ],
+)
+def test_sarcasm_framed_around_a_request_asks_nothing(translator, text) -> None:
+    assert translator.translate(text).program == (), text
+
+
+def test_a_request_said_again_in_fewer_words_is_its_echo(translator) -> None:
+    _assert_program(
+        translator, "MOVE OVER TO THE RIGHT LANE! RIGHT LANE!", {"lane_change.request": "RIGHT"}
+    )

@@ -165,6 +165,7 @@ _MANNER_ONLY = re.compile(
 _COMING_TO_REST = re.compile(
     r"\b(come|comes|coming) to (a )?(rest|halt|stop|standstill)\b|^\s*(please )?(stop|halt|pull up)\b"
 )
+_WORDS = re.compile(r"[a-z0-9']+")
 # a place said alone: "on the other side of the road"
 _OTHER_SIDE_ONLY = re.compile(
     r"(just |right )?(on|at|to|across|over|onto) (the )?(other|opposite|far) side"
@@ -1302,16 +1303,26 @@ class OfflineTranslator:
         for a, b in itertools.pairwise(pieces):
             # the clauses whose concept belongs to the one beside them, which says what is asked
             if (
-                # "wait ten seconds when something's blocking the road, don't rush it": patience
-                # urged after a wait is that wait's manner, no speed of its own
-                a.family == "stop_duration"
-                and b.family == "max_vel"
-                and _UNHURRIED.fullmatch(b.text.strip(" ,.!"))
-            ) or (
-                # "park across from the pub, on the other side of the road": where to stop, said
-                # after the request for a place, is that place (no way round anything)
-                (a.family or "").startswith("unsupported:")
-                and _OTHER_SIDE_ONLY.fullmatch(b.text.strip(" ,.!"))
+                (
+                    # "wait ten seconds when something's blocking the road, don't rush it": patience
+                    # urged after a wait is that wait's manner, no speed of its own
+                    a.family == "stop_duration"
+                    and b.family == "max_vel"
+                    and _UNHURRIED.fullmatch(b.text.strip(" ,.!"))
+                )
+                or (
+                    # "move to the left lane! left lane!": the request's own words said again are
+                    # its echo, no second request
+                    a.family
+                    and b.family
+                    and set(_WORDS.findall(b.text)) <= set(_WORDS.findall(a.text))
+                )
+                or (
+                    # "park across from the pub, on the other side of the road": where to stop, said
+                    # after the request for a place, is that place (no way round anything)
+                    (a.family or "").startswith("unsupported:")
+                    and _OTHER_SIDE_ONLY.fullmatch(b.text.strip(" ,.!"))
+                )
             ):
                 b.family, b.score, b.matched = None, 0.0, ()
             elif (

@@ -632,6 +632,10 @@ _RELAYED = re.compile(
     # a parent's request passed on: "mum said you should stop further back" (not advice for always)
     r"^(mum|mom|mummy|mommy|dad|daddy|mama|papa|my (mum|mom|dad|wife|husband|doctor|boss)) (says|said) "
     r"(that )?you (should|must|have to|need to|ought to)\b(?!.*\b(always|never|every)\b)|"
+    # ... or said as she said it: "mum says slow down"
+    r"^(mum|mom|mummy|mommy|dad|daddy|mama|papa|my (mum|mom|dad|wife|husband|doctor|boss)) (says|said)"
+    r",? (?=(slow (down|it)|go|keep|stop|brake|wait|leave|stay|drive|ease|take|give|hang|back|"
+    r"don'?t)\b)|"
     # a permission passed on before the request: "mom says it's fine, the truck is stopped, go round"
     r"\b(says|said) (it'?s|that'?s|it is|that is) (fine|ok|okay|alright|all right|safe|allowed|legal)\b"
 )
@@ -836,6 +840,20 @@ _MOCKING = re.compile(
     r"absolutely |totally )?(loves?|enjoys?|adores?|appreciates?) (it|this|that)\b|"
     r"\b(thanks a lot|thanks for nothing|"
     r"real smooth|very smooth|nice going|way to go)\b|"
+    # a verdict of mock praise closing a request: "oh sure, tailgate him, great idea", "..., what
+    # could possibly go wrong"
+    r",\s*(great|brilliant|genius|fantastic|smart|wonderful|clever|top|fab) (idea|plan|move|"
+    r"thinking|stuff|call)\s*[.!]*$|\bwhat could (possibly )?go wrong\s*[.!?]*$|"
+    # a mocking lead with mock praise or a boast of time to spare after it: "oh yes, let's crawl
+    # along at 20, brilliant", "sure, go slower, i've got all day"
+    # (not a plain "yes," or "right,": "right, keep left, great" is glad of it)
+    rf"^(oh (yes|yeah|sure|right)|sure|yeah,? right)\b.*,\s*({_MOCK_PRAISE}|genius|marvellous|super)"
+    r"\s*[.!]*$|"
+    r"^(oh (yes|yeah|sure|right)|sure|yeah,? right)\b.*\b((i'?ve|i have|we'?ve|we have) (got )?all "
+    r"(day|night|the time "
+    r"in the world)|it'?s not like (i'?m|we'?re|i am|we are) (late|in a hurry|in a rush))\b|"
+    # "don't mind me, just keep tailgating him"
+    r"^don'?t mind (me|us),? (just )?(keep|carry on|go on|continue)\b|"
     # "oh great, another red light. i just love waiting"
     rf"^(oh |ah |yeah )?({_MOCK_PRAISE}|super|awesome|fabulous|marvellous)\b.*\bi (just |really |"
     r"absolutely |simply |so )?(love|adore|enjoy)\w* (waiting|sitting|stopping|crawling|queu\w*|"

@@ -8,6 +8,7 @@ topic:
   - tailgat\w*
   - (?<!stop )(?<!stopping )(?<!halt )(?<!stops )(never|not|no|don't get|do not get) (any )?(closer|nearer) than (about |around |roughly )?\d+(\.\d+)? ?(m|metres?|meters?|feet|foot|ft|yards?|car lengths?)\b  # "never closer than 6 metres": the least gap
   - (a |an )?(wide|wider|big|bigger|good|generous|extra|more|plenty of|a lot more) berth\b  # "give the cattle truck a wide berth"
+  - (give|leave|allow)\w* (him|her|them|it|the guy|that guy) (some )?(room|space)\b(?! to (merge|pass|get|pull|cross|turn))  # "you're following like a hungry dog, give him room"
   # how far behind it follows: "dont follow so far back", "you trail way too close"
   - (follow|follows|following|trail|trails|trailing) (so |too |that |way |way too |a bit |a little |much )?(far|close|closely|near|tight|tightly)( back| behind)?\b
   - (following|follow|safety|safe|trailing) (distance|gap|space|margin)
@@ -83,6 +84,7 @@ entries:
       - 'farther'
       - 'back (right |well |way )?off'
       - 'berth'
+      - '(give|leave|allow)\w* (him|her|them|it|the guy|that guy) (some )?(room|space)\b(?! to (merge|pass|get|pull|cross|turn))'  # room given is more room
       - 'drop back'
       - 'hang back'
       - '(too|so|really|very|super|awfully|dangerously|scarily|uncomfortably|way) (close|near)'

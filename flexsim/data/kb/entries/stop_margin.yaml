@@ -44,6 +44,7 @@ entries:
     cues:
       - '(stop|halt|pull up|come to a stop)\w* (well |a (good )?(bit|way) |further |farther |a few (metres|meters|feet) )?short of'
       - '(loads|lots|plenty|heaps|tons|a lot|a load) of (room|space)'
+      - '(give|leave|allow)\w* (them|him|her|it|people|pedestrians|walkers) (some )?(room|space)\b'  # room given is more room
       - '(a good|a fair|a decent|a big|a nice|good) (bit|amount|chunk|deal) of (room|space)|(room|space) to spare'
       - '(well|a (good )?(bit|way)|a long way|plenty) (before|ahead of|in front of|short of)'  # "stop well before them"
       - '!(right |practically |almost )?on top of (them|the|those|these|people|pedestrians|walkers|him|her)\b'  # "don't stop right on top of them": too close
