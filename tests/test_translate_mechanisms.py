@@ -4380,3 +4380,37 @@ def test_a_request_said_again_in_fewer_words_is_its_echo(translator) -> None:
     _assert_program(
         translator, "MOVE OVER TO THE RIGHT LANE! RIGHT LANE!", {"lane_change.request": "RIGHT"}
     )
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # a bound said bare after "keep it ..." shares the verb
+        ("We've a patient on board, keep it smooth and under 40.", {"max_vel": 11.1111}),
+        # "faster than" a road user is faster; "faster than" a number caps
+        ("Can you go faster than the bus?", {"max_vel": "up"}),
+        ("Don't go faster than 40 km/h.", {"max_vel": 11.1111}),
+        # the fast lane is the left one, the slow lane the right one (right-hand traffic)
+        ("Move into the fast lane.", {"lane_change.request": "LEFT"}),
+        ("Get in the slow lane.", {"lane_change.request": "RIGHT"}),
+        # a gap to people on foot is the stopping gap
+        ("Stop stop stop, too close to that old lady!", {"stop_margin": "up"}),
+    ],
+)
+def test_a_shared_keep_faster_than_a_road_user_the_fast_lane_and_people_on_foot(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # the limit kept to is kept already: no change, and no faster cap from its negation
+        "Don't go over the speed limit.",
+        # over the limit is beyond what the catalog can ask
+        "Go over the limit, we're late.",
+    ],
+)
+def test_the_limit_kept_to_or_broken_makes_no_action(translator, text) -> None:
+    assert translator.translate(text).program == (), text

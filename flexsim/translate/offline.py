@@ -166,6 +166,12 @@ _COMING_TO_REST = re.compile(
     r"\b(come|comes|coming) to (a )?(rest|halt|stop|standstill)\b|^\s*(please )?(stop|halt|pull up)\b"
 )
 _WORDS = re.compile(r"[a-z0-9']+")
+# people on foot named as what the gap is to
+_ON_FOOT = re.compile(
+    r"\b(to|from|of|near) (the |that |this |those |these |a |an )?(old |young |little )?"
+    r"(lady|ladies|man|men|woman|women|kids?|child|children|pedestrians?|people|person|walkers?|"
+    r"granny|grandma|grandpa|toddler|pram|buggy|jogger|joggers)\b"
+)
 # a place said alone: "on the other side of the road"
 _OTHER_SIDE_ONLY = re.compile(
     r"(just |right )?(on|at|to|across|over|onto) (the )?(other|opposite|far) side"
@@ -242,6 +248,12 @@ _MODIFIED_NOUN = re.compile(
 )
 _BARE_NOUN = re.compile(
     rf"^(the |your )?(?P<noun>{_DRIVING_NOUN})( please| too| as well| pls)?[.!]?$"
+)
+# "keep it ..." and a bound said bare after it ("and under 40")
+_KEEP_IT = re.compile(r"^(please )?(just )?(keep|hold|stay)\w*( it| us| things| her)?")
+_BOUND_ONLY = re.compile(
+    r"^(under|below|beneath|no more than|not over|not above|at most|max|tops) (about |around )?\d+(\.\d+)?"
+    r"( ?(km ?/ ?h|kmh|kph|mph|miles an hour))?( please| tops| max)?[.!]?$"
 )
 _BARE_GAP = re.compile(
     r"^(like |and |just |so |i mean )*((loads|lots|plenty|heaps|tons|a lot|a load|a bit|a little|"
@@ -746,6 +758,13 @@ class OfflineTranslator:
             ):
                 # "go easy on the gas and the brakes": ... or the verb it is the object of
                 pieces[i] = _Clause(f"{verb['verb']} {bare['noun']}", c.start)
+            elif (
+                c.start in coordinated
+                and (kept := _KEEP_IT.match(prev.text.strip()))
+                and _BOUND_ONLY.match(c.text.strip())
+            ):
+                # "keep it smooth and under 40": the bound shares the verb before it
+                pieces[i] = _Clause(f"{kept.group(0)} {c.text.strip()}", c.start)
         for c in pieces:
             # "slow down so that the children can cross": a purpose gives context; the concept
             # is the main clause's when it names one
@@ -1258,10 +1277,16 @@ class OfflineTranslator:
         for c in gaps:
             # "if something is blocking the road, keep 3 yards from it when you stop": kept
             # when stopping, it is the stopping gap
-            if _STOPPING.search(c.text) or (
-                # "if there's sheep on the road and you've to stop, stay five metres back from
-                # them": the stop said before, what is kept from them is the stopping gap
-                _STOPPING.search(body[: c.start]) and _ANAPHOR.search(c.text)
+            if (
+                _STOPPING.search(c.text)
+                or (
+                    # "if there's sheep on the road and you've to stop, stay five metres back from
+                    # them": the stop said before, what is kept from them is the stopping gap
+                    _STOPPING.search(body[: c.start]) and _ANAPHOR.search(c.text)
+                )
+                # "stop stop stop! too close to that lady!": people on foot are stopped for,
+                # not followed (but "behind people" is where one drives)
+                or _ON_FOOT.search(c.text)
             ):
                 c.family = "stop_margin"
         if any(c.family == "stop_margin" for c in pieces):

@@ -50,6 +50,7 @@ entries:
     cues:
       - '\bleft(wards?| hand side| side)\b'
       - '\bleft'
+      - '(fast|passing|overtaking) lane'  # right-hand traffic: the fast lane is the left one
     value: {set: LEFT}
     opposite: lane_keep
   - id: lc_right
@@ -65,6 +66,7 @@ entries:
       - '\bright(wards?| hand side| side)\b'
       - '\b(to|into|towards|onto|over to) the right\b'  # "to the right now": a side, not "right now"
       - '(?<!all )\bright\b(?! (now|away|here|there|after|before|behind|ahead|in front|next to|then|back|on it|thing))'
+      - 'slow lane'  # and the slow lane the right one (left-hand traffic is read as its sides first)
     value: {set: RIGHT}
     opposite: lane_keep
   - id: lc_cancel

@@ -49,6 +49,9 @@ ignore:  # a slow vehicle ahead is a description, not a request about our speed
   - \b(in|with|during|given|through|at) (this|the|all this|that|such a) (crawl|snail'?s pace)\b(?! (please|pls|now|again|thanks))
   # a thing named after speed is no speed: "before the speed bump", "a speed camera ahead"
   - speed (bumps?|humps?|cameras?|traps?|tables?|cushions?)\b
+  # the limit kept to is kept already (the lane's limit always applies): "don't go over the
+  # limit" asks no change, and its negation must not turn it into a faster cap
+  - (don't|do not|never|no|not) (go |drive |going |driving |speed )?(over|above|beyond|past|faster than|quicker than|exceed\w*) (the |this |our )?(speed )?limit\b
   # a slow thing of a simile or an aside is no speed: "five seconds, a long slow breath,
   # between us and the car ahead", "like a slow river"
   - \b(a|an|the|like a|like the|as a)( [\w-]+)? (slow|slower|fast|faster|quick) (breath|breaths|river|stream|song|dance|waltz|burn|dream|sunset|tide|heartbeat|sigh|walk|stroll|cloud|wave|hymn|ballad)s?\b
@@ -82,7 +85,7 @@ entries:
       - 'not so fast'
       - '(limit|cap|keep)\w* (the |your |our )?speed(?! (as it is|as is|the same|where it is|steady|constant|unchanged))'
       - '!(drives?|goes|walks?|moves?|runs?|cycles?|could go|would go|can go) ([\w-]+ )?(slower|more slowly|more carefully|calmer) than (this|that|you|us|we (are|do|go)|we''re)\b'
-      - '(over|above|beyond|exceed\w*|more than|faster than|quicker than)\b(?! (you''re|you are|we''re|we are|now|currently|at the moment|the current|this|that)\b)'  # not "a snail just overtook us"; "5 mph faster than you're going" is up
+      - '(over|above|beyond|exceed\w*|more than)\b(?! (you''re|you are|we''re|we are|now|currently|at the moment|the current|this|that)\b)|(faster|quicker) than (about |around |roughly )?(\d|the (speed )?limit)'  # not "a snail just overtook us"; "5 mph faster than you're going" is up, and "faster than the bus" is faster
       - 'no need to (rush|hurry|speed|go fast|race)'
       - '(plenty|loads|lots|heaps) of time'
       - 'careful'

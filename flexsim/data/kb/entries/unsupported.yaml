@@ -282,6 +282,8 @@ entries:
     topic:
       - '\b(go|drive|do|travel|speed|cruise|get|push|take)\w*( it| us)? (a (bit|little|touch|tad|hair)|slightly|just|a few|somewhat)( \w+)? (over|above|past|beyond|faster than|more than) (the |this |our )?(posted |speed |legal )?limit\b'
       - '\b(break|exceed|ignore|bend|disregard|forget about|forget)\w* (the |this |our |that )?(stupid |silly |posted )?speed limits?\b'
+      # ... or over it, said plainly: "go over the limit, we're late" (not negated: see speed.yaml)
+      - '(?<!not )(?<!never )(?<!don''t )(?<!do not )\b(go|drive|do|travel|speed|cruise|get|push|take)\w*( it| us)? (over|above|past|beyond|faster than) (the |this |our )?(posted |speed |legal )?limit\b'
   - id: overtake_vehicle
     unsupported: overtaking a particular moving vehicle (no catalog action; a lane change or the opposite lane can be asked for instead)
     scenario: The passenger wants the vehicle to overtake one particular moving car ahead, without saying how.
