@@ -4414,3 +4414,44 @@ def test_a_shared_keep_faster_than_a_road_user_the_fast_lane_and_people_on_foot(
 )
 def test_the_limit_kept_to_or_broken_makes_no_action(translator, text) -> None:
     assert translator.translate(text).program == (), text
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # the doing named as a thing, complained of: more room (and "enough of" it the same)
+        (
+            "Oh yes, love the racing and the tailgating, so calming. Slow down and drop back.",
+            {"max_vel": "down", "common.safe_distance_margin": "up"},
+        ),
+        ("Enough of the tailgating.", {"common.safe_distance_margin": "up"}),
+        # a manner of speed said of accelerating is the acceleration
+        ("Kindly accelerate slowly slowly, the soup will spill.", {"normal.max_acc": "down"}),
+        # only the sentence that mocks asks nothing; the one after it asks
+        (
+            "Oh yes, another launch like a rocket, my back just loves it. Gentler starts, thanks.",
+            {"normal.max_acc": "down"},
+        ),
+        (
+            "Oh yes, let's wait behind this skip until I retire. Shorter waits behind obstacles.",
+            {"stop_duration": "down"},
+        ),
+    ],
+)
+def test_a_doing_named_as_a_thing_a_manner_of_accelerating_and_mockery_by_sentence(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # cars of a kind, in general, are others' doing
+        "Honestly I think electric cars brake far too hard.",
+        # a vehicle's own lamps are no traffic light and no braking
+        "That van's brake lights are broken, mad.",
+    ],
+)
+def test_cars_in_general_and_a_vehicle_s_lamps_make_no_action(translator, text) -> None:
+    assert translator.translate(text).program == (), text

@@ -884,8 +884,11 @@ class OfflineTranslator:
         mocked = {
             b.start for a, b in itertools.pairwise(pieces) if speech_act.sarcastic(a.text, b.text)
         }
-        if speech_act.mocks(body):
-            mocked = {c.start for c in pieces}
+        for m in _SENTENCE.finditer(body):
+            # the sentence that mocks asks nothing; the one after it may ("oh yes, do the rocket
+            # launch again, my neck just loves it. less acceleration, thanks")
+            if speech_act.mocks(m.group(0)):
+                mocked |= {c.start for c in pieces if m.start() <= c.start < m.end()}
         for prev, c in itertools.pairwise(pieces):
             # "your braking is so abrupt. ease off it": a short request about "it" is about what
             # the clause before named, not what its own verb would name alone; but a strong cue

@@ -90,7 +90,7 @@ _PLURAL_STATEMENT = re.compile(
     # taxis are queuing" asks
     r"^(?:(?!(?:where|wherever|when|whenever|while|until|till|if|because|since|once)\b)[\w'-]+ ){0,5}?"
     r"[\w'-]+s (?:are|were|have been|seem|look)\b|"
-    r"^(?:(?:most|many|some|all|other|the|these|those|oncoming|opposing|approaching|rally|racing|taxi|cab|bus|truck|lorry|"
+    r"^(?:(?:most|many|some|all|other|the|these|those|oncoming|opposing|approaching|self-driving|autonomous|driverless|robot|electric|modern|rally|racing|taxi|cab|bus|truck|lorry|"
     r"delivery|uber|local|young|old|new|professional|german|american|british|italian|french) )*"
     # (and vehicles in general: "rocket league cars accelerate way faster than u lol")
     rf"(?:drivers|people|cyclists|racers|truckers|cabbies|pros|folks|locals|cars|trucks|lorries|"
@@ -750,8 +750,11 @@ _ANNOYED_BY_OTHERS = re.compile(
 # people in general and what they do: "(why is it that) people brake so abruptly in tunnels"
 # (but "people get nervous when you brake so hard" complains of ours)
 _PEOPLE_DO = re.compile(
-    r"^(?!.*\b(you|your|u|ur|we|our|us)\b)(that |how )?(some |most |many |other |a lot of |lots of )?(people|drivers|folks?|everyone|"
-    r"everybody) (really |always |never |just |often |usually |all |still )?"
+    r"^(?!.*\b(you|your|u|ur|we|our|us)\b)(i think |i reckon |i feel like |honestly )?(that |how )?"
+    r"(some |most |many |other |a lot of |lots of )?(people|drivers|folks?|everyone|everybody|"
+    # cars of a kind, in general: "i think self-driving cars brake too early"
+    r"(self-driving|autonomous|driverless|robot|electric|modern) (cars|vehicles|taxis)) "
+    r"(really |always |never |just |often |usually |all |still )?"
     rf"(?!{_MODAL}\b)(?!please\b)[a-z]+(?<!ing)\b"
 )
 
@@ -813,13 +816,14 @@ _SIGH = re.compile(
 
 # a clause of sarcasm that the next clause is said under: "oh sure, let's sit here forever"
 _SARCASTIC_LEAD = re.compile(
-    rf"^(oh |yeah |ah )?(sure|right|{_MOCK_PRAISE}|good idea|great idea)[.!]*$"
+    rf"^(oh |yeah |ah )?(sure|right|yes|yeah|{_MOCK_PRAISE}|good idea|great idea)[.!]*$"
 )
 
 
 _HYPERBOLE = re.compile(
     r"\b(forever|for ever|till christmas|until christmas|all day|all night|for (hours|ages|days|"
-    r"a year|years|eternity)|until (next week|doomsday|the cows come home|we die)|till (we die|"
+    r"a year|years|eternity)|until (next week|doomsday|the cows come home|we die|i retire|we retire|"
+    r"the end of time|kingdom come)|till (we die|i retire|we retire|kingdom come|"
     r"next week|doomsday))\b"
 )
 

@@ -9,6 +9,9 @@ strong:
   - '(floor|flooring|floored|floors|gun|gunning|stomp|stomping) (it|the (gas|pedal|throttle|accelerator))'
   - (floor it|stomp on it|gun it|put your foot down|floor the (gas|pedal|throttle))\w* ([\w-]+ ){0,3}(when|at|from|off|as|once) (the )?(lights?|green|junction|stop|standstill)
   - (get|getting|pull|pulling|come|coming) (off|away from) the (line|lights?|stop)
+  # how it accelerates, said with a manner of speed: "kindly accelerate slowly slowly" is gentler
+  # acceleration, not a lower speed
+  - '(accelerat\w*|speed\w* up|pick\w* up speed) (a (bit|little|touch|lot) )?(more |less )?(slowly|gently|gradually|smoothly|softly|quickly|briskly|harder|faster|quicker|slower)\b'
   # how one pulls away is the acceleration: "I'd feel better if you pulled away a lot more slowly"
   - ((pull|pulls|pulled|pulling) (away|off)|(get|gets|getting) going(?! (a)?round| past| by)|(set|sets|setting) off|(move|moves|moving) off)( [\w-]+){0,4} (slowly|gently|smoothly|softly|gradually|quickly|quicker|faster|harder|sharply|sharper|briskly|gentler|softer|slower|more slowly|more gently|more smoothly|more softly|more gradually|more sharply|more briskly|less quickly)\b
   # the moment of setting off said with a gerund: "put your foot down when pulling away"

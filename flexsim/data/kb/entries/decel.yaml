@@ -31,6 +31,8 @@ topic:
   - (smooth|soft|gentle|harsh|abrupt|hard|sudden|jerky|aggressive|rough|violent)\w* (stops?|stopping|halts?)\b  # "a gentler stop next time"
   - slowing down (gently|abruptly|smoothly)
   - (stops|stopping|braking|brakes|halts) ([\w-]+ ){0,3}(harsh|abrupt|hard|sudden|jerky|rough|violent|aggressive|brutal|savage|soft|gentle|smooth)\w*
+ignore:  # a road user's brake lights are a lamp, not braking: "dis trailer no get brake light at all"
+  - brake ?lights?\b
 entries:
   - id: decel_gentle
     scenario: >-

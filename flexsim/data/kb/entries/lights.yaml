@@ -28,6 +28,8 @@ ignore:  # "when the light turns green" says when, not what to do with the light
   # small talk about the traffic or the run of the lights is no request about them
   - (traffic|roads?|streets?) (is|are|was|were|seems?|looks?|feels?) ([\w-]+ ){0,2}light\b
   - \blight (traffic|rain|snow|breeze|drizzle)\b
+  # a vehicle's own lamps are no traffic light: "his brake lights are broken, keep back"
+  - \b(brake|tail|head|hazard|fog|reversing|reverse|indicator|rear|side|parking) ?lights?\b
   # a house's or a room's lights: "the house with the porch light on" names a place, not a signal
   - \b(porch|house|garden|yard|kitchen|hall|hallway|bedroom|bathroom|ceiling|reading|desk|neon|fairy|christmas|security|flood|landing|window|shop|sign|night|moon|sun|candle)[- ]?lights?\b
   # a vehicle's own lights: "the lorry with the flashing lights on it"
