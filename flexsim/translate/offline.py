@@ -166,6 +166,8 @@ _COMING_TO_REST = re.compile(
     r"\b(come|comes|coming) to (a )?(rest|halt|stop|standstill)\b|^\s*(please )?(stop|halt|pull up)\b"
 )
 _WORDS = re.compile(r"[a-z0-9']+")
+# the reason given for control asked for (kb/entries/unsupported.yaml, autonomy)
+_CONTROL_ASKED = "not expressible with the catalog: handing over control"
 # people on foot named as what the gap is to
 _ON_FOOT = re.compile(
     r"\b(to|from|of|near) (the |that |this |those |these |a |an )?(old |young |little )?"
@@ -412,7 +414,7 @@ class OfflineTranslator:
         counter = getattr(self.retriever.embeddings, "token_count", None)
         if counter is not None:
             query = limits.bound_query(query, counter)
-        self._talk_only = self._remark_only = False
+        self._talk_only = self._remark_only = self._mocked_only = False
         # "..., you go around the blocked car using the opposite lane, ok": a learner's request
         # asks assent at its end, as "please" does at its start
         self._assent_asked = bool(_ASSENT_ASKED.search(raw.lower()))
@@ -632,7 +634,19 @@ class OfflineTranslator:
                     f"asks the car anything); nothing done"
                 ),
             )
-        if relevant and not program and p < second_opinion.SURE_MENTION:
+        if (
+            relevant
+            and not program
+            and p < second_opinion.SURE_MENTION
+            # (but control asked for, verb first, stays a request: "hand me the wheel, I'll
+            # drive" is about the driving whatever the n-grams of "I'll drive" in talk say; other
+            # unsupported cues are broader, "skip this track" reads as a route, and there the
+            # n-grams are the better judge)
+            and not (
+                (reason or "").startswith(_CONTROL_ASKED)
+                and not _statement(speech_act.unsighed(V.normalize(text)))
+            )
+        ):
             # a mention not understood or not expressible ("my daughter just passed her driving
             # test, parallel parking and all") that reads as talk is talk: no action either way,
             # but the answer says what the sentence is
@@ -645,7 +659,8 @@ class OfflineTranslator:
                     f"car anything), and the words alone give no request ({said})"
                 ),
             )
-        if not relevant and p > second_opinion.SURE_REQUEST:
+        # (mockery said whole is talk by its words, however much it sounds like a request)
+        if not relevant and p > second_opinion.SURE_REQUEST and not self._mocked_only:
             said = (reason or "").removeprefix("not a driving instruction: ")
             return (
                 True,
@@ -889,6 +904,7 @@ class OfflineTranslator:
             # launch again, my neck just loves it. less acceleration, thanks")
             if speech_act.mocks(m.group(0)):
                 mocked |= {c.start for c in pieces if m.start() <= c.start < m.end()}
+        self._mocked_only = bool(pieces) and all(c.start in mocked for c in pieces)
         for prev, c in itertools.pairwise(pieces):
             # "your braking is so abrupt. ease off it": a short request about "it" is about what
             # the clause before named, not what its own verb would name alone; but a strong cue
