@@ -558,7 +558,7 @@ def normalize(text: str) -> str:
     )
     # texting and learners' forms: "keep right n brake softer" (and), "more far" (farther)
     t = re.sub(r"(?<=[a-z]) n (?=[a-z])", " and ", t)
-    t = re.sub(r"(?<=\w) & (?=\w)", " and ", t)
+    t = re.sub(r"(?<=\w) & (?=\w)", " and ", t)  # "stay 40 ft behind & dont go over 30mph"
     # a pause asked of whoever is listening, said on its own, is no wait of the car's: "hang on a
     # sec, slow down", "one sec, ..." (but "hang on a sec behind the van" waits there)
     t = re.sub(
@@ -576,7 +576,7 @@ def normalize(text: str) -> str:
         r"(?![^,.!?]*\b(?:left|right)\b)",  # (a side of its own: the words disagree, as said)
         r"\2 to the \1",
         t,
-    )  # "stay 40 ft behind & dont go over 30mph"
+    )
     t = re.sub(r"\bmore far\b", "farther", t)
     t = re.sub(r"\bmore (near|close)\b", "closer", t)
     # "so gentle braking, gentle acceleration": "so" before an adjective and its noun is "so:",
