@@ -445,7 +445,7 @@ class OfflineTranslator:
             # is said on its own (a sentence of its own, not one more question)
             and not any(
                 _TOLD_AFTER.match(seg) and not seg.rstrip().endswith("?")
-                for seg in re.findall(r"[^?.!]+[?.!]*", after)
+                for seg in (m.group(0) for m in _SENTENCE.finditer(after))
             )
             # "when a van is unloading, could you wait longer?": "when" opens a condition, and
             # the question after it is a polite request
@@ -1386,16 +1386,17 @@ class OfflineTranslator:
                 # "let the car come to rest the way a leaf settles on a pond, slowly": the manner
                 # said after a stop is how it brakes, no speed of its own
                 b.family, b.score, b.matched = "normal.min_acc", 2.0, (b.text.strip(" ,.!"),)
-        for i, c in enumerate(pieces):
-            named = [p.family for p in pieces[:i] if p.family]
+        named = None  # the concept of the last clause that named one
+        for c in pieces:
             if (
                 c.family == "max_vel"
-                and named[-1:] == ["normal.max_acc"]
+                and named == "normal.max_acc"
                 and _MORE_GAS.fullmatch(_unlead(c.text).strip(" ,.!"))
             ):
                 # "more oomph when we pull away, you're so timid, just give it some welly": the
                 # pedal urged after a request about pulling away urges that request on
                 c.family = "normal.max_acc"
+            named = c.family or named
         # a clause with no family belongs to its neighbour ("when you stop for people, leave more room")
         merged: list[_Clause] = []
         told: set[int] = set()  # merged clauses that hold a description

@@ -83,6 +83,8 @@ _PROGRESSIVE_STATEMENT = re.compile(
     r"(?!going to\b|gonna\b|about to\b|saying\b|asking\b|telling\b|begging\b|requesting\b|"
     r"suggesting\b|hoping\b|wondering\b)[a-z]+ing\b"
 )
+# cars of a kind, spoken of in general: "self-driving cars brake too early"
+_KIND_OF_CAR = r"self-driving|autonomous|driverless|robot|electric|modern"
 # a plural noun and a verb of being: "speed cameras are a way to make money"; people in general
 # and what they do: "rally drivers brake with their left foot"
 _PLURAL_STATEMENT = re.compile(
@@ -90,7 +92,8 @@ _PLURAL_STATEMENT = re.compile(
     # taxis are queuing" asks
     r"^(?:(?!(?:where|wherever|when|whenever|while|until|till|if|because|since|once)\b)[\w'-]+ ){0,5}?"
     r"[\w'-]+s (?:are|were|have been|seem|look)\b|"
-    r"^(?:(?:most|many|some|all|other|the|these|those|oncoming|opposing|approaching|self-driving|autonomous|driverless|robot|electric|modern|rally|racing|taxi|cab|bus|truck|lorry|"
+    rf"^(?:(?:most|many|some|all|other|the|these|those|oncoming|opposing|approaching|{_KIND_OF_CAR}|"
+    r"rally|racing|taxi|cab|bus|truck|lorry|"
     r"delivery|uber|local|young|old|new|professional|german|american|british|italian|french) )*"
     # (and vehicles in general: "rocket league cars accelerate way faster than u lol")
     rf"(?:drivers|people|cyclists|racers|truckers|cabbies|pros|folks|locals|cars|trucks|lorries|"
@@ -626,16 +629,16 @@ _QUESTION_ANNOUNCED = re.compile(
 )
 
 
+# one's own who says what to do
+_PARENT_SAYS = r"(mum|mom|mummy|mommy|dad|daddy|mama|papa|my (mum|mom|dad|wife|husband|doctor|boss)) (says|said)"
 # a request passed on is said to the car: "my carer says i should ask you to go slower"
 _RELAYED = re.compile(
     r"\b(says|said|told me|wants me to|asked me to) (that )?(i should |i'd |to )?(ask|tell) you to\b|"
     # a parent's request passed on: "mum said you should stop further back" (not advice for always)
-    r"^(mum|mom|mummy|mommy|dad|daddy|mama|papa|my (mum|mom|dad|wife|husband|doctor|boss)) (says|said) "
-    r"(that )?you (should|must|have to|need to|ought to)\b(?!.*\b(always|never|every)\b)|"
+    rf"^{_PARENT_SAYS} (that )?you (should|must|have to|need to|ought to)\b(?!.*\b(always|never|every)\b)|"
     # ... or said as she said it: "mum says slow down"
-    r"^(mum|mom|mummy|mommy|dad|daddy|mama|papa|my (mum|mom|dad|wife|husband|doctor|boss)) (says|said)"
-    r",? (?=(slow (down|it)|go|keep|stop|brake|wait|leave|stay|drive|ease|take|give|hang|back|"
-    r"don'?t)\b)|"
+    rf"^{_PARENT_SAYS},? (?=(slow (down|it)|go|keep|stop|brake|wait|leave|stay|drive|ease|take|give|"
+    r"hang|back|don'?t)\b)|"
     # a permission passed on before the request: "mom says it's fine, the truck is stopped, go round"
     r"\b(says|said) (it'?s|that'?s|it is|that is) (fine|ok|okay|alright|all right|safe|allowed|legal)\b"
 )
@@ -753,7 +756,7 @@ _PEOPLE_DO = re.compile(
     r"^(?!.*\b(you|your|u|ur|we|our|us)\b)(i think |i reckon |i feel like |honestly )?(that |how )?"
     r"(some |most |many |other |a lot of |lots of )?(people|drivers|folks?|everyone|everybody|"
     # cars of a kind, in general: "i think self-driving cars brake too early"
-    r"(self-driving|autonomous|driverless|robot|electric|modern) (cars|vehicles|taxis)) "
+    rf"({_KIND_OF_CAR}) (cars|vehicles|taxis)) "
     r"(really |always |never |just |often |usually |all |still )?"
     rf"(?!{_MODAL}\b)(?!please\b)[a-z]+(?<!ing)\b"
 )
@@ -833,6 +836,8 @@ _HYPERBOLE = re.compile(
 _MOCK_REQUEST = re.compile(r"^(let'?s|just|go ahead and|wait|sit|keep|stay|take|why not)\b")
 
 
+# a lead that mocks what follows it (not a plain "yes," or "right,")
+_MOCKING_LEAD = r"(oh (yes|yeah|sure|right)|sure|yeah,? right)"
 # sarcasm said in the sentence's own words: "tailgate him some more, why don't you", "another
 # lane change, just what my stomach needed"
 _MOCKING = re.compile(
@@ -851,11 +856,9 @@ _MOCKING = re.compile(
     # a mocking lead with mock praise or a boast of time to spare after it: "oh yes, let's crawl
     # along at 20, brilliant", "sure, go slower, i've got all day"
     # (not a plain "yes," or "right,": "right, keep left, great" is glad of it)
-    rf"^(oh (yes|yeah|sure|right)|sure|yeah,? right)\b.*,\s*({_MOCK_PRAISE}|genius|marvellous|super)"
-    r"\s*[.!]*$|"
-    r"^(oh (yes|yeah|sure|right)|sure|yeah,? right)\b.*\b((i'?ve|i have|we'?ve|we have) (got )?all "
-    r"(day|night|the time "
-    r"in the world)|it'?s not like (i'?m|we'?re|i am|we are) (late|in a hurry|in a rush))\b|"
+    rf"^{_MOCKING_LEAD}\b.*,\s*({_MOCK_PRAISE}|genius|marvellous|super)\s*[.!]*$|"
+    rf"^{_MOCKING_LEAD}\b.*\b((i'?ve|i have|we'?ve|we have) (got )?all (day|night|the time in the "
+    r"world)|it'?s not like (i'?m|we'?re|i am|we are) (late|in a hurry|in a rush))\b|"
     # "don't mind me, just keep tailgating him"
     r"^don'?t mind (me|us),? (just )?(keep|carry on|go on|continue)\b|"
     # "oh great, another red light. i just love waiting"

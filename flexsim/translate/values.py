@@ -528,7 +528,7 @@ def normalize(text: str) -> str:
     # goes, as a simile about someone else would read as talk)
     t = re.sub(
         r"\b((?:you|u|we|this car|the car|it)(?:'re| are| is|'s)?(?: always| really)?(?: [\w-]+){0,2}) "
-        r"(faster|quicker|slower|closer|nearer|harder|sharper|rougher|jerkier|later)"
+        rf"({'|'.join(_POSITIVE)})"
         r"((?: (?!than\b)[\w-]+){0,5}) than (?:a|an|my|your|his|her|our|their|some|any|every)\b"
         r"(?! ?\w+ (?:usual|before|normal|yesterday|last)\b)[^,.;:!?]*",
         lambda m: f"{m.group(1)} too {_POSITIVE[m.group(2)]}{m.group(3)}",
