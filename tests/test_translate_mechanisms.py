@@ -4455,3 +4455,66 @@ def test_a_doing_named_as_a_thing_a_manner_of_accelerating_and_mockery_by_senten
 )
 def test_cars_in_general_and_a_vehicle_s_lamps_make_no_action(translator, text) -> None:
     assert translator.translate(text).program == (), text
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # a number that names a bus or a route measures nothing; the cap asked after it does
+        (
+            "I drove the 12 route for years and never went over 25 mph here, so cap it at 25.",
+            {"max_vel": 11.176},
+        ),
+        # seconds given right before what blocks are the wait; then going round is its sequel
+        ("Give it 3 seconds behind the cones and then go around.", {"stop_duration": 3.0}),
+        # a good while given to what blocks, before the bypass: a longer wait
+        ("Give a broken-down van a good while before you pull round it.", {"stop_duration": "up"}),
+        # the gap said in time: the headway
+        ("You can sit a bit tighter time-wise behind him.", {"common.idling_time": "down"}),
+        ("A two-second following gap is fine here.", {"common.idling_time": 2.0}),
+        ("keep 15m from whoevers ahead", {"common.safe_distance_margin": 15.0}),
+        # waiting at a red is the light's, and "knackered" says it is broken
+        ("Don't sit waiting at that red, it's knackered.", {"use_flag": False}),
+        # the British kerb side: the slow lane, on the left where they drive
+        ("Keep to the nearside lane, would ye.", {"lane_prefer": "LEFT"}),
+        # "the wee one" is a child, no number
+        ("Gentler on the brakes, the wee one's asleep.", {"normal.min_acc": "up"}),
+        # thrown about on the brakes: gentler, whether told to stop it or not
+        ("Quit throwing us about on the brakes.", {"normal.min_acc": "up"}),
+        # the manner before the moment of setting off is the acceleration
+        ("Take it easy pulling off, the soup's on my lap.", {"normal.max_acc": "down"}),
+        # a stop too close to people on foot, beside a second request
+        (
+            "Don't stop so close to the folk at the crossing, and ease off the speed.",
+            {"stop_margin": "up", "max_vel": "down"},
+        ),
+        # the pace brought down a notch
+        ("Could you take it down a wee bit, please?", {"max_vel": "down"}),
+        # an apology's reason corrects nothing before it
+        (
+            "Change lanes to the right when you can? Sorry, first time in one of these.",
+            {"lane_change.request": "RIGHT"},
+        ),
+    ],
+)
+def test_dialect_kerb_sides_named_numbers_and_an_apology_s_reason(translator, text, values) -> None:
+    _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # a light slow to change is no broken light, and the tag says it again
+        "The lights on Castle Street take ages to change, so they do.",
+        # a rule recited with its source named is not asked of the car
+        "Keep left unless overtaking, that's what the highway code says.",
+        # a number naming a bus is no gap
+        "Get in behind the 42 bus.",
+        # a red thing is no red light
+        "Stop at the red postbox.",
+    ],
+)
+def test_slow_lights_a_recited_rule_a_bus_number_and_a_red_thing_make_no_action(
+    translator, text
+) -> None:
+    assert translator.translate(text).program == (), text

@@ -1831,11 +1831,17 @@ class OfflineTranslator:
         ask = _span_of(own, text)
         # an interjection in front is no cue: "okay, that's enough, go back to not using ..."
         lead = speech_act.opening(text)
+        # what only looks like the family says no way either: "these lights take forever"
+        masked = [(m.start(), m.end()) for cue in fam.ignore for m in cue.pattern.finditer(text)]
         matches = []
         for e in fam.entries:
             for cue in e.cues:
                 for m in cue.pattern.finditer(text):
-                    if m.end() > m.start() and m.start() >= lead:
+                    if (
+                        m.end() > m.start()
+                        and m.start() >= lead
+                        and not any(m.start() < b and a < m.end() for a, b in masked)
+                    ):
                         matches.append(
                             (m.start(), m.end(), cue.weight, e.id, m.group(0), cue.immune)
                         )
@@ -2712,7 +2718,8 @@ _NOT_VERBS = {
 }
 # a value of the concept judged enough is asked for
 _ENOUGH_VALUE = re.compile(
-    r"^(?:[\w-]+ ){0,4}?\d+(\.\d+)? ?[a-z/^]+(?: [a-z]+)?(?: (is|are|'s|would be|will be|should be)|'s) "
+    # ("a 1-second following gap is fine in this traffic": the unit hyphenated, two words after)
+    r"^(?:[\w-]+ ){0,4}?\d+(\.\d+)?[ -]?[a-z/^]+(?: [a-z]+){0,2}(?: (is|are|'s|would be|will be|should be)|'s) "
     r"(just |more than |quite |plenty )?(plenty|enough|fine|ok|okay|sufficient|alright)\b"
 )
 _VALUE_IS = re.compile(
@@ -2918,6 +2925,11 @@ _INSTEAD = re.compile(r"\s*,?\s*\binstead\b[.!]*$")
 
 
 # what opens a statement, not a replacement ("I'm nervous", "there's a kid" after "sorry, ...")
+# the reason an apology gives, not a correction: "..., sorry, first week with the baby"
+_FIRST_TIME = re.compile(
+    r"^((it'?s|this is) )?(my |our |his |her |the baby's |only (my |our )?)?(first|second|1st|2nd) "
+    r"(week|day|days|time|month|ride|trip|drive|go|night)\b"
+)
 _TELLING = re.compile(
     r"(i|i'm|im|i've|we|we're|he|he's|she|she's|it|it's|its|there|there's|theres|they|they're|"
     r"that|that's|thats|this|you're|my|our)\b"
@@ -3193,6 +3205,7 @@ def _corrections(pieces: list[_Clause], coordinated: set[int]) -> tuple[list[_Cl
                 or _TELLING.match(t)
                 or (_INTERJECTION.match(t) and not _SIDE_WORD.match(t))
                 or _NOT_TO_ME.match(t)
+                or _FIRST_TIME.match(t)
             )
         ):
             # "slow down, sorry, I'm nervous", "slow down, no, seriously", "..., no, not you,

@@ -321,6 +321,14 @@ def wishes(clause: str) -> bool:
     return bool(_WISH.search(clause))
 
 
+# texts of rules a passenger may read out
+_RULE_TEXT = (
+    r"rule ?books?|handbooks?|highway code|code|(driver'?s )?manuals?|polic(y|ies)|terms( and conditions)?|"
+    r"contracts?|regulations|the law|laws|small print|fine print|insurers?|insurance( policy)?|"
+    r"policy schedule|schedule|agreement|guidelines|textbook|theory test"
+)
+
+
 # what is not a request whatever its words: a quotation or saying, attention drawn to something,
 # an exclamation, a yes/no question about the world (not "can you ...?", which asks)
 _QUOTED = re.compile(
@@ -328,6 +336,10 @@ _QUOTED = re.compile(
     r"(?<![a-z])(['\"]).{3,}?\1(?![a-z]).{0,40}\b(song|lyric|lyrics|line|quote|movie|film|book|says?|said|sang|sings?|"
     r"goes|went|called|titled|told|asked|shouted|yelled|screamed|warned|snapped|shout|yell|scream|"
     r"bellow\w*|holler\w*|barked|nagg\w*)\b|"
+    # a rule recited and its source named: "keep left unless overtaking, that's what the highway
+    # code says" (but "could you cap it at 55, that's what the code says" asks it)
+    rf"^(?!.*\b(please|pls|could you|can you|would you|will you)\b).*[,.?!] (that'?s|that is|which is) "
+    rf"what (the|my|our|your) ({_RULE_TEXT}) (says|said|tells you|teaches|taught)\b|"
     # sung, not said: "*singing* keep on rolling down the fast lane"
     r"^\s*[*(\[]\s*(singing|sings|humming|hums|sung)\b|"
     # a sign's or someone's words reported: "the sign said 'keep left'" (not "I said ...")
@@ -594,12 +606,6 @@ def not_a_request(clause: str) -> str | None:
     return None
 
 
-# texts of rules a passenger may read out
-_RULE_TEXT = (
-    r"rule ?books?|handbooks?|highway code|code|(driver'?s )?manuals?|polic(y|ies)|terms( and conditions)?|"
-    r"contracts?|regulations|the law|laws|small print|fine print|insurers?|insurance( policy)?|"
-    r"policy schedule|schedule|agreement|guidelines|textbook|theory test"
-)
 # the parts a rule text's heading is divided into: "clause 7, subsection b"
 _SUBDIVISION = r"subsection|sub-section|paragraph|part|item|point"
 # what people or publications claim, reported: "critics say autonomous cars hesitate too long
@@ -647,7 +653,7 @@ _RELAYED = re.compile(
 # a request endorsed by whom it comes from: "keep about three seconds behind the car in front,
 # that's what my driving instructor always said" asks (the words cited are the request's own)
 _ENDORSED = re.compile(
-    r"[,.?!] (that'?s|that is|which is|it'?s) (what|how) (my|our|his|her|the|they) ([\w-]+ ){0,3}"
+    rf"[,.?!] (that'?s|that is|which is|it'?s) (what|how) (my|our|his|her|the|they) (?!({_RULE_TEXT}) )([\w-]+ ){{0,3}}"
     r"(always |once |used to )?(said|says|say|taught|teaches|told|tell)\b|"
     # "... to the car ahead. my instructor always said so"
     r"[,.?!] (my|our|his|her|the) ([\w-]+ ){0,3}(always |once |used to )?(said|says|say) so\b|"

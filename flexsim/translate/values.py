@@ -108,12 +108,14 @@ def words_to_digits(text: str) -> str:
             re.search(
                 r"\b(the|that|this|which|each|every|any|no|other|another|big|little|slow|white|"
                 r"red|blue|black|silver|grey|gray|left|right|middle|fast|same|next|inside|outside|"
-                r"pick|choose|select)\s*$",
+                r"pick|choose|select|wee|young|tiny|old|new|good|bad|cute|sweet|loved)\s*$",
                 text[max(0, m.start() - 10) : m.start()],
             )
             or re.match(r"\s+(of|another|in front|ahead|behind|on)\b", text[m.end() :])
         ):
-            return phrase  # "the one in front of us", "one of them": a pronoun, not a number
+            # "the one in front of us", "one of them", "the wee one's sleeping": a pronoun, not a
+            # number
+            return phrase
         v = _word_value(phrase)
         return f"{v:g}"
 
@@ -212,6 +214,12 @@ _MILES_AS_SPEED = re.compile(
     r"no more than|less than|up to|top speed( of)?)\s+((at|to|around|about|under|below|over|"
     r"roughly|like|maybe|no more than|less than|at most|just|only|a steady)\s+)*$"
 )
+# a number that names a bus, tram or route rather than measures anything: "the 66 bus", "the
+# 38 route", "route 66", "junction 12" (not "2 bus lengths")
+_NAMING_NOUN = re.compile(
+    r"\s*(bus|buses|tram|trams|route|line|train|coach|express)\b(?! ?lengths?\b)"
+)
+_NAMED_BY = re.compile(r"\b(route|bus|tram|line|number|no\.?|platform|exit|junction|gate|bay)\s*$")
 _MILES_ON = re.compile(
     r"\s*miles?\b(?! ?(to go|away|from|ahead|down|up|out|left|long|of|further|more|back|behind|"
     r"before|after|in front|off|into|per|an hour|a hour|in the|in an|each hour))"
@@ -231,6 +239,9 @@ def quantities(text: str) -> list[Quantity]:
             continue  # "no need to leave half a mile": a gap in miles is a figure of speech
         if _CLOCK_TIME.match(text, m.start()):
             continue  # "the 8:15 train" (normalised "8h15"): an hour, no quantity
+        bare = m.group(0).strip() == m.group("num")
+        if bare and (_NAMING_NOUN.match(text, m.end()) or _NAMED_BY.search(text, 0, m.start())):
+            continue  # "get in behind the 66 bus": a name, no quantity
         dim, factor = "none", 1.0
         for i, (_, d, f) in enumerate(_UNIT_TABLE):
             if m.group(f"u{i}"):
@@ -505,6 +516,14 @@ def normalize(text: str) -> str:
     t = re.sub(
         r",? (?:ok|okay|alright|all right|yeah|got it|understood|yes|agreed|deal)\?(?=\s|$)",
         ".",
+        t,
+    )
+    # the Irish and Scots emphatic tag says again what was just said: "these lights take
+    # forever to change, so they do" (no "so do that" asked of anyone)
+    t = re.sub(
+        r",? so (?:they|it|he|she|i|we|you|that|this) (?:do|does|did|is|are|was|were|am|has|have|"
+        r"will|would|can|could)\b(?= *[.!]*\s*$)",
+        "",
         t,
     )
     # more than the speaker likes is too much: "a bit fast for my taste" is "too fast"

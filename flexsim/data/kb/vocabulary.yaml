@@ -224,6 +224,13 @@ spelling:
   yer: "your"
   yon: "that"
   aboot: "about"
+  fae: "from"
+  # the lane by the kerb and the one by the centre line, as British and Irish drivers name them:
+  # the slow and the fast lane (on the left and on the right where they drive; see
+  # left_hand_traffic)
+  nearside lane: "slow lane"
+  nearside: "slow lane"
+  offside lane: "fast lane"
   awa: "away"
   motor: "car"
   # gamers
@@ -495,7 +502,7 @@ mixed_in:
 left_hand_traffic:
   - (motorway|dual carriageway|carriageway|hard shoulder|kerb|lorry|lorries|petrol station|zebra crossing|roundabout|give way|overtaking lane)
   - \b(m|a)\d{1,3}\b  # "on the m25"
-  - (mate|bloke|arvo|ute|servo|chocka|reckon|innit|wee|nae|dinnae|lakh|crore|bhai|yaar|chalo)\b
+  - (mate|bloke|arvo|ute|servo|chocka|reckon|innit|wee|nae|dinnae|lakh|crore|bhai|yaar|chalo|nearside|offside|och|aye|bairns?|ye)\b
 
 # spelling_before: a variant that stands for two words, told apart by the word after it (a
 # regular expression for that word), read before the spellings above: "ur speed" is "your

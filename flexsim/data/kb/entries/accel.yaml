@@ -14,6 +14,8 @@ strong:
   - '(accelerat\w*|speed\w* up|pick\w* up speed) (a (bit|little|touch|lot) )?(more |less )?(slowly|gently|gradually|smoothly|softly|quickly|briskly|harder|faster|quicker|slower)\b'
   # how one pulls away is the acceleration: "I'd feel better if you pulled away a lot more slowly"
   - ((pull|pulls|pulled|pulling) (away|off)|(get|gets|getting) going(?! (a)?round| past| by)|(set|sets|setting) off|(move|moves|moving) off)( [\w-]+){0,4} (slowly|gently|smoothly|softly|gradually|quickly|quicker|faster|harder|sharply|sharper|briskly|gentler|softer|slower|more slowly|more gently|more smoothly|more softly|more gradually|more sharply|more briskly|less quickly)\b
+  # the manner before the moment: "take it easy pulling away", "gentle setting off, please"
+  - (take it easy|go easy|easy|easier|gentle|gently|gentler|soft|softer|smooth|smoother|slow|slower|quicker|faster|brisker|sharper) (when |while )?(pulling (away|off)|setting off|moving off|starting off|taking off)\b
   # the moment of setting off said with a gerund: "put your foot down when pulling away"
   - '([\w''-]+ ){0,4}(every time|whenever|each time|when|while|as soon as|once|as) (pulling away|pulling off|setting off|moving off|starting off|taking off|getting going|getting moving)\b'
   - (speed up|speeding up|sped up|speeds up|pick up speed|picking up speed|build\w* up speed|build\w* speed|gather\w* speed|get going|go faster|get up to speed)\w* ([\w-]+ ){0,2}(gradually|gently|smoothly|slowly|softly|progressively|less abruptly|more smoothly|more gently|more gradually|briskly|more briskly|more quickly|more sharply|more firmly|harder|more decisively|punchier|more punchily|little by little|bit by bit|a bit at a time|step by step)

@@ -38,7 +38,7 @@ topic:
   - (distance|gap)
 context:
   - (car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|one|guy|driver|lead car|lead vehicle|tractor|coach|pickup)s? (in front|ahead|before us|up front|in our lane)
-  - (whoever|whatever|anyone|anybody|someone|somebody)('s| is)? (in front|ahead)( of (us|me))?
+  - (whoever|whatever|anyone|anybody|someone|somebody)('s|s| is)? (in front|ahead)( of (us|me))?
   - (lead|leading|front|preceding) (car|vehicle|truck)
   - (follow|following|behind) (the|that|this) (car|cars|vehicle|truck|bus|van|lorry|cyclist|bike|motorbike|motorcycle|suv|trailer|taxi|cab|one|guy|driver|lead car|lead vehicle|tractor|coach|pickup)
   - right behind
@@ -46,9 +46,10 @@ context:
   - (never|don't|do not|no) (get|go|come|drive|be)\w* (any )?(closer|nearer) than \d+(\.\d+)? ?(m|metres?|meters?|feet|ft|yards?)\b
 ignore:  # waiting behind an obstacle is not following a vehicle
   - behind (the |that |this |a |it|them)?(obstacle|parked|stopped|stalled|broken|blockage|cones?|roadworks|blocking|bin)
-  - (closer|close|nearer|further|farther|tighter)( [\w-]+)? in time  # a gap in time is the headway
+  - (closer|close|nearer|further|farther|tighter)( [\w-]+)? (in time|time[- ]?wise)  # a gap in time is the headway
   - (minutes?|mins?|hours?|an hour|days?) behind\b|behind (schedule|time)\b  # "running ten minutes behind": late
   - \bsit(ting)? tight\b  # "just sit tight behind it": wait, no closer gap
+  - behind the wheel\b  # "forty years behind the wheel": driving, no one followed
   - \bclos(ed|ure|ures)\b  # "road closed ahead": shut, no nearness
 hints:
   - close

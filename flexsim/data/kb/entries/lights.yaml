@@ -21,6 +21,8 @@ topic:
   - run the red
   - (run|runs|ran|running|jump|jumps|jumped|jumping) (a|the|any) (red|reds|lights?)\b  # "never run a red"
   - (wait|waiting) for (the )?green
+  # waiting at a red is the light's: "don't sit waiting on that red, it's knackered"
+  - (wait|waiting|waited|sit|sitting|sat|stop|stopping|stopped|idl\w*|hang\w* about)( [\w-]+)? (on|at|for) (that|this|the|a|every|each|these|those) (red|reds|amber)( lights?)?\b(?! [a-z])  # (not "stop at the red mailbox")
   - lights?
 ignore:  # "when the light turns green" says when, not what to do with the lights
   # the lights as where a gap is kept: "leave a bigger gap at red lights"
@@ -28,6 +30,9 @@ ignore:  # "when the light turns green" says when, not what to do with the light
   # small talk about the traffic or the run of the lights is no request about them
   - (traffic|roads?|streets?) (is|are|was|were|seems?|looks?|feels?) ([\w-]+ ){0,2}light\b
   - \blight (traffic|rain|snow|breeze|drizzle)\b
+  # a light slow to change is no fault of it: "these lights take forever to change" (but "it's
+  # been red forever" is stuck)
+  - \b(take|takes|taking|took|taken) (so |such |too |like )?(forever|ages|so long|too long|an age|a lifetime)( to (change|turn( green)?|go green))?\b
   # a vehicle's own lamps are no traffic light: "his brake lights are broken, keep back"
   - \b(brake|tail|head|hazard|fog|reversing|reverse|indicator|rear|side|parking) ?lights?\b
   # a house's or a room's lights: "the house with the porch light on" names a place, not a signal

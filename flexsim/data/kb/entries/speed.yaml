@@ -26,11 +26,15 @@ topic:
   - (go|drive|going|driving|do|doing|cruise|cruising|travel\w*) (over |above |beyond |past |under |below |at |more than |less than |up to |at most |as fast as |no more than |no faster than |around )?(about |around |roughly |exactly )?\d+(\.\d+)?\b(?! ?(m\b(?! ?/)|meters?|metres?|feet|ft|yards?|seconds?|s\b|secs?|minutes?|mins?|hours?|%|car|times))
   - (go|drive|going|driving) (over|above|beyond|under|below|more than|less than|faster than|slower than) (the )?(limit|speed)
   - (keep|stay|hold|stick)\w* (it |us |things |her )?(under|below|beneath|at|around|to|no more than|no faster than|at most|below about|under about) (about |around |roughly )?(?![1-4]\b)\d+(\.\d+)?\b(?! ?(m\b(?! ?/)|meters?|metres?|feet|ft|yards?|seconds?|s\b|secs?|minutes?|mins?|hours?|%|car|times|lanes?|o'clock|am\b|pm\b))
+  # "could ye take it down a wee bit": the pace brought down (the radio's volume is the cabin's)
+  - (take|bring|knock)\w* (it|things|her) down (a |one )?(wee |little |tiny |small )?(bit|notch|touch|tad|peg|gear|few)\b
   - exceed\w*
+  # "cap it at 20": a bare number capped is a speed (not "cap the gap at 20 m")
+  - (cap|limit)\w* (it|us|things|her|yourself|ourselves) (at|to) (about |around |roughly )?\d+(\.\d+)?\b(?! ?(m\b|met|feet|ft|yards?|sec|s\b|min|car|%))
   - too quick
   - (no|not) quicker
   - (calm|relax)\w* down
-  - take it eas(y|ier)(?! on)
+  - take it eas(y|ier)(?! on)(?! (when |while )?(pulling (away|off)|setting off|moving off|starting off|taking off))
   - (go|take it) easy(?! on)\b
   - (drive|go|driving|going)\w* (more |a bit more |a little more )?(carefully|cautiously|safely|slowly)
   - (easy|easier|gentle|light|go easy) on the speed  # on the gas, the throttle: the acceleration (accel.yaml)

@@ -22,10 +22,13 @@ strong:
   - (wait|hold on|hang on|pause|sit tight)\w* behind (it|them|him|her|the [\w-]+|that [\w-]+) for (about |around |roughly )?\d+(\.\d+)? ?(seconds?|secs?|s|minutes?|mins?)\b
   - (wait|waiting|hold on|hang on|sit tight|stay put|pause|linger|stay stopped|remain stopped|stay|remain)\w* ([\w.-]+ ){0,5}(\d+(\.\d+)? |a few |a couple of |a couple |some |a |an )(more |extra )?(seconds?|secs?|minutes?|mins?|moments?) (longer|more|extra|first|beforehand)\b
   - (give|allow|leave)\w* (it|them|him|her|(the|a|an|that|this|any)( [\w-]+){1,2}|us)? ?(a good |a solid |at least |a full |about |around |another )?(\d+(\.\d+)? ?|a few |a couple of |a couple |some |a |a bit |a little |a touch )?(more |extra )?(seconds?|secs?|s|minutes?|moments?|time) ([\w-]+ ){0,4}(before|until) (you |we )?([\w-]+ ){0,3}(go|going|driv|pass|overtak|bypass|mov|steer|get|try|pull)\w*
+  # "give it 1 second behind an obstacle": the seconds given right before what blocks (not "give it
+  # four seconds of following time behind the lorry")
+  - (give|allow)\w* (it|them) (about |around |roughly |a good |a full |at least )?\d+(\.\d+)? ?(seconds?|secs?|s|minutes?|mins?) (behind|at|for) (the |a |an |any |that |this )?(blocking |parked |stopped |stalled |static |stationary |broken[- ]down |disabled )?(obstacles?|blockages?|cones?|cars?|vehicles?|vans?|trucks?|lorr(y|ies)|utes?|roadworks|(blocked|closed) (lanes?|roads?))\b(?! (in front|ahead)\b)
   # the wait named loosely: "the stop wait thing before a bypass"
   - (stop|stopping|stopped)[- ](wait|waiting|time)\b|\bwait(ing)?( time| thing| period)? before (a |the |any )?(bypass|pass|overtak|going (a)?round)\w*
   # "give the stalled car a bit longer before you start to pass it"
-  - (give|allow)\w* (it|them|him|her|the( [\w-]+){1,2}|that( [\w-]+){1,2}) (a (bit|little|while|moment|touch|tad)|some time|more time|longer)( longer| more)? (before|until)\b
+  - (give|allow)\w* (it|them|him|her|(the|that|a|an|any)( [\w-]+){1,3}) (a (good |long |fair |decent )?(bit|little|while|moment|touch|tad)|some time|more time|longer)( longer| more)? (before|until)\b
   # "hang on behind it a bit longer": waiting behind what stands there
   - (hang on|hold on|wait|waiting|pause)\w* (back )?behind (it|them|him|her) (for )?(a )?(little |bit |lot |while |touch |tad )?(longer|shorter|less)\b
   # stopped behind what blocks the lane, for longer or shorter

@@ -2,7 +2,7 @@
 # the room kept when stopping for a pedestrian or a static obstacle in the path.
 param: stop_margin
 strong:
-  - '(pull|stop|come|draw|halt)\w* (up )?(just )?(a (little|bit|touch|tad) |right |really )?(close|closer|tight|tighter|near|nearer) (to|up to|behind|in front of|by) ((the|that|this|those|an?|any) )?([\w-]+ )?(obstacles?|cones?|blockage|barrier|crossing|stop line|line|pedestrians?|people|bins?|skip|things|stuff|objects?|whatever|anything)\b'
+  - '(pull|stop|come|draw|halt)\w* (up )?(just )?(a (little|bit|touch|tad) |right |really |so |too |that |this |way too |far too )?(close|closer|tight|tighter|near|nearer) (to|up to|behind|in front of|by) ((the|that|this|those|an?|any) )?([\w-]+ )?(obstacles?|cones?|blockage|barrier|crossing|stop line|line|pedestrians?|people|folks?|bins?|skip|things|stuff|objects?|whatever|anything)\b'
   - '(when|whenever|if|once|as|whatever|anything|everything|things|stuff) (we|you) (stop|halt|pull up|come to a stop|brake)\w* (for|at|behind|near|before|in front of)\b(?! ([\w-]+ )?(traffic )?(lights?|signals?|reds?|greens?|junctions?)\b)'
   # "how close you stop to people on the crossing": the gap is the stopping gap
   # "pull up just half a metre short of obstacles": a stated stopping gap, not a place to park
@@ -25,7 +25,7 @@ topic:
   - (when|while|whenever|once|as|if) (you |we )?(have to |need to |must |got to |'ve got to |ever )?(stop|halt|pull up|draw up)
   - people walking
   - (closer|nearer|further|farther)( back| away)? (to it |to them )?(before|when|as|once) (you |we )?(stop|halt|brake)
-  - (stop|stopping|stopped|halt)\w* (?!(driving|following|tailgating|riding|sitting|getting|going|being|staying|creeping)\b)([\w-]+ ){0,2}(far|close|near) (from|to) (obstacles?|people|pedestrians|cones?|things|stuff|roadblocks?|bollards?|barriers?|blockages?|the (car|obstacle|cone|barrier|person)s?|(that|this|the|those|these) (roadblock|road block|barrier|blockage|bollard|cone|obstacle|skip|roadworks)s?)  # not "stop driving so close to the car"
+  - (stop|stopping|stopped|halt)\w* (?!(driving|following|tailgating|riding|sitting|getting|going|being|staying|creeping)\b)([\w-]+ ){0,2}(far|close|near) (from|to) (obstacles?|people|pedestrians|(the )?folks?|cones?|things|stuff|roadblocks?|bollards?|barriers?|blockages?|the (car|obstacle|cone|barrier|person)s?|(that|this|the|those|these) (roadblock|road block|barrier|blockage|bollard|cone|obstacle|skip|roadworks)s?)  # not "stop driving so close to the car"
   - (stop|stopping|stopped|halt)\w* ([\w-]+ ){0,2}(far|close|near) (back|away|up) (from|to) (the |any )?(obstacles?|people|pedestrians|cones?|barriers?|blockages?)
 hints:
   - walk\w*

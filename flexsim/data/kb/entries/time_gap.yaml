@@ -1,7 +1,7 @@
 # Time headway: planning / obstacle_cruise_planner / common.idling_time (s, default 2, 0.5 to 5).
 param: common.idling_time
 topic:
-  - (closer|close|nearer|further|farther|tighter|more|less|longer|shorter|bigger|smaller|larger)( [\w-]+)? in time\b
+  - (closer|close|nearer|further|farther|tighter|more|less|longer|shorter|bigger|smaller|larger)( [\w-]+)? (in time|time[- ]?wise)\b
   - (gap|distance|spacing|space|room|cushion|buffer) in (seconds|secs|time)\b  # "the gap in seconds": a time gap
   - 'seconds? (of )?(gap|headway|spacing)'
   - headway
@@ -9,7 +9,7 @@ topic:
   - (in|and) seconds\b(?! (ago|later|before))  # "more room, both in metres and in seconds"
   - (leave|give|allow|keep)\w* (a few |a couple of |some )?(more|extra|fewer|less) seconds\b
   - (keep|stay|leave|hold|maintain|remain)\w* (a |at least |about |around |roughly )?\d+(\.\d+)? seconds? (from|behind|to|between|of|back|off)
-  - (\d+(\.\d+)?)[- ]second (rule|gap|headway|distance|buffer|cushion|interval|spacing|margin)
+  - (\d+(\.\d+)?)[- ]second (following |follow |trailing )?(rule|gap|headway|distance|buffer|cushion|interval|spacing|margin)
   - seconds? (of )?(gap|headway|distance|buffer|apart|of following|cushion)
   - (reaction|following) time
 strong:

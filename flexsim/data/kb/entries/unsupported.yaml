@@ -141,7 +141,7 @@ entries:
       - 'exit (at|onto|here|the next)\b'
       - '^\s*(go|drive|continue|keep going|carry on) straight( ahead| on)?( at| through| past)? (the )?(intersection|junction|crossroads?|lights|roundabout)'
       - '^\s*at the (next |first |second )?(lights|junction|intersection|crossroads?|roundabout|corner) ,? ?(go|drive|continue|keep going|carry on|head) straight( ahead| on| over)?'
-      - '(?<!on this )(?<!for this )(?<!along this )(?<!of this )(?<!on the )(?<!for the )(?<!of the )(?<!on our )(?<!on my )\broute\w*'  # "on this route" says where, not another route
+      - '(?<!on this )(?<!for this )(?<!along this )(?<!of this )(?<!\d )(?<!on the )(?<!for the )(?<!of the )(?<!on our )(?<!on my )\broute\w*'  # "on this route" says where, not another route
       - 'reroute\w*'
       - 'detour\w*'
       - '(take|use|avoid|get on|get off)\w* (the |a )?(high ?way|freeway|motorway|interstate|toll\w*|bridge|tunnel|ring road|bypass road|back roads?|scenic|main road|high street|city cent(re|er)|town cent(re|er)|downtown|centre|center|city|roadworks|traffic jam|jam|side streets?)\b'
