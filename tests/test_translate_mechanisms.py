@@ -4518,3 +4518,66 @@ def test_slow_lights_a_recited_rule_a_bus_number_and_a_red_thing_make_no_action(
     translator, text
 ) -> None:
     assert translator.translate(text).program == (), text
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # the gap said again, as what the stated headway makes it, is that headway
+        ("Sit at 1.5 seconds behind, closer gap.", {"common.idling_time": 1.5}),
+        # "follow 15 metres back" is the following gap, beside a headway
+        (
+            "Follow 12 metres back and use a 3 second headway.",
+            {"common.safe_distance_margin": 12.0, "common.idling_time": 3.0},
+        ),
+        # what another road user may do, feared as the reason, is his braking
+        (
+            "Don't tail that lorry so close, otherwise he brakes and we crash.",
+            {"common.safe_distance_margin": "up"},
+        ),
+        # permission by clearance
+        ("You're cleared to take the oncoming lane round the skip.", {"use_opposite_lane": True}),
+        # a message to the car itself, with its duration
+        (
+            "text for the car: keep to the left lane for the next five minutes",
+            {"lane_prefer": "LEFT"},
+        ),
+        # the possessive "its" is no "it's"
+        (
+            "Tell it to slow down and keep its distance.",
+            {"max_vel": "down", "common.safe_distance_margin": "up"},
+        ),
+        # a corner named by its number measures nothing
+        ("Brake later and harder into turn two.", {"normal.min_acc": "down"}),
+        # the brakes jammed, asked why, then the Singlish "can?" asks for the way
+        ("Why you jam brake like that, gentler can?", {"normal.min_acc": "up"}),
+        ("Can you not stamp on the brakes like that?", {"normal.min_acc": "up"}),
+        # "like crazy" is hard, so not like crazy is gentler
+        ("Don't accelerate like crazy.", {"normal.max_acc": "down"}),
+    ],
+)
+def test_a_gap_said_again_a_feared_reason_clearance_and_singlish_tags(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # a people in general and what they go on to do
+        "Malaysians all sit in the right lane and never move over.",
+        # a vehicle's lamps lit are no traffic light
+        "Keep following the ambulance with its lights on.",
+        # a place numbered is no wait
+        "Wait at the pickup point by pillar 7.",
+        # going round a vehicle to stop before it is one manoeuvre about it
+        "Go round the white van and stop in front of it.",
+        # a destination after a message
+        "Text from my brother: 'meet me at the station'. Can you go there?",
+    ],
+)
+def test_others_in_general_lit_lamps_numbered_places_and_manoeuvres_about_a_vehicle_do_nothing(
+    translator, text
+) -> None:
+    assert translator.translate(text).program == (), text

@@ -147,6 +147,8 @@ _ORDER_INSIDE = re.compile(
     r"\b(wait|stop|keep|leave|go|drive|give|stay|slow|change|move|pull|hold|use|take|ignore|"
     r"brake|accelerate|follow|ease|let|overtake|pass)\b"
 )
+# a place taken before the thing just gone round: "(go round the SUV) and stop in front of it"
+_BEFORE_IT = re.compile(r"\b(in front of|ahead of|before) (it|him|her|them)\b")
 # waiting for a road user to go away: "until it leaves", "till he pulls out"
 _UNTIL_IT_GOES = re.compile(
     r"\b(until|till|til) (it|he|she|they|the [\w-]+)( has)? (leaves|goes|moves|pulls (out|away|off)|"
@@ -296,6 +298,9 @@ _COMPLAINT = re.compile(
     r"\b(so|too|this|that) (fast|quick\w*|slow\w*|close|near|hard|abrupt\w*|late|early|long|far|aggressive\w*)\b|"
     # "you're going super duper fast"
     r"\b(super( duper)?|really|very|crazy|insanely|ridiculously|stupidly|mega|well) (fast|quick)\b|"
+    # the brakes jammed on, and a doing asked "why ... like that": "why you jam brake like that"
+    r"\b(jam|jams|jammed|jamming|slam\w*|stamp\w*|stomp\w*|mash\w*) (on )?(the )?brakes?\b|"
+    r"^(why|how come)\b.*\blike (that|this)\s*$|"
     # the formal complaint: "the present velocity is excessive here"
     r"\b(speed|velocity|pace|braking|acceleration|gap|distance) (is|are|'s|seems?) (\w+ )?(excessive|"
     r"undue|unsafe)\b|"
@@ -1043,6 +1048,8 @@ class OfflineTranslator:
                 return False  # "keep left in the UK"; but "take me to the hotel on X Road" asks
             if speech_act.about_others(t) and not speech_act.wishes(t):
                 return False  # "Grandpa drives forty in the fast lane": what someone else does
+            if theirs_too(c):
+                return False  # "singaporeans all drive in the right lane and never move over"
             if c.family and _ENOUGH_VALUE.match(t.strip()) and _says_value(c.family, t):
                 return True  # "half a metre is enough when you stop behind an obstacle"
             # (a condition states; the request joined to it asks by its opening: "as soon as the
@@ -1087,10 +1094,21 @@ class OfflineTranslator:
                 and speech_act.narrates(speech_act.unsighed(before.text))
             )
 
+        def theirs_too(c: _Clause) -> bool:
+            # a verb coordinated after what others do shares their subject
+            before = preceding.get(c.start)
+            return (
+                c.start in coordinated
+                and before is not None
+                and speech_act.about_others(speech_act.unsighed(before.text))
+                and bool(_SHARED_SUBJECT.match(speech_act.unsighed(c.text).strip()))
+            )
+
         def complains(c: _Clause) -> bool:
             t = speech_act.unsighed(c.text)
             if (
-                to_someone_else(c)
+                theirs_too(c)
+                or to_someone_else(c)
                 or placed_elsewhere(c)
                 or said_of_another(c)
                 or absence_reported(c)
@@ -1374,9 +1392,11 @@ class OfflineTranslator:
                 # a road user to go is the first step of parking in its place, no stand taken on
                 # the oncoming lane
                 a.family == "use_opposite_lane"
-                and _UNTIL_IT_GOES.search(a.text)
+                and (_UNTIL_IT_GOES.search(a.text) or _BEFORE_IT.search(b.text))
                 and (b.family or "").startswith("unsupported:")
             ):
+                # ... and so is going round a vehicle to stop before it ("go round the black SUV
+                # and stop in front of it"): one manoeuvre about that vehicle, done whole or not
                 a.family, a.score, a.matched = None, 0.0, ()
             elif (
                 b.family == "max_vel"
@@ -1603,6 +1623,14 @@ class OfflineTranslator:
                 )
             ):
                 a.family, a.score, a.matched = None, 0.0, ()
+            elif (
+                {a.family, b.family} == {"common.safe_distance_margin", "common.idling_time"}
+                and V.quantities(a.text)
+                and _GAP_SAID_AGAIN.match(b.text)
+            ):
+                # "follow at 1 second behind, tighter gap": the gap said again, as what the value
+                # before makes it, is that value's gap
+                b.family, b.score, b.matched = None, 0.0, ()
 
     def _family_of(
         self, text: str, fallback: bool = False, dimension: str | None = None
@@ -2930,6 +2958,15 @@ _FIRST_TIME = re.compile(
     r"^((it'?s|this is) )?(my |our |his |her |the baby's |only (my |our )?)?(first|second|1st|2nd) "
     r"(week|day|days|time|month|ride|trip|drive|go|night)\b"
 )
+# a verb coordinated after a statement about others, its subject theirs: "and never move over"
+_SHARED_SUBJECT = re.compile(
+    r"^(never|always|often|usually|just|still|also|all|then)( [a-z]+)?\b(?<!please)"
+)
+# a gap said again with only its way, no verb and no number: "..., tighter gap"
+_GAP_SAID_AGAIN = re.compile(
+    r"^\s*(a |an |the )?(bit |little |much )?([a-z]+er|more|less) (gap|distance|spacing|space|room)"
+    r"( then| there| please)?\s*[.!]*$"
+)
 _TELLING = re.compile(
     r"(i|i'm|im|i've|we|we're|he|he's|she|she's|it|it's|its|there|there's|theres|they|they're|"
     r"that|that's|thats|this|you're|my|our)\b"
@@ -2981,7 +3018,9 @@ _RUN_ON_CORRECTION = re.compile(
 _RUN_ON_REASON = re.compile(
     r"(?<=[a-z]) (?=((my|our|his|her|their) [\w-]+( [\w-]+)? (is|are|was|were|gets?|got|has|have|"
     r"keeps?|feels?|hates?|can'?t|cannot|needs?|wants?)|i'?m|im|we'?re|he'?s|hes|she'?s|shes|"
-    r"it'?s|its|they'?re|theyre|there'?s|theres|the ([\w-]+ ){1,3}(is|are|was|were)|"
+    # ("keep its distance": the possessive, no "it's")
+    r"it's|its(?! (distance|gap|space|room|speed|pace|lane|brakes?|braking|place|time|own|way)\b)|"
+    r"they'?re|theyre|there'?s|theres|the ([\w-]+ ){1,3}(is|are|was|were)|"
     r"(he|she|it|they|we|i) (is|are|was|were|has|have|keeps?|gets?|just|always)|"
     # the car told what it is doing: "slow down you're scaring my mom"
     r"(you'?re|you are) ([a-z]+ing|too|so|way))\b)|"

@@ -245,7 +245,7 @@ _THE_VEHICLE_SHALL = (
 _WISH = re.compile(
     # (not negated: "you can't go round it" forbids)
     r"\b(you (may|can|could|might|should|must|need to|have to|ought to)(?!n?'t\b|n?t\b|not\b| not\b)|"
-    r"(you('re| are)|your|ur) (allowed|permitted|free|welcome|clear|ok|okay|fine) to|"
+    r"(you('re| are)|your|ur) (allowed|permitted|free|welcome|clear|cleared|authori[sz]ed|ok|okay|fine|good) to|"
     r"(you('re| are)|ur) (allowed|permitted|cleared) (onto|on|into|in|through|across|over|round|around)|"
     r"(you )?(have|got) (my |our )?(permission|ok|okay|blessing)|"
     r"i (want|wanted|need|prefer|was hoping|am hoping|'m hoping)|i('d| would) (like|prefer|rather)|"
@@ -687,8 +687,9 @@ _FACT = re.compile(
     r"apparently|studies (show|say)|statistically|technically speaking)\b|"
     # a message for someone else, to pass on: "tell kev i'll be late, the car's stuck behind a
     # garbage truck" (not "tell the car to ...", nor "tell me ...")
+    # (nor "text for the car: ...", a message to the car itself)
     r"^((can|could|would) (you|u) |please )?(tell|text|message|remind) (?!(the|this|our|my) (car|"
-    r"vehicle)\b|it\b|you\b|u\b|me\b|us\b)[\w'-]+ (that )?(i|i'm|i'll|i've|we|we're|we'll|we've|"
+    r"vehicle)\b|for (the|this|our|my)\b( (car|vehicle))? ?[:,]|it\b|you\b|u\b|me\b|us\b)[\w'-]+ (that )?(i|i'm|i'll|i've|we|we're|we'll|we've|"
     r"the|it's|my|our)\b|"
     # a rule text read out: "in the rule book, overtaking ... is only allowed where ...", "article
     # 4 of the handbook: 'a driver shall ...'" (not "according to the manual, please keep left")
@@ -761,6 +762,10 @@ _ANNOYED_BY_OTHERS = re.compile(
 _PEOPLE_DO = re.compile(
     r"^(?!.*\b(you|your|u|ur|we|our|us)\b)(i think |i reckon |i feel like |honestly )?(that |how )?"
     r"(some |most |many |other |a lot of |lots of )?(people|drivers|folks?|everyone|everybody|"
+    # a people or a trade, in general: "singaporeans all drive in the right lane"
+    r"[a-z]{3,}ans|chinese|japanese|vietnamese|taiwanese|portuguese|burmese|lebanese|maltese|"
+    r"nepalese|sudanese|senegalese|congolese|brits|scots|irish|french|dutch|swiss|locals|tourists|kiwis|aussies|"
+    r"yanks|cabbies|truckers|taxi drivers|bus drivers|lorry drivers|uncles|aunties|"
     # cars of a kind, in general: "i think self-driving cars brake too early"
     rf"({_KIND_OF_CAR}) (cars|vehicles|taxis)) "
     r"(really |always |never |just |often |usually |all |still )?"
@@ -788,6 +793,14 @@ _HE_OR_SHE_DOES = re.compile(
 )
 
 
+# what another road user may do, feared as the reason: "don't follow so close to that taxi, later
+# he jam brake we kena" (his braking, not ours), "otherwise they brake and we crash"
+_FEARED_OF_THEM = re.compile(
+    r"^(later|otherwise|or else|else|if not|in case|because|cos|'cause) (he|she|they|that (guy|"
+    r"driver|taxi|cab|car|bus|van|truck|lorry|cyclist))\b(?! ('d|would)\b)"
+)
+
+
 def said_of_them(before: str, clause: str) -> bool:
     """The clause says what the person named just before does: "you're a better driver than my
     husband, he always brakes too hard" (his braking, not ours)."""
@@ -805,6 +818,7 @@ def about_others(clause: str) -> bool:
         or _ANNOYED_BY_OTHERS.match(c)
         or _PEOPLE_DO.match(c)
         or _ROAD_USER_DOES.match(c)
+        or _FEARED_OF_THEM.match(c)
     )
 
 

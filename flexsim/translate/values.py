@@ -219,7 +219,11 @@ _MILES_AS_SPEED = re.compile(
 _NAMING_NOUN = re.compile(
     r"\s*(bus|buses|tram|trams|route|line|train|coach|express)\b(?! ?lengths?\b)"
 )
-_NAMED_BY = re.compile(r"\b(route|bus|tram|line|number|no\.?|platform|exit|junction|gate|bay)\s*$")
+_NAMED_BY = re.compile(
+    r"\b(route|bus|tram|line|number|no\.?|platform|exit|junction|gate|bay|pillar|level|floor|"
+    r"door|stand|slot|spot|row|zone|section|terminal|pier|dock|lot|entrance|unit|block|turn|corner|"
+    r"lap|hairpin)\s*$"
+)
 _MILES_ON = re.compile(
     r"\s*miles?\b(?! ?(to go|away|from|ahead|down|up|out|left|long|of|further|more|back|behind|"
     r"before|after|in front|off|into|per|an hour|a hour|in the|in an|each hour))"
@@ -510,6 +514,10 @@ def normalize(text: str) -> str:
         r"nearer|later|earlier|more|less)\b)",
         "",
         t,
+    )
+    # the Singlish tag "can?" ("can or not?") asks for what was just said: "softer can?"
+    t = re.sub(
+        r"(?<=[a-z]),? (?:can|can or not|can anot|can not|or not)\s*\?+(?=\s|$)", " please.", t
     )
     # a tag question asks for assent, not for anything of its own: "no more driving into the
     # oncoming lane, ok? just wait" (its "ok" would read as allowing it)

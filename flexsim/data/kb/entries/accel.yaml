@@ -118,6 +118,7 @@ entries:
       - 'jack ?-?rabbit\w*'  # a sudden start from a standstill (a trucker's word)
       - 'get a (move|wriggle) on'  # the Australian "get a wriggle on": hurry
       - '!like a (tractor|snail|tortoise|turtle|slug|sloth|grandma|granny|hearse|milk float)'
+      - 'like (crazy|mad|a (maniac|lunatic|madman|rocket|bat out of hell|racing driver|boy racer))'  # "don't accelerate like crazy": hard (so, negated, gentler)
       - '(some|more|a bit of|a little) (gas|juice|welly)'
       - '(floor|flooring|floored|floors|gun|gunning) it'
       - 'zoom'

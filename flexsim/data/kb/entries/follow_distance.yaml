@@ -33,7 +33,7 @@ topic:
   # "we're practically in that guy's boot": so close it is inside the car ahead
   - (practically|almost|basically|nearly|virtually|pretty much) (in|on|up) ([\w']+ ){0,2}(boot|trunk|bumper|exhaust|tail|back seat)\b
   - '(close|closing) (it |the gap |things )?up (on|to|behind) (the|that|this|him|her|them)\b'  # "close up on the car ahead a bit"
-  - 'follow\w* ([\w-]+ ){0,3}at (about |just |around |roughly |only |a )?\d+(\.\d+)? ?(m|metres?|meters?|feet|ft|foot|yards?|car lengths?)\b'  # "follow the shuttle at three metres": the gap, no chase
+  - 'follow\w* (([\w-]+ ){0,3}at )?(about |just |around |roughly |only |a )?\d+(\.\d+)? ?(m|metres?|meters?|feet|ft|foot|yards?|car lengths?)( back| behind)?\b'  # "follow the shuttle at three metres": the gap, no chase
   - '(go|drop|fall|stay|keep|get)\w* back (a little |a bit |a touch |some )?from (him|her|them|it|the car|that car|the one)\b'  # "go back a little from him"
   - (distance|gap)
 context:
@@ -104,7 +104,7 @@ entries:
       - '(too|so) tight\b'
       - '(?<!is )(?<!''s )(?<!are )(?<!be )(?<!is just )(?<!''s just )plenty'  # not "half a metre's plenty": the value judged enough
       - 'decent'
-      - 'keep (your |a |some )?distance'
+      - 'keep (your |a |some |its |their |his |her |our )?distance'
       - 'stay back'
       - 'lots'
     value: {direction: up, vague: 8.0}

@@ -33,6 +33,8 @@ ignore:  # "when the light turns green" says when, not what to do with the light
   # a light slow to change is no fault of it: "these lights take forever to change" (but "it's
   # been red forever" is stuck)
   - \b(take|takes|taking|took|taken) (so |such |too |like )?(forever|ages|so long|too long|an age|a lifetime)( to (change|turn( green)?|go green))?\b
+  # a vehicle's lamps lit: "the police car with the lights on"
+  - \b(with|has|had|got|have) (the |its |their |his |her |all |all the )?(lights?|blues)( and sirens?)? (on|going|flashing|blazing|blaring)\b
   # a vehicle's own lamps are no traffic light: "his brake lights are broken, keep back"
   - \b(brake|tail|head|hazard|fog|reversing|reverse|indicator|rear|side|parking) ?lights?\b
   # a house's or a room's lights: "the house with the porch light on" names a place, not a signal

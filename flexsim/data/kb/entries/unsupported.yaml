@@ -133,7 +133,9 @@ entries:
       - '\b(stop|pull up|pull|draw up|draw|come up|park)\w* (right )?(alongside|beside|next to|behind|in front of|across from) (the|that|this|a) (?!([\w-]+ )?(parked|stopped|stalled|broken|blocking|delivery|double|obstacle)\b)([\w-]+ ){0,2}(van|car|truck|taxi|bus|suv|lorry|vehicle|bike)\b(?! (ahead|in front))'
       - '^\s*(?:(?:let''?s|please|can you|could you|would you|just|now) )+(go|drive|head(?!way)|take (me|us)|get (me|us)|bring (me|us))\w* (straight )?(to|towards?|for|over to|into) (the|that|this|a|an|my|our|your|those) (?!([\w-]+ ){0,2}(lanes?|lights?|signals?|crossing|crosswalk|zebra|obstacles?|cones?|blockage|pedestrians?|people|car|truck|bus|van|lorry|vehicle|suv|cyclist|line|gap)\b)'
       - '\b(go|drive|head(?!way)|take (me|us)|get (me|us))\w* (straight )?to (the )?(nearest|closest|next) (?!([\w-]+ ){0,2}(lanes?|lights?|signals?|crossing|crosswalk|zebra|obstacles?|cones?|blockage|pedestrians?|people|car|truck|bus|van|lorry|vehicle|suv|cyclist|line|gap)\b)'
-      - '^\s*(go|drive|head(?!way)|take (me|us)|get (me|us)|bring (me|us)|steer|make)\w* (straight )?(to|towards?|for|up to|over to|into|on to) (the|that|this|a|an|my|our|your|those) (?!([\w-]+ ){0,2}lanes?\b)'
+      - '^\s*(?:(?:so|then|and|please|just|now) )*(go|drive|head(?!way)|take (me|us)|get (me|us)|bring (me|us)|steer|make)\w* (straight )?(to|towards?|for|up to|over to|into|on to) (the|that|this|a|an|my|our|your|those) (?!([\w-]+ ){0,2}lanes?\b)'
+      # a place named before, gone to: "text from my sister: 'pick me up outside boots'. can you go there?"
+      - '^\s*(?:(?:so|then|and|please|can you|could you|would you|just|now) )*(go|drive|head(?!way)|take (me|us)|get (me|us))\w* (straight )?there\s*[?.!]*$'
       - '(head|heading|make|making) (for|towards?) '
       - '^\s*(please |can you |could you |just |now )?(circle|loop|double|swing|head) back (round |around )?(to|towards?) (the|my|our|that|this|a) (?!(normal|usual|default|regular|standard|old|original|previous|earlier|first|same)\b)'  # "circle back to the office"
       - '^\s*(please |can you |could you |we need to |we have to |we gotta )?meet (up with )?(the|my|our|him|her|them|that|this)( [\w-]+){0,3} (at|by|outside|near) (the|a|an|that|this|our|my)\b'  # a rendezvous
@@ -237,7 +239,7 @@ entries:
       # or by whose it is: "follow my mom's car"
       - '^\s*(please )?(follow|tail|chase|pursue|shadow) ((my|our|his|her|their|your) )?[\w-]+''s ([\w-]+ ){0,2}(car|suv|truck|lorry|van|bus|taxi|cab|vehicle|motorbike|motorcycle|bike|tesla|jeep|pickup|sedan)\b'
       - '^\s*(follow|tail|chase|pursue|shadow) (that|this|the) ([\w-]+ ){0,2}(car|suv|truck|lorry|van|bus|taxi|cab|vehicle|motorbike|motorcycle|bike|tesla|bmw|audi|jeep|pickup|sedan|guy|driver)( in front( of (us|me))?| ahead( of (us|me))?| there| up there)?\s*[.!?]*\s*$'
-      - '\b(chase|tail|pursue)(s|ed|ing)? (that|this|the|him|her|them)\b'
+      - '\b(chase|tail|pursue)(s|ed|ing)? (down |after )?(that|this|the|him|her|them)\b(?!( [\w-]+){0,3} (so |too |that |this |way too )?(close|closely|near|tight)\b)'  # "chase down that mini"
       - '(follow|tail|chase|track)\w* (the|that|this) (bus|tram|coach|shuttle)( number| no\.?| #)? ?\d+'  # a bus by its number
       - '(stick|stay)\w* (behind|with|on) (that|this|the|him|her|them)( [\w-]+){0,3} (wherever|everywhere|all the way)'
   - id: yield_vehicle
