@@ -4581,3 +4581,30 @@ def test_others_in_general_lit_lamps_numbered_places_and_manoeuvres_about_a_vehi
     translator, text
 ) -> None:
     assert translator.translate(text).program == (), text
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # seconds given when stuck behind something are the wait before going round
+        (
+            "When we're stuck behind something, give it two seconds and then go round.",
+            {"stop_duration": 2.0},
+        ),
+        # a stop wished sharper than the slow braking: the braking only, no speed
+        (
+            "Brake harder, I'd rather we stopped sharp than this slow drifting.",
+            {"normal.min_acc": "down"},
+        ),
+        # starts made faster are the take-off, no speed
+        ("Faster starts, please.", {"normal.max_acc": "up"}),
+        # a lane named by the relative clause after it is the lane kept, no reason split off
+        ("Stay in the lane we're in.", {"lane_prefer": "KEEP"}),
+        # a word that only ends like a people's name is no people: "plese" is "please"
+        ("plese brake more gentley", {"normal.min_acc": "up"}),
+    ],
+)
+def test_stuck_behind_sharp_stops_faster_starts_and_a_lane_we_re_in(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)

@@ -3016,7 +3016,8 @@ _RUN_ON_CORRECTION = re.compile(
 # a reason run on after a request, a new subject with its verb: "accelerate gentler my mom is
 # in the back", "honk at that guy hes on his phone"
 _RUN_ON_REASON = re.compile(
-    r"(?<=[a-z]) (?=((my|our|his|her|their) [\w-]+( [\w-]+)? (is|are|was|were|gets?|got|has|have|"
+    # (not a relative clause after its noun: "stay in the lane we're in")
+    r"(?<=[a-z])(?<!\blane)(?<!\blanes)(?<!\bone) (?=((my|our|his|her|their) [\w-]+( [\w-]+)? (is|are|was|were|gets?|got|has|have|"
     r"keeps?|feels?|hates?|can'?t|cannot|needs?|wants?)|i'?m|im|we'?re|he'?s|hes|she'?s|shes|"
     # ("keep its distance": the possessive, no "it's")
     r"it's|its(?! (distance|gap|space|room|speed|pace|lane|brakes?|braking|place|time|own|way)\b)|"

@@ -50,6 +50,7 @@ topic:
   - pull[- ]?aways?  # the noun: "keep the pull-aways gentle"
   - (faster|quicker|slower|gentler|softer|brisker|snappier|more|less) pick-?up\b  # "faster pickup is fine by me": the acceleration
   - (launch|launches|starts|starting off|setting off|moving off|pulling off|start off|set off|move off)
+  - (faster|quicker|slower|gentler|softer|brisker|snappier|sharper|harder|smoother|punchier) (starts|take-?offs|getaways|launches)\b  # "faster starts": the take-off, no speed
   - from (a|the) (stop|standstill|light)
   - throttle
   - gas pedal

@@ -27,7 +27,7 @@ topic:
   - decelerat\w*
   - slam\w*
   - (stamp|stomp|jam|mash)\w* on (the |your )?brakes?
-  - (?<!from )(?<!after )(?<!leaving )(?<!out of )(stop|stops|stopping|halt)\w* (more |so |too |a bit |a little |a (little|bit|touch|tad) (less|more) |less )?(gentl\w*|smooth\w*|soft\w*|abrupt\w*|hard\w*|sudden\w*|quick\w*|firm\w*|gradual\w*|harsh\w*|late)
+  - (?<!from )(?<!after )(?<!leaving )(?<!out of )(stop|stops|stopped|stopping|halt)\w* (more |so |too |a bit |a little |a (little|bit|touch|tad) (less|more) |less )?(gentl\w*|smooth\w*|soft\w*|abrupt\w*|hard\w*|sudden\w*|quick\w*|firm\w*|gradual\w*|harsh\w*|sharp\w*|late)
   - (smooth|soft|gentle|harsh|abrupt|hard|sudden|jerky|aggressive|rough|violent)\w* (stops?|stopping|halts?)\b  # "a gentler stop next time"
   - slowing down (gently|abruptly|smoothly)
   - (stops|stopping|braking|brakes|halts) ([\w-]+ ){0,3}(harsh|abrupt|hard|sudden|jerky|rough|violent|aggressive|brutal|savage|soft|gentle|smooth)\w*

@@ -25,6 +25,8 @@ strong:
   # "give it 1 second behind an obstacle": the seconds given right before what blocks (not "give it
   # four seconds of following time behind the lorry")
   - (give|allow)\w* (it|them) (about |around |roughly |a good |a full |at least )?\d+(\.\d+)? ?(seconds?|secs?|s|minutes?|mins?) (behind|at|for) (the |a |an |any |that |this )?(blocking |parked |stopped |stalled |static |stationary |broken[- ]down |disabled )?(obstacles?|blockages?|cones?|cars?|vehicles?|vans?|trucks?|lorr(y|ies)|utes?|roadworks|(blocked|closed) (lanes?|roads?))\b(?! (in front|ahead)\b)
+  # seconds given when stuck behind something: "when stuck behind something just give it a second"
+  - (when|whenever|if|once) (we're |we are |you're |you are |we get |you get |we're |getting )?(stuck|blocked|held up|boxed in) behind (something|anything|stuff|it|them|(an?|the|that|any) [\w-]+)\b([\w ,]{0,20}) (give|allow|wait|hold|pause)\w*( it| them)? (\d+(\.\d+)? |a few |a couple of |a )?(seconds?|secs?|moments?|minutes?|mins?)\b
   # the wait named loosely: "the stop wait thing before a bypass"
   - (stop|stopping|stopped)[- ](wait|waiting|time)\b|\bwait(ing)?( time| thing| period)? before (a |the |any )?(bypass|pass|overtak|going (a)?round)\w*
   # "give the stalled car a bit longer before you start to pass it"
