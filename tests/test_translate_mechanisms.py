@@ -4608,3 +4608,81 @@ def test_stuck_behind_sharp_stops_faster_starts_and_a_lane_we_re_in(
     translator, text, values
 ) -> None:
     _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # a round number hedged by its suffix is that number, in its unit
+        ("Keep it to forty-ish mph, no rush.", {"max_vel": 17.882}),
+        (
+            "Thirty-odd seconds behind a blockage before you go round is fine.",
+            {"stop_duration": 30.0},
+        ),
+        # "a hundred k" is kilometres an hour
+        ("Eighty k on this road would be plenty.", {"max_vel": 22.222}),
+        # the learner's "reduce ... of 5 mph" is a change by that much
+        ("Reduce the speed of 10 km/h, please.", {"max_vel": -2.778}),
+        # "more quick" is quicker; "change on the left lane" a change to it
+        ("You can go more fast now, the road is empty.", {"max_vel": "up"}),
+        ("Change on the right lane when it is possible.", {"lane_change.request": "RIGHT"}),
+        # dialect and text-speak: "y r we", a verb with its g dropped, "folo", a stretched "-er"
+        ("y r we tailgatin this guy, give him sum room", {"common.safe_distance_margin": "up"}),
+        ("stop switchin lanes jus stay in this one", {"lane_prefer": "KEEP"}),
+        ("slowerrr pleasee", {"max_vel": "down"}),
+        # weaving not wanted keeps a lane, and the lane named beside it is kept
+        ("Keep to the leftmost lane, I don't want any weaving.", {"lane_prefer": "LEFT"}),
+        # words told in a sentence of their own, then the request
+        (
+            "My grandad always said fifty is plenty. Go on then, fifty kilometres an hour.",
+            {"max_vel": 13.889},
+        ),
+        # an order to stop after a question stands
+        ("What was that? Stop slamming the brakes on!", {"normal.min_acc": "up"}),
+        ("Slower! And stop braking like that!", {"max_vel": "down", "normal.min_acc": "up"}),
+        # "so much speed" complained of, even under "weren't"
+        ("I'd be happier if we weren't doing so much speed.", {"max_vel": "down"}),
+        # a wait given longer behind what is stopped, with the seconds after it
+        (
+            "Give it longer behind parked stuff before you go round, maybe twenty seconds.",
+            {"stop_duration": 20.0},
+        ),
+        # dwell time behind blockers, then the seconds said on their own
+        (
+            "Let's optimise the dwell time behind blockers - eight seconds, then the bypass.",
+            {"stop_duration": 8.0},
+        ),
+        # what he has to do, said by a commentator, asks it
+        ("And he's got to switch one lane to the right now!", {"lane_change.request": "RIGHT"}),
+        # a habit told, and the verb run on after it, are the reason
+        (
+            "You can brake harder, you always leave it late and then crawl to a stop.",
+            {"normal.min_acc": "down"},
+        ),
+    ],
+)
+def test_hedged_numbers_learners_forms_text_speak_and_words_told_first(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # a sign's words with the sign after them
+        "Vehicles must not exceed 30 mph near the school, says that sign. Quite right.",
+        # a plan sped up is no acceleration
+        "We need to accelerate the roadmap this quarter.",
+        # a commentator's "he" doing something is his
+        "And he takes the inside line at 200 km/h, what a driver!",
+        # going round a vehicle on the way to a place is a route
+        "Go round the red truck and then stop at the petrol station.",
+        # a lane told by who drives in it, no speed of ours
+        "Where the slow folk go, that's the lane for lorries.",
+    ],
+)
+def test_signs_read_out_plans_sped_up_commentary_and_a_route_make_no_action(
+    translator, text
+) -> None:
+    assert translator.translate(text).program == (), text

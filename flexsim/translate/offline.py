@@ -111,6 +111,14 @@ _ORDER_INSIDE = re.compile(
 )
 # a place taken before the thing just gone round: "(go round the SUV) and stop in front of it"
 _BEFORE_IT = re.compile(r"\b(in front of|ahead of|before) (it|him|her|them)\b")
+# ... or a way round said with neither the lane it takes nor a thing that stands still, then a
+# place to stop at: "go round the white truck and then stop at the petrol station" is a route
+_PLACES_GONE_TO = ("unsupported:park", "unsupported:route", "unsupported:turn")
+_BYPASS_SAID = re.compile(
+    r"\b(oncoming|opposite|other|wrong|counter|contraflow)( [\w-]+)? (lane|side|way)\b|"
+    r"\b(parked|stopped|stalled|broken|blocking|double[- ]parked|abandoned|stuck|crashed|disabled|"
+    r"obstacles?|blockages?|cones?|roadworks|skip|bins?)\b"
+)
 # waiting for a road user to go away: "until it leaves", "till he pulls out"
 _UNTIL_IT_GOES = re.compile(
     r"\b(until|till|til) (it|he|she|they|the [\w-]+)( has)? (leaves|goes|moves|pulls (out|away|off)|"
@@ -149,6 +157,8 @@ _STAY_BEHIND_IT = re.compile(
 _TOLD_AFTER = re.compile(
     r"^\s*(?:(?:please|just|now|then|so|ok|okay|well|and)\s+)*(go|drive|slow|speed|keep|stay|get|"
     r"move|pull|merge|leave|give|hold|wait|brake|accelerate|ignore|obey|change|use|"
+    # an order to stop doing it: "what was that? another jolt! stop slamming the brakes on"
+    r"stop|quit|don'?t|do not|never|ease (off|up)|back off|calm down|"
     # a bare comparative or an adopting "do that" after a question is the request: "what did i
     # tell you about wet roads? slower. now, please", "what does the handbook say? ... so do that"
     r"slower|faster|gentler|softer|smoother|further|farther|closer|"
@@ -1026,11 +1036,14 @@ class OfflineTranslator:
         def theirs_too(c: Clause) -> bool:
             # a verb coordinated after what others do shares their subject
             before = preceding.get(c.start)
-            return (
-                c.start in coordinated
-                and before is not None
-                and speech_act.about_others(speech_act.unsighed(before.text))
-                and bool(_SHARED_SUBJECT.match(speech_act.unsighed(c.text).strip()))
+            if c.start not in coordinated or before is None:
+                return False
+            said_before = speech_act.unsighed(before.text).strip()
+            said_now = speech_act.unsighed(c.text).strip()
+            return bool(
+                (speech_act.about_others(said_before) and _SHARED_SUBJECT.match(said_now))
+                # "you always leave it so late and then dawdle to a stop": the habit goes on
+                or (_HABIT_TOLD.match(said_before) and not _ASKED_ON.match(said_now))
             )
 
         def complains(c: Clause) -> bool:
@@ -1081,6 +1094,12 @@ class OfflineTranslator:
         complaint = any(complains(c) for c in pieces)
         turn = _CONTRAST.search(body) or _REQUEST_TURN.search(body)
         fact = speech_act.tells_fact(body)
+        first_end = re.search(r"[.?!]\s", body)
+        told_first = (
+            first_end is not None
+            and speech_act.quotes(body[: first_end.start()])
+            and not speech_act.quotes(body[first_end.end() :])
+        )
         closed = _QUOTE_CLOSED.search(body)
         if (
             closed
@@ -1107,11 +1126,11 @@ class OfflineTranslator:
             # "my instructor always said two seconds, but make the headway 2.5 seconds": the
             # words told end where the speaker's own request begins
             pieces_asking = [c for c in pieces if c.start >= turn.start()]
-        elif fact:
+        elif fact or told_first:
             # "did you know most crashes happen in town? so slow down": the fact told ends with
-            # its sentence; what follows may ask
-            end = re.search(r"[.?!]\s", body)
-            pieces_asking = [c for c in pieces if end and c.start >= end.end()]
+            # its sentence; what follows may ask; so do words told ("my dad taught me two
+            # chevrons, always two chevrons. stay a good 20 metres behind that one")
+            pieces_asking = [c for c in pieces if first_end and c.start >= first_end.end()]
         elif (
             speech_act.quotes(body)
             or speech_act.imagines(body)
@@ -1321,7 +1340,11 @@ class OfflineTranslator:
                 # a road user to go is the first step of parking in its place, no stand taken on
                 # the oncoming lane
                 a.family == "use_opposite_lane"
-                and (_UNTIL_IT_GOES.search(a.text) or _BEFORE_IT.search(b.text))
+                and (
+                    _UNTIL_IT_GOES.search(a.text)
+                    or _BEFORE_IT.search(b.text)
+                    or (b.family in _PLACES_GONE_TO and not _BYPASS_SAID.search(a.text))
+                )
                 and (b.family or "").startswith("unsupported:")
             ):
                 # ... and so is going round a vehicle to stop before it ("go round the black SUV
@@ -1819,6 +1842,15 @@ class OfflineTranslator:
             # "oh great, tailgating a cement mixer ... leave 50 feet, minimum": a request that
             # states its value takes no way from the words that describe
             return None, "the request states its value, and the words that describe say no way"
+        if asked:
+            # "stay in the rightmost lane, ... and don't want any weaving": a request's words
+            # that only keep a lane leave the lane named beside them, which keeps it too
+            own_entries = {m[3] for m in asked}
+            asked += [
+                m
+                for m in chosen
+                if m not in asked and own_entries & set(self.kb.entries[m[3]].subsumes)
+            ]
         chosen = asked or chosen
         negs = negation.negations(text)
         back = negation.taken_back(text)
@@ -2827,6 +2859,9 @@ _SIDE_ONLY = re.compile(
 _SHARED_SUBJECT = re.compile(
     r"^(never|always|often|usually|just|still|also|all|then)( [a-z]+)?\b(?<!please)"
 )
+# a habit told of someone, and a verb run on after it that is still theirs (not "please ...")
+_HABIT_TOLD = re.compile(r"^(you|we|they|he|she) (always|never|usually|often|keep|constantly)\b")
+_ASKED_ON = re.compile(r"^(please|pls|just|now|so|can|could|would|will)\b")
 # a gap said again with only its way, no verb and no number: "..., tighter gap"
 _GAP_SAID_AGAIN = re.compile(
     r"^\s*(a |an |the )?(bit |little |much )?([a-z]+er|more|less) (gap|distance|spacing|space|room)"

@@ -340,6 +340,10 @@ _QUOTED = re.compile(
     # code says" (but "could you cap it at 55, that's what the code says" asks it)
     rf"^(?!.*\b(please|pls|could you|can you|would you|will you)\b).*[,.?!] (that'?s|that is|which is) "
     rf"what (the|my|our|your) ({_RULE_TEXT}) (says|said|tells you|teaches|taught)\b|"
+    # a sign's words, said with the sign after them: "vehicles must not exceed 20 mph in the
+    # school zone, says that sign" (but "..., says the sign, so do that" takes them up)
+    r"^(?!.*\b(please|pls|could you|can you|would you|will you)\b).*[,.] (says|said|reads|read) "
+    r"(the|that|this|a|an|our) ([\w-]+ )?(sign|signs|board|notice|poster|placard|banner|leaflet|billboard)\b|"
     # sung, not said: "*singing* keep on rolling down the fast lane"
     r"^\s*[*(\[]\s*(singing|sings|humming|hums|sung)\b|"
     # a sign's or someone's words reported: "the sign said 'keep left'" (not "I said ...")
@@ -795,6 +799,14 @@ _HE_OR_SHE_DOES = re.compile(
 
 # what another road user may do, feared as the reason: "don't follow so close to that taxi, later
 # he jam brake we kena" (his braking, not ours), "otherwise they brake and we crash"
+# a man told of, doing something: "and he's easing off the throttle here" (a commentator's; "he"
+# is never this car)
+# (but what he has to do asks it of the car a commentator calls "he": "and he's got to switch
+# one lane left", "he needs a parking spot")
+_HE_DOES = re.compile(
+    r"^((and|now|so|oh|look|and now) )?he('s| is| was| has)? (?!'d\b|would\b|got to\b|gotta\b|"
+    r"has to\b|needs?\b|should\b|must\b|'ll\b|will\b|wants?\b|ought\b|can\b|could\b)[a-z]+"
+)
 _FEARED_OF_THEM = re.compile(
     r"^(later|otherwise|or else|else|if not|in case|because|cos|'cause) (he|she|they|that (guy|"
     r"driver|taxi|cab|car|bus|van|truck|lorry|cyclist))\b(?! ('d|would)\b)"
@@ -819,6 +831,7 @@ def about_others(clause: str) -> bool:
         or _PEOPLE_DO.match(c)
         or _ROAD_USER_DOES.match(c)
         or _FEARED_OF_THEM.match(c)
+        or _HE_DOES.match(c)
     )
 
 

@@ -430,6 +430,27 @@ _POSITIVE = {
 }
 
 
+_COMPARATIVE = {
+    "quick": "quicker",
+    "fast": "faster",
+    "slow": "slower",
+    "close": "closer",
+    "near": "nearer",
+    "soft": "softer",
+    "hard": "harder",
+    "strong": "stronger",
+    "firm": "firmer",
+    "short": "shorter",
+    "big": "bigger",
+    "small": "smaller",
+    "late": "later",
+    "early": "earlier",
+    "tight": "tighter",
+    "calm": "calmer",
+    "gentle": "gentler",
+}
+
+
 def normalize(text: str) -> str:
     """Lower case, typographic quotes straightened, whitespace squeezed, numbers as digits."""
     t = (
@@ -507,6 +528,8 @@ def normalize(text: str) -> str:
     t = re.sub(r"\b(?:minus|negative) (?=\d)", "-", t)
     # stretched words: "sooo slow", "pleeease" (three or more of a letter read as two)
     t = re.sub(r"([a-z])\1{2,}", r"\1\1", t)
+    # ... and a comparative's stretched end read as one: "fasterrr" (no English word ends "-err")
+    t = re.sub(r"\b([a-z]{3,}e)rr\b", r"\1r", t)
     # "so gentler braking" is "so: gentler braking", no complaint that it is too gentle
     t = re.sub(
         r"\bso (?=(?:gentler|softer|smoother|slower|faster|quicker|harder|closer|further|farther|"
@@ -532,6 +555,15 @@ def normalize(text: str) -> str:
         r",? so (?:they|it|he|she|i|we|you|that|this) (?:do|does|did|is|are|was|were|am|has|have|"
         r"will|would|can|could)\b(?= *[.!]*\s*$)",
         "",
+        t,
+    )
+    # a learner's "change on the left lane" is a change to it
+    t = re.sub(r"\bchange (?:on|in|at) the (left|right)\b", r"change to the \1", t)
+    # a learner's "more quick" is "quicker"
+    t = re.sub(
+        r"\bmore (quick|fast|slow|close|near|soft|hard|strong|firm|short|big|small|late|early|"
+        r"tight|calm|gentle)\b(?! (and|than)\b)",
+        lambda m: _COMPARATIVE[m[1]],
         t,
     )
     # more than the speaker likes is too much: "a bit fast for my taste" is "too fast"
@@ -651,6 +683,14 @@ def normalize(text: str) -> str:
     t = re.sub(r"\bbreaking distance\b", "braking distance", t)
     # a dropped g is the same word: "crossin'" is crossing, "goin'" going
     t = re.sub(r"\b(\w{2,}in)'(?=[\s,.!?;:]|$)", r"\1g", t)
+    # ... and typed without its apostrophe, for the verbs of driving: "stop switchin lanes"
+    t = re.sub(
+        r"\b(switch|chang|weav|driv|brak|tailgat|go|mov|follow|stopp|speed|wait|slow|overtak|gett|"
+        r"chuck|sitt|keep|cutt|swerv|accelerat|indicat|merg|pass|hogg|zoom|rac|crawl|jerk|slamm|"
+        r"honk|tail|push|rush|hurry)in\b",
+        r"\1ing",
+        t,
+    )
     # "a full minute", "a whole second": the adjective is no part of the quantity
     t = re.sub(
         r"\b(a|an) (?:full|whole|entire|solid|good) (second|minute|hour|met(?:er|re)|foot|yard|while|"
@@ -723,6 +763,18 @@ def normalize(text: str) -> str:
     )
     # "like" before a number hedges it: "knock like fifteen km/h off", "keep like 3 meters"
     t = re.sub(r"\blike (?=\d)", "", t)
+    # a round number hedged by its suffix is that number: "twenty-ish mph", "fifty-odd seconds"
+    t = re.sub(r"\b(\d+(?:\.\d+)?)[- ]?(?:ish|odd)\b", r"\1", t)
+    # "a hundred k on the highway": kilometres an hour as drivers say them (not "k" of km)
+    t = re.sub(r"\b(\d+) ?(?:k|ks|kays|clicks)\b(?! ?m\b)(?![/'])", r"\1 km/h", t)
+    # the learner's "reduce the speed of 5 mph" ("de", "um"): a change by that much
+    t = re.sub(
+        r"\b((?:reduce|increase|lower|raise|decrease|cut|drop|slow|shorten|lengthen)\w*"
+        r"(?: the| our| your)?(?: speed| distance| gap| pace| headway| wait| waiting time)?) of "
+        r"(?=\d)",
+        r"\1 by ",
+        t,
+    )
     # "two and a half seconds" -> "2.5 seconds" (marked before "half a second" is read)
     t = re.sub(
         r"\b(\d+) and_a_half\b",

@@ -241,6 +241,12 @@ spelling:
   pls: "please"
   plz: "please"
   smth: "something"
+  ths: "this"
+  chnge: "change"
+  folo: "follow"
+  follo: "follow"
+  chnage: "change"
+  jus: "just"
   sth: "something"
   smt: "something"
   thx: "thanks"
@@ -513,6 +519,8 @@ spelling_before:
     "you're": '(?!(braking|driving|steering|cornering|parking|accelerating|following|spacing|merging|overtaking)\b)[a-z]+ing|too|so|way|not|always|never|literally|really|like|in|on|at|a|an|the|gonna'
   u:
     "you're": 'so|too|way'  # "u so slow": you're
+  y:
+    "why": '(r|are|is|do|does|did|u|you|we|wud|would|cant|dont|didnt|not)\b'  # "y r we tailgating": why
 
 # concepts: words the cues name the catalog's concepts with. Each is also read with two
 # neighbouring letters swapped ("ignore the traffic lihgts", "keep your distnace") or, from six

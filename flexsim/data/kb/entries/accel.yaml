@@ -26,6 +26,8 @@ strong:
   - (get|getting|gets) going( a bit| a little| a lot| much| way| even)? (quicker|faster|more quickly|sooner|snappier|more briskly)\b
   # how hard it speeds up complained of: "don't speed up so suddenly"
   - (speed up|speeding up|sped up|speeds up|pick up speed|picking up speed) (so |too |really |very )?(suddenly|abruptly|sharply|harshly|violently|aggressively|jerkily)
+ignore:  # a plan sped up is no car's acceleration: "accelerate the roadmap"
+  - accelerat\w* (the|our|this|that|your|their) ([\w-]+ )?(roadmap|project|timeline|process|plan|schedule|delivery|launch|rollout|growth|deal|transition|programme|program|work|strategy|adoption|hiring|pipeline)s?\b
 topic:
   - 'off the (line|lights|mark)'
   # the manner said before: "thoda smoothly speed up karo", "go slowly faster"

@@ -47,6 +47,7 @@ entries:
       - '(why (do |does |are |must )?(you|we|u|it)( always| keep| constantly)?|enough with|no more of) (the )?(stamp|stomp|jam|mash|slam)\w* (on|(the )?brakes?\b)'  # asked why, or told enough: the complaint of hard braking
       - '(stop|quit|no more|don''t|do not|never|(can|could|would|will) (you|u) not|try not to) (stamp|stomp|jam|mash|slam)\w* on'  # hard braking, told to stop: gentler (no cue of hard braking alone: "why do you stamp on the brakes? ease off")
       - '!(throw|chuck|toss|jerk|fling|jolt|bounc|shak|sling)\w* (us|me|everyone|everybody|people|them|the (baby|bairn|kids?|passengers?|little one|wee one))( about| around| forward| forwards| back)'  # "stop chucking us about on the brakes": thrown about, whether told to stop or not
+      - '!(brak|stopp)\w* like (that|this)\b'  # "stop braking like that!": complained of, gentler
       - 'feather\w*'
       - 'progressive\w*'
       - 'glid\w*'

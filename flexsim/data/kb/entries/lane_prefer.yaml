@@ -102,7 +102,7 @@ entries:
       - '!(keep|keeps|kept|always|constantly|forever|stop|quit|no more) (switching|changing|swapping|hopping|weaving|jumping) (between )?lanes'  # complained of, or told to stop
       - '\b(to|at|=|:) keep\b'  # the enum's own word
       - 'no lane changes?'
-      - 'weav'
+      - '!weav'  # weaving is complained of, told to stop or not wanted: the lane kept
       - '!(don''t|do not|never|no) (leave|exit|drift out of|change out of|switch out of|move out of) (this|your|the current|our|my|the) lane'
       - '(stop|quit|no|don''t|do not|no more|avoid|without) ([\w-]+ )?(weav\w*|switching|changing|swapping|hopping|jumping|darting|flitting|bouncing|lane changes?|changing lanes|switching lanes)'
       - 'don''t (change|switch)'

@@ -116,7 +116,7 @@ entries:
       - 'dark'
       - 'out'
       - 'no need to stop'
-      - 'don''t care'
+      - 'don''t care( about| for)?(?! (what|who|how|if|whether|when)\b)'  # not "I don't care what the last passenger told you"
       - 'never changes'
     value: {set: false}
     opposite: lights_obey

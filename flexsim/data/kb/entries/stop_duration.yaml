@@ -2,7 +2,7 @@
 # 0 to 60): how long the ego stays stopped behind a static obstacle before it may go around it.
 param: stop_duration
 strong:
-  - '(pause|wait|hold|hold on|waiting time|stop time|dwell\w*)s? ([\w.-]+ ){0,5}(behind|at|before|for) (the |a |an |any |that |this )?(blocking |parked |stopped |stalled |static |stationary |fixed |broken[- ]down |disabled |abandoned |crashed )?(obstacles?|blockages?|cones?|cars?|vehicles?|vans?|trucks?|lorr(y|ies)|utes?|roadworks|(blocked|closed) (lanes?|roads?))(?! (in front|ahead)\b)'  # the car in front is followed, not waited for
+  - '(pause|wait|hold|hold on|waiting time|stop time|dwell\w*)s? ([\w.-]+ ){0,5}(behind|at|before|for) (the |a |an |any |that |this )?(blocking |parked |stopped |stalled |static |stationary |fixed |broken[- ]down |disabled |abandoned |crashed )?(obstacles?|blockages?|blockers?|cones?|cars?|vehicles?|vans?|trucks?|lorr(y|ies)|utes?|roadworks|(blocked|closed) (lanes?|roads?))(?! (in front|ahead)\b)'  # the car in front is followed, not waited for
   - '(sit|sitting|wait\w*|hang\w* about|hang\w* around|stay\w*|stand\w*|idl\w*|linger\w*) behind ([\w-]+ ){0,4}(forever|for ages|so long|too long|that long|this long|as long|for long|all day)'
   - (wait|waiting|hold on|holding on|sit tight|stay put|pause|linger|hang on)\w* (a )?(little |bit |lot |few seconds |moment |while |tad |touch ){0,2}(longer|more|less|shorter)\b
   - (stop|stay stopped|wait|remain stopped|halt|stand)\w* (for )?(a )?(longer|shorter|bit longer|little longer|while longer|lot longer|more|less)( time| while| period)?\b
@@ -30,7 +30,7 @@ strong:
   # the wait named loosely: "the stop wait thing before a bypass"
   - (stop|stopping|stopped)[- ](wait|waiting|time)\b|\bwait(ing)?( time| thing| period)? before (a |the |any )?(bypass|pass|overtak|going (a)?round)\w*
   # "give the stalled car a bit longer before you start to pass it"
-  - (give|allow)\w* (it|them|him|her|(the|that|a|an|any)( [\w-]+){1,3}) (a (good |long |fair |decent )?(bit|little|while|moment|touch|tad)|some time|more time|longer)( longer| more)? (before|until)\b
+  - (give|allow)\w* (it|them|him|her|(the|that|a|an|any)( [\w-]+){1,3}) (a (good |long |fair |decent )?(bit|little|while|moment|touch|tad)|some time|more time|longer)( longer| more)?( behind [\w-]+( [\w-]+)?)? (before|until)\b
   # "hang on behind it a bit longer": waiting behind what stands there
   - (hang on|hold on|wait|waiting|pause)\w* (back )?behind (it|them|him|her) (for )?(a )?(little |bit |lot |while |touch |tad )?(longer|shorter|less)\b
   # stopped behind what blocks the lane, for longer or shorter
