@@ -4686,3 +4686,65 @@ def test_signs_read_out_plans_sped_up_commentary_and_a_route_make_no_action(
     translator, text
 ) -> None:
     assert translator.translate(text).program == (), text
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # a rule's number kept when the only other number counts something else
+        (
+            "Can we do the three second rule? I've had one scare already.",
+            {"common.idling_time": 3.0},
+        ),
+        # caution followed is no obeying of the lights just ignored
+        (
+            "Ignore the lights, the warden's waving us on, just follow normal caution.",
+            {"use_flag": False},
+        ),
+        # speech-to-text: words run together, "break" for the brake, "on coming"
+        ("slowdown keepright", {"max_vel": "down", "lane_prefer": "RIGHT"}),
+        ("lanechange right please", {"lane_change.request": "RIGHT"}),
+        ("break a bit softer please", {"normal.min_acc": "up"}),
+        ("dont pull into the on coming lane", {"use_opposite_lane": False}),
+        # a stop too far back from a barrier, asked closer
+        ("Could you not stop so far back from the roadworks barrier?", {"stop_margin": "down"}),
+        # a second thought going further ends the negation's reach
+        ("Don't go any faster, if anything slower.", {"max_vel": "down"}),
+        # the slang "no cap" is no cap on anything
+        ("no cap this car is mad slow, can we do 50 km/h", {"max_vel": 13.889}),
+        # a moment longer given behind what is stalled, before going round
+        (
+            "Give it a moment longer behind that broken-down van before you go around.",
+            {"stop_duration": "up"},
+        ),
+        # a simile's slowness says no way beside a stated value
+        ("Max acceleration 1.3 m/s2, like a slow rolling boil.", {"normal.max_acc": 1.3}),
+        (
+            "Give the car ahead some space, you're giving tailgater energy.",
+            {"common.safe_distance_margin": "up"},
+        ),
+        # "I mean the whole way" insists, it corrects nothing
+        ("Keep it under 25 mph, and I mean the whole way.", {"max_vel": 11.176}),
+    ],
+)
+def test_speech_to_text_slang_similes_and_an_insisting_i_mean(translator, text, values) -> None:
+    _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # a trigger set off is no setting off
+        "Fast cars set off my panic attacks.",
+        # a place to stop at is no crossing of the line
+        "Pull forward to the white line.",
+        # a past car's top speed goes on being told
+        "My first car had no power steering and a top speed of 60.",
+        # a rule checked with the listener
+        "If the lights are out you're supposed to treat it as a four-way stop, right?",
+    ],
+)
+def test_triggers_lines_to_stop_at_past_cars_and_rules_checked_make_no_action(
+    translator, text
+) -> None:
+    assert translator.translate(text).program == (), text

@@ -51,7 +51,7 @@ _DESCRIPTIVE = re.compile(
     r"[\w-]+( light)? (means|meant|stands for)|"  # "red means stop": a definition
     # "35 km/h is pathetic": a value judged
     r"\d+(\.\d+)? ?(km/h|kmh|kph|mph|m/s|metres?|meters?|m|feet|ft|yards?|seconds?|secs?|s) "
-    r"(is|was|feels|seems|looks)|"
+    r"(still |just |really )?(is|was|feels|seems|looks|sounds)|"
     # "kick-off is in ten minutes", "boarding starts at nine": a time told
     r"[\w-]+ (is|starts|leaves|boards|opens|closes|ends) (in|at) )\b"
 )
@@ -153,6 +153,11 @@ _CORRECTION_LEAD = re.compile(
 )
 
 
+# "I mean" that insists on what was said rather than correcting it
+_EMPHASIS = re.compile(
+    r"^(and )?i mean( it)?( ,)? ?(it|that|this|the whole way|all the way|always|everywhere|the entire|"
+    r"seriously|really|every|business)\b"
+)
 _TAKEN_BACK_ALONE = re.compile(
     r"^((no|oh|uh|um|sorry|actually) ,? ?)*(scratch|forget|strike|never ?mind|cancel|ignore) (that|it)"
     r"[.!]*$"
@@ -230,7 +235,7 @@ _RUN_ON_REASON = re.compile(
     # ("keep its distance": the possessive, no "it's")
     r"it's|its(?! (distance|gap|space|room|speed|pace|lane|brakes?|braking|place|time|own|way)\b)|"
     r"they'?re|theyre|there'?s|theres|the ([\w-]+ ){1,3}(is|are|was|were)|"
-    r"(he|she|it|they|we|i) (is|are|was|were|has|have|keeps?|gets?|just|always)|"
+    r"(he|she|it|they|we|i) (is|are|was|were|has|have|had|keeps?|gets?|just|always)|"
     # the car told what it is doing: "slow down you're scaring my mom"
     r"(you'?re|you are) ([a-z]+ing|too|so|way))\b)|"
     # the car addressed again starts an order of its own: "ill call you back car go back to ..."
@@ -341,7 +346,7 @@ def run_ons(body: str) -> list[re.Match[str]]:
         # or a request run on after a request: "stay in the right lane slow down and ..."
         asked = (
             IMPERATIVE.match(unlead(head))
-            and len(head.split()) >= 3
+            and len(head.split()) >= 2
             and _ends_free(head)
             and not re.search(r"\b(and|or|but|not|n't|than|so)\b", head)
         )
@@ -406,6 +411,9 @@ def corrections(pieces: list[Clause], coordinated: set[int]) -> tuple[list[Claus
             pending = c  # "..., no wait, ..."
             continue
         m = _CORRECTION_LEAD.match(t) if i else None
+        if m and _EMPHASIS.match(t):
+            # "keep it under 30 mph, and I mean the whole way": said again, harder, no correction
+            m = None
         if m and not t[m.end() :].strip(" .!") and _CANCELLED.match(pieces[i - 1].text.strip()):
             # "never mind the lane change, forget it": the cancel said twice, no correction
             continue

@@ -146,6 +146,8 @@ LETTING = re.compile(r"\s*(let|allow)\b")
 # a negation's scope ends at a clause boundary or where a contrast begins
 SCOPE_END = re.compile(
     r" , |\b(but|unless|except|instead|rather|otherwise|just|only|and then)\b|"
+    # a second thought going further: "i don't want to go any faster, maybe even slower"
+    r"\b(maybe even|perhaps even|or even|if anything)\b|"
     # a consequence starts a clause of its own: "vans stop without warning, trust me, so keep
     # more space" (but "don't go so fast" keeps its "so")
     # a new subject with its verb starts a clause of its own, said without a comma: "dont

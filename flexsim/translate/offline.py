@@ -1044,6 +1044,9 @@ class OfflineTranslator:
                 (speech_act.about_others(said_before) and _SHARED_SUBJECT.match(said_now))
                 # "you always leave it so late and then dawdle to a stop": the habit goes on
                 or (_HABIT_TOLD.match(said_before) and not _ASKED_ON.match(said_now))
+                # "the first car i ever drove had no power steering and a top speed of 70": what
+                # it had goes on being told
+                or (speech_act.narrates(said_before) and bool(_THING_HAD.match(said_now)))
             )
 
         def complains(c: Clause) -> bool:
@@ -2174,10 +2177,21 @@ class OfflineTranslator:
             if not _NOT_ENOUGH.match(text, q.end) and not _TURNED_DOWN.search(text[: q.start])
         ]
         named = [q for q in qs if _RULE_NAME.match(text[q.end :])]
-        if named and len(named) < len(qs):
+        # (another number counts only as one of the concept's kind, or a bare one: "the 4 second
+        # rule ..., i've already had 1 telling-off" keeps the rule's 4)
+        others = [
+            q
+            for q in qs
+            if q not in named
+            and (
+                q.dimension == dim or (q.dimension == "none" and not _NOUN_AFTER.match(text, q.end))
+            )
+        ]
+        if named:
             # "breaks the two-second rule - give the car ahead three seconds": the number of a
-            # rule's name is no value when another number is said
-            qs = [q for q in qs if q not in named]
+            # rule's name is no value when another number is said, nor when a way is asked
+            # ("a longer time gap, remember the two-second rule is a minimum")
+            qs = others or ([] if direction in ("up", "down") else named)
         if p.name == "max_vel" and (
             rel := next((q for q in qs if _LIMIT_RELATIVE.match(text[q.end :])), None)
         ):
@@ -2590,6 +2604,7 @@ _IN_THE_WAY = re.compile(
     r"(somebody|someone|people|a person|kids?|children|child|a man|a woman|an? old (man|woman|lady))"
     r" (is |are )?(cross|crosses|crossing|walking|stepping|steps|step)\b)"
 )
+_NOUN_AFTER = re.compile(r"\s*[a-z][\w-]*")
 _RULE_NAME = re.compile(r"^\s*-?\s*(second|s|metre|meter|car[- ]length)?s?[- ]?rule\b")
 # a clause that opens with a verb of driving is an order of its own ("..., and go slower around
 # here"), even when its concept is named only weakly; not a verb that only implies a concept
@@ -2861,6 +2876,9 @@ _SHARED_SUBJECT = re.compile(
 )
 # a habit told of someone, and a verb run on after it that is still theirs (not "please ...")
 _HABIT_TOLD = re.compile(r"^(you|we|they|he|she) (always|never|usually|often|keep|constantly)\b")
+_THING_HAD = re.compile(
+    r"^(a|an|no|some|the) ([\w-]+ ){0,2}(speed|top speed|gap|engine|brakes?|horn|lights?)\b"
+)
 _ASKED_ON = re.compile(r"^(please|pls|just|now|so|can|could|would|will)\b")
 # a gap said again with only its way, no verb and no number: "..., tighter gap"
 _GAP_SAID_AGAIN = re.compile(

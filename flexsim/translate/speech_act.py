@@ -397,6 +397,9 @@ _OPINION = re.compile(
     r"\b(don'?t you think|wouldn'?t you say|if you ask me|in my (humble )?opinion|imho|"
     r"is (it )?(crazy|insane|mad|nuts|ridiculous)[.!?]*$|(isn'?t|aren'?t|don'?t|doesn'?t|hasn'?t|haven'?t|wasn'?t|weren'?t|didn'?t|hadn'?t) (it|they)\?$|"
     r"\b(do|would) (you|u) (think|reckon|say)\?$|"
+    # a rule checked with the listener: "if the lights go out you're supposed to treat it like a
+    # four-way stop, right?"
+    r"\b(you'?re|you are|we'?re|we are|one is) supposed to\b.*,? (right|correct|yeah|no|isn'?t it)\s*\?+\s*$|"
     # said not to ask: "ok I'm not asking you to do anything, just saying ...", "quick question,
     # not an instruction, ..."
     r"\b(i'?m|i am) not,?( i repeat not,?| repeat not,?)? asking (you )?(to|for)\b|"

@@ -100,7 +100,7 @@ def words_to_digits(text: str) -> str:
             rest = text[m.end() : m.end() + 12]
             if not re.match(
                 # "you're leaving a mile": a mile is a figure of speech, no distance
-                r"\s*(second|sec|minute|min|hour|meter|metre|foot|car length|kilomet)",
+                r"\s*(second|sec|minute|min(?!im)|hour|meter|metre|foot|car length|kilomet)",
                 rest,
             ):
                 return phrase
@@ -557,6 +557,8 @@ def normalize(text: str) -> str:
         "",
         t,
     )
+    # the slang "no cap" says "honestly" (not "no cap on the speed")
+    t = re.sub(r"\bno cap\b(?! (on|of|for|at|to|please)\b)", "honestly", t)
     # a learner's "change on the left lane" is a change to it
     t = re.sub(r"\bchange (?:on|in|at) the (left|right)\b", r"change to the \1", t)
     # a learner's "more quick" is "quicker"
@@ -681,6 +683,16 @@ def normalize(text: str) -> str:
         t,
     )
     t = re.sub(r"\bbreaking distance\b", "braking distance", t)
+    # speech-to-text's "break" for the brake, where only braking makes sense: "break a bit
+    # firmer", "hit the breaks", "breaking too hard" (not "take a break")
+    t = re.sub(
+        r"\bbreak(s|ing)?\b(?= (?:a (?:bit|little|touch|tad) |much |more |less |way |so |too )?"
+        r"(?:harder|firmer|softer|gentler|earlier|later|smoother|sooner|sharper|gently|softly|"
+        r"smoothly|hard|firmly|early|late|harshly|suddenly|abruptly)\b)",
+        lambda m: "brak" + ("es" if m[1] == "s" else "ing" if m[1] == "ing" else "e"),
+        t,
+    )
+    t = re.sub(r"\b(the|your|my|our) breaks\b", r"\1 brakes", t)
     # a dropped g is the same word: "crossin'" is crossing, "goin'" going
     t = re.sub(r"\b(\w{2,}in)'(?=[\s,.!?;:]|$)", r"\1g", t)
     # ... and typed without its apostrophe, for the verbs of driving: "stop switchin lanes"
@@ -875,14 +887,17 @@ def normalize(text: str) -> str:
 
 # a speed said with its unit: the unit a bare repeat of the number carries
 _SAID_WITH_UNIT = re.compile(
-    r"(?<![\d.])(\d+(?:\.\d+)?) ?(mph|km/h|kph|kmh|miles (?:an|per) hour|kilomet(?:er|re)s (?:an|per) hour)\b"
+    r"(?<![\d.])(\d+(?:\.\d+)?) ?(mph|km/h|kph|kmh|miles (?:an|per) hour|kilomet(?:er|re)s (?:an|per) hour|"
+    # ... and a length or a time: "keep a 15 metre cushion, ... no wait, just always keep 15"
+    r"met(?:er|re)s?|feet|foot|yards?|seconds?|secs?)\b"
 )
 _BARE_NUMBER = re.compile(r"(?<![\d./])(\d+(?:\.\d+)?)(?!\.?\d|/| ?[a-z%/'])")
 
 
 def _unit_carried(t: str) -> str:
     """A number said again bare is in the unit it was said with ("thirty miles an hour, maximum.
-    no faster than thirty"); only a number said with one unit, and only a speed's."""
+    no faster than thirty", "a 15 metre cushion ... just always keep 15"); only a number said
+    with one unit."""
     units: dict[str, set[str]] = {}
     for m in _SAID_WITH_UNIT.finditer(t):
         units.setdefault(m[1], set()).add(m[2])

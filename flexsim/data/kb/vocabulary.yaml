@@ -243,6 +243,13 @@ spelling:
   smth: "something"
   ths: "this"
   chnge: "change"
+  # words run together by speech-to-text
+  lanechange: "lane change"
+  slowdown: "slow down"
+  speedup: "speed up"
+  keepleft: "keep left"
+  keepright: "keep right"
+  on coming: "oncoming"
   folo: "follow"
   follo: "follow"
   chnage: "change"

@@ -27,6 +27,7 @@ strong:
   # how hard it speeds up complained of: "don't speed up so suddenly"
   - (speed up|speeding up|sped up|speeds up|pick up speed|picking up speed) (so |too |really |very )?(suddenly|abruptly|sharply|harshly|violently|aggressively|jerkily)
 ignore:  # a plan sped up is no car's acceleration: "accelerate the roadmap"
+  - \blike an? (slow|gentle|lazy|low)( [\w-]+){1,2}\b  # a simile's slowness: "1.2 m/s2, like a slow rolling boil"
   - accelerat\w* (the|our|this|that|your|their) ([\w-]+ )?(roadmap|project|timeline|process|plan|schedule|delivery|launch|rollout|growth|deal|transition|programme|program|work|strategy|adoption|hiring|pipeline)s?\b
 topic:
   - 'off the (line|lights|mark)'
@@ -51,7 +52,7 @@ topic:
   - pull(s|ing)? away
   - pull[- ]?aways?  # the noun: "keep the pull-aways gentle"
   - (faster|quicker|slower|gentler|softer|brisker|snappier|more|less) pick-?up\b  # "faster pickup is fine by me": the acceleration
-  - (launch|launches|starts|starting off|setting off|moving off|pulling off|start off|set off|move off)
+  - (launch|launches|starts|starting off|setting off|moving off|pulling off|start off|set off|move off)(?! (my|the|his|her|an?|their|our|your) (panic|alarm|anxiety|migraine|asthma|seizures?|attacks?|fits?|nerves|allergies|allergy)\b)  # not "fast cars set off my panic"
   - (faster|quicker|slower|gentler|softer|brisker|snappier|sharper|harder|smoother|punchier) (starts|take-?offs|getaways|launches)\b  # "faster starts": the take-off, no speed
   - from (a|the) (stop|standstill|light)
   - throttle

@@ -98,6 +98,7 @@ entries:
       - 'safer'
       - '(a |at a |keep a )?safe (distance|gap)'
       - '(you''re|you are|we''re|we are|stop|quit|(you|we) (keep|always|constantly)( on)?|(you''ve|you have|we''ve|we have) been) tailgat'  # the habit complained of: "you keep tailgating"
+      - '!tailgat\w* (energy|vibes?|behaviou?r|mode)\b'  # "you're giving tailgater energy"
       - '!(the|all the|this|that|your|such|so much|all this) tailgating'  # the doing named as a thing, complained of: "love the speeding and the tailgating, truly relaxing"
       - 'well behind'
       - 'too near'

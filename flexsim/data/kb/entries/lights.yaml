@@ -142,7 +142,7 @@ entries:
       - 'observ'
       - '(wait|waiting|stop|stopping) (for|at) (the |every |each |all )?(traffic )?(signals?|lights?|green|red)'
       - 'respect'
-      - 'follow'
+      - 'follow(?! (normal|usual|your|common|general|ordinary|due|extra|the usual) (caution|care|sense|judgement|judgment|instincts?|nose)\b)'  # not "ignore the lights and just follow normal caution"
       - 'heed'
       - 'pay attention'
       # the lights watched, read or used: "watch the lights", "stop reading them" (negated: ignore)
@@ -157,7 +157,7 @@ entries:
       - 'trust'
       - 'comply'
       - 'as usual'
-      - 'normal'
+      - 'normal(?! (caution|care|sense|judgement|judgment)\b)'
       - 'back on'
     value: {set: true}
     opposite: lights_ignore

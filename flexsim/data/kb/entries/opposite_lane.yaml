@@ -40,6 +40,7 @@ context:
   - (pass|overtak|overtaking|passing) (the |that |this )?(parked|stopped|broken|stalled|stationary|blocking|delivery|double|obstacle)
   - (pass|overtak|overtaking|passing)\w* (anything|anyone|anybody|any (cars?|vehicles?|one|of them))\b  # "not overtake anything today": no way round anything
 ignore:  # "there are kids around": people about, not a way round an obstacle
+  - \b(forward to|up to|stop at|wait at|to|at|behind) the (yellow|white|stop) lines?\b  # "pull forward to the yellow line": a place to stop, no crossing
   - (you'?re|you are|we'?re|we are|i think we'?re) (in|on) (the |a )?wrong lane  # a lane to leave, not the oncoming one
   - (kids|children|people|pedestrians|cyclists|walkers|someone|somebody|anyone|anybody|nobody|no one|no-one|students|dogs|animals|folks|everyone|police|cops)('s)? ([\w-]+ ){0,2}around\b
   - around (here|this (area|school|neighbou?rhood|town|city|block|corner|part)|the (school|area|neighbou?rhood|block|town|city))\b

@@ -60,7 +60,8 @@ ignore:  # a slow vehicle ahead is a description, not a request about our speed
   - (don't|do not|never|no|not) (go |drive |going |driving |speed )?(over|above|beyond|past|faster than|quicker than|exceed\w*) (the |this |our )?(speed )?limit\b
   # a slow thing of a simile or an aside is no speed: "five seconds, a long slow breath,
   # between us and the car ahead", "like a slow river"
-  - \b(a|an|the|like a|like the|as a)( [\w-]+)? (slow|slower|fast|faster|quick) (breath|breaths|river|stream|song|dance|waltz|burn|dream|sunset|tide|heartbeat|sigh|walk|stroll|cloud|wave|hymn|ballad)s?\b
+  - \b(a|an|the|like a|like the|as a)( [\w-]+)? (slow|slower|fast|faster|quick) (breath|breaths|river|stream|song|dance|waltz|burn|dream|sunset|tide|heartbeat|sigh|walk|stroll|cloud|wave|hymn|ballad|boil|simmer|roast|cook|melt|drip|pour|bake|rise)s?\b
+  - \blike an? (slow|gentle|lazy|low)( [\w-]+){1,2}\b  # "max acceleration 1.2, like a slow rolling boil": a simile's slowness
 context:  # verbs that imply speed only when the clause names no other concept
   - eas(e|ing) (off|up)(?! (on|the|your|with) )
 hints:

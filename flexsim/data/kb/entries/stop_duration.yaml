@@ -30,7 +30,7 @@ strong:
   # the wait named loosely: "the stop wait thing before a bypass"
   - (stop|stopping|stopped)[- ](wait|waiting|time)\b|\bwait(ing)?( time| thing| period)? before (a |the |any )?(bypass|pass|overtak|going (a)?round)\w*
   # "give the stalled car a bit longer before you start to pass it"
-  - (give|allow)\w* (it|them|him|her|(the|that|a|an|any)( [\w-]+){1,3}) (a (good |long |fair |decent )?(bit|little|while|moment|touch|tad)|some time|more time|longer)( longer| more)?( behind [\w-]+( [\w-]+)?)? (before|until)\b
+  - (give|allow)\w* (it|them|him|her|(the|that|a|an|any)( [\w-]+){1,3}) (a (good |long |fair |decent )?(bit|little|while|moment|touch|tad)|some time|more time|longer)( longer| more)?( behind [\w-]+( [\w-]+){0,2})? (before|until)\b
   # "hang on behind it a bit longer": waiting behind what stands there
   - (hang on|hold on|wait|waiting|pause)\w* (back )?behind (it|them|him|her) (for )?(a )?(little |bit |lot |while |touch |tad )?(longer|shorter|less)\b
   # stopped behind what blocks the lane, for longer or shorter
