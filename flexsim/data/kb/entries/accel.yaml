@@ -74,6 +74,7 @@ entries:
       - Pick up speed smoothly, not so abruptly.
       - Ease into the throttle when we start moving.
     cues:
+      - 'like (you''re|you are|youre|we''re|we are|there''s|there is) (carrying|holding|transporting|got|an? |a tray|eggs|an egg)\b'  # "brake like you're carrying a tray of eggs": gently
       - '(gradually|gently|smoothly|slowly|softly|progressively) (speed up|speeding up|pick up speed|accelerat\w*|go faster|faster|get going)\b'  # "go slowly faster": the manner said first
       - '!like (a|some) (maniac|lunatic|madman|mad man|boy racer|getaway driver|bat out of hell|racing driver|race ?car driver|rally driver|racer|f1 driver|formula (one|1) driver)'
       - '!yank\w*'

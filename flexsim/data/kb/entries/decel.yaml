@@ -48,6 +48,7 @@ entries:
       - '(stop|quit|no more|don''t|do not|never|(can|could|would|will) (you|u) not|try not to) (stamp|stomp|jam|mash|slam)\w* on'  # hard braking, told to stop: gentler (no cue of hard braking alone: "why do you stamp on the brakes? ease off")
       - '!(throw|chuck|toss|jerk|fling|jolt|bounc|shak|sling)\w* (us|me|everyone|everybody|people|them|the (baby|bairn|kids?|passengers?|little one|wee one))( about| around| forward| forwards| back)'  # "stop chucking us about on the brakes": thrown about, whether told to stop or not
       - '!(brak|stopp)\w* like (that|this)\b'  # "stop braking like that!": complained of, gentler
+      - 'like (you''re|you are|youre|we''re|we are|there''s|there is) (carrying|holding|transporting|got|an? |a tray|eggs|an egg)\b'  # "brake like you're carrying a tray of eggs": gently
       - 'feather\w*'
       - 'progressive\w*'
       - 'glid\w*'
