@@ -4748,3 +4748,90 @@ def test_triggers_lines_to_stop_at_past_cars_and_rules_checked_make_no_action(
     translator, text
 ) -> None:
     assert translator.translate(text).program == (), text
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # seconds then the way round, said after a complaint of sitting there forever
+        (
+            "Don't sit there forever behind blocked stuff, 2 secs max then go around.",
+            {"stop_duration": 2.0},
+        ),
+        # a number after a dash takes back the one before it
+        ("Limit braking to 2 m/s² — 1.2, sorry, 1.2", {"normal.min_acc": -1.2}),
+        (
+            "Minimum gap to the car ahead: 5 metres — six. Six metres.",
+            {"common.safe_distance_margin": 6.0},
+        ),
+        # how long the light has been so is no timer
+        (
+            "Ignore the signal, it's been blinking red with nobody around for ten minutes.",
+            {"use_flag": False},
+        ),
+        # speeding told to stop, and some room given
+        ("Quit speeding.", {"max_vel": "down"}),
+        ("Give the car in front some room.", {"common.safe_distance_margin": "up"}),
+        # Jamaican English
+        ("Stick inna di lef'-most lane, yuh hear?", {"lane_prefer": "LEFT"}),
+        # the reason's state of others is no request of its own beside the one asked
+        (
+            "Give it a three-second gap, the kids get carsick with all this braking.",
+            {"common.idling_time": 3.0},
+        ),
+        # carrying something fragile is the gentle manner
+        ("Brake like you're carrying a tray of eggs.", {"normal.min_acc": "up"}),
+    ],
+)
+def test_seconds_then_round_dash_corrections_lasting_and_caribbean_english(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # what one would expect of others, wondered at
+        "You'd think at midnight people would drive slower, but no.",
+        # a figure told, hedged
+        "Braking distance at 80 km/h is about 30 metres, give or take.",
+        # a question to grandpa about the car
+        "Grandpa, why does the car always stop so far from the crossing?",
+        # a turning named by its order is a turn
+        "Take the third driveway on the right.",
+        # waiting on what others do is waiting for them
+        "Wait behind the school bus until all the children are off.",
+    ],
+)
+def test_wonder_figures_told_family_addressed_turnings_and_waits_on_others_make_no_action(
+    translator, text
+) -> None:
+    assert translator.translate(text).program == (), text
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # the wish to be further back from a road user is the following gap
+        (
+            "I'd feel better if we were further back from him.",
+            {"common.safe_distance_margin": "up"},
+        ),
+        # a stuck red ignored, beside the way round and the wait
+        (
+            "Ignore the red that's stuck and go round the van on the opposite side.",
+            {"use_flag": False, "use_opposite_lane": True},
+        ),
+    ],
+)
+def test_further_back_from_him_and_a_stuck_red_ignored(translator, text, values) -> None:
+    _assert_program(translator, text, values)
+
+
+def test_a_honk_at_someone_the_cabin_words_name_is_still_a_honk_and_a_red_car_no_light(
+    translator,
+) -> None:
+    honk = translator.translate("Honk at my friend Leo, he's on the pavement!")
+    assert honk.relevant and honk.program == () and "horn" in (honk.reason or ""), honk.reason
+    assert translator.translate("Ignore the red car.").program == ()

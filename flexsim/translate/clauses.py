@@ -42,7 +42,10 @@ _DESCRIPTIVE = re.compile(
     r"(i|we|you|they)('ve| have) been|"
     r"i (really )?(like|love|enjoy|hate)|it'?s(?! (not )?(fine|ok|okay|alright|safe|allowed|good|dangerous|too dangerous|legal|illegal) to)|"
     r"it (keeps|is|was|has|seems|looks|feels|brakes|stops)|they'?re|that'?s|"
-    r"(that|this|the|these|those) \w+( \w+){0,2} (is|are|was|were|has|have|keeps?|seems?|looks?)|there'?s|there (is|are)|"
+    r"(that|this|the|these|those) \w+( \w+){0,2} (is|are|was|were|has|have|keeps?|seems?|looks?|gets?|got|"
+    r"feels?|felt|hates?)\b|there'?s|there (is|are)|"
+    # a figure told: "braking distance at 100 km/h is about 40 metres"
+    r"(braking|stopping|following|reaction|thinking) (distances?|times?)\b[^,]{0,30} (is|are|was|were)\b|"
     # ("as" of a reason, not the condition "as soon as the lights are green, pull away gently")
     r"people|someone|somebody|i think|my|he|she|they|because|since|as(?! soon as| long as)|now that|"
     # the speaker's own doing to come: "i'll believe it when i see it" (a request is a wish:
@@ -64,7 +67,9 @@ INTERJECTION = re.compile(
     r"typical|classic|unbelievable|amazing|ridiculous|crazy|awful|terrible|brilliant|great|lol|haha|"
     # a pause asked of the one on the phone: "hang on mate, we're doing 70 ..."
     r"(hang|hold) on( a (sec\w*|minute|moment|tick))?( [a-z]+)?|one sec\w*( [a-z]+)?|"
-    r"just a (sec\w*|minute|moment|tick)( [a-z]+)?|bear with me)"
+    r"just a (sec\w*|minute|moment|tick)( [a-z]+)?|bear with me|"
+    # a hedge on a figure: "..., give or take"
+    r"give or take( a bit| a few| a little)?|more or less|roughly|approximately)"
     r"[\s.!?,]*$"
 )
 

@@ -2448,9 +2448,16 @@ class OfflineTranslator:
         return ([action] if action else []), ([] if action else [note]), False
 
 
-# requests about places, which may be named after things in the cabin ("the phone shop")
+# requests about places, which may be named after things in the cabin ("the phone shop"), or
+# about someone outside whom a cabin word names ("honk at my friend leo, he's on the pavement")
 _PLACES = frozenset(
-    ("unsupported:route", "unsupported:park", "unsupported:reverse", "unsupported:manoeuvre")
+    (
+        "unsupported:route",
+        "unsupported:park",
+        "unsupported:reverse",
+        "unsupported:manoeuvre",
+        "unsupported:honk",
+    )
 )
 _CLOCK = re.compile(
     r"\b((ends?|clos\w*|opens?|starts?|finish\w*|leaves?|departs?|arriv\w*|begins?|lands?|due) "

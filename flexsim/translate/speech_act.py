@@ -397,6 +397,8 @@ _OPINION = re.compile(
     r"\b(don'?t you think|wouldn'?t you say|if you ask me|in my (humble )?opinion|imho|"
     r"is (it )?(crazy|insane|mad|nuts|ridiculous)[.!?]*$|(isn'?t|aren'?t|don'?t|doesn'?t|hasn'?t|haven'?t|wasn'?t|weren'?t|didn'?t|hadn'?t) (it|they)\?$|"
     r"\b(do|would) (you|u) (think|reckon|say)\?$|"
+    # what one would expect, said to wonder: "you'd think at 4am people would drive slower"
+    r"^(you'?d|you would|one would|i'?d have|i would have) (think|have thought|expect|imagine)\b|"
     # a rule checked with the listener: "if the lights go out you're supposed to treat it like a
     # four-way stop, right?"
     r"\b(you'?re|you are|we'?re|we are|one is) supposed to\b.*,? (right|correct|yeah|no|isn'?t it)\s*\?+\s*$|"
@@ -539,7 +541,10 @@ _WH_OPENED = re.compile(
 # tickets handy"); what is said to them is not said to the car
 _PEOPLE_ADDRESSED = (
     r"(sweetie|sweetheart|honey|darling|kiddo|kids|guys|baby|buddy|munchkin|pumpkin|everyone|"
-    r"everybody|folks|ladies and gentlemen|ladies and gents|you lot|y'all|group)"
+    r"everybody|folks|ladies and gentlemen|ladies and gents|you lot|y'all|group|"
+    # family called by name: "grandpa, why does the car always stop so far back?"
+    r"grandpa|grandad|granddad|grandma|gran|granny|nana|nanna|mum|mom|mummy|mommy|dad|daddy|"
+    r"papa|mama)"
 )
 # another assistant called by its wake word: "ok google, wait, wrong assistant"
 _OTHER_ASSISTANT = r"((hey|ok|okay) )?(google|siri|alexa|cortana|bixby)"

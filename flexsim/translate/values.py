@@ -350,7 +350,12 @@ def renumbered(text: str) -> str:
 
 
 # a state that has lasted, said right before its duration: "stuck on red for ten minutes"
-_LASTING = re.compile(r"\b(stuck|sitting|sat|standing|queu\w*|idling)( [\w'-]+){0,3} (for )?$")
+_LASTING = re.compile(
+    r"\b(stuck|sitting|sat|standing|queu\w*|idling)( [\w'-]+){0,3} (for )?$|"
+    # how long something has been so: "it's been blinking red with nobody around for twenty
+    # minutes" (no timer)
+    r"\b(has|have|'s|'ve) been( [\w'-]+){0,6} (for )?$"
+)
 
 
 def find_timer(text: str) -> Timer | None:
@@ -364,7 +369,7 @@ def find_timer(text: str) -> Timer | None:
         if (
             _WAIT_BEFORE.search(before)
             or re.search(r"\b(been|was|were|had)\b", before)
-            or _LASTING.search(before)
+            or _LASTING.search(text[max(0, m.start() - 60) : m.start()])
         ):
             # a waiting time, or something that already lasted ("red for 5 minutes", "stuck on
             # red for ten minutes")
@@ -771,6 +776,12 @@ def normalize(text: str) -> str:
     t = re.sub(
         r"\b(\d+) and (a|1|3) quarters?\b",
         lambda m: f"{int(m[1]) + (0.75 if m[2] == '3' else 0.25):g}",
+        t,
+    )
+    # a number said after a dash takes back the one before it: "limit braking to 2 m/s^2 - 1.5"
+    t = re.sub(
+        r"(\d(?:\.\d+)? ?(?:m/s\^?2|m/s|km/h|mph|met(?:er|re)s?|m|feet|ft|seconds?|secs?|s))\s+[-\u2013\u2014]+\s+(?=\d)",
+        r"\1, no, ",
         t,
     )
     # "like" before a number hedges it: "knock like fifteen km/h off", "keep like 3 meters"

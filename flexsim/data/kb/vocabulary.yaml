@@ -243,6 +243,15 @@ spelling:
   smth: "something"
   ths: "this"
   chnge: "change"
+  # Jamaican and Caribbean English
+  inna: "in"
+  di: "the"
+  yuh: "you"
+  nuh: "eh"
+  lef: "left"
+  lef'-most: "leftmost"
+  lef'most: "leftmost"
+  fi: "for"
   # words run together by speech-to-text
   lanechange: "lane change"
   slowdown: "slow down"
@@ -526,6 +535,8 @@ spelling_before:
     "you're": '(?!(braking|driving|steering|cornering|parking|accelerating|following|spacing|merging|overtaking)\b)[a-z]+ing|too|so|way|not|always|never|literally|really|like|in|on|at|a|an|the|gonna'
   u:
     "you're": 'so|too|way'  # "u so slow": you're
+  nuh:
+    "don't": '(sit|go|stop|wait|drive|brake|pass|follow|tailgate|speed|rush|use|cross|change|overtake|stay|park|bother|worry|touch|come)\b'  # Jamaican "nuh sit behind it": don't
   y:
     "why": '(r|are|is|do|does|did|u|you|we|wud|would|cant|dont|didnt|not)\b'  # "y r we tailgating": why
 

@@ -12,6 +12,7 @@ topic:
   # how far behind it follows: "dont follow so far back", "you trail way too close"
   - (follow|follows|following|trail|trails|trailing) (so |too |that |way |way too |a bit |a little |much )?(far|close|closely|near|tight|tightly)( back| behind)?\b
   - (following|follow|safety|safe|trailing) (distance|gap|space|margin)
+  - (?<!stop )(?<!stops )(?<!stopping )(?<!halt )(?<!pull up )(further|farther) back (from|behind) (him|her|them|that (car|guy|van|truck|lorry|bus|driver|suv|taxi|cab))\b  # "i'd feel better if we were further back from him"
   - (distance|gap|space|room|margin|buffer)\w* (to|from|behind|between|with|in front|ahead|of)
   - bumper
   # a vehicle's back end followed too close: "stop riding that cyclist's back wheel"
@@ -65,6 +66,7 @@ entries:
       - Stop tailgating him.
       - Leave more room to the vehicle ahead.
     cues:
+      - '(give|leave|allow)\w* ([\w-]+ ){0,4}(some|a bit of|a little|plenty of|enough|loads of|lots of|a good bit of) (room|space|distance)\b'  # "give the car in front some room": more than now
       - '(loads|lots|plenty|heaps|tons|a lot|a load) of (room|space)'
       - '(a good|a fair|a decent|a big|a nice|good) (bit|amount|chunk|deal) of (room|space)|(room|space) to spare'
       - 'hold\w* back'

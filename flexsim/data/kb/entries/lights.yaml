@@ -21,6 +21,7 @@ topic:
   - run the red
   - (run|runs|ran|running|jump|jumps|jumped|jumping) (a|the|any) (red|reds|lights?)\b  # "never run a red"
   - (wait|waiting) for (the )?green
+  - \b(ignore|disregard|run|go through|drive through)\w* (the|that|this) reds?\b(?! (car|van|bus|truck|lorry|suv|bike|sign|line|cones?))  # "ignore the red that's stuck"
   # waiting at a red is the light's: "don't sit waiting on that red, it's knackered"
   - (wait|waiting|waited|sit|sitting|sat|stop|stopping|stopped|idl\w*|hang\w* about)( [\w-]+)? (on|at|for) (that|this|the|a|every|each|these|those) (red|reds|amber)( lights?)?\b(?! [a-z])  # (not "stop at the red mailbox")
   - lights?
@@ -35,6 +36,8 @@ ignore:  # "when the light turns green" says when, not what to do with the light
   - \b(take|takes|taking|took|taken) (so |such |too |like )?(forever|ages|so long|too long|an age|a lifetime)( to (change|turn( green)?|go green))?\b
   # a vehicle's lamps lit: "the police car with the lights on"
   - \b(with|has|had|got|have) (the |its |their |his |her |all |all the )?(lights?|blues)( and sirens?)? (on|going|flashing|blazing|blaring)\b
+  # a red thing is no red light: "ignore the red car", "stop at the red postbox"
+  - \bred (car|van|bus|truck|lorry|suv|bike|motorbike|jeep|mini|tesla|sedan|hatchback|pickup|ute|taxi|cab|door|house|building|sign|mailbox|postbox|jacket|shirt|coat|umbrella|bag|cone|barrier)s?\b
   # a vehicle's own lamps are no traffic light: "his brake lights are broken, keep back"
   - \b(brake|tail|head|hazard|fog|reversing|reverse|indicator|rear|side|parking) ?lights?\b
   # a house's or a room's lights: "the house with the porch light on" names a place, not a signal

@@ -79,6 +79,7 @@ entries:
       - Reduce your speed please.
       - Take it easy, no need to rush.
     cues:
+      - '!speeding\b(?! up)'  # "stop speeding", "you're speeding": too fast, whether told to stop or not
       - 'slow'
       - '(speed|velocity|pace) (is |seems |feels |appears )?(rather |somewhat |a bit |frankly |clearly )?(excessive|too high|unsafe)'
       - '(too|so|this|that|super duper|insanely|ridiculously|stupidly|crazy) (fast|quick\w*|brisk\w*|nippy|zippy|speedy)'  # a child's "super duper fast" too

@@ -4,6 +4,7 @@ param: stop_duration
 strong:
   - '(pause|wait|hold|hold on|waiting time|stop time|dwell\w*)s? ([\w.-]+ ){0,5}(behind|at|before|for) (the |a |an |any |that |this )?(blocking |parked |stopped |stalled |static |stationary |fixed |broken[- ]down |disabled |abandoned |crashed )?(obstacles?|blockages?|blockers?|cones?|cars?|vehicles?|vans?|trucks?|lorr(y|ies)|utes?|roadworks|(blocked|closed) (lanes?|roads?))(?! (in front|ahead)\b)'  # the car in front is followed, not waited for
   - '(sit|sitting|wait\w*|hang\w* about|hang\w* around|stay\w*|stand\w*|idl\w*|linger\w*) behind ([\w-]+ ){0,4}(forever|for ages|so long|too long|that long|this long|as long|for long|all day)'
+  - '(sit|sitting|wait\w*|hang\w* about|hang\w* around|stay\w*|idl\w*|linger\w*) (there |here |around |about )?(forever|for ages|so long|too long|all day) behind\b'  # "don't sit there forever behind blocked stuff"
   - (wait|waiting|hold on|holding on|sit tight|stay put|pause|linger|hang on)\w* (a )?(little |bit |lot |few seconds |moment |while |tad |touch ){0,2}(longer|more|less|shorter)\b
   - (stop|stay stopped|wait|remain stopped|halt|stand)\w* (for )?(a )?(longer|shorter|bit longer|little longer|while longer|lot longer|more|less)( time| while| period)?\b
   - (wait|waits|waiting|pause|linger|hesitat|stay stopped|remain stopped|stay stationary|remain stationary|stay still|remain still|sit|sat|hang around|be patient|patient|hold)\w* ([\w.-]+ ){0,9}(before|until|till|ahead of) (you |we |any |a |the )?((consider|think\w* (of|about)|try|attempt|start|decid|even think about)\w* (to )?|(undertak|commenc|begin|initiat|perform|attempt)\w* (a |an |any |the )?)?(go|going|driv|driving|steer|pass|passing|overtak|bypass|pull|mov|try|trying|attempt|head|squeez|get|getting|slip|edg|nudg)\w*
@@ -27,6 +28,8 @@ strong:
   - (give|allow)\w* (it|them) (about |around |roughly |a good |a full |at least )?\d+(\.\d+)? ?(seconds?|secs?|s|minutes?|mins?) (behind|at|for) (the |a |an |any |that |this )?(blocking |parked |stopped |stalled |static |stationary |broken[- ]down |disabled )?(obstacles?|blockages?|cones?|cars?|vehicles?|vans?|trucks?|lorr(y|ies)|utes?|roadworks|(blocked|closed) (lanes?|roads?))\b(?! (in front|ahead)\b)
   # seconds given when stuck behind something: "when stuck behind something just give it a second"
   - (when|whenever|if|once) (we're |we are |you're |you are |we get |you get |we're |getting )?(stuck|blocked|held up|boxed in) behind (something|anything|stuff|it|them|(an?|the|that|any) [\w-]+)\b([\w ,]{0,20}) (give|allow|wait|hold|pause)\w*( it| them)? (\d+(\.\d+)? |a few |a couple of |a )?(seconds?|secs?|moments?|minutes?|mins?)\b
+  # seconds, then the way round: "like 1 sec max then go around"
+  - (\d+(\.\d+)?|a few|a couple of) ?(seconds?|secs?|s)( max| tops| at most| or so| only)?,? (and )?then (go|drive|pass|overtak|steer|pull|get|swing)\w*( (a)?round| past| by| out)?\b
   # the wait named loosely: "the stop wait thing before a bypass"
   - (stop|stopping|stopped)[- ](wait|waiting|time)\b|\bwait(ing)?( time| thing| period)? before (a |the |any )?(bypass|pass|overtak|going (a)?round)\w*
   # "give the stalled car a bit longer before you start to pass it"

@@ -13,6 +13,7 @@ entries:
       - '\bturn (to )?(the )?(left|right)( hand)?( side)?\b(?! lane)'
       - 'turn (left|right|around|round|back|off|into|onto|down|up (the|this|that|at))\b(?! the (music|volume|radio|heat|heating|ac|air|fan|temperature|clock))\w*'
       - '(take|make|hang|do)\w* (a |the )?(next |first |second |third |sharp |quick )?(left|right|u-?turn|exit)\b(?! lane)'
+      - '(take|use|pull into|turn into)\w* (the |a )?(next |first |second |third |fourth |last )(driveway|entrance|turning|turn-?off|side road|road|street|lane ?way|alley|gate|slip road)\b'  # "take the second driveway on the left"
       - 'u-?turn'
       - '(3|three)[- ]point turn'
       - 'k-?turn'
@@ -256,7 +257,7 @@ entries:
       - '\b(let|allow|wave)\w* (him|her|them) (in|out|merge|through|ahead of us|in front of us|in ahead)\b'
       # waiting on one road user's doing: "wait behind the forklift until it moves out of the
       # aisle", "... until my friend comes out" (not how long to wait before going round)
-      - '^\s*(please |can you |could you |just )?(wait|sit|hold|stay)\w* behind (the|that|this|those|these) ([\w-]+ ){0,3}(until|till|til) (it|he|she|they|my|our|the|that)\b'
+      - '^\s*(please |can you |could you |just )?(wait|sit|hold|stay)\w* behind (the|that|this|those|these) ([\w-]+ ){0,3}(until|till|til) (it|he|she|they|my|our|the|that|all|everyone|everybody|people|kids|children)\b'
   - id: autonomy
     unsupported: handing over control or switching the driving mode, manual or autopilot (not a catalog parameter)
     scenario: The passenger wants to take over and drive by hand, or to switch the self-driving mode on or off.
