@@ -4835,3 +4835,40 @@ def test_a_honk_at_someone_the_cabin_words_name_is_still_a_honk_and_a_red_car_no
     honk = translator.translate("Honk at my friend Leo, he's on the pavement!")
     assert honk.relevant and honk.program == () and "horn" in (honk.reason or ""), honk.reason
     assert translator.translate("Ignore the red car.").program == ()
+
+
+@pytest.mark.parametrize(
+    "text, values",
+    [
+        # an aside between the negation and its verb leaves it governing (this had inverted)
+        (
+            "Do not, under any circumstances, go into the oncoming lane.",
+            {"use_opposite_lane": False},
+        ),
+        ("Don't, whatever happens, run a red light.", {"use_flag": True}),
+        # hanging back before overtaking what blocks is the wait; the dislike of rushing its reason
+        (
+            "Hang back a bit longer behind the cones before you overtake them, I don't like rushing it.",
+            {"stop_duration": "up"},
+        ),
+        # "no rush at all" after a lane change is its reason
+        (
+            "Move over one lane to the left when it's safe, no rush at all.",
+            {"lane_change.request": "LEFT"},
+        ),
+        # the moment of slowing down is when the braking is firmer, no speed of its own
+        (
+            "The braking feels too soft, be a bit firmer when you slow down.",
+            {"normal.min_acc": "down"},
+        ),
+    ],
+)
+def test_an_aside_inside_a_negation_hanging_back_and_the_moment_of_slowing(
+    translator, text, values
+) -> None:
+    _assert_program(translator, text, values)
+
+
+def test_steps_recited_as_how_they_are_taught_ask_nothing(translator) -> None:
+    text = "First you check your mirrors, second you signal, third you change lanes. That's how they teach it."
+    assert translator.translate(text).program == ()

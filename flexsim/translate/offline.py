@@ -2926,8 +2926,9 @@ def _by_size(param: str, sense: str) -> str:
 
 _HURRY_STATE = re.compile(
     r"^((we'?re|we are|i'?m|i am) )?(not )?(in (a|such a|no) (hurry|rush)|no (rush|hurry)|"
-    r"(running )?late|short on time|plenty of time|(do not|don'?t|no need to) (rush|hurry))"
-    r"( today| now| this time| though| anyway)?[.!]*$"
+    r"(running )?late|short on time|plenty of time|(do not|don'?t|no need to) (rush|hurry)|"
+    r"i (don'?t|do not) like (rushing|hurrying)( it)?)"
+    r"( at all| today| now| this time| though| anyway)?[.!]*$"
 )
 # a piece that says the request's number: "say five seconds in total", "make it three and a half"
 _SPECIFIES = re.compile(

@@ -344,6 +344,10 @@ _QUOTED = re.compile(
     # school zone, says that sign" (but "..., says the sign, so do that" takes them up)
     r"^(?!.*\b(please|pls|could you|can you|would you|will you)\b).*[,.] (says|said|reads|read) "
     r"(the|that|this|a|an|our) ([\w-]+ )?(sign|signs|board|notice|poster|placard|banner|leaflet|billboard)\b|"
+    # steps recited as how a thing is taught: "first you check your mirrors, second you signal,
+    # third you change lanes. that's how they teach it"
+    r"[,.?!] (that'?s|this is) (how|what) (they|we|you|instructors|people|teachers) (teach|taught|"
+    r"learn|learned|learnt) (it|you|us|them|people)?\b|"
     # sung, not said: "*singing* keep on rolling down the fast lane"
     r"^\s*[*(\[]\s*(singing|sings|humming|hums|sung)\b|"
     # a sign's or someone's words reported: "the sign said 'keep left'" (not "I said ...")

@@ -564,6 +564,14 @@ def normalize(text: str) -> str:
     )
     # the slang "no cap" says "honestly" (not "no cap on the speed")
     t = re.sub(r"\bno cap\b(?! (on|of|for|at|to|please)\b)", "honestly", t)
+    # an aside between a negation and its verb leaves the negation governing: "do not, under
+    # any circumstances, cross into the oncoming lane"
+    t = re.sub(
+        r"\b(don'?t|do not|never)\s*,\s*(?:under (?:any|no) circumstances|ever|whatever happens|"
+        r"i repeat|repeat|please|at any point|for any reason|in any case|no matter what)\s*,\s*",
+        r"\1 ",
+        t,
+    )
     # a learner's "change on the left lane" is a change to it
     t = re.sub(r"\bchange (?:on|in|at) the (left|right)\b", r"change to the \1", t)
     # a learner's "more quick" is "quicker"

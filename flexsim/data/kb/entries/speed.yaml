@@ -45,6 +45,8 @@ topic:
   - (push|crank|bump|nudge|ramp|wind|open)\w* (it|her|us|things|the car)( up| down)? to (about |around |roughly |like )?\d+(\.\d+)?\b(?! ?(m\b(?! ?/)|meters?|metres?|feet|ft|yards?|seconds?|s\b|secs?|minutes?|mins?|%|percent))
   - (not|no) (racing|a race|rush|hurry)
 ignore:  # a slow vehicle ahead is a description, not a request about our speed
+  # slowing down as the moment of braking: "be a bit firmer when you slow down"
+  - \b(when|whenever|as|while) (you|we) slow (down|up)\b
   # a lane told by who drives in it: "stay over on the left, where the slow folk go"
   - where (the )?(slow|slower|fast|faster|quick|quicker)( [\w-]+)? (folks?|people|cars|traffic|ones|drivers|lorries|trucks|vehicles) (go|goes|drive|drives|are|sit|belong|live|hang out)\b
   - (cyclists?|guy|cars?|trucks?|bus|buses|drivers?|bikes?|bikers?|motorbikes?|vans?|taxis?|lorry|lorries|tractors?|person|man|woman|everyone|everybody|people|others|he|she|they|locals|tourists) ([\w-]+ ){0,2}(is |are |was |were |'s |'re )?(riding|driving|going|moving|speeding|cycling|walking|running|racing|drives|rides|goes|go|drive|ride|move|moves|race|races)( \w+)? (really |so |too |very |pretty |quite |super |way |incredibly |insanely )?(fast|slow|slowly|quick|quickly)\b
