@@ -114,6 +114,9 @@ class Clause:
     )
 
 
+# a clause that opens with a verb of driving is an order of its own ("..., and go slower around
+# here"), even when its concept is named only weakly; not a verb that only implies a concept
+# ("ease off" after a clause about braking is about the braking)
 IMPERATIVE = re.compile(
     r"(go|drive|slow|speed|keep|stay|get|move|pull|merge|leave|give|hold|wait|brake|accelerate|"
     r"pass|follow)\b"
@@ -195,7 +198,6 @@ _NOT_TO_ME = re.compile(
 _INSTEAD = re.compile(r"\s*,?\s*\binstead\b[.!]*$")
 
 
-# what opens a statement, not a replacement ("I'm nervous", "there's a kid" after "sorry, ...")
 # the reason an apology gives, not a correction: "..., sorry, first week with the baby"
 _FIRST_TIME = re.compile(
     r"^((it'?s|this is) )?(my |our |his |her |the baby's |only (my |our )?)?(first|second|1st|2nd) "
@@ -203,6 +205,7 @@ _FIRST_TIME = re.compile(
 )
 
 
+# what opens a statement, not a replacement ("I'm nervous", "there's a kid" after "sorry, ...")
 _TELLING = re.compile(
     r"(i|i'm|im|i've|we|we're|he|he's|she|she's|it|it's|its|there|there's|theres|they|they're|"
     r"that|that's|thats|this|you're|my|our)\b"

@@ -2613,9 +2613,6 @@ _IN_THE_WAY = re.compile(
 )
 _NOUN_AFTER = re.compile(r"\s*[a-z][\w-]*")
 _RULE_NAME = re.compile(r"^\s*-?\s*(second|s|metre|meter|car[- ]length)?s?[- ]?rule\b")
-# a clause that opens with a verb of driving is an order of its own ("..., and go slower around
-# here"), even when its concept is named only weakly; not a verb that only implies a concept
-# ("ease off" after a clause about braking is about the braking)
 # someone named, then what they did: "oliver just had his braces tightened"
 _NAMED_PAST = re.compile(
     r"^(?!(?:please|just|now|then|so|and)\b)[a-z]+ (just |already |finally |recently )?"

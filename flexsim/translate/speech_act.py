@@ -809,8 +809,6 @@ _HE_OR_SHE_DOES = re.compile(
 )
 
 
-# what another road user may do, feared as the reason: "don't follow so close to that taxi, later
-# he jam brake we kena" (his braking, not ours), "otherwise they brake and we crash"
 # a man told of, doing something: "and he's easing off the throttle here" (a commentator's; "he"
 # is never this car)
 # (but what he has to do asks it of the car a commentator calls "he": "and he's got to switch
@@ -819,6 +817,8 @@ _HE_DOES = re.compile(
     r"^((and|now|so|oh|look|and now) )?he('s| is| was| has)? (?!'d\b|would\b|got to\b|gotta\b|"
     r"has to\b|needs?\b|should\b|must\b|'ll\b|will\b|wants?\b|ought\b|can\b|could\b)[a-z]+"
 )
+# what another road user may do, feared as the reason: "don't follow so close to that taxi, later
+# he jam brake we kena" (his braking, not ours), "otherwise they brake and we crash"
 _FEARED_OF_THEM = re.compile(
     r"^(later|otherwise|or else|else|if not|in case|because|cos|'cause) (he|she|they|that (guy|"
     r"driver|taxi|cab|car|bus|van|truck|lorry|cyclist))\b(?! ('d|would)\b)"
