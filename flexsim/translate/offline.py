@@ -22,6 +22,7 @@ import itertools
 import re
 import time
 from collections import defaultdict
+from collections.abc import Iterator
 
 from flexsim.core import autoir, catalog
 from flexsim.translate import licensing, limits, negation, second_opinion, speech_act, vocabulary
@@ -40,7 +41,7 @@ from flexsim.translate.clauses import (
     turns,
     unlead,
 )
-from flexsim.translate.kb import Entry, Family, KnowledgeBase
+from flexsim.translate.kb import Cue, Entry, Family, KnowledgeBase
 from flexsim.translate.result import Result
 from flexsim.translate.retrieval import Hit, Retriever
 
@@ -1098,11 +1099,6 @@ class OfflineTranslator:
         turn = _CONTRAST.search(body) or _REQUEST_TURN.search(body)
         fact = speech_act.tells_fact(body)
         first_end = re.search(r"[.?!]\s", body)
-        told_first = (
-            first_end is not None
-            and speech_act.quotes(body[: first_end.start()])
-            and not speech_act.quotes(body[first_end.end() :])
-        )
         closed = _QUOTE_CLOSED.search(body)
         if (
             closed
@@ -1129,7 +1125,11 @@ class OfflineTranslator:
             # "my instructor always said two seconds, but make the headway 2.5 seconds": the
             # words told end where the speaker's own request begins
             pieces_asking = [c for c in pieces if c.start >= turn.start()]
-        elif fact or told_first:
+        elif fact or (
+            first_end is not None
+            and speech_act.quotes(body[: first_end.start()])
+            and not speech_act.quotes(body[first_end.end() :])
+        ):
             # "did you know most crashes happen in town? so slow down": the fact told ends with
             # its sentence; what follows may ask; so do words told ("my dad taught me two
             # chevrons, always two chevrons. stay a good 20 metres behind that one")
@@ -1596,15 +1596,10 @@ class OfflineTranslator:
         for fam in self.rkb.families:
             if dimension is not None and _dimension_of(fam.name) != dimension:
                 continue
-            masked = [
-                (m.start(), m.end()) for cue in fam.ignore for m in cue.pattern.finditer(text)
-            ]
+            masked = _ignored(fam, text)
             for cue in fam.fallback if fallback else fam.topic:
-                for m in cue.pattern.finditer(text):
-                    if m.end() > m.start() and not any(
-                        m.start() < e and s < m.end() for s, e in masked
-                    ):
-                        matches.append((m.start(), m.end(), cue.weight, fam.name, m.group(0)))
+                for m in _unmasked(cue, text, masked):
+                    matches.append((m.start(), m.end(), cue.weight, fam.name, m.group(0)))
         chosen = _non_overlapping(matches)
         score: dict[str, float] = defaultdict(float)
         said: dict[str, list[str]] = defaultdict(list)
@@ -1815,16 +1810,12 @@ class OfflineTranslator:
         # an interjection in front is no cue: "okay, that's enough, go back to not using ..."
         lead = speech_act.opening(text)
         # what only looks like the family says no way either: "these lights take forever"
-        masked = [(m.start(), m.end()) for cue in fam.ignore for m in cue.pattern.finditer(text)]
+        masked = _ignored(fam, text)
         matches = []
         for e in fam.entries:
             for cue in e.cues:
-                for m in cue.pattern.finditer(text):
-                    if (
-                        m.end() > m.start()
-                        and m.start() >= lead
-                        and not any(m.start() < b and a < m.end() for a, b in masked)
-                    ):
+                for m in _unmasked(cue, text, masked):
+                    if m.start() >= lead:
                         matches.append(
                             (m.start(), m.end(), cue.weight, e.id, m.group(0), cue.immune)
                         )
@@ -2574,6 +2565,19 @@ _HOW_WORD = re.compile(
 _TOO = re.compile(rf"(?<!\bnot )\b(too|overly|excessively|{_EXCESSIVELY}|so|such an?|such)\s+$")
 # what a preference turns down: "I'd rather be in time than super smooth"
 _RATHER_THAN = re.compile(r"\b(rather|sooner)\b[^,]*?\b(than)\b")
+
+
+def _ignored(fam: Family, text: str) -> list[tuple[int, int]]:
+    """The spans of ``text`` that only look like ``fam`` (its ``ignore`` cues: "a slow truck
+    ahead", "these lights take forever")."""
+    return [(m.start(), m.end()) for cue in fam.ignore for m in cue.pattern.finditer(text)]
+
+
+def _unmasked(cue: Cue, text: str, masked: list[tuple[int, int]]) -> Iterator[re.Match[str]]:
+    """The non-empty matches of ``cue`` in ``text`` that overlap none of the ``masked`` spans."""
+    for m in cue.pattern.finditer(text):
+        if m.end() > m.start() and not any(m.start() < e and s < m.end() for s, e in masked):
+            yield m
 
 
 def _rejected(text: str, at: int) -> tuple[int, int] | None:

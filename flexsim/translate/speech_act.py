@@ -329,6 +329,10 @@ _RULE_TEXT = (
 )
 
 
+# a sentence that asks nothing politely anywhere (a rule or a sign read out is then recited)
+_NOT_ASKED_POLITELY = r"(?!.*\b(please|pls|could you|can you|would you|will you)\b)"
+
+
 # what is not a request whatever its words: a quotation or saying, attention drawn to something,
 # an exclamation, a yes/no question about the world (not "can you ...?", which asks)
 _QUOTED = re.compile(
@@ -338,11 +342,11 @@ _QUOTED = re.compile(
     r"bellow\w*|holler\w*|barked|nagg\w*)\b|"
     # a rule recited and its source named: "keep left unless overtaking, that's what the highway
     # code says" (but "could you cap it at 55, that's what the code says" asks it)
-    rf"^(?!.*\b(please|pls|could you|can you|would you|will you)\b).*[,.?!] (that'?s|that is|which is) "
+    rf"^{_NOT_ASKED_POLITELY}.*[,.?!] (that'?s|that is|which is) "
     rf"what (the|my|our|your) ({_RULE_TEXT}) (says|said|tells you|teaches|taught)\b|"
     # a sign's words, said with the sign after them: "vehicles must not exceed 20 mph in the
     # school zone, says that sign" (but "..., says the sign, so do that" takes them up)
-    r"^(?!.*\b(please|pls|could you|can you|would you|will you)\b).*[,.] (says|said|reads|read) "
+    rf"^{_NOT_ASKED_POLITELY}.*[,.] (says|said|reads|read) "
     r"(the|that|this|a|an|our) ([\w-]+ )?(sign|signs|board|notice|poster|placard|banner|leaflet|billboard)\b|"
     # steps recited as how a thing is taught: "first you check your mirrors, second you signal,
     # third you change lanes. that's how they teach it"
@@ -541,14 +545,15 @@ _WH_OPENED = re.compile(
 )
 
 
+# a parent, as a child calls them
+_PARENT = r"mum|mom|mummy|mommy|dad|daddy|mama|papa"
 # the people in the cabin called by name: a child, a partner, a tour group ("everyone, keep your
 # tickets handy"); what is said to them is not said to the car
 _PEOPLE_ADDRESSED = (
     r"(sweetie|sweetheart|honey|darling|kiddo|kids|guys|baby|buddy|munchkin|pumpkin|everyone|"
     r"everybody|folks|ladies and gentlemen|ladies and gents|you lot|y'all|group|"
     # family called by name: "grandpa, why does the car always stop so far back?"
-    r"grandpa|grandad|granddad|grandma|gran|granny|nana|nanna|mum|mom|mummy|mommy|dad|daddy|"
-    r"papa|mama)"
+    rf"grandpa|grandad|granddad|grandma|gran|granny|nana|nanna|{_PARENT})"
 )
 # another assistant called by its wake word: "ok google, wait, wrong assistant"
 _OTHER_ASSISTANT = r"((hey|ok|okay) )?(google|siri|alexa|cortana|bixby)"
@@ -652,7 +657,7 @@ _QUESTION_ANNOUNCED = re.compile(
 
 
 # one's own who says what to do
-_PARENT_SAYS = r"(mum|mom|mummy|mommy|dad|daddy|mama|papa|my (mum|mom|dad|wife|husband|doctor|boss)) (says|said)"
+_PARENT_SAYS = rf"({_PARENT}|my (mum|mom|dad|wife|husband|doctor|boss)) (says|said)"
 # a request passed on is said to the car: "my carer says i should ask you to go slower"
 _RELAYED = re.compile(
     r"\b(says|said|told me|wants me to|asked me to) (that )?(i should |i'd |to )?(ask|tell) you to\b|"

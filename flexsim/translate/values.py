@@ -904,7 +904,7 @@ def normalize(text: str) -> str:
     return _unit_carried(t)
 
 
-# a speed said with its unit: the unit a bare repeat of the number carries
+# a speed, a length or a time said with its unit: the unit a bare repeat of the number carries
 _SAID_WITH_UNIT = re.compile(
     r"(?<![\d.])(\d+(?:\.\d+)?) ?(mph|km/h|kph|kmh|miles (?:an|per) hour|kilomet(?:er|re)s (?:an|per) hour|"
     # ... and a length or a time: "keep a 15 metre cushion, ... no wait, just always keep 15"
